@@ -1,0 +1,38 @@
+/* nutate — reading video files back (any container/codec libavformat understands), one frame
+ * at a time as RGBA8 images: for comparing videos and for the project's own tests.
+ * YUV input is converted with BT.709 coefficients when the stream says so or says nothing
+ * (what nutate writes), BT.601 when the stream is tagged BT.601/SMPTE 170M; the range follows
+ * the stream's tag (limited when untagged).
+ * Owner: the output module. */
+#ifndef NUTATE_VIDEO_READER_H
+#define NUTATE_VIDEO_READER_H
+
+#include <stdbool.h>
+
+#include "nutate/image.h"
+#include "nutate/result.h"
+
+typedef struct nt_video_info {
+    int width, height;      /* px, of the decoded frames */
+    int fps_num, fps_den;   /* frame rate as a fraction (frames per second = num / den); 0/1 when unknown */
+    double duration;        /* s; 0 when unknown */
+    long long frame_count;  /* frames the container declares; 0 when unknown (count by decoding) */
+    char codec[32];         /* the decoder's short name: "h264", "vp9", "gif", "png", ... */
+} nt_video_info;
+
+typedef struct nt_video_reader nt_video_reader;
+
+/* Opens `path` and its first video stream. A missing file, a file that is not a video, or no
+ * decoder is NT_ERR_INPUT naming the path and the reason. */
+nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err);
+/* What the container and stream header say (valid until close). */
+const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
+/* Decodes the next frame into `img` (allocated or reallocated here to the frame's size:
+ * pass a zeroed nt_image the first time, free it with nt_image_destroy). At the end of the
+ * stream returns NT_OK with *eof = true and leaves img untouched. A decoding error is
+ * NT_ERR_INPUT. */
+nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err);
+/* Frees everything; close(NULL) does nothing. */
+void nt_video_reader_close(nt_video_reader *r);
+
+#endif
