@@ -1,0 +1,54 @@
+/* nutate — mass properties: shapes, parallel-axis theorem, principal axes, the whole system's
+ * mass and inertia about its centre of mass. Double precision, SI units, body frame. */
+#ifndef NUTATE_MASSPROPS_H
+#define NUTATE_MASSPROPS_H
+
+#include <stdbool.h>
+
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/vecmath.h"
+
+typedef struct nt_mass_props {
+    double mass;               /* kg */
+    nt_vec3 cm;                /* m, from the hull CM, body frame */
+    nt_mat3 inertia;           /* kg m^2, about `cm`, body axes */
+    nt_vec3 principal_moments; /* kg m^2, ascending */
+    nt_mat3 principal_axes;    /* rows: unit axes (body frame) matching the moments, right-handed */
+} nt_mass_props;
+
+/* Inertia of a homogeneous shape about its own CM, axis of revolution along z, kg m^2. */
+nt_mat3 nt_inertia_box(double mass, nt_vec3 size);
+nt_mat3 nt_inertia_cylinder(double mass, double radius, double length);
+nt_mat3 nt_inertia_shell(double mass, double radius, double length);
+nt_mat3 nt_inertia_sphere(double mass, double radius);
+
+/* Parallel-axis theorem: inertia about a point displaced by d from the CM, of mass m. */
+nt_mat3 nt_inertia_shift(nt_mat3 inertia_cm, double mass, nt_vec3 d);
+
+/* Symmetric eigen-decomposition: moments ascending, axes as rows, right-handed (det = +1). */
+void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes);
+
+/* Checks symmetry, positive definiteness and the triangle inequality of principal moments;
+ * on failure writes the reason ("not positive definite", ...) to `why` and returns false. */
+bool nt_inertia_check(nt_mat3 inertia, char *why, size_t why_size);
+
+/* The hull's inertia about its CM from the scenario: the explicit tensor or the shape's. */
+nt_mat3 nt_body_inertia(const nt_body_def *body);
+
+/* Whole system (hull, wheels, damper sphere) about the system CM. */
+void nt_system_mass_props(const nt_scenario *sc, nt_mass_props *dest);
+
+/* The shape a hull given only by its inertia is drawn as: a box with those principal moments
+ * (or a solid cylinder when two moments are equal), with the dimensions in m and the
+ * orientation of its principal axes. */
+typedef struct nt_equivalent_shape {
+    nt_shape shape;     /* NT_SHAPE_BOX or NT_SHAPE_CYLINDER (or the given shape) */
+    nt_vec3 size;       /* m, box extents along the shape axes */
+    double radius;      /* m */
+    double length;      /* m */
+    nt_mat3 axes;       /* rows: the shape's x, y, z axes in the body frame */
+} nt_equivalent_shape;
+void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest);
+
+#endif
