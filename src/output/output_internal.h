@@ -1,0 +1,56 @@
+/* nutate — output module, private: temporary names, the FFmpeg log bridge, the PNG-sequence
+ * pattern, and the encoder back ends the video writer's thread drives. */
+#ifndef NUTATE_OUTPUT_INTERNAL_H
+#define NUTATE_OUTPUT_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "nutate/result.h"
+#include "nutate/video.h"
+
+/* A fresh temporary name beside `path` (same directory, so rename() is atomic):
+ * "DIR/.BASE.tmp-PID-N". Returns false when it does not fit in n bytes. */
+bool nt_output_temp_path(const char *path, char *buf, size_t n);
+
+/* Routes libav* log messages to nt_log (once per process; idempotent, thread-safe). Only
+ * messages at AV_LOG_ERROR or more severe pass, as NT_LOG_WARN: the library never prints. */
+void nt_output_av_log_install(void);
+/* FFmpeg's error code as text. */
+const char *nt_output_av_err(int code, char *buf, size_t n);
+
+/* A PNG-sequence pattern: prefix, one %d or %0Nd, suffix ("%%" is a literal percent). */
+typedef struct nt_frame_pattern {
+    char prefix[1024];
+    char suffix[256];
+    int width;   /* zero-padding width; 0 = none */
+} nt_frame_pattern;
+/* True when `path` holds exactly one integer conversion and no other conversion. */
+bool nt_frame_pattern_parse(const char *path, nt_frame_pattern *p);
+/* The name of frame `index`; false when it does not fit. */
+bool nt_frame_pattern_format(const nt_frame_pattern *p, long index, char *buf, size_t n);
+
+/* An encoder back end: opened on the caller's thread (so an unwritable path is reported by
+ * create), fed and finished on the encode thread or the caller's, never both at once. */
+typedef struct nt_encoder nt_encoder;
+/* `target` is the final path (for messages and the PNG pattern), `tmp` where a single-file
+ * output is written until finish. def->width/height/fps are already validated. */
+nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target,
+                          const char *tmp, nt_encoder **out, nt_error *err);
+/* Encodes one RGBA8 frame of def->width x def->height, rows `stride` bytes apart. */
+nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt_error *err);
+/* Flushes, writes the trailer and closes the file (the caller renames it). */
+nt_result nt_encoder_finish(nt_encoder *e, nt_error *err);
+/* Frees; when not finished successfully, removes what it wrote (the temp file, or the PNG
+ * sequence's frames). destroy(NULL) does nothing. */
+void nt_encoder_destroy(nt_encoder *e);
+
+/* The GIF palette: a fixed 6x7x6 colour cube (252 entries; 7 levels of green, to which the eye
+ * is most sensitive), as 0xAARRGGBB words for AV_PIX_FMT_PAL8. */
+void nt_gif_palette(uint32_t pal[256]);
+/* RGBA8 -> palette indices with 4x4 ordered (Bayer) dithering. */
+void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height,
+                     uint8_t *dst, size_t dst_stride);
+
+#endif

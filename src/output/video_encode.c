@@ -1,0 +1,331 @@
+/* nutate — the encoder back ends behind the video writer: libavcodec + libavformat for MP4
+ * (H.264), WebM (VP9) and GIF, and nt_png_write for a numbered PNG sequence.
+ *
+ * Choices, and why:
+ * - H.264: libx264, yuv420p (what every player decodes), crf 18 (visually lossless for
+ *   rendered content), preset from the def (default "medium"). yuv420p needs even sizes and
+ *   H.264 cannot crop a single pixel in 4:2:0 (its crop unit is 2 px), so an odd width or
+ *   height is padded to even by repeating the last column / row: a 65x47 request gives a
+ *   66x48 video whose extra column and row copy their neighbours.
+ * - VP9: libvpx-vp9, constant quality (crf 32 with b=0), deadline "good" with cpu-used 5 and
+ *   row-mt: ~5x faster than cpu-used 1 at a small cost in size for the same quality. VP9 codes
+ *   odd sizes natively, so no padding.
+ * - GIF: the fixed 6x7x6 palette with ordered dithering (gif_palette.c); frame delays come from
+ *   the pts in the muxer's 1/100 s time base; the muxer's loop=0 (forever).
+ * - Colour: frames are sRGB; RGB->YUV with BT.709 coefficients to limited ("MPEG") range, and
+ *   the stream is tagged BT.709 primaries / transfer / matrix, limited range, so players do not
+ *   guess BT.601.
+ * - Time: encoder time base 1/fps, pts = frame index, every packet lasts one frame (so the
+ *   last frame has a duration and ffprobe reports frames / fps as the duration). */
+#include "output_internal.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+
+#include "nutate/png.h"
+
+struct nt_encoder {
+    nt_video_format format;
+    int width, height;          /* px, of the input frames */
+    int enc_width, enc_height;  /* px, as encoded (even for H.264) */
+    char target[4096];
+    char tmp[4096];
+    bool finished;
+
+    /* libav* outputs */
+    AVFormatContext *fmt;
+    AVCodecContext *enc;
+    AVStream *stream;
+    AVFrame *frame;
+    AVPacket *pkt;
+    struct SwsContext *sws;
+    uint8_t *pad;               /* RGBA scratch for odd sizes padded to even */
+    bool file_open;             /* fmt->pb opened: the temp file exists */
+    bool header_written;
+    int64_t next_pts;
+
+    /* PNG sequence */
+    nt_frame_pattern pattern;
+    long frames_written;
+};
+
+static nt_result av_fail(nt_error *err, nt_result code, const char *target, const char *what, int av)
+{
+    char buf[256];
+    return nt_error_set(err, code, "%s: %s: %s", target, what, nt_output_av_err(av, buf, sizeof buf));
+}
+
+static nt_result open_png_sequence(nt_encoder *e, const nt_video_def *def, nt_error *err)
+{
+    if (!nt_frame_pattern_parse(def->path, &e->pattern))
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: a PNG sequence needs exactly one %%d or %%0Nd in the path", def->path);
+    /* Prove the directory is writable now, so a bad path fails at create. */
+    char first[4096], probe[4096];
+    if (!nt_frame_pattern_format(&e->pattern, 0, first, sizeof first) ||
+        !nt_output_temp_path(first, probe, sizeof probe))
+        return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", def->path);
+    FILE *f = fopen(probe, "wb");
+    if (!f)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", def->path, strerror(errno));
+    fclose(f);
+    remove(probe);
+    return NT_OK;
+}
+
+static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
+{
+    const char *muxer = e->format == NT_VIDEO_MP4 ? "mp4" : e->format == NT_VIDEO_WEBM ? "webm" : "gif";
+    const char *codec = e->format == NT_VIDEO_MP4 ? "libx264" : e->format == NT_VIDEO_WEBM ? "libvpx-vp9" : "gif";
+    enum AVPixelFormat pix = e->format == NT_VIDEO_GIF ? AV_PIX_FMT_PAL8 : AV_PIX_FMT_YUV420P;
+    int ret;
+
+    e->enc_width = e->width;
+    e->enc_height = e->height;
+    if (e->format == NT_VIDEO_MP4) {
+        e->enc_width += e->width & 1;
+        e->enc_height += e->height & 1;
+    }
+
+    /* The temp name has no extension: name the muxer. */
+    ret = avformat_alloc_output_context2(&e->fmt, NULL, muxer, e->tmp);
+    if (ret < 0 || !e->fmt)
+        return av_fail(err, NT_ERR_ENCODE, e->target, "cannot create the muxer", ret);
+    const AVCodec *c = avcodec_find_encoder_by_name(codec);
+    if (!c)
+        return nt_error_set(err, NT_ERR_ENCODE, "%s: this FFmpeg has no %s encoder", e->target, codec);
+    e->stream = avformat_new_stream(e->fmt, NULL);
+    e->enc = avcodec_alloc_context3(c);
+    e->frame = av_frame_alloc();
+    e->pkt = av_packet_alloc();
+    if (!e->stream || !e->enc || !e->frame || !e->pkt)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", e->target);
+
+    AVCodecContext *enc = e->enc;
+    enc->width = e->enc_width;
+    enc->height = e->enc_height;
+    enc->pix_fmt = pix;
+    enc->time_base = (AVRational){ 1, def->fps };
+    enc->framerate = (AVRational){ def->fps, 1 };
+    enc->sample_aspect_ratio = (AVRational){ 1, 1 };
+    if (pix == AV_PIX_FMT_YUV420P) {
+        enc->color_primaries = AVCOL_PRI_BT709;
+        enc->color_trc = AVCOL_TRC_BT709;
+        enc->colorspace = AVCOL_SPC_BT709;
+        enc->color_range = AVCOL_RANGE_MPEG;
+    }
+    if (e->fmt->oformat->flags & AVFMT_GLOBALHEADER)
+        enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+
+    char crf[16];
+    if (e->format == NT_VIDEO_MP4) {
+        snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 18);
+        av_opt_set(enc->priv_data, "crf", crf, 0);
+        ret = av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : "medium", 0);
+        if (ret < 0)
+            return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\"", e->target, def->preset);
+    } else if (e->format == NT_VIDEO_WEBM) {
+        snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 32);
+        enc->bit_rate = 0;
+        av_opt_set(enc->priv_data, "crf", crf, 0);
+        av_opt_set(enc->priv_data, "deadline", "good", 0);
+        av_opt_set_int(enc->priv_data, "cpu-used", 5, 0);
+        av_opt_set_int(enc->priv_data, "row-mt", 1, 0);
+        enc->thread_count = 0; /* auto */
+    }
+
+    ret = avcodec_open2(enc, c, NULL);
+    if (ret < 0)
+        return av_fail(err, NT_ERR_ENCODE, e->target, "cannot open the encoder", ret);
+    ret = avcodec_parameters_from_context(e->stream->codecpar, enc);
+    if (ret < 0)
+        return av_fail(err, NT_ERR_ENCODE, e->target, "encoder parameters", ret);
+    e->stream->time_base = enc->time_base;
+    e->stream->avg_frame_rate = enc->framerate;
+
+    e->frame->format = pix;
+    e->frame->width = e->enc_width;
+    e->frame->height = e->enc_height;
+    ret = av_frame_get_buffer(e->frame, 0);
+    if (ret < 0)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
+
+    if (pix == AV_PIX_FMT_YUV420P) {
+        e->sws = sws_getContext(e->enc_width, e->enc_height, AV_PIX_FMT_RGBA, e->enc_width, e->enc_height,
+                                AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND, NULL, NULL, NULL);
+        if (!e->sws)
+            return nt_error_set(err, NT_ERR_ENCODE, "%s: cannot create the colour converter", e->target);
+        /* table (RGB -> YUV) BT.709, destination limited range; source RGB full range. */
+        const int *bt709 = sws_getCoefficients(SWS_CS_ITU709);
+        sws_setColorspaceDetails(e->sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+        if (e->enc_width != e->width || e->enc_height != e->height) {
+            e->pad = malloc((size_t)e->enc_width * (size_t)e->enc_height * 4);
+            if (!e->pad)
+                return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", e->target);
+        }
+    }
+
+    if (e->format == NT_VIDEO_MP4)
+        av_opt_set(e->fmt->priv_data, "movflags", "+faststart", 0);
+    if (e->format == NT_VIDEO_GIF)
+        av_opt_set_int(e->fmt->priv_data, "loop", 0, 0);
+
+    ret = avio_open(&e->fmt->pb, e->tmp, AVIO_FLAG_WRITE);
+    if (ret < 0)
+        return av_fail(err, NT_ERR_INPUT, e->target, "cannot write", ret);
+    e->file_open = true;
+    ret = avformat_write_header(e->fmt, NULL);
+    if (ret < 0)
+        return av_fail(err, NT_ERR_ENCODE, e->target, "cannot write the header", ret);
+    e->header_written = true;
+    return NT_OK;
+}
+
+nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target,
+                          const char *tmp, nt_encoder **out, nt_error *err)
+{
+    *out = NULL;
+    nt_output_av_log_install();
+    nt_encoder *e = calloc(1, sizeof *e);
+    if (!e)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    e->format = format;
+    e->width = def->width;
+    e->height = def->height;
+    snprintf(e->target, sizeof e->target, "%s", target);
+    snprintf(e->tmp, sizeof e->tmp, "%s", tmp ? tmp : "");
+    nt_result r = format == NT_VIDEO_PNG_SEQUENCE ? open_png_sequence(e, def, err) : open_av(e, def, err);
+    if (r != NT_OK) {
+        nt_encoder_destroy(e);
+        return r;
+    }
+    *out = e;
+    return NT_OK;
+}
+
+/* Sends one frame (NULL: flush) and writes every packet the encoder has ready. */
+static nt_result encode(nt_encoder *e, AVFrame *frame, nt_error *err)
+{
+    int ret = avcodec_send_frame(e->enc, frame);
+    if (ret < 0)
+        return av_fail(err, NT_ERR_ENCODE, e->target, "encoding failed", ret);
+    for (;;) {
+        ret = avcodec_receive_packet(e->enc, e->pkt);
+        if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF)
+            return NT_OK;
+        if (ret < 0)
+            return av_fail(err, NT_ERR_ENCODE, e->target, "encoding failed", ret);
+        if (e->pkt->duration <= 0)
+            e->pkt->duration = 1; /* one frame, in the encoder's 1/fps time base */
+        av_packet_rescale_ts(e->pkt, e->enc->time_base, e->stream->time_base);
+        e->pkt->stream_index = e->stream->index;
+        ret = av_interleaved_write_frame(e->fmt, e->pkt); /* takes the packet's reference */
+        if (ret < 0)
+            return av_fail(err, NT_ERR_IO, e->target, "cannot write", ret);
+    }
+}
+
+/* rgba (width x height) -> rgba (enc_width x enc_height), repeating the last column / row. */
+static const uint8_t *pad_even(nt_encoder *e, const uint8_t *rgba, size_t stride)
+{
+    size_t out_stride = (size_t)e->enc_width * 4;
+    for (int y = 0; y < e->enc_height; y++) {
+        const uint8_t *src = rgba + (size_t)(y < e->height ? y : e->height - 1) * stride;
+        uint8_t *dst = e->pad + (size_t)y * out_stride;
+        memcpy(dst, src, (size_t)e->width * 4);
+        if (e->enc_width > e->width)
+            memcpy(dst + (size_t)e->width * 4, src + (size_t)(e->width - 1) * 4, 4);
+    }
+    return e->pad;
+}
+
+nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt_error *err)
+{
+    if (e->format == NT_VIDEO_PNG_SEQUENCE) {
+        char name[4096];
+        if (!nt_frame_pattern_format(&e->pattern, e->frames_written, name, sizeof name))
+            return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", e->target);
+        nt_image img = { .width = e->width, .height = e->height, .stride = stride, .pixels = (uint8_t *)rgba };
+        nt_result r = nt_png_write(name, &img, err);
+        if (r == NT_OK)
+            e->frames_written++;
+        return r;
+    }
+    int ret = av_frame_make_writable(e->frame); /* the encoder may still hold the last one */
+    if (ret < 0)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
+    if (e->format == NT_VIDEO_GIF) {
+        nt_gif_quantize(rgba, stride, e->width, e->height, e->frame->data[0], (size_t)e->frame->linesize[0]);
+        nt_gif_palette((uint32_t *)e->frame->data[1]);
+    } else {
+        if (e->pad) {
+            rgba = pad_even(e, rgba, stride);
+            stride = (size_t)e->enc_width * 4;
+        }
+        const uint8_t *src[4] = { rgba, NULL, NULL, NULL };
+        const int src_stride[4] = { (int)stride, 0, 0, 0 };
+        sws_scale(e->sws, src, src_stride, 0, e->enc_height, e->frame->data, e->frame->linesize);
+        e->frame->color_primaries = AVCOL_PRI_BT709;
+        e->frame->color_trc = AVCOL_TRC_BT709;
+        e->frame->colorspace = AVCOL_SPC_BT709;
+        e->frame->color_range = AVCOL_RANGE_MPEG;
+    }
+    e->frame->pts = e->next_pts++;
+    return encode(e, e->frame, err);
+}
+
+nt_result nt_encoder_finish(nt_encoder *e, nt_error *err)
+{
+    if (e->format == NT_VIDEO_PNG_SEQUENCE) {
+        e->finished = true;
+        return NT_OK;
+    }
+    nt_result r = encode(e, NULL, err);
+    if (r != NT_OK)
+        return r;
+    int ret = av_write_trailer(e->fmt); /* with +faststart, moves moov ahead of mdat here */
+    if (ret < 0)
+        return av_fail(err, NT_ERR_IO, e->target, "cannot finish the file", ret);
+    e->header_written = false;
+    ret = avio_closep(&e->fmt->pb);
+    e->file_open = false;
+    if (ret < 0)
+        return av_fail(err, NT_ERR_IO, e->target, "cannot close the file", ret);
+    e->finished = true;
+    return NT_OK;
+}
+
+void nt_encoder_destroy(nt_encoder *e)
+{
+    if (!e)
+        return;
+    if (e->fmt) {
+        if (e->file_open)
+            avio_closep(&e->fmt->pb);
+        avformat_free_context(e->fmt);
+    }
+    avcodec_free_context(&e->enc);
+    av_frame_free(&e->frame);
+    av_packet_free(&e->pkt);
+    sws_freeContext(e->sws);
+    free(e->pad);
+    if (!e->finished) {
+        if (e->format == NT_VIDEO_PNG_SEQUENCE) {
+            char name[4096];
+            for (long i = 0; i < e->frames_written; i++)
+                if (nt_frame_pattern_format(&e->pattern, i, name, sizeof name))
+                    remove(name);
+        } else if (e->tmp[0]) {
+            remove(e->tmp);
+        }
+    }
+    free(e);
+}

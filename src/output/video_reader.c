@@ -1,0 +1,231 @@
+/* nutate — reading videos back frame by frame as RGBA8 (for compare and the tests).
+ * The decode loop is FFmpeg's send/receive state machine: receive until EAGAIN, then feed the
+ * next packet of our stream; at the end of the file send NULL once (drain) and receive until
+ * AVERROR_EOF. */
+#include "nutate/video_reader.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/pixdesc.h>
+#include <libswscale/swscale.h>
+
+#include "output_internal.h"
+
+struct nt_video_reader {
+    char path[4096];
+    AVFormatContext *fmt;
+    AVCodecContext *dec;
+    int stream;
+    AVPacket *pkt;
+    AVFrame *frame;
+    struct SwsContext *sws;
+    int sws_w, sws_h, sws_fmt, sws_cs, sws_range;
+    bool draining;   /* NULL packet sent */
+    bool at_end;
+    nt_video_info info;
+};
+
+static nt_result av_fail(nt_error *err, const char *path, const char *what, int av)
+{
+    char buf[256];
+    return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", path, what, nt_output_av_err(av, buf, sizeof buf));
+}
+
+nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err)
+{
+    *out = NULL;
+    nt_output_av_log_install();
+    nt_video_reader *r = calloc(1, sizeof *r);
+    if (!r)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    snprintf(r->path, sizeof r->path, "%s", path);
+    r->sws_fmt = -1;
+    nt_result res = NT_OK;
+    int ret = avformat_open_input(&r->fmt, path, NULL, NULL);
+    if (ret < 0) {
+        res = av_fail(err, path, "cannot open as a video", ret);
+        goto fail;
+    }
+    ret = avformat_find_stream_info(r->fmt, NULL);
+    if (ret < 0) {
+        res = av_fail(err, path, "cannot read the stream information", ret);
+        goto fail;
+    }
+    const AVCodec *codec = NULL;
+    ret = av_find_best_stream(r->fmt, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+    if (ret < 0 || !codec) {
+        res = nt_error_set(err, NT_ERR_INPUT, "%s: no video stream that this FFmpeg can decode", path);
+        goto fail;
+    }
+    r->stream = ret;
+    AVStream *st = r->fmt->streams[r->stream];
+    r->dec = avcodec_alloc_context3(codec);
+    r->pkt = av_packet_alloc();
+    r->frame = av_frame_alloc();
+    if (!r->dec || !r->pkt || !r->frame) {
+        res = nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
+        goto fail;
+    }
+    ret = avcodec_parameters_to_context(r->dec, st->codecpar);
+    if (ret >= 0)
+        ret = avcodec_open2(r->dec, codec, NULL);
+    if (ret < 0) {
+        res = av_fail(err, path, "cannot open the decoder", ret);
+        goto fail;
+    }
+
+    nt_video_info *info = &r->info;
+    info->width = st->codecpar->width;
+    info->height = st->codecpar->height;
+    AVRational fr = st->avg_frame_rate.num > 0 ? st->avg_frame_rate : st->r_frame_rate;
+    if (fr.num > 0 && fr.den > 0) {
+        info->fps_num = fr.num;
+        info->fps_den = fr.den;
+    } else {
+        info->fps_num = 0;
+        info->fps_den = 1;
+    }
+    if (st->duration > 0 && st->time_base.den > 0)
+        info->duration = (double)st->duration * av_q2d(st->time_base);
+    else if (r->fmt->duration > 0)
+        info->duration = (double)r->fmt->duration / AV_TIME_BASE;
+    info->frame_count = st->nb_frames > 0 ? st->nb_frames : 0;
+    snprintf(info->codec, sizeof info->codec, "%s", codec->name);
+    *out = r;
+    return NT_OK;
+fail:
+    nt_video_reader_close(r);
+    return res;
+}
+
+const nt_video_info *nt_video_reader_info(const nt_video_reader *r)
+{
+    return &r->info;
+}
+
+/* The swscale matrix for a frame's tagged colour space: BT.709 unless tagged otherwise. */
+static int sws_colorspace(enum AVColorSpace cs)
+{
+    switch (cs) {
+    case AVCOL_SPC_BT470BG:
+    case AVCOL_SPC_SMPTE170M: return SWS_CS_ITU601;
+    case AVCOL_SPC_FCC: return SWS_CS_FCC;
+    case AVCOL_SPC_SMPTE240M: return SWS_CS_SMPTE240M;
+    case AVCOL_SPC_BT2020_NCL:
+    case AVCOL_SPC_BT2020_CL: return SWS_CS_BT2020;
+    default: return SWS_CS_ITU709;
+    }
+}
+
+static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
+{
+    AVFrame *f = r->frame;
+    if (img->pixels == NULL || img->width != f->width || img->height != f->height) {
+        nt_image_destroy(img);
+        nt_result res = nt_image_create(img, f->width, f->height, err);
+        if (res != NT_OK)
+            return res;
+    }
+    const AVPixFmtDescriptor *desc = av_pix_fmt_desc_get(f->format);
+    bool yuv = desc && !(desc->flags & AV_PIX_FMT_FLAG_RGB) && !(desc->flags & AV_PIX_FMT_FLAG_PAL) &&
+               desc->nb_components >= 3;
+    int cs = sws_colorspace(f->colorspace);
+    /* Full range when tagged so, or for the "J" formats that imply it. */
+    int range = f->color_range == AVCOL_RANGE_JPEG || f->format == AV_PIX_FMT_YUVJ420P ||
+                f->format == AV_PIX_FMT_YUVJ422P || f->format == AV_PIX_FMT_YUVJ444P;
+    if (!r->sws || r->sws_w != f->width || r->sws_h != f->height || r->sws_fmt != f->format ||
+        r->sws_cs != cs || r->sws_range != range) {
+        sws_freeContext(r->sws);
+        r->sws = sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
+                                SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, NULL, NULL, NULL);
+        if (!r->sws)
+            return nt_error_set(err, NT_ERR_INPUT, "%s: cannot convert pixel format %s to RGBA", r->path,
+                                desc ? desc->name : "?");
+        if (yuv) {
+            const int *coef = sws_getCoefficients(cs);
+            sws_setColorspaceDetails(r->sws, coef, range, coef, 1, 0, 1 << 16, 1 << 16);
+        }
+        r->sws_w = f->width;
+        r->sws_h = f->height;
+        r->sws_fmt = f->format;
+        r->sws_cs = cs;
+        r->sws_range = range;
+    }
+    uint8_t *dst[4] = { img->pixels, NULL, NULL, NULL };
+    int dst_stride[4] = { (int)img->stride, 0, 0, 0 };
+    sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, dst_stride);
+    if (!desc || !(desc->flags & AV_PIX_FMT_FLAG_ALPHA)) {
+        if (!(desc && (desc->flags & AV_PIX_FMT_FLAG_PAL)))
+            for (int y = 0; y < img->height; y++) {
+                uint8_t *p = nt_image_row(img, y);
+                for (int x = 0; x < img->width; x++)
+                    p[4 * x + 3] = 255;
+            }
+    }
+    return NT_OK;
+}
+
+nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err)
+{
+    *eof = false;
+    if (r->at_end) {
+        *eof = true;
+        return NT_OK;
+    }
+    for (;;) {
+        int ret = avcodec_receive_frame(r->dec, r->frame);
+        if (ret >= 0) {
+            nt_result res = convert(r, img, err);
+            av_frame_unref(r->frame);
+            return res;
+        }
+        if (ret == AVERROR_EOF) {
+            r->at_end = true;
+            *eof = true;
+            return NT_OK;
+        }
+        if (ret != AVERROR(EAGAIN))
+            return av_fail(err, r->path, "decoding failed", ret);
+        if (r->draining) { /* EAGAIN after the drain: nothing more will come */
+            r->at_end = true;
+            *eof = true;
+            return NT_OK;
+        }
+        /* The decoder wants input: the next packet of our stream, or the drain signal. */
+        for (;;) {
+            ret = av_read_frame(r->fmt, r->pkt);
+            if (ret < 0) {
+                if (ret != AVERROR_EOF && !(r->fmt->pb && avio_feof(r->fmt->pb)))
+                    return av_fail(err, r->path, "cannot read", ret);
+                avcodec_send_packet(r->dec, NULL);
+                r->draining = true;
+                break;
+            }
+            if (r->pkt->stream_index != r->stream) {
+                av_packet_unref(r->pkt);
+                continue;
+            }
+            ret = avcodec_send_packet(r->dec, r->pkt);
+            av_packet_unref(r->pkt);
+            if (ret < 0 && ret != AVERROR(EAGAIN) && ret != AVERROR_INVALIDDATA)
+                return av_fail(err, r->path, "decoding failed", ret);
+            break;
+        }
+    }
+}
+
+void nt_video_reader_close(nt_video_reader *r)
+{
+    if (!r)
+        return;
+    sws_freeContext(r->sws);
+    av_frame_free(&r->frame);
+    av_packet_free(&r->pkt);
+    avcodec_free_context(&r->dec);
+    avformat_close_input(&r->fmt);
+    free(r);
+}
