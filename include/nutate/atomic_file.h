@@ -1,0 +1,26 @@
+/* nutate — files that appear whole or not at all: written under a temporary name beside the
+ * target (same directory, so rename() is atomic) and renamed into place by commit. */
+#ifndef NUTATE_ATOMIC_FILE_H
+#define NUTATE_ATOMIC_FILE_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "nutate/result.h"
+
+typedef struct nt_atomic_file {
+    FILE *fp;            /* open for writing ("wb") after nt_atomic_file_open */
+    char path[1024];     /* the target */
+    char temp[1100];     /* the temporary beside it */
+} nt_atomic_file;
+
+/* Makes a temporary path beside `path` (".NAME.tmp-PID-N") into temp (size >= 1100). */
+nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err);
+/* Opens the temporary for writing; an unwritable location is NT_ERR_INPUT naming the path. */
+nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err);
+/* Flushes, closes and renames into place; on failure removes the temporary (NT_ERR_IO). */
+nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err);
+/* Closes and removes the temporary; safe to call after commit or on a zeroed struct. */
+void nt_atomic_file_abort(nt_atomic_file *f);
+
+#endif

@@ -1,0 +1,69 @@
+/* nutate — result codes and error messages.
+ *
+ * Every library function that can fail returns an nt_result and, when given
+ * an nt_error, fills it with a one-line message. The library never prints and
+ * never exits: the caller (the CLI) decides what to show and which exit code
+ * to use (nt_result_exit_code).
+ */
+#ifndef NUTATE_RESULT_H
+#define NUTATE_RESULT_H
+
+#include <stdarg.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum nt_result {
+    NT_OK = 0,
+    NT_ERR_INPUT,    /* bad input: scenario, argument, unreadable input file, unwritable output path (exit 2) */
+    NT_ERR_IO,       /* disk failure while running (exit 3) */
+    NT_ERR_GL,       /* rendering context or GL failure (exit 3) */
+    NT_ERR_ENCODE,   /* encoder or muxer failure (exit 3) */
+    NT_ERR_NOMEM,    /* out of memory (exit 3) */
+    NT_ERR_NUMERIC,  /* integrator failure: step size underflow, non-finite state (exit 3) */
+    NT_ERR_INTERNAL  /* a bug: should never happen (exit 3) */
+} nt_result;
+
+#define NT_ERROR_MESSAGE_MAX 768
+
+typedef struct nt_error {
+    nt_result code;
+    char message[NT_ERROR_MESSAGE_MAX];
+} nt_error;
+
+/* Fills err (may be NULL) with code and a printf-style message; returns code. */
+nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
+
+/* Prepends "prefix: " to an existing message (for adding context upwards). */
+void nt_error_prefix(nt_error *err, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Short name of a result code, e.g. "bad input". */
+const char *nt_result_string(nt_result r);
+
+/* Process exit code for a result, per INTERFACE.md: 0, 2 (bad input) or 3 (failure while running). */
+int nt_result_exit_code(nt_result r);
+
+/* Logging: the library reports progress and warnings through a callback the application sets. */
+typedef enum nt_log_level { NT_LOG_DEBUG, NT_LOG_INFO, NT_LOG_WARN } nt_log_level;
+typedef void (*nt_log_fn)(nt_log_level level, const char *message, void *user);
+void nt_log_set_callback(nt_log_fn fn, void *user);
+void nt_log(nt_log_level level, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,186 @@
+/* nutate — the scenario: a validated description of one satellite, its motion's start, and how
+ * to show it. Parsed from an INI file (libinih) or a built-in preset, overridden by --set, then
+ * validated in a pass of its own. Keys and units: INTERFACE.md. */
+#ifndef NUTATE_SCENARIO_H
+#define NUTATE_SCENARIO_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "nutate/result.h"
+#include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define NT_MAX_WHEELS 16
+#define NT_NAME_MAX 64
+#define NT_TEXT_MAX 256
+#define NT_PATH_MAX 1024
+
+typedef enum nt_shape {
+    NT_SHAPE_BOX,      /* size x y z */
+    NT_SHAPE_CYLINDER, /* solid, axis along body z: radius, length */
+    NT_SHAPE_SHELL,    /* thin-walled cylinder, axis along body z: radius, length */
+    NT_SHAPE_SPHERE,   /* radius */
+    NT_SHAPE_AUTO      /* no shape given: drawn as the box or cylinder with the given inertia */
+} nt_shape;
+
+typedef struct nt_body_def {
+    nt_shape shape;
+    double radius;     /* m (cylinder, shell, sphere) */
+    double length;     /* m (cylinder, shell), along body z */
+    nt_vec3 size;      /* m (box: x y z) */
+    double mass;       /* kg */
+    bool has_inertia;  /* true: `inertia` overrides the shape's */
+    nt_mat3 inertia;   /* kg m^2, about the hull CM, body frame */
+} nt_body_def;
+
+typedef enum nt_frame { NT_FRAME_INERTIAL, NT_FRAME_LVLH } nt_frame;
+
+typedef struct nt_initial_def {
+    nt_vec3 omega;     /* rad/s, body frame, relative to `frame` */
+    nt_quat attitude;  /* body to `frame`, unit (normalised by the parser) */
+    nt_frame frame;
+    bool has_euler;    /* attitude was given as euler_deg (kept so euler_sequence may follow) */
+    nt_vec3 euler;     /* rad, the angles of euler_deg */
+    int euler_sequence; /* e.g. 313, 123 (default 313) */
+} nt_initial_def;
+
+typedef struct nt_wheel_def {
+    nt_vec3 axis;              /* unit spin axis, body frame */
+    nt_vec3 position;          /* m, axis point nearest the wheel CM, from the hull CM, body frame */
+    double mass;               /* kg */
+    double axial_inertia;      /* kg m^2 */
+    double transverse_inertia; /* kg m^2 */
+    double speed;              /* rad/s, initial, relative to the hull (speed_rpm in files) */
+    double static_imbalance;   /* kg m (mass x CM offset from the axis) */
+    double dynamic_imbalance;  /* kg m^2 (J13 in the wheel frame) */
+    double phase;              /* rad, initial wheel angle (phase_deg in files) */
+    double friction;           /* N m s, viscous friction on the wheel axis (0: none) */
+    double motor_torque;       /* N m, constant motor torque on the wheel (added to control) */
+} nt_wheel_def;
+
+typedef struct nt_damper_def {
+    bool enabled;
+    double inertia;  /* kg m^2, the sphere's own, at the hull CM */
+    double damping;  /* N m s */
+} nt_damper_def;
+
+typedef enum nt_control_law { NT_CONTROL_NONE, NT_CONTROL_LYAPUNOV } nt_control_law;
+
+typedef struct nt_control_def {
+    nt_control_law law;
+    double k_omega;  /* N m s */
+    double k_q;      /* N m */
+    nt_quat target;  /* body to inertial */
+} nt_control_def;
+
+typedef struct nt_orbit_def {
+    bool enabled;
+    double radius;            /* m, periapsis radius */
+    double eccentricity;      /* 0 <= e < 1 */
+    double inclination;       /* rad */
+    double mu;                /* m^3/s^2 */
+    bool gravity_gradient;
+} nt_orbit_def;
+
+typedef enum nt_method { NT_METHOD_RK4, NT_METHOD_DOPRI5, NT_METHOD_DOP853 } nt_method;
+
+typedef struct nt_integrator_def {
+    nt_method method;
+    double rtol;   /* relative tolerance (adaptive) */
+    double atol;   /* absolute tolerance (adaptive) */
+    double step;   /* s: fixed step (rk4), max step (adaptive; 0 = none) */
+} nt_integrator_def;
+
+/* How the scenario is shown; zero means "auto" where the comment says so. */
+typedef struct nt_view_def {
+    bool show_h;          /* angular momentum arrow */
+    bool show_omega;      /* angular velocity arrow */
+    bool show_axes;       /* body axes */
+    bool show_cones;      /* body and space cones (axisymmetric bodies) */
+    bool show_trace;      /* traces of the tips of omega and the spin axis */
+    bool show_labels;     /* text labels on the arrows */
+    double trace_seconds; /* s of trace kept (0 = auto) */
+    double camera_distance; /* m (0 = auto framing) */
+    double azimuth;       /* rad, camera around the inertial z axis */
+    double elevation;     /* rad, camera above the inertial x-y plane */
+    double magnify;       /* jitter magnification for drawing (1 = true motion) */
+    double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
+} nt_view_def;
+
+/* Where each key was set, for errors found after parsing. */
+typedef struct nt_key_origin {
+    char key[NT_NAME_MAX];  /* "section.key", e.g. "body.mass", "wheel.1.axis" */
+    int line;               /* 1-based line in `file`, 0 for --set */
+} nt_key_origin;
+
+#define NT_MAX_KEYS 256
+
+typedef struct nt_scenario {
+    char name[NT_NAME_MAX];          /* preset name or file stem */
+    char file[NT_PATH_MAX];          /* source for messages: path, "preset:NAME" */
+    char title[NT_TEXT_MAX];
+    char description[NT_TEXT_MAX];
+    double duration;                 /* s of simulated time */
+    nt_body_def body;
+    nt_initial_def initial;
+    int wheel_count;
+    nt_wheel_def wheels[NT_MAX_WHEELS];
+    nt_damper_def damper;
+    nt_control_def control;
+    nt_orbit_def orbit;
+    nt_integrator_def integrator;
+    bool integrator_given;           /* [integrator] method set explicitly */
+    nt_view_def view;
+    bool shape_given;                /* [body] shape was set (else inertia-only bodies are AUTO) */
+    bool wheel_defined[NT_MAX_WHEELS]; /* [wheel.N] sections seen */
+    /* A composite scenario ([scenario] panes = a b ...) shows other scenarios side by side;
+     * it has no body of its own. Names are presets or paths relative to this file. */
+    int pane_count;
+    char panes[8][NT_PATH_MAX];
+    bool duration_given;             /* [scenario] duration was set */
+    int key_count;
+    nt_key_origin keys[NT_MAX_KEYS];
+} nt_scenario;
+
+/* Defaults for everything (a 20 s torque-free box); call before parsing. */
+void nt_scenario_default(nt_scenario *sc);
+
+/* Parses INI text (UTF-8, optional BOM, LF or CRLF) into sc, on top of its current values.
+ * `file` names the source in messages. Errors: NT_ERR_INPUT with "file:line: key: why". */
+nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err);
+
+/* Loads a scenario from a path or a preset name (a path wins when the file exists; a name with
+ * no such preset and no such file is an error). Defaults, parse, no validation. */
+nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err);
+
+/* Applies one "section.key=value" override with the same parsing as the file. */
+nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
+
+/* Checks physical sense (positive masses, SPD inertia with the triangle inequality, ...);
+ * messages name the file and line where the offending key was set. */
+nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err);
+
+/* Line where "section.key" was set, 0 when not set or set by --set. */
+int nt_scenario_key_line(const nt_scenario *sc, const char *key);
+
+/* Built-in presets: the files of examples/ compiled in. */
+typedef struct nt_preset {
+    const char *name;        /* file stem */
+    const char *description; /* the `description` key of [scenario] */
+    const char *text;        /* the file's text */
+} nt_preset;
+int nt_preset_count(void);
+const nt_preset *nt_preset_get(int index);
+const nt_preset *nt_preset_find(const char *name);
+
+const char *nt_shape_name(nt_shape s);
+const char *nt_method_name(nt_method m);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

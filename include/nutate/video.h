@@ -1,0 +1,44 @@
+/* nutate — video files through libavformat/libavcodec/libswscale: H.264 MP4 (yuv420p,
+ * +faststart), VP9 WebM, GIF, or a numbered PNG sequence. Frames are encoded on a thread of
+ * their own behind a bounded queue, so rendering and encoding overlap.
+ * Owner: the output module. */
+#ifndef NUTATE_VIDEO_H
+#define NUTATE_VIDEO_H
+
+#include "nutate/image.h"
+#include "nutate/result.h"
+
+typedef enum nt_video_format {
+    NT_VIDEO_AUTO = 0,   /* from the path's extension */
+    NT_VIDEO_MP4,
+    NT_VIDEO_WEBM,
+    NT_VIDEO_GIF,
+    NT_VIDEO_PNG_SEQUENCE /* path holds %d or %0Nd */
+} nt_video_format;
+
+typedef struct nt_video_def {
+    const char *path;        /* output path (or pattern for a PNG sequence) */
+    nt_video_format format;  /* 0: from the extension */
+    int width, height;       /* px; odd sizes are handled */
+    int fps;                 /* frames per second, > 0 */
+    int crf;                 /* quality: H.264 0-51, VP9 0-63; -1 = the codec's default here (18 / 32) */
+    const char *preset;      /* x264 preset; NULL = "medium" */
+    int queue_frames;        /* bounded queue length; 0 = 8 */
+} nt_video_def;
+
+nt_video_def nt_video_def_default(void);
+/* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
+nt_video_format nt_video_format_from_path(const char *path);
+
+typedef struct nt_video_writer nt_video_writer;
+
+/* Opens the encoder and a temporary output beside def->path. */
+nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
+/* Queues one frame (copied; its size must match); blocks while the queue is full. */
+nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
+/* Flushes the encoder, writes the trailer, renames the output into place. */
+nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
+/* Frees everything; when finish was not called (or failed), removes the temporary output. */
+void nt_video_writer_destroy(nt_video_writer *w);
+
+#endif

@@ -1,0 +1,69 @@
+/* nutate — the command-line front end: one file per verb, shared helpers here. Verbs return
+ * the process exit code (INTERFACE.md): 0 done, 1 compare differs, 2 bad input, 3 failure. */
+#ifndef NUTATE_CLI_H
+#define NUTATE_CLI_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+
+#define NT_CLI_MAX_SCENARIOS 8
+#define NT_CLI_MAX_SETS 128
+
+/* Options every verb that runs scenarios accepts. Zero / negative means "not given". */
+typedef struct nt_cli_common {
+    const char *scenarios[NT_CLI_MAX_SCENARIOS];
+    int scenario_count;
+    const char *sets[NT_CLI_MAX_SETS];  /* "section.key=value" */
+    int set_count;
+    const char *output;   /* -o */
+    int width, height;    /* --width --height, px */
+    int fps;              /* --fps */
+    double duration;      /* --duration, s (overrides scenario.duration) */
+    bool quiet;           /* --quiet */
+    bool help;            /* --help / -h */
+} nt_cli_common;
+
+/* Tries to consume argv[*i] (and its value) as a common option or a positional scenario.
+ * Returns 1 when consumed, 0 when not a common option (the verb may handle it), or -1 after
+ * printing a usage error (missing value, bad number). */
+int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i);
+
+/* Loads, overrides (--set, --duration) and validates scenario `name_or_path`.
+ * Prints the error and returns its exit code (2) on failure, 0 on success. */
+int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_scenario *dest);
+
+/* Loads scenarios for a multi-pane verb: each name is loaded, overridden and validated; a
+ * composite ([scenario] panes = ...) expands into its panes (the composite's duration, when
+ * set, applies to each). *panes is malloc'd (free it); title gets the composite's title when
+ * exactly one composite was named, else "". Returns 0 or the exit code after printing. */
+int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
+                      int *pane_count, char *title, size_t title_size);
+
+/* Prints "nutate: message" to stderr and returns the exit code for err->code. */
+int nt_cli_fail(const nt_error *err);
+/* Prints "nutate VERB: message" (printf-style) to stderr and returns 2. */
+int nt_cli_usage_error(const char *verb, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* Parses a whole string as a number; false when it is not one (or not finite). */
+bool nt_cli_parse_double(const char *s, double *out);
+bool nt_cli_parse_int(const char *s, int *out);
+
+/* True when stderr is a terminal (progress lines go there only then). */
+bool nt_cli_isatty_stderr(void);
+
+/* Verbs. */
+int nt_cli_render(int argc, char **argv);
+int nt_cli_still(int argc, char **argv);
+int nt_cli_simulate(int argc, char **argv);
+int nt_cli_info(int argc, char **argv);
+int nt_cli_plot(int argc, char **argv);
+int nt_cli_compare(int argc, char **argv);
+int nt_cli_presets(int argc, char **argv);
+
+#endif

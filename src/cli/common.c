@@ -1,0 +1,253 @@
+/* nutate — options and scenario loading shared by the verbs. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+
+bool nt_cli_parse_double(const char *s, double *out)
+{
+    if (!s || !*s)
+        return false;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (*end || errno == ERANGE || !isfinite(v))
+        return false;
+    *out = v;
+    return true;
+}
+
+bool nt_cli_parse_int(const char *s, int *out)
+{
+    if (!s || !*s)
+        return false;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (*end || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+        return false;
+    *out = (int)v;
+    return true;
+}
+
+int nt_cli_usage_error(const char *verb, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "nutate %s: ", verb);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\n(see `nutate %s --help`)\n", verb);
+    va_end(ap);
+    return 2;
+}
+
+int nt_cli_fail(const nt_error *err)
+{
+    fprintf(stderr, "nutate: %s\n", err->message[0] ? err->message : nt_result_string(err->code));
+    return nt_result_exit_code(err->code);
+}
+
+/* Value of an option given as "--name VALUE" or "--name=VALUE"; NULL when argv[*i] is not it. */
+static const char *option_value(const char *name, int argc, char **argv, int *i, bool *missing)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    *missing = false;
+    if (strncmp(a, name, n) != 0)
+        return NULL;
+    if (a[n] == '=')
+        return a + n + 1;
+    if (a[n] != 0)
+        return NULL;
+    if (*i + 1 >= argc) {
+        *missing = true;
+        return NULL;
+    }
+    (*i)++;
+    return argv[*i];
+}
+
+int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
+{
+    const char *a = argv[*i];
+    bool missing = false;
+    const char *v;
+    if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+        c->help = true;
+        return 1;
+    }
+    if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
+        c->quiet = true;
+        return 1;
+    }
+    if ((v = option_value("-o", argc, argv, i, &missing)) || missing ||
+        (v = option_value("--output", argc, argv, i, &missing)) || missing) {
+        if (missing) {
+            fprintf(stderr, "nutate: %s: needs a file name\n", a);
+            return -1;
+        }
+        c->output = v;
+        return 1;
+    }
+    if ((v = option_value("--set", argc, argv, i, &missing)) || missing) {
+        if (missing) {
+            fprintf(stderr, "nutate: --set: needs SECTION.KEY=VALUE\n");
+            return -1;
+        }
+        if (c->set_count == NT_CLI_MAX_SETS) {
+            fprintf(stderr, "nutate: --set: at most %d overrides\n", NT_CLI_MAX_SETS);
+            return -1;
+        }
+        c->sets[c->set_count++] = v;
+        return 1;
+    }
+    static const char *const int_opts[] = { "--width", "--height", "--fps" };
+    for (int k = 0; k < 3; k++) {
+        if ((v = option_value(int_opts[k], argc, argv, i, &missing)) || missing) {
+            int n;
+            if (missing || !nt_cli_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
+                fprintf(stderr, "nutate: %s: needs a whole number in 1..%d%s%s%s\n", int_opts[k],
+                        k == 2 ? 240 : 8192, missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
+                return -1;
+            }
+            if (k == 0)
+                c->width = n;
+            else if (k == 1)
+                c->height = n;
+            else
+                c->fps = n;
+            return 1;
+        }
+    }
+    if ((v = option_value("--duration", argc, argv, i, &missing)) || missing) {
+        double d;
+        if (missing || !nt_cli_parse_double(v, &d) || !(d > 0.0)) {
+            fprintf(stderr, "nutate: --duration: needs a positive number of seconds%s%s%s\n",
+                    missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
+            return -1;
+        }
+        c->duration = d;
+        return 1;
+    }
+    if (a[0] == '-' && a[1] != 0)
+        return 0;
+    if (c->scenario_count == NT_CLI_MAX_SCENARIOS) {
+        fprintf(stderr, "nutate: at most %d scenarios\n", NT_CLI_MAX_SCENARIOS);
+        return -1;
+    }
+    c->scenarios[c->scenario_count++] = a;
+    return 1;
+}
+
+static int apply_overrides(const nt_cli_common *c, nt_scenario *sc)
+{
+    nt_error err = { 0 };
+    for (int k = 0; k < c->set_count; k++)
+        if (nt_scenario_set(sc, c->sets[k], &err) != NT_OK)
+            return nt_cli_fail(&err);
+    if (c->duration > 0.0)
+        sc->duration = c->duration;
+    if (nt_scenario_validate(sc, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    return 0;
+}
+
+int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_scenario *dest)
+{
+    nt_error err = { 0 };
+    if (nt_scenario_load(dest, name_or_path, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    return apply_overrides(c, dest);
+}
+
+/* A composite's pane names are paths relative to the composite's own file when such a file
+ * exists there, else presets (or paths relative to the working directory). */
+static void resolve_pane(const nt_scenario *composite, const char *pane, char *dest, size_t size)
+{
+    const char *slash = strrchr(composite->file, '/');
+    if (pane[0] != '/' && slash) {
+        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->file), composite->file, pane);
+        FILE *f = fopen(dest, "rb");
+        if (f) {
+            fclose(f);
+            return;
+        }
+    }
+    snprintf(dest, size, "%s", pane);
+}
+
+int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
+                      int *pane_count, char *title, size_t title_size)
+{
+    *pane_count = 0;
+    *panes = NULL;
+    if (title && title_size)
+        title[0] = 0;
+    nt_scenario *list = calloc(NT_CLI_MAX_SCENARIOS * 8, sizeof *list);
+    nt_scenario *top = malloc(sizeof *top);
+    if (!list || !top) {
+        free(list);
+        free(top);
+        fprintf(stderr, "nutate: out of memory\n");
+        return 3;
+    }
+    int n = 0;
+    for (int s = 0; s < count; s++) {
+        int rc = nt_cli_load_scenario(c, names[s], top);
+        if (rc != 0) {
+            free(list);
+            free(top);
+            return rc;
+        }
+        if (top->pane_count == 0) {
+            list[n++] = *top;
+            continue;
+        }
+        if (title && title_size && count == 1)
+            snprintf(title, title_size, "%s", top->title);
+        for (int p = 0; p < top->pane_count; p++) {
+            char path[NT_PATH_MAX + 16];
+            resolve_pane(top, top->panes[p], path, sizeof path);
+            if (n == NT_CLI_MAX_SCENARIOS * 8)
+                break;
+            nt_error err = { 0 };
+            if (nt_scenario_load(&list[n], path, &err) != NT_OK) {
+                nt_error_prefix(&err, "%s: scenario.panes", top->file);
+                free(list);
+                free(top);
+                return nt_cli_fail(&err);
+            }
+            if (list[n].pane_count > 0) {
+                fprintf(stderr, "nutate: %s: scenario.panes: %s is itself a composite\n", top->file, path);
+                free(list);
+                free(top);
+                return 2;
+            }
+            if (top->duration_given)
+                list[n].duration = top->duration;
+            int rc2 = apply_overrides(c, &list[n]);
+            if (rc2 != 0) {
+                free(list);
+                free(top);
+                return rc2;
+            }
+            n++;
+        }
+    }
+    free(top);
+    *panes = list;
+    *pane_count = n;
+    return 0;
+}
+
+bool nt_cli_isatty_stderr(void)
+{
+    static int cached = -1;
+    if (cached < 0)
+        cached = isatty(2) ? 1 : 0;
+    return cached == 1;
+}

@@ -1,0 +1,123 @@
+/* nutate simulate — the trajectory as CSV (INTERFACE.md): rows at t = 0, 1/HZ, ..., duration,
+ * each from the integrator's dense output (not a coarse interpolation). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "nutate/atomic_file.h"
+#include "nutate/sim.h"
+
+static void help(void)
+{
+    printf("usage: nutate simulate [SCENARIO] -o OUT.csv [--rate HZ] [options]\n"
+           "\n"
+           "Integrates SCENARIO (default: the preset `retrograde`) and writes one CSV row per\n"
+           "sample at t = 0, 1/HZ, 2/HZ, ..., duration (both ends included). Default rate 100 Hz.\n"
+           "-o - writes to standard output.\n"
+           "\n"
+           "columns: t, qw, qx, qy, qz, wx, wy, wz, hx, hy, hz, px, py, pz, energy, nutation,\n"
+           "         then wheelN_speed, wheelN_angle per wheel, then rx, ry, rz, roll, pitch, yaw\n"
+           "         with an orbit. SI units, radians, %%.17g.\n"
+           "\n"
+           "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n");
+}
+
+static void write_header(FILE *f, const nt_scenario *sc)
+{
+    fputs("t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation", f);
+    for (int k = 0; k < sc->wheel_count; k++)
+        fprintf(f, ",wheel%d_speed,wheel%d_angle", k + 1, k + 1);
+    if (sc->orbit.enabled)
+        fputs(",rx,ry,rz,roll,pitch,yaw", f);
+    fputc('\n', f);
+}
+
+static void write_row(FILE *f, const nt_sample *s)
+{
+    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+            s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y, s->omega.z, s->h.x, s->h.y, s->h.z,
+            s->p.x, s->p.y, s->p.z, s->energy, s->nutation);
+    for (int k = 0; k < s->wheel_count; k++)
+        fprintf(f, ",%.17g,%.17g", s->wheel_speed[k], s->wheel_angle[k]);
+    if (s->has_orbit)
+        fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", s->r.x, s->r.y, s->r.z, s->rpy.x, s->rpy.y, s->rpy.z);
+    fputc('\n', f);
+}
+
+int nt_cli_simulate(int argc, char **argv)
+{
+    nt_cli_common c = { 0 };
+    double rate = 100.0;
+    for (int i = 1; i < argc; i++) {
+        int used = nt_cli_common_arg(&c, argc, argv, &i);
+        if (used < 0)
+            return 2;
+        if (used > 0)
+            continue;
+        if (strcmp(argv[i], "--rate") == 0 || strncmp(argv[i], "--rate=", 7) == 0) {
+            const char *v = argv[i][6] == '=' ? argv[i] + 7 : (i + 1 < argc ? argv[++i] : NULL);
+            if (!v || !nt_cli_parse_double(v, &rate) || !(rate > 0.0) || rate > 1.0e6)
+                return nt_cli_usage_error("simulate", "--rate: needs a positive number of Hz up to 1e6");
+            continue;
+        }
+        return nt_cli_usage_error("simulate", "unknown option '%s'", argv[i]);
+    }
+    if (c.help) {
+        help();
+        return 0;
+    }
+    if (c.scenario_count > 1)
+        return nt_cli_usage_error("simulate", "one scenario at a time (got %d)", c.scenario_count);
+    if (!c.output)
+        return nt_cli_usage_error("simulate", "-o OUT.csv is required");
+    static nt_scenario sc;
+    int rc = nt_cli_load_scenario(&c, c.scenario_count ? c.scenarios[0] : "retrograde", &sc);
+    if (rc)
+        return rc;
+    if (sc.pane_count > 0) {
+        fprintf(stderr, "nutate: %s: a composite scenario (panes = ...): simulate one of its panes\n", sc.file);
+        return 2;
+    }
+    double rows_d = floor(sc.duration * rate + 1e-9);
+    if (rows_d > 1.0e8)
+        return nt_cli_usage_error("simulate", "%.0f rows: lower --rate or the duration", rows_d);
+    long rows = (long)rows_d + 1; /* t = k / rate, k = 0 .. rows-1 */
+    bool extra_end = fabs((double)(rows - 1) / rate - sc.duration) > 1e-9 * fmax(1.0, sc.duration);
+
+    nt_error err = { 0 };
+    nt_model *model = NULL;
+    nt_sim *sim = NULL;
+    nt_atomic_file out = { 0 };
+    FILE *f = stdout;
+    bool to_stdout = strcmp(c.output, "-") == 0;
+    if (nt_model_create(&sc, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
+        goto fail;
+    if (!to_stdout) {
+        if (nt_atomic_file_open(&out, c.output, &err) != NT_OK)
+            goto fail;
+        f = out.fp;
+    }
+    write_header(f, &sc);
+    nt_sample s;
+    for (long k = 0; k < rows + (extra_end ? 1 : 0); k++) {
+        double t = k < rows ? (double)k / rate : sc.duration;
+        if (nt_sim_advance(sim, t, &s, &err) != NT_OK)
+            goto fail;
+        write_row(f, &s);
+        if (!c.quiet && nt_cli_isatty_stderr() && (k % 1000 == 0))
+            fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / sc.duration);
+    }
+    if (!c.quiet && nt_cli_isatty_stderr())
+        fprintf(stderr, "\rsimulating: done      \n");
+    if (!to_stdout && nt_atomic_file_commit(&out, &err) != NT_OK)
+        goto fail;
+    nt_sim_destroy(sim);
+    nt_model_destroy(model);
+    return 0;
+fail:
+    nt_atomic_file_abort(&out);
+    nt_sim_destroy(sim);
+    nt_model_destroy(model);
+    return nt_cli_fail(&err);
+}

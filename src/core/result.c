@@ -1,0 +1,82 @@
+/* nutate — result codes, error messages, log callback. */
+#include "nutate/result.h"
+
+#include <stdio.h>
+#include <string.h>
+
+nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap)
+{
+    if (err) {
+        err->code = code;
+        vsnprintf(err->message, sizeof err->message, fmt, ap);
+    }
+    return code;
+}
+
+nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    nt_error_setv(err, code, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+void nt_error_prefix(nt_error *err, const char *fmt, ...)
+{
+    if (!err)
+        return;
+    char prefix[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(prefix, sizeof prefix, fmt, ap);
+    va_end(ap);
+    char old[NT_ERROR_MESSAGE_MAX];
+    memcpy(old, err->message, sizeof old);
+    snprintf(err->message, sizeof err->message, "%s: %s", prefix, old);
+}
+
+const char *nt_result_string(nt_result r)
+{
+    switch (r) {
+    case NT_OK: return "ok";
+    case NT_ERR_INPUT: return "bad input";
+    case NT_ERR_IO: return "i/o failure";
+    case NT_ERR_GL: return "rendering failure";
+    case NT_ERR_ENCODE: return "encoder failure";
+    case NT_ERR_NOMEM: return "out of memory";
+    case NT_ERR_NUMERIC: return "numerical failure";
+    case NT_ERR_INTERNAL: return "internal error";
+    }
+    return "unknown";
+}
+
+int nt_result_exit_code(nt_result r)
+{
+    if (r == NT_OK)
+        return 0;
+    if (r == NT_ERR_INPUT)
+        return 2;
+    return 3;
+}
+
+static nt_log_fn g_log_fn;
+static void *g_log_user;
+
+void nt_log_set_callback(nt_log_fn fn, void *user)
+{
+    g_log_fn = fn;
+    g_log_user = user;
+}
+
+void nt_log(nt_log_level level, const char *fmt, ...)
+{
+    if (!g_log_fn)
+        return;
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    g_log_fn(level, buf, g_log_user);
+}

@@ -1,0 +1,379 @@
+/* nutate — the scenario keys: one table says, for every [section] key, how its value parses
+ * and where it goes. Parsing checks syntax only (a number, three numbers, one of a list);
+ * physical ranges are validate.c's job, so both files and --set get the same checks. */
+#include "keys.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "nutate/attitude.h"
+
+#define DEG (NT_PI / 180.0)
+#define RPM (2.0 * NT_PI / 60.0)
+
+static const char *const shape_names[] = { "box", "cylinder", "shell", "sphere", NULL };
+static const char *const frame_names[] = { "inertial", "lvlh", NULL };
+static const char *const law_names[] = { "none", "lyapunov", NULL };
+static const char *const method_names[] = { "rk4", "dopri5", "dop853", NULL };
+
+#define SC(field) offsetof(nt_scenario, field)
+#define WH(field) offsetof(nt_wheel_def, field)
+
+/* Keys of the fixed sections; offsets into nt_scenario. */
+static const nt_key_spec scenario_keys[] = {
+    { "scenario", "title", NT_KEY_STRING, SC(title), sizeof(((nt_scenario *)0)->title), NULL },
+    { "scenario", "description", NT_KEY_STRING, SC(description), sizeof(((nt_scenario *)0)->description), NULL },
+    { "scenario", "duration", NT_KEY_DOUBLE, SC(duration), 1.0, NULL },
+    { "scenario", "panes", NT_KEY_PANES, 0, 0, NULL },
+    { "body", "shape", NT_KEY_ENUM, SC(body.shape), 0, shape_names },
+    { "body", "radius", NT_KEY_DOUBLE, SC(body.radius), 1.0, NULL },
+    { "body", "length", NT_KEY_DOUBLE, SC(body.length), 1.0, NULL },
+    { "body", "size", NT_KEY_VEC3, SC(body.size), 1.0, NULL },
+    { "body", "mass", NT_KEY_DOUBLE, SC(body.mass), 1.0, NULL },
+    { "body", "inertia", NT_KEY_INERTIA, SC(body.inertia), 0, NULL },
+    { "initial", "omega", NT_KEY_VEC3, SC(initial.omega), 1.0, NULL },
+    { "initial", "omega_rpm", NT_KEY_VEC3, SC(initial.omega), RPM, NULL },
+    { "initial", "attitude", NT_KEY_QUAT, SC(initial.attitude), 0, NULL },
+    { "initial", "euler_deg", NT_KEY_EULER, SC(initial.euler), DEG, NULL },
+    { "initial", "euler_sequence", NT_KEY_EULER_SEQ, SC(initial.euler_sequence), 0, NULL },
+    { "initial", "frame", NT_KEY_ENUM, SC(initial.frame), 0, frame_names },
+    { "damper", "inertia", NT_KEY_DOUBLE, SC(damper.inertia), 1.0, NULL },
+    { "damper", "damping", NT_KEY_DOUBLE, SC(damper.damping), 1.0, NULL },
+    { "control", "law", NT_KEY_ENUM, SC(control.law), 0, law_names },
+    { "control", "k_omega", NT_KEY_DOUBLE, SC(control.k_omega), 1.0, NULL },
+    { "control", "k_q", NT_KEY_DOUBLE, SC(control.k_q), 1.0, NULL },
+    { "control", "target", NT_KEY_QUAT, SC(control.target), 0, NULL },
+    { "orbit", "radius", NT_KEY_DOUBLE, SC(orbit.radius), 1.0, NULL },
+    { "orbit", "altitude", NT_KEY_ALTITUDE, SC(orbit.radius), 1.0, NULL },
+    { "orbit", "eccentricity", NT_KEY_DOUBLE, SC(orbit.eccentricity), 1.0, NULL },
+    { "orbit", "inclination_deg", NT_KEY_DOUBLE, SC(orbit.inclination), DEG, NULL },
+    { "orbit", "inclination", NT_KEY_DOUBLE, SC(orbit.inclination), 1.0, NULL },
+    { "orbit", "mu", NT_KEY_DOUBLE, SC(orbit.mu), 1.0, NULL },
+    { "orbit", "gravity_gradient", NT_KEY_BOOL, SC(orbit.gravity_gradient), 0, NULL },
+    { "integrator", "method", NT_KEY_ENUM, SC(integrator.method), 0, method_names },
+    { "integrator", "rtol", NT_KEY_DOUBLE, SC(integrator.rtol), 1.0, NULL },
+    { "integrator", "atol", NT_KEY_DOUBLE, SC(integrator.atol), 1.0, NULL },
+    { "integrator", "step", NT_KEY_DOUBLE, SC(integrator.step), 1.0, NULL },
+    { "view", "show_h", NT_KEY_BOOL, SC(view.show_h), 0, NULL },
+    { "view", "show_omega", NT_KEY_BOOL, SC(view.show_omega), 0, NULL },
+    { "view", "show_axes", NT_KEY_BOOL, SC(view.show_axes), 0, NULL },
+    { "view", "show_cones", NT_KEY_BOOL, SC(view.show_cones), 0, NULL },
+    { "view", "show_trace", NT_KEY_BOOL, SC(view.show_trace), 0, NULL },
+    { "view", "show_labels", NT_KEY_BOOL, SC(view.show_labels), 0, NULL },
+    { "view", "trace_seconds", NT_KEY_DOUBLE, SC(view.trace_seconds), 1.0, NULL },
+    { "view", "camera_distance", NT_KEY_DOUBLE, SC(view.camera_distance), 1.0, NULL },
+    { "view", "azimuth_deg", NT_KEY_DOUBLE, SC(view.azimuth), DEG, NULL },
+    { "view", "elevation_deg", NT_KEY_DOUBLE, SC(view.elevation), DEG, NULL },
+    { "view", "magnify", NT_KEY_DOUBLE, SC(view.magnify), 1.0, NULL },
+    { "view", "time_scale", NT_KEY_DOUBLE, SC(view.time_scale), 1.0, NULL },
+    { NULL, NULL, 0, 0, 0, NULL },
+};
+
+/* Keys of each [wheel.N]; offsets into nt_wheel_def. */
+static const nt_key_spec wheel_keys[] = {
+    { "wheel", "axis", NT_KEY_VEC3, WH(axis), 1.0, NULL },
+    { "wheel", "position", NT_KEY_VEC3, WH(position), 1.0, NULL },
+    { "wheel", "mass", NT_KEY_DOUBLE, WH(mass), 1.0, NULL },
+    { "wheel", "axial_inertia", NT_KEY_DOUBLE, WH(axial_inertia), 1.0, NULL },
+    { "wheel", "transverse_inertia", NT_KEY_DOUBLE, WH(transverse_inertia), 1.0, NULL },
+    { "wheel", "speed_rpm", NT_KEY_DOUBLE, WH(speed), RPM, NULL },
+    { "wheel", "speed", NT_KEY_DOUBLE, WH(speed), 1.0, NULL },
+    { "wheel", "static_imbalance", NT_KEY_DOUBLE, WH(static_imbalance), 1.0, NULL },
+    { "wheel", "dynamic_imbalance", NT_KEY_DOUBLE, WH(dynamic_imbalance), 1.0, NULL },
+    { "wheel", "phase_deg", NT_KEY_DOUBLE, WH(phase), DEG, NULL },
+    { "wheel", "phase", NT_KEY_DOUBLE, WH(phase), 1.0, NULL },
+    { "wheel", "friction", NT_KEY_DOUBLE, WH(friction), 1.0, NULL },
+    { "wheel", "motor_torque", NT_KEY_DOUBLE, WH(motor_torque), 1.0, NULL },
+    { NULL, NULL, 0, 0, 0, NULL },
+};
+
+static const char *const section_names[] = { "scenario", "body", "initial", "damper", "control",
+                                             "orbit", "integrator", "view", NULL };
+
+bool nt_key_section_known(const char *section)
+{
+    for (int i = 0; section_names[i]; i++)
+        if (strcmp(section, section_names[i]) == 0)
+            return true;
+    int n;
+    return nt_key_wheel_index(section, &n);
+}
+
+bool nt_key_wheel_index(const char *section, int *index)
+{
+    if (strncmp(section, "wheel.", 6) != 0)
+        return false;
+    const char *p = section + 6;
+    if (!*p || strlen(p) > 3)
+        return false;
+    for (const char *c = p; *c; c++)
+        if (!isdigit((unsigned char)*c))
+            return false;
+    int n = atoi(p);
+    if (n < 1)
+        return false;
+    *index = n;
+    return true;
+}
+
+const nt_key_spec *nt_key_find(const char *section, const char *name)
+{
+    int wheel;
+    const nt_key_spec *table = scenario_keys;
+    const char *sec = section;
+    if (nt_key_wheel_index(section, &wheel)) {
+        table = wheel_keys;
+        sec = "wheel";
+    }
+    for (const nt_key_spec *k = table; k->section; k++)
+        if (strcmp(k->section, sec) == 0 && strcmp(k->name, name) == 0)
+            return k;
+    return NULL;
+}
+
+void nt_key_list(const char *section, char *dest, size_t size)
+{
+    int wheel;
+    const nt_key_spec *table = scenario_keys;
+    const char *sec = section;
+    if (nt_key_wheel_index(section, &wheel)) {
+        table = wheel_keys;
+        sec = "wheel";
+    }
+    size_t used = 0;
+    dest[0] = 0;
+    for (const nt_key_spec *k = table; k->section; k++) {
+        if (strcmp(k->section, sec) != 0)
+            continue;
+        int n = snprintf(dest + used, size - used, "%s%s", used ? ", " : "", k->name);
+        if (n < 0 || (size_t)n >= size - used)
+            break;
+        used += (size_t)n;
+    }
+}
+
+/* --- value parsing ------------------------------------------------------------------------ */
+
+/* Parses up to `max` whitespace-separated finite numbers; returns the count or -1. */
+static int parse_numbers(const char *s, double *out, int max, char *why, size_t why_size)
+{
+    int n = 0;
+    const char *p = s;
+    for (;;) {
+        while (isspace((unsigned char)*p) || *p == ',')
+            p++;
+        if (!*p)
+            break;
+        if (n == max) {
+            snprintf(why, why_size, "too many numbers (expected %d)", max);
+            return -1;
+        }
+        char *end;
+        errno = 0;
+        double v = strtod(p, &end);
+        if (end == p || (*end && !isspace((unsigned char)*end) && *end != ',')) {
+            const char *q = p;
+            while (*q && !isspace((unsigned char)*q))
+                q++;
+            snprintf(why, why_size, "'%.*s' is not a number", (int)(q - p), p);
+            return -1;
+        }
+        if (!isfinite(v) || errno == ERANGE) {
+            snprintf(why, why_size, "'%.*s' is not a finite number", (int)(end - p), p);
+            return -1;
+        }
+        out[n++] = v;
+        p = end;
+    }
+    return n;
+}
+
+static bool parse_exact(const char *s, double *out, int count, char *why, size_t why_size)
+{
+    int n = parse_numbers(s, out, count, why, why_size);
+    if (n < 0)
+        return false;
+    if (n != count) {
+        if (count == 1)
+            snprintf(why, why_size, "expected a number");
+        else
+            snprintf(why, why_size, "expected %d numbers, got %d", count, n);
+        return false;
+    }
+    return true;
+}
+
+static bool parse_bool(const char *s, bool *out)
+{
+    static const char *const yes[] = { "true", "yes", "on", "1", NULL };
+    static const char *const no[] = { "false", "no", "off", "0", NULL };
+    for (int i = 0; yes[i]; i++)
+        if (strcasecmp(s, yes[i]) == 0)
+            return (*out = true), true;
+    for (int i = 0; no[i]; i++)
+        if (strcasecmp(s, no[i]) == 0)
+            return (*out = false), true;
+    return false;
+}
+
+static void refresh_euler(nt_scenario *sc)
+{
+    nt_euler_seq seq;
+    if (sc->initial.has_euler && nt_euler_seq_parse(sc->initial.euler_sequence, &seq))
+        sc->initial.attitude = nt_euler_to_quat(seq, sc->initial.euler);
+}
+
+bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
+                  char *why, size_t why_size)
+{
+    char *base = (char *)sc;
+    int wheel;
+    if (nt_key_wheel_index(section, &wheel)) {
+        if (wheel > NT_MAX_WHEELS) {
+            snprintf(why, why_size, "at most %d wheels", NT_MAX_WHEELS);
+            return false;
+        }
+        base = (char *)&sc->wheels[wheel - 1];
+    }
+    void *field = base + k->offset;
+    double v[6];
+    switch (k->type) {
+    case NT_KEY_DOUBLE:
+        if (!parse_exact(value, v, 1, why, why_size))
+            return false;
+        *(double *)field = v[0] * k->scale;
+        if (field == &sc->duration)
+            sc->duration_given = true;
+        return true;
+    case NT_KEY_ALTITUDE:
+        if (!parse_exact(value, v, 1, why, why_size))
+            return false;
+        *(double *)field = NT_EARTH_RADIUS + v[0];
+        return true;
+    case NT_KEY_VEC3:
+    case NT_KEY_EULER: {
+        if (!parse_exact(value, v, 3, why, why_size))
+            return false;
+        *(nt_vec3 *)field = (nt_vec3){ v[0] * k->scale, v[1] * k->scale, v[2] * k->scale };
+        if (k->type == NT_KEY_EULER) {
+            sc->initial.has_euler = true;
+            refresh_euler(sc);
+        }
+        return true;
+    }
+    case NT_KEY_QUAT: {
+        if (!parse_exact(value, v, 4, why, why_size))
+            return false;
+        double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        if (!(n > 1e-9)) {
+            snprintf(why, why_size, "a zero quaternion is not an attitude");
+            return false;
+        }
+        if (fabs(n - 1.0) > 1e-6) {
+            snprintf(why, why_size, "quaternion norm is %.9g, must be 1 (qw qx qy qz)", n);
+            return false;
+        }
+        *(nt_quat *)field = (nt_quat){ v[0] / n, v[1] / n, v[2] / n, v[3] / n };
+        if (field == &sc->initial.attitude)
+            sc->initial.has_euler = false;
+        return true;
+    }
+    case NT_KEY_INERTIA: {
+        int n = parse_numbers(value, v, 6, why, why_size);
+        if (n < 0)
+            return false;
+        if (n != 3 && n != 6) {
+            snprintf(why, why_size, "expected 3 numbers (Ixx Iyy Izz) or 6 (Ixx Iyy Izz Ixy Ixz Iyz), got %d", n);
+            return false;
+        }
+        double ixy = n == 6 ? v[3] : 0.0, ixz = n == 6 ? v[4] : 0.0, iyz = n == 6 ? v[5] : 0.0;
+        sc->body.inertia = (nt_mat3){ { { v[0], -ixy, -ixz }, { -ixy, v[1], -iyz }, { -ixz, -iyz, v[2] } } };
+        sc->body.has_inertia = true;
+        return true;
+    }
+    case NT_KEY_BOOL: {
+        bool b;
+        if (!parse_bool(value, &b)) {
+            snprintf(why, why_size, "'%s' is not true or false", value);
+            return false;
+        }
+        *(bool *)field = b;
+        return true;
+    }
+    case NT_KEY_STRING: {
+        size_t cap = (size_t)k->scale;
+        if (strlen(value) >= cap) {
+            snprintf(why, why_size, "longer than %zu characters", cap - 1);
+            return false;
+        }
+        memcpy(field, value, strlen(value) + 1);
+        return true;
+    }
+    case NT_KEY_ENUM: {
+        for (int i = 0; k->names[i]; i++) {
+            if (strcasecmp(value, k->names[i]) == 0) {
+                *(int *)field = i;
+                if (field == &sc->body.shape)
+                    sc->shape_given = true;
+                if (field == &sc->integrator.method)
+                    sc->integrator_given = true;
+                return true;
+            }
+        }
+        size_t used = (size_t)snprintf(why, why_size, "'%s' is not one of:", value);
+        for (int i = 0; k->names[i] && used < why_size; i++)
+            used += (size_t)snprintf(why + used, why_size - used, " %s", k->names[i]);
+        return false;
+    }
+    case NT_KEY_EULER_SEQ: {
+        if (!parse_exact(value, v, 1, why, why_size))
+            return false;
+        int digits = (int)v[0];
+        if ((double)digits != v[0] || !nt_euler_seq_parse(digits, NULL)) {
+            snprintf(why, why_size, "'%s' is not an Euler sequence (one of 121 123 131 132 212 213 231 232 312 313 321 323)", value);
+            return false;
+        }
+        sc->initial.euler_sequence = digits;
+        refresh_euler(sc);
+        return true;
+    }
+    case NT_KEY_PANES: {
+        sc->pane_count = 0;
+        const char *p = value;
+        while (*p) {
+            while (isspace((unsigned char)*p))
+                p++;
+            const char *q = p;
+            while (*q && !isspace((unsigned char)*q))
+                q++;
+            if (q == p)
+                break;
+            if (sc->pane_count == 8) {
+                snprintf(why, why_size, "at most 8 panes");
+                return false;
+            }
+            if ((size_t)(q - p) >= NT_PATH_MAX) {
+                snprintf(why, why_size, "pane name too long");
+                return false;
+            }
+            memcpy(sc->panes[sc->pane_count], p, (size_t)(q - p));
+            sc->panes[sc->pane_count][q - p] = 0;
+            sc->pane_count++;
+            p = q;
+        }
+        if (sc->pane_count < 1) {
+            snprintf(why, why_size, "expected one or more scenario names or paths");
+            return false;
+        }
+        return true;
+    }
+    }
+    snprintf(why, why_size, "internal: unknown key type");
+    return false;
+}

@@ -1,0 +1,44 @@
+/* nutate — the table of scenario keys (private to the scenario module). */
+#ifndef NT_SCENARIO_KEYS_H
+#define NT_SCENARIO_KEYS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "nutate/scenario.h"
+
+#define NT_EARTH_RADIUS 6378137.0 /* m, WGS-84 equatorial, for [orbit] altitude */
+
+typedef enum nt_key_type {
+    NT_KEY_DOUBLE,     /* one number, times `scale` */
+    NT_KEY_VEC3,       /* three numbers, times `scale` */
+    NT_KEY_QUAT,       /* qw qx qy qz, unit */
+    NT_KEY_INERTIA,    /* Ixx Iyy Izz [Ixy Ixz Iyz] */
+    NT_KEY_BOOL,
+    NT_KEY_STRING,     /* `scale` is the buffer size */
+    NT_KEY_ENUM,       /* one of `names`, stored as int */
+    NT_KEY_EULER,      /* three angles, deg -> rad */
+    NT_KEY_EULER_SEQ,  /* 313, 123, ... */
+    NT_KEY_ALTITUDE,   /* m above the Earth's equatorial radius, stored as a radius */
+    NT_KEY_PANES       /* names of other scenarios */
+} nt_key_type;
+
+typedef struct nt_key_spec {
+    const char *section;       /* "wheel" for all [wheel.N] */
+    const char *name;
+    nt_key_type type;
+    size_t offset;             /* into nt_scenario, or nt_wheel_def for wheels */
+    double scale;              /* unit conversion (deg, rpm), or string capacity */
+    const char *const *names;  /* for NT_KEY_ENUM */
+} nt_key_spec;
+
+bool nt_key_section_known(const char *section);
+bool nt_key_wheel_index(const char *section, int *index);
+const nt_key_spec *nt_key_find(const char *section, const char *name);
+/* Comma-separated names of a section's keys, for "unknown key" messages. */
+void nt_key_list(const char *section, char *dest, size_t size);
+/* Parses `value` and stores it; false with the reason in `why`. */
+bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
+                  char *why, size_t why_size);
+
+#endif

@@ -1,0 +1,368 @@
+/* nutate — reading scenario files (libinih), built-in presets, --set overrides.
+ *
+ * libinih calls us once per key but, as Debian builds it, does not pass line numbers; we feed
+ * it through ini_parse_stream with a reader of our own that counts the lines it hands out, so
+ * when the handler runs, the current count is the key's line. */
+#include <ctype.h>
+#include <errno.h>
+#include <ini.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "keys.h"
+#include "nutate/scenario.h"
+
+void nt_scenario_default(nt_scenario *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->name, sizeof sc->name, "scenario");
+    snprintf(sc->file, sizeof sc->file, "(defaults)");
+    sc->duration = 20.0;
+    sc->body.shape = NT_SHAPE_BOX;
+    sc->body.size = (nt_vec3){ 1.0, 1.0, 1.0 };
+    sc->body.radius = 0.5;
+    sc->body.length = 1.0;
+    sc->body.mass = 1.0;
+    sc->initial.attitude = nt_quat_identity();
+    sc->initial.frame = NT_FRAME_INERTIAL;
+    sc->initial.euler_sequence = 313;
+    for (int i = 0; i < NT_MAX_WHEELS; i++) {
+        sc->wheels[i] = (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4,
+                                        .transverse_inertia = 1.0e-4 };
+    }
+    sc->control.law = NT_CONTROL_NONE;
+    sc->control.k_omega = 0.01;
+    sc->control.k_q = 0.001;
+    sc->control.target = nt_quat_identity();
+    sc->orbit.radius = 7.0e6;
+    sc->orbit.mu = 3.986004418e14;
+    sc->orbit.gravity_gradient = true;
+    sc->integrator.method = NT_METHOD_DOP853;
+    sc->integrator.rtol = 1e-10;
+    sc->integrator.atol = 1e-12;
+    sc->integrator.step = 0.0;
+    sc->damper.inertia = 0.2;
+    sc->damper.damping = 0.05;
+    sc->view.show_h = true;
+    sc->view.show_omega = true;
+    sc->view.show_axes = true;
+    sc->view.show_cones = false;
+    sc->view.show_trace = true;
+    sc->view.show_labels = true;
+    sc->view.trace_seconds = 0.0;
+    sc->view.elevation = 20.0 * NT_PI / 180.0;
+    sc->view.azimuth = 30.0 * NT_PI / 180.0;
+    sc->view.magnify = 1.0;
+}
+
+static void record_origin(nt_scenario *sc, const char *key, int line)
+{
+    for (int i = 0; i < sc->key_count; i++) {
+        if (strcmp(sc->keys[i].key, key) == 0) {
+            sc->keys[i].line = line;
+            return;
+        }
+    }
+    if (sc->key_count < NT_MAX_KEYS) {
+        nt_key_origin *o = &sc->keys[sc->key_count++];
+        snprintf(o->key, sizeof o->key, "%s", key);
+        o->line = line;
+    }
+}
+
+int nt_scenario_key_line(const nt_scenario *sc, const char *key)
+{
+    for (int i = 0; i < sc->key_count; i++)
+        if (strcmp(sc->keys[i].key, key) == 0)
+            return sc->keys[i].line;
+    return 0;
+}
+
+/* Marks a section as present: [damper] and [orbit] switch their models on. */
+static void note_section(nt_scenario *sc, const char *section)
+{
+    int wheel;
+    if (strcmp(section, "damper") == 0)
+        sc->damper.enabled = true;
+    else if (strcmp(section, "orbit") == 0)
+        sc->orbit.enabled = true;
+    else if (nt_key_wheel_index(section, &wheel) && wheel <= NT_MAX_WHEELS) {
+        sc->wheel_defined[wheel - 1] = true;
+        if (wheel > sc->wheel_count)
+            sc->wheel_count = wheel;
+    }
+}
+
+/* Applies section.key = value from `where` (file) at `line`; on error fills err. */
+static nt_result apply_key(nt_scenario *sc, const char *where, int line, const char *section,
+                           const char *name, const char *value, nt_error *err)
+{
+    char loc[NT_PATH_MAX + 32];
+    if (line > 0)
+        snprintf(loc, sizeof loc, "%s:%d", where, line);
+    else
+        snprintf(loc, sizeof loc, "%s", where);
+    if (!section[0])
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s: key outside any [section]", loc, name);
+    if (!nt_key_section_known(section)) {
+        int wheel;
+        if (strncmp(section, "wheel", 5) == 0 && !nt_key_wheel_index(section, &wheel))
+            return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: unknown section (wheels are [wheel.1], [wheel.2], ...)", loc, section);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view)",
+                            loc, section);
+    }
+    const nt_key_spec *k = nt_key_find(section, name);
+    if (!k) {
+        char known[600];
+        nt_key_list(section, known, sizeof known);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s.%s: unknown key (known in [%s]: %s)", loc, section, name,
+                            section, known);
+    }
+    char why[400];
+    if (!nt_key_apply(sc, section, k, value, why, sizeof why))
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s.%s: %s", loc, section, name, why);
+    note_section(sc, section);
+    char full[NT_NAME_MAX];
+    snprintf(full, sizeof full, "%s.%s", section, name);
+    record_origin(sc, full, line);
+    if (strcmp(full, "body.inertia") == 0 && !sc->shape_given)
+        sc->body.shape = NT_SHAPE_AUTO;
+    return NT_OK;
+}
+
+typedef struct parse_ctx {
+    nt_scenario *sc;
+    const char *file;
+    const char *cursor; /* reader position in the text */
+    int line;           /* lines handed to inih so far */
+    nt_error *err;
+    bool failed;
+    char last_section[NT_NAME_MAX];
+} parse_ctx;
+
+static char *reader(char *str, int num, void *stream)
+{
+    parse_ctx *ctx = stream;
+    const char *p = ctx->cursor;
+    if (!*p)
+        return NULL;
+    int n = 0;
+    while (p[n] && p[n] != '\n' && n < num - 2)
+        n++;
+    if (p[n] == '\n')
+        n++;
+    memcpy(str, p, (size_t)n);
+    str[n] = 0;
+    ctx->cursor = p + n;
+    ctx->line++;
+    return str;
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    parse_ctx *ctx = user;
+    if (ctx->failed)
+        return 0;
+    if (!name) { /* new section (only when inih is built to report them) */
+        return 1;
+    }
+    if (apply_key(ctx->sc, ctx->file, ctx->line, section, name, value ? value : "", ctx->err) != NT_OK) {
+        ctx->failed = true;
+        return 0;
+    }
+    return 1;
+}
+
+/* Sections with no keys never reach the handler: find them ourselves, so `[damper]` alone
+ * switches the damper on and `[nonsense]` alone is still an error. */
+static nt_result scan_sections(nt_scenario *sc, const char *file, const char *text, nt_error *err)
+{
+    int line = 0;
+    const char *p = text;
+    if ((unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB && (unsigned char)p[2] == 0xBF)
+        p += 3;
+    while (*p) {
+        line++;
+        const char *end = strchr(p, '\n');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        const char *s = p;
+        while (s < p + len && isspace((unsigned char)*s))
+            s++;
+        if (s < p + len && *s == '[') {
+            const char *close = memchr(s, ']', (size_t)(p + len - s));
+            if (close) {
+                char name[NT_NAME_MAX];
+                const char *a = s + 1, *b = close;
+                while (a < b && isspace((unsigned char)*a))
+                    a++;
+                while (b > a && isspace((unsigned char)b[-1]))
+                    b--;
+                size_t n = (size_t)(b - a);
+                if (n >= sizeof name)
+                    n = sizeof name - 1;
+                memcpy(name, a, n);
+                name[n] = 0;
+                if (!nt_key_section_known(name))
+                    return nt_error_set(err, NT_ERR_INPUT,
+                                        "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view)",
+                                        file, line, name);
+                int wheel;
+                if (nt_key_wheel_index(name, &wheel) && wheel > NT_MAX_WHEELS)
+                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d wheels", file, line, name,
+                                        NT_MAX_WHEELS);
+                note_section(sc, name);
+            }
+        }
+        p = end ? end + 1 : p + len;
+    }
+    return NT_OK;
+}
+
+nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err)
+{
+    /* Debian's libinih exposes its options as globals: '#' and ';' start comments anywhere
+     * (INTERFACE.md), no multi-line values (an indented line is a key of its own), long lines. */
+    static char comment_prefixes[] = ";#";
+    ini_allow_multiline = false;
+    ini_allow_inline_comments = true;
+    ini_inline_comment_prefixes = comment_prefixes;
+    ini_start_comment_prefixes = comment_prefixes;
+    ini_allow_bom = true;
+    ini_use_stack = false;
+    ini_allow_realloc = true;
+    ini_max_line = 8192;
+    ini_stop_on_first_error = true;
+    ini_allow_no_value = false;
+
+    snprintf(sc->file, sizeof sc->file, "%s", file);
+    nt_result r = scan_sections(sc, file, text, err);
+    if (r != NT_OK)
+        return r;
+    parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err };
+    int rc = ini_parse_stream(reader, &ctx, handler, &ctx);
+    if (ctx.failed)
+        return NT_ERR_INPUT;
+    if (rc > 0)
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: syntax error: expected [section], key = value or a comment",
+                            file, rc);
+    if (rc < 0)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory while parsing", file);
+    return NT_OK;
+}
+
+/* Reads a whole file; NT_ERR_INPUT with the reason when it cannot. */
+static nt_result read_file(const char *path, char **text, nt_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t n = fread(buf + len, 1, cap - len - 1, f);
+        len += n;
+        if (len < cap - 1)
+            break;
+        if (cap > (64u << 20)) {
+            free(buf);
+            fclose(f);
+            return nt_error_set(err, NT_ERR_INPUT, "%s: larger than 64 MiB: not a scenario file", path);
+        }
+        cap *= 2;
+        char *grown = realloc(buf, cap);
+        if (!grown) {
+            free(buf);
+            buf = NULL;
+        }
+        buf = grown;
+    }
+    bool bad = ferror(f);
+    fclose(f);
+    if (!buf)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
+    if (bad) {
+        free(buf);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: read error", path);
+    }
+    buf[len] = 0;
+    if (strlen(buf) != len) {
+        free(buf);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: contains NUL bytes: not a text scenario file", path);
+    }
+    *text = buf;
+    return NT_OK;
+}
+
+static void set_name_from_path(nt_scenario *sc, const char *path)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t n = strcspn(base, ".");
+    if (n == 0)
+        n = strlen(base);
+    if (n >= sizeof sc->name)
+        n = sizeof sc->name - 1;
+    memcpy(sc->name, base, n);
+    sc->name[n] = 0;
+}
+
+nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err)
+{
+    nt_scenario_default(sc);
+    FILE *probe = fopen(path_or_preset, "rb");
+    if (probe) {
+        fclose(probe);
+        char *text = NULL;
+        nt_result r = read_file(path_or_preset, &text, err);
+        if (r != NT_OK)
+            return r;
+        set_name_from_path(sc, path_or_preset);
+        r = nt_scenario_parse(sc, path_or_preset, text, err);
+        free(text);
+        return r;
+    }
+    const nt_preset *p = nt_preset_find(path_or_preset);
+    if (p) {
+        char file[NT_PATH_MAX];
+        snprintf(file, sizeof file, "examples/%s.ini", p->name);
+        nt_result r = nt_scenario_parse(sc, file, p->text, err);
+        snprintf(sc->name, sizeof sc->name, "%s", p->name);
+        return r;
+    }
+    if (strchr(path_or_preset, '/') || strchr(path_or_preset, '.'))
+        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot open: %s", path_or_preset, strerror(ENOENT));
+    return nt_error_set(err, NT_ERR_INPUT, "%s: no such scenario file or preset (`nutate presets` lists the presets)",
+                        path_or_preset);
+}
+
+nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err)
+{
+    const char *eq = strchr(assignment, '=');
+    const char *dot = eq ? memchr(assignment, '.', (size_t)(eq - assignment)) : NULL;
+    if (!eq || !dot)
+        return nt_error_set(err, NT_ERR_INPUT, "--set %s: expected SECTION.KEY=VALUE", assignment);
+    /* The section is everything before the last dot of the name, so wheel.2.mass works. */
+    const char *last = dot;
+    for (const char *p = dot; p < eq; p++)
+        if (*p == '.')
+            last = p;
+    char section[NT_NAME_MAX], name[NT_NAME_MAX], value[NT_TEXT_MAX * 4];
+    size_t ls = (size_t)(last - assignment), ln = (size_t)(eq - last - 1);
+    if (ls >= sizeof section || ln >= sizeof name || strlen(eq + 1) >= sizeof value)
+        return nt_error_set(err, NT_ERR_INPUT, "--set %s: too long", assignment);
+    memcpy(section, assignment, ls);
+    section[ls] = 0;
+    memcpy(name, last + 1, ln);
+    name[ln] = 0;
+    /* trim spaces around name and value */
+    snprintf(value, sizeof value, "%s", eq + 1);
+    char *v = value;
+    while (isspace((unsigned char)*v))
+        v++;
+    size_t vl = strlen(v);
+    while (vl > 0 && isspace((unsigned char)v[vl - 1]))
+        v[--vl] = 0;
+    return apply_key(sc, "--set", 0, section, name, v, err);
+}

@@ -1,0 +1,276 @@
+/* nutate — the validation pass: a parsed scenario is checked for physical sense before anything
+ * runs. Every message names where the offending key was set: "file:line: key: why". */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "nutate/massprops.h"
+#include "nutate/scenario.h"
+
+#define MAX_DURATION 1.0e7 /* s: about four months of simulated time; beyond that, a typo */
+
+static nt_result fail(const nt_scenario *sc, nt_error *err, const char *key, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static nt_result fail(const nt_scenario *sc, nt_error *err, const char *key, const char *fmt, ...)
+{
+    char why[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof why, fmt, ap);
+    va_end(ap);
+    bool set = false;
+    int line = 0;
+    for (int i = 0; i < sc->key_count; i++) {
+        if (strcmp(sc->keys[i].key, key) == 0) {
+            set = true;
+            line = sc->keys[i].line;
+        }
+    }
+    if (set && line > 0)
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: %s: %s", sc->file, line, key, why);
+    if (set)
+        return nt_error_set(err, NT_ERR_INPUT, "--set: %s: %s", key, why);
+    return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", sc->file, key, why);
+}
+
+static bool positive(double v) { return isfinite(v) && v > 0.0; }
+static bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+static bool finite3(nt_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+
+static nt_result validate_body(const nt_scenario *sc, nt_error *err)
+{
+    const nt_body_def *b = &sc->body;
+    if (!positive(b->mass))
+        return fail(sc, err, "body.mass", "must be a positive mass in kg (got %g)", b->mass);
+    switch (b->shape) {
+    case NT_SHAPE_BOX:
+        if (!positive(b->size.x) || !positive(b->size.y) || !positive(b->size.z))
+            return fail(sc, err, "body.size", "every side must be positive, m (got %g %g %g)", b->size.x, b->size.y,
+                        b->size.z);
+        break;
+    case NT_SHAPE_CYLINDER:
+    case NT_SHAPE_SHELL:
+        if (!positive(b->length))
+            return fail(sc, err, "body.length", "must be positive, m (got %g)", b->length);
+        /* fall through */
+    case NT_SHAPE_SPHERE:
+        if (!positive(b->radius))
+            return fail(sc, err, "body.radius", "must be positive, m (got %g)", b->radius);
+        break;
+    case NT_SHAPE_AUTO:
+        if (!b->has_inertia)
+            return fail(sc, err, "body.shape", "give a shape (box, cylinder, shell, sphere) or an inertia");
+        break;
+    }
+    if (b->has_inertia) {
+        char why[256];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                if (!isfinite(b->inertia.m[i][j]))
+                    return fail(sc, err, "body.inertia", "not finite");
+        if (!nt_inertia_check(b->inertia, why, sizeof why))
+            return fail(sc, err, "body.inertia", "a body that cannot exist: %s", why);
+    }
+    return NT_OK;
+}
+
+static nt_result validate_initial(const nt_scenario *sc, nt_error *err)
+{
+    const nt_initial_def *in = &sc->initial;
+    if (!finite3(in->omega) || nt_vec3_norm(in->omega) > 1.0e4)
+        return fail(sc, err, "initial.omega", "must be finite and below 1e4 rad/s");
+    if (in->frame == NT_FRAME_LVLH && !sc->orbit.enabled)
+        return fail(sc, err, "initial.frame", "lvlh needs an [orbit] section");
+    return NT_OK;
+}
+
+static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
+{
+    char key[NT_NAME_MAX];
+    for (int i = 0; i < sc->wheel_count; i++) {
+        const nt_wheel_def *w = &sc->wheels[i];
+        if (!sc->wheel_defined[i]) {
+            snprintf(key, sizeof key, "wheel.%d", i + 1);
+            return fail(sc, err, key, "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
+                        sc->wheel_count);
+        }
+#define WKEY(k) (snprintf(key, sizeof key, "wheel.%d." k, i + 1), key)
+        if (!finite3(w->axis) || nt_vec3_norm(w->axis) < 1e-12)
+            return fail(sc, err, WKEY("axis"), "must be a non-zero direction");
+        if (!finite3(w->position) || nt_vec3_norm(w->position) > 1.0e3)
+            return fail(sc, err, WKEY("position"), "must be finite (m, from the hull CM)");
+        if (!nonnegative(w->mass))
+            return fail(sc, err, WKEY("mass"), "must be >= 0 kg (got %g)", w->mass);
+        if (!positive(w->axial_inertia))
+            return fail(sc, err, WKEY("axial_inertia"), "must be positive, kg m^2 (got %g)", w->axial_inertia);
+        if (!positive(w->transverse_inertia))
+            return fail(sc, err, WKEY("transverse_inertia"), "must be positive, kg m^2 (got %g)",
+                        w->transverse_inertia);
+        /* A rotor's principal moments obey the triangle inequality too: axial <= 2 transverse
+         * (equality for a flat disc). */
+        if (w->axial_inertia > 2.0 * w->transverse_inertia * (1.0 + 1e-9))
+            return fail(sc, err, WKEY("axial_inertia"),
+                        "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
+                        w->transverse_inertia);
+        if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
+            return fail(sc, err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
+        if (!nonnegative(w->static_imbalance))
+            return fail(sc, err, WKEY("static_imbalance"), "must be >= 0 kg m (got %g)", w->static_imbalance);
+        if (w->mass > 0.0 && w->static_imbalance / w->mass > 0.1)
+            return fail(sc, err, WKEY("static_imbalance"), "CM offset %g m is larger than a wheel",
+                        w->static_imbalance / w->mass);
+        if (!nonnegative(w->dynamic_imbalance))
+            return fail(sc, err, WKEY("dynamic_imbalance"), "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
+        if (w->dynamic_imbalance > 0.5 * w->axial_inertia)
+            return fail(sc, err, WKEY("dynamic_imbalance"), "%g kg m^2 is not small against the axial inertia %g",
+                        w->dynamic_imbalance, w->axial_inertia);
+        if (!isfinite(w->phase))
+            return fail(sc, err, WKEY("phase_deg"), "must be finite");
+        if (!nonnegative(w->friction))
+            return fail(sc, err, WKEY("friction"), "must be >= 0 N m s (got %g)", w->friction);
+        if (!isfinite(w->motor_torque))
+            return fail(sc, err, WKEY("motor_torque"), "must be finite, N m");
+#undef WKEY
+    }
+    return NT_OK;
+}
+
+static nt_result validate_models(const nt_scenario *sc, nt_error *err)
+{
+    if (sc->damper.enabled) {
+        if (!positive(sc->damper.inertia))
+            return fail(sc, err, "damper.inertia", "must be positive, kg m^2 (got %g)", sc->damper.inertia);
+        if (!nonnegative(sc->damper.damping))
+            return fail(sc, err, "damper.damping", "must be >= 0 N m s (got %g)", sc->damper.damping);
+    }
+    if (sc->control.law == NT_CONTROL_LYAPUNOV) {
+        if (!positive(sc->control.k_omega))
+            return fail(sc, err, "control.k_omega", "must be positive, N m s (got %g)", sc->control.k_omega);
+        if (!nonnegative(sc->control.k_q))
+            return fail(sc, err, "control.k_q", "must be >= 0 N m (got %g)", sc->control.k_q);
+        /* The wheels must be able to make a torque about every axis. */
+        nt_mat3 gram = nt_mat3_zero();
+        for (int i = 0; i < sc->wheel_count; i++) {
+            nt_vec3 e = nt_vec3_normalize(sc->wheels[i].axis);
+            gram = nt_mat3_add(gram, nt_mat3_outer(e, e));
+        }
+        if (sc->wheel_count < 3 || fabs(nt_mat3_det(gram)) < 1e-6)
+            return fail(sc, err, "control.law", "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
+                        sc->wheel_count, sc->wheel_count == 1 ? "" : "s");
+    }
+    if (sc->orbit.enabled) {
+        const nt_orbit_def *o = &sc->orbit;
+        bool by_altitude = false;
+        for (int i = 0; i < sc->key_count; i++) {
+            if (strcmp(sc->keys[i].key, "orbit.altitude") == 0)
+                by_altitude = true;
+            if (strcmp(sc->keys[i].key, "orbit.radius") == 0)
+                by_altitude = false;
+        }
+        const char *rkey = by_altitude ? "orbit.altitude" : "orbit.radius";
+        if (!positive(o->radius) || o->radius < 1.0e3)
+            return fail(sc, err, rkey, "the orbit radius must be at least 1 km (got %g m)", o->radius);
+        if (!positive(o->mu))
+            return fail(sc, err, "orbit.mu", "must be positive, m^3/s^2 (got %g)", o->mu);
+        if (!(o->eccentricity >= 0.0 && o->eccentricity < 1.0))
+            return fail(sc, err, "orbit.eccentricity", "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
+        if (!isfinite(o->inclination))
+            return fail(sc, err, "orbit.inclination_deg", "must be finite");
+    }
+    return NT_OK;
+}
+
+static nt_result validate_integrator(const nt_scenario *sc, nt_error *err)
+{
+    const nt_integrator_def *in = &sc->integrator;
+    if (!(in->rtol > 0.0 && in->rtol < 1.0))
+        return fail(sc, err, "integrator.rtol", "must be in (0, 1) (got %g)", in->rtol);
+    if (in->rtol < 1e-15)
+        return fail(sc, err, "integrator.rtol", "%g is below double precision (use >= 1e-15)", in->rtol);
+    if (!positive(in->atol))
+        return fail(sc, err, "integrator.atol", "must be positive (got %g)", in->atol);
+    if (!nonnegative(in->step))
+        return fail(sc, err, "integrator.step", "must be >= 0 s (got %g)", in->step);
+    if (in->method == NT_METHOD_RK4) {
+        if (!positive(in->step))
+            return fail(sc, err, "integrator.step", "rk4 needs a positive fixed step, s");
+        if (sc->duration / in->step > 1.0e9)
+            return fail(sc, err, "integrator.step", "%g s makes more than 1e9 steps over %g s", in->step, sc->duration);
+    }
+    return NT_OK;
+}
+
+static nt_result validate_view(const nt_scenario *sc, nt_error *err)
+{
+    const nt_view_def *v = &sc->view;
+    if (!nonnegative(v->trace_seconds))
+        return fail(sc, err, "view.trace_seconds", "must be >= 0 s");
+    if (!nonnegative(v->camera_distance))
+        return fail(sc, err, "view.camera_distance", "must be >= 0 m (0: automatic)");
+    if (!isfinite(v->azimuth))
+        return fail(sc, err, "view.azimuth_deg", "must be finite");
+    if (!(fabs(v->elevation) <= NT_PI / 2.0))
+        return fail(sc, err, "view.elevation_deg", "must be within -90..90");
+    if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
+        return fail(sc, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
+    if (!positive(v->magnify) || v->magnify > 1.0e9)
+        return fail(sc, err, "view.magnify", "must be positive (got %g)", v->magnify);
+    return NT_OK;
+}
+
+nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
+{
+    if (!positive(sc->duration) || sc->duration > MAX_DURATION)
+        return fail(sc, err, "scenario.duration", "must be in (0, %g] s (got %g)", MAX_DURATION, sc->duration);
+    if (sc->pane_count > 0)
+        return NT_OK; /* a composite: its panes are validated when they are loaded */
+    nt_result r;
+    if ((r = validate_body(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_initial(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_wheels(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_models(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_integrator(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_view(sc, err)) != NT_OK)
+        return r;
+    /* Last, the whole system: the shape's own inertia (when no tensor was given) and the sum
+     * of hull, wheels and damper must be a body that can exist. */
+    nt_mass_props mp;
+    nt_system_mass_props(sc, &mp);
+    char why[256];
+    if (!nt_inertia_check(mp.inertia, why, sizeof why))
+        return fail(sc, err, sc->body.has_inertia ? "body.inertia" : "body.shape",
+                    "the whole system's inertia is impossible: %s", why);
+    return NT_OK;
+}
+
+const char *nt_shape_name(nt_shape s)
+{
+    switch (s) {
+    case NT_SHAPE_BOX: return "box";
+    case NT_SHAPE_CYLINDER: return "cylinder";
+    case NT_SHAPE_SHELL: return "shell";
+    case NT_SHAPE_SPHERE: return "sphere";
+    case NT_SHAPE_AUTO: return "auto";
+    }
+    return "unknown";
+}
+
+const char *nt_method_name(nt_method m)
+{
+    switch (m) {
+    case NT_METHOD_RK4: return "rk4";
+    case NT_METHOD_DOPRI5: return "dopri5";
+    case NT_METHOD_DOP853: return "dop853";
+    }
+    return "unknown";
+}
