@@ -1,0 +1,95 @@
+/* nutate render --framemd5: per-frame MD5 lines, FFmpeg framemd5 style (see framemd5.h). */
+#include "cli/framemd5.h"
+
+#include <inttypes.h>
+#include <stdlib.h>
+
+#include <libavutil/md5.h>
+#include <libavutil/mem.h>
+
+#include "nutate/atomic_file.h"
+
+struct nt_framemd5 {
+    nt_atomic_file file;
+    int fps_num, fps_den;
+    int width, height;  /* px, of the first frame; 0 before it */
+    int64_t index;      /* frames written */
+};
+
+void nt_framemd5_hash(const nt_image *frame, char hex[33])
+{
+    struct AVMD5 *md5 = av_md5_alloc();
+    uint8_t sum[16] = { 0 };
+    if (md5) {
+        av_md5_init(md5);
+        for (int y = 0; y < frame->height; y++)
+            av_md5_update(md5, nt_image_row(frame, y), (size_t)frame->width * 4);
+        av_md5_final(md5, sum);
+        av_free(md5);
+    }
+    for (int i = 0; i < 16; i++)
+        snprintf(hex + 2 * i, 3, "%02x", sum[i]);
+}
+
+nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framemd5 **out, nt_error *err)
+{
+    *out = NULL;
+    if (fps_num <= 0 || fps_den <= 0)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: frame rate %d/%d must be positive", path, fps_num, fps_den);
+    nt_framemd5 *f = calloc(1, sizeof *f);
+    if (!f)
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
+    nt_result r = nt_atomic_file_open(&f->file, path, err);
+    if (r != NT_OK) {
+        free(f);
+        return r;
+    }
+    f->fps_num = fps_num;
+    f->fps_den = fps_den;
+    *out = f;
+    return NT_OK;
+}
+
+nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err)
+{
+    if (f->index == 0) {
+        f->width = frame->width;
+        f->height = frame->height;
+        /* The header of libavformat's framehash muxer (hashenc.c), version 2. */
+        fprintf(f->file.fp,
+                "#format: frame checksums\n#version: 2\n#hash: MD5\n"
+                "#tb 0: %d/%d\n#media_type 0: video\n#codec_id 0: rawvideo\n"
+                "#dimensions 0: %dx%d\n#sar 0: 1/1\n"
+                "#stream#, dts,        pts, duration,     size, hash\n",
+                f->fps_den, f->fps_num, f->width, f->height);
+    } else if (frame->width != f->width || frame->height != f->height) {
+        return nt_error_set(err, NT_ERR_INPUT, "%s: frame %" PRId64 " is %dx%d, the first was %dx%d",
+                            f->file.path, f->index, frame->width, frame->height, f->width, f->height);
+    }
+    char hex[33];
+    nt_framemd5_hash(frame, hex);
+    long long size = (long long)frame->width * frame->height * 4;
+    /* "%d, %10"PRId64", %10"PRId64", %8"PRId64", %8d, " then the hash, as hashenc.c. */
+    if (fprintf(f->file.fp, "0, %10" PRId64 ", %10" PRId64 ", %8d, %8lld, %s\n", f->index, f->index, 1,
+                size, hex) < 0)
+        return nt_error_set(err, NT_ERR_IO, "%s: write failed", f->file.path);
+    f->index++;
+    return NT_OK;
+}
+
+nt_result nt_framemd5_close(nt_framemd5 *f, nt_error *err)
+{
+    if (!f)
+        return NT_OK;
+    nt_result r = nt_atomic_file_commit(&f->file, err);
+    free(f);
+    return r;
+}
+
+void nt_framemd5_abort(nt_framemd5 *f)
+{
+    if (!f)
+        return;
+    nt_atomic_file_abort(&f->file);
+    free(f);
+}

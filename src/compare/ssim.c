@@ -1,0 +1,140 @@
+/* nutate — SSIM (Wang, Bovik, Sheikh, Simoncelli 2004, "Image quality assessment: from error
+ * visibility to structural similarity", IEEE TIP 13(4)) on luma.
+ *
+ * For each position of an 11x11 Gaussian window w (sigma 1.5, normalised to sum 1):
+ *   mu_a = sum w a,  sigma_a^2 = sum w a^2 - mu_a^2,  sigma_ab = sum w a b - mu_a mu_b
+ *   SSIM = (2 mu_a mu_b + C1)(2 sigma_ab + C2) / ((mu_a^2 + mu_b^2 + C1)(sigma_a^2 + sigma_b^2 + C2))
+ * with C1 = (0.01 L)^2, C2 = (0.03 L)^2, L = 255; the result is the mean over the window
+ * positions that lie wholly inside the image ('valid', as the reference ssim_index.m, which
+ * filters with filter2(window, img, 'valid')). Images smaller than 11 px on a side use the
+ * largest odd window that fits, same sigma.
+ *
+ * The Gaussian is separable, so each of the five moments (a, b, a^2, b^2, ab) is filtered
+ * horizontally once per input row into a ring of `size` rows, then vertically per output row:
+ * 2 * 11 taps instead of 121, with symmetric taps folded (w[k] = w[size-1-k]). Loops run over x
+ * innermost so the compiler vectorises them. Floats: the moments of 0-255 data need ~1e-2
+ * absolute accuracy against C2 = 58.5, and float gives ~1e-7 * 65025 = 7e-3 on a^2. */
+#include "nutate/compare.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SSIM_MAX_SIZE 11
+#define SSIM_SIGMA 1.5
+
+enum { M_A, M_B, M_AA, M_BB, M_AB, M_COUNT };
+
+/* Horizontal pass over one input row: dst[m][x] for x in [0, ow). */
+static void filter_row(const float *a, const float *b, int ow, const float *w, int size,
+                       float *const dst[M_COUNT], float *tmp_aa, float *tmp_bb, float *tmp_ab,
+                       int width)
+{
+    for (int x = 0; x < width; x++) {
+        tmp_aa[x] = a[x] * a[x];
+        tmp_bb[x] = b[x] * b[x];
+        tmp_ab[x] = a[x] * b[x];
+    }
+    const float *src[M_COUNT] = { a, b, tmp_aa, tmp_bb, tmp_ab };
+    int half = size / 2;
+    for (int m = 0; m < M_COUNT; m++) {
+        float *d = dst[m];
+        const float *s = src[m];
+        float wc = w[half];
+        for (int x = 0; x < ow; x++)
+            d[x] = wc * s[x + half];
+        for (int k = 0; k < half; k++) {
+            float wk = w[k];
+            const float *s0 = s + k, *s1 = s + size - 1 - k;
+            for (int x = 0; x < ow; x++)
+                d[x] += wk * (s0[x] + s1[x]);
+        }
+    }
+}
+
+nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
+                               double *ssim, nt_error *err)
+{
+    if (width <= 0 || height <= 0)
+        return nt_error_set(err, NT_ERR_INPUT, "ssim: empty image %dx%d", width, height);
+    int size = SSIM_MAX_SIZE;
+    int smallest = width < height ? width : height;
+    if (smallest < size)
+        size = (smallest % 2) ? smallest : smallest - 1;
+    int half = size / 2;
+    float w[SSIM_MAX_SIZE];
+    double wsum = 0;
+    for (int k = 0; k < size; k++) {
+        double d = k - half;
+        wsum += (w[k] = (float)exp(-d * d / (2 * SSIM_SIGMA * SSIM_SIGMA)));
+    }
+    for (int k = 0; k < size; k++)
+        w[k] = (float)(w[k] / wsum);
+
+    int ow = width - size + 1, oh = height - size + 1;
+    /* ring[r][m]: horizontally filtered moment m of input row (y mod size); then 3 scratch rows
+     * of `width` for the products, and M_COUNT rows for the vertical sums. */
+    size_t row_floats = (size_t)ow;
+    size_t total = (size_t)size * M_COUNT * row_floats + 3 * (size_t)width + M_COUNT * row_floats;
+    float *mem = malloc(total * sizeof *mem);
+    if (!mem)
+        return nt_error_set(err, NT_ERR_NOMEM, "ssim: out of memory for a %dx%d image", width, height);
+    float *ring[SSIM_MAX_SIZE][M_COUNT];
+    for (int r = 0; r < size; r++)
+        for (int m = 0; m < M_COUNT; m++)
+            ring[r][m] = mem + ((size_t)r * M_COUNT + (size_t)m) * row_floats;
+    float *tmp = mem + (size_t)size * M_COUNT * row_floats;
+    float *vsum[M_COUNT];
+    for (int m = 0; m < M_COUNT; m++)
+        vsum[m] = tmp + 3 * (size_t)width + (size_t)m * row_floats;
+
+    const float c1 = (float)((0.01 * 255) * (0.01 * 255));
+    const float c2 = (float)((0.03 * 255) * (0.03 * 255));
+    double total_ssim = 0;
+    for (int y = 0; y < height; y++) {
+        filter_row(a + (size_t)y * width, b + (size_t)y * width, ow, w, size, ring[y % size],
+                   tmp, tmp + width, tmp + 2 * width, width);
+        if (y < size - 1)
+            continue;
+        int top = y - size + 1; /* first input row of this output row */
+        for (int m = 0; m < M_COUNT; m++) {
+            float *d = vsum[m];
+            const float *c = ring[(top + half) % size][m];
+            float wc = w[half];
+            for (int x = 0; x < ow; x++)
+                d[x] = wc * c[x];
+            for (int k = 0; k < half; k++) {
+                const float *r0 = ring[(top + k) % size][m], *r1 = ring[(top + size - 1 - k) % size][m];
+                float wk = w[k];
+                for (int x = 0; x < ow; x++)
+                    d[x] += wk * (r0[x] + r1[x]);
+            }
+        }
+        /* One row of SSIM values, computed in float, summed in double (float sums of 1000+
+         * terms would lose 1e-4). */
+        double row_sum = 0;
+        const float *ma = vsum[M_A], *mb = vsum[M_B], *maa = vsum[M_AA], *mbb = vsum[M_BB], *mab = vsum[M_AB];
+        for (int x = 0; x < ow; x++) {
+            float mu_a = ma[x], mu_b = mb[x];
+            float mu_aa = mu_a * mu_a, mu_bb = mu_b * mu_b, mu_ab = mu_a * mu_b;
+            float var_a = maa[x] - mu_aa, var_b = mbb[x] - mu_bb, cov = mab[x] - mu_ab;
+            float num = (2 * mu_ab + c1) * (2 * cov + c2);
+            float den = (mu_aa + mu_bb + c1) * (var_a + var_b + c2);
+            row_sum += num / den;
+        }
+        total_ssim += row_sum;
+    }
+    free(mem);
+    *ssim = total_ssim / ((double)ow * (double)oh);
+    return NT_OK;
+}
+
+void nt_compare_luma(const nt_image *img, float *dest)
+{
+    for (int y = 0; y < img->height; y++) {
+        const uint8_t *p = nt_image_row(img, y);
+        float *d = dest + (size_t)y * img->width;
+        for (int x = 0; x < img->width; x++, p += 4)
+            d[x] = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+    }
+}
