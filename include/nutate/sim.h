@@ -1,0 +1,85 @@
+/* nutate — the simulation: a model built from a validated scenario, integrated with dense
+ * output so samples land exactly on requested times. No GL, no I/O.
+ *
+ * Owner: the sim module. Public fields and signatures here are used by scene, cli and bench;
+ * extend them, do not rename them. */
+#ifndef NUTATE_SIM_H
+#define NUTATE_SIM_H
+
+#include <stdbool.h>
+
+#include "nutate/massprops.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The state of the whole system at one instant, with the derived quantities of the CSV. */
+typedef struct nt_sample {
+    double t;                 /* s */
+    nt_quat q;                /* body to inertial */
+    nt_vec3 omega;            /* rad/s, hull relative to inertial, body frame */
+    nt_vec3 h;                /* N m s, total angular momentum about the system CM, inertial frame */
+    nt_vec3 p;                /* N s, total linear momentum, inertial frame */
+    double energy;            /* J, kinetic energy relative to the system CM */
+    double nutation;          /* rad, angle between h and the spin axis */
+    int wheel_count;
+    double wheel_speed[NT_MAX_WHEELS]; /* rad/s, relative to the hull */
+    double wheel_angle[NT_MAX_WHEELS]; /* rad */
+    bool has_orbit;
+    nt_vec3 r;                /* m, inertial position of the system CM */
+    nt_vec3 v;                /* m/s, inertial velocity of the system CM */
+    nt_vec3 rpy;              /* rad, roll pitch yaw: 1-2-3 from LVLH to body */
+    double wheel_work;        /* J, work of the wheels' internal torques since t = 0:
+                               * integral of sum_k u_k Omega_k (motor, control, friction) */
+    double damper_loss;       /* J, energy the damper dissipated since t = 0 */
+} nt_sample;
+
+typedef struct nt_model nt_model;
+
+/* Builds the model (mass properties, wheels, damper, orbit, controller) from a validated
+ * scenario; the model keeps a copy of what it needs. */
+nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err);
+void nt_model_destroy(nt_model *model);
+const nt_mass_props *nt_model_mass_props(const nt_model *model);
+/* Unit spin axis, body frame: the principal axis nearest the initial omega. */
+nt_vec3 nt_model_spin_axis(const nt_model *model);
+/* The integrator settings the model runs with, defaults applied: without an explicit
+ * [integrator] method (sc->integrator_given false), DOP853 at the scenario's rtol/atol
+ * (1e-10, 1e-12 by default). */
+nt_integrator_def nt_model_integrator(const nt_model *model);
+/* The sample at t = 0 (the initial state, with its derived quantities). */
+void nt_model_initial_sample(const nt_model *model, nt_sample *dest);
+
+typedef struct nt_sim_stats {
+    long steps;       /* accepted steps */
+    long rejected;    /* rejected steps */
+    long rhs_evals;   /* right-hand-side evaluations */
+} nt_sim_stats;
+
+typedef struct nt_sim nt_sim;
+
+nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
+void nt_sim_destroy(nt_sim *sim);
+/* Integrates forward to time t (>= the last time reached) and fills out with the state at t,
+ * interpolated by the method's dense output (accurate to the integrator's tolerance). */
+nt_result nt_sim_advance(nt_sim *sim, double t, nt_sample *out, nt_error *err);
+nt_sim_stats nt_sim_get_stats(const nt_sim *sim);
+
+/* A run sampled at t_k = k * dt, k = 0 .. count-1. */
+typedef struct nt_trajectory {
+    int count;
+    double dt;           /* s */
+    nt_sample *samples;
+} nt_trajectory;
+
+nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err);
+void nt_trajectory_destroy(nt_trajectory *traj);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

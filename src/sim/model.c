@@ -1,0 +1,138 @@
+/* nutate — building a model from a validated scenario: mass properties, the initial state
+ * (inertial or LVLH start), the spin axis, the integrator settings. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+#include "nutate/attitude.h"
+
+/* The principal axis of the system nearest omega0 (|cos| largest), signed along omega0; the
+ * largest-moment axis when omega0 = 0. */
+static nt_vec3 spin_axis(const nt_mass_props *mp, nt_vec3 omega0)
+{
+    if (nt_vec3_norm(omega0) == 0.0)
+        return nt_mat3_row(mp->principal_axes, 2);
+    int best = 0;
+    double best_c = -1.0;
+    for (int i = 0; i < 3; i++) {
+        double c = fabs(nt_vec3_dot(nt_mat3_row(mp->principal_axes, i), omega0));
+        if (c > best_c) {
+            best_c = c;
+            best = i;
+        }
+    }
+    nt_vec3 a = nt_mat3_row(mp->principal_axes, best);
+    return nt_vec3_dot(a, omega0) < 0.0 ? nt_vec3_neg(a) : a;
+}
+
+static void initial_state(nt_model *m)
+{
+    const nt_scenario *sc = &m->sc;
+    const nt_state_layout *l = &m->lay;
+    double *y = m->y0;
+    memset(y, 0, sizeof m->y0);
+    nt_quat q = nt_quat_normalize(sc->initial.attitude);
+    nt_vec3 w = sc->initial.omega;
+    nt_vec3 r = nt_vec3_zero(), v = nt_vec3_zero();
+    if (m->has_orbit)
+        nt_orbit_initial(&sc->orbit, &r, &v);
+    if (m->has_orbit && sc->initial.frame == NT_FRAME_LVLH) {
+        /* q and omega are given relative to LVLH: q_IB = q_IL ⊗ q_LB, and the inertial rate is
+         * the relative one plus the LVLH frame's own, brought into body axes. */
+        nt_quat q_il = nt_lvlh_quat(r, v);
+        nt_vec3 w_l = nt_quat_rotate_inv(q_il, nt_lvlh_rate(r, v)); /* LVLH components */
+        w = nt_vec3_add(w, nt_quat_rotate_inv(q, w_l));
+        q = nt_quat_normalize(nt_quat_mul(q_il, q));
+    }
+    y[l->q] = q.w;
+    y[l->q + 1] = q.x;
+    y[l->q + 2] = q.y;
+    y[l->q + 3] = q.z;
+    y[l->omega] = w.x;
+    y[l->omega + 1] = w.y;
+    y[l->omega + 2] = w.z;
+    for (int k = 0; k < m->nw; k++) {
+        y[l->wheel_speed + k] = sc->wheels[k].speed;
+        y[l->wheel_angle + k] = sc->wheels[k].phase;
+    }
+    if (l->damper >= 0) {
+        /* the sphere starts turning with the hull */
+        y[l->damper] = w.x;
+        y[l->damper + 1] = w.y;
+        y[l->damper + 2] = w.z;
+    }
+    if (m->has_orbit) {
+        y[l->r] = r.x; y[l->r + 1] = r.y; y[l->r + 2] = r.z;
+        y[l->v] = v.x; y[l->v + 1] = v.y; y[l->v + 2] = v.z;
+    }
+    m->spin_axis = spin_axis(&m->mp, w);
+}
+
+nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
+{
+    *out = NULL;
+    if (sc->wheel_count < 0 || sc->wheel_count > NT_MAX_WHEELS)
+        return nt_error_set(err, NT_ERR_INPUT, "model: %d wheels (at most %d)", sc->wheel_count, NT_MAX_WHEELS);
+    if (sc->initial.frame == NT_FRAME_LVLH && !sc->orbit.enabled)
+        return nt_error_set(err, NT_ERR_INPUT, "model: initial.frame = lvlh needs an [orbit]");
+    for (int k = 0; k < sc->wheel_count; k++)
+        if (!(sc->wheels[k].axial_inertia > 0.0) || nt_vec3_norm(sc->wheels[k].axis) == 0.0)
+            return nt_error_set(err, NT_ERR_INPUT, "model: wheel.%d needs an axis and axial_inertia > 0", k + 1);
+    if (sc->damper.enabled && !(sc->damper.inertia > 0.0))
+        return nt_error_set(err, NT_ERR_INPUT, "model: damper.inertia must be > 0");
+    nt_model *m = calloc(1, sizeof *m);
+    if (!m)
+        return nt_error_set(err, NT_ERR_NOMEM, "model: out of memory");
+    m->sc = *sc;
+    m->kind = NT_MODEL_GYROSTAT;
+    nt_system_mass_props(sc, &m->mp);
+    nt_gyrostat_setup(m);
+    nt_mat3 check;
+    if (!nt_mat3_inverse(m->j_eff_inv, &check) || !(m->mp.principal_moments.x > 0.0)) {
+        free(m);
+        return nt_error_set(err, NT_ERR_INPUT, "model: the system inertia is not positive definite");
+    }
+    initial_state(m);
+
+    nt_integrator_def in = sc->integrator;
+    if (!sc->integrator_given) {
+        /* Default: the 8th-order method; its dense output keeps samples at the tolerance. */
+        in.method = NT_METHOD_DOP853;
+        if (!(in.rtol > 0.0))
+            in.rtol = 1e-10;
+        if (!(in.atol > 0.0))
+            in.atol = 1e-12;
+    }
+    if (in.method == NT_METHOD_RK4 && !(in.step > 0.0)) {
+        free(m);
+        return nt_error_set(err, NT_ERR_INPUT, "model: integrator rk4 needs step > 0");
+    }
+    m->ode = (nt_ode_def){ .method = in.method, .rtol = in.rtol, .atol = in.atol, .step = in.step };
+    *out = m;
+    return NT_OK;
+}
+
+void nt_model_destroy(nt_model *m)
+{
+    free(m);
+}
+
+const nt_mass_props *nt_model_mass_props(const nt_model *m)
+{
+    return &m->mp;
+}
+
+nt_vec3 nt_model_spin_axis(const nt_model *m)
+{
+    return m->spin_axis;
+}
+
+nt_integrator_def nt_model_integrator(const nt_model *m)
+{
+    return (nt_integrator_def){ .method = m->ode.method, .rtol = m->ode.rtol, .atol = m->ode.atol, .step = m->ode.step };
+}
+
+void nt_model_initial_sample(const nt_model *m, nt_sample *dest)
+{
+    m->observe(m, 0.0, m->y0, dest);
+}

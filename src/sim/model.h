@@ -1,0 +1,85 @@
+/* nutate — the simulation model (private to src/sim): the state layout, the constants the
+ * right-hand side needs, and the model "kind" that picks the equations.
+ *
+ * A kind is a pair of functions: rhs (y' = f(t, y), the integrator's callback) and observe
+ * (the state -> nt_sample with h, p, energy, nutation...). Today there is one kind, the
+ * gyrostat (gyrostat.c: rigid hull + balanced wheels + damper + orbit + gravity gradient +
+ * control). The imbalanced-wheel model (6 + n DOF with hull translation) is meant to be added
+ * as another file with its own rhs/observe and layout, chosen in nt_model_create. */
+#ifndef NT_SIM_MODEL_H
+#define NT_SIM_MODEL_H
+
+#include "nutate/sim.h"
+#include "ode.h"
+
+#define NT_STATE_MAX (7 + 2 * NT_MAX_WHEELS + 3 + 6 + 2 + 16)
+
+typedef enum nt_model_kind {
+    NT_MODEL_GYROSTAT /* rigid hull, balanced wheels, damper, orbit, gravity gradient, control */
+} nt_model_kind;
+
+/* Offsets of each part of the state vector; -1 when the part is absent. */
+typedef struct nt_state_layout {
+    int n;            /* state size */
+    int q;            /* 4: quaternion body -> inertial, integrated unconstrained */
+    int omega;        /* 3: rad/s, hull w.r.t. inertial, body frame */
+    int wheel_speed;  /* n_w: rad/s, relative to the hull */
+    int wheel_angle;  /* n_w: rad, relative to the hull (not wrapped) */
+    int damper;       /* 3: rad/s, the damper sphere w.r.t. inertial, body components */
+    int r, v;         /* 3 + 3: m, m/s, system CM, inertial frame */
+    int work;         /* 1: J, integral of sum_k u_k Omega_k (internal wheel torques' work) */
+    int loss;         /* 1: J, integral of the damper's dissipation c |omega_s - omega|^2 */
+} nt_state_layout;
+
+typedef void (*nt_model_rhs_fn)(double t, const double *y, double *dydt, void *model);
+typedef void (*nt_model_observe_fn)(const nt_model *model, double t, const double *y, nt_sample *dest);
+
+struct nt_model {
+    nt_model_kind kind;
+    nt_scenario sc;             /* the scenario it was built from */
+    nt_mass_props mp;           /* whole system about its CM (massprops.c) */
+    nt_state_layout lay;
+    double y0[NT_STATE_MAX];    /* initial state at t = 0 */
+    nt_ode_def ode;             /* integrator settings, defaults applied */
+    nt_vec3 spin_axis;          /* unit, body frame */
+    nt_model_rhs_fn rhs;
+    nt_model_observe_fn observe;
+
+    /* gyrostat constants (gyrostat.c explains each) */
+    int nw;
+    nt_vec3 wheel_axis[NT_MAX_WHEELS];    /* unit, body frame */
+    double wheel_ia[NT_MAX_WHEELS];       /* kg m^2, axial inertia */
+    double wheel_friction[NT_MAX_WHEELS]; /* N m s */
+    double wheel_motor[NT_MAX_WHEELS];    /* N m, constant motor torque */
+    nt_mat3 j_rigid;     /* kg m^2: hull + wheels frozen to it, about the system CM (no damper sphere) */
+    nt_mat3 j_eff_inv;   /* (j_rigid - sum_k Ia_k e_k e_kᵀ)^-1, 1/(kg m^2) */
+    bool has_damper;
+    double damper_j;     /* kg m^2 */
+    double damper_c;     /* N m s */
+    bool has_orbit, gravity_gradient;
+    double mu;           /* m^3/s^2 */
+    bool control;        /* Lyapunov law through the wheels */
+    double k_omega;      /* N m s */
+    double k_q;          /* N m */
+    nt_quat target;      /* body -> inertial */
+    double wheel_pinv[NT_MAX_WHEELS][3]; /* pseudo-inverse of the wheel-axis matrix [e_1 .. e_n] */
+};
+
+/* gyrostat.c */
+void nt_gyrostat_setup(nt_model *m);
+void nt_gyrostat_rhs(double t, const double *y, double *dydt, void *model);
+void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
+
+/* orbit.c: the LVLH frame (INTERFACE.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3) as the
+ * LVLH -> inertial quaternion, and its angular velocity, inertial frame, rad/s. */
+nt_quat nt_lvlh_quat(nt_vec3 r, nt_vec3 v);
+nt_vec3 nt_lvlh_rate(nt_vec3 r, nt_vec3 v);
+/* Initial position and velocity at periapsis: periapsis along inertial x, the orbit plane
+ * tilted by the inclination about x. */
+void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v);
+
+/* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law. */
+void nt_control_wheel_torques(const nt_model *m, nt_quat q, nt_vec3 omega, double *u);
+void nt_control_setup(nt_model *m);
+
+#endif

@@ -1,0 +1,97 @@
+/* nutate — running a model: one integrator, advanced on demand, sampled by dense output. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+
+struct nt_sim {
+    const nt_model *model;
+    nt_ode *ode;
+    double t_last;           /* s, the last time asked for */
+    double y[NT_STATE_MAX];  /* scratch: the state at the asked time */
+};
+
+nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err)
+{
+    *out = NULL;
+    nt_sim *s = calloc(1, sizeof *s);
+    if (!s)
+        return nt_error_set(err, NT_ERR_NOMEM, "sim: out of memory");
+    s->model = model;
+    s->ode = nt_ode_create(model->lay.n, model->rhs, (void *)model);
+    if (!s->ode) {
+        free(s);
+        return nt_error_set(err, NT_ERR_NOMEM, "sim: out of memory");
+    }
+    nt_result r = nt_ode_init(s->ode, &model->ode, 0.0, model->y0, err);
+    if (r != NT_OK) {
+        nt_sim_destroy(s);
+        return r;
+    }
+    *out = s;
+    return NT_OK;
+}
+
+void nt_sim_destroy(nt_sim *s)
+{
+    if (!s)
+        return;
+    nt_ode_destroy(s->ode);
+    free(s);
+}
+
+nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
+{
+    if (!(t >= s->t_last) || !isfinite(t))
+        return nt_error_set(err, NT_ERR_INPUT, "sim: time %.17g s is before the last time reached (%.17g s)", t,
+                            s->t_last);
+    /* Step until the step in hand covers t (it may end past t), then interpolate. */
+    while (nt_ode_t(s->ode) < t) {
+        nt_result r = nt_ode_step(s->ode, err);
+        if (r != NT_OK)
+            return r;
+    }
+    nt_ode_dense(s->ode, t, s->y);
+    s->t_last = t;
+    if (out)
+        s->model->observe(s->model, t, s->y, out);
+    return NT_OK;
+}
+
+nt_sim_stats nt_sim_get_stats(const nt_sim *s)
+{
+    return (nt_sim_stats){ .steps = nt_ode_steps(s->ode), .rejected = nt_ode_rejected(s->ode),
+                           .rhs_evals = nt_ode_evals(s->ode) };
+}
+
+nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err)
+{
+    memset(dest, 0, sizeof *dest);
+    if (count < 1 || !(dt > 0.0) || !isfinite(dt))
+        return nt_error_set(err, NT_ERR_INPUT, "trajectory: needs count >= 1 and dt > 0 (got %d, %g s)", count, dt);
+    nt_sample *samples = malloc((size_t)count * sizeof *samples);
+    if (!samples)
+        return nt_error_set(err, NT_ERR_NOMEM, "trajectory: out of memory for %d samples", count);
+    nt_sim *sim;
+    nt_result r = nt_sim_create(model, &sim, err);
+    for (int k = 0; r == NT_OK && k < count; k++)
+        r = nt_sim_advance(sim, k * dt, &samples[k], err);
+    nt_sim_destroy(sim);
+    if (r != NT_OK) {
+        free(samples);
+        return r;
+    }
+    dest->count = count;
+    dest->dt = dt;
+    dest->samples = samples;
+    return NT_OK;
+}
+
+void nt_trajectory_destroy(nt_trajectory *traj)
+{
+    if (!traj)
+        return;
+    free(traj->samples);
+    traj->samples = NULL;
+    traj->count = 0;
+}
