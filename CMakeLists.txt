@@ -26,6 +26,8 @@ set(NT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-convers
 if(NUTATE_WERROR)
   list(APPEND NT_WARNINGS -Werror)
 endif()
+# POSIX.1-2008 everywhere (strnlen, clock_gettime, getpid, pthreads), on top of strict C17.
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(NUTATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

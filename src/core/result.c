@@ -31,9 +31,19 @@ void nt_error_prefix(nt_error *err, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(prefix, sizeof prefix, fmt, ap);
     va_end(ap);
-    char old[NT_ERROR_MESSAGE_MAX];
-    memcpy(old, err->message, sizeof old);
-    snprintf(err->message, sizeof err->message, "%s: %s", prefix, old);
+    /* Build "prefix: old" by hand: snprintf into a buffer of the same size would (rightly)
+     * warn about truncation, and truncating is exactly what we want here. */
+    char out[NT_ERROR_MESSAGE_MAX];
+    size_t lp = strlen(prefix), lo = strnlen(err->message, sizeof err->message);
+    size_t cap = sizeof out - 1, n = 0;
+    for (size_t i = 0; i < lp && n < cap; i++)
+        out[n++] = prefix[i];
+    for (size_t i = 0; i < 2 && n < cap; i++)
+        out[n++] = ": "[i];
+    for (size_t i = 0; i < lo && n < cap; i++)
+        out[n++] = err->message[i];
+    out[n] = 0;
+    memcpy(err->message, out, n + 1);
 }
 
 const char *nt_result_string(nt_result r)
