@@ -2,8 +2,10 @@
  *
  * Writing: RGBA8, an sRGB chunk (with the gAMA/cHRM fallback libpng derives from it), no tIME
  * chunk, and a fixed zlib level, strategy and row filter, so the same pixels always give the same
- * bytes. Level 3 with the "sub" filter: on rendered frames (smooth gradients, flat background)
- * it writes a 1280x720 frame in a few tens of ms and within ~10% of level 9's size (bench_encode).
+ * bytes. Level 3 with the "sub" filter, measured by bench_encode on a 1280x720 rendered-like
+ * frame (2-core machine): 15 ms and 0.15 MiB; level 6 (sub or paeth) ~40 ms and 0.09 MiB;
+ * level 9 ~310 ms; adaptive filtering (all five) doubles the time for no gain on this content.
+ * Stills and PNG sequences favour speed here: a frame is written while the next renders.
  *
  * libpng reports errors by longjmp'ing out of the library; each function that calls setjmp keeps
  * everything it must release after the jump in a context struct reached through a pointer that

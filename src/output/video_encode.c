@@ -308,6 +308,10 @@ void nt_encoder_destroy(nt_encoder *e)
     if (!e)
         return;
     if (e->fmt) {
+        /* FFmpeg 5.1's GIF muxer frees the packet it holds back only in its trailer (it has no
+         * deinit): write one into the doomed temp file rather than leak it. */
+        if (e->header_written && e->format == NT_VIDEO_GIF)
+            av_write_trailer(e->fmt);
         if (e->file_open)
             avio_closep(&e->fmt->pb);
         avformat_free_context(e->fmt);
