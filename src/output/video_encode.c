@@ -7,9 +7,11 @@
  *   H.264 cannot crop a single pixel in 4:2:0 (its crop unit is 2 px), so an odd width or
  *   height is padded to even by repeating the last column / row: a 65x47 request gives a
  *   66x48 video whose extra column and row copy their neighbours.
- * - VP9: libvpx-vp9, constant quality (crf 32 with b=0), deadline "good" with cpu-used 5 and
- *   row-mt: ~5x faster than cpu-used 1 at a small cost in size for the same quality. VP9 codes
- *   odd sizes natively, so no padding.
+ * - VP9: libvpx-vp9, constant quality (crf 32 with b=0), deadline "good" with cpu-used 5 (the
+ *   fastest "good" setting) and row-mt. Measured by bench_encode at 1280x720 on 2 cores:
+ *   ~40-55 ms/frame; "realtime" (cpu-used 6-8) is ~7 ms/frame but makes files 1.5-2x larger at
+ *   the same crf, a poor trade for a file meant to be kept. VP9 codes odd sizes natively, so
+ *   no padding.
  * - GIF: the fixed 6x7x6 palette with ordered dithering (gif_palette.c); frame delays come from
  *   the pts in the muxer's 1/100 s time base; the muxer's loop=0 (forever).
  * - Colour: frames are sRGB; RGB->YUV with BT.709 coefficients to limited ("MPEG") range, and
