@@ -11,6 +11,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "nutate/result.h"
+
+static inline const char *nt_test_errmsg(const nt_error *e) { return e ? e->message : ""; }
+
 static int nt_test_failures;
 static int nt_test_checks;
 static int nt_test_cases;
@@ -68,7 +72,7 @@ static int nt_test_cases_failed;
         if (nt_r_ != NT_OK) {                                                           \
             nt_test_failures++;                                                         \
             fprintf(stderr, "%s:%d: FAILED: %s returned %d: %s\n", __FILE__, __LINE__,  \
-                    #expr, (int)nt_r_, (errp) ? (errp)->message : "");                  \
+                    #expr, (int)nt_r_, nt_test_errmsg(errp));                  \
         }                                                                               \
     } while (0)
 

@@ -355,6 +355,8 @@ nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err
     memcpy(section, assignment, ls);
     section[ls] = 0;
     memcpy(name, last + 1, ln);
+    while (ln > 0 && isspace((unsigned char)name[ln - 1]))
+        ln--;
     name[ln] = 0;
     /* trim spaces around name and value */
     snprintf(value, sizeof value, "%s", eq + 1);

@@ -1,0 +1,197 @@
+/* nutate render — the animation: every pane side by side on one clock, encoded to MP4 (H.264),
+ * WebM (VP9), GIF or a PNG sequence while the next frames render. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli/framemd5.h"
+#include "cli/show.h"
+#include "nutate/video.h"
+
+static void help(void)
+{
+    printf("usage: nutate render [SCENARIO ...] [-o OUT] [options]\n"
+           "\n"
+           "Renders the animation of SCENARIO (default: the preset `direct-vs-retrograde`); two or\n"
+           "more scenarios (or a composite one) are drawn side by side on one clock.\n"
+           "OUT's extension picks the output: .mp4 (H.264, yuv420p, +faststart), .webm (VP9),\n"
+           ".gif, or a pattern with %%d / %%04d for a PNG sequence. Default: NAME.mp4 in the\n"
+           "current directory, NAME being the first scenario's.\n"
+           "\n"
+           "options:\n"
+           "  -o OUT                 output file\n"
+           "  --width PX --height PX frame size (default 1280 x 720)\n"
+           "  --fps N                frames per second (default 30)\n"
+           "  --duration S           simulated seconds (overrides scenario.duration)\n"
+           "  --set SECTION.KEY=V    override a scenario key (repeatable)\n"
+           "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32)\n"
+           "  --preset NAME          x264 preset (default medium)\n"
+           "  --msaa N               multisampling (1, 2, 4, 8; default 4)\n"
+           "  --no-overlay           3-D scene only, no text\n"
+           "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"
+           "  --framemd5 FILE        also write the MD5 of every rendered RGBA frame, one line a frame\n"
+           "  --quiet                no progress line\n");
+}
+
+
+int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const char *verb)
+{
+    const char *a = argv[*i];
+    if (strcmp(a, "--no-overlay") == 0) {
+        o->no_overlay = true;
+        return 1;
+    }
+    static const char *const with_value[] = { "--crf", "--preset", "--msaa", "--shaders", "--framemd5" };
+    for (int k = 0; k < 5; k++) {
+        size_t n = strlen(with_value[k]);
+        if (strncmp(a, with_value[k], n) != 0 || (a[n] != 0 && a[n] != '='))
+            continue;
+        const char *v = a[n] == '=' ? a + n + 1 : (*i + 1 < argc ? argv[++*i] : NULL);
+        if (!v) {
+            nt_cli_usage_error(verb, "%s needs a value", with_value[k]);
+            return -1;
+        }
+        int num = 0;
+        switch (k) {
+        case 0:
+            if (!nt_cli_parse_int(v, &num) || num < 0 || num > 63) {
+                nt_cli_usage_error(verb, "--crf: needs a whole number 0..63 (got '%s')", v);
+                return -1;
+            }
+            o->crf = num;
+            break;
+        case 1: o->preset = v; break;
+        case 2:
+            if (!nt_cli_parse_int(v, &num) || (num != 1 && num != 2 && num != 4 && num != 8)) {
+                nt_cli_usage_error(verb, "--msaa: needs 1, 2, 4 or 8 (got '%s')", v);
+                return -1;
+            }
+            o->msaa = num;
+            break;
+        case 3: o->shaders = v; break;
+        case 4: o->framemd5 = v; break;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+static void progress(long k, long n, double started)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    double elapsed = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - started;
+    int width = 30, filled = (int)((double)width * (double)k / (double)n);
+    char bar[64];
+    for (int i = 0; i < width; i++)
+        bar[i] = i < filled ? '#' : '-';
+    bar[width] = 0;
+    double eta = k > 0 ? elapsed * (double)(n - k) / (double)k : 0.0;
+    fprintf(stderr, "\rrendering [%s] %ld/%ld frames, %.1f s, %.0f s left ", bar, k, n, elapsed, eta);
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int nt_cli_render(int argc, char **argv)
+{
+    nt_cli_common c = { 0 };
+    nt_render_opts o = { .crf = -1 };
+    for (int i = 1; i < argc; i++) {
+        int used = nt_cli_common_arg(&c, argc, argv, &i);
+        if (used == 0)
+            used = nt_cli_render_arg(&o, argc, argv, &i, "render");
+        if (used < 0)
+            return 2;
+        if (used == 0)
+            return nt_cli_usage_error("render", "unknown option '%s'", argv[i]);
+    }
+    if (c.help) {
+        help();
+        return 0;
+    }
+    int fps = c.fps > 0 ? c.fps : 30;
+    char out_default[NT_NAME_MAX + 8];
+    const char *out = c.output;
+    if (out && nt_video_format_from_path(out) == NT_VIDEO_AUTO)
+        return nt_cli_usage_error("render", "%s: unknown output type (use .mp4, .webm, .gif or a %%04d.png pattern)", out);
+
+    nt_show show;
+    int rc = nt_show_prepare(&c, "direct-vs-retrograde", -1.0, 0.0, &show);
+    if (rc)
+        return rc;
+    if (!out) {
+        snprintf(out_default, sizeof out_default, "%s.mp4", show.name);
+        out = out_default;
+    }
+    double video_seconds = show.duration / show.time_scale;
+    long frames = lround(video_seconds * fps);
+    if (frames < 1)
+        frames = 1;
+
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    nt_video_writer *vw = NULL;
+    nt_framemd5 *md5 = NULL;
+    nt_image img = { 0 };
+    nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
+                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
+    nt_video_def vdef = nt_video_def_default();
+    vdef.path = out;
+    vdef.width = fdef.width;
+    vdef.height = fdef.height;
+    vdef.fps = fps;
+    vdef.crf = o.crf;
+    vdef.preset = o.preset;
+    if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK)
+        goto fail;
+    if (o.framemd5 && nt_framemd5_open(o.framemd5, fps, 1, &md5, &err) != NT_OK)
+        goto fail;
+    if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK)
+        goto fail;
+    bool show_progress = !c.quiet && nt_cli_isatty_stderr();
+    double started = now_s();
+    for (long k = 0; k < frames; k++) {
+        double t = fmin((double)k * show.time_scale / fps, show.duration);
+        if (nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err) != NT_OK)
+            goto fail;
+        if (md5 && nt_framemd5_add(md5, &img, &err) != NT_OK)
+            goto fail;
+        if (nt_video_writer_add(vw, &img, &err) != NT_OK)
+            goto fail;
+        if (show_progress && (k % 5 == 0 || k + 1 == frames))
+            progress(k + 1, frames, started);
+    }
+    if (nt_video_writer_finish(vw, &err) != NT_OK)
+        goto fail;
+    if (md5) {
+        nt_framemd5 *m = md5;
+        md5 = NULL;
+        if (nt_framemd5_close(m, &err) != NT_OK)
+            goto fail;
+    }
+    if (show_progress)
+        fprintf(stderr, "\n");
+    if (!c.quiet)
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, fdef.width,
+                fdef.height, fps, (double)frames / fps, show.duration);
+    nt_image_destroy(&img);
+    nt_frame_renderer_destroy(fr);
+    nt_video_writer_destroy(vw);
+    nt_show_free(&show);
+    return 0;
+fail:
+    if (!c.quiet && nt_cli_isatty_stderr())
+        fprintf(stderr, "\n");
+    nt_image_destroy(&img);
+    nt_framemd5_abort(md5);
+    nt_frame_renderer_destroy(fr);
+    nt_video_writer_destroy(vw);
+    nt_show_free(&show);
+    return nt_cli_fail(&err);
+}

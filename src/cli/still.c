@@ -1,0 +1,73 @@
+/* nutate still — one frame at time t as a PNG. */
+#include <math.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cli/show.h"
+#include "nutate/png.h"
+
+static void help(void)
+{
+    printf("usage: nutate still [SCENARIO ...] [-t SECONDS] -o OUT.png [options]\n"
+           "\n"
+           "Renders one frame of SCENARIO (default: the preset `direct-vs-retrograde`) at simulated\n"
+           "time SECONDS (default 0) to a PNG (RGBA, sRGB). Two or more scenarios: side by side.\n"
+           "\n"
+           "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
+           "         --no-overlay  --shaders DIR  --duration S  --quiet\n");
+}
+
+int nt_cli_still(int argc, char **argv)
+{
+    nt_cli_common c = { 0 };
+    nt_render_opts o = { .crf = -1 };
+    double t = 0.0;
+    for (int i = 1; i < argc; i++) {
+        int used = nt_cli_common_arg(&c, argc, argv, &i);
+        if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
+            if (i + 1 >= argc || !nt_cli_parse_double(argv[i + 1], &t) || t < 0.0)
+                return nt_cli_usage_error("still", "-t: needs a time >= 0 in seconds");
+            i++;
+            continue;
+        }
+        if (used == 0)
+            used = nt_cli_render_arg(&o, argc, argv, &i, "still");
+        if (used < 0)
+            return 2;
+        if (used == 0 || o.framemd5 || o.preset || o.crf >= 0)
+            return nt_cli_usage_error("still", "unknown option '%s'", argv[i]);
+    }
+    if (c.help) {
+        help();
+        return 0;
+    }
+    if (!c.output)
+        return nt_cli_usage_error("still", "-o OUT.png is required");
+    size_t len = strlen(c.output);
+    if (len < 4 || strcasecmp(c.output + len - 4, ".png") != 0)
+        return nt_cli_usage_error("still", "%s: the output must be a .png file", c.output);
+
+    nt_show show;
+    /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
+    int rc = nt_show_prepare(&c, "direct-vs-retrograde", t, 0.0, &show);
+    if (rc)
+        return rc;
+    if (t > show.duration) {
+        nt_show_free(&show);
+        return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, show.duration);
+    }
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    nt_image img = { 0 };
+    nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
+                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
+    nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
+    if (r == NT_OK)
+        r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);
+    if (r == NT_OK)
+        r = nt_png_write(c.output, &img, &err);
+    nt_image_destroy(&img);
+    nt_frame_renderer_destroy(fr);
+    nt_show_free(&show);
+    return r == NT_OK ? 0 : nt_cli_fail(&err);
+}
