@@ -1,0 +1,206 @@
+/* nutate — closed-form results the simulation is checked against and `info` reports:
+ * torque-free axisymmetric motion (body and space cones, rates, direct or retrograde), the spin
+ * analysis of a general body, the torque-free asymmetric body (Jacobi elliptic, Landau &
+ * Lifshitz §37) with its polhode and herpolhode, and the linear gravity-gradient stability
+ * theory (pitch test, roll-yaw k1-k3 regions). Pure functions, SI units, no I/O. */
+#ifndef NUTATE_ANALYTIC_H
+#define NUTATE_ANALYTIC_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "nutate/massprops.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Torque-free axisymmetric body (analytic_axisym.c) ------------------------------------ */
+
+typedef enum nt_precession {
+    NT_PRECESSION_NONE,       /* axial = transverse (within 1e-9 relative): omega stays put */
+    NT_PRECESSION_DIRECT,     /* axial < transverse (prolate) */
+    NT_PRECESSION_RETROGRADE  /* axial > transverse (oblate) */
+} nt_precession;
+
+/* "none", "direct", "retrograde". */
+const char *nt_precession_name(nt_precession p);
+
+/* From the moments, kg m^2: transverse A, axial C. */
+nt_precession nt_precession_from_moments(double transverse, double axial);
+
+/* Precession type of a homogeneous shape about its z axis: a solid cylinder is retrograde
+ * for l/r < sqrt(3), a thin shell for l/r < sqrt(6), a sphere has none; radius, length in m.
+ * Box and auto shapes have no axis of their own: NT_PRECESSION_NONE. */
+nt_precession nt_shape_precession(nt_shape shape, double radius, double length);
+/* The l/r where that shape's precession changes type: sqrt(3), sqrt(6), or 0 for none. */
+double nt_shape_critical_aspect(nt_shape shape);
+
+/* The motion of a torque-free body with A = B (transverse), C (axial, body z). */
+typedef struct nt_axisym_motion {
+    double spin;             /* n = omega_z, rad/s (constant) */
+    double omega_t;          /* |(omega_x, omega_y)|, rad/s (constant) */
+    double body_rate;        /* lambda = (C - A)/A n, rad/s: omega_x + i omega_y turns at it */
+    double h;                /* |h|, N m s */
+    double precession_rate;  /* phi' = |h|/A, rad/s: e_z circles h at it (inertial) */
+    double nutation;         /* theta, rad in [0, pi]: angle h to e_z, tan theta = A omega_t/(C n) */
+    double gamma;            /* rad in [0, pi]: angle omega to e_z, tan gamma = omega_t / n */
+    double body_cone;        /* half-angle of the body cone (omega about e_z) = gamma, rad */
+    double space_cone;       /* half-angle of the space cone (omega about h) = |gamma - theta|, rad */
+    nt_precession type;
+} nt_axisym_motion;
+
+/* a: transverse moment, c: axial moment (kg m^2), omega: rad/s, body frame (axis z). */
+void nt_axisym_analyze(double a, double c, nt_vec3 omega, nt_axisym_motion *dest);
+
+/* ---- Spin analysis of a general body (analytic_spin.c) ------------------------------------ */
+
+/* Unit spin axis, body frame: the system's principal axis nearest omega (rad/s, body frame),
+ * signed so that omega . axis >= 0; for omega = 0, the axis of the largest moment. Ties go to
+ * the lower principal index. `index` (may be NULL) gets 0..2, the principal moment's. */
+nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index);
+
+typedef struct nt_spin_analysis {
+    nt_vec3 axis;               /* unit spin axis, body frame (nt_spin_axis) */
+    int axis_index;             /* 0..2: which principal moment (ascending) is axial */
+    double axial_inertia;       /* C, kg m^2 */
+    double transverse_inertia;  /* A, kg m^2: the mean of the other two principal moments */
+    bool transverse_equal;      /* the other two are equal within 1e-9 relative; when false, A
+                                 * is only their mean and the rates below approximate */
+    double ratio;               /* C / A */
+    nt_precession precession;
+    double spin;                /* n = omega . axis, rad/s */
+    double omega_t;             /* |omega - n axis|, rad/s */
+    nt_vec3 h;                  /* N m s, body frame: I omega + wheels' relative momentum */
+    double h_norm;              /* |h|, N m s */
+    double energy;              /* J, 1/2 omega^T I omega (hull and rigidly-carried parts) */
+    double nutation;            /* rad: angle between h and the spin axis */
+    double omega_angle;         /* rad: angle between omega and the spin axis */
+    double body_rate;           /* rad/s: ((C - A) n + h_w . axis) / A, omega about the axis,
+                                 * body frame; h_w . axis = 0 for a rigid body */
+    double inertial_rate;       /* rad/s: |h| / A, the spin axis about h */
+} nt_spin_analysis;
+
+/* mp: the whole system's mass properties; omega: rad/s, body frame; h_wheels: N m s, body
+ * frame, the wheels' momentum relative to the hull (sum of J_axial speed axis; zero without
+ * wheels). */
+void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, nt_spin_analysis *dest);
+
+/* Wheels' momentum relative to the hull from the scenario's initial speeds, N m s, body frame. */
+nt_vec3 nt_wheels_momentum(const nt_scenario *sc);
+
+/* ---- Torque-free asymmetric body: Jacobi elliptic solution (analytic_elliptic.c) ---------- */
+
+typedef enum nt_polhode_kind {
+    NT_POLHODE_MINOR,      /* h^2 < 2T I2: the polhode circles axis 1 (smallest moment) */
+    NT_POLHODE_MAJOR,      /* h^2 > 2T I2: it circles axis 3 (largest moment) */
+    NT_POLHODE_SEPARATRIX, /* h^2 = 2T I2 (1e-12 relative): k^2 = 1, no period */
+    NT_POLHODE_STEADY      /* omega constant: a sphere-like body, or spin exactly about axis 2 */
+} nt_polhode_kind;
+
+const char *nt_polhode_kind_name(nt_polhode_kind k); /* "minor", "major", "separatrix", "steady" */
+
+/* omega(t) in principal axes (I1 <= I2 <= I3):
+ *   omega_a = s_a amp_a cn(u), omega_2 = s_2 amp_2 sn(u), omega_c = s_c amp_c dn(u),
+ *   u = rate t + u0, (a, c) = (1, 3) for MAJOR, (3, 1) for MINOR (I1 and I3 swapped). */
+typedef struct nt_elliptic_motion {
+    double moments[3];      /* I1 <= I2 <= I3, kg m^2 */
+    nt_mat3 axes;           /* rows: principal axes in the body frame (identity from invariants) */
+    double h2;              /* h^2, N^2 m^2 s^2 */
+    double two_t;           /* 2T, J */
+    nt_polhode_kind kind;
+    int cn_axis, dn_axis;   /* 0-based principal indices (a and c above); sn is axis index 1 */
+    double k2;              /* parameter m = k^2 of the Jacobi functions, in [0, 1] */
+    double quarter;         /* K(k^2), the complete elliptic integral of the first kind */
+    double rate;            /* rad/s of the argument u */
+    double u0;              /* u at t = 0 */
+    double amp[3];          /* rad/s, per principal axis */
+    double sign[3];         /* +1 or -1, per principal axis; product +1 */
+    double period;          /* s: 4 K / rate, the period of omega(t); INFINITY at the separatrix,
+                             * 0 for steady motion */
+    nt_vec3 omega0;         /* rad/s, principal axes, the initial omega (steady motion) */
+} nt_elliptic_motion;
+
+/* From the moments (kg m^2, any order; sorted ascending) and the invariants h^2 and 2T, with
+ * u0 = 0 (omega_2 = 0, omega_a > 0 at t = 0). Errors (NT_ERR_INPUT): moments not positive, or
+ * invariants outside 2T I1 <= h^2 <= 2T I3. */
+nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
+                                      nt_elliptic_motion *dest, nt_error *err);
+
+/* From a body inertia tensor (kg m^2, body frame) and the initial omega (rad/s, body frame):
+ * the solution through that state. */
+nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest,
+                                 nt_error *err);
+
+/* omega(t), rad/s, principal axes / body frame; t in s. */
+nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t);
+nt_vec3 nt_elliptic_omega_body(const nt_elliptic_motion *m, double t);
+
+/* Polhode: `count` points of omega (rad/s, body frame) at t = i period / count, i = 0..count-1
+ * (one closed loop). NT_ERR_INPUT at the separatrix (not closed); steady motion repeats the
+ * one point. */
+nt_result nt_elliptic_polhode(const nt_elliptic_motion *m, int count, nt_vec3 *points, nt_error *err);
+
+/* Herpolhode: omega (rad/s, inertial frame) at t = i dt, i = 0..count-1, for the body whose
+ * attitude at t = 0 is q0 (body to inertial). The attitude follows in closed form except its
+ * rotation about h (Euler 3-1-3 about h: phi' = |h| (I1 w1^2 + I2 w2^2)/(I1^2 w1^2 + I2^2 w2^2),
+ * L&L §37), integrated by Simpson's rule on `substeps` (>= 2, even) intervals per dt.
+ * Optionally returns the attitudes (body to inertial) in `attitudes` (may be NULL). */
+nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count,
+                                 int substeps, nt_vec3 *points, nt_quat *attitudes, nt_error *err);
+
+/* ---- Gravity gradient, linear theory about LVLH (analytic_gg.c) --------------------------- */
+
+typedef enum nt_gg_region {
+    NT_GG_UNSTABLE,
+    NT_GG_LAGRANGE,    /* k1 > k3 > 0, all four roll-yaw conditions */
+    NT_GG_DEBRA_DELP   /* k1, k3 < 0, all four roll-yaw conditions */
+} nt_gg_region;
+
+const char *nt_gg_region_name(nt_gg_region r); /* "unstable", "lagrange", "debra-delp" */
+
+/* The roll-yaw conditions: k1 > k3, k1 k3 > 0, 1 + 3 k1 + k1 k3 > 0,
+ * (1 + 3 k1 + k1 k3)^2 - 16 k1 k3 > 0 (dimensionless). */
+typedef struct nt_gg_conditions {
+    bool k1_gt_k3;
+    bool product_positive;
+    bool linear_positive;
+    bool discriminant_positive;
+} nt_gg_conditions;
+
+/* Region of (k1, k3) in the stability diagram; `cond` (may be NULL) gets the four tests. Since
+ * k1 > k3 is equivalent to I1 > I3 for a real body, a point in either region is also pitch
+ * stable. */
+nt_gg_region nt_gg_classify(double k1, double k3, nt_gg_conditions *cond);
+
+typedef struct nt_gg_analysis {
+    nt_mat3 inertia_lvlh;   /* kg m^2, the system inertia in LVLH axes (1 along-track, 2 negative
+                             * orbit normal, 3 nadir) for the body at the given attitude */
+    nt_vec3 moments;        /* kg m^2, its diagonal: I1, I2, I3 about the LVLH axes */
+    double misalignment;    /* largest |product of inertia| / largest moment: 0 when the body's
+                             * principal axes lie along LVLH, as the linear theory assumes */
+    double k1, k3;          /* (I2 - I3)/I1, (I2 - I1)/I3 */
+    bool pitch_stable;      /* I1 > I3 */
+    nt_gg_conditions cond;
+    bool roll_yaw_stable;   /* all four conditions */
+    nt_gg_region region;
+    double orbital_rate;    /* rad/s: sqrt(mu / r^3) circular; sqrt(mu / a^3), the mean motion,
+                             * a = r_p / (1 - e), for an elliptic orbit (the linear theory is for
+                             * circular orbits; the mean motion is its usual stand-in) */
+    bool elliptic;          /* orbital_rate is the mean motion of an elliptic orbit */
+    double pitch_frequency; /* rad/s: omega_c sqrt(3 (I1 - I3)/I2) when pitch stable, else 0 */
+    double pitch_period;    /* s: 2 pi / pitch_frequency; INFINITY when pitch unstable */
+} nt_gg_analysis;
+
+/* inertia: kg m^2, body frame; body_to_lvlh: the attitude of the body relative to LVLH
+ * (identity: body axes 1, 2, 3 along LVLH's); orbit: its radius, eccentricity and mu. */
+void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit,
+                   nt_gg_analysis *dest);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
