@@ -356,6 +356,22 @@ static void test_bad_outputs_are_input_errors(void)
     ENSURE(write_video(at("movie.avi"), 64, 48, 2) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "unknown output format") != NULL);
     ENSURE(count_entries(dir, "movie") == 0 && count_entries(dir, ".tmp-") == 0);
+    nt_video_def def = nt_video_def_default();
+    def.path = at("preset.mp4");
+    def.preset = "warpspeed";
+    nt_video_writer *vw = NULL;
+    ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
+    ENSURE(strstr(err->message, "warpspeed") != NULL);
+    def.preset = NULL;
+    def.width = 0;
+    ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
+    def.width = 64;
+    def.fps = 0;
+    ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
+    def.fps = 30;
+    def.crf = 52;
+    ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
+    ENSURE(count_entries(dir, "preset") == 0 && count_entries(dir, ".tmp-") == 0);
 }
 
 static void test_destroy_without_finish_leaves_nothing(void)

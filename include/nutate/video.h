@@ -19,22 +19,30 @@ typedef enum nt_video_format {
 typedef struct nt_video_def {
     const char *path;        /* output path (or pattern for a PNG sequence) */
     nt_video_format format;  /* 0: from the extension */
-    int width, height;       /* px; odd sizes are handled */
-    int fps;                 /* frames per second, > 0 */
+    int width, height;       /* px, 1..16384; any size: MP4 (yuv420p needs even sizes) pads an odd
+                                width/height to even by repeating the last column/row, so a 65x47
+                                MP4 is 66x48; WebM, GIF and PNG keep the exact size */
+    int fps;                 /* frames per second, 1..1000 */
     int crf;                 /* quality: H.264 0-51, VP9 0-63; -1 = the codec's default here (18 / 32) */
-    const char *preset;      /* x264 preset; NULL = "medium" */
-    int queue_frames;        /* bounded queue length; 0 = 8 */
+    const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "medium"; MP4 only */
+    int queue_frames;        /* bounded queue length, frames; 0 = 8 */
 } nt_video_def;
 
 nt_video_def nt_video_def_default(void);
 /* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
 nt_video_format nt_video_format_from_path(const char *path);
 
+/* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
+ * ("%%" is a literal percent). GIF uses a fixed 6x7x6 colour cube with ordered dithering and
+ * loops forever. Colours: BT.709, limited range, tagged in the stream (MP4, WebM).
+ * The writer is for one thread at a time (the caller's); it runs its own encode thread. */
 typedef struct nt_video_writer nt_video_writer;
 
-/* Opens the encoder and a temporary output beside def->path. */
+/* Opens the encoder and a temporary output beside def->path. An unknown extension, a bad
+ * pattern, a bad size/fps/crf/preset or an unwritable location is NT_ERR_INPUT. */
 nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
-/* Queues one frame (copied; its size must match); blocks while the queue is full. */
+/* Queues one frame (copied; its size must match); blocks while the queue is full. An error
+ * on the encode thread (encoder, disk) is returned by the next add, or by finish. */
 nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
 /* Flushes the encoder, writes the trailer, renames the output into place. */
 nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);

@@ -117,6 +117,17 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     int max_crf = format == NT_VIDEO_WEBM ? 63 : 51;
     if ((format == NT_VIDEO_MP4 || format == NT_VIDEO_WEBM) && def->crf > max_crf)
         return nt_error_set(err, NT_ERR_INPUT, "%s: crf %d: must be 0..%d", def->path, def->crf, max_crf);
+    if (format == NT_VIDEO_MP4 && def->preset) {
+        static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast",
+                                               "medium", "slow", "slower", "veryslow", "placebo" };
+        bool known = false;
+        for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++)
+            known = known || strcmp(def->preset, presets[i]) == 0;
+        if (!known)
+            return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\" (ultrafast, superfast, "
+                                "veryfast, faster, fast, medium, slow, slower, veryslow, placebo)",
+                                def->path, def->preset);
+    }
     if (strlen(def->path) >= 4000)
         return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", def->path);
 
