@@ -1,0 +1,70 @@
+/* nutate — text on the frame, drawn with Cairo: per pane the title, the precession kind, the
+ * time, a legend and the labels at the arrow tips; across the frame a thin progress bar.
+ *
+ * Reproducible text: the font is loaded by path through FreeType (DejaVu Sans by default), with
+ * hinting off and grey antialiasing, so the same frame gives the same bytes on any machine with
+ * the same font file. Fonts are loaded once per process and kept (a static cache: never freed,
+ * never reported as a leak).
+ *
+ * The canvas is the renderer's readback: top-down rows of B, G, R, A bytes with A = 255, which
+ * is cairo's CAIRO_FORMAT_ARGB32 on a little-endian machine (premultiplied and opaque are the
+ * same thing there), so text is drawn in place with no conversion. Owner: the render module. */
+#ifndef NUTATE_OVERLAY_H
+#define NUTATE_OVERLAY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "nutate/image.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define NT_OVERLAY_DEFAULT_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+#define NT_OVERLAY_DEFAULT_BOLD_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"
+
+typedef struct nt_overlay_def {
+    const char *font_path;       /* NULL: NT_OVERLAY_DEFAULT_FONT */
+    const char *bold_font_path;  /* NULL: NT_OVERLAY_DEFAULT_BOLD_FONT, or the regular font when absent */
+} nt_overlay_def;
+
+typedef struct nt_overlay nt_overlay;
+
+/* A missing or unreadable font is NT_ERR_INPUT naming the path. */
+nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err);
+void nt_overlay_destroy(nt_overlay *ov);
+
+typedef struct nt_overlay_canvas {
+    uint8_t *pixels;   /* BGRA rows, top first, A = 255 (cairo ARGB32, little-endian) */
+    size_t stride;     /* bytes, a multiple of 4 */
+    int width, height; /* px */
+} nt_overlay_canvas;
+
+typedef struct nt_overlay_pane {
+    int x, y, width, height;          /* px, the pane within the canvas */
+    const nt_scenario *scenario;      /* title, view flags */
+    const nt_scene_layout *layout;    /* precession kind, ratio */
+    const nt_scene *scene;            /* labels and camera */
+    double t;                         /* s */
+    double duration;                  /* s, of the longest pane */
+    bool separator;                   /* a thin line at the pane's left edge (when x > 0) */
+} nt_overlay_pane;
+
+nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane, nt_error *err);
+/* The bar along the bottom of the whole canvas, filled to t / duration. */
+nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
+
+/* Text of the given size (px) with its baseline's left end at (x, y) on an RGBA nt_image (any
+ * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. */
+nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                               const char *utf8, nt_color color, nt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

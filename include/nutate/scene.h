@@ -1,0 +1,179 @@
+/* nutate — the scene of one pane at one instant, as plain data: meshes with poses, arrows,
+ * cones, traces, labels with 3-D anchors and a camera. No GL: the renderer draws it, the overlay
+ * labels it, tests check it with numbers.
+ *
+ * Display frame. Everything is given in the inertial frame (m). The camera is built so that the
+ * initial angular momentum h(0) points up on screen, the way precession diagrams are drawn: the
+ * cones and traces then circle a vertical axis. When h(0) is (nearly) zero, inertial z is up.
+ * The horizontal reference e1 is inertial x projected on the plane perpendicular to up (inertial
+ * y when x is nearly along up); view.azimuth turns the camera's position from e1 towards
+ * e2 = up x e1, view.elevation lifts it above that plane. The camera looks at the centre of
+ * the sphere holding everything the run draws, from a distance that fits that sphere in the
+ * pane (view.camera_distance overrides the distance).
+ *
+ * Scales. Arrows are drawn to the body's size, not in physical units: h is 1.5 x the largest
+ * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional
+ * to |omega| otherwise; the body axes stick out 0.3 x the dimension beyond the hull.
+ *
+ * Owner: the render module. */
+#ifndef NUTATE_SCENE_H
+#define NUTATE_SCENE_H
+
+#include <stdbool.h>
+
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
+#include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Unit meshes the renderer builds once; a scene mesh scales one of them. */
+typedef enum nt_mesh_kind {
+    NT_MESH_BOX,       /* cube [-0.5, 0.5]^3: scale = box extents */
+    NT_MESH_CYLINDER,  /* solid, radius 1, z in [-0.5, 0.5]: scale = (r, r, length) */
+    NT_MESH_TUBE,      /* open tube, radius 1, z in [-0.5, 0.5], both faces drawn */
+    NT_MESH_DISC,      /* flat disc, radius 1, at z = 0, both faces drawn (the shell's faint ends) */
+    NT_MESH_SPHERE,    /* radius 1 */
+    NT_MESH_CONE,      /* open cone, apex at the origin, base radius 1 at z = 1, both faces */
+    NT_MESH_KIND_COUNT
+} nt_mesh_kind;
+
+/* Surface patterns, drawn from the unit mesh's coordinates so the spin is visible. */
+typedef enum nt_pattern {
+    NT_PATTERN_NONE,
+    NT_PATTERN_HULL,   /* panels around z in two shades, one bright stripe, a belt at z = 0 */
+    NT_PATTERN_WHEEL   /* a spoke mark, so the wheel's own rotation shows */
+} nt_pattern;
+
+typedef struct nt_color { float r, g, b, a; } nt_color;  /* sRGB, alpha straight */
+
+typedef struct nt_scene_mesh {
+    nt_mesh_kind kind;
+    nt_vec3 position;   /* m, inertial */
+    nt_quat rotation;   /* unit mesh axes to inertial */
+    nt_vec3 scale;      /* m, along the unit mesh's axes */
+    nt_color color;
+    nt_pattern pattern;
+    bool translucent;   /* drawn after opaque geometry, blended, no depth writes */
+} nt_scene_mesh;
+
+typedef struct nt_scene_arrow {
+    nt_vec3 origin;     /* m, inertial */
+    nt_vec3 tip;        /* m, inertial: the point of the head */
+    double radius;      /* m, of the shaft; the head is 2.4 x wider */
+    nt_color color;
+} nt_scene_arrow;
+
+/* A polyline, oldest point first; alpha fades from 0 at the oldest to color.a at the newest. */
+typedef struct nt_scene_trace {
+    int count;
+    nt_vec3 *points;    /* m, inertial (owned by the scene) */
+    nt_color color;
+} nt_scene_trace;
+
+typedef struct nt_scene_line_set {  /* independent segments: 2 points each (ground grid) */
+    int count;          /* points, even */
+    nt_vec3 *points;    /* m, inertial (owned by the scene) */
+    nt_color color;
+} nt_scene_line_set;
+
+typedef struct nt_scene_label {
+    char text[32];      /* UTF-8 */
+    nt_vec3 anchor;     /* m, inertial: the point the label names */
+    nt_color color;
+} nt_scene_label;
+
+typedef struct nt_camera {
+    nt_vec3 eye;        /* m, inertial */
+    nt_vec3 target;     /* m, inertial */
+    nt_vec3 up;         /* unit, inertial: what reads as screen-up */
+    double fov_y;       /* rad, vertical field of view */
+    double near_plane, far_plane;  /* m */
+} nt_camera;
+
+#define NT_SCENE_MAX_MESHES 64
+#define NT_SCENE_MAX_ARROWS 16
+#define NT_SCENE_MAX_TRACES 4
+#define NT_SCENE_MAX_LABELS 8
+
+typedef enum nt_precession_kind { NT_PRECESSION_NONE, NT_PRECESSION_DIRECT, NT_PRECESSION_RETROGRADE } nt_precession_kind;
+
+/* What stays the same for every frame of one pane: sizes, scales and the camera. Computed once
+ * from the whole trajectory so the framing does not breathe from frame to frame. */
+typedef struct nt_scene_layout {
+    double body_size;       /* m, the largest dimension of the drawn hull */
+    double body_radius;     /* m, radius of a sphere about the hull CM holding the hull */
+    double h_length;        /* m, drawn length of h */
+    double omega_length;    /* m, drawn length of omega at omega_max */
+    double omega_max;       /* rad/s, largest |omega| of the trajectory */
+    double trace_seconds;   /* s of trace kept */
+    nt_vec3 up;             /* unit, inertial: screen-up (h(0) or inertial z) */
+    nt_vec3 h_dir0;         /* unit, inertial: h(0) direction (zero when h(0) = 0) */
+    nt_vec3 spin_axis;      /* unit, body frame */
+    double spin_length;     /* m, from the CM to the spin-axis tip that the trace follows */
+    nt_precession_kind precession;
+    double ratio;           /* C/A: axial over transverse moment (0 when not axisymmetric) */
+    bool axisymmetric;
+    nt_camera camera;
+    nt_vec3 frame_center;   /* m, inertial: centre of the sphere that holds all geometry */
+    double frame_radius;    /* m */
+} nt_scene_layout;
+
+typedef struct nt_scene {
+    double t;               /* s */
+    nt_sample sample;       /* the state drawn (interpolated at t) */
+    int mesh_count;
+    nt_scene_mesh meshes[NT_SCENE_MAX_MESHES];
+    int arrow_count;
+    nt_scene_arrow arrows[NT_SCENE_MAX_ARROWS];
+    int trace_count;
+    nt_scene_trace traces[NT_SCENE_MAX_TRACES];
+    nt_scene_line_set grid;
+    int label_count;
+    nt_scene_label labels[NT_SCENE_MAX_LABELS];
+    nt_camera camera;
+    int h_arrow;            /* index in arrows of h, -1 when not shown */
+    int omega_arrow;        /* index in arrows of omega, -1 when not shown */
+    /* storage for traces and grid, reused between frames */
+    nt_vec3 *storage;
+    int storage_capacity;   /* points */
+} nt_scene;
+
+/* Colours, shared by the renderer and the overlay's legend. */
+extern const nt_color nt_color_h;       /* gold */
+extern const nt_color nt_color_omega;   /* cyan */
+extern const nt_color nt_color_axis[3]; /* red, green, blue */
+extern const nt_color nt_color_hull;
+extern const nt_color nt_color_wheel;
+extern const nt_color nt_color_trace_omega;
+extern const nt_color nt_color_trace_spin;
+
+/* Computes the layout of a pane; model may be NULL (then the inertia comes from the scenario
+ * and the spin axis is the principal axis nearest the initial omega). */
+nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
+                                  const nt_trajectory *traj, double aspect,
+                                  nt_scene_layout *dest, nt_error *err);
+
+/* The state at time t (s): linear interpolation between the bracketing samples (quaternion by
+ * normalised lerp on the shorter arc), clamped to the trajectory's span. */
+void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
+
+/* Builds the scene at time t. `scene` must be zeroed before the first call, and is reused. */
+nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,
+                         const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
+void nt_scene_free(nt_scene *scene);
+
+/* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
+void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
+void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double dest[16]);
+/* Projects an inertial point into a viewport of w x h px: (x, y) px with y down from the top;
+ * returns false when the point is behind the camera. */
+bool nt_camera_project(const nt_camera *cam, double w, double h, nt_vec3 p, double *x, double *y);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,396 @@
+/* nutate — the frame's text, drawn with Cairo over FreeType faces loaded by path. */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include <cairo-ft.h>
+#include <cairo.h>
+
+#include "nutate/overlay.h"
+
+/* ---------------------------------------------------------------- font cache
+ * cairo keeps font faces in caches of its own beyond our last reference, so an FT_Face must
+ * outlive every cairo user in the process: the faces are loaded once and kept for good. */
+
+#define FONT_CACHE_MAX 8
+
+typedef struct cached_font {
+    char path[1024];
+    FT_Face face;
+    cairo_font_face_t *cairo_face;
+} cached_font;
+
+static pthread_mutex_t font_lock = PTHREAD_MUTEX_INITIALIZER;
+static FT_Library font_library;
+static bool font_library_ready;
+static cached_font font_cache[FONT_CACHE_MAX];
+static int font_cache_count;
+
+static cairo_font_face_t *font_get(const char *path, nt_error *err)
+{
+    cairo_font_face_t *result = NULL;
+    pthread_mutex_lock(&font_lock);
+    for (int i = 0; i < font_cache_count; i++)
+        if (strcmp(font_cache[i].path, path) == 0) {
+            result = font_cache[i].cairo_face;
+            break;
+        }
+    if (!result) {
+        if (!font_library_ready && FT_Init_FreeType(&font_library) == 0)
+            font_library_ready = true;
+        FT_Face face = NULL;
+        if (!font_library_ready) {
+            nt_error_set(err, NT_ERR_INTERNAL, "FreeType does not initialise");
+        } else if (font_cache_count >= FONT_CACHE_MAX) {
+            nt_error_set(err, NT_ERR_INTERNAL, "font cache full (%d fonts)", FONT_CACHE_MAX);
+        } else if (strlen(path) >= sizeof font_cache[0].path || FT_New_Face(font_library, path, 0, &face) != 0) {
+            nt_error_set(err, NT_ERR_INPUT, "%s: cannot load the font", path);
+        } else {
+            /* No hinting: glyph shapes and advances do not depend on the size grid, so text
+             * lays out the same everywhere. */
+            cairo_font_face_t *cf = cairo_ft_font_face_create_for_ft_face(face, FT_LOAD_NO_HINTING | FT_LOAD_NO_AUTOHINT);
+            if (cairo_font_face_status(cf) != CAIRO_STATUS_SUCCESS) {
+                nt_error_set(err, NT_ERR_INTERNAL, "%s: cairo cannot use the font", path);
+                cairo_font_face_destroy(cf);
+                FT_Done_Face(face);
+            } else {
+                cached_font *c = &font_cache[font_cache_count++];
+                snprintf(c->path, sizeof c->path, "%s", path);
+                c->face = face;
+                c->cairo_face = cf;
+                result = cf;
+            }
+        }
+    }
+    pthread_mutex_unlock(&font_lock);
+    return result;
+}
+
+/* ---------------------------------------------------------------- overlay */
+
+struct nt_overlay {
+    cairo_font_face_t *regular;
+    cairo_font_face_t *bold;
+    cairo_font_options_t *options;
+};
+
+nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err)
+{
+    *out = NULL;
+    const char *reg = def && def->font_path ? def->font_path : NT_OVERLAY_DEFAULT_FONT;
+    const char *bold = def && def->bold_font_path ? def->bold_font_path : NT_OVERLAY_DEFAULT_BOLD_FONT;
+    nt_overlay *ov = calloc(1, sizeof *ov);
+    if (!ov)
+        return nt_error_set(err, NT_ERR_NOMEM, "overlay: out of memory");
+    ov->regular = font_get(reg, err);
+    if (!ov->regular) {
+        free(ov);
+        return err ? err->code : NT_ERR_INPUT;
+    }
+    ov->bold = font_get(bold, NULL);
+    if (!ov->bold)
+        ov->bold = ov->regular;
+    ov->options = cairo_font_options_create();
+    cairo_font_options_set_hint_style(ov->options, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(ov->options, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_antialias(ov->options, CAIRO_ANTIALIAS_GRAY);
+    cairo_font_options_set_subpixel_order(ov->options, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+    *out = ov;
+    return NT_OK;
+}
+
+void nt_overlay_destroy(nt_overlay *ov)
+{
+    if (!ov)
+        return;
+    cairo_font_options_destroy(ov->options);
+    free(ov);
+}
+
+static cairo_t *canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
+{
+    *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
+    if (cairo_surface_status(*surf) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(*surf);
+        nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo surface %dx%d stride %zu refused", c->width, c->height, c->stride);
+        return NULL;
+    }
+    cairo_t *cr = cairo_create(*surf);
+    return cr;
+}
+
+static void set_font(const nt_overlay *ov, cairo_t *cr, bool bold, double size)
+{
+    cairo_set_font_face(cr, bold ? ov->bold : ov->regular);
+    cairo_set_font_size(cr, size);
+    cairo_set_font_options(cr, ov->options);
+}
+
+static void rgb(cairo_t *cr, nt_color c, double alpha)
+{
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
+}
+
+/* Text with a soft dark outline, so it reads on the hull as well as on the background. */
+static void outlined_text(cairo_t *cr, double x, double y, const char *s, nt_color c, double outline)
+{
+    cairo_move_to(cr, x, y);
+    cairo_text_path(cr, s);
+    cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.55);
+    cairo_set_line_width(cr, outline);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke_preserve(cr);
+    rgb(cr, c, 1.0);
+    cairo_fill(cr);
+}
+
+/* Shrinks the font (down to 70 %) and then drops characters (UTF-8 aware, adding an ellipsis)
+ * until the text fits max_w px. */
+static void fit_text(cairo_t *cr, const nt_overlay *ov, bool bold, double size, const char *in, double max_w,
+                     char *out, size_t out_size)
+{
+    snprintf(out, out_size, "%s", in);
+    cairo_text_extents_t e;
+    set_font(ov, cr, bold, size);
+    cairo_text_extents(cr, out, &e);
+    if (e.x_advance <= max_w)
+        return;
+    double s2 = fmax(0.7 * size, size * max_w / e.x_advance);
+    set_font(ov, cr, bold, s2);
+    cairo_text_extents(cr, out, &e);
+    size_t n = strlen(out);
+    while (e.x_advance > max_w && n > 0) {
+        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
+        if (n + 4 > out_size)
+            continue;
+        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
+        cairo_text_extents(cr, out, &e);
+    }
+}
+
+static const char *precession_text(const nt_scene_layout *l, char *buf, size_t n)
+{
+    if (!l->axisymmetric)
+        return NULL;
+    switch (l->precession) {
+    case NT_PRECESSION_DIRECT:
+        snprintf(buf, n, "direct precession \xc2\xb7 C/A = %.2f (prolate)", l->ratio);
+        break;
+    case NT_PRECESSION_RETROGRADE:
+        snprintf(buf, n, "retrograde precession \xc2\xb7 C/A = %.2f (oblate)", l->ratio);
+        break;
+    default:
+        snprintf(buf, n, "C/A = %.2f: no precession", l->ratio);
+        break;
+    }
+    return buf;
+}
+
+static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
+{
+    const nt_view_def *v = &p->scenario->view;
+    struct { bool on; const char *sym; const char *text; int kind; } rows[3] = {
+        { v->show_h, "h", "angular momentum", 0 },
+        { v->show_omega, "\xcf\x89", "angular velocity", 1 },
+        { v->show_axes, "x y z", "body axes", 2 },
+    };
+    int n = 0;
+    for (int i = 0; i < 3; i++)
+        n += rows[i].on;
+    if (n == 0)
+        return;
+    double line = 1.45 * fs;
+    double x = p->x + 16.0 * k;
+    double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
+    set_font(ov, cr, false, fs);
+    for (int i = 0; i < 3; i++) {
+        if (!rows[i].on)
+            continue;
+        double sw = 22.0 * k;
+        double cy = y - 0.33 * fs;
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_line_width(cr, fmax(1.5, 3.0 * k));
+        if (rows[i].kind < 2) {
+            rgb(cr, rows[i].kind == 0 ? nt_color_h : nt_color_omega, 1.0);
+            cairo_move_to(cr, x, cy);
+            cairo_line_to(cr, x + sw, cy);
+            cairo_stroke(cr);
+        } else {
+            for (int a = 0; a < 3; a++) {
+                rgb(cr, nt_color_axis[a], 1.0);
+                cairo_move_to(cr, x + a * sw / 3.0, cy);
+                cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
+                cairo_stroke(cr);
+            }
+        }
+        double tx = x + sw + 8.0 * k;
+        if (rows[i].kind < 2) {
+            set_font(ov, cr, true, fs);
+            outlined_text(cr, tx, y, rows[i].sym, rows[i].kind == 0 ? nt_color_h : nt_color_omega, 2.0 * k);
+            cairo_text_extents_t e;
+            cairo_text_extents(cr, rows[i].sym, &e);
+            tx += e.x_advance + 0.4 * fs;
+            set_font(ov, cr, false, fs);
+        } else {
+            for (int a = 0; a < 3; a++) {
+                const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
+                set_font(ov, cr, true, fs);
+                outlined_text(cr, tx, y, s, nt_color_axis[a], 2.0 * k);
+                cairo_text_extents_t e;
+                cairo_text_extents(cr, s, &e);
+                tx += e.x_advance + 0.25 * fs;
+            }
+            tx += 0.15 * fs;
+            set_font(ov, cr, false, fs);
+        }
+        outlined_text(cr, tx, y, rows[i].text, (nt_color){ 0.85f, 0.88f, 0.93f, 1.0f }, 2.0 * k);
+        y += line;
+    }
+}
+
+nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
+{
+    cairo_surface_t *surf;
+    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    if (!cr)
+        return NT_ERR_INTERNAL;
+    cairo_rectangle(cr, p->x, p->y, p->width, p->height);
+    cairo_clip(cr);
+    /* Sizes follow the pane's height (720 px = 1), with floors that keep 320 x 180 legible. */
+    double k = p->height / 720.0;
+    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), label_fs = fmax(10.0, 24.0 * k);
+    double legend_fs = fmax(8.5, 16.0 * k);
+    double m = fmax(5.0, 18.0 * k);
+    const nt_color white = { 0.95f, 0.96f, 0.98f, 1.0f }, grey = { 0.72f, 0.76f, 0.84f, 1.0f };
+
+    if (p->separator && p->x > 0) {
+        cairo_set_source_rgba(cr, 0.5, 0.56, 0.68, 0.55);
+        cairo_rectangle(cr, p->x, p->y, fmax(1.0, round(1.5 * k)), p->height);
+        cairo_fill(cr);
+    }
+
+    /* Time, top right: DejaVu's digits share one advance, so the text does not jitter. */
+    char tbuf[48];
+    snprintf(tbuf, sizeof tbuf, "t = %.2f s", p->t);
+    set_font(ov, cr, false, sub_fs * 1.15);
+    cairo_text_extents_t te;
+    cairo_text_extents(cr, tbuf, &te);
+    double time_w = te.x_advance;
+    outlined_text(cr, p->x + p->width - m - time_w, p->y + m + title_fs * 0.8, tbuf, white, 2.5 * k + 0.5);
+
+    /* Title, top left, in what room the time leaves. */
+    const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
+    char fitted[NT_TEXT_MAX + 8];
+    double room = p->width - 3.0 * m - time_w;
+    fit_text(cr, ov, true, title_fs, title, room, fitted, sizeof fitted);
+    outlined_text(cr, p->x + m, p->y + m + title_fs * 0.8, fitted, white, 3.0 * k + 0.5);
+    char pbuf[96];
+    if (precession_text(p->layout, pbuf, sizeof pbuf)) {
+        fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m, fitted, sizeof fitted);
+        outlined_text(cr, p->x + m, p->y + m + title_fs * 0.8 + 1.5 * sub_fs, fitted, grey, 2.5 * k + 0.5);
+    }
+
+    /* Labels beside the arrow tips. */
+    if (p->scene && p->scenario->view.show_labels) {
+        set_font(ov, cr, true, label_fs);
+        for (int i = 0; i < p->scene->label_count; i++) {
+            const nt_scene_label *l = &p->scene->labels[i];
+            double sx, sy;
+            if (!nt_camera_project(&p->scene->camera, p->width, p->height, l->anchor, &sx, &sy))
+                continue;
+            outlined_text(cr, p->x + sx + 0.35 * label_fs, p->y + sy - 0.25 * label_fs, l->text, l->color, 3.0 * k + 0.8);
+        }
+    }
+
+    /* Legend, bottom left, when the pane is big enough for it to be read. */
+    if (p->height >= 300 && p->width >= 280)
+        legend(cr, ov, p, k, legend_fs);
+
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS)
+        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
+    return NT_OK;
+}
+
+nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
+{
+    (void)ov;
+    if (!(duration > 0.0))
+        return NT_OK;
+    cairo_surface_t *surf;
+    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    if (!cr)
+        return NT_ERR_INTERNAL;
+    double k = canvas->height / 720.0;
+    double h = fmax(2.0, round(5.0 * k));
+    double y = canvas->height - h;
+    double f = fmin(fmax(t / duration, 0.0), 1.0);
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.10);
+    cairo_rectangle(cr, 0, y, canvas->width, h);
+    cairo_fill(cr);
+    cairo_set_source_rgba(cr, nt_color_h.r, nt_color_h.g, nt_color_h.b, 0.9);
+    cairo_rectangle(cr, 0, y, f * canvas->width, h);
+    cairo_fill(cr);
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS)
+        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
+    return NT_OK;
+}
+
+nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                               const char *utf8, nt_color color, nt_error *err)
+{
+    size_t stride = (size_t)img->width * 4;
+    uint8_t *buf = malloc(stride * (size_t)img->height);
+    if (!buf)
+        return nt_error_set(err, NT_ERR_NOMEM, "overlay: out of memory");
+    /* RGBA straight -> BGRA premultiplied (cairo ARGB32 on little-endian). */
+    for (int r = 0; r < img->height; r++) {
+        const uint8_t *s = nt_image_row(img, r);
+        uint8_t *d = buf + (size_t)r * stride;
+        for (int c = 0; c < img->width; c++, s += 4, d += 4) {
+            unsigned a = s[3];
+            d[0] = (uint8_t)((s[2] * a + 127) / 255);
+            d[1] = (uint8_t)((s[1] * a + 127) / 255);
+            d[2] = (uint8_t)((s[0] * a + 127) / 255);
+            d[3] = (uint8_t)a;
+        }
+    }
+    nt_overlay_canvas canvas = { buf, stride, img->width, img->height };
+    cairo_surface_t *surf;
+    cairo_t *cr = canvas_cairo(&canvas, &surf, err);
+    if (!cr) {
+        free(buf);
+        return NT_ERR_INTERNAL;
+    }
+    set_font(ov, cr, false, size_px);
+    rgb(cr, color, 1.0);
+    cairo_move_to(cr, x, y);
+    cairo_show_text(cr, utf8);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    for (int r = 0; r < img->height; r++) {
+        const uint8_t *s = buf + (size_t)r * stride;
+        uint8_t *d = nt_image_row(img, r);
+        for (int c = 0; c < img->width; c++, s += 4, d += 4) {
+            unsigned a = s[3];
+            d[0] = a ? (uint8_t)((s[2] * 255u + a / 2) / a) : 0;
+            d[1] = a ? (uint8_t)((s[1] * 255u + a / 2) / a) : 0;
+            d[2] = a ? (uint8_t)((s[0] * 255u + a / 2) / a) : 0;
+            d[3] = (uint8_t)a;
+        }
+    }
+    free(buf);
+    return NT_OK;
+}

@@ -1,0 +1,137 @@
+/* nutate — one whole frame: panes side by side, each a scene drawn by the renderer, then the
+ * overlay's text on top, then the BGRA readback converted to the RGBA nt_image. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/frame.h"
+#include "nutate/overlay.h"
+#include "nutate/render.h"
+#include "nutate/scene.h"
+
+#define MAX_PANES 8
+
+typedef struct pane_cache {
+    const nt_scenario *scenario;
+    const nt_model *model;
+    const nt_trajectory *trajectory;
+    const nt_sample *samples;
+    int count;
+    int width, height;
+    nt_scene_layout layout;
+    bool valid;
+} pane_cache;
+
+struct nt_frame_renderer {
+    nt_frame_def def;
+    nt_renderer *gl;
+    nt_overlay *overlay;
+    pane_cache cache[MAX_PANES];
+    nt_scene scenes[MAX_PANES];
+};
+
+nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err)
+{
+    *out = NULL;
+    nt_frame_renderer *r = calloc(1, sizeof *r);
+    if (!r)
+        return nt_error_set(err, NT_ERR_NOMEM, "frame renderer: out of memory");
+    if (def)
+        r->def = *def;
+    if (r->def.width <= 0 || r->def.height <= 0) {
+        r->def.width = 1280;
+        r->def.height = 720;
+    }
+    if (r->def.msaa_samples <= 0)
+        r->def.msaa_samples = 4;
+    nt_renderer_def rd = { r->def.width, r->def.height, r->def.msaa_samples, r->def.shader_dir };
+    nt_result res = nt_renderer_create(&rd, &r->gl, err);
+    if (res == NT_OK && !r->def.no_overlay)
+        res = nt_overlay_create(NULL, &r->overlay, err);
+    if (res != NT_OK) {
+        nt_frame_renderer_destroy(r);
+        return res;
+    }
+    *out = r;
+    return NT_OK;
+}
+
+void nt_frame_renderer_destroy(nt_frame_renderer *r)
+{
+    if (!r)
+        return;
+    for (int i = 0; i < MAX_PANES; i++)
+        nt_scene_free(&r->scenes[i]);
+    nt_overlay_destroy(r->overlay);
+    nt_renderer_destroy(r->gl);
+    free(r);
+}
+
+static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int w, int h, nt_error *err)
+{
+    pane_cache *c = &r->cache[i];
+    if (c->valid && c->scenario == p->scenario && c->model == p->model && c->trajectory == p->trajectory
+        && c->samples == p->trajectory->samples && c->count == p->trajectory->count && c->width == w
+        && c->height == h)
+        return NT_OK;
+    c->valid = false;
+    nt_result res = nt_scene_layout_compute(p->scenario, p->model, p->trajectory, (double)w / (double)h,
+                                            &c->layout, err);
+    if (res != NT_OK)
+        return res;
+    *c = (pane_cache){ p->scenario, p->model, p->trajectory, p->trajectory->samples, p->trajectory->count,
+                       w, h, c->layout, true };
+    return NT_OK;
+}
+
+nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
+                          nt_image *dest, nt_error *err)
+{
+    if (pane_count < 1 || pane_count > MAX_PANES || !panes)
+        return nt_error_set(err, NT_ERR_INPUT, "frame: %d panes (1..%d)", pane_count, MAX_PANES);
+    int W = r->def.width, H = r->def.height;
+    if (W < pane_count)
+        return nt_error_set(err, NT_ERR_INPUT, "frame: %d px is too narrow for %d panes", W, pane_count);
+    for (int i = 0; i < pane_count; i++)
+        if (!panes[i].scenario || !panes[i].trajectory || panes[i].trajectory->count < 1)
+            return nt_error_set(err, NT_ERR_INTERNAL, "frame: pane %d has no scenario or trajectory", i + 1);
+    nt_result res = nt_renderer_begin(r->gl, err);
+    if (res != NT_OK)
+        return res;
+    double duration = 0.0;
+    for (int i = 0; i < pane_count; i++) {
+        const nt_trajectory *tr = panes[i].trajectory;
+        double d = panes[i].scenario->duration > 0.0 ? panes[i].scenario->duration : tr->dt * (tr->count - 1);
+        if (d > duration)
+            duration = d;
+    }
+    for (int i = 0; i < pane_count; i++) {
+        int x0 = (int)((long)W * i / pane_count), x1 = (int)((long)W * (i + 1) / pane_count);
+        res = pane_layout(r, i, &panes[i], x1 - x0, H, err);
+        if (res == NT_OK)
+            res = nt_scene_build(&r->cache[i].layout, panes[i].scenario, panes[i].trajectory, t, &r->scenes[i], err);
+        if (res == NT_OK)
+            res = nt_renderer_draw(r->gl, &r->scenes[i], x0, 0, x1 - x0, H, err);
+        if (res != NT_OK)
+            return res;
+    }
+    uint8_t *px;
+    size_t stride;
+    res = nt_renderer_end_bgra(r->gl, &px, &stride, err);
+    if (res != NT_OK)
+        return res;
+    if (r->overlay) {
+        nt_overlay_canvas canvas = { px, stride, W, H };
+        for (int i = 0; i < pane_count; i++) {
+            int x0 = (int)((long)W * i / pane_count), x1 = (int)((long)W * (i + 1) / pane_count);
+            nt_overlay_pane op = { x0, 0, x1 - x0, H, panes[i].scenario, &r->cache[i].layout, &r->scenes[i],
+                                   t, duration, pane_count > 1 };
+            res = nt_overlay_draw_pane(r->overlay, &canvas, &op, err);
+            if (res != NT_OK)
+                return res;
+        }
+        res = nt_overlay_draw_progress(r->overlay, &canvas, t, duration, err);
+        if (res != NT_OK)
+            return res;
+    }
+    return nt_bgra_to_image(px, stride, W, H, dest, err);
+}

@@ -1,0 +1,617 @@
+/* nutate — the OpenGL renderer: context, unit meshes, programs, MSAA framebuffer, readback.
+ * cglm (float) is used here only, at the boundary where the scene's double data enters GL;
+ * nt_quat (w, x, y, z) becomes cglm's versor [x, y, z, w] in model_matrix() and nowhere else. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cglm/cglm.h>
+
+#include "backend.h"
+#include "embedded.h"
+#include "gl_api.h"
+#include "mesh.h"
+#include "nutate/render.h"
+
+typedef struct program {
+    GLuint id;
+    GLint u_model, u_normal_matrix, u_view_proj, u_color, u_pattern, u_eye, u_key_dir, u_fill_dir,
+          u_emissive, u_viewport, u_top, u_bottom;
+} program;
+
+typedef struct gpu_mesh {
+    GLuint vao, vbo;
+    GLsizei count;
+} gpu_mesh;
+
+struct nt_renderer {
+    const nt_gl_backend_ops *backend;
+    void *backend_ctx;
+    nt_gl gl;
+    int width, height, samples;
+    char info[256];
+    program mesh_prog, line_prog, bg_prog;
+    gpu_mesh meshes[NT_MESH_ALL_COUNT];
+    GLuint empty_vao;
+    GLuint line_vao, line_vbo;
+    size_t line_capacity;        /* floats */
+    float *line_data;            /* staging for the line VBO */
+    GLuint fbo_ms, rb_color_ms, rb_depth_ms;
+    GLuint fbo_resolve, rb_color_resolve;
+    uint8_t *readback;           /* width * height * 4, BGRA top-down */
+    float line_width;            /* px */
+};
+
+nt_renderer_def nt_renderer_def_default(void)
+{
+    return (nt_renderer_def){ 1280, 720, 4, NULL };
+}
+
+/* ---------------------------------------------------------------- shaders */
+
+static char *read_text_file(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = NULL;
+    if (fseek(f, 0, SEEK_END) == 0) {
+        long n = ftell(f);
+        if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (buf = malloc((size_t)n + 1)) != NULL) {
+            if (fread(buf, 1, (size_t)n, f) != (size_t)n) {
+                free(buf);
+                buf = NULL;
+            } else {
+                buf[n] = '\0';
+            }
+        }
+    }
+    fclose(f);
+    return buf;
+}
+
+/* The shader text for `stem`: from dir when given, else embedded. *owned is set when the text
+ * was allocated and must be freed. */
+static const char *shader_text(const char *dir, const char *stem, char **owned, nt_error *err)
+{
+    *owned = NULL;
+    if (dir && dir[0]) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/%s.glsl", dir, stem);
+        *owned = read_text_file(path);
+        if (!*owned)
+            nt_error_set(err, NT_ERR_INPUT, "%s: cannot read shader", path);
+        return *owned;
+    }
+    for (int i = 0; i < nt_embedded_shaders_count; i++)
+        if (strcmp(nt_embedded_shaders[i].stem, stem) == 0)
+            return nt_embedded_shaders[i].text;
+    nt_error_set(err, NT_ERR_INTERNAL, "shader %s.glsl is not embedded", stem);
+    return NULL;
+}
+
+static nt_result compile_shader(nt_renderer *r, const char *dir, GLenum type, const char *stem,
+                                GLuint *out, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    char *owned;
+    const char *src = shader_text(dir, stem, &owned, err);
+    if (!src)
+        return err ? err->code : NT_ERR_INPUT;
+    GLuint s = gl->CreateShader(type);
+    gl->ShaderSource(s, 1, &src, NULL);
+    gl->CompileShader(s);
+    free(owned);
+    GLint ok = 0;
+    gl->GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[600] = "";
+        gl->GetShaderInfoLog(s, (GLsizei)sizeof log, NULL, log);
+        gl->DeleteShader(s);
+        return nt_error_set(err, dir ? NT_ERR_INPUT : NT_ERR_GL, "shader %s.glsl does not compile: %s", stem, log);
+    }
+    *out = s;
+    return NT_OK;
+}
+
+static nt_result link_program(nt_renderer *r, const char *dir, const char *vs, const char *fs,
+                              program *p, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    GLuint v = 0, f = 0;
+    nt_result res = compile_shader(r, dir, GL_VERTEX_SHADER, vs, &v, err);
+    if (res != NT_OK)
+        return res;
+    res = compile_shader(r, dir, GL_FRAGMENT_SHADER, fs, &f, err);
+    if (res != NT_OK) {
+        gl->DeleteShader(v);
+        return res;
+    }
+    GLuint id = gl->CreateProgram();
+    gl->AttachShader(id, v);
+    gl->AttachShader(id, f);
+    gl->LinkProgram(id);
+    gl->DeleteShader(v);
+    gl->DeleteShader(f);
+    GLint ok = 0;
+    gl->GetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[600] = "";
+        gl->GetProgramInfoLog(id, (GLsizei)sizeof log, NULL, log);
+        gl->DeleteProgram(id);
+        return nt_error_set(err, dir ? NT_ERR_INPUT : NT_ERR_GL, "shaders %s + %s do not link: %s", vs, fs, log);
+    }
+    p->id = id;
+#define LOC(name) p->name = gl->GetUniformLocation(id, #name)
+    LOC(u_model); LOC(u_normal_matrix); LOC(u_view_proj); LOC(u_color); LOC(u_pattern); LOC(u_eye);
+    LOC(u_key_dir); LOC(u_fill_dir); LOC(u_emissive); LOC(u_viewport); LOC(u_top); LOC(u_bottom);
+#undef LOC
+    return NT_OK;
+}
+
+/* ---------------------------------------------------------------- set-up */
+
+static nt_result upload_meshes(nt_renderer *r, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    for (int k = 0; k < NT_MESH_ALL_COUNT; k++) {
+        nt_mesh_data md;
+        nt_result res = nt_mesh_build(k, &md, err);
+        if (res != NT_OK)
+            return res;
+        gpu_mesh *m = &r->meshes[k];
+        gl->GenVertexArrays(1, &m->vao);
+        gl->BindVertexArray(m->vao);
+        gl->GenBuffers(1, &m->vbo);
+        gl->BindBuffer(GL_ARRAY_BUFFER, m->vbo);
+        gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)md.count * 6 * sizeof(float)), md.vertices, GL_STATIC_DRAW);
+        gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
+        gl->EnableVertexAttribArray(0);
+        gl->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)(3 * sizeof(float)));
+        gl->EnableVertexAttribArray(1);
+        m->count = md.count;
+        nt_mesh_data_free(&md);
+    }
+    gl->GenVertexArrays(1, &r->empty_vao);
+    gl->GenVertexArrays(1, &r->line_vao);
+    gl->BindVertexArray(r->line_vao);
+    gl->GenBuffers(1, &r->line_vbo);
+    gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
+    gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 4 * sizeof(float), (void *)0);
+    gl->EnableVertexAttribArray(0);
+    gl->VertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 4 * sizeof(float), (void *)(3 * sizeof(float)));
+    gl->EnableVertexAttribArray(1);
+    gl->BindVertexArray(0);
+    return NT_OK;
+}
+
+static nt_result make_framebuffers(nt_renderer *r, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    GLint max_samples = 1;
+    gl->GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (r->samples > max_samples)
+        r->samples = max_samples;
+    if (r->samples < 1)
+        r->samples = 1;
+    gl->GenFramebuffers(1, &r->fbo_ms);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    gl->GenRenderbuffers(1, &r->rb_color_ms);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_color_ms);
+    gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, GL_RGBA8, r->width, r->height);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_ms);
+    gl->GenRenderbuffers(1, &r->rb_depth_ms);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_ms);
+    gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, GL_DEPTH_COMPONENT24, r->width, r->height);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth_ms);
+    GLenum st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (st != GL_FRAMEBUFFER_COMPLETE)
+        return nt_error_set(err, NT_ERR_GL, "multisampled framebuffer %dx%d, %d samples, incomplete (0x%x)",
+                            r->width, r->height, r->samples, (unsigned)st);
+    gl->GenFramebuffers(1, &r->fbo_resolve);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_resolve);
+    gl->GenRenderbuffers(1, &r->rb_color_resolve);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_color_resolve);
+    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, r->width, r->height);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_resolve);
+    st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (st != GL_FRAMEBUFFER_COMPLETE)
+        return nt_error_set(err, NT_ERR_GL, "resolve framebuffer incomplete (0x%x)", (unsigned)st);
+    return NT_OK;
+}
+
+nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_error *err)
+{
+    *out = NULL;
+    nt_renderer_def d = def ? *def : nt_renderer_def_default();
+    if (d.width == 0 && d.height == 0) { d.width = 1280; d.height = 720; }
+    if (d.msaa_samples == 0) d.msaa_samples = 4;
+    if (d.width < 1 || d.height < 1 || d.width > 16384 || d.height > 16384)
+        return nt_error_set(err, NT_ERR_INPUT, "frame size %dx%d out of range (1..16384)", d.width, d.height);
+    nt_renderer *r = calloc(1, sizeof *r);
+    if (!r)
+        return nt_error_set(err, NT_ERR_NOMEM, "renderer: out of memory");
+    r->width = d.width;
+    r->height = d.height;
+    r->samples = d.msaa_samples;
+    r->backend = &nt_gl_backend_osmesa;
+    r->readback = malloc((size_t)d.width * (size_t)d.height * 4);
+    nt_result res = r->readback ? NT_OK : nt_error_set(err, NT_ERR_NOMEM, "renderer: out of memory");
+    if (res == NT_OK)
+        res = r->backend->create(&r->backend_ctx, err);
+    if (res == NT_OK) {
+        const char *missing = nt_gl_load(&r->gl, r->backend->get_proc, r->backend_ctx);
+        if (missing)
+            res = nt_error_set(err, NT_ERR_GL, "%s: GL entry point %s not found", r->backend->name, missing);
+    }
+    if (res == NT_OK)
+        res = link_program(r, d.shader_dir, "mesh_vs", "mesh_fs", &r->mesh_prog, err);
+    if (res == NT_OK)
+        res = link_program(r, d.shader_dir, "line_vs", "line_fs", &r->line_prog, err);
+    if (res == NT_OK)
+        res = link_program(r, d.shader_dir, "background_vs", "background_fs", &r->bg_prog, err);
+    if (res == NT_OK)
+        res = upload_meshes(r, err);
+    if (res == NT_OK)
+        res = make_framebuffers(r, err);
+    if (res == NT_OK) {
+        nt_gl *gl = &r->gl;
+        /* Wide lines: core profiles may refuse widths above 1 (forward-compatible ones must);
+         * then the traces are drawn 1 px wide. */
+        r->line_width = (float)fmax(1.0, 2.0 * d.height / 720.0);
+        gl->LineWidth(r->line_width);
+        if (gl->GetError() != GL_NO_ERROR) {
+            r->line_width = 1.0f;
+            gl->LineWidth(1.0f);
+        }
+        const char *ver = (const char *)gl->GetString(GL_VERSION);
+        const char *ren = (const char *)gl->GetString(GL_RENDERER);
+        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA", ver ? ver : "?", ren ? ren : "?", r->samples);
+        if (gl->GetError() != GL_NO_ERROR)
+            res = nt_error_set(err, NT_ERR_GL, "GL error while setting up the renderer");
+    }
+    if (res != NT_OK) {
+        nt_renderer_destroy(r);
+        return res;
+    }
+    *out = r;
+    return NT_OK;
+}
+
+void nt_renderer_destroy(nt_renderer *r)
+{
+    if (!r)
+        return;
+    if (r->backend_ctx && r->backend->make_current(r->backend_ctx, NULL) == NT_OK && r->gl.DeleteBuffers) {
+        nt_gl *gl = &r->gl;
+        for (int k = 0; k < NT_MESH_ALL_COUNT; k++) {
+            if (r->meshes[k].vbo) gl->DeleteBuffers(1, &r->meshes[k].vbo);
+            if (r->meshes[k].vao) gl->DeleteVertexArrays(1, &r->meshes[k].vao);
+        }
+        if (r->line_vbo) gl->DeleteBuffers(1, &r->line_vbo);
+        if (r->line_vao) gl->DeleteVertexArrays(1, &r->line_vao);
+        if (r->empty_vao) gl->DeleteVertexArrays(1, &r->empty_vao);
+        if (r->mesh_prog.id) gl->DeleteProgram(r->mesh_prog.id);
+        if (r->line_prog.id) gl->DeleteProgram(r->line_prog.id);
+        if (r->bg_prog.id) gl->DeleteProgram(r->bg_prog.id);
+        if (r->fbo_ms) gl->DeleteFramebuffers(1, &r->fbo_ms);
+        if (r->fbo_resolve) gl->DeleteFramebuffers(1, &r->fbo_resolve);
+        if (r->rb_color_ms) gl->DeleteRenderbuffers(1, &r->rb_color_ms);
+        if (r->rb_depth_ms) gl->DeleteRenderbuffers(1, &r->rb_depth_ms);
+        if (r->rb_color_resolve) gl->DeleteRenderbuffers(1, &r->rb_color_resolve);
+    }
+    if (r->backend_ctx)
+        r->backend->destroy(r->backend_ctx);
+    free(r->line_data);
+    free(r->readback);
+    free(r);
+}
+
+const char *nt_renderer_info(const nt_renderer *r) { return r->info; }
+int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
+
+/* ---------------------------------------------------------------- frames */
+
+nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
+{
+    nt_result res = r->backend->make_current(r->backend_ctx, err);
+    if (res != NT_OK)
+        return res;
+    nt_gl *gl = &r->gl;
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    gl->Viewport(0, 0, r->width, r->height);
+    gl->Disable(GL_SCISSOR_TEST);
+    gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    return NT_OK;
+}
+
+static void model_matrix(nt_vec3 pos, nt_quat q, nt_vec3 scale, mat4 model, mat3 normal)
+{
+    versor v = { (float)q.x, (float)q.y, (float)q.z, (float)q.w };  /* cglm: [x, y, z, w] */
+    mat4 rot;
+    glm_quat_mat4(v, rot);
+    glm_mat4_identity(model);
+    glm_translate(model, (vec3){ (float)pos.x, (float)pos.y, (float)pos.z });
+    glm_mat4_mul(model, rot, model);
+    glm_scale(model, (vec3){ (float)scale.x, (float)scale.y, (float)scale.z });
+    /* Normals go through R S^-1 (the inverse transpose of R S); renormalised in the shader. */
+    mat3 r3;
+    glm_mat4_pick3(rot, r3);
+    double s[3] = { scale.x, scale.y, scale.z };
+    for (int c = 0; c < 3; c++) {
+        float inv = fabs(s[c]) > 1e-12 ? (float)(1.0 / s[c]) : 0.0f;
+        for (int k = 0; k < 3; k++)
+            normal[c][k] = r3[c][k] * inv;
+    }
+}
+
+static void set_color(nt_gl *gl, GLint loc, nt_color c)
+{
+    float v[4] = { c.r, c.g, c.b, c.a };
+    gl->Uniform4fv(loc, 1, v);
+}
+
+static bool closed_mesh(int kind)
+{
+    return kind == NT_MESH_BOX || kind == NT_MESH_CYLINDER || kind == NT_MESH_SPHERE || kind == NT_MESH_HEAD;
+}
+
+static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color,
+                      int pattern, float emissive)
+{
+    nt_gl *gl = &r->gl;
+    const program *p = &r->mesh_prog;
+    mat4 model;
+    mat3 normal;
+    model_matrix(pos, q, scale, model, normal);
+    gl->UniformMatrix4fv(p->u_model, 1, GL_FALSE, &model[0][0]);
+    gl->UniformMatrix3fv(p->u_normal_matrix, 1, GL_FALSE, &normal[0][0]);
+    set_color(gl, p->u_color, color);
+    gl->Uniform1i(p->u_pattern, pattern);
+    gl->Uniform1f(p->u_emissive, emissive);
+    gl->BindVertexArray(r->meshes[kind].vao);
+    gl->DrawArrays(GL_TRIANGLES, 0, r->meshes[kind].count);
+}
+
+/* Rotation taking +z onto the unit vector a (for arrows). */
+static nt_quat quat_z_to(nt_vec3 a)
+{
+    double c = a.z;
+    if (c > 1.0 - 1e-12)
+        return nt_quat_identity();
+    if (c < -1.0 + 1e-12)
+        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
+    return nt_quat_from_axis_angle(nt_vec3_cross((nt_vec3){ 0, 0, 1 }, a), acos(c));
+}
+
+static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a)
+{
+    nt_vec3 d = nt_vec3_sub(a->tip, a->origin);
+    double len = nt_vec3_norm(d);
+    if (!(len > 0.0))
+        return;
+    nt_vec3 u = nt_vec3_scale(d, 1.0 / len);
+    double head_r = 2.4 * a->radius;
+    double head_len = fmin(0.35 * len, 6.5 * a->radius);
+    double shaft = len - head_len;
+    nt_quat q = quat_z_to(u);
+    nt_color c = a->color;
+    c.a = 1.0f;
+    if (shaft > 0.0)
+        draw_mesh(r, NT_MESH_CYLINDER, nt_vec3_madd(a->origin, u, 0.5 * shaft), q,
+                  (nt_vec3){ a->radius, a->radius, shaft }, c, NT_PATTERN_NONE, 0.35f);
+    draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(a->origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
+              c, NT_PATTERN_NONE, 0.35f);
+}
+
+static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
+{
+    if (floats <= r->line_capacity)
+        return NT_OK;
+    size_t cap = floats < 4096 ? 4096 : floats * 2;
+    float *p = realloc(r->line_data, cap * sizeof *p);
+    if (!p)
+        return nt_error_set(err, NT_ERR_NOMEM, "renderer: out of memory for lines");
+    r->line_data = p;
+    r->line_capacity = cap;
+    nt_gl *gl = &r->gl;
+    gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
+    gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(cap * sizeof(float)), NULL, GL_DYNAMIC_DRAW);
+    return NT_OK;
+}
+
+typedef struct sort_item { double key; int index; } sort_item;
+
+static int cmp_far_first(const void *a, const void *b)
+{
+    const sort_item *x = a, *y = b;
+    if (x->key > y->key) return -1;
+    if (x->key < y->key) return 1;
+    return x->index - y->index;  /* stable: same input, same order */
+}
+
+nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int w, int h, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    if (w < 1 || h < 1 || x < 0 || y < 0 || x + w > r->width || y + h > r->height)
+        return nt_error_set(err, NT_ERR_INTERNAL, "pane %d,%d %dx%d outside the %dx%d frame", x, y, w, h, r->width, r->height);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    /* Rows from the top: the projection below is flipped in y, so GL's y = 0 is the top row. */
+    gl->Viewport(x, y, w, h);
+    gl->Scissor(x, y, w, h);
+    gl->Enable(GL_SCISSOR_TEST);
+    gl->Clear(GL_DEPTH_BUFFER_BIT);
+    gl->FrontFace(GL_CW);  /* the y flip mirrors the winding */
+
+    /* Background. */
+    gl->Disable(GL_DEPTH_TEST);
+    gl->Disable(GL_BLEND);
+    gl->Disable(GL_CULL_FACE);
+    gl->UseProgram(r->bg_prog.id);
+    gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
+    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
+    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
+    gl->BindVertexArray(r->empty_vao);
+    gl->DrawArrays(GL_TRIANGLES, 0, 3);
+
+    /* Camera, double to float here. */
+    double view[16], proj[16];
+    nt_camera_view_matrix(&s->camera, view);
+    nt_camera_projection_matrix(&s->camera, (double)w / (double)h, proj);
+    mat4 v4, p4, vp;
+    for (int i = 0; i < 16; i++) {
+        v4[i / 4][i % 4] = (float)view[i];
+        p4[i / 4][i % 4] = (float)proj[i];
+    }
+    for (int c = 0; c < 4; c++)
+        p4[c][1] = -p4[c][1];
+    glm_mat4_mul(p4, v4, vp);
+    nt_vec3 eye = s->camera.eye;
+    nt_vec3 fwd = nt_vec3_normalize(nt_vec3_sub(s->camera.target, eye));
+    nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(fwd, s->camera.up));
+    nt_vec3 up = nt_vec3_cross(right, fwd);
+    /* Key light from the upper left, in front; fill from the right, below. */
+    nt_vec3 key = nt_vec3_normalize(nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, -0.55), nt_vec3_scale(up, 0.75)),
+                                                nt_vec3_scale(fwd, -0.55)));
+    nt_vec3 fill = nt_vec3_normalize(nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, 0.8), nt_vec3_scale(up, -0.2)),
+                                                 nt_vec3_scale(fwd, -0.3)));
+
+    gl->Enable(GL_DEPTH_TEST);
+    gl->DepthFunc(GL_LESS);
+    gl->DepthMask(GL_TRUE);
+    gl->UseProgram(r->mesh_prog.id);
+    const program *mp = &r->mesh_prog;
+    gl->UniformMatrix4fv(mp->u_view_proj, 1, GL_FALSE, &vp[0][0]);
+    gl->Uniform3fv(mp->u_eye, 1, (float[3]){ (float)eye.x, (float)eye.y, (float)eye.z });
+    gl->Uniform3fv(mp->u_key_dir, 1, (float[3]){ (float)key.x, (float)key.y, (float)key.z });
+    gl->Uniform3fv(mp->u_fill_dir, 1, (float[3]){ (float)fill.x, (float)fill.y, (float)fill.z });
+
+    /* Opaque meshes and arrows. */
+    for (int i = 0; i < s->mesh_count; i++) {
+        const nt_scene_mesh *m = &s->meshes[i];
+        if (m->translucent)
+            continue;
+        if (closed_mesh(m->kind)) gl->Enable(GL_CULL_FACE); else gl->Disable(GL_CULL_FACE);
+        draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
+    }
+    gl->Enable(GL_CULL_FACE);
+    for (int i = 0; i < s->arrow_count; i++)
+        draw_arrow(r, &s->arrows[i]);
+
+    /* Lines: ground grid, then traces, blended over, without writing depth. */
+    size_t nfloat = (size_t)s->grid.count * 4;
+    for (int i = 0; i < s->trace_count; i++)
+        nfloat += (size_t)s->traces[i].count * 4;
+    nt_result res = ensure_lines(r, nfloat, err);
+    if (res != NT_OK)
+        return res;
+    float *d = r->line_data;
+    for (int i = 0; i < s->grid.count; i++) {
+        nt_vec3 pt = s->grid.points[i];
+        *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = 1.0f;
+    }
+    for (int t = 0; t < s->trace_count; t++) {
+        const nt_scene_trace *tr = &s->traces[t];
+        for (int i = 0; i < tr->count; i++) {
+            nt_vec3 pt = tr->points[i];
+            double f = tr->count > 1 ? (double)i / (tr->count - 1) : 1.0;
+            *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = (float)(f * f);
+        }
+    }
+    gl->Disable(GL_CULL_FACE);
+    gl->Enable(GL_BLEND);
+    gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl->DepthMask(GL_FALSE);
+    if (nfloat > 0) {
+        gl->UseProgram(r->line_prog.id);
+        gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
+        gl->BindVertexArray(r->line_vao);
+        gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
+        gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(nfloat * sizeof(float)), r->line_data);
+        gl->LineWidth(1.0f);
+        set_color(gl, r->line_prog.u_color, s->grid.color);
+        if (s->grid.count > 0)
+            gl->DrawArrays(GL_LINES, 0, s->grid.count);
+        gl->LineWidth(r->line_width);
+        GLint first = s->grid.count;
+        for (int t = 0; t < s->trace_count; t++) {
+            const nt_scene_trace *tr = &s->traces[t];
+            if (tr->count > 1) {
+                set_color(gl, r->line_prog.u_color, tr->color);
+                gl->DrawArrays(GL_LINE_STRIP, first, tr->count);
+            }
+            first += tr->count;
+        }
+    }
+
+    /* Translucent meshes, far to near; inside faces first, then outside ones. */
+    sort_item items[NT_SCENE_MAX_MESHES];
+    int n = 0;
+    for (int i = 0; i < s->mesh_count; i++)
+        if (s->meshes[i].translucent)
+            items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(s->meshes[i].position, eye)), i };
+    qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
+    if (n > 0) {
+        gl->UseProgram(r->mesh_prog.id);
+        gl->Enable(GL_CULL_FACE);
+        for (int k = 0; k < n; k++) {
+            const nt_scene_mesh *m = &s->meshes[items[k].index];
+            /* FrontFace(GL_CW) makes "front" the outside after the flip: culling the front
+             * first draws the far, inside faces, then the near ones over them. */
+            for (int pass = 0; pass < 2; pass++) {
+                gl->CullFace(pass == 0 ? GL_FRONT : GL_BACK);
+                draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
+            }
+        }
+        gl->CullFace(GL_BACK);
+    }
+    gl->DepthMask(GL_TRUE);
+    gl->Disable(GL_BLEND);
+    gl->Disable(GL_SCISSOR_TEST);
+    gl->BindVertexArray(0);
+    if (gl->GetError() != GL_NO_ERROR)
+        return nt_error_set(err, NT_ERR_GL, "GL error while drawing a pane");
+    return NT_OK;
+}
+
+nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
+    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
+    gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_resolve);
+    gl->ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl->PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl->ReadPixels(0, 0, r->width, r->height, GL_BGRA, GL_UNSIGNED_BYTE, r->readback);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (gl->GetError() != GL_NO_ERROR)
+        return nt_error_set(err, NT_ERR_GL, "GL error while reading the frame back");
+    *pixels = r->readback;
+    *stride = (size_t)r->width * 4;
+    return NT_OK;
+}
+
+nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err)
+{
+    if (!dest->pixels) {
+        nt_result res = nt_image_create(dest, width, height, err);
+        if (res != NT_OK)
+            return res;
+    } else if (dest->width != width || dest->height != height) {
+        return nt_error_set(err, NT_ERR_INTERNAL, "image is %dx%d, frame is %dx%d", dest->width, dest->height, width, height);
+    }
+    for (int y = 0; y < height; y++) {
+        const uint8_t *s = bgra + (size_t)y * stride;
+        uint8_t *d = nt_image_row(dest, y);
+        for (int x = 0; x < width; x++, s += 4, d += 4) {
+            d[0] = s[2];
+            d[1] = s[1];
+            d[2] = s[0];
+            d[3] = 255;
+        }
+    }
+    return NT_OK;
+}

@@ -1,0 +1,327 @@
+/* nutate — the scene of one pane at one instant: hull, wheels, arrows, cones, traces, ground,
+ * labels. Plain data, inertial frame, metres. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/scene.h"
+#include "scene_internal.h"
+
+#define TRACE_MAX_POINTS 1200
+#define GRID_SEGMENTS 96
+#define GRID_SPOKES 12
+#define GRID_POINTS (3 * GRID_SEGMENTS * 2 + GRID_SPOKES * 2)
+
+static double wrap_pi(double a)
+{
+    return a - 2.0 * NT_PI * floor((a + NT_PI) / (2.0 * NT_PI));
+}
+
+void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest)
+{
+    int n = traj->count;
+    double u = traj->dt > 0.0 ? t / traj->dt : 0.0;
+    if (!(u > 0.0)) {
+        *dest = traj->samples[0];
+        return;
+    }
+    if (u >= (double)(n - 1)) {
+        *dest = traj->samples[n - 1];
+        return;
+    }
+    double k = floor(u);
+    double f = u - k;
+    int i = (int)k;
+    /* Frame times are usually sample times up to rounding: take the sample itself. */
+    if (f < 1e-9) { *dest = traj->samples[i]; return; }
+    if (f > 1.0 - 1e-9) { *dest = traj->samples[i + 1]; return; }
+    const nt_sample *a = &traj->samples[i], *b = &traj->samples[i + 1];
+    *dest = *a;
+    dest->t = t;
+    /* Normalised lerp on the shorter arc: between samples a frame apart the difference from
+     * slerp is far below a pixel. */
+    double sgn = a->q.w * b->q.w + a->q.x * b->q.x + a->q.y * b->q.y + a->q.z * b->q.z < 0.0 ? -1.0 : 1.0;
+    nt_quat q = { a->q.w + f * (sgn * b->q.w - a->q.w), a->q.x + f * (sgn * b->q.x - a->q.x),
+                  a->q.y + f * (sgn * b->q.y - a->q.y), a->q.z + f * (sgn * b->q.z - a->q.z) };
+    dest->q = nt_quat_normalize(q);
+    dest->omega = nt_vec3_madd(a->omega, nt_vec3_sub(b->omega, a->omega), f);
+    dest->h = nt_vec3_madd(a->h, nt_vec3_sub(b->h, a->h), f);
+    dest->p = nt_vec3_madd(a->p, nt_vec3_sub(b->p, a->p), f);
+    dest->energy = a->energy + f * (b->energy - a->energy);
+    dest->nutation = a->nutation + f * (b->nutation - a->nutation);
+    for (int w = 0; w < a->wheel_count && w < NT_MAX_WHEELS; w++) {
+        dest->wheel_speed[w] = a->wheel_speed[w] + f * (b->wheel_speed[w] - a->wheel_speed[w]);
+        dest->wheel_angle[w] = a->wheel_angle[w] + f * wrap_pi(b->wheel_angle[w] - a->wheel_angle[w]);
+    }
+    dest->r = nt_vec3_madd(a->r, nt_vec3_sub(b->r, a->r), f);
+    dest->v = nt_vec3_madd(a->v, nt_vec3_sub(b->v, a->v), f);
+    dest->rpy = nt_vec3_madd(a->rpy, nt_vec3_sub(b->rpy, a->rpy), f);
+}
+
+/* Rotation taking the unit mesh's +z onto the unit vector a. */
+static nt_quat quat_z_to(nt_vec3 a)
+{
+    nt_vec3 z = { 0, 0, 1 };
+    double c = nt_vec3_dot(z, a);
+    if (c > 1.0 - 1e-12)
+        return nt_quat_identity();
+    if (c < -1.0 + 1e-12)
+        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
+    return nt_quat_from_axis_angle(nt_vec3_cross(z, a), acos(c));
+}
+
+static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_quat rot, nt_vec3 scale,
+                               nt_color color, nt_pattern pattern, bool translucent)
+{
+    if (s->mesh_count >= NT_SCENE_MAX_MESHES)
+        return NULL;
+    nt_scene_mesh *m = &s->meshes[s->mesh_count++];
+    *m = (nt_scene_mesh){ kind, pos, rot, scale, color, pattern, translucent };
+    return m;
+}
+
+static int add_arrow(nt_scene *s, nt_vec3 origin, nt_vec3 tip, double radius, nt_color color)
+{
+    if (s->arrow_count >= NT_SCENE_MAX_ARROWS)
+        return -1;
+    s->arrows[s->arrow_count] = (nt_scene_arrow){ origin, tip, radius, color };
+    return s->arrow_count++;
+}
+
+static void add_label(nt_scene *s, const char *text, nt_vec3 anchor, nt_color color)
+{
+    if (s->label_count >= NT_SCENE_MAX_LABELS)
+        return;
+    nt_scene_label *l = &s->labels[s->label_count++];
+    snprintf(l->text, sizeof l->text, "%s", text);
+    l->anchor = anchor;
+    l->color = color;
+}
+
+static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
+{
+    if (points <= s->storage_capacity)
+        return NT_OK;
+    nt_vec3 *p = realloc(s->storage, (size_t)points * sizeof *p);
+    if (!p)
+        return nt_error_set(err, NT_ERR_NOMEM, "scene: out of memory for %d trace points", points);
+    s->storage = p;
+    s->storage_capacity = points;
+    return NT_OK;
+}
+
+static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, nt_scene *s)
+{
+    nt_scene_hull hull;
+    nt_scene_hull_shape(&sc->body, &hull);
+    nt_quat rot = nt_quat_mul(smp->q, hull.axes);
+    /* With wheels inside, the hull is see-through so the wheels show. */
+    bool see_through = sc->wheel_count > 0;
+    nt_color c = nt_color_hull;
+    if (see_through)
+        c.a = 0.38f;
+    nt_vec3 o = { 0, 0, 0 };
+    switch (hull.shape) {
+    case NT_SHAPE_BOX:
+        add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_HULL, see_through);
+        break;
+    case NT_SHAPE_SPHERE:
+        add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c, NT_PATTERN_HULL, see_through);
+        break;
+    case NT_SHAPE_SHELL: {
+        nt_vec3 sc3 = { hull.radius, hull.radius, hull.length };
+        add_mesh(s, NT_MESH_TUBE, o, rot, sc3, c, NT_PATTERN_HULL, see_through);
+        nt_color end = nt_color_hull;
+        end.a = 0.18f;
+        for (int k = -1; k <= 1; k += 2) {
+            nt_vec3 p = nt_quat_rotate(rot, (nt_vec3){ 0, 0, 0.5 * k * hull.length });
+            add_mesh(s, NT_MESH_DISC, p, rot, (nt_vec3){ hull.radius, hull.radius, 1.0 }, end, NT_PATTERN_NONE, true);
+        }
+        break;
+    }
+    default:
+        add_mesh(s, NT_MESH_CYLINDER, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.length }, c,
+                 NT_PATTERN_HULL, see_through);
+        break;
+    }
+    (void)l;
+    for (int w = 0; w < sc->wheel_count; w++) {
+        const nt_wheel_def *wd = &sc->wheels[w];
+        double r = nt_scene_wheel_radius(wd, hull.body_size);
+        double angle = w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase;
+        nt_quat align = quat_z_to(nt_vec3_normalize(wd->axis));
+        nt_quat spin = nt_quat_from_axis_angle((nt_vec3){ 0, 0, 1 }, angle);
+        nt_quat wr = nt_quat_mul(smp->q, nt_quat_mul(align, spin));
+        nt_vec3 p = nt_quat_rotate(smp->q, wd->position);
+        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.3 * r }, nt_color_wheel, NT_PATTERN_WHEEL, false);
+    }
+    /* Body axes: from the CM, sticking out 0.3 body sizes beyond the hull. */
+    for (int a = 0; a < 3 && sc->view.show_axes; a++) {
+        nt_vec3 e = { 0, 0, 0 };
+        nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
+        add_arrow(s, o, nt_quat_rotate(smp->q, e), 0.011 * hull.body_size, nt_color_axis[a]);
+    }
+}
+
+static nt_vec3 spin_tip(const nt_scene_layout *l, nt_quat q)
+{
+    return nt_quat_rotate(q, nt_vec3_scale(l->spin_axis, l->spin_length));
+}
+
+static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp)
+{
+    if (!(l->omega_max > 0.0))
+        return nt_vec3_zero();
+    return nt_vec3_scale(nt_quat_rotate(smp->q, smp->omega), l->omega_length / l->omega_max);
+}
+
+static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
+                       const nt_sample *now, double t, nt_scene *s, int *used)
+{
+    if (!sc->view.show_trace || l->trace_seconds <= 0.0 || traj->dt <= 0.0)
+        return;
+    double t0 = fmax(0.0, t - l->trace_seconds);
+    int k0 = (int)ceil(t0 / traj->dt - 1e-9);
+    int k1 = (int)floor(t / traj->dt + 1e-9);
+    if (k1 > traj->count - 1) k1 = traj->count - 1;
+    if (k0 < 0) k0 = 0;
+    int n = k1 >= k0 ? k1 - k0 + 1 : 0;
+    int stride = n > TRACE_MAX_POINTS - 1 ? (n + TRACE_MAX_POINTS - 2) / (TRACE_MAX_POINTS - 1) : 1;
+    nt_scene_trace *tw = &s->traces[s->trace_count++];
+    nt_scene_trace *ts = &s->traces[s->trace_count++];
+    tw->points = s->storage + *used;
+    tw->color = nt_color_trace_omega;
+    tw->count = 0;
+    ts->points = tw->points + TRACE_MAX_POINTS;
+    ts->color = nt_color_trace_spin;
+    ts->count = 0;
+    /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
+    int start = k1 - ((k1 - k0) / stride) * stride;
+    for (int k = start; k <= k1 && n > 0; k += stride) {
+        const nt_sample *p = &traj->samples[k];
+        if (l->omega_max > 0.0)
+            tw->points[tw->count++] = omega_tip(l, p);
+        ts->points[ts->count++] = spin_tip(l, p->q);
+    }
+    if (k1 < 0 || fabs(traj->samples[k1].t - t) > 1e-9 * fmax(1.0, t)) {
+        if (l->omega_max > 0.0 && tw->count < TRACE_MAX_POINTS)
+            tw->points[tw->count++] = omega_tip(l, now);
+        if (ts->count < TRACE_MAX_POINTS)
+            ts->points[ts->count++] = spin_tip(l, now->q);
+    }
+    *used += 2 * TRACE_MAX_POINTS;
+}
+
+static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
+{
+    nt_vec3 up = l->up;
+    nt_vec3 x = { 1, 0, 0 };
+    nt_vec3 e1 = nt_vec3_sub(x, nt_vec3_scale(up, nt_vec3_dot(up, x)));
+    if (nt_vec3_norm(e1) < 0.3) {
+        nt_vec3 y = { 0, 1, 0 };
+        e1 = nt_vec3_sub(y, nt_vec3_scale(up, nt_vec3_dot(up, y)));
+    }
+    e1 = nt_vec3_normalize(e1);
+    nt_vec3 e2 = nt_vec3_cross(up, e1);
+    double R = nt_scene_grid_radius(l);
+    nt_vec3 c = nt_vec3_scale(up, -nt_scene_grid_drop(l));
+    nt_vec3 *p = s->storage + used;
+    int n = 0;
+    for (int ring = 1; ring <= 3; ring++) {
+        double r = R * ring / 3.0;
+        for (int k = 0; k < GRID_SEGMENTS; k++) {
+            for (int j = 0; j < 2; j++) {
+                double a = 2.0 * NT_PI * (k + j) / GRID_SEGMENTS;
+                p[n++] = nt_vec3_add(c, nt_vec3_add(nt_vec3_scale(e1, r * cos(a)), nt_vec3_scale(e2, r * sin(a))));
+            }
+        }
+    }
+    for (int k = 0; k < GRID_SPOKES; k++) {
+        double a = 2.0 * NT_PI * k / GRID_SPOKES;
+        nt_vec3 d = nt_vec3_add(nt_vec3_scale(e1, cos(a)), nt_vec3_scale(e2, sin(a)));
+        p[n++] = nt_vec3_madd(c, d, R / 3.0 * 0.15);
+        p[n++] = nt_vec3_madd(c, d, R);
+    }
+    s->grid.points = p;
+    s->grid.count = n;
+    s->grid.color = (nt_color){ 0.55f, 0.62f, 0.75f, 0.22f };
+}
+
+static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s)
+{
+    if (!l->axisymmetric || !(l->omega_max > 0.0))
+        return;
+    nt_vec3 w = omega_tip(l, smp);
+    double wl = nt_vec3_norm(w);
+    double hn = nt_vec3_norm(smp->h);
+    if (wl <= 0.0 || hn <= 0.0)
+        return;
+    nt_vec3 hd = nt_vec3_scale(smp->h, 1.0 / hn);
+    nt_vec3 sd = nt_quat_rotate(smp->q, l->spin_axis);
+    if (nt_vec3_dot(sd, w) < 0.0)
+        sd = nt_vec3_neg(sd);
+    /* Each cone has its apex at the CM and passes through the omega tip: the body cone (axis
+     * the spin axis, fixed in the body) rolls on the space cone (axis h, fixed in space). */
+    struct { nt_vec3 axis; nt_color color; } cones[2] = {
+        { hd, { 1.00f, 0.76f, 0.18f, 0.20f } },
+        { sd, { 0.35f, 0.80f, 1.00f, 0.24f } },
+    };
+    for (int i = 0; i < 2; i++) {
+        double th = nt_vec3_angle(cones[i].axis, w);
+        if (th < 0.5 * NT_PI / 180.0 || th > 80.0 * NT_PI / 180.0)
+            continue;
+        double height = wl * cos(th), radius = wl * sin(th);
+        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(cones[i].axis), (nt_vec3){ radius, radius, height },
+                 cones[i].color, NT_PATTERN_NONE, true);
+    }
+}
+
+nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
+                         double t, nt_scene *s, nt_error *err)
+{
+    if (!l || !sc || !traj || traj->count < 1 || !s)
+        return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
+    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + GRID_POINTS, err);
+    if (r != NT_OK)
+        return r;
+    s->t = t;
+    s->mesh_count = s->arrow_count = s->trace_count = s->label_count = 0;
+    s->grid.count = 0;
+    s->h_arrow = s->omega_arrow = -1;
+    s->camera = l->camera;
+    nt_trajectory_sample_at(traj, t, &s->sample);
+    const nt_sample *smp = &s->sample;
+    nt_vec3 o = nt_vec3_zero();
+
+    add_hull(l, sc, smp, s);
+    int used = 0;
+    add_traces(l, sc, traj, smp, t, s, &used);
+    add_grid(l, s, used);
+    if (sc->view.show_cones)
+        add_cones(l, smp, s);
+
+    double hn = nt_vec3_norm(smp->h);
+    if (sc->view.show_h && hn > 0.0) {
+        nt_vec3 tip = nt_vec3_scale(smp->h, l->h_length / hn);
+        s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, nt_color_h);
+        if (sc->view.show_labels)
+            add_label(s, "h", tip, nt_color_h);
+    }
+    nt_vec3 wt = omega_tip(l, smp);
+    if (sc->view.show_omega && nt_vec3_norm(wt) > 1e-3 * l->body_size) {
+        s->omega_arrow = add_arrow(s, o, wt, 0.017 * l->body_size, nt_color_omega);
+        if (sc->view.show_labels)
+            add_label(s, "\xcf\x89", wt, nt_color_omega); /* ω */
+    }
+    return NT_OK;
+}
+
+void nt_scene_free(nt_scene *s)
+{
+    if (!s)
+        return;
+    free(s->storage);
+    s->storage = NULL;
+    s->storage_capacity = 0;
+}

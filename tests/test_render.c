@@ -1,0 +1,150 @@
+/* nutate — the OSMesa renderer and whole frames: not blank, the h arrow's colour where h is
+ * projected, identical bytes on repeated renders, two contexts in sequence, pane split. */
+#include <stdio.h>
+#include <string.h>
+
+#include "nt_test.h"
+#include "nutate/frame.h"
+#include "nutate/render.h"
+#include "nutate/scene.h"
+#include "test_render_fixture.h"
+
+static nt_scenario retro_sc, direct_sc;
+static nt_model *retro_model, *direct_model;
+static nt_trajectory retro_traj, direct_traj;
+
+static int near_color(const uint8_t *p, nt_color c, int tol)
+{
+    /* The h arrow is drawn 35 % flat-shaded, so its pixels stay near its sRGB colour; lit
+     * parts vary by up to ~30 levels a channel. */
+    int r = (int)(c.r * 255.0f + 0.5f), g = (int)(c.g * 255.0f + 0.5f), b = (int)(c.b * 255.0f + 0.5f);
+    return abs(p[0] - r) <= tol && abs(p[1] - g) <= tol && abs(p[2] - b) <= tol;
+}
+
+static void test_render_small_frame_not_blank_and_h_visible(void)
+{
+    nt_frame_def def = { .width = 160, .height = 90, .no_overlay = true };
+    nt_frame_renderer *fr = NULL;
+    nt_error err = { 0 };
+    ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
+    if (!fr)
+        return;
+    nt_pane pane = { &retro_sc, retro_model, &retro_traj };
+    nt_image img = { 0 };
+    ENSURE_OK(nt_frame_render(fr, &pane, 1, 1.0, &img, &err), &err);
+    fixture_dump(&img, "render_small.png");
+    int colors = fixture_count_colors(&img);
+    /* gradient, hull shades, stripe, three axes, h, omega, traces: well over 40 */
+    ENSURE_MSG(colors >= 40, "%d distinct colours", colors);
+    /* Look along the h arrow's projected shaft (between 35 % and 80 % of its length) for its gold. */
+    nt_scene_layout lay;
+    nt_scene scene = { 0 };
+    ENSURE_OK(nt_scene_layout_compute(&retro_sc, retro_model, &retro_traj, 160.0 / 90.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &retro_sc, &retro_traj, 1.0, &scene, &err), &err);
+    ENSURE(scene.h_arrow >= 0);
+    int hits = 0, probes = 0;
+    for (int k = 0; k <= 10 && scene.h_arrow >= 0; k++) {
+        double f = 0.35 + 0.045 * k, sx, sy;
+        nt_vec3 p = nt_vec3_scale(scene.arrows[scene.h_arrow].tip, f);
+        if (!nt_camera_project(&scene.camera, 160, 90, p, &sx, &sy))
+            continue;
+        probes++;
+        int found = 0;
+        for (int dy = -1; dy <= 1 && !found; dy++)
+            for (int dx = -1; dx <= 1 && !found; dx++) {
+                int x = (int)sx + dx, y = (int)sy + dy;
+                if (x >= 0 && y >= 0 && x < 160 && y < 90)
+                    found = near_color(nt_image_row(&img, y) + 4 * x, nt_color_h, 60);
+            }
+        hits += found;
+    }
+    ENSURE_MSG(probes == 11 && hits >= 8, "h colour found at %d of %d probes", hits, probes);
+    nt_scene_free(&scene);
+    nt_image_destroy(&img);
+    nt_frame_renderer_destroy(fr);
+}
+
+static void test_render_identical_bytes_twice_and_two_contexts(void)
+{
+    nt_frame_def def = { .width = 160, .height = 90 };
+    nt_error err = { 0 };
+    nt_image a = { 0 }, b = { 0 }, c = { 0 };
+    nt_pane pane = { &retro_sc, retro_model, &retro_traj };
+    nt_frame_renderer *fr = NULL;
+    ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
+    if (!fr)
+        return;
+    ENSURE_OK(nt_frame_render(fr, &pane, 1, 2.5, &a, &err), &err);
+    ENSURE_OK(nt_frame_render(fr, &pane, 1, 7.0, &b, &err), &err);  /* another frame between */
+    ENSURE_OK(nt_frame_render(fr, &pane, 1, 2.5, &b, &err), &err);
+    nt_frame_renderer_destroy(fr);
+    ENSURE(memcmp(a.pixels, b.pixels, (size_t)a.height * a.stride) == 0);
+    /* A second context in the same process, after the first was destroyed. */
+    fr = NULL;
+    ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
+    if (fr) {
+        ENSURE_OK(nt_frame_render(fr, &pane, 1, 2.5, &c, &err), &err);
+        ENSURE(c.pixels && memcmp(a.pixels, c.pixels, (size_t)a.height * a.stride) == 0);
+    }
+    nt_frame_renderer_destroy(fr);
+    nt_image_destroy(&a);
+    nt_image_destroy(&b);
+    nt_image_destroy(&c);
+}
+
+static void test_render_two_panes_split_width(void)
+{
+    nt_frame_def def = { .width = 320, .height = 180 };
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
+    if (!fr)
+        return;
+    nt_pane panes[2] = { { &direct_sc, direct_model, &direct_traj }, { &retro_sc, retro_model, &retro_traj } };
+    nt_image two = { 0 }, left = { 0 };
+    ENSURE_OK(nt_frame_render(fr, panes, 2, 3.0, &two, &err), &err);
+    fixture_dump(&two, "render_two_panes_320.png");
+    /* Each half holds its own scene: a pane's centre column is not the background (the hull is there). */
+    int differ = 0;
+    for (int y = 0; y < 180; y++)
+        differ += memcmp(nt_image_row(&two, y), nt_image_row(&two, y) + 4 * 160, 160 * 4) != 0;
+    ENSURE_MSG(differ > 60, "left and right halves differ on %d rows", differ);
+    nt_frame_renderer_destroy(fr);
+    nt_image_destroy(&two);
+    nt_image_destroy(&left);
+}
+
+static void test_render_default_size_frame(void)
+{
+    nt_frame_def def = { 0 };
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
+    if (!fr)
+        return;
+    nt_pane panes[2] = { { &direct_sc, direct_model, &direct_traj }, { &retro_sc, retro_model, &retro_traj } };
+    nt_image img = { 0 };
+    ENSURE_OK(nt_frame_render(fr, panes, 2, 4.0, &img, &err), &err);
+    ENSURE(img.width == 1280 && img.height == 720);
+    fixture_dump(&img, "render_two_panes_1280.png");
+    ENSURE_OK(nt_frame_render(fr, panes, 1, 4.0, &img, &err), &err);
+    fixture_dump(&img, "render_one_pane_1280.png");
+    nt_frame_renderer_destroy(fr);
+    nt_image_destroy(&img);
+}
+
+int main(void)
+{
+    if (!fixture_preset("retrograde", 10.0, 30.0, &retro_sc, &retro_model, &retro_traj)
+        || !fixture_preset("direct", 10.0, 30.0, &direct_sc, &direct_model, &direct_traj))
+        return 1;
+    RUN(test_render_small_frame_not_blank_and_h_visible);
+    RUN(test_render_identical_bytes_twice_and_two_contexts);
+    RUN(test_render_two_panes_split_width);
+    RUN(test_render_default_size_frame);
+    nt_trajectory_destroy(&retro_traj);
+    nt_trajectory_destroy(&direct_traj);
+    nt_model_destroy(retro_model);
+    nt_model_destroy(direct_model);
+    return nt_test_finish();
+}
