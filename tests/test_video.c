@@ -432,6 +432,54 @@ static void test_thread_error_is_reported_and_cleaned(void)
     ENSURE(!exists(at("vanish")));
 }
 
+/* Colours survive a third-party decoder: ffmpeg reads the stream's BT.709 / limited-range tags
+ * and converts back to RGB. Flat patches of saturated colour are where a BT.601/709 mix-up
+ * shows most (encoding with BT.601 instead comes back 28 levels off here, measured), so +-4 levels
+ * (yuv420p rounding, the encoder's error on a flat patch) separates right from wrong. */
+static void test_mp4_colours_survive_ffmpeg(void)
+{
+    static const uint8_t colours[4][3] = { { 200, 30, 30 }, { 30, 200, 30 }, { 30, 30, 200 }, { 220, 200, 60 } };
+    enum { W = 64, H = 64 };
+    nt_video_def def = nt_video_def_default();
+    def.path = at("colours.mp4");
+    def.width = W;
+    def.height = H;
+    nt_video_writer *vw = NULL;
+    ENSURE_OK(nt_video_writer_create(&def, &vw, err), err);
+    if (!vw)
+        return;
+    nt_image img;
+    nt_image_create(&img, W, H, err);
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            uint8_t *p = nt_image_row(&img, y) + 4 * x;
+            const uint8_t *c = colours[(y >= H / 2) * 2 + (x >= W / 2)];
+            p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 255;
+        }
+    for (int i = 0; i < 5; i++)
+        ENSURE_OK(nt_video_writer_add(vw, &img, err), err);
+    ENSURE_OK(nt_video_writer_finish(vw, err), err);
+    nt_video_writer_destroy(vw);
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt rgb24 -", at("colours.mp4"));
+    FILE *f = popen(cmd, "r");
+    static uint8_t rgb[W * H * 3];
+    size_t got = f ? fread(rgb, 1, sizeof rgb, f) : 0;
+    if (f)
+        pclose(f);
+    ENSURE_MSG(got == sizeof rgb, "ffmpeg gave %zu bytes", got);
+    int worst = 0;
+    for (int q = 0; q < 4 && got == sizeof rgb; q++) {
+        int x = (q & 1) ? 3 * W / 4 : W / 4, y = (q & 2) ? 3 * H / 4 : H / 4; /* patch centres */
+        for (int c = 0; c < 3; c++) {
+            int d = abs(rgb[(y * W + x) * 3 + c] - colours[q][c]);
+            worst = d > worst ? d : worst;
+        }
+    }
+    ENSURE_MSG(worst <= 4, "worst channel error %d levels after ffmpeg's decode", worst);
+    nt_image_destroy(&img);
+}
+
 static void test_reader_rejects_non_video(void)
 {
     nt_video_reader *r = NULL;
@@ -460,6 +508,7 @@ int main(void)
     RUN(test_bad_outputs_are_input_errors);
     RUN(test_destroy_without_finish_leaves_nothing);
     RUN(test_thread_error_is_reported_and_cleaned);
+    RUN(test_mp4_colours_survive_ffmpeg);
     RUN(test_reader_rejects_non_video);
     int rc = nt_test_finish();
     if (rc == 0) {
