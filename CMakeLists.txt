@@ -75,6 +75,7 @@ foreach(src IN LISTS NT_BENCH_SOURCES)
   add_executable(${name} "${src}")
   target_compile_options(${name} PRIVATE ${NT_WARNINGS})
   target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/src")
+  target_compile_definitions(${name} PRIVATE NUTATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE nutate_lib)
 endforeach()
 

@@ -1,0 +1,230 @@
+/* nutate — the rendering benchmark of DESIGN.md, on the default scene (direct-vs-retrograde)
+ * at 1280x720, 30 fps, 4x MSAA:
+ *   - render-only ms/frame (scene + GL + overlay + readback),
+ *   - encode-only ms/frame (the same frames, pre-rendered, through the H.264 writer),
+ *   - end-to-end frames/s of `nutate render` as a process, and its ratio to render + encode,
+ *   - `nutate still` latency from process start,
+ *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py).
+ * Each figure is the median of several runs; ratios come from one run's numbers.
+ *
+ *   bench_render [--frames N] [--runs N] [--no-matplotlib]
+ */
+#include <limits.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "nutate/frame.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
+#include "nutate/video.h"
+
+extern char **environ;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* Runs argv as a process with stdout/stderr to /dev/null; returns wall seconds or -1. */
+static double run_process(char *const argv[])
+{
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", 1 /* O_WRONLY */, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", 1, 0);
+    double t0 = now_s();
+    pid_t pid;
+    if (posix_spawn(&pid, argv[0], &fa, NULL, argv, environ) != 0) {
+        posix_spawn_file_actions_destroy(&fa);
+        return -1.0;
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    double t = now_s() - t0;
+    posix_spawn_file_actions_destroy(&fa);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1.0;
+}
+
+static void sibling_path(const char *name, char *dest, size_t size)
+{
+    char self[PATH_MAX];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    self[n > 0 ? n : 0] = 0;
+    char *slash = strrchr(self, '/');
+    if (slash)
+        *slash = 0;
+    snprintf(dest, size, "%s/%s", self, name);
+}
+
+typedef struct panes_set {
+    nt_scenario sc[2];
+    nt_model *model[2];
+    nt_trajectory traj[2];
+    nt_pane pane[2];
+} panes_set;
+
+static int load_default(panes_set *p, int frames, int fps)
+{
+    const char *names[2] = { "direct", "retrograde" };
+    nt_error err = { 0 };
+    for (int i = 0; i < 2; i++) {
+        if (nt_scenario_load(&p->sc[i], names[i], &err) != NT_OK || nt_scenario_validate(&p->sc[i], &err) != NT_OK ||
+            nt_model_create(&p->sc[i], &p->model[i], &err) != NT_OK ||
+            nt_trajectory_compute(p->model[i], 1.0 / (2.0 * fps), 2 * frames + 4, &p->traj[i], &err) != NT_OK) {
+            fprintf(stderr, "bench_render: %s\n", err.message);
+            return 1;
+        }
+        p->pane[i] = (nt_pane){ &p->sc[i], p->model[i], &p->traj[i] };
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    int frames = 150, runs = 5, fps = 30, width = 1280, height = 720;
+    int matplotlib = 1;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
+            frames = atoi(argv[++i]);
+        else if (strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
+            runs = atoi(argv[++i]);
+        else if (strcmp(argv[i], "--no-matplotlib") == 0)
+            matplotlib = 0;
+        else {
+            fprintf(stderr, "usage: bench_render [--frames N] [--runs N] [--no-matplotlib]\n");
+            return 2;
+        }
+    }
+    if (frames < 1 || runs < 1 || runs > 50)
+        return 2;
+    static panes_set p;
+    if (load_default(&p, frames, fps))
+        return 1;
+    printf("nutate bench_render: default scene (direct-vs-retrograde), %dx%d, %d fps, 4x MSAA, %d frames, %d runs\n",
+           width, height, fps, frames, runs);
+
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    nt_frame_def fdef = { .width = width, .height = height, .msaa_samples = 4 };
+    if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK) {
+        fprintf(stderr, "bench_render: %s\n", err.message);
+        return 1;
+    }
+    nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
+    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
+    for (int r = 0; r < runs; r++) {
+        double t0 = now_s();
+        for (int k = 0; k < frames; k++) {
+            if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
+                fprintf(stderr, "bench_render: %s\n", err.message);
+                return 1;
+            }
+        }
+        render_ms[r] = 1e3 * (now_s() - t0) / frames;
+    }
+    char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
+    if (!mkdtemp(tmpdir))
+        return 1;
+    char out[PATH_MAX];
+    snprintf(out, sizeof out, "%s/encode.mp4", tmpdir);
+    for (int r = 0; r < runs; r++) {
+        nt_video_def vdef = nt_video_def_default();
+        vdef.path = out;
+        vdef.width = width;
+        vdef.height = height;
+        vdef.fps = fps;
+        nt_video_writer *vw = NULL;
+        double t0 = now_s();
+        if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK) {
+            fprintf(stderr, "bench_render: %s\n", err.message);
+            return 1;
+        }
+        for (int k = 0; k < frames; k++)
+            nt_video_writer_add(vw, &imgs[k], &err);
+        if (nt_video_writer_finish(vw, &err) != NT_OK) {
+            fprintf(stderr, "bench_render: %s\n", err.message);
+            return 1;
+        }
+        nt_video_writer_destroy(vw);
+        encode_ms[r] = 1e3 * (now_s() - t0) / frames;
+    }
+    for (int k = 0; k < frames; k++)
+        nt_image_destroy(&imgs[k]);
+    free(imgs);
+    nt_frame_renderer_destroy(fr);
+
+    char nutate[PATH_MAX], dur[32], e2e_out[PATH_MAX], still_out[PATH_MAX];
+    sibling_path("nutate", nutate, sizeof nutate);
+    snprintf(dur, sizeof dur, "%.6f", (double)frames / fps);
+    snprintf(e2e_out, sizeof e2e_out, "%s/e2e.mp4", tmpdir);
+    snprintf(still_out, sizeof still_out, "%s/still.png", tmpdir);
+    char *e2e_argv[] = { nutate, "render", "direct-vs-retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
+    char *still_argv[] = { nutate, "still", "-t", "1", "-o", still_out, "--quiet", NULL };
+    for (int r = 0; r < runs; r++) {
+        e2e_s[r] = run_process(e2e_argv);
+        still_s[r] = run_process(still_argv);
+        if (e2e_s[r] < 0 || still_s[r] < 0) {
+            fprintf(stderr, "bench_render: running %s failed\n", nutate);
+            return 1;
+        }
+    }
+    double mpl = -1.0;
+    if (matplotlib) {
+        char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32];
+        snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
+        snprintf(mpl_out, sizeof mpl_out, "%s/mpl.mp4", tmpdir);
+        snprintf(nframes, sizeof nframes, "%d", frames);
+        char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
+        int mruns = runs < 3 ? runs : 3;
+        for (int r = 0; r < mruns; r++)
+            mpl_s[r] = run_process(mpl_argv);
+        mpl = mpl_s[0] < 0 ? -1.0 : median(mpl_s, mruns);
+    }
+    /* One run's ratio: run 0's figures (before sorting for the medians). */
+    double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
+    double mr = median(render_ms, runs), me = median(encode_ms, runs), mt = median(e2e_s, runs);
+    double ms = median(still_s, runs);
+    printf("\n%-44s %12s\n", "figure", "median");
+    printf("%-44s %9.2f ms\n", "render only, per frame", mr);
+    printf("%-44s %9.2f ms\n", "encode only (H.264 medium crf 18), per frame", me);
+    printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
+    printf("%-44s %9.3f s\n", "end to end wall time", mt);
+    printf("%-44s %9.3f s\n", "`nutate still` from process start", ms);
+    printf("\nratios\n");
+    printf("  end-to-end / (render-only + encode-only), run 1: %.3f   median runs: %.3f   (target <= 1.25)\n", ratio0,
+           mt / ((mr + me) * frames / 1e3));
+    if (mpl > 0)
+        printf("  Matplotlib+FFMpegWriter / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl / mt, mpl,
+               mt);
+    else if (matplotlib)
+        printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
+    char cmd[PATH_MAX + 16];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "bench_render: could not remove %s\n", tmpdir);
+    for (int i = 0; i < 2; i++) {
+        nt_trajectory_destroy(&p.traj[i]);
+        nt_model_destroy(p.model[i]);
+    }
+    return 0;
+}
