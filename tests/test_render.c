@@ -13,12 +13,15 @@ static nt_scenario retro_sc, direct_sc;
 static nt_model *retro_model, *direct_model;
 static nt_trajectory retro_traj, direct_traj;
 
-static int near_color(const uint8_t *p, nt_color c, int tol)
+/* "Looks like this colour": same channel ratios within 0.12 and at least 45 % of its
+ * brightness. Shading scales the arrow's colour (the key light, 50 % flat share), it does not
+ * change its hue, so ratios survive lighting while the dark background fails them. */
+static int like_color(const uint8_t *p, nt_color c)
 {
-    /* The h arrow is drawn 35 % flat-shaded, so its pixels stay near its sRGB colour; lit
-     * parts vary by up to ~30 levels a channel. */
-    int r = (int)(c.r * 255.0f + 0.5f), g = (int)(c.g * 255.0f + 0.5f), b = (int)(c.b * 255.0f + 0.5f);
-    return abs(p[0] - r) <= tol && abs(p[1] - g) <= tol && abs(p[2] - b) <= tol;
+    double r = p[0] / 255.0, g = p[1] / 255.0, b = p[2] / 255.0;
+    if (r < 0.45 * c.r)
+        return 0;
+    return fabs(g / r - c.g / c.r) <= 0.12 && fabs(b / r - c.b / c.r) <= 0.12;
 }
 
 static void test_render_small_frame_not_blank_and_h_visible(void)
@@ -54,9 +57,13 @@ static void test_render_small_frame_not_blank_and_h_visible(void)
             for (int dx = -1; dx <= 1 && !found; dx++) {
                 int x = (int)sx + dx, y = (int)sy + dy;
                 if (x >= 0 && y >= 0 && x < 160 && y < 90)
-                    found = near_color(nt_image_row(&img, y) + 4 * x, nt_color_h, 60);
+                    found = like_color(nt_image_row(&img, y) + 4 * x, nt_color_h);
             }
         hits += found;
+        if (!found && getenv("NUTATE_RENDER_DEBUG")) {
+            const uint8_t *q = nt_image_row(&img, (int)sy) + 4 * (int)sx;
+            fprintf(stderr, "probe %d at %.1f,%.1f: %d %d %d\n", k, sx, sy, q[0], q[1], q[2]);
+        }
     }
     ENSURE_MSG(probes == 11 && hits >= 8, "h colour found at %d of %d probes", hits, probes);
     nt_scene_free(&scene);

@@ -386,24 +386,33 @@ static nt_quat quat_z_to(nt_vec3 a)
     return nt_quat_from_axis_angle(nt_vec3_cross((nt_vec3){ 0, 0, 1 }, a), acos(c));
 }
 
-static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a)
+/* m per px at distance `depth` from the eye, for a pane `h` px high. */
+static double world_per_px(const nt_camera *cam, double depth, int h)
+{
+    return 2.0 * depth * tan(0.5 * cam->fov_y) / h;
+}
+
+static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera *cam, int pane_h)
 {
     nt_vec3 d = nt_vec3_sub(a->tip, a->origin);
     double len = nt_vec3_norm(d);
     if (!(len > 0.0))
         return;
     nt_vec3 u = nt_vec3_scale(d, 1.0 / len);
-    double head_r = 2.4 * a->radius;
-    double head_len = fmin(0.35 * len, 6.5 * a->radius);
+    /* Small frames: keep shafts at least 0.8 px thick so they do not dissolve into the MSAA. */
+    nt_vec3 mid = nt_vec3_madd(a->origin, d, 0.5);
+    double radius = fmax(a->radius, 0.8 * world_per_px(cam, nt_vec3_norm(nt_vec3_sub(mid, cam->eye)), pane_h));
+    double head_r = 2.4 * radius;
+    double head_len = fmin(0.35 * len, 6.5 * radius);
     double shaft = len - head_len;
     nt_quat q = quat_z_to(u);
     nt_color c = a->color;
     c.a = 1.0f;
     if (shaft > 0.0)
         draw_mesh(r, NT_MESH_CYLINDER, nt_vec3_madd(a->origin, u, 0.5 * shaft), q,
-                  (nt_vec3){ a->radius, a->radius, shaft }, c, NT_PATTERN_NONE, 0.35f);
+                  (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);
     draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(a->origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
-              c, NT_PATTERN_NONE, 0.35f);
+              c, NT_PATTERN_NONE, 0.5f);
 }
 
 static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
@@ -498,7 +507,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     }
     gl->Enable(GL_CULL_FACE);
     for (int i = 0; i < s->arrow_count; i++)
-        draw_arrow(r, &s->arrows[i]);
+        draw_arrow(r, &s->arrows[i], &s->camera, h);
 
     /* Lines: ground grid, then traces, blended over, without writing depth. */
     size_t nfloat = (size_t)s->grid.count * 4;

@@ -1,6 +1,7 @@
 /* nutate — the per-pane layout: hull size, arrow scales, precession kind and a camera that
  * frames everything the run will ever draw (so the framing is steady for the whole video). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "nutate/attitude.h"
@@ -119,20 +120,15 @@ static nt_vec3 spin_axis_from_props(const nt_mass_props *mp, nt_vec3 omega0)
     return nt_mat3_row(mp->principal_axes, k);
 }
 
-typedef struct bounds {
-    nt_vec3 e1, e2, up;
-    double lo[3], hi[3];
-    int n;
-} bounds;
+typedef struct point_set {
+    nt_vec3 *p;
+    int n, cap;
+} point_set;
 
-static void bounds_add(bounds *b, nt_vec3 p)
+static void points_add(point_set *ps, nt_vec3 p)
 {
-    double c[3] = { nt_vec3_dot(p, b->e1), nt_vec3_dot(p, b->e2), nt_vec3_dot(p, b->up) };
-    for (int i = 0; i < 3; i++) {
-        if (b->n == 0 || c[i] < b->lo[i]) b->lo[i] = c[i];
-        if (b->n == 0 || c[i] > b->hi[i]) b->hi[i] = c[i];
-    }
-    b->n++;
+    if (ps->n < ps->cap)
+        ps->p[ps->n++] = p;
 }
 
 nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
@@ -186,63 +182,105 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
     double dur = traj->dt * (traj->count - 1);
     dest->trace_seconds = sc->view.trace_seconds > 0.0 ? sc->view.trace_seconds : fmin(6.0, fmax(dur, 0.0));
 
-    /* Bounding box, in the display basis, of everything any frame draws. */
-    bounds b = { .up = dest->up };
-    b.e1 = horizontal_ref(dest->up);
-    b.e2 = nt_vec3_cross(dest->up, b.e1);
-    nt_vec3 dirs[3] = { b.e1, b.e2, b.up };
+    /* Every point any frame draws far from the CM: the hull's bounding sphere, the ground
+     * circle, and the tips of h, omega, the body axes and the spin axis at every sample. */
+    nt_vec3 e1 = horizontal_ref(dest->up);
+    nt_vec3 e2 = nt_vec3_cross(dest->up, e1);
+    nt_vec3 dirs[3] = { e1, e2, dest->up };
+    int stride = traj->count > 4000 ? traj->count / 4000 : 1;
+    bool cones = sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
+    int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
+    point_set ps = { NULL, 0, 6 + 16 + 6 * (traj->count / stride + 1) + (cones ? 16 * (traj->count / cone_stride + 1) : 0) };
+    ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
+    if (!ps.p)
+        return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
     double grid_r = nt_scene_grid_radius(dest);
     double grid_z = -nt_scene_grid_drop(dest);
     for (int i = 0; i < 3; i++) {
-        bounds_add(&b, nt_vec3_scale(dirs[i], dest->body_radius));
-        bounds_add(&b, nt_vec3_scale(dirs[i], -dest->body_radius));
+        points_add(&ps, nt_vec3_scale(dirs[i], dest->body_radius));
+        points_add(&ps, nt_vec3_scale(dirs[i], -dest->body_radius));
     }
-    for (int k = 0; k < 8; k++) {
-        double a = k * NT_PI / 4.0;
-        nt_vec3 p = nt_vec3_add(nt_vec3_scale(b.e1, grid_r * cos(a)), nt_vec3_scale(b.e2, grid_r * sin(a)));
-        bounds_add(&b, nt_vec3_madd(p, b.up, grid_z));
+    for (int k = 0; k < 16; k++) {
+        double a = k * NT_PI / 8.0;
+        nt_vec3 p = nt_vec3_add(nt_vec3_scale(e1, grid_r * cos(a)), nt_vec3_scale(e2, grid_r * sin(a)));
+        points_add(&ps, nt_vec3_madd(p, dest->up, grid_z));
     }
-    int stride = traj->count > 4000 ? traj->count / 4000 : 1;
     for (int i = 0; i < traj->count; i += stride) {
         const nt_sample *s = &traj->samples[i];
         double hn = nt_vec3_norm(s->h);
         if (hn > 0.0)
-            bounds_add(&b, nt_vec3_scale(s->h, dest->h_length / hn));
+            points_add(&ps, nt_vec3_scale(s->h, dest->h_length / hn));
         if (wmax > 0.0)
-            bounds_add(&b, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
-        bounds_add(&b, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
+            points_add(&ps, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
+        points_add(&ps, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
         for (int a = 0; a < 3; a++) {
             nt_vec3 e = { 0, 0, 0 };
             nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-            bounds_add(&b, nt_quat_rotate(s->q, e));
+            points_add(&ps, nt_quat_rotate(s->q, e));
         }
     }
-    double c[3];
-    for (int i = 0; i < 3; i++)
-        c[i] = 0.5 * (b.lo[i] + b.hi[i]);
-    nt_vec3 center = nt_vec3_add(nt_vec3_add(nt_vec3_scale(b.e1, c[0]), nt_vec3_scale(b.e2, c[1])),
-                                 nt_vec3_scale(b.up, c[2]));
-    double hx = 0.5 * (b.hi[0] - b.lo[0]), hy = 0.5 * (b.hi[1] - b.lo[1]), hz = 0.5 * (b.hi[2] - b.lo[2]);
-    /* 1.12: room for the arrow heads' width and the labels beside the tips. */
-    double radius = 1.12 * sqrt(hx * hx + hy * hy + hz * hz);
+    /* The body cone's base circle (the space cone's is the omega tip's path, already in). */
+    for (int i = 0; cones && i < traj->count; i += cone_stride) {
+        const nt_sample *s = &traj->samples[i];
+        nt_vec3 w = nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax);
+        nt_vec3 ax = nt_quat_rotate(s->q, dest->spin_axis);
+        if (nt_vec3_dot(ax, w) < 0.0)
+            ax = nt_vec3_neg(ax);
+        nt_vec3 c = nt_vec3_scale(ax, nt_vec3_dot(ax, w));
+        nt_vec3 r1 = nt_vec3_sub(w, c);
+        nt_vec3 r2 = nt_vec3_cross(ax, r1);
+        for (int k = 0; k < 16; k++) {
+            double a = k * NT_PI / 8.0;
+            points_add(&ps, nt_vec3_add(c, nt_vec3_add(nt_vec3_scale(r1, cos(a)), nt_vec3_scale(r2, sin(a)))));
+        }
+    }
+    /* Centre: the middle of their box in the display basis. */
+    double lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+    for (int i = 0; i < ps.n; i++)
+        for (int k = 0; k < 3; k++) {
+            double c = nt_vec3_dot(ps.p[i], dirs[k]);
+            if (i == 0 || c < lo[k]) lo[k] = c;
+            if (i == 0 || c > hi[k]) hi[k] = c;
+        }
+    nt_vec3 center = nt_vec3_zero();
+    double radius = 0.0;
+    for (int k = 0; k < 3; k++)
+        center = nt_vec3_madd(center, dirs[k], 0.5 * (lo[k] + hi[k]));
+    for (int i = 0; i < ps.n; i++)
+        radius = fmax(radius, nt_vec3_norm(nt_vec3_sub(ps.p[i], center)));
     dest->frame_center = center;
     dest->frame_radius = radius;
 
     /* Camera: azimuth about up from e1, elevation above the horizontal plane (the scenario's
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */
     double az = sc->view.azimuth, el = sc->view.elevation;
-    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(b.e1, cos(az)), nt_vec3_scale(b.e2, sin(az))), cos(el)),
-                              nt_vec3_scale(b.up, sin(el)));
+    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
+                              nt_vec3_scale(dest->up, sin(el)));
     nt_camera *cam = &dest->camera;
     cam->fov_y = 30.0 * NT_PI / 180.0;
-    double half_x = atan(aspect * tan(0.5 * cam->fov_y));
-    double half = fmin(0.5 * cam->fov_y, half_x);
-    double dist = sc->view.camera_distance > 0.0 ? sc->view.camera_distance : radius / sin(half);
     cam->target = center;
-    cam->eye = nt_vec3_madd(center, dir, dist);
     /* up must not be parallel to the view direction: at el = ±90° fall back to e2. */
-    cam->up = fabs(sin(el)) > 0.999 ? b.e2 : b.up;
-    cam->near_plane = fmax(dist - 2.0 * radius, 0.01 * dist);
-    cam->far_plane = dist + 2.0 * radius;
+    cam->up = fabs(sin(el)) > 0.999 ? e2 : dest->up;
+    /* Distance: the nearest at which every point projects inside the pane, with the top and
+     * bottom 12 % kept for the title and legend and 6 % at the sides. A point at (x, y) in the
+     * camera's right/up basis and z towards the camera needs d >= z + |x| / tan(half_x). */
+    nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(nt_vec3_neg(dir), cam->up));
+    nt_vec3 cup = nt_vec3_cross(right, nt_vec3_neg(dir));
+    double ty = tan(0.5 * cam->fov_y) * 0.76, tx = aspect * tan(0.5 * cam->fov_y) * 0.88;
+    double dist = 0.0, zmax = 0.0;
+    for (int i = 0; i < ps.n; i++) {
+        nt_vec3 d = nt_vec3_sub(ps.p[i], center);
+        double x = nt_vec3_dot(d, right), y = nt_vec3_dot(d, cup), z = nt_vec3_dot(d, dir);
+        dist = fmax(dist, fmax(z + fabs(x) / tx, z + fabs(y) / ty));
+        zmax = fmax(zmax, z);
+    }
+    free(ps.p);
+    /* Never inside the geometry: at least 1.5 radii away. */
+    dist = fmax(dist, zmax + 0.5 * radius);
+    if (sc->view.camera_distance > 0.0)
+        dist = sc->view.camera_distance;
+    cam->eye = nt_vec3_madd(center, dir, dist);
+    cam->near_plane = fmax(dist - 1.5 * radius, 0.01 * dist);
+    cam->far_plane = dist + 1.5 * radius;
     return NT_OK;
 }

@@ -21,7 +21,7 @@ void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest);
 double nt_scene_wheel_radius(const nt_wheel_def *w, double body_size);  /* m */
 
 /* The faint ground: a reference circle below the hull, perpendicular to screen-up. */
-static inline double nt_scene_grid_radius(const nt_scene_layout *l) { return 0.9 * fmax(l->h_length, 1.4 * l->body_radius); }
+static inline double nt_scene_grid_radius(const nt_scene_layout *l) { return 0.62 * fmax(l->h_length, 1.6 * l->body_radius); }
 static inline double nt_scene_grid_drop(const nt_scene_layout *l) { return 1.15 * fmax(l->body_radius, 0.6 * l->body_size); }
 
 #endif
