@@ -1,0 +1,49 @@
+/* nutate plot — colours and dash patterns. */
+#include "plot_internal.h"
+
+nt_plot_rgb nt_plot_palette(int index)
+{
+    /* Tableau 10, matplotlib's default cycle: distinct, print- and projector-friendly. */
+    static const unsigned hex[10] = { 0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
+                                      0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf };
+    unsigned c = hex[((index % 10) + 10) % 10];
+    return (nt_plot_rgb){ ((c >> 16) & 255) / 255.0, ((c >> 8) & 255) / 255.0, (c & 255) / 255.0 };
+}
+
+void nt_plot_set_color(cairo_t *cr, nt_plot_rgb c)
+{
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+}
+
+void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw)
+{
+    /* Patterns in line widths, as matplotlib's (dashed 3.7/1.6, dotted 1/1.65, dash-dot). */
+    double d[4];
+    switch (dash) {
+    case NT_PLOT_DASHED:
+        d[0] = 3.7 * lw;
+        d[1] = 1.6 * lw;
+        cairo_set_dash(cr, d, 2, 0.0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        return;
+    case NT_PLOT_DOTTED:
+        /* Round caps turn zero-length dashes into dots. */
+        d[0] = 0.0;
+        d[1] = 2.0 * lw;
+        cairo_set_dash(cr, d, 2, 0.0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        return;
+    case NT_PLOT_DASHDOT:
+        d[0] = 6.4 * lw;
+        d[1] = 1.6 * lw;
+        d[2] = 0.0;
+        d[3] = 1.6 * lw;
+        cairo_set_dash(cr, d, 4, 0.0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        return;
+    case NT_PLOT_SOLID:
+        break;
+    }
+    cairo_set_dash(cr, NULL, 0, 0.0);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+}
