@@ -231,6 +231,8 @@ nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t)
     if (m->kind == NT_POLHODE_STEADY)
         return m->omega0;
     double u = m->rate * t + m->u0;
+    if (!isfinite(u))
+        return nt_vec3_make(NAN, NAN, NAN);
     /* Reduce u by whole periods 4K: the Jacobi functions' own period, keeps GSL's argument
      * small for long times. */
     if (m->kind != NT_POLHODE_SEPARATRIX && isfinite(m->quarter) && m->quarter > 0.0) {
