@@ -37,9 +37,16 @@ Image.fromarray(g.astype(np.uint16) * 257).save('grey16.png')   # mode I;16
 Image.fromarray(g, 'L').convert('RGB').save('grey_rgb.png')
 p = Image.fromarray(s).quantize(64); p.save('pal.png'); p.convert('RGB').save('pal_rgb.png')
 rgba = np.dstack([s, np.full(s.shape[:2], 255, np.uint8)]); Image.fromarray(rgba, 'RGBA').save('rgba.png')
+# 16 bits per channel RGB (PIL cannot write it; swscale does not map v to v * 257 exactly): a
+# minimal PNG writer. v * 257 scales back to v exactly.
+import struct, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+v = (s.astype('>u2') * 257)
+raw = b''.join(b'\0' + v[r].tobytes() for r in range(v.shape[0]))
+with open('smooth_a16.png', 'wb') as f:
+    f.write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', v.shape[1], v.shape[0], 16, 2, 0, 0, 0))
+            + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
 PYEOF
-# 16 bits per channel RGB, made by FFmpeg (values v * 257, which decode back to v exactly).
-ffmpeg -loglevel error -y -i smooth_a.png -pix_fmt rgb48be smooth_a16.png
 
 # The reference: SSIM with scipy's Gaussian filter, sigma 1.5 truncated at radius 5 (11 taps),
 # then the 'valid' region (the windows wholly inside the image), on BT.601 luma.

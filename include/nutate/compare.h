@@ -93,4 +93,30 @@ nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int he
  * floats), on the sRGB-encoded values as MATLAB's rgb2gray. */
 void nt_compare_luma(const nt_image *img, float *dest);
 
+/* Two videos, frame by frame (decoded by nt_video_reader to RGBA). The per-frame metrics are
+ * summarised by the worst frame of each, so the image thresholds apply unchanged through
+ * nt_compare_judge(&v.worst, ...): worst.max_diff, bad_pixels, bad_fraction and rmse are the
+ * largest over the frames, worst.psnr and worst.ssim the smallest. */
+typedef struct nt_compare_video_metrics {
+    nt_compare_metrics worst;      /* see above */
+    long long frames_expected;     /* frames decoded from each file */
+    long long frames_actual;
+    long long frames;              /* compared: the common prefix */
+    double psnr_mean;              /* dB: from the MSE averaged over the frames (as FFmpeg's
+                                      psnr "average"), +INFINITY when every frame is identical */
+    double ssim_mean;              /* mean of the per-frame SSIM */
+    long long max_diff_frame;      /* 0-based index of the frame of worst.max_diff, -1 if none */
+    long long psnr_frame;          /* frame of the lowest PSNR (the worst one) */
+    long long ssim_frame;          /* frame of the lowest SSIM */
+} nt_compare_video_metrics;
+
+/* Reads both videos to the end. Frames of different sizes (either between the files or within
+ * one) are NT_ERR_INPUT naming the file and the sizes; different frame counts are not an error
+ * here (the common prefix is compared; the caller decides). When worst_expected/worst_actual
+ * are not NULL they receive copies of the frame pair with the lowest PSNR (for a diff image;
+ * free them with nt_image_destroy). */
+nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
+                            nt_compare_video_metrics *out, nt_image *worst_expected,
+                            nt_image *worst_actual, nt_error *err);
+
 #endif
