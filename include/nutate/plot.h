@@ -41,7 +41,7 @@ typedef struct nt_plot_ticks {
 
 /* Ticks at the multiples of the smallest 1-2-5 step that puts at most max_count (2..32) of
  * them inside [lo, hi] (e.g. 0..7.3 with 7 -> 0 2 4 6). lo >= hi is widened around lo. Labels
- * use a common power of ten when the ticks are all below 1e-3 or from 1e5 up, and an offset
+ * use a common power of ten when the ticks are all below 1e-2 or from 1e5 up, and an offset
  * when the range is narrow (step < 1e-4 of its distance from zero). */
 void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *dest);
 
@@ -86,6 +86,8 @@ typedef struct nt_plot_panel {
     int series_count;
     bool include_zero;             /* the vertical range includes 0 */
     bool legend;                   /* list the labelled series right of the plot area */
+    double min_span;               /* the vertical range spans at least this (panel unit; 0: no
+                                    * minimum), so integrator noise about a constant stays flat */
 } nt_plot_panel;
 
 typedef struct nt_plot_legend_entry {

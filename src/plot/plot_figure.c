@@ -106,6 +106,13 @@ static void data_y_range(const nt_plot_panel *p, double xlo, double xhi, double 
             }
     }
     nt_plot_axis_range(a, b, 0.06, p->include_zero, lo, hi);
+    if (p->min_span > 0.0 && *hi - *lo < p->min_span) {
+        double c = 0.5 * (*lo + *hi);
+        if (p->include_zero && *lo >= 0.0 && c < 0.5 * p->min_span)
+            c = 0.5 * p->min_span - 0.06 * p->min_span; /* keep 0 near the bottom, not centred */
+        *lo = c - 0.5 * p->min_span;
+        *hi = c + 0.5 * p->min_span;
+    }
 }
 
 /* Draws one series clipped to the plot area. Far more points than pixels are reduced per

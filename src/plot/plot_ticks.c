@@ -78,7 +78,7 @@ void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *d
         big = fmax(big, fabs(dest->values[i] - dest->offset));
     if (big == 0.0)
         big = step;
-    if (big < 1e-3 || big >= 1e5)
+    if (big < 1e-2 || big >= 1e5)
         dest->exponent = (int)floor(log10(big) + 1e-12);
     double scaled = step / pow(10.0, dest->exponent);
     int dec = (int)-floor(log10(scaled) + 1e-9);
@@ -136,8 +136,9 @@ void nt_plot_axis_range(double min, double max, double pad, bool include_zero, d
     }
     double span = max - min;
     double far = fmax(fabs(min), fabs(max));
-    /* Flat data (or noise at the last bits of a double): show it as a line in the middle. */
-    if (span <= 1e-13 * far || span == 0.0) {
+    /* Flat data, or variation below 1e-9 of its size (integrator noise: tolerances are 1e-10
+     * or more): show it as a line in the middle rather than magnify the noise. */
+    if (span <= 1e-9 * far || span == 0.0) {
         double c = 0.5 * (min + max);
         double half = far > 0.0 ? 0.01 * far : 1.0;
         *lo = c - half;
