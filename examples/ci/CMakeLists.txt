@@ -14,4 +14,4 @@ nutate_add_image_test(NAME retrograde_no_h_t2
   SCENARIO retrograde TIME 2
   SET view.show_h=false
   BASELINE reference/retrograde_no_h_t2.png
-  MAX_RMSE 1.0 MIN_SSIM 0.99)
+  MAX_RMSE 0.25 MIN_SSIM 0.9999)

@@ -32,8 +32,8 @@ jobs:
           for scene in scenarios/*.ini; do
             name=$(basename "$scene" .ini)
             nutate still "$scene" -t 5 -o "out/$name.png" --width 320 --height 180 --quiet
-            # The documented defaults (nutate's docs/compare.md): RMSE <= 1, SSIM >= 0.99.
-            nutate compare "reference/$name.png" "out/$name.png" --max-rmse 1.0 --min-ssim 0.99 \
+            # The documented defaults (nutate's docs/compare.md): RMSE <= 0.25, SSIM >= 0.9999.
+            nutate compare "reference/$name.png" "out/$name.png" --max-rmse 0.25 --min-ssim 0.9999 \
                 --diff "out/$name-diff.png" || status=1
           done
           exit $status
