@@ -70,7 +70,7 @@ void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *d
     /* Offset for a narrow range far from zero: the labels then show small differences. */
     double far = fmax(fabs(lo), fabs(hi));
     if (step < 1e-4 * far) {
-        double p = pow(10.0, ceil(log10(span)));
+        double p = 10.0 * pow(10.0, ceil(log10(span))); /* a round number well past the span */
         dest->offset = round((lo + hi) / 2.0 / p) * p;
     }
     double big = 0.0;
