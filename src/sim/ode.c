@@ -99,9 +99,11 @@ static double initial_step(nt_ode *o)
 nt_result nt_ode_init(nt_ode *o, const nt_ode_def *def, double t0, const double *y0, nt_error *err)
 {
     o->def = *def;
-    if (def->method == NT_METHOD_RK4) {
+    if (def->method == NT_METHOD_RK4 || def->fixed) {
         if (!(def->step > 0.0) || !isfinite(def->step))
-            return nt_error_set(err, NT_ERR_INPUT, "integrator: rk4 needs a step > 0 s");
+            return nt_error_set(err, NT_ERR_INPUT, "integrator: a fixed-step method needs a step > 0 s");
+    }
+    if (def->method == NT_METHOD_RK4) {
         o->dense_terms = 3;
     } else {
         if (!(def->rtol > 0.0) || !(def->atol >= 0.0) || !(def->step >= 0.0))
@@ -120,7 +122,7 @@ nt_result nt_ode_init(nt_ode *o, const nt_ode_def *def, double t0, const double 
     for (int i = 0; i < o->n; i++)
         if (!isfinite(o->y[i]) || !isfinite(o->f[i]))
             return nt_error_set(err, NT_ERR_NUMERIC, "integrator: the initial state is not finite");
-    o->h_next = def->method == NT_METHOD_RK4 ? def->step : initial_step(o);
+    o->h_next = (def->method == NT_METHOD_RK4 || def->fixed) ? def->step : initial_step(o);
     return NT_OK;
 }
 
@@ -155,12 +157,18 @@ static bool all_finite(const double *v, int n)
 nt_result nt_ode_step(nt_ode *o, nt_error *err)
 {
     nt_method m = o->def.method;
-    if (m == NT_METHOD_RK4) {
+    if (m == NT_METHOD_RK4 || o->def.fixed) {
         double h = o->def.step;
-        nt_ode_rk4_try(o, h);
+        if (m == NT_METHOD_RK4)
+            nt_ode_rk4_try(o, h);
+        else if (m == NT_METHOD_DOPRI5)
+            nt_ode_dopri5_try(o, h);
+        else
+            nt_ode_dop853_try(o, h);
         if (!all_finite(o->y_new, o->n))
             return nt_error_set(err, NT_ERR_NUMERIC, "integrator: the state became non-finite at t = %g s", o->t);
-        nt_ode_eval(o, o->t + h, o->y_new, o->f_new);
+        if (m != NT_METHOD_DOPRI5)
+            nt_ode_eval(o, o->t + h, o->y_new, o->f_new);
         accept(o, h);
         return NT_OK;
     }
