@@ -122,10 +122,10 @@ static void put3(double *y, int at, nt_vec3 v)
 }
 
 /* Internal torque on each wheel's axis, N m: motor + control - friction Omega. */
-static void wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3 omega, double *u)
+static void wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3 omega, nt_vec3 h, double *u)
 {
     if (m->control)
-        nt_control_wheel_torques(m, q, omega, u);
+        nt_control_wheel_torques(m, q, omega, h, u);
     else
         for (int k = 0; k < m->nw; k++)
             u[k] = 0.0;
@@ -151,11 +151,12 @@ void nt_gyrostat_rhs(double t, const double *y, double *dy, void *model)
     nt_vec3 tau = nt_vec3_zero();
     double u[NT_MAX_WHEELS];
     if (m->nw > 0) {
-        wheel_torques(m, y, q, w, u);
+        for (int k = 0; k < m->nw; k++)
+            h = nt_vec3_madd(h, m->wheel_axis[k], m->wheel_ia[k] * y[l->wheel_speed + k]);
+        wheel_torques(m, y, q, w, h, u);
         double power = 0.0;
         for (int k = 0; k < m->nw; k++) {
             double om = y[l->wheel_speed + k];
-            h = nt_vec3_madd(h, m->wheel_axis[k], m->wheel_ia[k] * om);
             tau = nt_vec3_madd(tau, m->wheel_axis[k], -u[k]);
             dy[l->wheel_angle + k] = om;
             power += u[k] * om;

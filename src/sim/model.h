@@ -78,8 +78,9 @@ nt_vec3 nt_lvlh_rate(nt_vec3 r, nt_vec3 v);
  * tilted by the inclination about x. */
 void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v);
 
-/* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law. */
-void nt_control_wheel_torques(const nt_model *m, nt_quat q, nt_vec3 omega, double *u);
+/* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law; h is the hull +
+ * wheels angular momentum J_rigid omega + h_w, body frame, N m s. */
+void nt_control_wheel_torques(const nt_model *m, nt_quat q, nt_vec3 omega, nt_vec3 h, double *u);
 void nt_control_setup(nt_model *m);
 
 #endif
