@@ -5,7 +5,7 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_obj;
 uniform vec4 u_color;      // sRGB, straight alpha
-uniform int u_pattern;     // 0 none, 1 hull panels, 2 wheel mark
+uniform int u_pattern;     // 0 none, 1 hull sectors, 2 wheel mark, 3 box panels
 uniform vec3 u_eye;        // world
 uniform vec3 u_key_dir;    // world, towards the light
 uniform vec3 u_fill_dir;   // world, towards the light
@@ -33,6 +33,19 @@ vec3 pattern_color(vec3 base)
         vec3 c = base;
         if (abs(a) < 0.35 && r > 0.25) c = vec3(0.98, 0.96, 0.90);
         if (r > 0.88) c *= 0.6;
+        return c;
+    }
+    if (u_pattern == 3) {
+        // A box: a two-tone checker of octants (2 x 2 panels a face, matching across edges),
+        // dark seams between panels, an orange band over the +x half.
+        vec3 q = v_obj;
+        bool odd = (q.x > 0.0) != (q.y > 0.0) != (q.z > 0.0);
+        vec3 c = odd ? base * vec3(0.80, 0.82, 0.88) : base;
+        vec3 aq = abs(q);
+        float seam = 0.012;
+        int near = int(aq.x < seam) + int(aq.y < seam) + int(aq.z < seam);
+        if (near > 0) c *= 0.55;
+        if (q.x > 0.0 && aq.z < 0.07) c = vec3(1.0, 0.50, 0.16);
         return c;
     }
     return base;

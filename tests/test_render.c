@@ -2,12 +2,15 @@
  * projected, identical bytes on repeated renders, two contexts in sequence, pane split. */
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "nt_test.h"
 #include "nutate/frame.h"
 #include "nutate/render.h"
 #include "nutate/scene.h"
 #include "test_render_fixture.h"
+
+#define NUTATE_SOURCE_DIR_FALLBACK "."
 
 static nt_scenario retro_sc, direct_sc;
 static nt_model *retro_model, *direct_model;
@@ -140,15 +143,101 @@ static void test_render_default_size_frame(void)
     nt_image_destroy(&img);
 }
 
-int main(void)
+static uint64_t frame_hash(double t)
+{
+    nt_frame_def def = { .width = 160, .height = 90 };
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    nt_image img = { 0 };
+    uint64_t h = 1469598103934665603ull;  /* FNV-1a over the RGBA bytes */
+    if (nt_frame_renderer_create(&def, &fr, &err) == NT_OK) {
+        nt_pane pane = { &retro_sc, retro_model, &retro_traj };
+        if (nt_frame_render(fr, &pane, 1, t, &img, &err) == NT_OK)
+            for (size_t i = 0; i < (size_t)img.height * img.stride; i++)
+                h = (h ^ img.pixels[i]) * 1099511628211ull;
+    }
+    nt_image_destroy(&img);
+    nt_frame_renderer_destroy(fr);
+    return h;
+}
+
+/* Same frame, same bytes, in another process (fresh llvmpipe, fresh JIT, threads of its own):
+ * the test binary runs itself with --hash, which prints the frame's hash and exits. A fresh
+ * exec, not a bare fork: a child forked from a process with llvmpipe threads can deadlock. */
+static void test_render_identical_bytes_across_processes(const char *self)
+{
+    uint64_t here = frame_hash(3.3);
+    for (int k = 0; k < 2; k++) {
+        char cmd[1200];
+        snprintf(cmd, sizeof cmd, "'%s' --hash", self);
+        FILE *p = popen(cmd, "r");
+        ENSURE(p != NULL);
+        if (!p)
+            return;
+        unsigned long long there = 0;
+        int got = fscanf(p, "%llx", &there);
+        int status = pclose(p);
+        ENSURE(got == 1 && status == 0);
+        ENSURE_MSG(there == (unsigned long long)here, "child %d: %016llx, parent %016llx", k, there,
+                   (unsigned long long)here);
+    }
+}
+
+static void test_render_bad_shader_dir_is_bad_input(void)
+{
+    nt_frame_def def = { .width = 64, .height = 36, .shader_dir = "/nonexistent/shaders" };
+    nt_error err = { 0 };
+    nt_frame_renderer *fr = NULL;
+    ENSURE(nt_frame_renderer_create(&def, &fr, &err) == NT_ERR_INPUT && fr == NULL);
+    ENSURE(strstr(err.message, "/nonexistent/shaders/mesh_vs.glsl") != NULL);
+    /* the shaders of the source tree, read from disk, draw the same frame as the embedded ones */
+    char dir[1100];
+    const char *src = getenv("NUTATE_SOURCE_DIR");
+    snprintf(dir, sizeof dir, "%s/shaders", src ? src : NUTATE_SOURCE_DIR_FALLBACK);
+    nt_frame_def d2 = { .width = 160, .height = 90, .shader_dir = dir };
+    nt_frame_def d1 = { .width = 160, .height = 90 };
+    nt_image a = { 0 }, b = { 0 };
+    nt_pane pane = { &retro_sc, retro_model, &retro_traj };
+    ENSURE_OK(nt_frame_renderer_create(&d2, &fr, &err), &err);
+    if (fr) {
+        ENSURE_OK(nt_frame_render(fr, &pane, 1, 1.0, &a, &err), &err);
+        nt_frame_renderer_destroy(fr);
+    }
+    fr = NULL;
+    ENSURE_OK(nt_frame_renderer_create(&d1, &fr, &err), &err);
+    if (fr) {
+        ENSURE_OK(nt_frame_render(fr, &pane, 1, 1.0, &b, &err), &err);
+        nt_frame_renderer_destroy(fr);
+    }
+    ENSURE(a.pixels && b.pixels && memcmp(a.pixels, b.pixels, (size_t)a.height * a.stride) == 0);
+    nt_image_destroy(&a);
+    nt_image_destroy(&b);
+}
+
+int main(int argc, char **argv)
 {
     if (!fixture_preset("retrograde", 10.0, 30.0, &retro_sc, &retro_model, &retro_traj)
         || !fixture_preset("direct", 10.0, 30.0, &direct_sc, &direct_model, &direct_traj))
         return 1;
+    if (argc > 1 && strcmp(argv[1], "--hash") == 0) {
+        printf("%016llx\n", (unsigned long long)frame_hash(3.3));
+        return 0;
+    }
+    char self[1024];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    snprintf(self + (n > 0 ? n : 0), sizeof self - (size_t)(n > 0 ? n : 0), "%s", n > 0 ? "" : argv[0]);
     RUN(test_render_small_frame_not_blank_and_h_visible);
     RUN(test_render_identical_bytes_twice_and_two_contexts);
     RUN(test_render_two_panes_split_width);
     RUN(test_render_default_size_frame);
+    {
+        nt_test_cases++;
+        int before = nt_test_failures;
+        test_render_identical_bytes_across_processes(self);
+        if (nt_test_failures != before) { nt_test_cases_failed++; fprintf(stderr, "FAIL test_render_identical_bytes_across_processes\n"); }
+        else printf("ok   test_render_identical_bytes_across_processes\n");
+    }
+    RUN(test_render_bad_shader_dir_is_bad_input);
     nt_trajectory_destroy(&retro_traj);
     nt_trajectory_destroy(&direct_traj);
     nt_model_destroy(retro_model);

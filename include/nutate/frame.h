@@ -1,6 +1,18 @@
 /* nutate — one whole frame: for each pane (one scenario each, side by side on one time axis)
  * build the scene at time t, draw it with the renderer, then the overlay (title, labels,
  * legend, time). This is what `render`, `still` and the benchmark call.
+ *
+ *   nt_frame_renderer *r;  nt_frame_renderer_create(&(nt_frame_def){ .width = 1280, .height = 720 }, &r, &err);
+ *   nt_image img = { 0 };
+ *   for each frame k:  nt_frame_render(r, panes, n, k / fps, &img, &err);  -> nt_video_writer_add(w, &img, ...)
+ *   nt_image_destroy(&img);  nt_frame_renderer_destroy(r);
+ *
+ * Panes split the width equally (pane i spans [W i / n, W (i + 1) / n)), full height, one
+ * clock. In each pane the camera puts the initial angular momentum h(0) vertical on screen (the
+ * way precession diagrams are drawn; inertial z when h(0) = 0) and frames everything the whole
+ * run draws, so the framing holds still. The per-pane layout is computed once per pane and
+ * cached while the pane's scenario, model and trajectory pointers and sample count stay the
+ * same. Same inputs give the same bytes, in one process and across processes.
  * Owner: the render module. */
 #ifndef NUTATE_FRAME_H
 #define NUTATE_FRAME_H
@@ -27,10 +39,14 @@ typedef struct nt_frame_def {
 
 typedef struct nt_frame_renderer nt_frame_renderer;
 
+/* NT_ERR_GL when no GL 3.3 core context can be made; NT_ERR_INPUT for a shader_dir whose
+ * shaders are missing or do not compile, or a missing font. */
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err);
 void nt_frame_renderer_destroy(nt_frame_renderer *r);
-/* Renders all panes at time t (s) into dest (created by the call when dest->pixels is NULL,
- * else it must be width x height). */
+/* The GL version, renderer and samples in use, for logs and --version style reports. */
+const char *nt_frame_renderer_info(const nt_frame_renderer *r);
+/* Renders all panes (1..8) at time t (s) into dest (created by the call when dest->pixels is
+ * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
 nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
                           nt_image *dest, nt_error *err);
 

@@ -45,7 +45,8 @@ typedef enum nt_mesh_kind {
 typedef enum nt_pattern {
     NT_PATTERN_NONE,
     NT_PATTERN_HULL,   /* panels around z in two shades, one bright stripe, a belt at z = 0 */
-    NT_PATTERN_WHEEL   /* a spoke mark, so the wheel's own rotation shows */
+    NT_PATTERN_WHEEL,  /* a spoke mark, so the wheel's own rotation shows */
+    NT_PATTERN_PANELS  /* a box: two-tone panels, seams, an orange band over the +x half */
 } nt_pattern;
 
 typedef struct nt_color { float r, g, b, a; } nt_color;  /* sRGB, alpha straight */

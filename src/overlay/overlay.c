@@ -135,17 +135,21 @@ static void rgb(cairo_t *cr, nt_color c, double alpha)
     cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
 }
 
-/* Text with a soft dark outline, so it reads on the hull as well as on the background. */
+/* Text with a dark halo, so it reads on the hull as well as on the background: the glyphs
+ * drawn dark at eight offsets around the spot, then in colour on top. show_text composites
+ * cached glyph masks, several times cheaper than stroking the glyphs' outlines each frame. */
 static void outlined_text(cairo_t *cr, double x, double y, const char *s, nt_color c, double outline)
 {
-    cairo_move_to(cr, x, y);
-    cairo_text_path(cr, s);
-    cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.55);
-    cairo_set_line_width(cr, outline);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_stroke_preserve(cr);
+    double o = fmax(0.75, 0.5 * outline);
+    cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.30);
+    for (int k = 0; k < 8; k++) {
+        double a = k * 0.785398163397448;
+        cairo_move_to(cr, x + o * cos(a), y + o * sin(a));
+        cairo_show_text(cr, s);
+    }
     rgb(cr, c, 1.0);
-    cairo_fill(cr);
+    cairo_move_to(cr, x, y);
+    cairo_show_text(cr, s);
 }
 
 /* Shrinks the font (down to 70 %) and then drops characters (UTF-8 aware, adding an ellipsis)
@@ -347,6 +351,14 @@ nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canv
     return NT_OK;
 }
 
+static uint8_t unpremultiply(unsigned v, unsigned a)
+{
+    if (a == 0)
+        return 0;
+    unsigned u = (v * 255u + a / 2) / a;
+    return (uint8_t)(u > 255u ? 255u : u);
+}
+
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
                                const char *utf8, nt_color color, nt_error *err)
 {
@@ -385,9 +397,9 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
         uint8_t *d = nt_image_row(img, r);
         for (int c = 0; c < img->width; c++, s += 4, d += 4) {
             unsigned a = s[3];
-            d[0] = a ? (uint8_t)((s[2] * 255u + a / 2) / a) : 0;
-            d[1] = a ? (uint8_t)((s[1] * 255u + a / 2) / a) : 0;
-            d[2] = a ? (uint8_t)((s[0] * 255u + a / 2) / a) : 0;
+            d[0] = unpremultiply(s[2], a);
+            d[1] = unpremultiply(s[1], a);
+            d[2] = unpremultiply(s[0], a);
             d[3] = (uint8_t)a;
         }
     }

@@ -66,6 +66,11 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r)
     free(r);
 }
 
+const char *nt_frame_renderer_info(const nt_frame_renderer *r)
+{
+    return nt_renderer_info(r->gl);
+}
+
 static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int w, int h, nt_error *err)
 {
     pane_cache *c = &r->cache[i];

@@ -124,7 +124,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     nt_vec3 o = { 0, 0, 0 };
     switch (hull.shape) {
     case NT_SHAPE_BOX:
-        add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_HULL, see_through);
+        add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_PANELS, see_through);
         break;
     case NT_SHAPE_SPHERE:
         add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c, NT_PATTERN_HULL, see_through);
