@@ -73,7 +73,14 @@ static void sibling_path(const char *name, char *dest, size_t size)
     char *slash = strrchr(self, '/');
     if (slash)
         *slash = 0;
-    snprintf(dest, size, "%s/%s", self, name);
+    size_t ls = strlen(self), ln = strlen(name);
+    if (ls + ln + 2 > size) {
+        dest[0] = 0;
+        return;
+    }
+    memcpy(dest, self, ls);
+    dest[ls] = '/';
+    memcpy(dest + ls + 1, name, ln + 1);
 }
 
 typedef struct panes_set {

@@ -21,6 +21,7 @@
 
 #include <stdbool.h>
 
+#include "nutate/analytic.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
@@ -100,7 +101,6 @@ typedef struct nt_camera {
 #define NT_SCENE_MAX_TRACES 4
 #define NT_SCENE_MAX_LABELS 8
 
-typedef enum nt_precession_kind { NT_PRECESSION_NONE, NT_PRECESSION_DIRECT, NT_PRECESSION_RETROGRADE } nt_precession_kind;
 
 /* What stays the same for every frame of one pane: sizes, scales and the camera. Computed once
  * from the whole trajectory so the framing does not breathe from frame to frame. */
@@ -115,7 +115,7 @@ typedef struct nt_scene_layout {
     nt_vec3 h_dir0;         /* unit, inertial: h(0) direction (zero when h(0) = 0) */
     nt_vec3 spin_axis;      /* unit, body frame */
     double spin_length;     /* m, from the CM to the spin-axis tip that the trace follows */
-    nt_precession_kind precession;
+    nt_precession precession;  /* of the spin axis, from nt_spin_analyze */
     double ratio;           /* C/A: axial over transverse moment (0 when not axisymmetric) */
     bool axisymmetric;
     nt_camera camera;

@@ -89,35 +89,18 @@ static nt_vec3 horizontal_ref(nt_vec3 up)
     return nt_vec3_normalize(e);
 }
 
-static void precession_of(const nt_mass_props *mp, nt_vec3 spin, nt_scene_layout *dest)
+/* Axisymmetry, C/A and the precession kind of the spin axis, from the analytic module. The
+ * drawing calls a body axisymmetric when its transverse moments agree to 1e-6 relative (exact
+ * shapes agree to rounding; anything looser is a deliberate asymmetry). */
+static void precession_of(const nt_mass_props *mp, nt_vec3 omega0, nt_scene_layout *dest)
 {
-    int k = 0;
-    double best = -1.0;
-    for (int i = 0; i < 3; i++) {
-        double d = fabs(nt_vec3_dot(nt_mat3_row(mp->principal_axes, i), spin));
-        if (d > best) { best = d; k = i; }
-    }
-    double c = nt_vec3_get(mp->principal_moments, k);
-    double a1 = nt_vec3_get(mp->principal_moments, (k + 1) % 3);
-    double a2 = nt_vec3_get(mp->principal_moments, (k + 2) % 3);
-    /* Axisymmetric when the two transverse moments agree to 1e-6 relative (exact shapes
-     * give equality to rounding; anything looser is a deliberate asymmetry). */
+    nt_spin_analysis sa;
+    nt_spin_analyze(mp, omega0, nt_vec3_zero(), &sa);
+    double a1 = nt_vec3_get(mp->principal_moments, (sa.axis_index + 1) % 3);
+    double a2 = nt_vec3_get(mp->principal_moments, (sa.axis_index + 2) % 3);
     dest->axisymmetric = fabs(a1 - a2) <= 1e-6 * fmax(a1, a2);
-    double a = 0.5 * (a1 + a2);
-    dest->ratio = dest->axisymmetric && a > 0.0 ? c / a : 0.0;
-    dest->precession = !dest->axisymmetric || fabs(c - a) <= 1e-9 * a ? NT_PRECESSION_NONE
-                     : (c > a ? NT_PRECESSION_RETROGRADE : NT_PRECESSION_DIRECT);
-}
-
-static nt_vec3 spin_axis_from_props(const nt_mass_props *mp, nt_vec3 omega0)
-{
-    int k = 2;
-    double best = -1.0;
-    for (int i = 0; i < 3; i++) {
-        double d = fabs(nt_vec3_dot(nt_mat3_row(mp->principal_axes, i), omega0));
-        if (d > best + 1e-12) { best = d; k = i; }
-    }
-    return nt_mat3_row(mp->principal_axes, k);
+    dest->ratio = dest->axisymmetric ? sa.ratio : 0.0;
+    dest->precession = dest->axisymmetric ? sa.precession : NT_PRECESSION_NONE;
 }
 
 typedef struct point_set {
@@ -154,9 +137,9 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
         dest->spin_axis = nt_model_spin_axis(model);
     } else {
         nt_system_mass_props(sc, &mp);
-        dest->spin_axis = spin_axis_from_props(&mp, sc->initial.omega);
+        dest->spin_axis = nt_spin_axis(&mp, sc->initial.omega, NULL);
     }
-    precession_of(&mp, dest->spin_axis, dest);
+    precession_of(&mp, sc->initial.omega, dest);
     nt_vec3 sa = dest->spin_axis;
     dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
                       + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;

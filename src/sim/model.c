@@ -4,26 +4,8 @@
 #include <string.h>
 
 #include "model.h"
+#include "nutate/analytic.h"
 #include "nutate/attitude.h"
-
-/* The principal axis of the system nearest omega0 (|cos| largest), signed along omega0; the
- * largest-moment axis when omega0 = 0. */
-static nt_vec3 spin_axis(const nt_mass_props *mp, nt_vec3 omega0)
-{
-    if (nt_vec3_norm(omega0) == 0.0)
-        return nt_mat3_row(mp->principal_axes, 2);
-    int best = 0;
-    double best_c = -1.0;
-    for (int i = 0; i < 3; i++) {
-        double c = fabs(nt_vec3_dot(nt_mat3_row(mp->principal_axes, i), omega0));
-        if (c > best_c) {
-            best_c = c;
-            best = i;
-        }
-    }
-    nt_vec3 a = nt_mat3_row(mp->principal_axes, best);
-    return nt_vec3_dot(a, omega0) < 0.0 ? nt_vec3_neg(a) : a;
-}
 
 static void initial_state(nt_model *m)
 {
@@ -65,7 +47,7 @@ static void initial_state(nt_model *m)
         y[l->r] = r.x; y[l->r + 1] = r.y; y[l->r + 2] = r.z;
         y[l->v] = v.x; y[l->v + 1] = v.y; y[l->v + 2] = v.z;
     }
-    m->spin_axis = spin_axis(&m->mp, w);
+    m->spin_axis = nt_spin_axis(&m->mp, w, NULL);
 }
 
 nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
