@@ -1,8 +1,10 @@
 /* nutate — reading video files back (any container/codec libavformat understands), one frame
  * at a time as RGBA8 images: for comparing videos and for the project's own tests.
- * YUV input is converted with BT.709 coefficients when the stream says so or says nothing
- * (what nutate writes), BT.601 when the stream is tagged BT.601/SMPTE 170M; the range follows
- * the stream's tag (limited when untagged).
+ * YUV input is converted as FFmpeg's own decode (`ffmpeg -i X -pix_fmt rgba`) converts it, to
+ * within a level or two and bit-exactly for 4:2:0 / 4:2:2 of even height: the matrix the stream
+ * is tagged with (BT.709 for what nutate writes), BT.601 when untagged; the range from its tag
+ * (limited when untagged; full for the yuvj formats); each chroma sample replicated over its
+ * 2x2 block (no chroma interpolation).
  * Owner: the output module. */
 #ifndef NUTATE_VIDEO_READER_H
 #define NUTATE_VIDEO_READER_H

@@ -107,17 +107,19 @@ const nt_video_info *nt_video_reader_info(const nt_video_reader *r)
     return &r->info;
 }
 
-/* The swscale matrix for a frame's tagged colour space: BT.709 unless tagged otherwise. */
+/* The swscale matrix for a frame's tagged colour space. Untagged (or tagged with something
+ * swscale has no matrix for) is BT.601, as FFmpeg itself decodes it (vf_scale's "auto" matrix
+ * goes through sws_getCoefficients, whose SWS_CS_DEFAULT is BT.601): `ffmpeg -i x.mp4 ... -c:v
+ * libx264` from RGB frames writes BT.601 and tags nothing, and nutate tags what it writes. */
 static int sws_colorspace(enum AVColorSpace cs)
 {
     switch (cs) {
-    case AVCOL_SPC_BT470BG:
-    case AVCOL_SPC_SMPTE170M: return SWS_CS_ITU601;
+    case AVCOL_SPC_BT709: return SWS_CS_ITU709;
     case AVCOL_SPC_FCC: return SWS_CS_FCC;
     case AVCOL_SPC_SMPTE240M: return SWS_CS_SMPTE240M;
     case AVCOL_SPC_BT2020_NCL:
     case AVCOL_SPC_BT2020_CL: return SWS_CS_BT2020;
-    default: return SWS_CS_ITU709;
+    default: return SWS_CS_ITU601; /* BT470BG, SMPTE170M, unspecified */
     }
 }
 
@@ -140,12 +142,22 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
     if (!r->sws || r->sws_w != f->width || r->sws_h != f->height || r->sws_fmt != f->format ||
         r->sws_cs != cs || r->sws_range != range) {
         sws_freeContext(r->sws);
+        /* The flags FFmpeg's own decode uses (ffmpeg's auto-inserted scale filter: bicubic, no
+         * accurate_rnd, no full_chroma_int), so that RGB from here equals `ffmpeg -i X -pix_fmt
+         * rgba`: for yuv420p/422p with an even height swscale then takes its unscaled yuv2rgb
+         * path, which gives each chroma sample to its 2x2 (2x1) block of pixels. SWS_ACCURATE_RND
+         * (as this file had) disables that path: the generic scaler interpolates the chroma
+         * (bilinear, centre-sited), which blends the colours across every sharp edge and, with
+         * clipping at saturated edges, differed from FFmpeg by up to 251 levels (PSNR 22 dB on
+         * testsrc2; flat areas agreed within 2). Measured in tests/test_video.c. */
         r->sws = sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
-                                SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, NULL, NULL, NULL);
+                                SWS_BICUBIC, NULL, NULL, NULL);
         if (!r->sws)
             return nt_error_set(err, NT_ERR_INPUT, "%s: cannot convert pixel format %s to RGBA", r->path,
                                 desc ? desc->name : "?");
         if (yuv) {
+            /* inv_table: the source YUV's YUV->RGB matrix, srcRange 1 = full ("JPEG") / 0 =
+             * limited ("MPEG"); table and dstRange describe the destination, ignored for RGB. */
             const int *coef = sws_getCoefficients(cs);
             sws_setColorspaceDetails(r->sws, coef, range, coef, 1, 0, 1 << 16, 1 << 16);
         }
