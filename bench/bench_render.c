@@ -23,27 +23,9 @@
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
 #include "nutate/video.h"
+#include "bench_util.h"
 
 extern char **environ;
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /* Runs argv as a process with stdout/stderr to /dev/null; returns wall seconds or -1. */
 static double run_process(char *const argv[])
@@ -52,7 +34,7 @@ static double run_process(char *const argv[])
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", 1 /* O_WRONLY */, 0);
     posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", 1, 0);
-    double t0 = now_s();
+    double t0 = nt_bench_now();
     pid_t pid;
     if (posix_spawn(&pid, argv[0], &fa, NULL, argv, environ) != 0) {
         posix_spawn_file_actions_destroy(&fa);
@@ -60,7 +42,7 @@ static double run_process(char *const argv[])
     }
     int status = 0;
     waitpid(pid, &status, 0);
-    double t = now_s() - t0;
+    double t = nt_bench_now() - t0;
     posix_spawn_file_actions_destroy(&fa);
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1.0;
 }
@@ -140,14 +122,14 @@ int main(int argc, char **argv)
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
     double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
     for (int r = 0; r < runs; r++) {
-        double t0 = now_s();
+        double t0 = nt_bench_now();
         for (int k = 0; k < frames; k++) {
             if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
                 fprintf(stderr, "bench_render: %s\n", err.message);
                 return 1;
             }
         }
-        render_ms[r] = 1e3 * (now_s() - t0) / frames;
+        render_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
     }
     char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
     if (!mkdtemp(tmpdir))
@@ -161,7 +143,7 @@ int main(int argc, char **argv)
         vdef.height = height;
         vdef.fps = fps;
         nt_video_writer *vw = NULL;
-        double t0 = now_s();
+        double t0 = nt_bench_now();
         if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK) {
             fprintf(stderr, "bench_render: %s\n", err.message);
             return 1;
@@ -173,7 +155,7 @@ int main(int argc, char **argv)
             return 1;
         }
         nt_video_writer_destroy(vw);
-        encode_ms[r] = 1e3 * (now_s() - t0) / frames;
+        encode_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
     }
     for (int k = 0; k < frames; k++)
         nt_image_destroy(&imgs[k]);
@@ -205,12 +187,12 @@ int main(int argc, char **argv)
         int mruns = runs < 3 ? runs : 3;
         for (int r = 0; r < mruns; r++)
             mpl_s[r] = run_process(mpl_argv);
-        mpl = mpl_s[0] < 0 ? -1.0 : median(mpl_s, mruns);
+        mpl = mpl_s[0] < 0 ? -1.0 : nt_bench_median(mpl_s, mruns);
     }
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
-    double mr = median(render_ms, runs), me = median(encode_ms, runs), mt = median(e2e_s, runs);
-    double ms = median(still_s, runs);
+    double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
+    double ms = nt_bench_median(still_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
     printf("%-44s %9.2f ms\n", "encode only (H.264 medium crf 18), per frame", me);

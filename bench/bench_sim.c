@@ -12,31 +12,13 @@
 #include <time.h>
 
 #include "nutate/sim.h"
+#include "bench_util.h"
 
 #ifndef NUTATE_BENCH_SOURCE_DIR
 #define NUTATE_BENCH_SOURCE_DIR "."
 #endif
 
 static int repeats = 5;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /* The torque-free body of scipy_torque_free.py: a full tensor with products of inertia. */
 static void torque_free(nt_scenario *sc, nt_method method, double rtol, double atol, double step)
@@ -90,7 +72,7 @@ static int run(const nt_scenario *sc, double T, double dt, run_result *res)
     for (int r = 0; r < n; r++) {
         nt_sim *sim;
         nt_sample s0, s;
-        double t0 = now();
+        double t0 = nt_bench_now();
         if (nt_sim_create(m, &sim, &err) != NT_OK || nt_sim_advance(sim, 0.0, &s0, &err) != NT_OK) {
             fprintf(stderr, "bench_sim: %s\n", err.message);
             return 1;
@@ -105,13 +87,13 @@ static int run(const nt_scenario *sc, double T, double dt, run_result *res)
             e_err = fmax(e_err, fabs(s.energy - s0.energy) / s0.energy);
             h_err = fmax(h_err, nt_vec3_norm(nt_vec3_sub(s.h, s0.h)) / nt_vec3_norm(s0.h));
         }
-        walls[r] = now() - t0;
+        walls[r] = nt_bench_now() - t0;
         res->stats = nt_sim_get_stats(sim);
         res->energy_err = e_err;
         res->h_err = h_err;
         nt_sim_destroy(sim);
     }
-    res->wall = median(walls, n);
+    res->wall = nt_bench_median(walls, n);
     nt_model_destroy(m);
     return 0;
 }

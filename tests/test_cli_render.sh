@@ -74,5 +74,11 @@ PY' "a still decodes as 320x180 RGBA8 and is not blank"
 ok '[ -s "$tmp/direct.mp4" ]' "default output name: SCENARIO.mp4 in the working directory"
 ok '[ -z "$(ls -A "$tmp" | grep tmp-)" ]' "no temporaries left behind"
 
+# Every example scenario renders, whole, at low resolution (5 fps, 160x90).
+for p in $("$NUTATE" presets | awk '{print $1}'); do
+  "$NUTATE" render "$p" --width 160 --height 90 --fps 5 -o "$tmp/preset-$p.mp4" --quiet
+  ok '[ "$(probe "$tmp/preset-$p.mp4" codec_name)" = h264 ]' "preset $p renders"
+done
+
 echo "$((checks - fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -133,6 +133,26 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("[integrator]\nmethod = rk4\n", "t.ini: integrator.step:", "fixed step");
     expect_error("[integrator]\nrtol = 0\n", "t.ini:2: integrator.rtol:", "(0, 1)");
     expect_error("[view]\nshow_h = maybe\n", "t.ini:2: view.show_h:", "true or false");
+    expect_error("[damper]\ninertia = -0.2\n", "t.ini:2: damper.inertia:", "positive");
+    expect_error("[damper]\ndamping = -1\n", "t.ini:2: damper.damping:", ">= 0");
+    expect_error("[orbit]\nmu = 0\n", "t.ini:2: orbit.mu:", "positive");
+    expect_error("[orbit]\naltitude = -7e6\n", "t.ini:2: orbit.altitude:", "1 km");
+    expect_error("[orbit]\nradius = 10\n", "t.ini:2: orbit.radius:", "1 km");
+    expect_error("[orbit]\ngravity_gradient = sometimes\n", "t.ini:2: orbit.gravity_gradient:", "true or false");
+    expect_error("[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 1 1 0\n[control]\nlaw = lyapunov\n",
+                 "t.ini:8: control.law:", "span");
+    expect_error("[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 0 0 1\n[control]\nlaw = lyapunov\nk_omega = 0\n",
+                 "t.ini:9: control.k_omega:", "positive");
+    expect_error("[control]\nlaw = pid\n", "t.ini:2: control.law:", "none lyapunov");
+    expect_error("[control]\ntarget = 0 0 0 0\n", "t.ini:2: control.target:", "zero quaternion");
+    expect_error("[wheel.1]\nfriction = -0.1\n", "t.ini:2: wheel.1.friction:", ">= 0");
+    expect_error("[wheel.1]\nspeed_rpm = 1e9\n", "t.ini:2: wheel.1.speed_rpm:", "below");
+    expect_error("[wheel.1]\nstatic_imbalance = -1e-7\n", "t.ini:2: wheel.1.static_imbalance:", ">= 0");
+    expect_error("[wheel.17]\nmass = 1\n", "t.ini:1: [wheel.17]:", "at most 16");
+    expect_error("[wheel.x]\nmass = 1\n", "t.ini:1: [wheel.x]:", "unknown section");
+    expect_error("[integrator]\nmethod = euler\n", "t.ini:2: integrator.method:", "rk4 dopri5 dop853");
+    expect_error("[integrator]\natol = -1\n", "t.ini:2: integrator.atol:", "positive");
+    expect_error("[view]\nmagnify = 0\n", "t.ini:2: view.magnify:", "positive");
 }
 
 static void test_every_preset_is_valid(void)
