@@ -153,6 +153,10 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("[integrator]\nmethod = euler\n", "t.ini:2: integrator.method:", "rk4 dopri5 dop853");
     expect_error("[integrator]\natol = -1\n", "t.ini:2: integrator.atol:", "positive");
     expect_error("[view]\nmagnify = 0\n", "t.ini:2: view.magnify:", "positive");
+    static char long_line[20000];
+    memset(long_line, '9', sizeof long_line - 1);
+    memcpy(long_line, "[body]\nmass = ", 14);
+    expect_error(long_line, "t.ini:2:", "line longer than 8190 characters");
 }
 
 static void test_every_preset_is_valid(void)

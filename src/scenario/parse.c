@@ -137,6 +137,7 @@ typedef struct parse_ctx {
     const char *file;
     const char *cursor; /* reader position in the text */
     int line;           /* lines handed to inih so far */
+    int too_long;       /* first line longer than inih's buffer, 0 if none */
     nt_error *err;
     bool failed;
     char last_section[NT_NAME_MAX];
@@ -151,12 +152,20 @@ static char *reader(char *str, int num, void *stream)
     int n = 0;
     while (p[n] && p[n] != '\n' && n < num - 2)
         n++;
+    bool whole = p[n] == '\n' || p[n] == 0;
     if (p[n] == '\n')
         n++;
     memcpy(str, p, (size_t)n);
     str[n] = 0;
     ctx->cursor = p + n;
     ctx->line++;
+    if (!whole) {
+        /* Hand inih the rest of the line as more lines would misnumber everything after it:
+         * stop here instead. */
+        if (!ctx->too_long)
+            ctx->too_long = ctx->line;
+        ctx->failed = true;
+    }
     return str;
 }
 
@@ -242,6 +251,9 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
         return r;
     parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err };
     int rc = ini_parse_stream(reader, &ctx, handler, &ctx);
+    if (ctx.too_long)
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters", file, ctx.too_long,
+                            ini_max_line - 2);
     if (ctx.failed)
         return NT_ERR_INPUT;
     if (rc > 0)
@@ -278,13 +290,14 @@ static nt_result read_file(const char *path, char **text, nt_error *err)
         }
         buf = grown;
     }
+    int saved = errno;
     bool bad = ferror(f);
     fclose(f);
     if (!buf)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
     if (bad) {
         free(buf);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: read error", path);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot read: %s", path, strerror(saved ? saved : EIO));
     }
     buf[len] = 0;
     if (strlen(buf) != len) {
