@@ -74,8 +74,8 @@ static nt_result write_clip(const char *path, int crf, const nt_image *img)
 {
     nt_video_def def = nt_video_def_default();
     def.path = path;
-    def.width = W;
-    def.height = H;
+    def.width = img->width;
+    def.height = img->height;
     def.crf = crf;
     nt_video_writer *vw = NULL;
     nt_result r = nt_video_writer_create(&def, &vw, err);
@@ -93,13 +93,13 @@ typedef struct agreement {
     double psnr;   /* dB over R, G, B of the whole frame; INFINITY when identical */
 } agreement;
 
-/* Frame 0 of `path` through nutate's reader and through the ffmpeg command line. */
-static bool reader_vs_ffmpeg(const char *path, agreement *a)
+/* Frame 0 of `path` (w x h) through nutate's reader and through the ffmpeg command line. */
+static bool reader_vs_ffmpeg(const char *path, int w, int h, agreement *a)
 {
     static uint8_t ff[W * H * 4];
     char cmd[1024];
     snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt rgba -", path);
-    ENSURE_MSG(read_command(cmd, ff, sizeof ff), "%s: no %d bytes from ffmpeg", path, W * H * 4);
+    ENSURE_MSG(read_command(cmd, ff, (size_t)w * (size_t)h * 4), "%s: no %d bytes from ffmpeg", path, w * h * 4);
     nt_video_reader *r = NULL;
     nt_image img = { 0 };
     bool eof = true;
@@ -107,7 +107,7 @@ static bool reader_vs_ffmpeg(const char *path, agreement *a)
     if (r)
         ENSURE_OK(nt_video_reader_next(r, &img, &eof, err), err);
     nt_video_reader_close(r);
-    bool ok = !eof && img.width == W && img.height == H;
+    bool ok = !eof && img.width == w && img.height == h;
     ENSURE_MSG(ok, "%s: the reader gave %dx%d (eof %d)", path, img.width, img.height, eof);
     if (!ok) {
         nt_image_destroy(&img);
@@ -115,17 +115,17 @@ static bool reader_vs_ffmpeg(const char *path, agreement *a)
     }
     double se = 0;
     a->flat_max = a->frame_max = 0;
-    for (int y = 0; y < H; y++)
-        for (int x = 0; x < W; x++)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
             for (int c = 0; c < 3; c++) {
-                int d = abs(nt_image_row(&img, y)[4 * x + c] - ff[(y * W + x) * 4 + c]);
+                int d = abs(nt_image_row(&img, y)[4 * x + c] - ff[(y * w + x) * 4 + c]);
                 se += d * d;
                 a->frame_max = d > a->frame_max ? d : a->frame_max;
-                bool flat = y >= 4 && y < H / 2 - 4 && x % BAR >= 4 && x % BAR < BAR - 4;
+                bool flat = y >= 4 && y < H / 2 - 4 && y < h - 4 && x % BAR >= 4 && x % BAR < BAR - 4 && x < w - 4;
                 if (flat && d > a->flat_max)
                     a->flat_max = d;
             }
-    a->psnr = se > 0 ? 10 * log10(255.0 * 255.0 / (se / (W * H * 3))) : INFINITY;
+    a->psnr = se > 0 ? 10 * log10(255.0 * 255.0 / (se / (w * h * 3))) : INFINITY;
     nt_image_destroy(&img);
     return true;
 }
@@ -136,10 +136,10 @@ static bool reader_vs_ffmpeg(const char *path, agreement *a)
  * test exists for: the reader's old setup (SWS_ACCURATE_RND + full chroma interpolation) was
  * 29.4 dB / 106 levels off on this frame, and BT.709 read as BT.601 is ~30 levels off on the
  * saturated bars. */
-static void check_reader(const char *name, const char *path)
+static void check_reader(const char *name, const char *path, int w, int h)
 {
     agreement a;
-    if (!reader_vs_ffmpeg(path, &a))
+    if (!reader_vs_ffmpeg(path, w, h, &a))
         return;
     printf("  %s: reader vs ffmpeg: flat max %d, frame max %d, PSNR %.2f dB\n", name, a.flat_max, a.frame_max,
            a.psnr);
@@ -154,7 +154,23 @@ static void test_reader_matches_ffmpeg_on_nutate_h264(void)
     ENSURE_OK(nt_image_create(&src, W, H, err), err);
     make_bars(&src);
     ENSURE_OK(write_clip(at("bars.mp4"), -1, &src), err);
-    check_reader("nutate h264 crf 18", at("bars.mp4"));
+    check_reader("nutate h264 crf 18", at("bars.mp4"), W, H);
+    nt_image_destroy(&src);
+}
+
+/* An odd size: 65x47 is padded to a 66x48 H.264, whose 66 px rows are not a multiple of the
+ * 8 pixels swscale's SIMD yuv2rgb writes at a time (that once came back 21 dB off). */
+static void test_reader_matches_ffmpeg_on_odd_size(void)
+{
+    nt_image src, crop;
+    ENSURE_OK(nt_image_create(&src, W, H, err), err);
+    ENSURE_OK(nt_image_create(&crop, 65, 47, err), err);
+    make_bars(&src);
+    for (int y = 0; y < crop.height; y++) /* bars 0-1 and the top of the ramps */
+        memcpy(nt_image_row(&crop, y), nt_image_row(&src, y + H / 2 - 24), (size_t)crop.width * 4);
+    ENSURE_OK(write_clip(at("odd.mp4"), -1, &crop), err);
+    check_reader("nutate h264 65x47 -> 66x48", at("odd.mp4"), 66, 48);
+    nt_image_destroy(&crop);
     nt_image_destroy(&src);
 }
 
@@ -170,11 +186,11 @@ static void test_reader_matches_ffmpeg_on_ffmpeg_clips(void)
     snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuv444p '%s'", at("src.png"),
              at("untagged444.mp4"));
     ENSURE(shell(cmd));
-    check_reader("ffmpeg untagged yuv444p", at("untagged444.mp4"));
+    check_reader("ffmpeg untagged yuv444p", at("untagged444.mp4"), W, H);
     snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuvj420p '%s'", at("src.png"),
              at("full420.mp4"));
     ENSURE(shell(cmd));
-    check_reader("ffmpeg yuvj420p", at("full420.mp4"));
+    check_reader("ffmpeg yuvj420p", at("full420.mp4"), W, H);
     nt_image_destroy(&src);
 }
 
@@ -250,6 +266,7 @@ int main(void)
     if (!mkdtemp(dir))
         return 1;
     RUN(test_reader_matches_ffmpeg_on_nutate_h264);
+    RUN(test_reader_matches_ffmpeg_on_odd_size);
     RUN(test_reader_matches_ffmpeg_on_ffmpeg_clips);
     RUN(test_writer_matches_ffmpeg_conversion);
     int rc = nt_test_finish();

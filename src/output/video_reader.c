@@ -23,6 +23,7 @@ struct nt_video_reader {
     AVPacket *pkt;
     AVFrame *frame;
     struct SwsContext *sws;
+    AVFrame *rgba;   /* swscale's output, rows padded and aligned (see convert) */
     int sws_w, sws_h, sws_fmt, sws_cs, sws_range;
     bool draining;   /* NULL packet sent */
     bool at_end;
@@ -149,7 +150,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
          * (as this file had) disables that path: the generic scaler interpolates the chroma
          * (bilinear, centre-sited), which blends the colours across every sharp edge and, with
          * clipping at saturated edges, differed from FFmpeg by up to 251 levels (PSNR 22 dB on
-         * testsrc2; flat areas agreed within 2). Measured in tests/test_video.c. */
+         * testsrc2; flat areas agreed within 2). Checked by tests/test_video_colour.c. */
         r->sws = sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
                                 SWS_BICUBIC, NULL, NULL, NULL);
         if (!r->sws)
@@ -161,15 +162,31 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
             const int *coef = sws_getCoefficients(cs);
             sws_setColorspaceDetails(r->sws, coef, range, coef, 1, 0, 1 << 16, 1 << 16);
         }
+        /* swscale's unscaled yuv2rgb (SIMD) writes whole groups of 8 pixels per row: into rows of
+         * exactly width * 4 bytes, a width not a multiple of 8 spills into the next row and past
+         * the end of the image (measured: 66x48 came back 21 dB off, and the last row overran).
+         * So it writes into a frame of av_frame_get_buffer's padded, 64-byte aligned rows, as
+         * FFmpeg's filters do, and the rows are copied out. */
+        av_frame_free(&r->rgba);
+        r->rgba = av_frame_alloc();
+        if (!r->rgba)
+            return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", r->path);
+        r->rgba->format = AV_PIX_FMT_RGBA;
+        r->rgba->width = f->width;
+        r->rgba->height = f->height;
+        if (av_frame_get_buffer(r->rgba, 64) < 0)
+            return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", r->path);
         r->sws_w = f->width;
         r->sws_h = f->height;
         r->sws_fmt = f->format;
         r->sws_cs = cs;
         r->sws_range = range;
     }
-    uint8_t *dst[4] = { img->pixels, NULL, NULL, NULL };
-    int dst_stride[4] = { (int)img->stride, 0, 0, 0 };
-    sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, dst_stride);
+    sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, r->rgba->data,
+              r->rgba->linesize);
+    for (int y = 0; y < img->height; y++)
+        memcpy(nt_image_row(img, y), r->rgba->data[0] + (size_t)y * (size_t)r->rgba->linesize[0],
+               (size_t)img->width * 4);
     if (!desc || !(desc->flags & AV_PIX_FMT_FLAG_ALPHA)) {
         if (!(desc && (desc->flags & AV_PIX_FMT_FLAG_PAL)))
             for (int y = 0; y < img->height; y++) {
@@ -235,6 +252,7 @@ void nt_video_reader_close(nt_video_reader *r)
     if (!r)
         return;
     sws_freeContext(r->sws);
+    av_frame_free(&r->rgba);
     av_frame_free(&r->frame);
     av_packet_free(&r->pkt);
     avcodec_free_context(&r->dec);
