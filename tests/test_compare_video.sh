@@ -15,7 +15,7 @@ ff b.mkv 1 -c:v ffv1 -pix_fmt rgb24
 ff c.mkv 1 -vf "drawbox=enable='eq(n,6)':x=10:y=10:w=20:h=20:color=red:t=fill" -c:v ffv1 -pix_fmt rgb24
 ff short.mkv 0.5 -c:v ffv1 -pix_fmt rgb24
 ffmpeg -loglevel error -y -f lavfi -i "testsrc2=size=64x48:rate=10:duration=1" -c:v ffv1 -pix_fmt rgb24 small.mkv
-# BT.709, tagged: what nutate writes and what the reader assumes for untagged streams.
+# BT.709, tagged: what nutate writes (untagged streams are read as BT.601, as FFmpeg does).
 ff a.mp4 1 -vf scale=out_color_matrix=bt709 -colorspace bt709 -color_primaries bt709 -color_trc bt709 -c:v libx264 -pix_fmt yuv420p -crf 18
 field() { /usr/bin/python3 -c "import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]; print('null' if v is None else v)" "$1" "$2"; }
 run() { # run WANT_RC NAME ARGS...
@@ -60,8 +60,7 @@ grep -q "10 frames" count.err && grep -q "5" count.err || { echo "FAILED: count 
 run 2 size a.mkv small.mkv
 grep -q "96x64" size.err && grep -q "64x48" size.err || { echo "FAILED: size message: $(cat size.err)"; fail=1; }
 run 2 mixed a.mkv fa.png
-# H.264 decodes the same both times (the decode path works on nutate's own format). Against the
-# lossless original it is not checked here: see docs/compare.md ("Videos") for why.
+# H.264 decodes the same both times. Against a lossless original: test_compare_video_lossy.sh.
 run 0 h264 a.mp4 a.mp4
 [ "$(field h264.json frames)" = 10 ] || { echo "FAILED: h264: $(field h264.json frames) frames"; fail=1; }
 exit $fail

@@ -4,7 +4,7 @@
 # (the same render, checked by --framemd5). Per-frame PSNR/SSIM must be sensible, the thresholds
 # must give exit 0/1 as documented, and a frame replaced by another must be found by index.
 #
-# Numbers (dzhanibekov, 480x270, 20 frames, this machine): PSNR min 38.9 dB, mean 39.8 dB; SSIM
+# Numbers (dzhanibekov, 480x270, 20 frames, this machine): PSNR min 38.8 dB, mean 39.5 dB; SSIM
 # min 0.9927. Nearly all of the loss is 4:2:0 chroma on the overlay's coloured text: the same
 # frames through yuv420p losslessly (FFV1) lose about as much. The reader's old chroma
 # interpolation gave ~3.5 dB less here (32.8 dB at 320x180, against 36.3 dB now), below 35.
@@ -35,7 +35,7 @@ run() { # run WANT_RC NAME ARGS...
 }
 
 # 1. Lossy against lossless, within documented thresholds: exit 0. 35 dB / 0.98 for crf 18 (the
-#    measured 38.9 dB / 0.9927 leave 3.9 dB and 0.013 of margin for changes to the frames' look).
+#    measured 38.8 dB / 0.9927 leave 3.8 dB and 0.013 of margin for changes to the frames' look).
 run 0 lossy a.mkv b.mp4 --min-psnr 35 --min-ssim 0.98
 psnr=$(field lossy.json psnr); psnr_mean=$(field lossy.json psnr_mean)
 ssim=$(field lossy.json ssim); ssim_mean=$(field lossy.json ssim_mean)
@@ -64,7 +64,7 @@ for k in psnr_frame ssim_frame max_diff_frame; do
 done
 cpsnr=$(field changed.json psnr)
 say "     changed frame 7: psnr $cpsnr dB, ssim $(field changed.json ssim), max_diff $(field changed.json max_diff)"
-# A different picture is far below the codec's loss (measured 24.2 dB at 320x180).
+# A different picture is far below the codec's loss (measured 25.1 dB).
 num_ok "$cpsnr < 30" || bad "changed: worst psnr $cpsnr, want < 30"
 grep -q "frame 7" <("$NUTATE" compare a2.mkv b.mp4 --min-psnr 35 || true) || bad "changed: text report does not name frame 7"
 
