@@ -59,6 +59,20 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
 /* The bar along the bottom of the whole canvas, filled to t / duration. */
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
 
+/* The texts the pane shows, for tests and logs (UTF-8, NUL-terminated, truncated to n):
+ * the time ("t = 3.00 s", or with an orbit "t = 1.23 orbits (6 981 s)") and the line under the
+ * title (the precession kind; with wheels "dual spin · h_w = 12.6 N m s · 12 000 rpm" or
+ * "gyrostat · ..."; with an orbit the roll, pitch and yaw from LVLH in degrees). Return the
+ * text's length. */
+size_t nt_overlay_time_text(const nt_overlay_pane *pane, char *buf, size_t n);
+size_t nt_overlay_subtitle(const nt_overlay_pane *pane, char *buf, size_t n);
+
+/* The boxes (px, canvas coordinates, y down) of the arrow labels as drawn: one per label of
+ * pane->scene, in order; a label that is not drawn (behind the camera) has x0 > x1. Labels
+ * are placed beside their anchors clear of the labels before them. Returns the count. */
+typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
+int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
+
 /* Text of the given size (px) with its baseline's left end at (x, y) on an RGBA nt_image (any
  * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. */
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,

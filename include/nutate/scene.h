@@ -2,7 +2,10 @@
  * cones, traces, labels with 3-D anchors and a camera. No GL: the renderer draws it, the overlay
  * labels it, tests check it with numbers.
  *
- * Display frame. Everything is given in the inertial frame (m). The camera is built so that the
+ * Display frame. Everything is given in the display frame (m): the inertial frame, or, for a
+ * scenario with an orbit, the LVLH frame at the scene's instant (layout.lvlh; see below).
+ *
+ * Inertial display. The camera is built so that the
  * initial angular momentum h(0) points up on screen, the way precession diagrams are drawn: the
  * cones and traces then circle a vertical axis. When h(0) is (nearly) zero, inertial z is up.
  * The horizontal reference e1 is inertial x projected on the plane perpendicular to up (inertial
@@ -10,6 +13,16 @@
  * e2 = up x e1, view.elevation lifts it above that plane. The camera looks at the centre of
  * the sphere holding everything the run draws, from a distance that fits that sphere in the
  * pane (view.camera_distance overrides the distance).
+ *
+ * LVLH display (orbit scenarios). The gravity-gradient libration is a swing about the local
+ * vertical, invisible in inertial space (the body turns once per orbit there), so the scene is
+ * drawn in LVLH (INTERFACE.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3): the body's pose is
+ * q_LVLH_inertial* ⊗ q, the camera is fixed in LVLH with nadir (+3) straight down the screen and
+ * along-track (+1) to the right, looking from the negative orbit normal side (8 degrees ahead,
+ * 10 degrees above the orbit plane, whatever view.azimuth and view.elevation say), so pitch
+ * swings read as a pendulum. A "to Earth" arrow and an Earth limb sit below the body, the local
+ * vertical is a dashed line and an along-track arrow is labelled. h and omega are not drawn
+ * (see scene.c), the trace follows the body axis nearest nadir at t = 0.
  *
  * Scales. Arrows are drawn to the body's size, not in physical units: h is 1.5 x the largest
  * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional
@@ -54,8 +67,8 @@ typedef struct nt_color { float r, g, b, a; } nt_color;  /* sRGB, alpha straight
 
 typedef struct nt_scene_mesh {
     nt_mesh_kind kind;
-    nt_vec3 position;   /* m, inertial */
-    nt_quat rotation;   /* unit mesh axes to inertial */
+    nt_vec3 position;   /* m, display frame */
+    nt_quat rotation;   /* unit mesh axes to the display frame */
     nt_vec3 scale;      /* m, along the unit mesh's axes */
     nt_color color;
     nt_pattern pattern;
@@ -63,35 +76,38 @@ typedef struct nt_scene_mesh {
 } nt_scene_mesh;
 
 typedef struct nt_scene_arrow {
-    nt_vec3 origin;     /* m, inertial */
-    nt_vec3 tip;        /* m, inertial: the point of the head */
+    nt_vec3 origin;     /* m, display frame */
+    nt_vec3 tip;        /* m, display frame: the point of the head */
     double radius;      /* m, of the shaft; the head is 2.4 x wider */
     nt_color color;
+    double lift;        /* m: drawn this much nearer the camera (a sub-pixel parallax), so that
+                         * it shows over a coaxial arrow it would otherwise sit inside */
+    bool outline;       /* a dark rim around it, so it reads over an arrow of another colour */
 } nt_scene_arrow;
 
 /* A polyline, oldest point first; alpha fades from 0 at the oldest to color.a at the newest. */
 typedef struct nt_scene_trace {
     int count;
-    nt_vec3 *points;    /* m, inertial (owned by the scene) */
+    nt_vec3 *points;    /* m, display frame (owned by the scene) */
     nt_color color;
 } nt_scene_trace;
 
 typedef struct nt_scene_line_set {  /* independent segments: 2 points each (ground grid) */
     int count;          /* points, even */
-    nt_vec3 *points;    /* m, inertial (owned by the scene) */
+    nt_vec3 *points;    /* m, display frame (owned by the scene) */
     nt_color color;
 } nt_scene_line_set;
 
 typedef struct nt_scene_label {
-    char text[32];      /* UTF-8 */
-    nt_vec3 anchor;     /* m, inertial: the point the label names */
+    char text[40];      /* UTF-8 */
+    nt_vec3 anchor;     /* m, display frame: the point the label names */
     nt_color color;
 } nt_scene_label;
 
 typedef struct nt_camera {
-    nt_vec3 eye;        /* m, inertial */
-    nt_vec3 target;     /* m, inertial */
-    nt_vec3 up;         /* unit, inertial: what reads as screen-up */
+    nt_vec3 eye;        /* m, display frame */
+    nt_vec3 target;     /* m, display frame */
+    nt_vec3 up;         /* unit, display frame: what reads as screen-up */
     double fov_y;       /* rad, vertical field of view */
     double near_plane, far_plane;  /* m */
 } nt_camera;
@@ -99,7 +115,8 @@ typedef struct nt_camera {
 #define NT_SCENE_MAX_MESHES 64
 #define NT_SCENE_MAX_ARROWS 16
 #define NT_SCENE_MAX_TRACES 4
-#define NT_SCENE_MAX_LABELS 8
+#define NT_SCENE_MAX_LABELS 12
+#define NT_SCENE_MAX_LINE_SETS 4
 
 
 /* What stays the same for every frame of one pane: sizes, scales and the camera. Computed once
@@ -111,7 +128,7 @@ typedef struct nt_scene_layout {
     double omega_length;    /* m, drawn length of omega at omega_max */
     double omega_max;       /* rad/s, largest |omega| of the trajectory */
     double trace_seconds;   /* s of trace kept */
-    nt_vec3 up;             /* unit, inertial: screen-up (h(0) or inertial z) */
+    nt_vec3 up;             /* unit, display frame: screen-up (h(0), inertial z, or LVLH zenith -3) */
     nt_vec3 h_dir0;         /* unit, inertial: h(0) direction (zero when h(0) = 0) */
     nt_vec3 spin_axis;      /* unit, body frame */
     double spin_length;     /* m, from the CM to the spin-axis tip that the trace follows */
@@ -119,8 +136,22 @@ typedef struct nt_scene_layout {
     double ratio;           /* C/A: axial over transverse moment (0 when not axisymmetric) */
     bool axisymmetric;
     nt_camera camera;
-    nt_vec3 frame_center;   /* m, inertial: centre of the sphere that holds all geometry */
+    nt_vec3 frame_center;   /* m, display frame: centre of the sphere that holds all geometry */
     double frame_radius;    /* m */
+    bool lvlh;              /* display frame is LVLH (the scenario has an orbit) */
+    double orbit_period;    /* s, 2 pi sqrt(a^3 / mu); 0 without an orbit */
+    nt_vec3 trace_axis;     /* unit, body frame: the axis whose tip is traced (spin axis, or in
+                             * LVLH the principal axis nearest nadir at t = 0) */
+    double trace_length;    /* m, from the CM to that tip */
+    double reach;           /* m, radius about the CM that the body and its axes sweep (LVLH) */
+    double time_scale;      /* simulated s per video s: view.time_scale, or the CLI's auto rule
+                             * (1 up to 60 s, else duration / 20) */
+    /* rad/s of simulated time at which each wheel's mark is drawn turning relative to the hull:
+     * its true speed while that reads (under 1.5 turns per video second), else a fixed
+     * apparent 0.75 turn per video second in the same sense, so a 12000 rpm wheel does not
+     * alias into a crawl or a backwards turn; the overlay prints the true speed. */
+    double wheel_mark_rate[NT_MAX_WHEELS];
+    bool wheel_mark_true[NT_MAX_WHEELS]; /* the mark follows the wheel's true angle */
 } nt_scene_layout;
 
 typedef struct nt_scene {
@@ -133,11 +164,16 @@ typedef struct nt_scene {
     int trace_count;
     nt_scene_trace traces[NT_SCENE_MAX_TRACES];
     nt_scene_line_set grid;
+    int line_count;         /* more independent-segment sets (LVLH: local vertical, Earth limb) */
+    nt_scene_line_set lines[NT_SCENE_MAX_LINE_SETS];
     int label_count;
     nt_scene_label labels[NT_SCENE_MAX_LABELS];
     nt_camera camera;
     int h_arrow;            /* index in arrows of h, -1 when not shown */
     int omega_arrow;        /* index in arrows of omega, -1 when not shown */
+    int nadir_arrow;        /* index in arrows of the "to Earth" arrow (LVLH), -1 otherwise */
+    int along_arrow;        /* index in arrows of the along-track arrow (LVLH), -1 otherwise */
+    nt_quat display_q;      /* display frame to inertial at t: identity, or LVLH to inertial */
     /* storage for traces and grid, reused between frames */
     nt_vec3 *storage;
     int storage_capacity;   /* points */
@@ -170,7 +206,7 @@ void nt_scene_free(nt_scene *scene);
 /* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
 void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
 void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double dest[16]);
-/* Projects an inertial point into a viewport of w x h px: (x, y) px with y down from the top;
+/* Projects a display-frame point into a viewport of w x h px: (x, y) px with y down from the top;
  * returns false when the point is behind the camera. */
 bool nt_camera_project(const nt_camera *cam, double w, double h, nt_vec3 p, double *x, double *y);
 

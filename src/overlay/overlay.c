@@ -176,34 +176,84 @@ static void fit_text(cairo_t *cr, const nt_overlay *ov, bool bold, double size, 
     }
 }
 
-static const char *precession_text(const nt_scene_layout *l, char *buf, size_t n)
+/* Cuts text (UTF-8 aware) until it fits max_w px at the current font, ending it with "…". */
+static void truncate_text(cairo_t *cr, char *out, size_t out_size, double max_w)
 {
-    if (!l->axisymmetric)
-        return NULL;
-    switch (l->precession) {
-    case NT_PRECESSION_DIRECT:
-        snprintf(buf, n, "direct precession \xc2\xb7 C/A = %.2f (prolate)", l->ratio);
-        break;
-    case NT_PRECESSION_RETROGRADE:
-        snprintf(buf, n, "retrograde precession \xc2\xb7 C/A = %.2f (oblate)", l->ratio);
-        break;
-    default:
-        snprintf(buf, n, "C/A = %.2f: no precession", l->ratio);
-        break;
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, out, &e);
+    size_t n = strlen(out);
+    while (e.x_advance > max_w && n > 0) {
+        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
+        while (n > 0 && out[n - 1] == ' ')
+            n--;
+        if (n + 4 > out_size)
+            continue;
+        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
+        cairo_text_extents(cr, out, &e);
     }
-    return buf;
+}
+
+static double text_width(cairo_t *cr, const char *s)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s, &e);
+    return e.x_advance;
+}
+
+/* The title in what room there is: as it is; else one size step smaller (85 %); else two lines
+ * at that size, broken at the last space that lets the first line fit room1 (the second may
+ * use room2, the pane's width below the time); only then cut with "…". Returns the lines. */
+static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char *in, double room1, double room2,
+                     char *l1, char *l2, size_t n, double *size_out)
+{
+    snprintf(l1, n, "%s", in);
+    l2[0] = '\0';
+    *size_out = size;
+    set_font(ov, cr, true, size);
+    if (text_width(cr, l1) <= room1)
+        return 1;
+    double s2 = 0.85 * size;
+    *size_out = s2;
+    set_font(ov, cr, true, s2);
+    if (text_width(cr, l1) <= room1)
+        return 1;
+    /* A break before "(" reads best ("Retrograde precession / (oblate body, C > A)"). */
+    size_t len = strlen(in), cut = 0, paren = 0;
+    for (size_t i = 1; i < len && i < n; i++) {
+        if (in[i] != ' ')
+            continue;
+        char head[NT_TEXT_MAX + 8];
+        snprintf(head, sizeof head, "%.*s", (int)i, in);
+        if (text_width(cr, head) > room1)
+            break;
+        cut = i;
+        if (in[i + 1] == '(')
+            paren = i;
+    }
+    if (paren > 0)
+        cut = paren;
+    if (cut == 0) {
+        truncate_text(cr, l1, n, room1);
+        return 1;
+    }
+    snprintf(l1, n, "%.*s", (int)cut, in);
+    snprintf(l2, n, "%s", in + cut + 1);
+    truncate_text(cr, l2, n, room2);
+    return 2;
 }
 
 static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
 {
     const nt_view_def *v = &p->scenario->view;
-    struct { bool on; const char *sym; const char *text; int kind; } rows[3] = {
-        { v->show_h, "h", "angular momentum", 0 },
-        { v->show_omega, "\xcf\x89", "angular velocity", 1 },
+    bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
+    struct { bool on; const char *sym; const char *text; int kind; } rows[4] = {
+        { v->show_h && !lvlh, "h", "angular momentum", 0 },
+        { v->show_omega && !lvlh, "\xcf\x89", "angular velocity", 1 },
         { v->show_axes, "x y z", "body axes", 2 },
+        { lvlh, "", "local vertical", 3 },
     };
     int n = 0;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 4; i++)
         n += rows[i].on;
     if (n == 0)
         return;
@@ -211,7 +261,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
     double x = p->x + 16.0 * k;
     double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
     set_font(ov, cr, false, fs);
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 4; i++) {
         if (!rows[i].on)
             continue;
         double sw = 22.0 * k;
@@ -222,6 +272,14 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
             rgb(cr, rows[i].kind == 0 ? nt_color_h : nt_color_omega, 1.0);
             cairo_move_to(cr, x, cy);
             cairo_line_to(cr, x + sw, cy);
+            cairo_stroke(cr);
+        } else if (rows[i].kind == 3) {
+            cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
+            cairo_set_line_width(cr, fmax(1.0, 1.5 * k));
+            for (int a = 0; a < 3; a++) {
+                cairo_move_to(cr, x + a * sw / 3.0, cy);
+                cairo_line_to(cr, x + (a + 0.55) * sw / 3.0, cy);
+            }
             cairo_stroke(cr);
         } else {
             for (int a = 0; a < 3; a++) {
@@ -239,7 +297,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
             cairo_text_extents(cr, rows[i].sym, &e);
             tx += e.x_advance + 0.4 * fs;
             set_font(ov, cr, false, fs);
-        } else {
+        } else if (rows[i].kind == 2) {
             for (int a = 0; a < 3; a++) {
                 const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
                 set_font(ov, cr, true, fs);
@@ -256,6 +314,103 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
     }
 }
 
+/* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
+ * "+00.0°", so the line holds still while the values change. */
+static void draw_rpy(cairo_t *cr, const nt_overlay *ov, double x, double y, nt_vec3 rpy, double fs, nt_color c, double k)
+{
+    static const char *names[3] = { "roll", "pitch", "yaw" };
+    set_font(ov, cr, false, fs);
+    double slot = text_width(cr, "+00.0\xc2\xb0"), gap = 1.0 * fs;
+    for (int i = 0; i < 3; i++) {
+        char num[32];
+        snprintf(num, sizeof num, "%+.1f\xc2\xb0", nt_vec3_get(rpy, i) * 180.0 / NT_PI);
+        outlined_text(cr, x, y, names[i], c, 2.5 * k + 0.5);
+        x += text_width(cr, names[i]) + 0.2 * fs;
+        outlined_text(cr, x + slot - text_width(cr, num), y, num, (nt_color){ 0.95f, 0.96f, 0.98f, 1.0f }, 2.5 * k + 0.5);
+        x += slot + gap;
+    }
+}
+
+typedef struct label_place {
+    bool drawn, bold;
+    double x, y, size;     /* px: baseline start, font size */
+    nt_overlay_box box;    /* px, ink box */
+} label_place;
+
+static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
+{
+    return a.x0 < b.x1 + pad && b.x0 < a.x1 + pad && a.y0 < b.y1 + pad && b.y0 < a.y1 + pad;
+}
+
+/* Each label beside its anchor: up and to the right as a rule; when that would touch an earlier
+ * label (omega's tip near h's), the first of left, below right, below left, higher, lower that
+ * is clear. Short symbols (h, ω) bold at label_fs, words smaller and regular. */
+static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double label_fs, label_place *lp)
+{
+    const nt_scene *sc = p->scene;
+    int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
+    for (int i = 0; i < n; i++) {
+        const nt_scene_label *l = &sc->labels[i];
+        label_place *q = &lp[i];
+        q->drawn = false;
+        q->box = (nt_overlay_box){ 1, 0, 0, 0 };
+        double sx, sy;
+        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy))
+            continue;
+        sx += p->x;
+        sy += p->y;
+        bool word = strlen(l->text) > 3;
+        q->bold = !word;
+        q->size = word ? fmax(9.0, 0.68 * label_fs) : label_fs;
+        set_font(ov, cr, q->bold, q->size);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, l->text, &e);
+        double fs = q->size, gap = 0.35 * fs;
+        double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.x_advance, sy - 0.25 * fs },
+                              { sx + gap, sy + 0.95 * fs }, { sx - gap - e.x_advance, sy + 0.95 * fs },
+                              { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
+        int pick = 0;
+        for (int c = 0; c < 6; c++) {
+            nt_overlay_box b = { cand[c][0] + e.x_bearing, cand[c][1] + e.y_bearing,
+                                 cand[c][0] + e.x_bearing + e.width, cand[c][1] + e.y_bearing + e.height };
+            bool clear = true;
+            for (int j = 0; j < i && clear; j++)
+                if (lp[j].drawn && boxes_meet(b, lp[j].box, 2.0))
+                    clear = false;
+            if (clear) {
+                pick = c;
+                break;
+            }
+        }
+        q->x = cand[pick][0];
+        q->y = cand[pick][1];
+        q->box = (nt_overlay_box){ q->x + e.x_bearing, q->y + e.y_bearing, q->x + e.x_bearing + e.width,
+                                   q->y + e.y_bearing + e.height };
+        q->drawn = true;
+    }
+    return n;
+}
+
+static double label_font_size(const nt_overlay_pane *p)
+{
+    return fmax(10.0, 24.0 * p->height / 720.0);
+}
+
+int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_box *boxes, int max)
+{
+    if (!p->scene)
+        return 0;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *cr = cairo_create(surf);
+    label_place lp[NT_SCENE_MAX_LABELS];
+    int n = place_labels(cr, ov, p, label_font_size(p), lp);
+    for (int i = 0; i < n && i < max; i++)
+        boxes[i] = lp[i].box;
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+    return n < max ? n : max;
+}
+
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
 {
     cairo_surface_t *surf;
@@ -266,7 +421,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     cairo_clip(cr);
     /* Sizes follow the pane's height (720 px = 1), with floors that keep 320 x 180 legible. */
     double k = p->height / 720.0;
-    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), label_fs = fmax(10.0, 24.0 * k);
+    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
     double legend_fs = fmax(8.5, 16.0 * k);
     double m = fmax(5.0, 18.0 * k);
     const nt_color white = { 0.95f, 0.96f, 0.98f, 1.0f }, grey = { 0.72f, 0.76f, 0.84f, 1.0f };
@@ -278,35 +433,42 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     }
 
     /* Time, top right: DejaVu's digits share one advance, so the text does not jitter. */
-    char tbuf[48];
-    snprintf(tbuf, sizeof tbuf, "t = %.2f s", p->t);
+    char tbuf[64];
+    nt_overlay_time_text(p, tbuf, sizeof tbuf);
     set_font(ov, cr, false, sub_fs * 1.15);
-    cairo_text_extents_t te;
-    cairo_text_extents(cr, tbuf, &te);
-    double time_w = te.x_advance;
-    outlined_text(cr, p->x + p->width - m - time_w, p->y + m + title_fs * 0.8, tbuf, white, 2.5 * k + 0.5);
+    double time_w = text_width(cr, tbuf);
+    double base = p->y + m + title_fs * 0.8;
+    outlined_text(cr, p->x + p->width - m - time_w, base, tbuf, white, 2.5 * k + 0.5);
 
-    /* Title, top left, in what room the time leaves. */
+    /* Title, top left, in what room the time leaves (a second line may run under the time). */
     const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
-    char fitted[NT_TEXT_MAX + 8];
-    double room = p->width - 3.0 * m - time_w;
-    fit_text(cr, ov, true, title_fs, title, room, fitted, sizeof fitted);
-    outlined_text(cr, p->x + m, p->y + m + title_fs * 0.8, fitted, white, 3.0 * k + 0.5);
-    char pbuf[96];
-    if (precession_text(p->layout, pbuf, sizeof pbuf)) {
-        fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m, fitted, sizeof fitted);
-        outlined_text(cr, p->x + m, p->y + m + title_fs * 0.8 + 1.5 * sub_fs, fitted, grey, 2.5 * k + 0.5);
+    char l1[NT_TEXT_MAX + 8], l2[NT_TEXT_MAX + 8], fitted[NT_TEXT_MAX + 8];
+    double room = p->width - 3.0 * m - time_w, tsize;
+    int lines = fit_title(cr, ov, title_fs, title, room, p->width - 2.0 * m, l1, l2, sizeof l1, &tsize);
+    set_font(ov, cr, true, tsize);
+    outlined_text(cr, p->x + m, base, l1, white, 3.0 * k + 0.5);
+    if (lines == 2)
+        outlined_text(cr, p->x + m, base + 1.15 * tsize, l2, white, 3.0 * k + 0.5);
+    double sub_y = base + (lines - 1) * 1.15 * tsize + 1.5 * sub_fs;
+    if (p->layout && p->layout->lvlh && p->scene) {
+        draw_rpy(cr, ov, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
+    } else {
+        char pbuf[128];
+        if (nt_overlay_subtitle(p, pbuf, sizeof pbuf) > 0) {
+            fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m, fitted, sizeof fitted);
+            outlined_text(cr, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
+        }
     }
 
-    /* Labels beside the arrow tips. */
+    /* Labels beside the arrow tips, clear of each other. */
     if (p->scene && p->scenario->view.show_labels) {
-        set_font(ov, cr, true, label_fs);
-        for (int i = 0; i < p->scene->label_count; i++) {
-            const nt_scene_label *l = &p->scene->labels[i];
-            double sx, sy;
-            if (!nt_camera_project(&p->scene->camera, p->width, p->height, l->anchor, &sx, &sy))
+        label_place lp[NT_SCENE_MAX_LABELS];
+        int n = place_labels(cr, ov, p, label_fs, lp);
+        for (int i = 0; i < n; i++) {
+            if (!lp[i].drawn)
                 continue;
-            outlined_text(cr, p->x + sx + 0.35 * label_fs, p->y + sy - 0.25 * label_fs, l->text, l->color, 3.0 * k + 0.8);
+            set_font(ov, cr, lp[i].bold, lp[i].size);
+            outlined_text(cr, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
         }
     }
 

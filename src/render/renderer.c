@@ -392,6 +392,23 @@ static double world_per_px(const nt_camera *cam, double depth, int h)
     return 2.0 * depth * tan(0.5 * cam->fov_y) / h;
 }
 
+static double head_length(double len, double radius)
+{
+    return fmin(0.35 * len, 6.5 * radius);
+}
+
+static void draw_arrow_body(nt_renderer *r, nt_vec3 origin, nt_vec3 u, double len, double radius, double head_r,
+                            double head_len, nt_color c)
+{
+    double shaft = len - head_len;
+    nt_quat q = quat_z_to(u);
+    if (shaft > 0.0)
+        draw_mesh(r, NT_MESH_CYLINDER, nt_vec3_madd(origin, u, 0.5 * shaft), q,
+                  (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);
+    draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
+              c, NT_PATTERN_NONE, 0.5f);
+}
+
 static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera *cam, int pane_h)
 {
     nt_vec3 d = nt_vec3_sub(a->tip, a->origin);
@@ -402,17 +419,20 @@ static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera 
     /* Small frames: keep shafts at least 0.8 px thick so they do not dissolve into the MSAA. */
     nt_vec3 mid = nt_vec3_madd(a->origin, d, 0.5);
     double radius = fmax(a->radius, 0.8 * world_per_px(cam, nt_vec3_norm(nt_vec3_sub(mid, cam->eye)), pane_h));
-    double head_r = 2.4 * radius;
-    double head_len = fmin(0.35 * len, 6.5 * radius);
-    double shaft = len - head_len;
-    nt_quat q = quat_z_to(u);
     nt_color c = a->color;
     c.a = 1.0f;
-    if (shaft > 0.0)
-        draw_mesh(r, NT_MESH_CYLINDER, nt_vec3_madd(a->origin, u, 0.5 * shaft), q,
-                  (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);
-    draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(a->origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
-              c, NT_PATTERN_NONE, 0.5f);
+    nt_vec3 towards = nt_vec3_normalize(nt_vec3_sub(cam->eye, cam->target));
+    if (a->outline) {
+        /* A dark rim: an arrow 1.35 x as thick whose head starts 0.5 radius before the arrow's
+         * and ends 0.9 beyond, lifted 1.5 radii less, so its front lies between the arrow's
+         * and that of a coaxial arrow up to 1.6 radii thick (scene.c sets the lift). */
+        double hl = head_length(len, radius);
+        nt_vec3 oo = nt_vec3_madd(a->origin, towards, fmax(a->lift - 1.5 * radius, 0.0));
+        draw_arrow_body(r, oo, u, len + 0.9 * radius, 1.35 * radius, 2.4 * radius + 0.9 * radius, hl + 1.4 * radius,
+                        (nt_color){ 0.02f, 0.04f, 0.09f, 1.0f });
+    }
+    draw_arrow_body(r, nt_vec3_madd(a->origin, towards, a->lift), u, len, radius, 2.4 * radius,
+                    head_length(len, radius), c);
 }
 
 static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
@@ -511,6 +531,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
 
     /* Lines: ground grid, then traces, blended over, without writing depth. */
     size_t nfloat = (size_t)s->grid.count * 4;
+    for (int i = 0; i < s->line_count; i++)
+        nfloat += (size_t)s->lines[i].count * 4;
     for (int i = 0; i < s->trace_count; i++)
         nfloat += (size_t)s->traces[i].count * 4;
     nt_result res = ensure_lines(r, nfloat, err);
@@ -521,6 +543,11 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         nt_vec3 pt = s->grid.points[i];
         *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = 1.0f;
     }
+    for (int k = 0; k < s->line_count; k++)
+        for (int i = 0; i < s->lines[k].count; i++) {
+            nt_vec3 pt = s->lines[k].points[i];
+            *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = 1.0f;
+        }
     for (int t = 0; t < s->trace_count; t++) {
         const nt_scene_trace *tr = &s->traces[t];
         for (int i = 0; i < tr->count; i++) {
@@ -543,8 +570,15 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         set_color(gl, r->line_prog.u_color, s->grid.color);
         if (s->grid.count > 0)
             gl->DrawArrays(GL_LINES, 0, s->grid.count);
-        gl->LineWidth(r->line_width);
         GLint first = s->grid.count;
+        for (int k = 0; k < s->line_count; k++) {
+            if (s->lines[k].count > 1) {
+                set_color(gl, r->line_prog.u_color, s->lines[k].color);
+                gl->DrawArrays(GL_LINES, first, s->lines[k].count);
+            }
+            first += s->lines[k].count;
+        }
+        gl->LineWidth(r->line_width);
         for (int t = 0; t < s->trace_count; t++) {
             const nt_scene_trace *tr = &s->traces[t];
             if (tr->count > 1) {

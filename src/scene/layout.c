@@ -69,12 +69,66 @@ double nt_scene_wheel_radius(const nt_wheel_def *w, double body_size)
 {
     /* A disc's axial moment is m r^2 / 2; drawn no larger than a quarter of the hull. */
     double r = w->mass > 0.0 && w->axial_inertia > 0.0 ? sqrt(2.0 * w->axial_inertia / w->mass) : 0.1 * body_size;
-    return fmin(fmax(r, 0.06 * body_size), 0.22 * body_size);
+    /* At least 0.13 of the hull so it reads through the see-through hull. */
+    return fmin(fmax(r, 0.13 * body_size), 0.22 * body_size);
 }
 
 static nt_vec3 omega_tip_dir(const nt_sample *s)
 {
     return nt_quat_rotate(s->q, s->omega);
+}
+
+nt_quat nt_scene_lvlh_quat(nt_vec3 r, nt_vec3 v)
+{
+    /* Columns of R_IL (v_I = R_IL v_L) are the LVLH axes in inertial components. */
+    nt_vec3 o3 = nt_vec3_neg(nt_vec3_normalize(r));
+    nt_vec3 o2 = nt_vec3_neg(nt_vec3_normalize(nt_vec3_cross(r, v)));
+    nt_vec3 o1 = nt_vec3_cross(o2, o3);
+    nt_mat3 m = { { { o1.x, o2.x, o3.x }, { o1.y, o2.y, o3.y }, { o1.z, o2.z, o3.z } } };
+    return nt_quat_normalize(nt_quat_from_mat3(m));
+}
+
+nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s)
+{
+    if (!l->lvlh || !s->has_orbit || !(nt_vec3_norm(nt_vec3_cross(s->r, s->v)) > 0.0))
+        return nt_quat_identity();
+    return nt_scene_lvlh_quat(s->r, s->v);
+}
+
+nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
+{
+    if (!l->lvlh)
+        return s->q;
+    return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), s->q));
+}
+
+/* Simulated seconds per video second: the CLI's rule (src/cli/show.c), so the wheel mark's
+ * apparent rate can be chosen per video second. */
+static double time_scale_of(const nt_scenario *sc, double traj_duration)
+{
+    if (sc->view.time_scale > 0.0)
+        return sc->view.time_scale;
+    double d = sc->duration > 0.0 ? sc->duration : traj_duration;
+    return d <= 60.0 ? 1.0 : d / 20.0;
+}
+
+static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_scene_layout *dest)
+{
+    for (int w = 0; w < sc->wheel_count && w < NT_MAX_WHEELS; w++) {
+        double wmax = 0.0, sign = 0.0;
+        for (int i = 0; i < traj->count; i++) {
+            const nt_sample *s = &traj->samples[i];
+            if (w < s->wheel_count && fabs(s->wheel_speed[w]) > wmax) {
+                wmax = fabs(s->wheel_speed[w]);
+                sign = s->wheel_speed[w] >= 0.0 ? 1.0 : -1.0;
+            }
+        }
+        /* Turns per video second at the fastest: above 1.5 the mark strobes (at 30 fps a
+         * wheel at 12000 rpm turns 6.7 times a frame), so it is drawn at a steady 0.75. */
+        double turns = wmax * dest->time_scale / (2.0 * NT_PI);
+        dest->wheel_mark_true[w] = turns <= 1.5;
+        dest->wheel_mark_rate[w] = dest->wheel_mark_true[w] ? 0.0 : sign * 0.75 * 2.0 * NT_PI / dest->time_scale;
+    }
 }
 
 /* Horizontal reference direction perpendicular to up: inertial x projected, else y. */
@@ -143,14 +197,45 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
     nt_vec3 sa = dest->spin_axis;
     dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
                       + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+    dest->trace_axis = dest->spin_axis;
+    dest->trace_length = dest->spin_length;
 
-    /* Screen-up is h(0): precession diagrams draw h vertical. */
     const nt_sample *s0 = &traj->samples[0];
+    double dur = traj->dt * (traj->count - 1);
+    dest->time_scale = time_scale_of(sc, dur);
+    wheel_marks(sc, traj, dest);
+    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0;
+    if (sc->orbit.enabled && sc->orbit.mu > 0.0 && sc->orbit.eccentricity < 1.0) {
+        double a = sc->orbit.radius / (1.0 - sc->orbit.eccentricity);
+        dest->orbit_period = 2.0 * NT_PI * sqrt(a * a * a / sc->orbit.mu);
+    }
+
     double h0 = nt_vec3_norm(s0->h);
     double hmax = 0.0;
     for (int i = 0; i < traj->count; i++)
         hmax = fmax(hmax, nt_vec3_norm(traj->samples[i].h));
-    if (h0 > 1e-9 * fmax(hmax, 1e-300) && h0 > 0.0) {
+    if (dest->lvlh) {
+        /* Zenith up: nadir (+3) points down the screen. */
+        dest->up = (nt_vec3){ 0, 0, -1 };
+        if (h0 > 0.0)
+            dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);
+        /* The traced axis: the principal axis nearest nadir at t = 0, pointing nadir-wards
+         * (the long axis of a gravity-gradient boom), so the trace draws the swing's arc. */
+        nt_vec3 nadir_b = nt_quat_rotate_inv(nt_scene_body_pose(dest, s0), (nt_vec3){ 0, 0, 1 });
+        double best = -1.0;
+        for (int k = 0; k < 3; k++) {
+            nt_vec3 ax = { mp.principal_axes.m[k][0], mp.principal_axes.m[k][1], mp.principal_axes.m[k][2] };
+            double c = nt_vec3_dot(ax, nadir_b);
+            if (fabs(c) > best) {
+                best = fabs(c);
+                dest->trace_axis = c < 0.0 ? nt_vec3_neg(ax) : ax;
+            }
+        }
+        nt_vec3 ta = dest->trace_axis;
+        dest->trace_length = fabs(ta.x) * hull.axis_extent.x + fabs(ta.y) * hull.axis_extent.y
+                           + fabs(ta.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+    } else if (h0 > 1e-9 * fmax(hmax, 1e-300) && h0 > 0.0) {
+        /* Screen-up is h(0): precession diagrams draw h vertical. */
         dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);
         dest->up = dest->h_dir0;
     } else {
@@ -162,44 +247,75 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
         wmax = fmax(wmax, nt_vec3_norm(traj->samples[i].omega));
     dest->omega_max = wmax;
 
-    double dur = traj->dt * (traj->count - 1);
     dest->trace_seconds = sc->view.trace_seconds > 0.0 ? sc->view.trace_seconds : fmin(6.0, fmax(dur, 0.0));
+    if (dest->lvlh && !(sc->view.trace_seconds > 0.0))
+        /* A libration period is 1/sqrt(3) orbit: keep about one swing. */
+        dest->trace_seconds = fmin(dur, dest->orbit_period > 0.0 ? 0.6 * dest->orbit_period : 6.0 * dest->time_scale);
 
     /* Every point any frame draws far from the CM: the hull's bounding sphere, the ground
-     * circle, and the tips of h, omega, the body axes and the spin axis at every sample. */
-    nt_vec3 e1 = horizontal_ref(dest->up);
+     * circle, and the tips of h, omega, the body axes and the spin axis at every sample; in
+     * LVLH the body axes and traced axis as seen in LVLH, and the furniture below and above. */
+    nt_vec3 e1 = dest->lvlh ? (nt_vec3){ 1, 0, 0 } : horizontal_ref(dest->up);
     nt_vec3 e2 = nt_vec3_cross(dest->up, e1);
     nt_vec3 dirs[3] = { e1, e2, dest->up };
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;
-    bool cones = sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
+    bool cones = !dest->lvlh && sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
     int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
-    point_set ps = { NULL, 0, 6 + 16 + 6 * (traj->count / stride + 1) + (cones ? 16 * (traj->count / cone_stride + 1) : 0) };
+    point_set ps = { NULL, 0, 6 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 16 * (traj->count / cone_stride + 1) : 0) };
     ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
     if (!ps.p)
         return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
-    double grid_r = nt_scene_grid_radius(dest);
-    double grid_z = -nt_scene_grid_drop(dest);
     for (int i = 0; i < 3; i++) {
         points_add(&ps, nt_vec3_scale(dirs[i], dest->body_radius));
         points_add(&ps, nt_vec3_scale(dirs[i], -dest->body_radius));
     }
-    for (int k = 0; k < 16; k++) {
-        double a = k * NT_PI / 8.0;
-        nt_vec3 p = nt_vec3_add(nt_vec3_scale(e1, grid_r * cos(a)), nt_vec3_scale(e2, grid_r * sin(a)));
-        points_add(&ps, nt_vec3_madd(p, dest->up, grid_z));
-    }
-    for (int i = 0; i < traj->count; i += stride) {
-        const nt_sample *s = &traj->samples[i];
-        double hn = nt_vec3_norm(s->h);
-        if (hn > 0.0)
-            points_add(&ps, nt_vec3_scale(s->h, dest->h_length / hn));
-        if (wmax > 0.0)
-            points_add(&ps, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
-        points_add(&ps, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
-        for (int a = 0; a < 3; a++) {
-            nt_vec3 e = { 0, 0, 0 };
-            nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-            points_add(&ps, nt_quat_rotate(s->q, e));
+    if (dest->lvlh) {
+        double reach = dest->body_radius;
+        for (int i = 0; i < traj->count; i += stride) {
+            nt_quat pose = nt_scene_body_pose(dest, &traj->samples[i]);
+            nt_vec3 tip = nt_quat_rotate(pose, nt_vec3_scale(dest->trace_axis, dest->trace_length));
+            points_add(&ps, tip);
+            reach = fmax(reach, nt_vec3_norm(tip));
+            for (int a = 0; a < 3 && sc->view.show_axes; a++) {
+                nt_vec3 e = { 0, 0, 0 };
+                nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
+                nt_vec3 p = nt_quat_rotate(pose, e);
+                points_add(&ps, p);
+                reach = fmax(reach, nt_vec3_norm(p));
+            }
+        }
+        dest->reach = reach;
+        nt_scene_lvlh_geom g = nt_scene_lvlh_geometry(dest);
+        double D = hull.body_size;
+        points_add(&ps, (nt_vec3){ 0, 0, g.nadir_z1 });
+        points_add(&ps, (nt_vec3){ 0, 0, g.limb_z + 0.15 * D });
+        points_add(&ps, (nt_vec3){ 0, 0, g.vertical_top });
+        points_add(&ps, (nt_vec3){ -g.along_half, 0, g.along_z });
+        /* Room for the "along-track" label to the right of the arrow's tip. */
+        points_add(&ps, (nt_vec3){ g.along_half + 1.1 * D, 0, g.along_z });
+        points_add(&ps, (nt_vec3){ -g.along_half - 1.1 * D, 0, g.along_z });  /* keeps nadir centred */
+        points_add(&ps, (nt_vec3){ 0.9 * D, 0, 0.5 * (g.nadir_z0 + g.nadir_z1) });
+    } else {
+        double grid_r = nt_scene_grid_radius(dest);
+        double grid_z = -nt_scene_grid_drop(dest);
+        for (int k = 0; k < 16; k++) {
+            double a = k * NT_PI / 8.0;
+            nt_vec3 p = nt_vec3_add(nt_vec3_scale(e1, grid_r * cos(a)), nt_vec3_scale(e2, grid_r * sin(a)));
+            points_add(&ps, nt_vec3_madd(p, dest->up, grid_z));
+        }
+        for (int i = 0; i < traj->count; i += stride) {
+            const nt_sample *s = &traj->samples[i];
+            double hn = nt_vec3_norm(s->h);
+            if (hn > 0.0)
+                points_add(&ps, nt_vec3_scale(s->h, dest->h_length / hn));
+            if (wmax > 0.0)
+                points_add(&ps, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
+            points_add(&ps, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
+            for (int a = 0; a < 3; a++) {
+                nt_vec3 e = { 0, 0, 0 };
+                nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
+                points_add(&ps, nt_quat_rotate(s->q, e));
+            }
         }
     }
     /* The body cone's base circle (the space cone's is the omega tip's path, already in). */
@@ -237,6 +353,13 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
     /* Camera: azimuth about up from e1, elevation above the horizontal plane (the scenario's
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */
     double az = sc->view.azimuth, el = sc->view.elevation;
+    if (dest->lvlh) {
+        /* From the negative orbit normal side (az -90 degrees puts +1 to the right), turned
+         * 8 degrees ahead and 10 degrees above the orbit plane: pitch, the libration that
+         * matters, is seen almost face on, roll and yaw still read in depth. */
+        az = -0.5 * NT_PI + 8.0 * NT_PI / 180.0;
+        el = 10.0 * NT_PI / 180.0;
+    }
     nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
                               nt_vec3_scale(dest->up, sin(el)));
     nt_camera *cam = &dest->camera;

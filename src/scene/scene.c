@@ -12,6 +12,9 @@
 #define GRID_SEGMENTS 96
 #define GRID_SPOKES 12
 #define GRID_POINTS (3 * GRID_SEGMENTS * 2 + GRID_SPOKES * 2)
+#define LVLH_DASHES 64
+#define LVLH_ARC_SEGMENTS 96
+#define LVLH_POINTS (2 * LVLH_DASHES + 3 * 2 * LVLH_ARC_SEGMENTS)
 
 static double wrap_pi(double a)
 {
@@ -85,7 +88,7 @@ static int add_arrow(nt_scene *s, nt_vec3 origin, nt_vec3 tip, double radius, nt
 {
     if (s->arrow_count >= NT_SCENE_MAX_ARROWS)
         return -1;
-    s->arrows[s->arrow_count] = (nt_scene_arrow){ origin, tip, radius, color };
+    s->arrows[s->arrow_count] = (nt_scene_arrow){ origin, tip, radius, color, 0.0, false };
     return s->arrow_count++;
 }
 
@@ -111,11 +114,11 @@ static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
     return NT_OK;
 }
 
-static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, nt_scene *s)
+static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, nt_quat pose, nt_scene *s)
 {
     nt_scene_hull hull;
     nt_scene_hull_shape(&sc->body, &hull);
-    nt_quat rot = nt_quat_mul(smp->q, hull.axes);
+    nt_quat rot = nt_quat_mul(pose, hull.axes);
     /* With wheels inside, the hull is see-through so the wheels show. */
     bool see_through = sc->wheel_count > 0;
     nt_color c = nt_color_hull;
@@ -145,28 +148,32 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
                  NT_PATTERN_HULL, see_through);
         break;
     }
-    (void)l;
     for (int w = 0; w < sc->wheel_count; w++) {
         const nt_wheel_def *wd = &sc->wheels[w];
         double r = nt_scene_wheel_radius(wd, hull.body_size);
-        double angle = w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase;
+        /* The mark: the true angle while it reads, else a steady apparent rate (scene.h). */
+        bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->wheel_count > NT_MAX_WHEELS;
+        double angle = truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase)
+                             : wd->phase + l->wheel_mark_rate[w] * smp->t;
         nt_quat align = quat_z_to(nt_vec3_normalize(wd->axis));
         nt_quat spin = nt_quat_from_axis_angle((nt_vec3){ 0, 0, 1 }, angle);
-        nt_quat wr = nt_quat_mul(smp->q, nt_quat_mul(align, spin));
-        nt_vec3 p = nt_quat_rotate(smp->q, wd->position);
-        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.3 * r }, nt_color_wheel, NT_PATTERN_WHEEL, false);
+        nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
+        nt_vec3 p = nt_quat_rotate(pose, wd->position);
+        /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
+        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, nt_color_wheel, NT_PATTERN_WHEEL, false);
     }
     /* Body axes: from the CM, sticking out 0.3 body sizes beyond the hull. */
     for (int a = 0; a < 3 && sc->view.show_axes; a++) {
         nt_vec3 e = { 0, 0, 0 };
         nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-        add_arrow(s, o, nt_quat_rotate(smp->q, e), 0.011 * hull.body_size, nt_color_axis[a]);
+        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, nt_color_axis[a]);
     }
 }
 
-static nt_vec3 spin_tip(const nt_scene_layout *l, nt_quat q)
+/* The traced axis's tip, display frame (the body's pose in it). */
+static nt_vec3 spin_tip(const nt_scene_layout *l, const nt_sample *smp)
 {
-    return nt_quat_rotate(q, nt_vec3_scale(l->spin_axis, l->spin_length));
+    return nt_quat_rotate(nt_scene_body_pose(l, smp), nt_vec3_scale(l->trace_axis, l->trace_length));
 }
 
 static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp)
@@ -200,15 +207,15 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     int start = k1 - ((k1 - k0) / stride) * stride;
     for (int k = start; k <= k1 && n > 0; k += stride) {
         const nt_sample *p = &traj->samples[k];
-        if (l->omega_max > 0.0)
+        if (l->omega_max > 0.0 && !l->lvlh)
             tw->points[tw->count++] = omega_tip(l, p);
-        ts->points[ts->count++] = spin_tip(l, p->q);
+        ts->points[ts->count++] = spin_tip(l, p);
     }
     if (k1 < 0 || fabs(traj->samples[k1].t - t) > 1e-9 * fmax(1.0, t)) {
-        if (l->omega_max > 0.0 && tw->count < TRACE_MAX_POINTS)
+        if (l->omega_max > 0.0 && !l->lvlh && tw->count < TRACE_MAX_POINTS)
             tw->points[tw->count++] = omega_tip(l, now);
         if (ts->count < TRACE_MAX_POINTS)
-            ts->points[ts->count++] = spin_tip(l, now->q);
+            ts->points[ts->count++] = spin_tip(l, now);
     }
     *used += 2 * TRACE_MAX_POINTS;
 }
@@ -277,26 +284,90 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     }
 }
 
+static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
+{
+    if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
+        return NULL;
+    nt_scene_line_set *ls = &s->lines[s->line_count++];
+    *ls = (nt_scene_line_set){ 0, points, color };
+    return ls;
+}
+
+/* LVLH furniture (scene.h): a "to Earth" arrow and the Earth's limb (an arc of a large circle
+ * in the orbit plane, with two faint glow arcs above it) below the body, the local vertical
+ * as a dashed line through the CM, and an along-track arrow above. */
+static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *s, int used)
+{
+    nt_scene_lvlh_geom g = nt_scene_lvlh_geometry(l);
+    double D = l->body_size;
+    nt_vec3 *p = s->storage + used;
+    nt_color nadir_c = { 0.45f, 0.75f, 1.00f, 1.0f }, along_c = { 0.80f, 0.84f, 0.92f, 1.0f };
+    s->nadir_arrow = add_arrow(s, (nt_vec3){ 0, 0, g.nadir_z0 }, (nt_vec3){ 0, 0, g.nadir_z1 }, 0.02 * D, nadir_c);
+    s->along_arrow = add_arrow(s, (nt_vec3){ -g.along_half, 0, g.along_z }, (nt_vec3){ g.along_half, 0, g.along_z },
+                               0.012 * D, along_c);
+    if (sc->view.show_labels) {
+        add_label(s, "to Earth", (nt_vec3){ 0, 0, 0.5 * (g.nadir_z0 + g.nadir_z1) }, nadir_c);
+        add_label(s, "along-track", (nt_vec3){ g.along_half, 0, g.along_z }, along_c);
+    }
+    /* Dashed local vertical, zenith end to the nadir arrow: dashes 0.05 D, gaps 0.04 D. */
+    nt_scene_line_set *v = add_line_set(s, p, (nt_color){ 0.70f, 0.78f, 0.92f, 0.45f });
+    int n = 0;
+    for (double z = g.vertical_top; z + 0.05 * D <= g.nadir_z0 && n < 2 * LVLH_DASHES; z += 0.09 * D) {
+        p[n++] = (nt_vec3){ 0, 0, z };
+        p[n++] = (nt_vec3){ 0, 0, z + 0.05 * D };
+    }
+    v->count = n;
+    p += n;
+    /* The limb: z(x) = limb_z + R - sqrt(R^2 - x^2), over |x| <= 0.9 R. */
+    const nt_color limb_c[3] = { { 0.40f, 0.68f, 1.00f, 0.85f }, { 0.40f, 0.68f, 1.00f, 0.30f },
+                                 { 0.40f, 0.68f, 1.00f, 0.12f } };
+    for (int k = 0; k < 3; k++) {
+        nt_scene_line_set *ls = add_line_set(s, p, limb_c[k]);
+        double R = g.limb_radius, z0 = g.limb_z - 0.05 * D * k;
+        int m = 0;
+        for (int i = 0; i < LVLH_ARC_SEGMENTS; i++)
+            for (int j = 0; j < 2; j++) {
+                double x = 0.9 * R * (2.0 * (i + j) / LVLH_ARC_SEGMENTS - 1.0);
+                p[m++] = (nt_vec3){ x, 0, z0 + R - sqrt(R * R - x * x) };
+            }
+        ls->count = m;
+        p += m;
+    }
+}
+
 nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
                          double t, nt_scene *s, nt_error *err)
 {
     if (!l || !sc || !traj || traj->count < 1 || !s)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
-    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + GRID_POINTS, err);
+    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + (GRID_POINTS > LVLH_POINTS ? GRID_POINTS : LVLH_POINTS), err);
     if (r != NT_OK)
         return r;
     s->t = t;
     s->mesh_count = s->arrow_count = s->trace_count = s->label_count = 0;
     s->grid.count = 0;
-    s->h_arrow = s->omega_arrow = -1;
+    s->line_count = 0;
+    s->h_arrow = s->omega_arrow = s->nadir_arrow = s->along_arrow = -1;
     s->camera = l->camera;
     nt_trajectory_sample_at(traj, t, &s->sample);
     const nt_sample *smp = &s->sample;
     nt_vec3 o = nt_vec3_zero();
+    s->display_q = nt_scene_display_q(l, smp);
 
-    add_hull(l, sc, smp, s);
+    add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s);
     int used = 0;
     add_traces(l, sc, traj, smp, t, s, &used);
+    if (l->lvlh) {
+        /* h and omega are not drawn in LVLH. h is the body's own angular momentum about its
+         * CM (the orbit's is not in it): at the libration's scale it is the LVLH frame's turn
+         * once per orbit, fixed in inertial space, so in LVLH it only sweeps round once per
+         * orbit and says nothing about the swing. omega - omega_LVLH, what librates, lies along
+         * the orbit normal for a pitch swing, which is this camera's line of sight: it would
+         * be a dot flickering in and out of the screen. The pitch angle in the overlay and the
+         * trace of the long axis show the swing better. */
+        add_lvlh(l, sc, s, used);
+        return NT_OK;
+    }
     add_grid(l, s, used);
     if (sc->view.show_cones)
         add_cones(l, smp, s);
@@ -310,7 +381,13 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     }
     nt_vec3 wt = omega_tip(l, smp);
     if (sc->view.show_omega && nt_vec3_norm(wt) > 1e-3 * l->body_size) {
-        s->omega_arrow = add_arrow(s, o, wt, 0.017 * l->body_size, nt_color_omega);
+        /* Thinner than h, with a dark rim, and lifted towards the camera by h's radius plus
+         * its own: when omega is (nearly) along h it shows over h's shaft instead of inside. */
+        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, nt_color_omega);
+        if (s->omega_arrow >= 0) {
+            s->arrows[s->omega_arrow].outline = true;
+            s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
+        }
         if (sc->view.show_labels)
             add_label(s, "\xcf\x89", wt, nt_color_omega); /* ω */
     }

@@ -20,6 +20,27 @@ typedef struct nt_scene_hull {
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest);
 double nt_scene_wheel_radius(const nt_wheel_def *w, double body_size);  /* m */
 
+/* LVLH to inertial (INTERFACE.md: o3 = -r/|r| nadir, o2 = -(r x v)/|r x v|, o1 = o2 x o3), from
+ * the inertial position r (m) and velocity v (m/s). The same construction as the simulator's. */
+nt_quat nt_scene_lvlh_quat(nt_vec3 r, nt_vec3 v);
+/* Display frame to inertial for a sample: identity, or its LVLH frame when the layout is LVLH. */
+nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s);
+/* Body to display frame: display_q* ⊗ q. */
+nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s);
+
+/* LVLH furniture, along the display frame's axes (+z nadir, +x along-track), in m from the CM:
+ * the "to Earth" arrow from z0 to z1, the Earth limb's top, the dashed local vertical's top
+ * (negative z, zenith side) and the along-track arrow's height (negative z) and half length. */
+typedef struct nt_scene_lvlh_geom {
+    double nadir_z0, nadir_z1, limb_z, limb_radius, vertical_top, along_z, along_half;
+} nt_scene_lvlh_geom;
+static inline nt_scene_lvlh_geom nt_scene_lvlh_geometry(const nt_scene_layout *l)
+{
+    double d = l->body_size, r = l->reach;
+    return (nt_scene_lvlh_geom){ r + 0.12 * d, r + 0.75 * d, r + 0.95 * d, 9.0 * d, -(r + 0.10 * d),
+                                 -(r + 0.32 * d), 0.35 * d };
+}
+
 /* The faint ground: a reference circle below the hull, perpendicular to screen-up. */
 static inline double nt_scene_grid_radius(const nt_scene_layout *l) { return 0.62 * fmax(l->h_length, 1.6 * l->body_radius); }
 static inline double nt_scene_grid_drop(const nt_scene_layout *l) { return 1.15 * fmax(l->body_radius, 0.6 * l->body_size); }

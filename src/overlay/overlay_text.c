@@ -1,0 +1,94 @@
+/* nutate — what the pane's text lines say: the time, and the line under the title (precession
+ * kind, wheels, or the attitude in LVLH). Plain strings: overlay.c draws them, tests read them. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "nutate/overlay.h"
+
+/* An integer with a space between thousands: 6981 -> "6 981", the way SI writes it. */
+static void grouped(double v, char *buf, size_t n)
+{
+    char digits[32];
+    snprintf(digits, sizeof digits, "%.0f", fabs(v));
+    size_t len = strlen(digits), k = 0;
+    if (v < 0.0 && round(v) != 0.0 && k + 1 < n)
+        buf[k++] = '-';
+    for (size_t i = 0; i < len && k + 2 < n; i++) {
+        buf[k++] = digits[i];
+        if ((len - i - 1) % 3 == 0 && i + 1 < len)
+            buf[k++] = ' ';
+    }
+    buf[k < n ? k : n - 1] = '\0';
+}
+
+size_t nt_overlay_time_text(const nt_overlay_pane *p, char *buf, size_t n)
+{
+    double T = p->layout ? p->layout->orbit_period : 0.0;
+    int len;
+    if (T > 0.0) {
+        char sec[32];
+        grouped(p->t, sec, sizeof sec);
+        len = snprintf(buf, n, "t = %.2f orbits (%s s)", p->t / T, sec);
+    } else {
+        len = snprintf(buf, n, "t = %.2f s", p->t);
+    }
+    return len > 0 ? strlen(buf) : 0;
+}
+
+/* The wheels' line: one wheel on the spin axis is a dual-spin craft; anything else a gyrostat.
+ * h_w is the wheels' own momentum relative to the hull, J_axial x speed (body frame), N m s. */
+static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
+{
+    const nt_scenario *sc = p->scenario;
+    const nt_sample *s = p->scene ? &p->scene->sample : NULL;
+    nt_vec3 hw = nt_vec3_zero();
+    double speed0 = 0.0;
+    for (int w = 0; w < sc->wheel_count && w < NT_MAX_WHEELS; w++) {
+        double speed = s && w < s->wheel_count ? s->wheel_speed[w] : sc->wheels[w].speed;
+        if (w == 0)
+            speed0 = speed;
+        hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->wheels[w].axis), sc->wheels[w].axial_inertia * speed);
+    }
+    bool on_spin = false;
+    if (sc->wheel_count == 1 && p->layout)
+        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->wheels[0].axis), p->layout->spin_axis)) > cos(5.0 * NT_PI / 180.0);
+    int len;
+    if (sc->wheel_count == 1) {
+        char rpm[32];
+        grouped(speed0 * 60.0 / (2.0 * NT_PI), rpm, sizeof rpm);
+        len = snprintf(buf, n, "%s \xc2\xb7 h_w = %.1f N m s \xc2\xb7 wheel %s rpm", on_spin ? "dual spin" : "gyrostat",
+                       nt_vec3_norm(hw), rpm);
+    } else {
+        len = snprintf(buf, n, "gyrostat \xc2\xb7 %d wheels \xc2\xb7 |h_w| = %.3g N m s", sc->wheel_count, nt_vec3_norm(hw));
+    }
+    return len > 0 ? strlen(buf) : 0;
+}
+
+size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
+{
+    if (n == 0)
+        return 0;
+    buf[0] = '\0';
+    const nt_scene_layout *l = p->layout;
+    int len = 0;
+    if (l && l->lvlh && p->scene) {
+        nt_vec3 a = nt_vec3_scale(p->scene->sample.rpy, 180.0 / NT_PI);
+        len = snprintf(buf, n, "roll %+.1f\xc2\xb0  pitch %+.1f\xc2\xb0  yaw %+.1f\xc2\xb0", a.x, a.y, a.z);
+    } else if (p->scenario->wheel_count > 0) {
+        return wheel_text(p, buf, n);
+    } else if (l && l->axisymmetric) {
+        switch (l->precession) {
+        case NT_PRECESSION_DIRECT:
+            len = snprintf(buf, n, "direct precession \xc2\xb7 C/A = %.2f (prolate)", l->ratio);
+            break;
+        case NT_PRECESSION_RETROGRADE:
+            len = snprintf(buf, n, "retrograde precession \xc2\xb7 C/A = %.2f (oblate)", l->ratio);
+            break;
+        default:
+            len = snprintf(buf, n, "C/A = %.2f: no precession", l->ratio);
+            break;
+        }
+    }
+    return len > 0 ? strlen(buf) : 0;
+}
