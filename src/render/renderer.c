@@ -483,7 +483,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
     gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
     gl->BindVertexArray(r->empty_vao);
-    gl->DrawArrays(GL_TRIANGLES, 0, 3);
+    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
 
     /* Camera, double to float here. */
     double view[16], proj[16];
@@ -646,14 +646,16 @@ nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int he
     } else if (dest->width != width || dest->height != height) {
         return nt_error_set(err, NT_ERR_INTERNAL, "image is %dx%d, frame is %dx%d", dest->width, dest->height, width, height);
     }
+    /* Whole pixels as little-endian words: B G R A -> R G B 255 swaps the low and third bytes
+     * (the compiler vectorises this; byte by byte it was ~1 ms a 1280 x 720 frame). */
     for (int y = 0; y < height; y++) {
         const uint8_t *s = bgra + (size_t)y * stride;
         uint8_t *d = nt_image_row(dest, y);
-        for (int x = 0; x < width; x++, s += 4, d += 4) {
-            d[0] = s[2];
-            d[1] = s[1];
-            d[2] = s[0];
-            d[3] = 255;
+        for (int x = 0; x < width; x++) {
+            uint32_t v;
+            memcpy(&v, s + 4 * x, 4);
+            v = (v & 0x0000FF00u) | ((v >> 16) & 0xFFu) | ((v & 0xFFu) << 16) | 0xFF000000u;
+            memcpy(d + 4 * x, &v, 4);
         }
     }
     return NT_OK;
