@@ -54,6 +54,17 @@ int nt_cli_usage_error(const char *verb, const char *fmt, ...)
 bool nt_cli_parse_double(const char *s, double *out);
 bool nt_cli_parse_int(const char *s, int *out);
 
+/* SIGINT / SIGTERM (interrupt.c): installed once by main. Outside begin/end the signal ends
+ * the process at once (exit 128 + N); between them it is only recorded, and the verb polls
+ * nt_cli_interrupted() (0, or the exit code to return) and unwinds through its failure path so
+ * that the temporary beside OUT is removed. SIGPIPE is ignored: a closed pipe is a write error. */
+void nt_cli_interrupt_install(void);
+void nt_cli_output_begin(void);
+void nt_cli_output_end(void);
+int nt_cli_interrupted(void);
+/* Prints "interrupted: OUT not written" and returns nt_cli_interrupted(). */
+int nt_cli_interrupt_fail(const char *out);
+
 /* True when stderr is a terminal (progress lines go there only then). */
 bool nt_cli_isatty_stderr(void);
 

@@ -76,8 +76,11 @@ static int compare_pngs(const nt_cmp_options *o)
     nt_compare_verdict v = nt_compare_judge(&m, &o->limits);
     if (o->diff_path) {
         nt_image d = { 0 };
-        if (nt_compare_diff_image(&a, &b, &o->def, &d, &err) != NT_OK ||
-            nt_png_write(o->diff_path, &d, &err) != NT_OK) {
+        nt_cli_output_begin();
+        bool bad = nt_compare_diff_image(&a, &b, &o->def, &d, &err) != NT_OK ||
+                   nt_png_write(o->diff_path, &d, &err) != NT_OK;
+        nt_cli_output_end();
+        if (bad) {
             nt_image_destroy(&d);
             rc = nt_cli_fail(&err);
             goto done;

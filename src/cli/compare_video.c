@@ -81,8 +81,11 @@ int nt_cmp_videos(const nt_cmp_options *o)
     if (o->diff_path) {
         nt_image d = { 0 };
         r = nt_compare_diff_image(&wa, &wb, &o->def, &d, &err);
-        if (r == NT_OK)
+        if (r == NT_OK) {
+            nt_cli_output_begin();
             r = nt_png_write(o->diff_path, &d, &err);
+            nt_cli_output_end();
+        }
         nt_image_destroy(&d);
         nt_image_destroy(&wa);
         nt_image_destroy(&wb);

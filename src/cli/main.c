@@ -1,4 +1,5 @@
 /* nutate — the command: dispatches to one verb per file (INTERFACE.md). */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -33,6 +34,7 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    nt_cli_interrupt_install();
     const char *verb = argv[1];
     if (strcmp(verb, "--help") == 0 || strcmp(verb, "-h") == 0 || strcmp(verb, "help") == 0) {
         usage(stdout);
@@ -50,9 +52,23 @@ int main(int argc, char **argv)
         { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
         { "presets", nt_cli_presets },
     };
-    for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++)
-        if (strcmp(verb, verbs[i].name) == 0)
-            return verbs[i].fn(argc - 1, argv + 1);
+    for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++) {
+        if (strcmp(verb, verbs[i].name) != 0)
+            continue;
+        int rc = verbs[i].fn(argc - 1, argv + 1);
+        /* A full disk or a closed pipe behind stdout (info --json, presets, simulate -o -)
+         * is a failure while running, not "done". */
+        errno = 0;
+        if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
+            fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
+            rc = 3;
+        }
+        /* A signal that came while an output was being completed: the output is whole, but
+         * the caller asked us to stop and should hear so. */
+        if (nt_cli_interrupted() && rc < 2)
+            rc = nt_cli_interrupted();
+        return rc;
+    }
     fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", verb);
     return 2;
 }

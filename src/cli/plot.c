@@ -214,9 +214,10 @@ static int stability_map(const options *o, const nt_scenario *panes, int n, cons
     def.width = o->c.width;
     def.height = o->c.height;
     nt_error err = { 0 };
-    if (nt_plot_stability_map_write(&def, out, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    return 0;
+    nt_cli_output_begin(); /* a signal now waits for the figure to be whole (or removed) */
+    nt_result r = nt_plot_stability_map_write(&def, out, &err);
+    nt_cli_output_end();
+    return r == NT_OK ? 0 : nt_cli_fail(&err);
 }
 
 /* ---- Time series -------------------------------------------------------------------------- */
@@ -524,8 +525,10 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
         def.width = o->c.width > 0 ? o->c.width : (o->c.height > 0 ? o->c.height * 1.6 / tall : 1600.0 * unit);
         def.height = o->c.height > 0 ? o->c.height : def.width * 0.625 * tall;
         nt_error err = { 0 };
+        nt_cli_output_begin();
         if (nt_plot_figure_write(&def, out, &err) != NT_OK)
             rc = nt_cli_fail(&err);
+        nt_cli_output_end();
     }
     for (int i = 0; i < n; i++)
         run_free(&runs[i]);

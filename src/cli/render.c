@@ -148,6 +148,7 @@ int nt_cli_render(int argc, char **argv)
     vdef.fps = fps;
     vdef.crf = o.crf;
     vdef.preset = o.preset;
+    nt_cli_output_begin();
     if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK)
         goto fail;
     if (o.framemd5 && nt_framemd5_open(o.framemd5, fps, 1, &md5, &err) != NT_OK)
@@ -157,6 +158,8 @@ int nt_cli_render(int argc, char **argv)
     bool show_progress = !c.quiet && nt_cli_isatty_stderr();
     double started = now_s();
     for (long k = 0; k < frames; k++) {
+        if (nt_cli_interrupted())
+            goto fail; /* the temporary goes with the writer */
         double t = fmin((double)k * show.time_scale / fps, show.duration);
         if (nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err) != NT_OK)
             goto fail;
@@ -183,6 +186,7 @@ int nt_cli_render(int argc, char **argv)
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
     nt_video_writer_destroy(vw);
+    nt_cli_output_end();
     nt_show_free(&show);
     return 0;
 fail:
@@ -192,6 +196,7 @@ fail:
     nt_framemd5_abort(md5);
     nt_frame_renderer_destroy(fr);
     nt_video_writer_destroy(vw);
+    nt_cli_output_end();
     nt_show_free(&show);
-    return nt_cli_fail(&err);
+    return nt_cli_interrupted() ? nt_cli_interrupt_fail(out) : nt_cli_fail(&err);
 }

@@ -1,5 +1,6 @@
 /* nutate simulate — the trajectory as CSV (INTERFACE.md): rows at t = 0, 1/HZ, ..., duration,
  * each from the integrator's dense output (not a coarse interpolation). */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,6 +94,7 @@ int nt_cli_simulate(int argc, char **argv)
     bool to_stdout = strcmp(c.output, "-") == 0;
     if (nt_model_create(&sc, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
         goto fail;
+    nt_cli_output_begin();
     if (!to_stdout) {
         if (nt_atomic_file_open(&out, c.output, &err) != NT_OK)
             goto fail;
@@ -105,6 +107,13 @@ int nt_cli_simulate(int argc, char **argv)
         if (nt_sim_advance(sim, t, &s, &err) != NT_OK)
             goto fail;
         write_row(f, &s);
+        if (ferror(f)) { /* a full disk or a closed pipe: no point integrating on */
+            nt_error_set(&err, NT_ERR_IO, "%s: write failed: %s", to_stdout ? "standard output" : c.output,
+                         strerror(errno ? errno : EIO));
+            goto fail;
+        }
+        if (nt_cli_interrupted())
+            goto fail;
         if (!c.quiet && nt_cli_isatty_stderr() && (k % 1000 == 0))
             fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / sc.duration);
     }
@@ -112,12 +121,14 @@ int nt_cli_simulate(int argc, char **argv)
         fprintf(stderr, "\rsimulating: done      \n");
     if (!to_stdout && nt_atomic_file_commit(&out, &err) != NT_OK)
         goto fail;
+    nt_cli_output_end();
     nt_sim_destroy(sim);
     nt_model_destroy(model);
     return 0;
 fail:
     nt_atomic_file_abort(&out);
+    nt_cli_output_end();
     nt_sim_destroy(sim);
     nt_model_destroy(model);
-    return nt_cli_fail(&err);
+    return nt_cli_interrupted() ? nt_cli_interrupt_fail(to_stdout ? "the CSV" : c.output) : nt_cli_fail(&err);
 }

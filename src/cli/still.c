@@ -23,6 +23,7 @@ int nt_cli_still(int argc, char **argv)
     nt_render_opts o = { .crf = -1 };
     double t = 0.0;
     for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i]; /* the option, before its value moves i on */
         int used = nt_cli_common_arg(&c, argc, argv, &i);
         if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
             if (i + 1 >= argc || !nt_cli_parse_double(argv[i + 1], &t) || t < 0.0)
@@ -35,7 +36,7 @@ int nt_cli_still(int argc, char **argv)
         if (used < 0)
             return 2;
         if (used == 0 || o.framemd5 || o.preset || o.crf >= 0)
-            return nt_cli_usage_error("still", "unknown option '%s'", argv[i]);
+            return nt_cli_usage_error("still", "unknown option '%s'", arg);
     }
     if (c.help) {
         help();
@@ -64,8 +65,11 @@ int nt_cli_still(int argc, char **argv)
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)
         r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);
-    if (r == NT_OK)
+    if (r == NT_OK) {
+        nt_cli_output_begin(); /* a signal now waits for the PNG to be whole (or removed) */
         r = nt_png_write(c.output, &img, &err);
+        nt_cli_output_end();
+    }
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
     nt_show_free(&show);
