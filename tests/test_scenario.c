@@ -159,6 +159,28 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error(long_line, "t.ini:2:", "line longer than 8190 characters");
 }
 
+/* What libinih lets through by itself, pinned: text after a section's ']' is an error (inih
+ * drops it), an empty value is a bad value of that key, a repeated key takes the last value
+ * (and errors found later name its line), indented key lines are ordinary keys, "[ body ]" is
+ * [body], and CRLF with a BOM reads like LF. */
+static void test_inih_quirks(void)
+{
+    expect_error("[body] mass = 3\n", "t.ini:1: [body]:", "text after ']'");
+    expect_error("[scenario]\n\n[body]x\nmass = 3\n", "t.ini:3: [body]:", "text after ']'");
+    expect_error("[body]\nmass =\n", "t.ini:2: body.mass:", "expected a number");
+    expect_error("[body]\nmass = 1\nmass = -1\n", "t.ini:3: body.mass:", "positive");
+    nt_error err = { 0 };
+    ENSURE_OK(parse("[body]   # the hull\nmass = 2\n  mass = 3\n\tsize = 1 2 3\n", &err), &err);
+    ENSURE_NEAR(sc.body.mass, 3.0, 0.0);
+    ENSURE(nt_scenario_key_line(&sc, "body.mass") == 3);
+    ENSURE_NEAR(sc.body.size.z, 3.0, 0.0);
+    ENSURE_OK(parse("\xEF\xBB\xBF[body]\r\nmass = 5\r\n[damper] ; on\r\n", &err), &err);
+    ENSURE_NEAR(sc.body.mass, 5.0, 0.0);
+    ENSURE(sc.damper.enabled);
+    ENSURE_OK(parse("[ body ]\nmass = 6\n", &err), &err); /* spaces inside the brackets */
+    ENSURE_NEAR(sc.body.mass, 6.0, 0.0);
+}
+
 static void test_every_preset_is_valid(void)
 {
     int n = nt_preset_count();
@@ -187,6 +209,7 @@ int main(void)
     RUN(test_sections_switch_models_on);
     RUN(test_set_overrides_like_the_file);
     RUN(test_bad_inputs_name_file_line_key);
+    RUN(test_inih_quirks);
     RUN(test_every_preset_is_valid);
     return nt_test_finish();
 }

@@ -177,7 +177,18 @@ static int handler(void *user, const char *section, const char *name, const char
     if (!name) { /* new section (only when inih is built to report them) */
         return 1;
     }
-    if (apply_key(ctx->sc, ctx->file, ctx->line, section, name, value ? value : "", ctx->err) != NT_OK) {
+    /* inih keeps the spaces of "[ body ]"; scan_sections reads it as [body], and so do we. */
+    char trimmed[NT_NAME_MAX];
+    while (isspace((unsigned char)*section))
+        section++;
+    size_t n = strlen(section);
+    while (n > 0 && isspace((unsigned char)section[n - 1]))
+        n--;
+    if (n >= sizeof trimmed)
+        n = sizeof trimmed - 1;
+    memcpy(trimmed, section, n);
+    trimmed[n] = 0;
+    if (apply_key(ctx->sc, ctx->file, ctx->line, trimmed, name, value ? value : "", ctx->err) != NT_OK) {
         ctx->failed = true;
         return 0;
     }
@@ -222,6 +233,13 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                     return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d wheels", file, line, name,
                                         NT_MAX_WHEELS);
                 note_section(sc, name);
+                /* inih drops whatever follows the ']' without a word; only a comment may. */
+                const char *rest = close + 1;
+                while (rest < p + len && isspace((unsigned char)*rest))
+                    rest++;
+                if (rest < p + len && *rest != '#' && *rest != ';')
+                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: text after ']': %.*s", file, line, name,
+                                        (int)(p + len - rest), rest);
             }
         }
         p = end ? end + 1 : p + len;
