@@ -13,6 +13,7 @@
 
 #include "nutate/sim.h"
 #include "bench_util.h"
+#include "../tests/sim_fixture.h"
 
 #ifndef NUTATE_BENCH_SOURCE_DIR
 #define NUTATE_BENCH_SOURCE_DIR "."
@@ -23,32 +24,9 @@ static int repeats = 5;
 /* The torque-free body of scipy_torque_free.py: a full tensor with products of inertia. */
 static void torque_free(nt_scenario *sc, nt_method method, double rtol, double atol, double step)
 {
-    nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = (nt_mat3){ { { 2.0, -0.1, -0.2 }, { -0.1, 3.0, 0.15 }, { -0.2, 0.15, 4.0 } } };
-    sc->initial.omega = nt_vec3_make(0.3, 1.0, 0.5);
-    sc->initial.attitude = nt_quat_normalize((nt_quat){ 0.9, 0.1, -0.3, 0.2 });
+    nt_fixture_torque_free(sc);
     sc->integrator_given = true;
     sc->integrator = (nt_integrator_def){ .method = method, .rtol = rtol, .atol = atol, .step = step };
-}
-
-static void cubesat(nt_scenario *sc)
-{
-    nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
-    sc->body.mass = 3.2;
-    sc->wheel_count = 3;
-    for (int k = 0; k < 3; k++) {
-        nt_wheel_def *w = &sc->wheels[k];
-        w->axis = nt_vec3_make(k == 0, k == 1, k == 2);
-        w->position = nt_vec3_scale(w->axis, 0.03);
-        w->mass = 0.119;
-        w->axial_inertia = 1.67e-4;
-        w->transverse_inertia = 1.0e-4;
-        w->speed = 5000.0 * 2.0 * NT_PI / 60.0;
-    }
-    sc->initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
 }
 
 typedef struct run_result {
@@ -157,7 +135,7 @@ int main(int argc, char **argv)
     }
 
     printf("\n3. 3-wheel cubesat (balanced wheels at 5000 rpm), 60 s, default integrator (target < 1 s)\n");
-    cubesat(&sc);
+    nt_fixture_cubesat(&sc, 5000.0);
     if (run(&sc, 60.0, 0.01, &r))
         return 1;
     printf("   100 Hz samples: wall %.4f s, %ld steps, %ld rhs evals, max |dh|/|h| %.2e, max dE/E %.2e\n", r.wall,

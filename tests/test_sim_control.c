@@ -2,26 +2,14 @@
  * from a 40 deg offset and a tumble, the short way, with h conserved (the control is internal). */
 #include "nt_test.h"
 #include "nutate/sim.h"
+#include "sim_fixture.h"
 
 static nt_error err_storage;
 static nt_error *err = &err_storage;
 
 static void controlled(nt_scenario *sc, nt_quat start, nt_quat target, double rpm)
 {
-    nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
-    sc->body.mass = 3.2;
-    sc->wheel_count = 3;
-    for (int k = 0; k < 3; k++) {
-        nt_wheel_def *w = &sc->wheels[k];
-        w->axis = nt_vec3_make(k == 0, k == 1, k == 2);
-        w->position = nt_vec3_scale(w->axis, 0.03);
-        w->mass = 0.119;
-        w->axial_inertia = 1.67e-4;
-        w->transverse_inertia = 1.0e-4;
-        w->speed = rpm * 2.0 * NT_PI / 60.0;
-    }
+    nt_fixture_cubesat(sc, rpm);
     sc->initial.attitude = start;
     sc->initial.omega = nt_vec3_make(0.02, -0.03, 0.01);
     sc->control.law = NT_CONTROL_LYAPUNOV;

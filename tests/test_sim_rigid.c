@@ -5,6 +5,7 @@
 #include "nt_test.h"
 #include "nutate/sim.h"
 #include "sim/model.h"
+#include "sim_fixture.h"
 
 static nt_error err_storage;
 static nt_error *err = &err_storage;
@@ -27,7 +28,7 @@ static void rigid(nt_scenario *sc, nt_mat3 inertia, nt_vec3 omega)
 static void test_torque_free_conserves_momentum_and_energy(void)
 {
     nt_scenario sc;
-    nt_mat3 j = { { { 2.0, -0.1, -0.2 }, { -0.1, 3.0, 0.15 }, { -0.2, 0.15, 4.0 } } };
+    nt_mat3 j = nt_fixture_full_tensor();
     rigid(&sc, j, nt_vec3_make(0.3, 1.0, 0.5));
     sc.integrator_given = true;
     sc.integrator.method = NT_METHOD_DOP853;

@@ -3,32 +3,22 @@
  * has its closed form, and a wheel's momentum stabilises a minor-axis spin (dual spin). */
 #include "nt_test.h"
 #include "nutate/sim.h"
+#include "sim_fixture.h"
 
 static nt_error err_storage;
 static nt_error *err = &err_storage;
 
-/* The 3U cubesat of the paper's Table 1: hull diag(0.027, 0.03, 0.01) kg m^2, 3.2 kg, three
- * 0.119 kg wheels along the body axes, off the CM (so the system CM and the parallel-axis
- * terms matter), at 5000, -3000 and 4000 rpm. */
+/* The cubesat of sim_fixture.h with its wheels moved off their axes' lines (so the system CM
+ * and the parallel-axis terms matter) and at 5000, -3000 and 4000 rpm. */
 static void cubesat(nt_scenario *sc)
 {
-    nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
-    sc->body.mass = 3.2;
-    sc->wheel_count = 3;
+    nt_fixture_cubesat(sc, 0.0);
     double rpm[3] = { 5000, -3000, 4000 };
     nt_vec3 pos[3] = { { 0.03, 0.01, 0.0 }, { 0.0, 0.03, -0.02 }, { 0.01, 0.0, 0.04 } };
     for (int k = 0; k < 3; k++) {
-        nt_wheel_def *w = &sc->wheels[k];
-        w->axis = nt_vec3_make(k == 0, k == 1, k == 2);
-        w->position = pos[k];
-        w->mass = 0.119;
-        w->axial_inertia = 1.67e-4;
-        w->transverse_inertia = 1.0e-4;
-        w->speed = rpm[k] * 2.0 * NT_PI / 60.0;
+        sc->wheels[k].position = pos[k];
+        sc->wheels[k].speed = rpm[k] * 2.0 * NT_PI / 60.0;
     }
-    sc->initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
     sc->initial.attitude = nt_quat_normalize((nt_quat){ 0.8, 0.2, 0.1, -0.3 });
 }
 
