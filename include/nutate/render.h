@@ -39,7 +39,8 @@ void nt_renderer_destroy(nt_renderer *r);
 const char *nt_renderer_info(const nt_renderer *r);
 int nt_renderer_samples(const nt_renderer *r);
 
-/* Starts a frame (makes the context current on this thread). */
+/* Starts a frame (makes the context current on this thread) and clears colour and depth of the
+ * whole frame: panes drawn in one frame must not overlap (none clears depth again). */
 nt_result nt_renderer_begin(nt_renderer *r, nt_error *err);
 /* Draws one scene into the pane x..x+w-1 (px from the left), y..y+h-1 (px from the top):
  * background, ground, traces, meshes, arrows, cones. */

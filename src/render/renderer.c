@@ -471,7 +471,9 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Viewport(x, y, w, h);
     gl->Scissor(x, y, w, h);
     gl->Enable(GL_SCISSOR_TEST);
-    gl->Clear(GL_DEPTH_BUFFER_BIT);
+    /* No depth clear here: nt_renderer_begin cleared the whole frame's depth and panes never
+     * overlap. A scissored clear is no cheap memset on llvmpipe (st/mesa draws it as a quad over
+     * the 4x multisampled depth buffer): it cost ~4.7 ms of CPU a 1280 x 720 frame. */
     gl->FrontFace(GL_CW);  /* the y flip mirrors the winding */
 
     /* Background. */
