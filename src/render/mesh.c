@@ -5,7 +5,13 @@
 
 #include "mesh.h"
 
+/* Segments around a round mesh. The scene's bodies can fill half a pane: 64 keep a silhouette
+ * of radius r px within r (1 - cos(pi / 64)) = 0.0012 r px of the circle (0.07 px at r = 60).
+ * Arrows are a few px thick, and llvmpipe's cost goes with the triangle count, not the area
+ * (thin slivers and fans are binned and edge-tested over their whole bounding boxes): 24
+ * segments keep a 7 px arrow head within 0.06 px of round and made the arrows ~3x cheaper. */
 #define SEG 64
+#define SEG_ARROW 24
 
 typedef struct v3 { float x, y, z; } v3;
 
@@ -57,10 +63,10 @@ static int box(nt_mesh_data *m)
     return 1;
 }
 
-static int tube_side(nt_mesh_data *m)
+static int tube_side(nt_mesh_data *m, int seg)
 {
-    for (int k = 0; k < SEG; k++) {
-        double a0 = 2.0 * NT_PI * k / SEG, a1 = 2.0 * NT_PI * (k + 1) / SEG;
+    for (int k = 0; k < seg; k++) {
+        double a0 = 2.0 * NT_PI * k / seg, a1 = 2.0 * NT_PI * (k + 1) / seg;
         v3 n0 = mk(cos(a0), sin(a0), 0), n1 = mk(cos(a1), sin(a1), 0);
         v3 b0 = mk(cos(a0), sin(a0), -0.5), b1 = mk(cos(a1), sin(a1), -0.5);
         v3 t0 = mk(cos(a0), sin(a0), 0.5), t1 = mk(cos(a1), sin(a1), 0.5);
@@ -70,11 +76,11 @@ static int tube_side(nt_mesh_data *m)
     return 1;
 }
 
-static int disc(nt_mesh_data *m, double z, int up)
+static int disc(nt_mesh_data *m, double z, int up, int seg)
 {
     v3 n = mk(0, 0, up ? 1 : -1), c = mk(0, 0, z);
-    for (int k = 0; k < SEG; k++) {
-        double a0 = 2.0 * NT_PI * k / SEG, a1 = 2.0 * NT_PI * (k + 1) / SEG;
+    for (int k = 0; k < seg; k++) {
+        double a0 = 2.0 * NT_PI * k / seg, a1 = 2.0 * NT_PI * (k + 1) / seg;
         v3 p0 = mk(cos(a0), sin(a0), z), p1 = mk(cos(a1), sin(a1), z);
         if (!(up ? tri(m, c, n, p0, n, p1, n) : tri(m, c, n, p1, n, p0, n)))
             return 0;
@@ -103,11 +109,11 @@ static int sphere(nt_mesh_data *m)
 }
 
 /* Cone side between apex z = za and base circle (radius 1) at z = zb. */
-static int cone_side(nt_mesh_data *m, double za, double zb)
+static int cone_side(nt_mesh_data *m, double za, double zb, int seg)
 {
     double h = za - zb; /* signed height, base to apex */
-    for (int k = 0; k < SEG; k++) {
-        double a0 = 2.0 * NT_PI * k / SEG, a1 = 2.0 * NT_PI * (k + 1) / SEG, am = 0.5 * (a0 + a1);
+    for (int k = 0; k < seg; k++) {
+        double a0 = 2.0 * NT_PI * k / seg, a1 = 2.0 * NT_PI * (k + 1) / seg, am = 0.5 * (a0 + a1);
         /* Outward normal of a cone with slope 1/h: (h cos a, h sin a, 1) normalised (sign of h). */
         double s = 1.0 / sqrt(h * h + 1.0);
         v3 n0 = mk(h * cos(a0) * s, h * sin(a0) * s, s), n1 = mk(h * cos(a1) * s, h * sin(a1) * s, s);
@@ -127,12 +133,15 @@ nt_result nt_mesh_build(int kind, nt_mesh_data *dest, nt_error *err)
     int ok = 0;
     switch (kind) {
     case NT_MESH_BOX: ok = box(dest); break;
-    case NT_MESH_CYLINDER: ok = tube_side(dest) && disc(dest, 0.5, 1) && disc(dest, -0.5, 0); break;
-    case NT_MESH_TUBE: ok = tube_side(dest); break;
-    case NT_MESH_DISC: ok = disc(dest, 0.0, 1); break;
+    case NT_MESH_CYLINDER: ok = tube_side(dest, SEG) && disc(dest, 0.5, 1, SEG) && disc(dest, -0.5, 0, SEG); break;
+    case NT_MESH_TUBE: ok = tube_side(dest, SEG); break;
+    case NT_MESH_DISC: ok = disc(dest, 0.0, 1, SEG); break;
     case NT_MESH_SPHERE: ok = sphere(dest); break;
-    case NT_MESH_CONE: ok = cone_side(dest, 0.0, 1.0); break;
-    case NT_MESH_HEAD: ok = cone_side(dest, 1.0, 0.0) && disc(dest, 0.0, 0); break;
+    case NT_MESH_CONE: ok = cone_side(dest, 0.0, 1.0, SEG); break;
+    case NT_MESH_HEAD: ok = cone_side(dest, 1.0, 0.0, SEG_ARROW) && disc(dest, 0.0, 0, SEG_ARROW); break;
+    case NT_MESH_SHAFT:
+        ok = tube_side(dest, SEG_ARROW) && disc(dest, 0.5, 1, SEG_ARROW) && disc(dest, -0.5, 0, SEG_ARROW);
+        break;
     default: return nt_error_set(err, NT_ERR_INTERNAL, "mesh: unknown kind %d", kind);
     }
     if (!ok) {

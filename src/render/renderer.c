@@ -355,7 +355,8 @@ static void set_color(nt_gl *gl, GLint loc, nt_color c)
 
 static bool closed_mesh(int kind)
 {
-    return kind == NT_MESH_BOX || kind == NT_MESH_CYLINDER || kind == NT_MESH_SPHERE || kind == NT_MESH_HEAD;
+    return kind == NT_MESH_BOX || kind == NT_MESH_CYLINDER || kind == NT_MESH_SPHERE || kind == NT_MESH_HEAD
+           || kind == NT_MESH_SHAFT;
 }
 
 static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color,
@@ -403,7 +404,7 @@ static void draw_arrow_body(nt_renderer *r, nt_vec3 origin, nt_vec3 u, double le
     double shaft = len - head_len;
     nt_quat q = quat_z_to(u);
     if (shaft > 0.0)
-        draw_mesh(r, NT_MESH_CYLINDER, nt_vec3_madd(origin, u, 0.5 * shaft), q,
+        draw_mesh(r, NT_MESH_SHAFT, nt_vec3_madd(origin, u, 0.5 * shaft), q,
                   (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);
     draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
               c, NT_PATTERN_NONE, 0.5f);
