@@ -20,6 +20,8 @@ typedef struct program {
           u_emissive, u_viewport, u_top, u_bottom;
 } program;
 
+#define BG_MAX_RECTS 8
+
 typedef struct gpu_mesh {
     GLuint vao, vbo;
     GLsizei count;
@@ -39,6 +41,13 @@ struct nt_renderer {
     float *line_data;            /* staging for the line VBO */
     GLuint fbo_ms, rb_color_ms, rb_depth_ms;
     GLuint fbo_resolve, rb_color_resolve;
+    /* The background cache (see "Background cache" below): a multisampled colour buffer holding
+     * the background of the panes in bg_rects, black elsewhere. */
+    GLuint fbo_bg, rb_color_bg;
+    int bg_rects[BG_MAX_RECTS][4];  /* x, y, w, h px */
+    bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
+    int bg_count;
+    bool frame_from_cache;           /* begin copied the cache into the frame */
     uint8_t *readback;           /* width * height * 4, BGRA top-down */
     float line_width;            /* px */
 };
@@ -300,6 +309,8 @@ void nt_renderer_destroy(nt_renderer *r)
         if (r->rb_color_ms) gl->DeleteRenderbuffers(1, &r->rb_color_ms);
         if (r->rb_depth_ms) gl->DeleteRenderbuffers(1, &r->rb_depth_ms);
         if (r->rb_color_resolve) gl->DeleteRenderbuffers(1, &r->rb_color_resolve);
+        if (r->fbo_bg) gl->DeleteFramebuffers(1, &r->fbo_bg);
+        if (r->rb_color_bg) gl->DeleteRenderbuffers(1, &r->rb_color_bg);
     }
     if (r->backend_ctx)
         r->backend->destroy(r->backend_ctx);
@@ -313,17 +324,132 @@ int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
 
 /* ---------------------------------------------------------------- frames */
 
+/* Background cache. The background of a pane depends on nothing but its rectangle, yet drawing
+ * it was the dearest single pass on llvmpipe (~9 ms of CPU a 1280 x 720 frame at 4x MSAA: 1152
+ * small triangles a pane, all edge, no interior). So it is drawn once per pane rectangle into a
+ * second multisampled buffer, and each frame starts as a copy of that buffer instead of a clear:
+ * a same-size, same-format multisampled blit, which llvmpipe does as a plain copy of every
+ * sample, costing what the colour clear did. The frame's bytes stay exactly those of clearing
+ * and drawing the background: the cache holds the very samples that drawing gave, and black
+ * (the clear colour) outside the cached panes. A frame whose panes differ from the cached ones
+ * falls back to clearing what the cache put there and drawing backgrounds itself, and the cache
+ * then learns the new panes. */
+
+/* Clears the frame's colour to the clear colour inside x, y, w, h (scissored). */
+static void clear_rect(nt_gl *gl, const int rc[4])
+{
+    gl->Scissor(rc[0], rc[1], rc[2], rc[3]);
+    gl->Enable(GL_SCISSOR_TEST);
+    gl->Clear(GL_COLOR_BUFFER_BIT);
+    gl->Disable(GL_SCISSOR_TEST);
+}
+
+/* The frame no longer follows the cache: what the cache put into panes not drawn yet this frame
+ * goes back to the clear colour. */
+static void leave_cache(nt_renderer *r)
+{
+    if (!r->frame_from_cache)
+        return;
+    for (int i = 0; i < r->bg_count; i++)
+        if (!r->bg_drawn[i])
+            clear_rect(&r->gl, r->bg_rects[i]);
+    r->frame_from_cache = false;
+}
+
+static bool rect_equal(const int a[4], int x, int y, int w, int h)
+{
+    return a[0] == x && a[1] == y && a[2] == w && a[3] == h;
+}
+
+static bool rect_overlap(const int a[4], int x, int y, int w, int h)
+{
+    return a[0] < x + w && x < a[0] + a[2] && a[1] < y + h && y < a[1] + a[3];
+}
+
 nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
 {
     nt_result res = r->backend->make_current(r->backend_ctx, err);
     if (res != NT_OK)
         return res;
     nt_gl *gl = &r->gl;
-    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    gl->Viewport(0, 0, r->width, r->height);
     gl->Disable(GL_SCISSOR_TEST);
     gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    r->frame_from_cache = r->bg_count > 0;
+    for (int i = 0; i < r->bg_count; i++)
+        r->bg_drawn[i] = false;
+    if (r->frame_from_cache) {
+        gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_bg);
+        gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_ms);
+        gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    gl->Viewport(0, 0, r->width, r->height);
+    gl->Clear(r->frame_from_cache ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    return NT_OK;
+}
+
+/* Sets up and draws the background of the viewport x, y, w, h into the bound framebuffer. */
+static void draw_background(nt_renderer *r, int x, int y, int w, int h)
+{
+    nt_gl *gl = &r->gl;
+    gl->UseProgram(r->bg_prog.id);
+    gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
+    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
+    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
+    gl->BindVertexArray(r->empty_vao);
+    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
+}
+
+/* The background of pane x, y, w, h into the frame: from the cache when begin copied it there,
+ * else drawn, and then also drawn into the cache. Viewport and scissor are the pane's. */
+static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_error *err)
+{
+    nt_gl *gl = &r->gl;
+    for (int i = 0; i < r->bg_count; i++) {
+        if (rect_equal(r->bg_rects[i], x, y, w, h)) {
+            if (r->frame_from_cache && !r->bg_drawn[i]) {
+                r->bg_drawn[i] = true;
+                return NT_OK;
+            }
+            break;
+        }
+    }
+    leave_cache(r);
+    gl->Scissor(x, y, w, h);
+    gl->Enable(GL_SCISSOR_TEST);
+    draw_background(r, x, y, w, h);
+    int known = -1, overlap = 0;
+    for (int i = 0; i < r->bg_count; i++) {
+        if (rect_equal(r->bg_rects[i], x, y, w, h))
+            known = i;
+        else if (rect_overlap(r->bg_rects[i], x, y, w, h))
+            overlap = 1;
+    }
+    if (known >= 0)
+        return NT_OK;  /* drawn twice in one frame: the cache has it already */
+    if (!r->fbo_bg) {
+        gl->GenFramebuffers(1, &r->fbo_bg);
+        gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
+        gl->GenRenderbuffers(1, &r->rb_color_bg);
+        gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_color_bg);
+        gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, GL_RGBA8, r->width, r->height);
+        gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_bg);
+        if (gl->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            return nt_error_set(err, NT_ERR_GL, "background cache framebuffer incomplete");
+        overlap = 1;  /* start from black */
+    }
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
+    if (overlap || r->bg_count == BG_MAX_RECTS) {
+        gl->Disable(GL_SCISSOR_TEST);
+        gl->Clear(GL_COLOR_BUFFER_BIT);
+        gl->Enable(GL_SCISSOR_TEST);
+        r->bg_count = 0;
+    }
+    draw_background(r, x, y, w, h);
+    r->bg_drawn[r->bg_count] = true;
+    int *rc = r->bg_rects[r->bg_count++];
+    rc[0] = x; rc[1] = y; rc[2] = w; rc[3] = h;
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     return NT_OK;
 }
 
@@ -481,12 +607,9 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Disable(GL_DEPTH_TEST);
     gl->Disable(GL_BLEND);
     gl->Disable(GL_CULL_FACE);
-    gl->UseProgram(r->bg_prog.id);
-    gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
-    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
-    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
-    gl->BindVertexArray(r->empty_vao);
-    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
+    nt_result bres = pane_background(r, x, y, w, h, err);
+    if (bres != NT_OK)
+        return bres;
 
     /* Camera, double to float here. */
     double view[16], proj[16];
@@ -625,6 +748,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
 nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err)
 {
     nt_gl *gl = &r->gl;
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    leave_cache(r);  /* cached panes this frame did not draw: back to the clear colour */
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
