@@ -195,7 +195,7 @@ int main(int argc, char **argv)
     double ms = nt_bench_median(still_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
-    printf("%-44s %9.2f ms\n", "encode only (H.264 medium crf 18), per frame", me);
+    printf("%-44s %9.2f ms\n", "encode only (H.264 veryfast crf 18), per frame", me);
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);
     printf("%-44s %9.3f s\n", "`nutate still` from process start", ms);

@@ -24,7 +24,7 @@ typedef struct nt_video_def {
                                 MP4 is 66x48; WebM, GIF and PNG keep the exact size */
     int fps;                 /* frames per second, 1..1000 */
     int crf;                 /* quality: H.264 0-51, VP9 0-63; -1 = the codec's default here (18 / 32) */
-    const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "medium"; MP4 only */
+    const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
 } nt_video_def;
 

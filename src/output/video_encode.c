@@ -3,10 +3,29 @@
  *
  * Choices, and why:
  * - H.264: libx264, yuv420p (what every player decodes), crf 18 (visually lossless for
- *   rendered content), preset from the def (default "medium"). yuv420p needs even sizes and
+ *   rendered content), preset from the def (default "veryfast", see below), x264's own
+ *   threads (auto: frame threads on every core, beside the render thread). yuv420p needs even sizes and
  *   H.264 cannot crop a single pixel in 4:2:0 (its crop unit is 2 px), so an odd width or
  *   height is padded to even by repeating the last column / row: a 65x47 request gives a
  *   66x48 video whose extra column and row copy their neighbours.
+ * - The default preset. Measured on the default animation (direct-vs-retrograde, 150 frames
+ *   1280x720, 2 cores), each preset at crf 18 against a lossless FFV1 reference of the same
+ *   RGBA frames (`nutate compare --json`; PSNR over RGB, worst frame / mean; SSIM on luma,
+ *   worst frame); x264 CPU = user CPU seconds of the whole encode less that of decoding alone:
+ *       preset      x264 CPU   size     PSNR worst/mean   SSIM worst
+ *       medium      2.6 s      508 kB   38.06 / 38.79 dB  0.99468
+ *       fast        2.3 s      515 kB   38.02 / 38.78 dB  0.99467
+ *       faster      2.2 s      514 kB   37.82 / 38.56 dB  0.99449
+ *       veryfast    1.3 s      510 kB   37.53 / 38.28 dB  0.99405
+ *       superfast   1.05 s    1203 kB   38.31 / 39.00 dB  0.99491
+ *       (lossless 4:2:0, crf 0: 38.87 / 39.63 dB, 0.99626: the ceiling chroma subsampling sets)
+ *   veryfast is the knee: half the CPU of medium for the same file size and 0.5 dB less,
+ *   a loss smaller than the 4:2:0 subsampling's own (0.8 dB below medium's figure is the
+ *   ceiling) and invisible on this content (dark smooth background, thin lines, text);
+ *   fast/faster save only 10-20 % and superfast doubles the file. When the encoder shares two
+ *   cores with llvmpipe, its CPU is frame time: `render` runs ~15 % faster. Whoever wants
+ *   medium's last half dB asks for --preset medium (or --crf 16 with veryfast: 37.89 / 38.62 dB,
+ *   0.99460, 619 kB, still half medium's CPU).
  * - VP9: libvpx-vp9, constant quality (crf 32 with b=0), deadline "good" with cpu-used 5 (the
  *   fastest "good" setting) and row-mt. Measured by bench_encode at 1280x720 on 2 cores:
  *   ~40-55 ms/frame; "realtime" (cpu-used 6-8) is ~7 ms/frame but makes files 1.5-2x larger at
@@ -33,6 +52,8 @@
 #include <libswscale/swscale.h>
 
 #include "nutate/png.h"
+
+#define NT_VIDEO_DEFAULT_PRESET "veryfast" /* see "The default preset" above */
 
 struct nt_encoder {
     nt_video_format format;
@@ -131,7 +152,7 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     if (e->format == NT_VIDEO_MP4) {
         snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 18);
         av_opt_set(enc->priv_data, "crf", crf, 0);
-        ret = av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : "medium", 0);
+        ret = av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : NT_VIDEO_DEFAULT_PRESET, 0);
         if (ret < 0)
             return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\"", e->target, def->preset);
     } else if (e->format == NT_VIDEO_WEBM) {
