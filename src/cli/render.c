@@ -26,7 +26,7 @@ static void help(void)
            "  --duration S           simulated seconds (overrides scenario.duration)\n"
            "  --set SECTION.KEY=V    override a scenario key (repeatable)\n"
            "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32)\n"
-           "  --preset NAME          x264 preset (default medium)\n"
+           "  --preset NAME          x264 preset (default veryfast)\n"
            "  --msaa N               multisampling (1, 2, 4, 8; default 4)\n"
            "  --no-overlay           3-D scene only, no text\n"
            "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"

@@ -52,13 +52,19 @@ nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err)
         remove(f->temp);
         return nt_error_set(err, NT_ERR_IO, "%s: write failed: %s", f->path, strerror(saved ? saved : EIO));
     }
-    if (rename(f->temp, f->path) != 0) {
-        saved = errno;
-        remove(f->temp);
-        return nt_error_set(err, NT_ERR_IO, "%s: cannot rename into place: %s", f->path, strerror(saved));
-    }
+    nt_result r = nt_atomic_rename(f->temp, f->path, err);
     f->temp[0] = 0;
-    return NT_OK;
+    return r;
+}
+
+nt_result nt_atomic_rename(const char *temp, const char *path, nt_error *err)
+{
+    if (rename(temp, path) == 0)
+        return NT_OK;
+    int e = errno;
+    remove(temp);
+    bool input = e == EISDIR || e == ENOTDIR || e == EACCES || e == EPERM || e == EROFS || e == ENOENT;
+    return nt_error_set(err, input ? NT_ERR_INPUT : NT_ERR_IO, "%s: cannot write: %s", path, strerror(e));
 }
 
 void nt_atomic_file_abort(nt_atomic_file *f)

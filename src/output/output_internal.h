@@ -7,12 +7,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "nutate/atomic_file.h"
 #include "nutate/result.h"
 #include "nutate/video.h"
-
-/* A fresh temporary name beside `path` (same directory, so rename() is atomic):
- * "DIR/.BASE.tmp-PID-N". Returns false when it does not fit in n bytes. */
-bool nt_output_temp_path(const char *path, char *buf, size_t n);
 
 /* Routes libav* log messages to nt_log (once per process; idempotent, thread-safe). Only
  * messages at AV_LOG_ERROR or more severe pass, as NT_LOG_WARN: the library never prints. */

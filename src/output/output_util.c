@@ -1,26 +1,13 @@
-/* nutate — output helpers: temporary names, the FFmpeg log bridge, PNG-sequence patterns. */
+/* nutate — output helpers: the FFmpeg log bridge, PNG-sequence patterns. */
 #include "output_internal.h"
 
 #include <ctype.h>
 #include <pthread.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <libavutil/error.h>
 #include <libavutil/log.h>
-
-bool nt_output_temp_path(const char *path, char *buf, size_t n)
-{
-    static atomic_uint counter;
-    unsigned k = atomic_fetch_add(&counter, 1u);
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
-    int dir_len = slash ? (int)(slash - path + 1) : 0;
-    int len = snprintf(buf, n, "%.*s.%s.tmp-%ld-%u", dir_len, path, base, (long)getpid(), k);
-    return len > 0 && (size_t)len < n;
-}
 
 /* FFmpeg's default callback prints to stderr; this one hands the line to nt_log instead. */
 static void av_log_bridge(void *avcl, int level, const char *fmt, va_list vl)

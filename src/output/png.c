@@ -85,8 +85,9 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err)
     if (!img || !img->pixels || img->width <= 0 || img->height <= 0 || img->stride < 4 * (size_t)img->width)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: not a valid RGBA image", path);
     char tmp[4096];
-    if (!nt_output_temp_path(path, tmp, sizeof tmp))
-        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: path too long", path);
+    nt_result tr = nt_atomic_temp_path(path, tmp, sizeof tmp, err);
+    if (tr != NT_OK)
+        return tr;
 
     png_ctx ctx = { .message = "" };
     ctx.rows = malloc(sizeof *ctx.rows * (size_t)img->height);
@@ -113,12 +114,7 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err)
         return nt_error_set(err, NT_ERR_IO, "%s: cannot write: %s", path,
                             write_errno ? strerror(write_errno) : ctx.message);
     }
-    if (rename(tmp, path) != 0) {
-        int e = errno;
-        remove(tmp);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", path, strerror(e));
-    }
-    return NT_OK;
+    return nt_atomic_rename(tmp, path, err);
 }
 
 /* Reads the whole image into img (allocated here); false with ctx->message. */

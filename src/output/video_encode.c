@@ -93,9 +93,11 @@ static nt_result open_png_sequence(nt_encoder *e, const nt_video_def *def, nt_er
                             "%s: a PNG sequence needs exactly one %%d or %%0Nd in the path", def->path);
     /* Prove the directory is writable now, so a bad path fails at create. */
     char first[4096], probe[4096];
-    if (!nt_frame_pattern_format(&e->pattern, 0, first, sizeof first) ||
-        !nt_output_temp_path(first, probe, sizeof probe))
+    if (!nt_frame_pattern_format(&e->pattern, 0, first, sizeof first))
         return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", def->path);
+    nt_result tr = nt_atomic_temp_path(first, probe, sizeof probe, err);
+    if (tr != NT_OK)
+        return tr;
     FILE *f = fopen(probe, "wb");
     if (!f)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", def->path, strerror(errno));

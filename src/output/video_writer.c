@@ -146,8 +146,8 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     pthread_cond_init(&w->not_full, NULL);
 
     nt_result r = NT_OK;
-    if (format != NT_VIDEO_PNG_SEQUENCE && !nt_output_temp_path(w->path, w->tmp, sizeof w->tmp))
-        r = nt_error_set(err, NT_ERR_INPUT, "%s: path too long", w->path);
+    if (format != NT_VIDEO_PNG_SEQUENCE)
+        r = nt_atomic_temp_path(w->path, w->tmp, sizeof w->tmp, err);
     if (r == NT_OK)
         r = nt_encoder_open(def, format, w->path, w->tmp, &w->enc, err);
     if (r == NT_OK) {
@@ -234,11 +234,11 @@ nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err)
     nt_result r = nt_encoder_finish(w->enc, err);
     if (r != NT_OK)
         return r;
-    if (w->format != NT_VIDEO_PNG_SEQUENCE && rename(w->tmp, w->path) != 0) {
-        int e = errno;
-        remove(w->tmp);
+    if (w->format != NT_VIDEO_PNG_SEQUENCE) {
+        r = nt_atomic_rename(w->tmp, w->path, err);
         w->tmp[0] = '\0';
-        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", w->path, strerror(e));
+        if (r != NT_OK)
+            return r;
     }
     w->success = true;
     return NT_OK;
