@@ -4,23 +4,10 @@
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "nutate/compare.h"
 #include "nutate/png.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 /* A synthetic frame: gradients and discs, the second one shifted by a pixel in a band. */
 static void synth(nt_image *img, int shift)
@@ -60,38 +47,35 @@ int main(int argc, char **argv)
     nt_compare_metrics m = { 0 };
     float *la = malloc(sizeof(float) * (size_t)a.width * (size_t)a.height * 2);
     for (int i = 0; i < RUNS; i++) {
-        double t0 = now();
+        double t0 = nt_bench_now();
         nt_compare_images(&a, &b, &def, &m, &err);
-        double t1 = now();
+        double t1 = nt_bench_now();
         double s;
         nt_compare_luma(&a, la);
         nt_compare_luma(&b, la + (size_t)a.width * a.height);
         nt_compare_ssim_luma(la, la + (size_t)a.width * a.height, a.width, a.height, &s, &err);
-        double t2 = now();
+        double t2 = nt_bench_now();
         nt_image d = { 0 };
         nt_compare_diff_image(&a, &b, &def, &d, &err);
-        double t3 = now();
+        double t3 = nt_bench_now();
         nt_image_destroy(&d);
         t_all[i] = t1 - t0, t_ssim[i] = t2 - t1, t_diff[i] = t3 - t2;
         if (argc == 3) {
             nt_image x = { 0 }, y = { 0 };
-            double t4 = now();
+            double t4 = nt_bench_now();
             nt_png_read(argv[1], &x, &err);
             nt_png_read(argv[2], &y, &err);
-            t_png[i] = now() - t4;
+            t_png[i] = nt_bench_now() - t4;
             nt_image_destroy(&x);
             nt_image_destroy(&y);
         } else {
             t_png[i] = 0;
         }
     }
-    qsort(t_all, RUNS, sizeof(double), cmp_double);
-    qsort(t_ssim, RUNS, sizeof(double), cmp_double);
-    qsort(t_diff, RUNS, sizeof(double), cmp_double);
-    qsort(t_png, RUNS, sizeof(double), cmp_double);
     printf("%dx%d: all metrics %.1f ms (ssim alone %.1f ms), diff image %.1f ms, reading both PNGs %.1f ms "
-           "(medians of %d)\n", a.width, a.height, 1e3 * t_all[RUNS / 2], 1e3 * t_ssim[RUNS / 2],
-           1e3 * t_diff[RUNS / 2], 1e3 * t_png[RUNS / 2], RUNS);
+           "(medians of %d)\n", a.width, a.height, 1e3 * nt_bench_median(t_all, RUNS),
+           1e3 * nt_bench_median(t_ssim, RUNS), 1e3 * nt_bench_median(t_diff, RUNS),
+           1e3 * nt_bench_median(t_png, RUNS), RUNS);
     printf("max_diff %d bad %lld aa %lld rmse %.4f psnr %.3f ssim %.6f\n", m.max_diff, m.bad_pixels,
            m.aa_pixels, m.rmse, m.psnr, m.ssim);
     free(la);

@@ -11,23 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 
 #include "nutate/png.h"
 #include "nutate/video.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 /* Something like a rendered frame: a dark vignette background, a lit (Lambert-shaded) sphere
  * moving across, a rotating bright bar (an arrow) and a few stars: smooth gradients, hard edges,
@@ -86,7 +73,7 @@ static double run_video(const char *path, const char *preset, nt_image *frames, 
     def.preset = preset;
     nt_error err;
     nt_video_writer *w = NULL;
-    double t0 = now_s();
+    double t0 = nt_bench_now();
     if (nt_video_writer_create(&def, &w, &err) != NT_OK) {
         fprintf(stderr, "%s\n", err.message);
         exit(3);
@@ -100,14 +87,14 @@ static double run_video(const char *path, const char *preset, nt_image *frames, 
         fprintf(stderr, "%s\n", err.message);
         exit(3);
     }
-    double t = now_s() - t0;
+    double t = nt_bench_now() - t0;
     nt_video_writer_destroy(w);
     return t;
 }
 
 static void report(const char *name, double *runs, int nruns, int frames, double mib)
 {
-    qsort(runs, (size_t)nruns, sizeof *runs, cmp_double);
+    qsort(runs, (size_t)nruns, sizeof *runs, nt_bench_cmp_double);
     printf("%-26s median %7.2f ms/frame  (min %7.2f, max %7.2f; %d runs x %d frames)  %.2f MiB\n", name,
            1e3 * runs[nruns / 2] / frames, 1e3 * runs[0] / frames, 1e3 * runs[nruns - 1] / frames, nruns,
            frames, mib);
@@ -157,13 +144,13 @@ int main(int argc, char **argv)
     /* PNG stills: every frame written once per run */
     snprintf(path, sizeof path, "%s/still.png", dir);
     for (int r = 0; r < nruns; r++) {
-        double t0 = now_s();
+        double t0 = nt_bench_now();
         for (int i = 0; i < frames; i++)
             if (nt_png_write(path, &imgs[i], &err) != NT_OK) {
                 fprintf(stderr, "%s\n", err.message);
                 return 3;
             }
-        runs[r] = now_s() - t0;
+        runs[r] = nt_bench_now() - t0;
     }
     report("png write (level 3, sub)", runs, nruns, frames, file_mib(path));
     remove(path);

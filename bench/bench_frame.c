@@ -7,23 +7,10 @@
  * time from the start of the program to the first frame read back (the `still` budget). */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "nutate/frame.h"
 #include "nutate/render.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 static int load(const char *name, double seconds, nt_scenario *sc, nt_model **model, nt_trajectory *traj)
 {
@@ -39,7 +26,7 @@ static int load(const char *name, double seconds, nt_scenario *sc, nt_model **mo
 
 int main(int argc, char **argv)
 {
-    double t_start = now_s();
+    double t_start = nt_bench_now();
     int frames = argc > 1 ? atoi(argv[1]) : 150;
     int width = argc > 3 ? atoi(argv[2]) : 1280, height = argc > 3 ? atoi(argv[3]) : 720;
     int panes_n = argc > 4 ? atoi(argv[4]) : 2;
@@ -60,26 +47,26 @@ int main(int argc, char **argv)
         return 3;
     }
     nt_image img = { 0 };
-    double t0 = now_s();
+    double t0 = nt_bench_now();
     if (nt_frame_render(fr, panes, panes_n, 0.0, &img, &err) != NT_OK) {
         fprintf(stderr, "bench_frame: %s\n", err.message);
         return 3;
     }
-    double first = now_s();
+    double first = nt_bench_now();
     for (int i = 1; i < 3; i++)
         nt_frame_render(fr, panes, panes_n, i / 30.0, &img, &err);
     double *ms = malloc((size_t)frames * sizeof *ms);
     double total = 0.0;
     for (int i = 0; i < frames; i++) {
-        double a = now_s();
+        double a = nt_bench_now();
         if (nt_frame_render(fr, panes, panes_n, (i + 3) / 30.0, &img, &err) != NT_OK) {
             fprintf(stderr, "bench_frame: %s\n", err.message);
             return 3;
         }
-        ms[i] = 1e3 * (now_s() - a);
+        ms[i] = 1e3 * (nt_bench_now() - a);
         total += ms[i];
     }
-    qsort(ms, (size_t)frames, sizeof *ms, cmp_double);
+    qsort(ms, (size_t)frames, sizeof *ms, nt_bench_cmp_double);
     printf("renderer: %s\n", nt_frame_renderer_info(fr));
     printf("frame %dx%d, %d pane(s), %d frames: median %.2f ms, mean %.2f ms (%.1f fps)\n", width, height, panes_n,
            frames, ms[frames / 2], total / frames, 1e3 * frames / total);
