@@ -11,56 +11,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "fs_fixture.h"
 #include "nt_test.h"
 #include "nutate/png.h"
 
 static nt_error g_err;
 static nt_error *err = &g_err;
-static char dir[256];
-
-static const char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
-
-static bool exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
-/* Number of entries in dir other than . and .. whose name contains `part`. */
-static int count_entries(const char *d, const char *part)
-{
-    DIR *dp = opendir(d);
-    if (!dp)
-        return -1;
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(dp)))
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") && strstr(e->d_name, part))
-            n++;
-    closedir(dp);
-    return n;
-}
-
-static unsigned char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    unsigned char *b = malloc((size_t)n + 1);
-    *len = fread(b, 1, (size_t)n, f);
-    fclose(f);
-    return b;
-}
 
 static void make_pattern(nt_image *img, int w, int h)
 {
@@ -105,14 +61,14 @@ static void test_png_round_trip_identical_pixels(void)
 {
     nt_image a, b = { 0 };
     make_pattern(&a, 37, 23);
-    ENSURE_OK(nt_png_write(at("rt.png"), &a, err), err);
-    ENSURE_OK(nt_png_read(at("rt.png"), &b, err), err);
+    ENSURE_OK(nt_png_write(fs_at("rt.png"), &a, err), err);
+    ENSURE_OK(nt_png_read(fs_at("rt.png"), &b, err), err);
     ENSURE(b.width == 37 && b.height == 23);
     int diff = 0;
     for (int y = 0; y < 23 && b.pixels; y++)
         diff += memcmp(nt_image_row(&a, y), nt_image_row(&b, y), 37 * 4) != 0;
     ENSURE_MSG(diff == 0, "%d rows differ", diff);
-    ENSURE(count_entries(dir, ".tmp-") == 0);
+    ENSURE(fs_count_entries(fs_dir, ".tmp-") == 0);
     nt_image_destroy(&a);
     nt_image_destroy(&b);
 }
@@ -121,10 +77,10 @@ static void test_png_identical_bytes_and_chunks(void)
 {
     nt_image a;
     make_pattern(&a, 64, 40);
-    ENSURE_OK(nt_png_write(at("same1.png"), &a, err), err);
-    ENSURE_OK(nt_png_write(at("same2.png"), &a, err), err);
+    ENSURE_OK(nt_png_write(fs_at("same1.png"), &a, err), err);
+    ENSURE_OK(nt_png_write(fs_at("same2.png"), &a, err), err);
     size_t n1 = 0, n2 = 0;
-    unsigned char *f1 = slurp(at("same1.png"), &n1), *f2 = slurp(at("same2.png"), &n2);
+    unsigned char *f1 = fs_slurp(fs_at("same1.png"), &n1), *f2 = fs_slurp(fs_at("same2.png"), &n2);
     ENSURE(f1 && f2 && n1 == n2 && n1 > 8 && memcmp(f1, f2, n1) == 0);
     /* walk the chunks: sRGB present, tIME absent, IHDR says 8-bit RGBA */
     bool srgb = false, time_chunk = false;
@@ -156,9 +112,9 @@ static void test_png_reads_grey8(void)
         for (int x = 0; x < W; x++)
             data[y][x] = (png_byte)(x * 50 + y);
     }
-    write_raw_png(at("grey8.png"), W, H, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("grey8.png"), W, H, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0, NULL);
     nt_image img = { 0 };
-    ENSURE_OK(nt_png_read(at("grey8.png"), &img, err), err);
+    ENSURE_OK(nt_png_read(fs_at("grey8.png"), &img, err), err);
     ENSURE(img.width == W && img.height == H);
     if (img.pixels) {
         uint8_t *p = nt_image_row(&img, 2) + 4 * 3; /* grey 152 -> (152,152,152,255) */
@@ -172,9 +128,9 @@ static void test_png_reads_grey1_and_grey_alpha16(void)
     /* 1-bit grey: 0 -> 0, 1 -> 255 */
     png_byte bits[2][1] = { { 0xA0 }, { 0x50 } }; /* 1010.., 0101.. */
     png_bytep rows1[2] = { bits[0], bits[1] };
-    write_raw_png(at("grey1.png"), 4, 2, 1, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, rows1, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("grey1.png"), 4, 2, 1, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, rows1, NULL, 0, NULL, 0, NULL);
     nt_image img = { 0 };
-    ENSURE_OK(nt_png_read(at("grey1.png"), &img, err), err);
+    ENSURE_OK(nt_png_read(fs_at("grey1.png"), &img, err), err);
     if (img.pixels) {
         ENSURE(nt_image_row(&img, 0)[0] == 255 && nt_image_row(&img, 0)[4] == 0);
         ENSURE(nt_image_row(&img, 1)[0] == 0 && nt_image_row(&img, 1)[4] == 255);
@@ -184,8 +140,8 @@ static void test_png_reads_grey1_and_grey_alpha16(void)
     /* 16-bit grey+alpha, big-endian samples: grey 0x8080 -> 128, alpha 0x4000 -> 64 (scaled) */
     png_byte ga[1][2 * 4] = { { 0x80, 0x80, 0x40, 0x00, 0xff, 0xff, 0xff, 0xff } };
     png_bytep rows2[1] = { ga[0] };
-    write_raw_png(at("ga16.png"), 2, 1, 16, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_INTERLACE_NONE, rows2, NULL, 0, NULL, 0, NULL);
-    ENSURE_OK(nt_png_read(at("ga16.png"), &img, err), err);
+    write_raw_png(fs_at("ga16.png"), 2, 1, 16, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_INTERLACE_NONE, rows2, NULL, 0, NULL, 0, NULL);
+    ENSURE_OK(nt_png_read(fs_at("ga16.png"), &img, err), err);
     if (img.pixels) {
         uint8_t *p = img.pixels;
         ENSURE_MSG(p[0] == 128 && p[1] == 128 && p[2] == 128 && p[3] == 64, "%d %d %d %d", p[0], p[1], p[2], p[3]);
@@ -208,9 +164,9 @@ static void test_png_reads_rgba16(void)
                 data[y][x * 8 + c * 2 + 1] = (png_byte)(v & 0xff);
             }
     }
-    write_raw_png(at("rgba16.png"), W, H, 16, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("rgba16.png"), W, H, 16, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0, NULL);
     nt_image img = { 0 };
-    ENSURE_OK(nt_png_read(at("rgba16.png"), &img, err), err);
+    ENSURE_OK(nt_png_read(fs_at("rgba16.png"), &img, err), err);
     ENSURE(img.width == W && img.height == H);
     int worst = 0;
     for (int y = 0; y < H && img.pixels; y++)
@@ -231,9 +187,9 @@ static void test_png_reads_palette_with_trns(void)
     png_byte trans[2] = { 0, 128 }; /* entry 0 transparent, 1 half, 2 opaque (no entry) */
     png_byte data[1][2] = { { 0x12, 0x00 } }; /* 4-bit indices: 1, 2, 0 */
     png_bytep rows[1] = { data[0] };
-    write_raw_png(at("pal.png"), 3, 1, 4, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, rows, pal, 3, trans, 2, NULL);
+    write_raw_png(fs_at("pal.png"), 3, 1, 4, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, rows, pal, 3, trans, 2, NULL);
     nt_image img = { 0 };
-    ENSURE_OK(nt_png_read(at("pal.png"), &img, err), err);
+    ENSURE_OK(nt_png_read(fs_at("pal.png"), &img, err), err);
     if (img.pixels) {
         uint8_t *p = img.pixels;
         ENSURE(p[0] == 0 && p[1] == 255 && p[2] == 0 && p[3] == 128);
@@ -256,9 +212,9 @@ static void test_png_reads_interlaced_rgb(void)
             data[y][3 * x + 2] = (png_byte)(x * y);
         }
     }
-    write_raw_png(at("adam7.png"), W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_ADAM7, rows, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("adam7.png"), W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_ADAM7, rows, NULL, 0, NULL, 0, NULL);
     nt_image img = { 0 };
-    ENSURE_OK(nt_png_read(at("adam7.png"), &img, err), err);
+    ENSURE_OK(nt_png_read(fs_at("adam7.png"), &img, err), err);
     int bad = 0;
     for (int y = 0; y < H && img.pixels; y++)
         for (int x = 0; x < W; x++) {
@@ -273,34 +229,34 @@ static void test_png_bad_files_are_input_errors(void)
 {
     nt_image img = { 0 };
     /* missing */
-    ENSURE(nt_png_read(at("missing.png"), &img, err) == NT_ERR_INPUT);
+    ENSURE(nt_png_read(fs_at("missing.png"), &img, err) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "missing.png") && strstr(err->message, "No such file"));
     ENSURE(img.pixels == NULL);
     /* not a PNG */
-    FILE *f = fopen(at("text.png"), "wb");
+    FILE *f = fopen(fs_at("text.png"), "wb");
     fputs("this is not a png file at all\n", f);
     fclose(f);
-    ENSURE(nt_png_read(at("text.png"), &img, err) == NT_ERR_INPUT);
+    ENSURE(nt_png_read(fs_at("text.png"), &img, err) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "text.png") && strstr(err->message, "not a PNG"));
     /* truncated: the first half of a valid file */
     nt_image a;
     make_pattern(&a, 64, 64);
-    ENSURE_OK(nt_png_write(at("full.png"), &a, err), err);
+    ENSURE_OK(nt_png_write(fs_at("full.png"), &a, err), err);
     size_t n = 0;
-    unsigned char *bytes = slurp(at("full.png"), &n);
-    f = fopen(at("half.png"), "wb");
+    unsigned char *bytes = fs_slurp(fs_at("full.png"), &n);
+    f = fopen(fs_at("half.png"), "wb");
     fwrite(bytes, 1, n / 2, f);
     fclose(f);
-    ENSURE(nt_png_read(at("half.png"), &img, err) == NT_ERR_INPUT);
+    ENSURE(nt_png_read(fs_at("half.png"), &img, err) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "half.png") != NULL);
     ENSURE(img.pixels == NULL);
     /* corrupt: flip bytes in the middle of the IDAT (CRC / zlib error) */
     for (size_t i = n / 2; i < n / 2 + 16; i++)
         bytes[i] ^= 0x5a;
-    f = fopen(at("corrupt.png"), "wb");
+    f = fopen(fs_at("corrupt.png"), "wb");
     fwrite(bytes, 1, n, f);
     fclose(f);
-    ENSURE(nt_png_read(at("corrupt.png"), &img, err) == NT_ERR_INPUT);
+    ENSURE(nt_png_read(fs_at("corrupt.png"), &img, err) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "corrupt.png") != NULL);
     free(bytes);
     nt_image_destroy(&a);
@@ -310,20 +266,19 @@ static void test_png_unwritable_leaves_nothing(void)
 {
     nt_image a;
     make_pattern(&a, 8, 8);
-    ENSURE(nt_png_write(at("no/such/dir/x.png"), &a, err) == NT_ERR_INPUT);
+    ENSURE(nt_png_write(fs_at("no/such/dir/x.png"), &a, err) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "no/such/dir/x.png") && strstr(err->message, "cannot write"));
-    ENSURE(!exists(at("no/such/dir/x.png")));
+    ENSURE(!fs_exists(fs_at("no/such/dir/x.png")));
     /* the target is a directory: the rename fails; no temp file stays behind */
-    mkdir(at("adir"), 0755);
-    ENSURE(nt_png_write(at("adir"), &a, err) == NT_ERR_INPUT);
-    ENSURE(count_entries(dir, ".tmp-") == 0);
+    mkdir(fs_at("adir"), 0755);
+    ENSURE(nt_png_write(fs_at("adir"), &a, err) == NT_ERR_INPUT);
+    ENSURE(fs_count_entries(fs_dir, ".tmp-") == 0);
     nt_image_destroy(&a);
 }
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "test_png_XXXXXX");
-    if (!mkdtemp(dir))
+    if (!fs_tempdir_create("test_png"))
         return 1;
     RUN(test_png_round_trip_identical_pixels);
     RUN(test_png_identical_bytes_and_chunks);
@@ -334,12 +289,5 @@ int main(void)
     RUN(test_png_reads_interlaced_rgb);
     RUN(test_png_bad_files_are_input_errors);
     RUN(test_png_unwritable_leaves_nothing);
-    int rc = nt_test_finish();
-    if (rc == 0) {
-        char cmd[512];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-        if (system(cmd) != 0)
-            return 1;
-    }
-    return rc;
+    return fs_tempdir_finish(nt_test_finish());
 }

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "fs_fixture.h"
 #include "nt_test.h"
 #include "nutate/png.h"
 #include "nutate/video.h"
@@ -21,38 +22,8 @@
 
 static nt_error g_err;
 static nt_error *err = &g_err;
-static char dir[256];
 
 enum { FRAMES = 30, FPS = 30 };
-
-static const char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
-
-static bool exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
-static int count_entries(const char *d, const char *part)
-{
-    DIR *dp = opendir(d);
-    if (!dp)
-        return -1;
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(dp)))
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") && strstr(e->d_name, part))
-            n++;
-    closedir(dp);
-    return n;
-}
 
 /* Frame i of a smooth moving gradient (what rendered shading looks like to an encoder). */
 static void make_frame(nt_image *img, int i)
@@ -222,10 +193,10 @@ static long decode_back(const char *path, int w, int h, double *worst_psnr, nt_v
 static void check_video(const char *name, int w, int h, const char *codec, const char *pix_fmt, int ew, int eh,
                         double min_psnr)
 {
-    const char *path = at(name);
+    const char *path = fs_at(name);
     ENSURE_OK(write_video(path, w, h, FRAMES), err);
-    ENSURE_MSG(exists(path), "%s", path);
-    ENSURE(count_entries(dir, ".tmp-") == 0);
+    ENSURE_MSG(fs_exists(path), "%s", path);
+    ENSURE(fs_count_entries(fs_dir, ".tmp-") == 0);
     probe p;
     ENSURE_MSG(run_ffprobe(path, &p), "ffprobe failed on %s", path);
     ENSURE_MSG(!strcmp(p.codec, codec), "%s: codec %s, expected %s", name, p.codec, codec);
@@ -264,7 +235,7 @@ static void test_mp4_h264_even_and_odd(void)
     check_video("even.mp4", 64, 48, "h264", "yuv420p", 64, 48, 30.0);
     check_video("odd.mp4", 65, 47, "h264", "yuv420p", 66, 48, 30.0); /* padded to even */
     int moov, mdat;
-    mp4_atoms(at("even.mp4"), &moov, &mdat);
+    mp4_atoms(fs_at("even.mp4"), &moov, &mdat);
     ENSURE_MSG(moov >= 0 && mdat >= 0 && moov < mdat, "moov atom #%d, mdat atom #%d (faststart)", moov, mdat);
 }
 
@@ -287,7 +258,7 @@ static void test_gif_even_and_odd(void)
 static void test_gif_mean_colour(void)
 {
     nt_video_reader *r = NULL;
-    ENSURE_OK(nt_video_reader_open(at("even.gif"), &r, err), err);
+    ENSURE_OK(nt_video_reader_open(fs_at("even.gif"), &r, err), err);
     if (!r)
         return;
     nt_image got = { 0 }, ref;
@@ -312,20 +283,20 @@ static void test_gif_mean_colour(void)
 
 static void test_png_sequence(void)
 {
-    ENSURE_OK(write_video(at("seq_%03d.png"), 65, 47, FRAMES), err);
-    ENSURE(exists(at("seq_000.png")) && exists(at("seq_029.png")) && !exists(at("seq_030.png")));
-    ENSURE(count_entries(dir, "seq_") == FRAMES);
+    ENSURE_OK(write_video(fs_at("seq_%03d.png"), 65, 47, FRAMES), err);
+    ENSURE(fs_exists(fs_at("seq_000.png")) && fs_exists(fs_at("seq_029.png")) && !fs_exists(fs_at("seq_030.png")));
+    ENSURE(fs_count_entries(fs_dir, "seq_") == FRAMES);
     nt_image got = { 0 }, ref;
     nt_image_create(&ref, 65, 47, err);
     make_frame(&ref, 17);
-    ENSURE_OK(nt_png_read(at("seq_017.png"), &got, err), err);
+    ENSURE_OK(nt_png_read(fs_at("seq_017.png"), &got, err), err);
     ENSURE(got.pixels && isinf(psnr(&ref, &got))); /* lossless */
     nt_image_destroy(&got);
     nt_image_destroy(&ref);
     /* the reader opens a numbered sequence too (image2 demuxer) */
     double worst;
     nt_video_info info;
-    ENSURE(decode_back(at("seq_%03d.png"), 65, 47, &worst, &info) == FRAMES && isinf(worst));
+    ENSURE(decode_back(fs_at("seq_%03d.png"), 65, 47, &worst, &info) == FRAMES && isinf(worst));
 }
 
 static void test_format_from_path(void)
@@ -347,17 +318,17 @@ static void test_format_from_path(void)
 
 static void test_bad_outputs_are_input_errors(void)
 {
-    ENSURE(write_video(at("no/such/dir/x.mp4"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("no/such/dir/x.mp4"), 64, 48, 2) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "no/such/dir/x.mp4") != NULL);
-    ENSURE(write_video(at("no/such/dir/x.webm"), 64, 48, 2) == NT_ERR_INPUT);
-    ENSURE(write_video(at("no/such/dir/x.gif"), 64, 48, 2) == NT_ERR_INPUT);
-    ENSURE(write_video(at("no/such/dir/f%d.png"), 64, 48, 2) == NT_ERR_INPUT);
-    ENSURE(write_video(at("f%d%d.png"), 64, 48, 2) == NT_ERR_INPUT);
-    ENSURE(write_video(at("movie.avi"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("no/such/dir/x.webm"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("no/such/dir/x.gif"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("no/such/dir/f%d.png"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("f%d%d.png"), 64, 48, 2) == NT_ERR_INPUT);
+    ENSURE(write_video(fs_at("movie.avi"), 64, 48, 2) == NT_ERR_INPUT);
     ENSURE(strstr(err->message, "unknown output format") != NULL);
-    ENSURE(count_entries(dir, "movie") == 0 && count_entries(dir, ".tmp-") == 0);
+    ENSURE(fs_count_entries(fs_dir, "movie") == 0 && fs_count_entries(fs_dir, ".tmp-") == 0);
     nt_video_def def = nt_video_def_default();
-    def.path = at("preset.mp4");
+    def.path = fs_at("preset.mp4");
     def.preset = "warpspeed";
     nt_video_writer *vw = NULL;
     ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
@@ -371,7 +342,7 @@ static void test_bad_outputs_are_input_errors(void)
     def.fps = 30;
     def.crf = 52;
     ENSURE(nt_video_writer_create(&def, &vw, err) == NT_ERR_INPUT && vw == NULL);
-    ENSURE(count_entries(dir, "preset") == 0 && count_entries(dir, ".tmp-") == 0);
+    ENSURE(fs_count_entries(fs_dir, "preset") == 0 && fs_count_entries(fs_dir, ".tmp-") == 0);
 }
 
 static void test_destroy_without_finish_leaves_nothing(void)
@@ -379,7 +350,7 @@ static void test_destroy_without_finish_leaves_nothing(void)
     const char *names[] = { "abandoned.mp4", "abandoned.webm", "abandoned.gif", "abandoned_%d.png" };
     for (int k = 0; k < 4; k++) {
         nt_video_def def = nt_video_def_default();
-        def.path = at(names[k]);
+        def.path = fs_at(names[k]);
         def.width = 32;
         def.height = 32;
         def.queue_frames = 2;
@@ -394,17 +365,17 @@ static void test_destroy_without_finish_leaves_nothing(void)
         nt_video_writer_destroy(vw);
         nt_image_destroy(&img);
     }
-    ENSURE_MSG(count_entries(dir, "abandoned") == 0, "%d files left", count_entries(dir, "abandoned"));
-    ENSURE(count_entries(dir, ".tmp-") == 0);
+    ENSURE_MSG(fs_count_entries(fs_dir, "abandoned") == 0, "%d files left", fs_count_entries(fs_dir, "abandoned"));
+    ENSURE(fs_count_entries(fs_dir, ".tmp-") == 0);
 }
 
 /* An error on the encode thread (the sequence's directory vanishes after create) is reported
  * by a later add or by finish, and the frames already written are removed. */
 static void test_thread_error_is_reported_and_cleaned(void)
 {
-    mkdir(at("vanish"), 0755);
+    mkdir(fs_at("vanish"), 0755);
     nt_video_def def = nt_video_def_default();
-    def.path = at("vanish/f%02d.png");
+    def.path = fs_at("vanish/f%02d.png");
     def.width = 16;
     def.height = 16;
     def.queue_frames = 2;
@@ -416,10 +387,10 @@ static void test_thread_error_is_reported_and_cleaned(void)
     nt_image_create(&img, 16, 16, err);
     ENSURE_OK(nt_video_writer_add(vw, &img, err), err);
     /* wait (bounded) for the first frame to land, then pull the directory from under it */
-    for (int i = 0; i < 500 && !exists(at("vanish/f00.png")); i++)
+    for (int i = 0; i < 500 && !fs_exists(fs_at("vanish/f00.png")); i++)
         usleep(2000);
-    remove(at("vanish/f00.png"));
-    ENSURE(rmdir(at("vanish")) == 0);
+    remove(fs_at("vanish/f00.png"));
+    ENSURE(rmdir(fs_at("vanish")) == 0);
     nt_result r = NT_OK;
     for (int i = 0; i < 10 && r == NT_OK; i++)
         r = nt_video_writer_add(vw, &img, err);
@@ -429,7 +400,7 @@ static void test_thread_error_is_reported_and_cleaned(void)
     ENSURE(strstr(err->message, "vanish/f") != NULL);
     nt_video_writer_destroy(vw);
     nt_image_destroy(&img);
-    ENSURE(!exists(at("vanish")));
+    ENSURE(!fs_exists(fs_at("vanish")));
 }
 
 /* Colours survive a third-party decoder: ffmpeg reads the stream's BT.709 / limited-range tags
@@ -441,7 +412,7 @@ static void test_mp4_colours_survive_ffmpeg(void)
     static const uint8_t colours[4][3] = { { 200, 30, 30 }, { 30, 200, 30 }, { 30, 30, 200 }, { 220, 200, 60 } };
     enum { W = 64, H = 64 };
     nt_video_def def = nt_video_def_default();
-    def.path = at("colours.mp4");
+    def.path = fs_at("colours.mp4");
     def.width = W;
     def.height = H;
     nt_video_writer *vw = NULL;
@@ -461,7 +432,7 @@ static void test_mp4_colours_survive_ffmpeg(void)
     ENSURE_OK(nt_video_writer_finish(vw, err), err);
     nt_video_writer_destroy(vw);
     char cmd[1024];
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt rgb24 -", at("colours.mp4"));
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt rgb24 -", fs_at("colours.mp4"));
     FILE *f = popen(cmd, "r");
     static uint8_t rgb[W * H * 3];
     size_t got = f ? fread(rgb, 1, sizeof rgb, f) : 0;
@@ -483,21 +454,20 @@ static void test_mp4_colours_survive_ffmpeg(void)
 static void test_reader_rejects_non_video(void)
 {
     nt_video_reader *r = NULL;
-    ENSURE(nt_video_reader_open(at("missing.mp4"), &r, err) == NT_ERR_INPUT && r == NULL);
+    ENSURE(nt_video_reader_open(fs_at("missing.mp4"), &r, err) == NT_ERR_INPUT && r == NULL);
     ENSURE(strstr(err->message, "missing.mp4") != NULL);
-    FILE *f = fopen(at("junk.mp4"), "wb");
+    FILE *f = fopen(fs_at("junk.mp4"), "wb");
     for (int i = 0; i < 4096; i++)
         fputc((i * 7919) & 0xff, f);
     fclose(f);
-    ENSURE(nt_video_reader_open(at("junk.mp4"), &r, err) == NT_ERR_INPUT && r == NULL);
+    ENSURE(nt_video_reader_open(fs_at("junk.mp4"), &r, err) == NT_ERR_INPUT && r == NULL);
     nt_video_reader_close(NULL);
     nt_video_writer_destroy(NULL);
 }
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "test_video_XXXXXX");
-    if (!mkdtemp(dir))
+    if (!fs_tempdir_create("test_video"))
         return 1;
     RUN(test_format_from_path);
     RUN(test_mp4_h264_even_and_odd);
@@ -510,12 +480,5 @@ int main(void)
     RUN(test_thread_error_is_reported_and_cleaned);
     RUN(test_mp4_colours_survive_ffmpeg);
     RUN(test_reader_rejects_non_video);
-    int rc = nt_test_finish();
-    if (rc == 0) {
-        char cmd[512];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-        if (system(cmd) != 0)
-            return 1;
-    }
-    return rc;
+    return fs_tempdir_finish(nt_test_finish());
 }

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fs_fixture.h"
 #include "nt_test.h"
 #include "nutate/png.h"
 #include "nutate/video.h"
@@ -20,18 +21,8 @@
 
 static nt_error g_err;
 static nt_error *err = &g_err;
-static char dir[256];
 
 enum { W = 256, H = 128, BAR = 32 };
-
-static const char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
 
 static const uint8_t bars[8][3] = { { 255, 0, 0 },   { 0, 255, 0 },   { 0, 0, 255 },   { 255, 255, 255 },
                                     { 0, 0, 0 },     { 0, 255, 255 }, { 255, 0, 255 }, { 255, 255, 0 } };
@@ -153,8 +144,8 @@ static void test_reader_matches_ffmpeg_on_nutate_h264(void)
     nt_image src;
     ENSURE_OK(nt_image_create(&src, W, H, err), err);
     make_bars(&src);
-    ENSURE_OK(write_clip(at("bars.mp4"), -1, &src), err);
-    check_reader("nutate h264 crf 18", at("bars.mp4"), W, H);
+    ENSURE_OK(write_clip(fs_at("bars.mp4"), -1, &src), err);
+    check_reader("nutate h264 crf 18", fs_at("bars.mp4"), W, H);
     nt_image_destroy(&src);
 }
 
@@ -168,8 +159,8 @@ static void test_reader_matches_ffmpeg_on_odd_size(void)
     make_bars(&src);
     for (int y = 0; y < crop.height; y++) /* bars 0-1 and the top of the ramps */
         memcpy(nt_image_row(&crop, y), nt_image_row(&src, y + H / 2 - 24), (size_t)crop.width * 4);
-    ENSURE_OK(write_clip(at("odd.mp4"), -1, &crop), err);
-    check_reader("nutate h264 65x47 -> 66x48", at("odd.mp4"), 66, 48);
+    ENSURE_OK(write_clip(fs_at("odd.mp4"), -1, &crop), err);
+    check_reader("nutate h264 65x47 -> 66x48", fs_at("odd.mp4"), 66, 48);
     nt_image_destroy(&crop);
     nt_image_destroy(&src);
 }
@@ -181,16 +172,16 @@ static void test_reader_matches_ffmpeg_on_ffmpeg_clips(void)
     nt_image src;
     ENSURE_OK(nt_image_create(&src, W, H, err), err);
     make_bars(&src);
-    ENSURE_OK(nt_png_write(at("src.png"), &src, err), err);
+    ENSURE_OK(nt_png_write(fs_at("src.png"), &src, err), err);
     char cmd[2048];
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuv444p '%s'", at("src.png"),
-             at("untagged444.mp4"));
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuv444p '%s'", fs_at("src.png"),
+             fs_at("untagged444.mp4"));
     ENSURE(shell(cmd));
-    check_reader("ffmpeg untagged yuv444p", at("untagged444.mp4"), W, H);
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuvj420p '%s'", at("src.png"),
-             at("full420.mp4"));
+    check_reader("ffmpeg untagged yuv444p", fs_at("untagged444.mp4"), W, H);
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuvj420p '%s'", fs_at("src.png"),
+             fs_at("full420.mp4"));
     ENSURE(shell(cmd));
-    check_reader("ffmpeg yuvj420p", at("full420.mp4"), W, H);
+    check_reader("ffmpeg yuvj420p", fs_at("full420.mp4"), W, H);
     nt_image_destroy(&src);
 }
 
@@ -218,22 +209,22 @@ static void test_writer_matches_ffmpeg_conversion(void)
     nt_image src;
     ENSURE_OK(nt_image_create(&src, W, H, err), err);
     make_bars(&src);
-    ENSURE_OK(nt_png_write(at("src.png"), &src, err), err);
-    ENSURE_OK(write_clip(at("lossless.mp4"), 0, &src), err);
+    ENSURE_OK(nt_png_write(fs_at("src.png"), &src, err), err);
+    ENSURE_OK(write_clip(fs_at("lossless.mp4"), 0, &src), err);
     enum { NY = W * H, NC = (W / 2) * (H / 2), NYUV = NY + 2 * NC };
     static uint8_t nut[NYUV], ff_exact[NYUV], ff_default[NYUV];
     static bool flat[NYUV];
     char cmd[2048];
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt yuv420p -", at("lossless.mp4"));
-    ENSURE_MSG(read_command(cmd, nut, sizeof nut), "no yuv420p frame from %s", at("lossless.mp4"));
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt yuv420p -", fs_at("lossless.mp4"));
+    ENSURE_MSG(read_command(cmd, nut, sizeof nut), "no yuv420p frame from %s", fs_at("lossless.mp4"));
     snprintf(cmd, sizeof cmd,
              "ffmpeg -v error -i '%s' -vf scale=out_color_matrix=bt709:out_range=tv:flags=bilinear+accurate_rnd "
              "-pix_fmt yuv420p -f rawvideo -",
-             at("src.png"));
+             fs_at("src.png"));
     ENSURE(read_command(cmd, ff_exact, sizeof ff_exact));
     snprintf(cmd, sizeof cmd,
              "ffmpeg -v error -i '%s' -vf scale=out_color_matrix=bt709:out_range=tv -pix_fmt yuv420p -f rawvideo -",
-             at("src.png"));
+             fs_at("src.png"));
     ENSURE(read_command(cmd, ff_default, sizeof ff_default));
     /* Chroma samples (2x2 px each) inside the bars, 4 px in from every edge. */
     for (int plane = 0; plane < 2; plane++)
@@ -262,19 +253,11 @@ static void test_writer_matches_ffmpeg_conversion(void)
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "test_video_colour_XXXXXX");
-    if (!mkdtemp(dir))
+    if (!fs_tempdir_create("test_video_colour"))
         return 1;
     RUN(test_reader_matches_ffmpeg_on_nutate_h264);
     RUN(test_reader_matches_ffmpeg_on_odd_size);
     RUN(test_reader_matches_ffmpeg_on_ffmpeg_clips);
     RUN(test_writer_matches_ffmpeg_conversion);
-    int rc = nt_test_finish();
-    if (rc == 0) {
-        char cmd[512];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-        if (system(cmd) != 0)
-            return 1;
-    }
-    return rc;
+    return fs_tempdir_finish(nt_test_finish());
 }
