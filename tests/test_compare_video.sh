@@ -4,9 +4,8 @@
 # made by FFmpeg here: FFV1 (lossless, so the pixels are known) and H.264 MP4 (nutate's own).
 set -euo pipefail
 : "${NUTATE:?}"
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-cd "$W"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+nt_workdir
 fail=0
 ff() { ffmpeg -loglevel error -y -f lavfi -i "testsrc2=size=96x64:rate=10:duration=${2:-1}" "${@:3}" "$1"; }
 ff a.mkv 1 -c:v ffv1 -pix_fmt rgb24
@@ -17,19 +16,13 @@ ff short.mkv 0.5 -c:v ffv1 -pix_fmt rgb24
 ffmpeg -loglevel error -y -f lavfi -i "testsrc2=size=64x48:rate=10:duration=1" -c:v ffv1 -pix_fmt rgb24 small.mkv
 # BT.709, tagged: what nutate writes (untagged streams are read as BT.601, as FFmpeg does).
 ff a.mp4 1 -vf scale=out_color_matrix=bt709 -colorspace bt709 -color_primaries bt709 -color_trc bt709 -c:v libx264 -pix_fmt yuv420p -crf 18
-field() { /usr/bin/python3 -c "import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]; print('null' if v is None else v)" "$1" "$2"; }
-run() { # run WANT_RC NAME ARGS...
-    local want=$1 name=$2; shift 2
-    set +e; "$NUTATE" compare "$@" --json > "$name.json" 2> "$name.err"; local rc=$?; set -e
-    if [ $rc -ne "$want" ]; then echo "FAILED: $name: exit $rc, want $want: $(cat "$name.err")"; fail=1; else echo "ok   $name: exit $rc"; fi
-}
-run 0 same a.mkv b.mkv
-[ "$(field same.json frames)" = 10 ] || { echo "FAILED: same: $(field same.json frames) frames, want 10"; fail=1; }
-[ "$(field same.json psnr)" = null ] || { echo "FAILED: identical videos have psnr $(field same.json psnr)"; fail=1; }
+compare_expect 0 same a.mkv b.mkv
+[ "$(json_field same.json frames)" = 10 ] || { echo "FAILED: same: $(json_field same.json frames) frames, want 10"; fail=1; }
+[ "$(json_field same.json psnr)" = null ] || { echo "FAILED: identical videos have psnr $(json_field same.json psnr)"; fail=1; }
 
-run 1 box a.mkv c.mkv --diff box-diff.png
+compare_expect 1 box a.mkv c.mkv --diff box-diff.png
 for k in psnr_frame ssim_frame max_diff_frame; do
-    [ "$(field box.json $k)" = 6 ] || { echo "FAILED: box: $k = $(field box.json $k), want 6"; fail=1; }
+    [ "$(json_field box.json $k)" = 6 ] || { echo "FAILED: box: $k = $(json_field box.json $k), want 6"; fail=1; }
 done
 [ -s box-diff.png ] || { echo "FAILED: no diff image of the worst frame"; fail=1; }
 # The box frame alone against the same frame of a: the video's worst PSNR is that image's PSNR.
@@ -48,19 +41,19 @@ print(("ok  " if ok else "FAILED:") + " box: worst psnr %.4f ssim %.6f mean psnr
 sys.exit(0 if ok else 1)
 PYEOF
 # thresholds apply to the worst frame
-box_psnr=$(field box.json psnr)
+box_psnr=$(json_field box.json psnr)
 "$NUTATE" compare a.mkv c.mkv --min-psnr "$(/usr/bin/python3 -c "print($box_psnr - 0.01)")" --quiet ||
     { echo "FAILED: --min-psnr just below the worst frame should pass"; fail=1; }
 if "$NUTATE" compare a.mkv c.mkv --min-psnr "$(/usr/bin/python3 -c "print($box_psnr + 0.01)")" --quiet; then
     echo "FAILED: --min-psnr just above the worst frame should fail"; fail=1
 fi
 
-run 1 count a.mkv short.mkv
+compare_expect 1 count a.mkv short.mkv
 grep -q "10 frames" count.err && grep -q "5" count.err || { echo "FAILED: count message: $(cat count.err)"; fail=1; }
-run 2 size a.mkv small.mkv
+compare_expect 2 size a.mkv small.mkv
 grep -q "96x64" size.err && grep -q "64x48" size.err || { echo "FAILED: size message: $(cat size.err)"; fail=1; }
-run 2 mixed a.mkv fa.png
+compare_expect 2 mixed a.mkv fa.png
 # H.264 decodes the same both times. Against a lossless original: test_compare_video_lossy.sh.
-run 0 h264 a.mp4 a.mp4
-[ "$(field h264.json frames)" = 10 ] || { echo "FAILED: h264: $(field h264.json frames) frames"; fail=1; }
+compare_expect 0 h264 a.mp4 a.mp4
+[ "$(json_field h264.json frames)" = 10 ] || { echo "FAILED: h264: $(json_field h264.json frames) frames"; fail=1; }
 exit $fail

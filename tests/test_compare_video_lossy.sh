@@ -10,13 +10,11 @@
 # interpolation gave ~3.5 dB less here (32.8 dB at 320x180, against 36.3 dB now), below 35.
 set -euo pipefail
 : "${NUTATE:?}"
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-cd "$W"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+nt_workdir
 fail=0
 say() { echo "$@"; }
 bad() { echo "FAILED: $*"; fail=1; }
-field() { /usr/bin/python3 -c "import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]; print('null' if v is None else v)" "$1" "$2"; }
 num_ok() { /usr/bin/python3 -c "import sys; sys.exit(0 if ($1) else 1)"; }
 R=(dzhanibekov --width 480 --height 270 --fps 10 --duration 2 --quiet)
 "$NUTATE" render "${R[@]}" -o f_%03d.png --framemd5 png.md5
@@ -28,29 +26,23 @@ ffmpeg -loglevel error -y -framerate 10 -i f_%03d.png -c:v ffv1 -pix_fmt rgb24 a
 ffmpeg -loglevel error -y -i a.mkv -frames:v 1 a0.png
 "$NUTATE" compare f_000.png a0.png --quiet || bad "FFV1 rgb24 is not lossless here"
 
-run() { # run WANT_RC NAME ARGS...
-    local want=$1 name=$2; shift 2
-    set +e; "$NUTATE" compare "$@" --json > "$name.json" 2> "$name.err"; local rc=$?; set -e
-    if [ $rc -ne "$want" ]; then bad "$name: exit $rc, want $want: $(cat "$name.err")"; else say "ok   $name: exit $rc"; fi
-}
-
 # 1. Lossy against lossless, within documented thresholds: exit 0. 35 dB / 0.98 for crf 18 (the
 #    measured 38.8 dB / 0.9927 leave 3.8 dB and 0.013 of margin for changes to the frames' look).
-run 0 lossy a.mkv b.mp4 --min-psnr 35 --min-ssim 0.98
-psnr=$(field lossy.json psnr); psnr_mean=$(field lossy.json psnr_mean)
-ssim=$(field lossy.json ssim); ssim_mean=$(field lossy.json ssim_mean)
-pf=$(field lossy.json psnr_frame); sf=$(field lossy.json ssim_frame)
+compare_expect 0 lossy a.mkv b.mp4 --min-psnr 35 --min-ssim 0.98
+psnr=$(json_field lossy.json psnr); psnr_mean=$(json_field lossy.json psnr_mean)
+ssim=$(json_field lossy.json ssim); ssim_mean=$(json_field lossy.json ssim_mean)
+pf=$(json_field lossy.json psnr_frame); sf=$(json_field lossy.json ssim_frame)
 say "     psnr min $psnr dB (frame $pf), mean $psnr_mean; ssim min $ssim (frame $sf), mean $ssim_mean"
-[ "$(field lossy.json frames)" = 20 ] || bad "lossy: $(field lossy.json frames) frames, want 20"
+[ "$(json_field lossy.json frames)" = 20 ] || bad "lossy: $(json_field lossy.json frames) frames, want 20"
 num_ok "35 < $psnr <= $psnr_mean < 60" || bad "lossy: psnr min $psnr mean $psnr_mean"
 num_ok "0.98 < $ssim <= $ssim_mean < 1" || bad "lossy: ssim min $ssim mean $ssim_mean"
 num_ok "0 <= $pf < 20 and 0 <= $sf < 20" || bad "lossy: worst frames $pf / $sf"
 # With no threshold the contract asks for identical pixels: a lossy copy fails (1).
-run 1 lossy-default a.mkv b.mp4
+compare_expect 1 lossy-default a.mkv b.mp4
 # The PSNR threshold applies to the worst frame: just below it passes, just above fails.
-run 0 below a.mkv b.mp4 --min-psnr "$(/usr/bin/python3 -c "print($psnr - 0.01)")"
-run 1 above a.mkv b.mp4 --min-psnr "$(/usr/bin/python3 -c "print($psnr + 0.01)")"
-run 1 ssim-above a.mkv b.mp4 --min-ssim "$(/usr/bin/python3 -c "print(min($ssim + 1e-4, 1))")"
+compare_expect 0 below a.mkv b.mp4 --min-psnr "$(/usr/bin/python3 -c "print($psnr - 0.01)")"
+compare_expect 1 above a.mkv b.mp4 --min-psnr "$(/usr/bin/python3 -c "print($psnr + 0.01)")"
+compare_expect 1 ssim-above a.mkv b.mp4 --min-ssim "$(/usr/bin/python3 -c "print(min($ssim + 1e-4, 1))")"
 
 # 2. One frame of the reference replaced by another (frame 7 <- frame 15): found, by index.
 mkdir m
@@ -58,17 +50,17 @@ cp f_*.png m/
 cmp -s f_007.png f_015.png && bad "frames 7 and 15 are the same picture"
 cp f_015.png m/f_007.png
 ffmpeg -loglevel error -y -framerate 10 -i m/f_%03d.png -c:v ffv1 -pix_fmt rgb24 a2.mkv
-run 1 changed a2.mkv b.mp4 --min-psnr 35 --min-ssim 0.98
+compare_expect 1 changed a2.mkv b.mp4 --min-psnr 35 --min-ssim 0.98
 for k in psnr_frame ssim_frame max_diff_frame; do
-    [ "$(field changed.json $k)" = 7 ] || bad "changed: $k = $(field changed.json $k), want 7"
+    [ "$(json_field changed.json $k)" = 7 ] || bad "changed: $k = $(json_field changed.json $k), want 7"
 done
-cpsnr=$(field changed.json psnr)
-say "     changed frame 7: psnr $cpsnr dB, ssim $(field changed.json ssim), max_diff $(field changed.json max_diff)"
+cpsnr=$(json_field changed.json psnr)
+say "     changed frame 7: psnr $cpsnr dB, ssim $(json_field changed.json ssim), max_diff $(json_field changed.json max_diff)"
 # A different picture is far below the codec's loss (measured 25.1 dB).
 num_ok "$cpsnr < 30" || bad "changed: worst psnr $cpsnr, want < 30"
 grep -q "frame 7" <("$NUTATE" compare a2.mkv b.mp4 --min-psnr 35 || true) || bad "changed: text report does not name frame 7"
 
 # 3. The reader decodes nutate's H.264 as ffmpeg does (see tests/test_video_colour.c).
 ffmpeg -loglevel error -y -i b.mp4 -pix_fmt rgb24 -c:v ffv1 bff.mkv
-run 0 reader-vs-ffmpeg bff.mkv b.mp4 --max-diff 4 --min-psnr 45
+compare_expect 0 reader-vs-ffmpeg bff.mkv b.mp4 --max-diff 4 --min-psnr 45
 exit $fail
