@@ -152,7 +152,7 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("[wheel.x]\nmass = 1\n", "t.ini:1: [wheel.x]:", "unknown section");
     expect_error("[integrator]\nmethod = euler\n", "t.ini:2: integrator.method:", "rk4 dopri5 dop853");
     expect_error("[integrator]\natol = -1\n", "t.ini:2: integrator.atol:", "positive");
-    expect_error("[view]\nmagnify = 0\n", "t.ini:2: view.magnify:", "positive");
+    expect_error("[view]\ntime_scale = -1\n", "t.ini:2: view.time_scale:", ">= 0");
     static char long_line[20000];
     memset(long_line, '9', sizeof long_line - 1);
     memcpy(long_line, "[body]\nmass = ", 14);

@@ -107,7 +107,6 @@ typedef struct nt_view_def {
     double camera_distance; /* m (0 = auto framing) */
     double azimuth;       /* rad, camera around the inertial z axis */
     double elevation;     /* rad, camera above the inertial x-y plane */
-    double magnify;       /* jitter magnification for drawing (1 = true motion) */
     double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
 } nt_view_def;
 

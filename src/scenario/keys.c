@@ -70,7 +70,6 @@ static const nt_key_spec scenario_keys[] = {
     { "view", "camera_distance", NT_KEY_DOUBLE, SC(view.camera_distance), 1.0, NULL },
     { "view", "azimuth_deg", NT_KEY_DOUBLE, SC(view.azimuth), DEG, NULL },
     { "view", "elevation_deg", NT_KEY_DOUBLE, SC(view.elevation), DEG, NULL },
-    { "view", "magnify", NT_KEY_DOUBLE, SC(view.magnify), 1.0, NULL },
     { "view", "time_scale", NT_KEY_DOUBLE, SC(view.time_scale), 1.0, NULL },
     { NULL, NULL, 0, 0, 0, NULL },
 };

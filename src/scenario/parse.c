@@ -53,7 +53,6 @@ void nt_scenario_default(nt_scenario *sc)
     sc->view.trace_seconds = 0.0;
     sc->view.elevation = 20.0 * NT_PI / 180.0;
     sc->view.azimuth = 30.0 * NT_PI / 180.0;
-    sc->view.magnify = 1.0;
 }
 
 static void record_origin(nt_scenario *sc, const char *key, int line)

@@ -218,8 +218,6 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
         return fail(sc, err, "view.elevation_deg", "must be within -90..90");
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return fail(sc, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
-    if (!positive(v->magnify) || v->magnify > 1.0e9)
-        return fail(sc, err, "view.magnify", "must be positive (got %g)", v->magnify);
     return NT_OK;
 }
 
