@@ -1,10 +1,13 @@
 /* Scenario builders shared by the sim tests and bench_sim (as box2d's samples, benchmarks and
  * tests share their scene builders): one definition of each body, so a test and the benchmark
- * that times it run the same satellite. static inline: each includer uses only some. */
+ * that times it run the same satellite; and the setup every sim test repeats (integrator
+ * setting, model + simulator, the h drift it measures). static inline: each includer uses only
+ * some. The checks stay in the tests (these helpers return results, they assert nothing). */
 #ifndef NT_SIM_FIXTURE_H
 #define NT_SIM_FIXTURE_H
 
 #include "nutate/scenario.h"
+#include "nutate/sim.h"
 
 /* The torque-free body of bench/scipy_torque_free.py: a full tensor with products of inertia
  * (kg m^2, body frame), spun about no principal axis: omega (0.3, 1, 0.5) rad/s, body frame. */
@@ -42,6 +45,47 @@ static inline void nt_fixture_cubesat(nt_scenario *sc, double rpm)
         w->speed = rpm * 2.0 * NT_PI / 60.0;
     }
     sc->initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
+}
+
+/* An explicit integrator setting: `method` at rtol / atol (relative, absolute: state units). */
+static inline void nt_fixture_integrator(nt_scenario *sc, nt_method method, double rtol, double atol)
+{
+    sc->integrator_given = true;
+    sc->integrator.method = method;
+    sc->integrator.rtol = rtol;
+    sc->integrator.atol = atol;
+}
+
+/* The model of sc and a simulator of it. On failure both are NULL (what was made is freed) and
+ * err says why; the caller checks the result. */
+static inline nt_result nt_fixture_sim_create(const nt_scenario *sc, nt_model **m, nt_sim **sim, nt_error *err)
+{
+    *m = NULL;
+    *sim = NULL;
+    nt_result r = nt_model_create(sc, m, err);
+    if (r != NT_OK) {
+        *m = NULL;
+        return r;
+    }
+    r = nt_sim_create(*m, sim, err);
+    if (r != NT_OK) {
+        nt_model_destroy(*m);
+        *m = NULL;
+        *sim = NULL;
+    }
+    return r;
+}
+
+static inline void nt_fixture_sim_destroy(nt_sim *sim, nt_model *m)
+{
+    nt_sim_destroy(sim);
+    nt_model_destroy(m);
+}
+
+/* |h - h0| / |h0|: the drift of the inertial angular momentum vector (its direction too). */
+static inline double nt_fixture_h_drift(const nt_sample *s, const nt_sample *s0)
+{
+    return nt_vec3_norm(nt_vec3_sub(s->h, s0->h)) / nt_vec3_norm(s0->h);
 }
 
 #endif

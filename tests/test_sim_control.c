@@ -40,8 +40,7 @@ static void test_lyapunov_converges_to_target(void)
         controlled(&sc, start, target, rpms[c]);
         nt_model *m;
         nt_sim *sim;
-        ENSURE_OK(nt_model_create(&sc, &m, err), err);
-        ENSURE_OK(nt_sim_create(m, &sim, err), err);
+        ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
         nt_sample s0, s;
         ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
         double worst = 0.0;
@@ -56,8 +55,7 @@ static void test_lyapunov_converges_to_target(void)
         ENSURE(nt_vec3_norm(s.omega) < 1e-7);
         ENSURE(worst < 45.0 * NT_PI / 180.0);
         ENSURE(nt_vec3_norm(nt_vec3_sub(s.h, s0.h)) <= 1e-10 * fmax(nt_vec3_norm(s0.h), 1e-3));
-        nt_sim_destroy(sim);
-        nt_model_destroy(m);
+        nt_fixture_sim_destroy(sim, m);
     }
 }
 
@@ -74,8 +72,7 @@ static void test_lyapunov_takes_the_short_way(void)
         sc.initial.omega = nt_vec3_zero();
         nt_model *m;
         nt_sim *sim;
-        ENSURE_OK(nt_model_create(&sc, &m, err), err);
-        ENSURE_OK(nt_sim_create(m, &sim, err), err);
+        ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
         nt_sample s;
         double worst = 0.0;
         for (int k = 1; k <= 400; k++) {
@@ -84,8 +81,7 @@ static void test_lyapunov_takes_the_short_way(void)
         }
         ENSURE(error_angle(s.q, target) < 1e-6);
         ENSURE(worst <= 170.0 * NT_PI / 180.0 + 1e-9);
-        nt_sim_destroy(sim);
-        nt_model_destroy(m);
+        nt_fixture_sim_destroy(sim, m);
     }
 }
 

@@ -2,6 +2,7 @@
  * work, and Explorer I's flat spin. */
 #include "nt_test.h"
 #include "nutate/sim.h"
+#include "sim_fixture.h"
 
 static nt_error err_storage;
 static nt_error *err = &err_storage;
@@ -31,8 +32,7 @@ static void test_damper_keeps_h_and_explorer_goes_flat(void)
     explorer(&sc);
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     /* the system inertia carries the sphere: massprops adds J_d E at the CM */
     ENSURE_NEAR(nt_model_mass_props(m)->inertia.m[0][0], 11.0, 1e-12);
     ENSURE_NEAR(nt_model_mass_props(m)->inertia.m[2][2], 6.0, 1e-12);
@@ -57,8 +57,7 @@ static void test_damper_keeps_h_and_explorer_goes_flat(void)
     ENSURE_REL(s0.energy - s.energy, s.damper_loss, 1e-9);
     ENSURE_NEAR(s.nutation, NT_PI / 2, 1.0 * NT_PI / 180.0);
     ENSURE_REL(s.energy, hn * hn / (2.0 * 11.0), 1e-6);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* An oblate hull (C > A) spun about its major axis with the same damper: the wobble decays
@@ -71,16 +70,14 @@ static void test_damper_damps_major_axis_wobble(void)
     sc.initial.omega = nt_vec3_make(0.2, 0, 1.0);
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
     ENSURE_OK(nt_sim_advance(sim, 600.0, &s, err), err);
     printf("  oblate: nutation %.3f -> %.5f deg\n", s0.nutation * 180 / NT_PI, s.nutation * 180 / NT_PI);
     ENSURE(s0.nutation > 5.0 * NT_PI / 180.0);
     ENSURE(s.nutation < 0.1 * NT_PI / 180.0);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 int main(void)

@@ -17,6 +17,7 @@
 #include "nutate/attitude.h"
 #include "nutate/massprops.h"
 #include "nutate/sim.h"
+#include "sim_fixture.h"
 
 static const double deg = NT_PI / 180.0;
 
@@ -52,8 +53,7 @@ static double max_angle(double i1, double i3, int orbits, long *steps)
     nt_error err = { 0 };
     nt_model *m = NULL;
     nt_sim *sim = NULL;
-    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
-    ENSURE_OK(nt_sim_create(m, &sim, &err), &err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, &err), &err);
     double period = 2.0 * NT_PI * sqrt(pow(sc.orbit.radius, 3) / sc.orbit.mu);
     double worst = 0.0;
     nt_sample s;
@@ -63,8 +63,7 @@ static double max_angle(double i1, double i3, int orbits, long *steps)
         worst = fmax(worst, fmax(fabs(s.rpy.x), fmax(fabs(s.rpy.y), fabs(s.rpy.z))));
     }
     *steps = nt_sim_get_stats(sim).steps;
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
     return worst;
 }
 

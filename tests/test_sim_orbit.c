@@ -3,6 +3,7 @@
 #include "nt_test.h"
 #include "nutate/attitude.h"
 #include "nutate/sim.h"
+#include "sim_fixture.h"
 
 static nt_error err_storage;
 static nt_error *err = &err_storage;
@@ -33,8 +34,7 @@ static void test_two_body_orbit(void)
     orbiting(&sc, nt_vec3_make(5, 5, 5), nt_vec3_zero());
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.orbit.mu);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
@@ -43,21 +43,18 @@ static void test_two_body_orbit(void)
     ENSURE(nt_vec3_norm(nt_vec3_sub(s.r, s0.r)) < 1e-9 * 7.0e6);
     ENSURE_NEAR(s.p.y, 50.0 * s.v.y, 1e-9);
     ENSURE_REL(nt_vec3_norm(s.p), nt_vec3_norm(s0.p), 1e-10); /* |v| at rtol 1e-10 over ~80 steps */
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 
     sc.orbit.eccentricity = 0.2;
     sc.orbit.inclination = 30.0 * deg;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double a = 7.0e6 / (1.0 - 0.2);
     ENSURE_OK(nt_sim_advance(sim, NT_PI * sqrt(a * a * a / sc.orbit.mu), &s, err), err);
     ENSURE_REL(nt_vec3_norm(s.r), 7.0e6 * 1.2 / 0.8, 1e-9);
     ENSURE_REL(s.r.x, -7.0e6 * 1.2 / 0.8, 1e-9);
     ENSURE_NEAR(s.r.z / s.r.y, 0.0, 1.0); /* at apoapsis r is on -x: the plane shows in v */
     ENSURE_NEAR(atan2(s.v.z, s.v.y), 30.0 * deg - NT_PI, 1e-9);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* An isotropic body (no gravity-gradient torque) started at rest in LVLH on a circular orbit:
@@ -69,8 +66,7 @@ static void test_lvlh_hold(void)
     orbiting(&sc, nt_vec3_make(5, 5, 5), nt_vec3_zero());
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double wc = sqrt(sc.orbit.mu / pow(7.0e6, 3));
     nt_sample s;
     double worst = 0.0;
@@ -82,8 +78,7 @@ static void test_lvlh_hold(void)
     /* LVLH axis 2 is the negative orbit normal: the body turns at -wc about its y axis */
     ENSURE_REL(s.omega.y, -wc, 1e-12);
     ENSURE_NEAR(s.omega.x, 0.0, 1e-15);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Small pitch libration (1 deg) of a body with I1 > I3: period 2 pi / (wc sqrt(3 (I1 - I3)/I2)).
@@ -97,8 +92,7 @@ static void test_pitch_libration_period(void)
     orbiting(&sc, inertia, nt_vec3_make(0, 1.0 * deg, 0));
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double wc = sqrt(sc.orbit.mu / pow(7.0e6, 3));
     double expected = 2 * NT_PI / (wc * sqrt(3.0 * (inertia.x - inertia.z) / inertia.y));
     nt_sample s;
@@ -120,8 +114,7 @@ static void test_pitch_libration_period(void)
     double period = (last - first) / 4.0;
     printf("  pitch libration %.6f s, linear theory %.6f s\n", period, expected);
     ENSURE_REL(period, expected, 1e-3);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Linearised stability about LVLH (PHYSICS.md): pitch needs I1 > I3, roll-yaw with
@@ -154,8 +147,7 @@ static void test_gravity_gradient_stability_regions(void)
         orbiting(&sc, grid[g], nt_vec3_make(1.0 * deg, 1.0 * deg, 1.0 * deg));
         nt_model *m;
         nt_sim *sim;
-        ENSURE_OK(nt_model_create(&sc, &m, err), err);
-        ENSURE_OK(nt_sim_create(m, &sim, err), err);
+        ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
         double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.orbit.mu);
         nt_sample s;
         double worst = 0.0;
@@ -167,8 +159,7 @@ static void test_gravity_gradient_stability_regions(void)
         printf("  k1 = %6.3f k3 = %6.3f: linear %s, max angle %.2f deg (%ld steps)\n", k1, k3,
                expect[g] ? "stable  " : "unstable", worst / deg, nt_sim_get_stats(sim).steps);
         ENSURE_MSG((worst < 30.0 * deg) == linear_stable(grid[g]), "case %d: max angle %g deg", g, worst / deg);
-        nt_sim_destroy(sim);
-        nt_model_destroy(m);
+        nt_fixture_sim_destroy(sim, m);
     }
 }
 

@@ -30,20 +30,16 @@ static void test_torque_free_conserves_momentum_and_energy(void)
     nt_scenario sc;
     nt_mat3 j = nt_fixture_full_tensor();
     rigid(&sc, j, nt_vec3_make(0.3, 1.0, 0.5));
-    sc.integrator_given = true;
-    sc.integrator.method = NT_METHOD_DOP853;
-    sc.integrator.rtol = 1e-13;
-    sc.integrator.atol = 1e-15;
+    nt_fixture_integrator(&sc, NT_METHOD_DOP853, 1e-13, 1e-15);
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
     double dh = 0.0, dhm = 0.0, de = 0.0, dq = 0.0;
     for (int k = 1; k <= 100; k++) {
         ENSURE_OK(nt_sim_advance(sim, 10.0 * k, &s, err), err);
-        dh = fmax(dh, nt_vec3_norm(nt_vec3_sub(s.h, s0.h)) / nt_vec3_norm(s0.h));
+        dh = fmax(dh, nt_fixture_h_drift(&s, &s0));
         dhm = fmax(dhm, fabs(nt_vec3_norm(s.h) - nt_vec3_norm(s0.h)) / nt_vec3_norm(s0.h));
         de = fmax(de, fabs(s.energy - s0.energy) / s0.energy);
         dq = fmax(dq, fabs(nt_quat_norm(s.q) - 1.0));
@@ -60,8 +56,7 @@ static void test_torque_free_conserves_momentum_and_energy(void)
     nt_vec3 hi = nt_quat_rotate(s.q, hb);
     ENSURE_NEAR(hi.x, s.h.x, 1e-13);
     ENSURE_NEAR(0.5 * nt_vec3_dot(s.omega, hb), s.energy, 1e-13);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Axisymmetric body A = B = 10, C = 18, n = 2 rad/s, omega_t = 0.3 rad/s (the retrograde preset):
@@ -75,13 +70,10 @@ static void test_axisymmetric_body_and_space_cones(void)
     nt_scenario sc;
     rigid(&sc, nt_mat3_diag(a, a, c), nt_vec3_make(wt, 0.0, n));
     sc.initial.attitude = nt_quat_identity();
-    sc.integrator_given = true;
-    sc.integrator.rtol = 1e-12;
-    sc.integrator.atol = 1e-14;
+    nt_fixture_integrator(&sc, sc.integrator.method, 1e-12, 1e-14); /* the default method */
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double lambda = (c - a) / a * n;
     double hmag = sqrt(a * a * wt * wt + c * c * n * n);
     double theta = atan2(a * wt, c * n);
@@ -116,8 +108,7 @@ static void test_axisymmetric_body_and_space_cones(void)
            lambda * T);
     ENSURE(dz < 1e-9 * lambda * T);
     ENSURE_NEAR(s.omega.z, n, 1e-12);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Rising zero crossings of omega_1 found on the dense output of each step (bisection to
@@ -199,8 +190,7 @@ static void test_advance_and_trajectory(void)
     rigid(&sc, nt_mat3_diag(2, 3, 4), nt_vec3_make(0.4, 0.2, 1.0));
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample a, b;
     ENSURE_OK(nt_sim_advance(sim, 1.25, &a, err), err);
     ENSURE_OK(nt_sim_advance(sim, 1.25, &b, err), err);

@@ -37,20 +37,16 @@ static void test_internal_torques_conserve_h_and_energy_balances(void)
         sc.wheels[k].motor_torque = motor[k];
         sc.wheels[k].friction = 1e-6;
     }
-    sc.integrator_given = true;
-    sc.integrator.method = NT_METHOD_DOP853;
-    sc.integrator.rtol = 1e-12;
-    sc.integrator.atol = 1e-14;
+    nt_fixture_integrator(&sc, NT_METHOD_DOP853, 1e-12, 1e-14);
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
     double dh = 0.0;
     for (int k = 1; k <= 60; k++) {
         ENSURE_OK(nt_sim_advance(sim, (double)k, &s, err), err);
-        dh = fmax(dh, nt_vec3_norm(nt_vec3_sub(s.h, s0.h)) / nt_vec3_norm(s0.h));
+        dh = fmax(dh, nt_fixture_h_drift(&s, &s0));
     }
     double de = s.energy - s0.energy;
     printf("  60 s: |dh|/|h| = %.3g; dE = %.15g J, work = %.15g J (rel diff %.3g)\n", dh, de, s.wheel_work,
@@ -59,8 +55,7 @@ static void test_internal_torques_conserve_h_and_energy_balances(void)
     ENSURE(fabs(s.wheel_work) > 1e-3); /* the test means something: the work is not ~0 */
     ENSURE_REL(de, s.wheel_work, 1e-9);
     ENSURE(s.wheel_count == 3);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Without motor torques or friction the wheel speeds change only by the hull's motion
@@ -73,19 +68,17 @@ static void test_free_wheels_conserve_h_and_energy(void)
     cubesat(&sc);
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
     ENSURE_OK(nt_sim_advance(sim, 60.0, &s, err), err);
-    ENSURE(nt_vec3_norm(nt_vec3_sub(s.h, s0.h)) / nt_vec3_norm(s0.h) < 1e-12);
+    ENSURE(nt_fixture_h_drift(&s, &s0) < 1e-12);
     ENSURE_REL(s.energy, s0.energy, 1e-11);
     /* the absolute axial rate of each wheel, e_k·omega + Omega_k, is conserved */
     for (int k = 0; k < 3; k++)
         ENSURE_NEAR(nt_vec3_get(s.omega, k) + s.wheel_speed[k], nt_vec3_get(s0.omega, k) + s0.wheel_speed[k], 1e-8);
     ENSURE_NEAR(s.wheel_work, 0.0, 0.0);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* One wheel on the symmetry axis of a hull diag(1, 1, 2) spinning at 0.5 rad/s, motor
@@ -107,8 +100,7 @@ static void test_motor_reaction_closed_form(void)
     sc.wheels[0].motor_torque = 1e-3;
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s;
     ENSURE_OK(nt_sim_advance(sim, 10.0, &s, err), err);
     ENSURE_NEAR(s.omega.z, 0.5 - 1e-3 * 10.0 / 2.0, 1e-11);
@@ -116,8 +108,7 @@ static void test_motor_reaction_closed_form(void)
     ENSURE_NEAR(s.wheel_speed[0], 100.0 + 1e-3 * 10.0 * (1.0 / 0.01 + 0.5), 1e-9);
     /* angle = integral of Omega: Omega_0 t + u (1/Ia + 1/2) t^2 / 2 */
     ENSURE_NEAR(s.wheel_angle[0], 100.0 * 10.0 + 1e-3 * (100.0 + 0.5) * 50.0, 1e-8);
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 /* Dual spin: a prolate hull (A = 10, C = 5 kg m^2) spinning at 1 rad/s about its minor axis
@@ -147,8 +138,7 @@ static void run_dual_spin(double hw, double *max_nut, double *end_nut, double *s
     }
     nt_model *m;
     nt_sim *sim;
-    ENSURE_OK(nt_model_create(&sc, &m, err), err);
-    ENSURE_OK(nt_sim_create(m, &sim, err), err);
+    ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     nt_sample s;
     *max_nut = 0.0;
     for (int k = 0; k <= 600; k++) {
@@ -158,8 +148,7 @@ static void run_dual_spin(double hw, double *max_nut, double *end_nut, double *s
         *max_nut = fmax(*max_nut, s.nutation);
     }
     *end_nut = s.nutation;
-    nt_sim_destroy(sim);
-    nt_model_destroy(m);
+    nt_fixture_sim_destroy(sim, m);
 }
 
 static void test_dual_spin_wheel_stabilises_minor_axis_spin(void)
