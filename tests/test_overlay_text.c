@@ -15,18 +15,16 @@ static bool boxes_overlap(nt_overlay_box a, nt_overlay_box b)
 
 static void test_overlay_wheel_line(void)
 {
-    nt_scenario sc;
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
-    ENSURE(fixture_preset("dual-spin", 0.2, 30.0, &sc, &model, &traj));
-    if (!model)
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "dual-spin", 0.2, 30.0));
+    if (!r.model)
         return;
     nt_scene_layout lay;
     nt_scene s = { 0 };
     nt_error err = { 0 };
-    ENSURE_OK(nt_scene_layout_compute(&sc, model, &traj, 16.0 / 9.0, &lay, &err), &err);
-    ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 0.0, &s, &err), &err);
-    nt_overlay_pane p = { 0, 0, 1280, 720, &sc, &lay, &s, 0.0, 240.0, false };
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 0.0, &s, &err), &err);
+    nt_overlay_pane p = { 0, 0, 1280, 720, &r.sc, &lay, &s, 0.0, 240.0, false };
     char buf[160];
     nt_overlay_subtitle(&p, buf, sizeof buf);
     /* h_w = J_axial x speed = 0.01 kg m^2 x 12000 rpm (1256.6 rad/s) = 12.566 N m s */
@@ -35,24 +33,21 @@ static void test_overlay_wheel_line(void)
     nt_overlay_time_text(&p, buf, sizeof buf);
     ENSURE_MSG(strcmp(buf, "t = 0.00 s") == 0, "%s", buf);
     nt_scene_free(&s);
-    nt_trajectory_destroy(&traj);
-    nt_model_destroy(model);
+    fixture_run_close(&r);
 }
 
 static void test_overlay_orbit_time_and_attitude(void)
 {
-    nt_scenario sc;
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
-    ENSURE(fixture_preset("gravity-gradient", 1500.0, 0.1, &sc, &model, &traj));
-    if (!model)
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "gravity-gradient", 1500.0, 0.1));
+    if (!r.model)
         return;
     nt_scene_layout lay;
     nt_scene s = { 0 };
     nt_error err = { 0 };
-    ENSURE_OK(nt_scene_layout_compute(&sc, model, &traj, 16.0 / 9.0, &lay, &err), &err);
-    ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 1500.0, &s, &err), &err);
-    nt_overlay_pane p = { 0, 0, 1280, 720, &sc, &lay, &s, 1500.0, 12000.0, false };
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 1500.0, &s, &err), &err);
+    nt_overlay_pane p = { 0, 0, 1280, 720, &r.sc, &lay, &s, 1500.0, 12000.0, false };
     char buf[160], want[160];
     nt_overlay_time_text(&p, buf, sizeof buf);
     snprintf(want, sizeof want, "t = %.2f orbits (1 500 s)", 1500.0 / lay.orbit_period);  /* 0.26 */
@@ -61,8 +56,7 @@ static void test_overlay_orbit_time_and_attitude(void)
     snprintf(want, sizeof want, "pitch %+.1f\xc2\xb0", s.sample.rpy.y * 180.0 / NT_PI);
     ENSURE_MSG(strstr(buf, "roll ") && strstr(buf, want) && strstr(buf, "yaw "), "%s (want %s)", buf, want);
     nt_scene_free(&s);
-    nt_trajectory_destroy(&traj);
-    nt_model_destroy(model);
+    fixture_run_close(&r);
 }
 
 static void test_overlay_labels_do_not_overlap(void)
@@ -73,19 +67,18 @@ static void test_overlay_labels_do_not_overlap(void)
     if (!ov)
         return;
     /* dzhanibekov at t = 0: omega along h (a pure spin about the intermediate axis). */
-    nt_scenario sc;
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
-    ENSURE(fixture_preset("dzhanibekov", 0.2, 30.0, &sc, &model, &traj));
-    if (model) {
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "dzhanibekov", 0.2, 30.0));
+    if (r.model) {
         nt_scene_layout lay;
         nt_scene s = { 0 };
         const int sizes[2][2] = { { 1280, 720 }, { 320, 180 } };
         for (int k = 0; k < 2; k++) {
-            ENSURE_OK(nt_scene_layout_compute(&sc, model, &traj, (double)sizes[k][0] / sizes[k][1], &lay, &err), &err);
-            ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 0.0, &s, &err), &err);
+            double aspect = (double)sizes[k][0] / sizes[k][1];
+            ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, aspect, &lay, &err), &err);
+            ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 0.0, &s, &err), &err);
             ENSURE(s.label_count == 2 && s.h_arrow >= 0 && s.omega_arrow >= 0);
-            nt_overlay_pane p = { 0, 0, sizes[k][0], sizes[k][1], &sc, &lay, &s, 0.0, 20.0, false };
+            nt_overlay_pane p = { 0, 0, sizes[k][0], sizes[k][1], &r.sc, &lay, &s, 0.0, 20.0, false };
             nt_overlay_box b[NT_SCENE_MAX_LABELS];
             for (int pass = 0; pass < 2; pass++) {
                 /* pass 1: the worst case, omega's label anchored exactly at h's */
@@ -100,8 +93,7 @@ static void test_overlay_labels_do_not_overlap(void)
             }
         }
         nt_scene_free(&s);
-        nt_trajectory_destroy(&traj);
-        nt_model_destroy(model);
+        fixture_run_close(&r);
     }
     nt_overlay_destroy(ov);
 }

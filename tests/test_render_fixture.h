@@ -57,6 +57,27 @@ static inline int fixture_preset(const char *name, double seconds, double fps, n
     return 1;
 }
 
+/* A preset's scenario, model and trajectory, held together for the tests that need all three. */
+typedef struct fixture_run {
+    nt_scenario sc;
+    nt_model *model;
+    nt_trajectory traj;
+} fixture_run;
+
+/* fixture_preset into r; on failure r->model may be NULL (check the result). */
+static inline int fixture_run_open(fixture_run *r, const char *name, double seconds, double fps)
+{
+    memset(r, 0, sizeof *r);
+    return fixture_preset(name, seconds, fps, &r->sc, &r->model, &r->traj);
+}
+
+static inline void fixture_run_close(fixture_run *r)
+{
+    nt_trajectory_destroy(&r->traj);
+    nt_model_destroy(r->model);
+    r->model = NULL;
+}
+
 /* Writes img to $NUTATE_RENDER_PNG_DIR/name when that variable is set (for looking at it). */
 static inline void fixture_dump(const nt_image *img, const char *name)
 {

@@ -28,24 +28,22 @@ static double quat_dist(nt_quat q, nt_quat p)
 
 static void test_scene_lvlh_nadir_down_and_pose_relative(void)
 {
-    nt_scenario sc;
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
+    fixture_run r;
     /* 1500 s at 0.1 Hz: a quarter of the 5677 s orbit. */
-    ENSURE(fixture_preset("gravity-gradient", 1500.0, 0.1, &sc, &model, &traj));
-    if (!model)
+    ENSURE(fixture_run_open(&r, "gravity-gradient", 1500.0, 0.1));
+    if (!r.model)
         return;
     nt_scene_layout lay;
     nt_scene s = { 0 };
     nt_error err = { 0 };
     const double W = 1280.0, Hh = 720.0;
-    ENSURE_OK(nt_scene_layout_compute(&sc, model, &traj, W / Hh, &lay, &err), &err);
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, W / Hh, &lay, &err), &err);
     ENSURE(lay.lvlh);
     /* T = 2 pi sqrt(r^3 / mu), r = 6378137 + 500e3 m: 5676.98 s */
     ENSURE_NEAR(lay.orbit_period, 2.0 * NT_PI * sqrt(pow(6878137.0, 3) / 3.986004418e14), 1e-9);
     double t = 1500.0;
-    ENSURE_OK(nt_scene_build(&lay, &sc, &traj, t, &s, &err), &err);
-    const nt_sample *smp = &traj.samples[traj.count - 1];
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, t, &s, &err), &err);
+    const nt_sample *smp = &r.traj.samples[r.traj.count - 1];
     ENSURE_NEAR(smp->t, t, 1e-9);
     double anomaly = atan2(smp->r.y, smp->r.x);
     ENSURE_MSG(anomaly > 1.4 && anomaly < 1.9, "anomaly %.3f rad: a quarter orbit", anomaly);
@@ -99,28 +97,24 @@ static void test_scene_lvlh_nadir_down_and_pose_relative(void)
     ENSURE(s.h_arrow < 0 && s.omega_arrow < 0);
     ENSURE(s.line_count >= 2 && s.lines[0].count >= 2);
     nt_scene_free(&s);
-    nt_trajectory_destroy(&traj);
-    nt_model_destroy(model);
+    fixture_run_close(&r);
 }
 
 static void test_scene_wheel_mark_rate(void)
 {
     /* dual-spin: 12000 rpm over a 240 s run (time scale 12 s per video second) is 2400 turns
      * per video second: the mark is drawn at 0.75 turn per video second instead. */
-    nt_scenario sc;
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
-    ENSURE(fixture_preset("dual-spin", 1.0, 30.0, &sc, &model, &traj));
-    if (!model)
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "dual-spin", 1.0, 30.0));
+    if (!r.model)
         return;
     nt_scene_layout lay;
     nt_error err = { 0 };
-    ENSURE_OK(nt_scene_layout_compute(&sc, model, &traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, 16.0 / 9.0, &lay, &err), &err);
     ENSURE_NEAR(lay.time_scale, 12.0, 1e-12);
     ENSURE(!lay.wheel_mark_true[0]);
     ENSURE_NEAR(lay.wheel_mark_rate[0], 0.75 * 2.0 * NT_PI / 12.0, 1e-12);
-    nt_trajectory_destroy(&traj);
-    nt_model_destroy(model);
+    fixture_run_close(&r);
 }
 
 int main(void)
