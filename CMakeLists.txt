@@ -57,9 +57,13 @@ target_include_directories(nutate_lib PUBLIC "${CMAKE_SOURCE_DIR}/include"
 target_compile_options(nutate_lib PRIVATE ${NT_WARNINGS})
 target_compile_definitions(nutate_lib PUBLIC NUTATE_VERSION="${PROJECT_VERSION}"
                            PRIVATE NUTATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(nutate_lib PUBLIC PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FFMPEG
+# OSMesa and FFmpeg: headers only. They are dlopen'ed when a verb needs them
+# (src/render/backend_osmesa.c, src/output/av_api.c): linked, they cost every process ~40 ms
+# of dynamic linking before main.
+target_include_directories(nutate_lib PUBLIC ${OSMESA_INCLUDE_DIRS} ${FFMPEG_INCLUDE_DIRS})
+target_link_libraries(nutate_lib PUBLIC PkgConfig::PNG
                       PkgConfig::CGLM PkgConfig::INIH PkgConfig::CAIRO PkgConfig::GSL
-                      Threads::Threads m)
+                      Threads::Threads m ${CMAKE_DL_LIBS})
 
 # The command.
 file(GLOB NT_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/cli/*.c")

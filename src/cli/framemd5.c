@@ -4,8 +4,7 @@
 #include <inttypes.h>
 #include <stdlib.h>
 
-#include <libavutil/md5.h>
-#include <libavutil/mem.h>
+#include "output/av_api.h"
 
 #include "nutate/atomic_file.h"
 
@@ -18,14 +17,15 @@ struct nt_framemd5 {
 
 void nt_framemd5_hash(const nt_image *frame, char hex[33])
 {
-    struct AVMD5 *md5 = av_md5_alloc();
+    /* Without FFmpeg (nt_framemd5_open reports that) the sum stays zero. */
+    struct AVMD5 *md5 = nt_av_load(NULL) == NT_OK ? nt_av.av_md5_alloc() : NULL;
     uint8_t sum[16] = { 0 };
     if (md5) {
-        av_md5_init(md5);
+        nt_av.av_md5_init(md5);
         for (int y = 0; y < frame->height; y++)
-            av_md5_update(md5, nt_image_row(frame, y), (size_t)frame->width * 4);
-        av_md5_final(md5, sum);
-        av_free(md5);
+            nt_av.av_md5_update(md5, nt_image_row(frame, y), (size_t)frame->width * 4);
+        nt_av.av_md5_final(md5, sum);
+        nt_av.av_free(md5);
     }
     for (int i = 0; i < 16; i++)
         snprintf(hex + 2 * i, 3, "%02x", sum[i]);
@@ -36,6 +36,9 @@ nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framem
     *out = NULL;
     if (fps_num <= 0 || fps_den <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "%s: frame rate %d/%d must be positive", path, fps_num, fps_den);
+    nt_result loaded = nt_av_load(err); /* the MD5 is FFmpeg's */
+    if (loaded != NT_OK)
+        return loaded;
     nt_framemd5 *f = calloc(1, sizeof *f);
     if (!f)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);

@@ -11,10 +11,11 @@
 #include "nutate/result.h"
 #include "nutate/video.h"
 
-/* Routes libav* log messages to nt_log (once per process; idempotent, thread-safe). Only
- * messages at AV_LOG_ERROR or more severe pass, as NT_LOG_WARN: the library never prints. */
-void nt_output_av_log_install(void);
-/* FFmpeg's error code as text. */
+/* Loads FFmpeg (nt_av_load: the first thing every entry point that uses it does) and routes
+ * libav* log messages to nt_log (once per process; idempotent, thread-safe). Only messages at
+ * AV_LOG_ERROR or more severe pass, as NT_LOG_WARN: the library never prints. */
+nt_result nt_output_av_init(nt_error *err);
+/* FFmpeg's error code as text (FFmpeg loaded). */
 const char *nt_output_av_err(int code, char *buf, size_t n);
 
 /* A PNG-sequence pattern: prefix, one %d or %0Nd, suffix ("%%" is a literal percent). */

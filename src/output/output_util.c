@@ -1,4 +1,4 @@
-/* nutate — output helpers: the FFmpeg log bridge, PNG-sequence patterns. */
+/* nutate — output helpers: loading FFmpeg and its log bridge, PNG-sequence patterns. */
 #include "output_internal.h"
 
 #include <ctype.h>
@@ -6,8 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <libavutil/error.h>
-#include <libavutil/log.h>
+#include "av_api.h"
 
 /* FFmpeg's default callback prints to stderr; this one hands the line to nt_log instead. */
 static void av_log_bridge(void *avcl, int level, const char *fmt, va_list vl)
@@ -16,7 +15,7 @@ static void av_log_bridge(void *avcl, int level, const char *fmt, va_list vl)
         return;
     char line[1024];
     int print_prefix = 1;
-    av_log_format_line2(avcl, level, fmt, vl, line, (int)sizeof line, &print_prefix);
+    nt_av.av_log_format_line2(avcl, level, fmt, vl, line, (int)sizeof line, &print_prefix);
     size_t len = strlen(line);
     while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
         line[--len] = '\0';
@@ -26,18 +25,22 @@ static void av_log_bridge(void *avcl, int level, const char *fmt, va_list vl)
 
 static void av_log_install_once(void)
 {
-    av_log_set_callback(av_log_bridge);
+    nt_av.av_log_set_callback(av_log_bridge);
 }
 
-void nt_output_av_log_install(void)
+nt_result nt_output_av_init(nt_error *err)
 {
+    nt_result r = nt_av_load(err);
+    if (r != NT_OK)
+        return r;
     static pthread_once_t once = PTHREAD_ONCE_INIT;
     pthread_once(&once, av_log_install_once);
+    return NT_OK;
 }
 
 const char *nt_output_av_err(int code, char *buf, size_t n)
 {
-    if (av_strerror(code, buf, n) < 0)
+    if (nt_av.av_strerror(code, buf, n) < 0)
         snprintf(buf, n, "error %d", code);
     return buf;
 }

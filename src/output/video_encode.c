@@ -45,11 +45,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/imgutils.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
+#include "av_api.h"
 
 #include "nutate/png.h"
 
@@ -121,16 +117,16 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     }
 
     /* The temp name has no extension: name the muxer. */
-    ret = avformat_alloc_output_context2(&e->fmt, NULL, muxer, e->tmp);
+    ret = nt_av.avformat_alloc_output_context2(&e->fmt, NULL, muxer, e->tmp);
     if (ret < 0 || !e->fmt)
         return av_fail(err, NT_ERR_ENCODE, e->target, "cannot create the muxer", ret);
-    const AVCodec *c = avcodec_find_encoder_by_name(codec);
+    const AVCodec *c = nt_av.avcodec_find_encoder_by_name(codec);
     if (!c)
         return nt_error_set(err, NT_ERR_ENCODE, "%s: this FFmpeg has no %s encoder", e->target, codec);
-    e->stream = avformat_new_stream(e->fmt, NULL);
-    e->enc = avcodec_alloc_context3(c);
-    e->frame = av_frame_alloc();
-    e->pkt = av_packet_alloc();
+    e->stream = nt_av.avformat_new_stream(e->fmt, NULL);
+    e->enc = nt_av.avcodec_alloc_context3(c);
+    e->frame = nt_av.av_frame_alloc();
+    e->pkt = nt_av.av_packet_alloc();
     if (!e->stream || !e->enc || !e->frame || !e->pkt)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", e->target);
 
@@ -153,24 +149,24 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     char crf[16];
     if (e->format == NT_VIDEO_MP4) {
         snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 18);
-        av_opt_set(enc->priv_data, "crf", crf, 0);
-        ret = av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : NT_VIDEO_DEFAULT_PRESET, 0);
+        nt_av.av_opt_set(enc->priv_data, "crf", crf, 0);
+        ret = nt_av.av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : NT_VIDEO_DEFAULT_PRESET, 0);
         if (ret < 0)
             return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\"", e->target, def->preset);
     } else if (e->format == NT_VIDEO_WEBM) {
         snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 32);
         enc->bit_rate = 0;
-        av_opt_set(enc->priv_data, "crf", crf, 0);
-        av_opt_set(enc->priv_data, "deadline", "good", 0);
-        av_opt_set_int(enc->priv_data, "cpu-used", 5, 0);
-        av_opt_set_int(enc->priv_data, "row-mt", 1, 0);
+        nt_av.av_opt_set(enc->priv_data, "crf", crf, 0);
+        nt_av.av_opt_set(enc->priv_data, "deadline", "good", 0);
+        nt_av.av_opt_set_int(enc->priv_data, "cpu-used", 5, 0);
+        nt_av.av_opt_set_int(enc->priv_data, "row-mt", 1, 0);
         enc->thread_count = 0; /* auto */
     }
 
-    ret = avcodec_open2(enc, c, NULL);
+    ret = nt_av.avcodec_open2(enc, c, NULL);
     if (ret < 0)
         return av_fail(err, NT_ERR_ENCODE, e->target, "cannot open the encoder", ret);
-    ret = avcodec_parameters_from_context(e->stream->codecpar, enc);
+    ret = nt_av.avcodec_parameters_from_context(e->stream->codecpar, enc);
     if (ret < 0)
         return av_fail(err, NT_ERR_ENCODE, e->target, "encoder parameters", ret);
     e->stream->time_base = enc->time_base;
@@ -179,18 +175,18 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     e->frame->format = pix;
     e->frame->width = e->enc_width;
     e->frame->height = e->enc_height;
-    ret = av_frame_get_buffer(e->frame, 0);
+    ret = nt_av.av_frame_get_buffer(e->frame, 0);
     if (ret < 0)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
 
     if (pix == AV_PIX_FMT_YUV420P) {
-        e->sws = sws_getContext(e->enc_width, e->enc_height, AV_PIX_FMT_RGBA, e->enc_width, e->enc_height,
+        e->sws = nt_av.sws_getContext(e->enc_width, e->enc_height, AV_PIX_FMT_RGBA, e->enc_width, e->enc_height,
                                 AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND, NULL, NULL, NULL);
         if (!e->sws)
             return nt_error_set(err, NT_ERR_ENCODE, "%s: cannot create the colour converter", e->target);
         /* table (RGB -> YUV) BT.709, destination limited range; source RGB full range. */
-        const int *bt709 = sws_getCoefficients(SWS_CS_ITU709);
-        sws_setColorspaceDetails(e->sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+        const int *bt709 = nt_av.sws_getCoefficients(SWS_CS_ITU709);
+        nt_av.sws_setColorspaceDetails(e->sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
         if (e->enc_width != e->width || e->enc_height != e->height) {
             e->pad = malloc((size_t)e->enc_width * (size_t)e->enc_height * 4);
             if (!e->pad)
@@ -199,15 +195,15 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     }
 
     if (e->format == NT_VIDEO_MP4)
-        av_opt_set(e->fmt->priv_data, "movflags", "+faststart", 0);
+        nt_av.av_opt_set(e->fmt->priv_data, "movflags", "+faststart", 0);
     if (e->format == NT_VIDEO_GIF)
-        av_opt_set_int(e->fmt->priv_data, "loop", 0, 0);
+        nt_av.av_opt_set_int(e->fmt->priv_data, "loop", 0, 0);
 
-    ret = avio_open(&e->fmt->pb, e->tmp, AVIO_FLAG_WRITE);
+    ret = nt_av.avio_open(&e->fmt->pb, e->tmp, AVIO_FLAG_WRITE);
     if (ret < 0)
         return av_fail(err, NT_ERR_INPUT, e->target, "cannot write", ret);
     e->file_open = true;
-    ret = avformat_write_header(e->fmt, NULL);
+    ret = nt_av.avformat_write_header(e->fmt, NULL);
     if (ret < 0)
         return av_fail(err, NT_ERR_ENCODE, e->target, "cannot write the header", ret);
     e->header_written = true;
@@ -218,7 +214,12 @@ nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const
                           const char *tmp, nt_encoder **out, nt_error *err)
 {
     *out = NULL;
-    nt_output_av_log_install();
+    /* A PNG sequence is written with libpng: it needs no FFmpeg, nor does its destroy. */
+    if (format != NT_VIDEO_PNG_SEQUENCE) {
+        nt_result loaded = nt_output_av_init(err);
+        if (loaded != NT_OK)
+            return loaded;
+    }
     nt_encoder *e = calloc(1, sizeof *e);
     if (!e)
         return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
@@ -239,20 +240,20 @@ nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const
 /* Sends one frame (NULL: flush) and writes every packet the encoder has ready. */
 static nt_result encode(nt_encoder *e, AVFrame *frame, nt_error *err)
 {
-    int ret = avcodec_send_frame(e->enc, frame);
+    int ret = nt_av.avcodec_send_frame(e->enc, frame);
     if (ret < 0)
         return av_fail(err, NT_ERR_ENCODE, e->target, "encoding failed", ret);
     for (;;) {
-        ret = avcodec_receive_packet(e->enc, e->pkt);
+        ret = nt_av.avcodec_receive_packet(e->enc, e->pkt);
         if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF)
             return NT_OK;
         if (ret < 0)
             return av_fail(err, NT_ERR_ENCODE, e->target, "encoding failed", ret);
         if (e->pkt->duration <= 0)
             e->pkt->duration = 1; /* one frame, in the encoder's 1/fps time base */
-        av_packet_rescale_ts(e->pkt, e->enc->time_base, e->stream->time_base);
+        nt_av.av_packet_rescale_ts(e->pkt, e->enc->time_base, e->stream->time_base);
         e->pkt->stream_index = e->stream->index;
-        ret = av_interleaved_write_frame(e->fmt, e->pkt); /* takes the packet's reference */
+        ret = nt_av.av_interleaved_write_frame(e->fmt, e->pkt); /* takes the packet's reference */
         if (ret < 0)
             return av_fail(err, NT_ERR_IO, e->target, "cannot write", ret);
     }
@@ -284,7 +285,7 @@ nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt
             e->frames_written++;
         return r;
     }
-    int ret = av_frame_make_writable(e->frame); /* the encoder may still hold the last one */
+    int ret = nt_av.av_frame_make_writable(e->frame); /* the encoder may still hold the last one */
     if (ret < 0)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
     if (e->format == NT_VIDEO_GIF) {
@@ -297,7 +298,7 @@ nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt
         }
         const uint8_t *src[4] = { rgba, NULL, NULL, NULL };
         const int src_stride[4] = { (int)stride, 0, 0, 0 };
-        sws_scale(e->sws, src, src_stride, 0, e->enc_height, e->frame->data, e->frame->linesize);
+        nt_av.sws_scale(e->sws, src, src_stride, 0, e->enc_height, e->frame->data, e->frame->linesize);
         e->frame->color_primaries = AVCOL_PRI_BT709;
         e->frame->color_trc = AVCOL_TRC_BT709;
         e->frame->colorspace = AVCOL_SPC_BT709;
@@ -316,11 +317,11 @@ nt_result nt_encoder_finish(nt_encoder *e, nt_error *err)
     nt_result r = encode(e, NULL, err);
     if (r != NT_OK)
         return r;
-    int ret = av_write_trailer(e->fmt); /* with +faststart, moves moov ahead of mdat here */
+    int ret = nt_av.av_write_trailer(e->fmt); /* with +faststart, moves moov ahead of mdat here */
     if (ret < 0)
         return av_fail(err, NT_ERR_IO, e->target, "cannot finish the file", ret);
     e->header_written = false;
-    ret = avio_closep(&e->fmt->pb);
+    ret = nt_av.avio_closep(&e->fmt->pb);
     e->file_open = false;
     if (ret < 0)
         return av_fail(err, NT_ERR_IO, e->target, "cannot close the file", ret);
@@ -332,19 +333,21 @@ void nt_encoder_destroy(nt_encoder *e)
 {
     if (!e)
         return;
-    if (e->fmt) {
-        /* FFmpeg 5.1's GIF muxer frees the packet it holds back only in its trailer (it has no
-         * deinit): write one into the doomed temp file rather than leak it. */
-        if (e->header_written && e->format == NT_VIDEO_GIF)
-            av_write_trailer(e->fmt);
-        if (e->file_open)
-            avio_closep(&e->fmt->pb);
-        avformat_free_context(e->fmt);
+    if (e->format != NT_VIDEO_PNG_SEQUENCE) {
+        if (e->fmt) {
+            /* FFmpeg 5.1's GIF muxer frees the packet it holds back only in its trailer (it has
+             * no deinit): write one into the doomed temp file rather than leak it. */
+            if (e->header_written && e->format == NT_VIDEO_GIF)
+                nt_av.av_write_trailer(e->fmt);
+            if (e->file_open)
+                nt_av.avio_closep(&e->fmt->pb);
+            nt_av.avformat_free_context(e->fmt);
+        }
+        nt_av.avcodec_free_context(&e->enc);
+        nt_av.av_frame_free(&e->frame);
+        nt_av.av_packet_free(&e->pkt);
+        nt_av.sws_freeContext(e->sws);
     }
-    avcodec_free_context(&e->enc);
-    av_frame_free(&e->frame);
-    av_packet_free(&e->pkt);
-    sws_freeContext(e->sws);
     free(e->pad);
     if (!e->finished) {
         if (e->format == NT_VIDEO_PNG_SEQUENCE) {

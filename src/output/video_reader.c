@@ -8,11 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/pixdesc.h>
-#include <libswscale/swscale.h>
-
+#include "av_api.h"
 #include "output_internal.h"
 
 struct nt_video_reader {
@@ -39,41 +35,43 @@ static nt_result av_fail(nt_error *err, const char *path, const char *what, int 
 nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err)
 {
     *out = NULL;
-    nt_output_av_log_install();
+    nt_result loaded = nt_output_av_init(err);
+    if (loaded != NT_OK)
+        return loaded;
     nt_video_reader *r = calloc(1, sizeof *r);
     if (!r)
         return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
     snprintf(r->path, sizeof r->path, "%s", path);
     r->sws_fmt = -1;
     nt_result res = NT_OK;
-    int ret = avformat_open_input(&r->fmt, path, NULL, NULL);
+    int ret = nt_av.avformat_open_input(&r->fmt, path, NULL, NULL);
     if (ret < 0) {
         res = av_fail(err, path, "cannot open as a video", ret);
         goto fail;
     }
-    ret = avformat_find_stream_info(r->fmt, NULL);
+    ret = nt_av.avformat_find_stream_info(r->fmt, NULL);
     if (ret < 0) {
         res = av_fail(err, path, "cannot read the stream information", ret);
         goto fail;
     }
     const AVCodec *codec = NULL;
-    ret = av_find_best_stream(r->fmt, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+    ret = nt_av.av_find_best_stream(r->fmt, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
     if (ret < 0 || !codec) {
         res = nt_error_set(err, NT_ERR_INPUT, "%s: no video stream that this FFmpeg can decode", path);
         goto fail;
     }
     r->stream = ret;
     AVStream *st = r->fmt->streams[r->stream];
-    r->dec = avcodec_alloc_context3(codec);
-    r->pkt = av_packet_alloc();
-    r->frame = av_frame_alloc();
+    r->dec = nt_av.avcodec_alloc_context3(codec);
+    r->pkt = nt_av.av_packet_alloc();
+    r->frame = nt_av.av_frame_alloc();
     if (!r->dec || !r->pkt || !r->frame) {
         res = nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
         goto fail;
     }
-    ret = avcodec_parameters_to_context(r->dec, st->codecpar);
+    ret = nt_av.avcodec_parameters_to_context(r->dec, st->codecpar);
     if (ret >= 0)
-        ret = avcodec_open2(r->dec, codec, NULL);
+        ret = nt_av.avcodec_open2(r->dec, codec, NULL);
     if (ret < 0) {
         res = av_fail(err, path, "cannot open the decoder", ret);
         goto fail;
@@ -133,7 +131,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
         if (res != NT_OK)
             return res;
     }
-    const AVPixFmtDescriptor *desc = av_pix_fmt_desc_get(f->format);
+    const AVPixFmtDescriptor *desc = nt_av.av_pix_fmt_desc_get(f->format);
     bool yuv = desc && !(desc->flags & AV_PIX_FMT_FLAG_RGB) && !(desc->flags & AV_PIX_FMT_FLAG_PAL) &&
                desc->nb_components >= 3;
     int cs = sws_colorspace(f->colorspace);
@@ -142,7 +140,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
                 f->format == AV_PIX_FMT_YUVJ422P || f->format == AV_PIX_FMT_YUVJ444P;
     if (!r->sws || r->sws_w != f->width || r->sws_h != f->height || r->sws_fmt != f->format ||
         r->sws_cs != cs || r->sws_range != range) {
-        sws_freeContext(r->sws);
+        nt_av.sws_freeContext(r->sws);
         /* The flags FFmpeg's own decode uses (ffmpeg's auto-inserted scale filter: bicubic, no
          * accurate_rnd, no full_chroma_int), so that RGB from here equals `ffmpeg -i X -pix_fmt
          * rgba`: for yuv420p/422p with an even height swscale then takes its unscaled yuv2rgb
@@ -151,7 +149,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
          * (bilinear, centre-sited), which blends the colours across every sharp edge and, with
          * clipping at saturated edges, differed from FFmpeg by up to 251 levels (PSNR 22 dB on
          * testsrc2; flat areas agreed within 2). Checked by tests/test_video_colour.c. */
-        r->sws = sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
+        r->sws = nt_av.sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
                                 SWS_BICUBIC, NULL, NULL, NULL);
         if (!r->sws)
             return nt_error_set(err, NT_ERR_INPUT, "%s: cannot convert pixel format %s to RGBA", r->path,
@@ -159,22 +157,22 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
         if (yuv) {
             /* inv_table: the source YUV's YUV->RGB matrix, srcRange 1 = full ("JPEG") / 0 =
              * limited ("MPEG"); table and dstRange describe the destination, ignored for RGB. */
-            const int *coef = sws_getCoefficients(cs);
-            sws_setColorspaceDetails(r->sws, coef, range, coef, 1, 0, 1 << 16, 1 << 16);
+            const int *coef = nt_av.sws_getCoefficients(cs);
+            nt_av.sws_setColorspaceDetails(r->sws, coef, range, coef, 1, 0, 1 << 16, 1 << 16);
         }
         /* swscale's unscaled yuv2rgb (SIMD) writes whole groups of 8 pixels per row: into rows of
          * exactly width * 4 bytes, a width not a multiple of 8 spills into the next row and past
          * the end of the image (measured: 66x48 came back 21 dB off, and the last row overran).
          * So it writes into a frame of av_frame_get_buffer's padded, 64-byte aligned rows, as
          * FFmpeg's filters do, and the rows are copied out. */
-        av_frame_free(&r->rgba);
-        r->rgba = av_frame_alloc();
+        nt_av.av_frame_free(&r->rgba);
+        r->rgba = nt_av.av_frame_alloc();
         if (!r->rgba)
             return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", r->path);
         r->rgba->format = AV_PIX_FMT_RGBA;
         r->rgba->width = f->width;
         r->rgba->height = f->height;
-        if (av_frame_get_buffer(r->rgba, 64) < 0)
+        if (nt_av.av_frame_get_buffer(r->rgba, 64) < 0)
             return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", r->path);
         r->sws_w = f->width;
         r->sws_h = f->height;
@@ -182,7 +180,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
         r->sws_cs = cs;
         r->sws_range = range;
     }
-    sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, r->rgba->data,
+    nt_av.sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, r->rgba->data,
               r->rgba->linesize);
     for (int y = 0; y < img->height; y++)
         memcpy(nt_image_row(img, y), r->rgba->data[0] + (size_t)y * (size_t)r->rgba->linesize[0],
@@ -206,10 +204,10 @@ nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_
         return NT_OK;
     }
     for (;;) {
-        int ret = avcodec_receive_frame(r->dec, r->frame);
+        int ret = nt_av.avcodec_receive_frame(r->dec, r->frame);
         if (ret >= 0) {
             nt_result res = convert(r, img, err);
-            av_frame_unref(r->frame);
+            nt_av.av_frame_unref(r->frame);
             return res;
         }
         if (ret == AVERROR_EOF) {
@@ -226,20 +224,20 @@ nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_
         }
         /* The decoder wants input: the next packet of our stream, or the drain signal. */
         for (;;) {
-            ret = av_read_frame(r->fmt, r->pkt);
+            ret = nt_av.av_read_frame(r->fmt, r->pkt);
             if (ret < 0) {
-                if (ret != AVERROR_EOF && !(r->fmt->pb && avio_feof(r->fmt->pb)))
+                if (ret != AVERROR_EOF && !(r->fmt->pb && nt_av.avio_feof(r->fmt->pb)))
                     return av_fail(err, r->path, "cannot read", ret);
-                avcodec_send_packet(r->dec, NULL);
+                nt_av.avcodec_send_packet(r->dec, NULL);
                 r->draining = true;
                 break;
             }
             if (r->pkt->stream_index != r->stream) {
-                av_packet_unref(r->pkt);
+                nt_av.av_packet_unref(r->pkt);
                 continue;
             }
-            ret = avcodec_send_packet(r->dec, r->pkt);
-            av_packet_unref(r->pkt);
+            ret = nt_av.avcodec_send_packet(r->dec, r->pkt);
+            nt_av.av_packet_unref(r->pkt);
             if (ret < 0 && ret != AVERROR(EAGAIN) && ret != AVERROR_INVALIDDATA)
                 return av_fail(err, r->path, "decoding failed", ret);
             break;
@@ -251,11 +249,11 @@ void nt_video_reader_close(nt_video_reader *r)
 {
     if (!r)
         return;
-    sws_freeContext(r->sws);
-    av_frame_free(&r->rgba);
-    av_frame_free(&r->frame);
-    av_packet_free(&r->pkt);
-    avcodec_free_context(&r->dec);
-    avformat_close_input(&r->fmt);
+    nt_av.sws_freeContext(r->sws);
+    nt_av.av_frame_free(&r->rgba);
+    nt_av.av_frame_free(&r->frame);
+    nt_av.av_packet_free(&r->pkt);
+    nt_av.avcodec_free_context(&r->dec);
+    nt_av.avformat_close_input(&r->fmt);
     free(r);
 }
