@@ -123,6 +123,19 @@ static cairo_t *canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf,
     return cr;
 }
 
+/* Ends drawing on a canvas from canvas_cairo: flushes into the pixels, frees both, and turns
+ * a Cairo error (sticky on the context) into an nt_result. */
+static nt_result canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
+{
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS)
+        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
+    return NT_OK;
+}
+
 static void set_font(const nt_overlay *ov, cairo_t *cr, bool bold, double size)
 {
     cairo_set_font_face(cr, bold ? ov->bold : ov->regular);
@@ -476,13 +489,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     if (p->height >= 300 && p->width >= 280)
         legend(cr, ov, p, k, legend_fs);
 
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(surf);
-    cairo_surface_destroy(surf);
-    if (st != CAIRO_STATUS_SUCCESS)
-        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
-    return NT_OK;
+    return canvas_finish(cr, surf, err);
 }
 
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
@@ -504,13 +511,7 @@ nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canv
     cairo_set_source_rgba(cr, nt_color_h.r, nt_color_h.g, nt_color_h.b, 0.9);
     cairo_rectangle(cr, 0, y, f * canvas->width, h);
     cairo_fill(cr);
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(surf);
-    cairo_surface_destroy(surf);
-    if (st != CAIRO_STATUS_SUCCESS)
-        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
-    return NT_OK;
+    return canvas_finish(cr, surf, err);
 }
 
 static uint8_t unpremultiply(unsigned v, unsigned a)
@@ -551,9 +552,11 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
     rgb(cr, color, 1.0);
     cairo_move_to(cr, x, y);
     cairo_show_text(cr, utf8);
-    cairo_destroy(cr);
-    cairo_surface_flush(surf);
-    cairo_surface_destroy(surf);
+    nt_result drawn = canvas_finish(cr, surf, err);
+    if (drawn != NT_OK) {
+        free(buf);
+        return drawn;
+    }
     for (int r = 0; r < img->height; r++) {
         const uint8_t *s = buf + (size_t)r * stride;
         uint8_t *d = nt_image_row(img, r);
