@@ -83,6 +83,9 @@ foreach(src IN LISTS NT_BENCH_SOURCES)
   target_link_libraries(${name} PRIVATE nutate_lib)
 endforeach()
 
+# C API examples: examples/api/*.c, one program each, each run by the test suite.
+file(GLOB NT_API_EXAMPLES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/examples/api/*.c")
+
 # Tests: tests/test_*.c are C programs (one test each); tests/test_*.sh drive the command.
 include(CTest)
 if(BUILD_TESTING)
@@ -96,6 +99,13 @@ if(BUILD_TESTING)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
     set_tests_properties(${name} PROPERTIES ENVIRONMENT
       "NUTATE_SOURCE_DIR=${CMAKE_SOURCE_DIR};NUTATE=$<TARGET_FILE:nutate>")
+  endforeach()
+  foreach(src IN LISTS NT_API_EXAMPLES)
+    get_filename_component(name "${src}" NAME_WE)
+    add_executable(example_${name} "${src}")
+    target_compile_options(example_${name} PRIVATE ${NT_WARNINGS})
+    target_link_libraries(example_${name} PRIVATE nutate_lib)
+    add_test(NAME example_${name} COMMAND example_${name} WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
   endforeach()
   file(GLOB NT_TEST_SH CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/test_*.sh")
   foreach(src IN LISTS NT_TEST_SH)

@@ -1,0 +1,32 @@
+/* nutate — the whole public C API in one include.
+ *
+ *   scenario.h   parse, override, validate scenario files; built-in presets
+ *   sim.h        models, integration with dense output, trajectories
+ *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
+ *   massprops.h  shapes, parallel axis, principal axes, the whole system's mass properties
+ *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
+ *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
+ *   png.h, video.h, video_reader.h   files in and out
+ *   compare.h    image metrics and diff images
+ *   plot.h       time-series figures and the stability map
+ * The library never prints and never exits: every call that can fail returns an nt_result and
+ * fills an nt_error (result.h). */
+#ifndef NUTATE_NUTATE_H
+#define NUTATE_NUTATE_H
+
+#include "nutate/analytic.h"
+#include "nutate/attitude.h"
+#include "nutate/compare.h"
+#include "nutate/frame.h"
+#include "nutate/image.h"
+#include "nutate/massprops.h"
+#include "nutate/plot.h"
+#include "nutate/png.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
+#include "nutate/vecmath.h"
+#include "nutate/video.h"
+#include "nutate/video_reader.h"
+
+#endif
