@@ -10,7 +10,9 @@
  * Panes split the width equally (pane i spans [W i / n, W (i + 1) / n)), full height, one
  * clock. In each pane the camera puts the initial angular momentum h(0) vertical on screen (the
  * way precession diagrams are drawn; inertial z when h(0) = 0) and frames everything the whole
- * run draws, so the framing holds still. The per-pane layout is computed once per pane and
+ * run draws, so the framing holds still; it fits that geometry between the overlay's header
+ * (title and subtitle, nt_overlay_header_bottom) and its legend or progress bar, so at small
+ * sizes the text does not cover the scene (nt_overlay_safe_area, nt_scene_layout_compute_safe). The per-pane layout is computed once per pane and
  * cached while the pane's scenario, model and trajectory pointers and sample count stay the
  * same. Same inputs give the same bytes, in one process and across processes.
  * Owner: the render module. */

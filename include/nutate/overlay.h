@@ -73,6 +73,15 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *pane, char *buf, size_t n);
 typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
 int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
 
+/* The header band and the footer band of a pane (px from the pane's top, and px up from its
+ * bottom): the title's one or two lines and the subtitle as nt_overlay_draw_pane lays them out
+ * for pane->t (pass the run's end so that the widest time text is measured), and the legend or
+ * the progress bar. nt_overlay_safe_area turns them into the fractions of the pane height that
+ * nt_scene_layout_compute_safe keeps free of geometry; labels are never drawn in the header. */
+double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *pane);
+double nt_overlay_footer_height(const nt_overlay_pane *pane);
+void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *pane, nt_scene_safe_area *dest);
+
 /* Text of the given size (px) with its baseline's left end at (x, y) on an RGBA nt_image (any
  * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. */
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,

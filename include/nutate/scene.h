@@ -188,6 +188,20 @@ extern const nt_color nt_color_wheel;
 extern const nt_color nt_color_trace_omega;
 extern const nt_color nt_color_trace_spin;
 
+/* The bands at the top and bottom of a pane that the overlay's text takes (fractions of the
+ * pane height): the camera fits all geometry between them. */
+typedef struct nt_scene_safe_area {
+    double top, bottom;     /* fractions of the pane height, 0 <= top + bottom < 0.9 */
+} nt_scene_safe_area;
+
+/* As nt_scene_layout_compute, with the geometry fitted into the safe area's band (NULL: 12 %
+ * top and bottom, what nt_scene_layout_compute keeps). The camera is shifted along screen-up so
+ * that the band, not the pane, is what the framing centres on. */
+nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
+                                       const nt_trajectory *traj, double aspect,
+                                       const nt_scene_safe_area *safe,
+                                       nt_scene_layout *dest, nt_error *err);
+
 /* Computes the layout of a pane; model may be NULL (then the inertia comes from the scenario
  * and the spin axis is the principal axis nearest the initial omega). */
 nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,

@@ -344,6 +344,75 @@ static void draw_rpy(cairo_t *cr, const nt_overlay *ov, double x, double y, nt_v
     }
 }
 
+static double label_font_size(const nt_overlay_pane *p)
+{
+    return fmax(10.0, 24.0 * p->height / 720.0);
+}
+
+/* Where the header's text goes: the time, the title in one or two lines, the subtitle. */
+typedef struct header_metrics {
+    char time[64], l1[NT_TEXT_MAX + 8], l2[NT_TEXT_MAX + 8];
+    double time_w, tsize, base, sub_y;  /* px; base and sub_y are canvas baselines */
+    int lines;
+    double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
+} header_metrics;
+
+static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
+{
+    double k = p->height / 720.0;
+    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), m = fmax(5.0, 18.0 * k);
+    /* The title's room is what the widest time text of the run leaves (the one at its end:
+     * DejaVu's digits share one advance), so the title does not rewrap when t gains a digit
+     * and the header band the camera keeps free holds for the whole video. */
+    nt_overlay_pane last = *p;
+    last.t = fmax(p->t, p->duration);
+    nt_overlay_time_text(&last, h->time, sizeof h->time);
+    set_font(ov, cr, false, sub_fs * 1.15);
+    double widest = text_width(cr, h->time);
+    nt_overlay_time_text(p, h->time, sizeof h->time);
+    h->time_w = text_width(cr, h->time);
+    h->base = p->y + m + title_fs * 0.8;
+    const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
+    double room = p->width - 3.0 * m - fmax(widest, h->time_w);
+    h->lines = fit_title(cr, ov, title_fs, title, room, p->width - 2.0 * m, h->l1, h->l2, sizeof h->l1, &h->tsize);
+    h->sub_y = h->base + (h->lines - 1) * 1.15 * h->tsize + 1.5 * sub_fs;
+    /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
+    h->bottom = h->sub_y + 0.24 * 1.1 * sub_fs + 2.5 * k + 0.5;
+}
+
+double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *p)
+{
+    if (!ov || !p || !p->scenario)
+        return 0.0;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *cr = cairo_create(surf);
+    header_metrics hm;
+    measure_header(cr, ov, p, &hm);
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+    return hm.bottom - p->y;
+}
+
+double nt_overlay_footer_height(const nt_overlay_pane *p)
+{
+    double k = p->height / 720.0;
+    /* The legend's block reaches 12 % up at 720 px; below 300 px there is no legend, only the
+     * progress bar (fmax(3, 6 k) px) and the pane's margin. */
+    if (p->height >= 300 && p->width >= 280)
+        return 0.12 * p->height;
+    return fmax(3.0, 6.0 * k) + fmax(5.0, 18.0 * k);
+}
+
+void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_safe_area *dest)
+{
+    double hgt = p->height > 0 ? p->height : 1;
+    /* 12 % as before at full size, more when the header is taller; a gap of a third of the
+     * label size so arrow tips do not touch the subtitle. */
+    double gap = 0.35 * label_font_size(p);
+    dest->top = fmax(0.12, (nt_overlay_header_bottom(ov, p) + gap) / hgt);
+    dest->bottom = fmax(0.0, nt_overlay_footer_height(p) / hgt);
+}
+
 typedef struct label_place {
     bool drawn, bold;
     double x, y, size;     /* px: baseline start, font size */
@@ -362,6 +431,9 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
+    header_metrics hm;
+    measure_header(cr, ov, p, &hm);
+    double head_y = hm.bottom + 1.0;  /* px, canvas: the highest a label's ink may reach */
     for (int i = 0; i < n; i++) {
         const nt_scene_label *l = &sc->labels[i];
         label_place *q = &lp[i];
@@ -382,6 +454,9 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
         double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.x_advance, sy - 0.25 * fs },
                               { sx + gap, sy + 0.95 * fs }, { sx - gap - e.x_advance, sy + 0.95 * fs },
                               { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
+        /* Never in the header band: a candidate whose ink would reach into it moves down. */
+        for (int c = 0; c < 6; c++)
+            cand[c][1] = fmax(cand[c][1], head_y - e.y_bearing);
         int pick = 0;
         for (int c = 0; c < 6; c++) {
             nt_overlay_box b = { cand[c][0] + e.x_bearing, cand[c][1] + e.y_bearing,
@@ -402,11 +477,6 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
         q->drawn = true;
     }
     return n;
-}
-
-static double label_font_size(const nt_overlay_pane *p)
-{
-    return fmax(10.0, 24.0 * p->height / 720.0);
 }
 
 int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_box *boxes, int max)
@@ -434,7 +504,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     cairo_clip(cr);
     /* Sizes follow the pane's height (720 px = 1), with floors that keep 320 x 180 legible. */
     double k = p->height / 720.0;
-    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
+    double sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
     double legend_fs = fmax(8.5, 16.0 * k);
     double m = fmax(5.0, 18.0 * k);
     const nt_color white = { 0.95f, 0.96f, 0.98f, 1.0f }, grey = { 0.72f, 0.76f, 0.84f, 1.0f };
@@ -446,23 +516,18 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     }
 
     /* Time, top right: DejaVu's digits share one advance, so the text does not jitter. */
-    char tbuf[64];
-    nt_overlay_time_text(p, tbuf, sizeof tbuf);
+    header_metrics hm;
+    measure_header(cr, ov, p, &hm);
     set_font(ov, cr, false, sub_fs * 1.15);
-    double time_w = text_width(cr, tbuf);
-    double base = p->y + m + title_fs * 0.8;
-    outlined_text(cr, p->x + p->width - m - time_w, base, tbuf, white, 2.5 * k + 0.5);
+    outlined_text(cr, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
-    const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
-    char l1[NT_TEXT_MAX + 8], l2[NT_TEXT_MAX + 8], fitted[NT_TEXT_MAX + 8];
-    double room = p->width - 3.0 * m - time_w, tsize;
-    int lines = fit_title(cr, ov, title_fs, title, room, p->width - 2.0 * m, l1, l2, sizeof l1, &tsize);
-    set_font(ov, cr, true, tsize);
-    outlined_text(cr, p->x + m, base, l1, white, 3.0 * k + 0.5);
-    if (lines == 2)
-        outlined_text(cr, p->x + m, base + 1.15 * tsize, l2, white, 3.0 * k + 0.5);
-    double sub_y = base + (lines - 1) * 1.15 * tsize + 1.5 * sub_fs;
+    char fitted[NT_TEXT_MAX + 8];
+    set_font(ov, cr, true, hm.tsize);
+    outlined_text(cr, p->x + m, hm.base, hm.l1, white, 3.0 * k + 0.5);
+    if (hm.lines == 2)
+        outlined_text(cr, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
+    double sub_y = hm.sub_y;
     if (p->layout && p->layout->lvlh && p->scene) {
         draw_rpy(cr, ov, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
     } else {

@@ -79,8 +79,24 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int 
         && c->height == h)
         return NT_OK;
     c->valid = false;
-    nt_result res = nt_scene_layout_compute(p->scenario, p->model, p->trajectory, (double)w / (double)h,
-                                            &c->layout, err);
+    /* The geometry goes below the overlay's header (measured with the run's last time text,
+     * the widest) and above its legend or progress bar; without an overlay, the default bands. */
+    nt_scene_safe_area safe = { 0.12, 0.12 }, *sp = NULL;
+    if (r->overlay) {
+        const nt_trajectory *tr = p->trajectory;
+        double end = p->scenario->duration > 0.0 ? p->scenario->duration : tr->dt * (tr->count - 1);
+        /* The header's time text needs the orbit period: a first layout with the default
+         * bands gives it (and the lvlh flag), the second one is framed for the header. */
+        nt_result res0 = nt_scene_layout_compute(p->scenario, p->model, p->trajectory, (double)w / (double)h,
+                                                 &c->layout, err);
+        if (res0 != NT_OK)
+            return res0;
+        nt_overlay_pane op = { 0, 0, w, h, p->scenario, &c->layout, NULL, end, end, false };
+        nt_overlay_safe_area(r->overlay, &op, &safe);
+        sp = &safe;
+    }
+    nt_result res = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h,
+                                                 sp, &c->layout, err);
     if (res != NT_OK)
         return res;
     *c = (pane_cache){ p->scenario, p->model, p->trajectory, p->trajectory->samples, p->trajectory->count,

@@ -172,6 +172,32 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
                                   const nt_trajectory *traj, double aspect,
                                   nt_scene_layout *dest, nt_error *err)
 {
+    return nt_scene_layout_compute_safe(sc, model, traj, aspect, NULL, dest, err);
+}
+
+/* Camera-frame coordinates of the fitted points: x right, y up, z towards the camera. With the
+ * camera at distance d from the centre and shifted by s along screen-up, a point's NDC height is
+ * (y - s) / ((d - z) tan(fov/2)); keeping it in [ylo, yhi] for every point bounds s to
+ * [max(y - yhi (d - z) T), min(y - ylo (d - z) T)], an interval that widens as d grows. */
+static bool shift_range(const nt_vec3 *c, int n, double d, double T, double ylo, double yhi,
+                        double *smin, double *smax)
+{
+    double a = -1e300, b = 1e300;
+    for (int i = 0; i < n; i++) {
+        double depth = (d - c[i].z) * T;
+        a = fmax(a, c[i].y - yhi * depth);
+        b = fmin(b, c[i].y - ylo * depth);
+    }
+    *smin = a;
+    *smax = b;
+    return a <= b;
+}
+
+nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
+                                       const nt_trajectory *traj, double aspect,
+                                       const nt_scene_safe_area *safe,
+                                       nt_scene_layout *dest, nt_error *err)
+{
     if (!sc || !traj || traj->count < 1 || !traj->samples || !dest)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene layout: missing scenario or empty trajectory");
     if (!(aspect > 0.0))
@@ -367,25 +393,58 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
     cam->target = center;
     /* up must not be parallel to the view direction: at el = ±90° fall back to e2. */
     cam->up = fabs(sin(el)) > 0.999 ? e2 : dest->up;
-    /* Distance: the nearest at which every point projects inside the pane, with the top and
-     * bottom 12 % kept for the title and legend and 6 % at the sides. A point at (x, y) in the
-     * camera's right/up basis and z towards the camera needs d >= z + |x| / tan(half_x). */
+    /* Distance: the nearest at which every point projects inside the safe band (the overlay's
+     * header above, its legend or progress bar below; 12 % each by default) and inside 6 % at
+     * the sides. Horizontally a point at (x, z) needs d >= z + |x| / tan(half_x); vertically
+     * the band need not be centred, so the camera also slides along screen-up by s (see
+     * shift_range) and d is the smallest for which some s fits every point. */
+    double top = 0.12, bottom = 0.12;
+    if (safe) {
+        top = fmin(fmax(safe->top, 0.0), 0.6);
+        bottom = fmin(fmax(safe->bottom, 0.0), 0.6);
+        if (top + bottom > 0.8) {  /* a pane too short for its text: keep a fifth for geometry */
+            double f = 0.8 / (top + bottom);
+            top *= f;
+            bottom *= f;
+        }
+    }
+    double ylo = -1.0 + 2.0 * bottom, yhi = 1.0 - 2.0 * top;  /* NDC band */
     nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(nt_vec3_neg(dir), cam->up));
     nt_vec3 cup = nt_vec3_cross(right, nt_vec3_neg(dir));
-    double ty = tan(0.5 * cam->fov_y) * 0.76, tx = aspect * tan(0.5 * cam->fov_y) * 0.88;
+    double T = tan(0.5 * cam->fov_y), tx = aspect * T * 0.88;
     double dist = 0.0, zmax = 0.0;
     for (int i = 0; i < ps.n; i++) {
         nt_vec3 d = nt_vec3_sub(ps.p[i], center);
         double x = nt_vec3_dot(d, right), y = nt_vec3_dot(d, cup), z = nt_vec3_dot(d, dir);
-        dist = fmax(dist, fmax(z + fabs(x) / tx, z + fabs(y) / ty));
+        ps.p[i] = (nt_vec3){ x, y, z };
+        dist = fmax(dist, z + fabs(x) / tx);
         zmax = fmax(zmax, z);
     }
-    free(ps.p);
     /* Never inside the geometry: at least 1.5 radii away. */
     dist = fmax(dist, zmax + 0.5 * radius);
+    double smin, smax;
+    if (!shift_range(ps.p, ps.n, dist, T, ylo, yhi, &smin, &smax)) {
+        double d0 = dist, d1 = 2.0 * dist + radius;
+        for (int it = 0; it < 200 && !shift_range(ps.p, ps.n, d1, T, ylo, yhi, &smin, &smax); it++)
+            d1 *= 2.0;
+        for (int it = 0; it < 60; it++) {  /* bisection to 2^-60 of the bracket */
+            double mid = 0.5 * (d0 + d1);
+            if (shift_range(ps.p, ps.n, mid, T, ylo, yhi, &smin, &smax))
+                d1 = mid;
+            else
+                d0 = mid;
+        }
+        dist = d1;
+    }
     if (sc->view.camera_distance > 0.0)
         dist = sc->view.camera_distance;
-    cam->eye = nt_vec3_madd(center, dir, dist);
+    shift_range(ps.p, ps.n, dist, T, ylo, yhi, &smin, &smax);
+    free(ps.p);
+    double shift = ps.n > 0 ? 0.5 * (smin + smax) : 0.0;  /* m, along cup: the slack split evenly */
+    if (!isfinite(shift) || fabs(shift) > radius)
+        shift = fmax(-radius, fmin(radius, isfinite(shift) ? shift : 0.0));
+    cam->target = nt_vec3_madd(center, cup, shift);
+    cam->eye = nt_vec3_madd(cam->target, dir, dist);
     cam->near_plane = fmax(dist - 1.5 * radius, 0.01 * dist);
     cam->far_plane = dist + 1.5 * radius;
     return NT_OK;
