@@ -33,7 +33,11 @@ nt_video_def nt_video_def_default(void);
 nt_video_format nt_video_format_from_path(const char *path);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
- * ("%%" is a literal percent). GIF uses a fixed 6x7x6 colour cube with ordered dithering and
+ * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The
+ * frames are written into a temporary directory beside them and moved into place by finish,
+ * which also removes frames of the same pattern past the new last one (an earlier, longer
+ * run's); two writers to one pattern never mix (docs/output.md). A single-file output that is a
+ * device, FIFO or descriptor (/dev/stdout) is made in $TMPDIR and copied there when complete. GIF uses a fixed 6x7x6 colour cube with ordered dithering and
  * loops forever. Colours: BT.709, limited range, tagged in the stream (MP4, WebM).
  * The writer is for one thread at a time (the caller's); it runs its own encode thread. */
 typedef struct nt_video_writer nt_video_writer;
@@ -46,6 +50,8 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
 nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
 /* Flushes the encoder, writes the trailer, renames the output into place. */
 nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
+/* After finish of a PNG sequence: how many stale frames of an earlier run it removed. */
+long nt_video_writer_stale_removed(const nt_video_writer *w);
 /* Frees everything; when finish was not called (or failed), removes the temporary output. */
 void nt_video_writer_destroy(nt_video_writer *w);
 

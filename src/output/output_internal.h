@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "nutate/atomic_file.h"
+#include "nutate/image.h"
 #include "nutate/result.h"
 #include "nutate/video.h"
 
@@ -29,6 +30,22 @@ bool nt_frame_pattern_parse(const char *path, nt_frame_pattern *p);
 /* The name of frame `index`; false when it does not fit. */
 bool nt_frame_pattern_format(const nt_frame_pattern *p, long index, char *buf, size_t n);
 
+/* True when `path` is a frame pattern (one %d or %0Nd) in the file name, ending in .png. */
+bool nt_frame_pattern_is_png(const char *path);
+
+/* A PNG sequence written into a temporary directory and moved into place whole by commit
+ * (png_sequence.c). */
+typedef struct nt_png_sequence nt_png_sequence;
+/* NT_ERR_INPUT for a bad pattern or an unwritable directory. */
+nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err);
+/* Writes the next frame (numbered from 0) into the temporary directory. */
+nt_result nt_png_sequence_write(nt_png_sequence *s, const nt_image *img, nt_error *err);
+/* Moves every frame into place and removes frames of the same pattern numbered past this
+ * run's last (counted in *stale_removed), under the pattern's lock. */
+nt_result nt_png_sequence_commit(nt_png_sequence *s, long *stale_removed, nt_error *err);
+/* Removes the temporary directory and whatever is left in it; frees. destroy(NULL): nothing. */
+void nt_png_sequence_destroy(nt_png_sequence *s);
+
 /* An encoder back end: opened on the caller's thread (so an unwritable path is reported by
  * create), fed and finished on the encode thread or the caller's, never both at once. */
 typedef struct nt_encoder nt_encoder;
@@ -38,8 +55,11 @@ nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const
                           const char *tmp, nt_encoder **out, nt_error *err);
 /* Encodes one RGBA8 frame of def->width x def->height, rows `stride` bytes apart. */
 nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt_error *err);
-/* Flushes, writes the trailer and closes the file (the caller renames it). */
+/* Flushes, writes the trailer and closes the file (the caller renames it); a PNG sequence is
+ * moved into place here. */
 nt_result nt_encoder_finish(nt_encoder *e, nt_error *err);
+/* Frames of an earlier, longer PNG sequence that finish removed (0 for other formats). */
+long nt_encoder_stale_removed(const nt_encoder *e);
 /* Frees; when not finished successfully, removes what it wrote (the temp file, or the PNG
  * sequence's frames). destroy(NULL) does nothing. */
 void nt_encoder_destroy(nt_encoder *e);

@@ -27,6 +27,7 @@ typedef struct png_ctx {
     char message[256];   /* libpng's error text */
     png_bytep *rows;
     FILE *file;
+    bool over_limit;     /* read: the header's size is past the caller's limit */
 } png_ctx;
 
 static void on_png_error(png_structp png, png_const_charp msg)
@@ -84,16 +85,24 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err)
         return nt_error_set(err, NT_ERR_INPUT, "PNG output: empty path");
     if (!img || !img->pixels || img->width <= 0 || img->height <= 0 || img->stride < 4 * (size_t)img->width)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: not a valid RGBA image", path);
-    char tmp[4096];
-    nt_result tr = nt_atomic_temp_path(path, tmp, sizeof tmp, err);
+    static _Thread_local nt_output_target target;
+    nt_result tr = nt_output_target_resolve(path, &target, err);
     if (tr != NT_OK)
         return tr;
+    char tmp[4200];
+    tmp[0] = 0;
+    if (!target.direct) {
+        tr = nt_atomic_temp_path(target.path, tmp, sizeof tmp, err);
+        if (tr != NT_OK)
+            return tr;
+    }
 
     png_ctx ctx = { .message = "" };
     ctx.rows = malloc(sizeof *ctx.rows * (size_t)img->height);
     if (!ctx.rows)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", path);
-    ctx.file = fopen(tmp, "wb");
+    /* A device, FIFO or descriptor is written in place (atomic_file.h). */
+    ctx.file = target.direct ? nt_output_target_fopen(&target) : fopen(tmp, "wb");
     if (!ctx.file) {
         int e = errno;
         free(ctx.rows);
@@ -102,23 +111,25 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err)
     static _Thread_local char buffer[1 << 16];
     setvbuf(ctx.file, buffer, _IOFBF, sizeof buffer);
 
+    errno = 0;
     bool ok = write_stream(&ctx, img);
     free(ctx.rows);
-    int write_errno = ferror(ctx.file) ? errno : 0;
-    if (fclose(ctx.file) != 0 && ok) {
+    int write_errno = ferror(ctx.file) ? (errno ? errno : EIO) : 0;
+    if (fclose(ctx.file) != 0 && ok && !write_errno) {
         ok = false;
-        write_errno = errno;
+        write_errno = errno ? errno : EIO;
     }
     if (!ok || write_errno) {
-        remove(tmp);
+        if (tmp[0])
+            remove(tmp);
         return nt_error_set(err, NT_ERR_IO, "%s: cannot write: %s", path,
                             write_errno ? strerror(write_errno) : ctx.message);
     }
-    return nt_atomic_rename(tmp, path, err);
+    return target.direct ? NT_OK : nt_atomic_rename(tmp, target.path, err);
 }
 
 /* Reads the whole image into img (allocated here); false with ctx->message. */
-static bool read_stream(png_ctx *ctx, nt_image *img)
+static bool read_stream(png_ctx *ctx, nt_image *img, long long max_pixels)
 {
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, ctx, on_png_error, on_png_warning);
     if (!png) {
@@ -141,8 +152,17 @@ static bool read_stream(png_ctx *ctx, nt_image *img)
     png_uint_32 width = 0, height = 0;
     int depth = 0, color = 0, interlace = 0;
     png_get_IHDR(png, info, &width, &height, &depth, &color, &interlace, NULL, NULL);
+    /* The header alone gives the size: refuse before any pixel is inflated (a 1 MB file can
+     * decode to 16384 x 16384, 1 GiB). */
     if (width > 16384 || height > 16384)
         png_error(png, "image larger than 16384 px on a side");
+    if (max_pixels > 0 && (long long)width * (long long)height > max_pixels) {
+        snprintf(ctx->message, sizeof ctx->message,
+                 "%ux%u is %lld pixels, over the limit of %lld (--no-limits lifts it)", (unsigned)width,
+                 (unsigned)height, (long long)width * (long long)height, max_pixels);
+        ctx->over_limit = true;
+        png_longjmp(png, 1);
+    }
 
     /* Everything to RGBA8: palette -> RGB, grey < 8 bit -> 8 bit, tRNS -> alpha, 16 -> 8 bit
      * (scaled, rounding, rather than stripping the low byte), grey -> RGB, opaque alpha added. */
@@ -174,6 +194,11 @@ static bool read_stream(png_ctx *ctx, nt_image *img)
 
 nt_result nt_png_read(const char *path, nt_image *img, nt_error *err)
 {
+    return nt_png_read_limit(path, NT_PNG_READ_MAX_PIXELS, img, err);
+}
+
+nt_result nt_png_read_limit(const char *path, long long max_pixels, nt_image *img, nt_error *err)
+{
     *img = (nt_image){ 0 };
     png_ctx ctx = { .message = "" };
     ctx.file = fopen(path, "rb");
@@ -185,11 +210,13 @@ nt_result nt_png_read(const char *path, nt_image *img, nt_error *err)
         fclose(ctx.file);
         return nt_error_set(err, NT_ERR_INPUT, "%s: not a PNG file", path);
     }
-    bool ok = read_stream(&ctx, img);
+    bool ok = read_stream(&ctx, img, max_pixels);
     free(ctx.rows);
     fclose(ctx.file);
     if (!ok) {
         nt_image_destroy(img);
+        if (ctx.over_limit)
+            return nt_error_set(err, NT_ERR_INPUT, "%s: %s", path, ctx.message);
         return nt_error_set(err, NT_ERR_INPUT, "%s: corrupt or truncated PNG: %s", path, ctx.message);
     }
     return NT_OK;

@@ -72,34 +72,14 @@ struct nt_encoder {
     int64_t next_pts;
 
     /* PNG sequence */
-    nt_frame_pattern pattern;
-    long frames_written;
+    nt_png_sequence *seq;
+    long stale_removed;
 };
 
 static nt_result av_fail(nt_error *err, nt_result code, const char *target, const char *what, int av)
 {
     char buf[256];
     return nt_error_set(err, code, "%s: %s: %s", target, what, nt_output_av_err(av, buf, sizeof buf));
-}
-
-static nt_result open_png_sequence(nt_encoder *e, const nt_video_def *def, nt_error *err)
-{
-    if (!nt_frame_pattern_parse(def->path, &e->pattern))
-        return nt_error_set(err, NT_ERR_INPUT,
-                            "%s: a PNG sequence needs exactly one %%d or %%0Nd in the path", def->path);
-    /* Prove the directory is writable now, so a bad path fails at create. */
-    char first[4096], probe[4096];
-    if (!nt_frame_pattern_format(&e->pattern, 0, first, sizeof first))
-        return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", def->path);
-    nt_result tr = nt_atomic_temp_path(first, probe, sizeof probe, err);
-    if (tr != NT_OK)
-        return tr;
-    FILE *f = fopen(probe, "wb");
-    if (!f)
-        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", def->path, strerror(errno));
-    fclose(f);
-    remove(probe);
-    return NT_OK;
 }
 
 static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
@@ -228,7 +208,8 @@ nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const
     e->height = def->height;
     snprintf(e->target, sizeof e->target, "%s", target);
     snprintf(e->tmp, sizeof e->tmp, "%s", tmp ? tmp : "");
-    nt_result r = format == NT_VIDEO_PNG_SEQUENCE ? open_png_sequence(e, def, err) : open_av(e, def, err);
+    nt_result r = format == NT_VIDEO_PNG_SEQUENCE ? nt_png_sequence_open(def->path, &e->seq, err)
+                                                  : open_av(e, def, err);
     if (r != NT_OK) {
         nt_encoder_destroy(e);
         return r;
@@ -276,14 +257,8 @@ static const uint8_t *pad_even(nt_encoder *e, const uint8_t *rgba, size_t stride
 nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt_error *err)
 {
     if (e->format == NT_VIDEO_PNG_SEQUENCE) {
-        char name[4096];
-        if (!nt_frame_pattern_format(&e->pattern, e->frames_written, name, sizeof name))
-            return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", e->target);
         nt_image img = { .width = e->width, .height = e->height, .stride = stride, .pixels = (uint8_t *)rgba };
-        nt_result r = nt_png_write(name, &img, err);
-        if (r == NT_OK)
-            e->frames_written++;
-        return r;
+        return nt_png_sequence_write(e->seq, &img, err);
     }
     int ret = nt_av.av_frame_make_writable(e->frame); /* the encoder may still hold the last one */
     if (ret < 0)
@@ -311,16 +286,19 @@ nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt
 nt_result nt_encoder_finish(nt_encoder *e, nt_error *err)
 {
     if (e->format == NT_VIDEO_PNG_SEQUENCE) {
-        e->finished = true;
-        return NT_OK;
+        nt_result r = nt_png_sequence_commit(e->seq, &e->stale_removed, err);
+        e->finished = r == NT_OK;
+        return r;
     }
     nt_result r = encode(e, NULL, err);
     if (r != NT_OK)
         return r;
+    /* The trailer is written once, whatever it returns: a second av_write_trailer after a
+     * failed one (destroy's, below) touches what the first freed. */
+    e->header_written = false;
     int ret = nt_av.av_write_trailer(e->fmt); /* with +faststart, moves moov ahead of mdat here */
     if (ret < 0)
         return av_fail(err, NT_ERR_IO, e->target, "cannot finish the file", ret);
-    e->header_written = false;
     ret = nt_av.avio_closep(&e->fmt->pb);
     e->file_open = false;
     if (ret < 0)
@@ -336,7 +314,8 @@ void nt_encoder_destroy(nt_encoder *e)
     if (e->format != NT_VIDEO_PNG_SEQUENCE) {
         if (e->fmt) {
             /* FFmpeg 5.1's GIF muxer frees the packet it holds back only in its trailer (it has
-             * no deinit): write one into the doomed temp file rather than leak it. */
+             * no deinit): write one into the doomed temp file rather than leak it (only when
+             * finish has not: header_written is cleared before its trailer). */
             if (e->header_written && e->format == NT_VIDEO_GIF)
                 nt_av.av_write_trailer(e->fmt);
             if (e->file_open)
@@ -349,15 +328,13 @@ void nt_encoder_destroy(nt_encoder *e)
         nt_av.sws_freeContext(e->sws);
     }
     free(e->pad);
-    if (!e->finished) {
-        if (e->format == NT_VIDEO_PNG_SEQUENCE) {
-            char name[4096];
-            for (long i = 0; i < e->frames_written; i++)
-                if (nt_frame_pattern_format(&e->pattern, i, name, sizeof name))
-                    remove(name);
-        } else if (e->tmp[0]) {
-            remove(e->tmp);
-        }
-    }
+    nt_png_sequence_destroy(e->seq); /* not committed: its temporary directory goes */
+    if (!e->finished && e->format != NT_VIDEO_PNG_SEQUENCE && e->tmp[0])
+        remove(e->tmp);
     free(e);
+}
+
+long nt_encoder_stale_removed(const nt_encoder *e)
+{
+    return e ? e->stale_removed : 0;
 }

@@ -21,7 +21,8 @@ struct nt_video_writer {
     nt_video_def def;
     nt_video_format format;
     char path[4096];
-    char tmp[4096];
+    char tmp[4200];            /* the temporary the encoder writes (beside the target, or staged) */
+    nt_output_target target;   /* where it goes: renamed onto target.path, or copied when direct */
     nt_encoder *enc;
 
     pthread_mutex_t mu;
@@ -51,11 +52,10 @@ nt_video_format nt_video_format_from_path(const char *path)
 {
     if (!path)
         return NT_VIDEO_AUTO;
-    nt_frame_pattern p;
-    if (nt_frame_pattern_parse(path, &p))
+    if (nt_frame_pattern_is_png(path))
         return NT_VIDEO_PNG_SEQUENCE;
     if (strchr(path, '%'))
-        return NT_VIDEO_AUTO; /* a broken pattern, not a file name */
+        return NT_VIDEO_AUTO; /* a broken pattern, or one not ending in .png: not a file name */
     const char *slash = strrchr(path, '/');
     const char *dot = strrchr(slash ? slash + 1 : path, '.');
     if (!dot)
@@ -108,7 +108,7 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     if (format == NT_VIDEO_AUTO)
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: unknown output format (use .mp4, .webm, .gif, or a pattern with one "
-                            "%%d or %%0Nd for PNG frames)", def->path);
+                            "%%d or %%0Nd ending in .png for PNG frames)", def->path);
     if (def->width <= 0 || def->height <= 0 || def->width > 16384 || def->height > 16384)
         return nt_error_set(err, NT_ERR_INPUT, "%s: frame size %dx%d: must be 1..16384 px on each side",
                             def->path, def->width, def->height);
@@ -146,8 +146,14 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     pthread_cond_init(&w->not_full, NULL);
 
     nt_result r = NT_OK;
-    if (format != NT_VIDEO_PNG_SEQUENCE)
-        r = nt_atomic_temp_path(w->path, w->tmp, sizeof w->tmp, err);
+    if (format != NT_VIDEO_PNG_SEQUENCE) {
+        /* A device, FIFO or descriptor cannot be renamed onto: the file is made in $TMPDIR and
+         * copied there when complete (an MP4 is rewritten at its end for +faststart). */
+        r = nt_output_target_resolve(w->path, &w->target, err);
+        if (r == NT_OK)
+            r = w->target.direct ? nt_output_stage_path(w->tmp, sizeof w->tmp, err)
+                                 : nt_atomic_temp_path(w->target.path, w->tmp, sizeof w->tmp, err);
+    }
     if (r == NT_OK)
         r = nt_encoder_open(def, format, w->path, w->tmp, &w->enc, err);
     if (r == NT_OK) {
@@ -235,13 +241,19 @@ nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err)
     if (r != NT_OK)
         return r;
     if (w->format != NT_VIDEO_PNG_SEQUENCE) {
-        r = nt_atomic_rename(w->tmp, w->path, err);
+        r = w->target.direct ? nt_output_copy_to(w->tmp, &w->target, w->path, err)
+                             : nt_atomic_rename(w->tmp, w->target.path, err);
         w->tmp[0] = '\0';
         if (r != NT_OK)
             return r;
     }
     w->success = true;
     return NT_OK;
+}
+
+long nt_video_writer_stale_removed(const nt_video_writer *w)
+{
+    return w ? nt_encoder_stale_removed(w->enc) : 0;
 }
 
 void nt_video_writer_destroy(nt_video_writer *w)
