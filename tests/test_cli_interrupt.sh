@@ -35,7 +35,7 @@ ensure '[ "$seen" = 1 ]' "render: its temporary existed when SIGINT was sent"
 ensure '[ "$rc" = 130 ]' "render + SIGINT exits 130 (got $rc)"
 ensure '[ -z "$(ls -A "$tmp/render")" ]' "render + SIGINT leaves nothing: $(ls -A "$tmp/render" | tr '\n' ' ')"
 
-interrupt simulate TERM simulate retrograde -o out.csv --rate 100000 --duration 500 --quiet
+interrupt simulate TERM simulate retrograde -o out.csv --rate 100000 --duration 500 --quiet --no-limits
 ensure '[ "$seen" = 1 ]' "simulate: its temporary existed when SIGTERM was sent"
 ensure '[ "$rc" = 143 ]' "simulate + SIGTERM exits 143 (got $rc)"
 ensure '[ -z "$(ls -A "$tmp/simulate")" ]' "simulate + SIGTERM leaves nothing: $(ls -A "$tmp/simulate" | tr '\n' ' ')"

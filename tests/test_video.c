@@ -369,8 +369,26 @@ static void test_destroy_without_finish_leaves_nothing(void)
     ENSURE(fs_count_entries(fs_dir, ".tmp-") == 0);
 }
 
-/* An error on the encode thread (the sequence's directory vanishes after create) is reported
- * by a later add or by finish, and the frames already written are removed. */
+/* The temporary directory a PNG sequence is written into (".f%02d.png.tmp-XXXXXX" beside the
+ * pattern), into buf; false when there is none. */
+static bool find_seq_tmpdir(const char *dir, char *buf, size_t size)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    bool found = false;
+    while (d && !found && (e = readdir(d)) != NULL)
+        if (strstr(e->d_name, ".tmp-") && e->d_name[0] == '.') {
+            snprintf(buf, size, "%s/%s", dir, e->d_name);
+            found = true;
+        }
+    if (d)
+        closedir(d);
+    return found;
+}
+
+/* An error on the encode thread (the sequence's temporary directory vanishes after create) is
+ * reported by a later add or by finish, and what was written is removed: the pattern's
+ * directory holds nothing afterwards. */
 static void test_thread_error_is_reported_and_cleaned(void)
 {
     mkdir(fs_at("vanish"), 0755);
@@ -387,20 +405,23 @@ static void test_thread_error_is_reported_and_cleaned(void)
     nt_image_create(&img, 16, 16, err);
     ENSURE_OK(nt_video_writer_add(vw, &img, err), err);
     /* wait (bounded) for the first frame to land, then pull the directory from under it */
-    for (int i = 0; i < 500 && !fs_exists(fs_at("vanish/f00.png")); i++)
+    char tmpdir[2048] = "", first[2100];
+    ENSURE(find_seq_tmpdir(fs_at("vanish"), tmpdir, sizeof tmpdir));
+    snprintf(first, sizeof first, "%s/f00.png", tmpdir);
+    for (int i = 0; i < 500 && !fs_exists(first); i++)
         usleep(2000);
-    remove(fs_at("vanish/f00.png"));
-    ENSURE(rmdir(fs_at("vanish")) == 0);
+    remove(first);
+    ENSURE(rmdir(tmpdir) == 0);
     nt_result r = NT_OK;
     for (int i = 0; i < 10 && r == NT_OK; i++)
         r = nt_video_writer_add(vw, &img, err);
     if (r == NT_OK)
         r = nt_video_writer_finish(vw, err);
     ENSURE_MSG(r == NT_ERR_INPUT || r == NT_ERR_IO, "result %d", (int)r);
-    ENSURE(strstr(err->message, "vanish/f") != NULL);
+    ENSURE_MSG(strstr(err->message, "vanish/f") != NULL, "%s", err->message);
     nt_video_writer_destroy(vw);
     nt_image_destroy(&img);
-    ENSURE(!fs_exists(fs_at("vanish")));
+    ENSURE(rmdir(fs_at("vanish")) == 0); /* empty: no frame, no temporary, no lock left */
 }
 
 /* Colours survive a third-party decoder: ffmpeg reads the stream's BT.709 / limited-range tags

@@ -29,6 +29,8 @@ typedef struct nt_compare_def {
                              this; < 0 means the default (NT_COMPARE_PIXEL_THRESHOLD) */
     bool antialias;       /* true: do not count antialiased-edge pixels as bad */
     bool skip_ssim;       /* true: leave ssim at 1 (saves most of the time) */
+    long long max_pixels; /* videos: frames larger than this (width x height) are refused before
+                             decoding (default NT_LIMIT_READ_PIXELS; <= 0: no limit) */
 } nt_compare_def;
 
 #define NT_COMPARE_PIXEL_THRESHOLD 16 /* 0-255, see docs/compare.md */

@@ -4,6 +4,7 @@
 #define NUTATE_PNG_H
 
 #include "nutate/image.h"
+#include "nutate/limits.h"
 #include "nutate/result.h"
 
 /* Writes an RGBA8 PNG (sRGB chunk, no timestamps: identical bytes for identical pixels).
@@ -14,7 +15,7 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err);
 
 /* The largest image nt_png_read decodes: 8192 x 8192 (256 MiB as RGBA8). The size is checked
  * in the header, before anything is inflated. */
-#define NT_PNG_READ_MAX_PIXELS (8192LL * 8192LL)
+#define NT_PNG_READ_MAX_PIXELS NT_LIMIT_READ_PIXELS
 
 /* Reads any PNG (1-16 bits, grey, palette, RGB, with or without alpha or tRNS) into RGBA8.
  * A missing, unreadable or corrupt file is NT_ERR_INPUT naming the path and the reason. */

@@ -29,8 +29,13 @@ typedef struct nt_video_def {
 } nt_video_def;
 
 nt_video_def nt_video_def_default(void);
-/* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
+/* The format a path's extension names, NT_VIDEO_AUTO when none fits (a pattern must end in
+ * .png: "%d.mp4" and "x_%04d.jpg" are no format). */
 nt_video_format nt_video_format_from_path(const char *path);
+/* What create would refuse about `path` itself, without writing anything: an unknown type, a
+ * pattern that is no PNG pattern, a directory or other unsuitable target, an unwritable
+ * place (NT_ERR_INPUT). For checking before any work starts. */
+nt_result nt_video_output_check(const char *path, nt_error *err);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The

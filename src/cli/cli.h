@@ -23,6 +23,7 @@ typedef struct nt_cli_common {
     int fps;              /* --fps */
     double duration;      /* --duration, s (overrides scenario.duration) */
     bool quiet;           /* --quiet */
+    bool no_limits;       /* --no-limits: lift nutate/limits.h's work-size limits */
     bool help;            /* --help / -h */
 } nt_cli_common;
 
@@ -41,6 +42,16 @@ int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_sc
  * exactly one composite was named, else "". Returns 0 or the exit code after printing. */
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size);
+
+/* Resolves an output path before any work (nutate/atomic_file.h): a directory, block device,
+ * socket or unwritable place prints the reason and returns 2; 0 when it can be written. */
+int nt_cli_check_output(const char *path);
+/* Prints "nutate VERB: warning: message" (printf-style) to stderr. */
+void nt_cli_warn(const char *verb, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
 
 /* Prints "nutate: message" to stderr and returns the exit code for err->code. */
 int nt_cli_fail(const nt_error *err);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "nutate/atomic_file.h"
 
 bool nt_cli_parse_double(const char *s, double *out)
 {
@@ -43,6 +44,25 @@ int nt_cli_usage_error(const char *verb, const char *fmt, ...)
     fprintf(stderr, "\n(see `nutate %s --help`)\n", verb);
     va_end(ap);
     return 2;
+}
+
+int nt_cli_check_output(const char *path)
+{
+    static nt_output_target t; /* 8 KiB: not on the stack */
+    nt_error err = { 0 };
+    if (nt_output_target_resolve(path, &t, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    return 0;
+}
+
+void nt_cli_warn(const char *verb, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "nutate %s: warning: ", verb);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
 }
 
 int nt_cli_fail(const nt_error *err)
@@ -82,6 +102,10 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     }
     if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
         c->quiet = true;
+        return 1;
+    }
+    if (strcmp(a, "--no-limits") == 0) {
+        c->no_limits = true;
         return 1;
     }
     if ((v = option_value("-o", argc, argv, i, &missing)) || missing ||

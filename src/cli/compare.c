@@ -7,6 +7,7 @@
 
 #include "cli/cli.h"
 #include "cli/compare_report.h"
+#include "nutate/atomic_file.h"
 #include "nutate/compare.h"
 #include "nutate/png.h"
 
@@ -24,7 +25,9 @@ static const char usage[] =
     "options:\n"
     "  --pixel-threshold N   a pixel is bad when a channel differs by more than N (default 16)\n"
     "  --antialias           do not count pixels that look like antialiased edges as bad\n"
-    "  --diff OUT.png        write a difference image (videos: of the worst frame)\n"
+    "  --diff OUT.png        write a difference image (videos: of the worst frame); never one\n"
+    "                        of the inputs\n"
+    "  --no-limits           decode images and frames over 8192 x 8192 px (up to 16384 a side)\n"
     "  --json                print the metrics as one JSON object\n"
     "  --quiet               print nothing; the exit status tells\n"
     "Metrics and defaults: docs/compare.md.\n";
@@ -59,7 +62,9 @@ static int compare_pngs(const nt_cmp_options *o)
     nt_error err = { 0 };
     nt_image a = { 0 }, b = { 0 };
     int rc = 0;
-    if (nt_png_read(o->expected, &a, &err) != NT_OK || nt_png_read(o->actual, &b, &err) != NT_OK) {
+    long long limit = o->def.max_pixels;
+    if (nt_png_read_limit(o->expected, limit, &a, &err) != NT_OK ||
+        nt_png_read_limit(o->actual, limit, &b, &err) != NT_OK) {
         rc = nt_cli_usage_error("compare", "%s", err.message);
         goto done;
     }
@@ -113,6 +118,8 @@ int nt_cli_compare(int argc, char **argv)
             o.quiet = true;
         } else if (!strcmp(a, "--antialias")) {
             o.def.antialias = true;
+        } else if (!strcmp(a, "--no-limits")) {
+            o.def.max_pixels = 0;
         } else if (!strcmp(a, "--diff")) {
             if (!val)
                 return nt_cli_usage_error("compare", "--diff needs a file name");
@@ -167,6 +174,16 @@ int nt_cli_compare(int argc, char **argv)
         return nt_cli_usage_error("compare", "needs two files, EXPECTED and ACTUAL (see nutate compare --help)");
     o.expected = pos[0];
     o.actual = pos[1];
+    if (o.diff_path) {
+        /* Checked before anything is decoded; and never over an input. */
+        nt_error err = { 0 };
+        int rc = nt_cli_check_output(o.diff_path);
+        if (rc)
+            return rc;
+        if (nt_output_check_distinct("--diff", o.diff_path, "EXPECTED", o.expected, &err) != NT_OK ||
+            nt_output_check_distinct("--diff", o.diff_path, "ACTUAL", o.actual, &err) != NT_OK)
+            return nt_cli_usage_error("compare", "%s", err.message);
+    }
     int ka = is_png(o.expected), kb = is_png(o.actual);
     if (ka < 0 || kb < 0)
         return nt_cli_usage_error("compare", "%s: cannot open", ka < 0 ? o.expected : o.actual);

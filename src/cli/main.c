@@ -28,6 +28,18 @@ static void usage(FILE *f)
             NUTATE_VERSION);
 }
 
+/* A full disk or a closed pipe behind stdout (info --json, presets, simulate -o -, any
+ * --help or --version) is a failure while running, not "done": exit 3, the same for every verb. */
+static int stdout_status(int rc)
+{
+    errno = 0;
+    if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
+        fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
+        rc = 3;
+    }
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -38,11 +50,11 @@ int main(int argc, char **argv)
     const char *verb = argv[1];
     if (strcmp(verb, "--help") == 0 || strcmp(verb, "-h") == 0 || strcmp(verb, "help") == 0) {
         usage(stdout);
-        return 0;
+        return stdout_status(0);
     }
     if (strcmp(verb, "--version") == 0 || strcmp(verb, "version") == 0) {
         printf("nutate %s\n", NUTATE_VERSION);
-        return 0;
+        return stdout_status(0);
     }
     static const struct {
         const char *name;
@@ -55,14 +67,7 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++) {
         if (strcmp(verb, verbs[i].name) != 0)
             continue;
-        int rc = verbs[i].fn(argc - 1, argv + 1);
-        /* A full disk or a closed pipe behind stdout (info --json, presets, simulate -o -)
-         * is a failure while running, not "done". */
-        errno = 0;
-        if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
-            fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
-            rc = 3;
-        }
+        int rc = stdout_status(verbs[i].fn(argc - 1, argv + 1));
         /* A signal that came while an output was being completed: the output is whole, but
          * the caller asked us to stop and should hear so. */
         if (nt_cli_interrupted() && rc < 2)

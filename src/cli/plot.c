@@ -4,11 +4,13 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cli/cli.h"
 #include "nutate/analytic.h"
 #include "nutate/attitude.h"
 #include "nutate/atomic_file.h"
+#include "nutate/limits.h"
 #include "nutate/massprops.h"
 #include "nutate/plot.h"
 #include "nutate/sim.h"
@@ -56,7 +58,10 @@ static void usage(void)
            "  --as-flown           (map) k1, k3 from the system inertia in LVLH axes at the attitude\n"
            "                       flown at t = 0, as `nutate info` reports them\n"
            "  --bare               (map) the diagram alone, no scenario marked\n"
-           "  --set SECTION.KEY=VALUE, --duration S, --quiet   as for every verb\n");
+           "  --no-limits          (PNG) allow more than 4096 x 4096 px\n"
+           "  --set SECTION.KEY=VALUE, --duration S, --quiet   as for every verb\n"
+           "FIG may be a character device, FIFO or /dev/stdout (written in place) or a link\n"
+           "(written through to its target); see docs/output.md.\n");
 }
 
 /* ---- Options ------------------------------------------------------------------------------ */
@@ -155,11 +160,8 @@ static int check_output(const char *path)
     nt_plot_format f;
     if (nt_plot_format_from_path(path, &f, &err) != NT_OK)
         return nt_cli_fail(&err);
-    nt_atomic_file probe;
-    if (nt_atomic_file_open(&probe, path, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    nt_atomic_file_abort(&probe);
-    return 0;
+    /* Resolved, not opened: opening a FIFO to probe it would hand its reader an empty file. */
+    return nt_cli_check_output(path);
 }
 
 /* ---- Stability map ------------------------------------------------------------------------ */
@@ -571,6 +573,12 @@ int nt_cli_plot(int argc, char **argv)
     rc = check_output(out);
     if (rc)
         return rc;
+    size_t out_len = strlen(out);
+    nt_error lerr = { 0 };
+    if (!o.c.no_limits && out_len >= 4 && strcasecmp(out + out_len - 4, ".png") == 0 &&
+        nt_limit_check("--width x --height", (long long)o.c.width * o.c.height, NT_LIMIT_FRAME_PIXELS, "pixels",
+                       "a smaller figure, or .svg / .pdf", &lerr) != NT_OK)
+        return nt_cli_usage_error("plot", "%s", lerr.message);
     nt_scenario *panes = NULL;
     int n = 0;
     char title[NT_TEXT_MAX];

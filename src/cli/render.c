@@ -7,6 +7,8 @@
 
 #include "cli/framemd5.h"
 #include "cli/show.h"
+#include "nutate/atomic_file.h"
+#include "nutate/limits.h"
 #include "nutate/video.h"
 
 static void help(void)
@@ -16,8 +18,10 @@ static void help(void)
            "Renders the animation of SCENARIO (default: the preset `direct-vs-retrograde`); two or\n"
            "more scenarios (or a composite one) are drawn side by side on one clock.\n"
            "OUT's extension picks the output: .mp4 (H.264, yuv420p, +faststart), .webm (VP9),\n"
-           ".gif, or a pattern with %%d / %%04d for a PNG sequence. Default: NAME.mp4 in the\n"
-           "current directory, NAME being the first scenario's.\n"
+           ".gif, or a pattern with %%d / %%04d ending in .png for a PNG sequence (written whole:\n"
+           "frames of the same pattern left by a longer earlier run are removed). Default: NAME.mp4\n"
+           "in the current directory, NAME being the first scenario's. A character device, FIFO\n"
+           "or /dev/stdout is written in place; a link, through to its target (docs/output.md).\n"
            "\n"
            "options:\n"
            "  -o OUT                 output file\n"
@@ -25,13 +29,15 @@ static void help(void)
            "  --fps N                frames per second (default 30)\n"
            "  --duration S           simulated seconds (overrides scenario.duration)\n"
            "  --set SECTION.KEY=V    override a scenario key (repeatable)\n"
-           "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32)\n"
-           "  --preset NAME          x264 preset (default veryfast)\n"
+           "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32; GIF and\n"
+           "                         PNG: a warning, ignored)\n"
+           "  --preset NAME          x264 preset (default veryfast; MP4 only, else a warning)\n"
            "  --msaa N               multisampling (1, 2, 4, 8; default 4)\n"
            "  --no-overlay           3-D scene only, no text\n"
            "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"
            "  --framemd5 FILE        also write the MD5 of every rendered RGBA frame, one line a frame\n"
-           "  --quiet                no progress line\n");
+           "  --quiet                no progress line\n"
+           "  --no-limits            allow more than 4096 x 4096 px a frame and 1 000 000 frames\n");
 }
 
 
@@ -118,28 +124,57 @@ int nt_cli_render(int argc, char **argv)
     int fps = c.fps > 0 ? c.fps : 30;
     char out_default[NT_NAME_MAX + 8];
     const char *out = c.output;
-    if (out && nt_video_format_from_path(out) == NT_VIDEO_AUTO)
-        return nt_cli_usage_error("render", "%s: unknown output type (use .mp4, .webm, .gif or a %%04d.png pattern)", out);
-
-    nt_show show;
-    int rc = nt_show_prepare(&c, "direct-vs-retrograde", -1.0, 0.0, &show);
-    if (rc)
-        return rc;
     if (!out) {
-        snprintf(out_default, sizeof out_default, "%s.mp4", show.name);
+        char name[NT_NAME_MAX];
+        nt_show_default_name(&c, "direct-vs-retrograde", name, sizeof name);
+        snprintf(out_default, sizeof out_default, "%s.mp4", name);
         out = out_default;
     }
-    double video_seconds = show.duration / show.time_scale;
-    long frames = lround(video_seconds * fps);
-    if (frames < 1)
-        frames = 1;
-
+    int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
+    /* Everything about the outputs that can be refused is refused before any integration. */
     nt_error err = { 0 };
+    if (nt_video_output_check(out, &err) != NT_OK || (o.framemd5 && nt_cli_check_output(o.framemd5) != 0) ||
+        (o.framemd5 && nt_output_check_distinct("-o", out, "--framemd5", o.framemd5, &err) != NT_OK) ||
+        (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
+                                        "pixels", "a smaller frame", &err) != NT_OK)) {
+        if (err.code == NT_OK)
+            return 2; /* framemd5's check printed its message */
+        return nt_cli_usage_error("render", "%s", err.message);
+    }
+    nt_video_format format = nt_video_format_from_path(out);
+    if (o.preset && format != NT_VIDEO_MP4)
+        nt_cli_warn("render", "--preset is an x264 (MP4) option: ignored for %s", out);
+    if (o.crf >= 0 && (format == NT_VIDEO_GIF || format == NT_VIDEO_PNG_SEQUENCE))
+        nt_cli_warn("render", "--crf sets MP4 and WebM quality: ignored for %s (%s)", out,
+                    format == NT_VIDEO_GIF ? "a fixed palette" : "lossless");
+
+    nt_show show;
+    int rc = nt_show_load(&c, "direct-vs-retrograde", &show);
+    if (rc)
+        return rc;
+    double video_seconds = show.duration / show.time_scale;
+    double frames_d = fmax(1.0, round(video_seconds * fps));
+    if (!c.no_limits && nt_limit_check("render", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
+                                       "lower --fps or --duration, or raise view.time_scale", &err) != NT_OK) {
+        nt_show_free(&show);
+        return nt_cli_usage_error("render", "%s", err.message);
+    }
+    if (!(frames_d < 2e9)) {
+        nt_show_free(&show);
+        return nt_cli_usage_error("render", "%.0f frames: too many even without limits", frames_d);
+    }
+    long frames = (long)frames_d;
+    rc = nt_show_integrate(&show, -1.0, 0.0);
+    if (rc) {
+        nt_show_free(&show);
+        return rc;
+    }
+
     nt_frame_renderer *fr = NULL;
     nt_video_writer *vw = NULL;
     nt_framemd5 *md5 = NULL;
     nt_image img = { 0 };
-    nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
+    nt_frame_def fdef = { .width = width, .height = height,
                           .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
     nt_video_def vdef = nt_video_def_default();
     vdef.path = out;
@@ -180,6 +215,10 @@ int nt_cli_render(int argc, char **argv)
     }
     if (show_progress)
         fprintf(stderr, "\n");
+    long stale = nt_video_writer_stale_removed(vw);
+    if (stale > 0 && !c.quiet)
+        fprintf(stderr, "nutate render: removed %ld frame%s of %s past frame %ld, left by an earlier, longer run\n",
+                stale, stale == 1 ? "" : "s", out, frames - 1);
     if (!c.quiet)
         fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, fdef.width,
                 fdef.height, fps, (double)frames / fps, show.duration);

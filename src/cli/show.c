@@ -19,7 +19,12 @@ static void name_of(const char *arg, char *dest, size_t size)
     dest[n] = 0;
 }
 
-int nt_show_prepare(const nt_cli_common *c, const char *default_name, double t_end, double dt, nt_show *show)
+void nt_show_default_name(const nt_cli_common *c, const char *default_name, char *dest, size_t size)
+{
+    name_of(c->scenario_count ? c->scenarios[0] : default_name, dest, size);
+}
+
+int nt_show_load(const nt_cli_common *c, const char *default_name, nt_show *show)
 {
     memset(show, 0, sizeof *show);
     const char *names[NT_CLI_MAX_SCENARIOS];
@@ -46,28 +51,45 @@ int nt_show_prepare(const nt_cli_common *c, const char *default_name, double t_e
     show->time_scale = show->scenarios[0].view.time_scale;
     if (!(show->time_scale > 0.0))
         show->time_scale = show->duration <= 60.0 ? 1.0 : show->duration / 20.0;
+    return 0;
+}
+
+int nt_show_integrate(nt_show *show, double t_end, double dt)
+{
     if (t_end < 0.0)
         t_end = show->duration;
+    /* Samples every 1/60 s of video time keep traces smooth; but never more than
+     * NT_SHOW_MAX_SAMPLES for the run, so memory does not grow with the render's length: past
+     * that (a video longer than about 9 minutes, or a slow-motion time scale) the samples
+     * thin out and frames between them interpolate (src/scene/scene.c), traces keep their
+     * 1200 points a window. */
     if (dt <= 0.0)
-        dt = show->time_scale / 60.0;
-    long count_l = (long)ceil(t_end / dt) + 2;
-    if (count_l > 20000000L) {
-        fprintf(stderr, "nutate: %ld trajectory samples: too many (lower the duration or raise view.time_scale)\n",
-                count_l);
-        nt_show_free(show);
+        dt = fmax(show->time_scale / 60.0, t_end / (double)(NT_SHOW_MAX_SAMPLES - 2));
+    double count_d = ceil(t_end / dt) + 2;
+    if (!(count_d <= 20000000.0)) {
+        fprintf(stderr, "nutate: %.0f trajectory samples: too many (lower the duration or raise view.time_scale)\n",
+                count_d);
         return 2;
     }
+    int count = (int)count_d;
     for (int i = 0; i < show->pane_count; i++) {
         nt_error err = { 0 };
         if (nt_model_create(&show->scenarios[i], &show->models[i], &err) != NT_OK ||
-            nt_trajectory_compute(show->models[i], dt, (int)count_l, &show->trajectories[i], &err) != NT_OK) {
+            nt_trajectory_compute(show->models[i], dt, count, &show->trajectories[i], &err) != NT_OK) {
             nt_error_prefix(&err, "%s", show->scenarios[i].file);
-            nt_show_free(show);
             return nt_cli_fail(&err);
         }
         show->panes[i] = (nt_pane){ &show->scenarios[i], show->models[i], &show->trajectories[i] };
     }
     return 0;
+}
+
+int nt_show_prepare(const nt_cli_common *c, const char *default_name, double t_end, double dt, nt_show *show)
+{
+    int rc = nt_show_load(c, default_name, show);
+    if (rc == 0 && (rc = nt_show_integrate(show, t_end, dt)) != 0)
+        nt_show_free(show);
+    return rc;
 }
 
 void nt_show_free(nt_show *show)

@@ -8,6 +8,9 @@
 #include "nutate/sim.h"
 
 #define NT_SHOW_MAX_PANES 8
+/* Trajectory samples a pane keeps at most (about 0.5 KiB each): memory is flat in the length
+ * of a render past about 9 minutes of video (docs/output.md). */
+#define NT_SHOW_MAX_SAMPLES 32768
 
 typedef struct nt_show {
     nt_scenario *scenarios;   /* pane_count of them (malloc'd) */
@@ -37,6 +40,13 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
  * from 0 to t_end (s; < 0: the whole duration) with samples every dt (s; <= 0: automatic).
  * Prints errors; returns 0 or the exit code. */
 int nt_show_prepare(const nt_cli_common *c, const char *default_name, double t_end, double dt, nt_show *show);
+/* The two halves of prepare: load (scenarios, duration, time scale: cheap, so limits can be
+ * checked before any integration) and integrate (models and trajectories; on failure the
+ * caller still frees the show). */
+int nt_show_load(const nt_cli_common *c, const char *default_name, nt_show *show);
+int nt_show_integrate(nt_show *show, double t_end, double dt);
+/* The default output name's stem (the first SCENARIO's name) without loading anything. */
+void nt_show_default_name(const nt_cli_common *c, const char *default_name, char *dest, size_t size);
 void nt_show_free(nt_show *show);
 
 #endif

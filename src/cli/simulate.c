@@ -7,6 +7,7 @@
 
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
+#include "nutate/limits.h"
 #include "nutate/sim.h"
 
 static void help(void)
@@ -15,13 +16,15 @@ static void help(void)
            "\n"
            "Integrates SCENARIO (default: the preset `retrograde`) and writes one CSV row per\n"
            "sample at t = 0, 1/HZ, 2/HZ, ..., duration (both ends included). Default rate 100 Hz.\n"
-           "-o - writes to standard output.\n"
+           "-o - writes to standard output; so do /dev/stdout and a FIFO or character device, in\n"
+           "place; a link is written through to its target (docs/output.md).\n"
            "\n"
            "columns: t, qw, qx, qy, qz, wx, wy, wz, hx, hy, hz, px, py, pz, energy, nutation,\n"
            "         then wheelN_speed, wheelN_angle per wheel, then rx, ry, rz, roll, pitch, yaw\n"
            "         with an orbit. SI units, radians, %%.17g.\n"
            "\n"
-           "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n");
+           "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n"
+           "         --no-limits  (allow more than 10 000 000 rows)\n");
 }
 
 static void write_header(FILE *f, const nt_scenario *sc)
@@ -72,6 +75,12 @@ int nt_cli_simulate(int argc, char **argv)
         return nt_cli_usage_error("simulate", "one scenario at a time (got %d)", c.scenario_count);
     if (!c.output)
         return nt_cli_usage_error("simulate", "-o OUT.csv is required");
+    bool to_stdout = strcmp(c.output, "-") == 0;
+    if (!to_stdout) {
+        int rc0 = nt_cli_check_output(c.output); /* `-o .`: exit 2 before the run, as any directory */
+        if (rc0)
+            return rc0;
+    }
     static nt_scenario sc;
     int rc = nt_cli_load_scenario(&c, c.scenario_count ? c.scenarios[0] : "retrograde", &sc);
     if (rc)
@@ -81,17 +90,19 @@ int nt_cli_simulate(int argc, char **argv)
         return 2;
     }
     double rows_d = floor(sc.duration * rate + 1e-9);
-    if (rows_d > 1.0e8)
-        return nt_cli_usage_error("simulate", "%.0f rows: lower --rate or the duration", rows_d);
+    nt_error err = { 0 };
+    if (!c.no_limits && nt_limit_check("simulate", (long long)fmin(rows_d + 1.0, 9e18), NT_LIMIT_CSV_ROWS, "rows",
+                                       "lower --rate or the duration", &err) != NT_OK)
+        return nt_cli_usage_error("simulate", "%s", err.message);
+    if (!(rows_d < 1e15))
+        return nt_cli_usage_error("simulate", "%.0f rows: too many even without limits", rows_d);
     long rows = (long)rows_d + 1; /* t = k / rate, k = 0 .. rows-1 */
     bool extra_end = fabs((double)(rows - 1) / rate - sc.duration) > 1e-9 * fmax(1.0, sc.duration);
 
-    nt_error err = { 0 };
     nt_model *model = NULL;
     nt_sim *sim = NULL;
     nt_atomic_file out = { 0 };
     FILE *f = stdout;
-    bool to_stdout = strcmp(c.output, "-") == 0;
     if (nt_model_create(&sc, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
         goto fail;
     nt_cli_output_begin();

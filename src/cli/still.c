@@ -4,6 +4,7 @@
 #include <strings.h>
 
 #include "cli/show.h"
+#include "nutate/limits.h"
 #include "nutate/png.h"
 
 static void help(void)
@@ -14,7 +15,10 @@ static void help(void)
            "time SECONDS (default 0) to a PNG (RGBA, sRGB). Two or more scenarios: side by side.\n"
            "\n"
            "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
-           "         --no-overlay  --shaders DIR  --duration S  --quiet\n");
+           "         --no-overlay  --shaders DIR  --duration S  --quiet\n"
+           "         --no-limits  (allow more than 4096 x 4096 px)\n"
+           "OUT may be a character device, FIFO or /dev/stdout (written in place) or a link\n"
+           "(written through to its target); see docs/output.md.\n");
 }
 
 int nt_cli_still(int argc, char **argv)
@@ -48,19 +52,31 @@ int nt_cli_still(int argc, char **argv)
     if (len < 4 || strcasecmp(c.output + len - 4, ".png") != 0)
         return nt_cli_usage_error("still", "%s: the output must be a .png file", c.output);
 
+    nt_error err = { 0 };
+    int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
+    if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
+                                       "pixels", "a smaller frame", &err) != NT_OK)
+        return nt_cli_usage_error("still", "%s", err.message);
+    int rc = nt_cli_check_output(c.output); /* a directory or a socket: refused before any work */
+    if (rc)
+        return rc;
     nt_show show;
-    /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
-    int rc = nt_show_prepare(&c, "direct-vs-retrograde", t, 0.0, &show);
+    rc = nt_show_load(&c, "direct-vs-retrograde", &show);
     if (rc)
         return rc;
     if (t > show.duration) {
         nt_show_free(&show);
         return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, show.duration);
     }
-    nt_error err = { 0 };
+    /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
+    rc = nt_show_integrate(&show, t, 0.0);
+    if (rc) {
+        nt_show_free(&show);
+        return rc;
+    }
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
-    nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
+    nt_frame_def fdef = { .width = width, .height = height,
                           .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)

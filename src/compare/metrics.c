@@ -4,6 +4,7 @@
  * R, G, B differences (exact in 64 bits: at most 3 * 255^2 per pixel) and the candidates for
  * bad pixels; only those candidates pay for the antialiasing test. */
 #include "nutate/compare.h"
+#include "nutate/limits.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -12,7 +13,8 @@
 
 nt_compare_def nt_compare_def_default(void)
 {
-    return (nt_compare_def){ .pixel_threshold = NT_COMPARE_PIXEL_THRESHOLD, .antialias = false };
+    return (nt_compare_def){ .pixel_threshold = NT_COMPARE_PIXEL_THRESHOLD, .antialias = false,
+                             .max_pixels = NT_LIMIT_READ_PIXELS };
 }
 
 static int threshold_of(const nt_compare_def *def)

@@ -43,6 +43,15 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
     nt_result r = nt_video_reader_open(expected, &ra, err);
     if (r == NT_OK)
         r = nt_video_reader_open(actual, &rb, err);
+    /* The stream headers give the frame size: refuse a decompression bomb before decoding. */
+    for (int k = 0; r == NT_OK && k < 2 && def && def->max_pixels > 0; k++) {
+        const nt_video_info *info = nt_video_reader_info(k ? rb : ra);
+        long long px = (long long)info->width * info->height;
+        if (px > def->max_pixels)
+            r = nt_error_set(err, NT_ERR_INPUT, "%s: %dx%d frames are %lld pixels, over the limit of %lld "
+                             "(--no-limits to go beyond)", k ? actual : expected, info->width, info->height, px,
+                             def->max_pixels);
+    }
     double mse_sum = 0, ssim_sum = 0;
     while (r == NT_OK) {
         bool ea = false, eb = false;

@@ -158,7 +158,7 @@ static bool read_stream(png_ctx *ctx, nt_image *img, long long max_pixels)
         png_error(png, "image larger than 16384 px on a side");
     if (max_pixels > 0 && (long long)width * (long long)height > max_pixels) {
         snprintf(ctx->message, sizeof ctx->message,
-                 "%ux%u is %lld pixels, over the limit of %lld (--no-limits lifts it)", (unsigned)width,
+                 "%ux%u is %lld pixels, over the limit of %lld (--no-limits to go beyond)", (unsigned)width,
                  (unsigned)height, (long long)width * (long long)height, max_pixels);
         ctx->over_limit = true;
         png_longjmp(png, 1);

@@ -69,6 +69,31 @@ nt_video_format nt_video_format_from_path(const char *path)
     return NT_VIDEO_AUTO;
 }
 
+nt_result nt_video_output_check(const char *path, nt_error *err)
+{
+    nt_video_format format = nt_video_format_from_path(path);
+    if (format == NT_VIDEO_AUTO && path && strchr(path, '%'))
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: a frame pattern needs exactly one %%d or %%0Nd in the file name, and a name "
+                            "ending in .png (PNG frames are the only sequence written)", path);
+    if (format == NT_VIDEO_AUTO)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: unknown output type (use .mp4, .webm, .gif or a %%04d.png pattern)",
+                            path ? path : "(none)");
+    if (format == NT_VIDEO_PNG_SEQUENCE) {
+        /* Opening proves the directory takes files; destroying removes the empty temporary. */
+        nt_png_sequence *seq = NULL;
+        nt_result r = nt_png_sequence_open(path, &seq, err);
+        nt_png_sequence_destroy(seq);
+        return r;
+    }
+    nt_output_target *t = malloc(sizeof *t);
+    if (!t)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    nt_result r = nt_output_target_resolve(path, t, err);
+    free(t);
+    return r;
+}
+
 static void *encode_thread(void *arg)
 {
     nt_video_writer *w = arg;
