@@ -27,6 +27,9 @@ typedef struct nt_video_reader nt_video_reader;
 /* Opens `path` and its first video stream. A missing file, a file that is not a video, or no
  * decoder is NT_ERR_INPUT naming the path and the reason. */
 nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err);
+/* The same, refusing (NT_ERR_INPUT) frames larger than max_pixels (width x height) as the
+ * container's header gives them, before anything is decoded; <= 0: no limit. */
+nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_video_reader **out, nt_error *err);
 /* What the container and stream header say (valid until close). */
 const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
 /* Decodes the next frame into `img` (allocated or reallocated here to the frame's size:

@@ -1,7 +1,9 @@
 /* nutate render --framemd5: per-frame MD5 lines, FFmpeg framemd5 style (see framemd5.h). */
 #include "cli/framemd5.h"
 
+#include <errno.h>
 #include <inttypes.h>
+#include <string.h>
 #include <stdlib.h>
 
 #include "output/av_api.h"
@@ -73,9 +75,10 @@ nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err)
     nt_framemd5_hash(frame, hex);
     long long size = (long long)frame->width * frame->height * 4;
     /* "%d, %10"PRId64", %10"PRId64", %8"PRId64", %8d, " then the hash, as hashenc.c. */
+    errno = 0;
     if (fprintf(f->file.fp, "0, %10" PRId64 ", %10" PRId64 ", %8d, %8lld, %s\n", f->index, f->index, 1,
                 size, hex) < 0)
-        return nt_error_set(err, NT_ERR_IO, "%s: write failed", f->file.path);
+        return nt_error_set(err, NT_ERR_IO, "%s: write failed: %s", f->file.path, strerror(errno ? errno : EIO));
     f->index++;
     return NT_OK;
 }

@@ -154,7 +154,7 @@ int nt_cli_render(int argc, char **argv)
         return rc;
     double video_seconds = show.duration / show.time_scale;
     double frames_d = fmax(1.0, round(video_seconds * fps));
-    if (!c.no_limits && nt_limit_check("render", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
+    if (!c.no_limits && nt_limit_check("the video", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
                                        "lower --fps or --duration, or raise view.time_scale", &err) != NT_OK) {
         nt_show_free(&show);
         return nt_cli_usage_error("render", "%s", err.message);

@@ -91,7 +91,7 @@ int nt_cli_simulate(int argc, char **argv)
     }
     double rows_d = floor(sc.duration * rate + 1e-9);
     nt_error err = { 0 };
-    if (!c.no_limits && nt_limit_check("simulate", (long long)fmin(rows_d + 1.0, 9e18), NT_LIMIT_CSV_ROWS, "rows",
+    if (!c.no_limits && nt_limit_check("the CSV", (long long)fmin(rows_d + 1.0, 9e18), NT_LIMIT_CSV_ROWS, "rows",
                                        "lower --rate or the duration", &err) != NT_OK)
         return nt_cli_usage_error("simulate", "%s", err.message);
     if (!(rows_d < 1e15))

@@ -40,10 +40,11 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
     out->worst = (nt_compare_metrics){ .psnr = INFINITY, .ssim = 1.0 };
     nt_video_reader *ra = NULL, *rb = NULL;
     nt_image fa = { 0 }, fb = { 0 };
-    nt_result r = nt_video_reader_open(expected, &ra, err);
+    long long limit = def ? def->max_pixels : 0;
+    nt_result r = nt_video_reader_open_limit(expected, limit, &ra, err);
     if (r == NT_OK)
-        r = nt_video_reader_open(actual, &rb, err);
-    /* The stream headers give the frame size: refuse a decompression bomb before decoding. */
+        r = nt_video_reader_open_limit(actual, limit, &rb, err);
+    /* And the size the stream information found (for containers whose header has none). */
     for (int k = 0; r == NT_OK && k < 2 && def && def->max_pixels > 0; k++) {
         const nt_video_info *info = nt_video_reader_info(k ? rb : ra);
         long long px = (long long)info->width * info->height;

@@ -34,6 +34,11 @@ static nt_result av_fail(nt_error *err, const char *path, const char *what, int 
 
 nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err)
 {
+    return nt_video_reader_open_limit(path, 0, out, err);
+}
+
+nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_video_reader **out, nt_error *err)
+{
     *out = NULL;
     nt_result loaded = nt_output_av_init(err);
     if (loaded != NT_OK)
@@ -48,6 +53,17 @@ nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error
     if (ret < 0) {
         res = av_fail(err, path, "cannot open as a video", ret);
         goto fail;
+    }
+    /* Most demuxers know the frame size from the container's header; checked here, before
+     * find_stream_info decodes a first frame of whatever size the header claims. */
+    for (unsigned k = 0; max_pixels > 0 && k < r->fmt->nb_streams; k++) {
+        const AVCodecParameters *par = r->fmt->streams[k]->codecpar;
+        long long px = (long long)par->width * par->height;
+        if (par->codec_type == AVMEDIA_TYPE_VIDEO && px > max_pixels) {
+            res = nt_error_set(err, NT_ERR_INPUT, "%s: %dx%d frames are %lld pixels, over the limit of %lld "
+                               "(--no-limits to go beyond)", path, par->width, par->height, px, max_pixels);
+            goto fail;
+        }
     }
     ret = nt_av.avformat_find_stream_info(r->fmt, NULL);
     if (ret < 0) {
