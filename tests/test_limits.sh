@@ -31,6 +31,8 @@ run render "$NUTATE" render direct -o r.mp4 --width 8192 --height 4096
 check '[ $rc = 2 ] && grep -q "pixels is over the limit" render.err' "render at 8192 x 4096 exits 2 (rc $rc)"
 run plot "$NUTATE" plot retrograde -o p.png --width 8192 --height 8192
 check '[ $rc = 2 ] && grep -q "pixels is over the limit" plot.err && [ ! -e p.png ]' "plot -o PNG at 8192 x 8192 exits 2 (rc $rc)"
+run late "$NUTATE" still direct -t 100 -o late.png
+check '[ $rc = 2 ] && grep -q "past the scenario.s duration (20 s)" late.err' "still -t 100 names the real duration (rc $rc: $(head -1 late.err))"
 run ok4k "$NUTATE" still direct -o ok.png --width 4096 --height 64 --quiet --no-overlay --msaa 1
 check '[ $rc = 0 ]' "a frame within the limit renders (rc $rc)"
 

@@ -65,8 +65,9 @@ int nt_cli_still(int argc, char **argv)
     if (rc)
         return rc;
     if (t > show.duration) {
+        double duration = show.duration; /* free clears the show */
         nt_show_free(&show);
-        return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, show.duration);
+        return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, duration);
     }
     /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
     rc = nt_show_integrate(&show, t, 0.0);
