@@ -23,3 +23,11 @@ compare_expect() {
     set +e; "$NUTATE" compare "$@" --json > "$name.json" 2> "$name.err"; local rc=$?; set -e
     if [ $rc -ne "$want" ]; then echo "FAILED: $name: exit $rc, want $want: $(cat "$name.err")"; fail=1; else echo "ok   $name: exit $rc"; fi
 }
+
+# nt_check CONDITION DESCRIPTION: evaluates CONDITION (a shell expression, in quotes); prints
+# "ok   DESCRIPTION" or "FAILED: DESCRIPTION" and then sets fail=1.
+nt_check() { if eval "$1"; then echo "ok   $2"; else echo "FAILED: $2"; fail=1; fi; }
+
+# nt_run NAME COMMAND...: runs COMMAND with stdout in NAME.out and stderr in NAME.err; its exit
+# status in $rc.
+nt_run() { local name=$1; shift; "$@" > "$name.out" 2> "$name.err"; rc=$?; }

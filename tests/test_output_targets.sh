@@ -12,11 +12,6 @@ set -u
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
 fail=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAILED: $1"; fail=1; }
-check() { if eval "$1"; then ok "$2"; else bad "$2"; fi; }
-# run NAME CMD...: rc in $rc, stderr in NAME.err
-run() { local name=$1; shift; "$@" > "$name.out" 2> "$name.err"; rc=$?; }
 small=(--width 64 --height 36 --fps 10 --duration 1 --quiet)
 
 "$NUTATE" simulate retrograde -o ref.csv --duration 1 --quiet
@@ -25,18 +20,18 @@ small=(--width 64 --height 36 --fps 10 --duration 1 --quiet)
 # --- character devices (a private null device: 1,3) ---------------------------------------
 if [ "$(id -u)" = 0 ] && mknod null.csv c 1 3 2>/dev/null; then
   for f in null.gif null.png null.svg null.md5; do mknod "$f" c 1 3; done
-  run sim "$NUTATE" simulate retrograde -o null.csv --duration 1 --quiet
-  check '[ $rc = 0 ] && [ -c null.csv ]' "simulate -o CHAR-DEVICE exits 0 and the device stays a device (rc $rc)"
-  run gif "$NUTATE" render direct -o null.gif "${small[@]}" --framemd5 null.md5
-  check '[ $rc = 0 ] && [ -c null.gif ] && [ -c null.md5 ]' "render -o DEVICE.gif --framemd5 DEVICE: both stay devices (rc $rc)"
-  run png "$NUTATE" still direct -o null.png --width 64 --height 36 --quiet
-  check '[ $rc = 0 ] && [ -c null.png ]' "still -o DEVICE.png stays a device (rc $rc)"
-  run svg "$NUTATE" plot retrograde -o null.svg --quiet
-  check '[ $rc = 0 ] && [ -c null.svg ]' "plot -o DEVICE.svg stays a device (rc $rc)"
-  check '[ -z "$(ls -A | grep "\.tmp-")" ]' "no temporary left beside the devices"
+  nt_run sim "$NUTATE" simulate retrograde -o null.csv --duration 1 --quiet
+  nt_check '[ $rc = 0 ] && [ -c null.csv ]' "simulate -o CHAR-DEVICE exits 0 and the device stays a device (rc $rc)"
+  nt_run gif "$NUTATE" render direct -o null.gif "${small[@]}" --framemd5 null.md5
+  nt_check '[ $rc = 0 ] && [ -c null.gif ] && [ -c null.md5 ]' "render -o DEVICE.gif --framemd5 DEVICE: both stay devices (rc $rc)"
+  nt_run png "$NUTATE" still direct -o null.png --width 64 --height 36 --quiet
+  nt_check '[ $rc = 0 ] && [ -c null.png ]' "still -o DEVICE.png stays a device (rc $rc)"
+  nt_run svg "$NUTATE" plot retrograde -o null.svg --quiet
+  nt_check '[ $rc = 0 ] && [ -c null.svg ]' "plot -o DEVICE.svg stays a device (rc $rc)"
+  nt_check '[ -z "$(ls -A | grep "\.tmp-")" ]' "no temporary left beside the devices"
   mknod blk.csv b 7 200
-  run blk "$NUTATE" simulate retrograde -o blk.csv --duration 1
-  check '[ $rc = 2 ] && grep -q "block device" blk.err && [ -b blk.csv ]' "a block device is refused with exit 2 (rc $rc: $(cat blk.err))"
+  nt_run blk "$NUTATE" simulate retrograde -o blk.csv --duration 1
+  nt_check '[ $rc = 2 ] && grep -q "block device" blk.err && [ -b blk.csv ]' "a block device is refused with exit 2 (rc $rc: $(cat blk.err))"
 else
   echo "skip character/block device checks (not root)"
 fi
@@ -44,97 +39,97 @@ fi
 # --- FIFOs: the reader gets the bytes a regular file would hold -----------------------------
 mkfifo fifo.csv fifo.png
 cat fifo.csv > got.csv & reader=$!
-run fifo "$NUTATE" simulate retrograde -o fifo.csv --duration 1 --quiet
+nt_run fifo "$NUTATE" simulate retrograde -o fifo.csv --duration 1 --quiet
 wait $reader
-check '[ $rc = 0 ] && [ -p fifo.csv ] && cmp -s got.csv ref.csv' "simulate -o FIFO: rc $rc, still a FIFO, the reader got the CSV"
+nt_check '[ $rc = 0 ] && [ -p fifo.csv ] && cmp -s got.csv ref.csv' "simulate -o FIFO: rc $rc, still a FIFO, the reader got the CSV"
 cat fifo.png > got.png & reader=$!
-run fifop "$NUTATE" still direct -o fifo.png --width 64 --height 36 --quiet
+nt_run fifop "$NUTATE" still direct -o fifo.png --width 64 --height 36 --quiet
 wait $reader
-check '[ $rc = 0 ] && [ -p fifo.png ] && cmp -s got.png ref.png' "still -o FIFO.png: rc $rc, still a FIFO, the reader got the PNG"
+nt_check '[ $rc = 0 ] && [ -p fifo.png ] && cmp -s got.png ref.png' "still -o FIFO.png: rc $rc, still a FIFO, the reader got the PNG"
 
 # --- /dev/stdout: the shell's descriptor, appended to when it was opened with >> --------------
 echo "# kept" > app.csv
 "$NUTATE" simulate retrograde -o /dev/stdout --duration 1 --quiet >> app.csv; rc=$?
-check '[ $rc = 0 ] && [ "$(head -1 app.csv)" = "# kept" ] && [ "$(tail -n +2 app.csv | md5sum)" = "$(md5sum < ref.csv)" ]' \
+nt_check '[ $rc = 0 ] && [ "$(head -1 app.csv)" = "# kept" ] && [ "$(tail -n +2 app.csv | md5sum)" = "$(md5sum < ref.csv)" ]' \
   "simulate -o /dev/stdout >> FILE appends the CSV (rc $rc)"
 
 # --- symbolic links: written through; the link stays a link --------------------------------
 echo old > real.csv
 ln -s real.csv link.csv
-run link "$NUTATE" simulate retrograde -o link.csv --duration 1 --quiet
-check '[ $rc = 0 ] && [ -L link.csv ] && [ "$(readlink link.csv)" = real.csv ] && cmp -s real.csv ref.csv' \
+nt_run link "$NUTATE" simulate retrograde -o link.csv --duration 1 --quiet
+nt_check '[ $rc = 0 ] && [ -L link.csv ] && [ "$(readlink link.csv)" = real.csv ] && cmp -s real.csv ref.csv' \
   "simulate -o LINK replaces the link's target, keeps the link (rc $rc)"
 mkdir sub
 ln -s sub/new.png dangling.png
-run dang "$NUTATE" still direct -o dangling.png --width 64 --height 36 --quiet
-check '[ $rc = 0 ] && [ -L dangling.png ] && cmp -s sub/new.png ref.png' "still -o DANGLING-LINK creates the target (rc $rc)"
+nt_run dang "$NUTATE" still direct -o dangling.png --width 64 --height 36 --quiet
+nt_check '[ $rc = 0 ] && [ -L dangling.png ] && cmp -s sub/new.png ref.png' "still -o DANGLING-LINK creates the target (rc $rc)"
 ln -s link.csv chain.csv
-run chain "$NUTATE" simulate retrograde -o chain.csv --duration 1 --quiet
-check '[ $rc = 0 ] && [ -L chain.csv ] && [ -L link.csv ] && [ -f real.csv ] && [ -z "$(ls -A sub | grep tmp)" ]' "a chain of links is followed to its end (rc $rc)"
+nt_run chain "$NUTATE" simulate retrograde -o chain.csv --duration 1 --quiet
+nt_check '[ $rc = 0 ] && [ -L chain.csv ] && [ -L link.csv ] && [ -f real.csv ] && [ -z "$(ls -A sub | grep tmp)" ]' "a chain of links is followed to its end (rc $rc)"
 
 # --- refused before any work: directories, sockets ------------------------------------------
 mkdir dir.mp4 dir.png dir.svg dir.md5 dir.csv
-run dot "$NUTATE" simulate retrograde -o . --quiet
-check '[ $rc = 2 ] && grep -q "is a directory" dot.err' "simulate -o . exits 2 like other directories (rc $rc)"
-run dcsv "$NUTATE" simulate retrograde -o dir.csv --quiet
-check '[ $rc = 2 ] && grep -q "is a directory" dcsv.err' "simulate -o DIR exits 2 (rc $rc)"
-run slash "$NUTATE" simulate retrograde -o new.csv/ --quiet
-check '[ $rc = 2 ] && [ ! -e new.csv ]' "simulate -o NAME/ exits 2 (rc $rc)"
-run dmp4 "$NUTATE" render direct -o dir.mp4 "${small[@]}"
-check '[ $rc = 2 ] && grep -q "is a directory" dmp4.err' "render -o DIR.mp4 exits 2 (rc $rc)"
-run dmd5 "$NUTATE" render direct -o v.mp4 --framemd5 dir.md5 "${small[@]}"
-check '[ $rc = 2 ] && [ ! -e v.mp4 ] && grep -q "is a directory" dmd5.err' "render --framemd5 DIR exits 2, no video left (rc $rc)"
-run dpng "$NUTATE" still direct -o dir.png --quiet
-check '[ $rc = 2 ] && grep -q "is a directory" dpng.err' "still -o DIR.png exits 2 (rc $rc)"
-run dsvg "$NUTATE" plot retrograde -o dir.svg --quiet
-check '[ $rc = 2 ] && grep -q "is a directory" dsvg.err' "plot -o DIR.svg exits 2 (rc $rc)"
-run ddiff "$NUTATE" compare ref.png ref.png --diff dir.png
-check '[ $rc = 2 ] && grep -q "is a directory" ddiff.err' "compare --diff DIR exits 2 (rc $rc)"
-run nodir "$NUTATE" render direct -o 'missing/f_%02d.png' "${small[@]}"
-check '[ $rc = 2 ] && [ ! -e missing ]' "render into a missing directory exits 2 (rc $rc)"
+nt_run dot "$NUTATE" simulate retrograde -o . --quiet
+nt_check '[ $rc = 2 ] && grep -q "is a directory" dot.err' "simulate -o . exits 2 like other directories (rc $rc)"
+nt_run dcsv "$NUTATE" simulate retrograde -o dir.csv --quiet
+nt_check '[ $rc = 2 ] && grep -q "is a directory" dcsv.err' "simulate -o DIR exits 2 (rc $rc)"
+nt_run slash "$NUTATE" simulate retrograde -o new.csv/ --quiet
+nt_check '[ $rc = 2 ] && [ ! -e new.csv ]' "simulate -o NAME/ exits 2 (rc $rc)"
+nt_run dmp4 "$NUTATE" render direct -o dir.mp4 "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "is a directory" dmp4.err' "render -o DIR.mp4 exits 2 (rc $rc)"
+nt_run dmd5 "$NUTATE" render direct -o v.mp4 --framemd5 dir.md5 "${small[@]}"
+nt_check '[ $rc = 2 ] && [ ! -e v.mp4 ] && grep -q "is a directory" dmd5.err' "render --framemd5 DIR exits 2, no video left (rc $rc)"
+nt_run dpng "$NUTATE" still direct -o dir.png --quiet
+nt_check '[ $rc = 2 ] && grep -q "is a directory" dpng.err' "still -o DIR.png exits 2 (rc $rc)"
+nt_run dsvg "$NUTATE" plot retrograde -o dir.svg --quiet
+nt_check '[ $rc = 2 ] && grep -q "is a directory" dsvg.err' "plot -o DIR.svg exits 2 (rc $rc)"
+nt_run ddiff "$NUTATE" compare ref.png ref.png --diff dir.png
+nt_check '[ $rc = 2 ] && grep -q "is a directory" ddiff.err' "compare --diff DIR exits 2 (rc $rc)"
+nt_run nodir "$NUTATE" render direct -o 'missing/f_%02d.png' "${small[@]}"
+nt_check '[ $rc = 2 ] && [ ! -e missing ]' "render into a missing directory exits 2 (rc $rc)"
 /usr/bin/python3 -c 'import socket; s = socket.socket(socket.AF_UNIX); s.bind("sock.csv")'
-run sock "$NUTATE" simulate retrograde -o sock.csv --duration 1
-check '[ $rc = 2 ] && grep -q "socket" sock.err && [ -S sock.csv ]' "a socket is refused with exit 2 (rc $rc)"
+nt_run sock "$NUTATE" simulate retrograde -o sock.csv --duration 1
+nt_check '[ $rc = 2 ] && grep -q "socket" sock.err && [ -S sock.csv ]' "a socket is refused with exit 2 (rc $rc)"
 
 # --- two outputs (or an output and an input) that are one file -------------------------------
-run same "$NUTATE" render direct -o x.mp4 --framemd5 x.mp4 "${small[@]}"
-check '[ $rc = 2 ] && grep -q "same file" same.err && [ ! -e x.mp4 ]' "render -o x.mp4 --framemd5 x.mp4 exits 2 (rc $rc)"
-run same2 "$NUTATE" render direct -o x.mp4 --framemd5 ./sub/../x.mp4 "${small[@]}"
-check '[ $rc = 2 ] && grep -q "same file" same2.err' "... also spelt ./sub/../x.mp4 (rc $rc)"
+nt_run same "$NUTATE" render direct -o x.mp4 --framemd5 x.mp4 "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "same file" same.err && [ ! -e x.mp4 ]' "render -o x.mp4 --framemd5 x.mp4 exits 2 (rc $rc)"
+nt_run same2 "$NUTATE" render direct -o x.mp4 --framemd5 ./sub/../x.mp4 "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "same file" same2.err' "... also spelt ./sub/../x.mp4 (rc $rc)"
 echo keep > y.mp4; ln y.mp4 hard.md5; ln -s y.mp4 soft.md5
-run hard "$NUTATE" render direct -o y.mp4 --framemd5 hard.md5 "${small[@]}"
-check '[ $rc = 2 ] && grep -q "same file" hard.err && [ "$(cat y.mp4)" = keep ]' "... or a hard link of it (rc $rc)"
-run soft "$NUTATE" render direct -o y.mp4 --framemd5 soft.md5 "${small[@]}"
-check '[ $rc = 2 ] && grep -q "same file" soft.err && [ "$(cat y.mp4)" = keep ]' "... or a symbolic link to it (rc $rc)"
+nt_run hard "$NUTATE" render direct -o y.mp4 --framemd5 hard.md5 "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "same file" hard.err && [ "$(cat y.mp4)" = keep ]' "... or a hard link of it (rc $rc)"
+nt_run soft "$NUTATE" render direct -o y.mp4 --framemd5 soft.md5 "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "same file" soft.err && [ "$(cat y.mp4)" = keep ]' "... or a symbolic link to it (rc $rc)"
 cp ref.png a.png; cp ref.png b.png
-run cmpsame "$NUTATE" compare a.png b.png --diff b.png
-check '[ $rc = 2 ] && grep -q "same file" cmpsame.err && cmp -s b.png ref.png' "compare --diff ACTUAL exits 2, the input untouched (rc $rc)"
+nt_run cmpsame "$NUTATE" compare a.png b.png --diff b.png
+nt_check '[ $rc = 2 ] && grep -q "same file" cmpsame.err && cmp -s b.png ref.png' "compare --diff ACTUAL exits 2, the input untouched (rc $rc)"
 
 # --- frame patterns end in .png ---------------------------------------------------------------
 mkdir pat; cd pat
-run pmp4 "$NUTATE" render direct -o '%d.mp4' "${small[@]}"
-check '[ $rc = 2 ] && [ "$(ls -A | grep -v "\.err$\|\.out$")" = "" ]' "render -o %d.mp4 exits 2 and writes nothing (rc $rc)"
-run pjpg "$NUTATE" render direct -o 'x_%04d.jpg' "${small[@]}"
-check '[ $rc = 2 ] && grep -q "ending in .png" pjpg.err && [ "$(ls -A | grep -v "\.err$\|\.out$")" = "" ]' "render -o x_%04d.jpg exits 2 and writes nothing (rc $rc)"
-run pdir "$NUTATE" render direct -o 'f_%02d/a.png' "${small[@]}"
-check '[ $rc = 2 ]' "a pattern in the directory part exits 2 (rc $rc)"
+nt_run pmp4 "$NUTATE" render direct -o '%d.mp4' "${small[@]}"
+nt_check '[ $rc = 2 ] && [ "$(ls -A | grep -v "\.err$\|\.out$")" = "" ]' "render -o %d.mp4 exits 2 and writes nothing (rc $rc)"
+nt_run pjpg "$NUTATE" render direct -o 'x_%04d.jpg' "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "ending in .png" pjpg.err && [ "$(ls -A | grep -v "\.err$\|\.out$")" = "" ]' "render -o x_%04d.jpg exits 2 and writes nothing (rc $rc)"
+nt_run pdir "$NUTATE" render direct -o 'f_%02d/a.png' "${small[@]}"
+nt_check '[ $rc = 2 ]' "a pattern in the directory part exits 2 (rc $rc)"
 cd ..
 
 # --- a failed write to standard output is exit 3, --help included ------------------------------
 "$NUTATE" --help > /dev/full 2>/dev/null; rc=$?
-check '[ $rc = 3 ]' "--help > /dev/full exits 3 (rc $rc)"
+nt_check '[ $rc = 3 ]' "--help > /dev/full exits 3 (rc $rc)"
 "$NUTATE" render --help > /dev/full 2>/dev/null; rc=$?
-check '[ $rc = 3 ]' "render --help > /dev/full exits 3 (rc $rc)"
+nt_check '[ $rc = 3 ]' "render --help > /dev/full exits 3 (rc $rc)"
 "$NUTATE" --version > /dev/full 2>/dev/null; rc=$?
-check '[ $rc = 3 ]' "--version > /dev/full exits 3 (rc $rc)"
+nt_check '[ $rc = 3 ]' "--version > /dev/full exits 3 (rc $rc)"
 
 # --- options that do not apply to the format: a warning, the output still made ---------------
-run pre "$NUTATE" render direct -o p.webm --preset slow "${small[@]}"
-check '[ $rc = 0 ] && grep -q "warning: --preset" pre.err && [ -s p.webm ]' "--preset with WebM warns (rc $rc)"
-run crf "$NUTATE" render direct -o p.gif --crf 20 "${small[@]}"
-check '[ $rc = 0 ] && grep -q "warning: --crf" crf.err && [ -s p.gif ]' "--crf with GIF warns (rc $rc)"
-run crfm "$NUTATE" render direct -o p.mp4 --crf 20 --preset fast "${small[@]}"
-check '[ $rc = 0 ] && ! grep -q warning crfm.err' "--crf and --preset with MP4: no warning (rc $rc)"
+nt_run pre "$NUTATE" render direct -o p.webm --preset slow "${small[@]}"
+nt_check '[ $rc = 0 ] && grep -q "warning: --preset" pre.err && [ -s p.webm ]' "--preset with WebM warns (rc $rc)"
+nt_run crf "$NUTATE" render direct -o p.gif --crf 20 "${small[@]}"
+nt_check '[ $rc = 0 ] && grep -q "warning: --crf" crf.err && [ -s p.gif ]' "--crf with GIF warns (rc $rc)"
+nt_run crfm "$NUTATE" render direct -o p.mp4 --crf 20 --preset fast "${small[@]}"
+nt_check '[ $rc = 0 ] && ! grep -q warning crfm.err' "--crf and --preset with MP4: no warning (rc $rc)"
 
-check '[ -c /dev/null ]' "/dev/null is still a character device"
+nt_check '[ -c /dev/null ]' "/dev/null is still a character device"
 exit $fail

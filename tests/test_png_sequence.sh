@@ -9,23 +9,22 @@ set -u
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
 fail=0
-check() { if eval "$1"; then echo "ok   $2"; else echo "FAILED: $2"; fail=1; fi; }
 sums() { (cd "$1" && md5sum $(ls | grep '^f_.*\.png$' | sort) 2>/dev/null); }
 sz=(--width 64 --height 36 --quiet)
 
 mkdir seq
 "$NUTATE" render direct -o 'seq/f_%03d.png' "${sz[@]}" --fps 10 --duration 2; rc=$?
-check '[ $rc = 0 ] && [ "$(ls seq | wc -l)" = 20 ]' "a 20-frame sequence (rc $rc)"
+nt_check '[ $rc = 0 ] && [ "$(ls seq | wc -l)" = 20 ]' "a 20-frame sequence (rc $rc)"
 
 # A shorter re-render: 8 frames, and the 12 stale ones go, with a note on stderr.
 "$NUTATE" render direct -o 'seq/f_%03d.png' --width 64 --height 36 --fps 4 --duration 2 2> short.err; rc=$?
-check '[ $rc = 0 ] && [ "$(ls -A seq | tr "\n" " ")" = "f_000.png f_001.png f_002.png f_003.png f_004.png f_005.png f_006.png f_007.png " ]' \
+nt_check '[ $rc = 0 ] && [ "$(ls -A seq | tr "\n" " ")" = "f_000.png f_001.png f_002.png f_003.png f_004.png f_005.png f_006.png f_007.png " ]' \
   "a shorter re-render leaves exactly its 8 frames (rc $rc): $(ls -A seq | tr '\n' ' ')"
-check 'grep -q "removed 12 frames" short.err' "and says it removed 12 stale frames: $(cat short.err)"
+nt_check 'grep -q "removed 12 frames" short.err' "and says it removed 12 stale frames: $(cat short.err)"
 # Files the pattern would not write are not its frames: never touched.
 touch seq/f_7.png seq/f_0100.png seq/f_abc.png seq/other.png
 "$NUTATE" render direct -o 'seq/f_%03d.png' "${sz[@]}" --fps 2 --duration 2; rc=$?
-check '[ $rc = 0 ] && [ -e seq/f_7.png ] && [ -e seq/f_0100.png ] && [ -e seq/f_abc.png ] && [ -e seq/other.png ] && [ ! -e seq/f_004.png ]' \
+nt_check '[ $rc = 0 ] && [ -e seq/f_7.png ] && [ -e seq/f_0100.png ] && [ -e seq/f_abc.png ] && [ -e seq/other.png ] && [ ! -e seq/f_004.png ]' \
   "names the pattern cannot give (f_7, f_0100, f_abc) are left alone (rc $rc)"
 rm seq/f_7.png seq/f_0100.png seq/f_abc.png seq/other.png
 
@@ -36,13 +35,13 @@ before=$(sums seq)
 seen=0
 for k in $(seq 600); do   # wait (up to 60 s) for frames in its temporary directory
   t=$(ls -d seq/.f_*.tmp-* 2>/dev/null | head -1)
-  [ -n "$t" ] && [ "$(ls "$t" | wc -l)" -ge 3 ] && { seen=1; break; }
+  [ -n "$t" ] && [ "$(ls "$t" 2>/dev/null | wc -l)" -ge 3 ] && { seen=1; break; }
   kill -0 $pid 2>/dev/null || break
   sleep 0.1
 done
 kill -INT $pid; wait $pid; rc=$?
-check '[ $seen = 1 ] && [ $rc = 130 ]' "a re-render interrupted with frames written exits 130 (rc $rc, seen $seen)"
-check '[ "$(sums seq)" = "$before" ] && [ "$(ls -A seq | wc -l)" = 20 ]' "and the previous 20 frames are intact, nothing else left: $(ls -A seq | grep -v '^f_' | tr '\n' ' ')"
+nt_check '[ $seen = 1 ] && [ $rc = 130 ]' "a re-render interrupted with frames written exits 130 (rc $rc, seen $seen)"
+nt_check '[ "$(sums seq)" = "$before" ] && [ "$(ls -A seq | wc -l)" = 20 ]' "and the previous 20 frames are intact, nothing else left: $(ls -A seq | grep -v '^f_' | tr '\n' ' ')"
 
 # Two renders to one pattern at once: one run's frames, whole.
 mkdir ra rb both
@@ -53,8 +52,8 @@ for round in 1 2 3; do
   "$NUTATE" render retrograde -o 'both/f_%02d.png' "${sz[@]}" --fps 8 --duration 1 & p2=$!
   wait $p1; r1=$?; wait $p2; r2=$?
   got=$(sums both)
-  check '[ $r1 = 0 ] && [ $r2 = 0 ] && { [ "$got" = "$(sums ra)" ] || [ "$got" = "$(sums rb)" ]; }' \
+  nt_check '[ $r1 = 0 ] && [ $r2 = 0 ] && { [ "$got" = "$(sums ra)" ] || [ "$got" = "$(sums rb)" ]; }' \
     "concurrent renders, round $round: the frames are exactly one run's ($(ls both | wc -l) frames)"
-  check '[ -z "$(ls -A both | grep -v "^f_")" ]' "  and no temporary directory or lock file is left"
+  nt_check '[ -z "$(ls -A both | grep -v "^f_")" ]' "  and no temporary directory or lock file is left"
 done
 exit $fail
