@@ -47,6 +47,14 @@ nt_run fifop "$NUTATE" still direct -o fifo.png --width 64 --height 36 --quiet
 wait $reader
 nt_check '[ $rc = 0 ] && [ -p fifo.png ] && cmp -s got.png ref.png' "still -o FIFO.png: rc $rc, still a FIFO, the reader got the PNG"
 
+# A FIFO nobody reads: opening it waits for a reader, and Ctrl-C still ends the wait (exit 130).
+# (timeout only guards against a hang; no time is asserted.)
+mkfifo lonely.csv
+timeout -s KILL 60 "$NUTATE" simulate retrograde -o lonely.csv --duration 1 --quiet 2> lonely.err & pid=$!
+sleep 0.3
+kill -INT $pid; wait $pid; rc=$?
+nt_check '[ $rc = 130 ] && [ -p lonely.csv ]' "a FIFO with no reader: SIGINT ends the wait, exit 130 (rc $rc)"
+
 # --- /dev/stdout: the shell's descriptor, appended to when it was opened with >> --------------
 echo "# kept" > app.csv
 "$NUTATE" simulate retrograde -o /dev/stdout --duration 1 --quiet >> app.csv; rc=$?

@@ -24,6 +24,7 @@ typedef struct nt_output_target {
     char path[NT_OUTPUT_PATH_MAX];   /* where the bytes go: the path given, or a link's final target */
     char canon[NT_OUTPUT_PATH_MAX];  /* realpath of its directory + its name (for comparisons) */
     bool direct;                     /* written in place (device, FIFO, descriptor): no temporary */
+    bool fifo;                       /* a FIFO: opening it waits for a reader */
     int fd;                          /* the descriptor an fd alias names (/dev/stdout: 1), else -1 */
     bool exists;                     /* dev and ino are valid */
     unsigned long long dev, ino;
@@ -38,8 +39,14 @@ bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b)
  * not (or when either cannot be resolved: that error belongs to its own check). */
 nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b,
                                    nt_error *err);
-/* Opens a direct target for writing ("wb"; a descriptor alias is dup'ed, so `>>` appends). */
+/* Opens a direct target for writing ("wb"; a descriptor alias is dup'ed, so `>>` appends). A
+ * FIFO waits for its reader, polling the cancel hook every 20 ms (NULL, errno EINTR, when it
+ * says stop). */
 FILE *nt_output_target_fopen(const nt_output_target *t);
+/* The application's "stop now" (a Ctrl-C the command line recorded): true abandons a wait for
+ * a FIFO's reader. NULL (the default): wait as long as it takes. */
+typedef bool (*nt_output_cancel_fn)(void);
+void nt_output_set_cancel(nt_output_cancel_fn fn);
 /* Copies the complete file `staged` to a direct target and removes `staged` (either way).
  * For outputs that must be finished before they can be streamed (an MP4 moves its index to
  * the front when complete). A write error is NT_ERR_IO. */

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "nutate/atomic_file.h"
 
 static volatile sig_atomic_t g_signal;   /* the signal received, 0 if none */
 static volatile sig_atomic_t g_writing;  /* > 0 while an output's temporary exists */
@@ -23,8 +24,15 @@ static void on_signal(int sig)
         _exit(128 + sig);
 }
 
+/* Abandons a wait for a FIFO's reader (nutate/atomic_file.h) once a signal came. */
+static bool signal_received(void)
+{
+    return g_signal != 0;
+}
+
 void nt_cli_interrupt_install(void)
 {
+    nt_output_set_cancel(signal_received);
     struct sigaction sa = { 0 };
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static atomic_int temp_counter;
@@ -94,6 +95,7 @@ static nt_result classify(const char *given, const struct stat *st, nt_output_ta
         return NT_OK;
     if (S_ISCHR(st->st_mode) || S_ISFIFO(st->st_mode)) {
         t->direct = true;
+        t->fifo = S_ISFIFO(st->st_mode);
         return NT_OK;
     }
     const char *what = S_ISDIR(st->st_mode) ? "a directory" : S_ISBLK(st->st_mode) ? "a block device"
@@ -193,16 +195,50 @@ nt_result nt_output_check_distinct(const char *what_a, const char *a, const char
     return nt_error_set(err, NT_ERR_INPUT, "%s %s and %s %s are the same file", what_a, a, what_b, b);
 }
 
+static _Atomic(nt_output_cancel_fn) cancel_hook;
+
+void nt_output_set_cancel(nt_output_cancel_fn fn)
+{
+    atomic_store(&cancel_hook, fn);
+}
+
+static FILE *fdopen_or_close(int fd)
+{
+    FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
+    if (!f && fd >= 0) {
+        int e = errno;
+        close(fd);
+        errno = e;
+    }
+    return f;
+}
+
 FILE *nt_output_target_fopen(const nt_output_target *t)
 {
-    if (t->fd >= 0) {
-        int fd = dup(t->fd);
-        FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
-        if (!f && fd >= 0)
-            close(fd);
-        return f;
+    if (t->fd >= 0)
+        return fdopen_or_close(dup(t->fd));
+    if (!t->fifo)
+        return fopen(t->path, "wb");
+    /* A blocking open of a FIFO with no reader would outlast any Ctrl-C (the signal handler
+     * returns into a restarted open): poll a non-blocking one instead. */
+    for (;;) {
+        int fd = open(t->path, O_WRONLY | O_NONBLOCK);
+        if (fd >= 0) {
+            int flags = fcntl(fd, F_GETFL);
+            if (flags >= 0)
+                fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+            return fdopen_or_close(fd);
+        }
+        if (errno != ENXIO)
+            return NULL;
+        nt_output_cancel_fn cancel = atomic_load(&cancel_hook);
+        if (cancel && cancel()) {
+            errno = EINTR;
+            return NULL;
+        }
+        struct timespec ts = { 0, 20 * 1000 * 1000 };
+        nanosleep(&ts, NULL);
     }
-    return fopen(t->path, "wb");
 }
 
 nt_result nt_output_copy_to(const char *staged, const nt_output_target *t, const char *what, nt_error *err)
