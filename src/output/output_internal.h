@@ -36,7 +36,8 @@ bool nt_frame_pattern_is_png(const char *path);
 /* A PNG sequence written into a temporary directory and moved into place whole by commit
  * (png_sequence.c). */
 typedef struct nt_png_sequence nt_png_sequence;
-/* NT_ERR_INPUT for a bad pattern or an unwritable directory. */
+/* NT_ERR_INPUT for a bad pattern or an unwritable directory; check writes nothing. */
+nt_result nt_png_sequence_check(const char *pattern, nt_error *err);
 nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err);
 /* Writes the next frame (numbered from 0) into the temporary directory. */
 nt_result nt_png_sequence_write(nt_png_sequence *s, const nt_image *img, nt_error *err);

@@ -40,19 +40,14 @@ bool nt_frame_pattern_is_png(const char *path)
     return !strchr(p.suffix, '/') && n >= 4 && strcasecmp(p.suffix + n - 4, ".png") == 0;
 }
 
-nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err)
+/* Parses the pattern into s (pattern, base, dir) and checks its directory takes files. */
+static nt_result parse_and_check(nt_png_sequence *s, const char *pattern, nt_error *err)
 {
-    *out = NULL;
-    nt_png_sequence *s = calloc(1, sizeof *s);
-    if (!s)
-        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
     snprintf(s->pattern_text, sizeof s->pattern_text, "%s", pattern);
-    if (!nt_frame_pattern_parse(pattern, &s->pattern) || !nt_frame_pattern_is_png(pattern)) {
-        free(s);
+    if (!nt_frame_pattern_parse(pattern, &s->pattern) || !nt_frame_pattern_is_png(pattern))
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: a PNG sequence needs exactly one %%d or %%0Nd in the file name, and a name "
                             "ending in .png", pattern);
-    }
     s->base = s->pattern;
     const char *slash = strrchr(s->pattern.prefix, '/');
     if (slash) {
@@ -63,11 +58,33 @@ nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_er
         snprintf(s->dir, sizeof s->dir, ".");
     }
     struct stat st;
-    if (stat(s->dir, &st) != 0 || !S_ISDIR(st.st_mode) || access(s->dir, W_OK | X_OK) != 0) {
-        int e = errno;
-        free(s);
+    errno = 0;
+    if (stat(s->dir, &st) != 0 || !S_ISDIR(st.st_mode) || access(s->dir, W_OK | X_OK) != 0)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", pattern,
-                            e ? strerror(e) : "the directory is not a directory");
+                            errno ? strerror(errno) : "its directory is not a directory");
+    return NT_OK;
+}
+
+nt_result nt_png_sequence_check(const char *pattern, nt_error *err)
+{
+    nt_png_sequence *s = calloc(1, sizeof *s);
+    if (!s)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    nt_result r = parse_and_check(s, pattern, err);
+    free(s);
+    return r;
+}
+
+nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err)
+{
+    *out = NULL;
+    nt_png_sequence *s = calloc(1, sizeof *s);
+    if (!s)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    nt_result r = parse_and_check(s, pattern, err);
+    if (r != NT_OK) {
+        free(s);
+        return r;
     }
     const char *name = strrchr(pattern, '/');
     name = name ? name + 1 : pattern;
@@ -75,7 +92,7 @@ nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_er
     if (n < 0 || (size_t)n >= sizeof s->tmpdir || !mkdtemp(s->tmpdir)) {
         int e = errno;
         free(s);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", pattern, strerror(e));
+        return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", pattern, strerror(e ? e : ENAMETOOLONG));
     }
     *out = s;
     return NT_OK;

@@ -79,13 +79,8 @@ nt_result nt_video_output_check(const char *path, nt_error *err)
     if (format == NT_VIDEO_AUTO)
         return nt_error_set(err, NT_ERR_INPUT, "%s: unknown output type (use .mp4, .webm, .gif or a %%04d.png pattern)",
                             path ? path : "(none)");
-    if (format == NT_VIDEO_PNG_SEQUENCE) {
-        /* Opening proves the directory takes files; destroying removes the empty temporary. */
-        nt_png_sequence *seq = NULL;
-        nt_result r = nt_png_sequence_open(path, &seq, err);
-        nt_png_sequence_destroy(seq);
-        return r;
-    }
+    if (format == NT_VIDEO_PNG_SEQUENCE)
+        return nt_png_sequence_check(path, err);
     nt_output_target *t = malloc(sizeof *t);
     if (!t)
         return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
