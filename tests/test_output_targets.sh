@@ -109,6 +109,8 @@ nt_run hard "$NUTATE" render direct -o y.mp4 --framemd5 hard.md5 "${small[@]}"
 nt_check '[ $rc = 2 ] && grep -q "same file" hard.err && [ "$(cat y.mp4)" = keep ]' "... or a hard link of it (rc $rc)"
 nt_run soft "$NUTATE" render direct -o y.mp4 --framemd5 soft.md5 "${small[@]}"
 nt_check '[ $rc = 2 ] && grep -q "same file" soft.err && [ "$(cat y.mp4)" = keep ]' "... or a symbolic link to it (rc $rc)"
+nt_run seqmd5 "$NUTATE" render direct -o 'sq_%02d.png' --framemd5 ./sq_03.png "${small[@]}"
+nt_check '[ $rc = 2 ] && grep -q "one of the frames" seqmd5.err && [ ! -e sq_03.png ]' "--framemd5 onto a frame of the PNG sequence exits 2 (rc $rc)"
 cp ref.png a.png; cp ref.png b.png
 nt_run cmpsame "$NUTATE" compare a.png b.png --diff b.png
 nt_check '[ $rc = 2 ] && grep -q "same file" cmpsame.err && cmp -s b.png ref.png' "compare --diff ACTUAL exits 2, the input untouched (rc $rc)"

@@ -36,6 +36,9 @@ nt_video_format nt_video_format_from_path(const char *path);
  * pattern that is no PNG pattern, a directory or other unsuitable target, an unwritable
  * place (NT_ERR_INPUT). For checking before any work starts. */
 nt_result nt_video_output_check(const char *path, nt_error *err);
+/* NT_ERR_INPUT when `other` (another output of the same command, named `what` in the message)
+ * is the video file itself or, for a PNG sequence, one of the frames it would write or remove. */
+nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The

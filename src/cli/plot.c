@@ -575,8 +575,12 @@ int nt_cli_plot(int argc, char **argv)
         return rc;
     size_t out_len = strlen(out);
     nt_error lerr = { 0 };
+    /* The figure's pixels: a side not given follows the other at 16:10 (at least; taller
+     * beyond four panels). */
+    long long fig_w = o.c.width > 0 ? o.c.width : (long long)(o.c.height * 1.6);
+    long long fig_h = o.c.height > 0 ? o.c.height : (long long)(o.c.width * 0.625);
     if (!o.c.no_limits && out_len >= 4 && strcasecmp(out + out_len - 4, ".png") == 0 &&
-        nt_limit_check("--width x --height", (long long)o.c.width * o.c.height, NT_LIMIT_FRAME_PIXELS, "pixels",
+        nt_limit_check("--width x --height", fig_w * fig_h, NT_LIMIT_FRAME_PIXELS, "pixels",
                        "a smaller figure, or .svg / .pdf", &lerr) != NT_OK)
         return nt_cli_usage_error("plot", "%s", lerr.message);
     nt_scenario *panes = NULL;

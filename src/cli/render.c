@@ -134,7 +134,7 @@ int nt_cli_render(int argc, char **argv)
     /* Everything about the outputs that can be refused is refused before any integration. */
     nt_error err = { 0 };
     if (nt_video_output_check(out, &err) != NT_OK || (o.framemd5 && nt_cli_check_output(o.framemd5) != 0) ||
-        (o.framemd5 && nt_output_check_distinct("-o", out, "--framemd5", o.framemd5, &err) != NT_OK) ||
+        (o.framemd5 && nt_video_output_check_distinct(out, "--framemd5", o.framemd5, &err) != NT_OK) ||
         (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
                                         "pixels", "a smaller frame", &err) != NT_OK)) {
         if (err.code == NT_OK)

@@ -7,6 +7,7 @@
  * of two renders to one pattern the later commit wins whole: their frames never mix. An
  * interrupted or failed render removes its temporary directory and leaves the previous sequence
  * as it was. */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "output_internal.h"
 
 #include <dirent.h>
@@ -138,6 +139,27 @@ static long index_of(const nt_frame_pattern *p, const char *name)
     if (!nt_frame_pattern_format(p, v, again, sizeof again) || strcmp(again, name) != 0)
         return -1; /* "seq_7.png" is not a frame of seq_%03d.png */
     return v;
+}
+
+bool nt_png_sequence_would_write(const char *pattern, const char *path)
+{
+    nt_png_sequence *s = calloc(1, sizeof *s);
+    nt_output_target *t = malloc(sizeof *t);
+    bool hit = false;
+    if (s && t && parse_and_check(s, pattern, NULL) == NT_OK && nt_output_target_resolve(path, t, NULL) == NT_OK) {
+        /* the same directory (by its real path) and a name the pattern gives */
+        char real_dir[PATH_MAX];
+        const char *slash = strrchr(t->canon, '/');
+        if (slash && realpath(s->dir, real_dir)) {
+            size_t n = (size_t)(slash - t->canon);
+            bool root = strcmp(real_dir, "/") == 0;
+            hit = (root ? n == 0 : strlen(real_dir) == n && strncmp(real_dir, t->canon, n) == 0) &&
+                  index_of(&s->base, slash + 1) >= 0;
+        }
+    }
+    free(t);
+    free(s);
+    return hit;
 }
 
 /* Takes the lock file's write lock (waiting for another commit to finish); -1 on failure. */

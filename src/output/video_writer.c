@@ -89,6 +89,16 @@ nt_result nt_video_output_check(const char *path, nt_error *err)
     return r;
 }
 
+nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err)
+{
+    if (nt_video_format_from_path(path) == NT_VIDEO_PNG_SEQUENCE) {
+        if (nt_png_sequence_would_write(path, other))
+            return nt_error_set(err, NT_ERR_INPUT, "%s %s is one of the frames of -o %s", what, other, path);
+        return NT_OK;
+    }
+    return nt_output_check_distinct("-o", path, what, other, err);
+}
+
 static void *encode_thread(void *arg)
 {
     nt_video_writer *w = arg;
