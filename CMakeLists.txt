@@ -47,30 +47,38 @@ endfunction()
 nt_embed("${NT_GEN}/presets.c" nt_embedded_presets ${NT_PRESET_FILES})
 nt_embed("${NT_GEN}/shaders.c" nt_embedded_shaders ${NT_SHADER_FILES})
 
-# The library: every module under src/ except the command-line front end.
+# The library: every module under src/ except the command-line front end, compiled once
+# (position-independent, symbols hidden unless a public header marks them NT_API) into the
+# object library nutate_lib, from which the static (libnutate.a) and the shared (libnutate.so,
+# cmake/part_install.cmake) libraries are made. Usage requirements attach to nutate_lib; the
+# command, tests and benchmarks link the static library, so they may use internal symbols.
 file(GLOB_RECURSE NT_LIB_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.c")
 list(FILTER NT_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(nutate_lib STATIC ${NT_LIB_SOURCES} "${NT_GEN}/presets.c" "${NT_GEN}/shaders.c")
-set_target_properties(nutate_lib PROPERTIES OUTPUT_NAME nutate)
-target_include_directories(nutate_lib PUBLIC "${CMAKE_SOURCE_DIR}/include"
+add_library(nutate_lib OBJECT ${NT_LIB_SOURCES} "${NT_GEN}/presets.c" "${NT_GEN}/shaders.c")
+set_target_properties(nutate_lib PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(nutate_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>"
                            PRIVATE "${CMAKE_SOURCE_DIR}/src/core")
 target_compile_options(nutate_lib PRIVATE ${NT_WARNINGS})
 target_compile_definitions(nutate_lib PUBLIC NUTATE_VERSION="${PROJECT_VERSION}"
                            PRIVATE NUTATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # OSMesa and FFmpeg: headers only. They are dlopen'ed when a verb needs them
 # (src/render/backend_osmesa.c, src/output/av_api.c): linked, they cost every process ~40 ms
-# of dynamic linking before main.
+# of dynamic linking before main. No public header includes them.
 target_include_directories(nutate_lib PUBLIC ${OSMESA_INCLUDE_DIRS} ${FFMPEG_INCLUDE_DIRS})
 target_link_libraries(nutate_lib PUBLIC PkgConfig::PNG
                       PkgConfig::CGLM PkgConfig::INIH PkgConfig::CAIRO PkgConfig::GSL
                       Threads::Threads m ${CMAKE_DL_LIBS})
+add_library(nutate_static STATIC)
+set_target_properties(nutate_static PROPERTIES OUTPUT_NAME nutate)
+target_link_libraries(nutate_static PUBLIC "$<BUILD_INTERFACE:nutate_lib>")
 
 # The command.
 file(GLOB NT_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/cli/*.c")
 add_executable(nutate ${NT_CLI_SOURCES})
 target_compile_options(nutate PRIVATE ${NT_WARNINGS})
 target_include_directories(nutate PRIVATE "${CMAKE_SOURCE_DIR}/src")
-target_link_libraries(nutate PRIVATE nutate_lib)
+target_link_libraries(nutate PRIVATE nutate_static)
 
 # Benchmarks: bench/*.c, one program each.
 file(GLOB NT_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/bench/*.c")
@@ -80,7 +88,7 @@ foreach(src IN LISTS NT_BENCH_SOURCES)
   target_compile_options(${name} PRIVATE ${NT_WARNINGS})
   target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/src")
   target_compile_definitions(${name} PRIVATE NUTATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(${name} PRIVATE nutate_lib)
+  target_link_libraries(${name} PRIVATE nutate_static)
 endforeach()
 
 # C API examples: examples/api/*.c, one program each, each run by the test suite.
@@ -95,7 +103,7 @@ if(BUILD_TESTING)
     add_executable(${name} "${src}")
     target_compile_options(${name} PRIVATE ${NT_WARNINGS})
     target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_SOURCE_DIR}/tests")
-    target_link_libraries(${name} PRIVATE nutate_lib)
+    target_link_libraries(${name} PRIVATE nutate_static)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
     set_tests_properties(${name} PROPERTIES ENVIRONMENT
       "NUTATE_SOURCE_DIR=${CMAKE_SOURCE_DIR};NUTATE=$<TARGET_FILE:nutate>")
@@ -104,7 +112,7 @@ if(BUILD_TESTING)
     get_filename_component(name "${src}" NAME_WE)
     add_executable(example_${name} "${src}")
     target_compile_options(example_${name} PRIVATE ${NT_WARNINGS})
-    target_link_libraries(example_${name} PRIVATE nutate_lib)
+    target_link_libraries(example_${name} PRIVATE nutate_static)
     add_test(NAME example_${name} COMMAND example_${name} WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
   endforeach()
   file(GLOB NT_TEST_SH CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/test_*.sh")

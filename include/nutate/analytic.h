@@ -9,6 +9,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "nutate/export.h"
 #include "nutate/massprops.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
@@ -27,17 +28,17 @@ typedef enum nt_precession {
 } nt_precession;
 
 /* "none", "direct", "retrograde". */
-const char *nt_precession_name(nt_precession p);
+NT_API const char *nt_precession_name(nt_precession p);
 
 /* From the moments, kg m^2: transverse A, axial C. */
-nt_precession nt_precession_from_moments(double transverse, double axial);
+NT_API nt_precession nt_precession_from_moments(double transverse, double axial);
 
 /* Precession type of a homogeneous shape about its z axis: a solid cylinder is retrograde
  * for l/r < sqrt(3), a thin shell for l/r < sqrt(6), a sphere has none; radius, length in m.
  * Box and auto shapes have no axis of their own: NT_PRECESSION_NONE. */
-nt_precession nt_shape_precession(nt_shape shape, double radius, double length);
+NT_API nt_precession nt_shape_precession(nt_shape shape, double radius, double length);
 /* The l/r where that shape's precession changes type: sqrt(3), sqrt(6), or 0 for none. */
-double nt_shape_critical_aspect(nt_shape shape);
+NT_API double nt_shape_critical_aspect(nt_shape shape);
 
 /* The motion of a torque-free body with A = B (transverse), C (axial, body z). */
 typedef struct nt_axisym_motion {
@@ -54,14 +55,14 @@ typedef struct nt_axisym_motion {
 } nt_axisym_motion;
 
 /* a: transverse moment, c: axial moment (kg m^2), omega: rad/s, body frame (axis z). */
-void nt_axisym_analyze(double a, double c, nt_vec3 omega, nt_axisym_motion *dest);
+NT_API void nt_axisym_analyze(double a, double c, nt_vec3 omega, nt_axisym_motion *dest);
 
 /* ---- Spin analysis of a general body (analytic_spin.c) ------------------------------------ */
 
 /* Unit spin axis, body frame: the system's principal axis nearest omega (rad/s, body frame),
  * signed so that omega . axis >= 0; for omega = 0, the axis of the largest moment. Ties go to
  * the lower principal index. `index` (may be NULL) gets 0..2, the principal moment's. */
-nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index);
+NT_API nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index);
 
 typedef struct nt_spin_analysis {
     nt_vec3 axis;               /* unit spin axis, body frame (nt_spin_axis) */
@@ -87,10 +88,10 @@ typedef struct nt_spin_analysis {
 /* mp: the whole system's mass properties; omega: rad/s, body frame; h_wheels: N m s, body
  * frame, the wheels' momentum relative to the hull (sum of J_axial speed axis; zero without
  * wheels). */
-void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, nt_spin_analysis *dest);
+NT_API void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, nt_spin_analysis *dest);
 
 /* Wheels' momentum relative to the hull from the scenario's initial speeds, N m s, body frame. */
-nt_vec3 nt_wheels_momentum(const nt_scenario *sc);
+NT_API nt_vec3 nt_wheels_momentum(const nt_scenario *sc);
 
 /* ---- Torque-free asymmetric body: Jacobi elliptic solution (analytic_elliptic.c) ---------- */
 
@@ -101,7 +102,7 @@ typedef enum nt_polhode_kind {
     NT_POLHODE_STEADY      /* omega constant: a sphere-like body, or spin exactly about axis 2 */
 } nt_polhode_kind;
 
-const char *nt_polhode_kind_name(nt_polhode_kind k); /* "minor", "major", "separatrix", "steady" */
+NT_API const char *nt_polhode_kind_name(nt_polhode_kind k); /* "minor", "major", "separatrix", "steady" */
 
 /* omega(t) in principal axes (I1 <= I2 <= I3):
  *   omega_a = s_a amp_a cn(u), omega_2 = s_2 amp_2 sn(u), omega_c = s_c amp_c dn(u),
@@ -127,30 +128,30 @@ typedef struct nt_elliptic_motion {
 /* From the moments (kg m^2, any order; sorted ascending) and the invariants h^2 and 2T, with
  * u0 = 0 (omega_2 = 0, omega_a > 0 at t = 0). Errors (NT_ERR_INPUT): moments not positive, or
  * invariants outside 2T I1 <= h^2 <= 2T I3. */
-nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
-                                      nt_elliptic_motion *dest, nt_error *err);
+NT_API nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
+                                             nt_elliptic_motion *dest, nt_error *err);
 
 /* From a body inertia tensor (kg m^2, body frame) and the initial omega (rad/s, body frame):
  * the solution through that state. */
-nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest,
-                                 nt_error *err);
+NT_API nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest,
+                                        nt_error *err);
 
 /* omega(t), rad/s, principal axes / body frame; t in s. */
-nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t);
-nt_vec3 nt_elliptic_omega_body(const nt_elliptic_motion *m, double t);
+NT_API nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t);
+NT_API nt_vec3 nt_elliptic_omega_body(const nt_elliptic_motion *m, double t);
 
 /* Polhode: `count` points of omega (rad/s, body frame) at t = i period / count, i = 0..count-1
  * (one closed loop). NT_ERR_INPUT at the separatrix (not closed); steady motion repeats the
  * one point. */
-nt_result nt_elliptic_polhode(const nt_elliptic_motion *m, int count, nt_vec3 *points, nt_error *err);
+NT_API nt_result nt_elliptic_polhode(const nt_elliptic_motion *m, int count, nt_vec3 *points, nt_error *err);
 
 /* Herpolhode: omega (rad/s, inertial frame) at t = i dt, i = 0..count-1, for the body whose
  * attitude at t = 0 is q0 (body to inertial). The attitude follows in closed form except its
  * rotation about h (Euler 3-1-3 about h: phi' = |h| (I1 w1^2 + I2 w2^2)/(I1^2 w1^2 + I2^2 w2^2),
  * L&L §37), integrated by Simpson's rule on `substeps` (>= 2, even) intervals per dt.
  * Optionally returns the attitudes (body to inertial) in `attitudes` (may be NULL). */
-nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count,
-                                 int substeps, nt_vec3 *points, nt_quat *attitudes, nt_error *err);
+NT_API nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count,
+                                        int substeps, nt_vec3 *points, nt_quat *attitudes, nt_error *err);
 
 /* ---- Gravity gradient, linear theory about LVLH (analytic_gg.c) --------------------------- */
 
@@ -160,7 +161,7 @@ typedef enum nt_gg_region {
     NT_GG_DEBRA_DELP   /* k1, k3 < 0, all four roll-yaw conditions */
 } nt_gg_region;
 
-const char *nt_gg_region_name(nt_gg_region r); /* "unstable", "lagrange", "debra-delp" */
+NT_API const char *nt_gg_region_name(nt_gg_region r); /* "unstable", "lagrange", "debra-delp" */
 
 /* The roll-yaw conditions: k1 > k3, k1 k3 > 0, 1 + 3 k1 + k1 k3 > 0,
  * (1 + 3 k1 + k1 k3)^2 - 16 k1 k3 > 0 (dimensionless). */
@@ -174,7 +175,7 @@ typedef struct nt_gg_conditions {
 /* Region of (k1, k3) in the stability diagram; `cond` (may be NULL) gets the four tests. Since
  * k1 > k3 is equivalent to I1 > I3 for a real body, a point in either region is also pitch
  * stable. */
-nt_gg_region nt_gg_classify(double k1, double k3, nt_gg_conditions *cond);
+NT_API nt_gg_region nt_gg_classify(double k1, double k3, nt_gg_conditions *cond);
 
 typedef struct nt_gg_analysis {
     nt_mat3 inertia_lvlh;   /* kg m^2, the system inertia in LVLH axes (1 along-track, 2 negative
@@ -197,8 +198,8 @@ typedef struct nt_gg_analysis {
 
 /* inertia: kg m^2, body frame; body_to_lvlh: the attitude of the body relative to LVLH
  * (identity: body axes 1, 2, 3 along LVLH's); orbit: its radius, eccentricity and mu. */
-void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit,
-                   nt_gg_analysis *dest);
+NT_API void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit,
+                          nt_gg_analysis *dest);
 
 #ifdef __cplusplus
 }

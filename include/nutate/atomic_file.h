@@ -6,7 +6,12 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "nutate/export.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_atomic_file {
     FILE *fp;            /* open for writing ("wb") after nt_atomic_file_open */
@@ -15,16 +20,20 @@ typedef struct nt_atomic_file {
 } nt_atomic_file;
 
 /* Makes a temporary path beside `path` (".NAME.tmp-PID-N") into temp (size >= 1100). */
-nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err);
+NT_API nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err);
 /* Renames a complete temporary into place, removing it on failure: a target that cannot be a
  * file (a directory, no permission, a read-only file system) is NT_ERR_INPUT "cannot write",
  * anything else NT_ERR_IO. */
-nt_result nt_atomic_rename(const char *temp, const char *path, nt_error *err);
+NT_API nt_result nt_atomic_rename(const char *temp, const char *path, nt_error *err);
 /* Opens the temporary for writing; an unwritable location is NT_ERR_INPUT naming the path. */
-nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err);
+NT_API nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err);
 /* Flushes, closes and renames into place; on failure removes the temporary (NT_ERR_IO). */
-nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err);
+NT_API nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err);
 /* Closes and removes the temporary; safe to call after commit or on a zeroed struct. */
-void nt_atomic_file_abort(nt_atomic_file *f);
+NT_API void nt_atomic_file_abort(nt_atomic_file *f);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,29 +12,38 @@
 
 #include <stdbool.h>
 
+#include "nutate/export.h"
 #include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* An Euler sequence as three axis indices 0..2 (axis 1 is index 0). */
 typedef struct nt_euler_seq { int i, j, k; } nt_euler_seq;
 
 /* Parses "313", "123", ...; returns false for anything that is not one of the 12 valid sequences. */
-bool nt_euler_seq_parse(int digits, nt_euler_seq *dest);
+NT_API bool nt_euler_seq_parse(int digits, nt_euler_seq *dest);
 
 /* Body-to-reference quaternion from Euler angles, rad. */
-nt_quat nt_euler_to_quat(nt_euler_seq seq, nt_vec3 angles);
+NT_API nt_quat nt_euler_to_quat(nt_euler_seq seq, nt_vec3 angles);
 
 /* Euler angles, rad, from a body-to-reference quaternion. The middle angle is in [0, pi] for
  * symmetric sequences and [-pi/2, pi/2] for asymmetric ones; at the singularity the first
  * angle is set to 0. */
-nt_vec3 nt_euler_from_quat(nt_euler_seq seq, nt_quat q);
+NT_API nt_vec3 nt_euler_from_quat(nt_euler_seq seq, nt_quat q);
 
 /* Kinematic matrix S(angles): omega_body = S(angles) * d(angles)/dt, rad/s. */
-nt_mat3 nt_euler_rate_matrix(nt_euler_seq seq, nt_vec3 angles);
+NT_API nt_mat3 nt_euler_rate_matrix(nt_euler_seq seq, nt_vec3 angles);
 
 /* Quaternion from a proper rotation matrix R (v_ref = R v_body), Shepperd's method, w >= 0. */
-nt_quat nt_quat_from_mat3(nt_mat3 r);
+NT_API nt_quat nt_quat_from_mat3(nt_mat3 r);
 
 /* Euler axis (unit) and angle in [0, pi], rad. Identity gives axis (1, 0, 0), angle 0. */
-void nt_quat_to_axis_angle(nt_quat q, nt_vec3 *axis, double *angle);
+NT_API void nt_quat_to_axis_angle(nt_quat q, nt_vec3 *axis, double *angle);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

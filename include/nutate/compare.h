@@ -19,8 +19,13 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* How differences are counted. Zero-initialised fields mean the defaults below; use
  * nt_compare_def_default() to start from them explicitly. */
@@ -33,7 +38,7 @@ typedef struct nt_compare_def {
 
 #define NT_COMPARE_PIXEL_THRESHOLD 16 /* 0-255, see docs/compare.md */
 
-nt_compare_def nt_compare_def_default(void);
+NT_API nt_compare_def nt_compare_def_default(void);
 
 typedef struct nt_compare_metrics {
     int width, height;        /* px */
@@ -48,18 +53,18 @@ typedef struct nt_compare_metrics {
 } nt_compare_metrics;
 
 /* Compares two images of the same size. Different sizes are NT_ERR_INPUT naming both. */
-nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
-                            const nt_compare_def *def, nt_compare_metrics *out, nt_error *err);
+NT_API nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
+                                   const nt_compare_def *def, nt_compare_metrics *out, nt_error *err);
 
 /* The difference image: a faded grey copy of `expected` with every differing pixel painted by a
  * heat map of its largest channel difference (pale yellow for 1, orange, red at 64 and above,
  * dark red at 255); pixels excused as antialiasing (with def->antialias) are painted cyan.
  * `dest` is allocated here (free it with nt_image_destroy). */
-nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
-                                const nt_compare_def *def, nt_image *dest, nt_error *err);
+NT_API nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
+                                       const nt_compare_def *def, nt_image *dest, nt_error *err);
 
 /* PSNR in dB for a mean squared error on 0-255 samples; +INFINITY for mse <= 0. */
-double nt_compare_psnr_from_mse(double mse);
+NT_API double nt_compare_psnr_from_mse(double mse);
 
 /* Thresholds. A field that is not enabled is not checked. With none enabled the images must be
  * identical (max_diff 0): nt_compare_limits_default(). */
@@ -72,9 +77,9 @@ typedef struct nt_compare_limits {
     bool has_min_ssim;       double min_ssim;         /* -1..1 */
 } nt_compare_limits;
 
-nt_compare_limits nt_compare_limits_default(void);
+NT_API nt_compare_limits nt_compare_limits_default(void);
 /* True when any threshold is enabled. */
-bool nt_compare_limits_any(const nt_compare_limits *lim);
+NT_API bool nt_compare_limits_any(const nt_compare_limits *lim);
 
 /* Which checks pass; `all` is the verdict. With no threshold enabled, max_diff must be 0. */
 typedef struct nt_compare_verdict {
@@ -82,16 +87,16 @@ typedef struct nt_compare_verdict {
     bool all;
 } nt_compare_verdict;
 
-nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim);
+NT_API nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim);
 
 /* SSIM alone on two luma planes (row-major, `width` floats a row, values 0-255): exposed for the
  * tests and for callers that already have luma. */
-nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
-                               double *ssim, nt_error *err);
+NT_API nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
+                                      double *ssim, nt_error *err);
 
 /* BT.601 luma (0.299 R + 0.587 G + 0.114 B) of every pixel of `img` into `dest` (width*height
  * floats), on the sRGB-encoded values as MATLAB's rgb2gray. */
-void nt_compare_luma(const nt_image *img, float *dest);
+NT_API void nt_compare_luma(const nt_image *img, float *dest);
 
 /* Two videos, frame by frame (decoded by nt_video_reader to RGBA). The per-frame metrics are
  * summarised by the worst frame of each, so the image thresholds apply unchanged through
@@ -115,8 +120,12 @@ typedef struct nt_compare_video_metrics {
  * here (the common prefix is compared; the caller decides). When worst_expected/worst_actual
  * are not NULL they receive copies of the frame pair with the lowest PSNR (for a diff image;
  * free them with nt_image_destroy). */
-nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
-                            nt_compare_video_metrics *out, nt_image *worst_expected,
-                            nt_image *worst_actual, nt_error *err);
+NT_API nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
+                                   nt_compare_video_metrics *out, nt_image *worst_expected,
+                                   nt_image *worst_actual, nt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

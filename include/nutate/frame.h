@@ -21,10 +21,15 @@
 
 #include <stdbool.h>
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_pane {
     const nt_scenario *scenario;
@@ -43,13 +48,17 @@ typedef struct nt_frame_renderer nt_frame_renderer;
 
 /* NT_ERR_GL when no GL 3.3 core context can be made; NT_ERR_INPUT for a shader_dir whose
  * shaders are missing or do not compile, or a missing font. */
-nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err);
-void nt_frame_renderer_destroy(nt_frame_renderer *r);
+NT_API nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err);
+NT_API void nt_frame_renderer_destroy(nt_frame_renderer *r);
 /* The GL version, renderer and samples in use, for logs and --version style reports. */
-const char *nt_frame_renderer_info(const nt_frame_renderer *r);
+NT_API const char *nt_frame_renderer_info(const nt_frame_renderer *r);
 /* Renders all panes (1..8) at time t (s) into dest (created by the call when dest->pixels is
  * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
-nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
-                          nt_image *dest, nt_error *err);
+NT_API nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
+                                 nt_image *dest, nt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

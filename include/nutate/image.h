@@ -6,7 +6,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "nutate/export.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_image {
     int width;        /* px */
@@ -16,9 +21,13 @@ typedef struct nt_image {
 } nt_image;
 
 /* Allocates a zeroed (transparent black) image, stride = 4 * width. */
-nt_result nt_image_create(nt_image *img, int width, int height, nt_error *err);
+NT_API nt_result nt_image_create(nt_image *img, int width, int height, nt_error *err);
 /* Frees the pixels; safe on a zeroed image and twice. */
-void nt_image_destroy(nt_image *img);
+NT_API void nt_image_destroy(nt_image *img);
 static inline uint8_t *nt_image_row(const nt_image *img, int y) { return img->pixels + (size_t)y * img->stride; }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

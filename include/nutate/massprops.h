@@ -5,9 +5,14 @@
 
 #include <stdbool.h>
 
+#include "nutate/export.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 #include "nutate/vecmath.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_mass_props {
     double mass;               /* kg */
@@ -18,26 +23,26 @@ typedef struct nt_mass_props {
 } nt_mass_props;
 
 /* Inertia of a homogeneous shape about its own CM, axis of revolution along z, kg m^2. */
-nt_mat3 nt_inertia_box(double mass, nt_vec3 size);
-nt_mat3 nt_inertia_cylinder(double mass, double radius, double length);
-nt_mat3 nt_inertia_shell(double mass, double radius, double length);
-nt_mat3 nt_inertia_sphere(double mass, double radius);
+NT_API nt_mat3 nt_inertia_box(double mass, nt_vec3 size);
+NT_API nt_mat3 nt_inertia_cylinder(double mass, double radius, double length);
+NT_API nt_mat3 nt_inertia_shell(double mass, double radius, double length);
+NT_API nt_mat3 nt_inertia_sphere(double mass, double radius);
 
 /* Parallel-axis theorem: inertia about a point displaced by d from the CM, of mass m. */
-nt_mat3 nt_inertia_shift(nt_mat3 inertia_cm, double mass, nt_vec3 d);
+NT_API nt_mat3 nt_inertia_shift(nt_mat3 inertia_cm, double mass, nt_vec3 d);
 
 /* Symmetric eigen-decomposition: moments ascending, axes as rows, right-handed (det = +1). */
-void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes);
+NT_API void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes);
 
 /* Checks symmetry, positive definiteness and the triangle inequality of principal moments;
  * on failure writes the reason ("not positive definite", ...) to `why` and returns false. */
-bool nt_inertia_check(nt_mat3 inertia, char *why, size_t why_size);
+NT_API bool nt_inertia_check(nt_mat3 inertia, char *why, size_t why_size);
 
 /* The hull's inertia about its CM from the scenario: the explicit tensor or the shape's. */
-nt_mat3 nt_body_inertia(const nt_body_def *body);
+NT_API nt_mat3 nt_body_inertia(const nt_body_def *body);
 
 /* Whole system (hull, wheels, damper sphere) about the system CM. */
-void nt_system_mass_props(const nt_scenario *sc, nt_mass_props *dest);
+NT_API void nt_system_mass_props(const nt_scenario *sc, nt_mass_props *dest);
 
 /* The shape a hull given only by its inertia is drawn as: a box with those principal moments
  * (or a solid cylinder when two moments are equal), with the dimensions in m and the
@@ -49,6 +54,10 @@ typedef struct nt_equivalent_shape {
     double length;      /* m */
     nt_mat3 axes;       /* rows: the shape's x, y, z axes in the body frame */
 } nt_equivalent_shape;
-void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest);
+NT_API void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -5,25 +5,34 @@
  *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
  *   massprops.h  shapes, parallel axis, principal axes, the whole system's mass properties
  *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
+ *   scene.h      what a pane shows at time t: layout, camera, bodies, vectors, traces
+ *   render.h     the off-screen GL renderer (OSMesa, loaded at run time)
+ *   overlay.h    the Cairo text and legend over a rendered pane
  *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
- *   png.h, video.h, video_reader.h   files in and out
+ *   png.h, video.h, video_reader.h   files in and out; atomic_file.h: all-or-nothing outputs
  *   compare.h    image metrics and diff images
  *   plot.h       time-series figures and the stability map
  * The library never prints and never exits: every call that can fail returns an nt_result and
- * fills an nt_error (result.h). */
+ * fills an nt_error (result.h). Every declaration is marked NT_API (export.h): what the shared
+ * library exports. */
 #ifndef NUTATE_NUTATE_H
 #define NUTATE_NUTATE_H
 
 #include "nutate/analytic.h"
+#include "nutate/atomic_file.h"
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
+#include "nutate/export.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
 #include "nutate/massprops.h"
+#include "nutate/overlay.h"
 #include "nutate/plot.h"
 #include "nutate/png.h"
+#include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
+#include "nutate/scene.h"
 #include "nutate/sim.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"

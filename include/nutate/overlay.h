@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
@@ -36,8 +37,8 @@ typedef struct nt_overlay_def {
 typedef struct nt_overlay nt_overlay;
 
 /* A missing or unreadable font is NT_ERR_INPUT naming the path. */
-nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err);
-void nt_overlay_destroy(nt_overlay *ov);
+NT_API nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err);
+NT_API void nt_overlay_destroy(nt_overlay *ov);
 
 typedef struct nt_overlay_canvas {
     uint8_t *pixels;   /* BGRA rows, top first, A = 255 (cairo ARGB32, little-endian) */
@@ -55,37 +56,37 @@ typedef struct nt_overlay_pane {
     bool separator;                   /* a thin line at the pane's left edge (when x > 0) */
 } nt_overlay_pane;
 
-nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane, nt_error *err);
+NT_API nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane, nt_error *err);
 /* The bar along the bottom of the whole canvas, filled to t / duration. */
-nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
+NT_API nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
 
 /* The texts the pane shows, for tests and logs (UTF-8, NUL-terminated, truncated to n):
  * the time ("t = 3.00 s", or with an orbit "t = 1.23 orbits (6 981 s)") and the line under the
  * title (the precession kind; with wheels "dual spin · h_w = 12.6 N m s · 12 000 rpm" or
  * "gyrostat · ..."; with an orbit the roll, pitch and yaw from LVLH in degrees). Return the
  * text's length. */
-size_t nt_overlay_time_text(const nt_overlay_pane *pane, char *buf, size_t n);
-size_t nt_overlay_subtitle(const nt_overlay_pane *pane, char *buf, size_t n);
+NT_API size_t nt_overlay_time_text(const nt_overlay_pane *pane, char *buf, size_t n);
+NT_API size_t nt_overlay_subtitle(const nt_overlay_pane *pane, char *buf, size_t n);
 
 /* The boxes (px, canvas coordinates, y down) of the arrow labels as drawn: one per label of
  * pane->scene, in order; a label that is not drawn (behind the camera) has x0 > x1. Labels
  * are placed beside their anchors clear of the labels before them. Returns the count. */
 typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
-int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
+NT_API int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
 
 /* The header band and the footer band of a pane (px from the pane's top, and px up from its
  * bottom): the title's one or two lines and the subtitle as nt_overlay_draw_pane lays them out
  * for pane->t (pass the run's end so that the widest time text is measured), and the legend or
  * the progress bar. nt_overlay_safe_area turns them into the fractions of the pane height that
  * nt_scene_layout_compute_safe keeps free of geometry; labels are never drawn in the header. */
-double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *pane);
-double nt_overlay_footer_height(const nt_overlay_pane *pane);
-void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *pane, nt_scene_safe_area *dest);
+NT_API double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *pane);
+NT_API double nt_overlay_footer_height(const nt_overlay_pane *pane);
+NT_API void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *pane, nt_scene_safe_area *dest);
 
 /* Text of the given size (px) with its baseline's left end at (x, y) on an RGBA nt_image (any
  * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. */
-nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
-                               const char *utf8, nt_color color, nt_error *err);
+NT_API nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                                      const char *utf8, nt_color color, nt_error *err);
 
 #ifdef __cplusplus
 }

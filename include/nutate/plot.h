@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "nutate/analytic.h"
+#include "nutate/export.h"
 #include "nutate/result.h"
 
 #ifdef __cplusplus
@@ -24,7 +25,7 @@ extern "C" {
 typedef enum nt_plot_format { NT_PLOT_FORMAT_PNG, NT_PLOT_FORMAT_SVG, NT_PLOT_FORMAT_PDF } nt_plot_format;
 
 /* From the extension of `path` (.png .svg .pdf, any case); anything else is NT_ERR_INPUT. */
-nt_result nt_plot_format_from_path(const char *path, nt_plot_format *dest, nt_error *err);
+NT_API nt_result nt_plot_format_from_path(const char *path, nt_plot_format *dest, nt_error *err);
 
 /* ---- Axis ticks (plot_ticks.c) ------------------------------------------------------------ */
 
@@ -43,24 +44,24 @@ typedef struct nt_plot_ticks {
  * them inside [lo, hi] (e.g. 0..7.3 with 7 -> 0 2 4 6). lo >= hi is widened around lo. Labels
  * use a common power of ten when the ticks are all below 1e-2 or from 1e5 up, and an offset
  * when the range is narrow (step < 1e-4 of its distance from zero). */
-void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *dest);
+NT_API void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *dest);
 
 /* The label of a tick value in markup (U+2212 minus sign, `decimals` digits). */
-void nt_plot_tick_label(const nt_plot_ticks *t, double value, char *buf, size_t size);
+NT_API void nt_plot_tick_label(const nt_plot_ticks *t, double value, char *buf, size_t size);
 
 /* The note for the axis end ("×10^{-3}", "+5000", "×10^{-9} + 96.5"), "" when none. */
-void nt_plot_ticks_note(const nt_plot_ticks *t, char *buf, size_t size);
+NT_API void nt_plot_ticks_note(const nt_plot_ticks *t, char *buf, size_t size);
 
 /* The range [lo, hi] a panel shows for data in [min, max]: padded by `pad` of the span on
  * both sides (0.05 typical), zero included when asked, a flat or empty range widened. */
-void nt_plot_axis_range(double min, double max, double pad, bool include_zero, double *lo, double *hi);
+NT_API void nt_plot_axis_range(double min, double max, double pad, bool include_zero, double *lo, double *hi);
 
 /* ---- Styles ------------------------------------------------------------------------------- */
 
 typedef struct nt_plot_rgb { double r, g, b; } nt_plot_rgb; /* 0..1 each */
 
 /* The Tableau 10 palette (matplotlib's default cycle), index taken modulo 10. */
-nt_plot_rgb nt_plot_palette(int index);
+NT_API nt_plot_rgb nt_plot_palette(int index);
 
 typedef enum nt_plot_dash {
     NT_PLOT_SOLID,
@@ -108,11 +109,11 @@ typedef struct nt_plot_figure_def {
     double width, height;          /* px for PNG, pt for SVG/PDF; 0: 1600 x 1000 px, 800 x 500 pt */
 } nt_plot_figure_def;
 
-nt_plot_figure_def nt_plot_figure_def_default(void);
+NT_API nt_plot_figure_def nt_plot_figure_def_default(void);
 
 /* Draws and writes the figure to `path` (format by extension). Errors: NT_ERR_INPUT for a bad
  * extension, an unwritable place or a definition without panels; NT_ERR_IO, NT_ERR_NOMEM. */
-nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, nt_error *err);
+NT_API nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, nt_error *err);
 
 /* ---- Gravity-gradient stability map (plot_stability_map.c, plot_gg_regions.c) ------------ */
 
@@ -128,22 +129,22 @@ typedef struct nt_plot_stability_map_def {
     double width, height;           /* px / pt; 0: 1400 x 1000 px, 700 x 500 pt */
 } nt_plot_stability_map_def;
 
-nt_plot_stability_map_def nt_plot_stability_map_def_default(void);
+NT_API nt_plot_stability_map_def nt_plot_stability_map_def_default(void);
 
-nt_result nt_plot_stability_map_write(const nt_plot_stability_map_def *def, const char *path, nt_error *err);
+NT_API nt_result nt_plot_stability_map_write(const nt_plot_stability_map_def *def, const char *path, nt_error *err);
 
 /* The region boundaries, exact (used to fill the map, exposed for tests). The DeBra-Delp region
  * is { k1 in (k1*, 0), max(-1, k3_low(k1)) < k3 < k1 } where the discriminant condition
  * (1 + 3 k1 + k1 k3)^2 = 16 k1 k3 gives k3_low = (7 - 3 k1 - 4 sqrt(3 (1 - k1))) / k1 and it
  * meets k3 = k1 at k1* = (sqrt(45) - 7) / 2. */
-double nt_plot_debra_delp_lower(double k1);   /* k3_low(k1), for k1 < 0 */
-double nt_plot_debra_delp_corner(void);       /* k1* = -0.1459... */
+NT_API double nt_plot_debra_delp_lower(double k1);   /* k3_low(k1), for k1 < 0 */
+NT_API double nt_plot_debra_delp_corner(void);       /* k1* = -0.1459... */
 
 /* Outline of a stable region inside the square [-1, 1]^2 as a closed polygon (the last vertex
  * joins the first): NT_GG_LAGRANGE (a triangle) or NT_GG_DEBRA_DELP (the discriminant curve
  * sampled at `samples` >= 2 points). xy gets x0 y0 x1 y1 ...; returns the vertex count, or 0
  * for another region or when max_vertices is too small. */
-int nt_plot_gg_region_outline(nt_gg_region region, int samples, double *xy, int max_vertices);
+NT_API int nt_plot_gg_region_outline(nt_gg_region region, int samples, double *xy, int max_vertices);
 
 #ifdef __cplusplus
 }

@@ -15,6 +15,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
 #include "nutate/scene.h"
@@ -29,29 +30,29 @@ typedef struct nt_renderer_def {
     const char *shader_dir;  /* NULL: embedded shaders; else reads DIR/<stem>.glsl */
 } nt_renderer_def;
 
-nt_renderer_def nt_renderer_def_default(void);
+NT_API nt_renderer_def nt_renderer_def_default(void);
 
 typedef struct nt_renderer nt_renderer;
 
-nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_error *err);
-void nt_renderer_destroy(nt_renderer *r);
+NT_API nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_error *err);
+NT_API void nt_renderer_destroy(nt_renderer *r);
 /* "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA" */
-const char *nt_renderer_info(const nt_renderer *r);
-int nt_renderer_samples(const nt_renderer *r);
+NT_API const char *nt_renderer_info(const nt_renderer *r);
+NT_API int nt_renderer_samples(const nt_renderer *r);
 
 /* Starts a frame (makes the context current on this thread) and clears colour and depth of the
  * whole frame: panes drawn in one frame must not overlap (none clears depth again). */
-nt_result nt_renderer_begin(nt_renderer *r, nt_error *err);
+NT_API nt_result nt_renderer_begin(nt_renderer *r, nt_error *err);
 /* Draws one scene into the pane x..x+w-1 (px from the left), y..y+h-1 (px from the top):
  * background, ground, traces, meshes, arrows, cones. */
-nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *scene, int x, int y, int w, int h, nt_error *err);
+NT_API nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *scene, int x, int y, int w, int h, nt_error *err);
 /* Resolves the multisampled frame and reads it back into the renderer's own buffer, as rows
  * top to bottom of B, G, R, A bytes (A = 255): exactly cairo's CAIRO_FORMAT_ARGB32 on a
  * little-endian machine, so the overlay can draw on it in place. Valid until the next call. */
-nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err);
+NT_API nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err);
 /* Converts a top-down BGRA buffer (as above) into an RGBA nt_image of the same size (created
  * when dest->pixels is NULL), alpha forced to 255. */
-nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err);
+NT_API nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,8 @@
 
 #include <stdarg.h>
 
+#include "nutate/export.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -33,35 +35,35 @@ typedef struct nt_error {
 } nt_error;
 
 /* Fills err (may be NULL) with code and a printf-style message; returns code. */
-nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
+NT_API nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
 #if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
+           __attribute__((format(printf, 3, 4)))
 #endif
-    ;
-nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
+           ;
+NT_API nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
 
 /* Prepends "prefix: " to an existing message (for adding context upwards). */
-void nt_error_prefix(nt_error *err, const char *fmt, ...)
+NT_API void nt_error_prefix(nt_error *err, const char *fmt, ...)
 #if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
+           __attribute__((format(printf, 2, 3)))
 #endif
-    ;
+           ;
 
 /* Short name of a result code, e.g. "bad input". */
-const char *nt_result_string(nt_result r);
+NT_API const char *nt_result_string(nt_result r);
 
 /* Process exit code for a result, per INTERFACE.md: 0, 2 (bad input) or 3 (failure while running). */
-int nt_result_exit_code(nt_result r);
+NT_API int nt_result_exit_code(nt_result r);
 
 /* Logging: the library reports progress and warnings through a callback the application sets. */
 typedef enum nt_log_level { NT_LOG_DEBUG, NT_LOG_INFO, NT_LOG_WARN } nt_log_level;
 typedef void (*nt_log_fn)(nt_log_level level, const char *message, void *user);
-void nt_log_set_callback(nt_log_fn fn, void *user);
-void nt_log(nt_log_level level, const char *fmt, ...)
+NT_API void nt_log_set_callback(nt_log_fn fn, void *user);
+NT_API void nt_log(nt_log_level level, const char *fmt, ...)
 #if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
+           __attribute__((format(printf, 2, 3)))
 #endif
-    ;
+           ;
 
 #ifdef __cplusplus
 }

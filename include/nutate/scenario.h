@@ -7,6 +7,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "nutate/export.h"
 #include "nutate/result.h"
 #include "nutate/vecmath.h"
 
@@ -146,25 +147,25 @@ typedef struct nt_scenario {
 } nt_scenario;
 
 /* Defaults for everything (a 20 s torque-free box); call before parsing. */
-void nt_scenario_default(nt_scenario *sc);
+NT_API void nt_scenario_default(nt_scenario *sc);
 
 /* Parses INI text (UTF-8, optional BOM, LF or CRLF) into sc, on top of its current values.
  * `file` names the source in messages. Errors: NT_ERR_INPUT with "file:line: key: why". */
-nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err);
+NT_API nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err);
 
 /* Loads a scenario from a path or a preset name (a path wins when the file exists; a name with
  * no such preset and no such file is an error). Defaults, parse, no validation. */
-nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err);
+NT_API nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err);
 
 /* Applies one "section.key=value" override with the same parsing as the file. */
-nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
+NT_API nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
 
 /* Checks physical sense (positive masses, SPD inertia with the triangle inequality, ...);
  * messages name the file and line where the offending key was set. */
-nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err);
+NT_API nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err);
 
 /* Line where "section.key" was set, 0 when not set or set by --set. */
-int nt_scenario_key_line(const nt_scenario *sc, const char *key);
+NT_API int nt_scenario_key_line(const nt_scenario *sc, const char *key);
 
 /* Built-in presets: the files of examples/ compiled in. */
 typedef struct nt_preset {
@@ -172,12 +173,12 @@ typedef struct nt_preset {
     const char *description; /* the `description` key of [scenario] */
     const char *text;        /* the file's text */
 } nt_preset;
-int nt_preset_count(void);
-const nt_preset *nt_preset_get(int index);
-const nt_preset *nt_preset_find(const char *name);
+NT_API int nt_preset_count(void);
+NT_API const nt_preset *nt_preset_get(int index);
+NT_API const nt_preset *nt_preset_find(const char *name);
 
-const char *nt_shape_name(nt_shape s);
-const char *nt_method_name(nt_method m);
+NT_API const char *nt_shape_name(nt_shape s);
+NT_API const char *nt_method_name(nt_method m);
 
 #ifdef __cplusplus
 }

@@ -35,6 +35,7 @@
 #include <stdbool.h>
 
 #include "nutate/analytic.h"
+#include "nutate/export.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
@@ -180,13 +181,13 @@ typedef struct nt_scene {
 } nt_scene;
 
 /* Colours, shared by the renderer and the overlay's legend. */
-extern const nt_color nt_color_h;       /* gold */
-extern const nt_color nt_color_omega;   /* cyan */
-extern const nt_color nt_color_axis[3]; /* red, green, blue */
-extern const nt_color nt_color_hull;
-extern const nt_color nt_color_wheel;
-extern const nt_color nt_color_trace_omega;
-extern const nt_color nt_color_trace_spin;
+NT_API extern const nt_color nt_color_h;       /* gold */
+NT_API extern const nt_color nt_color_omega;   /* cyan */
+NT_API extern const nt_color nt_color_axis[3]; /* red, green, blue */
+NT_API extern const nt_color nt_color_hull;
+NT_API extern const nt_color nt_color_wheel;
+NT_API extern const nt_color nt_color_trace_omega;
+NT_API extern const nt_color nt_color_trace_spin;
 
 /* The bands at the top and bottom of a pane that the overlay's text takes (fractions of the
  * pane height): the camera fits all geometry between them. */
@@ -197,32 +198,32 @@ typedef struct nt_scene_safe_area {
 /* As nt_scene_layout_compute, with the geometry fitted into the safe area's band (NULL: 12 %
  * top and bottom, what nt_scene_layout_compute keeps). The camera is shifted along screen-up so
  * that the band, not the pane, is what the framing centres on. */
-nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
-                                       const nt_trajectory *traj, double aspect,
-                                       const nt_scene_safe_area *safe,
-                                       nt_scene_layout *dest, nt_error *err);
+NT_API nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
+                                              const nt_trajectory *traj, double aspect,
+                                              const nt_scene_safe_area *safe,
+                                              nt_scene_layout *dest, nt_error *err);
 
 /* Computes the layout of a pane; model may be NULL (then the inertia comes from the scenario
  * and the spin axis is the principal axis nearest the initial omega). */
-nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
-                                  const nt_trajectory *traj, double aspect,
-                                  nt_scene_layout *dest, nt_error *err);
+NT_API nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
+                                         const nt_trajectory *traj, double aspect,
+                                         nt_scene_layout *dest, nt_error *err);
 
 /* The state at time t (s): linear interpolation between the bracketing samples (quaternion by
  * normalised lerp on the shorter arc), clamped to the trajectory's span. */
-void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
+NT_API void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
 
 /* Builds the scene at time t. `scene` must be zeroed before the first call, and is reused. */
-nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,
-                         const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
-void nt_scene_free(nt_scene *scene);
+NT_API nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,
+                                const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
+NT_API void nt_scene_free(nt_scene *scene);
 
 /* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
-void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
-void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double dest[16]);
+NT_API void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
+NT_API void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double dest[16]);
 /* Projects a display-frame point into a viewport of w x h px: (x, y) px with y down from the top;
  * returns false when the point is behind the camera. */
-bool nt_camera_project(const nt_camera *cam, double w, double h, nt_vec3 p, double *x, double *y);
+NT_API bool nt_camera_project(const nt_camera *cam, double w, double h, nt_vec3 p, double *x, double *y);
 
 #ifdef __cplusplus
 }

@@ -8,6 +8,7 @@
 
 #include <stdbool.h>
 
+#include "nutate/export.h"
 #include "nutate/massprops.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
@@ -42,17 +43,17 @@ typedef struct nt_model nt_model;
 
 /* Builds the model (mass properties, wheels, damper, orbit, controller) from a validated
  * scenario; the model keeps a copy of what it needs. */
-nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err);
-void nt_model_destroy(nt_model *model);
-const nt_mass_props *nt_model_mass_props(const nt_model *model);
+NT_API nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err);
+NT_API void nt_model_destroy(nt_model *model);
+NT_API const nt_mass_props *nt_model_mass_props(const nt_model *model);
 /* Unit spin axis, body frame: the principal axis nearest the initial omega. */
-nt_vec3 nt_model_spin_axis(const nt_model *model);
+NT_API nt_vec3 nt_model_spin_axis(const nt_model *model);
 /* The integrator settings the model runs with, defaults applied: without an explicit
  * [integrator] method (sc->integrator_given false), DOP853 at the scenario's rtol/atol
  * (1e-10, 1e-12 by default). */
-nt_integrator_def nt_model_integrator(const nt_model *model);
+NT_API nt_integrator_def nt_model_integrator(const nt_model *model);
 /* The sample at t = 0 (the initial state, with its derived quantities). */
-void nt_model_initial_sample(const nt_model *model, nt_sample *dest);
+NT_API void nt_model_initial_sample(const nt_model *model, nt_sample *dest);
 
 typedef struct nt_sim_stats {
     long steps;       /* accepted steps */
@@ -62,12 +63,12 @@ typedef struct nt_sim_stats {
 
 typedef struct nt_sim nt_sim;
 
-nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
-void nt_sim_destroy(nt_sim *sim);
+NT_API nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
+NT_API void nt_sim_destroy(nt_sim *sim);
 /* Integrates forward to time t (>= the last time reached) and fills out with the state at t,
  * interpolated by the method's dense output (accurate to the integrator's tolerance). */
-nt_result nt_sim_advance(nt_sim *sim, double t, nt_sample *out, nt_error *err);
-nt_sim_stats nt_sim_get_stats(const nt_sim *sim);
+NT_API nt_result nt_sim_advance(nt_sim *sim, double t, nt_sample *out, nt_error *err);
+NT_API nt_sim_stats nt_sim_get_stats(const nt_sim *sim);
 
 /* A run sampled at t_k = k * dt, k = 0 .. count-1. */
 typedef struct nt_trajectory {
@@ -76,8 +77,8 @@ typedef struct nt_trajectory {
     nt_sample *samples;
 } nt_trajectory;
 
-nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err);
-void nt_trajectory_destroy(nt_trajectory *traj);
+NT_API nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err);
+NT_API void nt_trajectory_destroy(nt_trajectory *traj);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,10 @@
 
 #include <math.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct nt_vec3 { double x, y, z; } nt_vec3;
 typedef struct nt_quat { double w, x, y, z; } nt_quat;
 typedef struct nt_mat3 { double m[3][3]; } nt_mat3;
@@ -186,5 +190,9 @@ static inline nt_quat nt_quat_from_axis_angle(nt_vec3 axis, double angle)
     double s = sin(0.5 * angle);
     return (nt_quat){ cos(0.5 * angle), a.x * s, a.y * s, a.z * s };
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

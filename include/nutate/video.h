@@ -5,8 +5,13 @@
 #ifndef NUTATE_VIDEO_H
 #define NUTATE_VIDEO_H
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef enum nt_video_format {
     NT_VIDEO_AUTO = 0,   /* from the path's extension */
@@ -28,9 +33,9 @@ typedef struct nt_video_def {
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
 } nt_video_def;
 
-nt_video_def nt_video_def_default(void);
+NT_API nt_video_def nt_video_def_default(void);
 /* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
-nt_video_format nt_video_format_from_path(const char *path);
+NT_API nt_video_format nt_video_format_from_path(const char *path);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent). GIF uses a fixed 6x7x6 colour cube with ordered dithering and
@@ -40,13 +45,17 @@ typedef struct nt_video_writer nt_video_writer;
 
 /* Opens the encoder and a temporary output beside def->path. An unknown extension, a bad
  * pattern, a bad size/fps/crf/preset or an unwritable location is NT_ERR_INPUT. */
-nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
+NT_API nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
 /* Queues one frame (copied; its size must match); blocks while the queue is full. An error
  * on the encode thread (encoder, disk) is returned by the next add, or by finish. */
-nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
+NT_API nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
 /* Flushes the encoder, writes the trailer, renames the output into place. */
-nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
+NT_API nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
 /* Frees everything; when finish was not called (or failed), removes the temporary output. */
-void nt_video_writer_destroy(nt_video_writer *w);
+NT_API void nt_video_writer_destroy(nt_video_writer *w);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

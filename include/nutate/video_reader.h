@@ -11,8 +11,13 @@
 
 #include <stdbool.h>
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_video_info {
     int width, height;      /* px, of the decoded frames */
@@ -26,15 +31,19 @@ typedef struct nt_video_reader nt_video_reader;
 
 /* Opens `path` and its first video stream. A missing file, a file that is not a video, or no
  * decoder is NT_ERR_INPUT naming the path and the reason. */
-nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err);
+NT_API nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err);
 /* What the container and stream header say (valid until close). */
-const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
+NT_API const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
 /* Decodes the next frame into `img` (allocated or reallocated here to the frame's size:
  * pass a zeroed nt_image the first time, free it with nt_image_destroy). At the end of the
  * stream returns NT_OK with *eof = true and leaves img untouched. A decoding error is
  * NT_ERR_INPUT. */
-nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err);
+NT_API nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err);
 /* Frees everything; close(NULL) does nothing. */
-void nt_video_reader_close(nt_video_reader *r);
+NT_API void nt_video_reader_close(nt_video_reader *r);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

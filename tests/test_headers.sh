@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The public headers keep one convention (scripts/check-headers: NT_API on every declaration,
+# extern "C" in every header, the umbrella includes them all) and stand alone: each compiles
+# by itself from include/ only (no src/ path, no OSMesa/FFmpeg/Cairo/GSL header), as C17 with
+# the project's warnings, and the umbrella header compiles as C++ too.
+set -euo pipefail
+: "${NUTATE_SOURCE_DIR:?}"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+nt_workdir
+fail=0
+if "$NUTATE_SOURCE_DIR/scripts/check-headers" "$NUTATE_SOURCE_DIR/include/nutate" > check.log 2>&1; then
+    echo "ok   scripts/check-headers"
+else
+    echo "FAILED: scripts/check-headers:"; cat check.log; fail=1
+fi
+n=0
+for h in "$NUTATE_SOURCE_DIR"/include/nutate/*.h; do
+    name=nutate/$(basename "$h")
+    printf '#include "%s"\n#include "%s"\ntypedef int nt_one_tu;\n' "$name" "$name" > one.c
+    if cc -std=c17 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes -Werror -fsyntax-only \
+          -I "$NUTATE_SOURCE_DIR/include" one.c 2> one.err; then
+        n=$((n + 1))
+    else
+        echo "FAILED: $name does not compile alone:"; head -5 one.err; fail=1
+    fi
+done
+echo "ok   $n headers compile alone, twice included"
+# Only the C library's headers and our own: a user needs no other package's headers.
+others=$(grep -hE '^#\s*include' "$NUTATE_SOURCE_DIR"/include/nutate/*.h | grep -vE '"nutate/[a-z_]+\.h"|<(math|stdarg|stdbool|stddef|stdint|stdio)\.h>' || true)
+if [ -n "$others" ]; then echo "FAILED: public headers include $others"; fail=1; else echo "ok   only standard and nutate/ includes"; fi
+if command -v c++ > /dev/null; then
+    printf '#include "nutate/nutate.h"\nint main() { nt_error e = {}; return (int)e.code; }\n' > umbrella.cpp
+    if c++ -std=c++17 -Wall -Werror -I "$NUTATE_SOURCE_DIR/include" -fsyntax-only umbrella.cpp 2> cxx.err; then
+        echo "ok   nutate/nutate.h compiles as C++17"
+    else
+        echo "FAILED: nutate/nutate.h as C++:"; head -10 cxx.err; fail=1
+    fi
+fi
+exit $fail
