@@ -37,7 +37,7 @@ int main(void)
     if (nt_scenario_validate(&sc, &err) != NT_OK || nt_model_create(&sc, &model, &err) != NT_OK ||
         nt_sim_create(model, &sim, &err) != NT_OK) {
         fprintf(stderr, "example: %s\n", err.message);
-        return nt_result_exit_code(err.code);
+        return 1;
     }
     nt_sample s0, s;
     double worst_h = 0.0, worst_e = 0.0;

@@ -13,7 +13,7 @@
 static int fail(const nt_error *err)
 {
     fprintf(stderr, "example: %s\n", err->message);
-    return nt_result_exit_code(err->code);
+    return 1;
 }
 
 int main(int argc, char **argv)

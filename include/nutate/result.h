@@ -2,8 +2,8 @@
  *
  * Every library function that can fail returns an nt_result and, when given
  * an nt_error, fills it with a one-line message. The library never prints and
- * never exits: the caller (the CLI) decides what to show and which exit code
- * to use (nt_result_exit_code).
+ * never exits: the caller decides what to show and what to do; the command's
+ * exit codes are the command's (src/cli/common.c, nt_cli_exit_code).
  */
 #ifndef NUTATE_RESULT_H
 #define NUTATE_RESULT_H
@@ -51,9 +51,6 @@ NT_API void nt_error_prefix(nt_error *err, const char *fmt, ...)
 
 /* Short name of a result code, e.g. "bad input". */
 NT_API const char *nt_result_string(nt_result r);
-
-/* Process exit code for a result, per INTERFACE.md: 0, 2 (bad input) or 3 (failure while running). */
-NT_API int nt_result_exit_code(nt_result r);
 
 /* Logging: the library reports progress and warnings through a callback the application sets. */
 typedef enum nt_log_level { NT_LOG_DEBUG, NT_LOG_INFO, NT_LOG_WARN } nt_log_level;

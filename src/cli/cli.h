@@ -42,6 +42,9 @@ int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_sc
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size);
 
+/* The command's exit code for a library result (docs/interface.md): 0 done, 2 bad input
+ * (NT_ERR_INPUT), 3 any failure while running. */
+int nt_cli_exit_code(nt_result r);
 /* Prints "nutate: message" to stderr and returns the exit code for err->code. */
 int nt_cli_fail(const nt_error *err);
 /* Prints "nutate VERB: message" (printf-style) to stderr and returns 2. */

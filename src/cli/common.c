@@ -45,10 +45,19 @@ int nt_cli_usage_error(const char *verb, const char *fmt, ...)
     return 2;
 }
 
+int nt_cli_exit_code(nt_result r)
+{
+    if (r == NT_OK)
+        return 0;
+    if (r == NT_ERR_INPUT)
+        return 2;
+    return 3;
+}
+
 int nt_cli_fail(const nt_error *err)
 {
     fprintf(stderr, "nutate: %s\n", err->message[0] ? err->message : nt_result_string(err->code));
-    return nt_result_exit_code(err->code);
+    return nt_cli_exit_code(err->code);
 }
 
 /* Value of an option given as "--name VALUE" or "--name=VALUE"; NULL when argv[*i] is not it. */

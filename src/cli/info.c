@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cli/cli.h"
 #include "nutate/analytic.h"
@@ -515,8 +514,6 @@ int nt_cli_info(int argc, char **argv)
         return nt_cli_usage_error("info", "one scenario at a time (got %d)", c.scenario_count);
     if (c.output)
         return nt_cli_usage_error("info", "info writes to standard output; -o is not used");
-    /* The closed forms validate their own domains; GSL must report, never abort. */
-    gsl_set_error_handler_off();
 
     const char *name = c.scenario_count ? c.scenarios[0] : "retrograde";
     nt_scenario *panes = NULL;

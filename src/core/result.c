@@ -61,15 +61,6 @@ const char *nt_result_string(nt_result r)
     return "unknown";
 }
 
-int nt_result_exit_code(nt_result r)
-{
-    if (r == NT_OK)
-        return 0;
-    if (r == NT_ERR_INPUT)
-        return 2;
-    return 3;
-}
-
 static nt_log_fn g_log_fn;
 static void *g_log_user;
 

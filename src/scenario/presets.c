@@ -1,5 +1,6 @@
 /* nutate — built-in presets: the files of examples/, embedded at build time (cmake/embed.cmake),
  * so the examples users read are exactly what `nutate render PRESET` runs. */
+#include <pthread.h>
 #include <string.h>
 
 #include "embedded.h"
@@ -7,15 +8,14 @@
 
 static nt_preset presets[64];
 static char descriptions[64][NT_TEXT_MAX];
-static int preset_total = -1;
+static int preset_total;
+static pthread_once_t presets_once = PTHREAD_ONCE_INIT;
 
 /* The description is the [scenario] description key; read it with the real parser so there is
- * one definition of the syntax. */
-static void load_presets(void)
+ * one definition of the syntax. Filled once, on first use, by whichever thread comes first; the
+ * others wait in pthread_once (tests/test_library_promises.c races eight of them). */
+static void fill_presets(void)
 {
-    if (preset_total >= 0)
-        return;
-    preset_total = 0;
     for (int i = 0; i < nt_embedded_presets_count && preset_total < 64; i++) {
         const nt_embedded_file *f = &nt_embedded_presets[i];
         static nt_scenario sc; /* large: keep it off the stack */
@@ -26,6 +26,11 @@ static void load_presets(void)
         presets[preset_total] = (nt_preset){ f->stem, descriptions[preset_total], f->text };
         preset_total++;
     }
+}
+
+static void load_presets(void)
+{
+    pthread_once(&presets_once, fill_presets);
 }
 
 int nt_preset_count(void)

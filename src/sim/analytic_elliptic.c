@@ -27,6 +27,7 @@
 #include <gsl/gsl_sf_elljac.h>
 
 #include "nutate/attitude.h"
+#include "gsl_quiet.h"
 
 /* Moments equal within 1e-12 relative: treated as exactly equal (an axisymmetric or spherical
  * body, whose k^2 is 0 or whose motion is steady); h^2 within 1e-12 relative of 2T I2: on the
@@ -106,6 +107,7 @@ static void setup(nt_elliptic_motion *m, double d_major, double d_minor, double 
         m->period = INFINITY;
         return;
     }
+    nt_gsl_quiet();
     m->quarter = gsl_sf_ellint_Kcomp(k, GSL_PREC_DOUBLE);
     m->period = 4.0 * m->quarter / m->rate;
 }
@@ -162,6 +164,7 @@ nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
  * am(2K - u) = pi - am(u), am(u - 2K) = am(u) - pi. */
 static double ellint_f(double phi, double k, double big_k)
 {
+    nt_gsl_quiet();
     if (phi > 0.5 * NT_PI)
         return 2.0 * big_k - gsl_sf_ellint_F(NT_PI - phi, k, GSL_PREC_DOUBLE);
     if (phi < -0.5 * NT_PI)
@@ -240,6 +243,7 @@ nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t)
         u -= p4 * floor(u / p4);
     }
     double sn = 0.0, cn = 1.0, dn = 1.0;
+    nt_gsl_quiet(); /* a hand-made m with k2 > 1 is a GSL domain error: NaN, not abort() */
     if (gsl_sf_elljac_e(u, m->k2, &sn, &cn, &dn) != GSL_SUCCESS)
         return nt_vec3_make(NAN, NAN, NAN);
     double out[3];

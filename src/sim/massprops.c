@@ -11,6 +11,8 @@
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_vector.h>
 
+#include "gsl_quiet.h"
+
 /* Relative tolerances of nt_inertia_check. Symmetry: a tensor typed in or built from sums is
  * symmetric to rounding, 1e-12 of its largest entry leaves ~4 orders of margin above that.
  * Triangle inequality: a flat plate sits exactly on I1 + I2 = I3, which rounding can push a few
@@ -122,6 +124,7 @@ void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes)
         gsl_matrix_view av = gsl_matrix_view_array(a, 3, 3);
         gsl_matrix_view vv = gsl_matrix_view_array(vec, 3, 3);
         gsl_vector_view lv = gsl_vector_view_array(val, 3);
+        nt_gsl_quiet(); /* a failed allocation must return NULL here, not abort() */
         gsl_eigen_symmv_workspace *w = gsl_eigen_symmv_alloc(3);
         if (!w) {
             mom = nt_vec3_make(NAN, NAN, NAN);
