@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Ctrl-C (SIGINT) and SIGTERM while an output is being written: the verb stops, removes its
 # temporary file and exits 128 + N (130, 143), so nothing is left beside OUT or at OUT; and a
-# full disk or a closed pipe behind standard output is exit 3, not "done" (INTERFACE.md: never a
-# crash or a signal; nothing left at OUT on failure). The signal is sent only once the temporary
+# full disk behind standard output is exit 3, not "done", and a pipe closed by its reader
+# (`| head`) ends the verb quietly with 141 (docs/interface.md: never a crash or a signal;
+# nothing left at OUT on failure). The signal is sent only once the temporary
 # exists (polled), so the run is surely mid-write; no timing is asserted.
 set -u
 : "${NUTATE:?}"
@@ -47,7 +48,12 @@ ensure 'grep -q "standard output" "$tmp/full.err"' "and says it was standard out
 "$NUTATE" presets >/dev/full 2>/dev/null
 rc=$?
 ensure '[ "$rc" = 3 ]' "presets onto a full disk exits 3 (got $rc)"
-"$NUTATE" simulate retrograde -o - --rate 1000 --duration 100 2>/dev/null | head -c 100 >/dev/null
+"$NUTATE" simulate retrograde -o - --rate 1000 --duration 100 2>"$tmp/pipe.err" | head -c 100 >/dev/null
 rc=${PIPESTATUS[0]}
-ensure '[ "$rc" = 3 ]' "simulate -o - into a pipe closed early exits 3, not SIGPIPE (got $rc)"
+ensure '[ "$rc" = 141 ]' "simulate -o - into a pipe closed early exits 141 (128 + SIGPIPE, as the shell reports coreutils), not killed (got $rc)"
+ensure '[ ! -s "$tmp/pipe.err" ]' "and quietly, like coreutils: $(head -c 200 "$tmp/pipe.err")"
+"$NUTATE" presets 2>"$tmp/pipe2.err" | true
+rc=${PIPESTATUS[0]}
+ensure '[ "$rc" = 0 ] || [ "$rc" = 141 ]' "presets | true: 0 (written before the reader left) or 141 (got $rc)"
+ensure '[ ! -s "$tmp/pipe2.err" ]' "and quietly: $(head -c 200 "$tmp/pipe2.err")"
 exit $fail

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# nutate simulate: the CSV of INTERFACE.md — its columns in order, rows at exactly
-# t = k / rate with both ends included, full double precision, the wheel and orbit columns;
+# nutate simulate: the CSV of docs/interface.md — its columns in order, rows at exactly
+# t = k / rate with both ends included, numbers in the shortest form that reads back exactly,
+# the wheel and orbit columns;
 # and the conserved quantities in the file agree with the model (|h| to 1e-9 relative over a
 # 20 s torque-free run at the default tolerance).
 set -u
@@ -46,12 +47,22 @@ def ensure(cond, what):
 
 base = "t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation".split(",")
 rows = list(csv.reader(open(f"{tmp}/r.csv")))
-ensure(rows[0] == base, "base columns in INTERFACE.md's order")
+ensure(rows[0] == base, "base columns in docs/interface.md's order")
 data = [[float(x) for x in r] for r in rows[1:]]
 ensure(len(data) == 101, f"2 s at 50 Hz gives 101 rows (got {len(data)})")
 ensure(all(abs(r[0] - k / 50) <= 1e-15 for k, r in enumerate(data)), "rows at t = k / rate exactly")
 ensure(data[-1][0] == 2.0, "last row at the duration")
-ensure(any(len(x.split(".")[-1]) >= 15 for x in rows[5][1:8]), "full double precision (%.17g)")
+ensure(any(len(x.split(".")[-1]) >= 15 for x in rows[5][1:8]), "full double precision where a value needs it")
+# Shortest round-trip numbers: t = k / 50 is written as Python's repr (itself the shortest
+# string that reads back), "0.02", never "0.020000000000000000416"; every field has at most 17
+# significant digits, and none is longer than the shortest exact form plus one digit (what the
+# %.15g / %.16g / %.17g ladder of src/core/format.c may cost against a true shortest search).
+ensure([r[0] for r in rows[1:6]] == ["0", "0.02", "0.04", "0.06", "0.08"], f"t shortest: {[r[0] for r in rows[1:6]]}")
+def digits(x):
+    m = x.lstrip("-").split("e")[0].replace(".", "").lstrip("0")
+    return len(m)
+ensure(all(digits(x) <= 17 and digits(x) <= max(digits(repr(float(x))), 15) + 1 for r in rows[1:] for x in r),
+       "every number within a digit of the shortest exact form")
 qn = [math.sqrt(sum(v * v for v in r[1:5])) for r in data]
 ensure(max(abs(n - 1) for n in qn) < 1e-12, "unit quaternions")
 h = [math.sqrt(r[8] ** 2 + r[9] ** 2 + r[10] ** 2) for r in data]

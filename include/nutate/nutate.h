@@ -10,6 +10,7 @@
  *   overlay.h    the Cairo text and legend over a rendered pane
  *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
  *   png.h, video.h, video_reader.h   files in and out; atomic_file.h: all-or-nothing outputs
+ *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
  *   plot.h       time-series figures and the stability map
  * The library never prints and never exits: every call that can fail returns an nt_result and
@@ -23,6 +24,7 @@
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
 #include "nutate/export.h"
+#include "nutate/format.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
 #include "nutate/massprops.h"

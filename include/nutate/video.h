@@ -36,6 +36,10 @@ typedef struct nt_video_def {
 NT_API nt_video_def nt_video_def_default(void);
 /* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
 NT_API nt_video_format nt_video_format_from_path(const char *path);
+/* The frame size (px) a file of `format` has for frames of width x height: MP4 pads an odd
+ * side to even (yuv420p; H.264 crops in steps of 2 px), the other formats keep the size. */
+NT_API void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width,
+                                  int *enc_height);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent). GIF uses a fixed 6x7x6 colour cube with ordered dithering and

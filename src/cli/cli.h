@@ -1,5 +1,5 @@
 /* nutate — the command-line front end: one file per verb, shared helpers here. Verbs return
- * the process exit code (INTERFACE.md): 0 done, 1 compare differs, 2 bad input, 3 failure. */
+ * the process exit code (docs/interface.md): 0 done, 1 compare differs, 2 bad input, 3 failure. */
 #ifndef NUTATE_CLI_H
 #define NUTATE_CLI_H
 
@@ -24,6 +24,7 @@ typedef struct nt_cli_common {
     double duration;      /* --duration, s (overrides scenario.duration) */
     bool quiet;           /* --quiet */
     bool help;            /* --help / -h */
+    bool operands_only;   /* after "--": every argument is a scenario, even "-x" */
 } nt_cli_common;
 
 /* Tries to consume argv[*i] (and its value) as a common option or a positional scenario.
@@ -41,6 +42,11 @@ int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_sc
  * exactly one composite was named, else "". Returns 0 or the exit code after printing. */
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size);
+
+/* Exit code when standard output (or an output FIFO) was a pipe that its reader closed
+ * (`nutate simulate -o - | head`): the verb stops without a message, and the shell sees what it
+ * sees for coreutils killed by SIGPIPE (128 + 13), but the process exits normally. */
+#define NT_CLI_EXIT_PIPE 141
 
 /* The command's exit code for a library result (docs/interface.md): 0 done, 2 bad input
  * (NT_ERR_INPUT), 3 any failure while running. */

@@ -85,6 +85,12 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     const char *a = argv[*i];
     bool missing = false;
     const char *v;
+    if (c->operands_only)
+        goto operand;
+    if (strcmp(a, "--") == 0) {
+        c->operands_only = true;
+        return 1;
+    }
     if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
         c->help = true;
         return 1;
@@ -144,6 +150,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     }
     if (a[0] == '-' && a[1] != 0)
         return 0;
+operand:
     if (c->scenario_count == NT_CLI_MAX_SCENARIOS) {
         fprintf(stderr, "nutate: at most %d scenarios\n", NT_CLI_MAX_SCENARIOS);
         return -1;

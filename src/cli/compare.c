@@ -100,11 +100,18 @@ int nt_cli_compare(int argc, char **argv)
     nt_cmp_options o = { .def = nt_compare_def_default(), .limits = nt_compare_limits_default() };
     const char *pos[2];
     int npos = 0;
+    bool operands_only = false; /* after "--" */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *val = i + 1 < argc ? argv[i + 1] : NULL;
         double x;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+        if (operands_only || (a[0] != '-' || !a[1])) {
+            if (npos == 2)
+                return nt_cli_usage_error("compare", "takes two files, EXPECTED and ACTUAL; '%s' is a third", a);
+            pos[npos++] = a;
+        } else if (!strcmp(a, "--")) {
+            operands_only = true;
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             fputs(usage, stdout);
             return 0;
         } else if (!strcmp(a, "--json")) {
@@ -155,12 +162,8 @@ int nt_cli_compare(int argc, char **argv)
                 o.limits.has_min_ssim = true, o.limits.min_ssim = x;
             }
             i++;
-        } else if (a[0] == '-' && a[1]) {
-            return nt_cli_usage_error("compare", "unknown option '%s' (see nutate compare --help)", a);
-        } else if (npos < 2) {
-            pos[npos++] = a;
         } else {
-            return nt_cli_usage_error("compare", "takes two files, EXPECTED and ACTUAL; '%s' is a third", a);
+            return nt_cli_usage_error("compare", "unknown option '%s' (see nutate compare --help)", a);
         }
     }
     if (npos != 2)

@@ -1,4 +1,4 @@
-/* nutate — the command: dispatches to one verb per file (INTERFACE.md). */
+/* nutate — the command: dispatches to one verb per file (docs/interface.md). */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -18,14 +18,41 @@ static void usage(FILE *f)
             "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate presets\n"
-            "  nutate --help | --version        (every verb also takes --help)\n"
+            "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
             "  --set SECTION.KEY=VALUE  override a scenario key (repeatable)\n"
             "  --width PX --height PX --fps N --duration S --quiet\n"
+            "  --                       ends the options: what follows is a scenario or a file\n"
             "\n"
-            "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running\n",
+            "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
+            "  130/143 interrupted (SIGINT/SIGTERM), 141 standard output closed by its reader (| head)\n"
+            "\n"
+            "See nutate(1), docs/interface.md.\n",
             NUTATE_VERSION);
+}
+
+static const struct {
+    const char *name;
+    int (*fn)(int, char **);
+} verbs[] = {
+    { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
+    { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
+    { "presets", nt_cli_presets },
+};
+
+static int find_verb(const char *name)
+{
+    for (int i = 0; i < (int)(sizeof verbs / sizeof verbs[0]); i++)
+        if (strcmp(name, verbs[i].name) == 0)
+            return i;
+    return -1;
+}
+
+static int not_a_verb(const char *name)
+{
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", name);
+    return 2;
 }
 
 int main(int argc, char **argv)
@@ -36,6 +63,14 @@ int main(int argc, char **argv)
     }
     nt_cli_interrupt_install();
     const char *verb = argv[1];
+    if (strcmp(verb, "help") == 0 && argc > 2) {
+        /* `nutate help VERB` is `nutate VERB --help` */
+        int v = find_verb(argv[2]);
+        if (v < 0 || argc > 3)
+            return v < 0 ? not_a_verb(argv[2]) : nt_cli_usage_error("help", "one verb at a time");
+        char *help_argv[] = { argv[2], (char *)"--help", NULL };
+        return verbs[v].fn(2, help_argv);
+    }
     if (strcmp(verb, "--help") == 0 || strcmp(verb, "-h") == 0 || strcmp(verb, "help") == 0) {
         usage(stdout);
         return 0;
@@ -44,22 +79,17 @@ int main(int argc, char **argv)
         printf("nutate %s\n", NUTATE_VERSION);
         return 0;
     }
-    static const struct {
-        const char *name;
-        int (*fn)(int, char **);
-    } verbs[] = {
-        { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
-        { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-        { "presets", nt_cli_presets },
-    };
-    for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++) {
-        if (strcmp(verb, verbs[i].name) != 0)
-            continue;
-        int rc = verbs[i].fn(argc - 1, argv + 1);
-        /* A full disk or a closed pipe behind stdout (info --json, presets, simulate -o -)
-         * is a failure while running, not "done". */
+    int v = find_verb(verb);
+    if (v >= 0) {
+        int rc = verbs[v].fn(argc - 1, argv + 1);
+        /* A full disk behind stdout (info --json, presets, simulate -o -) is a failure while
+         * running, not "done"; a pipe its reader closed (`| head`) ends the verb quietly. The
+         * write that failed may be the verb's (its errno) or the final flush's. */
+        int verb_errno = errno;
         errno = 0;
         if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
+            if (errno == EPIPE || (errno == 0 && verb_errno == EPIPE))
+                return NT_CLI_EXIT_PIPE;
             fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
             rc = 3;
         }
@@ -69,6 +99,5 @@ int main(int argc, char **argv)
             rc = nt_cli_interrupted();
         return rc;
     }
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", verb);
-    return 2;
+    return not_a_verb(verb);
 }

@@ -180,9 +180,16 @@ int nt_cli_render(int argc, char **argv)
     }
     if (show_progress)
         fprintf(stderr, "\n");
-    if (!c.quiet)
-        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, fdef.width,
-                fdef.height, fps, (double)frames / fps, show.duration);
+    if (!c.quiet) {
+        int ew, eh;
+        nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, ew, eh,
+                fps, (double)frames / fps, show.duration);
+        if (ew != fdef.width || eh != fdef.height)
+            fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n",
+                    fdef.width, fdef.height, ew, eh,
+                    ew != fdef.width && eh != fdef.height ? "column and row" : ew != fdef.width ? "column" : "row");
+    }
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
     nt_video_writer_destroy(vw);

@@ -1,4 +1,4 @@
-/* nutate simulate — the trajectory as CSV (INTERFACE.md): rows at t = 0, 1/HZ, ..., duration,
+/* nutate simulate — the trajectory as CSV (docs/interface.md): rows at t = 0, 1/HZ, ..., duration,
  * each from the integrator's dense output (not a coarse interpolation). */
 #include <errno.h>
 #include <math.h>
@@ -7,6 +7,7 @@
 
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
+#include "nutate/format.h"
 #include "nutate/sim.h"
 
 static void help(void)
@@ -19,7 +20,8 @@ static void help(void)
            "\n"
            "columns: t, qw, qx, qy, qz, wx, wy, wz, hx, hy, hz, px, py, pz, energy, nutation,\n"
            "         then wheelN_speed, wheelN_angle per wheel, then rx, ry, rz, roll, pitch, yaw\n"
-           "         with an orbit. SI units, radians, %%.17g.\n"
+           "         with an orbit. SI units, radians; each number in the shortest form that\n"
+           "         reads back to the same double (0.1, not 0.10000000000000001).\n"
            "\n"
            "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n");
 }
@@ -34,16 +36,31 @@ static void write_header(FILE *f, const nt_scenario *sc)
     fputc('\n', f);
 }
 
+/* Every number in the shortest form that reads back to the same double (nutate/format.h). */
 static void write_row(FILE *f, const nt_sample *s)
 {
-    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
-            s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y, s->omega.z, s->h.x, s->h.y, s->h.z,
-            s->p.x, s->p.y, s->p.z, s->energy, s->nutation);
-    for (int k = 0; k < s->wheel_count; k++)
-        fprintf(f, ",%.17g,%.17g", s->wheel_speed[k], s->wheel_angle[k]);
-    if (s->has_orbit)
-        fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", s->r.x, s->r.y, s->r.z, s->rpy.x, s->rpy.y, s->rpy.z);
-    fputc('\n', f);
+    double v[16 + 2 * NT_MAX_WHEELS + 6] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y,
+                                             s->omega.z, s->h.x, s->h.y, s->h.z, s->p.x, s->p.y, s->p.z,
+                                             s->energy, s->nutation };
+    int n = 16;
+    for (int k = 0; k < s->wheel_count; k++) {
+        v[n++] = s->wheel_speed[k];
+        v[n++] = s->wheel_angle[k];
+    }
+    if (s->has_orbit) {
+        const double o[6] = { s->r.x, s->r.y, s->r.z, s->rpy.x, s->rpy.y, s->rpy.z };
+        for (int k = 0; k < 6; k++)
+            v[n++] = o[k];
+    }
+    char line[sizeof v / sizeof v[0] * NT_FORMAT_DOUBLE_MAX];
+    size_t len = 0;
+    for (int k = 0; k < n; k++) {
+        if (k)
+            line[len++] = ',';
+        len += (size_t)nt_format_double(line + len, sizeof line - len, v[k]);
+    }
+    line[len++] = '\n';
+    fwrite(line, 1, len, f);
 }
 
 int nt_cli_simulate(int argc, char **argv)
@@ -108,6 +125,10 @@ int nt_cli_simulate(int argc, char **argv)
             goto fail;
         write_row(f, &s);
         if (ferror(f)) { /* a full disk or a closed pipe: no point integrating on */
+            if (errno == EPIPE) { /* the reader has what it wanted (`| head`): stop quietly */
+                rc = NT_CLI_EXIT_PIPE;
+                goto fail;
+            }
             nt_error_set(&err, NT_ERR_IO, "%s: write failed: %s", to_stdout ? "standard output" : c.output,
                          strerror(errno ? errno : EIO));
             goto fail;
@@ -130,5 +151,7 @@ fail:
     nt_cli_output_end();
     nt_sim_destroy(sim);
     nt_model_destroy(model);
+    if (rc == NT_CLI_EXIT_PIPE)
+        return rc;
     return nt_cli_interrupted() ? nt_cli_interrupt_fail(to_stdout ? "the CSV" : c.output) : nt_cli_fail(&err);
 }

@@ -109,12 +109,7 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     enum AVPixelFormat pix = e->format == NT_VIDEO_GIF ? AV_PIX_FMT_PAL8 : AV_PIX_FMT_YUV420P;
     int ret;
 
-    e->enc_width = e->width;
-    e->enc_height = e->height;
-    if (e->format == NT_VIDEO_MP4) {
-        e->enc_width += e->width & 1;
-        e->enc_height += e->height & 1;
-    }
+    nt_video_encoded_size(e->format, e->width, e->height, &e->enc_width, &e->enc_height);
 
     /* The temp name has no extension: name the muxer. */
     ret = nt_av.avformat_alloc_output_context2(&e->fmt, NULL, muxer, e->tmp);

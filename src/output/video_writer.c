@@ -47,6 +47,13 @@ nt_video_def nt_video_def_default(void)
     };
 }
 
+void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width, int *enc_height)
+{
+    int pad = format == NT_VIDEO_MP4 ? 1 : 0;
+    *enc_width = width + (width & pad);
+    *enc_height = height + (height & pad);
+}
+
 nt_video_format nt_video_format_from_path(const char *path)
 {
     if (!path)
