@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22...3.25)
 project(nutate VERSION 0.1.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 17)
@@ -19,6 +19,7 @@ pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)  # cairo-ft's own library
 find_package(Threads REQUIRED)
 
 set(NT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -68,7 +69,7 @@ target_compile_definitions(nutate_lib PUBLIC NUTATE_VERSION="${PROJECT_VERSION}"
 target_include_directories(nutate_lib PUBLIC ${OSMESA_INCLUDE_DIRS} ${FFMPEG_INCLUDE_DIRS})
 target_link_libraries(nutate_lib PUBLIC PkgConfig::PNG
                       PkgConfig::CGLM PkgConfig::INIH PkgConfig::CAIRO PkgConfig::GSL
-                      Threads::Threads m ${CMAKE_DL_LIBS})
+                      PkgConfig::FREETYPE Threads::Threads m ${CMAKE_DL_LIBS})
 add_library(nutate_static STATIC)
 set_target_properties(nutate_static PROPERTIES OUTPUT_NAME nutate)
 target_link_libraries(nutate_static PUBLIC "$<BUILD_INTERFACE:nutate_lib>")

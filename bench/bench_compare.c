@@ -1,4 +1,4 @@
-/* nutate — speed of the compare metrics on two 1280x720 frames (DESIGN.md: < 50 ms for all
+/* nutate — speed of the compare metrics on two 1280x720 frames (docs/design.md: < 50 ms for all
  * metrics). Prints the median of 15 runs of nt_compare_images (all metrics, antialias on), of
  * SSIM alone, and of the diff image. Usage: bench_compare [EXPECTED.png ACTUAL.png] */
 #define _POSIX_C_SOURCE 200809L

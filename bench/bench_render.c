@@ -1,4 +1,4 @@
-/* nutate — the rendering benchmark of DESIGN.md, on the default scene (direct-vs-retrograde)
+/* nutate — the rendering benchmark of docs/design.md, on the default scene (direct-vs-retrograde)
  * at 1280x720, 30 fps, 4x MSAA:
  *   - render-only ms/frame (scene + GL + overlay + readback),
  *   - encode-only ms/frame (the same frames, pre-rendered, through the H.264 writer),

@@ -1,4 +1,4 @@
-/* bench_sim — speed of the simulation core (DESIGN.md "Speed"):
+/* bench_sim — speed of the simulation core (docs/design.md "Speed"):
  *  1. torque-free rigid body: integrator steps per second, RK4 (fixed h) and DOP853 (1e-10);
  *  2. work-precision: rhs evaluations and wall time per method and setting for 100 s of the
  *     torque-free body, with the relative energy error reached (target: 1e-10);

@@ -4,7 +4,7 @@
 lit body surface, body axes, the h and omega arrows, the omega-tip trace, a title and the time,
 written with Matplotlib's FFMpegWriter (H.264, yuv420p, crf 18) at 1280x720, 30 fps.
 
-The motion is the closed-form torque-free axisymmetric solution (PHYSICS.md), so the script
+The motion is the closed-form torque-free axisymmetric solution (docs/physics.md), so the script
 spends its time drawing and encoding, as nutate's render does.
 
     python3 bench/matplotlib_precession.py --frames 150 -o out.mp4

@@ -2,7 +2,7 @@
 #   cmake -DOUTPUT=out.c -DSYMBOL=nt_embedded_presets -DFILES="a;b" -P embed.cmake
 # The C file defines `const nt_embedded_file SYMBOL[]` and `const int SYMBOL_count`, entries
 # sorted by file name, each { stem, text }.
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22...3.25)
 list(SORT FILES)
 set(body "")
 set(table "")

@@ -1,4 +1,4 @@
-/* Axisymmetric closed forms, the spin analysis (INTERFACE.md's `info --json` example), and the
+/* Axisymmetric closed forms, the spin analysis (docs/interface.md's `info --json` example), and the
  * direct/retrograde thresholds of the solid cylinder and the thin shell. */
 #include <string.h>
 
@@ -18,7 +18,7 @@ static void example_props(nt_mass_props *mp)
     nt_system_mass_props(&sc, mp);
 }
 
-/* The INTERFACE.md example: inertia 10 10 18, omega 0.3 0 2.0. The contract prints 4.76, 8.53,
+/* The docs/interface.md example: inertia 10 10 18, omega 0.3 0 2.0. The contract prints 4.76, 8.53,
  * 1.6 and 3.61: the values must round to those digits (half a unit of the last digit). */
 static void test_interface_example_spin_numbers(void)
 {

@@ -150,7 +150,7 @@ static void test_period_matches_integration(void)
         ENSURE_OK(nt_elliptic_from_state(diag, cases[i], &m, err), err);
         double p = measured_period(diag, cases[i], m.period);
         ENSURE_REL(p, m.period, 1e-6);
-        /* The period formula of PHYSICS.md, by hand. */
+        /* The period formula of docs/physics.md, by hand. */
         double h2 = 0, t2 = 0, I[3] = { 1, 2, 3 }, w[3] = { cases[i].x, cases[i].y, cases[i].z };
         for (int j = 0; j < 3; j++) {
             h2 += I[j] * I[j] * w[j] * w[j];

@@ -1,4 +1,4 @@
-# nutate info: the JSON of INTERFACE.md's example (inertia 10 10 18, omega 0.3 0 2.0) field by
+# nutate info: the JSON of docs/interface.md's example (inertia 10 10 18, omega 0.3 0 2.0) field by
 # field, gravity_gradient present exactly when there is an orbit (a Lagrange body flown rotated
 # in LVLH, and the contract's example body flown along LVLH), the text output, usage errors.
 set -eu
@@ -8,7 +8,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 cat > "$tmp/example.ini" <<'EOF'
 [scenario]
-title = The info --json example of INTERFACE.md
+title = The info --json example of docs/interface.md
 duration = 20
 [body]
 mass = 100

@@ -57,7 +57,7 @@ static void test_inertia_products_sign_convention(void)
 {
     nt_error err = { 0 };
     ENSURE_OK(parse("[body]\nmass = 1\ninertia = 4 5 6 0.1 0.2 0.3\n", &err), &err);
-    /* I = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]] (INTERFACE.md) */
+    /* I = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]] (docs/interface.md) */
     ENSURE_NEAR(sc.body.inertia.m[0][1], -0.1, 0.0);
     ENSURE_NEAR(sc.body.inertia.m[1][0], -0.1, 0.0);
     ENSURE_NEAR(sc.body.inertia.m[0][2], -0.2, 0.0);

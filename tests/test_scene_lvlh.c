@@ -9,7 +9,7 @@
 #include "nutate/scene.h"
 #include "test_render_fixture.h"
 
-/* LVLH -> inertial built here from its definition (INTERFACE.md), independently of the scene. */
+/* LVLH -> inertial built here from its definition (docs/interface.md), independently of the scene. */
 static nt_quat lvlh_of(nt_vec3 r, nt_vec3 v)
 {
     nt_vec3 o3 = nt_vec3_neg(nt_vec3_normalize(r));

@@ -1,6 +1,6 @@
 /* Gravity-gradient stability over a grid of the k1-k3 diagram: a body at rest in LVLH, started
  * 0.5 deg off in roll, pitch and yaw, stays within 10 deg for 20 orbits exactly where the
- * linearised tests (PHYSICS.md) call it stable, and leaves that bound where they do not.
+ * linearised tests (docs/physics.md) call it stable, and leaves that bound where they do not.
  *
  * The grid is k1, k3 in {-0.9, -0.7, ..., 0.9} (plus points inside the narrow DeBra-Delp
  * region), each turned into principal moments with I2 = 1: k3 = (I2 - I1)/I3 and

@@ -117,7 +117,7 @@ static void test_pitch_libration_period(void)
     nt_fixture_sim_destroy(sim, m);
 }
 
-/* Linearised stability about LVLH (PHYSICS.md): pitch needs I1 > I3, roll-yaw with
+/* Linearised stability about LVLH (docs/physics.md): pitch needs I1 > I3, roll-yaw with
  * k1 = (I2 - I3)/I1, k3 = (I2 - I1)/I3 needs k1 > k3, k1 k3 > 0, 1 + 3k1 + k1k3 > 0 and
  * (1 + 3k1 + k1k3)^2 > 16 k1k3. */
 static bool linear_stable(nt_vec3 i)

@@ -1,6 +1,6 @@
 # A user's project with nutate image tests: `cmake -S . -B build && ctest --test-dir build`.
 # Rewrite the baselines after an intended change: NUTATE_UPDATE_BASELINES=1 ctest --test-dir build
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22...3.25)
 project(my_mission_images NONE)
 enable_testing()
 find_package(nutate 0.1 REQUIRED)

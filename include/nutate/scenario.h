@@ -1,6 +1,6 @@
 /* nutate — the scenario: a validated description of one satellite, its motion's start, and how
  * to show it. Parsed from an INI file (libinih) or a built-in preset, overridden by --set, then
- * validated in a pass of its own. Keys and units: INTERFACE.md. */
+ * validated in a pass of its own. Keys and units: docs/interface.md. */
 #ifndef NUTATE_SCENARIO_H
 #define NUTATE_SCENARIO_H
 

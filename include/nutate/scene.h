@@ -16,7 +16,7 @@
  *
  * LVLH display (orbit scenarios). The gravity-gradient libration is a swing about the local
  * vertical, invisible in inertial space (the body turns once per orbit there), so the scene is
- * drawn in LVLH (INTERFACE.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3): the body's pose is
+ * drawn in LVLH (docs/interface.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3): the body's pose is
  * q_LVLH_inertial* ⊗ q, the camera is fixed in LVLH with nadir (+3) straight down the screen and
  * along-track (+1) to the right, looking from the negative orbit normal side (8 degrees ahead,
  * 10 degrees above the orbit plane, whatever view.azimuth and view.elevation say), so pitch

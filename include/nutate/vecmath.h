@@ -1,6 +1,6 @@
 /* nutate — double-precision vectors, 3x3 matrices and quaternions for the physics.
  *
- * Conventions (INTERFACE.md): quaternions are (w, x, y, z), scalar first, Hamilton product,
+ * Conventions (docs/interface.md): quaternions are (w, x, y, z), scalar first, Hamilton product,
  * unit norm, rotating body-frame vectors into the inertial frame: v_I = q ⊗ v_B ⊗ q*.
  * Matrices are row-major, m[row][col]. Everything here is pure and inline; the renderer's
  * float math is cglm's, converted at the renderer's boundary only.

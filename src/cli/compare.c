@@ -1,5 +1,5 @@
 /* nutate compare EXPECTED ACTUAL — image (PNG) or video regression comparison.
- * Exit 0 within every threshold, 1 beyond any, 2 for bad input (INTERFACE.md). */
+ * Exit 0 within every threshold, 1 beyond any, 2 for bad input (docs/interface.md). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* nutate compare — the report: one line per metric with its threshold and verdict, or one JSON
- * object (INTERFACE.md: max_diff, bad_pixels, bad_fraction, rmse, psnr, ssim, pass at least). */
+ * object (docs/interface.md: max_diff, bad_pixels, bad_fraction, rmse, psnr, ssim, pass at least). */
 #include "cli/compare_report.h"
 
 #include <math.h>

@@ -1,7 +1,7 @@
 /* nutate info — a scenario's mass properties and closed-form analysis: the system's mass and
  * inertia, principal moments and axes, the spin analysis (direct or retrograde, nutation, the
  * two precession rates), the torque-free elliptic period, the gravity-gradient stability of the
- * body as flown, the wheels. Readable text, or one JSON object (INTERFACE.md, `info --json`). */
+ * body as flown, the wheels. Readable text, or one JSON object (docs/interface.md, `info --json`). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>

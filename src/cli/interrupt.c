@@ -1,4 +1,4 @@
-/* nutate — Ctrl-C and SIGTERM without a crash and without leftovers (INTERFACE.md: "never a
+/* nutate — Ctrl-C and SIGTERM without a crash and without leftovers (docs/interface.md: "never a
  * crash or a signal"; "on any failure nothing is left at OUT").
  *
  * While no output is open there is nothing to clean up, so the handler ends the process at

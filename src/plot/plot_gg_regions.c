@@ -1,6 +1,6 @@
 /* nutate plot — exact outlines of the gravity-gradient stability regions in the k1-k3 square.
  *
- * The roll-yaw conditions (PHYSICS.md) are k1 > k3, k1 k3 > 0, L = 1 + 3 k1 + k1 k3 > 0 and
+ * The roll-yaw conditions (docs/physics.md) are k1 > k3, k1 k3 > 0, L = 1 + 3 k1 + k1 k3 > 0 and
  * L^2 > 16 k1 k3.
  *
  * Lagrange region (k1 > k3 > 0): L > 0 holds trivially, and L > 4 sqrt(k1 k3) because

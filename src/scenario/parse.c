@@ -249,7 +249,7 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
 nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err)
 {
     /* Debian's libinih exposes its options as globals: '#' and ';' start comments anywhere
-     * (INTERFACE.md), no multi-line values (an indented line is a key of its own), long lines. */
+     * (docs/interface.md), no multi-line values (an indented line is a key of its own), long lines. */
     static char comment_prefixes[] = ";#";
     ini_allow_multiline = false;
     ini_allow_inline_comments = true;

@@ -1,4 +1,4 @@
-/* nutate — torque-free axisymmetric body: the closed forms of PHYSICS.md.
+/* nutate — torque-free axisymmetric body: the closed forms of docs/physics.md.
  *
  * With A = B (transverse) and C (axial, body z), Euler's equations give n = omega_z constant
  * and, for omega_x + i omega_y, the rotation at lambda = (C - A)/A n: omega traces the body cone

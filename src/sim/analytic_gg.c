@@ -1,4 +1,4 @@
-/* nutate — gravity gradient, linear theory about the LVLH frame (PHYSICS.md).
+/* nutate — gravity gradient, linear theory about the LVLH frame (docs/physics.md).
  *
  * LVLH axes: 1 along-track, 2 negative orbit normal, 3 nadir. Linearised about the body's axes
  * along LVLH's (small angles, principal axes aligned), pitch (about 2) decouples:

@@ -70,7 +70,7 @@ void nt_gyrostat_setup(nt_model *m);
 void nt_gyrostat_rhs(double t, const double *y, double *dydt, void *model);
 void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
 
-/* orbit.c: the LVLH frame (INTERFACE.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3) as the
+/* orbit.c: the LVLH frame (docs/interface.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3) as the
  * LVLH -> inertial quaternion, and its angular velocity, inertial frame, rad/s. */
 nt_quat nt_lvlh_quat(nt_vec3 r, nt_vec3 v);
 nt_vec3 nt_lvlh_rate(nt_vec3 r, nt_vec3 v);

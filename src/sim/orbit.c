@@ -1,4 +1,4 @@
-/* nutate — the orbit's frames: the LVLH frame of INTERFACE.md and the initial state.
+/* nutate — the orbit's frames: the LVLH frame of docs/interface.md and the initial state.
  *
  * Two-body motion r'' = -mu r / |r|^3 is integrated with the attitude (gyrostat.c); here are
  * only the geometric pieces. */

@@ -2,7 +2,7 @@
 # with CMAKE_PREFIX_PATH set to the install): the shipped C API example, linked once against
 # the shared library (nutate::nutate) and once against the static one (nutate::static), and
 # the path of the installed command (nutate::cli) written to cli_path.txt.
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.22...3.25)
 project(nutate_install_consumer LANGUAGES C)
 set(CMAKE_C_STANDARD 17)
 find_package(nutate 0.1 REQUIRED)
