@@ -2,7 +2,8 @@
 # The public headers keep one convention (scripts/check-headers: NT_API on every declaration,
 # extern "C" in every header, the umbrella includes them all) and stand alone: each compiles
 # by itself from include/ only (no src/ path, no OSMesa/FFmpeg/Cairo/GSL header), as C17 with
-# the project's warnings, and the umbrella header compiles as C++ too.
+# the project's warnings, and the umbrella header compiles as C++ too; and libnutate.so exports
+# exactly the declared functions and objects (-fvisibility=hidden with NT_API).
 set -euo pipefail
 : "${NUTATE_SOURCE_DIR:?}"
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -35,5 +36,16 @@ if command -v c++ > /dev/null; then
     else
         echo "FAILED: nutate/nutate.h as C++:"; head -10 cxx.err; fail=1
     fi
+fi
+# The shared library exports exactly what the headers declare: nothing internal, nothing missing.
+so="${NUTATE_BUILD_DIR:-}/libnutate.so"
+if [ -e "$so" ]; then
+    "$NUTATE_SOURCE_DIR/scripts/check-headers" --names "$NUTATE_SOURCE_DIR/include/nutate" | sort -u > declared.txt
+    # (sanitizer builds add their own __odr_asan.* symbols: not ours)
+    nm -D --defined-only "$so" | awk '$3 !~ /^__/ { print $3 }' | sort -u > exported.txt
+    extra=$(comm -13 declared.txt exported.txt | tr '\n' ' ')
+    missing=$(comm -23 declared.txt exported.txt | tr '\n' ' ')
+    if [ -z "$extra$missing" ]; then echo "ok   libnutate.so exports the $(wc -l < exported.txt) declared symbols and nothing else"
+    else echo "FAILED: exported but not declared: $extra; declared but not exported: $missing"; fail=1; fi
 fi
 exit $fail
