@@ -3,6 +3,7 @@
 #   1. a CMake project with find_package(nutate) (tests/install_consumer) builds the shipped
 #      example examples/api/precession_still.c against nutate::nutate (shared) and
 #      nutate::static, and finds the command as nutate::cli;
+#   1b. examples/ci (nutate_add_image_test) configures against it and its tests run;
 #   2. the same source built by hand with `pkg-config --cflags --libs nutate` (shared), and
 #      `pkg-config --static` linking libnutate.a;
 # each program runs (it checks the simulation against the closed form itself) and renders a
@@ -76,6 +77,17 @@ if cmake -S "$NUTATE_SOURCE_DIR/tests/install_consumer" -B cm -G Ninja -DCMAKE_P
     else echo "FAILED: nutate::cli is '$(cat cm/cli_path.txt)'"; fail=1; fi
 else
     echo "FAILED: find_package consumer: $(tail -15 cm.log)"; fail=1
+fi
+
+# 1b. the image-test module from the install, in the CI example (examples/ci, a project with no
+# language enabled): the first run writes its baselines, the second compares against them.
+cp -r "$NUTATE_SOURCE_DIR/examples/ci" ci
+if cmake -S ci -B ci/build -DCMAKE_PREFIX_PATH="$P" > ci.log 2>&1 &&
+   NUTATE_UPDATE_BASELINES=1 ctest --test-dir ci/build >> ci.log 2>&1 && ctest --test-dir ci/build >> ci.log 2>&1 &&
+   [ -s ci/reference/retrograde_t2.png ]; then
+    echo "ok   nutate_add_image_test from the install: baselines written, then matched"
+else
+    echo "FAILED: examples/ci against the install: $(tail -15 ci.log)"; fail=1
 fi
 
 # 2. pkg-config
