@@ -23,9 +23,11 @@ done
 set +e
 "$NUTATE" help bogus > /dev/null 2> bogus.err; rc=$?
 "$NUTATE" help > help.out; rc_help=$?
+"$NUTATE" help --help > help2.out; rc_help2=$?
 set -e
 [ $rc -eq 2 ] && grep -q "'bogus' is not a verb" bogus.err && ok "help bogus: exit 2, named" || bad "help bogus: exit $rc: $(cat bogus.err)"
 [ $rc_help -eq 0 ] && grep -q "help VERB" help.out && ok "help alone: the usage" || bad "help alone: exit $rc_help"
+[ $rc_help2 -eq 0 ] && cmp -s help.out help2.out && ok "help --help: the usage" || bad "help --help: exit $rc_help2"
 
 # `--`: the same as without it for ordinary names; a dashed name after it is a scenario.
 "$NUTATE" info retrograde --json > plain.json

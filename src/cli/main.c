@@ -63,7 +63,7 @@ int main(int argc, char **argv)
     }
     nt_cli_interrupt_install();
     const char *verb = argv[1];
-    if (strcmp(verb, "help") == 0 && argc > 2) {
+    if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */
         int v = find_verb(argv[2]);
         if (v < 0 || argc > 3)
