@@ -110,7 +110,7 @@ nt_result nt_png_write(const char *path, const nt_image *img, nt_error *err)
         write_errno = errno;
     }
     if (!ok || write_errno) {
-        remove(tmp);
+        nt_atomic_remove_temp(tmp, path);
         return nt_error_set(err, NT_ERR_IO, "%s: cannot write: %s", path,
                             write_errno ? strerror(write_errno) : ctx.message);
     }

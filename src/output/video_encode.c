@@ -98,7 +98,7 @@ static nt_result open_png_sequence(nt_encoder *e, const nt_video_def *def, nt_er
     if (!f)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: %s", def->path, strerror(errno));
     fclose(f);
-    remove(probe);
+    nt_atomic_remove_temp(probe, first);
     return NT_OK;
 }
 
@@ -351,7 +351,7 @@ void nt_encoder_destroy(nt_encoder *e)
                 if (nt_frame_pattern_format(&e->pattern, i, name, sizeof name))
                     remove(name);
         } else if (e->tmp[0]) {
-            remove(e->tmp);
+            nt_atomic_remove_temp(e->tmp, e->target);
         }
     }
     free(e);

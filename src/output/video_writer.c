@@ -261,7 +261,7 @@ void nt_video_writer_destroy(nt_video_writer *w)
     if (w->success) {
         /* already renamed; nothing to remove */
     } else if (w->tmp[0] && w->format != NT_VIDEO_PNG_SEQUENCE) {
-        remove(w->tmp);
+        nt_atomic_remove_temp(w->tmp, w->path);
     }
     if (w->slots)
         for (int i = 0; i < w->cap; i++)
