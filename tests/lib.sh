@@ -23,3 +23,7 @@ compare_expect() {
     set +e; "$NUTATE" compare "$@" --json > "$name.json" 2> "$name.err"; local rc=$?; set -e
     if [ $rc -ne "$want" ]; then echo "FAILED: $name: exit $rc, want $want: $(cat "$name.err")"; fail=1; else echo "ok   $name: exit $rc"; fi
 }
+
+# ok WHAT / bad WHAT: one line of the report; bad also sets fail=1.
+ok() { echo "ok   $1"; }
+bad() { echo "FAILED: $1"; fail=1; }

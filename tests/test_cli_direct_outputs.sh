@@ -9,8 +9,6 @@ set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
 fail=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAILED: $1"; fail=1; }
 
 mkfifo fifo.csv
 timeout 60 cat fifo.csv > from_fifo.csv &

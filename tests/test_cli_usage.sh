@@ -8,8 +8,6 @@ set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
 fail=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAILED: $1"; fail=1; }
 
 for verb in render still simulate info plot compare presets; do
     set +e
