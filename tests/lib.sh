@@ -31,3 +31,6 @@ nt_check() { if eval "$1"; then echo "ok   $2"; else echo "FAILED: $2"; fail=1; 
 # nt_run NAME COMMAND...: runs COMMAND with stdout in NAME.out and stderr in NAME.err; its exit
 # status in $rc.
 nt_run() { local name=$1; shift; "$@" > "$name.out" 2> "$name.err"; rc=$?; }
+# ok WHAT / bad WHAT: one line of the report; bad also sets fail=1.
+ok() { echo "ok   $1"; }
+bad() { echo "FAILED: $1"; fail=1; }

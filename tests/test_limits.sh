@@ -16,7 +16,7 @@ nt_check '[ $rc = 2 ] && grep -q "100000001 rows is over the limit of 10000000" 
   "simulate --duration 100 --rate 1e6 exits 2 naming the limit (rc $rc: $(head -1 rows.err))"
 "$NUTATE" simulate retrograde -o - --duration 101 --rate 1e5 --no-limits 2>/dev/null | head -c 1000 > /dev/null
 rc=${PIPESTATUS[0]}
-nt_check '[ $rc = 3 ]' "with --no-limits the same size of run starts (and stops at the closed pipe, rc $rc)"
+nt_check '[ $rc = 141 ]' "with --no-limits the same size of run starts (and stops at the closed pipe, rc $rc)"
 
 nt_run frames "$NUTATE" render direct -o f.mp4 --fps 240 --set view.time_scale=1e-4
 nt_check '[ $rc = 2 ] && grep -q "48000000 frames is over the limit of 1000000" frames.err && [ ! -e f.mp4 ]' \

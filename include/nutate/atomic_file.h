@@ -16,7 +16,12 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "nutate/export.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define NT_OUTPUT_PATH_MAX 4096
 
@@ -31,28 +36,28 @@ typedef struct nt_output_target {
 } nt_output_target;
 
 /* Resolves `path` as described above; NT_ERR_INPUT naming the path and why it cannot be one. */
-nt_result nt_output_target_resolve(const char *path, nt_output_target *t, nt_error *err);
+NT_API nt_result nt_output_target_resolve(const char *path, nt_output_target *t, nt_error *err);
 /* True when both name the same file: the same device and inode where both exist, else the same
  * canonical name (so a hard link, "./x" and "x", and a link and its target all match). */
-bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b);
+NT_API bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b);
 /* NT_ERR_INPUT "what_a A and what_b B are the same file" when a and b name one file; NT_OK when
  * not (or when either cannot be resolved: that error belongs to its own check). */
-nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b,
-                                   nt_error *err);
+NT_API nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b,
+                                          nt_error *err);
 /* Opens a direct target for writing ("wb"; a descriptor alias is dup'ed, so `>>` appends). A
  * FIFO waits for its reader, polling the cancel hook every 20 ms (NULL, errno EINTR, when it
  * says stop). */
-FILE *nt_output_target_fopen(const nt_output_target *t);
+NT_API FILE *nt_output_target_fopen(const nt_output_target *t);
 /* The application's "stop now" (a Ctrl-C the command line recorded): true abandons a wait for
  * a FIFO's reader. NULL (the default): wait as long as it takes. */
 typedef bool (*nt_output_cancel_fn)(void);
-void nt_output_set_cancel(nt_output_cancel_fn fn);
+NT_API void nt_output_set_cancel(nt_output_cancel_fn fn);
 /* Copies the complete file `staged` to a direct target and removes `staged` (either way).
  * For outputs that must be finished before they can be streamed (an MP4 moves its index to
  * the front when complete). A write error is NT_ERR_IO. */
-nt_result nt_output_copy_to(const char *staged, const nt_output_target *t, const char *what, nt_error *err);
+NT_API nt_result nt_output_copy_to(const char *staged, const nt_output_target *t, const char *what, nt_error *err);
 /* A fresh name for a staging file in $TMPDIR (or /tmp): "nutate-stage-PID-N". */
-nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err);
+NT_API nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err);
 
 typedef struct nt_atomic_file {
     FILE *fp;            /* open for writing ("wb") after nt_atomic_file_open */
@@ -63,17 +68,21 @@ typedef struct nt_atomic_file {
 } nt_atomic_file;
 
 /* Makes a temporary path beside `path` (".NAME.tmp-PID-N") into temp (size >= 1100). */
-nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err);
+NT_API nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err);
 /* Renames a complete temporary into place, removing it on failure: a target that cannot be a
  * file (a directory, no permission, a read-only file system) is NT_ERR_INPUT "cannot write",
  * anything else NT_ERR_IO. */
-nt_result nt_atomic_rename(const char *temp, const char *path, nt_error *err);
+NT_API nt_result nt_atomic_rename(const char *temp, const char *path, nt_error *err);
 /* Resolves path, then opens the temporary (or a direct target) for writing; an unwritable or
  * unsuitable location is NT_ERR_INPUT naming the path. */
-nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err);
+NT_API nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err);
 /* Flushes, closes and renames into place; on failure removes the temporary (NT_ERR_IO). */
-nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err);
+NT_API nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err);
 /* Closes and removes the temporary; safe to call after commit or on a zeroed struct. */
-void nt_atomic_file_abort(nt_atomic_file *f);
+NT_API void nt_atomic_file_abort(nt_atomic_file *f);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

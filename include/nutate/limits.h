@@ -6,7 +6,12 @@
 #ifndef NUTATE_LIMITS_H
 #define NUTATE_LIMITS_H
 
+#include "nutate/export.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Pixels of one rendered frame, still or PNG figure: 4096 x 4096 (16.8 Mpx; 4K UHD is 8.3).
  * Rendering costs about 70 bytes a pixel (MSAA colour and depth, read-back, overlay, queue). */
@@ -20,7 +25,11 @@
 
 /* NT_ERR_INPUT "WHAT: VALUE UNIT is over the limit of LIMIT (ADVICE, or --no-limits)" when
  * value > limit; NT_OK otherwise. */
-nt_result nt_limit_check(const char *what, long long value, long long limit, const char *unit, const char *advice,
-                         nt_error *err);
+NT_API nt_result nt_limit_check(const char *what, long long value, long long limit, const char *unit, const char *advice,
+                                nt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

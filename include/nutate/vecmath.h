@@ -1,6 +1,6 @@
 /* nutate — double-precision vectors, 3x3 matrices and quaternions for the physics.
  *
- * Conventions (INTERFACE.md): quaternions are (w, x, y, z), scalar first, Hamilton product,
+ * Conventions (docs/interface.md): quaternions are (w, x, y, z), scalar first, Hamilton product,
  * unit norm, rotating body-frame vectors into the inertial frame: v_I = q ⊗ v_B ⊗ q*.
  * Matrices are row-major, m[row][col]. Everything here is pure and inline; the renderer's
  * float math is cglm's, converted at the renderer's boundary only.
@@ -9,6 +9,10 @@
 #define NUTATE_VECMATH_H
 
 #include <math.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_vec3 { double x, y, z; } nt_vec3;
 typedef struct nt_quat { double w, x, y, z; } nt_quat;
@@ -186,5 +190,9 @@ static inline nt_quat nt_quat_from_axis_angle(nt_vec3 axis, double angle)
     double s = sin(0.5 * angle);
     return (nt_quat){ cos(0.5 * angle), a.x * s, a.y * s, a.z * s };
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

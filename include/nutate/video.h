@@ -5,8 +5,13 @@
 #ifndef NUTATE_VIDEO_H
 #define NUTATE_VIDEO_H
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef enum nt_video_format {
     NT_VIDEO_AUTO = 0,   /* from the path's extension */
@@ -28,17 +33,21 @@ typedef struct nt_video_def {
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
 } nt_video_def;
 
-nt_video_def nt_video_def_default(void);
+NT_API nt_video_def nt_video_def_default(void);
 /* The format a path's extension names, NT_VIDEO_AUTO when none fits (a pattern must end in
  * .png: "%d.mp4" and "x_%04d.jpg" are no format). */
-nt_video_format nt_video_format_from_path(const char *path);
+NT_API nt_video_format nt_video_format_from_path(const char *path);
+/* The frame size (px) a file of `format` has for frames of width x height: MP4 pads an odd
+ * side to even (yuv420p; H.264 crops in steps of 2 px), the other formats keep the size. */
+NT_API void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width,
+                                  int *enc_height);
 /* What create would refuse about `path` itself, without writing anything: an unknown type, a
  * pattern that is no PNG pattern, a directory or other unsuitable target, an unwritable
  * place (NT_ERR_INPUT). For checking before any work starts. */
-nt_result nt_video_output_check(const char *path, nt_error *err);
+NT_API nt_result nt_video_output_check(const char *path, nt_error *err);
 /* NT_ERR_INPUT when `other` (another output of the same command, named `what` in the message)
  * is the video file itself or, for a PNG sequence, one of the frames it would write or remove. */
-nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err);
+NT_API nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The
@@ -52,15 +61,19 @@ typedef struct nt_video_writer nt_video_writer;
 
 /* Opens the encoder and a temporary output beside def->path. An unknown extension, a bad
  * pattern, a bad size/fps/crf/preset or an unwritable location is NT_ERR_INPUT. */
-nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
+NT_API nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err);
 /* Queues one frame (copied; its size must match); blocks while the queue is full. An error
  * on the encode thread (encoder, disk) is returned by the next add, or by finish. */
-nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
+NT_API nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
 /* Flushes the encoder, writes the trailer, renames the output into place. */
-nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
+NT_API nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
 /* After finish of a PNG sequence: how many stale frames of an earlier run it removed. */
-long nt_video_writer_stale_removed(const nt_video_writer *w);
+NT_API long nt_video_writer_stale_removed(const nt_video_writer *w);
 /* Frees everything; when finish was not called (or failed), removes the temporary output. */
-void nt_video_writer_destroy(nt_video_writer *w);
+NT_API void nt_video_writer_destroy(nt_video_writer *w);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

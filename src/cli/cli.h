@@ -1,5 +1,5 @@
 /* nutate — the command-line front end: one file per verb, shared helpers here. Verbs return
- * the process exit code (INTERFACE.md): 0 done, 1 compare differs, 2 bad input, 3 failure. */
+ * the process exit code (docs/interface.md): 0 done, 1 compare differs, 2 bad input, 3 failure. */
 #ifndef NUTATE_CLI_H
 #define NUTATE_CLI_H
 
@@ -25,6 +25,7 @@ typedef struct nt_cli_common {
     bool quiet;           /* --quiet */
     bool no_limits;       /* --no-limits: lift nutate/limits.h's work-size limits */
     bool help;            /* --help / -h */
+    bool operands_only;   /* after "--": every argument is a scenario, even "-x" */
 } nt_cli_common;
 
 /* Tries to consume argv[*i] (and its value) as a common option or a positional scenario.
@@ -53,6 +54,14 @@ void nt_cli_warn(const char *verb, const char *fmt, ...)
 #endif
     ;
 
+/* Exit code when standard output (or an output FIFO) was a pipe that its reader closed
+ * (`nutate simulate -o - | head`): the verb stops without a message, and the shell sees what it
+ * sees for coreutils killed by SIGPIPE (128 + 13), but the process exits normally. */
+#define NT_CLI_EXIT_PIPE 141
+
+/* The command's exit code for a library result (docs/interface.md): 0 done, 2 bad input
+ * (NT_ERR_INPUT), 3 any failure while running. */
+int nt_cli_exit_code(nt_result r);
 /* Prints "nutate: message" to stderr and returns the exit code for err->code. */
 int nt_cli_fail(const nt_error *err);
 /* Prints "nutate VERB: message" (printf-style) to stderr and returns 2. */

@@ -65,10 +65,19 @@ void nt_cli_warn(const char *verb, const char *fmt, ...)
     va_end(ap);
 }
 
+int nt_cli_exit_code(nt_result r)
+{
+    if (r == NT_OK)
+        return 0;
+    if (r == NT_ERR_INPUT)
+        return 2;
+    return 3;
+}
+
 int nt_cli_fail(const nt_error *err)
 {
     fprintf(stderr, "nutate: %s\n", err->message[0] ? err->message : nt_result_string(err->code));
-    return nt_result_exit_code(err->code);
+    return nt_cli_exit_code(err->code);
 }
 
 /* Value of an option given as "--name VALUE" or "--name=VALUE"; NULL when argv[*i] is not it. */
@@ -96,6 +105,12 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     const char *a = argv[*i];
     bool missing = false;
     const char *v;
+    if (c->operands_only)
+        goto operand;
+    if (strcmp(a, "--") == 0) {
+        c->operands_only = true;
+        return 1;
+    }
     if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
         c->help = true;
         return 1;
@@ -159,6 +174,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     }
     if (a[0] == '-' && a[1] != 0)
         return 0;
+operand:
     if (c->scenario_count == NT_CLI_MAX_SCENARIOS) {
         fprintf(stderr, "nutate: at most %d scenarios\n", NT_CLI_MAX_SCENARIOS);
         return -1;

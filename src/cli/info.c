@@ -1,13 +1,12 @@
 /* nutate info — a scenario's mass properties and closed-form analysis: the system's mass and
  * inertia, principal moments and axes, the spin analysis (direct or retrograde, nutation, the
  * two precession rates), the torque-free elliptic period, the gravity-gradient stability of the
- * body as flown, the wheels. Readable text, or one JSON object (INTERFACE.md, `info --json`). */
+ * body as flown, the wheels. Readable text, or one JSON object (docs/interface.md, `info --json`). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "cli/cli.h"
 #include "nutate/analytic.h"
@@ -515,8 +514,6 @@ int nt_cli_info(int argc, char **argv)
         return nt_cli_usage_error("info", "one scenario at a time (got %d)", c.scenario_count);
     if (c.output)
         return nt_cli_usage_error("info", "info writes to standard output; -o is not used");
-    /* The closed forms validate their own domains; GSL must report, never abort. */
-    gsl_set_error_handler_off();
 
     const char *name = c.scenario_count ? c.scenarios[0] : "retrograde";
     nt_scenario *panes = NULL;

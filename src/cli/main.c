@@ -1,4 +1,4 @@
-/* nutate — the command: dispatches to one verb per file (INTERFACE.md). */
+/* nutate — the command: dispatches to one verb per file (docs/interface.md). */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -18,27 +18,59 @@ static void usage(FILE *f)
             "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate presets\n"
-            "  nutate --help | --version        (every verb also takes --help)\n"
+            "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
             "  --set SECTION.KEY=VALUE  override a scenario key (repeatable)\n"
             "  --width PX --height PX --fps N --duration S --quiet\n"
             "  --no-limits              lift the limits on pixels, frames and CSV rows (docs/output.md)\n"
+            "  --                       ends the options: what follows is a scenario or a file\n"
             "\n"
-            "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running\n",
+            "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
+            "  130/143 interrupted (SIGINT/SIGTERM), 141 standard output closed by its reader (| head)\n"
+            "\n"
+            "See nutate(1), docs/interface.md.\n",
             NUTATE_VERSION);
 }
 
-/* A full disk or a closed pipe behind stdout (info --json, presets, simulate -o -, any
- * --help or --version) is a failure while running, not "done": exit 3, the same for every verb. */
+/* A full disk behind stdout (info --json, presets, simulate -o -, any --help or --version) is a
+ * failure while running, not "done": exit 3, the same for every verb; a pipe its reader closed
+ * (`| head`) ends the verb quietly, as coreutils do. The write that failed may be the verb's
+ * (its errno) or the final flush's. */
 static int stdout_status(int rc)
 {
+    int verb_errno = errno;
     errno = 0;
     if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
+        if (errno == EPIPE || (errno == 0 && verb_errno == EPIPE))
+            return NT_CLI_EXIT_PIPE;
         fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
         rc = 3;
     }
     return rc;
+}
+
+static const struct {
+    const char *name;
+    int (*fn)(int, char **);
+} verbs[] = {
+    { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
+    { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
+    { "presets", nt_cli_presets },
+};
+
+static int find_verb(const char *name)
+{
+    for (int i = 0; i < (int)(sizeof verbs / sizeof verbs[0]); i++)
+        if (strcmp(name, verbs[i].name) == 0)
+            return i;
+    return -1;
+}
+
+static int not_a_verb(const char *name)
+{
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", name);
+    return 2;
 }
 
 int main(int argc, char **argv)
@@ -49,6 +81,14 @@ int main(int argc, char **argv)
     }
     nt_cli_interrupt_install();
     const char *verb = argv[1];
+    if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
+        /* `nutate help VERB` is `nutate VERB --help` */
+        int v = find_verb(argv[2]);
+        if (v < 0 || argc > 3)
+            return v < 0 ? not_a_verb(argv[2]) : nt_cli_usage_error("help", "one verb at a time");
+        char *help_argv[] = { argv[2], (char *)"--help", NULL };
+        return stdout_status(verbs[v].fn(2, help_argv));
+    }
     if (strcmp(verb, "--help") == 0 || strcmp(verb, "-h") == 0 || strcmp(verb, "help") == 0) {
         usage(stdout);
         return stdout_status(0);
@@ -57,24 +97,14 @@ int main(int argc, char **argv)
         printf("nutate %s\n", NUTATE_VERSION);
         return stdout_status(0);
     }
-    static const struct {
-        const char *name;
-        int (*fn)(int, char **);
-    } verbs[] = {
-        { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
-        { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-        { "presets", nt_cli_presets },
-    };
-    for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++) {
-        if (strcmp(verb, verbs[i].name) != 0)
-            continue;
-        int rc = stdout_status(verbs[i].fn(argc - 1, argv + 1));
+    int v = find_verb(verb);
+    if (v >= 0) {
+        int rc = stdout_status(verbs[v].fn(argc - 1, argv + 1));
         /* A signal that came while an output was being completed: the output is whole, but
          * the caller asked us to stop and should hear so. */
         if (nt_cli_interrupted() && rc < 2)
             rc = nt_cli_interrupted();
         return rc;
     }
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", verb);
-    return 2;
+    return not_a_verb(verb);
 }
