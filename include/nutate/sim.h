@@ -23,8 +23,10 @@ typedef struct nt_sample {
     nt_quat q;                /* body to inertial */
     nt_vec3 omega;            /* rad/s, hull relative to inertial, body frame */
     nt_vec3 h;                /* N m s, total angular momentum about the system CM, inertial frame */
-    nt_vec3 p;                /* N s, total linear momentum, inertial frame */
-    double energy;            /* J, kinetic energy relative to the system CM */
+    nt_vec3 p;                /* N s, total linear momentum, inertial frame: the sum of every
+                               * part's m v (hull, each wheel), = mass x CM velocity */
+    double energy;            /* J, kinetic energy relative to the system CM (rotation of every
+                               * part, and the translation of the hull and the wheels about it) */
     double nutation;          /* rad, angle between h and the spin axis */
     int wheel_count;
     double wheel_speed[NT_MAX_WHEELS]; /* rad/s, relative to the hull */
@@ -36,12 +38,16 @@ typedef struct nt_sample {
     double wheel_work;        /* J, work of the wheels' internal torques since t = 0:
                                * integral of sum_k u_k Omega_k (motor, control, friction) */
     double damper_loss;       /* J, energy the damper dissipated since t = 0 */
+    nt_vec3 hull_cm;          /* m, the hull CM relative to the system CM, inertial frame
+                               * (moves with statically imbalanced wheels; else constant in body) */
 } nt_sample;
 
 typedef struct nt_model nt_model;
 
 /* Builds the model (mass properties, wheels, damper, orbit, controller) from a validated
- * scenario; the model keeps a copy of what it needs. */
+ * scenario; the model keeps a copy of what it needs. A wheel with a nonzero static or dynamic
+ * imbalance selects the fully coupled imbalanced-wheel model (src/sim/imbalanced.c), else the
+ * gyrostat (src/sim/gyrostat.c). */
 nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err);
 void nt_model_destroy(nt_model *model);
 const nt_mass_props *nt_model_mass_props(const nt_model *model);

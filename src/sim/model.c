@@ -52,6 +52,11 @@ static void initial_state(nt_model *m)
 
 nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
 {
+    return nt_model_create_kind(sc, nt_scenario_has_imbalance(sc) ? NT_MODEL_IMBALANCED : NT_MODEL_GYROSTAT, out, err);
+}
+
+nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err)
+{
     *out = NULL;
     if (sc->wheel_count < 0 || sc->wheel_count > NT_MAX_WHEELS)
         return nt_error_set(err, NT_ERR_INPUT, "model: %d wheels (at most %d)", sc->wheel_count, NT_MAX_WHEELS);
@@ -66,9 +71,12 @@ nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
     if (!m)
         return nt_error_set(err, NT_ERR_NOMEM, "model: out of memory");
     m->sc = *sc;
-    m->kind = NT_MODEL_GYROSTAT;
+    m->kind = kind;
     nt_system_mass_props(sc, &m->mp);
-    nt_gyrostat_setup(m);
+    if (kind == NT_MODEL_IMBALANCED)
+        nt_imbalanced_setup(m);
+    else
+        nt_gyrostat_setup(m);
     nt_mat3 check;
     if (!nt_mat3_inverse(m->j_eff_inv, &check) || !(m->mp.principal_moments.x > 0.0)) {
         free(m);

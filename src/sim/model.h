@@ -2,10 +2,11 @@
  * right-hand side needs, and the model "kind" that picks the equations.
  *
  * A kind is a pair of functions: rhs (y' = f(t, y), the integrator's callback) and observe
- * (the state -> nt_sample with h, p, energy, nutation...). Today there is one kind, the
- * gyrostat (gyrostat.c: rigid hull + balanced wheels + damper + orbit + gravity gradient +
- * control). The imbalanced-wheel model (6 + n DOF with hull translation) is meant to be added
- * as another file with its own rhs/observe and layout, chosen in nt_model_create. */
+ * (the state -> nt_sample with h, p, energy, nutation...). Two kinds: the gyrostat
+ * (gyrostat.c: rigid hull + balanced wheels + damper + orbit + gravity gradient + control) and
+ * the imbalanced-wheel model (imbalanced.c: the same with the hull translating about the system
+ * CM, 6 + n DOF, the translation eliminated through the CM), chosen in nt_model_create when a
+ * wheel has an imbalance. Both use the same state layout. */
 #ifndef NT_SIM_MODEL_H
 #define NT_SIM_MODEL_H
 
@@ -15,7 +16,8 @@
 #define NT_STATE_MAX (7 + 2 * NT_MAX_WHEELS + 3 + 6 + 2 + 16)
 
 typedef enum nt_model_kind {
-    NT_MODEL_GYROSTAT /* rigid hull, balanced wheels, damper, orbit, gravity gradient, control */
+    NT_MODEL_GYROSTAT,  /* rigid hull, balanced wheels, damper, orbit, gravity gradient, control */
+    NT_MODEL_IMBALANCED /* the same with wheels whose CM and principal axes turn with them (imbalanced.c) */
 } nt_model_kind;
 
 /* Offsets of each part of the state vector; -1 when the part is absent. */
@@ -63,12 +65,35 @@ struct nt_model {
     double k_q;          /* N m */
     nt_quat target;      /* body -> inertial */
     double wheel_pinv[NT_MAX_WHEELS][3]; /* pseudo-inverse of the wheel-axis matrix [e_1 .. e_n] */
+
+    /* imbalanced-wheel constants (imbalanced.c explains each); body frame, origin the hull CM */
+    double mass;                         /* kg, hull + wheels */
+    double wheel_mass[NT_MAX_WHEELS];    /* kg */
+    nt_vec3 wheel_pos[NT_MAX_WHEELS];    /* m, axis point nearest the wheel CM */
+    nt_vec3 wheel_a[NT_MAX_WHEELS];      /* unit, the wheel frame's x axis at wheel angle 0 */
+    nt_vec3 wheel_b[NT_MAX_WHEELS];      /* unit, e_k x a_k: the wheel frame's y axis at angle 0 */
+    double wheel_sigma[NT_MAX_WHEELS];   /* m, CM offset from the axis (static_imbalance / mass) */
+    double wheel_d[NT_MAX_WHEELS];       /* kg m^2, J13 in the wheel frame (dynamic_imbalance) */
+    nt_vec3 cm0;                         /* m, system CM with every offset mass on its axis */
+    nt_mat3 j_hull_o;                    /* kg m^2, hull + balanced wheels about the hull CM (no damper) */
 };
 
 /* gyrostat.c */
 void nt_gyrostat_setup(nt_model *m);
 void nt_gyrostat_rhs(double t, const double *y, double *dydt, void *model);
 void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
+
+/* imbalanced.c */
+void nt_imbalanced_setup(nt_model *m);
+void nt_imbalanced_rhs(double t, const double *y, double *dydt, void *model);
+void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
+/* The wheel frame's x axis a and y axis b = e x a at wheel angle 0 for a unit axis e (body
+ * frame): a is the body axis least aligned with e (the first of equals), made normal to e. */
+void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b);
+/* true when a wheel of sc has a nonzero static or dynamic imbalance */
+bool nt_scenario_has_imbalance(const nt_scenario *sc);
+/* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
+nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err);
 
 /* orbit.c: the LVLH frame (INTERFACE.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3) as the
  * LVLH -> inertial quaternion, and its angular velocity, inertial frame, rad/s. */
