@@ -72,8 +72,87 @@ static void test_conservation(void)
     nt_fixture_sim_destroy(sim, m);
 }
 
+/* Motors (the Lyapunov law, a constant motor torque, viscous friction): they are internal, so
+ * H stays; T changes by exactly their work, T - T0 = integral sum u_k Omega_k (the work state). */
+static void test_motor_work(void)
+{
+    nt_scenario sc;
+    craft(&sc);
+    sc.control.law = NT_CONTROL_LYAPUNOV;
+    sc.control.k_omega = 0.01;
+    sc.control.k_q = 0.001;
+    sc.wheels[0].motor_torque = 2e-4;
+    sc.wheels[1].friction = 1e-6;
+    nt_model *m;
+    nt_sim *sim;
+    nt_error err;
+    ENSURE(nt_fixture_sim_create(&sc, &m, &sim, &err) == NT_OK);
+    if (!sim)
+        return;
+    nt_sample s0, s;
+    nt_model_initial_sample(m, &s0);
+    double dh = 0.0, dw = 0.0, work = 0.0;
+    for (int i = 1; i <= 20; i++) {
+        ENSURE(nt_sim_advance(sim, 0.1 * i, &s, &err) == NT_OK);
+        dh = fmax(dh, rel(s.h, s0.h, nt_vec3_norm(s0.h)));
+        dw = fmax(dw, fabs(s.energy - s0.energy - s.wheel_work) / s0.energy);
+        work = fmax(work, fabs(s.wheel_work) / s0.energy);
+    }
+    printf("with motors over 2 s: |dh|/|h| %.2e, |T - T0 - W|/T0 %.2e (|W|/T0 up to %.3g)\n", dh, dw, work);
+    ENSURE_MSG(dh < 1e-10, "h drift %.3g", dh);
+    ENSURE_MSG(dw < 1e-10, "work balance %.3g", dw);
+    ENSURE(work > 1e-3); /* the motors really did work */
+    nt_fixture_sim_destroy(sim, m);
+}
+
+/* The imbalanced model with every imbalance zero is the gyrostat: the same omega to 1e-12
+ * relative over 10 s (both at rtol 1e-13; the two differ by rounding in A's solve, which the
+ * error control turns into slightly different steps, each within the tolerance). The cubesat
+ * with wheels off the CM, products of inertia, control and an orbit with gravity gradient. */
+static void test_balanced_limit(void)
+{
+    nt_scenario sc;
+    craft(&sc);
+    for (int k = 0; k < 3; k++)
+        sc.wheels[k].static_imbalance = sc.wheels[k].dynamic_imbalance = 0.0;
+    sc.control.law = NT_CONTROL_LYAPUNOV;
+    sc.control.k_omega = 0.01;
+    sc.control.k_q = 0.001;
+    sc.orbit.enabled = true;
+    sc.orbit.gravity_gradient = true;
+    nt_fixture_integrator(&sc, NT_METHOD_DOP853, 1e-13, 1e-15);
+    nt_model *mg, *mi;
+    nt_error err;
+    ENSURE(nt_model_create(&sc, &mg, &err) == NT_OK);
+    ENSURE(mg->kind == NT_MODEL_GYROSTAT); /* no imbalance: the gyrostat is chosen */
+    ENSURE(nt_model_create_kind(&sc, NT_MODEL_IMBALANCED, &mi, &err) == NT_OK);
+    nt_sim *sg, *si;
+    ENSURE(nt_sim_create(mg, &sg, &err) == NT_OK);
+    ENSURE(nt_sim_create(mi, &si, &err) == NT_OK);
+    double worst = 0.0, wmax = 0.0;
+    for (int i = 1; i <= 100; i++) {
+        nt_sample a, b;
+        ENSURE(nt_sim_advance(sg, 0.1 * i, &a, &err) == NT_OK);
+        ENSURE(nt_sim_advance(si, 0.1 * i, &b, &err) == NT_OK);
+        wmax = fmax(wmax, nt_vec3_norm(a.omega));
+        worst = fmax(worst, nt_vec3_norm(nt_vec3_sub(a.omega, b.omega)));
+        if (i == 100) {
+            ENSURE_REL(b.energy, a.energy, 1e-12);
+            ENSURE(rel(b.h, a.h, nt_vec3_norm(a.h)) < 1e-12);
+        }
+    }
+    printf("balanced limit over 10 s: max |omega_imb - omega_gyro| / max |omega| = %.2e\n", worst / wmax);
+    ENSURE_MSG(worst / wmax < 1e-12, "%.3g", worst / wmax);
+    nt_sim_destroy(sg);
+    nt_sim_destroy(si);
+    nt_model_destroy(mg);
+    nt_model_destroy(mi);
+}
+
 int main(void)
 {
     RUN(test_conservation);
+    RUN(test_motor_work);
+    RUN(test_balanced_limit);
     return nt_test_finish();
 }
