@@ -200,6 +200,50 @@ typedef struct nt_gg_analysis {
 void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit,
                    nt_gg_analysis *dest);
 
+/* ---- Reaction-wheel imbalance jitter (analytic_jitter.c) ---------------------------------- */
+
+/* One wheel's steady-state contribution, the particular solution of the linearised motion
+ * forced at its rate: omega_k(t) = omega_re cos(theta_k(t)) - omega_im sin(theta_k(t)), the same
+ * for the attitude, theta_k the wheel angle (phase at t = 0). Amplitudes are per body axis. */
+typedef struct nt_jitter_part {
+    nt_vec3 omega_re, omega_im;        /* rad/s, body axes */
+    nt_vec3 attitude_re, attitude_im;  /* rad: small rotation vector from the nominal attitude */
+    nt_vec3 omega_amplitude;           /* rad/s: |omega_re + i omega_im| per axis */
+    nt_vec3 attitude_amplitude;        /* rad, likewise */
+} nt_jitter_part;
+
+typedef struct nt_jitter_wheel {
+    double rate;                       /* rad/s, the forcing frequency (signed wheel speed) */
+    nt_jitter_part stat;               /* from the static imbalance alone */
+    nt_jitter_part dyn;                /* from the dynamic imbalance alone */
+    nt_jitter_part total;              /* both (they share the frequency: phasors add) */
+} nt_jitter_wheel;
+
+typedef struct nt_jitter_estimate {
+    bool present;                      /* a wheel has an imbalance (else the rest is zero) */
+    bool controlled;                   /* linearised under the Lyapunov law (else a free hull) */
+    nt_vec3 omega_amplitude;           /* rad/s per body axis: sum over wheels of their totals
+                                        * (wheels at different rates drift in phase: the bound) */
+    nt_vec3 attitude_amplitude;        /* rad per body axis, likewise */
+    int wheel_count;
+    nt_jitter_wheel wheels[NT_MAX_WHEELS];
+    double step;                       /* s, the integrator step the fastest imbalanced wheel
+                                        * needs at the model's default tolerance (0: none) */
+    double fastest_rpm;                /* rpm of that wheel */
+} nt_jitter_estimate;
+
+/* The closed-form jitter of sc's imbalanced wheels (docs/imbalance.md): the motion linearised
+ * about the nominal state (the hull at rest at the controller's target, or at rest without
+ * control; wheels at their initial speeds), first order in the imbalances, each wheel's
+ * forcing solved as a rotating phasor. The damper, friction, motor torques, the orbit and
+ * gravity gradient are left out of the estimate. Errors: NT_ERR_INPUT when the model cannot
+ * be built or the linear system is singular (a free hull with a wheel at rest). */
+nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *dest, nt_error *err);
+
+/* The linear approximation at time t (s) from the wheel angles theta (rad, one per wheel, as
+ * the simulation has them): omega (rad/s) and attitude (rad), body axes; either may be NULL. */
+void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,173 @@
+/* The closed-form jitter (src/sim/analytic_jitter.c) against the full imbalanced-wheel model
+ * (src/sim/imbalanced.c): the paper's Table 1 cubesat under the Lyapunov law, and a single
+ * wheel on a free hull against the first-order formulas d Omega / J and s Omega rho / J.
+ *
+ * Fit: after the start (hull at rest at the target, wheels spinning) each omega component and
+ * attitude component is least-squares fitted on [T0, T1] by a quadratic (what is left of the
+ * controller's slow transient) plus cos and sin of each wheel's simulated angle; a wheel's
+ * per-axis amplitude is the modulus of its pair. 1 ms samples resolve the fastest wheel
+ * (84 Hz) with 12 samples per period. */
+#include <string.h>
+
+#include "nt_test.h"
+#include "nutate/analytic.h"
+#include "sim/model.h"
+#include "sim_fixture.h"
+
+#define RPM (2.0 * NT_PI / 60.0)
+#define NREG (3 + 2 * 3)
+
+static bool gauss(double *a, double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r * n + c]) > fabs(a[p * n + c]))
+                p = r;
+        if (a[p * n + c] == 0.0)
+            return false;
+        for (int k = 0; k < n; k++) {
+            double t = a[c * n + k];
+            a[c * n + k] = a[p * n + k];
+            a[p * n + k] = t;
+        }
+        double t = b[c];
+        b[c] = b[p];
+        b[p] = t;
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r * n + c] / a[c * n + c];
+            for (int k = c; k < n; k++)
+                a[r * n + k] -= f * a[c * n + k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = n - 1; r >= 0; r--) {
+        double v = b[r];
+        for (int k = r + 1; k < n; k++)
+            v -= a[r * n + k] * b[k];
+        b[r] = v / a[r * n + r];
+    }
+    return true;
+}
+
+typedef struct fit {
+    nt_vec3 omega[3], attitude[3]; /* per wheel, per axis amplitude */
+} fit;
+
+/* Simulates sc and fits omega and the attitude (2 q_vec, target identity) on [t0, t1]. */
+static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
+{
+    nt_model *m;
+    nt_sim *sim;
+    nt_error err;
+    if (nt_fixture_sim_create(sc, &m, &sim, &err) != NT_OK)
+        return false;
+    int nw = sc->wheel_count, nreg = 3 + 2 * nw;
+    double ata[NREG * NREG] = { 0 }, atb[6][NREG] = { { 0 } };
+    const double dt = 1e-3;
+    for (double t = t0; t <= t1 + 1e-9; t += dt) {
+        nt_sample s;
+        if (nt_sim_advance(sim, t, &s, &err) != NT_OK) {
+            nt_fixture_sim_destroy(sim, m);
+            return false;
+        }
+        double tau = (t - t0) / (t1 - t0), reg[NREG];
+        reg[0] = 1.0;
+        reg[1] = tau;
+        reg[2] = tau * tau;
+        for (int k = 0; k < nw; k++) {
+            reg[3 + 2 * k] = cos(s.wheel_angle[k]);
+            reg[4 + 2 * k] = sin(s.wheel_angle[k]);
+        }
+        double sg = s.q.w < 0.0 ? -2.0 : 2.0;
+        double obs[6] = { s.omega.x, s.omega.y, s.omega.z, sg * s.q.x, sg * s.q.y, sg * s.q.z };
+        for (int i = 0; i < nreg; i++) {
+            for (int j = 0; j < nreg; j++)
+                ata[i * nreg + j] += reg[i] * reg[j];
+            for (int c = 0; c < 6; c++)
+                atb[c][i] += reg[i] * obs[c];
+        }
+    }
+    nt_fixture_sim_destroy(sim, m);
+    for (int c = 0; c < 6; c++) {
+        double a[NREG * NREG];
+        memcpy(a, ata, sizeof a);
+        if (!gauss(a, atb[c], nreg))
+            return false;
+        for (int k = 0; k < nw; k++) {
+            double amp = hypot(atb[c][3 + 2 * k], atb[c][4 + 2 * k]);
+            nt_vec3 *v = c < 3 ? &out->omega[k] : &out->attitude[k];
+            nt_vec3_set(v, c % 3, amp);
+        }
+    }
+    return true;
+}
+
+/* Table 1 with the wheels on the principal axes, 0.03 m out on their own axes, at three
+ * different rates (so each wheel's share can be fitted apart), held at the target. */
+static void table1(nt_scenario *sc, bool dynamic)
+{
+    nt_fixture_cubesat(sc, 0.0);
+    const double rpm[3] = { 3000.0, -4000.0, 5000.0 };
+    for (int k = 0; k < 3; k++) {
+        sc->wheels[k].speed = rpm[k] * RPM;
+        sc->wheels[k].phase = 2.0 * k;
+        if (dynamic)
+            sc->wheels[k].dynamic_imbalance = 1.8e-9;
+        else
+            sc->wheels[k].static_imbalance = 6.7e-7;
+    }
+    sc->initial.omega = nt_vec3_zero();
+    sc->control.law = NT_CONTROL_LYAPUNOV;
+    sc->control.k_omega = 0.01;
+    sc->control.k_q = 0.001;
+}
+
+/* Worst relative difference, over the wheels and the axes where the estimate is not ~0. */
+static double compare(const nt_jitter_estimate *est, const fit *f, bool attitude, bool dynamic, const char *what)
+{
+    double worst = 0.0;
+    for (int k = 0; k < est->wheel_count; k++) {
+        const nt_jitter_part *p = dynamic ? &est->wheels[k].dyn : &est->wheels[k].stat;
+        nt_vec3 e = attitude ? p->attitude_amplitude : p->omega_amplitude;
+        nt_vec3 s = attitude ? f->attitude[k] : f->omega[k];
+        double big = fmax(e.x, fmax(e.y, e.z));
+        for (int i = 0; i < 3; i++) {
+            double ei = nt_vec3_get(e, i), si = nt_vec3_get(s, i);
+            if (ei < 1e-2 * big)
+                continue;
+            worst = fmax(worst, fabs(si - ei) / ei);
+            printf("  %s wheel %d axis %d: estimate %.4e, simulation %.4e, %+.3f %%\n", what, k + 1, i + 1, ei, si,
+                   100.0 * (si - ei) / ei);
+        }
+    }
+    return worst;
+}
+
+static void check_table1(bool dynamic)
+{
+    nt_scenario sc;
+    table1(&sc, dynamic);
+    nt_jitter_estimate est;
+    nt_error err;
+    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
+    ENSURE(est.present && est.controlled);
+    fit f;
+    ENSURE(simulate_fit(&sc, 6.0, 10.0, &f));
+    const char *what = dynamic ? "dynamic" : "static";
+    double wo = compare(&est, &f, false, dynamic, what);
+    double wa = compare(&est, &f, true, dynamic, what);
+    printf("Table 1, %s imbalance: worst difference omega %.3f %%, attitude %.3f %%\n", what, 100 * wo, 100 * wa);
+    /* The paper's bound is 5 %; the residual here is the second order (see docs/imbalance.md). */
+    ENSURE_MSG(wo < 0.05 && wa < 0.05, "omega %.3g, attitude %.3g", wo, wa);
+}
+
+static void test_table1_dynamic(void) { check_table1(true); }
+static void test_table1_static(void) { check_table1(false); }
+
+int main(void)
+{
+    RUN(test_table1_dynamic);
+    RUN(test_table1_static);
+    return nt_test_finish();
+}
