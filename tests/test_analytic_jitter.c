@@ -165,8 +165,93 @@ static void check_table1(bool dynamic)
 static void test_table1_dynamic(void) { check_table1(true); }
 static void test_table1_static(void) { check_table1(false); }
 
+/* One wheel on a free hull (no control), the hull axisymmetric about the wheel's axis z
+ * (transverse J_t, axial J_z: system moments about the system CM), at 4000 rpm.
+ *
+ * Dynamic imbalance, wheel at the CM. The rotating torque -Omega² d w(theta) has amplitude
+ * Omega² d; against the hull's inertia alone (first order) it makes |omega_x|, |omega_y| =
+ * d Omega / J_t. The wheel's momentum h = Ia Omega adds the gyroscopic -omega x h: in
+ * zeta = omega_x + i omega_y, J_t zeta' = i h zeta + F, so the exact linear amplitude is
+ * d Omega / (J_t - Ia) (J_t counts the wheel's transverse moment; Ia / J_t = 0.6 % here: the
+ * linear estimate includes it, the bare formula does not).
+ * Static imbalance, wheel a distance rho from the system CM along x: the offset mass's
+ * centripetal force Omega² s acting at rho makes the torque Omega² s rho sin(theta) about z,
+ * the wheel's axis, where the hull's effective moment is J_z - Ia (the wheel keeps its own
+ * axial momentum): |omega_z| = s Omega rho / (J_z - Ia), no gyroscopic term about h.
+ * Second order (what the simulation adds): the imbalance's share of the inertia terms times
+ * the response (relative d / Ia, m sigma² / J), the wheel-speed modulation Omega' = -e·omega'
+ * (relative |omega| / Omega ~ 1e-7), and here nothing from control or gravity. */
+static void single_wheel(nt_scenario *sc, bool dynamic)
+{
+    nt_fixture_cubesat(sc, 0.0);
+    sc->body.inertia = nt_mat3_diag(0.03, 0.03, 0.01);
+    sc->wheel_count = 1;
+    nt_wheel_def *w = &sc->wheels[0];
+    w->axis = nt_vec3_make(0, 0, 1);
+    w->speed = 4000.0 * RPM;
+    w->phase = 0.3;
+    w->position = dynamic ? nt_vec3_zero() : nt_vec3_make(0.05, 0.0, 0.0);
+    if (dynamic)
+        w->dynamic_imbalance = 1.8e-9;
+    else
+        w->static_imbalance = 6.7e-7;
+    sc->initial.omega = nt_vec3_zero();
+}
+
+static void test_single_dynamic(void)
+{
+    nt_scenario sc;
+    single_wheel(&sc, true);
+    nt_jitter_estimate est;
+    nt_error err;
+    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
+    ENSURE(!est.controlled);
+    nt_model *m;
+    ENSURE(nt_model_create(&sc, &m, &err) == NT_OK);
+    double jt = m->mp.inertia.m[0][0], ia = sc.wheels[0].axial_inertia, om = sc.wheels[0].speed;
+    nt_model_destroy(m);
+    double first = 1.8e-9 * om / jt, linear = 1.8e-9 * om / (jt - ia);
+    fit f;
+    ENSURE(simulate_fit(&sc, 0.0, 2.0, &f));
+    printf("single dynamic: d Omega / J_t %.5e, d Omega / (J_t - Ia) %.5e, estimate %.5e %.5e, simulation %.5e %.5e\n",
+           first, linear, est.wheels[0].dyn.omega_amplitude.x, est.wheels[0].dyn.omega_amplitude.y, f.omega[0].x, f.omega[0].y);
+    /* the library's linear solve is the closed form (to rounding) */
+    ENSURE_REL(est.wheels[0].dyn.omega_amplitude.x, linear, 1e-9);
+    ENSURE_REL(est.wheels[0].dyn.omega_amplitude.y, linear, 1e-9);
+    /* simulation vs the linear amplitude: the second-order terms, ~d / Ia = 1e-5 relative */
+    ENSURE_REL(f.omega[0].x, linear, 1e-3);
+    ENSURE_REL(f.omega[0].y, linear, 1e-3);
+    ENSURE(f.omega[0].z < 1e-3 * linear);
+    /* and the bare first-order formula, within the gyroscopic share Ia / J_t */
+    ENSURE_REL(f.omega[0].x, first, 1.2 * ia / jt);
+}
+
+static void test_single_static(void)
+{
+    nt_scenario sc;
+    single_wheel(&sc, false);
+    nt_jitter_estimate est;
+    nt_error err;
+    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
+    nt_model *m;
+    ENSURE(nt_model_create(&sc, &m, &err) == NT_OK);
+    double jz = m->mp.inertia.m[2][2], ia = sc.wheels[0].axial_inertia, om = sc.wheels[0].speed;
+    double rho = sc.wheels[0].position.x - m->mp.cm.x; /* from the system CM */
+    nt_model_destroy(m);
+    double linear = 6.7e-7 * om * rho / (jz - ia);
+    fit f;
+    ENSURE(simulate_fit(&sc, 0.0, 2.0, &f));
+    printf("single static: rho %.4f m, s Omega rho / (J_z - Ia) %.5e, estimate %.5e, simulation %.5e\n", rho, linear,
+           est.wheels[0].stat.omega_amplitude.z, f.omega[0].z);
+    ENSURE_REL(est.wheels[0].stat.omega_amplitude.z, linear, 1e-9);
+    ENSURE_REL(f.omega[0].z, linear, 1e-3);
+    ENSURE(f.omega[0].x < 1e-3 * linear && f.omega[0].y < 1e-3 * linear);
+}
+
 int main(void)
 {
+    RUN(test_single_dynamic);
+    RUN(test_single_static);
     RUN(test_table1_dynamic);
     RUN(test_table1_static);
     return nt_test_finish();
