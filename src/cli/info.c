@@ -170,6 +170,7 @@ typedef struct analysis {
     bool has_gg;
     nt_quat body_to_lvlh;
     nt_gg_analysis gg;
+    nt_jitter_estimate jitter; /* present when a wheel has an imbalance */
 } analysis;
 
 /* With an orbit, omega given relative to LVLH and the attitude relative to LVLH at t = 0 both
@@ -220,6 +221,9 @@ static int analyse(const nt_scenario *sc, analysis *a)
         a->has_gg = true;
         nt_gg_analyze(a->mp.inertia, a->body_to_lvlh, &sc->orbit, &a->gg);
     }
+    nt_error err = { 0 };
+    if (nt_jitter_estimate_compute(sc, &a->jitter, &err) != NT_OK)
+        return nt_cli_fail(&err);
     return 0;
 }
 
@@ -340,6 +344,29 @@ static void json_analysis(json *j, const analysis *a)
     }
     json_close(j, ']');
     json_vec(j, "wheel_momentum", a->h_wheels);
+    if (a->jitter.present) {
+        const nt_jitter_estimate *je = &a->jitter;
+        json_open(j, "jitter", '{');
+        json_vec(j, "omega_amplitude", je->omega_amplitude);
+        json_vec(j, "attitude_amplitude", je->attitude_amplitude);
+        json_bool(j, "controlled", je->controlled);
+        json_num(j, "step", je->step);
+        json_open(j, "wheels", '[');
+        for (int k = 0; k < je->wheel_count; k++) {
+            const nt_jitter_wheel *w = &je->wheels[k];
+            json_open(j, NULL, '{');
+            json_num(j, "rate", w->rate);
+            json_vec(j, "omega_amplitude", w->total.omega_amplitude);
+            json_vec(j, "attitude_amplitude", w->total.attitude_amplitude);
+            json_vec(j, "static_omega_amplitude", w->stat.omega_amplitude);
+            json_vec(j, "static_attitude_amplitude", w->stat.attitude_amplitude);
+            json_vec(j, "dynamic_omega_amplitude", w->dyn.omega_amplitude);
+            json_vec(j, "dynamic_attitude_amplitude", w->dyn.attitude_amplitude);
+            json_close(j, '}');
+        }
+        json_close(j, ']');
+        json_close(j, '}');
+    }
     json_bool(j, "damper", sc->damper.enabled);
     json_bool(j, "rigid_torque_free", a->rigid_torque_free);
 }
@@ -485,6 +512,30 @@ static void text_analysis(const analysis *a)
             printf("\n");
         }
         print_vec("wheel momentum", a->h_wheels, "N m s, body frame");
+    }
+    if (a->jitter.present) {
+        const nt_jitter_estimate *je = &a->jitter;
+        printf("\nImbalance jitter (closed form, steady state, linearised about the hull at rest%s)\n",
+               je->controlled ? " at the target, under the controller" : ", no control");
+        print_vec("omega amplitude", je->omega_amplitude, "rad/s, body axes (sum over wheels)");
+        print_vec("attitude amplitude", je->attitude_amplitude, "rad, body axes (sum over wheels)");
+        for (int k = 0; k < je->wheel_count; k++) {
+            const nt_jitter_wheel *w = &je->wheels[k];
+            if (sc->wheels[k].static_imbalance == 0.0 && sc->wheels[k].dynamic_imbalance == 0.0)
+                continue;
+            char label[32];
+            snprintf(label, sizeof label, "wheel %d omega", k + 1);
+            print_vec(label, w->total.omega_amplitude, "rad/s");
+            if (sc->wheels[k].static_imbalance != 0.0 && sc->wheels[k].dynamic_imbalance != 0.0) {
+                print_vec("  static", w->stat.omega_amplitude, "rad/s");
+                print_vec("  dynamic", w->dyn.omega_amplitude, "rad/s");
+            }
+            snprintf(label, sizeof label, "wheel %d attitude", k + 1);
+            print_vec(label, w->total.attitude_amplitude, "rad");
+        }
+        if (je->step > 0.0)
+            printf("  %-20s about %.3g s (the wheel at %.6g rpm must be resolved: ~%.0f steps per simulated s)\n",
+                   "integration step", je->step, je->fastest_rpm, 1.0 / je->step);
     }
     if (sc->damper.enabled)
         printf("\nDamper\n  %-20s %.6g kg m^2, damping %.6g N m s\n", "sphere inertia", sc->damper.inertia,

@@ -140,6 +140,41 @@ static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
     return NT_OK;
 }
 
+/* The imbalances must leave a wheel that can exist (src/sim/imbalanced.c uses them as such).
+ * Dynamic: the wheel-frame tensor [[It 0 d] [0 It 0] [d 0 Ia]] must be positive definite
+ * (d² < It Ia) and obey the triangle inequality, as any body's. Static: the CM offset sigma =
+ * static_imbalance / mass must lie inside the wheel; the wheel's radius is taken as that of the
+ * solid disc with its mass and axial moment, sqrt(2 Ia / m), the largest a disc of that
+ * inertia needs (a ring's is sqrt(Ia / m)); an offset mass needs a mass. */
+static nt_result validate_wheel_imbalance(const nt_scenario *sc, nt_error *err)
+{
+    char key[64];
+    for (int i = 0; i < sc->wheel_count; i++) {
+        const nt_wheel_def *w = &sc->wheels[i];
+        if (w->dynamic_imbalance != 0.0) {
+            double it = w->transverse_inertia, ia = w->axial_inertia, d = w->dynamic_imbalance;
+            nt_mat3 j = { { { it, 0.0, d }, { 0.0, it, 0.0 }, { d, 0.0, ia } } };
+            char why[256];
+            if (!nt_inertia_check(j, why, sizeof why)) {
+                snprintf(key, sizeof key, "wheel.%d.dynamic_imbalance", i + 1);
+                return fail(sc, err, key, "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
+                            it, d, it, d, ia, why);
+            }
+        }
+        if (w->static_imbalance != 0.0) {
+            snprintf(key, sizeof key, "wheel.%d.static_imbalance", i + 1);
+            if (!(w->mass > 0.0))
+                return fail(sc, err, key, "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
+            double sigma = w->static_imbalance / w->mass, radius = sqrt(2.0 * w->axial_inertia / w->mass);
+            if (sigma >= radius)
+                return fail(sc, err, key,
+                            "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
+                            "the solid disc with its mass and axial inertia)", sigma, radius);
+        }
+    }
+    return NT_OK;
+}
+
 static nt_result validate_models(const nt_scenario *sc, nt_error *err)
 {
     if (sc->damper.enabled) {
@@ -233,6 +268,8 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
     if ((r = validate_initial(sc, err)) != NT_OK)
         return r;
     if ((r = validate_wheels(sc, err)) != NT_OK)
+        return r;
+    if ((r = validate_wheel_imbalance(sc, err)) != NT_OK)
         return r;
     if ((r = validate_models(sc, err)) != NT_OK)
         return r;
