@@ -4,7 +4,10 @@
  *     torque-free body, with the relative energy error reached (target: 1e-10);
  *  3. the 3-wheel cubesat (paper's Table 1, balanced wheels at 5000 rpm) for 60 s at the default
  *     tolerance, sampled at 100 Hz like `nutate simulate`, with the conservation it reaches;
- *  4. against SciPy: bench/scipy_torque_free.py (solve_ivp DOP853, same model and tolerances).
+ *  4. against SciPy: bench/scipy_torque_free.py (solve_ivp DOP853, same model and tolerances);
+ *  5. the imbalanced cubesat (Table 1 imbalances on all three wheels at 5000 rpm, the fully
+ *     coupled model): work-precision per integrator over 60 s, and per simulated second against
+ *     bench/scipy_imbalance.py (the same equations in NumPy, solve_ivp DOP853).
  * Every figure is the median of REPEATS runs. Usage: bench_sim [repeats]. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -166,6 +169,62 @@ int main(int argc, char **argv)
         printf("   ratio:  nutate is %.0fx faster\n", sp_wall / r.wall);
     } else {
         printf("   skipped: /usr/bin/python3 with scipy not available (or the script failed)\n");
+    }
+
+    printf("\n5. imbalanced cubesat (Table 1, 3 wheels at 5000 rpm, static + dynamic), 60 s, 100 Hz samples\n");
+    printf("   %-8s %-12s %8s %10s %10s %12s %12s\n", "method", "setting", "steps", "rhs evals", "wall [s]", "max dh/h",
+           "max dE/E");
+    struct { nt_method m; double rtol, step; } grid5[] = {
+        { NT_METHOD_RK4, 0, 2e-4 }, { NT_METHOD_RK4, 0, 1e-4 }, { NT_METHOD_DOPRI5, 1e-9, 0 },
+        { NT_METHOD_DOPRI5, 1e-10, 0 }, { NT_METHOD_DOPRI5, 1e-11, 0 }, { NT_METHOD_DOP853, 1e-9, 0 },
+        { NT_METHOD_DOP853, 1e-10, 0 }, { NT_METHOD_DOP853, 1e-11, 0 }, { NT_METHOD_DOP853, 1e-12, 0 },
+    };
+    run_result r5 = { 0 };
+    for (size_t g = 0; g < sizeof grid5 / sizeof grid5[0]; g++) {
+        nt_fixture_imbalanced_cubesat(&sc, 5000.0);
+        sc.integrator_given = true;
+        sc.integrator = (nt_integrator_def){ .method = grid5[g].m, .rtol = grid5[g].rtol,
+                                             .atol = grid5[g].rtol * 1e-2, .step = grid5[g].step };
+        if (run(&sc, 60.0, 0.01, &r))
+            return 1;
+        char setting[32];
+        if (grid5[g].m == NT_METHOD_RK4)
+            snprintf(setting, sizeof setting, "h = %.0e", grid5[g].step);
+        else
+            snprintf(setting, sizeof setting, "rtol = %.0e", grid5[g].rtol);
+        printf("   %-8s %-12s %8ld %10ld %10.4f %12.2e %12.2e\n", method_name(grid5[g].m), setting, r.stats.steps,
+               r.stats.rhs_evals, r.wall, r.h_err, r.energy_err);
+    }
+    nt_fixture_imbalanced_cubesat(&sc, 5000.0); /* the default integrator */
+    if (run(&sc, 60.0, 0.01, &r5))
+        return 1;
+    printf("   default: wall %.4f s, %ld steps, %ld evals, max |dh|/|h| %.2e, max dE/E %.2e\n", r5.wall,
+           r5.stats.steps, r5.stats.rhs_evals, r5.h_err, r5.energy_err);
+    nt_integrator_def in5;
+    {
+        nt_model *m5;
+        nt_error e5;
+        if (nt_model_create(&sc, &m5, &e5) != NT_OK)
+            return 1;
+        in5 = nt_model_integrator(m5);
+        nt_model_destroy(m5);
+    }
+    if (run(&sc, 2.0, 0.0, &r))
+        return 1;
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/bench/scipy_imbalance.py 2 %g %g 1 2>/dev/null",
+             src ? src : NUTATE_BENCH_SOURCE_DIR, in5.rtol, in5.atol);
+    p = popen(cmd, "r");
+    got = p && fgets(line, sizeof line, p) != NULL;
+    status = p ? pclose(p) : -1;
+    double sp_h = 0.0;
+    if (got && status == 0 &&
+        sscanf(line, "scipy_imbalance %lf %ld %ld %lf %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_h, &sp_err) == 5) {
+        printf("   2 s at rtol %g, atol %g: nutate %.5f s (%ld steps, %ld evals, dh/h %.1e), scipy %.3f s (%ld steps, "
+               "%ld evals, dh/h %.1e)\n", in5.rtol, in5.atol, r.wall, r.stats.steps, r.stats.rhs_evals, r.h_err, sp_wall,
+               sp_steps, sp_nfev, sp_h);
+        printf("   ratio per simulated second: nutate is %.0fx faster\n", sp_wall / r.wall);
+    } else {
+        printf("   scipy comparison skipped: /usr/bin/python3 with scipy not available (or the script failed)\n");
     }
     return 0;
 }

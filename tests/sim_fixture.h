@@ -47,6 +47,19 @@ static inline void nt_fixture_cubesat(nt_scenario *sc, double rpm)
     sc->initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
 }
 
+/* The cubesat with every wheel imbalanced at the paper's Table 1 values (static 6.7e-7 kg m,
+ * dynamic 1.8e-9 kg m^2), phases 0, 120, 240 deg: bench_sim section 5 and
+ * bench/scipy_imbalance.py (the same craft in NumPy). */
+static inline void nt_fixture_imbalanced_cubesat(nt_scenario *sc, double rpm)
+{
+    nt_fixture_cubesat(sc, rpm);
+    for (int k = 0; k < 3; k++) {
+        sc->wheels[k].static_imbalance = 6.7e-7;
+        sc->wheels[k].dynamic_imbalance = 1.8e-9;
+        sc->wheels[k].phase = 2.0 * NT_PI * k / 3.0;
+    }
+}
+
 /* An explicit integrator setting: `method` at rtol / atol (relative, absolute: state units). */
 static inline void nt_fixture_integrator(nt_scenario *sc, nt_method method, double rtol, double atol)
 {

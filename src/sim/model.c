@@ -50,6 +50,14 @@ static void initial_state(nt_model *m)
     m->spin_axis = nt_spin_axis(&m->mp, w, NULL);
 }
 
+static bool key_set(const nt_scenario *sc, const char *key)
+{
+    for (int i = 0; i < sc->key_count; i++)
+        if (strcmp(sc->keys[i].key, key) == 0)
+            return true;
+    return false;
+}
+
 nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
 {
     return nt_model_create_kind(sc, nt_scenario_has_imbalance(sc) ? NT_MODEL_IMBALANCED : NT_MODEL_GYROSTAT, out, err);
@@ -86,12 +94,20 @@ nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_mod
 
     nt_integrator_def in = sc->integrator;
     if (!sc->integrator_given) {
-        /* Default: the 8th-order method; its dense output keeps samples at the tolerance. */
+        /* Default: the 8th-order method; its dense output keeps samples at the tolerance. The
+         * tolerance is the model kind's unless the scenario set one: a key in the file or
+         * --set, or (C API) a value other than nt_scenario_default's 1e-10 / 1e-12. Work-precision
+         * (docs/benchmarks.md): the gyrostat at rtol 1e-13 keeps |h| and the energy of the
+         * torque-free asymmetric body to ~3e-13 over 1000 s (1e-10: 7e-10) for 2.4x the
+         * steps, still ~1 µs each; the imbalanced model, whose step is set by the wheels'
+         * revolution, keeps 1e-10: ~7e-13 over 60 s of the Table 1 cubesat at 5000 rpm, where
+         * 1e-12 would cost 1.7x for nothing the conservation needs. */
         in.method = NT_METHOD_DOP853;
-        if (!(in.rtol > 0.0))
-            in.rtol = 1e-10;
-        if (!(in.atol > 0.0))
-            in.atol = 1e-12;
+        bool imb = kind == NT_MODEL_IMBALANCED;
+        if (!(in.rtol > 0.0) || (in.rtol == 1e-10 && !key_set(sc, "integrator.rtol")))
+            in.rtol = imb ? 1e-10 : 1e-13;
+        if (!(in.atol > 0.0) || (in.atol == 1e-12 && !key_set(sc, "integrator.atol")))
+            in.atol = imb ? 1e-12 : 1e-15;
     }
     if (in.method == NT_METHOD_RK4 && !(in.step > 0.0)) {
         free(m);
