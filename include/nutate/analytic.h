@@ -202,6 +202,10 @@ void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *or
 
 /* ---- Reaction-wheel imbalance jitter (analytic_jitter.c) ---------------------------------- */
 
+/* true when a wheel of sc has a nonzero static or dynamic imbalance (the model is then the
+ * imbalanced-wheel one, src/sim/imbalanced.c) */
+bool nt_scenario_has_imbalance(const nt_scenario *sc);
+
 /* One wheel's steady-state contribution, the particular solution of the linearised motion
  * forced at its rate: omega_k(t) = omega_re cos(theta_k(t)) - omega_im sin(theta_k(t)), the same
  * for the attitude, theta_k the wheel angle (phase at t = 0). Amplitudes are per body axis. */
@@ -243,6 +247,11 @@ nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *
 /* The linear approximation at time t (s) from the wheel angles theta (rad, one per wheel, as
  * the simulation has them): omega (rad/s) and attitude (rad), body axes; either may be NULL. */
 void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude);
+
+/* The attitude the estimate's "attitude" is measured from, as a small rotation vector (rad,
+ * body axes): 2 q_e,vec of q_e = nominal* ⊗ q taken the short way, the nominal attitude being
+ * the controller's target (or the initial attitude without control). q: body to inertial. */
+nt_vec3 nt_jitter_attitude_error(const nt_scenario *sc, nt_quat q);
 
 #ifdef __cplusplus
 }

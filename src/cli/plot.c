@@ -45,6 +45,12 @@ static void usage(void)
            "                         energy     kinetic energy (J)\n"
            "                         wheels     wheel speeds relative to the hull (rpm)\n"
            "                         attitude   roll, pitch, yaw from LVLH (deg; needs [orbit])\n"
+           "                         jitter     three panels, one per omega component (rad/s):\n"
+           "                                    the simulation, the closed-form linear\n"
+           "                                    approximation over it, and the estimated bound\n"
+           "                                    (+-, horizontal lines); needs an imbalanced wheel\n"
+           "                         attitude-jitter  the same for the small rotation from the\n"
+           "                                    nominal attitude (rad, body axes)\n"
            "                       default: omega,nutation,drift, then wheels and attitude where\n"
            "                       a scenario has wheels or an orbit\n"
            "  --rate HZ            samples per simulated second (default: from the fastest rate\n"
@@ -61,10 +67,12 @@ static void usage(void)
 
 /* ---- Options ------------------------------------------------------------------------------ */
 
-typedef enum quantity { Q_OMEGA, Q_NUTATION, Q_DRIFT, Q_MOMENTUM, Q_ENERGY, Q_WHEELS, Q_ATTITUDE, Q_COUNT } quantity;
+typedef enum quantity {
+    Q_OMEGA, Q_NUTATION, Q_DRIFT, Q_MOMENTUM, Q_ENERGY, Q_WHEELS, Q_ATTITUDE, Q_JITTER, Q_ATTITUDE_JITTER, Q_COUNT
+} quantity;
 
-static const char *const quantity_names[Q_COUNT] = { "omega",  "nutation", "drift",   "momentum",
-                                                     "energy", "wheels",   "attitude" };
+static const char *const quantity_names[Q_COUNT] = { "omega",  "nutation", "drift",    "momentum",       "energy",
+                                                     "wheels", "attitude", "jitter",   "attitude-jitter" };
 
 typedef struct options {
     nt_cli_common c;
@@ -87,7 +95,7 @@ static int parse_panels(options *o, const char *list)
                 q = k;
         if (q < 0)
             return nt_cli_usage_error("plot", "--panels: unknown panel '%.*s' (omega, nutation, drift, momentum, "
-                                              "energy, wheels, attitude)", (int)n, p);
+                                              "energy, wheels, attitude, jitter, attitude-jitter)", (int)n, p);
         if (o->panel_count == 8)
             return nt_cli_usage_error("plot", "--panels: at most 8 panels");
         o->panels[o->panel_count++] = (quantity)q;
@@ -228,6 +236,11 @@ typedef struct run_data {
     double *t, *omega[3], *nutation, *h_rel, *e_rel, *h, *e, *wheel[NT_MAX_WHEELS], *rpy[3];
     int wheels;
     bool orbit;
+    /* imbalance jitter: the simulated attitude error, the closed form's linear approximation
+     * at the simulated wheel angles, the bounds (2-point horizontal lines over the run) */
+    bool jitter;
+    double *att[3], *lin_omega[3], *lin_att[3];
+    double bound_t[2], bound_omega[3][2][2], bound_att[3][2][2]; /* [axis][+/-][point] */
 } run_data;
 
 static void run_free(run_data *r)
@@ -236,6 +249,9 @@ static void run_free(run_data *r)
     for (int k = 0; k < 3; k++) {
         free(r->omega[k]);
         free(r->rpy[k]);
+        free(r->att[k]);
+        free(r->lin_omega[k]);
+        free(r->lin_att[k]);
     }
     free(r->nutation);
     free(r->h_rel);
@@ -305,6 +321,16 @@ static int simulate(const nt_scenario *sc, double rate, run_data *r)
         ok = ok && (r->omega[k] = column(n)) && (r->rpy[k] = column(n));
     for (int k = 0; k < r->wheels; k++)
         ok = ok && (r->wheel[k] = column(n));
+    nt_jitter_estimate est;
+    if (nt_jitter_estimate_compute(sc, &est, &err) != NT_OK) {
+        nt_trajectory_destroy(&traj);
+        run_free(r);
+        nt_error_prefix(&err, "%s", sc->name);
+        return nt_cli_fail(&err);
+    }
+    r->jitter = est.present;
+    for (int k = 0; k < 3 && r->jitter; k++)
+        ok = ok && (r->att[k] = column(n)) && (r->lin_omega[k] = column(n)) && (r->lin_att[k] = column(n));
     if (!ok) {
         nt_trajectory_destroy(&traj);
         run_free(r);
@@ -328,7 +354,24 @@ static int simulate(const nt_scenario *sc, double rate, run_data *r)
         r->rpy[0][i] = s->rpy.x * RAD2DEG;
         r->rpy[1][i] = s->rpy.y * RAD2DEG;
         r->rpy[2][i] = s->rpy.z * RAD2DEG;
+        if (r->jitter) {
+            nt_vec3 a = nt_jitter_attitude_error(sc, s->q), lw, la;
+            nt_jitter_evaluate(&est, s->wheel_angle, &lw, &la);
+            for (int k = 0; k < 3; k++) {
+                r->att[k][i] = nt_vec3_get(a, k);
+                r->lin_omega[k][i] = nt_vec3_get(lw, k);
+                r->lin_att[k][i] = nt_vec3_get(la, k);
+            }
+        }
     }
+    r->bound_t[0] = r->t[0];
+    r->bound_t[1] = r->t[n - 1];
+    for (int k = 0; k < 3 && r->jitter; k++)
+        for (int sgn = 0; sgn < 2; sgn++)
+            for (int pt = 0; pt < 2; pt++) {
+                r->bound_omega[k][sgn][pt] = (sgn ? -1.0 : 1.0) * nt_vec3_get(est.omega_amplitude, k);
+                r->bound_att[k][sgn][pt] = (sgn ? -1.0 : 1.0) * nt_vec3_get(est.attitude_amplitude, k);
+            }
     for (int k = 0; k < 3; k++)
         break_wraps(r->rpy[k], n);
     nt_trajectory_destroy(&traj);
@@ -393,6 +436,39 @@ static double *c_energy(const run_data *r, int k) { (void)k; return r->e; }
 static double *c_wheel(const run_data *r, int k) { return k < r->wheels ? r->wheel[k] : NULL; }
 static double *c_rpy(const run_data *r, int k) { return r->orbit ? r->rpy[k] : NULL; }
 
+/* The paper's Figs 3-8, one panel per body axis: the simulation (solid), the closed form's
+ * linear approximation (dashed), the estimated bound +-A (dotted, horizontal). One run: a
+ * colour per curve kind; several: a colour per run. */
+static void add_jitter_panels(builder *b, bool attitude, const run_data *runs, int nruns)
+{
+    static const char *const ylabels[2][3] = {
+        { "\xcf\x89_x (rad/s)", "\xcf\x89_y (rad/s)", "\xcf\x89_z (rad/s)" },
+        { "attitude x (rad)\nfrom nominal", "attitude y (rad)\nfrom nominal", "attitude z (rad)\nfrom nominal" },
+    };
+    bool multi = nruns > 1;
+    for (int k = 0; k < 3 && b->panel_count < 8; k++) {
+        int first = b->count;
+        for (int r = 0; r < nruns; r++) {
+            const run_data *d = &runs[r];
+            if (!d->jitter)
+                continue;
+            const double *sim = attitude ? d->att[k] : d->omega[k];
+            const double *lin = attitude ? d->lin_att[k] : d->lin_omega[k];
+            const double(*bound)[2] = attitude ? d->bound_att[k] : d->bound_omega[k];
+            nt_plot_rgb cs = multi ? nt_plot_palette(r) : nt_plot_palette(3);
+            nt_plot_rgb cl = multi ? nt_plot_palette(r) : nt_plot_palette(0);
+            nt_plot_rgb cb = multi ? nt_plot_palette(r) : (nt_plot_rgb){ 0.0, 0.0, 0.0 };
+            bool first_run = b->count == first;
+            add_series(b, first_run ? "simulation" : NULL, d->t, sim, d->count, cs, NT_PLOT_SOLID);
+            add_series(b, first_run ? "linear approximation" : NULL, d->t, lin, d->count, cl, NT_PLOT_DASHED);
+            add_series(b, first_run ? "estimated bound" : NULL, d->bound_t, bound[0], 2, cb, NT_PLOT_DOTTED);
+            add_series(b, NULL, d->bound_t, bound[1], 2, cb, NT_PLOT_DOTTED);
+        }
+        nt_plot_panel *p = &b->panels[b->panel_count++];
+        *p = (nt_plot_panel){ ylabels[attitude][k], &b->series[first], b->count - first, true, true, 0.0 };
+    }
+}
+
 static void build_panels(builder *b, const quantity *qs, int nq, const run_data *runs, int nruns)
 {
     static const char *const omega_names[3] = { "\xcf\x89_x", "\xcf\x89_y", "\xcf\x89_z" };
@@ -432,6 +508,10 @@ static void build_panels(builder *b, const quantity *qs, int nq, const run_data 
             break;
         case Q_ATTITUDE:
             add_panel(b, "attitude (deg)\nfrom LVLH", true, runs, nruns, 3, rpy_names, c_rpy);
+            break;
+        case Q_JITTER:
+        case Q_ATTITUDE_JITTER:
+            add_jitter_panels(b, qs[i] == Q_ATTITUDE_JITTER, runs, nruns);
             break;
         case Q_COUNT:
             break;
@@ -475,12 +555,15 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
         default_panels(o, panes, n);
     for (int i = 0; i < o->panel_count; i++) {
         bool any = false;
+        quantity q = o->panels[i];
+        bool jit = q == Q_JITTER || q == Q_ATTITUDE_JITTER;
         for (int k = 0; k < n; k++)
-            any = any || (o->panels[i] == Q_ATTITUDE ? panes[k].orbit.enabled
-                                                      : (o->panels[i] != Q_WHEELS || panes[k].wheel_count > 0));
+            any = any || (q == Q_ATTITUDE ? panes[k].orbit.enabled
+                          : jit           ? nt_scenario_has_imbalance(&panes[k])
+                                          : (q != Q_WHEELS || panes[k].wheel_count > 0));
         if (!any)
-            return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", quantity_names[o->panels[i]],
-                                      o->panels[i] == Q_WHEELS ? "wheels" : "an [orbit]");
+            return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", quantity_names[q],
+                                      q == Q_WHEELS ? "wheels" : jit ? "an imbalanced wheel" : "an [orbit]");
     }
     run_data *runs = calloc((size_t)n, sizeof *runs);
     builder *b = calloc(1, sizeof *b);

@@ -189,3 +189,11 @@ void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_v
     if (attitude)
         *attitude = a;
 }
+
+nt_vec3 nt_jitter_attitude_error(const nt_scenario *sc, nt_quat q)
+{
+    nt_quat nominal = sc->control.law == NT_CONTROL_LYAPUNOV ? sc->control.target : sc->initial.attitude;
+    nt_quat qe = nt_quat_mul(nt_quat_conj(nt_quat_normalize(nominal)), nt_quat_normalize(q));
+    double f = qe.w < 0.0 ? -2.0 : 2.0;
+    return nt_vec3_make(f * qe.x, f * qe.y, f * qe.z);
+}

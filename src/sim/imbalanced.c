@@ -65,6 +65,7 @@
 #include <string.h>
 
 #include "model.h"
+#include "nutate/analytic.h"
 #include "nutate/attitude.h"
 
 void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b)

@@ -90,8 +90,6 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
 /* The wheel frame's x axis a and y axis b = e x a at wheel angle 0 for a unit axis e (body
  * frame): a is the body axis least aligned with e (the first of equals), made normal to e. */
 void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b);
-/* true when a wheel of sc has a nonzero static or dynamic imbalance */
-bool nt_scenario_has_imbalance(const nt_scenario *sc);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
 nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err);
 
