@@ -171,6 +171,28 @@ int main(int argc, char **argv)
         printf("   skipped: /usr/bin/python3 with scipy not available (or the script failed)\n");
     }
 
+    printf("\n4b. the torque-free body over 1000 s at the defaults and around them (target 1e-11 in |h| and E)\n");
+    printf("   %-14s %8s %10s %12s %12s %12s\n", "rtol (atol)", "steps", "rhs evals", "wall [s]", "max dh/h", "max dE/E");
+    double tf_tol[] = { 1e-10, 1e-11, 1e-12, 1e-13, 1e-14 };
+    for (size_t g = 0; g < sizeof tf_tol / sizeof tf_tol[0]; g++) {
+        torque_free(&sc, NT_METHOD_DOP853, tf_tol[g], tf_tol[g] * 1e-2, 0.0);
+        if (run(&sc, 1000.0, 1.0, &r))
+            return 1;
+        printf("   %-14.0e %8ld %10ld %12.6f %12.2e %12.2e%s\n", tf_tol[g], r.stats.steps, r.stats.rhs_evals, r.wall,
+               r.h_err, r.energy_err, tf_tol[g] == 1e-13 ? "  <- default (gyrostat)" : "");
+    }
+    torque_free(&sc, NT_METHOD_DOP853, 1e-13, 1e-15, 0.0);
+    if (run(&sc, 100.0, 0.0, &r))
+        return 1;
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/bench/scipy_torque_free.py 100 1e-13 1e-15 %d 2>/dev/null",
+             src ? src : NUTATE_BENCH_SOURCE_DIR, repeats);
+    p = popen(cmd, "r");
+    got = p && fgets(line, sizeof line, p) != NULL;
+    status = p ? pclose(p) : -1;
+    if (got && status == 0 && sscanf(line, "scipy_dop853 %lf %ld %ld %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_err) == 4)
+        printf("   100 s at the default rtol 1e-13: nutate %.6f s (%ld steps), scipy %.6f s (%ld steps): %.0fx\n", r.wall,
+               r.stats.steps, sp_wall, sp_steps, sp_wall / r.wall);
+
     printf("\n5. imbalanced cubesat (Table 1, 3 wheels at 5000 rpm, static + dynamic), 60 s, 100 Hz samples\n");
     printf("   %-8s %-12s %8s %10s %10s %12s %12s\n", "method", "setting", "steps", "rhs evals", "wall [s]", "max dh/h",
            "max dE/E");

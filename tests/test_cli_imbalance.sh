@@ -1,0 +1,67 @@
+# Imbalanced wheels from the command line: info's closed-form jitter (JSON and text, absent for
+# balanced craft), the step it announces, bad imbalances refused with file:line: key: why and
+# exit 2, `nutate plot --panels jitter|attitude-jitter` (and its refusal for a balanced craft,
+# nothing left behind), and simulate's CSV with the imbalanced model.
+set -eu
+: "${NUTATE:?NUTATE must name the nutate binary}"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+nt_workdir
+fail=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAILED: $1"; fail=1; fi; }
+
+# info --json: jitter present with three-vectors, per wheel, consistent sums
+"$NUTATE" info rw-static-imbalance --json > s.json
+/usr/bin/python3 - s.json <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1]))
+j = d["jitter"]
+assert len(j["omega_amplitude"]) == 3 and len(j["attitude_amplitude"]) == 3
+assert len(j["wheels"]) == 3
+for axis in range(3):
+    total = sum(w["omega_amplitude"][axis] for w in j["wheels"])
+    assert abs(total - j["omega_amplitude"][axis]) <= 1e-12 * total, (total, j["omega_amplitude"])
+    # static only: the total is the static part
+    for w in j["wheels"]:
+        assert w["dynamic_omega_amplitude"][axis] == 0.0
+        assert abs(w["static_omega_amplitude"][axis] - w["omega_amplitude"][axis]) <= 1e-15
+# the first-order size s Omega rho / J: 6.7e-7 * 523.6 * 0.03 / 0.03 ~ 3.5e-4 rad/s per wheel
+assert 1e-4 < max(j["wheels"][0]["omega_amplitude"]) < 2e-3, j["wheels"][0]
+assert j["controlled"] is True and 1e-4 < j["step"] < 1e-2
+print("ok   info --json jitter")
+PY
+"$NUTATE" info retrograde --json > r.json
+check "no jitter for a balanced craft" "! grep -q '\"jitter\"' r.json"
+"$NUTATE" info rw-dynamic-imbalance > d.txt
+check "info text: jitter section" "grep -q 'Imbalance jitter' d.txt && grep -q 'integration step' d.txt"
+
+# bad imbalances: file:line: key: why, exit 2
+cat > bad.ini <<'INI'
+[wheel.1]
+axis = 0 0 1
+mass = 0.1
+axial_inertia = 1e-4
+transverse_inertia = 1e-4
+static_imbalance = 0.01
+INI
+set +e
+"$NUTATE" info bad.ini > /dev/null 2> bad.err; rc=$?
+set -e
+check "CM outside the wheel: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: bad.ini:6: wheel.1.static_imbalance: .*outside the wheel' bad.err"
+sed -i -e 's/^static_imbalance = 0.01/dynamic_imbalance = 7e-5/' -e 's/^axial_inertia = 1e-4/axial_inertia = 1.67e-4/' bad.ini
+set +e
+"$NUTATE" info bad.ini > /dev/null 2> bad.err; rc=$?
+set -e
+check "tilted inertia impossible: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: bad.ini:6: wheel.1.dynamic_imbalance: .*impossible' bad.err"
+
+# plot panels
+"$NUTATE" plot rw-static-imbalance --panels jitter,attitude-jitter --duration 0.05 -o j.svg --quiet
+check "plot --panels jitter,attitude-jitter writes an SVG" "[ -s j.svg ] && grep -q 'svg' j.svg"
+set +e
+"$NUTATE" plot retrograde --panels jitter -o none.png 2> none.err; rc=$?
+set -e
+check "plot --panels jitter on a balanced craft: exit 2, no file" "[ $rc -eq 2 ] && [ ! -e none.png ] && grep -q 'imbalanced wheel' none.err"
+
+# simulate: the imbalanced model runs; the wheels turn; px py pz are the system momentum
+"$NUTATE" simulate rw-dynamic-imbalance --duration 0.1 -o s.csv --quiet
+check "simulate: rows and columns" "[ \$(wc -l < s.csv) -gt 5 ] && head -1 s.csv | grep -q 'px,py,pz'"
+exit $fail
