@@ -52,6 +52,7 @@ static bool gauss(double *a, double *b, int n)
 
 typedef struct fit {
     nt_vec3 omega[3], attitude[3]; /* per wheel, per axis amplitude */
+    double mean_speed[3];          /* rad/s, each wheel's mean rate over the window */
 } fit;
 
 /* Simulates sc and fits omega and the attitude (2 q_vec, target identity) on [t0, t1]. */
@@ -65,6 +66,8 @@ static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
     int nw = sc->wheel_count, nreg = 3 + 2 * nw;
     double ata[NREG * NREG] = { 0 }, atb[6][NREG] = { { 0 } };
     const double dt = 1e-3;
+    int samples = 0;
+    memset(out, 0, sizeof *out);
     for (double t = t0; t <= t1 + 1e-9; t += dt) {
         nt_sample s;
         if (nt_sim_advance(sim, t, &s, &err) != NT_OK) {
@@ -79,6 +82,9 @@ static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
             reg[3 + 2 * k] = cos(s.wheel_angle[k]);
             reg[4 + 2 * k] = sin(s.wheel_angle[k]);
         }
+        samples++;
+        for (int k = 0; k < nw; k++)
+            out->mean_speed[k] += s.wheel_speed[k];
         double sg = s.q.w < 0.0 ? -2.0 : 2.0;
         double obs[6] = { s.omega.x, s.omega.y, s.omega.z, sg * s.q.x, sg * s.q.y, sg * s.q.z };
         for (int i = 0; i < nreg; i++) {
@@ -89,6 +95,8 @@ static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
         }
     }
     nt_fixture_sim_destroy(sim, m);
+    for (int k = 0; k < nw; k++)
+        out->mean_speed[k] /= samples;
     for (int c = 0; c < 6; c++) {
         double a[NREG * NREG];
         memcpy(a, ata, sizeof a);
@@ -148,18 +156,30 @@ static void check_table1(bool dynamic)
 {
     nt_scenario sc;
     table1(&sc, dynamic);
-    nt_jitter_estimate est;
-    nt_error err;
-    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
-    ENSURE(est.present && est.controlled);
     fit f;
     ENSURE(simulate_fit(&sc, 6.0, 10.0, &f));
+    /* The nominal state is the one the controller settles to: starting at rest, the hull hands
+     * the wheels the momentum of the jitter's mean (~J omega, ~0.2 rad/s of wheel rate, 0.06 %
+     * of it), and the static jitter scales with the rate. Linearise about the settled rates. */
+    nt_scenario nominal = sc;
+    for (int k = 0; k < 3; k++) {
+        printf("  wheel %d: initial %.6f rad/s, mean over the window %.6f rad/s\n", k + 1, sc.wheels[k].speed,
+               f.mean_speed[k]);
+        nominal.wheels[k].speed = f.mean_speed[k];
+    }
+    nt_jitter_estimate est;
+    nt_error err;
+    ENSURE(nt_jitter_estimate_compute(&nominal, &est, &err) == NT_OK);
+    ENSURE(est.present && est.controlled);
     const char *what = dynamic ? "dynamic" : "static";
     double wo = compare(&est, &f, false, dynamic, what);
     double wa = compare(&est, &f, true, dynamic, what);
     printf("Table 1, %s imbalance: worst difference omega %.3f %%, attitude %.3f %%\n", what, 100 * wo, 100 * wa);
-    /* The paper's bound is 5 %; the residual here is the second order (see docs/imbalance.md). */
-    ENSURE_MSG(wo < 0.05 && wa < 0.05, "omega %.3g, attitude %.3g", wo, wa);
+    /* The paper reports ~3 % (dynamic) and <= 5 % (static). Here omega agrees to ~3e-5 (the
+     * second order: see docs/imbalance.md), checked at 1e-3; the attitude to 5 % on every axis
+     * carrying >= 1 % of a wheel's largest amplitude: on the smallest of those the fit still
+     * sees the controller's slow attitude transient (16 s time constant) leaking in. */
+    ENSURE_MSG(wo < 1e-3 && wa < 0.05, "omega %.3g, attitude %.3g", wo, wa);
 }
 
 static void test_table1_dynamic(void) { check_table1(true); }
