@@ -39,11 +39,11 @@
 #include "nutate/analytic.h"
 
 /* Accepted DOP853 steps per revolution of the fastest imbalanced wheel at the model's default
- * tolerance, from the Table 1 runs of docs/benchmarks.md. */
-#define NT_STEPS_PER_REV 14.0
+ * tolerance (rtol 1e-10): 38 254 steps for 60 s at 5000 rpm, 7.65 a revolution (docs/benchmarks.md). */
+#define NT_STEPS_PER_REV 7.6
 
 /* Gaussian elimination with partial pivoting, a (n x n, row-major) x = b in place; false when
- * singular (a pivot below 1e-300 of... exactly zero or not finite). */
+ * singular (a zero or non-finite pivot). */
 static bool solve(double *a, double *b, int n)
 {
     for (int c = 0; c < n; c++) {
