@@ -17,39 +17,6 @@
 #define RPM (2.0 * NT_PI / 60.0)
 #define NREG (3 + 2 * 3)
 
-static bool gauss(double *a, double *b, int n)
-{
-    for (int c = 0; c < n; c++) {
-        int p = c;
-        for (int r = c + 1; r < n; r++)
-            if (fabs(a[r * n + c]) > fabs(a[p * n + c]))
-                p = r;
-        if (a[p * n + c] == 0.0)
-            return false;
-        for (int k = 0; k < n; k++) {
-            double t = a[c * n + k];
-            a[c * n + k] = a[p * n + k];
-            a[p * n + k] = t;
-        }
-        double t = b[c];
-        b[c] = b[p];
-        b[p] = t;
-        for (int r = c + 1; r < n; r++) {
-            double f = a[r * n + c] / a[c * n + c];
-            for (int k = c; k < n; k++)
-                a[r * n + k] -= f * a[c * n + k];
-            b[r] -= f * b[c];
-        }
-    }
-    for (int r = n - 1; r >= 0; r--) {
-        double v = b[r];
-        for (int k = r + 1; k < n; k++)
-            v -= a[r * n + k] * b[k];
-        b[r] = v / a[r * n + r];
-    }
-    return true;
-}
-
 typedef struct fit {
     nt_vec3 omega[3], attitude[3]; /* per wheel, per axis amplitude */
     double mean_speed[3];          /* rad/s, each wheel's mean rate over the window */
@@ -100,7 +67,7 @@ static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
     for (int c = 0; c < 6; c++) {
         double a[NREG * NREG];
         memcpy(a, ata, sizeof a);
-        if (!gauss(a, atb[c], nreg))
+        if (!nt_dense_solve(a, atb[c], nreg))
             return false;
         for (int k = 0; k < nw; k++) {
             double amp = hypot(atb[c][3 + 2 * k], atb[c][4 + 2 * k]);

@@ -54,8 +54,10 @@ const nt_mass_props *nt_model_mass_props(const nt_model *model);
 /* Unit spin axis, body frame: the principal axis nearest the initial omega. */
 nt_vec3 nt_model_spin_axis(const nt_model *model);
 /* The integrator settings the model runs with, defaults applied: without an explicit
- * [integrator] method (sc->integrator_given false), DOP853 at the scenario's rtol/atol
- * (1e-10, 1e-12 by default). */
+ * [integrator] method (sc->integrator_given false), DOP853 at the scenario's rtol/atol when
+ * they were set, else the model kind's: 1e-13 / 1e-15 for the gyrostat (torque-free bodies
+ * keep |h| and energy to ~3e-13 over 1000 s), 1e-10 / 1e-12 for the imbalanced-wheel model
+ * (its step is set by the wheels' revolution; docs/benchmarks.md). */
 nt_integrator_def nt_model_integrator(const nt_model *model);
 /* The sample at t = 0 (the initial state, with its derived quantities). */
 void nt_model_initial_sample(const nt_model *model, nt_sample *dest);

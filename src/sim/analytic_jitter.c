@@ -44,7 +44,7 @@
 
 /* Gaussian elimination with partial pivoting, a (n x n, row-major) x = b in place; false when
  * singular (a zero or non-finite pivot). */
-static bool solve(double *a, double *b, int n)
+bool nt_dense_solve(double *a, double *b, int n)
 {
     for (int c = 0; c < n; c++) {
         int p = c;
@@ -96,7 +96,7 @@ static bool respond(nt_mat3 kmat, nt_mat3 j, nt_mat3 d, double w, nt_vec3 fr, nt
             a[(3 + r) * 6 + c] = im;
             a[(3 + r) * 6 + 3 + c] = re;
         }
-    if (!solve(a, b, 6))
+    if (!nt_dense_solve(a, b, 6))
         return false;
     part->attitude_re = nt_vec3_make(b[0], b[1], b[2]);
     part->attitude_im = nt_vec3_make(b[3], b[4], b[5]);

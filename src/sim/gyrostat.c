@@ -113,13 +113,8 @@ void nt_gyrostat_setup(nt_model *m)
     m->observe = nt_gyrostat_observe;
 }
 
-static nt_vec3 get3(const double *y, int at) { return (nt_vec3){ y[at], y[at + 1], y[at + 2] }; }
-static void put3(double *y, int at, nt_vec3 v)
-{
-    y[at] = v.x;
-    y[at + 1] = v.y;
-    y[at + 2] = v.z;
-}
+#define get3 nt_get3
+#define put3 nt_put3
 
 /* Internal torque on each wheel's axis, N m: motor + control - friction Omega. */
 static void wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3 omega, nt_vec3 h, double *u)
@@ -133,6 +128,37 @@ static void wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3
         u[k] += m->wheel_motor[k] - m->wheel_friction[k] * y[m->lay.wheel_speed + k];
 }
 
+nt_vec3 nt_model_shared_rhs(const nt_model *m, const double *y, nt_quat q, nt_vec3 w, nt_mat3 j, double *dy)
+{
+    const nt_state_layout *l = &m->lay;
+    nt_quat qd = nt_quat_mul(q, (nt_quat){ 0.0, w.x, w.y, w.z });
+    dy[l->q] = 0.5 * qd.w;
+    dy[l->q + 1] = 0.5 * qd.x;
+    dy[l->q + 2] = 0.5 * qd.y;
+    dy[l->q + 3] = 0.5 * qd.z;
+    nt_vec3 tau = nt_vec3_zero();
+    if (m->has_damper) {
+        nt_vec3 ws = get3(y, l->damper);
+        nt_vec3 slip = nt_vec3_sub(ws, w);
+        nt_vec3 td = nt_vec3_scale(slip, m->damper_c);
+        tau = nt_vec3_add(tau, td);
+        put3(dy, l->damper, nt_vec3_sub(nt_vec3_scale(td, -1.0 / m->damper_j), nt_vec3_cross(w, ws)));
+        dy[l->loss] = m->damper_c * nt_vec3_dot(slip, slip);
+    }
+    if (m->has_orbit) {
+        nt_vec3 r = get3(y, l->r);
+        double rr = nt_vec3_norm(r);
+        double k = m->mu / (rr * rr * rr);
+        put3(dy, l->r, get3(y, l->v));
+        put3(dy, l->v, nt_vec3_scale(r, -k));
+        if (m->gravity_gradient) {
+            nt_vec3 o3 = nt_quat_rotate_inv(nt_quat_normalize(q), nt_vec3_scale(r, -1.0 / rr));
+            tau = nt_vec3_add(tau, nt_vec3_scale(nt_vec3_cross(o3, nt_mat3_mulv(j, o3)), 3.0 * k));
+        }
+    }
+    return tau;
+}
+
 void nt_gyrostat_rhs(double t, const double *y, double *dy, void *model)
 {
     (void)t;
@@ -140,12 +166,6 @@ void nt_gyrostat_rhs(double t, const double *y, double *dy, void *model)
     const nt_state_layout *l = &m->lay;
     nt_quat q = { y[l->q], y[l->q + 1], y[l->q + 2], y[l->q + 3] };
     nt_vec3 w = get3(y, l->omega);
-
-    nt_quat qd = nt_quat_mul(q, (nt_quat){ 0.0, w.x, w.y, w.z });
-    dy[l->q] = 0.5 * qd.w;
-    dy[l->q + 1] = 0.5 * qd.x;
-    dy[l->q + 2] = 0.5 * qd.y;
-    dy[l->q + 3] = 0.5 * qd.z;
 
     nt_vec3 h = nt_mat3_mulv(m->j_rigid, w); /* hull + wheels, N m s */
     nt_vec3 tau = nt_vec3_zero();
@@ -164,50 +184,22 @@ void nt_gyrostat_rhs(double t, const double *y, double *dy, void *model)
         dy[l->work] = power;
     }
     tau = nt_vec3_sub(tau, nt_vec3_cross(w, h));
-    if (m->has_damper) {
-        nt_vec3 ws = get3(y, l->damper);
-        nt_vec3 slip = nt_vec3_sub(ws, w);
-        nt_vec3 td = nt_vec3_scale(slip, m->damper_c);
-        tau = nt_vec3_add(tau, td);
-        put3(dy, l->damper, nt_vec3_sub(nt_vec3_scale(td, -1.0 / m->damper_j), nt_vec3_cross(w, ws)));
-        dy[l->loss] = m->damper_c * nt_vec3_dot(slip, slip);
-    }
-    if (m->has_orbit) {
-        nt_vec3 r = get3(y, l->r);
-        double rr = nt_vec3_norm(r);
-        double k = m->mu / (rr * rr * rr);
-        put3(dy, l->r, get3(y, l->v));
-        put3(dy, l->v, nt_vec3_scale(r, -k));
-        if (m->gravity_gradient) {
-            nt_vec3 o3 = nt_quat_rotate_inv(nt_quat_normalize(q), nt_vec3_scale(r, -1.0 / rr));
-            tau = nt_vec3_add(tau, nt_vec3_scale(nt_vec3_cross(o3, nt_mat3_mulv(m->j_rigid, o3)), 3.0 * k));
-        }
-    }
+    tau = nt_vec3_add(tau, nt_model_shared_rhs(m, y, q, w, m->j_rigid, dy));
     nt_vec3 wd = nt_mat3_mulv(m->j_eff_inv, tau);
     put3(dy, l->omega, wd);
     for (int k = 0; k < m->nw; k++)
         dy[l->wheel_speed + k] = u[k] / m->wheel_ia[k] - nt_vec3_dot(m->wheel_axis[k], wd);
 }
 
-void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *s)
+void nt_model_shared_observe(const nt_model *m, double t, const double *y, nt_vec3 h, double energy, nt_sample *s)
 {
     const nt_state_layout *l = &m->lay;
-    memset(s, 0, sizeof *s);
     s->t = t;
     s->q = nt_quat_normalize((nt_quat){ y[l->q], y[l->q + 1], y[l->q + 2], y[l->q + 3] });
     s->omega = get3(y, l->omega);
-    nt_vec3 w = s->omega;
-    nt_vec3 jw = nt_mat3_mulv(m->j_rigid, w);
-    nt_vec3 h = jw;
-    double energy = 0.5 * nt_vec3_dot(w, jw);
     s->wheel_count = m->nw;
     for (int k = 0; k < m->nw; k++) {
-        double om = y[l->wheel_speed + k];
-        double ew = nt_vec3_dot(m->wheel_axis[k], w);
-        h = nt_vec3_madd(h, m->wheel_axis[k], m->wheel_ia[k] * om);
-        /* 1/2 Ia (e·w + Omega)^2 replaces the frozen-wheel 1/2 Ia (e·w)^2 inside 1/2 wᵀ J_rigid w */
-        energy += 0.5 * m->wheel_ia[k] * ((ew + om) * (ew + om) - ew * ew);
-        s->wheel_speed[k] = om;
+        s->wheel_speed[k] = y[l->wheel_speed + k];
         s->wheel_angle[k] = y[l->wheel_angle + k];
     }
     if (m->nw > 0)
@@ -231,4 +223,22 @@ void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample
         nt_euler_seq seq123 = { 0, 1, 2 };
         s->rpy = nt_euler_from_quat(seq123, nt_quat_mul(nt_quat_conj(q_il), s->q));
     }
+}
+
+void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *s)
+{
+    const nt_state_layout *l = &m->lay;
+    memset(s, 0, sizeof *s);
+    nt_vec3 w = get3(y, l->omega);
+    nt_vec3 jw = nt_mat3_mulv(m->j_rigid, w);
+    nt_vec3 h = jw;
+    double energy = 0.5 * nt_vec3_dot(w, jw);
+    for (int k = 0; k < m->nw; k++) {
+        double om = y[l->wheel_speed + k];
+        double ew = nt_vec3_dot(m->wheel_axis[k], w);
+        h = nt_vec3_madd(h, m->wheel_axis[k], m->wheel_ia[k] * om);
+        /* 1/2 Ia (e·w + Omega)^2 replaces the frozen-wheel 1/2 Ia (e·w)^2 inside 1/2 wᵀ J_rigid w */
+        energy += 0.5 * m->wheel_ia[k] * ((ew + om) * (ew + om) - ew * ew);
+    }
+    nt_model_shared_observe(m, t, y, h, energy, s);
 }

@@ -116,13 +116,6 @@ void nt_imbalanced_setup(nt_model *m)
     m->observe = nt_imbalanced_observe;
 }
 
-static nt_vec3 get3(const double *y, int at) { return (nt_vec3){ y[at], y[at + 1], y[at + 2] }; }
-static void put3(double *y, int at, nt_vec3 v)
-{
-    y[at] = v.x;
-    y[at + 1] = v.y;
-    y[at + 2] = v.z;
-}
 
 /* The configuration at one set of wheel angles: everything A, H, T and f need. */
 typedef struct config {
@@ -246,12 +239,7 @@ void nt_imbalanced_rhs(double t, const double *y, double *dy, void *model)
     const nt_state_layout *l = &m->lay;
     const int nw = m->nw, n = 3 + nw;
     nt_quat q = { y[l->q], y[l->q + 1], y[l->q + 2], y[l->q + 3] };
-    nt_vec3 w = get3(y, l->omega);
-    nt_quat qd = nt_quat_mul(q, (nt_quat){ 0.0, w.x, w.y, w.z });
-    dy[l->q] = 0.5 * qd.w;
-    dy[l->q + 1] = 0.5 * qd.x;
-    dy[l->q + 2] = 0.5 * qd.y;
-    dy[l->q + 3] = 0.5 * qd.z;
+    nt_vec3 w = nt_get3(y, l->omega);
 
     config cf;
     configure(m, y, &cf);
@@ -275,26 +263,7 @@ void nt_imbalanced_rhs(double t, const double *y, double *dy, void *model)
 
     /* f_w: external torques, gyroscopic term, and the d/dt of A's omega rows (J' omega,
      * sum_k beta_k Omega_k) */
-    nt_vec3 tau = nt_vec3_neg(nt_vec3_cross(w, h));
-    if (m->has_damper) {
-        nt_vec3 ws = get3(y, l->damper);
-        nt_vec3 slip = nt_vec3_sub(ws, w);
-        nt_vec3 td = nt_vec3_scale(slip, m->damper_c);
-        tau = nt_vec3_add(tau, td);
-        put3(dy, l->damper, nt_vec3_sub(nt_vec3_scale(td, -1.0 / m->damper_j), nt_vec3_cross(w, ws)));
-        dy[l->loss] = m->damper_c * nt_vec3_dot(slip, slip);
-    }
-    if (m->has_orbit) {
-        nt_vec3 r = get3(y, l->r);
-        double rr = nt_vec3_norm(r);
-        double k = m->mu / (rr * rr * rr);
-        put3(dy, l->r, get3(y, l->v));
-        put3(dy, l->v, nt_vec3_scale(r, -k));
-        if (m->gravity_gradient) {
-            nt_vec3 o3 = nt_quat_rotate_inv(nt_quat_normalize(q), nt_vec3_scale(r, -1.0 / rr));
-            tau = nt_vec3_add(tau, nt_vec3_scale(nt_vec3_cross(o3, nt_mat3_mulv(cf.j, o3)), 3.0 * k));
-        }
-    }
+    nt_vec3 tau = nt_vec3_sub(nt_model_shared_rhs(m, y, q, w, cf.j, dy), nt_vec3_cross(w, h));
     double f[3 + NT_MAX_WHEELS];
     double ww = nt_vec3_dot(w, w);
     for (int k = 0; k < nw; k++) {
@@ -353,42 +322,25 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
 {
     const nt_state_layout *l = &m->lay;
     memset(s, 0, sizeof *s);
-    s->t = t;
-    s->q = nt_quat_normalize((nt_quat){ y[l->q], y[l->q + 1], y[l->q + 2], y[l->q + 3] });
-    nt_vec3 w = get3(y, l->omega);
-    s->omega = w;
+    nt_vec3 w = nt_get3(y, l->omega);
     config cf;
     configure(m, y, &cf);
     const double *om = y + l->wheel_speed;
     nt_vec3 h = momentum(m, &cf, w, om);
     /* T = 1/2 nuᵀ A nu = 1/2 omega·H + 1/2 sum_k Omega_k (b_k·omega + sum_j A_kj Omega_j) */
     double energy = 0.5 * nt_vec3_dot(w, h);
-    s->wheel_count = m->nw;
     for (int k = 0; k < m->nw; k++) {
         double pk = nt_vec3_dot(cf.b[k], w);
         for (int j = 0; j < m->nw; j++)
             pk += a_kj(m, &cf, k, j) * om[j];
         energy += 0.5 * om[k] * pk;
-        s->wheel_speed[k] = om[k];
-        s->wheel_angle[k] = y[l->wheel_angle + k];
     }
-    if (m->nw > 0)
-        s->wheel_work = y[l->work];
-    if (m->has_damper) {
-        nt_vec3 ws = get3(y, l->damper);
-        h = nt_vec3_madd(h, ws, m->damper_j);
-        energy += 0.5 * m->damper_j * nt_vec3_dot(ws, ws);
-        s->damper_loss = y[l->loss];
-    }
-    s->h = nt_quat_rotate(s->q, h);
-    s->energy = energy;
-    nt_vec3 spin = nt_quat_rotate(s->q, m->spin_axis);
-    s->nutation = nt_vec3_norm(s->h) > 0.0 ? nt_vec3_angle(s->h, spin) : 0.0;
+    nt_model_shared_observe(m, t, y, h, energy, s);
 
     /* Linear momentum: each part's m v summed, from its own velocity relative to the CM
-     * (x' + omega x x, x_s = -c for the hull), plus M v_c. What cancels here is the CM
-     * bookkeeping of the model, computed part by part; the hull CM moves (hull_cm) while the
-     * sum stays M v_c. */
+     * (x' + omega x x, x_s = -c for the hull), plus M v_c (shared_observe's p with an orbit).
+     * What cancels here is the CM bookkeeping of the model, computed part by part; the hull
+     * CM moves (hull_cm) while the sum stays M v_c. */
     nt_vec3 cdot = nt_vec3_zero();
     for (int k = 0; k < m->nw; k++)
         cdot = nt_vec3_madd(cdot, cf.g[k], om[k] * m->wheel_mass[k] / m->mass);
@@ -401,16 +353,6 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
     }
     nt_vec3 xs = nt_vec3_neg(cf.c);
     p = nt_vec3_madd(p, nt_vec3_sub(nt_vec3_cross(w, xs), cdot), hull_mass);
-    p = nt_quat_rotate(s->q, p);
+    s->p = nt_vec3_add(s->p, nt_quat_rotate(s->q, p));
     s->hull_cm = nt_quat_rotate(s->q, xs);
-    if (m->has_orbit) {
-        s->has_orbit = true;
-        s->r = get3(y, l->r);
-        s->v = get3(y, l->v);
-        p = nt_vec3_madd(p, s->v, m->mass);
-        nt_quat q_il = nt_lvlh_quat(s->r, s->v);
-        nt_euler_seq seq123 = { 0, 1, 2 };
-        s->rpy = nt_euler_from_quat(seq123, nt_quat_mul(nt_quat_conj(q_il), s->q));
-    }
-    s->p = p;
 }

@@ -78,7 +78,22 @@ struct nt_model {
     nt_mat3 j_hull_o;                    /* kg m^2, hull + balanced wheels about the hull CM (no damper) */
 };
 
-/* gyrostat.c */
+static inline nt_vec3 nt_get3(const double *y, int at) { return (nt_vec3){ y[at], y[at + 1], y[at + 2] }; }
+static inline void nt_put3(double *y, int at, nt_vec3 v)
+{
+    y[at] = v.x;
+    y[at + 1] = v.y;
+    y[at + 2] = v.z;
+}
+
+/* gyrostat.c: the parts both kinds share. shared_rhs writes the quaternion's, the damper
+ * sphere's and the orbit's derivatives and returns the torque of the sphere and of gravity
+ * gradient (with the system inertia j about the CM, body frame) on the hull, N m.
+ * shared_observe fills q, omega, t, the damper's part of h and energy, h (inertial), the
+ * nutation, the orbit's r, v, p = M v and rpy from h_body (hull + wheels, N m s) and energy. */
+nt_vec3 nt_model_shared_rhs(const nt_model *m, const double *y, nt_quat q, nt_vec3 w, nt_mat3 j, double *dy);
+void nt_model_shared_observe(const nt_model *m, double t, const double *y, nt_vec3 h_body, double energy, nt_sample *s);
+
 void nt_gyrostat_setup(nt_model *m);
 void nt_gyrostat_rhs(double t, const double *y, double *dydt, void *model);
 void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
@@ -90,6 +105,9 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
 /* The wheel frame's x axis a and y axis b = e x a at wheel angle 0 for a unit axis e (body
  * frame): a is the body axis least aligned with e (the first of equals), made normal to e. */
 void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b);
+/* analytic_jitter.c: a x = b for a dense n x n row-major a (overwritten), b becomes x; Gaussian
+ * elimination with partial pivoting; false when singular. */
+bool nt_dense_solve(double *a, double *b, int n);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
 nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err);
 
