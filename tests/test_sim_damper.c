@@ -20,8 +20,8 @@ static void explorer(nt_scenario *sc)
     sc->damper.damping = 1.0;
 }
 
-/* Sampled every second for 600 s at the default tolerance (1e-10): |h| within 1e-10 relative
- * (measured ~1e-11), energy strictly decreasing from sample to sample while it still changes
+/* Sampled every second for 600 s at the default tolerance (1e-13 for this model kind; the
+ * bounds date from the earlier 1e-10 and hold a fortiori): |h| within 1e-10 relative (~1e-11 then), energy strictly decreasing from sample to sample while it still changes
  * by more than the integration noise (the decrease per second is >= 1e-6 J until the spin is
  * flat; afterwards the check is |dE| below 1e-9 J), and E(0) - E(t) = the dissipated energy to
  * 1e-9 relative. The end state is the flat spin: nutation within 1 deg of 90 deg and

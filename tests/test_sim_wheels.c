@@ -60,8 +60,9 @@ static void test_internal_torques_conserve_h_and_energy_balances(void)
 
 /* Without motor torques or friction the wheel speeds change only by the hull's motion
  * (Ia (e·omega' + Omega') = 0), h and E are conserved: 1e-12 and 1e-11 relative over 60 s at
- * the default tolerance (1e-10: the wheels' energy is 5e3 times the hull's, so relative energy
- * error is small even though the hull's share moves). */
+ * the default tolerance (1e-13 for the gyrostat; the bounds date from the earlier 1e-10: the
+ * wheels' energy is 5e3 times the hull's, so relative energy error is small even though the
+ * hull's share moves). */
 static void test_free_wheels_conserve_h_and_energy(void)
 {
     nt_scenario sc;
