@@ -53,6 +53,12 @@ set +e
 set -e
 check "tilted inertia impossible: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: bad.ini:6: wheel.1.dynamic_imbalance: .*impossible' bad.err"
 
+printf '[wheel.1]\nmass = 0\nstatic_imbalance = 1e-7\n' > massless.ini
+set +e
+"$NUTATE" info massless.ini > /dev/null 2> m.err; rc=$?
+set -e
+check "offset CM on a massless wheel: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: massless.ini:3: wheel.1.static_imbalance: .*mass > 0' m.err"
+
 # plot panels
 "$NUTATE" plot rw-static-imbalance --panels jitter,attitude-jitter --duration 0.05 -o j.svg --quiet
 check "plot --panels jitter,attitude-jitter writes an SVG" "[ -s j.svg ] && grep -q 'svg' j.svg"
