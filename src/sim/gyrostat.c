@@ -241,4 +241,5 @@ void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample
         energy += 0.5 * m->wheel_ia[k] * ((ew + om) * (ew + om) - ew * ew);
     }
     nt_model_shared_observe(m, t, y, h, energy, s);
+    s->hull_cm = nt_quat_rotate(s->q, nt_vec3_neg(m->mp.cm)); /* fixed in the body: balanced wheels */
 }
