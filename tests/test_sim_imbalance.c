@@ -139,6 +139,8 @@ static void test_balanced_limit(void)
         if (i == 100) {
             ENSURE_REL(b.energy, a.energy, 1e-12);
             ENSURE(rel(b.h, a.h, nt_vec3_norm(a.h)) < 1e-12);
+            ENSURE(rel(b.hull_cm, a.hull_cm, nt_vec3_norm(a.hull_cm)) < 1e-12); /* the same fixed offset */
+            ENSURE(rel(b.p, a.p, nt_vec3_norm(a.p)) < 1e-12);                     /* M v of the orbit */
         }
     }
     printf("balanced limit over 10 s: max |omega_imb - omega_gyro| / max |omega| = %.2e\n", worst / wmax);
