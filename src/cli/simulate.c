@@ -19,6 +19,8 @@ static void help(void)
            "sample at t = 0, 1/HZ, 2/HZ, ..., duration (both ends included). Default rate 100 Hz.\n"
            "-o - writes to standard output; so do /dev/stdout and a FIFO or character device, in\n"
            "place; a link is written through to its target (docs/output.md).\n"
+           "Imbalanced wheels shake the hull at their rate: sample above twice the fastest\n"
+           "(5000 rpm: --rate 200 or more) to see the jitter.\n"
            "\n"
            "columns: t, qw, qx, qy, qz, wx, wy, wz, hx, hy, hz, px, py, pz, energy, nutation,\n"
            "         then wheelN_speed, wheelN_angle per wheel, then rx, ry, rz, roll, pitch, yaw\n"
