@@ -12,7 +12,8 @@ option(NUTATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(NUTATE_WERROR "Treat warnings as errors" ON)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa's header is optional (cmake/part_egl.cmake: EGL's headers are required instead).
+pkg_check_modules(OSMESA QUIET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)

@@ -104,7 +104,7 @@ static void test_render_bg_cache_undrawn_panes_stay_clear(void)
     nt_scene scene = { 0 };
     ENSURE(nt_scene_layout_compute(&s1, m1, &t1, (double)(W / 2) / H, &layout, &err) == NT_OK);
     ENSURE(nt_scene_build(&layout, &s1, &t1, 0.5, &scene, &err) == NT_OK);
-    nt_renderer_def def = { W, H, 4, NULL };
+    nt_renderer_def def = { W, H, 4, NULL, NT_GL_AUTO };
     nt_renderer *kept = NULL;
     ENSURE_MSG(nt_renderer_create(&def, &kept, &err) == NT_OK, "%s", err.message);
     static uint8_t a[W * H * 4], b[W * H * 4];

@@ -22,6 +22,7 @@
 #include <stdbool.h>
 
 #include "nutate/image.h"
+#include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
@@ -37,6 +38,7 @@ typedef struct nt_frame_def {
     int msaa_samples;          /* 0 = 4 */
     bool no_overlay;           /* true: 3-D scene only (no text) */
     const char *shader_dir;    /* NULL: the shaders embedded at build time */
+    nt_gl_backend gl_backend;  /* NT_GL_AUTO (0): EGL, else OSMesa (render.h) */
 } nt_frame_def;
 
 typedef struct nt_frame_renderer nt_frame_renderer;
@@ -45,8 +47,10 @@ typedef struct nt_frame_renderer nt_frame_renderer;
  * shaders are missing or do not compile, or a missing font. */
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err);
 void nt_frame_renderer_destroy(nt_frame_renderer *r);
-/* The GL version, renderer and samples in use, for logs and --version style reports. */
+/* The GL version, renderer, samples and backend in use, for logs and --version style reports. */
 const char *nt_frame_renderer_info(const nt_frame_renderer *r);
+/* The backend the frames are drawn with (never NT_GL_AUTO). */
+nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r);
 /* Renders all panes (1..8) at time t (s) into dest (created by the call when dest->pixels is
  * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
 nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,

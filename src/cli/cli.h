@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
 
@@ -67,6 +68,13 @@ int nt_cli_interrupt_fail(const char *out);
 
 /* True when stderr is a terminal (progress lines go there only then). */
 bool nt_cli_isatty_stderr(void);
+
+/* The GL backend (gl.c): `value` is --gl's (NULL when not given: NUTATE_GL, else auto).
+ * Prints a usage error naming --gl or NUTATE_GL and returns 2 for an unknown name, else 0. */
+int nt_cli_gl_backend(const char *value, const char *verb, nt_gl_backend *out);
+/* `nutate info --gl`: the backend, GL_RENDERER and GL_VERSION a render with `want` gets, as
+ * text or JSON on stdout; returns 0, or the exit code (3) after printing why no context came. */
+int nt_cli_gl_report(nt_gl_backend want, bool as_json);
 
 /* Verbs. */
 int nt_cli_render(int argc, char **argv);

@@ -32,7 +32,11 @@ static void help(void)
            "  --json   one JSON object (SI units, radians except the *_deg fields; numbers\n"
            "           %%.17g, null where a value does not exist, e.g. an infinite period)\n"
            "\n"
-           "options: --set SECTION.KEY=VALUE  --duration S\n");
+           "options: --set SECTION.KEY=VALUE  --duration S\n"
+           "\n"
+           "nutate info --gl [auto|osmesa|egl] [--json]\n"
+           "  the GL backend, GL_RENDERER and GL_VERSION a render would use (default: $NUTATE_GL,\n"
+           "  else auto: EGL, then OSMesa); exit 3, naming why, when it gives no context\n");
 }
 
 /* ---- JSON output: numbers at full precision, null for what is not finite ------------------ */
@@ -494,10 +498,23 @@ static void text_analysis(const analysis *a)
 int nt_cli_info(int argc, char **argv)
 {
     nt_cli_common c = { 0 };
-    bool as_json = false;
+    bool as_json = false, gl_report = false;
+    const char *gl_value = NULL;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--json") == 0) {
             as_json = true;
+            continue;
+        }
+        /* --gl [auto|osmesa|egl] (a following word that names no backend is left alone, so
+         * `info --gl retrograde` is the usage error below, not a backend named retrograde),
+         * or --gl=NAME. */
+        if (strcmp(argv[i], "--gl") == 0 || strncmp(argv[i], "--gl=", 5) == 0) {
+            nt_gl_backend ignored;
+            gl_report = true;
+            if (argv[i][4] == '=')
+                gl_value = argv[i] + 5;
+            else if (i + 1 < argc && nt_gl_backend_parse(argv[i + 1], &ignored))
+                gl_value = argv[++i];
             continue;
         }
         int used = nt_cli_common_arg(&c, argc, argv, &i);
@@ -515,6 +532,13 @@ int nt_cli_info(int argc, char **argv)
         return nt_cli_usage_error("info", "one scenario at a time (got %d)", c.scenario_count);
     if (c.output)
         return nt_cli_usage_error("info", "info writes to standard output; -o is not used");
+    if (gl_report) {
+        if (c.scenario_count || c.set_count)
+            return nt_cli_usage_error("info", "--gl reports the GL backend only: no scenario or --set with it");
+        nt_gl_backend want;
+        int gl_rc = nt_cli_gl_backend(gl_value, "info", &want);
+        return gl_rc ? gl_rc : nt_cli_gl_report(want, as_json);
+    }
     /* The closed forms validate their own domains; GSL must report, never abort. */
     gsl_set_error_handler_off();
 

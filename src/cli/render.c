@@ -31,6 +31,7 @@ static void help(void)
            "  --no-overlay           3-D scene only, no text\n"
            "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"
            "  --framemd5 FILE        also write the MD5 of every rendered RGBA frame, one line a frame\n"
+           "  --gl auto|osmesa|egl   GL backend (default: $NUTATE_GL, else auto: EGL, then OSMesa)\n"
            "  --quiet                no progress line\n");
 }
 
@@ -42,8 +43,8 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
         o->no_overlay = true;
         return 1;
     }
-    static const char *const with_value[] = { "--crf", "--preset", "--msaa", "--shaders", "--framemd5" };
-    for (int k = 0; k < 5; k++) {
+    static const char *const with_value[] = { "--crf", "--preset", "--msaa", "--shaders", "--framemd5", "--gl" };
+    for (int k = 0; k < 6; k++) {
         size_t n = strlen(with_value[k]);
         if (strncmp(a, with_value[k], n) != 0 || (a[n] != 0 && a[n] != '='))
             continue;
@@ -71,6 +72,7 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
             break;
         case 3: o->shaders = v; break;
         case 4: o->framemd5 = v; break;
+        case 5: o->gl = v; break;
         }
         return 1;
     }
@@ -115,6 +117,10 @@ int nt_cli_render(int argc, char **argv)
         help();
         return 0;
     }
+    nt_gl_backend gl;
+    int gl_rc = nt_cli_gl_backend(o.gl, "render", &gl);
+    if (gl_rc)
+        return gl_rc;
     int fps = c.fps > 0 ? c.fps : 30;
     char out_default[NT_NAME_MAX + 8];
     const char *out = c.output;
@@ -140,7 +146,8 @@ int nt_cli_render(int argc, char **argv)
     nt_framemd5 *md5 = NULL;
     nt_image img = { 0 };
     nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
-                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
+                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders,
+                          .gl_backend = gl };
     nt_video_def vdef = nt_video_def_default();
     vdef.path = out;
     vdef.width = fdef.width;

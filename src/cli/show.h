@@ -28,6 +28,7 @@ typedef struct nt_render_opts {
     bool no_overlay;
     const char *shaders;  /* directory */
     const char *framemd5; /* path */
+    const char *gl;       /* --gl: auto, osmesa, egl; NULL: NUTATE_GL, else auto */
 } nt_render_opts;
 
 /* Consumes one render option at argv[*i]: 1 consumed, 0 not one, -1 after a usage error. */

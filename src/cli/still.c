@@ -14,7 +14,8 @@ static void help(void)
            "time SECONDS (default 0) to a PNG (RGBA, sRGB). Two or more scenarios: side by side.\n"
            "\n"
            "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
-           "         --no-overlay  --shaders DIR  --duration S  --quiet\n");
+           "         --no-overlay  --shaders DIR  --duration S  --quiet\n"
+           "         --gl auto|osmesa|egl  (GL backend; default $NUTATE_GL, else auto: EGL, then OSMesa)\n");
 }
 
 int nt_cli_still(int argc, char **argv)
@@ -47,6 +48,10 @@ int nt_cli_still(int argc, char **argv)
     size_t len = strlen(c.output);
     if (len < 4 || strcasecmp(c.output + len - 4, ".png") != 0)
         return nt_cli_usage_error("still", "%s: the output must be a .png file", c.output);
+    nt_gl_backend gl;
+    int gl_rc = nt_cli_gl_backend(o.gl, "still", &gl);
+    if (gl_rc)
+        return gl_rc;
 
     nt_show show;
     /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
@@ -61,7 +66,8 @@ int nt_cli_still(int argc, char **argv)
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
     nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
-                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
+                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders,
+                          .gl_backend = gl };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)
         r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);

@@ -2,10 +2,12 @@
  *
  * The renderer only ever draws into framebuffer objects of its own, so a backend needs to give
  * nothing but a current context and its entry points: no window, no default framebuffer of any
- * useful size. OSMesa (Mesa's llvmpipe, no GPU, no display) is the backend today. EGL
- * surfaceless (EGL_MESA_platform_surfaceless + eglGetProcAddress, the replacement since Mesa 25.1
- * dropped OSMesa, and the road to GPUs) fits the same four operations: create a context, make it
- * current on the calling thread, look entry points up, destroy. */
+ * useful size. Two backends fit the same four operations (create a context, make it current
+ * on the calling thread, look entry points up, destroy): OSMesa (backend_osmesa.c: Mesa's
+ * llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
+ * (backend_egl.c: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device; llvmpipe or a
+ * GPU). Both libraries are dlopen'ed on the first context, so one binary runs with either;
+ * renderer.c picks one per nt_renderer_def.backend (docs/rendering.md). */
 #ifndef NUTATE_RENDER_BACKEND_H
 #define NUTATE_RENDER_BACKEND_H
 
@@ -26,5 +28,6 @@ typedef struct nt_gl_backend_ops {
 } nt_gl_backend_ops;
 
 extern const nt_gl_backend_ops nt_gl_backend_osmesa;
+extern const nt_gl_backend_ops nt_gl_backend_egl;
 
 #endif

@@ -7,7 +7,12 @@
  * libOSMesa is loaded at run time (dlopen, on the first context created), not linked: it pulls
  * in libLLVM, which cost every `nutate` process ~14 ms of dynamic linking before main even
  * when it renders nothing (measured with an empty program linked with -lOSMesa). The five
- * entry points go through a table, as the GL ones do (gl_api.h). */
+ * entry points go through a table, as the GL ones do (gl_api.h). NUTATE_OSMESA_LIBRARY names
+ * another library file to load instead (docs/rendering.md: an OSMesa kept from an older Mesa,
+ * or a path that does not exist, to prove a run needs no OSMesa).
+ *
+ * The header is optional at build time: without libosmesa6-dev (Mesa >= 25.1 ships none) the
+ * few declarations below, OSMesa's stable ABI since Mesa 17, stand in for it. */
 #include <dlfcn.h>
 #include <pthread.h>
 #include <stdbool.h>
@@ -15,7 +20,33 @@
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__has_include) && !defined(NT_NO_OSMESA_H) /* -DNT_NO_OSMESA_H tries the fallback */
+#if __has_include(<GL/osmesa.h>)
+#define NT_HAVE_OSMESA_H 1
+#endif
+#endif
+#ifdef NT_HAVE_OSMESA_H
 #include <GL/osmesa.h>
+#else
+#include <GL/glcorearb.h>
+/* From Mesa's include/GL/osmesa.h (MIT licence): the values and prototypes nutate uses. */
+#define OSMESA_RGBA GL_RGBA
+#define OSMESA_DEPTH_BITS 0x30
+#define OSMESA_STENCIL_BITS 0x31
+#define OSMESA_ACCUM_BITS 0x32
+#define OSMESA_PROFILE 0x33
+#define OSMESA_CORE_PROFILE 0x34
+#define OSMESA_CONTEXT_MAJOR_VERSION 0x36
+#define OSMESA_CONTEXT_MINOR_VERSION 0x37
+#define OSMESA_FORMAT 0x22
+typedef struct osmesa_context *OSMesaContext;
+typedef void (*OSMESAproc)(void);
+OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist);
+GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type, GLsizei width, GLsizei height);
+void OSMesaDestroyContext(OSMesaContext ctx);
+OSMesaContext OSMesaGetCurrentContext(void);
+OSMESAproc OSMesaGetProcAddress(const char *funcName);
+#endif
 
 #include "backend.h"
 
@@ -39,10 +70,13 @@ static char osm_failure[NT_ERROR_MESSAGE_MAX];
 static void osm_load_once(void)
 {
     /* libOSMesa.so.8: Mesa's soname since 2015 (no -dev package needed); the bare name else. */
-    void *lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    const char *path = getenv("NUTATE_OSMESA_LIBRARY");
+    bool given = path && *path;
+    void *lib = dlopen(given ? path : "libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
-        snprintf(osm_failure, sizeof osm_failure, "%s", dlerror());
-        lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+        snprintf(osm_failure, sizeof osm_failure, "%s%s", dlerror(), given ? " (NUTATE_OSMESA_LIBRARY)" : "");
+        if (!given)
+            lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
     }
     if (!lib)
         return;

@@ -43,7 +43,7 @@ nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **
     }
     if (r->def.msaa_samples <= 0)
         r->def.msaa_samples = 4;
-    nt_renderer_def rd = { r->def.width, r->def.height, r->def.msaa_samples, r->def.shader_dir };
+    nt_renderer_def rd = { r->def.width, r->def.height, r->def.msaa_samples, r->def.shader_dir, r->def.gl_backend };
     nt_result res = nt_renderer_create(&rd, &r->gl, err);
     if (res == NT_OK && !r->def.no_overlay)
         res = nt_overlay_create(NULL, &r->overlay, err);
@@ -69,6 +69,11 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r)
 const char *nt_frame_renderer_info(const nt_frame_renderer *r)
 {
     return nt_renderer_info(r->gl);
+}
+
+nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r)
+{
+    return nt_renderer_backend(r->gl);
 }
 
 static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int w, int h, nt_error *err)

@@ -28,11 +28,13 @@ typedef struct gpu_mesh {
 } gpu_mesh;
 
 struct nt_renderer {
+    nt_gl_backend backend_id;
     const nt_gl_backend_ops *backend;
     void *backend_ctx;
     nt_gl gl;
     int width, height, samples;
-    char info[256];
+    char info[320];
+    char gl_renderer[128], gl_version[128];
     program mesh_prog, line_prog, bg_prog;
     gpu_mesh meshes[NT_MESH_ALL_COUNT];
     GLuint empty_vao;
@@ -54,7 +56,67 @@ struct nt_renderer {
 
 nt_renderer_def nt_renderer_def_default(void)
 {
-    return (nt_renderer_def){ 1280, 720, 4, NULL };
+    return (nt_renderer_def){ 1280, 720, 4, NULL, NT_GL_AUTO };
+}
+
+/* ---------------------------------------------------------------- backends */
+
+static const char *const backend_names[] = { "auto", "osmesa", "egl" };
+
+bool nt_gl_backend_parse(const char *name, nt_gl_backend *out)
+{
+    for (int b = 0; b < 3; b++) {
+        if (name && strcmp(name, backend_names[b]) == 0) {
+            *out = (nt_gl_backend)b;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char *nt_gl_backend_name(nt_gl_backend b)
+{
+    return (unsigned)b < 3 ? backend_names[b] : "?";
+}
+
+nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err)
+{
+    const char *v = getenv("NUTATE_GL");
+    *out = NT_GL_AUTO;
+    if (!v || !*v || nt_gl_backend_parse(v, out))
+        return NT_OK;
+    return nt_error_set(err, NT_ERR_INPUT, "NUTATE_GL: '%.64s' is not a GL backend (auto, osmesa or egl)", v);
+}
+
+/* A context from backend b, current, with every GL entry point: a backend that lacks one has
+ * failed as surely as one that gives no context (auto then tries the next). */
+static nt_result open_backend(nt_renderer *r, nt_gl_backend b, nt_error *err)
+{
+    r->backend_id = b;
+    r->backend = b == NT_GL_EGL ? &nt_gl_backend_egl : &nt_gl_backend_osmesa;
+    nt_result res = r->backend->create(&r->backend_ctx, err);
+    if (res != NT_OK)
+        return res;
+    const char *missing = nt_gl_load(&r->gl, r->backend->get_proc, r->backend_ctx);
+    if (!missing)
+        return NT_OK;
+    r->backend->destroy(r->backend_ctx);
+    r->backend_ctx = NULL;
+    return nt_error_set(err, NT_ERR_GL, "%s: GL entry point %s not found", r->backend->name, missing);
+}
+
+/* NT_GL_AUTO: EGL first, OSMesa second (docs/rendering.md: EGL is what Mesa keeps and what
+ * reaches a GPU; on llvmpipe the two give the same bytes). When neither gives a context, the
+ * error names both and why each failed. */
+static nt_result open_any_backend(nt_renderer *r, nt_gl_backend want, nt_error *err)
+{
+    if (want != NT_GL_AUTO)
+        return open_backend(r, want, err);
+    nt_error egl_err = { 0 }, osm_err = { 0 };
+    if (open_backend(r, NT_GL_EGL, &egl_err) == NT_OK || open_backend(r, NT_GL_OSMESA, &osm_err) == NT_OK)
+        return NT_OK;
+    return nt_error_set(err, NT_ERR_GL, "no GL 3.3 core context from EGL or from OSMesa (NUTATE_GL=auto): %.360s; %.360s",
+                        egl_err.message, osm_err.message);
 }
 
 /* ---------------------------------------------------------------- shaders */
@@ -244,16 +306,12 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
     r->width = d.width;
     r->height = d.height;
     r->samples = d.msaa_samples;
-    r->backend = &nt_gl_backend_osmesa;
     r->readback = malloc((size_t)d.width * (size_t)d.height * 4);
     nt_result res = r->readback ? NT_OK : nt_error_set(err, NT_ERR_NOMEM, "renderer: out of memory");
+    if (res == NT_OK && (unsigned)d.backend > NT_GL_EGL)
+        res = nt_error_set(err, NT_ERR_INPUT, "renderer: unknown GL backend %d", (int)d.backend);
     if (res == NT_OK)
-        res = r->backend->create(&r->backend_ctx, err);
-    if (res == NT_OK) {
-        const char *missing = nt_gl_load(&r->gl, r->backend->get_proc, r->backend_ctx);
-        if (missing)
-            res = nt_error_set(err, NT_ERR_GL, "%s: GL entry point %s not found", r->backend->name, missing);
-    }
+        res = open_any_backend(r, d.backend, err);
     if (res == NT_OK)
         res = link_program(r, d.shader_dir, "mesh_vs", "mesh_fs", &r->mesh_prog, err);
     if (res == NT_OK)
@@ -276,7 +334,10 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
         }
         const char *ver = (const char *)gl->GetString(GL_VERSION);
         const char *ren = (const char *)gl->GetString(GL_RENDERER);
-        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA", ver ? ver : "?", ren ? ren : "?", r->samples);
+        snprintf(r->gl_version, sizeof r->gl_version, "%s", ver ? ver : "?");
+        snprintf(r->gl_renderer, sizeof r->gl_renderer, "%s", ren ? ren : "?");
+        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s", r->gl_version, r->gl_renderer, r->samples,
+                 r->backend->name);
         if (gl->GetError() != GL_NO_ERROR)
             res = nt_error_set(err, NT_ERR_GL, "GL error while setting up the renderer");
     }
@@ -320,6 +381,9 @@ void nt_renderer_destroy(nt_renderer *r)
 }
 
 const char *nt_renderer_info(const nt_renderer *r) { return r->info; }
+nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r->backend_id; }
+const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r->gl_renderer; }
+const char *nt_renderer_gl_version(const nt_renderer *r) { return r->gl_version; }
 int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
 
 /* ---------------------------------------------------------------- frames */

@@ -1,0 +1,236 @@
+/* nutate — the EGL context backend: a GL 3.3 core context with no window system and no surface.
+ *
+ * The display comes from EGL_MESA_platform_surfaceless (Mesa: a GPU's render node when Mesa
+ * has a driver for it, else llvmpipe), else from EGL_EXT_platform_device (the first device that
+ * gives a context: NVIDIA's driver, or Mesa's software device). The context is bound with
+ * eglBindAPI(EGL_OPENGL_API), made current with no surface (EGL_KHR_surfaceless_context): the
+ * renderer draws only into its own framebuffer objects, exactly as with OSMesa.
+ *
+ * libEGL is loaded at run time (dlopen, on the first context created), not linked, for the
+ * reason backend_osmesa.c gives, and so that one binary runs where only one of the two libraries
+ * exists. GL entry points come from eglGetProcAddress, which gives core functions as well as
+ * extensions under EGL 1.5 or EGL_KHR_client_get_all_proc_addresses (libglvnd and Mesa have
+ * both). NUTATE_EGL_LIBRARY names another library file to load (docs/rendering.md).
+ *
+ * The display is initialised once per process and never terminated: EGL displays are not
+ * reference-counted, so one renderer's eglTerminate would pull the display from under
+ * another's context (test_render_bg_cache keeps two renderers alive at once). */
+#include <dlfcn.h>
+#include <pthread.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include "backend.h"
+
+#define NT_EGL_FUNCTIONS(X) \
+    X(eglGetProcAddress) \
+    X(eglGetError) \
+    X(eglQueryString) \
+    X(eglInitialize) \
+    X(eglBindAPI) \
+    X(eglChooseConfig) \
+    X(eglCreateContext) \
+    X(eglDestroyContext) \
+    X(eglMakeCurrent) \
+    X(eglGetCurrentContext)
+
+/* Members named and typed as egl.h declares the functions. */
+static struct {
+#define NT_EGL_MEMBER(name) __typeof__(name) *name;
+    NT_EGL_FUNCTIONS(NT_EGL_MEMBER)
+#undef NT_EGL_MEMBER
+    PFNEGLGETPLATFORMDISPLAYEXTPROC eglGetPlatformDisplayEXT;
+    PFNEGLQUERYDEVICESEXTPROC eglQueryDevicesEXT;
+} egl;
+
+static bool egl_loaded;
+static char egl_failure[NT_ERROR_MESSAGE_MAX];
+static EGLDisplay egl_display = EGL_NO_DISPLAY;
+static char egl_platform[64];   /* how egl_display was found, for messages */
+
+/* Whether the space-separated extension list has `name` as a whole word. */
+static bool has_extension(const char *list, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = list; p && (p = strstr(p, name)) != NULL; p += n)
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == 0))
+            return true;
+    return false;
+}
+
+static const char *egl_error_name(EGLint e)
+{
+    switch (e) {
+    case EGL_SUCCESS: return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
+    default: return "an EGL error";
+    }
+}
+
+/* Initialises a display of `platform`; EGL_NO_DISPLAY when it gives none (reason in why). */
+static EGLDisplay try_display(EGLenum platform, void *native, char *why, size_t why_size)
+{
+    EGLDisplay d = egl.eglGetPlatformDisplayEXT(platform, native, NULL);
+    if (d == EGL_NO_DISPLAY) {
+        snprintf(why, why_size, "no display (%s)", egl_error_name(egl.eglGetError()));
+        return EGL_NO_DISPLAY;
+    }
+    EGLint major = 0, minor = 0;
+    if (!egl.eglInitialize(d, &major, &minor)) {
+        snprintf(why, why_size, "eglInitialize failed (%s)", egl_error_name(egl.eglGetError()));
+        return EGL_NO_DISPLAY;
+    }
+    const char *ext = egl.eglQueryString(d, EGL_EXTENSIONS);
+    if (!has_extension(ext, "EGL_KHR_surfaceless_context")) {
+        snprintf(why, why_size, "EGL %d.%d without EGL_KHR_surfaceless_context", major, minor);
+        return EGL_NO_DISPLAY;
+    }
+    return d;
+}
+
+static void egl_load_once(void)
+{
+    /* libEGL.so.1: libglvnd's soname (Debian's libegl1, no -dev package needed). */
+    const char *path = getenv("NUTATE_EGL_LIBRARY");
+    bool given = path && *path;
+    void *lib = dlopen(given ? path : "libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        snprintf(egl_failure, sizeof egl_failure, "cannot load libEGL: %s%s", dlerror(),
+                 given ? " (NUTATE_EGL_LIBRARY)" : "");
+        return;
+    }
+    /* As in backend_osmesa.c: dlsym's result copied into the function pointer. Never dlclose'd. */
+#define NT_EGL_LOAD(name)                                                                   \
+    {                                                                                       \
+        void *sym = dlsym(lib, #name);                                                      \
+        if (!sym) {                                                                         \
+            snprintf(egl_failure, sizeof egl_failure, "cannot load libEGL: %s", dlerror()); \
+            return;                                                                         \
+        }                                                                                   \
+        memcpy(&egl.name, &sym, sizeof egl.name);                                           \
+    }
+    NT_EGL_FUNCTIONS(NT_EGL_LOAD)
+#undef NT_EGL_LOAD
+    /* Client extensions (EGL_EXT_client_extensions): the platforms this libEGL knows. */
+    const char *client = egl.eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    egl.eglGetPlatformDisplayEXT = (PFNEGLGETPLATFORMDISPLAYEXTPROC)egl.eglGetProcAddress("eglGetPlatformDisplayEXT");
+    if (!client || !egl.eglGetPlatformDisplayEXT) {
+        snprintf(egl_failure, sizeof egl_failure, "libEGL has no client extensions or eglGetPlatformDisplayEXT");
+        return;
+    }
+    char why_surfaceless[160] = "EGL_MESA_platform_surfaceless not offered";
+    char why_device[200] = "EGL_EXT_platform_device not offered";
+    if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
+        egl_display = try_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, why_surfaceless,
+                                  sizeof why_surfaceless);
+        snprintf(egl_platform, sizeof egl_platform, "surfaceless platform");
+    }
+    if (egl_display == EGL_NO_DISPLAY && has_extension(client, "EGL_EXT_platform_device")) {
+        egl.eglQueryDevicesEXT = (PFNEGLQUERYDEVICESEXTPROC)egl.eglGetProcAddress("eglQueryDevicesEXT");
+        EGLDeviceEXT devices[16];
+        EGLint n = 0;
+        if (!egl.eglQueryDevicesEXT || !egl.eglQueryDevicesEXT(16, devices, &n) || n < 1)
+            snprintf(why_device, sizeof why_device, "no EGL device");
+        for (EGLint i = 0; i < n && egl_display == EGL_NO_DISPLAY; i++) {
+            egl_display = try_display(EGL_PLATFORM_DEVICE_EXT, devices[i], why_device, sizeof why_device);
+            snprintf(egl_platform, sizeof egl_platform, "device platform, device %d of %d", (int)i + 1, (int)n);
+        }
+    }
+    if (egl_display == EGL_NO_DISPLAY) {
+        snprintf(egl_failure, sizeof egl_failure, "no display without a window system (surfaceless: %s; device: %s)",
+                 why_surfaceless, why_device);
+        return;
+    }
+    egl_loaded = true;
+}
+
+/* Once per process, thread-safe; later calls give the first outcome. */
+static nt_result egl_load(nt_error *err)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, egl_load_once);
+    if (egl_loaded)
+        return NT_OK;
+    return nt_error_set(err, NT_ERR_GL, "EGL: %s", egl_failure);
+}
+
+static nt_result egl_make_current(void *p, nt_error *err)
+{
+    EGLContext ctx = p;
+    if (egl.eglGetCurrentContext() == ctx)
+        return NT_OK;
+    if (!egl.eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx))
+        return nt_error_set(err, NT_ERR_GL, "EGL: eglMakeCurrent failed (%s)", egl_error_name(egl.eglGetError()));
+    return NT_OK;
+}
+
+static void egl_destroy(void *p)
+{
+    EGLContext ctx = p;
+    if (!ctx)
+        return;
+    if (egl.eglGetCurrentContext() == ctx)
+        egl.eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    egl.eglDestroyContext(egl_display, ctx);
+}
+
+static nt_result egl_create(void **out, nt_error *err)
+{
+    *out = NULL;
+    nt_result loaded = egl_load(err);
+    if (loaded != NT_OK)
+        return loaded;
+    if (!egl.eglBindAPI(EGL_OPENGL_API))
+        return nt_error_set(err, NT_ERR_GL, "EGL (%s): eglBindAPI(EGL_OPENGL_API) failed: no desktop OpenGL (%s)",
+                            egl_platform, egl_error_name(egl.eglGetError()));
+    /* Any config that renders OpenGL: it only matters for the default framebuffer, which is never
+     * drawn to (no surface at all); the FBOs choose their own formats. */
+    EGLConfig config = NULL;
+    EGLint count = 0;
+    const EGLint config_attribs[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE };
+    if (!egl.eglChooseConfig(egl_display, config_attribs, &config, 1, &count) || count < 1) {
+        if (!has_extension(egl.eglQueryString(egl_display, EGL_EXTENSIONS), "EGL_KHR_no_config_context"))
+            return nt_error_set(err, NT_ERR_GL, "EGL (%s): no config renders OpenGL", egl_platform);
+        config = EGL_NO_CONFIG_KHR;
+    }
+    const EGLint context_attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION, 3,
+        EGL_CONTEXT_MINOR_VERSION, 3,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+        EGL_NONE
+    };
+    EGLContext ctx = egl.eglCreateContext(egl_display, config, EGL_NO_CONTEXT, context_attribs);
+    if (ctx == EGL_NO_CONTEXT)
+        return nt_error_set(err, NT_ERR_GL, "EGL (%s): cannot create a GL 3.3 core context (%s)", egl_platform,
+                            egl_error_name(egl.eglGetError()));
+    nt_result r = egl_make_current(ctx, err);
+    if (r != NT_OK) {
+        egl.eglDestroyContext(egl_display, ctx);
+        return r;
+    }
+    *out = ctx;
+    return NT_OK;
+}
+
+static nt_gl_proc egl_get_proc(void *p, const char *name)
+{
+    (void)p;
+    return (nt_gl_proc)egl.eglGetProcAddress(name);
+}
+
+const nt_gl_backend_ops nt_gl_backend_egl = {
+    "egl", egl_create, egl_make_current, egl_get_proc, egl_destroy
+};
