@@ -5,7 +5,9 @@
  *   - end-to-end frames/s of `nutate render` as a process, and its ratio to render + encode,
  *   - `nutate still` latency from process start,
  *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py).
- * Each figure is the median of several runs; ratios come from one run's numbers.
+ * Each figure is the median of several runs; ratios come from one run's numbers. The GL backend
+ * is NUTATE_GL's (auto, osmesa, egl; docs/rendering.md), for the frames rendered here and for
+ * the `nutate` processes, which inherit it; the report names the one used and its renderer.
  *
  *   bench_render [--frames N] [--runs N] [--no-matplotlib]
  */
@@ -115,10 +117,13 @@ int main(int argc, char **argv)
     nt_error err = { 0 };
     nt_frame_renderer *fr = NULL;
     nt_frame_def fdef = { .width = width, .height = height, .msaa_samples = 4 };
-    if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK) {
+    if (nt_gl_backend_from_env(&fdef.gl_backend, &err) != NT_OK ||
+        nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK) {
         fprintf(stderr, "bench_render: %s\n", err.message);
         return 1;
     }
+    printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
+           nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
     double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
     for (int r = 0; r < runs; r++) {

@@ -15,3 +15,29 @@ if(OSMESA_FOUND)
 else()
   message(STATUS "GL backends: no osmesa.pc; backend_osmesa.c uses its own declarations")
 endif()
+
+if(BUILD_TESTING)
+  # test_gl_backends.sh exits 77 where a backend gives no llvmpipe context (its comparisons
+  # then prove nothing): a skip, not a pass.
+  set_tests_properties(test_gl_backends PROPERTIES SKIP_RETURN_CODE 77)
+  # The golden stills under each backend named explicitly (golden_PRESET runs auto), with the
+  # baselines and default tolerances of tests/golden/golden.cmake. LIBGL_ALWAYS_SOFTWARE=1 keeps
+  # Mesa's EGL on llvmpipe where a GPU is present: the baselines are llvmpipe's. The OSMesa ones
+  # are labelled gl-osmesa, so the run with OSMesa hidden (.ci/run) can leave them out.
+  set(NUTATE_EXECUTABLE "$<TARGET_FILE:nutate>")
+  include("${CMAKE_SOURCE_DIR}/cmake/NutateImageTest.cmake")
+  if(NOT DEFINED NT_GOLDEN_TIME)
+    set(NT_GOLDEN_TIME 2)  # tests/golden/golden.cmake's
+  endif()
+  file(GLOB NT_GL_GOLDEN_PRESETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/examples/*.ini")
+  foreach(ini IN LISTS NT_GL_GOLDEN_PRESETS)
+    get_filename_component(preset "${ini}" NAME_WE)
+    set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/${preset}.png")
+    if(EXISTS "${baseline}")
+      nutate_add_image_test(NAME golden_${preset}_egl SCENARIO ${preset} TIME ${NT_GOLDEN_TIME} BASELINE "${baseline}"
+                            LABELS golden gl-egl NO_UPDATE ENVIRONMENT NUTATE_GL=egl LIBGL_ALWAYS_SOFTWARE=1)
+      nutate_add_image_test(NAME golden_${preset}_osmesa SCENARIO ${preset} TIME ${NT_GOLDEN_TIME} BASELINE "${baseline}"
+                            LABELS golden gl-osmesa NO_UPDATE ENVIRONMENT NUTATE_GL=osmesa)
+    endif()
+  endforeach()
+endif()

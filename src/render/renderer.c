@@ -336,7 +336,7 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
         const char *ren = (const char *)gl->GetString(GL_RENDERER);
         snprintf(r->gl_version, sizeof r->gl_version, "%s", ver ? ver : "?");
         snprintf(r->gl_renderer, sizeof r->gl_renderer, "%s", ren ? ren : "?");
-        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s", r->gl_version, r->gl_renderer, r->samples,
+        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s backend", r->gl_version, r->gl_renderer, r->samples,
                  r->backend->name);
         if (gl->GetError() != GL_NO_ERROR)
             res = nt_error_set(err, NT_ERR_GL, "GL error while setting up the renderer");
