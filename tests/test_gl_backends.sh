@@ -48,19 +48,22 @@ NUTATE_OSMESA_LIBRARY=/nonexistent NUTATE_EGL_LIBRARY=/nonexistent \
 NUTATE_OSMESA_LIBRARY=/nonexistent expect 3 osmesa-hidden 'OSMesa.*NUTATE_OSMESA_LIBRARY' still retrograde --gl osmesa -o none.png --quiet
 NUTATE_EGL_LIBRARY=/nonexistent expect 3 egl-hidden 'EGL.*NUTATE_EGL_LIBRARY' info --gl egl
 
-# ---- both backends must be here for the rest
+# ---- info --gl names the backend it used, for each backend this machine has
+have=0
 for b in osmesa egl; do
     if ! "$NUTATE" info --gl "$b" > "info-$b.txt" 2> "info-$b.err"; then
-        echo "skip: no $b context here: $(head -1 "info-$b.err")"; [ $fail -eq 0 ] && exit 77; exit $fail
+        echo "no $b context here: $(head -1 "info-$b.err")"; continue
     fi
-    if ! grep -q '^renderer .*llvmpipe' "info-$b.txt"; then
-        echo "skip: $b is not llvmpipe here: $(grep '^renderer' "info-$b.txt")"; [ $fail -eq 0 ] && exit 77; exit $fail
-    fi
+    if grep -q "^backend  *$b\$" "info-$b.txt"; then echo "ok   info --gl $b names $b"; else
+        echo "FAILED: info --gl $b: $(cat "info-$b.txt")"; fail=1; fi
+    grep -q '^renderer .*llvmpipe' "info-$b.txt" && have=$((have + 1))
 done
+# The rest compares the two: both must be llvmpipe here.
+if [ $have -ne 2 ]; then
+    echo "skip: the comparisons need both backends on llvmpipe"; [ $fail -eq 0 ] && exit 77; exit $fail
+fi
 
-# info --gl names the backend it used: each when asked, EGL for auto, NUTATE_GL when set.
-grep -q '^backend  *osmesa$' info-osmesa.txt || { echo "FAILED: info --gl osmesa: $(cat info-osmesa.txt)"; fail=1; }
-grep -q '^backend  *egl$' info-egl.txt || { echo "FAILED: info --gl egl: $(cat info-egl.txt)"; fail=1; }
+# Auto is EGL; NUTATE_GL when set.
 "$NUTATE" info --gl | grep -q '^backend  *egl (auto)$' || { echo "FAILED: info --gl (auto) is not egl"; fail=1; }
 NUTATE_GL=osmesa "$NUTATE" info --gl | grep -q '^backend  *osmesa$' || { echo "FAILED: NUTATE_GL=osmesa info --gl"; fail=1; }
 "$NUTATE" info --gl=osmesa --json | /usr/bin/python3 -c '

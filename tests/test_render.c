@@ -1,5 +1,6 @@
-/* nutate — the OSMesa renderer and whole frames: not blank, the h arrow's colour where h is
- * projected, identical bytes on repeated renders, two contexts in sequence, pane split. */
+/* nutate — the renderer (NT_GL_AUTO: EGL, else OSMesa) and whole frames: not blank, the h
+ * arrow's colour where h is projected, identical bytes on repeated renders, two contexts in
+ * sequence, pane split. */
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>

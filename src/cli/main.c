@@ -23,6 +23,8 @@ static void usage(FILE *f)
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
             "  --set SECTION.KEY=VALUE  override a scenario key (repeatable)\n"
             "  --width PX --height PX --fps N --duration S --quiet\n"
+            "GL backend of render and still: --gl auto|osmesa|egl or NUTATE_GL (docs/rendering.md);\n"
+            "`nutate info --gl` names the one a render would use.\n"
             "\n"
             "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running\n",
             NUTATE_VERSION);
