@@ -11,6 +11,9 @@
 #ifndef NUTATE_RENDER_BACKEND_H
 #define NUTATE_RENDER_BACKEND_H
 
+#include <stdbool.h>
+#include <stddef.h>
+
 #include "nutate/result.h"
 
 /* A generic function pointer: any entry point, cast to its own type by the loader. */
@@ -26,6 +29,13 @@ typedef struct nt_gl_backend_ops {
     /* Releases the context (making it not current first); NULL is a no-op. */
     void (*destroy)(void *ctx);
 } nt_gl_backend_ops;
+
+/* Loading a backend's library (backend_dl.c). nt_backend_dlopen opens the file the environment
+ * variable `env` names when it is set (that one only), else the first of `names` (NULL-ended)
+ * that opens; NULL with the reason in why. Never dlclose'd: the GL state lives until exit.
+ * nt_backend_dlsym copies symbol `name` into the function pointer at dest (size bytes). */
+void *nt_backend_dlopen(const char *env, const char *const *names, char *why, size_t why_size);
+bool nt_backend_dlsym(void *lib, const char *name, void *dest, size_t size, char *why, size_t why_size);
 
 extern const nt_gl_backend_ops nt_gl_backend_osmesa;
 extern const nt_gl_backend_ops nt_gl_backend_egl;

@@ -15,7 +15,6 @@
  * The display is initialised once per process and never terminated: EGL displays are not
  * reference-counted, so one renderer's eglTerminate would pull the display from under
  * another's context (test_render_bg_cache keeps two renderers alive at once). */
-#include <dlfcn.h>
 #include <pthread.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -104,26 +103,18 @@ static EGLDisplay try_display(EGLenum platform, void *native, char *why, size_t 
 static void egl_load_once(void)
 {
     /* libEGL.so.1: libglvnd's soname (Debian's libegl1, no -dev package needed). */
-    const char *path = getenv("NUTATE_EGL_LIBRARY");
-    bool given = path && *path;
-    void *lib = dlopen(given ? path : "libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        snprintf(egl_failure, sizeof egl_failure, "cannot load libEGL: %s%s", dlerror(),
-                 given ? " (NUTATE_EGL_LIBRARY)" : "");
-        return;
-    }
-    /* As in backend_osmesa.c: dlsym's result copied into the function pointer. Never dlclose'd. */
-#define NT_EGL_LOAD(name)                                                                   \
-    {                                                                                       \
-        void *sym = dlsym(lib, #name);                                                      \
-        if (!sym) {                                                                         \
-            snprintf(egl_failure, sizeof egl_failure, "cannot load libEGL: %s", dlerror()); \
-            return;                                                                         \
-        }                                                                                   \
-        memcpy(&egl.name, &sym, sizeof egl.name);                                           \
-    }
+    static const char *const names[] = { "libEGL.so.1", NULL };
+    char why[NT_ERROR_MESSAGE_MAX - 32];
+    void *lib = nt_backend_dlopen("NUTATE_EGL_LIBRARY", names, why, sizeof why);
+#define NT_EGL_LOAD(name) \
+    if (lib && !nt_backend_dlsym(lib, #name, &egl.name, sizeof egl.name, why, sizeof why)) \
+        lib = NULL;
     NT_EGL_FUNCTIONS(NT_EGL_LOAD)
 #undef NT_EGL_LOAD
+    if (!lib) {
+        snprintf(egl_failure, sizeof egl_failure, "cannot load libEGL: %s", why);
+        return;
+    }
     /* Client extensions (EGL_EXT_client_extensions): the platforms this libEGL knows. */
     const char *client = egl.eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     egl.eglGetPlatformDisplayEXT = (PFNEGLGETPLATFORMDISPLAYEXTPROC)egl.eglGetProcAddress("eglGetPlatformDisplayEXT");

@@ -13,7 +13,6 @@
  *
  * The header is optional at build time: without libosmesa6-dev (Mesa >= 25.1 ships none) the
  * few declarations below, OSMesa's stable ABI since Mesa 17, stand in for it. */
-#include <dlfcn.h>
 #include <pthread.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -70,27 +69,13 @@ static char osm_failure[NT_ERROR_MESSAGE_MAX];
 static void osm_load_once(void)
 {
     /* libOSMesa.so.8: Mesa's soname since 2015 (no -dev package needed); the bare name else. */
-    const char *path = getenv("NUTATE_OSMESA_LIBRARY");
-    bool given = path && *path;
-    void *lib = dlopen(given ? path : "libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        snprintf(osm_failure, sizeof osm_failure, "%s%s", dlerror(), given ? " (NUTATE_OSMESA_LIBRARY)" : "");
-        if (!given)
-            lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
-    }
+    static const char *const names[] = { "libOSMesa.so.8", "libOSMesa.so", NULL };
+    void *lib = nt_backend_dlopen("NUTATE_OSMESA_LIBRARY", names, osm_failure, sizeof osm_failure);
     if (!lib)
         return;
-    /* ISO C has no conversion from void * to a function pointer; POSIX guarantees dlsym's
-     * result is one, and copying the representation is that conversion. Never dlclose'd. */
-#define NT_OSMESA_LOAD(name)                                                    \
-    {                                                                           \
-        void *sym = dlsym(lib, #name);                                          \
-        if (!sym) {                                                             \
-            snprintf(osm_failure, sizeof osm_failure, "%s", dlerror());         \
-            return;                                                             \
-        }                                                                       \
-        memcpy(&osm.name, &sym, sizeof osm.name);                               \
-    }
+#define NT_OSMESA_LOAD(name) \
+    if (!nt_backend_dlsym(lib, #name, &osm.name, sizeof osm.name, osm_failure, sizeof osm_failure)) \
+        return;
     NT_OSMESA_FUNCTIONS(NT_OSMESA_LOAD)
 #undef NT_OSMESA_LOAD
     osm_loaded = true;
