@@ -17,9 +17,9 @@ else()
 endif()
 
 if(BUILD_TESTING)
-  # test_gl_backends.sh exits 77 where a backend gives no llvmpipe context (its comparisons
+  # test_gl_backends.sh and test_render_backends.c exit 77 where a backend gives no llvmpipe context (its comparisons
   # then prove nothing): a skip, not a pass.
-  set_tests_properties(test_gl_backends PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(test_gl_backends test_render_backends PROPERTIES SKIP_RETURN_CODE 77)
   # The golden stills under each backend named explicitly (golden_PRESET runs auto), with the
   # baselines and default tolerances of tests/golden/golden.cmake. LIBGL_ALWAYS_SOFTWARE=1 keeps
   # Mesa's EGL on llvmpipe where a GPU is present: the baselines are llvmpipe's. The OSMesa ones
