@@ -29,6 +29,15 @@
 
 extern char **environ;
 
+/* CPU seconds of the whole process, llvmpipe's rasteriser threads included: the work a frame
+ * costs, less disturbed than wall time by other load on a shared machine. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* Runs argv as a process with stdout/stderr to /dev/null; returns wall seconds or -1. */
 static double run_process(char *const argv[])
 {
@@ -125,8 +134,9 @@ int main(int argc, char **argv)
     printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
            nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
-    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
+    double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
     for (int r = 0; r < runs; r++) {
+        double c0 = cpu_now();
         double t0 = nt_bench_now();
         for (int k = 0; k < frames; k++) {
             if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
@@ -135,6 +145,7 @@ int main(int argc, char **argv)
             }
         }
         render_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
+        render_cpu_ms[r] = 1e3 * (cpu_now() - c0) / frames;
     }
     char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
     if (!mkdtemp(tmpdir))
@@ -200,6 +211,7 @@ int main(int argc, char **argv)
     double ms = nt_bench_median(still_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
+    printf("%-44s %9.2f ms\n", "render only, CPU (all threads) per frame", nt_bench_median(render_cpu_ms, runs));
     printf("%-44s %9.2f ms\n", "encode only (H.264 veryfast crf 18), per frame", me);
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);

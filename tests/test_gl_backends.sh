@@ -8,7 +8,8 @@
 # error (exit 2) naming it, with no output left; a backend that gives no context is exit 3 naming
 # it; with neither, one message names both. With OSMesa hidden from the loader
 # (NUTATE_OSMESA_LIBRARY=/nonexistent), auto renders through EGL, maps no libOSMesa at all
-# (LD_DEBUG=files), and gives the same bytes.
+# (LD_DEBUG=files), and gives the same bytes; with EGL hidden (NUTATE_EGL_LIBRARY), auto falls
+# back to OSMesa the same way.
 # LIBGL_ALWAYS_SOFTWARE=1 keeps Mesa's EGL on llvmpipe on a machine with a GPU; the comparisons
 # are skipped (exit 77) where either backend gives no llvmpipe context (e.g. the CI step that runs
 # the suite with OSMesa hidden), the error cases run everywhere.
@@ -113,5 +114,17 @@ if [ $rc -ne 0 ] || grep -q 'file=libOSMesa' hidden.ld || ! grep -q 'file=libEGL
     echo "FAILED: OSMesa hidden: exit $rc; libOSMesa mapped: $(grep -c 'file=libOSMesa' hidden.ld || true)"; fail=1
 else
     echo "ok   OSMesa hidden: rendered through EGL, no libOSMesa mapped, same bytes"
+fi
+# ---- EGL hidden: auto falls back to OSMesa, no libEGL mapped, the same bytes
+set +e
+NUTATE_EGL_LIBRARY=/nonexistent LD_DEBUG=files "$NUTATE" still retrograde -t 2 --width 320 --height 180 --quiet \
+    -o hidden-egl.png 2> hidden-egl.ld
+rc=$?
+set -e
+if [ $rc -ne 0 ] || grep -q 'file=libEGL' hidden-egl.ld || ! grep -q 'file=libOSMesa' hidden-egl.ld ||
+   ! cmp -s hidden-egl.png retrograde.egl.png; then
+    echo "FAILED: EGL hidden: exit $rc; libEGL mapped: $(grep -c 'file=libEGL' hidden-egl.ld || true)"; fail=1
+else
+    echo "ok   EGL hidden: auto rendered through OSMesa, no libEGL mapped, same bytes"
 fi
 exit $fail
