@@ -16,16 +16,6 @@
 #define W 320
 #define H 180
 
-static int frames_equal(const nt_image *a, const nt_image *b)
-{
-    if (!a->pixels || !b->pixels || a->width != b->width || a->height != b->height)
-        return 0;
-    for (int y = 0; y < a->height; y++)
-        if (memcmp(nt_image_row(a, y), nt_image_row(b, y), (size_t)a->width * 4) != 0)
-            return 0;
-    return 1;
-}
-
 static void test_render_backends_names_and_env(void)
 {
     nt_gl_backend b = NT_GL_EGL;
@@ -92,7 +82,7 @@ static void test_render_backends_interleaved_same_bytes(void)
             nt_frame_renderer *p = k % 2 ? egl : osm, *q = k % 2 ? osm : egl;
             ENSURE_MSG(nt_frame_render(p, panes, 2, t, &a, &err) == NT_OK, "%s", err.message);
             ENSURE_MSG(nt_frame_render(q, panes, 2, t, &b, &err) == NT_OK, "%s", err.message);
-            ENSURE_MSG(frames_equal(&a, &b), "t = %g s: osmesa and egl frames differ", t);
+            ENSURE_MSG(fixture_frames_equal(&a, &b), "t = %g s: osmesa and egl frames differ", t);
             if (k == 0)
                 first = a;
             else
@@ -102,7 +92,7 @@ static void test_render_backends_interleaved_same_bytes(void)
         /* The frames do change with t: the equality above compares something. */
         nt_image last = { 0 };
         ENSURE(nt_frame_render(egl, panes, 2, 2.5, &last, &err) == NT_OK);
-        ENSURE_MSG(!frames_equal(&first, &last), "frames at t = 0 and 2.5 s are the same");
+        ENSURE_MSG(!fixture_frames_equal(&first, &last), "frames at t = 0 and 2.5 s are the same");
         nt_image_destroy(&first);
         nt_image_destroy(&last);
     }

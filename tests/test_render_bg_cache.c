@@ -19,16 +19,6 @@ static nt_scenario sc[3];
 static nt_model *model[3];
 static nt_trajectory traj[3];
 
-static int frames_equal(const nt_image *a, const nt_image *b)
-{
-    if (a->width != b->width || a->height != b->height)
-        return 0;
-    for (int y = 0; y < a->height; y++)
-        if (memcmp(nt_image_row(a, y), nt_image_row(b, y), (size_t)a->width * 4) != 0)
-            return 0;
-    return 1;
-}
-
 static void test_render_bg_cache_same_bytes_as_fresh_renderer_when_panes_change(void)
 {
     const char *names[3] = { "direct", "retrograde", "explorer1" };
@@ -57,7 +47,7 @@ static void test_render_bg_cache_same_bytes_as_fresh_renderer_when_panes_change(
         ENSURE_MSG(nt_frame_renderer_create(&def, &fresh, &err) == NT_OK, "%s", err.message);
         if (fresh)
             ENSURE_MSG(nt_frame_render(fresh, all, counts[k], t, &b, &err) == NT_OK, "%s", err.message);
-        ENSURE_MSG(a.pixels && b.pixels && frames_equal(&a, &b), "frame %d (%d panes) differs from a fresh renderer's",
+        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b), "frame %d (%d panes) differs from a fresh renderer's",
                    k, counts[k]);
         nt_frame_renderer_destroy(fresh);
         nt_image_destroy(&a);

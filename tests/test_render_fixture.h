@@ -91,6 +91,17 @@ static inline void fixture_dump(const nt_image *img, const char *name)
         fprintf(stderr, "dump %s: %s\n", path, err.message);
 }
 
+/* Whether two images have the same size and the same bytes (both allocated). */
+static inline int fixture_frames_equal(const nt_image *a, const nt_image *b)
+{
+    if (!a->pixels || !b->pixels || a->width != b->width || a->height != b->height)
+        return 0;
+    for (int y = 0; y < a->height; y++)
+        if (memcmp(nt_image_row(a, y), nt_image_row(b, y), (size_t)a->width * 4) != 0)
+            return 0;
+    return 1;
+}
+
 static inline int fixture_count_colors(const nt_image *img)
 {
     /* distinct colours quantised to 4 bits a channel */
