@@ -50,7 +50,7 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r);
 /* The GL version, renderer, samples and backend in use, for logs and --version style reports. */
 const char *nt_frame_renderer_info(const nt_frame_renderer *r);
 /* The backend the frames are drawn with (never NT_GL_AUTO). */
-nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r);
+NT_API nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r);
 /* Renders all panes (1..8) at time t (s) into dest (created by the call when dest->pixels is
  * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
 nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,

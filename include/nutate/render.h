@@ -21,6 +21,11 @@
 #include "nutate/result.h"
 #include "nutate/scene.h"
 
+/* The shared library's export mark, where this tree has none yet (a no-op then). */
+#ifndef NT_API
+#define NT_API
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,12 +39,12 @@ typedef enum nt_gl_backend {
 } nt_gl_backend;
 
 /* "auto", "osmesa", "egl"; false for anything else. */
-bool nt_gl_backend_parse(const char *name, nt_gl_backend *out);
-const char *nt_gl_backend_name(nt_gl_backend b);
+NT_API bool nt_gl_backend_parse(const char *name, nt_gl_backend *out);
+NT_API const char *nt_gl_backend_name(nt_gl_backend b);
 /* The backend the environment variable NUTATE_GL asks for (auto, osmesa or egl): *out =
  * NT_GL_AUTO when it is unset or empty, NT_ERR_INPUT naming NUTATE_GL for any other value.
  * The library reads NUTATE_GL only here: a renderer uses the backend of its definition. */
-nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err);
+NT_API nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err);
 
 typedef struct nt_renderer_def {
     int width, height;       /* px, whole frame; 0 = 1280 x 720 */
@@ -60,9 +65,9 @@ void nt_renderer_destroy(nt_renderer *r);
 const char *nt_renderer_info(const nt_renderer *r);
 /* The backend in use (never NT_GL_AUTO), and GL_RENDERER and GL_VERSION as the context
  * reported them (valid for the renderer's life). */
-nt_gl_backend nt_renderer_backend(const nt_renderer *r);
-const char *nt_renderer_gl_renderer(const nt_renderer *r);
-const char *nt_renderer_gl_version(const nt_renderer *r);
+NT_API nt_gl_backend nt_renderer_backend(const nt_renderer *r);
+NT_API const char *nt_renderer_gl_renderer(const nt_renderer *r);
+NT_API const char *nt_renderer_gl_version(const nt_renderer *r);
 int nt_renderer_samples(const nt_renderer *r);
 
 /* Starts a frame (makes the context current on this thread) and clears colour and depth of the
