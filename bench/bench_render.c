@@ -5,7 +5,9 @@
  *   - end-to-end frames/s of `nutate render` as a process, and its ratio to render + encode,
  *   - `nutate still` latency from process start,
  *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py).
- * Each figure is the median of several runs; ratios come from one run's numbers.
+ * Each figure is the median of several runs; ratios come from one run's numbers. The GL backend
+ * is NUTATE_GL's (auto, osmesa, egl; docs/rendering.md), for the frames rendered here and for
+ * the `nutate` processes, which inherit it; the report names the one used and its renderer.
  *
  *   bench_render [--frames N] [--runs N] [--no-matplotlib]
  */
@@ -26,6 +28,15 @@
 #include "bench_util.h"
 
 extern char **environ;
+
+/* CPU seconds of the whole process, llvmpipe's rasteriser threads included: the work a frame
+ * costs, less disturbed than wall time by other load on a shared machine. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* Runs argv as a process with stdout/stderr to /dev/null; returns wall seconds or -1. */
 static double run_process(char *const argv[])
@@ -115,13 +126,17 @@ int main(int argc, char **argv)
     nt_error err = { 0 };
     nt_frame_renderer *fr = NULL;
     nt_frame_def fdef = { .width = width, .height = height, .msaa_samples = 4 };
-    if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK) {
+    if (nt_gl_backend_from_env(&fdef.gl_backend, &err) != NT_OK ||
+        nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK) {
         fprintf(stderr, "bench_render: %s\n", err.message);
         return 1;
     }
+    printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
+           nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
-    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
+    double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
     for (int r = 0; r < runs; r++) {
+        double c0 = cpu_now();
         double t0 = nt_bench_now();
         for (int k = 0; k < frames; k++) {
             if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
@@ -130,6 +145,7 @@ int main(int argc, char **argv)
             }
         }
         render_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
+        render_cpu_ms[r] = 1e3 * (cpu_now() - c0) / frames;
     }
     char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
     if (!mkdtemp(tmpdir))
@@ -195,6 +211,7 @@ int main(int argc, char **argv)
     double ms = nt_bench_median(still_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
+    printf("%-44s %9.2f ms\n", "render only, CPU (all threads) per frame", nt_bench_median(render_cpu_ms, runs));
     printf("%-44s %9.2f ms\n", "encode only (H.264 veryfast crf 18), per frame", me);
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);

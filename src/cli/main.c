@@ -25,6 +25,8 @@ static void usage(FILE *f)
             "  --width PX --height PX --fps N --duration S --quiet\n"
             "  --no-limits              lift the limits on pixels, frames and CSV rows (docs/output.md)\n"
             "  --                       ends the options: what follows is a scenario or a file\n"
+            "GL backend of render and still: --gl auto|osmesa|egl or NUTATE_GL (docs/rendering.md);\n"
+            "`nutate info --gl` names the one a render would use.\n"
             "\n"
             "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
             "  130/143 interrupted (SIGINT/SIGTERM), 141 standard output closed by its reader (| head)\n"

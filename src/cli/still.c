@@ -16,6 +16,7 @@ static void help(void)
            "\n"
            "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
            "         --no-overlay  --shaders DIR  --duration S  --quiet\n"
+           "         --gl auto|osmesa|egl  (GL backend; default $NUTATE_GL, else auto: EGL, then OSMesa)\n"
            "         --no-limits  (allow more than 4096 x 4096 px)\n"
            "OUT may be a character device, FIFO or /dev/stdout (written in place) or a link\n"
            "(written through to its target); see docs/output.md.\n");
@@ -51,6 +52,10 @@ int nt_cli_still(int argc, char **argv)
     size_t len = strlen(c.output);
     if (len < 4 || strcasecmp(c.output + len - 4, ".png") != 0)
         return nt_cli_usage_error("still", "%s: the output must be a .png file", c.output);
+    nt_gl_backend gl;
+    int gl_rc = nt_cli_gl_backend(o.gl, "still", &gl);
+    if (gl_rc)
+        return gl_rc;
 
     nt_error err = { 0 };
     int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
@@ -78,7 +83,8 @@ int nt_cli_still(int argc, char **argv)
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
     nt_frame_def fdef = { .width = width, .height = height,
-                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
+                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders,
+                          .gl_backend = gl };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)
         r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);
