@@ -90,6 +90,10 @@ typedef struct nt_plot_panel {
                                     * minimum), so integrator noise about a constant stays flat */
 } nt_plot_panel;
 
+/* Light: the print figure, dark ink on white. Dark: light ink on a dark background (the
+ * animation's), drawn over whatever is there. */
+typedef enum nt_plot_theme { NT_PLOT_THEME_LIGHT, NT_PLOT_THEME_DARK } nt_plot_theme;
+
 typedef struct nt_plot_legend_entry {
     const char *label;             /* markup */
     nt_plot_rgb color;
@@ -106,6 +110,9 @@ typedef struct nt_plot_figure_def {
     const nt_plot_legend_entry *legend; /* figure legend under the title (one per scenario) */
     int legend_count;
     double width, height;          /* px for PNG, pt for SVG/PDF; 0: 1600 x 1000 px, 800 x 500 pt */
+    nt_plot_theme theme;           /* default light */
+    double scale;                  /* sizes of the 1600 x 1000 design times this; 0: min(W/1600, H/1000) */
+    bool compact;                  /* tighter outer margins (a figure inside a video frame) */
 } nt_plot_figure_def;
 
 nt_plot_figure_def nt_plot_figure_def_default(void);
@@ -113,6 +120,32 @@ nt_plot_figure_def nt_plot_figure_def_default(void);
 /* Draws and writes the figure to `path` (format by extension). Errors: NT_ERR_INPUT for a bad
  * extension, an unwritable place or a definition without panels; NT_ERR_IO, NT_ERR_NOMEM. */
 nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, nt_error *err);
+
+/* The same figure drawn in two layers onto a caller's Cairo context (origin at the figure's
+ * top-left corner, user units px), for a figure that grows frame by frame: the frame layer
+ * (titles, axes, grid, ticks, labels, legends: everything but the series) once, and the data
+ * layer (the series up to x_limit and, with `cursor`, a vertical rule at x_limit and a dot on
+ * each curve there) per frame, over a copy of the first. nt_plot_figure_write draws the same
+ * two layers. */
+typedef struct nt_plot_area {
+    double x0, y0, x1, y1;         /* a panel's plot area, user units, y0 top */
+    double xlo, xhi, ylo, yhi;     /* the ranges it maps */
+} nt_plot_area;
+
+typedef struct nt_plot_figure_layout {
+    int panel_count;
+    nt_plot_area panels[8];
+    double scale;                  /* the design scale used */
+} nt_plot_figure_layout;
+
+struct _cairo; /* cairo_t */
+nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
+                                    nt_plot_figure_layout *dest, nt_error *err);
+void nt_plot_figure_draw_data(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
+                              const nt_plot_figure_layout *layout, double x_limit, bool cursor);
+
+/* A series' value at x, linear between samples; false outside its range or at a break. */
+bool nt_plot_series_value(const nt_plot_series *s, double x, double *dest);
 
 /* ---- Gravity-gradient stability map (plot_stability_map.c, plot_gg_regions.c) ------------ */
 

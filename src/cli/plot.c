@@ -11,10 +11,9 @@
 #include "nutate/atomic_file.h"
 #include "nutate/massprops.h"
 #include "nutate/plot.h"
+#include "nutate/plot_panels.h"
 #include "nutate/sim.h"
 
-#define RAD2DEG (180.0 / NT_PI)
-#define RPM_PER_RAD_S (60.0 / (2.0 * NT_PI))
 
 static void usage(void)
 {
@@ -61,17 +60,12 @@ static void usage(void)
 
 /* ---- Options ------------------------------------------------------------------------------ */
 
-typedef enum quantity { Q_OMEGA, Q_NUTATION, Q_DRIFT, Q_MOMENTUM, Q_ENERGY, Q_WHEELS, Q_ATTITUDE, Q_COUNT } quantity;
-
-static const char *const quantity_names[Q_COUNT] = { "omega",  "nutation", "drift",   "momentum",
-                                                     "energy", "wheels",   "attitude" };
-
 typedef struct options {
     nt_cli_common c;
     bool map, as_flown, bare;
     const char *title;
     double rate;               /* Hz, 0 = auto */
-    quantity panels[8];
+    nt_plot_kind panels[8];
     int panel_count;           /* 0 = default */
 } options;
 
@@ -81,16 +75,12 @@ static int parse_panels(options *o, const char *list)
     const char *p = list;
     while (*p) {
         size_t n = strcspn(p, ",");
-        int q = -1;
-        for (int k = 0; k < Q_COUNT; k++)
-            if (strlen(quantity_names[k]) == n && strncmp(p, quantity_names[k], n) == 0)
-                q = k;
+        int q = nt_plot_kind_find(p, n);
         if (q < 0)
-            return nt_cli_usage_error("plot", "--panels: unknown panel '%.*s' (omega, nutation, drift, momentum, "
-                                              "energy, wheels, attitude)", (int)n, p);
+            return nt_cli_usage_error("plot", "--panels: unknown panel '%.*s' (%s)", (int)n, p, nt_plot_kind_list());
         if (o->panel_count == 8)
             return nt_cli_usage_error("plot", "--panels: at most 8 panels");
-        o->panels[o->panel_count++] = (quantity)q;
+        o->panels[o->panel_count++] = (nt_plot_kind)q;
         p += n;
         if (*p == ',')
             p++;
@@ -222,31 +212,6 @@ static int stability_map(const options *o, const nt_scenario *panes, int n, cons
 
 /* ---- Time series -------------------------------------------------------------------------- */
 
-/* The columns drawn for one scenario, each `count` long. */
-typedef struct run_data {
-    int count;
-    double *t, *omega[3], *nutation, *h_rel, *e_rel, *h, *e, *wheel[NT_MAX_WHEELS], *rpy[3];
-    int wheels;
-    bool orbit;
-} run_data;
-
-static void run_free(run_data *r)
-{
-    free(r->t);
-    for (int k = 0; k < 3; k++) {
-        free(r->omega[k]);
-        free(r->rpy[k]);
-    }
-    free(r->nutation);
-    free(r->h_rel);
-    free(r->e_rel);
-    free(r->h);
-    free(r->e);
-    for (int k = 0; k < NT_MAX_WHEELS; k++)
-        free(r->wheel[k]);
-    memset(r, 0, sizeof *r);
-}
-
 /* Samples enough for the fastest motion: 24 a period of |omega|, each wheel's speed (its
  * imbalance shakes the hull at it) and the orbit, within 1001..60001. */
 static int sample_count(const nt_scenario *sc, double rate)
@@ -267,20 +232,7 @@ static int sample_count(const nt_scenario *sc, double rate)
     return n > 2e6 ? 2000001 : (n < 2.0 ? 2 : (int)ceil(n));
 }
 
-static double *column(int n)
-{
-    return malloc((size_t)n * sizeof(double));
-}
-
-/* Wrapped angles (deg) jump by ~360 at +-180: break the line there instead of drawing the jump. */
-static void break_wraps(double *y, int n)
-{
-    for (int i = n - 1; i > 0; i--)
-        if (isfinite(y[i]) && isfinite(y[i - 1]) && fabs(y[i] - y[i - 1]) > 180.0)
-            y[i] = NAN;
-}
-
-static int simulate(const nt_scenario *sc, double rate, run_data *r)
+static int simulate(const nt_scenario *sc, double rate, nt_plot_data *r)
 {
     memset(r, 0, sizeof *r);
     int n = sample_count(sc, rate);
@@ -288,155 +240,16 @@ static int simulate(const nt_scenario *sc, double rate, run_data *r)
     nt_error err = { 0 };
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
-    if (nt_model_create(sc, &model, &err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, &err) != NT_OK) {
+    if (nt_model_create(sc, &model, &err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, &err) != NT_OK ||
+        nt_plot_data_compute(sc, &traj, r, &err) != NT_OK) {
         nt_model_destroy(model);
         nt_trajectory_destroy(&traj);
         nt_error_prefix(&err, "%s", sc->name);
         return nt_cli_fail(&err);
     }
     nt_model_destroy(model);
-    n = traj.count;
-    r->count = n;
-    r->wheels = sc->wheel_count;
-    r->orbit = sc->orbit.enabled;
-    bool ok = (r->t = column(n)) && (r->nutation = column(n)) && (r->h_rel = column(n)) && (r->e_rel = column(n)) &&
-              (r->h = column(n)) && (r->e = column(n));
-    for (int k = 0; k < 3; k++)
-        ok = ok && (r->omega[k] = column(n)) && (r->rpy[k] = column(n));
-    for (int k = 0; k < r->wheels; k++)
-        ok = ok && (r->wheel[k] = column(n));
-    if (!ok) {
-        nt_trajectory_destroy(&traj);
-        run_free(r);
-        fprintf(stderr, "nutate: out of memory\n");
-        return 3;
-    }
-    double h0 = nt_vec3_norm(traj.samples[0].h), e0 = traj.samples[0].energy;
-    for (int i = 0; i < n; i++) {
-        const nt_sample *s = &traj.samples[i];
-        r->t[i] = s->t;
-        r->omega[0][i] = s->omega.x;
-        r->omega[1][i] = s->omega.y;
-        r->omega[2][i] = s->omega.z;
-        r->nutation[i] = s->nutation * RAD2DEG;
-        r->h[i] = nt_vec3_norm(s->h);
-        r->e[i] = s->energy;
-        r->h_rel[i] = h0 > 0.0 ? r->h[i] / h0 - 1.0 : NAN;
-        r->e_rel[i] = e0 > 0.0 ? s->energy / e0 - 1.0 : NAN;
-        for (int k = 0; k < r->wheels; k++)
-            r->wheel[k][i] = s->wheel_speed[k] * RPM_PER_RAD_S;
-        r->rpy[0][i] = s->rpy.x * RAD2DEG;
-        r->rpy[1][i] = s->rpy.y * RAD2DEG;
-        r->rpy[2][i] = s->rpy.z * RAD2DEG;
-    }
-    for (int k = 0; k < 3; k++)
-        break_wraps(r->rpy[k], n);
     nt_trajectory_destroy(&traj);
     return 0;
-}
-
-/* Series for the panels. One scenario: a colour per component. Several: a colour per scenario,
- * components by line style, and the panel legend keys the styles in grey (empty series). */
-#define MAX_SERIES 256
-
-typedef struct builder {
-    nt_plot_series series[MAX_SERIES];
-    int count;
-    nt_plot_panel panels[8];
-    int panel_count;
-    char labels[MAX_SERIES][96];
-} builder;
-
-static const nt_plot_rgb key_grey = { 0.35, 0.35, 0.35 };
-
-static void add_series(builder *b, const char *label, const double *t, const double *y, int n, nt_plot_rgb color,
-                       nt_plot_dash dash)
-{
-    if (b->count == MAX_SERIES)
-        return;
-    nt_plot_series *s = &b->series[b->count];
-    snprintf(b->labels[b->count], sizeof b->labels[0], "%s", label ? label : "");
-    *s = (nt_plot_series){ b->labels[b->count], t, y, y ? n : 0, color, dash };
-    b->count++;
-}
-
-static const nt_plot_dash component_dash[4] = { NT_PLOT_SOLID, NT_PLOT_DASHED, NT_PLOT_DOTTED, NT_PLOT_DASHDOT };
-
-/* Adds a panel of `m` components per run: comp(run, k) gives the column, names[k] its label. */
-static void add_panel(builder *b, const char *ylabel, bool zero, const run_data *runs, int nruns, int m,
-                      const char *const *names, double *(*comp)(const run_data *, int))
-{
-    int first = b->count;
-    bool multi = nruns > 1;
-    if (multi && m > 1)
-        for (int k = 0; k < m; k++)
-            add_series(b, names[k], NULL, NULL, 0, key_grey, component_dash[k % 4]);
-    for (int r = 0; r < nruns; r++)
-        for (int k = 0; k < m; k++) {
-            double *y = comp(&runs[r], k);
-            if (!y)
-                continue;
-            if (multi)
-                add_series(b, NULL, runs[r].t, y, runs[r].count, nt_plot_palette(r), component_dash[k % 4]);
-            else
-                add_series(b, m > 1 ? names[k] : NULL, runs[r].t, y, runs[r].count, nt_plot_palette(k), NT_PLOT_SOLID);
-        }
-    nt_plot_panel *p = &b->panels[b->panel_count++];
-    *p = (nt_plot_panel){ ylabel, &b->series[first], b->count - first, zero, m > 1, 0.0 };
-}
-
-static double *c_omega(const run_data *r, int k) { return r->omega[k]; }
-static double *c_nutation(const run_data *r, int k) { (void)k; return r->nutation; }
-static double *c_drift(const run_data *r, int k) { return k == 0 ? r->h_rel : r->e_rel; }
-static double *c_momentum(const run_data *r, int k) { (void)k; return r->h; }
-static double *c_energy(const run_data *r, int k) { (void)k; return r->e; }
-static double *c_wheel(const run_data *r, int k) { return k < r->wheels ? r->wheel[k] : NULL; }
-static double *c_rpy(const run_data *r, int k) { return r->orbit ? r->rpy[k] : NULL; }
-
-static void build_panels(builder *b, const quantity *qs, int nq, const run_data *runs, int nruns)
-{
-    static const char *const omega_names[3] = { "\xcf\x89_x", "\xcf\x89_y", "\xcf\x89_z" };
-    static const char *const drift_names[2] = { "|h|/|h_0| \xe2\x88\x92 1", "E/E_0 \xe2\x88\x92 1" };
-    static const char *const rpy_names[3] = { "roll", "pitch", "yaw" };
-    static const char *const wheel_names[NT_MAX_WHEELS] = { "wheel 1",  "wheel 2",  "wheel 3",  "wheel 4",
-                                                            "wheel 5",  "wheel 6",  "wheel 7",  "wheel 8",
-                                                            "wheel 9",  "wheel 10", "wheel 11", "wheel 12",
-                                                            "wheel 13", "wheel 14", "wheel 15", "wheel 16" };
-    int wheels = 0;
-    for (int r = 0; r < nruns; r++)
-        wheels = runs[r].wheels > wheels ? runs[r].wheels : wheels;
-    for (int i = 0; i < nq && b->panel_count < 8; i++) {
-        switch (qs[i]) {
-        case Q_OMEGA:
-            add_panel(b, "\xcf\x89 (rad/s)\nbody frame", true, runs, nruns, 3, omega_names, c_omega);
-            break;
-        case Q_NUTATION:
-            add_panel(b, "nutation (deg)", false, runs, nruns, 1, NULL, c_nutation);
-            /* A spin with h on the axis has nutation 0 plus integrator noise (1e-13 deg):
-             * show at least a millionth of a degree so the noise is not magnified. */
-            b->panels[b->panel_count - 1].min_span = 1e-6;
-            break;
-        case Q_DRIFT:
-            add_panel(b, "relative change\nfrom t = 0", true, runs, nruns, 2, drift_names, c_drift);
-            break;
-        case Q_MOMENTUM:
-            add_panel(b, "|h| (N m s)", false, runs, nruns, 1, NULL, c_momentum);
-            break;
-        case Q_ENERGY:
-            add_panel(b, "energy (J)", false, runs, nruns, 1, NULL, c_energy);
-            break;
-        case Q_WHEELS:
-            add_panel(b, "wheel speed\n(rpm)", false, runs, nruns, wheels > 0 ? wheels : 1, wheel_names, c_wheel);
-            if (wheels == 1)
-                b->panels[b->panel_count - 1].legend = false;
-            break;
-        case Q_ATTITUDE:
-            add_panel(b, "attitude (deg)\nfrom LVLH", true, runs, nruns, 3, rpy_names, c_rpy);
-            break;
-        case Q_COUNT:
-            break;
-        }
-    }
 }
 
 static void default_panels(options *o, const nt_scenario *panes, int n)
@@ -447,13 +260,13 @@ static void default_panels(options *o, const nt_scenario *panes, int n)
         orbit = orbit || panes[i].orbit.enabled;
     }
     o->panel_count = 0;
-    o->panels[o->panel_count++] = Q_OMEGA;
-    o->panels[o->panel_count++] = Q_NUTATION;
-    o->panels[o->panel_count++] = Q_DRIFT;
+    o->panels[o->panel_count++] = NT_PLOT_OMEGA;
+    o->panels[o->panel_count++] = NT_PLOT_NUTATION;
+    o->panels[o->panel_count++] = NT_PLOT_DRIFT;
     if (wheels)
-        o->panels[o->panel_count++] = Q_WHEELS;
+        o->panels[o->panel_count++] = NT_PLOT_WHEELS;
     if (orbit)
-        o->panels[o->panel_count++] = Q_ATTITUDE;
+        o->panels[o->panel_count++] = NT_PLOT_ATTITUDE;
 }
 
 /* "retrograde · 100 kg · moments 28, 28, 50 kg m² · ω₀ = (0.3, 0, 2) rad/s · dop853" */
@@ -476,14 +289,13 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
     for (int i = 0; i < o->panel_count; i++) {
         bool any = false;
         for (int k = 0; k < n; k++)
-            any = any || (o->panels[i] == Q_ATTITUDE ? panes[k].orbit.enabled
-                                                      : (o->panels[i] != Q_WHEELS || panes[k].wheel_count > 0));
+            any = any || nt_plot_kind_applies(o->panels[i], &panes[k]);
         if (!any)
-            return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", quantity_names[o->panels[i]],
-                                      o->panels[i] == Q_WHEELS ? "wheels" : "an [orbit]");
+            return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", nt_plot_kind_name(o->panels[i]),
+                                      o->panels[i] == NT_PLOT_WHEELS ? "wheels" : "an [orbit]");
     }
-    run_data *runs = calloc((size_t)n, sizeof *runs);
-    builder *b = calloc(1, sizeof *b);
+    nt_plot_data *runs = calloc((size_t)n, sizeof *runs);
+    nt_plot_panel_set *b = calloc(1, sizeof *b);
     if (!runs || !b) {
         free(runs);
         free(b);
@@ -494,7 +306,7 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
     for (int i = 0; i < n && !rc; i++)
         rc = simulate(&panes[i], o->rate, &runs[i]);
     if (!rc) {
-        build_panels(b, o->panels, o->panel_count, runs, n);
+        nt_plot_panel_set_build(b, o->panels, o->panel_count, runs, n);
         nt_plot_legend_entry legend[NT_CLI_MAX_SCENARIOS * 8];
         for (int i = 0; i < n && n > 1; i++)
             legend[i] = (nt_plot_legend_entry){ panes[i].title[0] ? panes[i].title : panes[i].name, nt_plot_palette(i),
@@ -531,7 +343,7 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
         nt_cli_output_end();
     }
     for (int i = 0; i < n; i++)
-        run_free(&runs[i]);
+        nt_plot_data_free(&runs[i]);
     free(runs);
     free(b);
     return rc;

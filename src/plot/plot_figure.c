@@ -10,18 +10,37 @@
 
 #include "plot_internal.h"
 
+/* Ink by theme: light is the print figure (white page); dark is the same figure for the
+ * animation's dark background (the frame shows through; text and rules light). */
+typedef struct ink {
+    nt_plot_rgb text, title, subtitle, grid, zero, frame;
+} ink;
+
+static const ink inks[2] = {
+    { { 0.1, 0.1, 0.1 }, { 0.05, 0.05, 0.05 }, { 0.3, 0.3, 0.3 }, { 0.88, 0.88, 0.88 }, { 0.62, 0.62, 0.62 },
+      { 0.25, 0.25, 0.25 } },
+    { { 0.86, 0.88, 0.91 }, { 0.95, 0.96, 0.97 }, { 0.70, 0.72, 0.76 }, { 0.24, 0.26, 0.30 }, { 0.42, 0.44, 0.48 },
+      { 0.55, 0.57, 0.61 } },
+};
+
+static const ink *ink_of(const nt_plot_figure_def *def)
+{
+    return &inks[def->theme == NT_PLOT_THEME_DARK ? 1 : 0];
+}
+
 typedef struct style {
     double s;            /* scale of the design */
     double title, subtitle, label, tick, legend; /* font sizes */
     double line;         /* series line width */
     double grid, frame;  /* grid and frame line widths */
+    const struct ink *ink;
 } style;
 
-static style make_style(double w, double h)
+static style make_style(const nt_plot_figure_def *def, double w, double h)
 {
-    double s = fmin(w / 1600.0, h / 1000.0);
+    double s = def->scale > 0.0 ? def->scale : fmin(w / 1600.0, h / 1000.0);
     return (style){ .s = s, .title = 27 * s, .subtitle = 19 * s, .label = 20 * s, .tick = 17.5 * s,
-                    .legend = 18 * s, .line = 2.2 * s, .grid = 1.0 * s, .frame = 1.3 * s };
+                    .legend = 18 * s, .line = 2.2 * s, .grid = 1.0 * s, .frame = 1.3 * s, .ink = ink_of(def) };
 }
 
 nt_plot_figure_def nt_plot_figure_def_default(void)
@@ -49,11 +68,7 @@ static void default_size(nt_plot_format f, double *w, double *h)
     }
 }
 
-/* Where a panel draws: the plot area in user units and the ranges it maps. */
-typedef struct frame_map {
-    double x0, y0, x1, y1;   /* plot area, page units, y0 top */
-    double xlo, xhi, ylo, yhi;
-} frame_map;
+typedef nt_plot_area frame_map;
 
 static double map_x(const frame_map *m, double v)
 {
@@ -118,7 +133,8 @@ static void data_y_range(const nt_plot_panel *p, double xlo, double xhi, double 
 /* Draws one series clipped to the plot area. Far more points than pixels are reduced per
  * half-pixel column to the first, lowest, highest and last point (in their order), which
  * draws the same picture as every point would, with a bounded path. */
-static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, const nt_plot_series *s)
+static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, const nt_plot_series *s,
+                        double x_limit)
 {
     cairo_t *cr = c->cr;
     double columns = 2.0 * (m->x1 - m->x0) * (c->format == NT_PLOT_FORMAT_PNG ? 1.0 : 4.0);
@@ -149,7 +165,10 @@ static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, 
         }                                                                            \
         first = lo = hi = last = -1;                                                 \
     } while (0)
-    for (int i = 0; i < s->count; i++) {
+    int end = s->count;
+    while (end > 0 && s->x[end - 1] > x_limit) /* x ascends: the part drawn so far */
+        end--;
+    for (int i = 0; i < end; i++) {
         if (!isfinite(s->y[i]) || !isfinite(s->x[i])) {
             if (reduce)
                 FLUSH();
@@ -175,6 +194,11 @@ static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, 
     }
     if (reduce)
         FLUSH();
+    /* The line reaches the limit itself, interpolated, so a growing curve ends at the cursor. */
+    if (pen && end > 0 && end < s->count && isfinite(s->y[end]) && s->x[end] > s->x[end - 1]) {
+        double u = (x_limit - s->x[end - 1]) / (s->x[end] - s->x[end - 1]);
+        cairo_line_to(cr, map_x(m, x_limit), map_y(m, s->y[end - 1] + u * (s->y[end] - s->y[end - 1])));
+    }
 #undef EMIT
 #undef FLUSH
     nt_plot_set_color(cr, s->color);
@@ -254,7 +278,7 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
     cairo_t *cr = c->cr;
     char buf[96];
     cairo_set_line_width(cr, st->grid);
-    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    nt_plot_set_color(cr, st->ink->grid);
     for (int i = 0; i < xt->count; i++) {
         double x = crisp(c, map_x(m, xt->values[i]), st->grid);
         cairo_move_to(cr, x, m->y0);
@@ -269,14 +293,14 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
     /* The zero line, where shown, a shade darker: drifts and rates read against it. */
     if (m->ylo < 0.0 && m->yhi > 0.0) {
         double y = crisp(c, map_y(m, 0.0), st->grid);
-        cairo_set_source_rgb(cr, 0.62, 0.62, 0.62);
+        nt_plot_set_color(cr, st->ink->zero);
         cairo_move_to(cr, m->x0, y);
         cairo_line_to(cr, m->x1, y);
         cairo_stroke(cr);
     }
     /* Outward tick marks and labels. */
     double tl = 6 * st->s;
-    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    nt_plot_set_color(cr, st->ink->frame);
     cairo_set_line_width(cr, st->frame);
     for (int i = 0; i < xt->count; i++) {
         double x = crisp(c, map_x(m, xt->values[i]), st->frame);
@@ -289,7 +313,7 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
         cairo_line_to(cr, m->x0 - tl, y);
     }
     cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    nt_plot_set_color(cr, st->ink->text);
     for (int i = 0; i < yt->count; i++) {
         nt_plot_tick_label(yt, yt->values[i], buf, sizeof buf);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, m->x0 - tl - 5 * st->s, map_y(m, yt->values[i]),
@@ -312,7 +336,7 @@ static void draw_frame(nt_plot_canvas *c, const style *st, const frame_map *m)
     double a = crisp(c, m->x0, st->frame), b = crisp(c, m->y0, st->frame);
     double w = crisp(c, m->x1, st->frame) - a, h = crisp(c, m->y1, st->frame) - b;
     cairo_rectangle(cr, a, b, w, h);
-    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    nt_plot_set_color(cr, st->ink->frame);
     cairo_set_line_width(cr, st->frame);
     cairo_stroke(cr);
 }
@@ -328,7 +352,7 @@ static void draw_panel_legend(nt_plot_canvas *c, const style *st, const nt_plot_
             continue;
         double yc = y + 0.5 * row;
         draw_swatch(c, st, x, yc, 34 * st->s, s->color, s->dash);
-        cairo_set_source_rgb(c->cr, 0.1, 0.1, 0.1);
+        nt_plot_set_color(c->cr, st->ink->text);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, s->label, x + 42 * st->s, yc, 0.0, 0.5, 0.0);
         y += row;
     }
@@ -359,7 +383,7 @@ static double draw_figure_legend(nt_plot_canvas *c, const style *st, const nt_pl
             for (int k = i; k < j; k++) {
                 const nt_plot_legend_entry *e = &def->legend[k];
                 draw_swatch(c, st, x, y + 0.5 * row, sw, e->color, e->dash);
-                cairo_set_source_rgb(c->cr, 0.1, 0.1, 0.1);
+                nt_plot_set_color(c->cr, st->ink->text);
                 nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, e->label, x + sw + gap, y + 0.5 * row, 0.0,
                                   0.5, 0.0);
                 x += sw + gap + nt_plot_text_width(c, NT_PLOT_FONT_REGULAR, st->legend, e->label) + sep;
@@ -371,28 +395,34 @@ static double draw_figure_legend(nt_plot_canvas *c, const style *st, const nt_pl
     return y - top;
 }
 
-static nt_result draw_figure(nt_plot_canvas *c, const nt_plot_figure_def *def)
+/* Lays the figure out on the canvas (header, ranges, ticks, margins, panel areas) and, when
+ * `draw` is set, draws everything but the series: the static layer. */
+static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *def, bool draw,
+                                  nt_plot_figure_layout *lay)
 {
-    style st = make_style(c->width, c->height);
+    style st = make_style(def, c->width, c->height);
     double s = st.s;
     cairo_t *cr = c->cr;
+    lay->scale = s;
 
     /* Header: title, subtitle, figure legend. */
-    double y = 22 * s;
-    cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+    double y = (def->compact ? 8 : 22) * s;
     if (def->title && def->title[0]) {
-        nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, st.title, def->title, 0.5 * c->width, y, 0.5, 0.0, 0.0);
+        nt_plot_set_color(cr, st.ink->title);
+        if (draw)
+            nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, st.title, def->title, 0.5 * c->width, y, 0.5, 0.0, 0.0);
         y += st.title * 1.25;
     }
     if (def->subtitle && def->subtitle[0]) {
-        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.subtitle, def->subtitle, 0.5 * c->width, y + 4 * s, 0.5, 0.0,
-                          0.0);
+        nt_plot_set_color(cr, st.ink->subtitle);
+        if (draw)
+            nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.subtitle, def->subtitle, 0.5 * c->width, y + 4 * s, 0.5,
+                              0.0, 0.0);
         y += st.subtitle * 1.35 + 4 * s;
     }
     if (def->legend_count > 0) {
         y += 6 * s;
-        y += draw_figure_legend(c, &st, def, y, true);
+        y += draw_figure_legend(c, &st, def, y, draw);
     }
     y += 26 * s; /* room for the first panel's axis note */
 
@@ -403,7 +433,7 @@ static nt_result draw_figure(nt_plot_canvas *c, const nt_plot_figure_def *def)
     int n = def->panel_count;
     double ylo[8], yhi[8];
     nt_plot_ticks yt[8], xt;
-    double bottom = c->height - (st.tick * 1.1 + 18 * s + st.label * 1.3 + 16 * s);
+    double bottom = c->height - (st.tick * 1.1 + 18 * s + st.label * 1.3 + (def->compact ? 6 : 16) * s);
     double gap = 30 * s;
     double ph = (bottom - y - gap * (n - 1)) / n;
     if (ph < 20 * s)
@@ -426,33 +456,128 @@ static nt_result draw_figure(nt_plot_canvas *c, const nt_plot_figure_def *def)
     }
     /* Label lines (cap top to descender of the last one), a gap, tick labels, tick marks. */
     double left = 24 * s + (max_lines - 1) * 1.25 * st.label + 1.0 * st.label + 14 * s + label_w + 11 * s;
-    double right = c->width - 36 * s - (legend_w > 0.0 ? legend_w + 22 * s : 0.0);
+    double right = c->width - (def->compact ? 14 : 36) * s - (legend_w > 0.0 ? legend_w + 22 * s : 0.0);
     int xmax = (int)floor((right - left) / (110 * s));
     xmax = xmax < 3 ? 3 : (xmax > 12 ? 12 : xmax);
     nt_plot_ticks_compute(xlo, xhi, xmax, &xt);
 
+    lay->panel_count = n;
     for (int p = 0; p < n; p++) {
         const nt_plot_panel *panel = &def->panels[p];
         frame_map m = { left, y, right, y + ph, xlo, xhi, ylo[p], yhi[p] };
-        draw_grid_and_ticks(c, &st, &m, &xt, &yt[p], p == n - 1);
-        cairo_save(cr);
-        cairo_rectangle(cr, m.x0, m.y0, m.x1 - m.x0, m.y1 - m.y0);
-        cairo_clip(cr);
-        for (int k = 0; k < panel->series_count; k++)
-            draw_series(c, &st, &m, &panel->series[k]);
-        cairo_restore(cr);
-        draw_frame(c, &st, &m);
-        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-        draw_ylabel(c, &st, panel->ylabel, 24 * s, max_lines, y + 0.5 * ph, ph);
-        draw_panel_legend(c, &st, panel, right + 22 * s, y);
+        lay->panels[p] = m;
+        if (draw) {
+            draw_grid_and_ticks(c, &st, &m, &xt, &yt[p], p == n - 1);
+            draw_frame(c, &st, &m);
+            nt_plot_set_color(cr, st.ink->text);
+            draw_ylabel(c, &st, panel->ylabel, 24 * s, max_lines, y + 0.5 * ph, ph);
+            draw_panel_legend(c, &st, panel, right + 22 * s, y);
+        }
         y += ph + gap;
     }
-    if (def->xlabel) {
-        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right), c->height - 16 * s,
-                          0.5, 1.0, 0.0);
+    if (def->xlabel && draw) {
+        nt_plot_set_color(cr, st.ink->text);
+        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right),
+                          c->height - (def->compact ? 6 : 16) * s, 0.5, 1.0, 0.0);
     }
     return NT_OK;
+}
+
+/* The data layer: each panel's series up to x_limit, clipped to its plot area, then the
+ * cursor (a vertical rule at x_limit and a dot on each curve there). */
+static void draw_data_layer(nt_plot_canvas *c, const nt_plot_figure_def *def, const nt_plot_figure_layout *lay,
+                            double x_limit, bool cursor)
+{
+    style st = make_style(def, c->width, c->height);
+    st.s = lay->scale;
+    cairo_t *cr = c->cr;
+    for (int p = 0; p < lay->panel_count && p < def->panel_count; p++) {
+        const nt_plot_panel *panel = &def->panels[p];
+        const frame_map *m = &lay->panels[p];
+        cairo_save(cr);
+        cairo_rectangle(cr, m->x0, m->y0, m->x1 - m->x0, m->y1 - m->y0);
+        cairo_clip(cr);
+        for (int k = 0; k < panel->series_count; k++)
+            draw_series(c, &st, m, &panel->series[k], x_limit);
+        if (cursor && x_limit >= m->xlo && x_limit <= m->xhi) {
+            double x = crisp(c, map_x(m, x_limit), st.frame);
+            cairo_move_to(cr, x, m->y0);
+            cairo_line_to(cr, x, m->y1);
+            nt_plot_set_color(cr, st.ink->zero);
+            cairo_set_line_width(cr, st.frame);
+            cairo_stroke(cr);
+            for (int k = 0; k < panel->series_count; k++) {
+                double v;
+                if (!nt_plot_series_value(&panel->series[k], x_limit, &v))
+                    continue;
+                cairo_arc(cr, map_x(m, x_limit), map_y(m, v), 2.6 * st.line, 0.0, 2.0 * NT_PI);
+                nt_plot_set_color(cr, panel->series[k].color);
+                cairo_fill(cr);
+            }
+        }
+        cairo_restore(cr);
+        draw_frame(c, &st, m); /* over the curves' ends, as a frame should be */
+    }
+}
+
+bool nt_plot_series_value(const nt_plot_series *s, double x, double *dest)
+{
+    if (!s->x || !s->y || s->count < 1 || !(x >= s->x[0]) || x > s->x[s->count - 1])
+        return false;
+    int lo = 0, hi = s->count - 1; /* x[lo] <= x <= x[hi] */
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (s->x[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double a = s->y[lo], b = s->y[hi], span = s->x[hi] - s->x[lo];
+    double u = span > 0.0 ? (x - s->x[lo]) / span : 0.0;
+    double v = a + u * (b - a);
+    if (!isfinite(v))
+        return false;
+    *dest = v;
+    return true;
+}
+
+/* A canvas over a caller's Cairo context: pixel format (crisp hairlines, pixel columns). */
+static void region_canvas(nt_plot_canvas *c, cairo_t *cr, double w, double h)
+{
+    memset(c, 0, sizeof *c);
+    c->format = NT_PLOT_FORMAT_PNG;
+    c->width = w;
+    c->height = h;
+    c->cr = cr;
+}
+
+nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
+                                    nt_plot_figure_layout *dest, nt_error *err)
+{
+    memset(dest, 0, sizeof *dest);
+    if (def->panel_count < 1 || def->panel_count > 8 || !def->panels)
+        return nt_error_set(err, NT_ERR_INPUT, "figure: 1 to 8 panels (got %d)", def->panel_count);
+    nt_plot_canvas c;
+    region_canvas(&c, cr, width, height);
+    cairo_save(cr);
+    nt_plot_fonts_load(&c);
+    nt_result r = draw_frame_layer(&c, def, true, dest);
+    nt_plot_fonts_release(&c);
+    cairo_restore(cr);
+    if (r != NT_OK)
+        return nt_error_set(err, NT_ERR_INPUT, "figure: %g x %g is too small for %d panels", width, height,
+                            def->panel_count);
+    return NT_OK;
+}
+
+void nt_plot_figure_draw_data(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
+                              const nt_plot_figure_layout *layout, double x_limit, bool cursor)
+{
+    nt_plot_canvas c;
+    region_canvas(&c, cr, width, height);
+    cairo_save(cr);
+    draw_data_layer(&c, def, layout, x_limit, cursor);
+    cairo_restore(cr);
 }
 
 nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, nt_error *err)
@@ -469,9 +594,11 @@ nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, 
     r = nt_plot_canvas_open(&c, path, w, h, err);
     if (r != NT_OK)
         return r;
-    if (draw_figure(&c, def) != NT_OK) {
+    nt_plot_figure_layout lay;
+    if (draw_frame_layer(&c, def, true, &lay) != NT_OK) {
         nt_plot_canvas_abort(&c);
         return nt_error_set(err, NT_ERR_INPUT, "%s: %g x %g is too small for %d panels", path, w, h, def->panel_count);
     }
+    draw_data_layer(&c, def, &lay, INFINITY, false);
     return nt_plot_canvas_commit(&c, err);
 }
