@@ -108,7 +108,16 @@ typedef struct nt_view_def {
     double azimuth;       /* rad, camera around the inertial z axis */
     double elevation;     /* rad, camera above the inertial x-y plane */
     double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
+    int plot_count;       /* time-series panels beside the 3-D view (0: none) */
+    int plots[8];         /* nt_plot_kind values (plot_panels.h), top to bottom */
 } nt_view_def;
+
+/* A caption of the scenario's own, shown on the frame from t for a few seconds. */
+#define NT_MAX_CAPTIONS 32
+typedef struct nt_caption_def {
+    double t;                /* s of simulated time */
+    char text[NT_TEXT_MAX];  /* UTF-8 */
+} nt_caption_def;
 
 /* Where each key was set, for errors found after parsing. */
 typedef struct nt_key_origin {
@@ -141,6 +150,9 @@ typedef struct nt_scenario {
     int pane_count;
     char panes[8][NT_PATH_MAX];
     bool duration_given;             /* [scenario] duration was set */
+    int caption_count;               /* highest N of the [caption.N] sections */
+    nt_caption_def captions[NT_MAX_CAPTIONS];
+    bool caption_defined[NT_MAX_CAPTIONS];
     int key_count;
     nt_key_origin keys[NT_MAX_KEYS];
 } nt_scenario;

@@ -13,6 +13,7 @@
 #include <strings.h>
 
 #include "nutate/attitude.h"
+#include "nutate/plot_panels.h"
 
 #define DEG (NT_PI / 180.0)
 #define RPM (2.0 * NT_PI / 60.0)
@@ -71,6 +72,15 @@ static const nt_key_spec scenario_keys[] = {
     { "view", "azimuth_deg", NT_KEY_DOUBLE, SC(view.azimuth), DEG, NULL },
     { "view", "elevation_deg", NT_KEY_DOUBLE, SC(view.elevation), DEG, NULL },
     { "view", "time_scale", NT_KEY_DOUBLE, SC(view.time_scale), 1.0, NULL },
+    { "view", "plots", NT_KEY_PLOTS, SC(view.plots), 0, NULL },
+    { NULL, NULL, 0, 0, 0, NULL },
+};
+
+/* Keys of each [caption.N]; offsets into nt_caption_def. */
+#define CP(field) offsetof(nt_caption_def, field)
+static const nt_key_spec caption_keys[] = {
+    { "caption", "t", NT_KEY_DOUBLE, CP(t), 1.0, NULL },
+    { "caption", "text", NT_KEY_STRING, CP(text), sizeof(((nt_caption_def *)0)->text), NULL },
     { NULL, NULL, 0, 0, 0, NULL },
 };
 
@@ -101,14 +111,15 @@ bool nt_key_section_known(const char *section)
         if (strcmp(section, section_names[i]) == 0)
             return true;
     int n;
-    return nt_key_wheel_index(section, &n);
+    return nt_key_wheel_index(section, &n) || nt_key_caption_index(section, &n);
 }
 
-bool nt_key_wheel_index(const char *section, int *index)
+static bool numbered_section(const char *section, const char *prefix, int *index)
 {
-    if (strncmp(section, "wheel.", 6) != 0)
+    size_t k = strlen(prefix);
+    if (strncmp(section, prefix, k) != 0)
         return false;
-    const char *p = section + 6;
+    const char *p = section + k;
     if (!*p || strlen(p) > 3)
         return false;
     for (const char *c = p; *c; c++)
@@ -121,15 +132,36 @@ bool nt_key_wheel_index(const char *section, int *index)
     return true;
 }
 
+bool nt_key_wheel_index(const char *section, int *index)
+{
+    return numbered_section(section, "wheel.", index);
+}
+
+bool nt_key_caption_index(const char *section, int *index)
+{
+    return numbered_section(section, "caption.", index);
+}
+
+/* The key table and its section name for a section ("wheel" for [wheel.N], ...). */
+static const nt_key_spec *table_of(const char *section, const char **sec)
+{
+    int n;
+    *sec = section;
+    if (nt_key_wheel_index(section, &n)) {
+        *sec = "wheel";
+        return wheel_keys;
+    }
+    if (nt_key_caption_index(section, &n)) {
+        *sec = "caption";
+        return caption_keys;
+    }
+    return scenario_keys;
+}
+
 const nt_key_spec *nt_key_find(const char *section, const char *name)
 {
-    int wheel;
-    const nt_key_spec *table = scenario_keys;
-    const char *sec = section;
-    if (nt_key_wheel_index(section, &wheel)) {
-        table = wheel_keys;
-        sec = "wheel";
-    }
+    const char *sec;
+    const nt_key_spec *table = table_of(section, &sec);
     for (const nt_key_spec *k = table; k->section; k++)
         if (strcmp(k->section, sec) == 0 && strcmp(k->name, name) == 0)
             return k;
@@ -138,13 +170,8 @@ const nt_key_spec *nt_key_find(const char *section, const char *name)
 
 void nt_key_list(const char *section, char *dest, size_t size)
 {
-    int wheel;
-    const nt_key_spec *table = scenario_keys;
-    const char *sec = section;
-    if (nt_key_wheel_index(section, &wheel)) {
-        table = wheel_keys;
-        sec = "wheel";
-    }
+    const char *sec;
+    const nt_key_spec *table = table_of(section, &sec);
     size_t used = 0;
     dest[0] = 0;
     for (const nt_key_spec *k = table; k->section; k++) {
@@ -239,6 +266,12 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             return false;
         }
         base = (char *)&sc->wheels[wheel - 1];
+    } else if (nt_key_caption_index(section, &wheel)) {
+        if (wheel > NT_MAX_CAPTIONS) {
+            snprintf(why, why_size, "at most %d captions", NT_MAX_CAPTIONS);
+            return false;
+        }
+        base = (char *)&sc->captions[wheel - 1];
     }
     void *field = base + k->offset;
     double v[6];
@@ -370,6 +403,36 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             snprintf(why, why_size, "expected one or more scenario names or paths");
             return false;
         }
+        return true;
+    }
+    case NT_KEY_PLOTS: {
+        /* "omega, nutation" (commas or spaces); "" or "none": no panels. */
+        int count = 0, kinds[8];
+        const char *p = value;
+        while (*p) {
+            while (isspace((unsigned char)*p) || *p == ',')
+                p++;
+            size_t n = 0;
+            while (p[n] && p[n] != ',' && !isspace((unsigned char)p[n]))
+                n++;
+            if (n == 0)
+                break;
+            int kind = nt_plot_kind_find(p, n);
+            if (kind < 0 && !(n == 4 && strncmp(p, "none", 4) == 0)) {
+                snprintf(why, why_size, "'%.*s' is not a panel (one of: %s; or none)", (int)n, p, nt_plot_kind_list());
+                return false;
+            }
+            if (kind >= 0) {
+                if (count == 8) {
+                    snprintf(why, why_size, "at most 8 panels");
+                    return false;
+                }
+                kinds[count++] = kind;
+            }
+            p += n;
+        }
+        memcpy(sc->view.plots, kinds, sizeof(int) * (size_t)count);
+        sc->view.plot_count = count;
         return true;
     }
     }

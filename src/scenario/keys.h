@@ -20,7 +20,8 @@ typedef enum nt_key_type {
     NT_KEY_EULER,      /* three angles, deg -> rad */
     NT_KEY_EULER_SEQ,  /* 313, 123, ... */
     NT_KEY_ALTITUDE,   /* m above the Earth's equatorial radius, stored as a radius */
-    NT_KEY_PANES       /* names of other scenarios */
+    NT_KEY_PANES,      /* names of other scenarios */
+    NT_KEY_PLOTS       /* comma-separated panel kinds (plot_panels.h) */
 } nt_key_type;
 
 typedef struct nt_key_spec {
@@ -34,6 +35,7 @@ typedef struct nt_key_spec {
 
 bool nt_key_section_known(const char *section);
 bool nt_key_wheel_index(const char *section, int *index);
+bool nt_key_caption_index(const char *section, int *index); /* [caption.N], N >= 1 */
 const nt_key_spec *nt_key_find(const char *section, const char *name);
 /* Comma-separated names of a section's keys, for "unknown key" messages. */
 void nt_key_list(const char *section, char *dest, size_t size);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "nutate/massprops.h"
+#include "nutate/plot_panels.h"
 #include "nutate/scenario.h"
 
 #define MAX_DURATION 1.0e7 /* s: about four months of simulated time; beyond that, a typo */
@@ -41,6 +42,56 @@ static nt_result fail(const nt_scenario *sc, nt_error *err, const char *key, con
 static bool positive(double v) { return isfinite(v) && v > 0.0; }
 static bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
 static bool finite3(nt_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+
+/* Well-formed UTF-8: no stray continuation bytes, no truncated, overlong or surrogate forms. */
+static bool valid_utf8(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        unsigned c = *p;
+        int n = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+        if (n < 0)
+            return false;
+        unsigned cp = n == 0 ? c : n == 1 ? (c & 31) : n == 2 ? (c & 15) : (c & 7);
+        for (int i = 1; i <= n; i++) {
+            if ((p[i] & 0xC0) != 0x80)
+                return false;
+            cp = (cp << 6) | (p[i] & 63);
+        }
+        static const unsigned min_cp[4] = { 0, 0x80, 0x800, 0x10000 };
+        if (cp < min_cp[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+            return false;
+        p += n + 1;
+    }
+    return true;
+}
+
+static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
+{
+    char key[NT_NAME_MAX];
+    for (int i = 0; i < sc->caption_count; i++) {
+        const nt_caption_def *c = &sc->captions[i];
+        if (!sc->caption_defined[i]) {
+            snprintf(key, sizeof key, "caption.%d", i + 1);
+            return fail(sc, err, key, "missing: captions are numbered 1, 2, ... without gaps (caption.%d exists)",
+                        sc->caption_count);
+        }
+        snprintf(key, sizeof key, "caption.%d.t", i + 1);
+        bool has_t = false;
+        for (int k = 0; k < sc->key_count; k++)
+            has_t = has_t || strcmp(sc->keys[k].key, key) == 0;
+        if (!has_t)
+            return fail(sc, err, key, "missing: each caption needs t (s) and text");
+        if (!(c->t >= 0.0 && c->t <= sc->duration))
+            return fail(sc, err, key, "must be within the run, 0..%g s (got %g)", sc->duration, c->t);
+        snprintf(key, sizeof key, "caption.%d.text", i + 1);
+        if (!c->text[0])
+            return fail(sc, err, key, "must not be empty");
+        if (!valid_utf8(c->text))
+            return fail(sc, err, key, "is not valid UTF-8");
+    }
+    return NT_OK;
+}
 
 static nt_result validate_body(const nt_scenario *sc, nt_error *err)
 {
@@ -240,6 +291,12 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return r;
     if ((r = validate_view(sc, err)) != NT_OK)
         return r;
+    if ((r = validate_captions(sc, err)) != NT_OK)
+        return r;
+    for (int i = 0; i < sc->view.plot_count; i++)
+        if (!nt_plot_kind_applies((nt_plot_kind)sc->view.plots[i], sc))
+            return fail(sc, err, "view.plots", "%s needs %s", nt_plot_kind_name((nt_plot_kind)sc->view.plots[i]),
+                        sc->view.plots[i] == NT_PLOT_WHEELS ? "wheels" : "an [orbit]");
     /* Last, the whole system: the shape's own inertia (when no tensor was given) and the sum
      * of hull, wheels and damper must be a body that can exist. */
     nt_mass_props mp;
