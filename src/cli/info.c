@@ -12,6 +12,7 @@
 #include "cli/cli.h"
 #include "nutate/analytic.h"
 #include "nutate/attitude.h"
+#include "nutate/events.h"
 #include "nutate/massprops.h"
 #include "nutate/sim.h"
 
@@ -170,6 +171,7 @@ typedef struct analysis {
     bool has_gg;
     nt_quat body_to_lvlh;
     nt_gg_analysis gg;
+    nt_event_list events;      /* found in a simulated run (JSON only) */
 } analysis;
 
 /* With an orbit, omega given relative to LVLH and the attitude relative to LVLH at t = 0 both
@@ -342,6 +344,16 @@ static void json_analysis(json *j, const analysis *a)
     json_vec(j, "wheel_momentum", a->h_wheels);
     json_bool(j, "damper", sc->damper.enabled);
     json_bool(j, "rigid_torque_free", a->rigid_torque_free);
+    json_open(j, "events", '[');
+    for (int k = 0; k < a->events.count; k++) {
+        const nt_event *e = &a->events.events[k];
+        json_open(j, NULL, '{');
+        json_num(j, "t", e->t);
+        json_str(j, "kind", nt_event_kind_name(e->kind));
+        json_str(j, "text", e->text);
+        json_close(j, '}');
+    }
+    json_close(j, ']');
 }
 
 /* ---- Text --------------------------------------------------------------------------------- */
@@ -531,8 +543,12 @@ int nt_cli_info(int argc, char **argv)
         fprintf(stderr, "nutate: out of memory\n");
         return 3;
     }
-    for (int p = 0; p < count && rc == 0; p++)
+    for (int p = 0; p < count && rc == 0; p++) {
         rc = analyse(&panes[p], &an[p]);
+        nt_error err = { 0 };
+        if (rc == 0 && as_json && nt_events_compute(&panes[p], &an[p].events, &err) != NT_OK)
+            rc = nt_cli_fail(&err);
+    }
     if (rc == 0) {
         if (as_json) {
             json j = { .f = stdout };
@@ -569,6 +585,8 @@ int nt_cli_info(int argc, char **argv)
             rc = 3;
         }
     }
+    for (int p = 0; p < count; p++)
+        nt_event_list_free(&an[p].events);
     free(an);
     free(panes);
     return rc;

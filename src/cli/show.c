@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/plot_video.h"
+
 static void name_of(const char *arg, char *dest, size_t size)
 {
     const char *base = strrchr(arg, '/');
@@ -43,9 +45,12 @@ int nt_show_prepare(const nt_cli_common *c, const char *default_name, double t_e
         show->duration = fmax(show->duration, show->scenarios[i].duration);
     /* One clock for all panes: the first pane's time scale, or automatic (real time up to a
      * minute of simulated time, else time-lapsed into a 20 s video). */
-    show->time_scale = show->scenarios[0].view.time_scale;
-    if (!(show->time_scale > 0.0))
-        show->time_scale = show->duration <= 60.0 ? 1.0 : show->duration / 20.0;
+    show->time_scale = nt_video_time_scale(show->duration, show->scenarios[0].view.time_scale);
+    /* Panels show the whole run's ranges, and captions may come from events found later: a
+     * still of such a scenario integrates it all, so it is the video's frame at t. */
+    for (int i = 0; i < show->pane_count; i++)
+        if (nt_plot_video_whole_run(&show->scenarios[i]))
+            t_end = -1.0;
     if (t_end < 0.0)
         t_end = show->duration;
     if (dt <= 0.0)

@@ -433,7 +433,7 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     int n = def->panel_count;
     double ylo[8], yhi[8];
     nt_plot_ticks yt[8], xt;
-    double bottom = c->height - (st.tick * 1.1 + 18 * s + st.label * 1.3 + (def->compact ? 6 : 16) * s);
+    double bottom = c->height - (st.tick * 1.1 + 18 * s + st.label * 1.3 + 16 * s);
     double gap = 30 * s;
     double ph = (bottom - y - gap * (n - 1)) / n;
     if (ph < 20 * s)
@@ -457,7 +457,7 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     /* Label lines (cap top to descender of the last one), a gap, tick labels, tick marks. */
     double left = 24 * s + (max_lines - 1) * 1.25 * st.label + 1.0 * st.label + 14 * s + label_w + 11 * s;
     double right = c->width - (def->compact ? 14 : 36) * s - (legend_w > 0.0 ? legend_w + 22 * s : 0.0);
-    int xmax = (int)floor((right - left) / (110 * s));
+    int xmax = (int)floor((right - left) / ((def->compact ? 75 : 110) * s));
     xmax = xmax < 3 ? 3 : (xmax > 12 ? 12 : xmax);
     nt_plot_ticks_compute(xlo, xhi, xmax, &xt);
 
@@ -478,7 +478,7 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     if (def->xlabel && draw) {
         nt_plot_set_color(cr, st.ink->text);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right),
-                          c->height - (def->compact ? 6 : 16) * s, 0.5, 1.0, 0.0);
+                          c->height - 16 * s, 0.5, 1.0, 0.0);
     }
     return NT_OK;
 }

@@ -31,6 +31,8 @@ void nt_plot_canvas_abort(nt_plot_canvas *c);
  * "DejaVu Sans" when the file is missing. */
 void nt_plot_fonts_load(nt_plot_canvas *c);
 void nt_plot_fonts_release(nt_plot_canvas *c);
+/* The text options of every figure (hinting off, grey antialiasing) on a context. */
+void nt_plot_fonts_options(cairo_t *cr);
 
 /* Marked-up text (see plot.h): width in user units at font size `size`. */
 double nt_plot_text_width(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup);

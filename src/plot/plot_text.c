@@ -56,11 +56,16 @@ void nt_plot_fonts_load(nt_plot_canvas *c)
 {
     for (int i = 0; i < 2; i++)
         c->fonts[i] = load_face(i);
+    nt_plot_fonts_options(c->cr);
+}
+
+void nt_plot_fonts_options(cairo_t *cr)
+{
     cairo_font_options_t *fo = cairo_font_options_create();
     cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
     cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
     cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    cairo_set_font_options(c->cr, fo);
+    cairo_set_font_options(cr, fo);
     cairo_font_options_destroy(fo);
 }
 

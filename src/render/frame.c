@@ -5,6 +5,7 @@
 
 #include "nutate/frame.h"
 #include "nutate/overlay.h"
+#include "nutate/plot_video.h"
 #include "nutate/render.h"
 #include "nutate/scene.h"
 
@@ -27,6 +28,7 @@ struct nt_frame_renderer {
     nt_overlay *overlay;
     pane_cache cache[MAX_PANES];
     nt_scene scenes[MAX_PANES];
+    nt_plot_video *plots[MAX_PANES]; /* panels and captions, made with the pane's layout */
 };
 
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err)
@@ -59,8 +61,10 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r)
 {
     if (!r)
         return;
-    for (int i = 0; i < MAX_PANES; i++)
+    for (int i = 0; i < MAX_PANES; i++) {
         nt_scene_free(&r->scenes[i]);
+        nt_plot_video_destroy(r->plots[i]);
+    }
     nt_overlay_destroy(r->overlay);
     nt_renderer_destroy(r->gl);
     free(r);
@@ -79,6 +83,8 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int 
         && c->height == h)
         return NT_OK;
     c->valid = false;
+    nt_plot_video_destroy(r->plots[i]);
+    r->plots[i] = NULL;
     /* The geometry goes below the overlay's header (measured with the run's last time text,
      * the widest) and above its legend or progress bar; without an overlay, the default bands. */
     nt_scene_safe_area safe = { 0.12, 0.12 }, *sp = NULL;
@@ -125,13 +131,24 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
         if (d > duration)
             duration = d;
     }
+    /* Each pane: the 3-D view, and beside or below it the plots its scenario asks for. */
+    nt_plot_rect views[MAX_PANES], plot_rects[MAX_PANES];
     for (int i = 0; i < pane_count; i++) {
         int x0 = (int)((long)W * i / pane_count), x1 = (int)((long)W * (i + 1) / pane_count);
-        res = pane_layout(r, i, &panes[i], x1 - x0, H, err);
+        nt_plot_rect pane = { x0, 0, x1 - x0, H };
+        if (!r->overlay || !nt_plot_video_split(panes[i].scenario, pane, &views[i], &plot_rects[i])) {
+            views[i] = pane;
+            plot_rects[i] = (nt_plot_rect){ x0, 0, 0, 0 };
+        }
+        const nt_plot_rect *v = &views[i];
+        res = pane_layout(r, i, &panes[i], v->width, v->height, err);
+        if (res == NT_OK && r->overlay && !r->plots[i])
+            res = nt_plot_video_create(panes[i].scenario, panes[i].model, panes[i].trajectory, duration, &r->plots[i],
+                                       err);
         if (res == NT_OK)
             res = nt_scene_build(&r->cache[i].layout, panes[i].scenario, panes[i].trajectory, t, &r->scenes[i], err);
         if (res == NT_OK)
-            res = nt_renderer_draw(r->gl, &r->scenes[i], x0, 0, x1 - x0, H, err);
+            res = nt_renderer_draw(r->gl, &r->scenes[i], v->x, v->y, v->width, v->height, err);
         if (res != NT_OK)
             return res;
     }
@@ -143,10 +160,14 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
     if (r->overlay) {
         nt_overlay_canvas canvas = { px, stride, W, H };
         for (int i = 0; i < pane_count; i++) {
-            int x0 = (int)((long)W * i / pane_count), x1 = (int)((long)W * (i + 1) / pane_count);
-            nt_overlay_pane op = { x0, 0, x1 - x0, H, panes[i].scenario, &r->cache[i].layout, &r->scenes[i],
-                                   t, duration, pane_count > 1 };
+            const nt_plot_rect *v = &views[i];
+            nt_overlay_pane op = { v->x, v->y, v->width, v->height, panes[i].scenario, &r->cache[i].layout,
+                                   &r->scenes[i], t, duration, pane_count > 1 };
             res = nt_overlay_draw_pane(r->overlay, &canvas, &op, err);
+            if (res == NT_OK)
+                res = nt_plot_video_draw_plots(r->plots[i], &canvas, plot_rects[i], t, err);
+            if (res == NT_OK)
+                res = nt_plot_video_draw_captions(r->plots[i], &canvas, *v, nt_overlay_footer_height(&op), t, err);
             if (res != NT_OK)
                 return res;
         }

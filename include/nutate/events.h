@@ -1,0 +1,59 @@
+/* nutate — events found in a simulated run, for captions timed by the physics and for
+ * `info --json`: the Dzhanibekov flip, the nutation passing 45 degrees, the flat spin. Each is
+ * found from the trajectory's samples by bracketing a sign change and bisecting on the cubic
+ * through the four samples around it (error O(dt^4)), so events fall between samples.
+ *
+ * Kinds (docs/scenario.md lists them with their rules):
+ *   flip       the spin axis crosses the separatrix: h's component along the intermediate
+ *              principal axis (body frame) changes sign, having been at least half of |h| on
+ *              one side and reaching half of |h| on the other (bodies with three distinct
+ *              moments only; the hysteresis keeps the wobble of a stable spin out)
+ *   nutation_45  the nutation rises through 45 deg (re-armed below 40 deg); not for a spin about
+ *              the intermediate axis, whose nutation swings 0..180 deg in every flip
+ *   flat_spin  the nutation reaches 85 deg and stays within 5 deg of 90 deg to the end of the
+ *              run, the end at least 5 % of the run later
+ *   caption    the scenario's own [caption.N] (nt_events_add_captions)
+ * A wheel reaching its speed limit needs a limit in the scenario, which it has not yet: no
+ * such event is reported. */
+#ifndef NUTATE_EVENTS_H
+#define NUTATE_EVENTS_H
+
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum nt_event_kind { NT_EVENT_FLIP, NT_EVENT_NUTATION_45, NT_EVENT_FLAT_SPIN, NT_EVENT_CAPTION } nt_event_kind;
+
+const char *nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption" */
+
+typedef struct nt_event {
+    double t;                 /* s of simulated time */
+    nt_event_kind kind;
+    char text[NT_TEXT_MAX];   /* UTF-8, what a caption says */
+} nt_event;
+
+typedef struct nt_event_list {
+    int count;
+    nt_event *events;         /* malloc'd, in time order */
+} nt_event_list;
+
+/* The physics events of a run of `model` (built from sc) sampled in `traj`, in time order.
+ * dest is replaced. NT_ERR_NOMEM. */
+nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
+                         nt_event_list *dest, nt_error *err);
+/* Merges the scenario's [caption.N] into the list, keeping time order (a caption at the time of
+ * an event comes after it). */
+nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *list, nt_error *err);
+/* Simulates sc itself (24 samples a period of the initial rate, 2001..200001 samples) and
+ * finds its events: for `info`. */
+nt_result nt_events_compute(const nt_scenario *sc, nt_event_list *dest, nt_error *err);
+void nt_event_list_free(nt_event_list *list);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

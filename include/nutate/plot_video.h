@@ -1,0 +1,73 @@
+/* nutate — the figure inside the animation: the "view + plots" layout (the 3-D view with a
+ * column of time-series panels beside it, or below it in a tall pane, growing with time, a
+ * cursor at the current time) and the captions (events the simulation finds and the
+ * scenario's own [caption.N]) faded in and out on the view.
+ *
+ * The panels are nt_plot_panel_set's (plot_panels.h), drawn by the figure module's two
+ * layers (plot.h): the frame layer (axes, ticks, labels, legends) once per size, cached as an
+ * opaque image; per frame that image is copied and the curves up to t and the cursor drawn
+ * over it. The columns are computed once from the trajectory. Used by nt_frame_render. */
+#ifndef NUTATE_PLOT_VIDEO_H
+#define NUTATE_PLOT_VIDEO_H
+
+#include <stdbool.h>
+
+#include "nutate/events.h"
+#include "nutate/overlay.h"
+#include "nutate/plot_panels.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct nt_plot_rect { int x, y, width, height; } nt_plot_rect; /* px, y down */
+
+/* The animation's clock: simulated s per video s, `view_time_scale` when positive, else 1 up to
+ * a minute of simulated time and a 20 s video beyond. */
+double nt_video_time_scale(double duration, double view_time_scale);
+
+/* Whether a frame of sc at t needs the run past t: its panels' ranges are the whole run's, and
+ * its captions' events may be confirmed later (a flip is one when the spin axis has gone over). */
+bool nt_plot_video_whole_run(const nt_scenario *sc);
+
+/* Splits a pane for a scenario with [view] plots: the plots take the right 40 % of a pane at
+ * least 1.2 times as wide as tall, else the bottom 40 %. Without plots the view is the pane
+ * and the plots rect is empty, as they are for a pane under 480 x 270 px (the column's text
+ * would be too small to read); returns whether there are plots. */
+bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect *view, nt_plot_rect *plots);
+
+/* Caption timing, in video seconds from the event: fade in over 0.3 s, hold, fade out over
+ * 0.5 s, gone 3.5 s after it. */
+#define NT_CAPTION_FADE_IN 0.3
+#define NT_CAPTION_HOLD 3.0
+#define NT_CAPTION_FADE_OUT 0.5
+/* Opacity 0..1 of a caption of an event at t_event (s simulated) at time t (s simulated). */
+double nt_caption_alpha(double t, double t_event, double time_scale);
+
+typedef struct nt_plot_video nt_plot_video;
+
+/* From a pane's scenario, model and trajectory (kept by pointer: they must outlive it) and the
+ * longest pane's duration (s, for the clock and the shared time axis). */
+nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
+                               double duration, nt_plot_video **out, nt_error *err);
+void nt_plot_video_destroy(nt_plot_video *v);
+
+/* The panels drawn (the same set `nutate plot --panels` builds for these kinds) and the
+ * captions shown (events and the scenario's captions, in time order). */
+const nt_plot_panel_set *nt_plot_video_panels(const nt_plot_video *v);
+const nt_event_list *nt_plot_video_captions(const nt_plot_video *v);
+
+/* Draws the panels into `rect` of the canvas at time t (s). No panels: nothing. */
+nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect rect, double t,
+                                   nt_error *err);
+/* Draws the captions visible at t, centred low in `view` above `bottom` px. */
+nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
+                                      double bottom, double t, nt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,294 @@
+/* nutate plot — the panels and captions inside the animation (include/nutate/plot_video.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/plot_video.h"
+#include "plot_internal.h"
+
+/* The plot column's ground: a flat dark slate a shade lighter than the view's background
+ * (the renderer's gradient), so the column reads as a figure beside the scene. */
+static const nt_plot_rgb column_ground = { 0.082, 0.094, 0.118 };
+
+struct nt_plot_video {
+    const nt_scenario *sc;
+    double duration;                 /* s, the shared time axis */
+    double time_scale;               /* simulated s per video s */
+    nt_plot_data data;
+    nt_plot_panel_set *set;
+    nt_plot_figure_def def;
+    nt_event_list captions;
+    /* The frame layer for one size, opaque, and the layout it was drawn with. */
+    cairo_surface_t *frame;
+    int frame_w, frame_h;
+    nt_plot_figure_layout layout;
+    nt_plot_canvas text;             /* fonts for the captions (cr set per draw) */
+};
+
+double nt_video_time_scale(double duration, double view_time_scale)
+{
+    if (view_time_scale > 0.0)
+        return view_time_scale;
+    return duration <= 60.0 ? 1.0 : duration / 20.0;
+}
+
+bool nt_plot_video_whole_run(const nt_scenario *sc)
+{
+    return sc->view.plot_count > 0 || sc->caption_count > 0;
+}
+
+bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect *view, nt_plot_rect *plots)
+{
+    *view = pane;
+    *plots = (nt_plot_rect){ pane.x, pane.y, 0, 0 };
+    /* Below 480 x 270 px the column's text would be too small to read: the view alone. */
+    if (!sc || sc->view.plot_count < 1 || pane.width < 480 || pane.height < 270)
+        return false;
+    if (pane.width >= 1.2 * pane.height) {
+        int pw = (int)lround(0.4 * pane.width);
+        *view = (nt_plot_rect){ pane.x, pane.y, pane.width - pw, pane.height };
+        *plots = (nt_plot_rect){ pane.x + pane.width - pw, pane.y, pw, pane.height };
+    } else {
+        int ph = (int)lround(0.4 * pane.height);
+        *view = (nt_plot_rect){ pane.x, pane.y, pane.width, pane.height - ph };
+        *plots = (nt_plot_rect){ pane.x, pane.y + pane.height - ph, pane.width, ph };
+    }
+    return true;
+}
+
+double nt_caption_alpha(double t, double t_event, double time_scale)
+{
+    double u = (t - t_event) / (time_scale > 0.0 ? time_scale : 1.0); /* video s since the event */
+    if (!(u >= 0.0) || u >= NT_CAPTION_HOLD + NT_CAPTION_FADE_OUT)
+        return 0.0;
+    double a = u < NT_CAPTION_FADE_IN ? u / NT_CAPTION_FADE_IN : 1.0;
+    if (u > NT_CAPTION_HOLD)
+        a = fmin(a, 1.0 - (u - NT_CAPTION_HOLD) / NT_CAPTION_FADE_OUT);
+    return a * a * (3.0 - 2.0 * a); /* smoothstep: no visible jump at either end */
+}
+
+nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
+                               double duration, nt_plot_video **out, nt_error *err)
+{
+    *out = NULL;
+    nt_plot_video *v = calloc(1, sizeof *v);
+    if (!v || !(v->set = calloc(1, sizeof *v->set))) {
+        free(v);
+        return nt_error_set(err, NT_ERR_NOMEM, "plots: out of memory");
+    }
+    v->sc = sc;
+    v->duration = duration > 0.0 ? duration : sc->duration;
+    v->time_scale = nt_video_time_scale(v->duration, sc->view.time_scale);
+    nt_result r = NT_OK;
+    if (sc->view.plot_count > 0) {
+        r = nt_plot_data_compute(sc, traj, &v->data, err);
+        if (r == NT_OK) {
+            nt_plot_kind kinds[NT_PLOT_MAX_PANELS];
+            int n = sc->view.plot_count < NT_PLOT_MAX_PANELS ? sc->view.plot_count : NT_PLOT_MAX_PANELS;
+            for (int i = 0; i < n; i++)
+                kinds[i] = (nt_plot_kind)sc->view.plots[i];
+            nt_plot_panel_set_build(v->set, kinds, n, &v->data, 1);
+        }
+    }
+    if (r == NT_OK)
+        r = nt_events_find(sc, model, traj, &v->captions, err);
+    if (r == NT_OK)
+        r = nt_events_add_captions(sc, &v->captions, err);
+    if (r != NT_OK) {
+        nt_plot_video_destroy(v);
+        return r;
+    }
+    v->def = nt_plot_figure_def_default();
+    v->def.panels = v->set->panels;
+    v->def.panel_count = v->set->panel_count;
+    v->def.x_min = 0.0;
+    v->def.x_max = v->duration;
+    v->def.theme = NT_PLOT_THEME_DARK;
+    v->def.compact = true;
+    for (int i = 0; i < 2; i++)
+        v->text.fonts[i] = NULL;
+    *out = v;
+    return NT_OK;
+}
+
+void nt_plot_video_destroy(nt_plot_video *v)
+{
+    if (!v)
+        return;
+    if (v->frame)
+        cairo_surface_destroy(v->frame);
+    nt_plot_fonts_release(&v->text);
+    nt_event_list_free(&v->captions);
+    nt_plot_data_free(&v->data);
+    free(v->set);
+    free(v);
+}
+
+const nt_plot_panel_set *nt_plot_video_panels(const nt_plot_video *v)
+{
+    return v->set;
+}
+
+const nt_event_list *nt_plot_video_captions(const nt_plot_video *v)
+{
+    return &v->captions;
+}
+
+static cairo_t *canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
+{
+    *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
+    cairo_t *cr = cairo_create(*surf);
+    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+        cairo_destroy(cr);
+        cairo_surface_destroy(*surf);
+        nt_error_set(err, NT_ERR_NOMEM, "plots: cannot draw on the frame");
+        return NULL;
+    }
+    return cr;
+}
+
+static nt_result finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
+{
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS)
+        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_INTERNAL, "plots: %s",
+                            cairo_status_to_string(st));
+    return NT_OK;
+}
+
+/* The frame layer for a w x h column: ground, a rule on the side facing the view, the axes. */
+static nt_result frame_layer(nt_plot_video *v, int w, int h, bool beside)
+{
+    if (v->frame && v->frame_w == w && v->frame_h == h)
+        return NT_OK;
+    if (v->frame)
+        cairo_surface_destroy(v->frame);
+    v->frame = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    v->frame_w = w;
+    v->frame_h = h;
+    cairo_t *cr = cairo_create(v->frame);
+    nt_plot_set_color(cr, column_ground);
+    cairo_paint(cr);
+    cairo_set_source_rgb(cr, 0.28, 0.30, 0.34);
+    cairo_set_line_width(cr, 1.0);
+    if (beside) {
+        cairo_move_to(cr, 0.5, 0.0);
+        cairo_line_to(cr, 0.5, h);
+    } else {
+        cairo_move_to(cr, 0.0, 0.5);
+        cairo_line_to(cr, w, 0.5);
+    }
+    cairo_stroke(cr);
+    /* The design is 1600 x 1000 px; a 720 px column reads well at 0.8 of it, and below half
+     * the text is too small to read in a video. */
+    v->def.scale = fmax(0.5, fmin(fmin(1.2, h / 900.0 * (v->set->panel_count > 3 ? 0.85 : 1.0)), w / 560.0));
+    /* Too small a column for its panels is not an error of the frame (the caller skips it):
+     * its message stays out of err. */
+    nt_error quiet = { 0 };
+    nt_result r = nt_plot_figure_draw_frame(cr, w, h, &v->def, &v->layout, &quiet);
+    cairo_destroy(cr);
+    cairo_surface_flush(v->frame);
+    if (r != NT_OK) {
+        cairo_surface_destroy(v->frame);
+        v->frame = NULL;
+    }
+    return r;
+}
+
+nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect rect, double t,
+                                   nt_error *err)
+{
+    if (v->set->panel_count < 1 || rect.width < 16 || rect.height < 16)
+        return NT_OK;
+    nt_result r = frame_layer(v, rect.width, rect.height, rect.y == 0 && rect.x > 0);
+    if (r == NT_ERR_INPUT) /* too small for its panels: the column stays as the renderer left it */
+        return NT_OK;
+    if (r != NT_OK)
+        return r;
+    cairo_surface_t *surf;
+    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    if (!cr)
+        return NT_ERR_NOMEM;
+    cairo_translate(cr, rect.x, rect.y);
+    cairo_rectangle(cr, 0, 0, rect.width, rect.height);
+    cairo_clip(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+    cairo_set_source_surface(cr, v->frame, 0, 0);
+    cairo_paint(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+    nt_plot_figure_draw_data(cr, rect.width, rect.height, &v->def, &v->layout, t, true);
+    return finish(cr, surf, err);
+}
+
+/* The user's text shown as is: escape the figure module's markup characters. */
+static void escape_markup(const char *in, char *out, size_t size)
+{
+    size_t k = 0;
+    for (const char *p = in; *p && k + 2 < size; p++) {
+        if (*p == '_' || *p == '^' || *p == '\\')
+            out[k++] = '\\';
+        out[k++] = *p;
+    }
+    out[k] = 0;
+}
+
+nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
+                                      double bottom, double t, nt_error *err)
+{
+    int shown[8], n = 0;
+    for (int i = 0; i < v->captions.count && n < 8; i++)
+        if (nt_caption_alpha(t, v->captions.events[i].t, v->time_scale) > 0.0)
+            shown[n++] = i;
+    if (n == 0)
+        return NT_OK;
+    cairo_surface_t *surf;
+    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    if (!cr)
+        return NT_ERR_NOMEM;
+    if (!v->text.fonts[0]) {
+        v->text.cr = cr;
+        nt_plot_fonts_load(&v->text);
+    }
+    v->text.cr = cr;
+    v->text.format = NT_PLOT_FORMAT_PNG;
+    nt_plot_fonts_options(cr);
+    double size = fmax(13.0, fmin(30.0, view.height * 0.034)), pad = 0.55 * size;
+    double y = view.y + view.height - bottom - 0.6 * size; /* the newest caption lowest */
+    for (int k = n - 1; k >= 0; k--) {
+        const nt_event *e = &v->captions.events[shown[k]];
+        double a = nt_caption_alpha(t, e->t, v->time_scale);
+        char text[2 * NT_TEXT_MAX];
+        escape_markup(e->text, text, sizeof text);
+        double w = nt_plot_text_width(&v->text, NT_PLOT_FONT_BOLD, size, text);
+        double maxw = view.width - 4.0 * pad;
+        double s = w > maxw ? size * maxw / w : size;
+        w = fmin(w, maxw);
+        double bh = 1.0 * s + 2.0 * pad, bw = w + 2.4 * pad;
+        double x0 = view.x + 0.5 * (view.width - bw), y0 = y - bh;
+        double r = 0.35 * bh;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, x0 + bw - r, y0 + r, r, -0.5 * NT_PI, 0.0);
+        cairo_arc(cr, x0 + bw - r, y0 + bh - r, r, 0.0, 0.5 * NT_PI);
+        cairo_arc(cr, x0 + r, y0 + bh - r, r, 0.5 * NT_PI, NT_PI);
+        cairo_arc(cr, x0 + r, y0 + r, r, NT_PI, 1.5 * NT_PI);
+        cairo_close_path(cr);
+        cairo_set_source_rgba(cr, 0.04, 0.05, 0.07, 0.78 * a);
+        cairo_fill_preserve(cr);
+        /* An event's caption is edged in amber, the scenario's own in grey. */
+        if (e->kind == NT_EVENT_CAPTION)
+            cairo_set_source_rgba(cr, 0.6, 0.62, 0.66, 0.9 * a);
+        else
+            cairo_set_source_rgba(cr, 0.98, 0.72, 0.22, 0.95 * a);
+        cairo_set_line_width(cr, fmax(1.0, 0.09 * s));
+        cairo_stroke(cr);
+        cairo_set_source_rgba(cr, 0.97, 0.97, 0.98, a);
+        nt_plot_text_draw(&v->text, NT_PLOT_FONT_BOLD, s, text, view.x + 0.5 * view.width, y0 + 0.5 * bh, 0.5, 0.5,
+                          0.0);
+        y = y0 - 0.5 * pad;
+    }
+    v->text.cr = NULL;
+    return finish(cr, surf, err);
+}
