@@ -32,6 +32,14 @@ nt_video_def nt_video_def_default(void);
 /* The format a path's extension names, NT_VIDEO_AUTO when none fits. */
 nt_video_format nt_video_format_from_path(const char *path);
 
+/* The frame size and rate a format is made at when the user gives none: 1280 x 720 at 30 fps,
+ * but a GIF (for a slide or a web page, where its 256-colour frames cost by the pixel) 640 x 360
+ * at 15 fps. Fills the entries that are 0 (a lone --width keeps the default height). */
+#define NT_VIDEO_GIF_WIDTH 640
+#define NT_VIDEO_GIF_HEIGHT 360
+#define NT_VIDEO_GIF_FPS 15
+void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps);
+
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent). GIF uses a fixed 6x7x6 colour cube with ordered dithering and
  * loops forever. Colours: BT.709, limited range, tagged in the stream (MP4, WebM).

@@ -21,8 +21,8 @@ static void help(void)
            "\n"
            "options:\n"
            "  -o OUT                 output file\n"
-           "  --width PX --height PX frame size (default 1280 x 720)\n"
-           "  --fps N                frames per second (default 30)\n"
+           "  --width PX --height PX frame size (default 1280 x 720; GIF 640 x 360)\n"
+           "  --fps N                frames per second (default 30; GIF 15)\n"
            "  --duration S           simulated seconds (overrides scenario.duration)\n"
            "  --set SECTION.KEY=V    override a scenario key (repeatable)\n"
            "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32)\n"
@@ -115,7 +115,6 @@ int nt_cli_render(int argc, char **argv)
         help();
         return 0;
     }
-    int fps = c.fps > 0 ? c.fps : 30;
     char out_default[NT_NAME_MAX + 8];
     const char *out = c.output;
     if (out && nt_video_format_from_path(out) == NT_VIDEO_AUTO)
@@ -129,6 +128,9 @@ int nt_cli_render(int argc, char **argv)
         snprintf(out_default, sizeof out_default, "%s.mp4", show.name);
         out = out_default;
     }
+    /* The format's frame size and rate unless given: a GIF is made smaller and slower. */
+    int width = c.width, height = c.height, fps = c.fps;
+    nt_video_default_size(nt_video_format_from_path(out), &width, &height, &fps);
     double video_seconds = show.duration / show.time_scale;
     long frames = lround(video_seconds * fps);
     if (frames < 1)
@@ -139,7 +141,7 @@ int nt_cli_render(int argc, char **argv)
     nt_video_writer *vw = NULL;
     nt_framemd5 *md5 = NULL;
     nt_image img = { 0 };
-    nt_frame_def fdef = { .width = c.width ? c.width : 1280, .height = c.height ? c.height : 720,
+    nt_frame_def fdef = { .width = width, .height = height,
                           .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders };
     nt_video_def vdef = nt_video_def_default();
     vdef.path = out;

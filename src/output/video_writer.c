@@ -12,6 +12,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdbool.h>
 #include <string.h>
 #include <strings.h>
 
@@ -45,6 +46,18 @@ nt_video_def nt_video_def_default(void)
         .path = NULL, .format = NT_VIDEO_AUTO, .width = 1280, .height = 720, .fps = 30,
         .crf = -1, .preset = NULL, .queue_frames = 0,
     };
+}
+
+void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps)
+{
+    bool gif = format == NT_VIDEO_GIF;
+    int w = gif ? NT_VIDEO_GIF_WIDTH : 1280, h = gif ? NT_VIDEO_GIF_HEIGHT : 720;
+    if (*width <= 0)
+        *width = w;
+    if (*height <= 0)
+        *height = h;
+    if (*fps <= 0)
+        *fps = gif ? NT_VIDEO_GIF_FPS : 30;
 }
 
 nt_video_format nt_video_format_from_path(const char *path)
