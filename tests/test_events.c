@@ -1,0 +1,133 @@
+/* nutate — events found in a run: the Dzhanibekov flips at the zeros of the Jacobi elliptic
+ * solution's sn (omega_2 = 0), Explorer I's nutation passing 45 deg between the samples that
+ * bracket it, and the flat spin; a stable spin has none. */
+#include <math.h>
+
+#include "nt_test.h"
+#include "nutate/analytic.h"
+#include "nutate/events.h"
+#include "test_render_fixture.h"
+
+/* The flips against the closed form: omega_2 = s_2 amp_2 sn(rate t + u0), whose zeros are at
+ * u = 2 K m, i.e. t_m = (2 K m - u0) / rate. The integrator runs at rtol 1e-10 and the root is
+ * found on a cubic through samples 1/60 s apart (error O(dt^4)). Measured here: 1.8e-9 s at
+ * worst over the five flips of 30 s; 1e-6 s leaves room for another CPU's rounding while a
+ * detector off by a sample (17 ms), or a tenth of one, fails. */
+static void test_dzhanibekov_flips_at_elliptic_zeros(void)
+{
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "dzhanibekov", 30.0, 60.0));
+    if (!r.model)
+        return;
+    nt_error err = { 0 };
+    nt_event_list ev = { 0 };
+    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+    nt_elliptic_motion m;
+    const nt_mass_props *mp = nt_model_mass_props(r.model);
+    ENSURE_OK(nt_elliptic_from_state(mp->inertia, r.sc.initial.omega, &m, &err), &err);
+    int expected = 0;
+    double worst = 0.0;
+    for (int k = -2; k < 20; k++) {
+        double tk = (2.0 * m.quarter * k - m.u0) / m.rate;
+        if (tk <= 0.05 || tk >= 29.95) /* a zero at either end of the run cannot be confirmed */
+            continue;
+        ENSURE_MSG(expected < ev.count, "flip %d at t = %.6f s not found", expected + 1, tk);
+        if (expected < ev.count) {
+            ENSURE(ev.events[expected].kind == NT_EVENT_FLIP);
+            double e = fabs(ev.events[expected].t - tk);
+            worst = fmax(worst, e);
+            ENSURE_MSG(e < 1e-6, "flip %d: found %.9f s, closed form %.9f s", expected + 1, ev.events[expected].t, tk);
+        }
+        expected++;
+    }
+    printf("  %d flips, worst |t - t_closed| = %.3g s, half period %.6f s\n", expected, worst, 0.5 * m.period);
+    ENSURE(expected == 5);
+    ENSURE(ev.count == expected);
+    for (int i = 1; i < ev.count; i++)
+        ENSURE(ev.events[i].t > ev.events[i - 1].t);
+    nt_event_list_free(&ev);
+    fixture_run_close(&r);
+}
+
+/* Explorer I: one 45 deg event, between the two samples whose nutation brackets 45 deg, and
+ * a flat spin after it when the nutation has reached 85 deg for good. */
+static void test_explorer1_nutation_and_flat_spin(void)
+{
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "explorer1", 240.0, 10.0));
+    if (!r.model)
+        return;
+    nt_error err = { 0 };
+    nt_event_list ev = { 0 };
+    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+    ENSURE(ev.count == 2);
+    if (ev.count == 2) {
+        ENSURE(ev.events[0].kind == NT_EVENT_NUTATION_45);
+        ENSURE(ev.events[1].kind == NT_EVENT_FLAT_SPIN);
+        int i = 1;
+        while (i < r.traj.count && r.traj.samples[i].nutation < 45.0 * NT_PI / 180.0)
+            i++;
+        const nt_sample *a = &r.traj.samples[i - 1], *b = &r.traj.samples[i];
+        ENSURE(ev.events[0].t >= a->t && ev.events[0].t <= b->t);
+        /* Linear interpolation in the bracket agrees to the curvature's share of a 0.1 s step. */
+        double lin = a->t + (45.0 * NT_PI / 180.0 - a->nutation) / (b->nutation - a->nutation) * (b->t - a->t);
+        ENSURE_NEAR(ev.events[0].t, lin, 2e-3);
+        for (int k = 0; k < r.traj.count; k++)
+            if (r.traj.samples[k].t > ev.events[1].t + 0.1)
+                ENSURE(fabs(r.traj.samples[k].nutation - NT_PI / 2.0) <= 5.0 * NT_PI / 180.0);
+        ENSURE(ev.events[1].t > ev.events[0].t);
+    }
+    nt_event_list_free(&ev);
+    fixture_run_close(&r);
+}
+
+/* A stable spin about the major axis (retrograde) and the axisymmetric direct one: nothing. */
+static void test_stable_spins_have_no_events(void)
+{
+    const char *names[] = { "retrograde", "direct" };
+    for (int p = 0; p < 2; p++) {
+        fixture_run r;
+        ENSURE(fixture_run_open(&r, names[p], 20.0, 30.0));
+        if (!r.model)
+            continue;
+        nt_error err = { 0 };
+        nt_event_list ev = { 0 };
+        ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+        ENSURE_MSG(ev.count == 0, "%s: %d events", names[p], ev.count);
+        nt_event_list_free(&ev);
+        fixture_run_close(&r);
+    }
+}
+
+/* The scenario's captions merge in time order, after an event at the same time. */
+static void test_captions_merge_in_time_order(void)
+{
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "dzhanibekov", 30.0, 60.0));
+    if (!r.model)
+        return;
+    nt_error err = { 0 };
+    nt_event_list ev = { 0 };
+    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+    int n = ev.count;
+    r.sc.caption_count = 2;
+    r.sc.caption_defined[0] = r.sc.caption_defined[1] = true;
+    r.sc.captions[0] = (nt_caption_def){ 20.0, "late" };
+    r.sc.captions[1] = (nt_caption_def){ 1.0, "early" };
+    ENSURE_OK(nt_events_add_captions(&r.sc, &ev, &err), &err);
+    ENSURE(ev.count == n + 2);
+    ENSURE(ev.events[0].kind == NT_EVENT_CAPTION && strcmp(ev.events[0].text, "early") == 0);
+    for (int i = 1; i < ev.count; i++)
+        ENSURE(ev.events[i].t >= ev.events[i - 1].t);
+    nt_event_list_free(&ev);
+    fixture_run_close(&r);
+}
+
+int main(void)
+{
+    RUN(test_dzhanibekov_flips_at_elliptic_zeros);
+    RUN(test_explorer1_nutation_and_flat_spin);
+    RUN(test_stable_spins_have_no_events);
+    RUN(test_captions_merge_in_time_order);
+    return nt_test_finish();
+}
