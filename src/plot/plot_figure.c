@@ -457,7 +457,7 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     /* Label lines (cap top to descender of the last one), a gap, tick labels, tick marks. */
     double left = 24 * s + (max_lines - 1) * 1.25 * st.label + 1.0 * st.label + 14 * s + label_w + 11 * s;
     double right = c->width - (def->compact ? 14 : 36) * s - (legend_w > 0.0 ? legend_w + 22 * s : 0.0);
-    int xmax = (int)floor((right - left) / ((def->compact ? 75 : 110) * s));
+    int xmax = (int)floor((right - left) / ((def->compact ? 60 : 110) * s));
     xmax = xmax < 3 ? 3 : (xmax > 12 ? 12 : xmax);
     nt_plot_ticks_compute(xlo, xhi, xmax, &xt);
 
