@@ -246,12 +246,13 @@ static void test_webm_vp9_even_and_odd(void)
     check_video("odd.webm", 65, 47, "vp9", "yuv420p", 65, 47, 30.0); /* VP9 codes odd sizes */
 }
 
-/* GIF: a 6x7x6 cube with ordered dither: per-pixel error up to half a step of 42-51 levels;
- * over a frame that is ~24 dB. */
+/* GIF: a 6x7x6 cube with ordered dither, its levels fine in the darks and up to 77 apart in
+ * the brights (src/output/gif_palette.c): on this mid-to-bright gradient 20.3 dB (22.4 dB
+ * with even steps; the dark frames of the animation gain 3 to 5 dB, tests/test_gif_palette.c). */
 static void test_gif_even_and_odd(void)
 {
-    check_video("even.gif", 64, 48, "gif", NULL, 64, 48, 22.0);
-    check_video("odd.gif", 65, 47, "gif", NULL, 65, 47, 22.0);
+    check_video("even.gif", 64, 48, "gif", NULL, 64, 48, 19.5);
+    check_video("odd.gif", 65, 47, "gif", NULL, 65, 47, 19.5);
 }
 
 /* Dithering must not shift the mean colour: averaged over a frame, within 2 levels of the source. */
