@@ -2,11 +2,26 @@
  * solution's sn (omega_2 = 0), Explorer I's nutation passing 45 deg between the samples that
  * bracket it, and the flat spin; a stable spin has none. */
 #include <math.h>
+#include <stdbool.h>
 
 #include "nt_test.h"
 #include "nutate/analytic.h"
 #include "nutate/events.h"
 #include "test_render_fixture.h"
+
+/* A preset run at `fps` over `seconds` and its events into ev; false (after a failed check)
+ * when the run could not be made. */
+static bool run_events(const char *name, double seconds, double fps, fixture_run *r, nt_event_list *ev)
+{
+    ENSURE(fixture_run_open(r, name, seconds, fps));
+    if (!r->model)
+        return false;
+    nt_error err = { 0 };
+    ev->count = 0;
+    ev->events = NULL;
+    ENSURE_OK(nt_events_find(&r->sc, r->model, &r->traj, ev, &err), &err);
+    return true;
+}
 
 /* The flips against the closed form: omega_2 = s_2 amp_2 sn(rate t + u0), whose zeros are at
  * u = 2 K m, i.e. t_m = (2 K m - u0) / rate. The integrator runs at rtol 1e-10 and the root is
@@ -16,12 +31,10 @@
 static void test_dzhanibekov_flips_at_elliptic_zeros(void)
 {
     fixture_run r;
-    ENSURE(fixture_run_open(&r, "dzhanibekov", 30.0, 60.0));
-    if (!r.model)
+    nt_event_list ev;
+    if (!run_events("dzhanibekov", 30.0, 60.0, &r, &ev))
         return;
     nt_error err = { 0 };
-    nt_event_list ev = { 0 };
-    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
     nt_elliptic_motion m;
     const nt_mass_props *mp = nt_model_mass_props(r.model);
     ENSURE_OK(nt_elliptic_from_state(mp->inertia, r.sc.initial.omega, &m, &err), &err);
@@ -54,12 +67,9 @@ static void test_dzhanibekov_flips_at_elliptic_zeros(void)
 static void test_explorer1_nutation_and_flat_spin(void)
 {
     fixture_run r;
-    ENSURE(fixture_run_open(&r, "explorer1", 240.0, 10.0));
-    if (!r.model)
+    nt_event_list ev;
+    if (!run_events("explorer1", 240.0, 10.0, &r, &ev))
         return;
-    nt_error err = { 0 };
-    nt_event_list ev = { 0 };
-    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
     ENSURE(ev.count == 2);
     if (ev.count == 2) {
         ENSURE(ev.events[0].kind == NT_EVENT_NUTATION_45);
@@ -87,12 +97,9 @@ static void test_stable_spins_have_no_events(void)
     const char *names[] = { "retrograde", "direct" };
     for (int p = 0; p < 2; p++) {
         fixture_run r;
-        ENSURE(fixture_run_open(&r, names[p], 20.0, 30.0));
-        if (!r.model)
+        nt_event_list ev;
+        if (!run_events(names[p], 20.0, 30.0, &r, &ev))
             continue;
-        nt_error err = { 0 };
-        nt_event_list ev = { 0 };
-        ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
         ENSURE_MSG(ev.count == 0, "%s: %d events", names[p], ev.count);
         nt_event_list_free(&ev);
         fixture_run_close(&r);
@@ -103,12 +110,10 @@ static void test_stable_spins_have_no_events(void)
 static void test_captions_merge_in_time_order(void)
 {
     fixture_run r;
-    ENSURE(fixture_run_open(&r, "dzhanibekov", 30.0, 60.0));
-    if (!r.model)
+    nt_event_list ev;
+    if (!run_events("dzhanibekov", 30.0, 60.0, &r, &ev))
         return;
     nt_error err = { 0 };
-    nt_event_list ev = { 0 };
-    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
     int n = ev.count;
     r.sc.caption_count = 2;
     r.sc.caption_defined[0] = r.sc.caption_defined[1] = true;

@@ -45,6 +45,14 @@ typedef struct nt_overlay_canvas {
     int width, height; /* px */
 } nt_overlay_canvas;
 
+/* A Cairo context drawing on the canvas in place (NULL with err set when Cairo refuses the
+ * buffer), and its end: flushes into the pixels, frees both, and turns a Cairo error (sticky
+ * on the context) into an nt_result. For whatever draws on a frame after the renderer. */
+struct _cairo;
+struct _cairo_surface;
+struct _cairo *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, struct _cairo_surface **surf, nt_error *err);
+nt_result nt_overlay_canvas_finish(struct _cairo *cr, struct _cairo_surface *surf, nt_error *err);
+
 typedef struct nt_overlay_pane {
     int x, y, width, height;          /* px, the pane within the canvas */
     const nt_scenario *scenario;      /* title, view flags */

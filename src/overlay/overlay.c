@@ -111,30 +111,6 @@ void nt_overlay_destroy(nt_overlay *ov)
     free(ov);
 }
 
-static cairo_t *canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
-{
-    *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
-    if (cairo_surface_status(*surf) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(*surf);
-        nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo surface %dx%d stride %zu refused", c->width, c->height, c->stride);
-        return NULL;
-    }
-    cairo_t *cr = cairo_create(*surf);
-    return cr;
-}
-
-/* Ends drawing on a canvas from canvas_cairo: flushes into the pixels, frees both, and turns
- * a Cairo error (sticky on the context) into an nt_result. */
-static nt_result canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
-{
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(surf);
-    cairo_surface_destroy(surf);
-    if (st != CAIRO_STATUS_SUCCESS)
-        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
-    return NT_OK;
-}
 
 static void set_font(const nt_overlay *ov, cairo_t *cr, bool bold, double size)
 {
@@ -497,7 +473,7 @@ int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
 {
     cairo_surface_t *surf;
-    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
         return NT_ERR_INTERNAL;
     cairo_rectangle(cr, p->x, p->y, p->width, p->height);
@@ -554,7 +530,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     if (p->height >= 300 && p->width >= 280)
         legend(cr, ov, p, k, legend_fs);
 
-    return canvas_finish(cr, surf, err);
+    return nt_overlay_canvas_finish(cr, surf, err);
 }
 
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
@@ -563,7 +539,7 @@ nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canv
     if (!(duration > 0.0))
         return NT_OK;
     cairo_surface_t *surf;
-    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
         return NT_ERR_INTERNAL;
     double k = canvas->height / 720.0;
@@ -576,7 +552,7 @@ nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canv
     cairo_set_source_rgba(cr, nt_color_h.r, nt_color_h.g, nt_color_h.b, 0.9);
     cairo_rectangle(cr, 0, y, f * canvas->width, h);
     cairo_fill(cr);
-    return canvas_finish(cr, surf, err);
+    return nt_overlay_canvas_finish(cr, surf, err);
 }
 
 static uint8_t unpremultiply(unsigned v, unsigned a)
@@ -608,7 +584,7 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
     }
     nt_overlay_canvas canvas = { buf, stride, img->width, img->height };
     cairo_surface_t *surf;
-    cairo_t *cr = canvas_cairo(&canvas, &surf, err);
+    cairo_t *cr = nt_overlay_canvas_cairo(&canvas, &surf, err);
     if (!cr) {
         free(buf);
         return NT_ERR_INTERNAL;
@@ -617,7 +593,7 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
     rgb(cr, color, 1.0);
     cairo_move_to(cr, x, y);
     cairo_show_text(cr, utf8);
-    nt_result drawn = canvas_finish(cr, surf, err);
+    nt_result drawn = nt_overlay_canvas_finish(cr, surf, err);
     if (drawn != NT_OK) {
         free(buf);
         return drawn;

@@ -134,31 +134,6 @@ const nt_event_list *nt_plot_video_captions(const nt_plot_video *v)
     return &v->captions;
 }
 
-static cairo_t *canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
-{
-    *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
-    cairo_t *cr = cairo_create(*surf);
-    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-        cairo_destroy(cr);
-        cairo_surface_destroy(*surf);
-        nt_error_set(err, NT_ERR_NOMEM, "plots: cannot draw on the frame");
-        return NULL;
-    }
-    return cr;
-}
-
-static nt_result finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
-{
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(surf);
-    cairo_surface_destroy(surf);
-    if (st != CAIRO_STATUS_SUCCESS)
-        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_INTERNAL, "plots: %s",
-                            cairo_status_to_string(st));
-    return NT_OK;
-}
-
 /* The frame layer for a w x h column: ground, a rule on the side facing the view, the axes. */
 static nt_result frame_layer(nt_plot_video *v, int w, int h, bool beside)
 {
@@ -209,7 +184,7 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
     if (r != NT_OK)
         return r;
     cairo_surface_t *surf;
-    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
         return NT_ERR_NOMEM;
     cairo_translate(cr, rect.x, rect.y);
@@ -220,7 +195,7 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
     cairo_paint(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
     nt_plot_figure_draw_data(cr, rect.width, rect.height, &v->def, &v->layout, t, true);
-    return finish(cr, surf, err);
+    return nt_overlay_canvas_finish(cr, surf, err);
 }
 
 /* The user's text shown as is: escape the figure module's markup characters. */
@@ -245,7 +220,7 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
     if (n == 0)
         return NT_OK;
     cairo_surface_t *surf;
-    cairo_t *cr = canvas_cairo(canvas, &surf, err);
+    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
         return NT_ERR_NOMEM;
     if (!v->text.fonts[0]) {
@@ -290,5 +265,5 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
         y = y0 - 0.5 * pad;
     }
     v->text.cr = NULL;
-    return finish(cr, surf, err);
+    return nt_overlay_canvas_finish(cr, surf, err);
 }

@@ -1,0 +1,30 @@
+/* nutate — drawing with Cairo on an overlay canvas (the renderer's BGRA readback), for the
+ * overlay's text and the figure inside the animation (src/plot/plot_video.c). */
+#include <cairo.h>
+
+#include "nutate/overlay.h"
+
+cairo_t *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
+{
+    *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
+    if (cairo_surface_status(*surf) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(*surf);
+        nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo surface %dx%d stride %zu refused", c->width, c->height, c->stride);
+        return NULL;
+    }
+    cairo_t *cr = cairo_create(*surf);
+    return cr;
+}
+
+/* Ends drawing on a canvas from nt_overlay_canvas_cairo: flushes into the pixels, frees both, and turns
+ * a Cairo error (sticky on the context) into an nt_result. */
+nt_result nt_overlay_canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
+{
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS)
+        return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
+    return NT_OK;
+}
