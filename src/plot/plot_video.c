@@ -20,7 +20,7 @@ struct nt_plot_video {
     nt_event_list captions;
     /* The frame layer for one size, opaque, and the layout it was drawn with. */
     cairo_surface_t *frame;
-    int frame_w, frame_h;
+    int frame_w, frame_h, frame_fig_h;
     nt_plot_figure_layout layout;
     nt_plot_canvas text;             /* fonts for the captions (cr set per draw) */
 };
@@ -134,16 +134,18 @@ const nt_event_list *nt_plot_video_captions(const nt_plot_video *v)
     return &v->captions;
 }
 
-/* The frame layer for a w x h column: ground, a rule on the side facing the view, the axes. */
-static nt_result frame_layer(nt_plot_video *v, int w, int h, bool beside)
+/* The frame layer for a w x h column: ground, a rule on the side facing the view, the axes of
+ * a figure fig_h tall at its top. */
+static nt_result frame_layer(nt_plot_video *v, int w, int h, int fig_h, bool beside)
 {
-    if (v->frame && v->frame_w == w && v->frame_h == h)
+    if (v->frame && v->frame_w == w && v->frame_h == h && v->frame_fig_h == fig_h)
         return NT_OK;
     if (v->frame)
         cairo_surface_destroy(v->frame);
     v->frame = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     v->frame_w = w;
     v->frame_h = h;
+    v->frame_fig_h = fig_h;
     cairo_t *cr = cairo_create(v->frame);
     nt_plot_set_color(cr, column_ground);
     cairo_paint(cr);
@@ -159,11 +161,11 @@ static nt_result frame_layer(nt_plot_video *v, int w, int h, bool beside)
     cairo_stroke(cr);
     /* The design is 1600 x 1000 px; a 720 px column reads well at 0.8 of it, and below half
      * the text is too small to read in a video. */
-    v->def.scale = fmax(0.5, fmin(fmin(1.2, h / 900.0 * (v->set->panel_count > 3 ? 0.85 : 1.0)), w / 560.0));
+    v->def.scale = fmax(0.5, fmin(fmin(1.2, fig_h / 900.0 * (v->set->panel_count > 3 ? 0.85 : 1.0)), w / 560.0));
     /* Too small a column for its panels is not an error of the frame (the caller skips it):
      * its message stays out of err. */
     nt_error quiet = { 0 };
-    nt_result r = nt_plot_figure_draw_frame(cr, w, h, &v->def, &v->layout, &quiet);
+    nt_result r = nt_plot_figure_draw_frame(cr, w, fig_h, &v->def, &v->layout, &quiet);
     cairo_destroy(cr);
     cairo_surface_flush(v->frame);
     if (r != NT_OK) {
@@ -178,7 +180,10 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
 {
     if (v->set->panel_count < 1 || rect.width < 16 || rect.height < 16)
         return NT_OK;
-    nt_result r = frame_layer(v, rect.width, rect.height, rect.y == 0 && rect.x > 0);
+    /* A column on the frame's bottom edge keeps clear of the overlay's progress bar there
+     * (max(2, 5 H / 720) px, src/overlay/overlay.c). */
+    int bar = rect.y + rect.height >= canvas->height ? (int)fmax(2.0, round(5.0 * canvas->height / 720.0)) : 0;
+    nt_result r = frame_layer(v, rect.width, rect.height, rect.height - bar, rect.y == 0 && rect.x > 0);
     if (r == NT_ERR_INPUT) /* too small for its panels: the column stays as the renderer left it */
         return NT_OK;
     if (r != NT_OK)
@@ -194,7 +199,7 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
     cairo_set_source_surface(cr, v->frame, 0, 0);
     cairo_paint(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
-    nt_plot_figure_draw_data(cr, rect.width, rect.height, &v->def, &v->layout, t, true);
+    nt_plot_figure_draw_data(cr, rect.width, rect.height - bar, &v->def, &v->layout, t, true);
     return nt_overlay_canvas_finish(cr, surf, err);
 }
 
