@@ -3,10 +3,12 @@
  * no encoding; and the panels' own drawing per frame (the cached frame layer copied, the curves
  * up to t and the cursor drawn) on a canvas without GL.
  *
- *   bench_plots [PRESET] [FRAMES] [RUNS]   (defaults: dzhanibekov, 120 frames, 5 runs)
+ *   bench_plots [PRESET] [FRAMES] [RUNS] [with|without]   (defaults: dzhanibekov, 120 frames,
+ *                                                         5 runs, both layouts)
  *
  * Each run renders FRAMES frames of each layout, alternating which goes first; the figures are
  * the medians over the runs of each run's median ms/frame, and their ratio. */
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +38,9 @@ int main(int argc, char **argv)
 {
     const char *preset = argc > 1 ? argv[1] : "dzhanibekov";
     int frames = argc > 2 ? atoi(argv[2]) : 120, runs = argc > 3 ? atoi(argv[3]) : 5;
+    /* One layout only (for a profiler): the other's figure is reported as 0. */
+    const char *only = argc > 4 ? argv[4] : "";
+    bool do_with = strcmp(only, "without") != 0, do_without = strcmp(only, "with") != 0;
     if (frames < 3 || runs < 1 || runs > 64)
         return 2;
     static nt_scenario with, without;
@@ -73,12 +78,13 @@ int main(int argc, char **argv)
     run_frames(fb, &po, 3, fps, &ib);
     double *mw = malloc((size_t)runs * sizeof *mw), *mo = malloc((size_t)runs * sizeof *mo);
     for (int r = 0; r < runs; r++) {
+        mw[r] = mo[r] = 0.0;
         if (r % 2 == 0) {
-            mw[r] = run_frames(fa, &pw, frames, fps, &ia);
-            mo[r] = run_frames(fb, &po, frames, fps, &ib);
+            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia) : 0.0;
+            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib) : 0.0;
         } else {
-            mo[r] = run_frames(fb, &po, frames, fps, &ib);
-            mw[r] = run_frames(fa, &pw, frames, fps, &ia);
+            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib) : 0.0;
+            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia) : 0.0;
         }
     }
     double a = nt_bench_median(mw, runs), b = nt_bench_median(mo, runs);
