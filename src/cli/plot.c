@@ -43,7 +43,7 @@ static void usage(void)
            "                         momentum   |h| (N m s)\n"
            "                         energy     kinetic energy (J)\n"
            "                         wheels     wheel speeds relative to the hull (rpm)\n"
-           "                         attitude   roll, pitch, yaw from LVLH (deg; needs [orbit])\n"
+           "                         attitude   roll, pitch, yaw from LVLH (deg; needs [orbit]); or rpy\n"
            "                       default: omega,nutation,drift, then wheels and attitude where\n"
            "                       a scenario has wheels or an orbit\n"
            "  --rate HZ            samples per simulated second (default: from the fastest rate\n"
