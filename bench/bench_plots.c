@@ -7,18 +7,31 @@
  *                                                         5 runs, both layouts)
  *
  * Each run renders FRAMES frames of each layout, alternating which goes first; the figures are
- * the medians over the runs of each run's median ms/frame, and their ratio. */
+ * the medians over the runs of each run's median ms/frame, and their ratio; in wall time, and in
+ * the process's CPU time per frame (all threads: llvmpipe's rasterisers too), which a machine
+ * shared with other jobs disturbs less. */
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "nutate/frame.h"
 #include "nutate/plot_video.h"
 #include "bench_util.h"
 
-static double run_frames(nt_frame_renderer *fr, const nt_pane *pane, int frames, double fps, nt_image *img)
+static double cpu_now(void)
 {
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Median wall ms per frame; *cpu_ms gets the mean CPU ms per frame. */
+static double run_frames(nt_frame_renderer *fr, const nt_pane *pane, int frames, double fps, nt_image *img,
+                         double *cpu_ms)
+{
+    double c0 = cpu_now();
     double *ms = malloc((size_t)frames * sizeof *ms);
     nt_error err = { 0 };
     for (int i = 0; i < frames; i++) {
@@ -29,6 +42,7 @@ static double run_frames(nt_frame_renderer *fr, const nt_pane *pane, int frames,
         }
         ms[i] = 1e3 * (nt_bench_now() - a);
     }
+    *cpu_ms = 1e3 * (cpu_now() - c0) / frames;
     double m = nt_bench_median(ms, frames);
     free(ms);
     return m;
@@ -74,20 +88,23 @@ int main(int argc, char **argv)
     }
     nt_pane pw = { &with, model, &traj }, po = { &without, model, &traj };
     nt_image ia = { 0 }, ib = { 0 };
-    run_frames(fa, &pw, 3, fps, &ia); /* warm up: layouts, caches, first-use paging */
-    run_frames(fb, &po, 3, fps, &ib);
+    double cpu;
+    run_frames(fa, &pw, 3, fps, &ia, &cpu); /* warm up: layouts, caches, first-use paging */
+    run_frames(fb, &po, 3, fps, &ib, &cpu);
     double *mw = malloc((size_t)runs * sizeof *mw), *mo = malloc((size_t)runs * sizeof *mo);
+    double *cw = calloc((size_t)runs, sizeof *cw), *co = calloc((size_t)runs, sizeof *co);
     for (int r = 0; r < runs; r++) {
         mw[r] = mo[r] = 0.0;
         if (r % 2 == 0) {
-            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia) : 0.0;
-            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib) : 0.0;
+            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia, &cw[r]) : 0.0;
+            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib, &co[r]) : 0.0;
         } else {
-            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib) : 0.0;
-            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia) : 0.0;
+            mo[r] = do_without ? run_frames(fb, &po, frames, fps, &ib, &co[r]) : 0.0;
+            mw[r] = do_with ? run_frames(fa, &pw, frames, fps, &ia, &cw[r]) : 0.0;
         }
     }
     double a = nt_bench_median(mw, runs), b = nt_bench_median(mo, runs);
+    double ca = nt_bench_median(cw, runs), cb = nt_bench_median(co, runs);
 
     /* The panels alone: 512 x 720 (the column at 1280 x 720). */
     nt_plot_video *v = NULL;
@@ -108,10 +125,14 @@ int main(int argc, char **argv)
 
     printf("renderer: %s\n", nt_frame_renderer_info(fa));
     printf("%s, 1280x720, %d frames x %d runs (medians of the runs' medians):\n", preset, frames, runs);
-    printf("  view + plots  %.2f ms/frame\n  view alone    %.2f ms/frame\n  ratio         %.3f\n", a, b, a / b);
+    printf("  view + plots  %.2f ms/frame wall, %.2f ms CPU\n", a, ca);
+    printf("  view alone    %.2f ms/frame wall, %.2f ms CPU\n", b, cb);
+    printf("  ratio         %.3f wall, %.3f CPU\n", a / b, ca / cb);
     printf("  panels alone (512x720 column, frame layer cached): %.3f ms/frame\n", p);
     free(mw);
     free(mo);
+    free(cw);
+    free(co);
     free(mp);
     nt_plot_video_destroy(v);
     nt_image_destroy(&ia);
