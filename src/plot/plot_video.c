@@ -200,6 +200,27 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
     cairo_paint(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
     nt_plot_figure_draw_data(cr, rect.width, rect.height - bar, &v->def, &v->layout, t, true);
+    /* The events so far, as faint amber rules through every panel: the captions' times, where
+     * the curves show them (a flip where omega_2 crosses zero, Explorer I at 45 deg). */
+    cairo_set_source_rgba(cr, 0.98, 0.72, 0.22, 0.55);
+    cairo_set_line_width(cr, fmax(1.0, v->layout.scale * 1.3));
+    double dash[2] = { 4.0 * v->layout.scale, 4.0 * v->layout.scale };
+    cairo_set_dash(cr, dash, 2, 0.0);
+    for (int i = 0; i < v->captions.count; i++) {
+        const nt_event *e = &v->captions.events[i];
+        if (e->kind == NT_EVENT_CAPTION || e->t > t)
+            continue;
+        for (int p = 0; p < v->layout.panel_count; p++) {
+            const nt_plot_area *m = &v->layout.panels[p];
+            if (!(e->t >= m->xlo && e->t <= m->xhi))
+                continue;
+            double x = floor(m->x0 + (e->t - m->xlo) / (m->xhi - m->xlo) * (m->x1 - m->x0)) + 0.5;
+            cairo_move_to(cr, x, m->y0 + 1.0);
+            cairo_line_to(cr, x, m->y1 - 1.0);
+        }
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, NULL, 0, 0.0);
     return nt_overlay_canvas_finish(cr, surf, err);
 }
 
