@@ -128,11 +128,42 @@ static void test_captions_merge_in_time_order(void)
     fixture_run_close(&r);
 }
 
+/* The dzhanibekov box started at omega = (0, 3, 2.5) rad/s: h^2 / 2T = 0.599 kg m^2 > I2 =
+ * 0.542, so the polhode circles the major axis and h's component along the intermediate axis
+ * swings between +-0.70 |h| without the body ever spinning about that axis: no flip (a
+ * detector at +-0.5 |h| would report one every half period). */
+static void test_wobble_about_major_axis_is_no_flip(void)
+{
+    fixture_run r;
+    memset(&r, 0, sizeof r);
+    nt_error err = { 0 };
+    ENSURE_OK(nt_scenario_load(&r.sc, "dzhanibekov", &err), &err);
+    r.sc.initial.omega = (nt_vec3){ 0.0, 3.0, 2.5 };
+    ENSURE_OK(nt_scenario_validate(&r.sc, &err), &err);
+    ENSURE_OK(nt_model_create(&r.sc, &r.model, &err), &err);
+    if (!r.model)
+        return;
+    ENSURE_OK(nt_trajectory_compute(r.model, 1.0 / 60.0, 1801, &r.traj, &err), &err);
+    double cmax = 0.0;
+    const nt_mass_props *mp = nt_model_mass_props(r.model);
+    for (int i = 0; i < r.traj.count; i++) {
+        nt_vec3 hb = nt_quat_rotate_inv(r.traj.samples[i].q, r.traj.samples[i].h);
+        cmax = fmax(cmax, fabs(nt_vec3_dot(hb, nt_mat3_row(mp->principal_axes, 1))) / nt_vec3_norm(hb));
+    }
+    ENSURE(cmax > 0.6 && cmax < 0.8);
+    nt_event_list ev = { 0 };
+    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+    ENSURE_MSG(ev.count == 0, "%d events (max |h_2| / |h| = %.3f)", ev.count, cmax);
+    nt_event_list_free(&ev);
+    fixture_run_close(&r);
+}
+
 int main(void)
 {
     RUN(test_dzhanibekov_flips_at_elliptic_zeros);
     RUN(test_explorer1_nutation_and_flat_spin);
     RUN(test_stable_spins_have_no_events);
+    RUN(test_wobble_about_major_axis_is_no_flip);
     RUN(test_captions_merge_in_time_order);
     return nt_test_finish();
 }

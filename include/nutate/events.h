@@ -5,8 +5,8 @@
  *
  * Kinds (docs/scenario.md lists them with their rules):
  *   flip       the spin axis crosses the separatrix: h's component along the intermediate
- *              principal axis (body frame) changes sign, having been at least half of |h| on
- *              one side and reaching half of |h| on the other (bodies with three distinct
+ *              principal axis (body frame) changes sign, having been at least 0.8 |h| on
+ *              one side and reaching 0.8 |h| on the other (bodies with three distinct
  *              moments only; the hysteresis keeps the wobble of a stable spin out)
  *   nutation_45  the nutation rises through 45 deg (re-armed below 40 deg); not for a spin about
  *              the intermediate axis, whose nutation swings 0..180 deg in every flip

@@ -105,9 +105,7 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
     v->def.x_max = v->duration;
     v->def.theme = NT_PLOT_THEME_DARK;
     v->def.compact = true;
-    for (int i = 0; i < 2; i++)
-        v->text.fonts[i] = NULL;
-    *out = v;
+    *out = v; /* the captions' fonts load on the first caption drawn */
     return NT_OK;
 }
 

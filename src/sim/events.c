@@ -9,6 +9,10 @@
 #include "nutate/events.h"
 
 #define DEG (NT_PI / 180.0)
+/* A flip goes from spinning about +e2 to -e2 (or back): the spin axis within 37 deg of the
+ * intermediate axis on both sides. A wobble about the major or minor axis, however large,
+ * keeps h's e2 component below this, or crosses zero without reaching it on both sides. */
+#define FLIP_LEVEL 0.8
 
 const char *nt_event_kind_name(nt_event_kind k)
 {
@@ -75,7 +79,7 @@ static double root(const double *t, const double *g, int n, int i)
 }
 
 /* Flips: c = (h_body . e2) / |h|, e2 the intermediate principal axis. A sign change counts
- * when |c| was >= 1/2 on the side it leaves and reaches 1/2 on the other before the next
+ * when |c| was >= 0.8 on the side it leaves and reaches 0.8 on the other before the next
  * change: the spin axis went from one side of the separatrix's plane to the other. */
 static nt_result find_flips(const nt_model *model, const nt_trajectory *traj, const double *t, double *g,
                             nt_event_list *l, int *cap, nt_error *err)
@@ -93,12 +97,12 @@ static nt_result find_flips(const nt_model *model, const nt_trajectory *traj, co
         double hn = nt_vec3_norm(hb);
         g[i] = hn > 0.0 ? nt_vec3_dot(hb, e2) / hn : 0.0;
     }
-    int armed = 0;    /* the side (+1, -1) where |c| >= 1/2 was last seen; 0: none yet */
+    int armed = 0;    /* the side (+1, -1) where |c| >= 0.8 was last seen; 0: none yet */
     int crossed = -1; /* the last sign change: c changes sign between samples crossed-1 and crossed */
     for (int i = 0; i < n; i++) {
         if (i > 0 && (g[i] < 0.0) != (g[i - 1] < 0.0))
             crossed = i;
-        int side = g[i] >= 0.5 ? 1 : (g[i] <= -0.5 ? -1 : 0);
+        int side = g[i] >= FLIP_LEVEL ? 1 : (g[i] <= -FLIP_LEVEL ? -1 : 0);
         if (side != 0 && armed != 0 && side != armed && crossed > 0) {
             nt_result r = push(l, cap, root(t, g, n, crossed), NT_EVENT_FLIP, "spin axis crosses the separatrix", err);
             if (r != NT_OK)
@@ -110,8 +114,8 @@ static nt_result find_flips(const nt_model *model, const nt_trajectory *traj, co
     return NT_OK;
 }
 
-static nt_result find_nutation(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
-                               const double *t, double *g, nt_event_list *l, int *cap, nt_error *err)
+static nt_result find_nutation(const nt_model *model, const nt_trajectory *traj, const double *t, double *g,
+                               nt_event_list *l, int *cap, nt_error *err)
 {
     const nt_mass_props *mp = nt_model_mass_props(model);
     nt_vec3 m = mp->principal_moments;
@@ -147,7 +151,6 @@ static nt_result find_nutation(const nt_scenario *sc, const nt_model *model, con
         if (r != NT_OK)
             return r;
     }
-    (void)sc;
     return NT_OK;
 }
 
@@ -162,6 +165,7 @@ static int by_time(const void *a, const void *b)
 nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
                          nt_event_list *dest, nt_error *err)
 {
+    (void)sc; /* for the events a scenario's limits will define (a wheel's full speed) */
     dest->count = 0;
     dest->events = NULL;
     int n = traj->count, cap = 0;
@@ -177,7 +181,7 @@ nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_
         t[i] = traj->samples[i].t;
     nt_result r = find_flips(model, traj, t, g, dest, &cap, err);
     if (r == NT_OK)
-        r = find_nutation(sc, model, traj, t, g, dest, &cap, err);
+        r = find_nutation(model, traj, t, g, dest, &cap, err);
     free(t);
     free(g);
     if (r != NT_OK) {
