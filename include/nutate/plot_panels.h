@@ -5,7 +5,10 @@
  * a video.
  *
  * Adding a kind: a value of nt_plot_kind, its row in the table of src/plot/plot_panels.c
- * (name, help, axis label, components), and its columns in nt_plot_data_compute. */
+ * (name, help, axis label, components; a builder of its own for a kind of several panels or
+ * several curve kinds, e.g. one panel per axis with the simulation, a closed form and its
+ * bounds), and its columns in nt_plot_data_compute. Then `nutate plot --panels NAME` and
+ * `[view] plots = NAME` both have it. */
 #ifndef NUTATE_PLOT_PANELS_H
 #define NUTATE_PLOT_PANELS_H
 

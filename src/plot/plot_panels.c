@@ -27,7 +27,14 @@ static const char *const wheel_names[NT_MAX_WHEELS] = { "wheel 1",  "wheel 2",  
                                                         "wheel 9",  "wheel 10", "wheel 11", "wheel 12",
                                                         "wheel 13", "wheel 14", "wheel 15", "wheel 16" };
 
-typedef struct kind_spec {
+typedef struct kind_spec kind_spec;
+
+/* Adds a kind's panels to the set: add_panel (one panel of `components` curves) unless the
+ * kind draws more than one panel or curves of several kinds (a simulation, its closed form and
+ * its bounds, one panel per axis), which give their own. */
+typedef void (*panel_builder)(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
+
+struct kind_spec {
     const char *name;
     const char *help;
     const char *ylabel;            /* markup; '\n' splits lines */
@@ -36,7 +43,10 @@ typedef struct kind_spec {
     int components;                /* 0: one per wheel */
     const char *const *names;      /* component labels (NULL for one component) */
     double *(*column)(const nt_plot_data *, int);
-} kind_spec;
+    panel_builder build;           /* NULL: add_panel */
+};
+
+static void add_panel(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 
 static const kind_spec kinds[NT_PLOT_KIND_COUNT] = {
     [NT_PLOT_OMEGA] = { "omega", "angular velocity, body frame (rad/s)", "\xcf\x89 (rad/s)\nbody frame", true, 0.0,
@@ -219,7 +229,7 @@ void nt_plot_panel_set_build(nt_plot_panel_set *b, const nt_plot_kind *qs, int n
             continue;
         const kind_spec *ks = &kinds[qs[i]];
         int m = ks->components > 0 ? ks->components : (wheels > 0 ? wheels : 1);
-        add_panel(b, ks, runs, nruns, m);
+        (ks->build ? ks->build : add_panel)(b, ks, runs, nruns, m);
         if (qs[i] == NT_PLOT_WHEELS && wheels == 1)
             b->panels[b->panel_count - 1].legend = false;
     }
