@@ -9,6 +9,9 @@
  *   png.h, video.h, video_reader.h   files in and out
  *   compare.h    image metrics and diff images
  *   plot.h       time-series figures and the stability map
+ *   plot_panels.h  the panel kinds of a run (omega, nutation, ...) and their series
+ *   plot_video.h the "view + plots" layout and the captions inside the animation
+ *   events.h     events found in a run (the Dzhanibekov flip, nutation 45 deg, flat spin)
  * The library never prints and never exits: every call that can fail returns an nt_result and
  * fills an nt_error (result.h). */
 #ifndef NUTATE_NUTATE_H
@@ -17,10 +20,13 @@
 #include "nutate/analytic.h"
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
+#include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
 #include "nutate/massprops.h"
 #include "nutate/plot.h"
+#include "nutate/plot_panels.h"
+#include "nutate/plot_video.h"
 #include "nutate/png.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
