@@ -49,6 +49,14 @@ NT_API nt_result nt_video_output_check(const char *path, nt_error *err);
  * is the video file itself or, for a PNG sequence, one of the frames it would write or remove. */
 NT_API nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err);
 
+/* The frame size and rate a format is made at when the user gives none: 1280 x 720 at 30 fps,
+ * but a GIF (for a slide or a web page, where its 256-colour frames cost by the pixel) 640 x 360
+ * at 15 fps. Fills the entries that are 0 (a lone --width keeps the default height). */
+#define NT_VIDEO_GIF_WIDTH 640
+#define NT_VIDEO_GIF_HEIGHT 360
+#define NT_VIDEO_GIF_FPS 15
+NT_API void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps);
+
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The
  * frames are written into a temporary directory beside them and moved into place by finish,

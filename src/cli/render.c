@@ -25,8 +25,8 @@ static void help(void)
            "\n"
            "options:\n"
            "  -o OUT                 output file\n"
-           "  --width PX --height PX frame size (default 1280 x 720)\n"
-           "  --fps N                frames per second (default 30)\n"
+           "  --width PX --height PX frame size (default 1280 x 720; GIF 640 x 360)\n"
+           "  --fps N                frames per second (default 30; GIF 15)\n"
            "  --duration S           simulated seconds (overrides scenario.duration)\n"
            "  --set SECTION.KEY=V    override a scenario key (repeatable)\n"
            "  --crf N                quality (H.264 0-51, default 18; VP9 0-63, default 32; GIF and\n"
@@ -121,7 +121,6 @@ int nt_cli_render(int argc, char **argv)
         help();
         return 0;
     }
-    int fps = c.fps > 0 ? c.fps : 30;
     char out_default[NT_NAME_MAX + 8];
     const char *out = c.output;
     if (!out) {
@@ -130,7 +129,9 @@ int nt_cli_render(int argc, char **argv)
         snprintf(out_default, sizeof out_default, "%s.mp4", name);
         out = out_default;
     }
-    int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
+    /* The format's frame size and rate unless given: a GIF is made smaller and slower. */
+    int width = c.width, height = c.height, fps = c.fps;
+    nt_video_default_size(nt_video_format_from_path(out), &width, &height, &fps);
     /* Everything about the outputs that can be refused is refused before any integration. */
     nt_error err = { 0 };
     if (nt_video_output_check(out, &err) != NT_OK || (o.framemd5 && nt_cli_check_output(o.framemd5) != 0) ||
