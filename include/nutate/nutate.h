@@ -13,6 +13,9 @@
  *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
  *   plot.h       time-series figures and the stability map
+ *   plot_panels.h  the panel kinds of a run (omega, nutation, ...) and their series
+ *   plot_video.h the "view + plots" layout and the captions inside the animation
+ *   events.h     events found in a run (the Dzhanibekov flip, nutation 45 deg, flat spin)
  * The library never prints and never exits: every call that can fail returns an nt_result and
  * fills an nt_error (result.h). Every declaration is marked NT_API (export.h): what the shared
  * library exports. */
@@ -25,12 +28,15 @@
 #include "nutate/compare.h"
 #include "nutate/export.h"
 #include "nutate/format.h"
+#include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
 #include "nutate/overlay.h"
 #include "nutate/plot.h"
+#include "nutate/plot_panels.h"
+#include "nutate/plot_video.h"
 #include "nutate/png.h"
 #include "nutate/render.h"
 #include "nutate/result.h"

@@ -12,6 +12,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdbool.h>
 #include <string.h>
 #include <strings.h>
 
@@ -53,6 +54,18 @@ void nt_video_encoded_size(nt_video_format format, int width, int height, int *e
     int pad = format == NT_VIDEO_MP4 ? 1 : 0;
     *enc_width = width + (width & pad);
     *enc_height = height + (height & pad);
+}
+
+void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps)
+{
+    bool gif = format == NT_VIDEO_GIF;
+    int w = gif ? NT_VIDEO_GIF_WIDTH : 1280, h = gif ? NT_VIDEO_GIF_HEIGHT : 720;
+    if (*width <= 0)
+        *width = w;
+    if (*height <= 0)
+        *height = h;
+    if (*fps <= 0)
+        *fps = gif ? NT_VIDEO_GIF_FPS : 30;
 }
 
 nt_video_format nt_video_format_from_path(const char *path)
