@@ -58,9 +58,9 @@ h = [math.sqrt(r[8] ** 2 + r[9] ** 2 + r[10] ** 2) for r in data]
 ensure(max(abs(x - h[0]) for x in h) / h[0] < 1e-9, "|h| constant to 1e-9 relative")
 e = [r[14] for r in data]
 ensure(max(abs(x - e[0]) for x in e) / e[0] < 1e-9, "energy constant to 1e-9 relative")
-# retrograde: C = 50, A = 28, omega = (0.3, 0, 2): |h| = sqrt((28*0.3)^2 + (50*2)^2)
-ensure(abs(h[0] - math.hypot(28 * 0.3, 100.0)) < 1e-9, "|h| matches I omega of the cylinder")
-ensure(abs(data[0][15] - math.atan2(28 * 0.3, 100.0)) < 1e-12, "nutation = atan(A w_t / (C n)) at t = 0")
+# retrograde: C = 50, A = 28, omega = (0.6, 0, 2): |h| = sqrt((28*0.6)^2 + (50*2)^2)
+ensure(abs(h[0] - math.hypot(28 * 0.6, 100.0)) < 1e-9, "|h| matches I omega of the cylinder")
+ensure(abs(data[0][15] - math.atan2(28 * 0.6, 100.0)) < 1e-12, "nutation = atan(A w_t / (C n)) at t = 0")
 
 odd = [[float(x) for x in r] for r in list(csv.reader(open(f"{tmp}/odd.csv")))[1:]]
 ensure([r[0] for r in odd][:4] == [0, 1 / 3, 2 / 3, 1.0] and abs(odd[-1][0] - 1.1) < 1e-15,

@@ -35,7 +35,10 @@ static void test_render_small_frame_not_blank_and_h_visible(void)
     ENSURE_OK(nt_frame_renderer_create(&def, &fr, &err), &err);
     if (!fr)
         return;
-    nt_pane pane = { &retro_sc, retro_model, &retro_traj };
+    /* The arrow alone: inside the (translucent) cones its gold is tinted by their fills. */
+    nt_scenario sc = retro_sc;
+    sc.view.show_cones = false;
+    nt_pane pane = { &sc, retro_model, &retro_traj };
     nt_image img = { 0 };
     ENSURE_OK(nt_frame_render(fr, &pane, 1, 1.0, &img, &err), &err);
     fixture_dump(&img, "render_small.png");
@@ -45,8 +48,8 @@ static void test_render_small_frame_not_blank_and_h_visible(void)
     /* Look along the h arrow's projected shaft (between 35 % and 80 % of its length) for its gold. */
     nt_scene_layout lay;
     nt_scene scene = { 0 };
-    ENSURE_OK(nt_scene_layout_compute(&retro_sc, retro_model, &retro_traj, 160.0 / 90.0, &lay, &err), &err);
-    ENSURE_OK(nt_scene_build(&lay, &retro_sc, &retro_traj, 1.0, &scene, &err), &err);
+    ENSURE_OK(nt_scene_layout_compute(&sc, retro_model, &retro_traj, 160.0 / 90.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &sc, &retro_traj, 1.0, &scene, &err), &err);
     ENSURE(scene.h_arrow >= 0);
     int hits = 0, probes = 0;
     for (int k = 0; k <= 10 && scene.h_arrow >= 0; k++) {

@@ -95,6 +95,16 @@ typedef struct nt_integrator_def {
     double step;   /* s: fixed step (rk4), max step (adaptive; 0 = none) */
 } nt_integrator_def;
 
+/* The colours of a frame: dark (screens) or light (white background, print-safe: slides, papers). */
+typedef enum nt_theme { NT_THEME_DARK, NT_THEME_LIGHT } nt_theme;
+
+/* Where the 3-D camera sits (include/nutate/scene.h explains each). AUTO: lvlh for a scenario
+ * with an orbit, else inertial. */
+typedef enum nt_view_camera {
+    NT_VIEW_CAMERA_AUTO, NT_VIEW_CAMERA_INERTIAL, NT_VIEW_CAMERA_BODY, NT_VIEW_CAMERA_MOMENTUM,
+    NT_VIEW_CAMERA_LVLH
+} nt_view_camera;
+
 /* How the scenario is shown; zero means "auto" where the comment says so. */
 typedef struct nt_view_def {
     bool show_h;          /* angular momentum arrow */
@@ -108,6 +118,9 @@ typedef struct nt_view_def {
     double azimuth;       /* rad, camera around the inertial z axis */
     double elevation;     /* rad, camera above the inertial x-y plane */
     double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
+    int theme;            /* nt_theme */
+    int camera;           /* nt_view_camera */
+    bool show_params;     /* the parameter box (axisymmetric bodies: A, C, n, lambda, phi') */
 } nt_view_def;
 
 /* Where each key was set, for errors found after parsing. */

@@ -96,7 +96,27 @@ typedef struct nt_scene_line_set {  /* independent segments: 2 points each (grou
     int count;          /* points, even */
     nt_vec3 *points;    /* m, display frame (owned by the scene) */
     nt_color color;
+    bool bold;          /* drawn as wide as the traces (cone outlines), else 1 px */
 } nt_scene_line_set;
+
+/* The cones of torque-free axisymmetric motion (Poinsot's construction), apex at the CM:
+ *   body cone      axis the spin axis e_s (fixed in the body), half-angle gamma, omega on it;
+ *   space cone     axis h (fixed in space), half-angle |gamma - theta|, omega on it; the body
+ *                  cone rolls on it, outside it for direct precession (theta > gamma: omega
+ *                  lies between e_s and h), around it for retrograde (gamma > theta: h lies
+ *                  between e_s and omega);
+ *   nutation cone  axis h, half-angle theta, the spin axis on it (its rim is the spin-axis
+ *                  tip's circle).
+ * theta (h to e_s) and gamma (omega to e_s) are nt_axisym_analyze's, for the state drawn. */
+typedef enum nt_cone_kind { NT_CONE_BODY, NT_CONE_SPACE, NT_CONE_NUTATION, NT_CONE_COUNT } nt_cone_kind;
+
+typedef struct nt_scene_cone {
+    bool shown;
+    nt_vec3 axis;       /* unit, display frame */
+    double half_angle;  /* rad */
+    double slant;       /* m, apex to rim along a generator */
+    nt_color color;     /* of its outline; the fill is this at a low alpha */
+} nt_scene_cone;
 
 typedef struct nt_scene_label {
     char text[40];      /* UTF-8 */
@@ -116,7 +136,7 @@ typedef struct nt_camera {
 #define NT_SCENE_MAX_ARROWS 16
 #define NT_SCENE_MAX_TRACES 4
 #define NT_SCENE_MAX_LABELS 12
-#define NT_SCENE_MAX_LINE_SETS 4
+#define NT_SCENE_MAX_LINE_SETS 12
 
 
 /* What stays the same for every frame of one pane: sizes, scales and the camera. Computed once
@@ -152,6 +172,14 @@ typedef struct nt_scene_layout {
      * alias into a crawl or a backwards turn; the overlay prints the true speed. */
     double wheel_mark_rate[NT_MAX_WHEELS];
     bool wheel_mark_true[NT_MAX_WHEELS]; /* the mark follows the wheel's true angle */
+    /* Torque-free axisymmetric closed forms at t = 0 (nt_axisym_analyze with A the transverse
+     * and C the axial moment of the system, kg m^2), for the cones and the parameter box. */
+    bool has_motion;
+    double moment_transverse, moment_axial;  /* A, C: kg m^2 */
+    nt_axisym_motion motion;
+    nt_theme theme;
+    nt_view_camera camera_kind;  /* resolved: never AUTO */
+    nt_quat q0;                  /* body to inertial at t = 0 (the body camera's reference) */
 } nt_scene_layout;
 
 typedef struct nt_scene {
@@ -174,12 +202,25 @@ typedef struct nt_scene {
     int nadir_arrow;        /* index in arrows of the "to Earth" arrow (LVLH), -1 otherwise */
     int along_arrow;        /* index in arrows of the along-track arrow (LVLH), -1 otherwise */
     nt_quat display_q;      /* display frame to inertial at t: identity, or LVLH to inertial */
+    nt_scene_cone cones[NT_CONE_COUNT];
+    nt_vec3 contact;        /* unit, display frame: the body and space cones' line of contact */
+    nt_color background_top, background_bottom;  /* the pane's vertical gradient, sRGB */
     /* storage for traces and grid, reused between frames */
     nt_vec3 *storage;
     int storage_capacity;   /* points */
 } nt_scene;
 
-/* Colours, shared by the renderer and the overlay's legend. */
+/* The colours of one theme, shared by the scene, the renderer and the overlay. */
+typedef struct nt_palette {
+    nt_color h, omega, axis[3], hull, wheel, trace_omega, trace_spin;
+    nt_color cone[NT_CONE_COUNT];  /* body, space, nutation: outlines (fills at low alpha) */
+    nt_color grid, background_top, background_bottom;
+    nt_color text, text_dim, halo;  /* overlay text, its secondary lines, the halo behind it */
+    nt_color panel, panel_edge;     /* the parameter box */
+} nt_palette;
+const nt_palette *nt_palette_of(nt_theme theme);
+
+/* Colours of the dark theme, shared by the renderer and the overlay's legend. */
 extern const nt_color nt_color_h;       /* gold */
 extern const nt_color nt_color_omega;   /* cyan */
 extern const nt_color nt_color_axis[3]; /* red, green, blue */

@@ -73,6 +73,7 @@ static cairo_font_face_t *font_get(const char *path, nt_error *err)
 /* ---------------------------------------------------------------- overlay */
 
 struct nt_overlay {
+    nt_theme theme;               /* the last pane's: the progress bar follows it */
     cairo_font_face_t *regular;
     cairo_font_face_t *bold;
     cairo_font_options_t *options;
@@ -151,10 +152,10 @@ static void rgb(cairo_t *cr, nt_color c, double alpha)
 /* Text with a dark halo, so it reads on the hull as well as on the background: the glyphs
  * drawn dark at eight offsets around the spot, then in colour on top. show_text composites
  * cached glyph masks, several times cheaper than stroking the glyphs' outlines each frame. */
-static void outlined_text(cairo_t *cr, double x, double y, const char *s, nt_color c, double outline)
+static void outlined_text(cairo_t *cr, nt_color halo, double x, double y, const char *s, nt_color c, double outline)
 {
     double o = fmax(0.75, 0.5 * outline);
-    cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.30);
+    cairo_set_source_rgba(cr, halo.r, halo.g, halo.b, halo.a);
     for (int k = 0; k < 8; k++) {
         double a = k * 0.785398163397448;
         cairo_move_to(cr, x + o * cos(a), y + o * sin(a));
@@ -258,15 +259,23 @@ static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char 
 static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
 {
     const nt_view_def *v = &p->scenario->view;
+    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
-    struct { bool on; const char *sym; const char *text; int kind; } rows[4] = {
+    const nt_scene *sc = p->scene;
+    bool cones = v->show_cones && sc && !lvlh;
+    bool contact = cones && sc->cones[NT_CONE_BODY].shown && sc->cones[NT_CONE_SPACE].shown;
+    enum { NROWS = 7 };
+    struct { bool on; const char *sym; const char *text; int kind; } rows[NROWS] = {
         { v->show_h && !lvlh, "h", "angular momentum", 0 },
-        { v->show_omega && !lvlh, "\xcf\x89", "angular velocity", 1 },
+        { v->show_omega && !lvlh, "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 },
         { v->show_axes, "x y z", "body axes", 2 },
         { lvlh, "", "local vertical", 3 },
+        { cones && sc->cones[NT_CONE_BODY].shown, "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY },
+        { cones && sc->cones[NT_CONE_SPACE].shown, "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE },
+        { cones && sc->cones[NT_CONE_NUTATION].shown, "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION },
     };
     int n = 0;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < NROWS; i++)
         n += rows[i].on;
     if (n == 0)
         return;
@@ -274,7 +283,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
     double x = p->x + 16.0 * k;
     double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
     set_font(ov, cr, false, fs);
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < NROWS; i++) {
         if (!rows[i].on)
             continue;
         double sw = 22.0 * k;
@@ -282,9 +291,28 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
         cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
         cairo_set_line_width(cr, fmax(1.5, 3.0 * k));
         if (rows[i].kind < 2) {
-            rgb(cr, rows[i].kind == 0 ? nt_color_h : nt_color_omega, 1.0);
+            rgb(cr, rows[i].kind == 0 ? pal->h : pal->omega, 1.0);
             cairo_move_to(cr, x, cy);
             cairo_line_to(cr, x + sw, cy);
+            cairo_stroke(cr);
+        } else if (rows[i].kind >= 4) {
+            /* A small cone seen from the side: apex left, rim an ellipse at the right. */
+            nt_color c = pal->cone[rows[i].kind - 4];
+            double hh = 0.42 * fs;
+            cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
+            cairo_move_to(cr, x, cy);
+            cairo_line_to(cr, x + sw, cy - hh);
+            cairo_line_to(cr, x + sw, cy + hh);
+            cairo_close_path(cr);
+            rgb(cr, c, 0.30);
+            cairo_fill_preserve(cr);
+            rgb(cr, c, 1.0);
+            cairo_stroke(cr);
+            cairo_save(cr);
+            cairo_translate(cr, x + sw, cy);
+            cairo_scale(cr, 0.32 * hh, hh);
+            cairo_arc(cr, 0, 0, 1.0, 0, 2.0 * NT_PI);
+            cairo_restore(cr);
             cairo_stroke(cr);
         } else if (rows[i].kind == 3) {
             cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
@@ -296,7 +324,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
             cairo_stroke(cr);
         } else {
             for (int a = 0; a < 3; a++) {
-                rgb(cr, nt_color_axis[a], 1.0);
+                rgb(cr, pal->axis[a], 1.0);
                 cairo_move_to(cr, x + a * sw / 3.0, cy);
                 cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
                 cairo_stroke(cr);
@@ -305,7 +333,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
         double tx = x + sw + 8.0 * k;
         if (rows[i].kind < 2) {
             set_font(ov, cr, true, fs);
-            outlined_text(cr, tx, y, rows[i].sym, rows[i].kind == 0 ? nt_color_h : nt_color_omega, 2.0 * k);
+            outlined_text(cr, pal->halo, tx, y, rows[i].sym, rows[i].kind == 0 ? pal->h : pal->omega, 2.0 * k);
             cairo_text_extents_t e;
             cairo_text_extents(cr, rows[i].sym, &e);
             tx += e.x_advance + 0.4 * fs;
@@ -314,7 +342,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
             for (int a = 0; a < 3; a++) {
                 const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
                 set_font(ov, cr, true, fs);
-                outlined_text(cr, tx, y, s, nt_color_axis[a], 2.0 * k);
+                outlined_text(cr, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
                 cairo_text_extents_t e;
                 cairo_text_extents(cr, s, &e);
                 tx += e.x_advance + 0.25 * fs;
@@ -322,14 +350,15 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
             tx += 0.15 * fs;
             set_font(ov, cr, false, fs);
         }
-        outlined_text(cr, tx, y, rows[i].text, (nt_color){ 0.85f, 0.88f, 0.93f, 1.0f }, 2.0 * k);
+        outlined_text(cr, pal->halo, tx, y, rows[i].text, pal->text, 2.0 * k);
         y += line;
     }
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
  * "+00.0°", so the line holds still while the values change. */
-static void draw_rpy(cairo_t *cr, const nt_overlay *ov, double x, double y, nt_vec3 rpy, double fs, nt_color c, double k)
+static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
+                     nt_color c, double k)
 {
     static const char *names[3] = { "roll", "pitch", "yaw" };
     set_font(ov, cr, false, fs);
@@ -337,11 +366,75 @@ static void draw_rpy(cairo_t *cr, const nt_overlay *ov, double x, double y, nt_v
     for (int i = 0; i < 3; i++) {
         char num[32];
         snprintf(num, sizeof num, "%+.1f\xc2\xb0", nt_vec3_get(rpy, i) * 180.0 / NT_PI);
-        outlined_text(cr, x, y, names[i], c, 2.5 * k + 0.5);
+        outlined_text(cr, pal->halo, x, y, names[i], c, 2.5 * k + 0.5);
         x += text_width(cr, names[i]) + 0.2 * fs;
-        outlined_text(cr, x + slot - text_width(cr, num), y, num, (nt_color){ 0.95f, 0.96f, 0.98f, 1.0f }, 2.5 * k + 0.5);
+        outlined_text(cr, pal->halo, x + slot - text_width(cr, num), y, num, pal->text, 2.5 * k + 0.5);
         x += slot + gap;
     }
+}
+
+/* The parameter box, bottom right: the closed forms of the axisymmetric motion at t = 0
+ * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
+ * the name left, the value right-aligned. */
+static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
+                      double fs)
+{
+    const nt_scene_layout *l = p->layout;
+    const nt_axisym_motion *mo = &l->motion;
+    double A = l->moment_transverse, C = l->moment_axial;
+    char val[7][48];
+    const char *names[7] = { "A", "C", "C/A", "n", "\xce\xbb = (C \xe2\x88\x92 A)/A \xc2\xb7 n",
+                             "\xcf\x86\xcc\x87 = |h|/A", NULL };
+    snprintf(val[0], sizeof val[0], "%.3g kg m\xc2\xb2", A);
+    snprintf(val[1], sizeof val[1], "%.3g kg m\xc2\xb2", C);
+    snprintf(val[2], sizeof val[2], "%.3f", A > 0.0 ? C / A : 0.0);
+    snprintf(val[3], sizeof val[3], "%.3f rad/s", mo->spin);
+    /* U+2212 for the sign: a hyphen reads as a dash next to a number. */
+    snprintf(val[4], sizeof val[4], "%s%.3f rad/s", mo->body_rate < 0.0 ? "\xe2\x88\x92" : "", fabs(mo->body_rate));
+    snprintf(val[5], sizeof val[5], "%.3f rad/s", mo->precession_rate);
+    snprintf(val[6], sizeof val[6], "%s precession", mo->type == NT_PRECESSION_DIRECT ? "direct"
+                                                     : mo->type == NT_PRECESSION_RETROGRADE ? "retrograde" : "no");
+    set_font(ov, cr, false, fs);
+    double name_w = 0.0, val_w = 0.0;
+    for (int i = 0; i < 6; i++) {
+        name_w = fmax(name_w, text_width(cr, names[i]));
+        val_w = fmax(val_w, text_width(cr, val[i]));
+    }
+    set_font(ov, cr, true, fs);
+    double last_w = text_width(cr, val[6]);
+    double pad = 0.6 * fs, gap = 1.0 * fs, line = 1.38 * fs;
+    double w = fmax(name_w + gap + val_w, last_w) + 2.0 * pad, h = 7.0 * line + 0.9 * pad;
+    double m = 16.0 * k;
+    double x0 = p->x + p->width - m - w, yb = p->y + p->height - 18.0 * k - 10.0 * k + 0.35 * fs;
+    double y0 = yb - h;
+    if (x0 < p->x + 0.5 * p->width)
+        return;  /* no room beside the legend */
+    double rr = 0.4 * fs;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x0 + w - rr, y0 + rr, rr, -0.5 * NT_PI, 0.0);
+    cairo_arc(cr, x0 + w - rr, y0 + h - rr, rr, 0.0, 0.5 * NT_PI);
+    cairo_arc(cr, x0 + rr, y0 + h - rr, rr, 0.5 * NT_PI, NT_PI);
+    cairo_arc(cr, x0 + rr, y0 + rr, rr, NT_PI, 1.5 * NT_PI);
+    cairo_close_path(cr);
+    rgb(cr, pal->panel, 1.0);
+    cairo_fill_preserve(cr);
+    rgb(cr, pal->panel_edge, 1.0);
+    cairo_set_line_width(cr, fmax(1.0, 1.2 * k));
+    cairo_stroke(cr);
+    double y = y0 + pad + 0.85 * fs;
+    set_font(ov, cr, false, fs);
+    for (int i = 0; i < 6; i++, y += line) {
+        rgb(cr, pal->text_dim, 1.0);
+        cairo_move_to(cr, x0 + pad, y);
+        cairo_show_text(cr, names[i]);
+        rgb(cr, pal->text, 1.0);
+        cairo_move_to(cr, x0 + w - pad - text_width(cr, val[i]), y);
+        cairo_show_text(cr, val[i]);
+    }
+    set_font(ov, cr, true, fs);
+    rgb(cr, mo->type == NT_PRECESSION_RETROGRADE ? pal->cone[NT_CONE_BODY] : pal->cone[NT_CONE_SPACE], 1.0);
+    cairo_move_to(cr, x0 + pad, y);
+    cairo_show_text(cr, val[6]);
 }
 
 static double label_font_size(const nt_overlay_pane *p)
@@ -398,8 +491,18 @@ double nt_overlay_footer_height(const nt_overlay_pane *p)
     double k = p->height / 720.0;
     /* The legend's block reaches 12 % up at 720 px; below 300 px there is no legend, only the
      * progress bar (fmax(3, 6 k) px) and the pane's margin. */
-    if (p->height >= 300 && p->width >= 280)
+    if (p->height >= 300 && p->width >= 280) {
+        /* With the cones' three rows the legend is taller than that: the band takes it all
+         * (legend(): rows 1.45 fs apart above a 28 k margin, fs = 16 k, plus the ascent). */
+        const nt_scene_layout *l = p->layout;
+        const nt_view_def *v = p->scenario ? &p->scenario->view : NULL;
+        if (l && v && !l->lvlh && l->has_motion && v->show_cones) {
+            int rows = v->show_h + v->show_omega + v->show_axes + 3;
+            double fs = fmax(8.5, 16.0 * k);
+            return fmax(0.12 * p->height, 28.0 * k + (rows - 1) * 1.45 * fs + 1.1 * fs);
+        }
         return 0.12 * p->height;
+    }
     return fmax(3.0, 6.0 * k) + fmax(5.0, 18.0 * k);
 }
 
@@ -507,7 +610,9 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     double sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
     double legend_fs = fmax(8.5, 16.0 * k);
     double m = fmax(5.0, 18.0 * k);
-    const nt_color white = { 0.95f, 0.96f, 0.98f, 1.0f }, grey = { 0.72f, 0.76f, 0.84f, 1.0f };
+    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
+    const nt_color white = pal->text, grey = pal->text_dim;
+    ov->theme = p->layout ? p->layout->theme : NT_THEME_DARK;
 
     if (p->separator && p->x > 0) {
         cairo_set_source_rgba(cr, 0.5, 0.56, 0.68, 0.55);
@@ -519,22 +624,22 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     header_metrics hm;
     measure_header(cr, ov, p, &hm);
     set_font(ov, cr, false, sub_fs * 1.15);
-    outlined_text(cr, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
+    outlined_text(cr, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
     char fitted[NT_TEXT_MAX + 8];
     set_font(ov, cr, true, hm.tsize);
-    outlined_text(cr, p->x + m, hm.base, hm.l1, white, 3.0 * k + 0.5);
+    outlined_text(cr, pal->halo, p->x + m, hm.base, hm.l1, white, 3.0 * k + 0.5);
     if (hm.lines == 2)
-        outlined_text(cr, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
+        outlined_text(cr, pal->halo, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
     if (p->layout && p->layout->lvlh && p->scene) {
-        draw_rpy(cr, ov, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
+        draw_rpy(cr, ov, pal, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
     } else {
         char pbuf[128];
         if (nt_overlay_subtitle(p, pbuf, sizeof pbuf) > 0) {
             fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m, fitted, sizeof fitted);
-            outlined_text(cr, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
+            outlined_text(cr, pal->halo, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
         }
     }
 
@@ -546,22 +651,25 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
             if (!lp[i].drawn)
                 continue;
             set_font(ov, cr, lp[i].bold, lp[i].size);
-            outlined_text(cr, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
+            outlined_text(cr, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
         }
     }
 
     /* Legend, bottom left, when the pane is big enough for it to be read. */
     if (p->height >= 300 && p->width >= 280)
         legend(cr, ov, p, k, legend_fs);
+    if (p->height >= 300 && p->width >= 280 && p->layout && p->layout->has_motion && !p->layout->lvlh
+        && p->scenario->view.show_params)
+        param_box(cr, ov, p, pal, k, fmax(8.5, 14.5 * k));
 
     return canvas_finish(cr, surf, err);
 }
 
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
 {
-    (void)ov;
     if (!(duration > 0.0))
         return NT_OK;
+    const nt_palette *pal = nt_palette_of(ov ? ov->theme : NT_THEME_DARK);
     cairo_surface_t *surf;
     cairo_t *cr = canvas_cairo(canvas, &surf, err);
     if (!cr)
@@ -570,10 +678,10 @@ nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canv
     double h = fmax(2.0, round(5.0 * k));
     double y = canvas->height - h;
     double f = fmin(fmax(t / duration, 0.0), 1.0);
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.10);
+    rgb(cr, pal->text, 0.10);
     cairo_rectangle(cr, 0, y, canvas->width, h);
     cairo_fill(cr);
-    cairo_set_source_rgba(cr, nt_color_h.r, nt_color_h.g, nt_color_h.b, 0.9);
+    rgb(cr, pal->h, 0.9);
     cairo_rectangle(cr, 0, y, f * canvas->width, h);
     cairo_fill(cr);
     return canvas_finish(cr, surf, err);

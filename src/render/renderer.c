@@ -45,6 +45,8 @@ struct nt_renderer {
      * the background of the panes in bg_rects, black elsewhere. */
     GLuint fbo_bg, rb_color_bg;
     int bg_rects[BG_MAX_RECTS][4];  /* x, y, w, h px */
+    nt_color bg_colors[BG_MAX_RECTS][2]; /* top, bottom of each cached pane's gradient */
+    nt_color bg_top, bg_bottom;     /* the gradient of the pane being drawn */
     bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
     int bg_count;
     bool frame_from_cache;           /* begin copied the cache into the frame */
@@ -356,9 +358,17 @@ static void leave_cache(nt_renderer *r)
     r->frame_from_cache = false;
 }
 
-static bool rect_equal(const int a[4], int x, int y, int w, int h)
+static bool color_equal(nt_color a, nt_color b)
 {
-    return a[0] == x && a[1] == y && a[2] == w && a[3] == h;
+    return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+/* Cached pane i is this rectangle with the current pane's gradient. */
+static bool bg_equal(const nt_renderer *r, int i, int x, int y, int w, int h)
+{
+    const int *a = r->bg_rects[i];
+    return a[0] == x && a[1] == y && a[2] == w && a[3] == h && color_equal(r->bg_colors[i][0], r->bg_top)
+           && color_equal(r->bg_colors[i][1], r->bg_bottom);
 }
 
 static bool rect_overlap(const int a[4], int x, int y, int w, int h)
@@ -394,8 +404,8 @@ static void draw_background(nt_renderer *r, int x, int y, int w, int h)
     nt_gl *gl = &r->gl;
     gl->UseProgram(r->bg_prog.id);
     gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
-    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
-    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
+    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ r->bg_top.r, r->bg_top.g, r->bg_top.b });
+    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ r->bg_bottom.r, r->bg_bottom.g, r->bg_bottom.b });
     gl->BindVertexArray(r->empty_vao);
     gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
 }
@@ -406,7 +416,7 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
 {
     nt_gl *gl = &r->gl;
     for (int i = 0; i < r->bg_count; i++) {
-        if (rect_equal(r->bg_rects[i], x, y, w, h)) {
+        if (bg_equal(r, i, x, y, w, h)) {
             if (r->frame_from_cache && !r->bg_drawn[i]) {
                 r->bg_drawn[i] = true;
                 return NT_OK;
@@ -420,7 +430,7 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
     draw_background(r, x, y, w, h);
     int known = -1, overlap = 0;
     for (int i = 0; i < r->bg_count; i++) {
-        if (rect_equal(r->bg_rects[i], x, y, w, h))
+        if (bg_equal(r, i, x, y, w, h))
             known = i;
         else if (rect_overlap(r->bg_rects[i], x, y, w, h))
             overlap = 1;
@@ -447,6 +457,8 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
     }
     draw_background(r, x, y, w, h);
     r->bg_drawn[r->bg_count] = true;
+    r->bg_colors[r->bg_count][0] = r->bg_top;
+    r->bg_colors[r->bg_count][1] = r->bg_bottom;
     int *rc = r->bg_rects[r->bg_count++];
     rc[0] = x; rc[1] = y; rc[2] = w; rc[3] = h;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
@@ -607,6 +619,12 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Disable(GL_DEPTH_TEST);
     gl->Disable(GL_BLEND);
     gl->Disable(GL_CULL_FACE);
+    r->bg_top = s->background_top;
+    r->bg_bottom = s->background_bottom;
+    if (s->background_top.a == 0.0f && s->background_bottom.a == 0.0f) {  /* a scene built by hand */
+        r->bg_top = (nt_color){ 0.105f, 0.125f, 0.175f, 1.0f };
+        r->bg_bottom = (nt_color){ 0.020f, 0.024f, 0.038f, 1.0f };
+    }
     nt_result bres = pane_background(r, x, y, w, h, err);
     if (bres != NT_OK)
         return bres;
@@ -664,6 +682,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     nt_result res = ensure_lines(r, nfloat, err);
     if (res != NT_OK)
         return res;
+    GLint line_first[NT_SCENE_MAX_LINE_SETS] = { 0 };
     float *d = r->line_data;
     for (int i = 0; i < s->grid.count; i++) {
         nt_vec3 pt = s->grid.points[i];
@@ -698,7 +717,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
             gl->DrawArrays(GL_LINES, 0, s->grid.count);
         GLint first = s->grid.count;
         for (int k = 0; k < s->line_count; k++) {
-            if (s->lines[k].count > 1) {
+            line_first[k] = first;
+            if (s->lines[k].count > 1 && !s->lines[k].bold) {
                 set_color(gl, r->line_prog.u_color, s->lines[k].color);
                 gl->DrawArrays(GL_LINES, first, s->lines[k].count);
             }
@@ -715,18 +735,34 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         }
     }
 
-    /* Translucent meshes, far to near; inside faces first, then outside ones. */
+    /* Translucent meshes, far to near by the distance to their centre (a cone's: three
+     * quarters of the way from its apex to its base); inside faces first, then outside ones.
+     * The cones share their apex and touch or nest, so one cone's far side may lie behind
+     * another's near side: they are drawn as two layers, every cone's far (inside) faces
+     * sorted, then every cone's near faces sorted, so that no near face is ever drawn under a
+     * far one. Each layer is at most two deep for these convex cones, and the fills are faint,
+     * so what order remains within a layer changes a pixel by a few levels at most. */
     sort_item items[NT_SCENE_MAX_MESHES];
-    int n = 0;
-    for (int i = 0; i < s->mesh_count; i++)
-        if (s->meshes[i].translucent)
-            items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(s->meshes[i].position, eye)), i };
+    int n = 0, ncones = 0;
+    for (int i = 0; i < s->mesh_count; i++) {
+        const nt_scene_mesh *m = &s->meshes[i];
+        if (!m->translucent)
+            continue;
+        nt_vec3 c = m->position;
+        if (m->kind == NT_MESH_CONE) {
+            c = nt_vec3_add(c, nt_quat_rotate(m->rotation, (nt_vec3){ 0, 0, 0.75 * m->scale.z }));
+            ncones++;
+        }
+        items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(c, eye)), i };
+    }
     qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
     if (n > 0) {
         gl->UseProgram(r->mesh_prog.id);
         gl->Enable(GL_CULL_FACE);
         for (int k = 0; k < n; k++) {
             const nt_scene_mesh *m = &s->meshes[items[k].index];
+            if (m->kind == NT_MESH_CONE)
+                continue;
             /* FrontFace(GL_CW) makes "front" the outside after the flip: culling the front
              * first draws the far, inside faces, then the near ones over them. */
             for (int pass = 0; pass < 2; pass++) {
@@ -734,7 +770,35 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
                 draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
             }
         }
+        for (int pass = 0; pass < 2 && ncones > 0; pass++) {
+            /* An open cone's faces: from outside, its near half shows its outer side and its
+             * far half its inner side, so culling the outside first draws the far half. */
+            gl->CullFace(pass == 0 ? GL_FRONT : GL_BACK);
+            for (int k = 0; k < n; k++) {
+                const nt_scene_mesh *m = &s->meshes[items[k].index];
+                if (m->kind == NT_MESH_CONE)
+                    draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
+            }
+        }
         gl->CullFace(GL_BACK);
+    }
+    /* Outlines (cones' rims, generators, arcs) over the fills, so they stay crisp; depth-tested,
+     * so the hull still hides what lies behind it. */
+    bool any_bold = false;
+    for (int k = 0; k < s->line_count; k++)
+        any_bold = any_bold || (s->lines[k].bold && s->lines[k].count > 1);
+    if (any_bold) {
+        gl->Disable(GL_CULL_FACE);
+        gl->UseProgram(r->line_prog.id);
+        gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
+        gl->BindVertexArray(r->line_vao);
+        gl->LineWidth(r->line_width);
+        for (int k = 0; k < s->line_count; k++) {
+            if (s->lines[k].bold && s->lines[k].count > 1) {
+                set_color(gl, r->line_prog.u_color, s->lines[k].color);
+                gl->DrawArrays(GL_LINES, line_first[k], s->lines[k].count);
+            }
+        }
     }
     gl->DepthMask(GL_TRUE);
     gl->Disable(GL_BLEND);

@@ -21,6 +21,8 @@ static const char *const shape_names[] = { "box", "cylinder", "shell", "sphere",
 static const char *const frame_names[] = { "inertial", "lvlh", NULL };
 static const char *const law_names[] = { "none", "lyapunov", NULL };
 static const char *const method_names[] = { "rk4", "dopri5", "dop853", NULL };
+static const char *const theme_names[] = { "dark", "light", NULL };
+static const char *const camera_names[] = { "auto", "inertial", "body", "momentum", "lvlh", NULL };
 
 #define SC(field) offsetof(nt_scenario, field)
 #define WH(field) offsetof(nt_wheel_def, field)
@@ -71,6 +73,9 @@ static const nt_key_spec scenario_keys[] = {
     { "view", "azimuth_deg", NT_KEY_DOUBLE, SC(view.azimuth), DEG, NULL },
     { "view", "elevation_deg", NT_KEY_DOUBLE, SC(view.elevation), DEG, NULL },
     { "view", "time_scale", NT_KEY_DOUBLE, SC(view.time_scale), 1.0, NULL },
+    { "view", "theme", NT_KEY_ENUM, SC(view.theme), 0, theme_names },
+    { "view", "camera", NT_KEY_ENUM, SC(view.camera), 0, camera_names },
+    { "view", "show_params", NT_KEY_BOOL, SC(view.show_params), 0, NULL },
     { NULL, NULL, 0, 0, 0, NULL },
 };
 

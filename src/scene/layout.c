@@ -19,6 +19,37 @@ const nt_color nt_color_wheel = { 0.85f, 0.55f, 0.25f, 1.0f };
 const nt_color nt_color_trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f };
 const nt_color nt_color_trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f };
 
+/* Dark: the colours above on a blue-black gradient. Light: a white page; each colour darkened
+ * until it holds at least 3:1 contrast on white (WCAG's floor for graphics), hues kept so the
+ * two themes read alike, and the cones told apart by hue and lightness both (print in grey). */
+static const nt_palette palettes[2] = {
+    { .h = { 1.00f, 0.76f, 0.18f, 1.0f }, .omega = { 0.20f, 0.88f, 0.95f, 1.0f },
+      .axis = { { 0.92f, 0.26f, 0.24f, 1.0f }, { 0.30f, 0.80f, 0.32f, 1.0f }, { 0.30f, 0.52f, 1.00f, 1.0f } },
+      .hull = { 0.72f, 0.75f, 0.80f, 1.0f }, .wheel = { 0.85f, 0.55f, 0.25f, 1.0f },
+      .trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f }, .trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f },
+      .cone = { { 0.45f, 0.66f, 1.00f, 1.0f }, { 1.00f, 0.60f, 0.22f, 1.0f }, { 0.95f, 0.45f, 0.85f, 1.0f } },
+      .grid = { 0.55f, 0.62f, 0.75f, 0.22f },
+      .background_top = { 0.105f, 0.125f, 0.175f, 1.0f }, .background_bottom = { 0.020f, 0.024f, 0.038f, 1.0f },
+      .text = { 0.95f, 0.96f, 0.98f, 1.0f }, .text_dim = { 0.72f, 0.76f, 0.84f, 1.0f },
+      .halo = { 0.0f, 0.0f, 0.0f, 0.30f },
+      .panel = { 0.04f, 0.06f, 0.10f, 0.70f }, .panel_edge = { 0.50f, 0.56f, 0.68f, 0.55f } },
+    { .h = { 0.78f, 0.48f, 0.00f, 1.0f }, .omega = { 0.00f, 0.52f, 0.70f, 1.0f },
+      .axis = { { 0.80f, 0.12f, 0.10f, 1.0f }, { 0.10f, 0.55f, 0.16f, 1.0f }, { 0.12f, 0.32f, 0.86f, 1.0f } },
+      .hull = { 0.66f, 0.69f, 0.75f, 1.0f }, .wheel = { 0.80f, 0.48f, 0.18f, 1.0f },
+      .trace_omega = { 0.00f, 0.52f, 0.70f, 0.90f }, .trace_spin = { 0.72f, 0.16f, 0.62f, 0.90f },
+      .cone = { { 0.14f, 0.36f, 0.86f, 1.0f }, { 0.86f, 0.40f, 0.00f, 1.0f }, { 0.70f, 0.14f, 0.60f, 1.0f } },
+      .grid = { 0.30f, 0.36f, 0.48f, 0.35f },
+      .background_top = { 1.0f, 1.0f, 1.0f, 1.0f }, .background_bottom = { 0.93f, 0.94f, 0.96f, 1.0f },
+      .text = { 0.08f, 0.09f, 0.12f, 1.0f }, .text_dim = { 0.30f, 0.33f, 0.40f, 1.0f },
+      .halo = { 1.0f, 1.0f, 1.0f, 0.60f },
+      .panel = { 1.0f, 1.0f, 1.0f, 0.85f }, .panel_edge = { 0.55f, 0.60f, 0.70f, 0.80f } },
+};
+
+const nt_palette *nt_palette_of(nt_theme theme)
+{
+    return &palettes[theme == NT_THEME_LIGHT ? 1 : 0];
+}
+
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest)
 {
     memset(dest, 0, sizeof *dest);
@@ -155,6 +186,29 @@ static void precession_of(const nt_mass_props *mp, nt_vec3 omega0, nt_scene_layo
     dest->axisymmetric = fabs(a1 - a2) <= 1e-6 * fmax(a1, a2);
     dest->ratio = dest->axisymmetric ? sa.ratio : 0.0;
     dest->precession = dest->axisymmetric ? sa.precession : NT_PRECESSION_NONE;
+    if (dest->axisymmetric) {
+        /* omega in axes with z along the spin axis: (omega_t, 0, n) is all the closed form uses. */
+        dest->has_motion = true;
+        dest->moment_transverse = sa.transverse_inertia;
+        dest->moment_axial = sa.axial_inertia;
+        nt_axisym_analyze(sa.transverse_inertia, sa.axial_inertia, (nt_vec3){ sa.omega_t, 0.0, sa.spin }, &dest->motion);
+    }
+}
+
+/* Where the camera rides (scene.h): the scenario's choice, AUTO resolved; lvlh needs an orbit. */
+static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
+{
+    nt_view_camera k = (nt_view_camera)sc->view.camera;
+    if (lvlh)
+        return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
+    return k == NT_VIEW_CAMERA_AUTO || k == NT_VIEW_CAMERA_LVLH ? NT_VIEW_CAMERA_INERTIAL : k;
+}
+
+nt_quat nt_scene_camera_turn(const nt_scene_layout *l, const nt_sample *s)
+{
+    if (l->camera_kind != NT_VIEW_CAMERA_BODY)
+        return nt_quat_identity();
+    return nt_quat_normalize(nt_quat_mul(s->q, nt_quat_conj(l->q0)));
 }
 
 typedef struct point_set {
@@ -230,7 +284,11 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     double dur = traj->dt * (traj->count - 1);
     dest->time_scale = time_scale_of(sc, dur);
     wheel_marks(sc, traj, dest);
-    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0;
+    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
+                 && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);
+    dest->theme = sc->view.theme == NT_THEME_LIGHT ? NT_THEME_LIGHT : NT_THEME_DARK;
+    dest->camera_kind = camera_kind_of(sc, dest->lvlh);
+    dest->q0 = s0->q;
     if (sc->orbit.enabled && sc->orbit.mu > 0.0 && sc->orbit.eccentricity < 1.0) {
         double a = sc->orbit.radius / (1.0 - sc->orbit.eccentricity);
         dest->orbit_period = 2.0 * NT_PI * sqrt(a * a * a / sc->orbit.mu);
@@ -287,7 +345,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;
     bool cones = !dest->lvlh && sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
     int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
-    point_set ps = { NULL, 0, 6 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 16 * (traj->count / cone_stride + 1) : 0) };
+    point_set ps = { NULL, 0, 6 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0) };
     ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
     if (!ps.p)
         return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
@@ -329,28 +387,33 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
             nt_vec3 p = nt_vec3_add(nt_vec3_scale(e1, grid_r * cos(a)), nt_vec3_scale(e2, grid_r * sin(a)));
             points_add(&ps, nt_vec3_madd(p, dest->up, grid_z));
         }
+        /* Under the body camera the scene turns with the hull (nt_scene_camera_turn): the
+         * points are fitted as that camera sees them, turned back by the same rotation. */
         for (int i = 0; i < traj->count; i += stride) {
             const nt_sample *s = &traj->samples[i];
+            nt_quat back = nt_quat_conj(nt_scene_camera_turn(dest, s));
             double hn = nt_vec3_norm(s->h);
             if (hn > 0.0)
-                points_add(&ps, nt_vec3_scale(s->h, dest->h_length / hn));
+                points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(s->h, dest->h_length / hn)));
             if (wmax > 0.0)
-                points_add(&ps, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
-            points_add(&ps, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
+                points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax)));
+            points_add(&ps, nt_quat_rotate(back, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length))));
             for (int a = 0; a < 3; a++) {
                 nt_vec3 e = { 0, 0, 0 };
                 nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-                points_add(&ps, nt_quat_rotate(s->q, e));
+                points_add(&ps, nt_quat_rotate(back, nt_quat_rotate(s->q, e)));
             }
         }
     }
     /* The body cone's base circle (the space cone's is the omega tip's path, already in). */
     for (int i = 0; cones && i < traj->count; i += cone_stride) {
         const nt_sample *s = &traj->samples[i];
-        nt_vec3 w = nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax);
-        nt_vec3 ax = nt_quat_rotate(s->q, dest->spin_axis);
+        nt_quat back = nt_quat_conj(nt_scene_camera_turn(dest, s));
+        nt_vec3 w = nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
+        nt_vec3 ax = nt_quat_rotate(back, nt_quat_rotate(s->q, dest->spin_axis));
         if (nt_vec3_dot(ax, w) < 0.0)
             ax = nt_vec3_neg(ax);
+        points_add(&ps, nt_vec3_scale(ax, nt_scene_nutation_slant(dest)));  /* the nutation cone's rim */
         nt_vec3 c = nt_vec3_scale(ax, nt_vec3_dot(ax, w));
         nt_vec3 r1 = nt_vec3_sub(w, c);
         nt_vec3 r2 = nt_vec3_cross(ax, r1);
@@ -379,6 +442,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     /* Camera: azimuth about up from e1, elevation above the horizontal plane (the scenario's
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */
     double az = sc->view.azimuth, el = sc->view.elevation;
+    if (dest->camera_kind == NT_VIEW_CAMERA_MOMENTUM)
+        el = 0.5 * NT_PI;  /* straight down h: the space cone is a ring that holds still */
     if (dest->lvlh) {
         /* From the negative orbit normal side (az -90 degrees puts +1 to the right), turned
          * 8 degrees ahead and 10 degrees above the orbit plane: pitch, the libration that

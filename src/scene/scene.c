@@ -116,12 +116,13 @@ static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
 
 static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, nt_quat pose, nt_scene *s)
 {
+    const nt_palette *pal = nt_palette_of(l->theme);
     nt_scene_hull hull;
     nt_scene_hull_shape(&sc->body, &hull);
     nt_quat rot = nt_quat_mul(pose, hull.axes);
     /* With wheels inside, the hull is see-through so the wheels show. */
     bool see_through = sc->wheel_count > 0;
-    nt_color c = nt_color_hull;
+    nt_color c = pal->hull;
     if (see_through)
         c.a = 0.38f;
     nt_vec3 o = { 0, 0, 0 };
@@ -135,7 +136,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     case NT_SHAPE_SHELL: {
         nt_vec3 sc3 = { hull.radius, hull.radius, hull.length };
         add_mesh(s, NT_MESH_TUBE, o, rot, sc3, c, NT_PATTERN_HULL, see_through);
-        nt_color end = nt_color_hull;
+        nt_color end = pal->hull;
         end.a = 0.18f;
         for (int k = -1; k <= 1; k += 2) {
             nt_vec3 p = nt_quat_rotate(rot, (nt_vec3){ 0, 0, 0.5 * k * hull.length });
@@ -160,13 +161,13 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
         /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
-        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, nt_color_wheel, NT_PATTERN_WHEEL, false);
+        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false);
     }
     /* Body axes: from the CM, sticking out 0.3 body sizes beyond the hull. */
     for (int a = 0; a < 3 && sc->view.show_axes; a++) {
         nt_vec3 e = { 0, 0, 0 };
         nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, nt_color_axis[a]);
+        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, pal->axis[a]);
     }
 }
 
@@ -198,10 +199,10 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     nt_scene_trace *tw = &s->traces[s->trace_count++];
     nt_scene_trace *ts = &s->traces[s->trace_count++];
     tw->points = s->storage + *used;
-    tw->color = nt_color_trace_omega;
+    tw->color = nt_palette_of(l->theme)->trace_omega;
     tw->count = 0;
     ts->points = tw->points + TRACE_MAX_POINTS;
-    ts->color = nt_color_trace_spin;
+    ts->color = nt_palette_of(l->theme)->trace_spin;
     ts->count = 0;
     /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
     int start = k1 - ((k1 - k0) / stride) * stride;
@@ -252,36 +253,7 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
     }
     s->grid.points = p;
     s->grid.count = n;
-    s->grid.color = (nt_color){ 0.55f, 0.62f, 0.75f, 0.22f };
-}
-
-static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s)
-{
-    if (!l->axisymmetric || !(l->omega_max > 0.0))
-        return;
-    nt_vec3 w = omega_tip(l, smp);
-    double wl = nt_vec3_norm(w);
-    double hn = nt_vec3_norm(smp->h);
-    if (wl <= 0.0 || hn <= 0.0)
-        return;
-    nt_vec3 hd = nt_vec3_scale(smp->h, 1.0 / hn);
-    nt_vec3 sd = nt_quat_rotate(smp->q, l->spin_axis);
-    if (nt_vec3_dot(sd, w) < 0.0)
-        sd = nt_vec3_neg(sd);
-    /* Each cone has its apex at the CM and passes through the omega tip: the body cone (axis
-     * the spin axis, fixed in the body) rolls on the space cone (axis h, fixed in space). */
-    struct { nt_vec3 axis; nt_color color; } cones[2] = {
-        { hd, { 1.00f, 0.76f, 0.18f, 0.20f } },
-        { sd, { 0.35f, 0.80f, 1.00f, 0.24f } },
-    };
-    for (int i = 0; i < 2; i++) {
-        double th = nt_vec3_angle(cones[i].axis, w);
-        if (th < 0.5 * NT_PI / 180.0 || th > 80.0 * NT_PI / 180.0)
-            continue;
-        double height = wl * cos(th), radius = wl * sin(th);
-        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(cones[i].axis), (nt_vec3){ radius, radius, height },
-                 cones[i].color, NT_PATTERN_NONE, true);
-    }
+    s->grid.color = nt_palette_of(l->theme)->grid;
 }
 
 static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
@@ -289,8 +261,170 @@ static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color co
     if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
         return NULL;
     nt_scene_line_set *ls = &s->lines[s->line_count++];
-    *ls = (nt_scene_line_set){ 0, points, color };
+    *ls = (nt_scene_line_set){ 0, points, color, false };
     return ls;
+}
+
+/* ---- The cones (scene.h): fills, outlines, the line of contact, the angles' arcs ---------- */
+
+#define CONE_RIM 72          /* segments of a rim circle */
+#define CONE_GENERATORS 6    /* generator lines drawn on each cone */
+#define ARC_SEGMENTS 24
+#define CONE_POINTS (NT_CONE_COUNT * 2 * (CONE_RIM + CONE_GENERATORS) + 4 + 2 * 2 * ARC_SEGMENTS)
+
+/* The unit vector along hint's part perpendicular to the unit a (another axis if hint is along a). */
+static nt_vec3 perpendicular(nt_vec3 a, nt_vec3 hint)
+{
+    nt_vec3 p = nt_vec3_sub(hint, nt_vec3_scale(a, nt_vec3_dot(a, hint)));
+    if (nt_vec3_norm(p) < 1e-6) {
+        nt_vec3 other = fabs(a.x) < 0.9 ? (nt_vec3){ 1, 0, 0 } : (nt_vec3){ 0, 1, 0 };
+        p = nt_vec3_sub(other, nt_vec3_scale(a, nt_vec3_dot(a, other)));
+    }
+    return nt_vec3_normalize(p);
+}
+
+/* The point of cone c at azimuth phi (rad) from e1 about its axis, at distance f slant from the apex. */
+static nt_vec3 cone_point(const nt_scene_cone *c, nt_vec3 e1, nt_vec3 e2, double phi, double f)
+{
+    nt_vec3 radial = nt_vec3_add(nt_vec3_scale(e1, cos(phi)), nt_vec3_scale(e2, sin(phi)));
+    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(c->axis, cos(c->half_angle)), nt_vec3_scale(radial, sin(c->half_angle)));
+    return nt_vec3_scale(dir, f * c->slant);
+}
+
+/* The arc from unit u to unit v at radius r (a great-circle arc: slerp), as segments. */
+static int arc_points(nt_vec3 u, nt_vec3 v, double r, nt_vec3 *p)
+{
+    double phi = nt_vec3_angle(u, v), sp = sin(phi);
+    int n = 0;
+    for (int i = 0; i < ARC_SEGMENTS; i++)
+        for (int j = 0; j < 2; j++) {
+            double f = (double)(i + j) / ARC_SEGMENTS;
+            nt_vec3 d = sp > 1e-12 ? nt_vec3_add(nt_vec3_scale(u, sin((1.0 - f) * phi) / sp), nt_vec3_scale(v, sin(f * phi) / sp)) : u;
+            p[n++] = nt_vec3_scale(d, r);
+        }
+    return n;
+}
+
+static nt_color with_alpha(nt_color c, float a)
+{
+    c.a = a;
+    return c;
+}
+
+/* Angle labels, added after the arrows' so that h and omega keep their places (the overlay
+ * places labels in order). */
+typedef struct cone_angle_labels {
+    int count;
+    char text[2][40];
+    nt_vec3 anchor[2];
+    nt_color color[2];
+} cone_angle_labels;
+
+static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s, nt_vec3 *p,
+                      cone_angle_labels *labels)
+{
+    labels->count = 0;
+    if (!l->has_motion || l->lvlh || !(l->omega_max > 0.0))
+        return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    /* The closed form for the state drawn: n along the spin axis (signed so n >= 0), omega_t. */
+    nt_vec3 ab = l->spin_axis;
+    double n = nt_vec3_dot(smp->omega, ab);
+    if (n < 0.0) {
+        ab = nt_vec3_neg(ab);
+        n = -n;
+    }
+    double wt = nt_vec3_norm(nt_vec3_sub(smp->omega, nt_vec3_scale(ab, n)));
+    nt_axisym_motion m;
+    nt_axisym_analyze(l->moment_transverse, l->moment_axial, (nt_vec3){ wt, 0.0, n }, &m);
+    nt_vec3 w = omega_tip(l, smp);
+    double wl = nt_vec3_norm(w), hn = nt_vec3_norm(smp->h);
+    if (!(wl > 0.0) || !(hn > 0.0))
+        return;
+    nt_quat pose = nt_scene_body_pose(l, smp);
+    nt_vec3 sd = nt_quat_rotate(pose, ab), hd = nt_vec3_scale(smp->h, 1.0 / hn);
+    nt_vec3 hp = nt_vec3_sub(hd, nt_vec3_scale(sd, nt_vec3_dot(hd, sd)));
+    if (nt_vec3_norm(hp) < 1e-12)
+        return;  /* pure spin: every cone is a line */
+    /* h = A omega + (C - A) n e_s, so omega's part across e_s runs along h's: omega is e_s
+     * turned by gamma towards h (beyond h when gamma > theta, short of it when gamma < theta). */
+    nt_vec3 u = nt_vec3_normalize(hp);
+    s->contact = nt_vec3_add(nt_vec3_scale(sd, cos(m.gamma)), nt_vec3_scale(u, sin(m.gamma)));
+    const double min_angle = 0.3 * NT_PI / 180.0, max_angle = 85.0 * NT_PI / 180.0;
+    s->cones[NT_CONE_BODY] = (nt_scene_cone){ true, sd, m.body_cone, wl, pal->cone[NT_CONE_BODY] };
+    s->cones[NT_CONE_SPACE] = (nt_scene_cone){ true, hd, m.space_cone, wl, pal->cone[NT_CONE_SPACE] };
+    s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l), pal->cone[NT_CONE_NUTATION] };
+    /* Generators start from a direction fixed where the cone is: the body's for the body cone
+     * (they turn with the hull, so the rolling shows), inertial x for the other two. */
+    nt_vec3 ref_body = nt_quat_rotate(pose, perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
+    const float fill_alpha[NT_CONE_COUNT] = { 0.20f, 0.20f, 0.07f };
+    for (int k = 0; k < NT_CONE_COUNT; k++) {
+        nt_scene_cone *c = &s->cones[k];
+        if (c->half_angle < min_angle || c->half_angle > max_angle) {
+            c->shown = false;
+            continue;
+        }
+        double height = c->slant * cos(c->half_angle), radius = c->slant * sin(c->half_angle);
+        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
+                 with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true);
+        nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
+        nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
+        nt_scene_line_set *rim = add_line_set(s, p, with_alpha(c->color, 0.95f));
+        if (!rim)
+            return;
+        rim->bold = true;
+        for (int i = 0; i < CONE_RIM; i++)
+            for (int j = 0; j < 2; j++)
+                p[rim->count++] = cone_point(c, e1, e2, 2.0 * NT_PI * (i + j) / CONE_RIM, 1.0);
+        p += rim->count;
+        nt_scene_line_set *gen = add_line_set(s, p, with_alpha(c->color, k == NT_CONE_NUTATION ? 0.35f : 0.55f));
+        if (!gen)
+            return;
+        gen->bold = true;
+        for (int i = 0; i < (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS); i++) {
+            p[gen->count++] = nt_vec3_zero();
+            p[gen->count++] = cone_point(c, e1, e2, 2.0 * NT_PI * i / (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS), 1.0);
+        }
+        p += gen->count;
+    }
+    /* The line of contact (omega's direction) from the apex to the rims, and the body cone's
+     * axis (the spin axis), which the hull hides but for its tip. */
+    nt_scene_line_set *lc = add_line_set(s, p, with_alpha(pal->omega, 1.0f));
+    if (!lc)
+        return;
+    lc->bold = true;
+    p[lc->count++] = nt_vec3_zero();
+    p[lc->count++] = nt_vec3_scale(s->contact, wl);
+    p += lc->count;
+    if (s->cones[NT_CONE_BODY].shown) {
+        nt_scene_line_set *ax = add_line_set(s, p, with_alpha(pal->cone[NT_CONE_BODY], 0.9f));
+        if (!ax)
+            return;
+        ax->bold = true;
+        p[ax->count++] = nt_vec3_zero();
+        p[ax->count++] = nt_vec3_scale(sd, wl * cos(m.body_cone));
+        p += ax->count;
+    }
+    /* theta between h and the spin axis, gamma between the spin axis and omega. */
+    struct { nt_vec3 from, to; double r, angle; const char *name; nt_color color; } arcs[2] = {
+        { hd, sd, 0.85 * nt_scene_nutation_slant(l), m.nutation, "\xce\xb8", pal->cone[NT_CONE_NUTATION] },   /* θ */
+        { sd, s->contact, 0.80 * wl, m.gamma, "\xce\xb3", pal->cone[NT_CONE_BODY] },             /* γ */
+    };
+    for (int a = 0; a < 2; a++) {
+        if (arcs[a].angle < min_angle)
+            continue;
+        nt_scene_line_set *arc = add_line_set(s, p, with_alpha(arcs[a].color, 1.0f));
+        if (!arc)
+            return;
+        arc->bold = true;
+        arc->count = arc_points(arcs[a].from, arcs[a].to, arcs[a].r, p);
+        p += arc->count;
+        int i = labels->count++;
+        snprintf(labels->text[i], sizeof labels->text[i], "%s = %.1f\xc2\xb0", arcs[a].name, arcs[a].angle * 180.0 / NT_PI);
+        nt_vec3 mid = nt_vec3_normalize(nt_vec3_add(arcs[a].from, arcs[a].to));
+        labels->anchor[i] = nt_vec3_scale(mid, arcs[a].r);
+        labels->color[i] = arcs[a].color;
+    }
 }
 
 /* LVLH furniture (scene.h): a "to Earth" arrow and the Earth's limb (an arc of a large circle
@@ -340,7 +474,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
 {
     if (!l || !sc || !traj || traj->count < 1 || !s)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
-    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + (GRID_POINTS > LVLH_POINTS ? GRID_POINTS : LVLH_POINTS), err);
+    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + (GRID_POINTS + CONE_POINTS > LVLH_POINTS ? GRID_POINTS + CONE_POINTS : LVLH_POINTS), err);
     if (r != NT_OK)
         return r;
     s->t = t;
@@ -348,9 +482,20 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     s->grid.count = 0;
     s->line_count = 0;
     s->h_arrow = s->omega_arrow = s->nadir_arrow = s->along_arrow = -1;
-    s->camera = l->camera;
     nt_trajectory_sample_at(traj, t, &s->sample);
     const nt_sample *smp = &s->sample;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    s->background_top = pal->background_top;
+    s->background_bottom = pal->background_bottom;
+    for (int k = 0; k < NT_CONE_COUNT; k++)
+        s->cones[k].shown = false;
+    s->contact = nt_vec3_zero();
+    /* The camera: the layout's, turned with the hull for the body camera (about the CM). */
+    nt_quat turn = nt_scene_camera_turn(l, smp);
+    s->camera = l->camera;
+    s->camera.eye = nt_quat_rotate(turn, l->camera.eye);
+    s->camera.target = nt_quat_rotate(turn, l->camera.target);
+    s->camera.up = nt_quat_rotate(turn, l->camera.up);
     nt_vec3 o = nt_vec3_zero();
     s->display_q = nt_scene_display_q(l, smp);
 
@@ -369,28 +514,31 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         return NT_OK;
     }
     add_grid(l, s, used);
+    cone_angle_labels angles = { 0 };
     if (sc->view.show_cones)
-        add_cones(l, smp, s);
+        add_cones(l, smp, s, s->storage + used + GRID_POINTS, &angles);
 
     double hn = nt_vec3_norm(smp->h);
     if (sc->view.show_h && hn > 0.0) {
         nt_vec3 tip = nt_vec3_scale(smp->h, l->h_length / hn);
-        s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, nt_color_h);
+        s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, pal->h);
         if (sc->view.show_labels)
-            add_label(s, "h", tip, nt_color_h);
+            add_label(s, "h", tip, pal->h);
     }
     nt_vec3 wt = omega_tip(l, smp);
     if (sc->view.show_omega && nt_vec3_norm(wt) > 1e-3 * l->body_size) {
         /* Thinner than h, with a dark rim, and lifted towards the camera by h's radius plus
          * its own: when omega is (nearly) along h it shows over h's shaft instead of inside. */
-        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, nt_color_omega);
+        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, pal->omega);
         if (s->omega_arrow >= 0) {
             s->arrows[s->omega_arrow].outline = true;
             s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
         }
         if (sc->view.show_labels)
-            add_label(s, "\xcf\x89", wt, nt_color_omega); /* ω */
+            add_label(s, "\xcf\x89", wt, pal->omega); /* ω */
     }
+    for (int i = 0; i < angles.count && sc->view.show_labels; i++)
+        add_label(s, angles.text[i], angles.anchor[i], angles.color[i]);
     return NT_OK;
 }
 
