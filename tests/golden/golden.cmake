@@ -20,3 +20,20 @@ foreach(ini IN LISTS NT_GOLDEN_PRESETS)
                           BASELINE "${baseline}" LABELS golden NO_UPDATE ENVIRONMENT LP_NUM_THREADS=1)
   endif()
 endforeach()
+
+# The light theme (view.theme = light: white page, print-safe colours) of the default animation
+# and of one single-body preset, the same three ways; the baselines are tests/golden/light/.
+# Named golden_light-PRESET so that the update command above regenerates them too.
+foreach(preset IN ITEMS direct-vs-retrograde dzhanibekov)
+  set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/light/${preset}.png")
+  nutate_add_image_test(NAME golden_light-${preset} SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+                        BASELINE "${baseline}" SET view.theme=light LABELS golden)
+  if(EXISTS "${baseline}")
+    nutate_add_image_test(NAME golden_light-${preset}_sse41 SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+                          BASELINE "${baseline}" SET view.theme=light LABELS golden NO_UPDATE
+                          ENVIRONMENT GALLIUM_OVERRIDE_CPU_CAPS=sse4.1)
+    nutate_add_image_test(NAME golden_light-${preset}_threads1 SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+                          BASELINE "${baseline}" SET view.theme=light LABELS golden NO_UPDATE
+                          ENVIRONMENT LP_NUM_THREADS=1)
+  endif()
+endforeach()
