@@ -318,6 +318,12 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         nt_vec3 ta = dest->trace_axis;
         dest->trace_length = fabs(ta.x) * hull.axis_extent.x + fabs(ta.y) * hull.axis_extent.y
                            + fabs(ta.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+    } else if (dest->camera_kind == NT_VIEW_CAMERA_BODY) {
+        /* Riding with the hull: its spin axis is up, so the body cone stands upright and h and
+         * omega circle it. */
+        if (h0 > 0.0)
+            dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);
+        dest->up = nt_vec3_normalize(nt_quat_rotate(s0->q, dest->spin_axis));
     } else if (h0 > 1e-9 * fmax(hmax, 1e-300) && h0 > 0.0) {
         /* Screen-up is h(0): precession diagrams draw h vertical. */
         dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);

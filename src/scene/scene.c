@@ -513,7 +513,8 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         add_lvlh(l, sc, s, used);
         return NT_OK;
     }
-    add_grid(l, s, used);
+    if (l->camera_kind != NT_VIEW_CAMERA_BODY)  /* the ground is inertial: it would tumble */
+        add_grid(l, s, used);
     cone_angle_labels angles = { 0 };
     if (sc->view.show_cones)
         add_cones(l, smp, s, s->storage + used + GRID_POINTS, &angles);
