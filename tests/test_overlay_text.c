@@ -69,6 +69,7 @@ static void test_overlay_labels_do_not_overlap(void)
     /* dzhanibekov at t = 0: omega along h (a pure spin about the intermediate axis). */
     fixture_run r;
     ENSURE(fixture_run_open(&r, "dzhanibekov", 0.2, 30.0));
+    r.sc.view.show_ellipsoid = false;  /* h's and omega's labels alone (Poinsot's add two more) */
     if (r.model) {
         nt_scene_layout lay;
         nt_scene s = { 0 };

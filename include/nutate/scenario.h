@@ -121,6 +121,8 @@ typedef struct nt_view_def {
     int theme;            /* nt_theme */
     int camera;           /* nt_view_camera */
     bool show_params;     /* the parameter box (axisymmetric bodies: A, C, n, lambda, phi') */
+    bool show_ellipsoid;  /* Poinsot: the energy ellipsoid with polhode and separatrix, rolling
+                           * on the invariable plane (inertial camera) */
 } nt_view_def;
 
 /* Where each key was set, for errors found after parsing. */

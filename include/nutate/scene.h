@@ -180,6 +180,13 @@ typedef struct nt_scene_layout {
     nt_theme theme;
     nt_view_camera camera_kind;  /* resolved: never AUTO */
     nt_quat q0;                  /* body to inertial at t = 0 (the body camera's reference) */
+    /* Poinsot's construction (view.show_ellipsoid): the energy ellipsoid omega^T I omega = 2T
+     * in the body frame, drawn at the omega arrows' scale (omega_length / omega_max m per
+     * rad/s), so omega's tip lies on it; it touches the invariable plane (normal h, at
+     * 2T / |h| rad/s from the CM) at omega's tip. */
+    nt_vec3 moments;             /* kg m^2, principal, ascending */
+    nt_mat3 principal_axes;      /* rows: unit principal axes, body frame */
+    double two_t;                /* 2T, J, at t = 0 */
 } nt_scene_layout;
 
 typedef struct nt_scene {

@@ -77,6 +77,16 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
         len = snprintf(buf, n, "roll %+.1f\xc2\xb0  pitch %+.1f\xc2\xb0  yaw %+.1f\xc2\xb0", a.x, a.y, a.z);
     } else if (p->scenario->wheel_count > 0) {
         return wheel_text(p, buf, n);
+    } else if (l && p->scene && p->scenario->damper.enabled) {
+        /* An energy sink: the nutation (h to the spin axis) is the story, growing until the
+         * body spins flat about its major axis (90 degrees from the axis it started on). */
+        double th = p->scene->sample.nutation * 180.0 / NT_PI;
+        if (th > 90.0)
+            th = 180.0 - th;
+        if (th >= 85.0)
+            len = snprintf(buf, n, "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0: flat spin about the major axis", th);
+        else
+            len = snprintf(buf, n, "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0, growing to 90\xc2\xb0 (flat spin)", th);
     } else if (l && l->axisymmetric) {
         switch (l->precession) {
         case NT_PRECESSION_DIRECT:

@@ -76,6 +76,7 @@ static const nt_key_spec scenario_keys[] = {
     { "view", "theme", NT_KEY_ENUM, SC(view.theme), 0, theme_names },
     { "view", "camera", NT_KEY_ENUM, SC(view.camera), 0, camera_names },
     { "view", "show_params", NT_KEY_BOOL, SC(view.show_params), 0, NULL },
+    { "view", "show_ellipsoid", NT_KEY_BOOL, SC(view.show_ellipsoid), 0, NULL },
     { NULL, NULL, 0, 0, 0, NULL },
 };
 

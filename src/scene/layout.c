@@ -274,6 +274,9 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         dest->spin_axis = nt_spin_axis(&mp, sc->initial.omega, NULL);
     }
     precession_of(&mp, sc->initial.omega, dest);
+    dest->moments = mp.principal_moments;
+    dest->principal_axes = mp.principal_axes;
+    dest->two_t = nt_vec3_dot(sc->initial.omega, nt_mat3_mulv(mp.inertia, sc->initial.omega));
     nt_vec3 sa = dest->spin_axis;
     dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
                       + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
@@ -351,7 +354,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;
     bool cones = !dest->lvlh && sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
     int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
-    point_set ps = { NULL, 0, 6 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0) };
+    point_set ps = { NULL, 0, 12 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0) };
     ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
     if (!ps.p)
         return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
@@ -426,6 +429,14 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         for (int k = 0; k < 16; k++) {
             double a = k * NT_PI / 8.0;
             points_add(&ps, nt_vec3_add(c, nt_vec3_add(nt_vec3_scale(r1, cos(a)), nt_vec3_scale(r2, sin(a)))));
+        }
+    }
+    /* Poinsot's ellipsoid, whichever way it turns: a sphere of its largest semi-axis. */
+    if (sc->view.show_ellipsoid && !dest->lvlh && wmax > 0.0 && dest->two_t > 0.0 && dest->moments.x > 0.0) {
+        double r = sqrt(dest->two_t / dest->moments.x) * dest->omega_length / wmax;
+        for (int i = 0; i < 3; i++) {
+            points_add(&ps, nt_vec3_scale(dirs[i], r));
+            points_add(&ps, nt_vec3_scale(dirs[i], -r));
         }
     }
     /* Centre: the middle of their box in the display basis. */

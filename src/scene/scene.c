@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/attitude.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -102,6 +103,21 @@ static void add_label(nt_scene *s, const char *text, nt_vec3 anchor, nt_color co
     l->color = color;
 }
 
+static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
+{
+    if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
+        return NULL;
+    nt_scene_line_set *ls = &s->lines[s->line_count++];
+    *ls = (nt_scene_line_set){ 0, points, color, false };
+    return ls;
+}
+
+static nt_color with_alpha(nt_color c, float a)
+{
+    c.a = a;
+    return c;
+}
+
 static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
 {
     if (points <= s->storage_capacity)
@@ -184,6 +200,39 @@ static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp)
     return nt_vec3_scale(nt_quat_rotate(smp->q, smp->omega), l->omega_length / l->omega_max);
 }
 
+/* The polhode: omega's tip in the body frame from t = 0 to t, carried by the pose drawn, so
+ * that it lies on Poinsot's ellipsoid (add_poinsot) and turns with it. Unfaded (a line set of
+ * up to POLHODE_POINTS points), since its shape, not its recent end, is the point. */
+#define POLHODE_POINTS (TRACE_MAX_POINTS / 2)
+static void add_polhode(const nt_scene_layout *l, const nt_trajectory *traj, const nt_sample *now, double t,
+                        bool label, nt_scene *s, int used)
+{
+    int k1 = (int)floor(t / traj->dt + 1e-9);
+    if (k1 > traj->count - 1) k1 = traj->count - 1;
+    if (k1 < 1)
+        return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    nt_scene_line_set *ls = add_line_set(s, s->storage + used, with_alpha(pal->trace_omega, 0.95f));
+    if (!ls)
+        return;
+    ls->bold = true;
+    int stride = k1 + 1 > POLHODE_POINTS ? (k1 + POLHODE_POINTS - 1) / (POLHODE_POINTS - 1) : 1;
+    nt_quat pose = nt_scene_body_pose(l, now);
+    double k = l->omega_length / l->omega_max;
+    nt_vec3 prev = nt_vec3_zero();
+    int n = 0;
+    for (int i = k1 % stride; i <= k1; i += stride, n++) {
+        nt_vec3 p = nt_quat_rotate(pose, nt_vec3_scale(traj->samples[i].omega, k));
+        if (n > 0 && ls->count + 2 <= TRACE_MAX_POINTS) {
+            ls->points[ls->count++] = prev;
+            ls->points[ls->count++] = p;
+        }
+        prev = p;
+    }
+    if (label && ls->count > 0)
+        add_label(s, "polhode", ls->points[ls->count / 4 * 2], pal->trace_omega);
+}
+
 static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
                        const nt_sample *now, double t, nt_scene *s, int *used)
 {
@@ -219,6 +268,9 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
             ts->points[ts->count++] = spin_tip(l, now);
     }
     *used += 2 * TRACE_MAX_POINTS;
+    if (sc->view.show_ellipsoid && l->omega_max > 0.0 && !l->lvlh)
+        add_polhode(l, traj, now, t, sc->view.show_labels, s, *used);
+    *used += TRACE_MAX_POINTS;
 }
 
 static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
@@ -254,15 +306,6 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
     s->grid.points = p;
     s->grid.count = n;
     s->grid.color = nt_palette_of(l->theme)->grid;
-}
-
-static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
-{
-    if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
-        return NULL;
-    nt_scene_line_set *ls = &s->lines[s->line_count++];
-    *ls = (nt_scene_line_set){ 0, points, color, false };
-    return ls;
 }
 
 /* ---- The cones (scene.h): fills, outlines, the line of contact, the angles' arcs ---------- */
@@ -303,12 +346,6 @@ static int arc_points(nt_vec3 u, nt_vec3 v, double r, nt_vec3 *p)
             p[n++] = nt_vec3_scale(d, r);
         }
     return n;
-}
-
-static nt_color with_alpha(nt_color c, float a)
-{
-    c.a = a;
-    return c;
 }
 
 /* Angle labels, added after the arrows' so that h and omega keep their places (the overlay
@@ -427,6 +464,76 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     }
 }
 
+/* ---- Poinsot's construction (view.show_ellipsoid; scene.h) -------------------------------- */
+
+#define POINSOT_RIM 72
+#define POINSOT_POINTS (2 * 2 * POINSOT_RIM + 2 * POINSOT_RIM)
+
+/* Principal axes to body: the rows of principal_axes are the axes in the body frame. */
+static nt_vec3 principal_to_body(const nt_scene_layout *l, nt_vec3 v)
+{
+    return nt_mat3_mulv(nt_mat3_transpose(l->principal_axes), v);
+}
+
+/* The energy ellipsoid turning with the hull, its two separatrices (the polhodes through the
+ * intermediate axis, where the motion changes from circling axis 1 to circling axis 3), and,
+ * seen from inertial space, the invariable plane it rolls on, touching it at omega's tip. */
+static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s, nt_vec3 *p, bool labels)
+{
+    nt_vec3 I = l->moments;
+    if (l->lvlh || !(l->omega_max > 0.0) || !(l->two_t > 0.0) || !(I.x > 0.0))
+        return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    double k = l->omega_length / l->omega_max;  /* m per rad/s */
+    nt_vec3 semi = { k * sqrt(l->two_t / I.x), k * sqrt(l->two_t / I.y), k * sqrt(l->two_t / I.z) };
+    nt_quat pose = nt_scene_body_pose(l, smp);
+    nt_quat rot = nt_quat_normalize(nt_quat_mul(pose, nt_quat_from_mat3(nt_mat3_transpose(l->principal_axes))));
+    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f), NT_PATTERN_NONE, true);
+    /* Separatrices: on the ellipsoid and the sphere |I omega|^2 = 2T I2 at once, which leaves
+     * I1 (I2 - I1) w1^2 = I3 (I3 - I2) w3^2: the planes w3 = +-c w1 through axis 2. */
+    double c2 = I.z > I.y && I.y > I.x ? I.x * (I.y - I.x) / (I.z * (I.z - I.y)) : -1.0;
+    nt_vec3 label_at = nt_vec3_zero();
+    for (int sgn = -1; sgn <= 1 && c2 > 0.0; sgn += 2) {
+        double c = sgn * sqrt(c2);
+        double a1 = sqrt(l->two_t / (I.x + I.z * c * c)), a2 = sqrt(l->two_t / I.y);
+        /* Thin, under the fill: the polhode (bold, over it) runs close beside it near the flip. */
+        nt_scene_line_set *ls = add_line_set(s, p, with_alpha(pal->axis[0], 0.85f));
+        if (!ls)
+            return;
+        for (int i = 0; i < POINSOT_RIM; i++)
+            for (int j = 0; j < 2; j++) {
+                double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
+                nt_vec3 w = { a1 * cos(a), a2 * sin(a), c * a1 * cos(a) };
+                p[ls->count++] = nt_quat_rotate(pose, principal_to_body(l, nt_vec3_scale(w, k)));
+            }
+        label_at = p[POINSOT_RIM / 8 * 2];
+        p += ls->count;
+    }
+    if (labels && c2 > 0.0)
+        add_label(s, "separatrix", label_at, pal->axis[0]);
+    double hn = nt_vec3_norm(smp->h);
+    if (l->camera_kind == NT_VIEW_CAMERA_BODY || !(hn > 0.0))
+        return;
+    nt_vec3 hd = nt_vec3_scale(smp->h, 1.0 / hn);
+    /* The invariable plane: normal h, 2T/|h| rad/s from the CM; a disc about where omega's tip
+     * runs, wide enough for its path (the herpolhode, the omega trace). */
+    double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
+    nt_vec3 centre = nt_vec3_scale(hd, d);
+    add_mesh(s, NT_MESH_DISC, centre, quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
+             NT_PATTERN_NONE, true);
+    nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
+    if (!rim)
+        return;
+    nt_vec3 e1 = perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
+    for (int i = 0; i < POINSOT_RIM; i++)
+        for (int j = 0; j < 2; j++) {
+            double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
+            p[rim->count++] = nt_vec3_add(centre, nt_vec3_add(nt_vec3_scale(e1, r * cos(a)), nt_vec3_scale(e2, r * sin(a))));
+        }
+    if (labels)
+        add_label(s, "invariable plane", nt_vec3_add(centre, nt_vec3_scale(e1, r)), pal->text_dim);
+}
+
 /* LVLH furniture (scene.h): a "to Earth" arrow and the Earth's limb (an arc of a large circle
  * in the orbit plane, with two faint glow arcs above it) below the body, the local vertical
  * as a dashed line through the CM, and an along-track arrow above. */
@@ -474,7 +581,8 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
 {
     if (!l || !sc || !traj || traj->count < 1 || !s)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
-    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + (GRID_POINTS + CONE_POINTS > LVLH_POINTS ? GRID_POINTS + CONE_POINTS : LVLH_POINTS), err);
+    int extra = GRID_POINTS + CONE_POINTS + POINSOT_POINTS;
+    nt_result r = ensure_storage(s, 3 * TRACE_MAX_POINTS + (extra > LVLH_POINTS ? extra : LVLH_POINTS), err);
     if (r != NT_OK)
         return r;
     s->t = t;
@@ -538,6 +646,9 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         if (sc->view.show_labels)
             add_label(s, "\xcf\x89", wt, pal->omega); /* ω */
     }
+    /* After the arrows, so that their labels keep the first places. */
+    if (sc->view.show_ellipsoid)
+        add_poinsot(l, smp, s, s->storage + used + GRID_POINTS + CONE_POINTS, sc->view.show_labels);
     for (int i = 0; i < angles.count && sc->view.show_labels; i++)
         add_label(s, angles.text[i], angles.anchor[i], angles.color[i]);
     return NT_OK;
