@@ -24,6 +24,12 @@
  * vertical is a dashed line and an along-track arrow is labelled. h and omega are not drawn
  * (see scene.c), the trace follows the body axis nearest nadir at t = 0.
  *
+ * Cameras (view.camera). inertial: as above. momentum: the inertial camera at elevation 90
+ * degrees, looking straight down h(0). body: screen-up is the spin axis at t = 0, and every
+ * frame turns the camera about the CM by the hull's rotation since t = 0 (q(t) q(0)*): the hull
+ * and the body cone stand still while h and omega circle them; the (inertial) ground is not
+ * drawn. lvlh: the LVLH display below, for scenarios with an orbit (the default there).
+ *
  * Scales. Arrows are drawn to the body's size, not in physical units: h is 1.5 x the largest
  * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional
  * to |omega| otherwise; the body axes stick out 0.3 x the dimension beyond the hull.
