@@ -120,7 +120,7 @@ int main(int argc, char **argv)
         return 1;
     }
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
-    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
+    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50];
     for (int r = 0; r < runs; r++) {
         double t0 = nt_bench_now();
         for (int k = 0; k < frames; k++) {
@@ -131,6 +131,29 @@ int main(int argc, char **argv)
         }
         render_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
     }
+    /* The same panes without the cones and the parameter box (copies of the scenarios: the
+     * frame renderer keys its layout cache on the scenario's address). */
+    static nt_scenario plain_sc[2];
+    nt_pane plain[2];
+    for (int i = 0; i < 2; i++) {
+        plain_sc[i] = p.sc[i];
+        plain_sc[i].view.show_cones = plain_sc[i].view.show_params = false;
+        plain[i] = (nt_pane){ &plain_sc[i], p.model[i], &p.traj[i] };
+    }
+    for (int r = 0; r < runs; r++) {
+        double t0 = nt_bench_now();
+        for (int k = 0; k < frames; k++) {
+            if (nt_frame_render(fr, plain, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
+                fprintf(stderr, "bench_render: %s\n", err.message);
+                return 1;
+            }
+        }
+        plain_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
+    }
+    /* The encode below takes the frames with the cones, as `nutate render` makes them. */
+    for (int k = 0; k < frames; k++)
+        if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK)
+            return 1;
     char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
     if (!mkdtemp(tmpdir))
         return 1;
@@ -195,6 +218,9 @@ int main(int argc, char **argv)
     double ms = nt_bench_median(still_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
+    double mp = nt_bench_median(plain_ms, runs);
+    printf("%-44s %9.2f ms   (cones + box: %+.1f %%)\n", "render only, cones and box off, per frame", mp,
+           100.0 * (mr / mp - 1.0));
     printf("%-44s %9.2f ms\n", "encode only (H.264 veryfast crf 18), per frame", me);
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);
