@@ -253,18 +253,25 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     ts->points = tw->points + TRACE_MAX_POINTS;
     ts->color = nt_palette_of(l->theme)->trace_spin;
     ts->count = 0;
+    /* Under the body camera the traces ride with the hull: omega's body-frame path carried by
+     * the pose drawn (the polhode, as seen from the body), and no spin-axis trace (that axis
+     * is fixed in the body: its tip would be a dot). */
+    bool riding = l->camera_kind == NT_VIEW_CAMERA_BODY;
+    nt_quat pose_now = nt_scene_body_pose(l, now);
+    double wscale = l->omega_max > 0.0 ? l->omega_length / l->omega_max : 0.0;
     /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
     int start = k1 - ((k1 - k0) / stride) * stride;
     for (int k = start; k <= k1 && n > 0; k += stride) {
         const nt_sample *p = &traj->samples[k];
         if (l->omega_max > 0.0 && !l->lvlh)
-            tw->points[tw->count++] = omega_tip(l, p);
-        ts->points[ts->count++] = spin_tip(l, p);
+            tw->points[tw->count++] = riding ? nt_quat_rotate(pose_now, nt_vec3_scale(p->omega, wscale)) : omega_tip(l, p);
+        if (!riding)
+            ts->points[ts->count++] = spin_tip(l, p);
     }
     if (k1 < 0 || fabs(traj->samples[k1].t - t) > 1e-9 * fmax(1.0, t)) {
         if (l->omega_max > 0.0 && !l->lvlh && tw->count < TRACE_MAX_POINTS)
             tw->points[tw->count++] = omega_tip(l, now);
-        if (ts->count < TRACE_MAX_POINTS)
+        if (ts->count < TRACE_MAX_POINTS && !riding)
             ts->points[ts->count++] = spin_tip(l, now);
     }
     *used += 2 * TRACE_MAX_POINTS;
