@@ -106,7 +106,11 @@ typedef struct nt_plot_figure_def {
     const nt_plot_legend_entry *legend; /* figure legend under the title (one per scenario) */
     int legend_count;
     double width, height;          /* px for PNG, pt for SVG/PDF; 0: 1600 x 1000 px, 800 x 500 pt */
+    bool dark;                     /* the dark theme (view.theme = dark); false: white, print */
 } nt_plot_figure_def;
+
+/* The page colour of a figure in either theme. */
+nt_plot_rgb nt_plot_background(bool dark);
 
 nt_plot_figure_def nt_plot_figure_def_default(void);
 

@@ -508,6 +508,11 @@ static int time_series(options *o, const nt_scenario *panes, int n, const char *
                          panes[i].name);
         }
         nt_plot_figure_def def = nt_plot_figure_def_default();
+        /* The figure follows view.theme where a scenario sets it (else white, for print). */
+        for (int i = 0; i < n; i++)
+            for (int k = 0; k < panes[i].key_count; k++)
+                if (strcmp(panes[i].keys[k].key, "view.theme") == 0)
+                    def.dark = panes[i].view.theme == NT_THEME_DARK;
         def.title = o->title                ? o->title
                     : composite_title && *composite_title ? composite_title
                     : n == 1 && panes[0].title[0] ? panes[0].title

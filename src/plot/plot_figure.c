@@ -15,6 +15,7 @@ typedef struct style {
     double title, subtitle, label, tick, legend; /* font sizes */
     double line;         /* series line width */
     double grid, frame;  /* grid and frame line widths */
+    bool dark;           /* nt_plot_figure_def.dark: greys mapped by nt_plot_ink */
 } style;
 
 static style make_style(double w, double h)
@@ -254,7 +255,7 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
     cairo_t *cr = c->cr;
     char buf[96];
     cairo_set_line_width(cr, st->grid);
-    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    nt_plot_ink(cr, st->dark, 0.88);
     for (int i = 0; i < xt->count; i++) {
         double x = crisp(c, map_x(m, xt->values[i]), st->grid);
         cairo_move_to(cr, x, m->y0);
@@ -269,14 +270,14 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
     /* The zero line, where shown, a shade darker: drifts and rates read against it. */
     if (m->ylo < 0.0 && m->yhi > 0.0) {
         double y = crisp(c, map_y(m, 0.0), st->grid);
-        cairo_set_source_rgb(cr, 0.62, 0.62, 0.62);
+        nt_plot_ink(cr, st->dark, 0.62);
         cairo_move_to(cr, m->x0, y);
         cairo_line_to(cr, m->x1, y);
         cairo_stroke(cr);
     }
     /* Outward tick marks and labels. */
     double tl = 6 * st->s;
-    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    nt_plot_ink(cr, st->dark, 0.25);
     cairo_set_line_width(cr, st->frame);
     for (int i = 0; i < xt->count; i++) {
         double x = crisp(c, map_x(m, xt->values[i]), st->frame);
@@ -289,7 +290,7 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
         cairo_line_to(cr, m->x0 - tl, y);
     }
     cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    nt_plot_ink(cr, st->dark, 0.1);
     for (int i = 0; i < yt->count; i++) {
         nt_plot_tick_label(yt, yt->values[i], buf, sizeof buf);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, m->x0 - tl - 5 * st->s, map_y(m, yt->values[i]),
@@ -312,7 +313,7 @@ static void draw_frame(nt_plot_canvas *c, const style *st, const frame_map *m)
     double a = crisp(c, m->x0, st->frame), b = crisp(c, m->y0, st->frame);
     double w = crisp(c, m->x1, st->frame) - a, h = crisp(c, m->y1, st->frame) - b;
     cairo_rectangle(cr, a, b, w, h);
-    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    nt_plot_ink(cr, st->dark, 0.25);
     cairo_set_line_width(cr, st->frame);
     cairo_stroke(cr);
 }
@@ -328,7 +329,7 @@ static void draw_panel_legend(nt_plot_canvas *c, const style *st, const nt_plot_
             continue;
         double yc = y + 0.5 * row;
         draw_swatch(c, st, x, yc, 34 * st->s, s->color, s->dash);
-        cairo_set_source_rgb(c->cr, 0.1, 0.1, 0.1);
+        nt_plot_ink(c->cr, st->dark, 0.1);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, s->label, x + 42 * st->s, yc, 0.0, 0.5, 0.0);
         y += row;
     }
@@ -359,7 +360,7 @@ static double draw_figure_legend(nt_plot_canvas *c, const style *st, const nt_pl
             for (int k = i; k < j; k++) {
                 const nt_plot_legend_entry *e = &def->legend[k];
                 draw_swatch(c, st, x, y + 0.5 * row, sw, e->color, e->dash);
-                cairo_set_source_rgb(c->cr, 0.1, 0.1, 0.1);
+                nt_plot_ink(c->cr, st->dark, 0.1);
                 nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, e->label, x + sw + gap, y + 0.5 * row, 0.0,
                                   0.5, 0.0);
                 x += sw + gap + nt_plot_text_width(c, NT_PLOT_FONT_REGULAR, st->legend, e->label) + sep;
@@ -374,18 +375,23 @@ static double draw_figure_legend(nt_plot_canvas *c, const style *st, const nt_pl
 static nt_result draw_figure(nt_plot_canvas *c, const nt_plot_figure_def *def)
 {
     style st = make_style(c->width, c->height);
+    st.dark = def->dark;
+    if (st.dark) {
+        nt_plot_set_color(c->cr, nt_plot_background(true));
+        cairo_paint(c->cr);
+    }
     double s = st.s;
     cairo_t *cr = c->cr;
 
     /* Header: title, subtitle, figure legend. */
     double y = 22 * s;
-    cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+    nt_plot_ink(cr, st.dark, 0.05);
     if (def->title && def->title[0]) {
         nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, st.title, def->title, 0.5 * c->width, y, 0.5, 0.0, 0.0);
         y += st.title * 1.25;
     }
     if (def->subtitle && def->subtitle[0]) {
-        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+        nt_plot_ink(cr, st.dark, 0.3);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.subtitle, def->subtitle, 0.5 * c->width, y + 4 * s, 0.5, 0.0,
                           0.0);
         y += st.subtitle * 1.35 + 4 * s;
@@ -442,13 +448,13 @@ static nt_result draw_figure(nt_plot_canvas *c, const nt_plot_figure_def *def)
             draw_series(c, &st, &m, &panel->series[k]);
         cairo_restore(cr);
         draw_frame(c, &st, &m);
-        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        nt_plot_ink(cr, st.dark, 0.1);
         draw_ylabel(c, &st, panel->ylabel, 24 * s, max_lines, y + 0.5 * ph, ph);
         draw_panel_legend(c, &st, panel, right + 22 * s, y);
         y += ph + gap;
     }
     if (def->xlabel) {
-        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        nt_plot_ink(cr, st.dark, 0.1);
         nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right), c->height - 16 * s,
                           0.5, 1.0, 0.0);
     }

@@ -42,6 +42,8 @@ void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const 
 
 /* Line styles (plot_style.c): sets colour and the dash pattern scaled to line width lw. */
 void nt_plot_set_color(cairo_t *cr, nt_plot_rgb c);
+/* A grey designed for white paper (0 black .. 1 white), in the figure's theme (plot_style.c). */
+void nt_plot_ink(cairo_t *cr, bool dark, double grey);
 void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw);
 
 #endif

@@ -47,3 +47,17 @@ void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw)
     cairo_set_dash(cr, NULL, 0, 0.0);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
+
+/* The figures are designed in greys on white; the dark theme (a scenario's view.theme = dark)
+ * maps each grey g to 1.02 - 0.95 g on a blue-black page, so text stays near-white, the grid
+ * faint and the frame between, in the same order of contrast as on white. */
+nt_plot_rgb nt_plot_background(bool dark)
+{
+    return dark ? (nt_plot_rgb){ 0.063, 0.075, 0.106 } : (nt_plot_rgb){ 1.0, 1.0, 1.0 };
+}
+
+void nt_plot_ink(cairo_t *cr, bool dark, double grey)
+{
+    double g = dark ? 1.02 - 0.95 * grey : grey;
+    cairo_set_source_rgb(cr, g, g, g);
+}

@@ -592,6 +592,69 @@ static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
 
 typedef struct sort_item { double key; int index; } sort_item;
 
+/* The cones' fills. They share their apex and touch or nest, so one cone's far side may lie
+ * behind another's near side, and per-cone sorting alone would draw a near face under a far
+ * one. So every cone's triangles are split by facing on the CPU: first the far (back-facing)
+ * triangles of all cones, far cone first, then the near ones. Each layer is at most two deep
+ * for these convex cones and the fills are faint, so what order remains within a layer moves a
+ * pixel by a few levels at most. They go through the line program (flat colour, the vertex's
+ * fade scaling alpha): the lit mesh shader over the cones' large, doubly covered area cost
+ * ~20 ms of llvmpipe CPU a 1280 x 720 frame. The fade, 0.55 + 0.45 |n . v| (0.75 of that for the
+ * far side), keeps the cones reading as surfaces. */
+#define CONE_FILL_SEGMENTS 64
+
+typedef struct cone_draw { GLint first; GLsizei count; nt_color color; } cone_draw;
+
+static int cone_fills(const nt_scene *s, const sort_item *items, int n, nt_vec3 eye, GLint first, float **dp,
+                      cone_draw *draws)
+{
+    int nd = 0;
+    float *d = *dp;
+    for (int layer = 0; layer < 2; layer++) {
+        for (int k = 0; k < n; k++) {
+            const nt_scene_mesh *m = &s->meshes[items[k].index];
+            if (m->kind != NT_MESH_CONE)
+                continue;
+            cone_draw *cd = &draws[nd];
+            cd->first = first;
+            cd->count = 0;
+            cd->color = m->color;
+            nt_vec3 apex = m->position;
+            for (int i = 0; i < CONE_FILL_SEGMENTS; i++) {
+                nt_vec3 p[2];
+                for (int j = 0; j < 2; j++) {
+                    double a = 2.0 * NT_PI * (i + j) / CONE_FILL_SEGMENTS;
+                    nt_vec3 u = { m->scale.x * cos(a), m->scale.y * sin(a), m->scale.z };
+                    p[j] = nt_vec3_add(apex, nt_quat_rotate(m->rotation, u));
+                }
+                /* Outward normal: the rim runs counter-clockwise about the axis, so
+                 * (p0 - apex) x (p1 - apex) points inwards. */
+                nt_vec3 nrm = nt_vec3_neg(nt_vec3_cross(nt_vec3_sub(p[0], apex), nt_vec3_sub(p[1], apex)));
+                double nl = nt_vec3_norm(nrm);
+                if (!(nl > 0.0))
+                    continue;
+                nrm = nt_vec3_scale(nrm, 1.0 / nl);
+                nt_vec3 mid = nt_vec3_scale(nt_vec3_add(apex, nt_vec3_add(p[0], p[1])), 1.0 / 3.0);
+                nt_vec3 view = nt_vec3_normalize(nt_vec3_sub(eye, mid));
+                double facing = nt_vec3_dot(nrm, view);
+                if ((facing < 0.0) != (layer == 0))
+                    continue;
+                float fade = (float)((0.55 + 0.45 * fabs(facing)) * (layer == 0 ? 0.75 : 1.0));
+                nt_vec3 v[3] = { apex, p[0], p[1] };
+                for (int t = 0; t < 3; t++) {
+                    *d++ = (float)v[t].x; *d++ = (float)v[t].y; *d++ = (float)v[t].z; *d++ = fade;
+                }
+                cd->count += 3;
+            }
+            first += cd->count;
+            if (cd->count > 0)
+                nd++;
+        }
+    }
+    *dp = d;
+    return nd;
+}
+
 static int cmp_far_first(const void *a, const void *b)
 {
     const sort_item *x = a, *y = b;
@@ -673,12 +736,32 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     for (int i = 0; i < s->arrow_count; i++)
         draw_arrow(r, &s->arrows[i], &s->camera, h);
 
-    /* Lines: ground grid, then traces, blended over, without writing depth. */
+    /* Translucent meshes, far to near by the distance to their centre (a cone's: three
+     * quarters of the way from its apex to its base). */
+    sort_item items[NT_SCENE_MAX_MESHES];
+    int n = 0, ncones = 0;
+    for (int i = 0; i < s->mesh_count; i++) {
+        const nt_scene_mesh *m = &s->meshes[i];
+        if (!m->translucent)
+            continue;
+        nt_vec3 c = m->position;
+        if (m->kind == NT_MESH_CONE) {
+            c = nt_vec3_add(c, nt_quat_rotate(m->rotation, (nt_vec3){ 0, 0, 0.75 * m->scale.z }));
+            ncones++;
+        }
+        items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(c, eye)), i };
+    }
+    qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
+
+    /* Lines: ground grid, then traces, blended over, without writing depth; after them in the
+     * same buffer the cones' fill triangles (cone_fills). */
     size_t nfloat = (size_t)s->grid.count * 4;
     for (int i = 0; i < s->line_count; i++)
         nfloat += (size_t)s->lines[i].count * 4;
     for (int i = 0; i < s->trace_count; i++)
         nfloat += (size_t)s->traces[i].count * 4;
+    size_t line_floats = nfloat;
+    nfloat += (size_t)ncones * CONE_FILL_SEGMENTS * 3 * 4;
     nt_result res = ensure_lines(r, nfloat, err);
     if (res != NT_OK)
         return res;
@@ -701,6 +784,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
             *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = (float)(f * f);
         }
     }
+    cone_draw draws[2 * NT_SCENE_MAX_MESHES];
+    int ndraws = cone_fills(s, items, n, eye, (GLint)(line_floats / 4), &d, draws);
     gl->Disable(GL_CULL_FACE);
     gl->Enable(GL_BLEND);
     gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -710,7 +795,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
         gl->BindVertexArray(r->line_vao);
         gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
-        gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(nfloat * sizeof(float)), r->line_data);
+        gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)((size_t)(d - r->line_data) * sizeof(float)), r->line_data);
         gl->LineWidth(1.0f);
         set_color(gl, r->line_prog.u_color, s->grid.color);
         if (s->grid.count > 0)
@@ -735,27 +820,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         }
     }
 
-    /* Translucent meshes, far to near by the distance to their centre (a cone's: three
-     * quarters of the way from its apex to its base); inside faces first, then outside ones.
-     * The cones share their apex and touch or nest, so one cone's far side may lie behind
-     * another's near side: they are drawn as two layers, every cone's far (inside) faces
-     * sorted, then every cone's near faces sorted, so that no near face is ever drawn under a
-     * far one. Each layer is at most two deep for these convex cones, and the fills are faint,
-     * so what order remains within a layer changes a pixel by a few levels at most. */
-    sort_item items[NT_SCENE_MAX_MESHES];
-    int n = 0, ncones = 0;
-    for (int i = 0; i < s->mesh_count; i++) {
-        const nt_scene_mesh *m = &s->meshes[i];
-        if (!m->translucent)
-            continue;
-        nt_vec3 c = m->position;
-        if (m->kind == NT_MESH_CONE) {
-            c = nt_vec3_add(c, nt_quat_rotate(m->rotation, (nt_vec3){ 0, 0, 0.75 * m->scale.z }));
-            ncones++;
-        }
-        items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(c, eye)), i };
-    }
-    qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
+    /* Translucent meshes (sorted above), inside faces first, then outside ones; then the
+     * cones' fills in their two layers (cone_fills), flat-shaded through the line program. */
     if (n > 0) {
         gl->UseProgram(r->mesh_prog.id);
         gl->Enable(GL_CULL_FACE);
@@ -770,17 +836,17 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
                 draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
             }
         }
-        for (int pass = 0; pass < 2 && ncones > 0; pass++) {
-            /* An open cone's faces: from outside, its near half shows its outer side and its
-             * far half its inner side, so culling the outside first draws the far half. */
-            gl->CullFace(pass == 0 ? GL_FRONT : GL_BACK);
-            for (int k = 0; k < n; k++) {
-                const nt_scene_mesh *m = &s->meshes[items[k].index];
-                if (m->kind == NT_MESH_CONE)
-                    draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
-            }
-        }
         gl->CullFace(GL_BACK);
+    }
+    if (ndraws > 0) {
+        gl->Disable(GL_CULL_FACE);
+        gl->UseProgram(r->line_prog.id);
+        gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
+        gl->BindVertexArray(r->line_vao);
+        for (int k = 0; k < ndraws; k++) {
+            set_color(gl, r->line_prog.u_color, draws[k].color);
+            gl->DrawArrays(GL_TRIANGLES, draws[k].first, draws[k].count);
+        }
     }
     /* Outlines (cones' rims, generators, arcs) over the fills, so they stay crisp; depth-tested,
      * so the hull still hides what lies behind it. */
