@@ -185,8 +185,44 @@ static void test_scene_light_theme(void)
     fixture_run_close(&run);
 }
 
+/* view.camera = orbit: the satellite's hull sits at r(t), the orbit drawn is the circle of
+ * [orbit] radius (the preset's orbit is circular), and the Earth is a sphere of its radius. */
+static void test_scene_orbit_camera(void)
+{
+    fixture_run run;
+    ENSURE(fixture_run_open(&run, "gravity-gradient", 600.0, 0.1));
+    if (!run.model)
+        return;
+    run.sc.view.camera = NT_VIEW_CAMERA_ORBIT;
+    nt_error err = { 0 };
+    nt_scene_layout lay;
+    nt_scene s = { 0 };
+    ENSURE_OK(nt_scene_layout_compute(&run.sc, run.model, &run.traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE(!lay.lvlh && lay.camera_kind == NT_VIEW_CAMERA_ORBIT);
+    ENSURE_OK(nt_scene_build(&lay, &run.sc, &run.traj, 500.0, &s, &err), &err);
+    ENSURE(s.mesh_count >= 2 && s.line_count >= 2);
+    /* The hull: the first mesh, at the sample's position (m, inertial). */
+    ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(s.meshes[0].position, s.sample.r)), 0.0, 1e-6 * nt_vec3_norm(s.sample.r));
+    double worst = 0.0;
+    const nt_scene_line_set *path = &s.lines[1];
+    for (int i = 0; i < path->count; i++)
+        worst = fmax(worst, fabs(nt_vec3_norm(path->points[i]) / run.sc.orbit.radius - 1.0));
+    ENSURE_MSG(path->count > 100 && worst < 1e-12, "orbit path: %d points, radius off by %.3g", path->count, worst);
+    /* The camera sees the whole orbit: every path point projects inside the pane. */
+    int outside = 0;
+    for (int i = 0; i < path->count; i++) {
+        double x, y;
+        if (!nt_camera_project(&s.camera, 1280, 720, path->points[i], &x, &y) || x < 0 || y < 0 || x > 1280 || y > 720)
+            outside++;
+    }
+    ENSURE_MSG(outside == 0, "%d orbit points outside the pane", outside);
+    nt_scene_free(&s);
+    fixture_run_close(&run);
+}
+
 int main(void)
 {
+    RUN(test_scene_orbit_camera);
     RUN(test_scene_cones_direct);
     RUN(test_scene_cones_retrograde);
     RUN(test_scene_cameras_body_and_momentum);

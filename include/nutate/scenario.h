@@ -102,7 +102,7 @@ typedef enum nt_theme { NT_THEME_DARK, NT_THEME_LIGHT } nt_theme;
  * with an orbit, else inertial. */
 typedef enum nt_view_camera {
     NT_VIEW_CAMERA_AUTO, NT_VIEW_CAMERA_INERTIAL, NT_VIEW_CAMERA_BODY, NT_VIEW_CAMERA_MOMENTUM,
-    NT_VIEW_CAMERA_LVLH
+    NT_VIEW_CAMERA_LVLH, NT_VIEW_CAMERA_ORBIT
 } nt_view_camera;
 
 /* How the scenario is shown; zero means "auto" where the comment says so. */

@@ -29,6 +29,10 @@
  * frame turns the camera about the CM by the hull's rotation since t = 0 (q(t) q(0)*): the hull
  * and the body cone stand still while h and omega circle them; the (inertial) ground is not
  * drawn. lvlh: the LVLH display below, for scenarios with an orbit (the default there).
+ * orbit (scenarios with an orbit): inertial, metres, the Earth's centre at the origin: the
+ * Earth (a lit sphere with a latitude-longitude grid), the Kepler ellipse of the orbit, the
+ * hull drawn 0.14 |r| / body size times its size at r(t) with its body axes, and the LVLH
+ * triad there; the camera looks at the Earth from 75 degrees above the orbit plane.
  *
  * Scales. Arrows are drawn to the body's size, not in physical units: h is 1.5 x the largest
  * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional

@@ -261,13 +261,14 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
     const nt_view_def *v = &p->scenario->view;
     const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
+    bool orbit = p->layout && p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT;  /* no h, omega either */
     const nt_scene *sc = p->scene;
     bool cones = v->show_cones && sc && !lvlh;
     bool contact = cones && sc->cones[NT_CONE_BODY].shown && sc->cones[NT_CONE_SPACE].shown;
     enum { NROWS = 7 };
     struct { bool on; const char *sym; const char *text; int kind; } rows[NROWS] = {
-        { v->show_h && !lvlh, "h", "angular momentum", 0 },
-        { v->show_omega && !lvlh, "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 },
+        { v->show_h && !lvlh && !orbit, "h", "angular momentum", 0 },
+        { v->show_omega && !lvlh && !orbit, "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 },
         { v->show_axes, "x y z", "body axes", 2 },
         { lvlh, "", "local vertical", 3 },
         { cones && sc->cones[NT_CONE_BODY].shown, "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY },
@@ -633,7 +634,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     if (hm.lines == 2)
         outlined_text(cr, pal->halo, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
-    if (p->layout && p->layout->lvlh && p->scene) {
+    if (p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene) {
         draw_rpy(cr, ov, pal, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
     } else {
         char pbuf[128];

@@ -22,7 +22,7 @@ static const char *const frame_names[] = { "inertial", "lvlh", NULL };
 static const char *const law_names[] = { "none", "lyapunov", NULL };
 static const char *const method_names[] = { "rk4", "dopri5", "dop853", NULL };
 static const char *const theme_names[] = { "dark", "light", NULL };
-static const char *const camera_names[] = { "auto", "inertial", "body", "momentum", "lvlh", NULL };
+static const char *const camera_names[] = { "auto", "inertial", "body", "momentum", "lvlh", "orbit", NULL };
 
 #define SC(field) offsetof(nt_scenario, field)
 #define WH(field) offsetof(nt_wheel_def, field)

@@ -201,6 +201,8 @@ static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
     nt_view_camera k = (nt_view_camera)sc->view.camera;
     if (lvlh)
         return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
+    if (k == NT_VIEW_CAMERA_ORBIT)
+        return sc->orbit.enabled ? k : NT_VIEW_CAMERA_INERTIAL;
     return k == NT_VIEW_CAMERA_AUTO || k == NT_VIEW_CAMERA_LVLH ? NT_VIEW_CAMERA_INERTIAL : k;
 }
 
@@ -220,6 +222,38 @@ static void points_add(point_set *ps, nt_vec3 p)
 {
     if (ps->n < ps->cap)
         ps->p[ps->n++] = p;
+}
+
+/* The orbit camera (scene.h): inertial, the orbit normal up, looking at the Earth's centre
+ * from view.azimuth about the normal (from the initial position) and 75 degrees above the
+ * orbit plane (whatever view.elevation says): a low orbit, 1.08 Earth radii at 500 km, then
+ * projects to an ellipse whose near and far sides both clear the Earth's disc (1.08 sin 75 >
+ * 1), so the satellite is never hidden, and pitch, about the orbit normal, is seen nearly face
+ * on. Far enough that the apoapsis circle fits the pane. */
+static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double aspect, nt_scene_layout *dest)
+{
+    nt_vec3 nrm = nt_vec3_normalize(nt_vec3_cross(s0->r, s0->v));
+    nt_vec3 e1 = nt_vec3_normalize(s0->r), e2 = nt_vec3_cross(nrm, e1);
+    double apo = sc->orbit.radius * (1.0 + sc->orbit.eccentricity) / (1.0 - sc->orbit.eccentricity);
+    double R = 1.12 * apo;  /* room for the enlarged satellite and its triad */
+    double az = sc->view.azimuth, el = 75.0 * NT_PI / 180.0;
+    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
+                              nt_vec3_scale(nrm, sin(el)));
+    nt_camera *cam = &dest->camera;
+    cam->fov_y = 30.0 * NT_PI / 180.0;
+    double half = 0.5 * cam->fov_y, half_x = atan(aspect * tan(half));
+    double dist = R / sin(fmin(half, half_x) * 0.80);
+    if (sc->view.camera_distance > 0.0)
+        dist = sc->view.camera_distance;
+    dest->up = nrm;
+    dest->frame_center = nt_vec3_zero();
+    dest->frame_radius = R;
+    cam->target = nt_vec3_zero();
+    cam->up = nrm;
+    cam->eye = nt_vec3_scale(dir, dist);
+    cam->near_plane = fmax(dist - 1.5 * R, 0.01 * dist);
+    cam->far_plane = dist + 1.5 * R;
+    return NT_OK;
 }
 
 nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
@@ -455,6 +489,10 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         radius = fmax(radius, nt_vec3_norm(nt_vec3_sub(ps.p[i], center)));
     dest->frame_center = center;
     dest->frame_radius = radius;
+    if (dest->camera_kind == NT_VIEW_CAMERA_ORBIT) {
+        free(ps.p);
+        return orbit_camera(sc, s0, aspect, dest);
+    }
 
     /* Camera: azimuth about up from e1, elevation above the horizontal plane (the scenario's
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */

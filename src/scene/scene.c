@@ -583,6 +583,94 @@ static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *
     }
 }
 
+/* ---- The orbit camera (view.camera = orbit; scene.h) -------------------------------------- */
+
+#define ORBIT_EARTH_RADIUS 6378137.0  /* m, WGS-84 equatorial (as src/scenario/keys.h's altitude) */
+#define ORBIT_MERIDIANS 12
+#define ORBIT_PARALLELS 5
+#define ORBIT_GRID_SEGMENTS 72
+#define ORBIT_PATH_POINTS 256
+
+/* The Earth (shaded, a latitude-longitude grid), the orbit's path from the trajectory, the
+ * satellite drawn `k` times its size at its position, and its LVLH triad (1 along-track,
+ * 2 negative orbit normal, 3 nadir). Everything the hull adds is moved out to r and scaled. */
+static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
+                           const nt_sample *smp, nt_scene *s)
+{
+    const nt_palette *pal = nt_palette_of(l->theme);
+    double rn = nt_vec3_norm(smp->r);
+    if (!smp->has_orbit || !(rn > 0.0))
+        return;
+    double k = 0.14 * rn / l->body_size;
+    int m0 = s->mesh_count, a0 = s->arrow_count;
+    add_hull(l, sc, smp, smp->q, s);
+    for (int i = m0; i < s->mesh_count; i++) {
+        s->meshes[i].position = nt_vec3_madd(smp->r, s->meshes[i].position, k);
+        s->meshes[i].scale = nt_vec3_scale(s->meshes[i].scale, k);
+    }
+    for (int i = a0; i < s->arrow_count; i++) {
+        nt_scene_arrow *a = &s->arrows[i];
+        a->origin = nt_vec3_madd(smp->r, a->origin, k);
+        a->tip = nt_vec3_madd(smp->r, a->tip, k);
+        a->radius *= k;
+    }
+    /* The Earth, opaque and lit, with a grid just above its surface (the depth test hides the
+     * far side's lines). Inertial z is the pole. */
+    double Re = ORBIT_EARTH_RADIUS;
+    nt_color earth = l->theme == NT_THEME_LIGHT ? (nt_color){ 0.55f, 0.70f, 0.90f, 1.0f } : (nt_color){ 0.18f, 0.38f, 0.72f, 1.0f };
+    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth, NT_PATTERN_NONE, false);
+    nt_vec3 *p = s->storage;
+    nt_scene_line_set *grid = add_line_set(s, p, with_alpha(pal->text, 0.35f));
+    if (!grid)
+        return;
+    double rg = 1.004 * Re;
+    for (int m = 0; m < ORBIT_MERIDIANS; m++) {
+        double lon = 2.0 * NT_PI * m / ORBIT_MERIDIANS;
+        for (int i = 0; i < ORBIT_GRID_SEGMENTS / 2; i++)
+            for (int j = 0; j < 2; j++) {
+                double lat = -0.5 * NT_PI + NT_PI * (i + j) / (ORBIT_GRID_SEGMENTS / 2);
+                p[grid->count++] = (nt_vec3){ rg * cos(lat) * cos(lon), rg * cos(lat) * sin(lon), rg * sin(lat) };
+            }
+    }
+    for (int q = 1; q <= ORBIT_PARALLELS; q++) {
+        double lat = -0.5 * NT_PI + NT_PI * q / (ORBIT_PARALLELS + 1);
+        for (int i = 0; i < ORBIT_GRID_SEGMENTS; i++)
+            for (int j = 0; j < 2; j++) {
+                double lon = 2.0 * NT_PI * (i + j) / ORBIT_GRID_SEGMENTS;
+                p[grid->count++] = (nt_vec3){ rg * cos(lat) * cos(lon), rg * cos(lat) * sin(lon), rg * sin(lat) };
+            }
+    }
+    p += grid->count;
+    /* The orbit, whole: the Kepler ellipse r(f) = a (1 - e^2) / (1 + e cos f) in the plane of
+     * r(0) and v(0), true anomaly from r(0) (the run starts at periapsis, [orbit] radius). */
+    nt_scene_line_set *path = add_line_set(s, p, with_alpha(pal->h, 0.85f));
+    if (!path)
+        return;
+    path->bold = true;
+    const nt_sample *s0 = &traj->samples[0];
+    nt_vec3 o1 = nt_vec3_normalize(s0->r);
+    nt_vec3 o2 = nt_vec3_normalize(nt_vec3_cross(nt_vec3_cross(s0->r, s0->v), s0->r));
+    double ecc = sc->orbit.eccentricity, pr = sc->orbit.radius * (1.0 + ecc);  /* semi-latus rectum */
+    for (int i = 0; i < ORBIT_PATH_POINTS; i++)
+        for (int j = 0; j < 2; j++) {
+            double f = 2.0 * NT_PI * (i + j) / ORBIT_PATH_POINTS, rr = pr / (1.0 + ecc * cos(f));
+            p[path->count++] = nt_vec3_add(nt_vec3_scale(o1, rr * cos(f)), nt_vec3_scale(o2, rr * sin(f)));
+        }
+    p += path->count;
+    /* The LVLH triad at the satellite. */
+    nt_quat ql = nt_scene_lvlh_quat(smp->r, smp->v);
+    const char *names[3] = { "along-track", "-orbit normal", "nadir" };
+    nt_color cols[3] = { pal->text, pal->axis[1], { 0.45f, 0.75f, 1.00f, 1.0f } };
+    double len = 0.22 * rn;
+    for (int a = 0; a < 3; a++) {
+        nt_vec3 e = { a == 0, a == 1, a == 2 };
+        nt_vec3 tip = nt_vec3_madd(smp->r, nt_quat_rotate(ql, e), len);
+        add_arrow(s, smp->r, tip, 0.006 * rn, cols[a]);
+        if (sc->view.show_labels && a != 1)
+            add_label(s, names[a], tip, cols[a]);
+    }
+}
+
 nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
                          double t, nt_scene *s, nt_error *err)
 {
@@ -614,6 +702,10 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     nt_vec3 o = nt_vec3_zero();
     s->display_q = nt_scene_display_q(l, smp);
 
+    if (l->camera_kind == NT_VIEW_CAMERA_ORBIT) {
+        add_orbit_view(l, sc, traj, smp, s);
+        return NT_OK;
+    }
     add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s);
     int used = 0;
     add_traces(l, sc, traj, smp, t, s, &used);
