@@ -120,7 +120,7 @@ int main(int argc, char **argv)
         return 1;
     }
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
-    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50];
+    double render_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50], one_s[50], mpl1_s[50];
     for (int r = 0; r < runs; r++) {
         double t0 = nt_bench_now();
         for (int k = 0; k < frames; k++) {
@@ -192,15 +192,17 @@ int main(int argc, char **argv)
     snprintf(still_out, sizeof still_out, "%s/still.png", tmpdir);
     char *e2e_argv[] = { nutate, "render", "direct-vs-retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     char *still_argv[] = { nutate, "still", "-t", "1", "-o", still_out, "--quiet", NULL };
+    char *one_argv[] = { nutate, "render", "retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     for (int r = 0; r < runs; r++) {
         e2e_s[r] = run_process(e2e_argv);
         still_s[r] = run_process(still_argv);
-        if (e2e_s[r] < 0 || still_s[r] < 0) {
+        one_s[r] = run_process(one_argv);
+        if (e2e_s[r] < 0 || still_s[r] < 0 || one_s[r] < 0) {
             fprintf(stderr, "bench_render: running %s failed\n", nutate);
             return 1;
         }
     }
-    double mpl = -1.0;
+    double mpl = -1.0, mpl1 = -1.0;
     if (matplotlib) {
         char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32];
         snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
@@ -208,14 +210,18 @@ int main(int argc, char **argv)
         snprintf(nframes, sizeof nframes, "%d", frames);
         char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
         int mruns = runs < 3 ? runs : 3;
-        for (int r = 0; r < mruns; r++)
+        char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
+        for (int r = 0; r < mruns; r++) {
             mpl_s[r] = run_process(mpl_argv);
+            mpl1_s[r] = run_process(mpl1_argv);
+        }
         mpl = mpl_s[0] < 0 ? -1.0 : nt_bench_median(mpl_s, mruns);
+        mpl1 = mpl1_s[0] < 0 ? -1.0 : nt_bench_median(mpl1_s, mruns);
     }
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
     double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
-    double ms = nt_bench_median(still_s, runs);
+    double ms = nt_bench_median(still_s, runs), m1 = nt_bench_median(one_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
     double mp = nt_bench_median(plain_ms, runs);
@@ -225,13 +231,16 @@ int main(int argc, char **argv)
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);
     printf("%-44s %9.3f s\n", "`nutate still` from process start", ms);
+    printf("%-44s %9.3f s\n", "end to end, one pane (`render retrograde`)", m1);
     printf("\nratios\n");
     printf("  end-to-end / (render-only + encode-only), run 1: %.3f   median runs: %.3f   (target <= 1.25)\n", ratio0,
            mt / ((mr + me) * frames / 1e3));
     if (mpl > 0)
         printf("  Matplotlib+FFMpegWriter / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl / mt, mpl,
                mt);
-    else if (matplotlib)
+    if (mpl1 > 0)
+        printf("  one pane, Matplotlib / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl1 / m1, mpl1, m1);
+    if (matplotlib && mpl <= 0)
         printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
     char cmd[PATH_MAX + 16];
     snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);

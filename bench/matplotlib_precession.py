@@ -85,14 +85,17 @@ def main():
     ap.add_argument("--frames", type=int, default=150)
     ap.add_argument("-o", default="matplotlib.mp4")
     ap.add_argument("--no-cones", action="store_true")
+    ap.add_argument("--single", action="store_true", help="the retrograde pane alone (nutate render retrograde)")
     args = ap.parse_args()
     fps = 30
     bodies = [
         ("Direct precession (prolate body, C < A)", 0.4, 2.0, 100.0, np.array([0.3, 0.0, 2.0])),
         ("Retrograde precession (oblate body, C > A)", 1.0, 0.6, 100.0, np.array([0.6, 0.0, 2.0])),
     ]
+    if args.single:
+        bodies = bodies[1:]
     fig = plt.figure(figsize=(12.8, 7.2), dpi=100)
-    axes = [fig.add_subplot(1, 2, i + 1, projection="3d") for i in range(2)]
+    axes = [fig.add_subplot(1, len(bodies), i + 1, projection="3d") for i in range(len(bodies))]
     states = []
     for (title, r, l, m, w0) in bodies:
         C = m * r * r / 2
