@@ -217,6 +217,11 @@ static void test_scene_orbit_camera(void)
     }
     ENSURE_MSG(outside == 0, "%d orbit points outside the pane", outside);
     nt_scene_free(&s);
+    /* Without an orbit the lvlh and orbit cameras are refused, naming the key. */
+    nt_scenario plain;
+    ENSURE_OK(nt_scenario_load(&plain, "direct", &err), &err);
+    plain.view.camera = NT_VIEW_CAMERA_ORBIT;
+    ENSURE(nt_scenario_validate(&plain, &err) == NT_ERR_INPUT && strstr(err.message, "view.camera") != NULL);
     fixture_run_close(&run);
 }
 

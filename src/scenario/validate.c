@@ -218,6 +218,8 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
         return fail(sc, err, "view.elevation_deg", "must be within -90..90");
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return fail(sc, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
+    if ((v->camera == NT_VIEW_CAMERA_LVLH || v->camera == NT_VIEW_CAMERA_ORBIT) && !sc->orbit.enabled)
+        return fail(sc, err, "view.camera", "lvlh and orbit need an [orbit] section");
     return NT_OK;
 }
 
