@@ -134,7 +134,8 @@ int main(int argc, char **argv)
     printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
            nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
-    double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50];
+    double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50], one_s[50],
+        mpl1_s[50];
     for (int r = 0; r < runs; r++) {
         double c0 = cpu_now();
         double t0 = nt_bench_now();
@@ -147,6 +148,29 @@ int main(int argc, char **argv)
         render_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
         render_cpu_ms[r] = 1e3 * (cpu_now() - c0) / frames;
     }
+    /* The same panes without the cones and the parameter box (copies of the scenarios: the
+     * frame renderer keys its layout cache on the scenario's address). */
+    static nt_scenario plain_sc[2];
+    nt_pane plain[2];
+    for (int i = 0; i < 2; i++) {
+        plain_sc[i] = p.sc[i];
+        plain_sc[i].view.show_cones = plain_sc[i].view.show_params = false;
+        plain[i] = (nt_pane){ &plain_sc[i], p.model[i], &p.traj[i] };
+    }
+    for (int r = 0; r < runs; r++) {
+        double t0 = nt_bench_now();
+        for (int k = 0; k < frames; k++) {
+            if (nt_frame_render(fr, plain, 2, (double)k / fps, &imgs[k], &err) != NT_OK) {
+                fprintf(stderr, "bench_render: %s\n", err.message);
+                return 1;
+            }
+        }
+        plain_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
+    }
+    /* The encode below takes the frames with the cones, as `nutate render` makes them. */
+    for (int k = 0; k < frames; k++)
+        if (nt_frame_render(fr, p.pane, 2, (double)k / fps, &imgs[k], &err) != NT_OK)
+            return 1;
     char tmpdir[] = "/tmp/nutate-bench-XXXXXX";
     if (!mkdtemp(tmpdir))
         return 1;
@@ -185,15 +209,17 @@ int main(int argc, char **argv)
     snprintf(still_out, sizeof still_out, "%s/still.png", tmpdir);
     char *e2e_argv[] = { nutate, "render", "direct-vs-retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     char *still_argv[] = { nutate, "still", "-t", "1", "-o", still_out, "--quiet", NULL };
+    char *one_argv[] = { nutate, "render", "retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     for (int r = 0; r < runs; r++) {
         e2e_s[r] = run_process(e2e_argv);
         still_s[r] = run_process(still_argv);
-        if (e2e_s[r] < 0 || still_s[r] < 0) {
+        one_s[r] = run_process(one_argv);
+        if (e2e_s[r] < 0 || still_s[r] < 0 || one_s[r] < 0) {
             fprintf(stderr, "bench_render: running %s failed\n", nutate);
             return 1;
         }
     }
-    double mpl = -1.0;
+    double mpl = -1.0, mpl1 = -1.0;
     if (matplotlib) {
         char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32];
         snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
@@ -201,28 +227,38 @@ int main(int argc, char **argv)
         snprintf(nframes, sizeof nframes, "%d", frames);
         char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
         int mruns = runs < 3 ? runs : 3;
-        for (int r = 0; r < mruns; r++)
+        char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
+        for (int r = 0; r < mruns; r++) {
             mpl_s[r] = run_process(mpl_argv);
+            mpl1_s[r] = run_process(mpl1_argv);
+        }
         mpl = mpl_s[0] < 0 ? -1.0 : nt_bench_median(mpl_s, mruns);
+        mpl1 = mpl1_s[0] < 0 ? -1.0 : nt_bench_median(mpl1_s, mruns);
     }
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
     double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
-    double ms = nt_bench_median(still_s, runs);
+    double ms = nt_bench_median(still_s, runs), m1 = nt_bench_median(one_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
     printf("%-44s %9.2f ms\n", "render only, CPU (all threads) per frame", nt_bench_median(render_cpu_ms, runs));
+    double mp = nt_bench_median(plain_ms, runs);
+    printf("%-44s %9.2f ms   (cones + box: %+.1f %%)\n", "render only, cones and box off, per frame", mp,
+           100.0 * (mr / mp - 1.0));
     printf("%-44s %9.2f ms\n", "encode only (H.264 veryfast crf 18), per frame", me);
     printf("%-44s %9.2f fps\n", "end to end `nutate render` (process)", frames / mt);
     printf("%-44s %9.3f s\n", "end to end wall time", mt);
     printf("%-44s %9.3f s\n", "`nutate still` from process start", ms);
+    printf("%-44s %9.3f s\n", "end to end, one pane (`render retrograde`)", m1);
     printf("\nratios\n");
     printf("  end-to-end / (render-only + encode-only), run 1: %.3f   median runs: %.3f   (target <= 1.25)\n", ratio0,
            mt / ((mr + me) * frames / 1e3));
     if (mpl > 0)
         printf("  Matplotlib+FFMpegWriter / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl / mt, mpl,
                mt);
-    else if (matplotlib)
+    if (mpl1 > 0)
+        printf("  one pane, Matplotlib / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl1 / m1, mpl1, m1);
+    if (matplotlib && mpl <= 0)
         printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
     char cmd[PATH_MAX + 16];
     snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);

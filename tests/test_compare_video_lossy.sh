@@ -16,7 +16,9 @@ fail=0
 say() { echo "$@"; }
 bad() { echo "FAILED: $*"; fail=1; }
 num_ok() { /usr/bin/python3 -c "import sys; sys.exit(0 if ($1) else 1)"; }
-R=(dzhanibekov --width 480 --height 270 --fps 10 --duration 2 --quiet)
+# The preset as it was measured above: no panels, no Poinsot ellipsoid (their fine lines and
+# small text are more 4:2:0 chroma loss, not a property of the reader).
+R=(dzhanibekov --set view.plots=none --set view.show_ellipsoid=false --width 480 --height 270 --fps 10 --duration 2 --quiet)
 "$NUTATE" render "${R[@]}" -o f_%03d.png --framemd5 png.md5
 "$NUTATE" render "${R[@]}" -o b.mp4 --framemd5 mp4.md5
 cmp -s png.md5 mp4.md5 || bad "the PNG and the MP4 renders are not of the same frames"

@@ -117,6 +117,8 @@ typedef struct nt_plot_figure_def {
 } nt_plot_figure_def;
 
 NT_API nt_plot_figure_def nt_plot_figure_def_default(void);
+/* The page colour of a figure in either theme (nt_plot_figure_write paints it for the dark one). */
+NT_API nt_plot_rgb nt_plot_background(nt_plot_theme theme);
 
 /* Draws and writes the figure to `path` (format by extension). Errors: NT_ERR_INPUT for a bad
  * extension, an unwritable place or a definition without panels; NT_ERR_IO, NT_ERR_NOMEM. */

@@ -96,6 +96,16 @@ typedef struct nt_integrator_def {
     double step;   /* s: fixed step (rk4), max step (adaptive; 0 = none) */
 } nt_integrator_def;
 
+/* The colours of a frame: dark (screens) or light (white background, print-safe: slides, papers). */
+typedef enum nt_theme { NT_THEME_DARK, NT_THEME_LIGHT } nt_theme;
+
+/* Where the 3-D camera sits (include/nutate/scene.h explains each). AUTO: lvlh for a scenario
+ * with an orbit, else inertial. */
+typedef enum nt_view_camera {
+    NT_VIEW_CAMERA_AUTO, NT_VIEW_CAMERA_INERTIAL, NT_VIEW_CAMERA_BODY, NT_VIEW_CAMERA_MOMENTUM,
+    NT_VIEW_CAMERA_LVLH, NT_VIEW_CAMERA_ORBIT
+} nt_view_camera;
+
 /* How the scenario is shown; zero means "auto" where the comment says so. */
 typedef struct nt_view_def {
     bool show_h;          /* angular momentum arrow */
@@ -111,6 +121,11 @@ typedef struct nt_view_def {
     double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
     int plot_count;       /* time-series panels beside the 3-D view (0: none) */
     int plots[8];         /* nt_plot_kind values (plot_panels.h), top to bottom */
+    int theme;            /* nt_theme */
+    int camera;           /* nt_view_camera */
+    bool show_params;     /* the parameter box (axisymmetric bodies: A, C, n, lambda, phi') */
+    bool show_ellipsoid;  /* Poinsot: the energy ellipsoid with polhode and separatrix, rolling
+                           * on the invariable plane (inertial camera) */
 } nt_view_def;
 
 /* A caption of the scenario's own, shown on the frame from t for a few seconds. */

@@ -594,6 +594,11 @@ nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, 
     r = nt_plot_canvas_open(&c, path, w, h, err);
     if (r != NT_OK)
         return r;
+    if (def->theme == NT_PLOT_THEME_DARK) {
+        /* the page itself (a figure in a video frame lets the frame show through instead) */
+        nt_plot_set_color(c.cr, nt_plot_background(def->theme));
+        cairo_paint(c.cr);
+    }
     nt_plot_figure_layout lay;
     if (draw_frame_layer(&c, def, true, &lay) != NT_OK) {
         nt_plot_canvas_abort(&c);

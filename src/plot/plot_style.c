@@ -47,3 +47,10 @@ void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw)
     cairo_set_dash(cr, NULL, 0, 0.0);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
+
+/* The page of a figure in either theme: white for print, blue-black for the dark theme (the
+ * colour of the animation's background, so a figure and a video sit together on a slide). */
+nt_plot_rgb nt_plot_background(nt_plot_theme theme)
+{
+    return theme == NT_PLOT_THEME_DARK ? (nt_plot_rgb){ 0.063, 0.075, 0.106 } : (nt_plot_rgb){ 1.0, 1.0, 1.0 };
+}

@@ -6,9 +6,11 @@
 #include "nutate/plot_video.h"
 #include "plot_internal.h"
 
-/* The plot column's ground: a flat dark slate a shade lighter than the view's background
- * (the renderer's gradient), so the column reads as a figure beside the scene. */
-static const nt_plot_rgb column_ground = { 0.082, 0.094, 0.118 };
+/* The plot column's ground and the rule beside the view, per theme: in the dark theme a flat
+ * slate a shade lighter than the view's background (the renderer's gradient), in the light one
+ * a near-white a shade darker than the page, so the column reads as a figure beside the scene. */
+static const nt_plot_rgb column_ground[2] = { { 0.965, 0.969, 0.976 }, { 0.082, 0.094, 0.118 } };
+static const nt_plot_rgb column_rule[2] = { { 0.78, 0.79, 0.82 }, { 0.28, 0.30, 0.34 } };
 
 struct nt_plot_video {
     const nt_scenario *sc;
@@ -103,7 +105,7 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
     v->def.panel_count = v->set->panel_count;
     v->def.x_min = 0.0;
     v->def.x_max = v->duration;
-    v->def.theme = NT_PLOT_THEME_DARK;
+    v->def.theme = sc->view.theme == NT_THEME_LIGHT ? NT_PLOT_THEME_LIGHT : NT_PLOT_THEME_DARK;
     v->def.compact = true;
     *out = v; /* the captions' fonts load on the first caption drawn */
     return NT_OK;
@@ -145,9 +147,10 @@ static nt_result frame_layer(nt_plot_video *v, int w, int h, int fig_h, bool bes
     v->frame_h = h;
     v->frame_fig_h = fig_h;
     cairo_t *cr = cairo_create(v->frame);
-    nt_plot_set_color(cr, column_ground);
+    int dark = v->def.theme == NT_PLOT_THEME_DARK;
+    nt_plot_set_color(cr, column_ground[dark]);
     cairo_paint(cr);
-    cairo_set_source_rgb(cr, 0.28, 0.30, 0.34);
+    nt_plot_set_color(cr, column_rule[dark]);
     cairo_set_line_width(cr, 1.0);
     if (beside) {
         cairo_move_to(cr, 0.5, 0.0);

@@ -47,6 +47,8 @@ struct nt_renderer {
      * the background of the panes in bg_rects, black elsewhere. */
     GLuint fbo_bg, rb_color_bg;
     int bg_rects[BG_MAX_RECTS][4];  /* x, y, w, h px */
+    nt_color bg_colors[BG_MAX_RECTS][2]; /* top, bottom of each cached pane's gradient */
+    nt_color bg_top, bg_bottom;     /* the gradient of the pane being drawn */
     bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
     int bg_count;
     bool frame_from_cache;           /* begin copied the cache into the frame */
@@ -393,9 +395,17 @@ static void leave_cache(nt_renderer *r)
     r->frame_from_cache = false;
 }
 
-static bool rect_equal(const int a[4], int x, int y, int w, int h)
+static bool color_equal(nt_color a, nt_color b)
 {
-    return a[0] == x && a[1] == y && a[2] == w && a[3] == h;
+    return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+/* Cached pane i is this rectangle with the current pane's gradient. */
+static bool bg_equal(const nt_renderer *r, int i, int x, int y, int w, int h)
+{
+    const int *a = r->bg_rects[i];
+    return a[0] == x && a[1] == y && a[2] == w && a[3] == h && color_equal(r->bg_colors[i][0], r->bg_top)
+           && color_equal(r->bg_colors[i][1], r->bg_bottom);
 }
 
 static bool rect_overlap(const int a[4], int x, int y, int w, int h)
@@ -431,8 +441,8 @@ static void draw_background(nt_renderer *r, int x, int y, int w, int h)
     nt_gl *gl = &r->gl;
     gl->UseProgram(r->bg_prog.id);
     gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
-    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ 0.105f, 0.125f, 0.175f });
-    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ 0.020f, 0.024f, 0.038f });
+    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ r->bg_top.r, r->bg_top.g, r->bg_top.b });
+    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ r->bg_bottom.r, r->bg_bottom.g, r->bg_bottom.b });
     gl->BindVertexArray(r->empty_vao);
     gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
 }
@@ -443,7 +453,7 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
 {
     nt_gl *gl = &r->gl;
     for (int i = 0; i < r->bg_count; i++) {
-        if (rect_equal(r->bg_rects[i], x, y, w, h)) {
+        if (bg_equal(r, i, x, y, w, h)) {
             if (r->frame_from_cache && !r->bg_drawn[i]) {
                 r->bg_drawn[i] = true;
                 return NT_OK;
@@ -457,7 +467,7 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
     draw_background(r, x, y, w, h);
     int known = -1, overlap = 0;
     for (int i = 0; i < r->bg_count; i++) {
-        if (rect_equal(r->bg_rects[i], x, y, w, h))
+        if (bg_equal(r, i, x, y, w, h))
             known = i;
         else if (rect_overlap(r->bg_rects[i], x, y, w, h))
             overlap = 1;
@@ -484,6 +494,8 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
     }
     draw_background(r, x, y, w, h);
     r->bg_drawn[r->bg_count] = true;
+    r->bg_colors[r->bg_count][0] = r->bg_top;
+    r->bg_colors[r->bg_count][1] = r->bg_bottom;
     int *rc = r->bg_rects[r->bg_count++];
     rc[0] = x; rc[1] = y; rc[2] = w; rc[3] = h;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
@@ -617,6 +629,69 @@ static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
 
 typedef struct sort_item { double key; int index; } sort_item;
 
+/* The cones' fills. They share their apex and touch or nest, so one cone's far side may lie
+ * behind another's near side, and per-cone sorting alone would draw a near face under a far
+ * one. So every cone's triangles are split by facing on the CPU: first the far (back-facing)
+ * triangles of all cones, far cone first, then the near ones. Each layer is at most two deep
+ * for these convex cones and the fills are faint, so what order remains within a layer moves a
+ * pixel by a few levels at most. They go through the line program (flat colour, the vertex's
+ * fade scaling alpha): the lit mesh shader over the cones' large, doubly covered area cost
+ * ~20 ms of llvmpipe CPU a 1280 x 720 frame. The fade, 0.55 + 0.45 |n . v| (0.75 of that for the
+ * far side), keeps the cones reading as surfaces. */
+#define CONE_FILL_SEGMENTS 64
+
+typedef struct cone_draw { GLint first; GLsizei count; nt_color color; } cone_draw;
+
+static int cone_fills(const nt_scene *s, const sort_item *items, int n, nt_vec3 eye, GLint first, float **dp,
+                      cone_draw *draws)
+{
+    int nd = 0;
+    float *d = *dp;
+    for (int layer = 0; layer < 2; layer++) {
+        for (int k = 0; k < n; k++) {
+            const nt_scene_mesh *m = &s->meshes[items[k].index];
+            if (m->kind != NT_MESH_CONE)
+                continue;
+            cone_draw *cd = &draws[nd];
+            cd->first = first;
+            cd->count = 0;
+            cd->color = m->color;
+            nt_vec3 apex = m->position;
+            for (int i = 0; i < CONE_FILL_SEGMENTS; i++) {
+                nt_vec3 p[2];
+                for (int j = 0; j < 2; j++) {
+                    double a = 2.0 * NT_PI * (i + j) / CONE_FILL_SEGMENTS;
+                    nt_vec3 u = { m->scale.x * cos(a), m->scale.y * sin(a), m->scale.z };
+                    p[j] = nt_vec3_add(apex, nt_quat_rotate(m->rotation, u));
+                }
+                /* Outward normal: the rim runs counter-clockwise about the axis, so
+                 * (p0 - apex) x (p1 - apex) points inwards. */
+                nt_vec3 nrm = nt_vec3_neg(nt_vec3_cross(nt_vec3_sub(p[0], apex), nt_vec3_sub(p[1], apex)));
+                double nl = nt_vec3_norm(nrm);
+                if (!(nl > 0.0))
+                    continue;
+                nrm = nt_vec3_scale(nrm, 1.0 / nl);
+                nt_vec3 mid = nt_vec3_scale(nt_vec3_add(apex, nt_vec3_add(p[0], p[1])), 1.0 / 3.0);
+                nt_vec3 view = nt_vec3_normalize(nt_vec3_sub(eye, mid));
+                double facing = nt_vec3_dot(nrm, view);
+                if ((facing < 0.0) != (layer == 0))
+                    continue;
+                float fade = (float)((0.55 + 0.45 * fabs(facing)) * (layer == 0 ? 0.75 : 1.0));
+                nt_vec3 v[3] = { apex, p[0], p[1] };
+                for (int t = 0; t < 3; t++) {
+                    *d++ = (float)v[t].x; *d++ = (float)v[t].y; *d++ = (float)v[t].z; *d++ = fade;
+                }
+                cd->count += 3;
+            }
+            first += cd->count;
+            if (cd->count > 0)
+                nd++;
+        }
+    }
+    *dp = d;
+    return nd;
+}
+
 static int cmp_far_first(const void *a, const void *b)
 {
     const sort_item *x = a, *y = b;
@@ -644,6 +719,12 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Disable(GL_DEPTH_TEST);
     gl->Disable(GL_BLEND);
     gl->Disable(GL_CULL_FACE);
+    r->bg_top = s->background_top;
+    r->bg_bottom = s->background_bottom;
+    if (s->background_top.a == 0.0f && s->background_bottom.a == 0.0f) {  /* a scene built by hand */
+        r->bg_top = (nt_color){ 0.105f, 0.125f, 0.175f, 1.0f };
+        r->bg_bottom = (nt_color){ 0.020f, 0.024f, 0.038f, 1.0f };
+    }
     nt_result bres = pane_background(r, x, y, w, h, err);
     if (bres != NT_OK)
         return bres;
@@ -692,15 +773,36 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     for (int i = 0; i < s->arrow_count; i++)
         draw_arrow(r, &s->arrows[i], &s->camera, h);
 
-    /* Lines: ground grid, then traces, blended over, without writing depth. */
+    /* Translucent meshes, far to near by the distance to their centre (a cone's: three
+     * quarters of the way from its apex to its base). */
+    sort_item items[NT_SCENE_MAX_MESHES];
+    int n = 0, ncones = 0;
+    for (int i = 0; i < s->mesh_count; i++) {
+        const nt_scene_mesh *m = &s->meshes[i];
+        if (!m->translucent)
+            continue;
+        nt_vec3 c = m->position;
+        if (m->kind == NT_MESH_CONE) {
+            c = nt_vec3_add(c, nt_quat_rotate(m->rotation, (nt_vec3){ 0, 0, 0.75 * m->scale.z }));
+            ncones++;
+        }
+        items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(c, eye)), i };
+    }
+    qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
+
+    /* Lines: ground grid, then traces, blended over, without writing depth; after them in the
+     * same buffer the cones' fill triangles (cone_fills). */
     size_t nfloat = (size_t)s->grid.count * 4;
     for (int i = 0; i < s->line_count; i++)
         nfloat += (size_t)s->lines[i].count * 4;
     for (int i = 0; i < s->trace_count; i++)
         nfloat += (size_t)s->traces[i].count * 4;
+    size_t line_floats = nfloat;
+    nfloat += (size_t)ncones * CONE_FILL_SEGMENTS * 3 * 4;
     nt_result res = ensure_lines(r, nfloat, err);
     if (res != NT_OK)
         return res;
+    GLint line_first[NT_SCENE_MAX_LINE_SETS] = { 0 };
     float *d = r->line_data;
     for (int i = 0; i < s->grid.count; i++) {
         nt_vec3 pt = s->grid.points[i];
@@ -719,6 +821,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
             *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = (float)(f * f);
         }
     }
+    cone_draw draws[2 * NT_SCENE_MAX_MESHES];
+    int ndraws = cone_fills(s, items, n, eye, (GLint)(line_floats / 4), &d, draws);
     gl->Disable(GL_CULL_FACE);
     gl->Enable(GL_BLEND);
     gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -728,14 +832,15 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
         gl->BindVertexArray(r->line_vao);
         gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
-        gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(nfloat * sizeof(float)), r->line_data);
+        gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)((size_t)(d - r->line_data) * sizeof(float)), r->line_data);
         gl->LineWidth(1.0f);
         set_color(gl, r->line_prog.u_color, s->grid.color);
         if (s->grid.count > 0)
             gl->DrawArrays(GL_LINES, 0, s->grid.count);
         GLint first = s->grid.count;
         for (int k = 0; k < s->line_count; k++) {
-            if (s->lines[k].count > 1) {
+            line_first[k] = first;
+            if (s->lines[k].count > 1 && !s->lines[k].bold) {
                 set_color(gl, r->line_prog.u_color, s->lines[k].color);
                 gl->DrawArrays(GL_LINES, first, s->lines[k].count);
             }
@@ -752,18 +857,15 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         }
     }
 
-    /* Translucent meshes, far to near; inside faces first, then outside ones. */
-    sort_item items[NT_SCENE_MAX_MESHES];
-    int n = 0;
-    for (int i = 0; i < s->mesh_count; i++)
-        if (s->meshes[i].translucent)
-            items[n++] = (sort_item){ nt_vec3_norm(nt_vec3_sub(s->meshes[i].position, eye)), i };
-    qsort(items, (size_t)n, sizeof items[0], cmp_far_first);
+    /* Translucent meshes (sorted above), inside faces first, then outside ones; then the
+     * cones' fills in their two layers (cone_fills), flat-shaded through the line program. */
     if (n > 0) {
         gl->UseProgram(r->mesh_prog.id);
         gl->Enable(GL_CULL_FACE);
         for (int k = 0; k < n; k++) {
             const nt_scene_mesh *m = &s->meshes[items[k].index];
+            if (m->kind == NT_MESH_CONE)
+                continue;
             /* FrontFace(GL_CW) makes "front" the outside after the flip: culling the front
              * first draws the far, inside faces, then the near ones over them. */
             for (int pass = 0; pass < 2; pass++) {
@@ -772,6 +874,34 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
             }
         }
         gl->CullFace(GL_BACK);
+    }
+    if (ndraws > 0) {
+        gl->Disable(GL_CULL_FACE);
+        gl->UseProgram(r->line_prog.id);
+        gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
+        gl->BindVertexArray(r->line_vao);
+        for (int k = 0; k < ndraws; k++) {
+            set_color(gl, r->line_prog.u_color, draws[k].color);
+            gl->DrawArrays(GL_TRIANGLES, draws[k].first, draws[k].count);
+        }
+    }
+    /* Outlines (cones' rims, generators, arcs) over the fills, so they stay crisp; depth-tested,
+     * so the hull still hides what lies behind it. */
+    bool any_bold = false;
+    for (int k = 0; k < s->line_count; k++)
+        any_bold = any_bold || (s->lines[k].bold && s->lines[k].count > 1);
+    if (any_bold) {
+        gl->Disable(GL_CULL_FACE);
+        gl->UseProgram(r->line_prog.id);
+        gl->UniformMatrix4fv(r->line_prog.u_view_proj, 1, GL_FALSE, &vp[0][0]);
+        gl->BindVertexArray(r->line_vao);
+        gl->LineWidth(r->line_width);
+        for (int k = 0; k < s->line_count; k++) {
+            if (s->lines[k].bold && s->lines[k].count > 1) {
+                set_color(gl, r->line_prog.u_color, s->lines[k].color);
+                gl->DrawArrays(GL_LINES, line_first[k], s->lines[k].count);
+            }
+        }
     }
     gl->DepthMask(GL_TRUE);
     gl->Disable(GL_BLEND);

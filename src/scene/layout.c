@@ -19,6 +19,37 @@ const nt_color nt_color_wheel = { 0.85f, 0.55f, 0.25f, 1.0f };
 const nt_color nt_color_trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f };
 const nt_color nt_color_trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f };
 
+/* Dark: the colours above on a blue-black gradient. Light: a white page; each colour darkened
+ * until it holds at least 3:1 contrast on white (WCAG's floor for graphics), hues kept so the
+ * two themes read alike, and the cones told apart by hue and lightness both (print in grey). */
+static const nt_palette palettes[2] = {
+    { .h = { 1.00f, 0.76f, 0.18f, 1.0f }, .omega = { 0.20f, 0.88f, 0.95f, 1.0f },
+      .axis = { { 0.92f, 0.26f, 0.24f, 1.0f }, { 0.30f, 0.80f, 0.32f, 1.0f }, { 0.30f, 0.52f, 1.00f, 1.0f } },
+      .hull = { 0.72f, 0.75f, 0.80f, 1.0f }, .wheel = { 0.85f, 0.55f, 0.25f, 1.0f },
+      .trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f }, .trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f },
+      .cone = { { 0.45f, 0.66f, 1.00f, 1.0f }, { 1.00f, 0.60f, 0.22f, 1.0f }, { 0.95f, 0.45f, 0.85f, 1.0f } },
+      .grid = { 0.55f, 0.62f, 0.75f, 0.22f },
+      .background_top = { 0.105f, 0.125f, 0.175f, 1.0f }, .background_bottom = { 0.020f, 0.024f, 0.038f, 1.0f },
+      .text = { 0.95f, 0.96f, 0.98f, 1.0f }, .text_dim = { 0.72f, 0.76f, 0.84f, 1.0f },
+      .halo = { 0.0f, 0.0f, 0.0f, 0.30f },
+      .panel = { 0.04f, 0.06f, 0.10f, 0.70f }, .panel_edge = { 0.50f, 0.56f, 0.68f, 0.55f } },
+    { .h = { 0.78f, 0.48f, 0.00f, 1.0f }, .omega = { 0.00f, 0.52f, 0.70f, 1.0f },
+      .axis = { { 0.80f, 0.12f, 0.10f, 1.0f }, { 0.10f, 0.55f, 0.16f, 1.0f }, { 0.12f, 0.32f, 0.86f, 1.0f } },
+      .hull = { 0.66f, 0.69f, 0.75f, 1.0f }, .wheel = { 0.80f, 0.48f, 0.18f, 1.0f },
+      .trace_omega = { 0.00f, 0.52f, 0.70f, 0.90f }, .trace_spin = { 0.72f, 0.16f, 0.62f, 0.90f },
+      .cone = { { 0.14f, 0.36f, 0.86f, 1.0f }, { 0.86f, 0.40f, 0.00f, 1.0f }, { 0.70f, 0.14f, 0.60f, 1.0f } },
+      .grid = { 0.30f, 0.36f, 0.48f, 0.35f },
+      .background_top = { 1.0f, 1.0f, 1.0f, 1.0f }, .background_bottom = { 0.93f, 0.94f, 0.96f, 1.0f },
+      .text = { 0.08f, 0.09f, 0.12f, 1.0f }, .text_dim = { 0.30f, 0.33f, 0.40f, 1.0f },
+      .halo = { 1.0f, 1.0f, 1.0f, 0.60f },
+      .panel = { 1.0f, 1.0f, 1.0f, 0.85f }, .panel_edge = { 0.55f, 0.60f, 0.70f, 0.80f } },
+};
+
+const nt_palette *nt_palette_of(nt_theme theme)
+{
+    return &palettes[theme == NT_THEME_LIGHT ? 1 : 0];
+}
+
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest)
 {
     memset(dest, 0, sizeof *dest);
@@ -155,6 +186,31 @@ static void precession_of(const nt_mass_props *mp, nt_vec3 omega0, nt_scene_layo
     dest->axisymmetric = fabs(a1 - a2) <= 1e-6 * fmax(a1, a2);
     dest->ratio = dest->axisymmetric ? sa.ratio : 0.0;
     dest->precession = dest->axisymmetric ? sa.precession : NT_PRECESSION_NONE;
+    if (dest->axisymmetric) {
+        /* omega in axes with z along the spin axis: (omega_t, 0, n) is all the closed form uses. */
+        dest->has_motion = true;
+        dest->moment_transverse = sa.transverse_inertia;
+        dest->moment_axial = sa.axial_inertia;
+        nt_axisym_analyze(sa.transverse_inertia, sa.axial_inertia, (nt_vec3){ sa.omega_t, 0.0, sa.spin }, &dest->motion);
+    }
+}
+
+/* Where the camera rides (scene.h): the scenario's choice, AUTO resolved; lvlh needs an orbit. */
+static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
+{
+    nt_view_camera k = (nt_view_camera)sc->view.camera;
+    if (lvlh)
+        return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
+    if (k == NT_VIEW_CAMERA_ORBIT)
+        return sc->orbit.enabled ? k : NT_VIEW_CAMERA_INERTIAL;
+    return k == NT_VIEW_CAMERA_AUTO || k == NT_VIEW_CAMERA_LVLH ? NT_VIEW_CAMERA_INERTIAL : k;
+}
+
+nt_quat nt_scene_camera_turn(const nt_scene_layout *l, const nt_sample *s)
+{
+    if (l->camera_kind != NT_VIEW_CAMERA_BODY)
+        return nt_quat_identity();
+    return nt_quat_normalize(nt_quat_mul(s->q, nt_quat_conj(l->q0)));
 }
 
 typedef struct point_set {
@@ -166,6 +222,38 @@ static void points_add(point_set *ps, nt_vec3 p)
 {
     if (ps->n < ps->cap)
         ps->p[ps->n++] = p;
+}
+
+/* The orbit camera (scene.h): inertial, the orbit normal up, looking at the Earth's centre
+ * from view.azimuth about the normal (from the initial position) and 75 degrees above the
+ * orbit plane (whatever view.elevation says): a low orbit, 1.08 Earth radii at 500 km, then
+ * projects to an ellipse whose near and far sides both clear the Earth's disc (1.08 sin 75 >
+ * 1), so the satellite is never hidden, and pitch, about the orbit normal, is seen nearly face
+ * on. Far enough that the apoapsis circle fits the pane. */
+static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double aspect, nt_scene_layout *dest)
+{
+    nt_vec3 nrm = nt_vec3_normalize(nt_vec3_cross(s0->r, s0->v));
+    nt_vec3 e1 = nt_vec3_normalize(s0->r), e2 = nt_vec3_cross(nrm, e1);
+    double apo = sc->orbit.radius * (1.0 + sc->orbit.eccentricity) / (1.0 - sc->orbit.eccentricity);
+    double R = 1.12 * apo;  /* room for the enlarged satellite and its triad */
+    double az = sc->view.azimuth, el = 75.0 * NT_PI / 180.0;
+    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
+                              nt_vec3_scale(nrm, sin(el)));
+    nt_camera *cam = &dest->camera;
+    cam->fov_y = 30.0 * NT_PI / 180.0;
+    double half = 0.5 * cam->fov_y, half_x = atan(aspect * tan(half));
+    double dist = R / sin(fmin(half, half_x) * 0.80);
+    if (sc->view.camera_distance > 0.0)
+        dist = sc->view.camera_distance;
+    dest->up = nrm;
+    dest->frame_center = nt_vec3_zero();
+    dest->frame_radius = R;
+    cam->target = nt_vec3_zero();
+    cam->up = nrm;
+    cam->eye = nt_vec3_scale(dir, dist);
+    cam->near_plane = fmax(dist - 1.5 * R, 0.01 * dist);
+    cam->far_plane = dist + 1.5 * R;
+    return NT_OK;
 }
 
 nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
@@ -220,6 +308,9 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         dest->spin_axis = nt_spin_axis(&mp, sc->initial.omega, NULL);
     }
     precession_of(&mp, sc->initial.omega, dest);
+    dest->moments = mp.principal_moments;
+    dest->principal_axes = mp.principal_axes;
+    dest->two_t = nt_vec3_dot(sc->initial.omega, nt_mat3_mulv(mp.inertia, sc->initial.omega));
     nt_vec3 sa = dest->spin_axis;
     dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
                       + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
@@ -230,7 +321,11 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     double dur = traj->dt * (traj->count - 1);
     dest->time_scale = time_scale_of(sc, dur);
     wheel_marks(sc, traj, dest);
-    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0;
+    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
+                 && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);
+    dest->theme = sc->view.theme == NT_THEME_LIGHT ? NT_THEME_LIGHT : NT_THEME_DARK;
+    dest->camera_kind = camera_kind_of(sc, dest->lvlh);
+    dest->q0 = s0->q;
     if (sc->orbit.enabled && sc->orbit.mu > 0.0 && sc->orbit.eccentricity < 1.0) {
         double a = sc->orbit.radius / (1.0 - sc->orbit.eccentricity);
         dest->orbit_period = 2.0 * NT_PI * sqrt(a * a * a / sc->orbit.mu);
@@ -260,6 +355,12 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         nt_vec3 ta = dest->trace_axis;
         dest->trace_length = fabs(ta.x) * hull.axis_extent.x + fabs(ta.y) * hull.axis_extent.y
                            + fabs(ta.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+    } else if (dest->camera_kind == NT_VIEW_CAMERA_BODY) {
+        /* Riding with the hull: its spin axis is up, so the body cone stands upright and h and
+         * omega circle it. */
+        if (h0 > 0.0)
+            dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);
+        dest->up = nt_vec3_normalize(nt_quat_rotate(s0->q, dest->spin_axis));
     } else if (h0 > 1e-9 * fmax(hmax, 1e-300) && h0 > 0.0) {
         /* Screen-up is h(0): precession diagrams draw h vertical. */
         dest->h_dir0 = nt_vec3_scale(s0->h, 1.0 / h0);
@@ -287,7 +388,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;
     bool cones = !dest->lvlh && sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
     int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
-    point_set ps = { NULL, 0, 6 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 16 * (traj->count / cone_stride + 1) : 0) };
+    point_set ps = { NULL, 0, 12 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0) };
     ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
     if (!ps.p)
         return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
@@ -329,34 +430,47 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
             nt_vec3 p = nt_vec3_add(nt_vec3_scale(e1, grid_r * cos(a)), nt_vec3_scale(e2, grid_r * sin(a)));
             points_add(&ps, nt_vec3_madd(p, dest->up, grid_z));
         }
+        /* Under the body camera the scene turns with the hull (nt_scene_camera_turn): the
+         * points are fitted as that camera sees them, turned back by the same rotation. */
         for (int i = 0; i < traj->count; i += stride) {
             const nt_sample *s = &traj->samples[i];
+            nt_quat back = nt_quat_conj(nt_scene_camera_turn(dest, s));
             double hn = nt_vec3_norm(s->h);
             if (hn > 0.0)
-                points_add(&ps, nt_vec3_scale(s->h, dest->h_length / hn));
+                points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(s->h, dest->h_length / hn)));
             if (wmax > 0.0)
-                points_add(&ps, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
-            points_add(&ps, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length)));
+                points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax)));
+            points_add(&ps, nt_quat_rotate(back, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length))));
             for (int a = 0; a < 3; a++) {
                 nt_vec3 e = { 0, 0, 0 };
                 nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-                points_add(&ps, nt_quat_rotate(s->q, e));
+                points_add(&ps, nt_quat_rotate(back, nt_quat_rotate(s->q, e)));
             }
         }
     }
     /* The body cone's base circle (the space cone's is the omega tip's path, already in). */
     for (int i = 0; cones && i < traj->count; i += cone_stride) {
         const nt_sample *s = &traj->samples[i];
-        nt_vec3 w = nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax);
-        nt_vec3 ax = nt_quat_rotate(s->q, dest->spin_axis);
+        nt_quat back = nt_quat_conj(nt_scene_camera_turn(dest, s));
+        nt_vec3 w = nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax));
+        nt_vec3 ax = nt_quat_rotate(back, nt_quat_rotate(s->q, dest->spin_axis));
         if (nt_vec3_dot(ax, w) < 0.0)
             ax = nt_vec3_neg(ax);
+        points_add(&ps, nt_vec3_scale(ax, nt_scene_nutation_slant(dest)));  /* the nutation cone's rim */
         nt_vec3 c = nt_vec3_scale(ax, nt_vec3_dot(ax, w));
         nt_vec3 r1 = nt_vec3_sub(w, c);
         nt_vec3 r2 = nt_vec3_cross(ax, r1);
         for (int k = 0; k < 16; k++) {
             double a = k * NT_PI / 8.0;
             points_add(&ps, nt_vec3_add(c, nt_vec3_add(nt_vec3_scale(r1, cos(a)), nt_vec3_scale(r2, sin(a)))));
+        }
+    }
+    /* Poinsot's ellipsoid, whichever way it turns: a sphere of its largest semi-axis. */
+    if (sc->view.show_ellipsoid && !dest->lvlh && wmax > 0.0 && dest->two_t > 0.0 && dest->moments.x > 0.0) {
+        double r = sqrt(dest->two_t / dest->moments.x) * dest->omega_length / wmax;
+        for (int i = 0; i < 3; i++) {
+            points_add(&ps, nt_vec3_scale(dirs[i], r));
+            points_add(&ps, nt_vec3_scale(dirs[i], -r));
         }
     }
     /* Centre: the middle of their box in the display basis. */
@@ -375,10 +489,16 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         radius = fmax(radius, nt_vec3_norm(nt_vec3_sub(ps.p[i], center)));
     dest->frame_center = center;
     dest->frame_radius = radius;
+    if (dest->camera_kind == NT_VIEW_CAMERA_ORBIT) {
+        free(ps.p);
+        return orbit_camera(sc, s0, aspect, dest);
+    }
 
     /* Camera: azimuth about up from e1, elevation above the horizontal plane (the scenario's
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */
     double az = sc->view.azimuth, el = sc->view.elevation;
+    if (dest->camera_kind == NT_VIEW_CAMERA_MOMENTUM)
+        el = 0.5 * NT_PI;  /* straight down h: the space cone is a ring that holds still */
     if (dest->lvlh) {
         /* From the negative orbit normal side (az -90 degrees puts +1 to the right), turned
          * 8 degrees ahead and 10 degrees above the orbit plane: pitch, the libration that

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/attitude.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -102,6 +103,21 @@ static void add_label(nt_scene *s, const char *text, nt_vec3 anchor, nt_color co
     l->color = color;
 }
 
+static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
+{
+    if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
+        return NULL;
+    nt_scene_line_set *ls = &s->lines[s->line_count++];
+    *ls = (nt_scene_line_set){ 0, points, color, false };
+    return ls;
+}
+
+static nt_color with_alpha(nt_color c, float a)
+{
+    c.a = a;
+    return c;
+}
+
 static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
 {
     if (points <= s->storage_capacity)
@@ -116,12 +132,13 @@ static nt_result ensure_storage(nt_scene *s, int points, nt_error *err)
 
 static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, nt_quat pose, nt_scene *s)
 {
+    const nt_palette *pal = nt_palette_of(l->theme);
     nt_scene_hull hull;
     nt_scene_hull_shape(&sc->body, &hull);
     nt_quat rot = nt_quat_mul(pose, hull.axes);
     /* With wheels inside, the hull is see-through so the wheels show. */
     bool see_through = sc->wheel_count > 0;
-    nt_color c = nt_color_hull;
+    nt_color c = pal->hull;
     if (see_through)
         c.a = 0.38f;
     nt_vec3 o = { 0, 0, 0 };
@@ -135,7 +152,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     case NT_SHAPE_SHELL: {
         nt_vec3 sc3 = { hull.radius, hull.radius, hull.length };
         add_mesh(s, NT_MESH_TUBE, o, rot, sc3, c, NT_PATTERN_HULL, see_through);
-        nt_color end = nt_color_hull;
+        nt_color end = pal->hull;
         end.a = 0.18f;
         for (int k = -1; k <= 1; k += 2) {
             nt_vec3 p = nt_quat_rotate(rot, (nt_vec3){ 0, 0, 0.5 * k * hull.length });
@@ -160,13 +177,13 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
         /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
-        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, nt_color_wheel, NT_PATTERN_WHEEL, false);
+        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false);
     }
     /* Body axes: from the CM, sticking out 0.3 body sizes beyond the hull. */
     for (int a = 0; a < 3 && sc->view.show_axes; a++) {
         nt_vec3 e = { 0, 0, 0 };
         nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, nt_color_axis[a]);
+        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, pal->axis[a]);
     }
 }
 
@@ -181,6 +198,39 @@ static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp)
     if (!(l->omega_max > 0.0))
         return nt_vec3_zero();
     return nt_vec3_scale(nt_quat_rotate(smp->q, smp->omega), l->omega_length / l->omega_max);
+}
+
+/* The polhode: omega's tip in the body frame from t = 0 to t, carried by the pose drawn, so
+ * that it lies on Poinsot's ellipsoid (add_poinsot) and turns with it. Unfaded (a line set of
+ * up to POLHODE_POINTS points), since its shape, not its recent end, is the point. */
+#define POLHODE_POINTS (TRACE_MAX_POINTS / 2)
+static void add_polhode(const nt_scene_layout *l, const nt_trajectory *traj, const nt_sample *now, double t,
+                        bool label, nt_scene *s, int used)
+{
+    int k1 = (int)floor(t / traj->dt + 1e-9);
+    if (k1 > traj->count - 1) k1 = traj->count - 1;
+    if (k1 < 1)
+        return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    nt_scene_line_set *ls = add_line_set(s, s->storage + used, with_alpha(pal->trace_omega, 0.95f));
+    if (!ls)
+        return;
+    ls->bold = true;
+    int stride = k1 + 1 > POLHODE_POINTS ? (k1 + POLHODE_POINTS - 1) / (POLHODE_POINTS - 1) : 1;
+    nt_quat pose = nt_scene_body_pose(l, now);
+    double k = l->omega_length / l->omega_max;
+    nt_vec3 prev = nt_vec3_zero();
+    int n = 0;
+    for (int i = k1 % stride; i <= k1; i += stride, n++) {
+        nt_vec3 p = nt_quat_rotate(pose, nt_vec3_scale(traj->samples[i].omega, k));
+        if (n > 0 && ls->count + 2 <= TRACE_MAX_POINTS) {
+            ls->points[ls->count++] = prev;
+            ls->points[ls->count++] = p;
+        }
+        prev = p;
+    }
+    if (label && ls->count > 0)
+        add_label(s, "polhode", ls->points[ls->count / 4 * 2], pal->trace_omega);
 }
 
 static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
@@ -198,26 +248,36 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     nt_scene_trace *tw = &s->traces[s->trace_count++];
     nt_scene_trace *ts = &s->traces[s->trace_count++];
     tw->points = s->storage + *used;
-    tw->color = nt_color_trace_omega;
+    tw->color = nt_palette_of(l->theme)->trace_omega;
     tw->count = 0;
     ts->points = tw->points + TRACE_MAX_POINTS;
-    ts->color = nt_color_trace_spin;
+    ts->color = nt_palette_of(l->theme)->trace_spin;
     ts->count = 0;
+    /* Under the body camera the traces ride with the hull: omega's body-frame path carried by
+     * the pose drawn (the polhode, as seen from the body), and no spin-axis trace (that axis
+     * is fixed in the body: its tip would be a dot). */
+    bool riding = l->camera_kind == NT_VIEW_CAMERA_BODY;
+    nt_quat pose_now = nt_scene_body_pose(l, now);
+    double wscale = l->omega_max > 0.0 ? l->omega_length / l->omega_max : 0.0;
     /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
     int start = k1 - ((k1 - k0) / stride) * stride;
     for (int k = start; k <= k1 && n > 0; k += stride) {
         const nt_sample *p = &traj->samples[k];
         if (l->omega_max > 0.0 && !l->lvlh)
-            tw->points[tw->count++] = omega_tip(l, p);
-        ts->points[ts->count++] = spin_tip(l, p);
+            tw->points[tw->count++] = riding ? nt_quat_rotate(pose_now, nt_vec3_scale(p->omega, wscale)) : omega_tip(l, p);
+        if (!riding)
+            ts->points[ts->count++] = spin_tip(l, p);
     }
     if (k1 < 0 || fabs(traj->samples[k1].t - t) > 1e-9 * fmax(1.0, t)) {
         if (l->omega_max > 0.0 && !l->lvlh && tw->count < TRACE_MAX_POINTS)
             tw->points[tw->count++] = omega_tip(l, now);
-        if (ts->count < TRACE_MAX_POINTS)
+        if (ts->count < TRACE_MAX_POINTS && !riding)
             ts->points[ts->count++] = spin_tip(l, now);
     }
     *used += 2 * TRACE_MAX_POINTS;
+    if (sc->view.show_ellipsoid && l->omega_max > 0.0 && !l->lvlh)
+        add_polhode(l, traj, now, t, sc->view.show_labels, s, *used);
+    *used += TRACE_MAX_POINTS;
 }
 
 static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
@@ -252,45 +312,233 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
     }
     s->grid.points = p;
     s->grid.count = n;
-    s->grid.color = (nt_color){ 0.55f, 0.62f, 0.75f, 0.22f };
+    s->grid.color = nt_palette_of(l->theme)->grid;
 }
 
-static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s)
+/* ---- The cones (scene.h): fills, outlines, the line of contact, the angles' arcs ---------- */
+
+#define CONE_RIM 72          /* segments of a rim circle */
+#define CONE_GENERATORS 6    /* generator lines drawn on each cone */
+#define ARC_SEGMENTS 24
+#define CONE_POINTS (NT_CONE_COUNT * 2 * (CONE_RIM + CONE_GENERATORS) + 4 + 2 * 2 * ARC_SEGMENTS)
+
+/* The unit vector along hint's part perpendicular to the unit a (another axis if hint is along a). */
+static nt_vec3 perpendicular(nt_vec3 a, nt_vec3 hint)
 {
-    if (!l->axisymmetric || !(l->omega_max > 0.0))
+    nt_vec3 p = nt_vec3_sub(hint, nt_vec3_scale(a, nt_vec3_dot(a, hint)));
+    if (nt_vec3_norm(p) < 1e-6) {
+        nt_vec3 other = fabs(a.x) < 0.9 ? (nt_vec3){ 1, 0, 0 } : (nt_vec3){ 0, 1, 0 };
+        p = nt_vec3_sub(other, nt_vec3_scale(a, nt_vec3_dot(a, other)));
+    }
+    return nt_vec3_normalize(p);
+}
+
+/* The point of cone c at azimuth phi (rad) from e1 about its axis, at distance f slant from the apex. */
+static nt_vec3 cone_point(const nt_scene_cone *c, nt_vec3 e1, nt_vec3 e2, double phi, double f)
+{
+    nt_vec3 radial = nt_vec3_add(nt_vec3_scale(e1, cos(phi)), nt_vec3_scale(e2, sin(phi)));
+    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(c->axis, cos(c->half_angle)), nt_vec3_scale(radial, sin(c->half_angle)));
+    return nt_vec3_scale(dir, f * c->slant);
+}
+
+/* The arc from unit u to unit v at radius r (a great-circle arc: slerp), as segments. */
+static int arc_points(nt_vec3 u, nt_vec3 v, double r, nt_vec3 *p)
+{
+    double phi = nt_vec3_angle(u, v), sp = sin(phi);
+    int n = 0;
+    for (int i = 0; i < ARC_SEGMENTS; i++)
+        for (int j = 0; j < 2; j++) {
+            double f = (double)(i + j) / ARC_SEGMENTS;
+            nt_vec3 d = sp > 1e-12 ? nt_vec3_add(nt_vec3_scale(u, sin((1.0 - f) * phi) / sp), nt_vec3_scale(v, sin(f * phi) / sp)) : u;
+            p[n++] = nt_vec3_scale(d, r);
+        }
+    return n;
+}
+
+/* Angle labels, added after the arrows' so that h and omega keep their places (the overlay
+ * places labels in order). */
+typedef struct cone_angle_labels {
+    int count;
+    char text[2][40];
+    nt_vec3 anchor[2];
+    nt_color color[2];
+} cone_angle_labels;
+
+static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s, nt_vec3 *p,
+                      cone_angle_labels *labels)
+{
+    labels->count = 0;
+    if (!l->has_motion || l->lvlh || !(l->omega_max > 0.0))
         return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    /* The closed form for the state drawn: n along the spin axis (signed so n >= 0), omega_t. */
+    nt_vec3 ab = l->spin_axis;
+    double n = nt_vec3_dot(smp->omega, ab);
+    if (n < 0.0) {
+        ab = nt_vec3_neg(ab);
+        n = -n;
+    }
+    double wt = nt_vec3_norm(nt_vec3_sub(smp->omega, nt_vec3_scale(ab, n)));
+    nt_axisym_motion m;
+    nt_axisym_analyze(l->moment_transverse, l->moment_axial, (nt_vec3){ wt, 0.0, n }, &m);
     nt_vec3 w = omega_tip(l, smp);
-    double wl = nt_vec3_norm(w);
-    double hn = nt_vec3_norm(smp->h);
-    if (wl <= 0.0 || hn <= 0.0)
+    double wl = nt_vec3_norm(w), hn = nt_vec3_norm(smp->h);
+    if (!(wl > 0.0) || !(hn > 0.0))
         return;
-    nt_vec3 hd = nt_vec3_scale(smp->h, 1.0 / hn);
-    nt_vec3 sd = nt_quat_rotate(smp->q, l->spin_axis);
-    if (nt_vec3_dot(sd, w) < 0.0)
-        sd = nt_vec3_neg(sd);
-    /* Each cone has its apex at the CM and passes through the omega tip: the body cone (axis
-     * the spin axis, fixed in the body) rolls on the space cone (axis h, fixed in space). */
-    struct { nt_vec3 axis; nt_color color; } cones[2] = {
-        { hd, { 1.00f, 0.76f, 0.18f, 0.20f } },
-        { sd, { 0.35f, 0.80f, 1.00f, 0.24f } },
-    };
-    for (int i = 0; i < 2; i++) {
-        double th = nt_vec3_angle(cones[i].axis, w);
-        if (th < 0.5 * NT_PI / 180.0 || th > 80.0 * NT_PI / 180.0)
+    nt_quat pose = nt_scene_body_pose(l, smp);
+    nt_vec3 sd = nt_quat_rotate(pose, ab), hd = nt_vec3_scale(smp->h, 1.0 / hn);
+    nt_vec3 hp = nt_vec3_sub(hd, nt_vec3_scale(sd, nt_vec3_dot(hd, sd)));
+    if (nt_vec3_norm(hp) < 1e-12)
+        return;  /* pure spin: every cone is a line */
+    /* h = A omega + (C - A) n e_s, so omega's part across e_s runs along h's: omega is e_s
+     * turned by gamma towards h (beyond h when gamma > theta, short of it when gamma < theta). */
+    nt_vec3 u = nt_vec3_normalize(hp);
+    s->contact = nt_vec3_add(nt_vec3_scale(sd, cos(m.gamma)), nt_vec3_scale(u, sin(m.gamma)));
+    const double min_angle = 0.3 * NT_PI / 180.0, max_angle = 85.0 * NT_PI / 180.0;
+    s->cones[NT_CONE_BODY] = (nt_scene_cone){ true, sd, m.body_cone, wl, pal->cone[NT_CONE_BODY] };
+    s->cones[NT_CONE_SPACE] = (nt_scene_cone){ true, hd, m.space_cone, wl, pal->cone[NT_CONE_SPACE] };
+    s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l), pal->cone[NT_CONE_NUTATION] };
+    /* Generators start from a direction fixed where the cone is: the body's for the body cone
+     * (they turn with the hull, so the rolling shows), inertial x for the other two. */
+    nt_vec3 ref_body = nt_quat_rotate(pose, perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
+    const float fill_alpha[NT_CONE_COUNT] = { 0.20f, 0.20f, 0.07f };
+    for (int k = 0; k < NT_CONE_COUNT; k++) {
+        nt_scene_cone *c = &s->cones[k];
+        if (c->half_angle < min_angle || c->half_angle > max_angle) {
+            c->shown = false;
             continue;
-        double height = wl * cos(th), radius = wl * sin(th);
-        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(cones[i].axis), (nt_vec3){ radius, radius, height },
-                 cones[i].color, NT_PATTERN_NONE, true);
+        }
+        double height = c->slant * cos(c->half_angle), radius = c->slant * sin(c->half_angle);
+        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
+                 with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true);
+        nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
+        nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
+        nt_scene_line_set *rim = add_line_set(s, p, with_alpha(c->color, 0.95f));
+        if (!rim)
+            return;
+        rim->bold = true;
+        for (int i = 0; i < CONE_RIM; i++)
+            for (int j = 0; j < 2; j++)
+                p[rim->count++] = cone_point(c, e1, e2, 2.0 * NT_PI * (i + j) / CONE_RIM, 1.0);
+        p += rim->count;
+        nt_scene_line_set *gen = add_line_set(s, p, with_alpha(c->color, k == NT_CONE_NUTATION ? 0.35f : 0.55f));
+        if (!gen)
+            return;
+        gen->bold = true;
+        for (int i = 0; i < (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS); i++) {
+            p[gen->count++] = nt_vec3_zero();
+            p[gen->count++] = cone_point(c, e1, e2, 2.0 * NT_PI * i / (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS), 1.0);
+        }
+        p += gen->count;
+    }
+    /* The line of contact (omega's direction) from the apex to the rims, and the body cone's
+     * axis (the spin axis), which the hull hides but for its tip. */
+    nt_scene_line_set *lc = add_line_set(s, p, with_alpha(pal->omega, 1.0f));
+    if (!lc)
+        return;
+    lc->bold = true;
+    p[lc->count++] = nt_vec3_zero();
+    p[lc->count++] = nt_vec3_scale(s->contact, wl);
+    p += lc->count;
+    if (s->cones[NT_CONE_BODY].shown) {
+        nt_scene_line_set *ax = add_line_set(s, p, with_alpha(pal->cone[NT_CONE_BODY], 0.9f));
+        if (!ax)
+            return;
+        ax->bold = true;
+        p[ax->count++] = nt_vec3_zero();
+        p[ax->count++] = nt_vec3_scale(sd, wl * cos(m.body_cone));
+        p += ax->count;
+    }
+    /* theta between h and the spin axis, gamma between the spin axis and omega. */
+    struct { nt_vec3 from, to; double r, angle; const char *name; nt_color color; } arcs[2] = {
+        { hd, sd, 0.85 * nt_scene_nutation_slant(l), m.nutation, "\xce\xb8", pal->cone[NT_CONE_NUTATION] },   /* θ */
+        { sd, s->contact, 0.80 * wl, m.gamma, "\xce\xb3", pal->cone[NT_CONE_BODY] },             /* γ */
+    };
+    for (int a = 0; a < 2; a++) {
+        if (arcs[a].angle < min_angle)
+            continue;
+        nt_scene_line_set *arc = add_line_set(s, p, with_alpha(arcs[a].color, 1.0f));
+        if (!arc)
+            return;
+        arc->bold = true;
+        arc->count = arc_points(arcs[a].from, arcs[a].to, arcs[a].r, p);
+        p += arc->count;
+        int i = labels->count++;
+        snprintf(labels->text[i], sizeof labels->text[i], "%s = %.1f\xc2\xb0", arcs[a].name, arcs[a].angle * 180.0 / NT_PI);
+        nt_vec3 mid = nt_vec3_normalize(nt_vec3_add(arcs[a].from, arcs[a].to));
+        labels->anchor[i] = nt_vec3_scale(mid, arcs[a].r);
+        labels->color[i] = arcs[a].color;
     }
 }
 
-static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
+/* ---- Poinsot's construction (view.show_ellipsoid; scene.h) -------------------------------- */
+
+#define POINSOT_RIM 72
+#define POINSOT_POINTS (2 * 2 * POINSOT_RIM + 2 * POINSOT_RIM)
+
+/* Principal axes to body: the rows of principal_axes are the axes in the body frame. */
+static nt_vec3 principal_to_body(const nt_scene_layout *l, nt_vec3 v)
 {
-    if (s->line_count >= NT_SCENE_MAX_LINE_SETS)
-        return NULL;
-    nt_scene_line_set *ls = &s->lines[s->line_count++];
-    *ls = (nt_scene_line_set){ 0, points, color };
-    return ls;
+    return nt_mat3_mulv(nt_mat3_transpose(l->principal_axes), v);
+}
+
+/* The energy ellipsoid turning with the hull, its two separatrices (the polhodes through the
+ * intermediate axis, where the motion changes from circling axis 1 to circling axis 3), and,
+ * seen from inertial space, the invariable plane it rolls on, touching it at omega's tip. */
+static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene *s, nt_vec3 *p, bool labels)
+{
+    nt_vec3 I = l->moments;
+    if (l->lvlh || !(l->omega_max > 0.0) || !(l->two_t > 0.0) || !(I.x > 0.0))
+        return;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    double k = l->omega_length / l->omega_max;  /* m per rad/s */
+    nt_vec3 semi = { k * sqrt(l->two_t / I.x), k * sqrt(l->two_t / I.y), k * sqrt(l->two_t / I.z) };
+    nt_quat pose = nt_scene_body_pose(l, smp);
+    nt_quat rot = nt_quat_normalize(nt_quat_mul(pose, nt_quat_from_mat3(nt_mat3_transpose(l->principal_axes))));
+    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f), NT_PATTERN_NONE, true);
+    /* Separatrices: on the ellipsoid and the sphere |I omega|^2 = 2T I2 at once, which leaves
+     * I1 (I2 - I1) w1^2 = I3 (I3 - I2) w3^2: the planes w3 = +-c w1 through axis 2. */
+    double c2 = I.z > I.y && I.y > I.x ? I.x * (I.y - I.x) / (I.z * (I.z - I.y)) : -1.0;
+    nt_vec3 label_at = nt_vec3_zero();
+    for (int sgn = -1; sgn <= 1 && c2 > 0.0; sgn += 2) {
+        double c = sgn * sqrt(c2);
+        double a1 = sqrt(l->two_t / (I.x + I.z * c * c)), a2 = sqrt(l->two_t / I.y);
+        /* Thin, under the fill: the polhode (bold, over it) runs close beside it near the flip. */
+        nt_scene_line_set *ls = add_line_set(s, p, with_alpha(pal->axis[0], 0.85f));
+        if (!ls)
+            return;
+        for (int i = 0; i < POINSOT_RIM; i++)
+            for (int j = 0; j < 2; j++) {
+                double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
+                nt_vec3 w = { a1 * cos(a), a2 * sin(a), c * a1 * cos(a) };
+                p[ls->count++] = nt_quat_rotate(pose, principal_to_body(l, nt_vec3_scale(w, k)));
+            }
+        label_at = p[POINSOT_RIM / 8 * 2];
+        p += ls->count;
+    }
+    if (labels && c2 > 0.0)
+        add_label(s, "separatrix", label_at, pal->axis[0]);
+    double hn = nt_vec3_norm(smp->h);
+    if (l->camera_kind == NT_VIEW_CAMERA_BODY || !(hn > 0.0))
+        return;
+    nt_vec3 hd = nt_vec3_scale(smp->h, 1.0 / hn);
+    /* The invariable plane: normal h, 2T/|h| rad/s from the CM; a disc about where omega's tip
+     * runs, wide enough for its path (the herpolhode, the omega trace). */
+    double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
+    nt_vec3 centre = nt_vec3_scale(hd, d);
+    add_mesh(s, NT_MESH_DISC, centre, quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
+             NT_PATTERN_NONE, true);
+    nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
+    if (!rim)
+        return;
+    nt_vec3 e1 = perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
+    for (int i = 0; i < POINSOT_RIM; i++)
+        for (int j = 0; j < 2; j++) {
+            double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
+            p[rim->count++] = nt_vec3_add(centre, nt_vec3_add(nt_vec3_scale(e1, r * cos(a)), nt_vec3_scale(e2, r * sin(a))));
+        }
+    if (labels)
+        add_label(s, "invariable plane", nt_vec3_add(centre, nt_vec3_scale(e1, r)), pal->text_dim);
 }
 
 /* LVLH furniture (scene.h): a "to Earth" arrow and the Earth's limb (an arc of a large circle
@@ -335,12 +583,101 @@ static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *
     }
 }
 
+/* ---- The orbit camera (view.camera = orbit; scene.h) -------------------------------------- */
+
+#define ORBIT_EARTH_RADIUS 6378137.0  /* m, WGS-84 equatorial (as src/scenario/keys.h's altitude) */
+#define ORBIT_MERIDIANS 12
+#define ORBIT_PARALLELS 5
+#define ORBIT_GRID_SEGMENTS 72
+#define ORBIT_PATH_POINTS 256
+
+/* The Earth (shaded, a latitude-longitude grid), the orbit's path from the trajectory, the
+ * satellite drawn `k` times its size at its position, and its LVLH triad (1 along-track,
+ * 2 negative orbit normal, 3 nadir). Everything the hull adds is moved out to r and scaled. */
+static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
+                           const nt_sample *smp, nt_scene *s)
+{
+    const nt_palette *pal = nt_palette_of(l->theme);
+    double rn = nt_vec3_norm(smp->r);
+    if (!smp->has_orbit || !(rn > 0.0))
+        return;
+    double k = 0.14 * rn / l->body_size;
+    int m0 = s->mesh_count, a0 = s->arrow_count;
+    add_hull(l, sc, smp, smp->q, s);
+    for (int i = m0; i < s->mesh_count; i++) {
+        s->meshes[i].position = nt_vec3_madd(smp->r, s->meshes[i].position, k);
+        s->meshes[i].scale = nt_vec3_scale(s->meshes[i].scale, k);
+    }
+    for (int i = a0; i < s->arrow_count; i++) {
+        nt_scene_arrow *a = &s->arrows[i];
+        a->origin = nt_vec3_madd(smp->r, a->origin, k);
+        a->tip = nt_vec3_madd(smp->r, a->tip, k);
+        a->radius *= k;
+    }
+    /* The Earth, opaque and lit, with a grid just above its surface (the depth test hides the
+     * far side's lines). Inertial z is the pole. */
+    double Re = ORBIT_EARTH_RADIUS;
+    nt_color earth = l->theme == NT_THEME_LIGHT ? (nt_color){ 0.55f, 0.70f, 0.90f, 1.0f } : (nt_color){ 0.18f, 0.38f, 0.72f, 1.0f };
+    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth, NT_PATTERN_NONE, false);
+    nt_vec3 *p = s->storage;
+    nt_scene_line_set *grid = add_line_set(s, p, with_alpha(pal->text, 0.35f));
+    if (!grid)
+        return;
+    double rg = 1.004 * Re;
+    for (int m = 0; m < ORBIT_MERIDIANS; m++) {
+        double lon = 2.0 * NT_PI * m / ORBIT_MERIDIANS;
+        for (int i = 0; i < ORBIT_GRID_SEGMENTS / 2; i++)
+            for (int j = 0; j < 2; j++) {
+                double lat = -0.5 * NT_PI + NT_PI * (i + j) / (ORBIT_GRID_SEGMENTS / 2);
+                p[grid->count++] = (nt_vec3){ rg * cos(lat) * cos(lon), rg * cos(lat) * sin(lon), rg * sin(lat) };
+            }
+    }
+    for (int q = 1; q <= ORBIT_PARALLELS; q++) {
+        double lat = -0.5 * NT_PI + NT_PI * q / (ORBIT_PARALLELS + 1);
+        for (int i = 0; i < ORBIT_GRID_SEGMENTS; i++)
+            for (int j = 0; j < 2; j++) {
+                double lon = 2.0 * NT_PI * (i + j) / ORBIT_GRID_SEGMENTS;
+                p[grid->count++] = (nt_vec3){ rg * cos(lat) * cos(lon), rg * cos(lat) * sin(lon), rg * sin(lat) };
+            }
+    }
+    p += grid->count;
+    /* The orbit, whole: the Kepler ellipse r(f) = a (1 - e^2) / (1 + e cos f) in the plane of
+     * r(0) and v(0), true anomaly from r(0) (the run starts at periapsis, [orbit] radius). */
+    nt_scene_line_set *path = add_line_set(s, p, with_alpha(pal->h, 0.85f));
+    if (!path)
+        return;
+    path->bold = true;
+    const nt_sample *s0 = &traj->samples[0];
+    nt_vec3 o1 = nt_vec3_normalize(s0->r);
+    nt_vec3 o2 = nt_vec3_normalize(nt_vec3_cross(nt_vec3_cross(s0->r, s0->v), s0->r));
+    double ecc = sc->orbit.eccentricity, pr = sc->orbit.radius * (1.0 + ecc);  /* semi-latus rectum */
+    for (int i = 0; i < ORBIT_PATH_POINTS; i++)
+        for (int j = 0; j < 2; j++) {
+            double f = 2.0 * NT_PI * (i + j) / ORBIT_PATH_POINTS, rr = pr / (1.0 + ecc * cos(f));
+            p[path->count++] = nt_vec3_add(nt_vec3_scale(o1, rr * cos(f)), nt_vec3_scale(o2, rr * sin(f)));
+        }
+    p += path->count;
+    /* The LVLH triad at the satellite. */
+    nt_quat ql = nt_scene_lvlh_quat(smp->r, smp->v);
+    const char *names[3] = { "along-track", "-orbit normal", "nadir" };
+    nt_color cols[3] = { pal->text, pal->axis[1], { 0.45f, 0.75f, 1.00f, 1.0f } };
+    double len = 0.22 * rn;
+    for (int a = 0; a < 3; a++) {
+        nt_vec3 e = { a == 0, a == 1, a == 2 };
+        nt_vec3 tip = nt_vec3_madd(smp->r, nt_quat_rotate(ql, e), len);
+        add_arrow(s, smp->r, tip, 0.006 * rn, cols[a]);
+        if (sc->view.show_labels && a != 1)
+            add_label(s, names[a], tip, cols[a]);
+    }
+}
+
 nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
                          double t, nt_scene *s, nt_error *err)
 {
     if (!l || !sc || !traj || traj->count < 1 || !s)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
-    nt_result r = ensure_storage(s, 2 * TRACE_MAX_POINTS + (GRID_POINTS > LVLH_POINTS ? GRID_POINTS : LVLH_POINTS), err);
+    int extra = GRID_POINTS + CONE_POINTS + POINSOT_POINTS;
+    nt_result r = ensure_storage(s, 3 * TRACE_MAX_POINTS + (extra > LVLH_POINTS ? extra : LVLH_POINTS), err);
     if (r != NT_OK)
         return r;
     s->t = t;
@@ -348,12 +685,27 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     s->grid.count = 0;
     s->line_count = 0;
     s->h_arrow = s->omega_arrow = s->nadir_arrow = s->along_arrow = -1;
-    s->camera = l->camera;
     nt_trajectory_sample_at(traj, t, &s->sample);
     const nt_sample *smp = &s->sample;
+    const nt_palette *pal = nt_palette_of(l->theme);
+    s->background_top = pal->background_top;
+    s->background_bottom = pal->background_bottom;
+    for (int k = 0; k < NT_CONE_COUNT; k++)
+        s->cones[k].shown = false;
+    s->contact = nt_vec3_zero();
+    /* The camera: the layout's, turned with the hull for the body camera (about the CM). */
+    nt_quat turn = nt_scene_camera_turn(l, smp);
+    s->camera = l->camera;
+    s->camera.eye = nt_quat_rotate(turn, l->camera.eye);
+    s->camera.target = nt_quat_rotate(turn, l->camera.target);
+    s->camera.up = nt_quat_rotate(turn, l->camera.up);
     nt_vec3 o = nt_vec3_zero();
     s->display_q = nt_scene_display_q(l, smp);
 
+    if (l->camera_kind == NT_VIEW_CAMERA_ORBIT) {
+        add_orbit_view(l, sc, traj, smp, s);
+        return NT_OK;
+    }
     add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s);
     int used = 0;
     add_traces(l, sc, traj, smp, t, s, &used);
@@ -368,29 +720,36 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         add_lvlh(l, sc, s, used);
         return NT_OK;
     }
-    add_grid(l, s, used);
+    if (l->camera_kind != NT_VIEW_CAMERA_BODY)  /* the ground is inertial: it would tumble */
+        add_grid(l, s, used);
+    cone_angle_labels angles = { 0 };
     if (sc->view.show_cones)
-        add_cones(l, smp, s);
+        add_cones(l, smp, s, s->storage + used + GRID_POINTS, &angles);
 
     double hn = nt_vec3_norm(smp->h);
     if (sc->view.show_h && hn > 0.0) {
         nt_vec3 tip = nt_vec3_scale(smp->h, l->h_length / hn);
-        s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, nt_color_h);
+        s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, pal->h);
         if (sc->view.show_labels)
-            add_label(s, "h", tip, nt_color_h);
+            add_label(s, "h", tip, pal->h);
     }
     nt_vec3 wt = omega_tip(l, smp);
     if (sc->view.show_omega && nt_vec3_norm(wt) > 1e-3 * l->body_size) {
         /* Thinner than h, with a dark rim, and lifted towards the camera by h's radius plus
          * its own: when omega is (nearly) along h it shows over h's shaft instead of inside. */
-        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, nt_color_omega);
+        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, pal->omega);
         if (s->omega_arrow >= 0) {
             s->arrows[s->omega_arrow].outline = true;
             s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
         }
         if (sc->view.show_labels)
-            add_label(s, "\xcf\x89", wt, nt_color_omega); /* ω */
+            add_label(s, "\xcf\x89", wt, pal->omega); /* ω */
     }
+    /* After the arrows, so that their labels keep the first places. */
+    if (sc->view.show_ellipsoid)
+        add_poinsot(l, smp, s, s->storage + used + GRID_POINTS + CONE_POINTS, sc->view.show_labels);
+    for (int i = 0; i < angles.count && sc->view.show_labels; i++)
+        add_label(s, angles.text[i], angles.anchor[i], angles.color[i]);
     return NT_OK;
 }
 
