@@ -9,6 +9,7 @@
 #define NUTATE_RESULT_H
 
 #include <stdarg.h>
+#include <stddef.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -22,7 +23,9 @@ typedef enum nt_result {
     NT_ERR_ENCODE,   /* encoder or muxer failure (exit 3) */
     NT_ERR_NOMEM,    /* out of memory (exit 3) */
     NT_ERR_NUMERIC,  /* integrator failure: step size underflow, non-finite state (exit 3) */
-    NT_ERR_INTERNAL  /* a bug: should never happen (exit 3) */
+    NT_ERR_INTERNAL, /* a bug: should never happen (exit 3) */
+    NT_ERR_INTERRUPTED /* stopped on request (nt_sim_set_cancel_flag: a signal), nothing finished
+                        * (exit 130; the command uses 128 + the signal's number) */
 } nt_result;
 
 #define NT_ERROR_MESSAGE_MAX 768
@@ -32,13 +35,24 @@ typedef struct nt_error {
     char message[NT_ERROR_MESSAGE_MAX];
 } nt_error;
 
-/* Fills err (may be NULL) with code and a printf-style message; returns code. */
+/* Fills err (may be NULL) with code and a printf-style message; returns code. The message is
+ * kept printable and one line whatever the input it quotes: control characters (newlines, ESC,
+ * ...) and bytes that are not UTF-8 are written as \xNN (nt_text_escape), and a message longer
+ * than NT_ERROR_MESSAGE_MAX is cut visibly, ending in "…". */
 nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
 nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
+
+/* Copies `src` to `dest` (size > 0, always terminated) with every control character (below
+ * 0x20, and 0x7f) and every byte that is not part of valid UTF-8 written as \xNN; cut at a
+ * character boundary with "…" when it does not fit. Returns the length written. */
+size_t nt_text_escape(char *dest, size_t size, const char *src);
+/* Length of the valid UTF-8 sequence at s (1-4), 0 when s does not start one (overlong forms,
+ * surrogates and code points above U+10FFFF are invalid). `avail`: bytes readable at s. */
+int nt_utf8_sequence(const unsigned char *s, size_t avail);
 
 /* Prepends "prefix: " to an existing message (for adding context upwards). */
 void nt_error_prefix(nt_error *err, const char *fmt, ...)

@@ -18,6 +18,8 @@ extern "C" {
 #define NT_NAME_MAX 64
 #define NT_TEXT_MAX 256
 #define NT_PATH_MAX 1024
+#define NT_SCENARIO_MAX_BYTES ((size_t)64 << 20) /* a scenario file's size limit (64 MiB) */
+#define NT_SCENARIO_MAX_LINE 8190                /* bytes in one line, its end not counted */
 
 typedef enum nt_shape {
     NT_SHAPE_BOX,      /* size x y z */

@@ -6,6 +6,7 @@
 #ifndef NUTATE_SIM_H
 #define NUTATE_SIM_H
 
+#include <signal.h>
 #include <stdbool.h>
 
 #include "nutate/massprops.h"
@@ -61,6 +62,20 @@ typedef struct nt_sim_stats {
 } nt_sim_stats;
 
 typedef struct nt_sim nt_sim;
+
+/* The work bound (docs/scenario.md "Limits"): no run takes more than this many integrator
+ * steps, and one whose step has fallen so low that finishing would need more is stopped early
+ * with NT_ERR_NUMERIC, naming the step, the simulated time and the keys to change. At a few µs
+ * a step, the bound is some minutes of computing; the presets need 1e3 to 1e7 steps. A fixed
+ * step (rk4's, or an adaptive method's max step) that would need more over the duration is
+ * refused as bad input by nt_scenario_validate. */
+#define NT_SIM_MAX_STEPS 100000000L
+
+/* Cancellation, process-wide (signals are): while *flag is non-zero, nt_sim_advance and
+ * everything built on it (nt_trajectory_compute) return NT_ERR_INTERRUPTED within one
+ * integrator step, a few µs, whatever the integrator is doing. The command points it at its
+ * signal handler's flag; NULL (the default) turns it off. */
+void nt_sim_set_cancel_flag(const volatile sig_atomic_t *flag);
 
 nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
 void nt_sim_destroy(nt_sim *sim);

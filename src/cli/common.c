@@ -215,14 +215,23 @@ int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int coun
             if (n == NT_CLI_MAX_SCENARIOS * 8)
                 break;
             nt_error err = { 0 };
+            int line = nt_scenario_key_line(top, "scenario.panes");
             if (nt_scenario_load(&list[n], path, &err) != NT_OK) {
-                nt_error_prefix(&err, "%s: scenario.panes", top->file);
+                if (line > 0)
+                    nt_error_prefix(&err, "%s:%d: scenario.panes", top->file, line);
+                else
+                    nt_error_prefix(&err, "%s: scenario.panes", top->file);
                 free(list);
                 free(top);
                 return nt_cli_fail(&err);
             }
             if (list[n].pane_count > 0) {
-                fprintf(stderr, "nutate: %s: scenario.panes: %s is itself a composite\n", top->file, path);
+                nt_error_set(&err, NT_ERR_INPUT, "scenario.panes: %s is itself a composite", path);
+                if (line > 0)
+                    nt_error_prefix(&err, "%s:%d", top->file, line);
+                else
+                    nt_error_prefix(&err, "%s", top->file);
+                nt_cli_fail(&err);
                 free(list);
                 free(top);
                 return 2;

@@ -61,13 +61,24 @@ static void json_key(json *j, const char *key)
 static void json_string_raw(FILE *f, const char *s)
 {
     fputc('"', f);
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        if (*p == '"' || *p == '\\')
+    /* Always valid JSON: a byte that is not UTF-8 (a file name can hold any) becomes U+FFFD;
+     * scenario text is valid UTF-8 already (nt_scenario_validate). */
+    const unsigned char *p = (const unsigned char *)s;
+    size_t left = strlen(s);
+    while (left > 0) {
+        int n = nt_utf8_sequence(p, left);
+        if (n == 0) {
+            fputs("\\ufffd", f);
+            n = 1;
+        } else if (*p == '"' || *p == '\\') {
             fprintf(f, "\\%c", *p);
-        else if (*p < 0x20)
+        } else if (*p < 0x20 || *p == 0x7f) {
             fprintf(f, "\\u%04x", *p);
-        else
-            fputc(*p, f);
+        } else {
+            fwrite(p, 1, (size_t)n, f);
+        }
+        p += n;
+        left -= (size_t)n;
     }
     fputc('"', f);
 }

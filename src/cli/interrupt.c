@@ -5,13 +5,17 @@
  * once with the shell's code for the signal (128 + N: 130 for SIGINT). While a verb writes an
  * output (between nt_cli_output_begin and _end) a temporary file exists beside OUT: the handler
  * only records the signal, and the verb's loop, which polls nt_cli_interrupted() once a frame or
- * a row, unwinds through its ordinary failure path (which removes the temporary). A pipe closed
+ * a row, unwinds through its ordinary failure path (which removes the temporary). The same flag
+ * is the library's cancel flag (nt_sim_set_cancel_flag): a run stuck in the integrator (a stiff
+ * scenario, thousands of steps between two rows) returns NT_ERR_INTERRUPTED within one step, so
+ * the verb's loop sees the signal as promptly as between rows. A pipe closed
  * by the reader (`nutate simulate -o - | head`) becomes a write error (EPIPE), not SIGPIPE. */
 #include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "nutate/sim.h"
 
 static volatile sig_atomic_t g_signal;   /* the signal received, 0 if none */
 static volatile sig_atomic_t g_writing;  /* > 0 while an output's temporary exists */
@@ -32,6 +36,7 @@ void nt_cli_interrupt_install(void)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
+    nt_sim_set_cancel_flag(&g_signal);
 }
 
 void nt_cli_output_begin(void)

@@ -54,8 +54,9 @@ int nt_cli_still(int argc, char **argv)
     if (rc)
         return rc;
     if (t > show.duration) {
+        double duration = show.duration; /* nt_show_free clears it */
         nt_show_free(&show);
-        return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, show.duration);
+        return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, duration);
     }
     nt_error err = { 0 };
     nt_frame_renderer *fr = NULL;

@@ -4,11 +4,83 @@
 #include <stdio.h>
 #include <string.h>
 
+int nt_utf8_sequence(const unsigned char *s, size_t avail)
+{
+    if (avail == 0)
+        return 0;
+    unsigned c = s[0];
+    if (c < 0x80)
+        return 1;
+    int n;
+    unsigned min, cp;
+    if (c >= 0xC2 && c <= 0xDF) {
+        n = 2, min = 0x80, cp = c & 0x1F;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+        n = 3, min = 0x800, cp = c & 0x0F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        n = 4, min = 0x10000, cp = c & 0x07;
+    } else {
+        return 0; /* a continuation byte, C0/C1 (always overlong) or F5..FF */
+    }
+    if (avail < (size_t)n)
+        return 0;
+    for (int i = 1; i < n; i++) {
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+        cp = (cp << 6) | (s[i] & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+        return 0;
+    return n;
+}
+
+size_t nt_text_escape(char *dest, size_t size, const char *src)
+{
+    static const char ellipsis[] = "\xe2\x80\xa6"; /* U+2026 HORIZONTAL ELLIPSIS */
+    const size_t keep = sizeof ellipsis - 1;
+    const unsigned char *s = (const unsigned char *)src;
+    size_t avail = strlen(src), n = 0;
+    if (size == 0)
+        return 0;
+    while (avail > 0) {
+        int len = nt_utf8_sequence(s, avail);
+        char piece[8];
+        size_t plen;
+        if (len == 0 || s[0] < 0x20 || s[0] == 0x7F) {
+            snprintf(piece, sizeof piece, "\\x%02x", s[0]);
+            plen = 4;
+            len = 1;
+        } else {
+            memcpy(piece, s, (size_t)len);
+            plen = (size_t)len;
+        }
+        /* Room for this piece and, unless it is the last, for the ellipsis after it. */
+        size_t need = plen + ((size_t)len < avail ? keep : 0);
+        if (n + need + 1 > size) {
+            if (n + keep + 1 <= size) {
+                memcpy(dest + n, ellipsis, keep);
+                n += keep;
+            }
+            break;
+        }
+        memcpy(dest + n, piece, plen);
+        n += plen;
+        s += len;
+        avail -= (size_t)len;
+    }
+    dest[n] = 0;
+    return n;
+}
+
 nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap)
 {
     if (err) {
+        /* Format in full first (messages quote input, which may be long), then escape and
+         * cut into the message: one place keeps every message printable. */
+        char full[4 * NT_ERROR_MESSAGE_MAX];
+        vsnprintf(full, sizeof full, fmt, ap);
         err->code = code;
-        vsnprintf(err->message, sizeof err->message, fmt, ap);
+        nt_text_escape(err->message, sizeof err->message, full);
     }
     return code;
 }
@@ -57,6 +129,7 @@ const char *nt_result_string(nt_result r)
     case NT_ERR_NOMEM: return "out of memory";
     case NT_ERR_NUMERIC: return "numerical failure";
     case NT_ERR_INTERNAL: return "internal error";
+    case NT_ERR_INTERRUPTED: return "interrupted";
     }
     return "unknown";
 }
@@ -67,6 +140,8 @@ int nt_result_exit_code(nt_result r)
         return 0;
     if (r == NT_ERR_INPUT)
         return 2;
+    if (r == NT_ERR_INTERRUPTED)
+        return 130; /* as after SIGINT; the command knows the signal and uses 128 + its number */
     return 3;
 }
 

@@ -228,6 +228,28 @@ static void refresh_euler(nt_scenario *sc)
         sc->initial.attitude = nt_euler_to_quat(seq, sc->initial.euler);
 }
 
+bool nt_key_text_ok(const char *value, char *why, size_t why_size)
+{
+    const unsigned char *p = (const unsigned char *)value;
+    size_t left = strlen(value);
+    while (left > 0) {
+        int n = nt_utf8_sequence(p, left);
+        if (n == 0) {
+            snprintf(why, why_size, "not valid UTF-8 (byte 0x%02x at byte %zu)", *p,
+                     (size_t)(p - (const unsigned char *)value) + 1);
+            return false;
+        }
+        if (*p < 0x20 || *p == 0x7f) {
+            snprintf(why, why_size, "control character 0x%02x at byte %zu: text is one printable line", *p,
+                     (size_t)(p - (const unsigned char *)value) + 1);
+            return false;
+        }
+        p += n;
+        left -= (size_t)n;
+    }
+    return true;
+}
+
 bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
                   char *why, size_t why_size)
 {
@@ -307,8 +329,10 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
     }
     case NT_KEY_STRING: {
         size_t cap = (size_t)k->scale;
+        if (!nt_key_text_ok(value, why, why_size))
+            return false;
         if (strlen(value) >= cap) {
-            snprintf(why, why_size, "longer than %zu characters", cap - 1);
+            snprintf(why, why_size, "%zu bytes long: at most %zu bytes (UTF-8)", strlen(value), cap - 1);
             return false;
         }
         memcpy(field, value, strlen(value) + 1);
@@ -333,7 +357,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
     case NT_KEY_EULER_SEQ: {
         if (!parse_exact(value, v, 1, why, why_size))
             return false;
-        int digits = (int)v[0];
+        /* Range first: converting a double outside int's range is undefined behaviour. */
+        int digits = fabs(v[0]) < 1000.0 ? (int)v[0] : 0;
         if ((double)digits != v[0] || !nt_euler_seq_parse(digits, NULL)) {
             snprintf(why, why_size, "'%s' is not an Euler sequence (one of 121 123 131 132 212 213 231 232 312 313 321 323)", value);
             return false;

@@ -37,6 +37,9 @@ bool nt_key_wheel_index(const char *section, int *index);
 const nt_key_spec *nt_key_find(const char *section, const char *name);
 /* Comma-separated names of a section's keys, for "unknown key" messages. */
 void nt_key_list(const char *section, char *dest, size_t size);
+/* Text keys (titles, descriptions): valid UTF-8 without control characters; false with the
+ * reason in `why`. */
+bool nt_key_text_ok(const char *value, char *why, size_t why_size);
 /* Parses `value` and stores it; false with the reason in `why`. */
 bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
                   char *why, size_t why_size);

@@ -258,7 +258,11 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     ini_allow_bom = true;
     ini_use_stack = false;
     ini_allow_realloc = true;
-    ini_max_line = 8192;
+    /* Debian builds it with a 200-byte line buffer (INI_MAX_LINE, INI_INITIAL_ALLOC) and grows
+     * it only by handing the reader the rest of a long line; start at the full size, so every
+     * line up to the limit reaches our reader whole and one longer is found there. */
+    ini_max_line = NT_SCENARIO_MAX_LINE + 2;
+    ini_initial_alloc = NT_SCENARIO_MAX_LINE + 2;
     ini_stop_on_first_error = true;
     ini_allow_no_value = false;
 
@@ -269,8 +273,8 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err };
     int rc = ini_parse_stream(reader, &ctx, handler, &ctx);
     if (ctx.too_long)
-        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters", file, ctx.too_long,
-                            ini_max_line - 2);
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters (bytes; the limit of one line)", file,
+                            ctx.too_long, NT_SCENARIO_MAX_LINE);
     if (ctx.failed)
         return NT_ERR_INPUT;
     if (rc > 0)
@@ -281,7 +285,8 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     return NT_OK;
 }
 
-/* Reads a whole file; NT_ERR_INPUT with the reason when it cannot. */
+/* Reads a whole file; NT_ERR_INPUT with the reason when it cannot. The size limit is checked
+ * on the bytes read, so it holds for pipes and files that grow as well as for regular files. */
 static nt_result read_file(const char *path, char **text, nt_error *err)
 {
     FILE *f = fopen(path, "rb");
@@ -292,20 +297,21 @@ static nt_result read_file(const char *path, char **text, nt_error *err)
     while (buf) {
         size_t n = fread(buf + len, 1, cap - len - 1, f);
         len += n;
-        if (len < cap - 1)
-            break;
-        if (cap > (64u << 20)) {
+        if (len > NT_SCENARIO_MAX_BYTES) {
             free(buf);
             fclose(f);
-            return nt_error_set(err, NT_ERR_INPUT, "%s: larger than 64 MiB: not a scenario file", path);
+            return nt_error_set(err, NT_ERR_INPUT, "%s: larger than %d MiB: not a scenario file", path,
+                                (int)(NT_SCENARIO_MAX_BYTES >> 20));
         }
-        cap *= 2;
-        char *grown = realloc(buf, cap);
-        if (!grown) {
+        if (len < cap - 1)
+            break;
+        /* Grow to at most one byte past the limit: enough to see that a file exceeds it. */
+        size_t grown_cap = cap * 2 > NT_SCENARIO_MAX_BYTES + 2 ? NT_SCENARIO_MAX_BYTES + 2 : cap * 2;
+        char *grown = realloc(buf, grown_cap);
+        if (!grown)
             free(buf);
-            buf = NULL;
-        }
         buf = grown;
+        cap = grown_cap;
     }
     int saved = errno;
     bool bad = ferror(f);
@@ -317,9 +323,14 @@ static nt_result read_file(const char *path, char **text, nt_error *err)
         return nt_error_set(err, NT_ERR_INPUT, "%s: cannot read: %s", path, strerror(saved ? saved : EIO));
     }
     buf[len] = 0;
-    if (strlen(buf) != len) {
+    size_t nul = strlen(buf);
+    if (nul != len) {
+        int line = 1;
+        for (size_t i = 0; i < nul; i++)
+            line += buf[i] == '\n';
         free(buf);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: contains NUL bytes: not a text scenario file", path);
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: a NUL byte (at byte %zu): not a text scenario file", path,
+                            line, nul + 1);
     }
     *text = buf;
     return NT_OK;
@@ -372,29 +383,37 @@ nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err
     const char *eq = strchr(assignment, '=');
     const char *dot = eq ? memchr(assignment, '.', (size_t)(eq - assignment)) : NULL;
     if (!eq || !dot)
-        return nt_error_set(err, NT_ERR_INPUT, "--set %s: expected SECTION.KEY=VALUE", assignment);
+        return nt_error_set(err, NT_ERR_INPUT, "--set: expected SECTION.KEY=VALUE (got '%s')", assignment);
     /* The section is everything before the last dot of the name, so wheel.2.mass works. */
     const char *last = dot;
     for (const char *p = dot; p < eq; p++)
         if (*p == '.')
             last = p;
-    char section[NT_NAME_MAX], name[NT_NAME_MAX], value[NT_TEXT_MAX * 4];
+    char section[NT_NAME_MAX], name[NT_NAME_MAX];
     size_t ls = (size_t)(last - assignment), ln = (size_t)(eq - last - 1);
-    if (ls >= sizeof section || ln >= sizeof name || strlen(eq + 1) >= sizeof value)
-        return nt_error_set(err, NT_ERR_INPUT, "--set %s: too long", assignment);
+    if (ls >= sizeof section || ln >= sizeof name)
+        return nt_error_set(err, NT_ERR_INPUT, "--set: the key name (%zu characters before '=') is longer than %d",
+                            (size_t)(eq - assignment), NT_NAME_MAX - 1);
     memcpy(section, assignment, ls);
     section[ls] = 0;
     memcpy(name, last + 1, ln);
     while (ln > 0 && isspace((unsigned char)name[ln - 1]))
         ln--;
     name[ln] = 0;
-    /* trim spaces around name and value */
-    snprintf(value, sizeof value, "%s", eq + 1);
-    char *v = value;
+    /* The value as given, spaces around it trimmed; any length: the key's own rule says what
+     * is too long (a title's 255 bytes), so the message names the key and the reason. */
+    const char *v = eq + 1;
     while (isspace((unsigned char)*v))
         v++;
     size_t vl = strlen(v);
     while (vl > 0 && isspace((unsigned char)v[vl - 1]))
-        v[--vl] = 0;
-    return apply_key(sc, "--set", 0, section, name, v, err);
+        vl--;
+    char *value = malloc(vl + 1);
+    if (!value)
+        return nt_error_set(err, NT_ERR_NOMEM, "--set: out of memory");
+    memcpy(value, v, vl);
+    value[vl] = 0;
+    nt_result r = apply_key(sc, "--set", 0, section, name, value, err);
+    free(value);
+    return r;
 }

@@ -5,10 +5,17 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "keys.h"
 #include "nutate/massprops.h"
 #include "nutate/scenario.h"
+#include "nutate/sim.h"
 
+/* Physical ranges (docs/scenario.md, "Limits"): far beyond any spacecraft, yet small enough
+ * that products like mass x size^2 and the inertia's determinant stay finite in double. */
 #define MAX_DURATION 1.0e7 /* s: about four months of simulated time; beyond that, a typo */
+#define MAX_MASS 1.0e9     /* kg: the ISS is 4.2e5 kg */
+#define MAX_SIZE 1.0e4     /* m: sides, radii, lengths, offsets */
+#define MAX_INERTIA 1.0e15 /* kg m^2: any entry of a tensor, any wheel's or damper's moment */
 
 static nt_result fail(const nt_scenario *sc, nt_error *err, const char *key, const char *fmt, ...)
 #if defined(__GNUC__)
@@ -41,26 +48,35 @@ static nt_result fail(const nt_scenario *sc, nt_error *err, const char *key, con
 static bool positive(double v) { return isfinite(v) && v > 0.0; }
 static bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
 static bool finite3(nt_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+static bool in_size(double v) { return positive(v) && v <= MAX_SIZE; }
+static bool in_inertia(double v) { return positive(v) && v <= MAX_INERTIA; }
+
+/* A relaxation rate (1/s) that needs more than the work bound's steps over the duration: an
+ * explicit method is stable only for steps below a few time constants. */
+static bool too_stiff(const nt_scenario *sc, double rate)
+{
+    return !(rate * sc->duration <= (double)NT_SIM_MAX_STEPS);
+}
 
 static nt_result validate_body(const nt_scenario *sc, nt_error *err)
 {
     const nt_body_def *b = &sc->body;
-    if (!positive(b->mass))
-        return fail(sc, err, "body.mass", "must be a positive mass in kg (got %g)", b->mass);
+    if (!positive(b->mass) || b->mass > MAX_MASS)
+        return fail(sc, err, "body.mass", "must be a positive mass up to %g kg (got %g)", MAX_MASS, b->mass);
     switch (b->shape) {
     case NT_SHAPE_BOX:
-        if (!positive(b->size.x) || !positive(b->size.y) || !positive(b->size.z))
-            return fail(sc, err, "body.size", "every side must be positive, m (got %g %g %g)", b->size.x, b->size.y,
-                        b->size.z);
+        if (!in_size(b->size.x) || !in_size(b->size.y) || !in_size(b->size.z))
+            return fail(sc, err, "body.size", "every side must be positive, up to %g m (got %g %g %g)", MAX_SIZE,
+                        b->size.x, b->size.y, b->size.z);
         break;
     case NT_SHAPE_CYLINDER:
     case NT_SHAPE_SHELL:
-        if (!positive(b->length))
-            return fail(sc, err, "body.length", "must be positive, m (got %g)", b->length);
+        if (!in_size(b->length))
+            return fail(sc, err, "body.length", "must be positive, up to %g m (got %g)", MAX_SIZE, b->length);
         /* fall through */
     case NT_SHAPE_SPHERE:
-        if (!positive(b->radius))
-            return fail(sc, err, "body.radius", "must be positive, m (got %g)", b->radius);
+        if (!in_size(b->radius))
+            return fail(sc, err, "body.radius", "must be positive, up to %g m (got %g)", MAX_SIZE, b->radius);
         break;
     case NT_SHAPE_AUTO:
         if (!b->has_inertia)
@@ -71,8 +87,8 @@ static nt_result validate_body(const nt_scenario *sc, nt_error *err)
         char why[256];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
-                if (!isfinite(b->inertia.m[i][j]))
-                    return fail(sc, err, "body.inertia", "not finite");
+                if (!isfinite(b->inertia.m[i][j]) || fabs(b->inertia.m[i][j]) > MAX_INERTIA)
+                    return fail(sc, err, "body.inertia", "every entry must be finite, up to %g kg m^2", MAX_INERTIA);
         if (!nt_inertia_check(b->inertia, why, sizeof why))
             return fail(sc, err, "body.inertia", "a body that cannot exist: %s", why);
     }
@@ -103,14 +119,15 @@ static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
         if (!finite3(w->axis) || nt_vec3_norm(w->axis) < 1e-12)
             return fail(sc, err, WKEY("axis"), "must be a non-zero direction");
         if (!finite3(w->position) || nt_vec3_norm(w->position) > 1.0e3)
-            return fail(sc, err, WKEY("position"), "must be finite (m, from the hull CM)");
-        if (!nonnegative(w->mass))
-            return fail(sc, err, WKEY("mass"), "must be >= 0 kg (got %g)", w->mass);
-        if (!positive(w->axial_inertia))
-            return fail(sc, err, WKEY("axial_inertia"), "must be positive, kg m^2 (got %g)", w->axial_inertia);
-        if (!positive(w->transverse_inertia))
-            return fail(sc, err, WKEY("transverse_inertia"), "must be positive, kg m^2 (got %g)",
-                        w->transverse_inertia);
+            return fail(sc, err, WKEY("position"), "must be finite, within 1000 m of the hull CM");
+        if (!nonnegative(w->mass) || w->mass > MAX_MASS)
+            return fail(sc, err, WKEY("mass"), "must be >= 0 kg, up to %g (got %g)", MAX_MASS, w->mass);
+        if (!in_inertia(w->axial_inertia))
+            return fail(sc, err, WKEY("axial_inertia"), "must be positive, up to %g kg m^2 (got %g)", MAX_INERTIA,
+                        w->axial_inertia);
+        if (!in_inertia(w->transverse_inertia))
+            return fail(sc, err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)",
+                        MAX_INERTIA, w->transverse_inertia);
         /* A rotor's principal moments obey the triangle inequality too: axial <= 2 transverse
          * (equality for a flat disc). */
         if (w->axial_inertia > 2.0 * w->transverse_inertia * (1.0 + 1e-9))
@@ -133,8 +150,15 @@ static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
             return fail(sc, err, WKEY("phase_deg"), "must be finite");
         if (!nonnegative(w->friction))
             return fail(sc, err, WKEY("friction"), "must be >= 0 N m s (got %g)", w->friction);
-        if (!isfinite(w->motor_torque))
-            return fail(sc, err, WKEY("motor_torque"), "must be finite, N m");
+        /* Friction relaxes the wheel's speed at the rate friction / axial_inertia; an explicit
+         * integrator needs a few steps per time constant. */
+        if (too_stiff(sc, w->friction / w->axial_inertia))
+            return fail(sc, err, WKEY("friction"),
+                        "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
+                        "(more than %.0e steps)",
+                        w->friction / w->axial_inertia, sc->duration, (double)NT_SIM_MAX_STEPS);
+        if (!isfinite(w->motor_torque) || fabs(w->motor_torque) > 1.0e6)
+            return fail(sc, err, WKEY("motor_torque"), "must be finite, up to 1e6 N m in size");
 #undef WKEY
     }
     return NT_OK;
@@ -143,16 +167,42 @@ static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
 static nt_result validate_models(const nt_scenario *sc, nt_error *err)
 {
     if (sc->damper.enabled) {
-        if (!positive(sc->damper.inertia))
-            return fail(sc, err, "damper.inertia", "must be positive, kg m^2 (got %g)", sc->damper.inertia);
-        if (!nonnegative(sc->damper.damping))
-            return fail(sc, err, "damper.damping", "must be >= 0 N m s (got %g)", sc->damper.damping);
+        const nt_damper_def *d = &sc->damper;
+        if (!in_inertia(d->inertia))
+            return fail(sc, err, "damper.inertia", "must be positive, up to %g kg m^2 (got %g)", MAX_INERTIA,
+                        d->inertia);
+        if (!nonnegative(d->damping))
+            return fail(sc, err, "damper.damping", "must be >= 0 N m s (got %g)", d->damping);
+        /* The sphere's slip decays at damping / inertia (faster still with the hull's share):
+         * blame the inertia when it is the one out of scale with the hull. */
+        double rate = d->damping / d->inertia;
+        if (too_stiff(sc, rate)) {
+            nt_mass_props mp;
+            nt_system_mass_props(sc, &mp);
+            bool tiny = d->inertia < 1e-6 * mp.principal_moments.x;
+            return fail(sc, err, tiny ? "damper.inertia" : "damper.damping",
+                        "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
+                        "%.0e steps): %s",
+                        rate, sc->duration, (double)NT_SIM_MAX_STEPS,
+                        tiny ? "raise damper.inertia" : "lower damper.damping");
+        }
     }
     if (sc->control.law == NT_CONTROL_LYAPUNOV) {
         if (!positive(sc->control.k_omega))
             return fail(sc, err, "control.k_omega", "must be positive, N m s (got %g)", sc->control.k_omega);
         if (!nonnegative(sc->control.k_q))
             return fail(sc, err, "control.k_q", "must be >= 0 N m (got %g)", sc->control.k_q);
+        /* The rate loop closes at about k_omega / the smallest moment. */
+        nt_mass_props mp;
+        nt_system_mass_props(sc, &mp);
+        if (too_stiff(sc, sc->control.k_omega / mp.principal_moments.x))
+            return fail(sc, err, "control.k_omega",
+                        "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
+                        sc->control.k_omega, mp.principal_moments.x / sc->control.k_omega, sc->duration,
+                        (double)NT_SIM_MAX_STEPS);
+        if (too_stiff(sc, sqrt(sc->control.k_q / mp.principal_moments.x)))
+            return fail(sc, err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s",
+                        sc->control.k_q, sc->duration);
         /* The wheels must be able to make a torque about every axis. */
         nt_mat3 gram = nt_mat3_zero();
         for (int i = 0; i < sc->wheel_count; i++) {
@@ -194,14 +244,16 @@ static nt_result validate_integrator(const nt_scenario *sc, nt_error *err)
         return fail(sc, err, "integrator.rtol", "%g is below double precision (use >= 1e-15)", in->rtol);
     if (!positive(in->atol))
         return fail(sc, err, "integrator.atol", "must be positive (got %g)", in->atol);
+    if (!(in->atol >= 1e-30))
+        return fail(sc, err, "integrator.atol", "%g is below any state's scale (use >= 1e-30)", in->atol);
     if (!nonnegative(in->step))
         return fail(sc, err, "integrator.step", "must be >= 0 s (got %g)", in->step);
-    if (in->method == NT_METHOD_RK4) {
-        if (!positive(in->step))
-            return fail(sc, err, "integrator.step", "rk4 needs a positive fixed step, s");
-        if (sc->duration / in->step > 1.0e9)
-            return fail(sc, err, "integrator.step", "%g s makes more than 1e9 steps over %g s", in->step, sc->duration);
-    }
+    if (in->method == NT_METHOD_RK4 && !positive(in->step))
+        return fail(sc, err, "integrator.step", "rk4 needs a positive fixed step, s");
+    /* rk4's step, or an adaptive method's largest: the run takes at least duration / step steps. */
+    if (in->step > 0.0 && !(sc->duration / in->step <= (double)NT_SIM_MAX_STEPS))
+        return fail(sc, err, "integrator.step", "%g s makes %.3g steps over %g s, more than the limit of %.0e",
+                    in->step, sc->duration / in->step, sc->duration, (double)NT_SIM_MAX_STEPS);
     return NT_OK;
 }
 
@@ -221,8 +273,60 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
     return NT_OK;
 }
 
+/* What the model inverts (src/sim/gyrostat.c): the system's inertia without the damper
+ * sphere's and without the wheels' axial moments. It must be positive definite with a finite
+ * inverse, else the model cannot be built. */
+static nt_result validate_effective_inertia(const nt_scenario *sc, const nt_mass_props *mp, nt_error *err)
+{
+    nt_mat3 j = mp->inertia;
+    if (sc->damper.enabled)
+        for (int i = 0; i < 3; i++)
+            j.m[i][i] -= sc->damper.inertia;
+    const char *key = sc->damper.enabled ? "damper.inertia" : NULL;
+    char wkey[NT_NAME_MAX];
+    double biggest = 0.0;
+    for (int k = 0; k < sc->wheel_count; k++) {
+        nt_vec3 a = nt_vec3_normalize(sc->wheels[k].axis);
+        j = nt_mat3_add(j, nt_mat3_scale(nt_mat3_outer(a, a), -sc->wheels[k].axial_inertia));
+        if (sc->wheels[k].axial_inertia > biggest) {
+            biggest = sc->wheels[k].axial_inertia;
+            snprintf(wkey, sizeof wkey, "wheel.%d.axial_inertia", k + 1);
+            key = wkey;
+        }
+    }
+    nt_vec3 mom;
+    nt_mat3 inv;
+    bool ok = true;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            ok = ok && isfinite(j.m[r][c]);
+    if (ok) {
+        nt_inertia_principal(j, &mom, NULL);
+        ok = mom.x > 0.0 && nt_mat3_inverse(j, &inv);
+        for (int r = 0; ok && r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                ok = ok && isfinite(inv.m[r][c]);
+    }
+    if (ok)
+        return NT_OK;
+    if (!key)
+        key = sc->body.has_inertia ? "body.inertia" : "body.mass";
+    return fail(sc, err, key,
+                "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
+                "the wheels and the damper must fit inside the hull",
+                sc->damper.enabled && sc->wheel_count ? "damper's and the wheels' moments"
+                : sc->damper.enabled                  ? "damper's moment"
+                                                      : "wheels' axial moments",
+                mp->principal_moments.x);
+}
+
 nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
 {
+    char why[160];
+    if (!nt_key_text_ok(sc->title, why, sizeof why))
+        return fail(sc, err, "scenario.title", "%s", why);
+    if (!nt_key_text_ok(sc->description, why, sizeof why))
+        return fail(sc, err, "scenario.description", "%s", why);
     if (!positive(sc->duration) || sc->duration > MAX_DURATION)
         return fail(sc, err, "scenario.duration", "must be in (0, %g] s (got %g)", MAX_DURATION, sc->duration);
     if (sc->pane_count > 0)
@@ -244,11 +348,10 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
      * of hull, wheels and damper must be a body that can exist. */
     nt_mass_props mp;
     nt_system_mass_props(sc, &mp);
-    char why[256];
     if (!nt_inertia_check(mp.inertia, why, sizeof why))
         return fail(sc, err, sc->body.has_inertia ? "body.inertia" : "body.shape",
                     "the whole system's inertia is impossible: %s", why);
-    return NT_OK;
+    return validate_effective_inertia(sc, &mp, err);
 }
 
 const char *nt_shape_name(nt_shape s)

@@ -182,7 +182,10 @@ nt_result nt_ode_step(nt_ode *o, nt_error *err)
         if (o->def.step > 0.0 && h > o->def.step)
             h = o->def.step;
         if (h <= 10.0 * DBL_EPSILON * fmax(1.0, fabs(o->t)) || tries > 200)
-            return nt_error_set(err, NT_ERR_NUMERIC, "integrator: step size underflow at t = %.17g s (h = %g s)",
+            return nt_error_set(err, NT_ERR_NUMERIC,
+                                "integrator: step size underflow at t = %.17g s (h = %g s): the motion is too fast "
+                                "or stiff for the tolerances: check body.inertia, damper.*, wheel speeds, or loosen "
+                                "integrator.rtol / integrator.atol",
                                 o->t, h);
         double e = m == NT_METHOD_DOP853 ? nt_ode_dop853_try(o, h) : nt_ode_dopri5_try(o, h);
         if (!isfinite(e) || !all_finite(o->y_new, o->n)) {

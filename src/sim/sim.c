@@ -1,15 +1,47 @@
 /* nutate — running a model: one integrator, advanced on demand, sampled by dense output. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "model.h"
+
+/* Steps between checks of the work estimate: long enough that a short transient of small
+ * steps (a start, a wheel's spin-up) does not count as the run's pace, short enough (tens of
+ * ms) that a hopeless run stops at once. */
+#define WORK_WINDOW 16384L
 
 struct nt_sim {
     const nt_model *model;
     nt_ode *ode;
     double t_last;           /* s, the last time asked for */
     double y[NT_STATE_MAX];  /* scratch: the state at the asked time */
+    long window_steps;       /* accepted steps at the start of the current window */
+    double window_t;         /* s, simulated time at the start of the current window */
 };
+
+static const volatile sig_atomic_t *g_cancel;
+
+void nt_sim_set_cancel_flag(const volatile sig_atomic_t *flag)
+{
+    g_cancel = flag;
+}
+
+/* The keys that set the step: rk4's own step, else the physics (a stiff body, a damper, a
+ * wheel) and the tolerances. */
+static nt_result too_much_work(const nt_sim *s, double t_end, double estimate, nt_error *err)
+{
+    const nt_model *m = s->model;
+    double h = nt_ode_t(s->ode) - nt_ode_t_old(s->ode);
+    const char *keys = m->ode.method == NT_METHOD_RK4
+                           ? "raise integrator.step"
+                           : "the motion is too fast or stiff for the duration: check body.inertia (a very thin "
+                             "or very flat body), damper.inertia and damper.damping, wheel speeds; or loosen "
+                             "integrator.rtol / integrator.atol, or shorten scenario.duration";
+    return nt_error_set(err, NT_ERR_NUMERIC,
+                        "integrator: the step fell to %.3g s at t = %.6g s of %.6g s: finishing would take about "
+                        "%.2g steps, more than the limit of %.0e (docs/scenario.md, \"Limits\"): %s",
+                        h, nt_ode_t(s->ode), t_end, estimate, (double)NT_SIM_MAX_STEPS, keys);
+}
 
 nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err)
 {
@@ -45,11 +77,28 @@ nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
     if (!(t >= s->t_last) || !isfinite(t))
         return nt_error_set(err, NT_ERR_INPUT, "sim: time %.17g s is before the last time reached (%.17g s)", t,
                             s->t_last);
-    /* Step until the step in hand covers t (it may end past t), then interpolate. */
+    /* Step until the step in hand covers t (it may end past t), then interpolate. Each step
+     * first looks at the cancel flag; every WORK_WINDOW steps the pace of the last window
+     * (simulated s per step) estimates the steps still needed to the scenario's end. */
+    double t_end = fmax(t, s->model->sc.duration);
     while (nt_ode_t(s->ode) < t) {
+        if (g_cancel && *g_cancel)
+            return nt_error_set(err, NT_ERR_INTERRUPTED, "interrupted at t = %g s", nt_ode_t(s->ode));
         nt_result r = nt_ode_step(s->ode, err);
         if (r != NT_OK)
             return r;
+        long steps = nt_ode_steps(s->ode);
+        if (steps - s->window_steps >= WORK_WINDOW) {
+            double now = nt_ode_t(s->ode);
+            double pace = (now - s->window_t) / (double)(steps - s->window_steps);
+            double estimate = (double)steps + (t_end - now) / pace;
+            /* One window of slack: a fixed step that validation let through (duration / step
+             * <= the bound) lands within rounding of the bound, and must finish. */
+            if (!(estimate <= (double)(NT_SIM_MAX_STEPS + WORK_WINDOW)))
+                return too_much_work(s, t_end, estimate, err);
+            s->window_steps = steps;
+            s->window_t = now;
+        }
     }
     nt_ode_dense(s->ode, t, s->y);
     s->t_last = t;
