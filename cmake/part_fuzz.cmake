@@ -39,7 +39,7 @@ endif()
 # without clang.
 if(BUILD_TESTING AND NOT NUTATE_FUZZ)
   set(NT_FUZZ_REPLAY_scenario "${CMAKE_SOURCE_DIR}/examples")
-  set(NT_FUZZ_REPLAY_png "${CMAKE_SOURCE_DIR}/tests/golden/direct.png")
+  set(NT_FUZZ_REPLAY_png "${CMAKE_SOURCE_DIR}/tests/golden/direct.png" "${CMAKE_SOURCE_DIR}/fuzz/seeds/png")
   set(NT_FUZZ_REPLAY_video "${CMAKE_SOURCE_DIR}/fuzz/seeds/video")
   foreach(name scenario png video)
     if(IS_DIRECTORY "${CMAKE_SOURCE_DIR}/fuzz/regressions/${name}")

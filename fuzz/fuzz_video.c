@@ -1,5 +1,6 @@
 /* nutate — libFuzzer harness: the video reader of `compare` (src/output/video_reader.c), any
- * container libavformat recognises; the first frames are decoded. */
+ * container libavformat recognises; the first frames are decoded, and each must be a real
+ * image. */
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -18,9 +19,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     nt_error err = { 0 };
     if (nt_video_reader_open(path, &r, &err) != NT_OK)
         return 0;
-    const nt_video_info *info = nt_video_reader_info(r);
-    if (info->width <= 0 || info->height <= 0)
-        abort();
+    /* The header may not know the size (0 until a frame is decoded): only decoded frames must
+     * have one. */
+    (void)nt_video_reader_info(r);
     nt_image img = { 0 };
     bool eof = false;
     for (int k = 0; k < 8 && !eof; k++) {

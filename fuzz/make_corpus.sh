@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Seeds the fuzz corpora under $1: corpus/scenario from examples/*.ini (each also with a few
-# --set overrides after NUL bytes, the harness's format), corpus/png from tests/golden/*.png,
+# --set overrides after NUL bytes, the harness's format), corpus/png from tests/golden/*.png and
+# fuzz/seeds/png (7x5 pictures of every PNG colour type: grey 1/8/16 bits, grey+alpha, palette
+# with tRNS, RGB with and without tRNS, RGBA),
 # corpus/video from fuzz/seeds/video (32x24, two frames of `nutate render direct` as MP4, WebM
 # and GIF), each with the inputs of fuzz/regressions/<name>/.
 set -euo pipefail
@@ -15,8 +17,9 @@ done
 for f in "$here"/tests/golden/*.png; do
   [ -s "$f" ] && [ "$(stat -c %s "$f")" -lt 200000 ] && cp "$f" "$out/png/"
 done
+cp "$here"/fuzz/seeds/png/* "$out/png/"
 cp "$here"/fuzz/seeds/video/* "$out/video/"
 # and what the fuzzers found, fixed since: the corpus keeps exploring around it
 for h in scenario png video; do
-  [ -d "$here/fuzz/regressions/$h" ] && cp "$here/fuzz/regressions/$h"/* "$out/$h/"
+  if [ -d "$here/fuzz/regressions/$h" ]; then cp "$here/fuzz/regressions/$h"/* "$out/$h/"; fi
 done
