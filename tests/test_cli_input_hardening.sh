@@ -84,6 +84,8 @@ expect 2 '^nutate: nul\.ini:5: a NUL byte' -- "$NUTATE" info nul.ini
 printf '[body]\nmass = 1\x1b[2J\n' > esc.ini
 expect 2 '^nutate: esc\.ini:2: body\.mass: .1\\x1b\[2J. is not a number' -- "$NUTATE" simulate esc.ini -o out/x.csv
 expect 2 'unknown key' -- "$NUTATE" info direct --set $'body.ma\x1bss=1'
+expect 2 "^nutate: --duration: .*'1\\\\x1b\\[2J'" -- "$NUTATE" simulate direct --duration $'1\x1b[2J' -o out/x.csv
+expect 2 '^nutate still: out/x\\x1b\.jpg: the output must be a \.png' -- "$NUTATE" still direct -o $'out/x\x1b.jpg'
 
 # 10: the message names the real duration; a long --set value says why; the size limit holds.
 expect 2 "past the scenario's duration \(20 s\)" -- "$NUTATE" still direct -t 100 -o out/x.png

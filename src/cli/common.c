@@ -34,12 +34,34 @@ bool nt_cli_parse_int(const char *s, int *out)
     return true;
 }
 
+/* Prints a message that quotes the command line the way the library's messages quote input:
+ * control characters as \xNN, cut visibly with "…" (nt_text_escape). */
+static void say_escaped(const char *fmt, va_list ap)
+{
+    char full[4096], shown[NT_ERROR_MESSAGE_MAX];
+    vsnprintf(full, sizeof full, fmt, ap);
+    nt_text_escape(shown, sizeof shown, full);
+    fputs(shown, stderr);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+static void say(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    say_escaped(fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
 int nt_cli_usage_error(const char *verb, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     fprintf(stderr, "nutate %s: ", verb);
-    vfprintf(stderr, fmt, ap);
+    say_escaped(fmt, ap);
     fprintf(stderr, "\n(see `nutate %s --help`)\n", verb);
     va_end(ap);
     return 2;
@@ -87,7 +109,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     if ((v = option_value("-o", argc, argv, i, &missing)) || missing ||
         (v = option_value("--output", argc, argv, i, &missing)) || missing) {
         if (missing) {
-            fprintf(stderr, "nutate: %s: needs a file name\n", a);
+            say("nutate: %s: needs a file name", a);
             return -1;
         }
         c->output = v;
@@ -110,7 +132,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
         if ((v = option_value(int_opts[k], argc, argv, i, &missing)) || missing) {
             int n;
             if (missing || !nt_cli_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
-                fprintf(stderr, "nutate: %s: needs a whole number in 1..%d%s%s%s\n", int_opts[k],
+                say("nutate: %s: needs a whole number in 1..%d%s%s%s", int_opts[k],
                         k == 2 ? 240 : 8192, missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
                 return -1;
             }
@@ -126,7 +148,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     if ((v = option_value("--duration", argc, argv, i, &missing)) || missing) {
         double d;
         if (missing || !nt_cli_parse_double(v, &d) || !(d > 0.0)) {
-            fprintf(stderr, "nutate: --duration: needs a positive number of seconds%s%s%s\n",
+            say("nutate: --duration: needs a positive number of seconds%s%s%s",
                     missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
             return -1;
         }
