@@ -306,6 +306,8 @@ static nt_result validate_effective_inertia(const nt_scenario *sc, const nt_mass
         for (int r = 0; ok && r < 3; r++)
             for (int c = 0; c < 3; c++)
                 ok = ok && isfinite(inv.m[r][c]);
+        nt_mat3 back; /* nt_model_create inverts the inverse too, as its own check */
+        ok = ok && nt_mat3_inverse(inv, &back);
     }
     if (ok)
         return NT_OK;
