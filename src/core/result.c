@@ -98,11 +98,12 @@ void nt_error_prefix(nt_error *err, const char *fmt, ...)
 {
     if (!err)
         return;
-    char prefix[256];
+    char raw[1024], prefix[256];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(prefix, sizeof prefix, fmt, ap);
+    vsnprintf(raw, sizeof raw, fmt, ap);
     va_end(ap);
+    nt_text_escape(prefix, sizeof prefix, raw); /* prefixes quote input (paths) as messages do */
     /* Build "prefix: old" by hand: snprintf into a buffer of the same size would (rightly)
      * warn about truncation, and truncating is exactly what we want here. */
     char out[NT_ERROR_MESSAGE_MAX];
