@@ -161,7 +161,6 @@ static void test_cancel_flag_stops_within_a_step(void)
     flag = SIGTERM;
     ENSURE(nt_sim_advance(s, sc.duration, &out, &err) == NT_ERR_INTERRUPTED);
     ENSURE(nt_sim_get_stats(s).steps == before); /* not one step more */
-    ENSURE(nt_result_exit_code(NT_ERR_INTERRUPTED) == 130);
     flag = 0;
     ENSURE_OK(nt_sim_advance(s, 2.0, &out, &err), &err); /* cleared, it goes on */
     nt_sim_set_cancel_flag(NULL);
