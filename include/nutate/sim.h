@@ -65,8 +65,8 @@ typedef struct nt_sim nt_sim;
 
 /* The work bound (docs/scenario.md "Limits"): no run takes more than this many integrator
  * steps, and one whose step has fallen so low that finishing would need more is stopped early
- * with NT_ERR_NUMERIC, naming the step, the simulated time and the keys to change. At a few µs
- * a step, the bound is some minutes of computing; the presets need 1e3 to 1e7 steps. A fixed
+ * with NT_ERR_NUMERIC, naming the step, the simulated time and the keys to change. At 1-10 µs
+ * a step, the bound is minutes of computing; the presets need 1e2 to 1e4 steps. A fixed
  * step (rk4's, or an adaptive method's max step) that would need more over the duration is
  * refused as bad input by nt_scenario_validate. */
 #define NT_SIM_MAX_STEPS 100000000L
