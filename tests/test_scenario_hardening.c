@@ -3,7 +3,6 @@
  * ranges rejected as bad input with their key (what validates builds a model), messages that
  * stay printable, and runs that stop: on the cancel flag within one step, and by the work
  * bound long before a stiff scenario would finish. */
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -145,6 +144,8 @@ static void test_messages_stay_printable(void)
     ENSURE(nt_text_escape(out, sizeof out, "0123456789abcdefgh") == 15 && strcmp(out, "0123456789ab\xe2\x80\xa6") == 0);
 }
 
+static bool read_flag(void *user) { return *(const bool *)user; }
+
 static void test_cancel_flag_stops_within_a_step(void)
 {
     nt_error err = { 0 };
@@ -153,17 +154,17 @@ static void test_cancel_flag_stops_within_a_step(void)
     nt_sim *s = NULL;
     ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
     ENSURE_OK(nt_sim_create(m, &s, &err), &err);
-    static volatile sig_atomic_t flag;
-    nt_sim_set_cancel_flag(&flag);
+    static bool flag;
+    nt_sim_set_cancel(read_flag, &flag);
     nt_sample out;
     ENSURE_OK(nt_sim_advance(s, 1.0, &out, &err), &err);
     long before = nt_sim_get_stats(s).steps;
-    flag = SIGTERM;
+    flag = true;
     ENSURE(nt_sim_advance(s, sc.duration, &out, &err) == NT_ERR_INTERRUPTED);
     ENSURE(nt_sim_get_stats(s).steps == before); /* not one step more */
-    flag = 0;
+    flag = false;
     ENSURE_OK(nt_sim_advance(s, 2.0, &out, &err), &err); /* cleared, it goes on */
-    nt_sim_set_cancel_flag(NULL);
+    nt_sim_set_cancel(NULL, NULL);
     nt_sim_destroy(s);
     nt_model_destroy(m);
 }

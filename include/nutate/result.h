@@ -24,7 +24,7 @@ typedef enum nt_result {
     NT_ERR_NOMEM,    /* out of memory (exit 3) */
     NT_ERR_NUMERIC,  /* integrator failure: step size underflow, non-finite state (exit 3) */
     NT_ERR_INTERNAL, /* a bug: should never happen (exit 3) */
-    NT_ERR_INTERRUPTED /* stopped on request (nt_sim_set_cancel_flag: a signal), nothing finished
+    NT_ERR_INTERRUPTED /* stopped on request (nt_sim_set_cancel: a signal), nothing finished
                         * (exit 130; the command uses 128 + the signal's number) */
 } nt_result;
 

@@ -6,7 +6,6 @@
 #ifndef NUTATE_SIM_H
 #define NUTATE_SIM_H
 
-#include <signal.h>
 #include <stdbool.h>
 
 #include "nutate/massprops.h"
@@ -71,11 +70,13 @@ typedef struct nt_sim nt_sim;
  * refused as bad input by nt_scenario_validate. */
 #define NT_SIM_MAX_STEPS 100000000L
 
-/* Cancellation, process-wide (signals are): while *flag is non-zero, nt_sim_advance and
- * everything built on it (nt_trajectory_compute) return NT_ERR_INTERRUPTED within one
- * integrator step, a few µs, whatever the integrator is doing. The command points it at its
- * signal handler's flag; NULL (the default) turns it off. */
-void nt_sim_set_cancel_flag(const volatile sig_atomic_t *flag);
+/* Cancellation, process-wide (signals are): while should_stop(user) returns true, nt_sim_advance
+ * and everything built on it (nt_trajectory_compute) return NT_ERR_INTERRUPTED within one
+ * integrator step, a few µs, whatever the integrator is doing; it is asked once a step, so it
+ * must be cheap (read a flag a signal handler sets). The command sets it to its signal
+ * handler's flag; NULL (the default) turns it off. */
+typedef bool (*nt_sim_cancel_fn)(void *user);
+void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user);
 
 nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
 void nt_sim_destroy(nt_sim *sim);

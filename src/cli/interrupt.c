@@ -6,7 +6,7 @@
  * output (between nt_cli_output_begin and _end) a temporary file exists beside OUT: the handler
  * only records the signal, and the verb's loop, which polls nt_cli_interrupted() once a frame or
  * a row, unwinds through its ordinary failure path (which removes the temporary). The same flag
- * is the library's cancel flag (nt_sim_set_cancel_flag): a run stuck in the integrator (a stiff
+ * stops the library's integration (nt_sim_set_cancel): a run stuck in the integrator (a stiff
  * scenario, thousands of steps between two rows) returns NT_ERR_INTERRUPTED within one step, so
  * the verb's loop sees the signal as promptly as between rows. A pipe closed
  * by the reader (`nutate simulate -o - | head`) becomes a write error (EPIPE), not SIGPIPE. */
@@ -19,6 +19,12 @@
 
 static volatile sig_atomic_t g_signal;   /* the signal received, 0 if none */
 static volatile sig_atomic_t g_writing;  /* > 0 while an output's temporary exists */
+
+static bool signalled(void *user)
+{
+    (void)user;
+    return g_signal != 0;
+}
 
 static void on_signal(int sig)
 {
@@ -36,7 +42,7 @@ void nt_cli_interrupt_install(void)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
-    nt_sim_set_cancel_flag(&g_signal);
+    nt_sim_set_cancel(signalled, NULL);
 }
 
 void nt_cli_output_begin(void)

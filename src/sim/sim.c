@@ -19,11 +19,13 @@ struct nt_sim {
     double window_t;         /* s, simulated time at the start of the current window */
 };
 
-static const volatile sig_atomic_t *g_cancel;
+static nt_sim_cancel_fn g_should_stop;
+static void *g_cancel_user;
 
-void nt_sim_set_cancel_flag(const volatile sig_atomic_t *flag)
+void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user)
 {
-    g_cancel = flag;
+    g_should_stop = should_stop;
+    g_cancel_user = user;
 }
 
 /* The keys that set the step: rk4's own step, else the physics (a stiff body, a damper, a
@@ -78,11 +80,11 @@ nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
         return nt_error_set(err, NT_ERR_INPUT, "sim: time %.17g s is before the last time reached (%.17g s)", t,
                             s->t_last);
     /* Step until the step in hand covers t (it may end past t), then interpolate. Each step
-     * first looks at the cancel flag; every WORK_WINDOW steps the pace of the last window
+     * first asks whether to stop (nt_sim_set_cancel); every WORK_WINDOW steps the pace of the last window
      * (simulated s per step) estimates the steps still needed to the scenario's end. */
     double t_end = fmax(t, s->model->sc.duration);
     while (nt_ode_t(s->ode) < t) {
-        if (g_cancel && *g_cancel)
+        if (g_should_stop && g_should_stop(g_cancel_user))
             return nt_error_set(err, NT_ERR_INTERRUPTED, "interrupted at t = %g s", nt_ode_t(s->ode));
         nt_result r = nt_ode_step(s->ode, err);
         if (r != NT_OK)
