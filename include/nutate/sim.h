@@ -71,6 +71,22 @@ typedef struct nt_sim_stats {
 
 typedef struct nt_sim nt_sim;
 
+/* The work bound (docs/scenario.md "Limits"): no run takes more than this many integrator
+ * steps, and one whose step has fallen so low that finishing would need more is stopped early
+ * with NT_ERR_NUMERIC, naming the step, the simulated time and the keys to change. At 1-10 µs
+ * a step, the bound is minutes of computing; the presets need 1e2 to 1e4 steps. A fixed
+ * step (rk4's, or an adaptive method's max step) that would need more over the duration is
+ * refused as bad input by nt_scenario_validate. */
+#define NT_SIM_MAX_STEPS 100000000L
+
+/* Cancellation, process-wide (signals are): while should_stop(user) returns true, nt_sim_advance
+ * and everything built on it (nt_trajectory_compute) return NT_ERR_INTERRUPTED within one
+ * integrator step, a few µs, whatever the integrator is doing; it is asked once a step, so it
+ * must be cheap (read a flag a signal handler sets). The command sets it to its signal
+ * handler's flag; NULL (the default) turns it off. */
+typedef bool (*nt_sim_cancel_fn)(void *user);
+NT_API void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user);
+
 NT_API nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
 NT_API void nt_sim_destroy(nt_sim *sim);
 /* Integrates forward to time t (>= the last time reached) and fills out with the state at t,
