@@ -31,6 +31,12 @@ NT_API nt_mat3 nt_inertia_sphere(double mass, double radius);
 /* Parallel-axis theorem: inertia about a point displaced by d from the CM, of mass m. */
 NT_API nt_mat3 nt_inertia_shift(nt_mat3 inertia_cm, double mass, nt_vec3 d);
 
+/* The wheel frame's x axis a and y axis b = e x a at wheel angle 0 for a unit axis e (body
+ * frame): a is the body axis least aligned with e (the first of equals), made normal to e. At
+ * wheel angle theta the frame's x axis is cos(theta) a + sin(theta) b: the direction of the
+ * static imbalance's offset (src/sim/imbalanced.c), and the renderer's wheel mark. */
+NT_API void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b);
+
 /* Symmetric eigen-decomposition: moments ascending, axes as rows, right-handed (det = +1). */
 NT_API void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes);
 

@@ -75,6 +75,13 @@ NT_API nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canva
  * text's length. */
 NT_API size_t nt_overlay_time_text(const nt_overlay_pane *pane, char *buf, size_t n);
 NT_API size_t nt_overlay_subtitle(const nt_overlay_pane *pane, char *buf, size_t n);
+/* What the picture is not, under the time: "motion × 3·10⁴ · 1/100 speed" (view.magnify and
+ * the time scale, each when it is not 1), "" when both are 1. */
+NT_API size_t nt_overlay_view_note(const nt_overlay_pane *pane, char *buf, size_t n);
+/* For a scenario with imbalanced wheels, each wheel's true speed, one line each ("wheel 1:
+ * 5 000 rpm\nwheel 2: ..."), drawn at the pane's bottom right: the marks turn at a rate the
+ * eye can follow, the text says how fast the wheels really turn. "" otherwise. */
+NT_API size_t nt_overlay_wheel_lines(const nt_overlay_pane *pane, char *buf, size_t n);
 
 /* The boxes (px, canvas coordinates, y down) of the arrow labels as drawn: one per label of
  * pane->scene, in order; a label that is not drawn (behind the camera) has x0 > x1. Labels

@@ -60,6 +60,10 @@ NT_API void nt_plot_axis_range(double min, double max, double pad, bool include_
 
 typedef struct nt_plot_rgb { double r, g, b; } nt_plot_rgb; /* 0..1 each */
 
+/* A series colour that stands for the theme's ink (near-black on the light theme, near-white
+ * on the dark one): for lines a print figure would draw black, such as the jitter bounds. */
+#define NT_PLOT_INK ((nt_plot_rgb){ -1.0, -1.0, -1.0 })
+
 /* The Tableau 10 palette (matplotlib's default cycle), index taken modulo 10. */
 NT_API nt_plot_rgb nt_plot_palette(int index);
 

@@ -119,6 +119,8 @@ typedef struct nt_view_def {
     double azimuth;       /* rad, camera around the inertial z axis */
     double elevation;     /* rad, camera above the inertial x-y plane */
     double time_scale;    /* simulated s per video s (0 = auto: 1 up to 60 s, else a 20 s video) */
+    double magnify;       /* the hull's attitude deviation from the controller's target is drawn
+                           * this many times larger (1: as it is; needs [control] otherwise) */
     int plot_count;       /* time-series panels beside the 3-D view (0: none) */
     int plots[8];         /* nt_plot_kind values (plot_panels.h), top to bottom */
     int theme;            /* nt_theme */

@@ -198,6 +198,11 @@ typedef struct nt_scene_layout {
     nt_vec3 moments;             /* kg m^2, principal, ascending */
     nt_mat3 principal_axes;      /* rows: unit principal axes, body frame */
     double two_t;                /* 2T, J, at t = 0 */
+    /* view.magnify: the hull (and its wheels) is drawn at q_n exp(magnify log(q_n* q)), q_n the
+     * controller's target (body to inertial): the deviation's axis kept, its angle times
+     * magnify. 1 (or no controller): the attitude as it is. */
+    double magnify;
+    nt_quat nominal;             /* body to inertial: the attitude the deviation is measured from */
 } nt_scene_layout;
 
 typedef struct nt_scene {
@@ -235,6 +240,7 @@ typedef struct nt_palette {
     nt_color grid, background_top, background_bottom;
     nt_color text, text_dim, halo;  /* overlay text, its secondary lines, the halo behind it */
     nt_color panel, panel_edge;     /* the parameter box */
+    nt_color imbalance;             /* the wheels' imbalance marks */
 } nt_palette;
 NT_API const nt_palette *nt_palette_of(nt_theme theme);
 
@@ -270,6 +276,22 @@ NT_API nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *
 /* The state at time t (s): linear interpolation between the bracketing samples (quaternion by
  * normalised lerp on the shorter arc), clamped to the trajectory's span. */
 NT_API void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
+
+/* The imbalance marks (src/scene/scene.c): the static offset mass is drawn on the wheel's face
+ * NT_SCENE_MARK_RADIUS wheel radii off the axis along the wheel frame's x axis
+ * (nt_wheel_frame turned by the mark angle), the dynamically tilted principal axis
+ * NT_SCENE_TILT_DRAWN rad from the spin axis (both exaggerated: the truth is micrometres and
+ * micro-radians). */
+#define NT_SCENE_MARK_RADIUS 0.7
+#define NT_SCENE_TILT_DRAWN (18.0 * 3.14159265358979323846 / 180.0)
+
+/* The angle (rad) at which wheel w's mark is drawn at the sample: its true angle while that
+ * reads, else layout->wheel_mark_rate times t from its phase. */
+NT_API double nt_scene_wheel_mark_angle(const nt_scene_layout *layout, const nt_scenario *sc, const nt_sample *s, int w);
+
+/* The attitude drawn for the true attitude q (both body to inertial): q itself, or with
+ * layout->magnify != 1 the deviation from layout->nominal magnified (see nt_scene_layout). */
+NT_API nt_quat nt_scene_drawn_attitude(const nt_scene_layout *layout, nt_quat q);
 
 /* Builds the scene at time t. `scene` must be zeroed before the first call, and is reused. */
 NT_API nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,

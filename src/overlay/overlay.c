@@ -610,12 +610,22 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     if (hm.lines == 2)
         outlined_text(cr, pal->halo, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
+    /* What the picture is not (magnified, slowed), under the time, right-aligned, in the
+     * colour of the time so it is not missed; the subtitle keeps what room is left. */
+    double note_room = 0.0;
+    char note[128];
+    if (nt_overlay_view_note(p, note, sizeof note) > 0) {
+        fit_text(cr, ov, false, sub_fs, note, 0.6 * (p->width - 2.0 * m), fitted, sizeof fitted);
+        double nw = text_width(cr, fitted);
+        outlined_text(cr, pal->halo, p->x + p->width - m - nw, sub_y, fitted, white, 2.5 * k + 0.5);
+        note_room = nw + m;
+    }
     if (p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene) {
         draw_rpy(cr, ov, pal, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
     } else {
         char pbuf[128];
         if (nt_overlay_subtitle(p, pbuf, sizeof pbuf) > 0) {
-            fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m, fitted, sizeof fitted);
+            fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m - note_room, fitted, sizeof fitted);
             outlined_text(cr, pal->halo, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
         }
     }
@@ -629,6 +639,24 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
                 continue;
             set_font(ov, cr, lp[i].bold, lp[i].size);
             outlined_text(cr, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
+        }
+    }
+
+    /* The wheels' true speeds, bottom right (their marks turn slower: scene.h). */
+    char wl[NT_MAX_WHEELS * 40];
+    if (p->height >= 300 && p->width >= 280 && nt_overlay_wheel_lines(p, wl, sizeof wl) > 0) {
+        int rows = 1;
+        for (const char *c = wl; *c; c++)
+            rows += *c == '\n';
+        double line = 1.45 * legend_fs;
+        double y = p->y + p->height - 28.0 * k - (rows - 1) * line;
+        set_font(ov, cr, false, legend_fs);
+        for (char *c = wl; c && *c; y += line) {
+            char *e = strchr(c, '\n');
+            if (e)
+                *e = '\0';
+            outlined_text(cr, pal->halo, p->x + p->width - m - text_width(cr, c), y, c, grey, 2.0 * k);
+            c = e ? e + 1 : NULL;
         }
     }
 

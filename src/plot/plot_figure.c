@@ -36,6 +36,13 @@ typedef struct style {
     const struct ink *ink;
 } style;
 
+/* A series colour as drawn: NT_PLOT_INK (negative components) is the theme's text ink, so a
+ * curve meant to be "black" on paper is light on the dark theme. */
+static nt_plot_rgb series_color(const style *st, nt_plot_rgb c)
+{
+    return c.r < 0.0 ? st->ink->text : c;
+}
+
 static style make_style(const nt_plot_figure_def *def, double w, double h)
 {
     double s = def->scale > 0.0 ? def->scale : fmin(w / 1600.0, h / 1000.0);
@@ -201,7 +208,7 @@ static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, 
     }
 #undef EMIT
 #undef FLUSH
-    nt_plot_set_color(cr, s->color);
+    nt_plot_set_color(cr, series_color(st, s->color));
     nt_plot_set_dash(cr, s->dash, st->line);
     cairo_set_line_width(cr, st->line);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -216,7 +223,7 @@ static void draw_swatch(nt_plot_canvas *c, const style *st, double x, double y, 
     cairo_t *cr = c->cr;
     cairo_move_to(cr, x, y);
     cairo_line_to(cr, x + len, y);
-    nt_plot_set_color(cr, color);
+    nt_plot_set_color(cr, series_color(st, color));
     nt_plot_set_dash(cr, dash, st->line);
     cairo_set_line_width(cr, st->line * 1.2);
     cairo_stroke(cr);
@@ -511,7 +518,7 @@ static void draw_data_layer(nt_plot_canvas *c, const nt_plot_figure_def *def, co
                 if (!nt_plot_series_value(&panel->series[k], x_limit, &v))
                     continue;
                 cairo_arc(cr, map_x(m, x_limit), map_y(m, v), 2.6 * st.line, 0.0, 2.0 * NT_PI);
-                nt_plot_set_color(cr, panel->series[k].color);
+                nt_plot_set_color(cr, series_color(&st, panel->series[k].color));
                 cairo_fill(cr);
             }
         }

@@ -276,7 +276,7 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
             const double(*bound)[2] = attitude ? d->bound_att[k] : d->bound_omega[k];
             nt_plot_rgb cs = multi ? nt_plot_palette(r) : nt_plot_palette(3);
             nt_plot_rgb cl = multi ? nt_plot_palette(r) : nt_plot_palette(0);
-            nt_plot_rgb cb = multi ? nt_plot_palette(r) : (nt_plot_rgb){ 0.0, 0.0, 0.0 };
+            nt_plot_rgb cb = multi ? nt_plot_palette(r) : NT_PLOT_INK;  /* black on paper, light on dark */
             bool first_run = b->series_count == first;
             add_series(b, first_run ? "simulation" : NULL, d->t, sim, d->count, cs, NT_PLOT_SOLID);
             add_series(b, first_run ? "linear approximation" : NULL, d->t, lin, d->count, cl, NT_PLOT_DASHED);
@@ -284,7 +284,8 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
             add_series(b, NULL, d->bound_t, bound[1], 2, cb, NT_PLOT_DOTTED);
         }
         nt_plot_panel *p = &b->panels[b->panel_count++];
-        *p = (nt_plot_panel){ ylabels[attitude][k], &b->series[first], b->series_count - first, true, true, 0.0 };
+        /* One legend, on the top panel: the three panels draw the same three kinds of line. */
+        *p = (nt_plot_panel){ ylabels[attitude][k], &b->series[first], b->series_count - first, true, k == 0, 0.0 };
     }
 }
 

@@ -74,6 +74,7 @@ static const nt_key_spec scenario_keys[] = {
     { "view", "azimuth_deg", NT_KEY_DOUBLE, SC(view.azimuth), DEG, NULL },
     { "view", "elevation_deg", NT_KEY_DOUBLE, SC(view.elevation), DEG, NULL },
     { "view", "time_scale", NT_KEY_DOUBLE, SC(view.time_scale), 1.0, NULL },
+    { "view", "magnify", NT_KEY_DOUBLE, SC(view.magnify), 1.0, NULL },
     { "view", "plots", NT_KEY_PLOTS, SC(view.plots), 0, NULL },
     { "view", "theme", NT_KEY_ENUM, SC(view.theme), 0, theme_names },
     { "view", "camera", NT_KEY_ENUM, SC(view.camera), 0, camera_names },

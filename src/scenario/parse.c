@@ -50,6 +50,7 @@ void nt_scenario_default(nt_scenario *sc)
     sc->view.show_cones = false;
     sc->view.show_trace = true;
     sc->view.show_labels = true;
+    sc->view.magnify = 1.0;
     sc->view.trace_seconds = 0.0;
     sc->view.elevation = 20.0 * NT_PI / 180.0;
     sc->view.azimuth = 30.0 * NT_PI / 180.0;

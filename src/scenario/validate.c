@@ -304,6 +304,12 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
         return fail(sc, err, "view.elevation_deg", "must be within -90..90");
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return fail(sc, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
+    if (!(v->magnify > 0.0) || v->magnify > 1.0e9)
+        return fail(sc, err, "view.magnify", "must be a factor in (0, 1e9] (1: the motion as it is)");
+    /* The deviation is measured from the controller's target: without one there is no nominal
+     * attitude to magnify about (a free body's turn is the motion itself). */
+    if (v->magnify != 1.0 && sc->control.law == NT_CONTROL_NONE)
+        return fail(sc, err, "view.magnify", "needs [control] (the deviation drawn magnified is from its target attitude)");
     if ((v->camera == NT_VIEW_CAMERA_LVLH || v->camera == NT_VIEW_CAMERA_ORBIT) && !sc->orbit.enabled)
         return fail(sc, err, "view.camera", "lvlh and orbit need an [orbit] section");
     return NT_OK;

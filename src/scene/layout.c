@@ -32,7 +32,8 @@ static const nt_palette palettes[2] = {
       .background_top = { 0.105f, 0.125f, 0.175f, 1.0f }, .background_bottom = { 0.020f, 0.024f, 0.038f, 1.0f },
       .text = { 0.95f, 0.96f, 0.98f, 1.0f }, .text_dim = { 0.72f, 0.76f, 0.84f, 1.0f },
       .halo = { 0.0f, 0.0f, 0.0f, 0.30f },
-      .panel = { 0.04f, 0.06f, 0.10f, 0.70f }, .panel_edge = { 0.50f, 0.56f, 0.68f, 0.55f } },
+      .panel = { 0.04f, 0.06f, 0.10f, 0.70f }, .panel_edge = { 0.50f, 0.56f, 0.68f, 0.55f },
+      .imbalance = { 0.98f, 0.98f, 1.00f, 1.0f } },
     { .h = { 0.78f, 0.48f, 0.00f, 1.0f }, .omega = { 0.00f, 0.52f, 0.70f, 1.0f },
       .axis = { { 0.80f, 0.12f, 0.10f, 1.0f }, { 0.10f, 0.55f, 0.16f, 1.0f }, { 0.12f, 0.32f, 0.86f, 1.0f } },
       .hull = { 0.66f, 0.69f, 0.75f, 1.0f }, .wheel = { 0.80f, 0.48f, 0.18f, 1.0f },
@@ -42,7 +43,8 @@ static const nt_palette palettes[2] = {
       .background_top = { 1.0f, 1.0f, 1.0f, 1.0f }, .background_bottom = { 0.93f, 0.94f, 0.96f, 1.0f },
       .text = { 0.08f, 0.09f, 0.12f, 1.0f }, .text_dim = { 0.30f, 0.33f, 0.40f, 1.0f },
       .halo = { 1.0f, 1.0f, 1.0f, 0.60f },
-      .panel = { 1.0f, 1.0f, 1.0f, 0.85f }, .panel_edge = { 0.55f, 0.60f, 0.70f, 0.80f } },
+      .panel = { 1.0f, 1.0f, 1.0f, 0.85f }, .panel_edge = { 0.55f, 0.60f, 0.70f, 0.80f },
+      .imbalance = { 0.10f, 0.10f, 0.14f, 1.0f } },
 };
 
 const nt_palette *nt_palette_of(nt_theme theme)
@@ -126,11 +128,30 @@ nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s)
     return nt_scene_lvlh_quat(s->r, s->v);
 }
 
+nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
+{
+    if (!(l->magnify > 0.0) || l->magnify == 1.0)
+        return q;
+    /* q = q_n dq, dq = (cos(phi/2), sin(phi/2) n) on the shorter arc; the drawn deviation turns
+     * about the same body axis n by magnify phi. atan2 keeps phi's relative precision at
+     * micro-radians (acos of w would lose it all). */
+    nt_quat dq = nt_quat_mul(nt_quat_conj(l->nominal), q);
+    if (dq.w < 0.0)
+        dq = (nt_quat){ -dq.w, -dq.x, -dq.y, -dq.z };
+    nt_vec3 v = { dq.x, dq.y, dq.z };
+    double sv = nt_vec3_norm(v);
+    if (!(sv > 0.0))
+        return q;
+    double phi = 2.0 * atan2(sv, dq.w);
+    return nt_quat_normalize(nt_quat_mul(l->nominal, nt_quat_from_axis_angle(nt_vec3_scale(v, 1.0 / sv), l->magnify * phi)));
+}
+
 nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
 {
+    nt_quat q = nt_scene_drawn_attitude(l, s->q);
     if (!l->lvlh)
-        return s->q;
-    return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), s->q));
+        return q;
+    return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), q));
 }
 
 /* Simulated seconds per video second: the CLI's rule (src/cli/show.c), so the wheel mark's
@@ -320,6 +341,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     const nt_sample *s0 = &traj->samples[0];
     double dur = traj->dt * (traj->count - 1);
     dest->time_scale = time_scale_of(sc, dur);
+    dest->magnify = sc->control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
+    dest->nominal = nt_quat_normalize(sc->control.target);
     wheel_marks(sc, traj, dest);
     dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
                  && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "nutate/attitude.h"
+#include "nutate/massprops.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -165,19 +166,56 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
                  NT_PATTERN_HULL, see_through);
         break;
     }
+    bool static_named = false, dynamic_named = false;
     for (int w = 0; w < sc->wheel_count; w++) {
         const nt_wheel_def *wd = &sc->wheels[w];
         double r = nt_scene_wheel_radius(wd, hull.body_size);
-        /* The mark: the true angle while it reads, else a steady apparent rate (scene.h). */
-        bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->wheel_count > NT_MAX_WHEELS;
-        double angle = truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase)
-                             : wd->phase + l->wheel_mark_rate[w] * smp->t;
-        nt_quat align = quat_z_to(nt_vec3_normalize(wd->axis));
+        double angle = nt_scene_wheel_mark_angle(l, sc, smp, w);
+        nt_vec3 e = nt_vec3_normalize(wd->axis);
+        bool imbalanced = wd->static_imbalance != 0.0 || wd->dynamic_imbalance != 0.0;
+        /* An imbalanced wheel is drawn in the simulation's wheel frame (x_w = the static
+         * offset's direction at angle 0), so its spoke points at its offset mass. */
+        nt_quat align = quat_z_to(e);
+        nt_vec3 a = { 1, 0, 0 }, b = { 0, 1, 0 };
+        if (imbalanced) {
+            nt_wheel_frame(e, &a, &b);
+            nt_mat3 m = { { { a.x, b.x, e.x }, { a.y, b.y, e.y }, { a.z, b.z, e.z } } };
+            align = nt_quat_normalize(nt_quat_from_mat3(m));
+        }
         nt_quat spin = nt_quat_from_axis_angle((nt_vec3){ 0, 0, 1 }, angle);
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
         /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
         add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false);
+        if (!imbalanced)
+            continue;
+        /* The imbalance, exaggerated (the true offset is micrometres, the true tilt
+         * micro-radians): the offset mass a dot at 0.7 r on the wheel's face along x_w (the
+         * sign of static_imbalance), the tilted principal axis a rod through the wheel tilted
+         * NT_SCENE_TILT_DRAWN from e towards x_w, in the sense of the product of inertia's
+         * tilt (d / (Ia - It), src/sim/imbalanced.c: I = It E + (Ia - It) e e^T + d (u e^T + e u^T)). */
+        nt_vec3 u = nt_quat_rotate(wr, (nt_vec3){ 1, 0, 0 }), ed = nt_quat_rotate(wr, (nt_vec3){ 0, 0, 1 });
+        nt_color mark = pal->imbalance;
+        if (wd->static_imbalance != 0.0) {
+            double sg = wd->static_imbalance > 0.0 ? 1.0 : -1.0;
+            nt_vec3 dot = nt_vec3_add(p, nt_vec3_add(nt_vec3_scale(u, sg * NT_SCENE_MARK_RADIUS * r), nt_vec3_scale(ed, 0.26 * r)));
+            double rs = 0.17 * r;
+            add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE, false);
+            if (!static_named && sc->view.show_labels) {
+                add_label(s, "static imbalance", dot, mark);
+                static_named = true;
+            }
+        }
+        if (wd->dynamic_imbalance != 0.0) {
+            double sg = wd->dynamic_imbalance * (wd->axial_inertia - wd->transverse_inertia) >= 0.0 ? 1.0 : -1.0;
+            nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)), nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
+            double len = 2.6 * r, rr = 0.05 * r;
+            add_mesh(s, NT_MESH_CYLINDER, p, quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE, false);
+            if (!dynamic_named && sc->view.show_labels) {
+                add_label(s, "dynamic imbalance", nt_vec3_madd(p, dir, 0.5 * len), mark);
+                dynamic_named = true;
+            }
+        }
     }
     /* Body axes: from the CM, sticking out 0.3 body sizes beyond the hull. */
     for (int a = 0; a < 3 && sc->view.show_axes; a++) {
@@ -185,6 +223,14 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
         add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, pal->axis[a]);
     }
+}
+
+double nt_scene_wheel_mark_angle(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, int w)
+{
+    const nt_wheel_def *wd = &sc->wheels[w];
+    /* The true angle while it reads, else a steady apparent rate (scene.h). */
+    bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->wheel_count > NT_MAX_WHEELS;
+    return truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase) : wd->phase + l->wheel_mark_rate[w] * smp->t;
 }
 
 /* The traced axis's tip, display frame (the body's pose in it). */

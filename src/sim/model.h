@@ -10,6 +10,7 @@
 #ifndef NT_SIM_MODEL_H
 #define NT_SIM_MODEL_H
 
+#include "nutate/massprops.h"
 #include "nutate/sim.h"
 #include "ode.h"
 
@@ -102,9 +103,7 @@ void nt_gyrostat_observe(const nt_model *m, double t, const double *y, nt_sample
 void nt_imbalanced_setup(nt_model *m);
 void nt_imbalanced_rhs(double t, const double *y, double *dydt, void *model);
 void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_sample *dest);
-/* The wheel frame's x axis a and y axis b = e x a at wheel angle 0 for a unit axis e (body
- * frame): a is the body axis least aligned with e (the first of equals), made normal to e. */
-void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b);
+/* nt_wheel_frame (the wheel frame at angle 0): include/nutate/massprops.h. */
 /* analytic_jitter.c: a x = b for a dense n x n row-major a (overwritten), b becomes x; Gaussian
  * elimination with partial pivoting; false when singular. */
 bool nt_dense_solve(double *a, double *b, int n);
