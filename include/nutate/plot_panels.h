@@ -34,8 +34,9 @@ typedef enum nt_plot_kind {
     NT_PLOT_WHEELS,    /* wheel speeds relative to the hull (rpm) */
     NT_PLOT_ATTITUDE,  /* roll, pitch, yaw from LVLH (deg; needs an orbit) */
     NT_PLOT_JITTER,    /* three panels, omega per body axis: simulation, linear approximation,
-                        * estimated bound (rad/s; needs an imbalanced wheel) */
-    NT_PLOT_ATTITUDE_JITTER, /* the same for the small rotation from the nominal attitude (rad) */
+                        * estimated bound (rad/s; needs wheels: balanced ones give omega alone) */
+    NT_PLOT_ATTITUDE_JITTER, /* the same for the small rotation from the nominal attitude (rad;
+                              * needs an imbalanced wheel) */
     NT_PLOT_KIND_COUNT
 } nt_plot_kind;
 

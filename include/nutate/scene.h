@@ -282,7 +282,7 @@ NT_API void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_samp
  * (nt_wheel_frame turned by the mark angle), the dynamically tilted principal axis
  * NT_SCENE_TILT_DRAWN rad from the spin axis (both exaggerated: the truth is micrometres and
  * micro-radians). */
-#define NT_SCENE_MARK_RADIUS 0.7
+#define NT_SCENE_MARK_RADIUS 0.9
 #define NT_SCENE_TILT_DRAWN (18.0 * 3.14159265358979323846 / 180.0)
 
 /* The angle (rad) at which wheel w's mark is drawn at the sample: its true angle while that

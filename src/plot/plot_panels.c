@@ -108,7 +108,11 @@ bool nt_plot_kind_applies(nt_plot_kind k, const nt_scenario *sc)
         return sc->wheel_count > 0;
     if (k == NT_PLOT_ATTITUDE)
         return sc->orbit.enabled;
-    if (k == NT_PLOT_JITTER || k == NT_PLOT_ATTITUDE_JITTER)
+    /* jitter on balanced wheels is omega alone (the reference pane of a comparison); the
+     * attitude error needs the closed form's nominal, which only an imbalance brings. */
+    if (k == NT_PLOT_JITTER)
+        return sc->wheel_count > 0;
+    if (k == NT_PLOT_ATTITUDE_JITTER)
         return nt_scenario_has_imbalance(sc);
     return k >= 0 && k < NT_PLOT_KIND_COUNT;
 }
@@ -267,10 +271,19 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
     (void)m;
     for (int k = 0; k < 3 && b->panel_count < NT_PLOT_MAX_PANELS; k++) {
         int first = b->series_count;
+        bool balanced = false;
         for (int r = 0; r < nruns; r++) {
             const nt_plot_data *d = &runs[r];
-            if (!d->jitter)
+            if (!d->jitter) {
+                /* Balanced wheels (a composite's reference pane): omega alone, nothing to
+                 * approximate or bound; its attitude error is not computed. */
+                if (!attitude) {
+                    add_series(b, b->series_count == first ? "simulation" : NULL, d->t, d->omega[k], d->count,
+                               multi ? nt_plot_palette(r) : nt_plot_palette(3), NT_PLOT_SOLID);
+                    balanced = true;
+                }
                 continue;
+            }
             const double *sim = attitude ? d->att[k] : d->omega[k];
             const double *lin = attitude ? d->lin_att[k] : d->lin_omega[k];
             const double(*bound)[2] = attitude ? d->bound_att[k] : d->bound_omega[k];
@@ -285,7 +298,11 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
         }
         nt_plot_panel *p = &b->panels[b->panel_count++];
         /* One legend, on the top panel: the three panels draw the same three kinds of line. */
-        *p = (nt_plot_panel){ ylabels[attitude][k], &b->series[first], b->series_count - first, true, k == 0, 0.0 };
+        /* A balanced run alone is flat up to the gravity gradient's nano-radians per second:
+         * at least 1e-6 rad/s of range keeps it flat, below the smallest jitter worth a
+         * plot (the dynamic-imbalance preset's is 6e-5 rad/s). */
+        double span = balanced && b->series_count - first == 1 ? 1e-6 : 0.0;
+        *p = (nt_plot_panel){ ylabels[attitude][k], &b->series[first], b->series_count - first, true, k == 0, span };
     }
 }
 

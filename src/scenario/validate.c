@@ -341,7 +341,8 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
     for (int i = 0; i < sc->view.plot_count; i++)
         if (!nt_plot_kind_applies((nt_plot_kind)sc->view.plots[i], sc))
             return fail(sc, err, "view.plots", "%s needs %s", nt_plot_kind_name((nt_plot_kind)sc->view.plots[i]),
-                        sc->view.plots[i] == NT_PLOT_WHEELS ? "wheels" : "an [orbit]");
+                        sc->view.plots[i] == NT_PLOT_WHEELS || sc->view.plots[i] == NT_PLOT_JITTER ? "wheels"
+                        : sc->view.plots[i] == NT_PLOT_ATTITUDE_JITTER ? "an imbalanced wheel" : "an [orbit]");
     /* Last, the whole system: the shape's own inertia (when no tensor was given) and the sum
      * of hull, wheels and damper must be a body that can exist. */
     nt_mass_props mp;

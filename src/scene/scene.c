@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/analytic.h"
 #include "nutate/attitude.h"
 #include "nutate/massprops.h"
 #include "nutate/scene.h"
@@ -140,8 +141,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     /* With wheels inside, the hull is see-through so the wheels show. */
     bool see_through = sc->wheel_count > 0;
     nt_color c = pal->hull;
-    if (see_through)
-        c.a = 0.38f;
+    if (see_through)  /* fainter still where the wheels' imbalance marks are the point */
+        c.a = nt_scenario_has_imbalance(sc) ? 0.24f : 0.38f;
     nt_vec3 o = { 0, 0, 0 };
     switch (hull.shape) {
     case NT_SHAPE_BOX:
@@ -190,7 +191,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         if (!imbalanced)
             continue;
         /* The imbalance, exaggerated (the true offset is micrometres, the true tilt
-         * micro-radians): the offset mass a dot at 0.7 r on the wheel's face along x_w (the
+         * micro-radians): the offset mass a dot at 0.7 r ; on the wheel's face along x_w (the
          * sign of static_imbalance), the tilted principal axis a rod through the wheel tilted
          * NT_SCENE_TILT_DRAWN from e towards x_w, in the sense of the product of inertia's
          * tilt (d / (Ia - It), src/sim/imbalanced.c: I = It E + (Ia - It) e e^T + d (u e^T + e u^T)). */
@@ -199,7 +200,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         if (wd->static_imbalance != 0.0) {
             double sg = wd->static_imbalance > 0.0 ? 1.0 : -1.0;
             nt_vec3 dot = nt_vec3_add(p, nt_vec3_add(nt_vec3_scale(u, sg * NT_SCENE_MARK_RADIUS * r), nt_vec3_scale(ed, 0.26 * r)));
-            double rs = 0.17 * r;
+            double rs = 0.24 * r;
             add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE, false);
             if (!static_named && sc->view.show_labels) {
                 add_label(s, "static imbalance", dot, mark);
