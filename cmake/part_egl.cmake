@@ -34,10 +34,14 @@ if(BUILD_TESTING)
   foreach(ini IN LISTS NT_GL_GOLDEN_PRESETS)
     get_filename_component(preset "${ini}" NAME_WE)
     set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/${preset}.png")
+    set(time ${NT_GOLDEN_TIME})
+    if(preset MATCHES "^rw-")
+      set(time 0.2)  # golden.cmake's: the 0.3 s reaction-wheel presets
+    endif()
     if(EXISTS "${baseline}")
-      nutate_add_image_test(NAME golden_${preset}_egl SCENARIO ${preset} TIME ${NT_GOLDEN_TIME} BASELINE "${baseline}"
+      nutate_add_image_test(NAME golden_${preset}_egl SCENARIO ${preset} TIME ${time} BASELINE "${baseline}"
                             LABELS golden gl-egl NO_UPDATE ENVIRONMENT NUTATE_GL=egl LIBGL_ALWAYS_SOFTWARE=1)
-      nutate_add_image_test(NAME golden_${preset}_osmesa SCENARIO ${preset} TIME ${NT_GOLDEN_TIME} BASELINE "${baseline}"
+      nutate_add_image_test(NAME golden_${preset}_osmesa SCENARIO ${preset} TIME ${time} BASELINE "${baseline}"
                             LABELS golden gl-osmesa NO_UPDATE ENVIRONMENT NUTATE_GL=osmesa)
     endif()
   endforeach()

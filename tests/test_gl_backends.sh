@@ -79,8 +79,9 @@ NUTATE_GL=osmesa "$NUTATE" info --gl egl | grep -q '^backend  *egl$' || { echo "
 # ---- identical bytes: every preset's still
 n=0
 for p in $("$NUTATE" presets | awk '{print $1}'); do
+    t=2; case $p in rw-*) t=0.2 ;; esac   # the 0.3 s reaction-wheel presets (tests/golden/golden.cmake)
     for b in osmesa egl; do
-        "$NUTATE" still "$p" -t 2 --width 320 --height 180 --quiet --gl "$b" -o "$p.$b.png"
+        "$NUTATE" still "$p" -t $t --width 320 --height 180 --quiet --gl "$b" -o "$p.$b.png"
     done
     if cmp -s "$p.osmesa.png" "$p.egl.png"; then
         n=$((n + 1))

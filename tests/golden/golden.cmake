@@ -1,6 +1,6 @@
 # nutate's own golden-image tests, through the same nutate_add_image_test() users get (included
 # by cmake/part_compare.cmake). For every preset with a baseline tests/golden/PRESET.png:
-#   golden_PRESET          a 320x180 still at t = 2 s against the baseline, default tolerances
+#   golden_PRESET          a 320x180 still at t = 2 s (rw-*: 0.2 s) against the baseline, default tolerances
 #   golden_PRESET_sse41    the same with llvmpipe restricted to SSE4.1 (GALLIUM_OVERRIDE_CPU_CAPS)
 #   golden_PRESET_threads1 the same with one llvmpipe rasteriser thread (LP_NUM_THREADS=1)
 # The default tolerances must pass all three (docs/compare.md). After an intended change to the
@@ -8,15 +8,20 @@
 # test_compare_golden_presets.sh checks that every preset has a baseline.
 set(NT_GOLDEN_TIME 2)
 file(GLOB NT_GOLDEN_PRESETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/examples/*.ini")
+# The reaction-wheel presets (rw-*) run 0.3 s at 1/100 speed: their stills are at t = 0.2 s.
 foreach(ini IN LISTS NT_GOLDEN_PRESETS)
   get_filename_component(preset "${ini}" NAME_WE)
   set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/${preset}.png")
-  nutate_add_image_test(NAME golden_${preset} SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+  set(time ${NT_GOLDEN_TIME})
+  if(preset MATCHES "^rw-")
+    set(time 0.2)
+  endif()
+  nutate_add_image_test(NAME golden_${preset} SCENARIO ${preset} TIME ${time}
                         BASELINE "${baseline}" LABELS golden)
   if(EXISTS "${baseline}")
-    nutate_add_image_test(NAME golden_${preset}_sse41 SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+    nutate_add_image_test(NAME golden_${preset}_sse41 SCENARIO ${preset} TIME ${time}
                           BASELINE "${baseline}" LABELS golden NO_UPDATE ENVIRONMENT GALLIUM_OVERRIDE_CPU_CAPS=sse4.1)
-    nutate_add_image_test(NAME golden_${preset}_threads1 SCENARIO ${preset} TIME ${NT_GOLDEN_TIME}
+    nutate_add_image_test(NAME golden_${preset}_threads1 SCENARIO ${preset} TIME ${time}
                           BASELINE "${baseline}" LABELS golden NO_UPDATE ENVIRONMENT LP_NUM_THREADS=1)
   endif()
 endforeach()
