@@ -210,7 +210,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         if (wd->dynamic_imbalance != 0.0) {
             double sg = wd->dynamic_imbalance * (wd->axial_inertia - wd->transverse_inertia) >= 0.0 ? 1.0 : -1.0;
             nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)), nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
-            double len = 2.6 * r, rr = 0.05 * r;
+            double len = 2.8 * r, rr = 0.07 * r;
             add_mesh(s, NT_MESH_CYLINDER, p, quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE, false);
             if (!dynamic_named && sc->view.show_labels) {
                 add_label(s, "dynamic imbalance", nt_vec3_madd(p, dir, 0.5 * len), mark);
