@@ -31,6 +31,17 @@ static double wrap(double a)
     return a - 2.0 * NT_PI * floor((a + NT_PI) / (2.0 * NT_PI));
 }
 
+/* A preset's run and its layout (16:9); false when either fails (checked). */
+static bool open_with_layout(const char *name, double seconds, double fps, fixture_run *run, nt_scene_layout *l)
+{
+    ENSURE(fixture_run_open(run, name, seconds, fps));
+    if (!run->model)
+        return false;
+    nt_error err = { 0 };
+    ENSURE_OK(nt_scene_layout_compute(&run->sc, run->model, &run->traj, 16.0 / 9.0, l, &err), &err);
+    return err.message[0] == '\0';
+}
+
 /* The hull is the first mesh; imbalance balls are the spheres, in wheel order. */
 static void test_magnify(const char *name, double magnify)
 {
@@ -88,12 +99,10 @@ static void test_magnify_dynamic(void) { test_magnify("rw-dynamic-imbalance", 1e
 static void test_marks_follow_wheels(void)
 {
     fixture_run run;
-    ENSURE(fixture_run_open(&run, "rw-static-imbalance", 0.02, 1000.0));
-    if (!run.model)
+    nt_scene_layout l;
+    if (!open_with_layout("rw-static-imbalance", 0.02, 1000.0, &run, &l))
         return;
     nt_error err = { 0 };
-    nt_scene_layout l;
-    ENSURE_OK(nt_scene_layout_compute(&run.sc, run.model, &run.traj, 16.0 / 9.0, &l, &err), &err);
     nt_scene s = { 0 };
     int labels_static = 0;
     for (int k = 0; k < run.traj.count; k += 2) {
@@ -166,12 +175,10 @@ static void test_marks_do_not_strobe(void)
 static void test_overlay_statements(void)
 {
     fixture_run run;
-    ENSURE(fixture_run_open(&run, "rw-static-imbalance", 0.01, 1000.0));
-    if (!run.model)
+    nt_scene_layout l;
+    if (!open_with_layout("rw-static-imbalance", 0.01, 1000.0, &run, &l))
         return;
     nt_error err = { 0 };
-    nt_scene_layout l;
-    ENSURE_OK(nt_scene_layout_compute(&run.sc, run.model, &run.traj, 16.0 / 9.0, &l, &err), &err);
     nt_scene s = { 0 };
     ENSURE_OK(nt_scene_build(&l, &run.sc, &run.traj, 0.0, &s, &err), &err);
     nt_overlay_pane p = { 0, 0, 1280, 720, &run.sc, &l, &s, 0.0, 0.3, false };

@@ -44,16 +44,22 @@ size_t nt_overlay_time_text(const nt_overlay_pane *p, char *buf, size_t n)
     return len > 0 ? strlen(buf) : 0;
 }
 
+/* Wheel w's speed relative to the hull (rad/s): the sample drawn, else the initial one. */
+static double wheel_speed(const nt_overlay_pane *p, int w)
+{
+    const nt_sample *s = p->scene ? &p->scene->sample : NULL;
+    return s && w < s->wheel_count ? s->wheel_speed[w] : p->scenario->wheels[w].speed;
+}
+
 /* The wheels' line: one wheel on the spin axis is a dual-spin craft; anything else a gyrostat.
  * h_w is the wheels' own momentum relative to the hull, J_axial x speed (body frame), N m s. */
 static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
 {
     const nt_scenario *sc = p->scenario;
-    const nt_sample *s = p->scene ? &p->scene->sample : NULL;
     nt_vec3 hw = nt_vec3_zero();
     double speed0 = 0.0;
     for (int w = 0; w < sc->wheel_count && w < NT_MAX_WHEELS; w++) {
-        double speed = s && w < s->wheel_count ? s->wheel_speed[w] : sc->wheels[w].speed;
+        double speed = wheel_speed(p, w);
         if (w == 0)
             speed0 = speed;
         hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->wheels[w].axis), sc->wheels[w].axial_inertia * speed);
@@ -183,11 +189,10 @@ size_t nt_overlay_wheel_lines(const nt_overlay_pane *p, char *buf, size_t n)
     const nt_scenario *sc = p->scenario;
     if (!sc || !nt_scenario_has_imbalance(sc))
         return 0;
-    const nt_sample *s = p->scene ? &p->scene->sample : NULL;
     size_t k = 0;
     int nw = sc->wheel_count < NT_MAX_WHEELS ? sc->wheel_count : NT_MAX_WHEELS;
     for (int w = 0; w < nw; w++) {
-        double speed = s && w < s->wheel_count ? s->wheel_speed[w] : sc->wheels[w].speed;
+        double speed = wheel_speed(p, w);
         char rpm[32];
         grouped(speed * 60.0 / (2.0 * NT_PI), rpm, sizeof rpm);
         int len = snprintf(buf + k, n - k, "%swheel %d: %s rpm", k ? "\n" : "", w + 1, rpm);
