@@ -334,6 +334,12 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
         return fail(sc, err, "view.elevation_deg", "must be within -90..90");
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return fail(sc, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
+    if (!(v->magnify > 0.0) || v->magnify > 1.0e9)
+        return fail(sc, err, "view.magnify", "must be a factor in (0, 1e9] (1: the motion as it is)");
+    /* The deviation is measured from the controller's target: without one there is no nominal
+     * attitude to magnify about (a free body's turn is the motion itself). */
+    if (v->magnify != 1.0 && sc->control.law == NT_CONTROL_NONE)
+        return fail(sc, err, "view.magnify", "needs [control] (the deviation drawn magnified is from its target attitude)");
     if ((v->camera == NT_VIEW_CAMERA_LVLH || v->camera == NT_VIEW_CAMERA_ORBIT) && !sc->orbit.enabled)
         return fail(sc, err, "view.camera", "lvlh and orbit need an [orbit] section");
     return NT_OK;
@@ -419,7 +425,8 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
     for (int i = 0; i < sc->view.plot_count; i++)
         if (!nt_plot_kind_applies((nt_plot_kind)sc->view.plots[i], sc))
             return fail(sc, err, "view.plots", "%s needs %s", nt_plot_kind_name((nt_plot_kind)sc->view.plots[i]),
-                        sc->view.plots[i] == NT_PLOT_WHEELS ? "wheels" : "an [orbit]");
+                        sc->view.plots[i] == NT_PLOT_WHEELS || sc->view.plots[i] == NT_PLOT_JITTER ? "wheels"
+                        : sc->view.plots[i] == NT_PLOT_ATTITUDE_JITTER ? "an imbalanced wheel" : "an [orbit]");
     /* Last, the whole system: the shape's own inertia (when no tensor was given) and the sum
      * of hull, wheels and damper must be a body that can exist. */
     nt_mass_props mp;
