@@ -1,11 +1,11 @@
-/* nutate render --framemd5: the checksum writer (src/cli/framemd5.c, compiled in here since the
- * CLI is not part of the library) against FFmpeg's own framemd5 muxer on the same pixels. */
+/* nutate render --framemd5: the library's checksum writer (src/output/framemd5.c) against
+ * FFmpeg's own framemd5 muxer on the same pixels. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "cli/framemd5.c"
+#include "nutate/framemd5.h"
 #include "nt_test.h"
 #include "nutate/png.h"
 

@@ -27,7 +27,7 @@ for h in "$NUTATE_SOURCE_DIR"/include/nutate/*.h; do
 done
 echo "ok   $n headers compile alone, twice included"
 # Only the C library's headers and our own: a user needs no other package's headers.
-others=$(grep -hE '^#\s*include' "$NUTATE_SOURCE_DIR"/include/nutate/*.h | grep -vE '"nutate/[a-z_]+\.h"|<(math|stdarg|stdbool|stddef|stdint|stdio)\.h>' || true)
+others=$(grep -hE '^#\s*include' "$NUTATE_SOURCE_DIR"/include/nutate/*.h | grep -vE '"nutate/[a-z0-9_]+\.h"|<(math|stdarg|stdbool|stddef|stdint|stdio)\.h>' || true)
 if [ -n "$others" ]; then echo "FAILED: public headers include $others"; fail=1; else echo "ok   only standard and nutate/ includes"; fi
 if command -v c++ > /dev/null; then
     printf '#include "nutate/nutate.h"\nint main() { nt_error e = {}; return (int)e.code; }\n' > umbrella.cpp

@@ -10,6 +10,8 @@
  *   overlay.h    the Cairo text and legend over a rendered pane
  *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
  *   png.h, video.h, video_reader.h   files in and out; atomic_file.h: all-or-nothing outputs
+ *   csv.h        the trajectory as CSV (simulate's rows and columns)
+ *   framemd5.h   per-frame MD5 files in FFmpeg's framemd5 format
  *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
  *   plot.h       time-series figures and the stability map
@@ -26,8 +28,10 @@
 #include "nutate/atomic_file.h"
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
+#include "nutate/csv.h"
 #include "nutate/export.h"
 #include "nutate/format.h"
+#include "nutate/framemd5.h"
 #include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"

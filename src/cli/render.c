@@ -5,7 +5,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "cli/framemd5.h"
+#include "nutate/framemd5.h"
 #include "cli/show.h"
 #include "nutate/atomic_file.h"
 #include "nutate/limits.h"

@@ -8,7 +8,7 @@
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
 #include "nutate/limits.h"
-#include "nutate/format.h"
+#include "nutate/csv.h"
 #include "nutate/sim.h"
 
 static void help(void)
@@ -29,43 +29,6 @@ static void help(void)
            "\n"
            "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n"
            "         --no-limits  (allow more than 10 000 000 rows)\n");
-}
-
-static void write_header(FILE *f, const nt_scenario *sc)
-{
-    fputs("t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation", f);
-    for (int k = 0; k < sc->wheel_count; k++)
-        fprintf(f, ",wheel%d_speed,wheel%d_angle", k + 1, k + 1);
-    if (sc->orbit.enabled)
-        fputs(",rx,ry,rz,roll,pitch,yaw", f);
-    fputc('\n', f);
-}
-
-/* Every number in the shortest form that reads back to the same double (nutate/format.h). */
-static void write_row(FILE *f, const nt_sample *s)
-{
-    double v[16 + 2 * NT_MAX_WHEELS + 6] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y,
-                                             s->omega.z, s->h.x, s->h.y, s->h.z, s->p.x, s->p.y, s->p.z,
-                                             s->energy, s->nutation };
-    int n = 16;
-    for (int k = 0; k < s->wheel_count; k++) {
-        v[n++] = s->wheel_speed[k];
-        v[n++] = s->wheel_angle[k];
-    }
-    if (s->has_orbit) {
-        const double o[6] = { s->r.x, s->r.y, s->r.z, s->rpy.x, s->rpy.y, s->rpy.z };
-        for (int k = 0; k < 6; k++)
-            v[n++] = o[k];
-    }
-    char line[sizeof v / sizeof v[0] * NT_FORMAT_DOUBLE_MAX];
-    size_t len = 0;
-    for (int k = 0; k < n; k++) {
-        if (k)
-            line[len++] = ',';
-        len += (size_t)nt_format_double(line + len, sizeof line - len, v[k]);
-    }
-    line[len++] = '\n';
-    fwrite(line, 1, len, f);
 }
 
 int nt_cli_simulate(int argc, char **argv)
@@ -108,15 +71,15 @@ int nt_cli_simulate(int argc, char **argv)
         fprintf(stderr, "nutate: %s: a composite scenario (panes = ...): simulate one of its panes\n", sc.file);
         return 2;
     }
-    double rows_d = floor(sc.duration * rate + 1e-9);
+    double rows_d = nt_csv_row_count(sc.duration, rate);
     nt_error err = { 0 };
-    if (!c.no_limits && nt_limit_check("the CSV", (long long)fmin(rows_d + 1.0, 9e18), NT_LIMIT_CSV_ROWS, "rows",
+    if (!c.no_limits && nt_limit_check("the CSV", (long long)fmin(rows_d, 9e18), NT_LIMIT_CSV_ROWS, "rows",
                                        "lower --rate or the duration", &err) != NT_OK)
         return nt_cli_usage_error("simulate", "%s", err.message);
-    if (!(rows_d < 1e15))
-        return nt_cli_usage_error("simulate", "%.0f rows: too many even without limits", rows_d);
-    long rows = (long)rows_d + 1; /* t = k / rate, k = 0 .. rows-1 */
-    bool extra_end = fabs((double)(rows - 1) / rate - sc.duration) > 1e-9 * fmax(1.0, sc.duration);
+    if (!(rows_d - 1.0 < 1e15))
+        return nt_cli_usage_error("simulate", "%.0f rows: too many even without limits", rows_d - 1.0);
+    long rows = (long)rows_d; /* t = k / rate, k = 0 .. rows-1 */
+    bool extra_end = nt_csv_needs_end_row(rows, sc.duration, rate);
 
     nt_model *model = NULL;
     nt_sim *sim = NULL;
@@ -130,13 +93,13 @@ int nt_cli_simulate(int argc, char **argv)
             goto fail;
         f = out.fp;
     }
-    write_header(f, &sc);
+    nt_csv_write_header(f, &sc);
     nt_sample s;
     for (long k = 0; k < rows + (extra_end ? 1 : 0); k++) {
-        double t = k < rows ? (double)k / rate : sc.duration;
+        double t = nt_csv_row_time(k, rows, sc.duration, rate);
         if (nt_sim_advance(sim, t, &s, &err) != NT_OK)
             goto fail;
-        write_row(f, &s);
+        nt_csv_write_row(f, &s);
         if (ferror(f)) { /* a full disk or a closed pipe: no point integrating on */
             if (errno == EPIPE) { /* the reader has what it wanted (`| head`): stop quietly */
                 rc = NT_CLI_EXIT_PIPE;

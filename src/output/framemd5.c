@@ -1,12 +1,12 @@
-/* nutate render --framemd5: per-frame MD5 lines, FFmpeg framemd5 style (see framemd5.h). */
-#include "cli/framemd5.h"
+/* nutate render --framemd5: per-frame MD5 lines, FFmpeg framemd5 style (see nutate/framemd5.h). */
+#include "nutate/framemd5.h"
 
 #include <errno.h>
 #include <inttypes.h>
 #include <string.h>
 #include <stdlib.h>
 
-#include "output/av_api.h"
+#include "av_api.h"
 
 #include "nutate/atomic_file.h"
 

@@ -1,5 +1,5 @@
-/* nutate render --framemd5 FILE: the MD5 of every rendered RGBA frame, one line a frame, in the
- * format of FFmpeg's framemd5 muxer (what FATE's regression tests diff):
+/* nutate — framemd5 files (`render --framemd5 FILE`): the MD5 of every rendered RGBA frame,
+ * one line a frame, in the format of FFmpeg's framemd5 muxer (what FATE's regression tests diff):
  *
  *   #format: frame checksums
  *   #version: 2
@@ -19,27 +19,36 @@
  *   nt_framemd5 *f; nt_framemd5_open(path, fps, 1, &f, &err);
  *   for each frame: nt_framemd5_add(f, &img, &err);
  *   nt_framemd5_close(f, &err);      (or nt_framemd5_abort(f) on failure: nothing is left) */
-#ifndef NT_CLI_FRAMEMD5_H
-#define NT_CLI_FRAMEMD5_H
+#ifndef NUTATE_FRAMEMD5_H
+#define NUTATE_FRAMEMD5_H
 
+#include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct nt_framemd5 nt_framemd5;
 
 /* Starts a checksum file at `path` for frames at fps_num/fps_den frames per second (the time
  * base is its inverse, one tick a frame). An unwritable location is NT_ERR_INPUT. */
-nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framemd5 **out, nt_error *err);
+NT_API nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framemd5 **out, nt_error *err);
 /* Hashes one frame and writes its line (the header comes with the first frame, which fixes the
  * dimensions; a frame of another size is NT_ERR_INPUT). */
-nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err);
+NT_API nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err);
 /* Writes out, renames into place and frees. On failure nothing is left at the path; f is freed
  * either way. */
-nt_result nt_framemd5_close(nt_framemd5 *f, nt_error *err);
+NT_API nt_result nt_framemd5_close(nt_framemd5 *f, nt_error *err);
 /* Removes the temporary and frees; abort(NULL) does nothing. */
-void nt_framemd5_abort(nt_framemd5 *f);
+NT_API void nt_framemd5_abort(nt_framemd5 *f);
 
 /* The MD5 of one RGBA frame as 32 lowercase hex digits and a NUL. */
-void nt_framemd5_hash(const nt_image *frame, char hex[33]);
+NT_API void nt_framemd5_hash(const nt_image *frame, char hex[33]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
