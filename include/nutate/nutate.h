@@ -2,6 +2,9 @@
  *
  *   scenario.h   parse, override, validate scenario files; built-in presets
  *   sim.h        models, integration with dense output, trajectories
+ *   study.h      scenarios side by side (composites expanded), their runs and one frame clock
+ *   analysis.h   what `info` reports, computed into a struct, and its JSON
+ *   json.h       JSON out (always valid UTF-8)
  *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
  *   massprops.h  shapes, parallel axis, principal axes, the whole system's mass properties
  *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
@@ -24,6 +27,7 @@
 #ifndef NUTATE_NUTATE_H
 #define NUTATE_NUTATE_H
 
+#include "nutate/analysis.h"
 #include "nutate/analytic.h"
 #include "nutate/atomic_file.h"
 #include "nutate/attitude.h"
@@ -35,6 +39,7 @@
 #include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
+#include "nutate/json.h"
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
 #include "nutate/overlay.h"
@@ -47,6 +52,7 @@
 #include "nutate/scenario.h"
 #include "nutate/scene.h"
 #include "nutate/sim.h"
+#include "nutate/study.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"

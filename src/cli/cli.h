@@ -9,6 +9,7 @@
 #include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
+#include "nutate/study.h"
 
 #define NT_CLI_MAX_SCENARIOS 8
 #define NT_CLI_MAX_SETS 128
@@ -34,16 +35,32 @@ typedef struct nt_cli_common {
  * printing a usage error (missing value, bad number). */
 int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i);
 
-/* Loads, overrides (--set, --duration) and validates scenario `name_or_path`.
- * Prints the error and returns its exit code (2) on failure, 0 on success. */
+/* The study (nutate/study.h) that c's scenarios and overrides (--set, --duration) describe,
+ * `default_name` when c names none. */
+nt_study_def nt_cli_study_def(const nt_cli_common *c, const char *default_name);
+
+/* nt_study_load_scenario for c's overrides: prints the error and returns its exit code (2) on
+ * failure, 0 on success. */
 int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_scenario *dest);
 
-/* Loads scenarios for a multi-pane verb: each name is loaded, overridden and validated; a
- * composite ([scenario] panes = ...) expands into its panes (the composite's duration, when
- * set, applies to each). *panes is malloc'd (free it); title gets the composite's title when
- * exactly one composite was named, else "". Returns 0 or the exit code after printing. */
+/* nt_study_load_panes for `names` with c's overrides (*panes is malloc'd: free it). Returns 0
+ * or the exit code after printing. */
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size);
+
+/* Options render and still share beyond the common ones. */
+typedef struct nt_render_opts {
+    int crf;              /* -1: the codec's default */
+    const char *preset;   /* x264 preset */
+    int msaa;             /* 0: default */
+    bool no_overlay;
+    const char *shaders;  /* directory */
+    const char *framemd5; /* path */
+    const char *gl;       /* --gl: auto, osmesa, egl; NULL: NUTATE_GL, else auto */
+} nt_render_opts;
+
+/* Consumes one render option at argv[*i]: 1 consumed, 0 not one, -1 after a usage error. */
+int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const char *verb);
 
 /* Resolves an output path before any work (nutate/atomic_file.h): a directory, block device,
  * socket or unwritable place prints the reason and returns 2; 0 when it can be written. */

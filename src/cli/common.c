@@ -183,104 +183,35 @@ operand:
     return 1;
 }
 
-static int apply_overrides(const nt_cli_common *c, nt_scenario *sc)
+nt_study_def nt_cli_study_def(const nt_cli_common *c, const char *default_name)
 {
-    nt_error err = { 0 };
-    for (int k = 0; k < c->set_count; k++)
-        if (nt_scenario_set(sc, c->sets[k], &err) != NT_OK)
-            return nt_cli_fail(&err);
-    if (c->duration > 0.0)
-        sc->duration = c->duration;
-    if (nt_scenario_validate(sc, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    return 0;
+    nt_study_def def = nt_study_def_default();
+    def.scenarios = c->scenarios;
+    def.scenario_count = c->scenario_count;
+    if (default_name)
+        def.default_scenario = default_name;
+    def.sets = c->sets;
+    def.set_count = c->set_count;
+    def.duration = c->duration;
+    return def;
 }
 
 int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_scenario *dest)
 {
+    nt_study_def def = nt_cli_study_def(c, NULL);
     nt_error err = { 0 };
-    if (nt_scenario_load(dest, name_or_path, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    return apply_overrides(c, dest);
-}
-
-/* A composite's pane names are paths relative to the composite's own file when such a file
- * exists there, else presets (or paths relative to the working directory). */
-static void resolve_pane(const nt_scenario *composite, const char *pane, char *dest, size_t size)
-{
-    const char *slash = strrchr(composite->file, '/');
-    if (pane[0] != '/' && slash) {
-        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->file), composite->file, pane);
-        FILE *f = fopen(dest, "rb");
-        if (f) {
-            fclose(f);
-            return;
-        }
-    }
-    snprintf(dest, size, "%s", pane);
+    return nt_study_load_scenario(&def, name_or_path, dest, &err) == NT_OK ? 0 : nt_cli_fail(&err);
 }
 
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size)
 {
-    *pane_count = 0;
-    *panes = NULL;
-    if (title && title_size)
-        title[0] = 0;
-    nt_scenario *list = calloc(NT_CLI_MAX_SCENARIOS * 8, sizeof *list);
-    nt_scenario *top = malloc(sizeof *top);
-    if (!list || !top) {
-        free(list);
-        free(top);
-        fprintf(stderr, "nutate: out of memory\n");
-        return 3;
-    }
-    int n = 0;
-    for (int s = 0; s < count; s++) {
-        int rc = nt_cli_load_scenario(c, names[s], top);
-        if (rc != 0) {
-            free(list);
-            free(top);
-            return rc;
-        }
-        if (top->pane_count == 0) {
-            list[n++] = *top;
-            continue;
-        }
-        if (title && title_size && count == 1)
-            snprintf(title, title_size, "%s", top->title);
-        for (int p = 0; p < top->pane_count; p++) {
-            char path[NT_PATH_MAX + 16];
-            resolve_pane(top, top->panes[p], path, sizeof path);
-            if (n == NT_CLI_MAX_SCENARIOS * 8)
-                break;
-            nt_error err = { 0 };
-            if (nt_scenario_load(&list[n], path, &err) != NT_OK) {
-                nt_error_prefix(&err, "%s: scenario.panes", top->file);
-                free(list);
-                free(top);
-                return nt_cli_fail(&err);
-            }
-            if (list[n].pane_count > 0) {
-                fprintf(stderr, "nutate: %s: scenario.panes: %s is itself a composite\n", top->file, path);
-                free(list);
-                free(top);
-                return 2;
-            }
-            if (top->duration_given)
-                list[n].duration = top->duration;
-            int rc2 = apply_overrides(c, &list[n]);
-            if (rc2 != 0) {
-                free(list);
-                free(top);
-                return rc2;
-            }
-            n++;
-        }
-    }
-    free(top);
-    *panes = list;
-    *pane_count = n;
+    nt_study_def def = nt_cli_study_def(c, NULL);
+    def.scenarios = names;
+    def.scenario_count = count;
+    nt_error err = { 0 };
+    if (nt_study_load_panes(&def, panes, pane_count, title, title_size, &err) != NT_OK)
+        return nt_cli_fail(&err);
     return 0;
 }
 

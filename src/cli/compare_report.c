@@ -5,27 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 
-void nt_cmp_json_string(const char *s)
-{
-    putchar('"');
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        if (*p == '"' || *p == '\\')
-            printf("\\%c", *p);
-        else if (*p < 0x20)
-            printf("\\u%04x", *p);
-        else
-            putchar(*p);
-    }
-    putchar('"');
-}
-
-void nt_cmp_json_number(double x)
-{
-    if (isfinite(x))
-        printf("%.10g", x);
-    else
-        fputs("null", stdout);
-}
+#include "nutate/json.h"
 
 static const char *verdict(bool checked, bool pass)
 {
@@ -40,22 +20,22 @@ void nt_cmp_report_image(const nt_cmp_options *o, const nt_compare_metrics *m, c
     bool any = nt_compare_limits_any(l);
     if (o->json) {
         printf("{\"expected\": ");
-        nt_cmp_json_string(o->expected);
+        nt_json_write_string(stdout, o->expected);
         printf(", \"actual\": ");
-        nt_cmp_json_string(o->actual);
+        nt_json_write_string(stdout, o->actual);
         printf(", \"width\": %d, \"height\": %d, \"max_diff\": %d, \"bad_pixels\": %lld, \"bad_fraction\": ",
                m->width, m->height, m->max_diff, m->bad_pixels);
-        nt_cmp_json_number(m->bad_fraction);
+        nt_json_write_number(stdout, m->bad_fraction, 10);
         printf(", \"pixel_threshold\": %d, \"antialias\": %s, \"aa_pixels\": %lld, \"rmse\": ",
                o->def.pixel_threshold, o->def.antialias ? "true" : "false", m->aa_pixels);
-        nt_cmp_json_number(m->rmse);
+        nt_json_write_number(stdout, m->rmse, 10);
         printf(", \"psnr\": ");
-        nt_cmp_json_number(m->psnr);
+        nt_json_write_number(stdout, m->psnr, 10);
         printf(", \"ssim\": ");
-        nt_cmp_json_number(m->ssim);
+        nt_json_write_number(stdout, m->ssim, 10);
         printf(", \"diff\": ");
         if (o->diff_path)
-            nt_cmp_json_string(o->diff_path);
+            nt_json_write_string(stdout, o->diff_path);
         else
             fputs("null", stdout);
         printf(", \"pass\": %s}\n", v->all ? "true" : "false");

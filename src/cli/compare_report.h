@@ -20,8 +20,4 @@ void nt_cmp_report_image(const nt_cmp_options *o, const nt_compare_metrics *m, c
 /* Compares two videos and prints the report; returns the exit code (compare_video.c). */
 int nt_cmp_videos(const nt_cmp_options *o);
 
-/* JSON helpers shared by the two reports. */
-void nt_cmp_json_string(const char *s);
-void nt_cmp_json_number(double x); /* null when not finite */
-
 #endif

@@ -6,6 +6,7 @@
 
 #include "cli/cli.h"
 #include "cli/compare_report.h"
+#include "nutate/json.h"
 #include "nutate/compare.h"
 #include "nutate/png.h"
 
@@ -39,28 +40,28 @@ static void report_json(const nt_cmp_options *o, const nt_compare_video_metrics 
 {
     const nt_compare_metrics *w = &v->worst;
     printf("{\"expected\": ");
-    nt_cmp_json_string(o->expected);
+    nt_json_write_string(stdout, o->expected);
     printf(", \"actual\": ");
-    nt_cmp_json_string(o->actual);
+    nt_json_write_string(stdout, o->actual);
     printf(", \"video\": true, \"width\": %d, \"height\": %d, \"frames\": %lld, \"frames_expected\": %lld, "
            "\"frames_actual\": %lld, \"max_diff\": %d, \"max_diff_frame\": %lld, \"bad_pixels\": %lld, "
            "\"bad_fraction\": ",
            w->width, w->height, v->frames, v->frames_expected, v->frames_actual, w->max_diff,
            v->max_diff_frame, w->bad_pixels);
-    nt_cmp_json_number(w->bad_fraction);
+    nt_json_write_number(stdout, w->bad_fraction, 10);
     printf(", \"pixel_threshold\": %d, \"rmse\": ", o->def.pixel_threshold);
-    nt_cmp_json_number(w->rmse);
+    nt_json_write_number(stdout, w->rmse, 10);
     printf(", \"psnr\": ");
-    nt_cmp_json_number(w->psnr);
+    nt_json_write_number(stdout, w->psnr, 10);
     printf(", \"psnr_mean\": ");
-    nt_cmp_json_number(v->psnr_mean);
+    nt_json_write_number(stdout, v->psnr_mean, 10);
     printf(", \"psnr_frame\": %lld, \"ssim\": ", v->psnr_frame);
-    nt_cmp_json_number(w->ssim);
+    nt_json_write_number(stdout, w->ssim, 10);
     printf(", \"ssim_mean\": ");
-    nt_cmp_json_number(v->ssim_mean);
+    nt_json_write_number(stdout, v->ssim_mean, 10);
     printf(", \"ssim_frame\": %lld, \"diff\": ", v->ssim_frame);
     if (o->diff_path)
-        nt_cmp_json_string(o->diff_path);
+        nt_json_write_string(stdout, o->diff_path);
     else
         fputs("null", stdout);
     printf(", \"pass\": %s}\n", pass ? "true" : "false");

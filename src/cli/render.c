@@ -6,7 +6,7 @@
 #include <time.h>
 
 #include "nutate/framemd5.h"
-#include "cli/show.h"
+#include "cli/cli.h"
 #include "nutate/atomic_file.h"
 #include "nutate/limits.h"
 #include "nutate/video.h"
@@ -131,7 +131,7 @@ int nt_cli_render(int argc, char **argv)
     const char *out = c.output;
     if (!out) {
         char name[NT_NAME_MAX];
-        nt_show_default_name(&c, "direct-vs-retrograde", name, sizeof name);
+        nt_study_name_of(c.scenario_count ? c.scenarios[0] : "direct-vs-retrograde", name, sizeof name);
         snprintf(out_default, sizeof out_default, "%s.mp4", name);
         out = out_default;
     }
@@ -155,26 +155,24 @@ int nt_cli_render(int argc, char **argv)
         nt_cli_warn("render", "--crf sets MP4 and WebM quality: ignored for %s (%s)", out,
                     format == NT_VIDEO_GIF ? "a fixed palette" : "lossless");
 
-    nt_show show;
-    int rc = nt_show_load(&c, "direct-vs-retrograde", &show);
-    if (rc)
-        return rc;
-    double video_seconds = show.duration / show.time_scale;
-    double frames_d = fmax(1.0, round(video_seconds * fps));
+    nt_study_def sdef = nt_cli_study_def(&c, "direct-vs-retrograde");
+    nt_study *study = NULL;
+    if (nt_study_create(&sdef, &study, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    double frames_d = nt_study_frame_count(study, fps);
     if (!c.no_limits && nt_limit_check("the video", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
                                        "lower --fps or --duration, or raise view.time_scale", &err) != NT_OK) {
-        nt_show_free(&show);
+        nt_study_destroy(study);
         return nt_cli_usage_error("render", "%s", err.message);
     }
     if (!(frames_d < 2e9)) {
-        nt_show_free(&show);
+        nt_study_destroy(study);
         return nt_cli_usage_error("render", "%.0f frames: too many even without limits", frames_d);
     }
     long frames = (long)frames_d;
-    rc = nt_show_integrate(&show, -1.0, 0.0);
-    if (rc) {
-        nt_show_free(&show);
-        return rc;
+    if (nt_study_integrate(study, -1.0, 0.0, &err) != NT_OK) {
+        nt_study_destroy(study);
+        return nt_cli_fail(&err);
     }
 
     nt_frame_renderer *fr = NULL;
@@ -203,8 +201,8 @@ int nt_cli_render(int argc, char **argv)
     for (long k = 0; k < frames; k++) {
         if (nt_cli_interrupted())
             goto fail; /* the temporary goes with the writer */
-        double t = fmin((double)k * show.time_scale / fps, show.duration);
-        if (nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err) != NT_OK)
+        double t = nt_study_frame_time(study, k, fps);
+        if (nt_frame_render(fr, nt_study_panes(study), nt_study_pane_count(study), t, &img, &err) != NT_OK)
             goto fail;
         if (md5 && nt_framemd5_add(md5, &img, &err) != NT_OK)
             goto fail;
@@ -231,7 +229,7 @@ int nt_cli_render(int argc, char **argv)
         int ew, eh;
         nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
         fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, ew, eh,
-                fps, (double)frames / fps, show.duration);
+                fps, (double)frames / fps, nt_study_duration(study));
         if (ew != fdef.width || eh != fdef.height)
             fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n",
                     fdef.width, fdef.height, ew, eh,
@@ -241,7 +239,7 @@ int nt_cli_render(int argc, char **argv)
     nt_frame_renderer_destroy(fr);
     nt_video_writer_destroy(vw);
     nt_cli_output_end();
-    nt_show_free(&show);
+    nt_study_destroy(study);
     return 0;
 fail:
     if (!c.quiet && nt_cli_isatty_stderr())
@@ -251,6 +249,6 @@ fail:
     nt_frame_renderer_destroy(fr);
     nt_video_writer_destroy(vw);
     nt_cli_output_end();
-    nt_show_free(&show);
+    nt_study_destroy(study);
     return nt_cli_interrupted() ? nt_cli_interrupt_fail(out) : nt_cli_fail(&err);
 }

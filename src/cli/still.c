@@ -3,7 +3,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "cli/show.h"
+#include "cli/cli.h"
 #include "nutate/limits.h"
 #include "nutate/png.h"
 
@@ -65,20 +65,19 @@ int nt_cli_still(int argc, char **argv)
     int rc = nt_cli_check_output(c.output); /* a directory or a socket: refused before any work */
     if (rc)
         return rc;
-    nt_show show;
-    rc = nt_show_load(&c, "direct-vs-retrograde", &show);
-    if (rc)
-        return rc;
-    if (t > show.duration) {
-        double duration = show.duration; /* free clears the show */
-        nt_show_free(&show);
+    nt_study_def sdef = nt_cli_study_def(&c, "direct-vs-retrograde");
+    nt_study *study = NULL;
+    if (nt_study_create(&sdef, &study, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    if (t > nt_study_duration(study)) {
+        double duration = nt_study_duration(study);
+        nt_study_destroy(study);
         return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, duration);
     }
     /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
-    rc = nt_show_integrate(&show, t, 0.0);
-    if (rc) {
-        nt_show_free(&show);
-        return rc;
+    if (nt_study_integrate(study, t, 0.0, &err) != NT_OK) {
+        nt_study_destroy(study);
+        return nt_cli_fail(&err);
     }
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
@@ -87,7 +86,7 @@ int nt_cli_still(int argc, char **argv)
                           .gl_backend = gl };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)
-        r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);
+        r = nt_frame_render(fr, nt_study_panes(study), nt_study_pane_count(study), t, &img, &err);
     if (r == NT_OK) {
         nt_cli_output_begin(); /* a signal now waits for the PNG to be whole (or removed) */
         r = nt_png_write(c.output, &img, &err);
@@ -95,6 +94,6 @@ int nt_cli_still(int argc, char **argv)
     }
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
-    nt_show_free(&show);
+    nt_study_destroy(study);
     return r == NT_OK ? 0 : nt_cli_fail(&err);
 }

@@ -1,0 +1,65 @@
+/* nutate — a scenario's analysis: what `nutate info` reports. The whole system's mass
+ * properties, the torque-free spin analysis (direct or retrograde, nutation, the precession
+ * rates), the elliptic period of a rigid torque-free body, the gravity-gradient stability of the
+ * body as flown in LVLH, the imbalance jitter estimate, and (on request) the events of a run.
+ * The formulas: src/sim/analytic*.c and docs/physics.md. Owner: the study module.
+ *
+ *   nt_analysis a; nt_analysis_compute(&sc, true, &a, &err);
+ *   nt_json j = nt_json_def_default(stdout);
+ *   nt_json_open(&j, NULL, '{'); nt_analysis_write_json(&j, &a); nt_json_close(&j, '}');
+ *   nt_analysis_destroy(&a); */
+#ifndef NUTATE_ANALYSIS_H
+#define NUTATE_ANALYSIS_H
+
+#include <stdbool.h>
+
+#include "nutate/analytic.h"
+#include "nutate/events.h"
+#include "nutate/export.h"
+#include "nutate/json.h"
+#include "nutate/massprops.h"
+#include "nutate/result.h"
+#include "nutate/scenario.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct nt_analysis {
+    const nt_scenario *sc;     /* the scenario analysed (borrowed: it must outlive the analysis) */
+    nt_mass_props mp;          /* the whole system, about its CM, body frame */
+    nt_mat3 hull_inertia;      /* kg m^2, about the hull CM, body frame */
+    nt_vec3 omega;             /* rad/s, inertial rate at t = 0, body frame */
+    nt_vec3 h_wheels;          /* N m s, the wheels' momentum relative to the hull, body frame */
+    nt_spin_analysis spin;
+    bool rigid_torque_free;    /* no wheel momentum, damper, control or gravity gradient */
+    bool has_elliptic;         /* rigid torque-free: elliptic is set */
+    nt_elliptic_motion elliptic;
+    bool has_gg;               /* an orbit: body_to_lvlh and gg are set */
+    nt_quat body_to_lvlh;      /* the attitude as flown at t = 0 */
+    nt_gg_analysis gg;
+    nt_jitter_estimate jitter; /* .present when a wheel has an imbalance */
+    nt_event_list events;      /* found in a simulated run when asked for (else empty) */
+} nt_analysis;
+
+/* Analyses sc (validated). With an orbit, omega relative to LVLH and the attitude relative to
+ * LVLH at t = 0 are the model's initial state (one source for the orbit conventions).
+ * with_events simulates the run to find its events (seconds for long runs). dest is replaced;
+ * free it with nt_analysis_destroy. */
+NT_API nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analysis *dest, nt_error *err);
+NT_API void nt_analysis_destroy(nt_analysis *a);
+
+/* Which principal axis the spin is about: "major", "minor", "intermediate" (a rigid body's spin
+ * is stable about the major and the minor axis only) or "spherical" (all moments equal, to 1e-9
+ * of the largest). */
+NT_API const char *nt_analysis_axis_kind(const nt_analysis *a);
+
+/* Writes the analysis as members of the JSON object open in j (docs/interface.md, `info --json`:
+ * SI units, radians except the *_deg members, null where a value does not exist). */
+NT_API void nt_analysis_write_json(nt_json *j, const nt_analysis *a);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,222 @@
+/* nutate — a scenario's analysis for `info` (see nutate/analysis.h). */
+#include "nutate/analysis.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "nutate/attitude.h"
+#include "nutate/sim.h"
+
+#define DEG (180.0 / NT_PI)
+
+/* With an orbit, omega given relative to LVLH and the attitude relative to LVLH at t = 0 both
+ * come from the model's initial state (its orbit and LVLH conventions, one source of truth). */
+static nt_result initial_state_from_model(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh,
+                                          nt_error *err)
+{
+    nt_model *model = NULL;
+    nt_sim *sim = NULL;
+    nt_sample s;
+    if (nt_model_create(sc, &model, err) != NT_OK || nt_sim_create(model, &sim, err) != NT_OK ||
+        nt_sim_advance(sim, 0.0, &s, err) != NT_OK) {
+        nt_sim_destroy(sim);
+        nt_model_destroy(model);
+        return err->code;
+    }
+    nt_sim_destroy(sim);
+    nt_model_destroy(model);
+    *omega = s.omega;
+    nt_euler_seq seq;
+    nt_euler_seq_parse(123, &seq);
+    /* rpy: 1-2-3 from LVLH to body; nt_euler_to_quat gives body to reference (LVLH). */
+    *body_to_lvlh = s.has_orbit ? nt_euler_to_quat(seq, s.rpy) : nt_quat_identity();
+    return NT_OK;
+}
+
+nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analysis *a, nt_error *err)
+{
+    memset(a, 0, sizeof *a);
+    a->sc = sc;
+    nt_system_mass_props(sc, &a->mp);
+    a->hull_inertia = nt_body_inertia(&sc->body);
+    a->omega = sc->initial.omega;
+    a->h_wheels = nt_wheels_momentum(sc);
+    a->body_to_lvlh = sc->initial.attitude;
+    if (sc->orbit.enabled) {
+        if (initial_state_from_model(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
+            return err->code;
+    }
+    nt_spin_analyze(&a->mp, a->omega, a->h_wheels, &a->spin);
+    a->rigid_torque_free = nt_vec3_norm(a->h_wheels) == 0.0 && !sc->damper.enabled &&
+                           sc->control.law == NT_CONTROL_NONE &&
+                           !(sc->orbit.enabled && sc->orbit.gravity_gradient);
+    if (a->rigid_torque_free)
+        a->has_elliptic = nt_elliptic_from_state(a->mp.inertia, a->omega, &a->elliptic, NULL) == NT_OK;
+    if (sc->orbit.enabled) {
+        a->has_gg = true;
+        nt_gg_analyze(a->mp.inertia, a->body_to_lvlh, &sc->orbit, &a->gg);
+    }
+    if (nt_jitter_estimate_compute(sc, &a->jitter, err) != NT_OK)
+        return err->code;
+    if (with_events && nt_events_compute(sc, &a->events, err) != NT_OK)
+        return err->code;
+    return NT_OK;
+}
+
+void nt_analysis_destroy(nt_analysis *a)
+{
+    nt_event_list_free(&a->events);
+}
+
+/* A rigid body's spin is stable about the major and the minor axis, not about the intermediate
+ * one (with equal moments, the unique one decides). */
+const char *nt_analysis_axis_kind(const nt_analysis *a)
+{
+    const nt_spin_analysis *s = &a->spin;
+    nt_vec3 m = a->mp.principal_moments;
+    double c = s->axial_inertia, tol = 1e-9 * m.z;
+    if (m.z - m.x <= tol)
+        return "spherical";
+    if (m.z - c <= tol)
+        return "major";
+    if (c - m.x <= tol)
+        return "minor";
+    return "intermediate";
+}
+
+void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
+{
+    const nt_scenario *sc = a->sc;
+    nt_json_str(j, "name", sc->name);
+    nt_json_str(j, "title", sc->title);
+    nt_json_str(j, "file", sc->file);
+    nt_json_num(j, "duration", sc->duration);
+    nt_json_num(j, "mass", a->mp.mass);
+    nt_json_vec(j, "cm", a->mp.cm);
+    nt_json_mat(j, "inertia", a->mp.inertia);
+    nt_json_vec(j, "principal_moments", a->mp.principal_moments);
+    nt_json_mat(j, "principal_axes", a->mp.principal_axes);
+
+    nt_json_open(j, "hull", '{');
+    nt_json_str(j, "shape", sc->body.shape == NT_SHAPE_AUTO ? "auto" : nt_shape_name(sc->body.shape));
+    nt_json_num(j, "mass", sc->body.mass);
+    nt_json_mat(j, "inertia", a->hull_inertia);
+    nt_json_bool(j, "inertia_given", sc->body.has_inertia);
+    nt_json_close(j, '}');
+
+    const nt_spin_analysis *s = &a->spin;
+    nt_json_open(j, "spin", '{');
+    nt_json_vec(j, "axis", s->axis);
+    nt_json_num(j, "transverse_inertia", s->transverse_inertia);
+    nt_json_num(j, "axial_inertia", s->axial_inertia);
+    nt_json_num(j, "ratio", s->ratio);
+    nt_json_str(j, "precession", nt_precession_name(s->precession));
+    nt_json_num(j, "nutation_deg", s->nutation * DEG);
+    nt_json_num(j, "omega_angle_deg", s->omega_angle * DEG);
+    nt_json_num(j, "body_rate", s->body_rate);
+    nt_json_num(j, "inertial_rate", s->inertial_rate);
+    /* Extras. */
+    nt_json_int(j, "axis_index", s->axis_index + 1);
+    nt_json_str(j, "axis_kind", nt_analysis_axis_kind(a));
+    nt_json_bool(j, "transverse_equal", s->transverse_equal);
+    nt_json_vec(j, "omega", a->omega);
+    nt_json_num(j, "spin_rate", s->spin);
+    nt_json_num(j, "omega_transverse", s->omega_t);
+    nt_json_vec(j, "h", s->h);
+    nt_json_num(j, "h_norm", s->h_norm);
+    nt_json_num(j, "energy", s->energy);
+    nt_json_num(j, "nutation", s->nutation);
+    nt_json_num(j, "omega_angle", s->omega_angle);
+    nt_json_close(j, '}');
+
+    if (a->has_elliptic) {
+        const nt_elliptic_motion *e = &a->elliptic;
+        nt_json_open(j, "torque_free", '{');
+        nt_json_str(j, "polhode", nt_polhode_kind_name(e->kind));
+        nt_json_num(j, "k2", e->kind == NT_POLHODE_STEADY ? NAN : e->k2);
+        /* The period of omega in the body frame (null on the separatrix and in steady spin). */
+        nt_json_num(j, "period", e->kind == NT_POLHODE_STEADY ? NAN : e->period);
+        nt_json_num(j, "h2", e->h2);
+        nt_json_num(j, "two_t", e->two_t);
+        nt_json_close(j, '}');
+    }
+
+    if (a->has_gg) {
+        const nt_gg_analysis *g = &a->gg;
+        nt_json_open(j, "gravity_gradient", '{');
+        nt_json_num(j, "k1", g->k1);
+        nt_json_num(j, "k3", g->k3);
+        nt_json_bool(j, "pitch_stable", g->pitch_stable);
+        nt_json_bool(j, "roll_yaw_stable", g->roll_yaw_stable);
+        nt_json_str(j, "region", nt_gg_region_name(g->region));
+        nt_json_num(j, "pitch_period", g->pitch_period);
+        nt_json_num(j, "orbital_rate", g->orbital_rate);
+        nt_json_bool(j, "enabled", sc->orbit.gravity_gradient);
+        nt_json_bool(j, "mean_motion", g->elliptic);
+        nt_json_num(j, "orbital_period", g->orbital_rate > 0.0 ? 2.0 * NT_PI / g->orbital_rate : NAN);
+        nt_json_vec(j, "moments_lvlh", g->moments);
+        nt_json_num(j, "misalignment", g->misalignment);
+        nt_json_open(j, "conditions", '{');
+        nt_json_bool(j, "k1_gt_k3", g->cond.k1_gt_k3);
+        nt_json_bool(j, "k1k3_positive", g->cond.product_positive);
+        nt_json_bool(j, "linear_positive", g->cond.linear_positive);
+        nt_json_bool(j, "discriminant_positive", g->cond.discriminant_positive);
+        nt_json_close(j, '}');
+        nt_json_close(j, '}');
+    }
+
+    nt_json_int(j, "wheel_count", sc->wheel_count);
+    nt_json_open(j, "wheels", '[');
+    for (int k = 0; k < sc->wheel_count; k++) {
+        const nt_wheel_def *w = &sc->wheels[k];
+        nt_json_open(j, NULL, '{');
+        nt_json_vec(j, "axis", nt_vec3_normalize(w->axis));
+        nt_json_vec(j, "position", w->position);
+        nt_json_num(j, "mass", w->mass);
+        nt_json_num(j, "axial_inertia", w->axial_inertia);
+        nt_json_num(j, "transverse_inertia", w->transverse_inertia);
+        nt_json_num(j, "speed", w->speed);
+        nt_json_num(j, "momentum", w->axial_inertia * w->speed);
+        nt_json_num(j, "static_imbalance", w->static_imbalance);
+        nt_json_num(j, "dynamic_imbalance", w->dynamic_imbalance);
+        nt_json_close(j, '}');
+    }
+    nt_json_close(j, ']');
+    nt_json_vec(j, "wheel_momentum", a->h_wheels);
+    if (a->jitter.present) {
+        const nt_jitter_estimate *je = &a->jitter;
+        nt_json_open(j, "jitter", '{');
+        nt_json_vec(j, "omega_amplitude", je->omega_amplitude);
+        nt_json_vec(j, "attitude_amplitude", je->attitude_amplitude);
+        nt_json_bool(j, "controlled", je->controlled);
+        nt_json_num(j, "step", je->step);
+        nt_json_open(j, "wheels", '[');
+        for (int k = 0; k < je->wheel_count; k++) {
+            const nt_jitter_wheel *w = &je->wheels[k];
+            nt_json_open(j, NULL, '{');
+            nt_json_num(j, "rate", w->rate);
+            nt_json_vec(j, "omega_amplitude", w->total.omega_amplitude);
+            nt_json_vec(j, "attitude_amplitude", w->total.attitude_amplitude);
+            nt_json_vec(j, "static_omega_amplitude", w->stat.omega_amplitude);
+            nt_json_vec(j, "static_attitude_amplitude", w->stat.attitude_amplitude);
+            nt_json_vec(j, "dynamic_omega_amplitude", w->dyn.omega_amplitude);
+            nt_json_vec(j, "dynamic_attitude_amplitude", w->dyn.attitude_amplitude);
+            nt_json_close(j, '}');
+        }
+        nt_json_close(j, ']');
+        nt_json_close(j, '}');
+    }
+    nt_json_bool(j, "damper", sc->damper.enabled);
+    nt_json_bool(j, "rigid_torque_free", a->rigid_torque_free);
+    nt_json_open(j, "events", '[');
+    for (int k = 0; k < a->events.count; k++) {
+        const nt_event *e = &a->events.events[k];
+        nt_json_open(j, NULL, '{');
+        nt_json_num(j, "t", e->t);
+        nt_json_str(j, "kind", nt_event_kind_name(e->kind));
+        nt_json_str(j, "text", e->text);
+        nt_json_close(j, '}');
+    }
+    nt_json_close(j, ']');
+}
+

@@ -1,0 +1,219 @@
+/* nutate — studies: scenarios, composite expansion, models, trajectories and the frame clock
+ * (see nutate/study.h). */
+#include "nutate/study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/plot_video.h"
+#include "nutate/sim.h"
+
+struct nt_study {
+    nt_scenario *scenarios; /* pane_count of them (malloc'd) */
+    int pane_count;
+    nt_model *models[NT_STUDY_MAX_PANES];
+    nt_trajectory trajectories[NT_STUDY_MAX_PANES];
+    nt_pane panes[NT_STUDY_MAX_PANES];
+    double duration;        /* s of simulated time: the longest pane's */
+    double time_scale;      /* simulated s per video s */
+    char name[NT_NAME_MAX]; /* the first scenario argument's stem */
+};
+
+nt_study_def nt_study_def_default(void)
+{
+    return (nt_study_def){ .default_scenario = "direct-vs-retrograde" };
+}
+
+void nt_study_name_of(const char *arg, char *dest, size_t size)
+{
+    const char *base = strrchr(arg, '/');
+    base = base ? base + 1 : arg;
+    size_t n = strlen(base);
+    const char *dot = strrchr(base, '.');
+    if (dot && dot != base)
+        n = (size_t)(dot - base);
+    if (n >= size)
+        n = size - 1;
+    memcpy(dest, base, n);
+    dest[n] = 0;
+}
+
+static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_error *err)
+{
+    for (int k = 0; k < def->set_count; k++)
+        if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
+            return err->code;
+    if (def->duration > 0.0)
+        sc->duration = def->duration;
+    return nt_scenario_validate(sc, err);
+}
+
+nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_path, nt_scenario *dest,
+                                 nt_error *err)
+{
+    if (nt_scenario_load(dest, name_or_path, err) != NT_OK)
+        return err->code;
+    return apply_overrides(def, dest, err);
+}
+
+/* A composite's pane names are paths relative to the composite's own file when such a file
+ * exists there, else presets (or paths relative to the working directory). */
+static void resolve_pane(const nt_scenario *composite, const char *pane, char *dest, size_t size)
+{
+    const char *slash = strrchr(composite->file, '/');
+    if (pane[0] != '/' && slash) {
+        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->file), composite->file, pane);
+        FILE *f = fopen(dest, "rb");
+        if (f) {
+            fclose(f);
+            return;
+        }
+    }
+    snprintf(dest, size, "%s", pane);
+}
+
+nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int *pane_count, char *title,
+                              size_t title_size, nt_error *err)
+{
+    *pane_count = 0;
+    *panes = NULL;
+    if (title && title_size)
+        title[0] = 0;
+    const char *fallback = def->default_scenario ? def->default_scenario : "direct-vs-retrograde";
+    const char *const *names = def->scenario_count > 0 ? def->scenarios : &fallback;
+    int count = def->scenario_count > 0 ? def->scenario_count : 1;
+    nt_scenario *list = calloc(NT_STUDY_MAX_SCENARIOS, sizeof *list);
+    nt_scenario *top = malloc(sizeof *top);
+    if (!list || !top) {
+        free(list);
+        free(top);
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    }
+    int n = 0;
+    nt_result r = NT_OK;
+    for (int s = 0; s < count && r == NT_OK; s++) {
+        if ((r = nt_study_load_scenario(def, names[s], top, err)) != NT_OK)
+            break;
+        if (top->pane_count == 0) {
+            if (n < NT_STUDY_MAX_SCENARIOS)
+                list[n++] = *top;
+            continue;
+        }
+        if (title && title_size && count == 1)
+            snprintf(title, title_size, "%s", top->title);
+        for (int p = 0; p < top->pane_count && n < NT_STUDY_MAX_SCENARIOS; p++) {
+            char path[NT_PATH_MAX + 16];
+            resolve_pane(top, top->panes[p], path, sizeof path);
+            if ((r = nt_scenario_load(&list[n], path, err)) != NT_OK) {
+                nt_error_prefix(err, "%s: scenario.panes", top->file);
+                break;
+            }
+            if (list[n].pane_count > 0) {
+                r = nt_error_set(err, NT_ERR_INPUT, "%s: scenario.panes: %s is itself a composite", top->file, path);
+                break;
+            }
+            if (top->duration_given)
+                list[n].duration = top->duration;
+            if ((r = apply_overrides(def, &list[n], err)) != NT_OK)
+                break;
+            n++;
+        }
+    }
+    free(top);
+    if (r != NT_OK) {
+        free(list);
+        return r;
+    }
+    *panes = list;
+    *pane_count = n;
+    return NT_OK;
+}
+
+nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err)
+{
+    *out = NULL;
+    nt_study *s = calloc(1, sizeof *s);
+    if (!s)
+        return nt_error_set(err, NT_ERR_NOMEM, "out of memory");
+    const char *first = def->scenario_count > 0 ? def->scenarios[0]
+                        : def->default_scenario ? def->default_scenario
+                                                : "direct-vs-retrograde";
+    nt_study_name_of(first, s->name, sizeof s->name);
+    nt_result r = nt_study_load_panes(def, &s->scenarios, &s->pane_count, NULL, 0, err);
+    if (r == NT_OK && s->pane_count > NT_STUDY_MAX_PANES)
+        r = nt_error_set(err, NT_ERR_INPUT, "%d panes: at most %d side by side", s->pane_count, NT_STUDY_MAX_PANES);
+    if (r != NT_OK) {
+        nt_study_destroy(s);
+        return r;
+    }
+    for (int i = 0; i < s->pane_count; i++)
+        s->duration = fmax(s->duration, s->scenarios[i].duration);
+    /* One clock for all panes: the first pane's time scale, or automatic. */
+    s->time_scale = nt_video_time_scale(s->duration, s->scenarios[0].view.time_scale);
+    *out = s;
+    return NT_OK;
+}
+
+nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err)
+{
+    /* Panels show the whole run's ranges, and captions may come from events found later: a
+     * still of such a scenario integrates it all, so it is the video's frame at t. */
+    for (int i = 0; i < s->pane_count; i++)
+        if (nt_plot_video_whole_run(&s->scenarios[i]))
+            t_end = -1.0;
+    if (t_end < 0.0)
+        t_end = s->duration;
+    /* Samples every 1/60 s of video time keep traces smooth; but never more than
+     * NT_STUDY_MAX_SAMPLES for the run, so memory does not grow with the render's length: past
+     * that (a video longer than about 9 minutes, or a slow-motion time scale) the samples
+     * thin out and frames between them interpolate (src/scene/scene.c), traces keep their
+     * 1200 points a window. */
+    if (dt <= 0.0)
+        dt = fmax(s->time_scale / 60.0, t_end / (double)(NT_STUDY_MAX_SAMPLES - 2));
+    double count_d = ceil(t_end / dt) + 2;
+    if (!(count_d <= 20000000.0))
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%.0f trajectory samples: too many (lower the duration or raise view.time_scale)",
+                            count_d);
+    int count = (int)count_d;
+    for (int i = 0; i < s->pane_count; i++) {
+        if (nt_model_create(&s->scenarios[i], &s->models[i], err) != NT_OK ||
+            nt_trajectory_compute(s->models[i], dt, count, &s->trajectories[i], err) != NT_OK) {
+            nt_error_prefix(err, "%s", s->scenarios[i].file);
+            return err->code;
+        }
+        s->panes[i] = (nt_pane){ &s->scenarios[i], s->models[i], &s->trajectories[i] };
+    }
+    return NT_OK;
+}
+
+void nt_study_destroy(nt_study *s)
+{
+    if (!s)
+        return;
+    for (int i = 0; i < NT_STUDY_MAX_PANES; i++) {
+        nt_trajectory_destroy(&s->trajectories[i]);
+        nt_model_destroy(s->models[i]);
+    }
+    free(s->scenarios);
+    free(s);
+}
+
+int nt_study_pane_count(const nt_study *s) { return s->pane_count; }
+const nt_pane *nt_study_panes(const nt_study *s) { return s->panes; }
+const nt_scenario *nt_study_scenario(const nt_study *s, int pane) { return &s->scenarios[pane]; }
+double nt_study_duration(const nt_study *s) { return s->duration; }
+double nt_study_time_scale(const nt_study *s) { return s->time_scale; }
+const char *nt_study_name(const nt_study *s) { return s->name; }
+
+double nt_study_frame_count(const nt_study *s, int fps)
+{
+    return fmax(1.0, round(s->duration / s->time_scale * fps));
+}
+
+double nt_study_frame_time(const nt_study *s, long k, int fps)
+{
+    return fmin((double)k * s->time_scale / fps, s->duration);
+}
