@@ -49,6 +49,13 @@ typedef struct nt_analysis {
 NT_API nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analysis *dest, nt_error *err);
 NT_API void nt_analysis_destroy(nt_analysis *a);
 
+/* The state as flown at t = 0: the inertial rate (rad/s, body frame) and, with an orbit, the
+ * attitude relative to LVLH (body to LVLH), both from the model's initial state so that the
+ * orbit's conventions have one source (src/sim/model.c); without an orbit omega is
+ * sc->initial.omega and the attitude the identity (there is no LVLH). */
+NT_API nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh,
+                                         nt_error *err);
+
 /* Which principal axis the spin is about: "major", "minor", "intermediate" (a rigid body's spin
  * is stable about the major and the minor axis only) or "spherical" (all moments equal, to 1e-9
  * of the largest). */

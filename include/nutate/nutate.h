@@ -7,6 +7,7 @@
  *   json.h       JSON out (always valid UTF-8)
  *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
  *   massprops.h  shapes, parallel axis, principal axes, the whole system's mass properties
+ *   orbit.h      the LVLH frame and its rate, the initial state, mean motion and period
  *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
  *   scene.h      what a pane shows at time t: layout, camera, bodies, vectors, traces
  *   render.h     the off-screen GL renderer (OSMesa, loaded at run time)
@@ -17,6 +18,7 @@
  *   framemd5.h   per-frame MD5 files in FFmpeg's framemd5 format
  *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
+ *   figure.h     what `plot` draws: runs sampled for their fastest motion, panels, the map
  *   plot.h       time-series figures and the stability map
  *   plot_panels.h  the panel kinds of a run (omega, nutation, ...) and their series
  *   plot_video.h the "view + plots" layout and the captions inside the animation
@@ -34,6 +36,7 @@
 #include "nutate/compare.h"
 #include "nutate/csv.h"
 #include "nutate/export.h"
+#include "nutate/figure.h"
 #include "nutate/format.h"
 #include "nutate/framemd5.h"
 #include "nutate/events.h"
@@ -42,6 +45,7 @@
 #include "nutate/json.h"
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
+#include "nutate/orbit.h"
 #include "nutate/overlay.h"
 #include "nutate/plot.h"
 #include "nutate/plot_panels.h"

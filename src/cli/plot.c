@@ -1,6 +1,6 @@
 /* nutate plot — time-series figures of simulated scenarios, and the gravity-gradient k1-k3
- * stability map with scenarios marked. The figures themselves are src/plot's; this file picks
- * the quantities, runs the simulations and styles the series. */
+ * stability map with scenarios marked: the options, then the library's figures
+ * (nutate/figure.h, src/study/figure.c). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,10 +8,9 @@
 
 #include "cli/cli.h"
 #include "nutate/analytic.h"
-#include "nutate/attitude.h"
 #include "nutate/atomic_file.h"
+#include "nutate/figure.h"
 #include "nutate/limits.h"
-#include "nutate/massprops.h"
 #include "nutate/plot.h"
 #include "nutate/plot_panels.h"
 #include "nutate/sim.h"
@@ -162,45 +161,15 @@ static int check_output(const char *path)
 
 /* ---- Stability map ------------------------------------------------------------------------ */
 
-/* The body's attitude relative to LVLH at t = 0 as the model flies it (info's convention). */
-static int flown_attitude(const nt_scenario *sc, nt_quat *body_to_lvlh)
-{
-    *body_to_lvlh = nt_quat_identity();
-    if (!sc->orbit.enabled)
-        return 0;
-    nt_error err = { 0 };
-    nt_model *model = NULL;
-    nt_sim *sim = NULL;
-    nt_sample s;
-    int rc = 0;
-    if (nt_model_create(sc, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK ||
-        nt_sim_advance(sim, 0.0, &s, &err) != NT_OK)
-        rc = nt_cli_fail(&err);
-    else {
-        nt_euler_seq seq;
-        nt_euler_seq_parse(123, &seq);
-        *body_to_lvlh = nt_euler_to_quat(seq, s.rpy); /* rpy: 1-2-3 from LVLH to body */
-    }
-    nt_sim_destroy(sim);
-    nt_model_destroy(model);
-    return rc;
-}
-
 static int stability_map(const options *o, const nt_scenario *panes, int n, const char *out)
 {
-    nt_plot_map_point pts[NT_CLI_MAX_SCENARIOS * 8];
+    nt_plot_map_point pts[NT_FIGURE_MAX_SCENARIOS];
     int count = 0;
     for (int i = 0; i < n && !o->bare; i++) {
-        nt_mass_props mp;
-        nt_system_mass_props(&panes[i], &mp);
-        nt_quat q = nt_quat_identity();
-        if (o->as_flown) {
-            int rc = flown_attitude(&panes[i], &q);
-            if (rc)
-                return rc;
-        }
         nt_gg_analysis g;
-        nt_gg_analyze(mp.inertia, q, &panes[i].orbit, &g);
+        nt_error gerr = { 0 };
+        if (nt_figure_map_point(&panes[i], o->as_flown, &g, &gerr) != NT_OK)
+            return nt_cli_fail(&gerr);
         pts[count++] = (nt_plot_map_point){ panes[i].name, g.k1, g.k3 };
         if (!o->c.quiet)
             printf("%s: k1 = %.6g, k3 = %.6g (%s)\n", panes[i].name, g.k1, g.k3, nt_gg_region_name(g.region));
@@ -220,147 +189,36 @@ static int stability_map(const options *o, const nt_scenario *panes, int n, cons
 
 /* ---- Time series -------------------------------------------------------------------------- */
 
-/* Samples enough for the fastest motion: 24 a period of |omega|, each wheel's speed (its
- * imbalance shakes the hull at it) and the orbit, within 1001..60001. */
-static int sample_count(const nt_scenario *sc, double rate)
-{
-    double d = sc->duration;
-    double n;
-    if (rate > 0.0)
-        n = d * rate + 1.0;
-    else {
-        double w = nt_vec3_norm(sc->initial.omega);
-        for (int k = 0; k < sc->wheel_count; k++)
-            w = fmax(w, fabs(sc->wheels[k].speed) + nt_vec3_norm(sc->initial.omega));
-        if (sc->orbit.enabled && sc->orbit.radius > 0.0)
-            w = fmax(w, sqrt(sc->orbit.mu / pow(sc->orbit.radius, 3.0)));
-        n = d * w / (2.0 * NT_PI) * 24.0 + 1.0;
-        n = fmax(1001.0, fmin(60001.0, n));
-    }
-    return n > 2e6 ? 2000001 : (n < 2.0 ? 2 : (int)ceil(n));
-}
-
-static int simulate(const nt_scenario *sc, double rate, nt_plot_data *r)
-{
-    memset(r, 0, sizeof *r);
-    int n = sample_count(sc, rate);
-    double dt = sc->duration / (n - 1);
-    nt_error err = { 0 };
-    nt_model *model = NULL;
-    nt_trajectory traj = { 0 };
-    if (nt_model_create(sc, &model, &err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, &err) != NT_OK ||
-        nt_plot_data_compute(sc, &traj, r, &err) != NT_OK) {
-        nt_model_destroy(model);
-        nt_trajectory_destroy(&traj);
-        nt_error_prefix(&err, "%s", sc->name);
-        return nt_cli_fail(&err);
-    }
-    nt_model_destroy(model);
-    nt_trajectory_destroy(&traj);
-    return 0;
-}
-
-static void default_panels(options *o, const nt_scenario *panes, int n)
-{
-    bool wheels = false, orbit = false;
-    for (int i = 0; i < n; i++) {
-        wheels = wheels || panes[i].wheel_count > 0;
-        orbit = orbit || panes[i].orbit.enabled;
-    }
-    o->panel_count = 0;
-    o->panels[o->panel_count++] = NT_PLOT_OMEGA;
-    o->panels[o->panel_count++] = NT_PLOT_NUTATION;
-    o->panels[o->panel_count++] = NT_PLOT_DRIFT;
-    if (wheels)
-        o->panels[o->panel_count++] = NT_PLOT_WHEELS;
-    if (orbit)
-        o->panels[o->panel_count++] = NT_PLOT_ATTITUDE;
-}
-
-/* "retrograde · 100 kg · moments 28, 28, 50 kg m² · ω₀ = (0.3, 0, 2) rad/s · dop853" */
-static void subtitle(const nt_scenario *sc, char *buf, size_t size)
-{
-    nt_mass_props mp;
-    nt_system_mass_props(sc, &mp);
-    nt_vec3 m = mp.principal_moments, w = sc->initial.omega;
-    snprintf(buf, size,
-             "%s  \xc2\xb7  %.4g kg  \xc2\xb7  principal moments %.4g, %.4g, %.4g kg m^2  \xc2\xb7  "
-             "\xcf\x89_0 = (%.4g, %.4g, %.4g) rad/s%s  \xc2\xb7  %s",
-             sc->name, mp.mass, m.x, m.y, m.z, w.x, w.y, w.z, sc->initial.frame == NT_FRAME_LVLH ? " from LVLH" : "",
-             nt_method_name(sc->integrator.method));
-}
-
 static int time_series(options *o, const nt_scenario *panes, int n, const char *composite_title, const char *out)
 {
-    if (o->panel_count == 0)
-        default_panels(o, panes, n);
-    for (int i = 0; i < o->panel_count; i++) {
-        bool any = false;
-        for (int k = 0; k < n; k++)
-            any = any || nt_plot_kind_applies(o->panels[i], &panes[k]);
-        if (!any)
-            return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", nt_plot_kind_name(o->panels[i]),
-                                      o->panels[i] == NT_PLOT_WHEELS       ? "wheels"
-                                      : o->panels[i] == NT_PLOT_ATTITUDE ? "an [orbit]"
-                                                                          : "an imbalanced wheel");
+    nt_figure_def def = nt_figure_def_default();
+    def.scenarios = panes;
+    def.scenario_count = n;
+    def.panels = o->panels;
+    def.panel_count = o->panel_count;
+    def.rate = o->rate;
+    def.title = o->title;
+    def.composite_title = composite_title;
+    def.width = o->c.width;
+    def.height = o->c.height;
+    int missing = nt_figure_missing_panel(&def);
+    if (missing >= 0) {
+        nt_plot_kind k = o->panel_count ? o->panels[missing] : NT_PLOT_OMEGA;
+        return nt_cli_usage_error("plot", "--panels: %s: no scenario has %s", nt_plot_kind_name(k),
+                                  k == NT_PLOT_WHEELS     ? "wheels"
+                                  : k == NT_PLOT_ATTITUDE ? "an [orbit]"
+                                                          : "an imbalanced wheel");
     }
-    nt_plot_data *runs = calloc((size_t)n, sizeof *runs);
-    nt_plot_panel_set *b = calloc(1, sizeof *b);
-    if (!runs || !b) {
-        free(runs);
-        free(b);
-        fprintf(stderr, "nutate: out of memory\n");
-        return 3;
-    }
+    nt_figure *fig = NULL;
+    nt_error err = { 0 };
+    if (nt_figure_create(&def, &fig, &err) != NT_OK)
+        return nt_cli_fail(&err);
     int rc = 0;
-    for (int i = 0; i < n && !rc; i++)
-        rc = simulate(&panes[i], o->rate, &runs[i]);
-    if (!rc) {
-        nt_plot_panel_set_build(b, o->panels, o->panel_count, runs, n);
-        nt_plot_legend_entry legend[NT_CLI_MAX_SCENARIOS * 8];
-        for (int i = 0; i < n && n > 1; i++)
-            legend[i] = (nt_plot_legend_entry){ panes[i].title[0] ? panes[i].title : panes[i].name, nt_plot_palette(i),
-                                                NT_PLOT_SOLID };
-        char sub[512] = "", joined[512] = "";
-        if (n == 1)
-            subtitle(&panes[0], sub, sizeof sub);
-        else {
-            for (int i = 0; i < n; i++)
-                snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s%s", i ? " vs " : "",
-                         panes[i].name);
-        }
-        nt_plot_figure_def def = nt_plot_figure_def_default();
-        /* The figure follows view.theme where a scenario sets it (else white, for print). */
-        for (int i = 0; i < n; i++)
-            for (int k = 0; k < panes[i].key_count; k++)
-                if (strcmp(panes[i].keys[k].key, "view.theme") == 0)
-                    def.theme = panes[i].view.theme == NT_THEME_DARK ? NT_PLOT_THEME_DARK : NT_PLOT_THEME_LIGHT;
-        def.title = o->title                ? o->title
-                    : composite_title && *composite_title ? composite_title
-                    : n == 1 && panes[0].title[0] ? panes[0].title
-                    : n == 1 ? panes[0].name
-                             : joined;
-        def.subtitle = sub;
-        def.panels = b->panels;
-        def.panel_count = b->panel_count;
-        def.legend = legend;
-        def.legend_count = n > 1 ? n : 0;
-        double tall = b->panel_count > 4 ? 1.0 + 0.18 * (b->panel_count - 4) : 1.0;
-        nt_plot_format f = NT_PLOT_FORMAT_PNG;
-        nt_plot_format_from_path(out, &f, NULL);
-        double unit = f == NT_PLOT_FORMAT_PNG ? 1.0 : 0.5;
-        def.width = o->c.width > 0 ? o->c.width : (o->c.height > 0 ? o->c.height * 1.6 / tall : 1600.0 * unit);
-        def.height = o->c.height > 0 ? o->c.height : def.width * 0.625 * tall;
-        nt_error err = { 0 };
-        nt_cli_output_begin();
-        if (nt_plot_figure_write(&def, out, &err) != NT_OK)
-            rc = nt_cli_fail(&err);
-        nt_cli_output_end();
-    }
-    for (int i = 0; i < n; i++)
-        nt_plot_data_free(&runs[i]);
-    free(runs);
-    free(b);
+    nt_cli_output_begin(); /* a signal now waits for the figure to be whole (or removed) */
+    if (nt_figure_write(fig, out, &err) != NT_OK)
+        rc = nt_cli_fail(&err);
+    nt_cli_output_end();
+    nt_figure_destroy(fig);
     return rc;
 }
 

@@ -6,6 +6,8 @@
 
 #include "nutate/attitude.h"
 #include "nutate/massprops.h"
+#include "nutate/orbit.h"
+#include "nutate/plot_video.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -109,21 +111,11 @@ static nt_vec3 omega_tip_dir(const nt_sample *s)
     return nt_quat_rotate(s->q, s->omega);
 }
 
-nt_quat nt_scene_lvlh_quat(nt_vec3 r, nt_vec3 v)
-{
-    /* Columns of R_IL (v_I = R_IL v_L) are the LVLH axes in inertial components. */
-    nt_vec3 o3 = nt_vec3_neg(nt_vec3_normalize(r));
-    nt_vec3 o2 = nt_vec3_neg(nt_vec3_normalize(nt_vec3_cross(r, v)));
-    nt_vec3 o1 = nt_vec3_cross(o2, o3);
-    nt_mat3 m = { { { o1.x, o2.x, o3.x }, { o1.y, o2.y, o3.y }, { o1.z, o2.z, o3.z } } };
-    return nt_quat_normalize(nt_quat_from_mat3(m));
-}
-
 nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s)
 {
     if (!l->lvlh || !s->has_orbit || !(nt_vec3_norm(nt_vec3_cross(s->r, s->v)) > 0.0))
         return nt_quat_identity();
-    return nt_scene_lvlh_quat(s->r, s->v);
+    return nt_quat_normalize(nt_orbit_lvlh_quat(s->r, s->v)); /* the display pose, unit */
 }
 
 nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
@@ -133,14 +125,11 @@ nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
     return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), s->q));
 }
 
-/* Simulated seconds per video second: the CLI's rule (src/cli/show.c), so the wheel mark's
- * apparent rate can be chosen per video second. */
+/* Simulated seconds per video second (nutate/plot_video.h's rule, the animation's clock), so
+ * the wheel mark's apparent rate can be chosen per video second. */
 static double time_scale_of(const nt_scenario *sc, double traj_duration)
 {
-    if (sc->view.time_scale > 0.0)
-        return sc->view.time_scale;
-    double d = sc->duration > 0.0 ? sc->duration : traj_duration;
-    return d <= 60.0 ? 1.0 : d / 20.0;
+    return nt_video_time_scale(sc->duration > 0.0 ? sc->duration : traj_duration, sc->view.time_scale);
 }
 
 static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_scene_layout *dest)
@@ -326,10 +315,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     dest->theme = sc->view.theme == NT_THEME_LIGHT ? NT_THEME_LIGHT : NT_THEME_DARK;
     dest->camera_kind = camera_kind_of(sc, dest->lvlh);
     dest->q0 = s0->q;
-    if (sc->orbit.enabled && sc->orbit.mu > 0.0 && sc->orbit.eccentricity < 1.0) {
-        double a = sc->orbit.radius / (1.0 - sc->orbit.eccentricity);
-        dest->orbit_period = 2.0 * NT_PI * sqrt(a * a * a / sc->orbit.mu);
-    }
+    if (sc->orbit.enabled)
+        dest->orbit_period = nt_orbit_period(&sc->orbit);
 
     double h0 = nt_vec3_norm(s0->h);
     double hmax = 0.0;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "nutate/attitude.h"
+#include "nutate/orbit.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -658,7 +659,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
         }
     p += path->count;
     /* The LVLH triad at the satellite. */
-    nt_quat ql = nt_scene_lvlh_quat(smp->r, smp->v);
+    nt_quat ql = nt_quat_normalize(nt_orbit_lvlh_quat(smp->r, smp->v));
     const char *names[3] = { "along-track", "-orbit normal", "nadir" };
     nt_color cols[3] = { pal->text, pal->axis[1], { 0.45f, 0.75f, 1.00f, 1.0f } };
     double len = 0.22 * rn;

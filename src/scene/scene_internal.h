@@ -20,9 +20,6 @@ typedef struct nt_scene_hull {
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest);
 double nt_scene_wheel_radius(const nt_wheel_def *w, double body_size);  /* m */
 
-/* LVLH to inertial (docs/interface.md: o3 = -r/|r| nadir, o2 = -(r x v)/|r x v|, o1 = o2 x o3), from
- * the inertial position r (m) and velocity v (m/s). The same construction as the simulator's. */
-nt_quat nt_scene_lvlh_quat(nt_vec3 r, nt_vec3 v);
 /* Display frame to inertial for a sample: identity, or its LVLH frame when the layout is LVLH. */
 nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s);
 /* Body to display frame: display_q* ⊗ q. */

@@ -9,6 +9,7 @@
  * s^4 + omega_c^2 (1 + 3 k1 + k1 k3) s^2 + 4 k1 k3 omega_c^4 must have two negative real roots
  * in s^2 (coefficients positive, discriminant positive); k1 > k3 is the pitch condition. */
 #include "nutate/analytic.h"
+#include "nutate/orbit.h"
 
 #include <math.h>
 
@@ -57,10 +58,8 @@ void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *or
     dest->roll_yaw_stable = dest->cond.k1_gt_k3 && dest->cond.product_positive &&
                             dest->cond.linear_positive && dest->cond.discriminant_positive;
 
-    double e = orbit->eccentricity;
-    double a = e > 0.0 && e < 1.0 ? orbit->radius / (1.0 - e) : orbit->radius;
-    dest->elliptic = e > 0.0;
-    dest->orbital_rate = a > 0.0 && orbit->mu > 0.0 ? sqrt(orbit->mu / (a * a * a)) : 0.0;
+    dest->elliptic = orbit->eccentricity > 0.0;
+    dest->orbital_rate = nt_orbit_mean_motion(orbit);
     if (dest->pitch_stable && i2 > 0.0 && dest->orbital_rate > 0.0) {
         dest->pitch_frequency = dest->orbital_rate * sqrt(3.0 * (i1 - i3) / i2);
         dest->pitch_period = 2.0 * NT_PI / dest->pitch_frequency;

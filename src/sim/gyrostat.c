@@ -219,7 +219,7 @@ void nt_model_shared_observe(const nt_model *m, double t, const double *y, nt_ve
         s->r = get3(y, l->r);
         s->v = get3(y, l->v);
         s->p = nt_vec3_scale(s->v, m->mp.mass);
-        nt_quat q_il = nt_lvlh_quat(s->r, s->v);
+        nt_quat q_il = nt_orbit_lvlh_quat(s->r, s->v);
         nt_euler_seq seq123 = { 0, 1, 2 };
         s->rpy = nt_euler_from_quat(seq123, nt_quat_mul(nt_quat_conj(q_il), s->q));
     }

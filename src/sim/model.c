@@ -21,8 +21,8 @@ static void initial_state(nt_model *m)
     if (m->has_orbit && sc->initial.frame == NT_FRAME_LVLH) {
         /* q and omega are given relative to LVLH: q_IB = q_IL ⊗ q_LB, and the inertial rate is
          * the relative one plus the LVLH frame's own, brought into body axes. */
-        nt_quat q_il = nt_lvlh_quat(r, v);
-        nt_vec3 w_l = nt_quat_rotate_inv(q_il, nt_lvlh_rate(r, v)); /* LVLH components */
+        nt_quat q_il = nt_orbit_lvlh_quat(r, v);
+        nt_vec3 w_l = nt_quat_rotate_inv(q_il, nt_orbit_lvlh_rate(r, v)); /* LVLH components */
         w = nt_vec3_add(w, nt_quat_rotate_inv(q, w_l));
         q = nt_quat_normalize(nt_quat_mul(q_il, q));
     }

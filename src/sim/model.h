@@ -10,6 +10,7 @@
 #ifndef NT_SIM_MODEL_H
 #define NT_SIM_MODEL_H
 
+#include "nutate/orbit.h"
 #include "nutate/sim.h"
 #include "ode.h"
 
@@ -111,13 +112,6 @@ bool nt_dense_solve(double *a, double *b, int n);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
 nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err);
 
-/* orbit.c: the LVLH frame (docs/interface.md: 3 nadir, 2 negative orbit normal, 1 = 2 x 3) as the
- * LVLH -> inertial quaternion, and its angular velocity, inertial frame, rad/s. */
-nt_quat nt_lvlh_quat(nt_vec3 r, nt_vec3 v);
-nt_vec3 nt_lvlh_rate(nt_vec3 r, nt_vec3 v);
-/* Initial position and velocity at periapsis: periapsis along inertial x, the orbit plane
- * tilted by the inclination about x. */
-void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v);
 
 /* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law; h is the hull +
  * wheels angular momentum J_rigid omega + h_w, body frame, N m s. */

@@ -4,11 +4,12 @@
  * only the geometric pieces. */
 #include "model.h"
 #include "nutate/attitude.h"
+#include "nutate/orbit.h"
 
 /* Columns of R_IL (v_I = R_IL v_L) are the LVLH axes in inertial components:
  *   o3 = -r/|r| (nadir), o2 = -(r x v)/|r x v| (negative orbit normal), o1 = o2 x o3,
  * which is along v for a circular orbit (o2 x o3 = (h x r)/(|h||r|) = v_perp / |v_perp|). */
-nt_quat nt_lvlh_quat(nt_vec3 r, nt_vec3 v)
+nt_quat nt_orbit_lvlh_quat(nt_vec3 r, nt_vec3 v)
 {
     nt_vec3 o3 = nt_vec3_neg(nt_vec3_normalize(r));
     nt_vec3 o2 = nt_vec3_neg(nt_vec3_normalize(nt_vec3_cross(r, v)));
@@ -20,7 +21,7 @@ nt_quat nt_lvlh_quat(nt_vec3 r, nt_vec3 v)
 /* The LVLH frame turns about the orbit normal n = (r x v)/|r x v| at the true anomaly's rate
  * dnu/dt = |r x v| / |r|^2 (two-body: the normal is fixed, and o3 follows r). Exact for
  * elliptic orbits too. Inertial frame, rad/s: omega_L = (r x v) / |r|^2. */
-nt_vec3 nt_lvlh_rate(nt_vec3 r, nt_vec3 v)
+nt_vec3 nt_orbit_lvlh_rate(nt_vec3 r, nt_vec3 v)
 {
     return nt_vec3_scale(nt_vec3_cross(r, v), 1.0 / nt_vec3_dot(r, r));
 }
@@ -34,4 +35,26 @@ void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v)
     double speed = sqrt(orbit->mu * (1.0 + orbit->eccentricity) / rp);
     *r = nt_vec3_make(rp, 0.0, 0.0);
     *v = nt_vec3_make(0.0, speed * cos(orbit->inclination), speed * sin(orbit->inclination));
+}
+
+/* Kepler's third law. Every orbit a scenario can describe is elliptic or circular (0 <= e < 1,
+ * validated): a from the periapsis radius. */
+double nt_orbit_semi_major_axis(const nt_orbit_def *orbit)
+{
+    double e = orbit->eccentricity;
+    return e > 0.0 && e < 1.0 ? orbit->radius / (1.0 - e) : orbit->radius;
+}
+
+double nt_orbit_mean_motion(const nt_orbit_def *orbit)
+{
+    double a = nt_orbit_semi_major_axis(orbit);
+    return a > 0.0 && orbit->mu > 0.0 ? sqrt(orbit->mu / (a * a * a)) : 0.0;
+}
+
+double nt_orbit_period(const nt_orbit_def *orbit)
+{
+    if (!(orbit->mu > 0.0) || !(orbit->eccentricity < 1.0))
+        return 0.0;
+    double a = orbit->radius / (1.0 - orbit->eccentricity);
+    return 2.0 * NT_PI * sqrt(a * a * a / orbit->mu);
 }

@@ -9,11 +9,12 @@
 
 #define DEG (180.0 / NT_PI)
 
-/* With an orbit, omega given relative to LVLH and the attitude relative to LVLH at t = 0 both
- * come from the model's initial state (its orbit and LVLH conventions, one source of truth). */
-static nt_result initial_state_from_model(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh,
-                                          nt_error *err)
+nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh, nt_error *err)
 {
+    *omega = sc->initial.omega;
+    *body_to_lvlh = nt_quat_identity();
+    if (!sc->orbit.enabled)
+        return NT_OK;
     nt_model *model = NULL;
     nt_sim *sim = NULL;
     nt_sample s;
@@ -42,10 +43,8 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
     a->omega = sc->initial.omega;
     a->h_wheels = nt_wheels_momentum(sc);
     a->body_to_lvlh = sc->initial.attitude;
-    if (sc->orbit.enabled) {
-        if (initial_state_from_model(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
-            return err->code;
-    }
+    if (sc->orbit.enabled && nt_analysis_flown_state(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
+        return err->code;
     nt_spin_analyze(&a->mp, a->omega, a->h_wheels, &a->spin);
     a->rigid_torque_free = nt_vec3_norm(a->h_wheels) == 0.0 && !sc->damper.enabled &&
                            sc->control.law == NT_CONTROL_NONE &&
