@@ -193,6 +193,27 @@ static void test_csv(void)
     free(buf);
 }
 
+/* One default frame size and one rule for bad sizes: 0 takes the default side by side, negative
+ * or oversized is refused, by the frame renderer too (before any GL context is made). */
+static void test_frame_size(void)
+{
+    nt_error err = { 0 };
+    int w = 0, h = 0;
+    ENSURE_OK(nt_frame_size_resolve(&w, &h, &err), &err);
+    ENSURE(w == NT_FRAME_DEFAULT_WIDTH && h == NT_FRAME_DEFAULT_HEIGHT && w == 1280 && h == 720);
+    w = 0, h = 300;
+    ENSURE_OK(nt_frame_size_resolve(&w, &h, &err), &err);
+    ENSURE(w == 1280 && h == 300);
+    w = -5, h = 720;
+    ENSURE(nt_frame_size_resolve(&w, &h, &err) == NT_ERR_INPUT);
+    ENSURE_MSG(strstr(err.message, "-5x720") != NULL, "%s", err.message);
+    w = NT_FRAME_MAX_SIDE + 1, h = 1;
+    ENSURE(nt_frame_size_resolve(&w, &h, &err) == NT_ERR_INPUT);
+    nt_frame_renderer *fr = NULL;
+    ENSURE(nt_frame_renderer_create(&(nt_frame_def){ .width = -1, .height = 90 }, &fr, &err) == NT_ERR_INPUT);
+    ENSURE(fr == NULL);
+}
+
 int main(void)
 {
     RUN(test_composite_expands);
@@ -203,5 +224,6 @@ int main(void)
     RUN(test_errors);
     RUN(test_name_of);
     RUN(test_csv);
+    RUN(test_frame_size);
     return nt_test_finish();
 }

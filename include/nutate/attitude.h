@@ -23,6 +23,9 @@ extern "C" {
 typedef struct nt_euler_seq { int i, j, k; } nt_euler_seq;
 
 /* Parses "313", "123", ...; returns false for anything that is not one of the 12 valid sequences. */
+/* The rotation taking +z onto the unit vector a (a mesh's axis onto a direction): about z x a
+ * by acos(a.z); the identity within 1e-12 of +z, a half turn about x within 1e-12 of -z. */
+NT_API nt_quat nt_quat_z_to(nt_vec3 a);
 NT_API bool nt_euler_seq_parse(int digits, nt_euler_seq *dest);
 
 /* Body-to-reference quaternion from Euler angles, rad. */

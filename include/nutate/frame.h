@@ -39,7 +39,7 @@ typedef struct nt_pane {
 } nt_pane;
 
 typedef struct nt_frame_def {
-    int width, height;         /* px; 0 = 1280 x 720 */
+    int width, height;         /* px; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT, negative: NT_ERR_INPUT */
     int msaa_samples;          /* 0 = 4 */
     bool no_overlay;           /* true: 3-D scene only (no text) */
     const char *shader_dir;    /* NULL: the shaders embedded at build time */

@@ -42,8 +42,16 @@ NT_API const char *nt_gl_backend_name(nt_gl_backend b);
  * The library reads NUTATE_GL only here: a renderer uses the backend of its definition. */
 NT_API nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err);
 
+/* The one default frame size (px) and the one rule for sizes, for the renderer, the frame
+ * renderer, the video writer and the command: a side of 0 (or both) takes its default, a side
+ * that is negative or over NT_FRAME_MAX_SIDE is NT_ERR_INPUT naming the size. */
+#define NT_FRAME_DEFAULT_WIDTH 1280
+#define NT_FRAME_DEFAULT_HEIGHT 720
+#define NT_FRAME_MAX_SIDE 16384
+NT_API nt_result nt_frame_size_resolve(int *width, int *height, nt_error *err);
+
 typedef struct nt_renderer_def {
-    int width, height;       /* px, whole frame; 0 = 1280 x 720 */
+    int width, height;       /* px, whole frame; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT (nt_frame_size_resolve) */
     int msaa_samples;        /* 0 = 4; 1 = no multisampling; clamped to GL_MAX_SAMPLES */
     const char *shader_dir;  /* NULL: embedded shaders; else reads DIR/<stem>.glsl */
     nt_gl_backend backend;   /* NT_GL_AUTO (the default): EGL, else OSMesa */

@@ -58,7 +58,9 @@ int nt_cli_still(int argc, char **argv)
         return gl_rc;
 
     nt_error err = { 0 };
-    int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
+    int width = c.width, height = c.height; /* 0: the default size; the options are 1..8192 */
+    if (nt_frame_size_resolve(&width, &height, &err) != NT_OK)
+        return nt_cli_usage_error("still", "%s", err.message);
     if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
                                        "pixels", "a smaller frame", &err) != NT_OK)
         return nt_cli_usage_error("still", "%s", err.message);

@@ -7,6 +7,7 @@
  * producer touches a slot between "count < cap" and "count++").
  * The first error on the encode thread stops it; the next add (or finish) returns it. */
 #include "nutate/video.h"
+#include "nutate/render.h"
 
 #include <errno.h>
 #include <pthread.h>
@@ -44,7 +45,7 @@ struct nt_video_writer {
 nt_video_def nt_video_def_default(void)
 {
     return (nt_video_def){
-        .path = NULL, .format = NT_VIDEO_AUTO, .width = 1280, .height = 720, .fps = 30,
+        .path = NULL, .format = NT_VIDEO_AUTO, .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .fps = 30,
         .crf = -1, .preset = NULL, .queue_frames = 0,
     };
 }
@@ -59,7 +60,7 @@ void nt_video_encoded_size(nt_video_format format, int width, int height, int *e
 void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps)
 {
     bool gif = format == NT_VIDEO_GIF;
-    int w = gif ? NT_VIDEO_GIF_WIDTH : 1280, h = gif ? NT_VIDEO_GIF_HEIGHT : 720;
+    int w = gif ? NT_VIDEO_GIF_WIDTH : NT_FRAME_DEFAULT_WIDTH, h = gif ? NT_VIDEO_GIF_HEIGHT : NT_FRAME_DEFAULT_HEIGHT;
     if (*width <= 0)
         *width = w;
     if (*height <= 0)

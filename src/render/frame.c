@@ -39,9 +39,9 @@ nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **
         return nt_error_set(err, NT_ERR_NOMEM, "frame renderer: out of memory");
     if (def)
         r->def = *def;
-    if (r->def.width <= 0 || r->def.height <= 0) {
-        r->def.width = 1280;
-        r->def.height = 720;
+    if (nt_frame_size_resolve(&r->def.width, &r->def.height, err) != NT_OK) {
+        free(r);
+        return err->code;
     }
     if (r->def.msaa_samples <= 0)
         r->def.msaa_samples = 4;

@@ -12,6 +12,7 @@
 #include "embedded.h"
 #include "gl_api.h"
 #include "mesh.h"
+#include "nutate/attitude.h"
 #include "nutate/render.h"
 
 typedef struct program {
@@ -58,7 +59,7 @@ struct nt_renderer {
 
 nt_renderer_def nt_renderer_def_default(void)
 {
-    return (nt_renderer_def){ 1280, 720, 4, NULL, NT_GL_AUTO };
+    return (nt_renderer_def){ NT_FRAME_DEFAULT_WIDTH, NT_FRAME_DEFAULT_HEIGHT, 4, NULL, NT_GL_AUTO };
 }
 
 /* ---------------------------------------------------------------- backends */
@@ -271,10 +272,9 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
 {
     *out = NULL;
     nt_renderer_def d = def ? *def : nt_renderer_def_default();
-    if (d.width == 0 && d.height == 0) { d.width = 1280; d.height = 720; }
     if (d.msaa_samples == 0) d.msaa_samples = 4;
-    if (d.width < 1 || d.height < 1 || d.width > 16384 || d.height > 16384)
-        return nt_error_set(err, NT_ERR_INPUT, "frame size %dx%d out of range (1..16384)", d.width, d.height);
+    if (nt_frame_size_resolve(&d.width, &d.height, err) != NT_OK)
+        return err->code;
     nt_renderer *r = calloc(1, sizeof *r);
     if (!r)
         return nt_error_set(err, NT_ERR_NOMEM, "renderer: out of memory");
@@ -551,17 +551,6 @@ static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 
     gl->DrawArrays(GL_TRIANGLES, 0, r->meshes[kind].count);
 }
 
-/* Rotation taking +z onto the unit vector a (for arrows). */
-static nt_quat quat_z_to(nt_vec3 a)
-{
-    double c = a.z;
-    if (c > 1.0 - 1e-12)
-        return nt_quat_identity();
-    if (c < -1.0 + 1e-12)
-        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
-    return nt_quat_from_axis_angle(nt_vec3_cross((nt_vec3){ 0, 0, 1 }, a), acos(c));
-}
-
 /* m per px at distance `depth` from the eye, for a pane `h` px high. */
 static double world_per_px(const nt_camera *cam, double depth, int h)
 {
@@ -577,7 +566,7 @@ static void draw_arrow_body(nt_renderer *r, nt_vec3 origin, nt_vec3 u, double le
                             double head_len, nt_color c)
 {
     double shaft = len - head_len;
-    nt_quat q = quat_z_to(u);
+    nt_quat q = nt_quat_z_to(u);
     if (shaft > 0.0)
         draw_mesh(r, NT_MESH_SHAFT, nt_vec3_madd(origin, u, 0.5 * shaft), q,
                   (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);

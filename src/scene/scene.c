@@ -64,18 +64,6 @@ void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *des
     dest->rpy = nt_vec3_madd(a->rpy, nt_vec3_sub(b->rpy, a->rpy), f);
 }
 
-/* Rotation taking the unit mesh's +z onto the unit vector a. */
-static nt_quat quat_z_to(nt_vec3 a)
-{
-    nt_vec3 z = { 0, 0, 1 };
-    double c = nt_vec3_dot(z, a);
-    if (c > 1.0 - 1e-12)
-        return nt_quat_identity();
-    if (c < -1.0 + 1e-12)
-        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
-    return nt_quat_from_axis_angle(nt_vec3_cross(z, a), acos(c));
-}
-
 static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_quat rot, nt_vec3 scale,
                                nt_color color, nt_pattern pattern, bool translucent)
 {
@@ -173,7 +161,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->wheel_count > NT_MAX_WHEELS;
         double angle = truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase)
                              : wd->phase + l->wheel_mark_rate[w] * smp->t;
-        nt_quat align = quat_z_to(nt_vec3_normalize(wd->axis));
+        nt_quat align = nt_quat_z_to(nt_vec3_normalize(wd->axis));
         nt_quat spin = nt_quat_from_axis_angle((nt_vec3){ 0, 0, 1 }, angle);
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
@@ -410,7 +398,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
             continue;
         }
         double height = c->slant * cos(c->half_angle), radius = c->slant * sin(c->half_angle);
-        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
+        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
                  with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true);
         nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
         nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
@@ -527,7 +515,7 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
      * runs, wide enough for its path (the herpolhode, the omega trace). */
     double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
     nt_vec3 centre = nt_vec3_scale(hd, d);
-    add_mesh(s, NT_MESH_DISC, centre, quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
+    add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
              NT_PATTERN_NONE, true);
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)

@@ -138,3 +138,13 @@ void nt_quat_to_axis_angle(nt_quat q, nt_vec3 *axis, double *angle)
     if (axis)
         *axis = s > 0.0 ? nt_vec3_scale(v, 1.0 / s) : nt_vec3_make(1.0, 0.0, 0.0);
 }
+
+nt_quat nt_quat_z_to(nt_vec3 a)
+{
+    double c = a.z; /* z . a */
+    if (c > 1.0 - 1e-12)
+        return nt_quat_identity();
+    if (c < -1.0 + 1e-12)
+        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
+    return nt_quat_from_axis_angle(nt_vec3_cross((nt_vec3){ 0, 0, 1 }, a), acos(c));
+}
