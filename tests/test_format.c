@@ -113,8 +113,28 @@ static void test_short_decimals_stay_short(void)
     ENSURE_MSG(bad == 0, "%d of 100000 short decimals not written in their short form", bad);
 }
 
+/* The one number reader: whole strings for options, tokens for scenario lists. */
+static void test_parse(void)
+{
+    double v = -1.0;
+    ENSURE(nt_parse_double("0.1", &v) && v == 0.1);
+    ENSURE(nt_parse_double("-2e3", &v) && v == -2000.0);
+    ENSURE(!nt_parse_double("", &v) && !nt_parse_double("1x", &v) && !nt_parse_double("1 ", &v));
+    ENSURE(!nt_parse_double("inf", &v) && !nt_parse_double("nan", &v) && !nt_parse_double("1e999", &v));
+    ENSURE(!nt_parse_double("1e-400", &v)); /* underflow: ERANGE, refused like overflow */
+    int i = 0;
+    ENSURE(nt_parse_int("-42", &i) && i == -42);
+    ENSURE(!nt_parse_int("4.2", &i) && !nt_parse_int("99999999999", &i));
+    const char *end;
+    ENSURE(nt_parse_double_at("1.5, 2", ",", &end, &v) == NT_PARSE_OK && v == 1.5 && *end == ',');
+    ENSURE(nt_parse_double_at("1.5,2", NULL, &end, &v) == NT_PARSE_NOT_A_NUMBER);
+    ENSURE(nt_parse_double_at("abc", ",", &end, &v) == NT_PARSE_NOT_A_NUMBER);
+    ENSURE(nt_parse_double_at("1e999 2", ",", &end, &v) == NT_PARSE_NOT_FINITE);
+}
+
 int main(void)
 {
+    RUN(test_parse);
     RUN(test_fixed_cases);
     RUN(test_random_bits_round_trip);
     RUN(test_short_decimals_stay_short);

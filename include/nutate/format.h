@@ -1,8 +1,10 @@
-/* nutate — numbers as text for the files the library and the command write (CSV).
+/* nutate — numbers as text: written for the files the library and the command write (CSV), and
+ * read, by one parser, from scenario files, --set values and the command's options.
  * Owner: core. */
 #ifndef NUTATE_FORMAT_H
 #define NUTATE_FORMAT_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "nutate/export.h"
@@ -20,6 +22,21 @@ extern "C" {
  * length, as snprintf does (the text is truncated, NUL-terminated, when size is too small;
  * NT_FORMAT_DOUBLE_MAX is always enough). */
 NT_API int nt_format_double(char *buf, size_t size, double v);
+
+/* How reading a number went. */
+typedef enum nt_parse_status {
+    NT_PARSE_OK,
+    NT_PARSE_NOT_A_NUMBER, /* nothing a number starts with, or text right after it */
+    NT_PARSE_NOT_FINITE    /* inf, nan, or out of a double's range (over- or underflow) */
+} nt_parse_status;
+
+/* Reads one number at s (strtod's syntax, C locale) and sets *end past it. The number must end
+ * at the string's end, at white space or at one of the characters in `stops` (NULL: none). */
+NT_API nt_parse_status nt_parse_double_at(const char *s, const char *stops, const char **end, double *out);
+/* A whole string as one finite number; false (out untouched) when it is not one. */
+NT_API bool nt_parse_double(const char *s, double *out);
+/* A whole string as a decimal int; false when it is not one or out of int's range. */
+NT_API bool nt_parse_int(const char *s, int *out);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "nutate/format.h"
 #include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
@@ -88,9 +89,6 @@ int nt_cli_usage_error(const char *verb, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
-/* Parses a whole string as a number; false when it is not one (or not finite). */
-bool nt_cli_parse_double(const char *s, double *out);
-bool nt_cli_parse_int(const char *s, int *out);
 
 /* SIGINT / SIGTERM (interrupt.c): installed once by main. Outside begin/end the signal ends
  * the process at once (exit 128 + N); between them it is only recorded, and the verb polls

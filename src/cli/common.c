@@ -9,32 +9,6 @@
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
 
-bool nt_cli_parse_double(const char *s, double *out)
-{
-    if (!s || !*s)
-        return false;
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (*end || errno == ERANGE || !isfinite(v))
-        return false;
-    *out = v;
-    return true;
-}
-
-bool nt_cli_parse_int(const char *s, int *out)
-{
-    if (!s || !*s)
-        return false;
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (*end || errno == ERANGE || v < -2147483647L || v > 2147483647L)
-        return false;
-    *out = (int)v;
-    return true;
-}
-
 int nt_cli_usage_error(const char *verb, const char *fmt, ...)
 {
     va_list ap;
@@ -148,7 +122,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     for (int k = 0; k < 3; k++) {
         if ((v = option_value(int_opts[k], argc, argv, i, &missing)) || missing) {
             int n;
-            if (missing || !nt_cli_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
+            if (missing || !nt_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
                 fprintf(stderr, "nutate: %s: needs a whole number in 1..%d%s%s%s\n", int_opts[k],
                         k == 2 ? 240 : 8192, missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
                 return -1;
@@ -164,7 +138,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     }
     if ((v = option_value("--duration", argc, argv, i, &missing)) || missing) {
         double d;
-        if (missing || !nt_cli_parse_double(v, &d) || !(d > 0.0)) {
+        if (missing || !nt_parse_double(v, &d) || !(d > 0.0)) {
             fprintf(stderr, "nutate: --duration: needs a positive number of seconds%s%s%s\n",
                     missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
             return -1;

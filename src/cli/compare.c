@@ -32,18 +32,6 @@ static const char usage[] =
     "  --quiet               print nothing; the exit status tells\n"
     "Metrics and defaults: docs/compare.md.\n";
 
-static bool parse_num(const char *s, double *out)
-{
-    if (!s || !*s)
-        return false;
-    char *end;
-    double v = strtod(s, &end);
-    if (*end || !isfinite(v))
-        return false;
-    *out = v;
-    return true;
-}
-
 /* First 8 bytes are the PNG signature. Returns 1 PNG, 0 not, -1 unreadable. */
 static int is_png(const char *path)
 {
@@ -132,7 +120,7 @@ int nt_cli_compare(int argc, char **argv)
                 return nt_cli_usage_error("compare", "--diff needs a file name");
             o.diff_path = argv[++i];
         } else if (!strcmp(a, "--max-diff") || !strcmp(a, "--pixel-threshold")) {
-            if (!parse_num(val, &x) || x < 0 || x > 255 || x != floor(x))
+            if (!nt_parse_double(val, &x) || x < 0 || x > 255 || x != floor(x))
                 return nt_cli_usage_error("compare", "%s needs an integer 0-255, not '%s'", a, val ? val : "");
             if (a[2] == 'm')
                 o.limits.has_max_diff = true, o.limits.max_diff = (int)x;
@@ -147,7 +135,7 @@ int nt_cli_compare(int argc, char **argv)
                 memcpy(buf, val, n - 1);
                 buf[n - 1] = 0;
             }
-            if (!parse_num(pct ? buf : val, &x) || x < 0 || (pct && x > 100))
+            if (!nt_parse_double(pct ? buf : val, &x) || x < 0 || (pct && x > 100))
                 return nt_cli_usage_error("compare", "--max-bad-pixels needs a count or a percentage (0.5%%), not '%s'",
                                           val ? val : "");
             o.limits.has_max_bad = true;
@@ -155,7 +143,7 @@ int nt_cli_compare(int argc, char **argv)
             o.limits.max_bad = pct ? x / 100.0 : x;
             i++;
         } else if (!strcmp(a, "--max-rmse") || !strcmp(a, "--min-psnr") || !strcmp(a, "--min-ssim")) {
-            if (!parse_num(val, &x))
+            if (!nt_parse_double(val, &x))
                 return nt_cli_usage_error("compare", "%s needs a number, not '%s'", a, val ? val : "");
             if (a[2] == 'm' && a[3] == 'a') {
                 if (x < 0)

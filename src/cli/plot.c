@@ -136,7 +136,7 @@ static int parse_args(options *o, int argc, char **argv)
                 return rc;
         } else if (IS("--rate")) {
             TAKE();
-            if (!nt_cli_parse_double(value, &o->rate) || !(o->rate > 0.0))
+            if (!nt_parse_double(value, &o->rate) || !(o->rate > 0.0))
                 return nt_cli_usage_error("plot", "--rate: needs a positive number of samples per second (got '%s')",
                                           value);
         } else

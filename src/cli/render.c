@@ -62,7 +62,7 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
         int num = 0;
         switch (k) {
         case 0:
-            if (!nt_cli_parse_int(v, &num) || num < 0 || num > 63) {
+            if (!nt_parse_int(v, &num) || num < 0 || num > 63) {
                 nt_cli_usage_error(verb, "--crf: needs a whole number 0..63 (got '%s')", v);
                 return -1;
             }
@@ -70,7 +70,7 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
             break;
         case 1: o->preset = v; break;
         case 2:
-            if (!nt_cli_parse_int(v, &num) || (num != 1 && num != 2 && num != 4 && num != 8)) {
+            if (!nt_parse_int(v, &num) || (num != 1 && num != 2 && num != 4 && num != 8)) {
                 nt_cli_usage_error(verb, "--msaa: needs 1, 2, 4 or 8 (got '%s')", v);
                 return -1;
             }

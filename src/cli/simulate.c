@@ -43,7 +43,7 @@ int nt_cli_simulate(int argc, char **argv)
             continue;
         if (strcmp(argv[i], "--rate") == 0 || strncmp(argv[i], "--rate=", 7) == 0) {
             const char *v = argv[i][6] == '=' ? argv[i] + 7 : (i + 1 < argc ? argv[++i] : NULL);
-            if (!v || !nt_cli_parse_double(v, &rate) || !(rate > 0.0) || rate > 1.0e6)
+            if (!v || !nt_parse_double(v, &rate) || !(rate > 0.0) || rate > 1.0e6)
                 return nt_cli_usage_error("simulate", "--rate: needs a positive number of Hz up to 1e6");
             continue;
         }

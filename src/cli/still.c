@@ -31,7 +31,7 @@ int nt_cli_still(int argc, char **argv)
         const char *arg = argv[i]; /* the option, before its value moves i on */
         int used = nt_cli_common_arg(&c, argc, argv, &i);
         if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
-            if (i + 1 >= argc || !nt_cli_parse_double(argv[i + 1], &t) || t < 0.0)
+            if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &t) || t < 0.0)
                 return nt_cli_usage_error("still", "-t: needs a time >= 0 in seconds");
             i++;
             continue;

@@ -6,9 +6,12 @@
  * (the double is within half an ulp, 1.1e-16 relative, of the decimal, far inside %.15g's
  * rounding step of 1e-15); %.15g therefore finds every value that was typed, or computed
  * exactly, in 15 digits or fewer. Values that need more get 16 or 17 digits, and 17 always
- * round-trip (IEEE 754-2008, 5.12.2). tests/test_format.c checks 300 000 random doubles. */
+ * round-trip (IEEE 754-2008, 5.12.2). tests/test_format.c checks 300 000 random doubles.
+ * And the one number reader (scenario values, --set, the command's options). */
 #include "nutate/format.h"
 
+#include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,4 +40,43 @@ int nt_format_double(char *buf, size_t size, double v)
         buf[len] = 0;
     }
     return n;
+}
+
+nt_parse_status nt_parse_double_at(const char *s, const char *stops, const char **end, double *out)
+{
+    char *e;
+    errno = 0;
+    double v = strtod(s, &e);
+    *end = e;
+    if (e == s || (*e && !isspace((unsigned char)*e) && !(stops && strchr(stops, *e))))
+        return NT_PARSE_NOT_A_NUMBER;
+    if (!isfinite(v) || errno == ERANGE)
+        return NT_PARSE_NOT_FINITE;
+    *out = v;
+    return NT_PARSE_OK;
+}
+
+bool nt_parse_double(const char *s, double *out)
+{
+    if (!s || !*s)
+        return false;
+    const char *end;
+    double v;
+    if (nt_parse_double_at(s, NULL, &end, &v) != NT_PARSE_OK || *end)
+        return false;
+    *out = v;
+    return true;
+}
+
+bool nt_parse_int(const char *s, int *out)
+{
+    if (!s || !*s)
+        return false;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (*end || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+        return false;
+    *out = (int)v;
+    return true;
 }

@@ -12,6 +12,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "nutate/format.h"
+
 #include "nutate/attitude.h"
 #include "nutate/plot_panels.h"
 
@@ -206,17 +208,17 @@ static int parse_numbers(const char *s, double *out, int max, char *why, size_t 
             snprintf(why, why_size, "too many numbers (expected %d)", max);
             return -1;
         }
-        char *end;
-        errno = 0;
-        double v = strtod(p, &end);
-        if (end == p || (*end && !isspace((unsigned char)*end) && *end != ',')) {
+        const char *end;
+        double v = 0.0;
+        nt_parse_status st = nt_parse_double_at(p, ",", &end, &v);
+        if (st == NT_PARSE_NOT_A_NUMBER) {
             const char *q = p;
             while (*q && !isspace((unsigned char)*q))
                 q++;
             snprintf(why, why_size, "'%.*s' is not a number", (int)(q - p), p);
             return -1;
         }
-        if (!isfinite(v) || errno == ERANGE) {
+        if (st == NT_PARSE_NOT_FINITE) {
             snprintf(why, why_size, "'%.*s' is not a finite number", (int)(end - p), p);
             return -1;
         }
