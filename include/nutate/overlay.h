@@ -26,12 +26,11 @@
 extern "C" {
 #endif
 
-#define NT_OVERLAY_DEFAULT_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
-#define NT_OVERLAY_DEFAULT_BOLD_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"
-
 typedef struct nt_overlay_def {
-    const char *font_path;       /* NULL: NT_OVERLAY_DEFAULT_FONT */
-    const char *bold_font_path;  /* NULL: NT_OVERLAY_DEFAULT_BOLD_FONT, or the regular font when absent */
+    const char *font_path;       /* NULL: DejaVu Sans through fontconfig (NT_ERR_INPUT when no font
+                                  * is installed at all) */
+    const char *bold_font_path;  /* NULL: its bold face through fontconfig; the regular face when
+                                  * no bold one loads */
 } nt_overlay_def;
 
 typedef struct nt_overlay nt_overlay;

@@ -1,4 +1,4 @@
-/* nutate — the frame's text, drawn with Cairo over FreeType faces loaded by path. */
+/* nutate — the frame's text, drawn with Cairo over FreeType faces (src/core/fonts.c). */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -11,64 +11,7 @@
 #include <cairo.h>
 
 #include "nutate/overlay.h"
-
-/* ---------------------------------------------------------------- font cache
- * cairo keeps font faces in caches of its own beyond our last reference, so an FT_Face must
- * outlive every cairo user in the process: the faces are loaded once and kept for good. */
-
-#define FONT_CACHE_MAX 8
-
-typedef struct cached_font {
-    char path[1024];
-    FT_Face face;
-    cairo_font_face_t *cairo_face;
-} cached_font;
-
-static pthread_mutex_t font_lock = PTHREAD_MUTEX_INITIALIZER;
-static FT_Library font_library;
-static bool font_library_ready;
-static cached_font font_cache[FONT_CACHE_MAX];
-static int font_cache_count;
-
-static cairo_font_face_t *font_get(const char *path, nt_error *err)
-{
-    cairo_font_face_t *result = NULL;
-    pthread_mutex_lock(&font_lock);
-    for (int i = 0; i < font_cache_count; i++)
-        if (strcmp(font_cache[i].path, path) == 0) {
-            result = font_cache[i].cairo_face;
-            break;
-        }
-    if (!result) {
-        if (!font_library_ready && FT_Init_FreeType(&font_library) == 0)
-            font_library_ready = true;
-        FT_Face face = NULL;
-        if (!font_library_ready) {
-            nt_error_set(err, NT_ERR_INTERNAL, "FreeType does not initialise");
-        } else if (font_cache_count >= FONT_CACHE_MAX) {
-            nt_error_set(err, NT_ERR_INTERNAL, "font cache full (%d fonts)", FONT_CACHE_MAX);
-        } else if (strlen(path) >= sizeof font_cache[0].path || FT_New_Face(font_library, path, 0, &face) != 0) {
-            nt_error_set(err, NT_ERR_INPUT, "%s: cannot load the font", path);
-        } else {
-            /* No hinting: glyph shapes and advances do not depend on the size grid, so text
-             * lays out the same everywhere. */
-            cairo_font_face_t *cf = cairo_ft_font_face_create_for_ft_face(face, FT_LOAD_NO_HINTING | FT_LOAD_NO_AUTOHINT);
-            if (cairo_font_face_status(cf) != CAIRO_STATUS_SUCCESS) {
-                nt_error_set(err, NT_ERR_INTERNAL, "%s: cairo cannot use the font", path);
-                cairo_font_face_destroy(cf);
-                FT_Done_Face(face);
-            } else {
-                cached_font *c = &font_cache[font_cache_count++];
-                snprintf(c->path, sizeof c->path, "%s", path);
-                c->face = face;
-                c->cairo_face = cf;
-                result = cf;
-            }
-        }
-    }
-    pthread_mutex_unlock(&font_lock);
-    return result;
-}
+#include "fonts.h"
 
 /* ---------------------------------------------------------------- overlay */
 
@@ -82,17 +25,19 @@ struct nt_overlay {
 nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err)
 {
     *out = NULL;
-    const char *reg = def && def->font_path ? def->font_path : NT_OVERLAY_DEFAULT_FONT;
-    const char *bold = def && def->bold_font_path ? def->bold_font_path : NT_OVERLAY_DEFAULT_BOLD_FONT;
     nt_overlay *ov = calloc(1, sizeof *ov);
     if (!ov)
         return nt_error_set(err, NT_ERR_NOMEM, "overlay: out of memory");
-    ov->regular = font_get(reg, err);
+    /* No hinting: glyph shapes and advances do not depend on the size grid, so text lays out
+     * the same everywhere. */
+    const int flags = FT_LOAD_NO_HINTING | FT_LOAD_NO_AUTOHINT;
+    ov->regular = def && def->font_path ? nt_fonts_face(def->font_path, flags, err) : nt_fonts_sans(false, flags, err);
     if (!ov->regular) {
         free(ov);
         return err ? err->code : NT_ERR_INPUT;
     }
-    ov->bold = font_get(bold, NULL);
+    ov->bold = def && def->bold_font_path ? nt_fonts_face(def->bold_font_path, flags, NULL)
+                                          : nt_fonts_sans(true, flags, NULL);
     if (!ov->bold)
         ov->bold = ov->regular;
     ov->options = cairo_font_options_create();

@@ -559,8 +559,9 @@ nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double heig
         return nt_error_set(err, NT_ERR_INPUT, "figure: 1 to 8 panels (got %d)", def->panel_count);
     nt_plot_canvas c;
     region_canvas(&c, cr, width, height);
+    if (nt_plot_fonts_load(&c, err) != NT_OK)
+        return err->code;
     cairo_save(cr);
-    nt_plot_fonts_load(&c);
     nt_result r = draw_frame_layer(&c, def, true, dest);
     nt_plot_fonts_release(&c);
     cairo_restore(cr);

@@ -27,9 +27,9 @@ nt_result nt_plot_canvas_commit(nt_plot_canvas *c, nt_error *err);
 /* Drops everything and removes the temporary; safe after commit or on a zeroed canvas. */
 void nt_plot_canvas_abort(nt_plot_canvas *c);
 
-/* Fonts (plot_text.c): DejaVu Sans by path through FreeType, hinting off; Cairo's toy face
- * "DejaVu Sans" when the file is missing. */
-void nt_plot_fonts_load(nt_plot_canvas *c);
+/* Fonts (plot_text.c): the sans face through fontconfig and FreeType (src/core/fonts.c),
+ * hinting off; NT_ERR_INPUT when no font is installed. */
+nt_result nt_plot_fonts_load(nt_plot_canvas *c, nt_error *err);
 void nt_plot_fonts_release(nt_plot_canvas *c);
 /* The text options of every figure (hinting off, grey antialiasing) on a context. */
 void nt_plot_fonts_options(cairo_t *cr);

@@ -1,62 +1,27 @@
-/* nutate plot — fonts and marked-up text. DejaVu Sans is loaded from its file through FreeType
- * (not looked up by fontconfig) with hinting off, so a figure's glyph positions depend on the
- * font file alone; the toy face is the fallback where the file is missing. */
+/* nutate plot — fonts and marked-up text. The sans face is found through fontconfig and loaded
+ * through FreeType (src/core/fonts.c, shared with the overlay) with hinting off, so a figure's
+ * glyph positions depend on the font file alone. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cairo-ft.h>
-#include <ft2build.h>
-#include FT_FREETYPE_H
-
+#include "fonts.h"
 #include "plot_internal.h"
 
-static const char *const font_paths[2] = {
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf",
-};
-
-/* Each face owns its FreeType library; both go when Cairo drops the face (it may cache it past
- * our reference, hence the user-data destructor rather than freeing here). */
-typedef struct ft_owner {
-    FT_Library lib;
-    FT_Face face;
-} ft_owner;
-
-static const cairo_user_data_key_t ft_key;
-
-static void ft_owner_free(void *p)
+nt_result nt_plot_fonts_load(nt_plot_canvas *c, nt_error *err)
 {
-    ft_owner *o = p;
-    FT_Done_Face(o->face);
-    FT_Done_FreeType(o->lib);
-    free(o);
-}
-
-static cairo_font_face_t *load_face(int which)
-{
-    ft_owner *o = calloc(1, sizeof *o);
-    if (o && FT_Init_FreeType(&o->lib) == 0) {
-        if (FT_New_Face(o->lib, font_paths[which], 0, &o->face) == 0) {
-            cairo_font_face_t *f = cairo_ft_font_face_create_for_ft_face(o->face, 0);
-            if (cairo_font_face_status(f) == CAIRO_STATUS_SUCCESS &&
-                cairo_font_face_set_user_data(f, &ft_key, o, ft_owner_free) == CAIRO_STATUS_SUCCESS)
-                return f;
-            cairo_font_face_destroy(f);
-            FT_Done_Face(o->face);
-        }
-        FT_Done_FreeType(o->lib);
+    /* Load flags 0: hinting is off through the font options below. A bold face that does not
+     * load falls back to the regular one; no font at all is an error. */
+    for (int i = 0; i < 2; i++) {
+        cairo_font_face_t *f = nt_fonts_sans(i == 1, 0, i == 0 ? err : NULL);
+        if (!f && i == 1)
+            f = c->fonts[0];
+        if (!f) /* only the regular face can fail, before anything is held */
+            return err ? err->code : NT_ERR_INPUT;
+        c->fonts[i] = cairo_font_face_reference(f); /* the cache keeps its own */
     }
-    free(o);
-    return cairo_toy_font_face_create("DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                                      which ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-}
-
-void nt_plot_fonts_load(nt_plot_canvas *c)
-{
-    for (int i = 0; i < 2; i++)
-        c->fonts[i] = load_face(i);
     nt_plot_fonts_options(c->cr);
+    return NT_OK;
 }
 
 void nt_plot_fonts_options(cairo_t *cr)

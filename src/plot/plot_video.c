@@ -252,7 +252,11 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
         return NT_ERR_NOMEM;
     if (!v->text.fonts[0]) {
         v->text.cr = cr;
-        nt_plot_fonts_load(&v->text);
+        if (nt_plot_fonts_load(&v->text, err) != NT_OK) {
+            v->text.cr = NULL;
+            nt_overlay_canvas_finish(cr, surf, NULL);
+            return err->code;
+        }
     }
     v->text.cr = cr;
     v->text.format = NT_PLOT_FORMAT_PNG;

@@ -73,7 +73,10 @@ nt_result nt_plot_canvas_open(nt_plot_canvas *c, const char *path, double width,
     c->cr = cairo_create(c->surface);
     cairo_set_source_rgb(c->cr, 1.0, 1.0, 1.0);
     cairo_paint(c->cr);
-    nt_plot_fonts_load(c);
+    if (nt_plot_fonts_load(c, err) != NT_OK) {
+        nt_plot_canvas_abort(c);
+        return err->code;
+    }
     return NT_OK;
 }
 
