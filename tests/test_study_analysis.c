@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "nt_test.h"
+#include "nt_test_study.h"
 #include "nutate/analysis.h"
 #include "nutate/json.h"
 #include "nutate/study.h"
@@ -89,17 +90,6 @@ static void test_numbers_and_structure(void)
     nt_json_write_number(m.f, 1.0 / 3.0, 10);
     ENSURE(strcmp(mb_close(&m), "0.3333333333") == 0);
     free(m.buf);
-}
-
-static nt_scenario *load(const char *name)
-{
-    static nt_scenario sc[4];
-    static int next;
-    nt_scenario *s = &sc[next++ % 4];
-    nt_study_def def = nt_study_def_default();
-    nt_error err = { 0 };
-    ENSURE_OK(nt_study_load_scenario(&def, name, s, &err), &err);
-    return s;
 }
 
 /* retrograde: an oblate cylinder (C > A): retrograde precession, inertial rate |h| / A (the

@@ -9,22 +9,12 @@
 #include <unistd.h>
 
 #include "nt_test.h"
+#include "nt_test_study.h"
 #include "nutate/analysis.h"
 #include "nutate/figure.h"
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
 #include "nutate/study.h"
-
-static nt_scenario *load(const char *name)
-{
-    static nt_scenario sc[4];
-    static int next;
-    nt_scenario *s = &sc[next++ % 4];
-    nt_study_def def = nt_study_def_default();
-    nt_error err = { 0 };
-    ENSURE_OK(nt_study_load_scenario(&def, name, s, &err), &err);
-    return s;
-}
 
 /* A given rate: duration * rate + 1 samples. Automatic: 24 a period of the fastest rate,
  * clamped to 1001..60001 (retrograde's 20 s at a few rad/s is under 1001). */
