@@ -55,6 +55,6 @@ double nt_orbit_period(const nt_orbit_def *orbit)
 {
     if (!(orbit->mu > 0.0) || !(orbit->eccentricity < 1.0))
         return 0.0;
-    double a = orbit->radius / (1.0 - orbit->eccentricity);
+    double a = nt_orbit_semi_major_axis(orbit);
     return 2.0 * NT_PI * sqrt(a * a * a / orbit->mu);
 }
