@@ -214,6 +214,39 @@ static void test_frame_size(void)
     ENSURE(fr == NULL);
 }
 
+/* A C user's scenario from the parts' defaults, with designated initialisers: a spinning box
+ * with one wheel, validated and integrated. |h| is conserved torque-free (1e-9 relative). */
+static void test_parts_defaults(void)
+{
+    static nt_scenario sc;
+    nt_scenario_default(&sc);
+    nt_body_def b = nt_body_def_default();
+    nt_wheel_def w = nt_wheel_def_default();
+    nt_view_def v = nt_view_def_default();
+    ENSURE(sc.body.mass == b.mass && sc.body.shape == b.shape && sc.body.size.z == b.size.z);
+    ENSURE(sc.wheels[3].axial_inertia == w.axial_inertia && sc.wheels[3].axis.z == w.axis.z);
+    ENSURE(sc.view.show_h == v.show_h && sc.view.elevation == v.elevation && sc.view.azimuth == v.azimuth);
+    sc.body = (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 0.3, 0.4, 0.5 }, .mass = 20.0 };
+    w.speed = 300.0;
+    sc.wheels[0] = w;
+    sc.wheel_count = 1;
+    sc.wheel_defined[0] = true; /* the parse record: which [wheel.N] sections appeared */
+    sc.initial.omega = (nt_vec3){ 0.1, 0.0, 0.5 };
+    sc.duration = 1.0;
+    nt_error err = { 0 };
+    ENSURE_OK(nt_scenario_validate(&sc, &err), &err);
+    nt_model *m = NULL;
+    nt_trajectory tr = { 0 };
+    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+    if (m) {
+        ENSURE_OK(nt_trajectory_compute(m, 0.1, 11, &tr, &err), &err);
+        if (tr.count == 11)
+            ENSURE_REL(nt_vec3_norm(tr.samples[10].h), nt_vec3_norm(tr.samples[0].h), 1e-9);
+    }
+    nt_trajectory_destroy(&tr);
+    nt_model_destroy(m);
+}
+
 int main(void)
 {
     RUN(test_composite_expands);
@@ -225,5 +258,6 @@ int main(void)
     RUN(test_name_of);
     RUN(test_csv);
     RUN(test_frame_size);
+    RUN(test_parts_defaults);
     return nt_test_finish();
 }

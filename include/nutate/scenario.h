@@ -173,6 +173,14 @@ typedef struct nt_scenario {
     nt_key_origin keys[NT_MAX_KEYS];
 } nt_scenario;
 
+/* The defaults of a scenario's parts, for C users building one with designated initialisers
+ * (nt_wheel_def w = nt_wheel_def_default(); w.speed = 500.0;): a 1 kg unit box, a small
+ * wheel about body z at rest, and the view's usual vectors, trace and camera angles. The
+ * parser starts from the same values (nt_scenario_default). */
+NT_API nt_body_def nt_body_def_default(void);
+NT_API nt_wheel_def nt_wheel_def_default(void);
+NT_API nt_view_def nt_view_def_default(void);
+
 /* Defaults for everything (a 20 s torque-free box); call before parsing. */
 NT_API void nt_scenario_default(nt_scenario *sc);
 

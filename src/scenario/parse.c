@@ -13,24 +13,37 @@
 #include "keys.h"
 #include "nutate/scenario.h"
 
+nt_body_def nt_body_def_default(void)
+{
+    return (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 1.0, 1.0, 1.0 }, .radius = 0.5, .length = 1.0,
+                          .mass = 1.0 };
+}
+
+nt_wheel_def nt_wheel_def_default(void)
+{
+    return (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4,
+                           .transverse_inertia = 1.0e-4 };
+}
+
+nt_view_def nt_view_def_default(void)
+{
+    return (nt_view_def){ .show_h = true, .show_omega = true, .show_axes = true, .show_cones = false,
+                          .show_trace = true, .show_labels = true, .trace_seconds = 0.0,
+                          .elevation = 20.0 * NT_PI / 180.0, .azimuth = 30.0 * NT_PI / 180.0 };
+}
+
 void nt_scenario_default(nt_scenario *sc)
 {
     memset(sc, 0, sizeof *sc);
     snprintf(sc->name, sizeof sc->name, "scenario");
     snprintf(sc->file, sizeof sc->file, "(defaults)");
     sc->duration = 20.0;
-    sc->body.shape = NT_SHAPE_BOX;
-    sc->body.size = (nt_vec3){ 1.0, 1.0, 1.0 };
-    sc->body.radius = 0.5;
-    sc->body.length = 1.0;
-    sc->body.mass = 1.0;
+    sc->body = nt_body_def_default();
     sc->initial.attitude = nt_quat_identity();
     sc->initial.frame = NT_FRAME_INERTIAL;
     sc->initial.euler_sequence = 313;
-    for (int i = 0; i < NT_MAX_WHEELS; i++) {
-        sc->wheels[i] = (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4,
-                                        .transverse_inertia = 1.0e-4 };
-    }
+    for (int i = 0; i < NT_MAX_WHEELS; i++)
+        sc->wheels[i] = nt_wheel_def_default();
     sc->control.law = NT_CONTROL_NONE;
     sc->control.k_omega = 0.01;
     sc->control.k_q = 0.001;
@@ -44,15 +57,7 @@ void nt_scenario_default(nt_scenario *sc)
     sc->integrator.step = 0.0;
     sc->damper.inertia = 0.2;
     sc->damper.damping = 0.05;
-    sc->view.show_h = true;
-    sc->view.show_omega = true;
-    sc->view.show_axes = true;
-    sc->view.show_cones = false;
-    sc->view.show_trace = true;
-    sc->view.show_labels = true;
-    sc->view.trace_seconds = 0.0;
-    sc->view.elevation = 20.0 * NT_PI / 180.0;
-    sc->view.azimuth = 30.0 * NT_PI / 180.0;
+    sc->view = nt_view_def_default();
 }
 
 static void record_origin(nt_scenario *sc, const char *key, int line)
