@@ -2,16 +2,23 @@
  *
  *   scenario.h   parse, override, validate scenario files; built-in presets
  *   sim.h        models, integration with dense output, trajectories
+ *   study.h      scenarios side by side (composites expanded), their runs and one frame clock
+ *   analysis.h   what `info` reports, computed into a struct, and its JSON
+ *   json.h       JSON out (always valid UTF-8)
  *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
  *   massprops.h  shapes, parallel axis, principal axes, the whole system's mass properties
+ *   orbit.h      the LVLH frame and its rate, the initial state, mean motion and period
  *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
  *   scene.h      what a pane shows at time t: layout, camera, bodies, vectors, traces
  *   render.h     the off-screen GL renderer (OSMesa, loaded at run time)
  *   overlay.h    the Cairo text and legend over a rendered pane
  *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
  *   png.h, video.h, video_reader.h   files in and out; atomic_file.h: all-or-nothing outputs
+ *   csv.h        the trajectory as CSV (simulate's rows and columns)
+ *   framemd5.h   per-frame MD5 files in FFmpeg's framemd5 format
  *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
+ *   figure.h     what `plot` draws: runs sampled for their fastest motion, panels, the map
  *   plot.h       time-series figures and the stability map
  *   plot_panels.h  the panel kinds of a run (omega, nutation, ...) and their series
  *   plot_video.h the "view + plots" layout and the captions inside the animation
@@ -22,17 +29,23 @@
 #ifndef NUTATE_NUTATE_H
 #define NUTATE_NUTATE_H
 
+#include "nutate/analysis.h"
 #include "nutate/analytic.h"
 #include "nutate/atomic_file.h"
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
+#include "nutate/csv.h"
 #include "nutate/export.h"
+#include "nutate/figure.h"
 #include "nutate/format.h"
+#include "nutate/framemd5.h"
 #include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
+#include "nutate/json.h"
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
+#include "nutate/orbit.h"
 #include "nutate/overlay.h"
 #include "nutate/plot.h"
 #include "nutate/plot_panels.h"
@@ -43,6 +56,7 @@
 #include "nutate/scenario.h"
 #include "nutate/scene.h"
 #include "nutate/sim.h"
+#include "nutate/study.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"

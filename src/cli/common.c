@@ -9,32 +9,6 @@
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
 
-bool nt_cli_parse_double(const char *s, double *out)
-{
-    if (!s || !*s)
-        return false;
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (*end || errno == ERANGE || !isfinite(v))
-        return false;
-    *out = v;
-    return true;
-}
-
-bool nt_cli_parse_int(const char *s, int *out)
-{
-    if (!s || !*s)
-        return false;
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (*end || errno == ERANGE || v < -2147483647L || v > 2147483647L)
-        return false;
-    *out = (int)v;
-    return true;
-}
-
 /* Prints a message that quotes the command line the way the library's messages quote input:
  * control characters as \xNN, cut visibly with "…" (nt_text_escape). */
 static void say_escaped(const char *fmt, va_list ap)
@@ -172,7 +146,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     for (int k = 0; k < 3; k++) {
         if ((v = option_value(int_opts[k], argc, argv, i, &missing)) || missing) {
             int n;
-            if (missing || !nt_cli_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
+            if (missing || !nt_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
                 say("nutate: %s: needs a whole number in 1..%d%s%s%s", int_opts[k],
                         k == 2 ? 240 : 8192, missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
                 return -1;
@@ -188,7 +162,7 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     }
     if ((v = option_value("--duration", argc, argv, i, &missing)) || missing) {
         double d;
-        if (missing || !nt_cli_parse_double(v, &d) || !(d > 0.0)) {
+        if (missing || !nt_parse_double(v, &d) || !(d > 0.0)) {
             say("nutate: --duration: needs a positive number of seconds%s%s%s",
                     missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
             return -1;
@@ -207,113 +181,35 @@ operand:
     return 1;
 }
 
-static int apply_overrides(const nt_cli_common *c, nt_scenario *sc)
+nt_study_def nt_cli_study_def(const nt_cli_common *c, const char *default_name)
 {
-    nt_error err = { 0 };
-    for (int k = 0; k < c->set_count; k++)
-        if (nt_scenario_set(sc, c->sets[k], &err) != NT_OK)
-            return nt_cli_fail(&err);
-    if (c->duration > 0.0)
-        sc->duration = c->duration;
-    if (nt_scenario_validate(sc, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    return 0;
+    nt_study_def def = nt_study_def_default();
+    def.scenarios = c->scenarios;
+    def.scenario_count = c->scenario_count;
+    if (default_name)
+        def.default_scenario = default_name;
+    def.sets = c->sets;
+    def.set_count = c->set_count;
+    def.duration = c->duration;
+    return def;
 }
 
 int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_scenario *dest)
 {
+    nt_study_def def = nt_cli_study_def(c, NULL);
     nt_error err = { 0 };
-    if (nt_scenario_load(dest, name_or_path, &err) != NT_OK)
-        return nt_cli_fail(&err);
-    return apply_overrides(c, dest);
-}
-
-/* A composite's pane names are paths relative to the composite's own file when such a file
- * exists there, else presets (or paths relative to the working directory). */
-static void resolve_pane(const nt_scenario *composite, const char *pane, char *dest, size_t size)
-{
-    const char *slash = strrchr(composite->file, '/');
-    if (pane[0] != '/' && slash) {
-        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->file), composite->file, pane);
-        FILE *f = fopen(dest, "rb");
-        if (f) {
-            fclose(f);
-            return;
-        }
-    }
-    snprintf(dest, size, "%s", pane);
+    return nt_study_load_scenario(&def, name_or_path, dest, &err) == NT_OK ? 0 : nt_cli_fail(&err);
 }
 
 int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
                       int *pane_count, char *title, size_t title_size)
 {
-    *pane_count = 0;
-    *panes = NULL;
-    if (title && title_size)
-        title[0] = 0;
-    nt_scenario *list = calloc(NT_CLI_MAX_SCENARIOS * 8, sizeof *list);
-    nt_scenario *top = malloc(sizeof *top);
-    if (!list || !top) {
-        free(list);
-        free(top);
-        fprintf(stderr, "nutate: out of memory\n");
-        return 3;
-    }
-    int n = 0;
-    for (int s = 0; s < count; s++) {
-        int rc = nt_cli_load_scenario(c, names[s], top);
-        if (rc != 0) {
-            free(list);
-            free(top);
-            return rc;
-        }
-        if (top->pane_count == 0) {
-            list[n++] = *top;
-            continue;
-        }
-        if (title && title_size && count == 1)
-            snprintf(title, title_size, "%s", top->title);
-        for (int p = 0; p < top->pane_count; p++) {
-            char path[NT_PATH_MAX + 16];
-            resolve_pane(top, top->panes[p], path, sizeof path);
-            if (n == NT_CLI_MAX_SCENARIOS * 8)
-                break;
-            nt_error err = { 0 };
-            int line = nt_scenario_key_line(top, "scenario.panes");
-            if (nt_scenario_load(&list[n], path, &err) != NT_OK) {
-                if (line > 0)
-                    nt_error_prefix(&err, "%s:%d: scenario.panes", top->file, line);
-                else
-                    nt_error_prefix(&err, "%s: scenario.panes", top->file);
-                free(list);
-                free(top);
-                return nt_cli_fail(&err);
-            }
-            if (list[n].pane_count > 0) {
-                nt_error_set(&err, NT_ERR_INPUT, "scenario.panes: %s is itself a composite", path);
-                if (line > 0)
-                    nt_error_prefix(&err, "%s:%d", top->file, line);
-                else
-                    nt_error_prefix(&err, "%s", top->file);
-                nt_cli_fail(&err);
-                free(list);
-                free(top);
-                return 2;
-            }
-            if (top->duration_given)
-                list[n].duration = top->duration;
-            int rc2 = apply_overrides(c, &list[n]);
-            if (rc2 != 0) {
-                free(list);
-                free(top);
-                return rc2;
-            }
-            n++;
-        }
-    }
-    free(top);
-    *panes = list;
-    *pane_count = n;
+    nt_study_def def = nt_cli_study_def(c, NULL);
+    def.scenarios = names;
+    def.scenario_count = count;
+    nt_error err = { 0 };
+    if (nt_study_load_panes(&def, panes, pane_count, title, title_size, &err) != NT_OK)
+        return nt_cli_fail(&err);
     return 0;
 }
 

@@ -3,7 +3,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "cli/show.h"
+#include "cli/cli.h"
 #include "nutate/limits.h"
 #include "nutate/png.h"
 
@@ -31,7 +31,7 @@ int nt_cli_still(int argc, char **argv)
         const char *arg = argv[i]; /* the option, before its value moves i on */
         int used = nt_cli_common_arg(&c, argc, argv, &i);
         if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
-            if (i + 1 >= argc || !nt_cli_parse_double(argv[i + 1], &t) || t < 0.0)
+            if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &t) || t < 0.0)
                 return nt_cli_usage_error("still", "-t: needs a time >= 0 in seconds");
             i++;
             continue;
@@ -58,27 +58,28 @@ int nt_cli_still(int argc, char **argv)
         return gl_rc;
 
     nt_error err = { 0 };
-    int width = c.width ? c.width : 1280, height = c.height ? c.height : 720;
+    int width = c.width, height = c.height; /* 0: the default size; the options are 1..8192 */
+    if (nt_frame_size_resolve(&width, &height, &err) != NT_OK)
+        return nt_cli_usage_error("still", "%s", err.message);
     if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
                                        "pixels", "a smaller frame", &err) != NT_OK)
         return nt_cli_usage_error("still", "%s", err.message);
     int rc = nt_cli_check_output(c.output); /* a directory or a socket: refused before any work */
     if (rc)
         return rc;
-    nt_show show;
-    rc = nt_show_load(&c, "direct-vs-retrograde", &show);
-    if (rc)
-        return rc;
-    if (t > show.duration) {
-        double duration = show.duration; /* free clears the show */
-        nt_show_free(&show);
+    nt_study_def sdef = nt_cli_study_def(&c, "direct-vs-retrograde");
+    nt_study *study = NULL;
+    if (nt_study_create(&sdef, &study, &err) != NT_OK)
+        return nt_cli_fail(&err);
+    if (t > nt_study_duration(study)) {
+        double duration = nt_study_duration(study);
+        nt_study_destroy(study);
         return nt_cli_usage_error("still", "-t %g: past the scenario's duration (%g s)", t, duration);
     }
     /* Integrate only up to t: samples every 1/60 s of video time keep traces smooth. */
-    rc = nt_show_integrate(&show, t, 0.0);
-    if (rc) {
-        nt_show_free(&show);
-        return rc;
+    if (nt_study_integrate(study, t, 0.0, &err) != NT_OK) {
+        nt_study_destroy(study);
+        return nt_cli_fail(&err);
     }
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
@@ -87,7 +88,7 @@ int nt_cli_still(int argc, char **argv)
                           .gl_backend = gl };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)
-        r = nt_frame_render(fr, show.panes, show.pane_count, t, &img, &err);
+        r = nt_frame_render(fr, nt_study_panes(study), nt_study_pane_count(study), t, &img, &err);
     if (r == NT_OK) {
         nt_cli_output_begin(); /* a signal now waits for the PNG to be whole (or removed) */
         r = nt_png_write(c.output, &img, &err);
@@ -95,6 +96,6 @@ int nt_cli_still(int argc, char **argv)
     }
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
-    nt_show_free(&show);
+    nt_study_destroy(study);
     return r == NT_OK ? 0 : nt_cli_fail(&err);
 }

@@ -8,6 +8,7 @@
 #include "nutate/analytic.h"
 #include "nutate/attitude.h"
 #include "nutate/massprops.h"
+#include "nutate/orbit.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -63,18 +64,6 @@ void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *des
     dest->r = nt_vec3_madd(a->r, nt_vec3_sub(b->r, a->r), f);
     dest->v = nt_vec3_madd(a->v, nt_vec3_sub(b->v, a->v), f);
     dest->rpy = nt_vec3_madd(a->rpy, nt_vec3_sub(b->rpy, a->rpy), f);
-}
-
-/* Rotation taking the unit mesh's +z onto the unit vector a. */
-static nt_quat quat_z_to(nt_vec3 a)
-{
-    nt_vec3 z = { 0, 0, 1 };
-    double c = nt_vec3_dot(z, a);
-    if (c > 1.0 - 1e-12)
-        return nt_quat_identity();
-    if (c < -1.0 + 1e-12)
-        return (nt_quat){ 0.0, 1.0, 0.0, 0.0 };
-    return nt_quat_from_axis_angle(nt_vec3_cross(z, a), acos(c));
 }
 
 static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_quat rot, nt_vec3 scale,
@@ -176,7 +165,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         bool imbalanced = wd->static_imbalance != 0.0 || wd->dynamic_imbalance != 0.0;
         /* An imbalanced wheel is drawn in the simulation's wheel frame (x_w = the static
          * offset's direction at angle 0), so its spoke points at its offset mass. */
-        nt_quat align = quat_z_to(e);
+        nt_quat align = nt_quat_z_to(e);
         nt_vec3 a = { 1, 0, 0 }, b = { 0, 1, 0 };
         if (imbalanced) {
             nt_wheel_frame(e, &a, &b);
@@ -211,7 +200,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
             double sg = wd->dynamic_imbalance * (wd->axial_inertia - wd->transverse_inertia) >= 0.0 ? 1.0 : -1.0;
             nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)), nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
             double len = 2.8 * r, rr = 0.07 * r;
-            add_mesh(s, NT_MESH_CYLINDER, p, quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE, false);
+            add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE, false);
             if (!dynamic_named && sc->view.show_labels) {
                 add_label(s, "dynamic imbalance", nt_vec3_madd(p, dir, 0.5 * len), mark);
                 dynamic_named = true;
@@ -456,7 +445,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
             continue;
         }
         double height = c->slant * cos(c->half_angle), radius = c->slant * sin(c->half_angle);
-        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
+        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
                  with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true);
         nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
         nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
@@ -573,7 +562,7 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
      * runs, wide enough for its path (the herpolhode, the omega trace). */
     double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
     nt_vec3 centre = nt_vec3_scale(hd, d);
-    add_mesh(s, NT_MESH_DISC, centre, quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
+    add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
              NT_PATTERN_NONE, true);
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)
@@ -705,7 +694,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
         }
     p += path->count;
     /* The LVLH triad at the satellite. */
-    nt_quat ql = nt_scene_lvlh_quat(smp->r, smp->v);
+    nt_quat ql = nt_quat_normalize(nt_orbit_lvlh_quat(smp->r, smp->v));
     const char *names[3] = { "along-track", "-orbit normal", "nadir" };
     nt_color cols[3] = { pal->text, pal->axis[1], { 0.45f, 0.75f, 1.00f, 1.0f } };
     double len = 0.22 * rn;
