@@ -73,6 +73,10 @@ NT_API nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer
 /* Queues one frame (copied; its size must match); blocks while the queue is full. An error
  * on the encode thread (encoder, disk) is returned by the next add, or by finish. */
 NT_API nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err);
+/* The same without the copy: frame's buffer goes into the queue and frame gets a free queue
+ * buffer of the same size in exchange, whose contents are undefined (the caller draws the next
+ * frame over all of it: nt_frame_render does). Copies instead when frame's rows are padded. */
+NT_API nt_result nt_video_writer_add_swap(nt_video_writer *w, nt_image *frame, nt_error *err);
 /* Flushes the encoder, writes the trailer, renames the output into place. */
 NT_API nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
 /* After finish of a PNG sequence: how many stale frames of an earlier run it removed. */

@@ -208,7 +208,7 @@ int nt_cli_render(int argc, char **argv)
             goto fail;
         if (md5 && nt_framemd5_add(md5, &img, &err) != NT_OK)
             goto fail;
-        if (nt_video_writer_add(vw, &img, &err) != NT_OK)
+        if (nt_video_writer_add_swap(vw, &img, &err) != NT_OK)
             goto fail;
         if (show_progress && (k % 5 == 0 || k + 1 == frames))
             progress(k + 1, frames, started);

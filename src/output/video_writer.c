@@ -1,10 +1,11 @@
-/* nutate — the video writer: a bounded queue of frame copies between the caller (rendering)
+/* nutate — the video writer: a bounded queue of frames between the caller (rendering)
  * and an encode thread, so rendering frame n+1 overlaps encoding frame n.
  *
  * One producer (the caller of add) and one consumer (the encode thread). A slot stays
  * "occupied" until the consumer has finished encoding it, so the producer never overwrites a
  * frame being encoded, and the copy into a free slot happens outside the lock (only the
- * producer touches a slot between "count < cap" and "count++").
+ * producer touches a slot between "count < cap" and "count++"). add_swap queues without the
+ * copy (3.7 MB a 1280x720 frame): the caller's buffer and the free slot's change places.
  * The first error on the encode thread stops it; the next add (or finish) returns it. */
 #include "nutate/video.h"
 
@@ -228,7 +229,8 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     return NT_OK;
 }
 
-nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err)
+/* Queues frame by a copy, or, when swap is frame itself, by exchanging its buffer with a free slot's. */
+static nt_result writer_add(nt_video_writer *w, const nt_image *frame, nt_image *swap, nt_error *err)
 {
     if (!w || w->done)
         return nt_error_set(err, NT_ERR_INTERNAL, "video writer: add after finish");
@@ -244,15 +246,21 @@ nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_erro
         pthread_mutex_unlock(&w->mu);
         return w->thread_err.code;
     }
-    uint8_t *slot = w->slots[(w->head + w->count) % w->cap];
+    uint8_t **slot = &w->slots[(w->head + w->count) % w->cap];
     pthread_mutex_unlock(&w->mu);
 
     size_t row = (size_t)w->def.width * 4;
-    if (frame->stride == row) {
-        memcpy(slot, frame->pixels, w->frame_bytes);
+    if (swap && frame->stride == row) {
+        /* The image's buffer becomes the slot and the free slot's buffer the image's: both are
+         * width * height * 4 bytes from malloc (nt_image_create), so either side frees either. */
+        uint8_t *mine = *slot;
+        *slot = swap->pixels;
+        swap->pixels = mine;
+    } else if (frame->stride == row) {
+        memcpy(*slot, frame->pixels, w->frame_bytes);
     } else {
         for (int y = 0; y < frame->height; y++)
-            memcpy(slot + (size_t)y * row, nt_image_row(frame, y), row);
+            memcpy(*slot + (size_t)y * row, nt_image_row(frame, y), row);
     }
 
     pthread_mutex_lock(&w->mu);
@@ -260,6 +268,16 @@ nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_erro
     pthread_cond_signal(&w->not_empty);
     pthread_mutex_unlock(&w->mu);
     return NT_OK;
+}
+
+nt_result nt_video_writer_add(nt_video_writer *w, const nt_image *frame, nt_error *err)
+{
+    return writer_add(w, frame, NULL, err);
+}
+
+nt_result nt_video_writer_add_swap(nt_video_writer *w, nt_image *frame, nt_error *err)
+{
+    return writer_add(w, frame, frame, err);
 }
 
 static void stop_thread(nt_video_writer *w, bool abort)

@@ -52,6 +52,7 @@ struct nt_renderer {
     bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
     int bg_count;
     bool frame_from_cache;           /* begin copied the cache into the frame */
+    long frames_begun;               /* nt_renderer_begin calls: the cache starts with the second */
     uint8_t *readback;           /* width * height * 4, BGRA top-down */
     float line_width;            /* px */
 };
@@ -372,7 +373,7 @@ int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
  * and drawing the background: the cache holds the very samples that drawing gave, and black
  * (the clear colour) outside the cached panes. A frame whose panes differ from the cached ones
  * falls back to clearing what the cache put there and drawing backgrounds itself, and the cache
- * then learns the new panes. */
+ * then learns the new panes. A still never makes the cache: it starts with the second frame. */
 
 /* Clears the frame's colour to the clear colour inside x, y, w, h (scissored). */
 static void clear_rect(nt_gl *gl, const int rc[4])
@@ -422,6 +423,7 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     gl->Disable(GL_SCISSOR_TEST);
     gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     r->frame_from_cache = r->bg_count > 0;
+    r->frames_begun++;
     for (int i = 0; i < r->bg_count; i++)
         r->bg_drawn[i] = false;
     if (r->frame_from_cache) {
@@ -474,6 +476,10 @@ static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_
     }
     if (known >= 0)
         return NT_OK;  /* drawn twice in one frame: the cache has it already */
+    /* A single frame (a still) would pay for the cache (a multisampled buffer's fresh pages, its
+     * clear, a second drawing) and never copy from it: it starts with the second frame. */
+    if (r->frames_begun < 2)
+        return NT_OK;
     if (!r->fbo_bg) {
         gl->GenFramebuffers(1, &r->fbo_bg);
         gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
