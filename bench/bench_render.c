@@ -4,7 +4,9 @@
  *   - encode-only ms/frame (the same frames, pre-rendered, through the H.264 writer),
  *   - end-to-end frames/s of `nutate render` as a process, and its ratio to render + encode,
  *   - `nutate still` latency from process start,
- *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py).
+ *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py),
+ *     two panes and one, and Matplotlib's still of the same frame (its --still),
+ *   - the CPU time (user + system, all threads) of each, which a shared machine disturbs less.
  * Each figure is the median of several runs; ratios come from one run's numbers. The GL backend
  * is NUTATE_GL's (auto, osmesa, egl; docs/rendering.md), for the frames rendered here and for
  * the `nutate` processes, which inherit it; the report names the one used and its renderer.
@@ -17,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -38,6 +41,17 @@ static double cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU seconds (user + system) of the waited-for children so far. */
+static double children_cpu(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_CHILDREN, &ru);
+    return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+/* CPU seconds (user + system, all its threads) of the last process run_process ran. */
+static double last_process_cpu;
+
 /* Runs argv as a process with stdout/stderr to /dev/null; returns wall seconds or -1. */
 static double run_process(char *const argv[])
 {
@@ -45,6 +59,7 @@ static double run_process(char *const argv[])
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", 1 /* O_WRONLY */, 0);
     posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", 1, 0);
+    double cpu0 = children_cpu();
     double t0 = nt_bench_now();
     pid_t pid;
     if (posix_spawn(&pid, argv[0], &fa, NULL, argv, environ) != 0) {
@@ -54,6 +69,7 @@ static double run_process(char *const argv[])
     int status = 0;
     waitpid(pid, &status, 0);
     double t = nt_bench_now() - t0;
+    last_process_cpu = children_cpu() - cpu0; /* the waited-for child's, one child at a time */
     posix_spawn_file_actions_destroy(&fa);
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1.0;
 }
@@ -134,8 +150,9 @@ int main(int argc, char **argv)
     printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
            nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
+    double encode_cpu_ms[50], e2e_cpu[50], still_cpu[50], one_cpu[50], mpl_cpu[50], mpl1_cpu[50], mpl_still_cpu[50];
     double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50], one_s[50],
-        mpl1_s[50];
+        mpl1_s[50], mpl_still_s[50];
     for (int r = 0; r < runs; r++) {
         double c0 = cpu_now();
         double t0 = nt_bench_now();
@@ -183,6 +200,7 @@ int main(int argc, char **argv)
         vdef.height = height;
         vdef.fps = fps;
         nt_video_writer *vw = NULL;
+        double c0 = cpu_now();
         double t0 = nt_bench_now();
         if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK) {
             fprintf(stderr, "bench_render: %s\n", err.message);
@@ -196,6 +214,7 @@ int main(int argc, char **argv)
         }
         nt_video_writer_destroy(vw);
         encode_ms[r] = 1e3 * (nt_bench_now() - t0) / frames;
+        encode_cpu_ms[r] = 1e3 * (cpu_now() - c0) / frames;
     }
     for (int k = 0; k < frames; k++)
         nt_image_destroy(&imgs[k]);
@@ -212,14 +231,17 @@ int main(int argc, char **argv)
     char *one_argv[] = { nutate, "render", "retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     for (int r = 0; r < runs; r++) {
         e2e_s[r] = run_process(e2e_argv);
+        e2e_cpu[r] = last_process_cpu;
         still_s[r] = run_process(still_argv);
+        still_cpu[r] = last_process_cpu;
         one_s[r] = run_process(one_argv);
+        one_cpu[r] = last_process_cpu;
         if (e2e_s[r] < 0 || still_s[r] < 0 || one_s[r] < 0) {
             fprintf(stderr, "bench_render: running %s failed\n", nutate);
             return 1;
         }
     }
-    double mpl = -1.0, mpl1 = -1.0;
+    double mpl = -1.0, mpl1 = -1.0, mpl_still = -1.0;
     if (matplotlib) {
         char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32];
         snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
@@ -228,15 +250,26 @@ int main(int argc, char **argv)
         char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
         int mruns = runs < 3 ? runs : 3;
         char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
+        char mpl_png[PATH_MAX];
+        snprintf(mpl_png, sizeof mpl_png, "%s/mpl.png", tmpdir);
+        char *mpls_argv[] = { "/usr/bin/python3", script, "--still", "1", "-o", mpl_png, NULL };
         for (int r = 0; r < mruns; r++) {
             mpl_s[r] = run_process(mpl_argv);
+            mpl_cpu[r] = last_process_cpu;
             mpl1_s[r] = run_process(mpl1_argv);
+            mpl1_cpu[r] = last_process_cpu;
+            mpl_still_s[r] = run_process(mpls_argv);
+            mpl_still_cpu[r] = last_process_cpu;
         }
         mpl = mpl_s[0] < 0 ? -1.0 : nt_bench_median(mpl_s, mruns);
         mpl1 = mpl1_s[0] < 0 ? -1.0 : nt_bench_median(mpl1_s, mruns);
+        mpl_still = mpl_still_s[0] < 0 ? -1.0 : nt_bench_median(mpl_still_s, mruns);
     }
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
+    double cpu_ratio0 = e2e_cpu[0] / ((render_cpu_ms[0] + encode_cpu_ms[0]) * frames / 1e3);
+    double mpl_ratio0 = mpl > 0 ? mpl_s[0] / e2e_s[0] : -1.0, mpl1_ratio0 = mpl1 > 0 ? mpl1_s[0] / one_s[0] : -1.0;
+    double still_ratio0 = mpl_still > 0 ? mpl_still_s[0] / still_s[0] : -1.0;
     double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
     double ms = nt_bench_median(still_s, runs), m1 = nt_bench_median(one_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
@@ -258,6 +291,27 @@ int main(int argc, char **argv)
                mt);
     if (mpl1 > 0)
         printf("  one pane, Matplotlib / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl1 / m1, mpl1, m1);
+    if (mpl_still > 0)
+        printf("  still from process start, Matplotlib / nutate (median): %.2fx   (%.3f s vs %.3f s; target >= 3x)\n",
+               mpl_still / ms, mpl_still, ms);
+    if (mpl > 0)
+        printf("  Matplotlib / nutate, run 1: two panes %.2fx, one pane %.2fx, still %.2fx\n", mpl_ratio0, mpl1_ratio0,
+               still_ratio0);
+    /* CPU seconds (user + system, every thread): what a loaded machine's wall times hide. */
+    double mrc = nt_bench_median(render_cpu_ms, runs), mec = nt_bench_median(encode_cpu_ms, runs);
+    double mtc = nt_bench_median(e2e_cpu, runs);
+    printf("\nCPU (user + system, all threads; medians)\n");
+    printf("  render only %.2f ms/frame, encode only %.2f ms/frame; end to end %.3f s, one pane %.3f s, still %.3f s\n",
+           mrc, mec, mtc, nt_bench_median(one_cpu, runs), nt_bench_median(still_cpu, runs));
+    printf("  end-to-end / (render-only + encode-only) CPU, run 1: %.3f   median runs: %.3f\n", cpu_ratio0,
+           mtc / ((mrc + mec) * frames / 1e3));
+    if (mpl > 0) {
+        int mruns = runs < 3 ? runs : 3;
+        printf("  Matplotlib / nutate CPU: two panes %.2fx, one pane %.2fx, still %.2fx (%.2f, %.2f, %.3f s)\n",
+               nt_bench_median(mpl_cpu, mruns) / mtc, nt_bench_median(mpl1_cpu, mruns) / nt_bench_median(one_cpu, runs),
+               nt_bench_median(mpl_still_cpu, mruns) / nt_bench_median(still_cpu, runs),
+               nt_bench_median(mpl_cpu, mruns), nt_bench_median(mpl1_cpu, mruns), nt_bench_median(mpl_still_cpu, mruns));
+    }
     if (matplotlib && mpl <= 0)
         printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
     char cmd[PATH_MAX + 16];

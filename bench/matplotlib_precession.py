@@ -13,6 +13,7 @@ spends its time drawing and encoding, as nutate's render does.
     python3 bench/matplotlib_precession.py --frames 150 -o out.mp4
 """
 import argparse
+import contextlib
 
 import matplotlib
 
@@ -80,12 +81,29 @@ def make_cylinder(r, l, n=48):
     return np.stack([r * np.cos(th), r * np.sin(th), z], axis=-1)
 
 
+class StillWriter:
+    """The writer's interface for --still: the one grabbed frame saved as a PNG."""
+
+    def __init__(self, fig):
+        self.fig = fig
+
+    @contextlib.contextmanager
+    def saving(self, fig, path, dpi):
+        self.path, self.dpi = path, dpi
+        yield self
+
+    def grab_frame(self):
+        self.fig.savefig(self.path, dpi=self.dpi)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--frames", type=int, default=150)
     ap.add_argument("-o", default="matplotlib.mp4")
     ap.add_argument("--no-cones", action="store_true")
     ap.add_argument("--single", action="store_true", help="the retrograde pane alone (nutate render retrograde)")
+    ap.add_argument("--still", type=float, default=None, metavar="T",
+                    help="one PNG (-o) of the frame at T s, as `nutate still -t T`: the motion up to T, one drawing")
     args = ap.parse_args()
     fps = 30
     bodies = [
@@ -102,14 +120,18 @@ def main():
         A = m * (3 * r * r + l * l) / 12
         states.append(dict(title=title, r=r, l=l, A=A, C=C, w0=w0, q=np.array([1.0, 0, 0, 0]),
                            surf=make_cylinder(r, l), trace=[]))
-    writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-crf", "18"])
     dt = 1.0 / fps
     sub = 20
+    if args.still is not None:
+        args.frames = int(round(args.still * fps)) + 1
+        writer = StillWriter(fig)
+    else:
+        writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-crf", "18"])
     with writer.saving(fig, args.o, dpi=100):
         for k in range(args.frames):
             t = k * dt
+            last = k == args.frames - 1
             for ax, s in zip(axes, states):
-                ax.cla()
                 omega, _ = axisym_motion(s["A"], s["C"], s["w0"], t)
                 # advance q by one frame with sub-steps of q' = q (x) (0, w)/2
                 for j in range(sub):
@@ -120,17 +142,20 @@ def main():
                                          w * qq - x * rr + z * p, w * rr + x * qq - y * p])
                     s["q"] = s["q"] + dq * dt / sub
                     s["q"] /= np.linalg.norm(s["q"])
+                h_b = np.array([s["A"] * omega[0], s["A"] * omega[1], s["C"] * omega[2]])
+                size = max(s["r"], s["l"] / 2)
+                s["trace"].append(1.5 * size * unit(quat_rotate(s["q"], omega)))
+                if args.still is not None and not last:
+                    continue  # a still draws only its own frame
+                ax.cla()
                 pts = s["surf"].reshape(-1, 3)
                 rot = np.array([quat_rotate(s["q"], p) for p in pts]).reshape(s["surf"].shape)
                 ax.plot_surface(rot[..., 0], rot[..., 1], rot[..., 2], color="#8899aa", shade=True,
                                 linewidth=0, antialiased=True)
-                size = max(s["r"], s["l"] / 2)
-                h_b = np.array([s["A"] * omega[0], s["A"] * omega[1], s["C"] * omega[2]])
                 h_i = quat_rotate(s["q"], h_b)
                 w_i = quat_rotate(s["q"], omega)
                 hv = 1.5 * size * h_i / np.linalg.norm(h_i)
                 wv = 1.5 * size * w_i / np.linalg.norm(w_i)
-                s["trace"].append(wv)
                 tr = np.array(s["trace"][-90:])
                 ax.quiver(0, 0, 0, *hv, color="gold", linewidth=3)
                 ax.quiver(0, 0, 0, *wv, color="magenta", linewidth=2)
@@ -164,7 +189,8 @@ def main():
                 ax.set_zlim(-lim, lim)
                 ax.set_title(f"{s['title']}\nt = {t:.2f} s")
                 ax.text2D(0.02, 0.02, "h (gold)   omega (magenta)", transform=ax.transAxes)
-            writer.grab_frame()
+            if args.still is None or last:
+                writer.grab_frame()
 
 
 if __name__ == "__main__":
