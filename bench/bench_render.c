@@ -229,6 +229,17 @@ int main(int argc, char **argv)
     char *e2e_argv[] = { nutate, "render", "direct-vs-retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
     char *still_argv[] = { nutate, "still", "-t", "1", "-o", still_out, "--quiet", NULL };
     char *one_argv[] = { nutate, "render", "retrograde", "--duration", dur, "--quiet", "-o", e2e_out, NULL };
+    /* Matplotlib's runs interleaved with nutate's, so that both see the same load on a shared
+     * machine (it runs at most 3 times: it is slow). */
+    char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32], mpl_png[PATH_MAX];
+    snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
+    snprintf(mpl_out, sizeof mpl_out, "%s/mpl.mp4", tmpdir);
+    snprintf(mpl_png, sizeof mpl_png, "%s/mpl.png", tmpdir);
+    snprintf(nframes, sizeof nframes, "%d", frames);
+    char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
+    char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
+    char *mpls_argv[] = { "/usr/bin/python3", script, "--still", "1", "-o", mpl_png, NULL };
+    int mruns = matplotlib ? (runs < 3 ? runs : 3) : 0;
     for (int r = 0; r < runs; r++) {
         e2e_s[r] = run_process(e2e_argv);
         e2e_cpu[r] = last_process_cpu;
@@ -240,20 +251,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_render: running %s failed\n", nutate);
             return 1;
         }
-    }
-    double mpl = -1.0, mpl1 = -1.0, mpl_still = -1.0;
-    if (matplotlib) {
-        char script[PATH_MAX], mpl_out[PATH_MAX], nframes[32];
-        snprintf(script, sizeof script, "%s/bench/matplotlib_precession.py", NUTATE_SOURCE_DIR);
-        snprintf(mpl_out, sizeof mpl_out, "%s/mpl.mp4", tmpdir);
-        snprintf(nframes, sizeof nframes, "%d", frames);
-        char *mpl_argv[] = { "/usr/bin/python3", script, "--frames", nframes, "-o", mpl_out, NULL };
-        int mruns = runs < 3 ? runs : 3;
-        char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
-        char mpl_png[PATH_MAX];
-        snprintf(mpl_png, sizeof mpl_png, "%s/mpl.png", tmpdir);
-        char *mpls_argv[] = { "/usr/bin/python3", script, "--still", "1", "-o", mpl_png, NULL };
-        for (int r = 0; r < mruns; r++) {
+        if (r < mruns) {
             mpl_s[r] = run_process(mpl_argv);
             mpl_cpu[r] = last_process_cpu;
             mpl1_s[r] = run_process(mpl1_argv);
@@ -261,15 +259,19 @@ int main(int argc, char **argv)
             mpl_still_s[r] = run_process(mpls_argv);
             mpl_still_cpu[r] = last_process_cpu;
         }
-        mpl = mpl_s[0] < 0 ? -1.0 : nt_bench_median(mpl_s, mruns);
-        mpl1 = mpl1_s[0] < 0 ? -1.0 : nt_bench_median(mpl1_s, mruns);
-        mpl_still = mpl_still_s[0] < 0 ? -1.0 : nt_bench_median(mpl_still_s, mruns);
+    }
+    /* One run's Matplotlib ratios: run 0's figures, before the medians sort them. */
+    double mpl_ratio0 = mruns > 0 ? mpl_s[0] / e2e_s[0] : -1.0, mpl1_ratio0 = mruns > 0 ? mpl1_s[0] / one_s[0] : -1.0;
+    double still_ratio0 = mruns > 0 ? mpl_still_s[0] / still_s[0] : -1.0;
+    double mpl = -1.0, mpl1 = -1.0, mpl_still = -1.0;
+    if (mruns > 0 && mpl_s[0] > 0 && mpl1_s[0] > 0 && mpl_still_s[0] > 0) {
+        mpl = nt_bench_median(mpl_s, mruns);
+        mpl1 = nt_bench_median(mpl1_s, mruns);
+        mpl_still = nt_bench_median(mpl_still_s, mruns);
     }
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
     double cpu_ratio0 = e2e_cpu[0] / ((render_cpu_ms[0] + encode_cpu_ms[0]) * frames / 1e3);
-    double mpl_ratio0 = mpl > 0 ? mpl_s[0] / e2e_s[0] : -1.0, mpl1_ratio0 = mpl1 > 0 ? mpl1_s[0] / one_s[0] : -1.0;
-    double still_ratio0 = mpl_still > 0 ? mpl_still_s[0] / still_s[0] : -1.0;
     double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
     double ms = nt_bench_median(still_s, runs), m1 = nt_bench_median(one_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
@@ -306,7 +308,6 @@ int main(int argc, char **argv)
     printf("  end-to-end / (render-only + encode-only) CPU, run 1: %.3f   median runs: %.3f\n", cpu_ratio0,
            mtc / ((mrc + mec) * frames / 1e3));
     if (mpl > 0) {
-        int mruns = runs < 3 ? runs : 3;
         printf("  Matplotlib / nutate CPU: two panes %.2fx, one pane %.2fx, still %.2fx (%.2f, %.2f, %.3f s)\n",
                nt_bench_median(mpl_cpu, mruns) / mtc, nt_bench_median(mpl1_cpu, mruns) / nt_bench_median(one_cpu, runs),
                nt_bench_median(mpl_still_cpu, mruns) / nt_bench_median(still_cpu, runs),

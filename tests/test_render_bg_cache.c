@@ -114,9 +114,56 @@ static void test_render_bg_cache_undrawn_panes_stay_clear(void)
     nt_model_destroy(m1);
 }
 
+/* The depth clear covers only what the last frame's meshes wrote (src/render/renderer.c, "Depth
+ * clear"): frames whose meshes jump about (one pane of each preset in turn, bodies large and
+ * small, the orbit view's Earth, the Poinsot ellipsoid, cameras riding with the body) must
+ * still give exactly a fresh renderer's bytes: a sample left with an old depth would hide part
+ * of the next frame's meshes. */
+static void test_render_depth_clear_same_bytes_as_fresh_renderer_when_meshes_move(void)
+{
+    const char *names[] = { "direct", "gravity-gradient", "dzhanibekov", "explorer1", "retrograde", "dual-spin" };
+    enum { N = (int)(sizeof names / sizeof names[0]) };
+    static nt_scenario s[N];
+    static nt_model *m[N];
+    static nt_trajectory tr[N];
+    for (int i = 0; i < N; i++)
+        if (!fixture_preset(names[i], 3.0, 10.0, &s[i], &m[i], &tr[i])) {
+            ENSURE(0);
+            return;
+        }
+    nt_frame_def def = { .width = W, .height = H, .msaa_samples = 4 };
+    nt_error err = { 0 };
+    nt_frame_renderer *kept = NULL;
+    ENSURE_MSG(nt_frame_renderer_create(&def, &kept, &err) == NT_OK, "%s", err.message);
+    /* preset index and time, frame by frame: each preset after another and after itself */
+    const int order[] = { 0, 1, 1, 2, 0, 3, 4, 2, 5, 1, 0 };
+    for (int k = 0; kept && k < (int)(sizeof order / sizeof order[0]); k++) {
+        int i = order[k];
+        double t = 0.3 * k;
+        nt_pane pane = { &s[i], m[i], &tr[i] };
+        nt_image a = { 0 }, b = { 0 };
+        nt_frame_renderer *fresh = NULL;
+        ENSURE_MSG(nt_frame_render(kept, &pane, 1, t, &a, &err) == NT_OK, "%s", err.message);
+        ENSURE_MSG(nt_frame_renderer_create(&def, &fresh, &err) == NT_OK, "%s", err.message);
+        if (fresh)
+            ENSURE_MSG(nt_frame_render(fresh, &pane, 1, t, &b, &err) == NT_OK, "%s", err.message);
+        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b), "frame %d (%s, t = %g s) differs from a fresh "
+                   "renderer's", k, names[i], t);
+        nt_frame_renderer_destroy(fresh);
+        nt_image_destroy(&a);
+        nt_image_destroy(&b);
+    }
+    nt_frame_renderer_destroy(kept);
+    for (int i = 0; i < N; i++) {
+        nt_trajectory_destroy(&tr[i]);
+        nt_model_destroy(m[i]);
+    }
+}
+
 int main(void)
 {
     RUN(test_render_bg_cache_same_bytes_as_fresh_renderer_when_panes_change);
+    RUN(test_render_depth_clear_same_bytes_as_fresh_renderer_when_meshes_move);
     RUN(test_render_bg_cache_undrawn_panes_stay_clear);
     return nt_test_finish();
 }
