@@ -114,12 +114,12 @@ static void test_render_bg_cache_undrawn_panes_stay_clear(void)
     nt_model_destroy(m1);
 }
 
-/* The depth clear covers only what the last frame's meshes wrote (src/render/renderer.c, "Depth
- * clear"): frames whose meshes jump about (one pane of each preset in turn, bodies large and
- * small, the orbit view's Earth, the Poinsot ellipsoid, cameras riding with the body) must
- * still give exactly a fresh renderer's bytes: a sample left with an old depth would hide part
- * of the next frame's meshes. */
-static void test_render_depth_clear_same_bytes_as_fresh_renderer_when_meshes_move(void)
+/* What a renderer keeps from frame to frame (the background cache, its buffers) must not reach
+ * the next frame: frames whose meshes jump about (one pane of each preset in turn, bodies large
+ * and small, the orbit view's Earth, the Poinsot ellipsoid, cameras riding with the body) give
+ * exactly a fresh renderer's bytes. A sample left with an old depth, say, would hide part of
+ * the next frame's meshes. */
+static void test_render_kept_state_same_bytes_as_fresh_renderer_when_meshes_move(void)
 {
     const char *names[] = { "direct", "gravity-gradient", "dzhanibekov", "explorer1", "retrograde", "dual-spin" };
     enum { N = (int)(sizeof names / sizeof names[0]) };
@@ -163,7 +163,7 @@ static void test_render_depth_clear_same_bytes_as_fresh_renderer_when_meshes_mov
 int main(void)
 {
     RUN(test_render_bg_cache_same_bytes_as_fresh_renderer_when_panes_change);
-    RUN(test_render_depth_clear_same_bytes_as_fresh_renderer_when_meshes_move);
+    RUN(test_render_kept_state_same_bytes_as_fresh_renderer_when_meshes_move);
     RUN(test_render_bg_cache_undrawn_panes_stay_clear);
     return nt_test_finish();
 }
