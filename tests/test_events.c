@@ -3,6 +3,7 @@
  * bracket it, and the flat spin; a stable spin has none. */
 #include <math.h>
 #include <stdbool.h>
+#include <string.h>
 
 #include "nt_test.h"
 #include "nutate/analytic.h"
@@ -106,6 +107,40 @@ static void test_stable_spins_have_no_events(void)
     }
 }
 
+/* A wheel spun up by a constant motor torque reaches its rated speed when the closed form says:
+ * about the hull's axis of symmetry, with no friction, h stays (J_sys w' + Ia W' = 0) and the
+ * wheel obeys Ia (w' + W') = u, so its speed relative to the hull grows at
+ * W' = u J_sys / (Ia (J_sys - Ia)), J_sys the system's moment about that axis (the hull turns
+ * the other way). 1e-6 s: the root of a cubic through samples 1/30 s apart
+ * on a straight line is exact to rounding; a detector off by a sample fails. */
+static void test_wheel_reaches_full_speed(void)
+{
+    static nt_scenario sc; /* large: not on the stack */
+    nt_error err = { 0 };
+    ENSURE_OK(nt_scenario_load(&sc, "retrograde", &err), &err);
+    const char *sets[] = { "initial.omega=0 0 2", "wheel.1.axis=0 0 1", "wheel.1.motor_torque=0.004",
+                           "wheel.1.max_speed_rpm=3000", "scenario.duration=20" };
+    for (int i = 0; i < 5; i++)
+        ENSURE_OK(nt_scenario_set(&sc, sets[i], &err), &err);
+    ENSURE_OK(nt_scenario_validate(&sc, &err), &err);
+    nt_event_list ev = { 0 };
+    ENSURE_OK(nt_events_compute(&sc, &ev, &err), &err);
+    ENSURE_MSG(ev.count == 1, "%d events", ev.count);
+    if (ev.count == 1) {
+        nt_model *m = NULL;
+        ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+        double j_sys = nt_model_mass_props(m)->inertia.m[2][2];
+        double ia = sc.wheels[0].axial_inertia;
+        double rate = 0.004 * j_sys / (ia * (j_sys - ia)); /* rad/s^2, relative to the hull */
+        double want = 3000.0 * 2.0 * NT_PI / 60.0 / rate;
+        ENSURE_MSG(ev.events[0].kind == NT_EVENT_WHEEL_FULL_SPEED, "kind %d", (int)ev.events[0].kind);
+        ENSURE_MSG(fabs(ev.events[0].t - want) < 1e-6, "t %.9f s, closed form %.9f s", ev.events[0].t, want);
+        ENSURE_MSG(strcmp(ev.events[0].text, "wheel 1 at full speed (3000 rpm)") == 0, "text '%s'", ev.events[0].text);
+        nt_model_destroy(m);
+    }
+    nt_event_list_free(&ev);
+}
+
 /* The scenario's captions merge in time order, after an event at the same time. */
 static void test_captions_merge_in_time_order(void)
 {
@@ -165,5 +200,6 @@ int main(void)
     RUN(test_stable_spins_have_no_events);
     RUN(test_wobble_about_major_axis_is_no_flip);
     RUN(test_captions_merge_in_time_order);
+    RUN(test_wheel_reaches_full_speed);
     return nt_test_finish();
 }

@@ -70,6 +70,7 @@ expect_error() {
 expect_error "cap.ini:8: caption.1.t: must be within the run, 0..10 s (got 12)" cap.ini
 expect_error "--set: caption.1.text: must not be empty" cap.ini --set caption.1.t=1 --set caption.1.text=
 expect_error "caption.1.text: not valid UTF-8" cap.ini --set caption.1.t=1 --set "caption.1.text=$(printf 'a\xffb')"
+expect_error "wheel.1.max_speed_rpm: 10 rpm: the wheel starts at 12000 rpm, at or above it" dual-spin --set wheel.1.max_speed_rpm=10
 expect_error "caption.2.t: missing" cap.ini --set caption.1.t=1 --set caption.2.text=x
 expect_error "view.plots: 'omgea' is not a panel" cap.ini --set caption.1.t=1 --set view.plots=omgea
 expect_error "view.plots: attitude needs an [orbit]" cap.ini --set caption.1.t=1 --set view.plots=attitude

@@ -12,9 +12,9 @@
  *              the intermediate axis, whose nutation swings 0..180 deg in every flip
  *   flat_spin  the nutation reaches 85 deg and stays within 5 deg of 90 deg to the end of the
  *              run, the end at least 5 % of the run later
- *   caption    the scenario's own [caption.N] (nt_events_add_captions)
- * A wheel reaching its speed limit needs a limit in the scenario, which it has not yet: no
- * such event is reported. */
+ *   wheel_full_speed  a wheel's |speed| rises through its rated top speed ([wheel.N]
+ *              max_speed_rpm), once per wheel (re-armed below 95 % of it)
+ *   caption    the scenario's own [caption.N] (nt_events_add_captions) */
 #ifndef NUTATE_EVENTS_H
 #define NUTATE_EVENTS_H
 
@@ -27,9 +27,15 @@
 extern "C" {
 #endif
 
-typedef enum nt_event_kind { NT_EVENT_FLIP, NT_EVENT_NUTATION_45, NT_EVENT_FLAT_SPIN, NT_EVENT_CAPTION } nt_event_kind;
+typedef enum nt_event_kind {
+    NT_EVENT_FLIP,
+    NT_EVENT_NUTATION_45,
+    NT_EVENT_FLAT_SPIN,
+    NT_EVENT_CAPTION,
+    NT_EVENT_WHEEL_FULL_SPEED
+} nt_event_kind;
 
-NT_API const char *nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption" */
+NT_API const char *nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption", "wheel_full_speed" */
 
 typedef struct nt_event {
     double t;                 /* s of simulated time */

@@ -63,6 +63,8 @@ typedef struct nt_wheel_def {
     double phase;              /* rad, initial wheel angle (phase_deg in files) */
     double friction;           /* N m s, viscous friction on the wheel axis (0: none) */
     double motor_torque;       /* N m, constant motor torque on the wheel (added to control) */
+    double max_speed;          /* rad/s, the wheel's rated top speed (max_speed_rpm in files; 0:
+                                * none): an event marks when |speed| reaches it (events.h) */
 } nt_wheel_def;
 
 typedef struct nt_damper_def {

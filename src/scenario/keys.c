@@ -108,6 +108,8 @@ static const nt_key_spec wheel_keys[] = {
     { "wheel", "phase", NT_KEY_DOUBLE, WH(phase), 1.0, NULL },
     { "wheel", "friction", NT_KEY_DOUBLE, WH(friction), 1.0, NULL },
     { "wheel", "motor_torque", NT_KEY_DOUBLE, WH(motor_torque), 1.0, NULL },
+    { "wheel", "max_speed_rpm", NT_KEY_DOUBLE, WH(max_speed), RPM, NULL },
+    { "wheel", "max_speed", NT_KEY_DOUBLE, WH(max_speed), 1.0, NULL },
     { NULL, NULL, 0, 0, 0, NULL },
 };
 

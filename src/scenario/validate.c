@@ -165,6 +165,11 @@ static nt_result validate_wheels(const nt_scenario *sc, nt_error *err)
                         w->transverse_inertia);
         if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
             return fail(sc, err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
+        if (!nonnegative(w->max_speed) || w->max_speed > 1.0e5)
+            return fail(sc, err, WKEY("max_speed_rpm"), "must be >= 0 and below about 1e6 rpm (0: no rated speed)");
+        if (w->max_speed > 0.0 && !(fabs(w->speed) < w->max_speed))
+            return fail(sc, err, WKEY("max_speed_rpm"), "%g rpm: the wheel starts at %g rpm, at or above it",
+                        w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
         if (!nonnegative(w->static_imbalance))
             return fail(sc, err, WKEY("static_imbalance"), "must be >= 0 kg m (got %g)", w->static_imbalance);
         if (w->mass > 0.0 && w->static_imbalance / w->mass > 0.1)

@@ -21,6 +21,7 @@ const char *nt_event_kind_name(nt_event_kind k)
     case NT_EVENT_NUTATION_45: return "nutation_45";
     case NT_EVENT_FLAT_SPIN: return "flat_spin";
     case NT_EVENT_CAPTION: return "caption";
+    case NT_EVENT_WHEEL_FULL_SPEED: return "wheel_full_speed";
     }
     return "?";
 }
@@ -154,6 +155,34 @@ static nt_result find_nutation(const nt_model *model, const nt_trajectory *traj,
     return NT_OK;
 }
 
+/* Each wheel with a rated top speed: |speed| rising through it, re-armed below 95 % of it. */
+static nt_result find_full_speed(const nt_scenario *sc, const nt_trajectory *traj, const double *t, double *g,
+                                 nt_event_list *l, int *cap, nt_error *err)
+{
+    int n = traj->count;
+    for (int k = 0; k < sc->wheel_count && k < NT_MAX_WHEELS; k++) {
+        double top = sc->wheels[k].max_speed;
+        if (!(top > 0.0))
+            continue;
+        for (int i = 0; i < n; i++)
+            g[i] = k < traj->samples[i].wheel_count ? fabs(traj->samples[i].wheel_speed[k]) - top : -top;
+        bool armed = g[0] < 0.0;
+        for (int i = 1; i < n; i++) {
+            if (armed && g[i - 1] < 0.0 && g[i] >= 0.0) {
+                char text[NT_TEXT_MAX];
+                snprintf(text, sizeof text, "wheel %d at full speed (%.0f rpm)", k + 1, top * 60.0 / (2.0 * NT_PI));
+                nt_result r = push(l, cap, root(t, g, n, i), NT_EVENT_WHEEL_FULL_SPEED, text, err);
+                if (r != NT_OK)
+                    return r;
+                armed = false;
+            }
+            if (g[i] < -0.05 * top)
+                armed = true;
+        }
+    }
+    return NT_OK;
+}
+
 static int by_time(const void *a, const void *b)
 {
     const nt_event *x = a, *y = b;
@@ -165,7 +194,6 @@ static int by_time(const void *a, const void *b)
 nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
                          nt_event_list *dest, nt_error *err)
 {
-    (void)sc; /* for the events a scenario's limits will define (a wheel's full speed) */
     dest->count = 0;
     dest->events = NULL;
     int n = traj->count, cap = 0;
@@ -182,6 +210,8 @@ nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_
     nt_result r = find_flips(model, traj, t, g, dest, &cap, err);
     if (r == NT_OK)
         r = find_nutation(model, traj, t, g, dest, &cap, err);
+    if (r == NT_OK)
+        r = find_full_speed(sc, traj, t, g, dest, &cap, err);
     free(t);
     free(g);
     if (r != NT_OK) {
