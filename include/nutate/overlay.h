@@ -52,6 +52,9 @@ struct _cairo;
 struct _cairo_surface;
 NT_API struct _cairo *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, struct _cairo_surface **surf, nt_error *err);
 NT_API nt_result nt_overlay_canvas_finish(struct _cairo *cr, struct _cairo_surface *surf, nt_error *err);
+/* Adds a closed rectangle path with corners rounded to radius r (px) at (x, y), w x h px: the
+ * boxes of the parameter panel and the captions. */
+NT_API void nt_overlay_rounded_rect(struct _cairo *cr, double x, double y, double w, double h, double r);
 
 typedef struct nt_overlay_pane {
     int x, y, width, height;          /* px, the pane within the canvas */

@@ -332,12 +332,7 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     if (x0 < p->x + 0.5 * p->width)
         return;  /* no room beside the legend */
     double rr = 0.4 * fs;
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, x0 + w - rr, y0 + rr, rr, -0.5 * NT_PI, 0.0);
-    cairo_arc(cr, x0 + w - rr, y0 + h - rr, rr, 0.0, 0.5 * NT_PI);
-    cairo_arc(cr, x0 + rr, y0 + h - rr, rr, 0.5 * NT_PI, NT_PI);
-    cairo_arc(cr, x0 + rr, y0 + rr, rr, NT_PI, 1.5 * NT_PI);
-    cairo_close_path(cr);
+    nt_overlay_rounded_rect(cr, x0, y0, w, h, rr);
     rgb(cr, pal->panel, 1.0);
     cairo_fill_preserve(cr);
     rgb(cr, pal->panel_edge, 1.0);

@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include "nutate/overlay.h"
+#include "nutate/vecmath.h"
 
 cairo_t *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
 {
@@ -27,4 +28,14 @@ nt_result nt_overlay_canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error 
     if (st != CAIRO_STATUS_SUCCESS)
         return nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo: %s", cairo_status_to_string(st));
     return NT_OK;
+}
+
+void nt_overlay_rounded_rect(cairo_t *cr, double x, double y, double w, double h, double r)
+{
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x + w - r, y + r, r, -0.5 * NT_PI, 0.0);
+    cairo_arc(cr, x + w - r, y + h - r, r, 0.0, 0.5 * NT_PI);
+    cairo_arc(cr, x + r, y + h - r, r, 0.5 * NT_PI, NT_PI);
+    cairo_arc(cr, x + r, y + r, r, NT_PI, 1.5 * NT_PI);
+    cairo_close_path(cr);
 }

@@ -275,12 +275,7 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
         double bh = 1.0 * s + 2.0 * pad, bw = w + 2.4 * pad;
         double x0 = view.x + 0.5 * (view.width - bw), y0 = y - bh;
         double r = 0.35 * bh;
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, x0 + bw - r, y0 + r, r, -0.5 * NT_PI, 0.0);
-        cairo_arc(cr, x0 + bw - r, y0 + bh - r, r, 0.0, 0.5 * NT_PI);
-        cairo_arc(cr, x0 + r, y0 + bh - r, r, 0.5 * NT_PI, NT_PI);
-        cairo_arc(cr, x0 + r, y0 + r, r, NT_PI, 1.5 * NT_PI);
-        cairo_close_path(cr);
+        nt_overlay_rounded_rect(cr, x0, y0, bw, bh, r);
         cairo_set_source_rgba(cr, 0.04, 0.05, 0.07, 0.78 * a);
         cairo_fill_preserve(cr);
         /* An event's caption is edged in amber, the scenario's own in grey. */
