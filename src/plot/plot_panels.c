@@ -52,17 +52,17 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
 
 static const kind_spec kinds[NT_PLOT_KIND_COUNT] = {
     [NT_PLOT_OMEGA] = { "omega", "angular velocity, body frame (rad/s)", "\xcf\x89 (rad/s)\nbody frame", true, 0.0,
-                        3, omega_names, c_omega },
+                        3, omega_names, c_omega, NULL },
     /* A spin with h on the axis has nutation 0 plus integrator noise (1e-13 deg): show at
      * least a millionth of a degree so the noise is not magnified. */
     [NT_PLOT_NUTATION] = { "nutation", "angle between h and the spin axis (deg)", "nutation (deg)", false, 1e-6, 1,
-                           NULL, c_nutation },
+                           NULL, c_nutation, NULL },
     [NT_PLOT_DRIFT] = { "drift", "|h| and energy, relative change from t = 0", "relative change\nfrom t = 0", true,
-                        0.0, 2, drift_names, c_drift },
-    [NT_PLOT_MOMENTUM] = { "momentum", "|h| (N m s)", "|h| (N m s)", false, 0.0, 1, NULL, c_momentum },
-    [NT_PLOT_ENERGY] = { "energy", "kinetic energy (J)", "energy (J)", false, 0.0, 1, NULL, c_energy },
+                        0.0, 2, drift_names, c_drift, NULL },
+    [NT_PLOT_MOMENTUM] = { "momentum", "|h| (N m s)", "|h| (N m s)", false, 0.0, 1, NULL, c_momentum, NULL },
+    [NT_PLOT_ENERGY] = { "energy", "kinetic energy (J)", "energy (J)", false, 0.0, 1, NULL, c_energy, NULL },
     [NT_PLOT_WHEELS] = { "wheels", "wheel speeds relative to the hull (rpm)", "wheel speed\n(rpm)", false, 0.0, 0,
-                         wheel_names, c_wheel },
+                         wheel_names, c_wheel, NULL },
     [NT_PLOT_ATTITUDE] = { "attitude", "roll, pitch, yaw from LVLH (deg; needs [orbit])", "attitude (deg)\nfrom LVLH",
                            true, 0.0, 3, rpy_names, c_rpy, NULL },
     [NT_PLOT_JITTER] = { "jitter", "omega per body axis: simulation, linear approximation, bound (rad/s)", NULL, true,
