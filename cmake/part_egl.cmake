@@ -21,23 +21,19 @@ if(BUILD_TESTING)
   # test_gl_backends.sh and test_render_backends.c exit 77 where a backend gives no llvmpipe context (its comparisons
   # then prove nothing): a skip, not a pass.
   set_tests_properties(test_gl_backends test_render_backends PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+if(BUILD_TESTING AND COMMAND nt_golden_time)
   # The golden stills under each backend named explicitly (golden_PRESET runs auto), with the
   # baselines and default tolerances of tests/golden/golden.cmake. LIBGL_ALWAYS_SOFTWARE=1 keeps
   # Mesa's EGL on llvmpipe where a GPU is present: the baselines are llvmpipe's. The OSMesa ones
   # are labelled gl-osmesa, so the run with OSMesa hidden (.ci/run) can leave them out.
   set(NUTATE_EXECUTABLE "$<TARGET_FILE:nutate>")
   include("${CMAKE_SOURCE_DIR}/cmake/NutateImageTest.cmake")
-  if(NOT DEFINED NT_GOLDEN_TIME)
-    set(NT_GOLDEN_TIME 2)  # tests/golden/golden.cmake's
-  endif()
   file(GLOB NT_GL_GOLDEN_PRESETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/examples/*.ini")
   foreach(ini IN LISTS NT_GL_GOLDEN_PRESETS)
     get_filename_component(preset "${ini}" NAME_WE)
     set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/${preset}.png")
-    set(time ${NT_GOLDEN_TIME})
-    if(preset MATCHES "^rw-")
-      set(time 0.2)  # golden.cmake's: the 0.3 s reaction-wheel presets
-    endif()
+    nt_golden_time(${preset} time)  # tests/golden/golden.cmake's rule
     if(EXISTS "${baseline}")
       nutate_add_image_test(NAME golden_${preset}_egl SCENARIO ${preset} TIME ${time} BASELINE "${baseline}"
                             LABELS golden gl-egl NO_UPDATE ENVIRONMENT NUTATE_GL=egl LIBGL_ALWAYS_SOFTWARE=1)

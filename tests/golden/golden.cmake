@@ -7,15 +7,21 @@
 # look of the frames: NUTATE_UPDATE_BASELINES=1 ctest -R '^golden_[a-z0-9-]*$', review, commit.
 # test_compare_golden_presets.sh checks that every preset has a baseline.
 set(NT_GOLDEN_TIME 2)
+# nt_golden_time(PRESET OUT): the time (s) of PRESET's golden still, the one rule for every
+# golden test (cmake/part_egl.cmake's too). The reaction-wheel presets (rw-*) run 0.3 s at
+# 1/100 speed: their stills are at t = 0.2 s.
+function(nt_golden_time preset out)
+  if(preset MATCHES "^rw-")
+    set(${out} 0.2 PARENT_SCOPE)
+  else()
+    set(${out} ${NT_GOLDEN_TIME} PARENT_SCOPE)
+  endif()
+endfunction()
 file(GLOB NT_GOLDEN_PRESETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/examples/*.ini")
-# The reaction-wheel presets (rw-*) run 0.3 s at 1/100 speed: their stills are at t = 0.2 s.
 foreach(ini IN LISTS NT_GOLDEN_PRESETS)
   get_filename_component(preset "${ini}" NAME_WE)
   set(baseline "${CMAKE_SOURCE_DIR}/tests/golden/${preset}.png")
-  set(time ${NT_GOLDEN_TIME})
-  if(preset MATCHES "^rw-")
-    set(time 0.2)
-  endif()
+  nt_golden_time(${preset} time)
   nutate_add_image_test(NAME golden_${preset} SCENARIO ${preset} TIME ${time}
                         BASELINE "${baseline}" LABELS golden)
   if(EXISTS "${baseline}")
