@@ -16,7 +16,7 @@ static int load(const char *name, double seconds, nt_scenario *sc, nt_model **mo
 {
     nt_error err = { 0 };
     if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK
-        || nt_model_create(sc, model, &err) != NT_OK
+        || nt_model_create(&sc->physics, model, &err) != NT_OK
         || nt_trajectory_compute(*model, 1.0 / 30.0, (int)(seconds * 30.0) + 1, traj, &err) != NT_OK) {
         fprintf(stderr, "bench_frame: %s: %s\n", name, err.message);
         return 0;

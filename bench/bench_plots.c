@@ -71,11 +71,11 @@ int main(int argc, char **argv)
     without = with;
     without.view.plot_count = 0;
     /* Samples as `render` takes them: 60 a video second. */
-    double scale = nt_video_time_scale(with.duration, with.view.time_scale), fps = 30.0 / scale;
+    double scale = nt_video_time_scale(with.physics.duration, with.view.time_scale), fps = 30.0 / scale;
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
-    int count = (int)(with.duration * 60.0 / scale) + 2;
-    if (nt_model_create(&with, &model, &err) != NT_OK ||
+    int count = (int)(with.physics.duration * 60.0 / scale) + 2;
+    if (nt_model_create(&with.physics, &model, &err) != NT_OK ||
         nt_trajectory_compute(model, scale / 60.0, count, &traj, &err) != NT_OK) {
         fprintf(stderr, "bench_plots: %s\n", err.message);
         return 3;
@@ -108,7 +108,7 @@ int main(int argc, char **argv)
 
     /* The panels alone: 512 x 720 (the column at 1280 x 720). */
     nt_plot_video *v = NULL;
-    if (nt_plot_video_create(&with, model, &traj, with.duration, &v, &err) != NT_OK) {
+    if (nt_plot_video_create(&with, model, &traj, with.physics.duration, &v, &err) != NT_OK) {
         fprintf(stderr, "bench_plots: %s\n", err.message);
         return 3;
     }
@@ -118,7 +118,7 @@ int main(int argc, char **argv)
     double *mp = malloc((size_t)frames * sizeof *mp);
     for (int i = 0; i < frames; i++) {
         double t0 = nt_bench_now();
-        nt_plot_video_draw_plots(v, &canvas, rect, with.duration * i / frames, &err);
+        nt_plot_video_draw_plots(v, &canvas, rect, with.physics.duration * i / frames, &err);
         mp[i] = 1e3 * (nt_bench_now() - t0);
     }
     double p = nt_bench_median(mp, frames);

@@ -105,7 +105,7 @@ static int load_default(panes_set *p, int frames, int fps)
     nt_error err = { 0 };
     for (int i = 0; i < 2; i++) {
         if (nt_scenario_load(&p->sc[i], names[i], &err) != NT_OK || nt_scenario_validate(&p->sc[i], &err) != NT_OK ||
-            nt_model_create(&p->sc[i], &p->model[i], &err) != NT_OK ||
+            nt_model_create(&p->sc[i].physics, &p->model[i], &err) != NT_OK ||
             nt_trajectory_compute(p->model[i], 1.0 / (2.0 * fps), 2 * frames + 4, &p->traj[i], &err) != NT_OK) {
             fprintf(stderr, "bench_render: %s\n", err.message);
             return 1;

@@ -28,8 +28,7 @@ static int repeats = 5;
 static void torque_free(nt_scenario *sc, nt_method method, double rtol, double atol, double step)
 {
     nt_fixture_torque_free(sc);
-    sc->integrator_given = true;
-    sc->integrator = (nt_integrator_def){ .method = method, .rtol = rtol, .atol = atol, .step = step };
+    sc->physics.integrator = (nt_integrator_def){ .method = method, .rtol = rtol, .atol = atol, .step = step };
 }
 
 typedef struct run_result {
@@ -44,7 +43,7 @@ static int run(const nt_scenario *sc, double T, double dt, run_result *res)
 {
     nt_error err;
     nt_model *m;
-    if (nt_model_create(sc, &m, &err) != NT_OK) {
+    if (nt_model_create(&sc->physics, &m, &err) != NT_OK) {
         fprintf(stderr, "bench_sim: %s\n", err.message);
         return 1;
     }
@@ -204,8 +203,7 @@ int main(int argc, char **argv)
     run_result r5 = { 0 };
     for (size_t g = 0; g < sizeof grid5 / sizeof grid5[0]; g++) {
         nt_fixture_imbalanced_cubesat(&sc, 5000.0);
-        sc.integrator_given = true;
-        sc.integrator = (nt_integrator_def){ .method = grid5[g].m, .rtol = grid5[g].rtol,
+        sc.physics.integrator = (nt_integrator_def){ .method = grid5[g].m, .rtol = grid5[g].rtol,
                                              .atol = grid5[g].rtol * 1e-2, .step = grid5[g].step };
         if (run(&sc, 60.0, 0.01, &r))
             return 1;
@@ -226,7 +224,7 @@ int main(int argc, char **argv)
     {
         nt_model *m5;
         nt_error e5;
-        if (nt_model_create(&sc, &m5, &e5) != NT_OK)
+        if (nt_model_create(&sc.physics, &m5, &e5) != NT_OK)
             return 1;
         in5 = nt_model_integrator(m5);
         nt_model_destroy(m5);

@@ -36,7 +36,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         r = nt_scenario_validate(&sc, &err);
     if (r == NT_OK && sc.pane_count == 0) {
         nt_model *model = NULL;
-        r = nt_model_create(&sc, &model, &err);
+        r = nt_model_create(&sc.physics, &model, &err);
         if (r != NT_OK) {
             fprintf(stderr, "validated scenario rejected by nt_model_create: %s\n", err.message);
             abort();

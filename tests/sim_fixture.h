@@ -19,10 +19,10 @@ static inline nt_mat3 nt_fixture_full_tensor(void)
 static inline void nt_fixture_torque_free(nt_scenario *sc)
 {
     nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_fixture_full_tensor();
-    sc->initial.omega = nt_vec3_make(0.3, 1.0, 0.5);
-    sc->initial.attitude = nt_quat_normalize((nt_quat){ 0.9, 0.1, -0.3, 0.2 });
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = nt_fixture_full_tensor();
+    sc->physics.initial.omega = nt_vec3_make(0.3, 1.0, 0.5);
+    sc->physics.initial.attitude = nt_quat_normalize((nt_quat){ 0.9, 0.1, -0.3, 0.2 });
 }
 
 /* The 3U cubesat of the paper's Table 1: hull diag(0.027, 0.03, 0.01) kg m^2, 3.2 kg, three
@@ -31,12 +31,12 @@ static inline void nt_fixture_torque_free(nt_scenario *sc)
 static inline void nt_fixture_cubesat(nt_scenario *sc, double rpm)
 {
     nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
-    sc->body.mass = 3.2;
-    sc->wheel_count = 3;
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
+    sc->physics.body.mass = 3.2;
+    sc->physics.wheel_count = 3;
     for (int k = 0; k < 3; k++) {
-        nt_wheel_def *w = &sc->wheels[k];
+        nt_wheel_def *w = &sc->physics.wheels[k];
         w->axis = nt_vec3_make(k == 0, k == 1, k == 2);
         w->position = nt_vec3_scale(w->axis, 0.03);
         w->mass = 0.119;
@@ -44,7 +44,7 @@ static inline void nt_fixture_cubesat(nt_scenario *sc, double rpm)
         w->transverse_inertia = 1.0e-4;
         w->speed = rpm * 2.0 * NT_PI / 60.0;
     }
-    sc->initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
+    sc->physics.initial.omega = nt_vec3_make(0.01, -0.02, 0.03);
 }
 
 /* The cubesat with every wheel imbalanced at the paper's Table 1 values (static 6.7e-7 kg m,
@@ -54,19 +54,18 @@ static inline void nt_fixture_imbalanced_cubesat(nt_scenario *sc, double rpm)
 {
     nt_fixture_cubesat(sc, rpm);
     for (int k = 0; k < 3; k++) {
-        sc->wheels[k].static_imbalance = 6.7e-7;
-        sc->wheels[k].dynamic_imbalance = 1.8e-9;
-        sc->wheels[k].phase = 2.0 * NT_PI * k / 3.0;
+        sc->physics.wheels[k].static_imbalance = 6.7e-7;
+        sc->physics.wheels[k].dynamic_imbalance = 1.8e-9;
+        sc->physics.wheels[k].phase = 2.0 * NT_PI * k / 3.0;
     }
 }
 
 /* An explicit integrator setting: `method` at rtol / atol (relative, absolute: state units). */
 static inline void nt_fixture_integrator(nt_scenario *sc, nt_method method, double rtol, double atol)
 {
-    sc->integrator_given = true;
-    sc->integrator.method = method;
-    sc->integrator.rtol = rtol;
-    sc->integrator.atol = atol;
+    sc->physics.integrator.method = method;
+    sc->physics.integrator.rtol = rtol;
+    sc->physics.integrator.atol = atol;
 }
 
 /* The model of sc and a simulator of it. On failure both are NULL (what was made is freed) and
@@ -75,7 +74,7 @@ static inline nt_result nt_fixture_sim_create(const nt_scenario *sc, nt_model **
 {
     *m = NULL;
     *sim = NULL;
-    nt_result r = nt_model_create(sc, m, err);
+    nt_result r = nt_model_create(&sc->physics, m, err);
     if (r != NT_OK) {
         *m = NULL;
         return r;

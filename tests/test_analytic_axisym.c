@@ -11,11 +11,11 @@ static void example_props(nt_mass_props *mp)
 {
     nt_scenario sc;
     memset(&sc, 0, sizeof sc);
-    sc.body.shape = NT_SHAPE_AUTO;
-    sc.body.mass = 100.0;
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(10, 10, 18);
-    nt_system_mass_props(&sc, mp);
+    sc.physics.body.shape = NT_SHAPE_AUTO;
+    sc.physics.body.mass = 100.0;
+    sc.physics.body.has_inertia = true;
+    sc.physics.body.inertia = nt_mat3_diag(10, 10, 18);
+    nt_system_mass_props(&sc.physics, mp);
 }
 
 /* The docs/interface.md example: inertia 10 10 18, omega 0.3 0 2.0. The contract prints 4.76, 8.53,
@@ -165,14 +165,14 @@ static void test_wheels_momentum(void)
 {
     nt_scenario sc;
     memset(&sc, 0, sizeof sc);
-    sc.wheel_count = 2;
-    sc.wheels[0].axis = nt_vec3_make(0, 0, 2);
-    sc.wheels[0].axial_inertia = 1.67e-4;
-    sc.wheels[0].speed = 500.0;
-    sc.wheels[1].axis = nt_vec3_make(1, 0, 0);
-    sc.wheels[1].axial_inertia = 1e-4;
-    sc.wheels[1].speed = -100.0;
-    nt_vec3 h = nt_wheels_momentum(&sc);
+    sc.physics.wheel_count = 2;
+    sc.physics.wheels[0].axis = nt_vec3_make(0, 0, 2);
+    sc.physics.wheels[0].axial_inertia = 1.67e-4;
+    sc.physics.wheels[0].speed = 500.0;
+    sc.physics.wheels[1].axis = nt_vec3_make(1, 0, 0);
+    sc.physics.wheels[1].axial_inertia = 1e-4;
+    sc.physics.wheels[1].speed = -100.0;
+    nt_vec3 h = nt_wheels_momentum(&sc.physics);
     ENSURE_REL(h.z, 1.67e-4 * 500.0, 1e-15);
     ENSURE_REL(h.x, -1e-2, 1e-15);
     ENSURE(h.y == 0.0);

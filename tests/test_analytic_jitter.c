@@ -30,7 +30,7 @@ static bool simulate_fit(const nt_scenario *sc, double t0, double t1, fit *out)
     nt_error err;
     if (nt_fixture_sim_create(sc, &m, &sim, &err) != NT_OK)
         return false;
-    int nw = sc->wheel_count, nreg = 3 + 2 * nw;
+    int nw = sc->physics.wheel_count, nreg = 3 + 2 * nw;
     double ata[NREG * NREG] = { 0 }, atb[6][NREG] = { { 0 } };
     const double dt = 1e-3;
     int samples = 0;
@@ -85,17 +85,17 @@ static void table1(nt_scenario *sc, bool dynamic)
     nt_fixture_cubesat(sc, 0.0);
     const double rpm[3] = { 3000.0, -4000.0, 5000.0 };
     for (int k = 0; k < 3; k++) {
-        sc->wheels[k].speed = rpm[k] * RPM;
-        sc->wheels[k].phase = 2.0 * k;
+        sc->physics.wheels[k].speed = rpm[k] * RPM;
+        sc->physics.wheels[k].phase = 2.0 * k;
         if (dynamic)
-            sc->wheels[k].dynamic_imbalance = 1.8e-9;
+            sc->physics.wheels[k].dynamic_imbalance = 1.8e-9;
         else
-            sc->wheels[k].static_imbalance = 6.7e-7;
+            sc->physics.wheels[k].static_imbalance = 6.7e-7;
     }
-    sc->initial.omega = nt_vec3_zero();
-    sc->control.law = NT_CONTROL_LYAPUNOV;
-    sc->control.k_omega = 0.01;
-    sc->control.k_q = 0.001;
+    sc->physics.initial.omega = nt_vec3_zero();
+    sc->physics.control.law = NT_CONTROL_LYAPUNOV;
+    sc->physics.control.k_omega = 0.01;
+    sc->physics.control.k_q = 0.001;
 }
 
 /* Worst relative difference, over the wheels and the axes where the estimate is not ~0. */
@@ -130,13 +130,13 @@ static void check_table1(bool dynamic)
      * of it), and the static jitter scales with the rate. Linearise about the settled rates. */
     nt_scenario nominal = sc;
     for (int k = 0; k < 3; k++) {
-        printf("  wheel %d: initial %.6f rad/s, mean over the window %.6f rad/s\n", k + 1, sc.wheels[k].speed,
+        printf("  wheel %d: initial %.6f rad/s, mean over the window %.6f rad/s\n", k + 1, sc.physics.wheels[k].speed,
                f.mean_speed[k]);
-        nominal.wheels[k].speed = f.mean_speed[k];
+        nominal.physics.wheels[k].speed = f.mean_speed[k];
     }
     nt_jitter_estimate est;
     nt_error err;
-    ENSURE(nt_jitter_estimate_compute(&nominal, &est, &err) == NT_OK);
+    ENSURE(nt_jitter_estimate_compute(&nominal.physics, &est, &err) == NT_OK);
     ENSURE(est.present && est.controlled);
     const char *what = dynamic ? "dynamic" : "static";
     double wo = compare(&est, &f, false, dynamic, what);
@@ -171,9 +171,9 @@ static void test_table1_static(void) { check_table1(false); }
 static void single_wheel(nt_scenario *sc, bool dynamic)
 {
     nt_fixture_cubesat(sc, 0.0);
-    sc->body.inertia = nt_mat3_diag(0.03, 0.03, 0.01);
-    sc->wheel_count = 1;
-    nt_wheel_def *w = &sc->wheels[0];
+    sc->physics.body.inertia = nt_mat3_diag(0.03, 0.03, 0.01);
+    sc->physics.wheel_count = 1;
+    nt_wheel_def *w = &sc->physics.wheels[0];
     w->axis = nt_vec3_make(0, 0, 1);
     w->speed = 4000.0 * RPM;
     w->phase = 0.3;
@@ -182,7 +182,7 @@ static void single_wheel(nt_scenario *sc, bool dynamic)
         w->dynamic_imbalance = 1.8e-9;
     else
         w->static_imbalance = 6.7e-7;
-    sc->initial.omega = nt_vec3_zero();
+    sc->physics.initial.omega = nt_vec3_zero();
 }
 
 static void test_single_dynamic(void)
@@ -191,11 +191,11 @@ static void test_single_dynamic(void)
     single_wheel(&sc, true);
     nt_jitter_estimate est;
     nt_error err;
-    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
+    ENSURE(nt_jitter_estimate_compute(&sc.physics, &est, &err) == NT_OK);
     ENSURE(!est.controlled);
     nt_model *m;
-    ENSURE(nt_model_create(&sc, &m, &err) == NT_OK);
-    double jt = m->mp.inertia.m[0][0], ia = sc.wheels[0].axial_inertia, om = sc.wheels[0].speed;
+    ENSURE(nt_model_create(&sc.physics, &m, &err) == NT_OK);
+    double jt = m->mp.inertia.m[0][0], ia = sc.physics.wheels[0].axial_inertia, om = sc.physics.wheels[0].speed;
     nt_model_destroy(m);
     double first = 1.8e-9 * om / jt, linear = 1.8e-9 * om / (jt - ia);
     fit f;
@@ -219,11 +219,11 @@ static void test_single_static(void)
     single_wheel(&sc, false);
     nt_jitter_estimate est;
     nt_error err;
-    ENSURE(nt_jitter_estimate_compute(&sc, &est, &err) == NT_OK);
+    ENSURE(nt_jitter_estimate_compute(&sc.physics, &est, &err) == NT_OK);
     nt_model *m;
-    ENSURE(nt_model_create(&sc, &m, &err) == NT_OK);
-    double jz = m->mp.inertia.m[2][2], ia = sc.wheels[0].axial_inertia, om = sc.wheels[0].speed;
-    double rho = sc.wheels[0].position.x - m->mp.cm.x; /* from the system CM */
+    ENSURE(nt_model_create(&sc.physics, &m, &err) == NT_OK);
+    double jz = m->mp.inertia.m[2][2], ia = sc.physics.wheels[0].axial_inertia, om = sc.physics.wheels[0].speed;
+    double rho = sc.physics.wheels[0].position.x - m->mp.cm.x; /* from the system CM */
     nt_model_destroy(m);
     double linear = 6.7e-7 * om * rho / (jz - ia);
     fit f;

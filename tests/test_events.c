@@ -20,7 +20,7 @@ static bool run_events(const char *name, double seconds, double fps, fixture_run
     nt_error err = { 0 };
     ev->count = 0;
     ev->events = NULL;
-    ENSURE_OK(nt_events_find(&r->sc, r->model, &r->traj, ev, &err), &err);
+    ENSURE_OK(nt_events_find(r->model, &r->traj, ev, &err), &err);
     return true;
 }
 
@@ -38,7 +38,7 @@ static void test_dzhanibekov_flips_at_elliptic_zeros(void)
     nt_error err = { 0 };
     nt_elliptic_motion m;
     const nt_mass_props *mp = nt_model_mass_props(r.model);
-    ENSURE_OK(nt_elliptic_from_state(mp->inertia, r.sc.initial.omega, &m, &err), &err);
+    ENSURE_OK(nt_elliptic_from_state(mp->inertia, r.sc.physics.initial.omega, &m, &err), &err);
     int expected = 0;
     double worst = 0.0;
     for (int k = -2; k < 20; k++) {
@@ -124,13 +124,13 @@ static void test_wheel_reaches_full_speed(void)
         ENSURE_OK(nt_scenario_set(&sc, sets[i], &err), &err);
     ENSURE_OK(nt_scenario_validate(&sc, &err), &err);
     nt_event_list ev = { 0 };
-    ENSURE_OK(nt_events_compute(&sc, &ev, &err), &err);
+    ENSURE_OK(nt_events_compute(&sc.physics, &ev, &err), &err);
     ENSURE_MSG(ev.count == 1, "%d events", ev.count);
     if (ev.count == 1) {
         nt_model *m = NULL;
-        ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+        ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
         double j_sys = nt_model_mass_props(m)->inertia.m[2][2];
-        double ia = sc.wheels[0].axial_inertia;
+        double ia = sc.physics.wheels[0].axial_inertia;
         double rate = 0.004 * j_sys / (ia * (j_sys - ia)); /* rad/s^2, relative to the hull */
         double want = 3000.0 * 2.0 * NT_PI / 60.0 / rate;
         ENSURE_MSG(ev.events[0].kind == NT_EVENT_WHEEL_FULL_SPEED, "kind %d", (int)ev.events[0].kind);
@@ -151,7 +151,7 @@ static void test_captions_merge_in_time_order(void)
     nt_error err = { 0 };
     int n = ev.count;
     r.sc.caption_count = 2;
-    r.sc.caption_defined[0] = r.sc.caption_defined[1] = true;
+    r.sc.record.caption_defined[0] = r.sc.record.caption_defined[1] = true;
     r.sc.captions[0] = (nt_caption_def){ 20.0, "late" };
     r.sc.captions[1] = (nt_caption_def){ 1.0, "early" };
     ENSURE_OK(nt_events_add_captions(&r.sc, &ev, &err), &err);
@@ -173,9 +173,9 @@ static void test_wobble_about_major_axis_is_no_flip(void)
     memset(&r, 0, sizeof r);
     nt_error err = { 0 };
     ENSURE_OK(nt_scenario_load(&r.sc, "dzhanibekov", &err), &err);
-    r.sc.initial.omega = (nt_vec3){ 0.0, 3.0, 2.5 };
+    r.sc.physics.initial.omega = (nt_vec3){ 0.0, 3.0, 2.5 };
     ENSURE_OK(nt_scenario_validate(&r.sc, &err), &err);
-    ENSURE_OK(nt_model_create(&r.sc, &r.model, &err), &err);
+    ENSURE_OK(nt_model_create(&r.sc.physics, &r.model, &err), &err);
     if (!r.model)
         return;
     ENSURE_OK(nt_trajectory_compute(r.model, 1.0 / 60.0, 1801, &r.traj, &err), &err);
@@ -187,7 +187,7 @@ static void test_wobble_about_major_axis_is_no_flip(void)
     }
     ENSURE(cmax > 0.6 && cmax < 0.8);
     nt_event_list ev = { 0 };
-    ENSURE_OK(nt_events_find(&r.sc, r.model, &r.traj, &ev, &err), &err);
+    ENSURE_OK(nt_events_find(r.model, &r.traj, &ev, &err), &err);
     ENSURE_MSG(ev.count == 0, "%d events (max |h_2| / |h| = %.3f)", ev.count, cmax);
     nt_event_list_free(&ev);
     fixture_run_close(&r);

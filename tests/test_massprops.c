@@ -186,10 +186,10 @@ static void test_body_inertia_from_shape_or_tensor(void)
 static void fill_scenario(nt_scenario *sc)
 {
     memset(sc, 0, sizeof *sc);
-    sc->body.shape = NT_SHAPE_AUTO;
-    sc->body.mass = 3.2;
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
+    sc->physics.body.shape = NT_SHAPE_AUTO;
+    sc->physics.body.mass = 3.2;
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);
 }
 
 /* Hull + one wheel off the CM + damper, against a hand computation. */
@@ -197,17 +197,17 @@ static void test_system_mass_props_hand_computed(void)
 {
     nt_scenario sc;
     fill_scenario(&sc);
-    sc.wheel_count = 1;
-    nt_wheel_def *w = &sc.wheels[0];
+    sc.physics.wheel_count = 1;
+    nt_wheel_def *w = &sc.physics.wheels[0];
     w->axis = nt_vec3_make(0, 0, 2); /* not unit: normalised */
     w->position = nt_vec3_make(0.02, 0.0, 0.05);
     w->mass = 0.119;
     w->axial_inertia = 1.67e-4;
     w->transverse_inertia = 1.0e-4;
-    sc.damper.enabled = true;
-    sc.damper.inertia = 0.2;
+    sc.physics.damper.enabled = true;
+    sc.physics.damper.inertia = 0.2;
     nt_mass_props mp;
-    nt_system_mass_props(&sc, &mp);
+    nt_system_mass_props(&sc.physics, &mp);
     double mt = 3.2 + 0.119;
     ENSURE_REL(mp.mass, mt, FORMULA_RTOL);
     ENSURE_REL(mp.cm.x, 0.119 * 0.02 / mt, FORMULA_RTOL);
@@ -225,12 +225,12 @@ static void test_system_mass_props_hand_computed(void)
     ENSURE(mp.principal_moments.x <= mp.principal_moments.y);
     /* A wheel along a skew axis: J = J_t E + (J_a − J_t) a aᵀ, e.g. the xy entry. */
     fill_scenario(&sc);
-    sc.wheel_count = 1;
-    w = &sc.wheels[0];
+    sc.physics.wheel_count = 1;
+    w = &sc.physics.wheels[0];
     w->axis = nt_vec3_make(1, 1, 1);
     w->axial_inertia = 2.0e-4;
     w->transverse_inertia = 1.0e-4;
-    nt_system_mass_props(&sc, &mp);
+    nt_system_mass_props(&sc.physics, &mp);
     ENSURE_REL(mp.inertia.m[0][1], 1.0e-4 / 3.0, FORMULA_RTOL);
     ENSURE_REL(mp.inertia.m[0][0], 0.027 + 1.0e-4 + 1.0e-4 / 3.0, FORMULA_RTOL);
 }

@@ -47,7 +47,7 @@ static void check_pane(nt_overlay *ov, const char *preset, double seconds, doubl
     nt_error err = { 0 };
     nt_scene_layout lay0, lay;
     double aspect = (double)w / h;
-    double end = r.sc.duration > 0.0 ? r.sc.duration : r.traj.dt * (r.traj.count - 1);
+    double end = r.sc.physics.duration > 0.0 ? r.sc.physics.duration : r.traj.dt * (r.traj.count - 1);
     ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, aspect, &lay0, &err), &err);
     nt_overlay_pane hp = { 0, 0, w, h, &r.sc, &lay0, NULL, end, end, false };
     *header = nt_overlay_header_bottom(ov, &hp);

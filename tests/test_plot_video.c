@@ -159,15 +159,15 @@ static void test_caption_only_within_window(void)
 {
     nt_scenario sc;
     nt_scenario_default(&sc);
-    sc.initial.omega = (nt_vec3){ 0.0, 0.0, 1.0 }; /* a steady spin: no events of its own */
-    sc.duration = 10.0;
+    sc.physics.initial.omega = (nt_vec3){ 0.0, 0.0, 1.0 }; /* a steady spin: no events of its own */
+    sc.physics.duration = 10.0;
     sc.caption_count = 1;
-    sc.caption_defined[0] = true;
+    sc.record.caption_defined[0] = true;
     sc.captions[0] = (nt_caption_def){ 2.0, "the body spins_steadily" };
     nt_error err = { 0 };
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
-    ENSURE_OK(nt_model_create(&sc, &model, &err), &err);
+    ENSURE_OK(nt_model_create(&sc.physics, &model, &err), &err);
     ENSURE_OK(nt_trajectory_compute(model, 0.05, 201, &traj, &err), &err);
     nt_plot_video *v = NULL;
     ENSURE_OK(nt_plot_video_create(&sc, model, &traj, 10.0, &v, &err), &err);

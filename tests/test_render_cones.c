@@ -95,7 +95,7 @@ static void test_render_cones_three_views(void)
          * pixels must not change when they are drawn. From above the fills lie over the hull:
          * it must still show (bright, not the background) through them. */
         nt_vec3 sd = s_on.cones[NT_CONE_BODY].axis;
-        nt_vec3 low = nt_vec3_scale(sd, -0.3 * run.sc.body.length);
+        nt_vec3 low = nt_vec3_scale(sd, -0.3 * run.sc.physics.body.length);
         double x, y;
         ENSURE(nt_camera_project(&s_on.camera, W, H, low, &x, &y));
         const uint8_t *a = px(&on, x, y), *b = px(&off, x, y);

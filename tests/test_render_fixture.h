@@ -45,7 +45,7 @@ static inline int fixture_preset(const char *name, double seconds, double fps, n
 {
     nt_error err = { 0 };
     if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK
-        || nt_model_create(sc, model, &err) != NT_OK) {
+        || nt_model_create(&sc->physics, model, &err) != NT_OK) {
         fprintf(stderr, "fixture %s: %s\n", name, err.message);
         return 0;
     }

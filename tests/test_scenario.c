@@ -40,15 +40,15 @@ static void test_parses_interface_example_with_units(void)
                        "[wheel.1]\naxis = 0 0 2\nspeed_rpm = 6000\nphase_deg = 90\n";
     ENSURE_OK(parse(text, &err), &err);
     ENSURE(strcmp(sc.title, "Retrograde precession (oblate body, C > A)") == 0);
-    ENSURE_NEAR(sc.duration, 20.0, 0.0);
-    ENSURE(sc.body.shape == NT_SHAPE_CYLINDER);
-    ENSURE(sc.body.has_inertia);
-    ENSURE_NEAR(sc.body.inertia.m[2][2], 18.0, 0.0);
-    ENSURE_NEAR(sc.initial.omega.z, 2.0, 0.0);
-    ENSURE(sc.wheel_count == 1);
+    ENSURE_NEAR(sc.physics.duration, 20.0, 0.0);
+    ENSURE(sc.physics.body.shape == NT_SHAPE_CYLINDER);
+    ENSURE(sc.physics.body.has_inertia);
+    ENSURE_NEAR(sc.physics.body.inertia.m[2][2], 18.0, 0.0);
+    ENSURE_NEAR(sc.physics.initial.omega.z, 2.0, 0.0);
+    ENSURE(sc.physics.wheel_count == 1);
     /* rpm -> rad/s and deg -> rad, exactly as defined */
-    ENSURE_REL(sc.wheels[0].speed, 6000.0 * 2.0 * NT_PI / 60.0, 1e-15);
-    ENSURE_REL(sc.wheels[0].phase, NT_PI / 2.0, 1e-15);
+    ENSURE_REL(sc.physics.wheels[0].speed, 6000.0 * 2.0 * NT_PI / 60.0, 1e-15);
+    ENSURE_REL(sc.physics.wheels[0].phase, NT_PI / 2.0, 1e-15);
     ENSURE(nt_scenario_key_line(&sc, "body.mass") == 8);
     ENSURE(nt_scenario_key_line(&sc, "wheel.1.speed_rpm") == 14);
 }
@@ -58,11 +58,11 @@ static void test_inertia_products_sign_convention(void)
     nt_error err = { 0 };
     ENSURE_OK(parse("[body]\nmass = 1\ninertia = 4 5 6 0.1 0.2 0.3\n", &err), &err);
     /* I = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]] (docs/interface.md) */
-    ENSURE_NEAR(sc.body.inertia.m[0][1], -0.1, 0.0);
-    ENSURE_NEAR(sc.body.inertia.m[1][0], -0.1, 0.0);
-    ENSURE_NEAR(sc.body.inertia.m[0][2], -0.2, 0.0);
-    ENSURE_NEAR(sc.body.inertia.m[1][2], -0.3, 0.0);
-    ENSURE(sc.body.shape == NT_SHAPE_AUTO); /* inertia alone: drawn as its equivalent shape */
+    ENSURE_NEAR(sc.physics.body.inertia.m[0][1], -0.1, 0.0);
+    ENSURE_NEAR(sc.physics.body.inertia.m[1][0], -0.1, 0.0);
+    ENSURE_NEAR(sc.physics.body.inertia.m[0][2], -0.2, 0.0);
+    ENSURE_NEAR(sc.physics.body.inertia.m[1][2], -0.3, 0.0);
+    ENSURE(sc.physics.body.shape == NT_SHAPE_AUTO); /* inertia alone: drawn as its equivalent shape */
 }
 
 static void test_euler_attitude_any_key_order(void)
@@ -72,21 +72,21 @@ static void test_euler_attitude_any_key_order(void)
     nt_euler_seq seq;
     ENSURE(nt_euler_seq_parse(123, &seq));
     nt_quat q = nt_euler_to_quat(seq, nt_vec3_scale(nt_vec3_make(30, 40, 50), NT_PI / 180.0));
-    ENSURE_NEAR(sc.initial.attitude.w, q.w, 1e-15);
-    ENSURE_NEAR(sc.initial.attitude.x, q.x, 1e-15);
-    ENSURE_NEAR(sc.initial.attitude.z, q.z, 1e-15);
+    ENSURE_NEAR(sc.physics.initial.attitude.w, q.w, 1e-15);
+    ENSURE_NEAR(sc.physics.initial.attitude.x, q.x, 1e-15);
+    ENSURE_NEAR(sc.physics.initial.attitude.z, q.z, 1e-15);
     nt_scenario first = sc;
     ENSURE_OK(parse("[initial]\neuler_sequence = 123\neuler_deg = 30 40 50\n", &err), &err);
-    ENSURE_NEAR(sc.initial.attitude.y, first.initial.attitude.y, 0.0);
+    ENSURE_NEAR(sc.physics.initial.attitude.y, first.physics.initial.attitude.y, 0.0);
 }
 
 static void test_sections_switch_models_on(void)
 {
     nt_error err = { 0 };
     ENSURE_OK(parse("[damper]\n[orbit]\naltitude = 500e3\n", &err), &err);
-    ENSURE(sc.damper.enabled);
-    ENSURE(sc.orbit.enabled);
-    ENSURE_NEAR(sc.orbit.radius, 6378137.0 + 500e3, 0.0);
+    ENSURE(sc.physics.damper.enabled);
+    ENSURE(sc.physics.orbit.enabled);
+    ENSURE_NEAR(sc.physics.orbit.radius, 6378137.0 + 500e3, 0.0);
 }
 
 static void test_set_overrides_like_the_file(void)
@@ -94,9 +94,9 @@ static void test_set_overrides_like_the_file(void)
     nt_error err = { 0 };
     ENSURE_OK(parse("[body]\nmass = 5\n[wheel.1]\nmass = 0.2\n", &err), &err);
     ENSURE_OK(nt_scenario_set(&sc, "body.mass=7.5", &err), &err);
-    ENSURE_NEAR(sc.body.mass, 7.5, 0.0);
+    ENSURE_NEAR(sc.physics.body.mass, 7.5, 0.0);
     ENSURE_OK(nt_scenario_set(&sc, "wheel.1.speed_rpm = 60", &err), &err);
-    ENSURE_REL(sc.wheels[0].speed, 2.0 * NT_PI, 1e-15);
+    ENSURE_REL(sc.physics.wheels[0].speed, 2.0 * NT_PI, 1e-15);
     ENSURE(nt_scenario_set(&sc, "body.mass=heavy", &err) == NT_ERR_INPUT);
     ENSURE(strncmp(err.message, "--set: body.mass:", 17) == 0);
     ENSURE(nt_scenario_set(&sc, "body.colour=red", &err) == NT_ERR_INPUT);
@@ -171,14 +171,14 @@ static void test_inih_quirks(void)
     expect_error("[body]\nmass = 1\nmass = -1\n", "t.ini:3: body.mass:", "positive");
     nt_error err = { 0 };
     ENSURE_OK(parse("[body]   # the hull\nmass = 2\n  mass = 3\n\tsize = 1 2 3\n", &err), &err);
-    ENSURE_NEAR(sc.body.mass, 3.0, 0.0);
+    ENSURE_NEAR(sc.physics.body.mass, 3.0, 0.0);
     ENSURE(nt_scenario_key_line(&sc, "body.mass") == 3);
-    ENSURE_NEAR(sc.body.size.z, 3.0, 0.0);
+    ENSURE_NEAR(sc.physics.body.size.z, 3.0, 0.0);
     ENSURE_OK(parse("\xEF\xBB\xBF[body]\r\nmass = 5\r\n[damper] ; on\r\n", &err), &err);
-    ENSURE_NEAR(sc.body.mass, 5.0, 0.0);
-    ENSURE(sc.damper.enabled);
+    ENSURE_NEAR(sc.physics.body.mass, 5.0, 0.0);
+    ENSURE(sc.physics.damper.enabled);
     ENSURE_OK(parse("[ body ]\nmass = 6\n", &err), &err); /* spaces inside the brackets */
-    ENSURE_NEAR(sc.body.mass, 6.0, 0.0);
+    ENSURE_NEAR(sc.physics.body.mass, 6.0, 0.0);
 }
 
 static void test_every_preset_is_valid(void)

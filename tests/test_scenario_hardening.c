@@ -57,7 +57,7 @@ static void test_long_lines_up_to_the_limit(void)
     for (int i = 0; i < 4; i++) {
         char *t = line_of("[scenario]\n", "# ", lengths[i], "duration = 7\n");
         ENSURE_OK(parse_sets(t, NULL, &err), &err);
-        ENSURE_NEAR(sc.duration, 7.0, 0.0);
+        ENSURE_NEAR(sc.physics.duration, 7.0, 0.0);
         ENSURE(nt_scenario_key_line(&sc, "scenario.duration") == 3); /* the line count is right after it */
         free(t);
         t = line_of("[scenario]\n", "description = ", lengths[i] < 255 ? lengths[i] : 250, "");
@@ -115,7 +115,7 @@ static void test_ranges_name_their_key(void)
     ENSURE_OK(parse_sets("", sets, &err), &err);
     nt_model *m = NULL;
     nt_sim *s = NULL;
-    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
     ENSURE_OK(nt_sim_create(m, &s, &err), &err);
     nt_sim_destroy(s);
     nt_model_destroy(m);
@@ -152,7 +152,7 @@ static void test_cancel_flag_stops_within_a_step(void)
     ENSURE_OK(nt_scenario_load(&sc, "dzhanibekov", &err), &err);
     nt_model *m = NULL;
     nt_sim *s = NULL;
-    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
     ENSURE_OK(nt_sim_create(m, &s, &err), &err);
     static bool flag;
     nt_sim_set_cancel(read_flag, &flag);
@@ -160,7 +160,7 @@ static void test_cancel_flag_stops_within_a_step(void)
     ENSURE_OK(nt_sim_advance(s, 1.0, &out, &err), &err);
     long before = nt_sim_get_stats(s).steps;
     flag = true;
-    ENSURE(nt_sim_advance(s, sc.duration, &out, &err) == NT_ERR_INTERRUPTED);
+    ENSURE(nt_sim_advance(s, sc.physics.duration, &out, &err) == NT_ERR_INTERRUPTED);
     ENSURE(nt_sim_get_stats(s).steps == before); /* not one step more */
     flag = false;
     ENSURE_OK(nt_sim_advance(s, 2.0, &out, &err), &err); /* cleared, it goes on */
@@ -179,7 +179,7 @@ static void test_work_bound_stops_a_stiff_run_early(void)
     ENSURE_OK(parse_sets("[initial]\nomega = 0.3 0 2\n", sets, &err), &err);
     nt_model *m = NULL;
     nt_sim *s = NULL;
-    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
     ENSURE_OK(nt_sim_create(m, &s, &err), &err);
     nt_sample out;
     nt_result r = nt_sim_advance(s, 1.0, &out, &err);

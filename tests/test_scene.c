@@ -10,12 +10,12 @@
 static void cylinder_scenario(nt_scenario *sc, double radius, double length)
 {
     nt_scenario_default(sc);
-    sc->body.shape = NT_SHAPE_CYLINDER;
-    sc->body.radius = radius;
-    sc->body.length = length;
-    sc->body.mass = 100.0;
-    sc->initial.omega = (nt_vec3){ 0.3, 0.0, 2.0 };
-    sc->duration = 10.0;
+    sc->physics.body.shape = NT_SHAPE_CYLINDER;
+    sc->physics.body.radius = radius;
+    sc->physics.body.length = length;
+    sc->physics.body.mass = 100.0;
+    sc->physics.initial.omega = (nt_vec3){ 0.3, 0.0, 2.0 };
+    sc->physics.duration = 10.0;
 }
 
 /* Every drawn point must project inside the pane: hull box corners, arrow ends, traces, grid. */
@@ -184,11 +184,11 @@ static void test_scene_inertia_only_body_looks_oblate(void)
     nt_scene s = { 0 };
     nt_error err = { 0 };
     nt_scenario_default(&sc);
-    sc.body.shape = NT_SHAPE_AUTO;
-    sc.body.mass = 100.0;
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(10.0, 10.0, 18.0);
-    sc.initial.omega = (nt_vec3){ 0.3, 0.0, 2.0 };
+    sc.physics.body.shape = NT_SHAPE_AUTO;
+    sc.physics.body.mass = 100.0;
+    sc.physics.body.has_inertia = true;
+    sc.physics.body.inertia = nt_mat3_diag(10.0, 10.0, 18.0);
+    sc.physics.initial.omega = (nt_vec3){ 0.3, 0.0, 2.0 };
     fixture_axisym_trajectory(10.0, 18.0, 0.3, 2.0, 0.1, 11, &traj);
     ENSURE_OK(nt_scene_layout_compute(&sc, NULL, &traj, 1.0, &lay, &err), &err);
     ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 0.0, &s, &err), &err);

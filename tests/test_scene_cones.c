@@ -35,7 +35,7 @@ static void check_preset_cones(const char *name, nt_precession kind)
     double A = mp->inertia.m[0][0], C = mp->inertia.m[2][2];
     ENSURE_REL(lay.moment_transverse, A, 1e-12);
     ENSURE_REL(lay.moment_axial, C, 1e-12);
-    nt_axisym_analyze(A, C, run.sc.initial.omega, &m0);
+    nt_axisym_analyze(A, C, run.sc.physics.initial.omega, &m0);
     ENSURE_NEAR(lay.motion.precession_rate, m0.precession_rate, 1e-12);
     ENSURE_NEAR(lay.motion.body_rate, m0.body_rate, 1e-12);
 
@@ -206,7 +206,7 @@ static void test_scene_orbit_camera(void)
     double worst = 0.0;
     const nt_scene_line_set *path = &s.lines[1];
     for (int i = 0; i < path->count; i++)
-        worst = fmax(worst, fabs(nt_vec3_norm(path->points[i]) / run.sc.orbit.radius - 1.0));
+        worst = fmax(worst, fabs(nt_vec3_norm(path->points[i]) / run.sc.physics.orbit.radius - 1.0));
     ENSURE_MSG(path->count > 100 && worst < 1e-12, "orbit path: %d points, radius off by %.3g", path->count, worst);
     /* The camera sees the whole orbit: every path point projects inside the pane. */
     int outside = 0;

@@ -67,8 +67,8 @@ static void test_magnify(const char *name, double magnify)
         /* Unmagnified, the hull is drawn at q (inertial camera); magnified at qd, found from
          * the two meshes' rotations (both q ⊗ the hull's shape axes, which cancel). */
         nt_quat qd = nt_quat_mul(nt_quat_mul(sm.meshes[0].rotation, nt_quat_conj(s1.meshes[0].rotation)), q);
-        nt_quat dev = nt_quat_mul(nt_quat_conj(run.sc.control.target), qd);
-        nt_vec3 truth = nt_jitter_attitude_error(&run.sc, q);  /* 2 q_vec: the true deviation */
+        nt_quat dev = nt_quat_mul(nt_quat_conj(run.sc.physics.control.target), qd);
+        nt_vec3 truth = nt_jitter_attitude_error(&run.sc.physics, q);  /* 2 q_vec: the true deviation */
         double phi = nt_vec3_norm(truth);
         ENSURE(phi > 1e-8 && phi < 1e-4);  /* micro-radians: the reason for magnify */
         seen_max = fmax(seen_max, magnify * phi);
@@ -80,7 +80,7 @@ static void test_magnify(const char *name, double magnify)
             dv = nt_vec3_neg(dv);
         ENSURE_NEAR(nt_vec3_angle(dv, truth), 0.0, 1e-6);
         /* The wheels ride with the drawn hull: wheel 1's centre is qd(position). */
-        nt_vec3 p1 = nt_quat_rotate(qd, run.sc.wheels[0].position);
+        nt_vec3 p1 = nt_quat_rotate(qd, run.sc.physics.wheels[0].position);
         ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(sm.meshes[1].position, p1)), 0.0, 1e-12);
     }
     /* Visible: at least a few degrees of shaking, below a quarter turn. */
@@ -110,11 +110,11 @@ static void test_marks_follow_wheels(void)
         ENSURE_OK(nt_scene_build(&l, &run.sc, &run.traj, t, &s, &err), &err);
         nt_quat pose = nt_scene_drawn_attitude(&l, s.sample.q);
         int ball = 0;
-        for (int w = 0; w < run.sc.wheel_count; w++) {
+        for (int w = 0; w < run.sc.physics.wheel_count; w++) {
             ENSURE(l.wheel_mark_true[w]);  /* 5000 rpm at 1/100 speed: 0.83 turn per video s */
             double angle = nt_scene_wheel_mark_angle(&l, &run.sc, &s.sample, w);
             ENSURE_NEAR(angle, s.sample.wheel_angle[w], 0.0);
-            nt_vec3 e = nt_vec3_normalize(run.sc.wheels[w].axis), a, b;
+            nt_vec3 e = nt_vec3_normalize(run.sc.physics.wheels[w].axis), a, b;
             nt_wheel_frame(e, &a, &b);
             /* The next sphere mesh is this wheel's ball. */
             while (ball < s.mesh_count && s.meshes[ball].kind != NT_MESH_SPHERE)
@@ -122,7 +122,7 @@ static void test_marks_follow_wheels(void)
             ENSURE(ball < s.mesh_count);
             if (ball >= s.mesh_count)
                 break;
-            nt_vec3 c = nt_quat_rotate(pose, run.sc.wheels[w].position);
+            nt_vec3 c = nt_quat_rotate(pose, run.sc.physics.wheels[w].position);
             nt_vec3 d = nt_quat_rotate_inv(pose, nt_vec3_sub(s.meshes[ball].position, c));
             double got = atan2(nt_vec3_dot(d, b), nt_vec3_dot(d, a));
             ENSURE_MSG(fabs(wrap(got - angle)) < TOL_MARK, "wheel %d t = %.4f: ball at %.12f rad, wheel at %.12f rad",
@@ -160,7 +160,7 @@ static void test_marks_do_not_strobe(void)
             nt_sample a, b;
             nt_trajectory_sample_at(&run.traj, t, &a);
             nt_trajectory_sample_at(&run.traj, t + dt, &b);
-            for (int w = 0; w < run.sc.wheel_count; w++) {
+            for (int w = 0; w < run.sc.physics.wheel_count; w++) {
                 double turn = nt_scene_wheel_mark_angle(&l, &run.sc, &b, w) - nt_scene_wheel_mark_angle(&l, &run.sc, &a, w);
                 if (pass == 0)  /* the true angle: unwrap with the known speed, then compare */
                     turn = a.wheel_speed[w] * dt + wrap(turn - a.wheel_speed[w] * dt);

@@ -10,12 +10,12 @@ static nt_error *err = &err_storage;
 static void controlled(nt_scenario *sc, nt_quat start, nt_quat target, double rpm)
 {
     nt_fixture_cubesat(sc, rpm);
-    sc->initial.attitude = start;
-    sc->initial.omega = nt_vec3_make(0.02, -0.03, 0.01);
-    sc->control.law = NT_CONTROL_LYAPUNOV;
-    sc->control.k_omega = 0.01;
-    sc->control.k_q = 0.001;
-    sc->control.target = target;
+    sc->physics.initial.attitude = start;
+    sc->physics.initial.omega = nt_vec3_make(0.02, -0.03, 0.01);
+    sc->physics.control.law = NT_CONTROL_LYAPUNOV;
+    sc->physics.control.k_omega = 0.01;
+    sc->physics.control.k_q = 0.001;
+    sc->physics.control.target = target;
 }
 
 /* Error angle between the hull and the target, rad. */
@@ -69,7 +69,7 @@ static void test_lyapunov_takes_the_short_way(void)
         nt_scenario sc;
         nt_quat st = { sign * start.w, sign * start.x, sign * start.y, sign * start.z };
         controlled(&sc, st, target, 0.0);
-        sc.initial.omega = nt_vec3_zero();
+        sc.physics.initial.omega = nt_vec3_zero();
         nt_model *m;
         nt_sim *sim;
         ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);

@@ -12,12 +12,12 @@ static nt_error *err = &err_storage;
 static void explorer(nt_scenario *sc)
 {
     nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(10, 10, 5);
-    sc->initial.omega = nt_vec3_make(0.05, 0, 1.0);
-    sc->damper.enabled = true;
-    sc->damper.inertia = 1.0;
-    sc->damper.damping = 1.0;
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = nt_mat3_diag(10, 10, 5);
+    sc->physics.initial.omega = nt_vec3_make(0.05, 0, 1.0);
+    sc->physics.damper.enabled = true;
+    sc->physics.damper.inertia = 1.0;
+    sc->physics.damper.damping = 1.0;
 }
 
 /* Sampled every second for 600 s at the default tolerance (1e-13 for this model kind; the
@@ -66,8 +66,8 @@ static void test_damper_damps_major_axis_wobble(void)
 {
     nt_scenario sc;
     explorer(&sc);
-    sc.body.inertia = nt_mat3_diag(5, 5, 10);
-    sc.initial.omega = nt_vec3_make(0.2, 0, 1.0);
+    sc.physics.body.inertia = nt_mat3_diag(5, 5, 10);
+    sc.physics.initial.omega = nt_vec3_make(0.2, 0, 1.0);
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);

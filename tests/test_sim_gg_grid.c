@@ -40,21 +40,21 @@ static double max_angle(double i1, double i3, int orbits, long *steps)
 {
     nt_scenario sc;
     nt_scenario_default(&sc);
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(i1, 1.0, i3);
-    sc.body.shape = NT_SHAPE_AUTO;
-    sc.orbit.enabled = true;
-    sc.orbit.radius = 7.0e6;
-    sc.initial.frame = NT_FRAME_LVLH;
+    sc.physics.body.has_inertia = true;
+    sc.physics.body.inertia = nt_mat3_diag(i1, 1.0, i3);
+    sc.physics.body.shape = NT_SHAPE_AUTO;
+    sc.physics.orbit.enabled = true;
+    sc.physics.orbit.radius = 7.0e6;
+    sc.physics.initial.frame = NT_FRAME_LVLH;
     nt_euler_seq seq = { 0, 1, 2 };
-    sc.initial.attitude = nt_euler_to_quat(seq, nt_vec3_make(0.5 * deg, 0.5 * deg, 0.5 * deg));
-    sc.integrator.rtol = 1e-9;
-    sc.integrator.atol = 1e-12;
+    sc.physics.initial.attitude = nt_euler_to_quat(seq, nt_vec3_make(0.5 * deg, 0.5 * deg, 0.5 * deg));
+    sc.physics.integrator.rtol = 1e-9;
+    sc.physics.integrator.atol = 1e-12;
     nt_error err = { 0 };
     nt_model *m = NULL;
     nt_sim *sim = NULL;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, &err), &err);
-    double period = 2.0 * NT_PI * sqrt(pow(sc.orbit.radius, 3) / sc.orbit.mu);
+    double period = 2.0 * NT_PI * sqrt(pow(sc.physics.orbit.radius, 3) / sc.physics.orbit.mu);
     double worst = 0.0;
     nt_sample s;
     for (int k = 0; k <= 50 * orbits && worst < 90.0 * deg; k++) {

@@ -19,17 +19,17 @@
 static void craft(nt_scenario *sc)
 {
     nt_fixture_cubesat(sc, 0.0);
-    sc->body.inertia = (nt_mat3){ { { 0.027, 0.001, -0.0005 }, { 0.001, 0.03, 0.0008 }, { -0.0005, 0.0008, 0.01 } } };
+    sc->physics.body.inertia = (nt_mat3){ { { 0.027, 0.001, -0.0005 }, { 0.001, 0.03, 0.0008 }, { -0.0005, 0.0008, 0.01 } } };
     const double rpm[3] = { 3000.0, -4500.0, 6000.0 };
     const nt_vec3 pos[3] = { { 0.03, 0.01, -0.02 }, { -0.01, 0.04, 0.015 }, { 0.02, -0.015, 0.05 } };
     for (int k = 0; k < 3; k++) {
-        sc->wheels[k].speed = rpm[k] * RPM;
-        sc->wheels[k].position = pos[k];
-        sc->wheels[k].static_imbalance = 6.7e-5;
-        sc->wheels[k].dynamic_imbalance = 1.8e-6;
-        sc->wheels[k].phase = 0.7 * k;
+        sc->physics.wheels[k].speed = rpm[k] * RPM;
+        sc->physics.wheels[k].position = pos[k];
+        sc->physics.wheels[k].static_imbalance = 6.7e-5;
+        sc->physics.wheels[k].dynamic_imbalance = 1.8e-6;
+        sc->physics.wheels[k].phase = 0.7 * k;
     }
-    sc->initial.omega = nt_vec3_make(0.02, -0.01, 0.03);
+    sc->physics.initial.omega = nt_vec3_make(0.02, -0.01, 0.03);
     nt_fixture_integrator(sc, NT_METHOD_DOP853, 1e-12, 1e-14);
 }
 
@@ -54,7 +54,7 @@ static void test_conservation(void)
     /* p's scale: the momentum of the wheels' offset masses circling (sum m sigma |Omega|). */
     double pscale = 0.0;
     for (int k = 0; k < 3; k++)
-        pscale += sc.wheels[k].static_imbalance * fabs(sc.wheels[k].speed);
+        pscale += sc.physics.wheels[k].static_imbalance * fabs(sc.physics.wheels[k].speed);
     double dh = 0.0, de = 0.0, dp = 0.0, moved = 0.0;
     for (int i = 1; i <= 20; i++) {
         ENSURE(nt_sim_advance(sim, 0.1 * i, &s, &err) == NT_OK);
@@ -78,11 +78,11 @@ static void test_motor_work(void)
 {
     nt_scenario sc;
     craft(&sc);
-    sc.control.law = NT_CONTROL_LYAPUNOV;
-    sc.control.k_omega = 0.01;
-    sc.control.k_q = 0.001;
-    sc.wheels[0].motor_torque = 2e-4;
-    sc.wheels[1].friction = 1e-6;
+    sc.physics.control.law = NT_CONTROL_LYAPUNOV;
+    sc.physics.control.k_omega = 0.01;
+    sc.physics.control.k_q = 0.001;
+    sc.physics.wheels[0].motor_torque = 2e-4;
+    sc.physics.wheels[1].friction = 1e-6;
     nt_model *m;
     nt_sim *sim;
     nt_error err;
@@ -114,18 +114,18 @@ static void test_balanced_limit(void)
     nt_scenario sc;
     craft(&sc);
     for (int k = 0; k < 3; k++)
-        sc.wheels[k].static_imbalance = sc.wheels[k].dynamic_imbalance = 0.0;
-    sc.control.law = NT_CONTROL_LYAPUNOV;
-    sc.control.k_omega = 0.01;
-    sc.control.k_q = 0.001;
-    sc.orbit.enabled = true;
-    sc.orbit.gravity_gradient = true;
+        sc.physics.wheels[k].static_imbalance = sc.physics.wheels[k].dynamic_imbalance = 0.0;
+    sc.physics.control.law = NT_CONTROL_LYAPUNOV;
+    sc.physics.control.k_omega = 0.01;
+    sc.physics.control.k_q = 0.001;
+    sc.physics.orbit.enabled = true;
+    sc.physics.orbit.gravity_gradient = true;
     nt_fixture_integrator(&sc, NT_METHOD_DOP853, 1e-13, 1e-15);
     nt_model *mg, *mi;
     nt_error err;
-    ENSURE(nt_model_create(&sc, &mg, &err) == NT_OK);
+    ENSURE(nt_model_create(&sc.physics, &mg, &err) == NT_OK);
     ENSURE(mg->kind == NT_MODEL_GYROSTAT); /* no imbalance: the gyrostat is chosen */
-    ENSURE(nt_model_create_kind(&sc, NT_MODEL_IMBALANCED, &mi, &err) == NT_OK);
+    ENSURE(nt_model_create_kind(&sc.physics, NT_MODEL_IMBALANCED, &mi, &err) == NT_OK);
     nt_sim *sg, *si;
     ENSURE(nt_sim_create(mg, &sg, &err) == NT_OK);
     ENSURE(nt_sim_create(mi, &si, &err) == NT_OK);

@@ -13,16 +13,16 @@ static const double deg = NT_PI / 180.0;
 static void orbiting(nt_scenario *sc, nt_vec3 moments, nt_vec3 rpy0)
 {
     nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = nt_mat3_diag(moments.x, moments.y, moments.z);
-    sc->body.mass = 50.0;
-    sc->orbit.enabled = true;
-    sc->orbit.radius = 7.0e6;
-    sc->orbit.gravity_gradient = true;
-    sc->initial.frame = NT_FRAME_LVLH;
-    sc->initial.omega = nt_vec3_zero();
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = nt_mat3_diag(moments.x, moments.y, moments.z);
+    sc->physics.body.mass = 50.0;
+    sc->physics.orbit.enabled = true;
+    sc->physics.orbit.radius = 7.0e6;
+    sc->physics.orbit.gravity_gradient = true;
+    sc->physics.initial.frame = NT_FRAME_LVLH;
+    sc->physics.initial.omega = nt_vec3_zero();
     nt_euler_seq seq = { 0, 1, 2 };
-    sc->initial.attitude = nt_euler_to_quat(seq, rpy0);
+    sc->physics.initial.attitude = nt_euler_to_quat(seq, rpy0);
 }
 
 /* Circular: after one period 2 pi sqrt(r^3/mu) the CM is back to 1e-9 relative, p = M v; an
@@ -35,7 +35,7 @@ static void test_two_body_orbit(void)
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
-    double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.orbit.mu);
+    double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.physics.orbit.mu);
     nt_sample s0, s;
     ENSURE_OK(nt_sim_advance(sim, 0.0, &s0, err), err);
     ENSURE(s0.has_orbit);
@@ -45,11 +45,11 @@ static void test_two_body_orbit(void)
     ENSURE_REL(nt_vec3_norm(s.p), nt_vec3_norm(s0.p), 1e-10); /* |v| at rtol 1e-10 over ~80 steps */
     nt_fixture_sim_destroy(sim, m);
 
-    sc.orbit.eccentricity = 0.2;
-    sc.orbit.inclination = 30.0 * deg;
+    sc.physics.orbit.eccentricity = 0.2;
+    sc.physics.orbit.inclination = 30.0 * deg;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
     double a = 7.0e6 / (1.0 - 0.2);
-    ENSURE_OK(nt_sim_advance(sim, NT_PI * sqrt(a * a * a / sc.orbit.mu), &s, err), err);
+    ENSURE_OK(nt_sim_advance(sim, NT_PI * sqrt(a * a * a / sc.physics.orbit.mu), &s, err), err);
     ENSURE_REL(nt_vec3_norm(s.r), 7.0e6 * 1.2 / 0.8, 1e-9);
     ENSURE_REL(s.r.x, -7.0e6 * 1.2 / 0.8, 1e-9);
     ENSURE_NEAR(s.r.z / s.r.y, 0.0, 1.0); /* at apoapsis r is on -x: the plane shows in v */
@@ -67,7 +67,7 @@ static void test_lvlh_hold(void)
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
-    double wc = sqrt(sc.orbit.mu / pow(7.0e6, 3));
+    double wc = sqrt(sc.physics.orbit.mu / pow(7.0e6, 3));
     nt_sample s;
     double worst = 0.0;
     for (int k = 0; k <= 60; k++) {
@@ -93,7 +93,7 @@ static void test_pitch_libration_period(void)
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
-    double wc = sqrt(sc.orbit.mu / pow(7.0e6, 3));
+    double wc = sqrt(sc.physics.orbit.mu / pow(7.0e6, 3));
     double expected = 2 * NT_PI / (wc * sqrt(3.0 * (inertia.x - inertia.z) / inertia.y));
     nt_sample s;
     double prev_t = 0.0, prev_p = 1.0 * deg, first = -1.0, last = -1.0;
@@ -148,7 +148,7 @@ static void test_gravity_gradient_stability_regions(void)
         nt_model *m;
         nt_sim *sim;
         ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
-        double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.orbit.mu);
+        double period = 2 * NT_PI * sqrt(pow(7.0e6, 3) / sc.physics.orbit.mu);
         nt_sample s;
         double worst = 0.0;
         for (int k = 0; k <= 1000; k++) {

@@ -18,16 +18,16 @@ static void test_presets_run(void)
         ENSURE_OK(nt_scenario_load(&sc, p->name, err), err);
         ENSURE_OK(nt_scenario_validate(&sc, err), err);
         nt_model *m;
-        ENSURE_OK(nt_model_create(&sc, &m, err), err);
+        ENSURE_OK(nt_model_create(&sc.physics, &m, err), err);
         if (!m)
             continue;
-        double dt = fmax(1.0 / 30.0, sc.duration / 20000.0); /* long orbits: at most 20000 samples */
-        int count = (int)(sc.duration / dt) + 1;
+        double dt = fmax(1.0 / 30.0, sc.physics.duration / 20000.0); /* long orbits: at most 20000 samples */
+        int count = (int)(sc.physics.duration / dt) + 1;
         nt_trajectory tr;
         ENSURE_OK(nt_trajectory_compute(m, dt, count, &tr, err), err);
-        bool internal = !sc.orbit.enabled && sc.control.law == NT_CONTROL_NONE;
-        for (int k = 0; k < sc.wheel_count; k++)
-            internal = internal && sc.wheels[k].motor_torque == 0.0 && sc.wheels[k].friction == 0.0;
+        bool internal = !sc.physics.orbit.enabled && sc.physics.control.law == NT_CONTROL_NONE;
+        for (int k = 0; k < sc.physics.wheel_count; k++)
+            internal = internal && sc.physics.wheels[k].motor_torque == 0.0 && sc.physics.wheels[k].friction == 0.0;
         double dh = 0.0, dq = 0.0;
         for (int k = 0; k < tr.count; k++) {
             dh = fmax(dh, fabs(nt_vec3_norm(tr.samples[k].h) - nt_vec3_norm(tr.samples[0].h)));

@@ -13,11 +13,11 @@ static nt_error *err = &err_storage;
 static void rigid(nt_scenario *sc, nt_mat3 inertia, nt_vec3 omega)
 {
     nt_scenario_default(sc);
-    sc->body.has_inertia = true;
-    sc->body.inertia = inertia;
-    sc->body.mass = 10.0;
-    sc->initial.omega = omega;
-    sc->initial.attitude = nt_quat_normalize((nt_quat){ 0.9, 0.1, -0.3, 0.2 });
+    sc->physics.body.has_inertia = true;
+    sc->physics.body.inertia = inertia;
+    sc->physics.body.mass = 10.0;
+    sc->physics.initial.omega = omega;
+    sc->physics.initial.attitude = nt_quat_normalize((nt_quat){ 0.9, 0.1, -0.3, 0.2 });
 }
 
 /* A full tensor with products of inertia, spun about no principal axis, for 1000 s (~150
@@ -69,8 +69,8 @@ static void test_axisymmetric_body_and_space_cones(void)
     double a = 10.0, c = 18.0, n = 2.0, wt = 0.3;
     nt_scenario sc;
     rigid(&sc, nt_mat3_diag(a, a, c), nt_vec3_make(wt, 0.0, n));
-    sc.initial.attitude = nt_quat_identity();
-    nt_fixture_integrator(&sc, sc.integrator.method, 1e-12, 1e-14); /* the default method */
+    sc.physics.initial.attitude = nt_quat_identity();
+    nt_fixture_integrator(&sc, sc.physics.integrator.method, 1e-12, 1e-14); /* the default method */
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
@@ -161,7 +161,7 @@ static void test_asymmetric_period_matches_elliptic_formula(void)
         nt_scenario sc;
         rigid(&sc, nt_mat3_diag(i1, i2, i3), starts[c]);
         nt_model *m;
-        ENSURE_OK(nt_model_create(&sc, &m, err), err);
+        ENSURE_OK(nt_model_create(&sc.physics, &m, err), err);
         nt_vec3 w = starts[c];
         double h2 = i1 * i1 * w.x * w.x + i2 * i2 * w.y * w.y + i3 * i3 * w.z * w.z;
         double e2 = i1 * w.x * w.x + i2 * w.y * w.y + i3 * w.z * w.z; /* 2T */

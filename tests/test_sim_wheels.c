@@ -16,10 +16,10 @@ static void cubesat(nt_scenario *sc)
     double rpm[3] = { 5000, -3000, 4000 };
     nt_vec3 pos[3] = { { 0.03, 0.01, 0.0 }, { 0.0, 0.03, -0.02 }, { 0.01, 0.0, 0.04 } };
     for (int k = 0; k < 3; k++) {
-        sc->wheels[k].position = pos[k];
-        sc->wheels[k].speed = rpm[k] * 2.0 * NT_PI / 60.0;
+        sc->physics.wheels[k].position = pos[k];
+        sc->physics.wheels[k].speed = rpm[k] * 2.0 * NT_PI / 60.0;
     }
-    sc->initial.attitude = nt_quat_normalize((nt_quat){ 0.8, 0.2, 0.1, -0.3 });
+    sc->physics.initial.attitude = nt_quat_normalize((nt_quat){ 0.8, 0.2, 0.1, -0.3 });
 }
 
 /* Motor torques (1e-4, -2e-4, 5e-5 N m) and viscous friction (1e-6 N m s) act between the
@@ -34,8 +34,8 @@ static void test_internal_torques_conserve_h_and_energy_balances(void)
     cubesat(&sc);
     double motor[3] = { 1e-4, -2e-4, 5e-5 };
     for (int k = 0; k < 3; k++) {
-        sc.wheels[k].motor_torque = motor[k];
-        sc.wheels[k].friction = 1e-6;
+        sc.physics.wheels[k].motor_torque = motor[k];
+        sc.physics.wheels[k].friction = 1e-6;
     }
     nt_fixture_integrator(&sc, NT_METHOD_DOP853, 1e-12, 1e-14);
     nt_model *m;
@@ -90,15 +90,17 @@ static void test_motor_reaction_closed_form(void)
 {
     nt_scenario sc;
     nt_scenario_default(&sc);
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(1, 1, 2);
-    sc.initial.omega = nt_vec3_make(0, 0, 0.5);
-    sc.wheel_count = 1;
-    sc.wheels[0].axis = nt_vec3_make(0, 0, 3); /* normalised by the model */
-    sc.wheels[0].position = nt_vec3_zero();
-    sc.wheels[0].axial_inertia = 0.01;
-    sc.wheels[0].speed = 100.0;
-    sc.wheels[0].motor_torque = 1e-3;
+    sc.physics.body.has_inertia = true;
+    sc.physics.body.inertia = nt_mat3_diag(1, 1, 2);
+    sc.physics.initial.omega = nt_vec3_make(0, 0, 0.5);
+    sc.physics.wheel_count = 1;
+    sc.physics.wheels[0].axis = nt_vec3_make(0, 0, 3); /* normalised by the model */
+    sc.physics.wheels[0].position = nt_vec3_zero();
+    sc.physics.wheels[0].axial_inertia = 0.01;
+    sc.physics.wheels[0].transverse_inertia = 0.006; /* a rotor that can exist (axial <= 2 x this); on
+                                                      * x and y only, where omega stays 0 */
+    sc.physics.wheels[0].speed = 100.0;
+    sc.physics.wheels[0].motor_torque = 1e-3;
     nt_model *m;
     nt_sim *sim;
     ENSURE_OK(nt_fixture_sim_create(&sc, &m, &sim, err), err);
@@ -122,20 +124,20 @@ static void run_dual_spin(double hw, double *max_nut, double *end_nut, double *s
 {
     nt_scenario sc;
     nt_scenario_default(&sc);
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(10, 10, 5);
-    sc.initial.omega = nt_vec3_make(0.05, 0, 1.0);
-    sc.damper.enabled = true;
-    sc.damper.inertia = 1.0;
-    sc.damper.damping = 1.0;
+    sc.physics.body.has_inertia = true;
+    sc.physics.body.inertia = nt_mat3_diag(10, 10, 5);
+    sc.physics.initial.omega = nt_vec3_make(0.05, 0, 1.0);
+    sc.physics.damper.enabled = true;
+    sc.physics.damper.inertia = 1.0;
+    sc.physics.damper.damping = 1.0;
     if (hw > 0.0) {
-        sc.wheel_count = 1;
-        sc.wheels[0].axis = nt_vec3_make(0, 0, 1);
-        sc.wheels[0].position = nt_vec3_zero();
-        sc.wheels[0].mass = 1.0;
-        sc.wheels[0].axial_inertia = 0.05;
-        sc.wheels[0].transverse_inertia = 0.03;
-        sc.wheels[0].speed = hw / 0.05;
+        sc.physics.wheel_count = 1;
+        sc.physics.wheels[0].axis = nt_vec3_make(0, 0, 1);
+        sc.physics.wheels[0].position = nt_vec3_zero();
+        sc.physics.wheels[0].mass = 1.0;
+        sc.physics.wheels[0].axial_inertia = 0.05;
+        sc.physics.wheels[0].transverse_inertia = 0.03;
+        sc.physics.wheels[0].speed = hw / 0.05;
     }
     nt_model *m;
     nt_sim *sim;

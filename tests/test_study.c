@@ -24,7 +24,7 @@ static void test_composite_expands(void)
     if (n == 2) {
         ENSURE(strcmp(panes[0].name, "direct") == 0);
         ENSURE(strcmp(panes[1].name, "retrograde") == 0);
-        ENSURE(panes[0].duration == 20.0 && panes[1].duration == 20.0);
+        ENSURE(panes[0].physics.duration == 20.0 && panes[1].physics.duration == 20.0);
     }
     ENSURE(strcmp(title, "Direct versus retrograde precession") == 0);
     free(panes);
@@ -43,13 +43,13 @@ static void test_overrides_apply_to_each_pane(void)
     nt_error err = { 0 };
     ENSURE_OK(nt_study_load_panes(&def, &panes, &n, NULL, 0, &err), &err);
     for (int i = 0; i < n; i++) {
-        ENSURE(panes[i].duration == 7.5);
-        ENSURE(panes[i].body.mass == 123.0);
+        ENSURE(panes[i].physics.duration == 7.5);
+        ENSURE(panes[i].physics.body.mass == 123.0);
     }
     free(panes);
     static nt_scenario one;
     ENSURE_OK(nt_study_load_scenario(&def, "dzhanibekov", &one, &err), &err);
-    ENSURE(one.duration == 7.5 && one.body.mass == 123.0);
+    ENSURE(one.physics.duration == 7.5 && one.physics.body.mass == 123.0);
 }
 
 /* The clock: 20 s in real time (automatic below a minute), 30 fps: 600 frames, frame k at k/30 s,
@@ -179,12 +179,12 @@ static void test_csv(void)
     nt_csv_write_row(f, &s);
     fclose(f);
     char want_header[256] = "t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation";
-    for (int k = 0; k < sc.wheel_count; k++) {
+    for (int k = 0; k < sc.physics.wheel_count; k++) {
         char w[64];
         snprintf(w, sizeof w, ",wheel%d_speed,wheel%d_angle", k + 1, k + 1);
         strcat(want_header, w);
     }
-    if (sc.orbit.enabled)
+    if (sc.physics.orbit.enabled)
         strcat(want_header, ",rx,ry,rz,roll,pitch,yaw");
     strcat(want_header, "\n");
     ENSURE_MSG(strncmp(buf, want_header, strlen(want_header)) == 0, "%s", buf);
@@ -223,21 +223,21 @@ static void test_parts_defaults(void)
     nt_body_def b = nt_body_def_default();
     nt_wheel_def w = nt_wheel_def_default();
     nt_view_def v = nt_view_def_default();
-    ENSURE(sc.body.mass == b.mass && sc.body.shape == b.shape && sc.body.size.z == b.size.z);
-    ENSURE(sc.wheels[3].axial_inertia == w.axial_inertia && sc.wheels[3].axis.z == w.axis.z);
+    ENSURE(sc.physics.body.mass == b.mass && sc.physics.body.shape == b.shape && sc.physics.body.size.z == b.size.z);
+    ENSURE(sc.physics.wheels[3].axial_inertia == w.axial_inertia && sc.physics.wheels[3].axis.z == w.axis.z);
     ENSURE(sc.view.show_h == v.show_h && sc.view.elevation == v.elevation && sc.view.azimuth == v.azimuth);
-    sc.body = (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 0.3, 0.4, 0.5 }, .mass = 20.0 };
+    sc.physics.body = (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 0.3, 0.4, 0.5 }, .mass = 20.0 };
     w.speed = 300.0;
-    sc.wheels[0] = w;
-    sc.wheel_count = 1;
-    sc.wheel_defined[0] = true; /* the parse record: which [wheel.N] sections appeared */
-    sc.initial.omega = (nt_vec3){ 0.1, 0.0, 0.5 };
-    sc.duration = 1.0;
+    sc.physics.wheels[0] = w;
+    sc.physics.wheel_count = 1;
+    sc.record.wheel_defined[0] = true; /* the parse record: which [wheel.N] sections appeared */
+    sc.physics.initial.omega = (nt_vec3){ 0.1, 0.0, 0.5 };
+    sc.physics.duration = 1.0;
     nt_error err = { 0 };
     ENSURE_OK(nt_scenario_validate(&sc, &err), &err);
     nt_model *m = NULL;
     nt_trajectory tr = { 0 };
-    ENSURE_OK(nt_model_create(&sc, &m, &err), &err);
+    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
     if (m) {
         ENSURE_OK(nt_trajectory_compute(m, 0.1, 11, &tr, &err), &err);
         if (tr.count == 11)

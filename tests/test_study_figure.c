@@ -21,15 +21,15 @@
 static void test_sample_count(void)
 {
     nt_scenario *sc = load("retrograde");
-    ENSURE(nt_figure_sample_count(sc, 50.0) == (int)ceil(sc->duration * 50.0 + 1.0));
+    ENSURE(nt_figure_sample_count(sc, 50.0) == (int)ceil(sc->physics.duration * 50.0 + 1.0));
     int n = nt_figure_sample_count(sc, 0.0);
-    double w = nt_vec3_norm(sc->initial.omega);
-    double want = fmax(1001.0, fmin(60001.0, sc->duration * w / (2.0 * NT_PI) * 24.0 + 1.0));
+    double w = nt_vec3_norm(sc->physics.initial.omega);
+    double want = fmax(1001.0, fmin(60001.0, sc->physics.duration * w / (2.0 * NT_PI) * 24.0 + 1.0));
     ENSURE(n == (int)ceil(want));
     /* An orbit alone at 500 km (mean motion ~1.1e-3 rad/s) over a long run: its rate counts. */
     nt_scenario *gg = load("gravity-gradient");
-    double nmot = nt_orbit_mean_motion(&gg->orbit);
-    ENSURE_REL(nmot, sqrt(gg->orbit.mu / pow(gg->orbit.radius, 3.0)), 1e-14); /* circular: a = r */
+    double nmot = nt_orbit_mean_motion(&gg->physics.orbit);
+    ENSURE_REL(nmot, sqrt(gg->physics.orbit.mu / pow(gg->physics.orbit.radius, 3.0)), 1e-14); /* circular: a = r */
     ENSURE(nt_figure_sample_count(gg, 0.0) >= 1001);
 }
 
@@ -57,7 +57,7 @@ static void test_write(void)
     nt_scenario two[2];
     two[0] = *load("direct");
     two[1] = *load("retrograde");
-    two[0].duration = two[1].duration = 2.0;
+    two[0].physics.duration = two[1].physics.duration = 2.0;
     nt_figure_def def = nt_figure_def_default();
     def.scenarios = two;
     def.scenario_count = 2;
@@ -96,7 +96,7 @@ static void test_map_point(void)
     ENSURE_OK(nt_analysis_compute(sc, false, &a, &err), &err);
     ENSURE(flown.k1 == a.gg.k1 && flown.k3 == a.gg.k3);
     nt_mass_props mp;
-    nt_system_mass_props(sc, &mp);
+    nt_system_mass_props(&sc->physics, &mp);
     double i1 = mp.inertia.m[0][0], i2 = mp.inertia.m[1][1], i3 = mp.inertia.m[2][2];
     ENSURE_NEAR(lvlh.k1, (i2 - i3) / i1, 1e-12);
     ENSURE_NEAR(lvlh.k3, (i2 - i1) / i3, 1e-12);

@@ -1,5 +1,6 @@
 /* nutate C API example: a scenario built in code, not read from a file — a 3U-class cubesat
- * (the IAC-21-C1.9.12 paper's Table 1) with three balanced reaction wheels at 5000 rpm — then
+ * (the IAC-21-C1.9.12 paper's Table 1) with three balanced reaction wheels at 5000 rpm, built
+ * with designated initialisers from the library's defaults — then
  * integrated for 60 s with dense output, checking that the total angular momentum and kinetic
  * energy stay put (no external or motor torque acts).
  *
@@ -10,32 +11,32 @@
 
 int main(void)
 {
-    static nt_scenario sc;
-    nt_scenario_default(&sc);
-    snprintf(sc.title, sizeof sc.title, "3U cubesat, three wheels at 5000 rpm");
-    sc.duration = 60.0;                                     /* s */
-    sc.body.shape = NT_SHAPE_BOX;
-    sc.body.size = nt_vec3_make(0.1, 0.1, 0.3);            /* m, drawn size */
-    sc.body.mass = 3.2;                                     /* kg */
-    sc.body.has_inertia = true;
-    sc.body.inertia = nt_mat3_diag(0.027, 0.03, 0.01);     /* kg m^2, the paper's hull */
-    sc.initial.omega = nt_vec3_make(0.01, -0.02, 0.03);    /* rad/s */
-    sc.wheel_count = 3;
+    /* The physics alone: no file, no parse record, no view. Each part starts from its
+     * _def_default() value; designated initialisers name what differs. */
+    nt_physics_def p = nt_physics_def_default();
+    p.duration = 60.0;                                              /* s */
+    p.body = (nt_body_def){
+        .shape = NT_SHAPE_BOX,
+        .size = { 0.1, 0.1, 0.3 },                                  /* m, drawn size */
+        .mass = 3.2,                                                /* kg */
+        .has_inertia = true,
+        .inertia = nt_mat3_diag(0.027, 0.03, 0.01),                 /* kg m^2, the paper's hull */
+    };
+    p.initial.omega = nt_vec3_make(0.01, -0.02, 0.03);              /* rad/s */
     for (int k = 0; k < 3; k++) {
-        nt_wheel_def *w = &sc.wheels[k];
-        sc.wheel_defined[k] = true;
-        w->axis = nt_vec3_make(k == 0, k == 1, k == 2);    /* along the principal axes */
-        w->position = nt_vec3_scale(w->axis, 0.03);         /* m */
-        w->mass = 0.119;                                    /* kg */
-        w->axial_inertia = 1.67e-4;                         /* kg m^2 */
-        w->transverse_inertia = 1.0e-4;                     /* kg m^2 */
-        w->speed = 5000.0 * 2.0 * NT_PI / 60.0;             /* rad/s */
+        nt_wheel_def w = nt_wheel_def_default(); /* 0.119 kg, axial 1.67e-4, transverse 1e-4 kg m^2 */
+        w.axis = nt_vec3_make(k == 0, k == 1, k == 2);              /* along the principal axes */
+        w.position = nt_vec3_scale(w.axis, 0.03);                   /* m */
+        w.speed = 5000.0 * 2.0 * NT_PI / 60.0;                      /* rad/s */
+        p.wheels[p.wheel_count++] = w;
     }
     nt_error err = { 0 };
     nt_model *model = NULL;
     nt_sim *sim = NULL;
-    if (nt_scenario_validate(&sc, &err) != NT_OK || nt_model_create(&sc, &model, &err) != NT_OK ||
-        nt_sim_create(model, &sim, &err) != NT_OK) {
+    /* nt_model_create checks the physics first (nt_physics_validate): a wheel that cannot
+     * exist or a loop too stiff to integrate is NT_ERR_INPUT naming the key, e.g.
+     * "wheel.1.axial_inertia: a wheel that cannot exist: ..." */
+    if (nt_model_create(&p, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK) {
         fprintf(stderr, "example: %s\n", err.message);
         return 1;
     }

@@ -29,13 +29,13 @@ int main(int argc, char **argv)
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
     double dt = 1.0 / 60.0; /* s between samples: 60 a second keeps the traces smooth */
-    if (nt_model_create(&sc, &model, &err) != NT_OK ||
+    if (nt_model_create(&sc.physics, &model, &err) != NT_OK ||
         nt_trajectory_compute(model, dt, (int)(3.0 / dt) + 2, &traj, &err) != NT_OK)
         return fail(&err);
 
     /* Closed form for the axisymmetric body. */
     nt_spin_analysis spin;
-    nt_spin_analyze(nt_model_mass_props(model), sc.initial.omega, nt_vec3_zero(), &spin);
+    nt_spin_analyze(nt_model_mass_props(model), sc.physics.initial.omega, nt_vec3_zero(), &spin);
     /* Simulated: the phase of omega_x + i omega_y after one sample, against the first. */
     const nt_sample *s0 = &traj.samples[0], *s1 = &traj.samples[1];
     double phase = atan2(s1->omega.y, s1->omega.x) - atan2(s0->omega.y, s0->omega.x);

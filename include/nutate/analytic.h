@@ -91,7 +91,7 @@ typedef struct nt_spin_analysis {
 NT_API void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, nt_spin_analysis *dest);
 
 /* Wheels' momentum relative to the hull from the scenario's initial speeds, N m s, body frame. */
-NT_API nt_vec3 nt_wheels_momentum(const nt_scenario *sc);
+NT_API nt_vec3 nt_wheels_momentum(const nt_physics_def *p);
 
 /* ---- Torque-free asymmetric body: Jacobi elliptic solution (analytic_elliptic.c) ---------- */
 
@@ -203,9 +203,9 @@ NT_API void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_
 
 /* ---- Reaction-wheel imbalance jitter (analytic_jitter.c) ---------------------------------- */
 
-/* true when a wheel of sc has a nonzero static or dynamic imbalance (the model is then the
+/* true when a wheel of p has a nonzero static or dynamic imbalance (the model is then the
  * imbalanced-wheel one, src/sim/imbalanced.c) */
-NT_API bool nt_scenario_has_imbalance(const nt_scenario *sc);
+NT_API bool nt_physics_has_imbalance(const nt_physics_def *p);
 
 /* One wheel's steady-state contribution, the particular solution of the linearised motion
  * forced at its rate: omega_k(t) = omega_re cos(theta_k(t)) - omega_im sin(theta_k(t)), the same
@@ -237,13 +237,13 @@ typedef struct nt_jitter_estimate {
     double fastest_rpm;                /* rpm of that wheel */
 } nt_jitter_estimate;
 
-/* The closed-form jitter of sc's imbalanced wheels (docs/imbalance.md): the motion linearised
+/* The closed-form jitter of p's imbalanced wheels (docs/imbalance.md): the motion linearised
  * about the nominal state (the hull at rest at the controller's target, or at rest without
  * control; wheels at their initial speeds), first order in the imbalances, each wheel's
  * forcing solved as a rotating phasor. The damper, friction, motor torques, the orbit and
  * gravity gradient are left out of the estimate. Errors: NT_ERR_INPUT when the model cannot
  * be built or the linear system is singular (a free hull with a wheel at rest). */
-NT_API nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *dest, nt_error *err);
+NT_API nt_result nt_jitter_estimate_compute(const nt_physics_def *p, nt_jitter_estimate *dest, nt_error *err);
 
 /* The linear approximation at time t (s) from the wheel angles theta (rad, one per wheel, as
  * the simulation has them): omega (rad/s) and attitude (rad), body axes; either may be NULL. */
@@ -252,7 +252,7 @@ NT_API void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *thet
 /* The attitude the estimate's "attitude" is measured from, as a small rotation vector (rad,
  * body axes): 2 q_e,vec of q_e = nominal* ⊗ q taken the short way, the nominal attitude being
  * the controller's target (or the initial attitude without control). q: body to inertial. */
-NT_API nt_vec3 nt_jitter_attitude_error(const nt_scenario *sc, nt_quat q);
+NT_API nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q);
 
 #ifdef __cplusplus
 }

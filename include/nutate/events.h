@@ -48,16 +48,16 @@ typedef struct nt_event_list {
     nt_event *events;         /* malloc'd, in time order */
 } nt_event_list;
 
-/* The physics events of a run of `model` (built from sc) sampled in `traj`, in time order.
- * dest is replaced. NT_ERR_NOMEM. */
-NT_API nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
-                                nt_event_list *dest, nt_error *err);
-/* Merges the scenario's [caption.N] into the list, keeping time order (a caption at the time of
+/* The physics events of a run of `model` sampled in `traj`, in time order. dest is replaced.
+ * NT_ERR_NOMEM. */
+NT_API nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest,
+                                nt_error *err);
+/* Merges the scenario's [caption.N] (those with a text) into the list, keeping time order (a caption at the time of
  * an event comes after it). */
 NT_API nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *list, nt_error *err);
-/* Simulates sc itself (24 samples a period of the initial rate, 2001..200001 samples) and
+/* Simulates p itself (24 samples a period of the initial rate, 2001..200001 samples) and
  * finds its events: for `info`. */
-NT_API nt_result nt_events_compute(const nt_scenario *sc, nt_event_list *dest, nt_error *err);
+NT_API nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err);
 NT_API void nt_event_list_free(nt_event_list *list);
 
 #ifdef __cplusplus

@@ -48,7 +48,7 @@ NT_API bool nt_inertia_check(nt_mat3 inertia, char *why, size_t why_size);
 NT_API nt_mat3 nt_body_inertia(const nt_body_def *body);
 
 /* Whole system (hull, wheels, damper sphere) about the system CM. */
-NT_API void nt_system_mass_props(const nt_scenario *sc, nt_mass_props *dest);
+NT_API void nt_system_mass_props(const nt_physics_def *p, nt_mass_props *dest);
 
 /* The shape a hull given only by its inertia is drawn as: a box with those principal moments
  * (or a solid cylinder when two moments are equal), with the dimensions in m and the

@@ -49,7 +49,7 @@ NT_API int nt_plot_kind_find(const char *name, size_t len);
 /* The names, comma-separated, for messages: "omega, nutation, ...". */
 NT_API const char *nt_plot_kind_list(void);
 /* Whether a scenario has the quantity (wheels need wheels, attitude an orbit). */
-NT_API bool nt_plot_kind_applies(nt_plot_kind k, const nt_scenario *sc);
+NT_API bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p);
 
 /* The columns of one run, each `count` long, in the panels' units (deg, rpm). */
 typedef struct nt_plot_data {

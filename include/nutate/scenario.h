@@ -95,8 +95,8 @@ typedef enum nt_method { NT_METHOD_RK4, NT_METHOD_DOPRI5, NT_METHOD_DOP853 } nt_
 
 typedef struct nt_integrator_def {
     nt_method method;
-    double rtol;   /* relative tolerance (adaptive) */
-    double atol;   /* absolute tolerance (adaptive) */
+    double rtol;   /* relative tolerance (adaptive); 0: the model kind's (nt_model_integrator) */
+    double atol;   /* absolute tolerance (adaptive); 0: the model kind's */
     double step;   /* s: fixed step (rk4), max step (adaptive; 0 = none) */
 } nt_integrator_def;
 
@@ -141,20 +141,14 @@ typedef struct nt_caption_def {
     char text[NT_TEXT_MAX];  /* UTF-8 */
 } nt_caption_def;
 
-/* Where each key was set, for errors found after parsing. */
-typedef struct nt_key_origin {
-    char key[NT_NAME_MAX];  /* "section.key", e.g. "body.mass", "wheel.1.axis" */
-    int line;               /* 1-based line in `file`, 0 for --set */
-} nt_key_origin;
-
-#define NT_MAX_KEYS 256
-
-typedef struct nt_scenario {
-    char name[NT_NAME_MAX];          /* preset name or file stem */
-    char file[NT_PATH_MAX];          /* source for messages: path, "preset:NAME" */
-    char title[NT_TEXT_MAX];
-    char description[NT_TEXT_MAX];
-    double duration;                 /* s of simulated time */
+/* What the physics needs: one satellite (hull, wheels, damper, controller, orbit), its start,
+ * and how long and how it is integrated. nt_model_create builds a model from this alone; a C
+ * user fills one from nt_physics_def_default() with designated initialisers:
+ *     nt_physics_def p = nt_physics_def_default();
+ *     p.body.mass = 4.0;
+ *     p.wheels[p.wheel_count++] = (nt_wheel_def){ ... };  (or from nt_wheel_def_default()) */
+typedef struct nt_physics_def {
+    double duration;                    /* s of simulated time */
     nt_body_def body;
     nt_initial_def initial;
     int wheel_count;
@@ -163,20 +157,46 @@ typedef struct nt_scenario {
     nt_control_def control;
     nt_orbit_def orbit;
     nt_integrator_def integrator;
-    bool integrator_given;           /* [integrator] method set explicitly */
-    nt_view_def view;
-    bool shape_given;                /* [body] shape was set (else inertia-only bodies are AUTO) */
+} nt_physics_def;
+
+/* Where each key was set, for errors found after parsing. */
+typedef struct nt_key_origin {
+    char key[NT_NAME_MAX];  /* "section.key", e.g. "body.mass", "wheel.1.axis" */
+    int line;               /* 1-based line in `file`, 0 for --set */
+} nt_key_origin;
+
+#define NT_MAX_KEYS 256
+
+/* The parse record: where the scenario came from and which keys and sections it set, so that
+ * errors found after parsing name "file:line: key", and a file's choices can be told from
+ * defaults (a composite's own duration, a figure's theme: src/study/). The physics and the view
+ * never read it; a scenario built in C may leave it zero. */
+typedef struct nt_scenario_record {
+    char file[NT_PATH_MAX];            /* source for messages: path, "preset:NAME" */
+    bool shape_given;                  /* [body] shape was set (else inertia-only bodies are AUTO) */
+    bool duration_given;               /* [scenario] duration was set */
     bool wheel_defined[NT_MAX_WHEELS]; /* [wheel.N] sections seen */
-    /* A composite scenario ([scenario] panes = a b ...) shows other scenarios side by side;
-     * it has no body of its own. Names are presets or paths relative to this file. */
-    int pane_count;
-    char panes[8][NT_PATH_MAX];
-    bool duration_given;             /* [scenario] duration was set */
-    int caption_count;               /* highest N of the [caption.N] sections */
-    nt_caption_def captions[NT_MAX_CAPTIONS];
-    bool caption_defined[NT_MAX_CAPTIONS];
+    bool caption_defined[NT_MAX_CAPTIONS]; /* [caption.N] sections seen */
     int key_count;
     nt_key_origin keys[NT_MAX_KEYS];
+} nt_scenario_record;
+
+#define NT_MAX_PANES 8
+
+/* A scenario file: what to simulate (physics), how to show it (view, captions, title), or,
+ * for a composite ([scenario] panes = a b ...), which other scenarios to show side by side
+ * (it then has no body of its own), and the parse record. */
+typedef struct nt_scenario {
+    char name[NT_NAME_MAX];          /* preset name or file stem */
+    char title[NT_TEXT_MAX];         /* UTF-8 */
+    char description[NT_TEXT_MAX];   /* UTF-8 */
+    nt_physics_def physics;
+    nt_view_def view;
+    int caption_count;               /* highest N of the [caption.N] sections */
+    nt_caption_def captions[NT_MAX_CAPTIONS];
+    int pane_count;                  /* a composite's panes: presets or paths relative to this file */
+    char panes[NT_MAX_PANES][NT_PATH_MAX];
+    nt_scenario_record record;
 } nt_scenario;
 
 /* The defaults of a scenario's parts, for C users building one with designated initialisers
@@ -186,6 +206,14 @@ typedef struct nt_scenario {
 NT_API nt_body_def nt_body_def_default(void);
 NT_API nt_wheel_def nt_wheel_def_default(void);
 NT_API nt_view_def nt_view_def_default(void);
+/* A 20 s torque-free run of the default body, no wheels, no orbit; DOP853 at the model
+ * kind's tolerances (integrator rtol and atol 0). */
+NT_API nt_physics_def nt_physics_def_default(void);
+
+/* Checks the physics for sense (positive masses, SPD inertia with the triangle inequality,
+ * wheels that fit, loops that can be integrated in NT_SIM_MAX_STEPS, ...); the message names
+ * the scenario key at fault ("body.mass: must be ..."). nt_model_create runs it. */
+NT_API nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err);
 
 /* Defaults for everything (a 20 s torque-free box); call before parsing. */
 NT_API void nt_scenario_default(nt_scenario *sc);
@@ -201,12 +229,14 @@ NT_API nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, n
 /* Applies one "section.key=value" override with the same parsing as the file. */
 NT_API nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
 
-/* Checks physical sense (positive masses, SPD inertia with the triangle inequality, ...);
+/* Checks the physics (as nt_physics_validate), the view, the captions and the panels;
  * messages name the file and line where the offending key was set. */
 NT_API nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err);
 
 /* Line where "section.key" was set, 0 when not set or set by --set. */
 NT_API int nt_scenario_key_line(const nt_scenario *sc, const char *key);
+/* Whether a file or --set gave "section.key" (else it has its default). */
+NT_API bool nt_scenario_key_given(const nt_scenario *sc, const char *key);
 
 /* Built-in presets: the files of examples/ compiled in. */
 typedef struct nt_preset {

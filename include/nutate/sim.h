@@ -45,20 +45,22 @@ typedef struct nt_sample {
 
 typedef struct nt_model nt_model;
 
-/* Builds the model (mass properties, wheels, damper, orbit, controller) from a validated
- * scenario; the model keeps a copy of what it needs. A wheel with a nonzero static or dynamic
+/* Builds the model (mass properties, wheels, damper, orbit, controller) from the physics of a
+ * scenario (checked first with nt_physics_validate: NT_ERR_INPUT names the key at fault); the
+ * model keeps a copy of p. A wheel with a nonzero static or dynamic
  * imbalance selects the fully coupled imbalanced-wheel model (src/sim/imbalanced.c), else the
  * gyrostat (src/sim/gyrostat.c). */
-NT_API nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err);
+NT_API nt_result nt_model_create(const nt_physics_def *p, nt_model **out, nt_error *err);
 NT_API void nt_model_destroy(nt_model *model);
+/* The physics the model was built from (its copy, valid while the model lives). */
+NT_API const nt_physics_def *nt_model_physics(const nt_model *model);
 NT_API const nt_mass_props *nt_model_mass_props(const nt_model *model);
 /* Unit spin axis, body frame: the principal axis nearest the initial omega. */
 NT_API nt_vec3 nt_model_spin_axis(const nt_model *model);
-/* The integrator settings the model runs with, defaults applied: without an explicit
- * [integrator] method (sc->integrator_given false), DOP853 at the scenario's rtol/atol when
- * they were set, else the model kind's: 1e-13 / 1e-15 for the gyrostat (torque-free bodies
- * keep |h| and energy to ~3e-13 over 1000 s), 1e-10 / 1e-12 for the imbalanced-wheel model
- * (its step is set by the wheels' revolution; docs/benchmarks.md). */
+/* The integrator settings the model runs with, defaults applied: the physics' method at its
+ * rtol / atol, each of them that is 0 replaced by the model kind's: 1e-13 / 1e-15 for the
+ * gyrostat (torque-free bodies keep |h| and energy to ~3e-13 over 1000 s), 1e-10 / 1e-12 for
+ * the imbalanced-wheel model (its step is set by the wheels' revolution; docs/benchmarks.md). */
 NT_API nt_integrator_def nt_model_integrator(const nt_model *model);
 /* The sample at t = 0 (the initial state, with its derived quantities). */
 NT_API void nt_model_initial_sample(const nt_model *model, nt_sample *dest);

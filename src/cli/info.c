@@ -86,15 +86,15 @@ static void text_analysis(const nt_analysis *a)
 {
     const nt_scenario *sc = a->sc;
     printf("%s%s%s\n", sc->name, sc->title[0] ? ": " : "", sc->title);
-    printf("  %-20s %s\n", "source", sc->file);
-    printf("  %-20s %.6g s\n", "duration", sc->duration);
+    printf("  %-20s %s\n", "source", sc->record.file);
+    printf("  %-20s %.6g s\n", "duration", sc->physics.duration);
 
     printf("\nHull\n");
-    print_hull(&sc->body);
+    print_hull(&sc->physics.body);
     print_mat("inertia (hull CM)", a->hull_inertia, "kg m^2");
 
-    printf("\nSystem (hull%s%s, about the system CM)\n", sc->wheel_count ? " + wheels" : "",
-           sc->damper.enabled ? " + damper" : "");
+    printf("\nSystem (hull%s%s, about the system CM)\n", sc->physics.wheel_count ? " + wheels" : "",
+           sc->physics.damper.enabled ? " + damper" : "");
     printf("  %-20s %.6g kg\n", "mass", a->mp.mass);
     print_vec("CM from hull CM", a->mp.cm, "m, body frame");
     print_mat("inertia", a->mp.inertia, "kg m^2, body axes");
@@ -147,7 +147,7 @@ static void text_analysis(const nt_analysis *a)
     if (a->has_gg) {
         const nt_gg_analysis *g = &a->gg;
         printf("\nGravity gradient (linear theory about LVLH, body as flown at t = 0)%s\n",
-               sc->orbit.gravity_gradient ? "" : " [torque disabled in this scenario]");
+               sc->physics.orbit.gravity_gradient ? "" : " [torque disabled in this scenario]");
         print_vec("moments in LVLH", g->moments, "kg m^2 (1 along-track, 2 -normal, 3 nadir)");
         if (g->misalignment > 1e-9)
             printf("  %-20s products of inertia %.3g of the largest moment: principal axes off LVLH\n", "",
@@ -166,10 +166,10 @@ static void text_analysis(const nt_analysis *a)
             printf("  %-20s %.6g s (small amplitude)\n", "pitch libration", g->pitch_period);
     }
 
-    if (sc->wheel_count > 0) {
+    if (sc->physics.wheel_count > 0) {
         printf("\nWheels\n");
-        for (int k = 0; k < sc->wheel_count; k++) {
-            const nt_wheel_def *w = &sc->wheels[k];
+        for (int k = 0; k < sc->physics.wheel_count; k++) {
+            const nt_wheel_def *w = &sc->physics.wheels[k];
             nt_vec3 ax = nt_vec3_normalize(w->axis);
             printf("  wheel %-14d axis (%.4g %.4g %.4g) at (%.4g %.4g %.4g) m, %.6g kg, J %.6g / %.6g kg m^2\n", k + 1,
                    ax.x, ax.y, ax.z, w->position.x, w->position.y, w->position.z, w->mass, w->axial_inertia,
@@ -190,12 +190,12 @@ static void text_analysis(const nt_analysis *a)
         print_vec("attitude amplitude", je->attitude_amplitude, "rad, body axes (sum over wheels)");
         for (int k = 0; k < je->wheel_count; k++) {
             const nt_jitter_wheel *w = &je->wheels[k];
-            if (sc->wheels[k].static_imbalance == 0.0 && sc->wheels[k].dynamic_imbalance == 0.0)
+            if (sc->physics.wheels[k].static_imbalance == 0.0 && sc->physics.wheels[k].dynamic_imbalance == 0.0)
                 continue;
             char label[32];
             snprintf(label, sizeof label, "wheel %d omega", k + 1);
             print_vec(label, w->total.omega_amplitude, "rad/s");
-            if (sc->wheels[k].static_imbalance != 0.0 && sc->wheels[k].dynamic_imbalance != 0.0) {
+            if (sc->physics.wheels[k].static_imbalance != 0.0 && sc->physics.wheels[k].dynamic_imbalance != 0.0) {
                 print_vec("  static", w->stat.omega_amplitude, "rad/s");
                 print_vec("  dynamic", w->dyn.omega_amplitude, "rad/s");
             }
@@ -206,9 +206,9 @@ static void text_analysis(const nt_analysis *a)
             printf("  %-20s about %.3g s (the wheel at %.6g rpm must be resolved: ~%.0f steps per simulated s)\n",
                    "integration step", je->step, je->fastest_rpm, 1.0 / je->step);
     }
-    if (sc->damper.enabled)
-        printf("\nDamper\n  %-20s %.6g kg m^2, damping %.6g N m s\n", "sphere inertia", sc->damper.inertia,
-               sc->damper.damping);
+    if (sc->physics.damper.enabled)
+        printf("\nDamper\n  %-20s %.6g kg m^2, damping %.6g N m s\n", "sphere inertia", sc->physics.damper.inertia,
+               sc->physics.damper.damping);
 }
 
 int nt_cli_info(int argc, char **argv)

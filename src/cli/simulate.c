@@ -68,10 +68,10 @@ int nt_cli_simulate(int argc, char **argv)
     if (rc)
         return rc;
     if (sc.pane_count > 0) {
-        fprintf(stderr, "nutate: %s: a composite scenario (panes = ...): simulate one of its panes\n", sc.file);
+        fprintf(stderr, "nutate: %s: a composite scenario (panes = ...): simulate one of its panes\n", sc.record.file);
         return 2;
     }
-    double rows_d = nt_csv_row_count(sc.duration, rate);
+    double rows_d = nt_csv_row_count(sc.physics.duration, rate);
     nt_error err = { 0 };
     if (!c.no_limits && nt_limit_check("the CSV", (long long)fmin(rows_d, 9e18), NT_LIMIT_CSV_ROWS, "rows",
                                        "lower --rate or the duration", &err) != NT_OK)
@@ -79,13 +79,13 @@ int nt_cli_simulate(int argc, char **argv)
     if (!(rows_d - 1.0 < 1e15))
         return nt_cli_usage_error("simulate", "%.0f rows: too many even without limits", rows_d - 1.0);
     long rows = (long)rows_d; /* t = k / rate, k = 0 .. rows-1 */
-    bool extra_end = nt_csv_needs_end_row(rows, sc.duration, rate);
+    bool extra_end = nt_csv_needs_end_row(rows, sc.physics.duration, rate);
 
     nt_model *model = NULL;
     nt_sim *sim = NULL;
     nt_atomic_file out = { 0 };
     FILE *f = stdout;
-    if (nt_model_create(&sc, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
+    if (nt_model_create(&sc.physics, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
         goto fail;
     nt_cli_output_begin();
     if (!to_stdout) {
@@ -96,7 +96,7 @@ int nt_cli_simulate(int argc, char **argv)
     nt_csv_write_header(f, &sc);
     nt_sample s;
     for (long k = 0; k < rows + (extra_end ? 1 : 0); k++) {
-        double t = nt_csv_row_time(k, rows, sc.duration, rate);
+        double t = nt_csv_row_time(k, rows, sc.physics.duration, rate);
         if (nt_sim_advance(sim, t, &s, &err) != NT_OK)
             goto fail;
         nt_csv_write_row(f, &s);
@@ -112,7 +112,7 @@ int nt_cli_simulate(int argc, char **argv)
         if (nt_cli_interrupted())
             goto fail;
         if (!c.quiet && nt_cli_isatty_stderr() && (k % 1000 == 0))
-            fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / sc.duration);
+            fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / sc.physics.duration);
     }
     if (!c.quiet && nt_cli_isatty_stderr())
         fprintf(stderr, "\rsimulating: done      \n");

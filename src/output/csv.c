@@ -8,9 +8,9 @@
 void nt_csv_write_header(FILE *f, const nt_scenario *sc)
 {
     fputs("t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation", f);
-    for (int k = 0; k < sc->wheel_count; k++)
+    for (int k = 0; k < sc->physics.wheel_count; k++)
         fprintf(f, ",wheel%d_speed,wheel%d_angle", k + 1, k + 1);
-    if (sc->orbit.enabled)
+    if (sc->physics.orbit.enabled)
         fputs(",rx,ry,rz,roll,pitch,yaw", f);
     fputc('\n', f);
 }

@@ -48,7 +48,7 @@ size_t nt_overlay_time_text(const nt_overlay_pane *p, char *buf, size_t n)
 static double wheel_speed(const nt_overlay_pane *p, int w)
 {
     const nt_sample *s = p->scene ? &p->scene->sample : NULL;
-    return s && w < s->wheel_count ? s->wheel_speed[w] : p->scenario->wheels[w].speed;
+    return s && w < s->wheel_count ? s->wheel_speed[w] : p->scenario->physics.wheels[w].speed;
 }
 
 /* The wheels' line: one wheel on the spin axis is a dual-spin craft; anything else a gyrostat.
@@ -58,23 +58,23 @@ static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
     const nt_scenario *sc = p->scenario;
     nt_vec3 hw = nt_vec3_zero();
     double speed0 = 0.0;
-    for (int w = 0; w < sc->wheel_count && w < NT_MAX_WHEELS; w++) {
+    for (int w = 0; w < sc->physics.wheel_count && w < NT_MAX_WHEELS; w++) {
         double speed = wheel_speed(p, w);
         if (w == 0)
             speed0 = speed;
-        hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->wheels[w].axis), sc->wheels[w].axial_inertia * speed);
+        hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->physics.wheels[w].axis), sc->physics.wheels[w].axial_inertia * speed);
     }
     bool on_spin = false;
-    if (sc->wheel_count == 1 && p->layout)
-        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->wheels[0].axis), p->layout->spin_axis)) > cos(5.0 * NT_PI / 180.0);
+    if (sc->physics.wheel_count == 1 && p->layout)
+        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->physics.wheels[0].axis), p->layout->spin_axis)) > cos(5.0 * NT_PI / 180.0);
     int len;
-    if (sc->wheel_count == 1) {
+    if (sc->physics.wheel_count == 1) {
         char rpm[32];
         grouped(speed0 * 60.0 / (2.0 * NT_PI), rpm, sizeof rpm);
         len = snprintf(buf, n, "%s \xc2\xb7 h_w = %.1f N m s \xc2\xb7 wheel %s rpm", on_spin ? "dual spin" : "gyrostat",
                        nt_vec3_norm(hw), rpm);
     } else {
-        len = snprintf(buf, n, "gyrostat \xc2\xb7 %d wheels \xc2\xb7 |h_w| = %.3g N m s", sc->wheel_count, nt_vec3_norm(hw));
+        len = snprintf(buf, n, "gyrostat \xc2\xb7 %d wheels \xc2\xb7 |h_w| = %.3g N m s", sc->physics.wheel_count, nt_vec3_norm(hw));
     }
     return len > 0 ? strlen(buf) : 0;
 }
@@ -89,9 +89,9 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
     if (l && l->lvlh && p->scene) {
         nt_vec3 a = nt_vec3_scale(p->scene->sample.rpy, 180.0 / NT_PI);
         len = snprintf(buf, n, "roll %+.1f\xc2\xb0  pitch %+.1f\xc2\xb0  yaw %+.1f\xc2\xb0", a.x, a.y, a.z);
-    } else if (p->scenario->wheel_count > 0) {
+    } else if (p->scenario->physics.wheel_count > 0) {
         return wheel_text(p, buf, n);
-    } else if (l && p->scene && p->scenario->damper.enabled) {
+    } else if (l && p->scene && p->scenario->physics.damper.enabled) {
         /* An energy sink: the nutation (h to the spin axis) is the story, growing until the
          * body spins flat about its major axis (90 degrees from the axis it started on). */
         double th = p->scene->sample.nutation * 180.0 / NT_PI;
@@ -187,10 +187,10 @@ size_t nt_overlay_wheel_lines(const nt_overlay_pane *p, char *buf, size_t n)
         return 0;
     buf[0] = '\0';
     const nt_scenario *sc = p->scenario;
-    if (!sc || !nt_scenario_has_imbalance(sc))
+    if (!sc || !nt_physics_has_imbalance(&sc->physics))
         return 0;
     size_t k = 0;
-    int nw = sc->wheel_count < NT_MAX_WHEELS ? sc->wheel_count : NT_MAX_WHEELS;
+    int nw = sc->physics.wheel_count < NT_MAX_WHEELS ? sc->physics.wheel_count : NT_MAX_WHEELS;
     for (int w = 0; w < nw; w++) {
         double speed = wheel_speed(p, w);
         char rpm[32];

@@ -102,18 +102,18 @@ const char *nt_plot_kind_list(void)
     return list;
 }
 
-bool nt_plot_kind_applies(nt_plot_kind k, const nt_scenario *sc)
+bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p)
 {
     if (k == NT_PLOT_WHEELS)
-        return sc->wheel_count > 0;
+        return p->wheel_count > 0;
     if (k == NT_PLOT_ATTITUDE)
-        return sc->orbit.enabled;
+        return p->orbit.enabled;
     /* jitter on balanced wheels is omega alone (the reference pane of a comparison); the
      * attitude error needs the closed form's nominal, which only an imbalance brings. */
     if (k == NT_PLOT_JITTER)
-        return sc->wheel_count > 0;
+        return p->wheel_count > 0;
     if (k == NT_PLOT_ATTITUDE_JITTER)
-        return nt_scenario_has_imbalance(sc);
+        return nt_physics_has_imbalance(p);
     return k >= 0 && k < NT_PLOT_KIND_COUNT;
 }
 
@@ -157,8 +157,8 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
     memset(r, 0, sizeof *r);
     int n = traj->count;
     r->count = n;
-    r->wheels = sc->wheel_count;
-    r->orbit = sc->orbit.enabled;
+    r->wheels = sc->physics.wheel_count;
+    r->orbit = sc->physics.orbit.enabled;
     bool ok = (r->t = column(n)) && (r->nutation = column(n)) && (r->h_rel = column(n)) && (r->e_rel = column(n)) &&
               (r->h = column(n)) && (r->e = column(n));
     for (int k = 0; k < 3; k++)
@@ -166,7 +166,7 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
     for (int k = 0; k < r->wheels; k++)
         ok = ok && (r->wheel[k] = column(n));
     nt_jitter_estimate est;
-    nt_result res = nt_jitter_estimate_compute(sc, &est, err);
+    nt_result res = nt_jitter_estimate_compute(&sc->physics, &est, err);
     if (res != NT_OK) {
         nt_plot_data_free(r);
         return res;
@@ -196,7 +196,7 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
         r->rpy[1][i] = s->rpy.y * RAD2DEG;
         r->rpy[2][i] = s->rpy.z * RAD2DEG;
         if (r->jitter) {
-            nt_vec3 a = nt_jitter_attitude_error(sc, s->q), lw, la;
+            nt_vec3 a = nt_jitter_attitude_error(&sc->physics, s->q), lw, la;
             nt_jitter_evaluate(&est, s->wheel_angle, &lw, &la);
             for (int k = 0; k < 3; k++) {
                 r->att[k][i] = nt_vec3_get(a, k);

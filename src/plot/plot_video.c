@@ -79,7 +79,7 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
         return nt_error_set(err, NT_ERR_NOMEM, "plots: out of memory");
     }
     v->sc = sc;
-    v->duration = duration > 0.0 ? duration : sc->duration;
+    v->duration = duration > 0.0 ? duration : sc->physics.duration;
     v->time_scale = nt_video_time_scale(v->duration, sc->view.time_scale);
     nt_result r = NT_OK;
     if (sc->view.plot_count > 0) {
@@ -93,7 +93,7 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
         }
     }
     if (r == NT_OK)
-        r = nt_events_find(sc, model, traj, &v->captions, err);
+        r = nt_events_find(model, traj, &v->captions, err);
     if (r == NT_OK)
         r = nt_events_add_captions(sc, &v->captions, err);
     if (r != NT_OK) {

@@ -95,7 +95,7 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int 
     nt_scene_safe_area safe = { 0.12, 0.12 }, *sp = NULL;
     if (r->overlay) {
         const nt_trajectory *tr = p->trajectory;
-        double end = p->scenario->duration > 0.0 ? p->scenario->duration : tr->dt * (tr->count - 1);
+        double end = p->scenario->physics.duration > 0.0 ? p->scenario->physics.duration : tr->dt * (tr->count - 1);
         /* The header's time text needs the orbit period: a first layout with the default
          * bands gives it (and the lvlh flag), the second one is framed for the header. */
         nt_result res0 = nt_scene_layout_compute(p->scenario, p->model, p->trajectory, (double)w / (double)h,
@@ -132,7 +132,7 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
     double duration = 0.0;
     for (int i = 0; i < pane_count; i++) {
         const nt_trajectory *tr = panes[i].trajectory;
-        double d = panes[i].scenario->duration > 0.0 ? panes[i].scenario->duration : tr->dt * (tr->count - 1);
+        double d = panes[i].scenario->physics.duration > 0.0 ? panes[i].scenario->physics.duration : tr->dt * (tr->count - 1);
         if (d > duration)
             duration = d;
     }

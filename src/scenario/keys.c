@@ -34,37 +34,37 @@ static const char *const camera_names[] = { "auto", "inertial", "body", "momentu
 static const nt_key_spec scenario_keys[] = {
     { "scenario", "title", NT_KEY_STRING, SC(title), sizeof(((nt_scenario *)0)->title), NULL },
     { "scenario", "description", NT_KEY_STRING, SC(description), sizeof(((nt_scenario *)0)->description), NULL },
-    { "scenario", "duration", NT_KEY_DOUBLE, SC(duration), 1.0, NULL },
+    { "scenario", "duration", NT_KEY_DOUBLE, SC(physics.duration), 1.0, NULL },
     { "scenario", "panes", NT_KEY_PANES, 0, 0, NULL },
-    { "body", "shape", NT_KEY_ENUM, SC(body.shape), 0, shape_names },
-    { "body", "radius", NT_KEY_DOUBLE, SC(body.radius), 1.0, NULL },
-    { "body", "length", NT_KEY_DOUBLE, SC(body.length), 1.0, NULL },
-    { "body", "size", NT_KEY_VEC3, SC(body.size), 1.0, NULL },
-    { "body", "mass", NT_KEY_DOUBLE, SC(body.mass), 1.0, NULL },
-    { "body", "inertia", NT_KEY_INERTIA, SC(body.inertia), 0, NULL },
-    { "initial", "omega", NT_KEY_VEC3, SC(initial.omega), 1.0, NULL },
-    { "initial", "omega_rpm", NT_KEY_VEC3, SC(initial.omega), RPM, NULL },
-    { "initial", "attitude", NT_KEY_QUAT, SC(initial.attitude), 0, NULL },
-    { "initial", "euler_deg", NT_KEY_EULER, SC(initial.euler), DEG, NULL },
-    { "initial", "euler_sequence", NT_KEY_EULER_SEQ, SC(initial.euler_sequence), 0, NULL },
-    { "initial", "frame", NT_KEY_ENUM, SC(initial.frame), 0, frame_names },
-    { "damper", "inertia", NT_KEY_DOUBLE, SC(damper.inertia), 1.0, NULL },
-    { "damper", "damping", NT_KEY_DOUBLE, SC(damper.damping), 1.0, NULL },
-    { "control", "law", NT_KEY_ENUM, SC(control.law), 0, law_names },
-    { "control", "k_omega", NT_KEY_DOUBLE, SC(control.k_omega), 1.0, NULL },
-    { "control", "k_q", NT_KEY_DOUBLE, SC(control.k_q), 1.0, NULL },
-    { "control", "target", NT_KEY_QUAT, SC(control.target), 0, NULL },
-    { "orbit", "radius", NT_KEY_DOUBLE, SC(orbit.radius), 1.0, NULL },
-    { "orbit", "altitude", NT_KEY_ALTITUDE, SC(orbit.radius), 1.0, NULL },
-    { "orbit", "eccentricity", NT_KEY_DOUBLE, SC(orbit.eccentricity), 1.0, NULL },
-    { "orbit", "inclination_deg", NT_KEY_DOUBLE, SC(orbit.inclination), DEG, NULL },
-    { "orbit", "inclination", NT_KEY_DOUBLE, SC(orbit.inclination), 1.0, NULL },
-    { "orbit", "mu", NT_KEY_DOUBLE, SC(orbit.mu), 1.0, NULL },
-    { "orbit", "gravity_gradient", NT_KEY_BOOL, SC(orbit.gravity_gradient), 0, NULL },
-    { "integrator", "method", NT_KEY_ENUM, SC(integrator.method), 0, method_names },
-    { "integrator", "rtol", NT_KEY_DOUBLE, SC(integrator.rtol), 1.0, NULL },
-    { "integrator", "atol", NT_KEY_DOUBLE, SC(integrator.atol), 1.0, NULL },
-    { "integrator", "step", NT_KEY_DOUBLE, SC(integrator.step), 1.0, NULL },
+    { "body", "shape", NT_KEY_ENUM, SC(physics.body.shape), 0, shape_names },
+    { "body", "radius", NT_KEY_DOUBLE, SC(physics.body.radius), 1.0, NULL },
+    { "body", "length", NT_KEY_DOUBLE, SC(physics.body.length), 1.0, NULL },
+    { "body", "size", NT_KEY_VEC3, SC(physics.body.size), 1.0, NULL },
+    { "body", "mass", NT_KEY_DOUBLE, SC(physics.body.mass), 1.0, NULL },
+    { "body", "inertia", NT_KEY_INERTIA, SC(physics.body.inertia), 0, NULL },
+    { "initial", "omega", NT_KEY_VEC3, SC(physics.initial.omega), 1.0, NULL },
+    { "initial", "omega_rpm", NT_KEY_VEC3, SC(physics.initial.omega), RPM, NULL },
+    { "initial", "attitude", NT_KEY_QUAT, SC(physics.initial.attitude), 0, NULL },
+    { "initial", "euler_deg", NT_KEY_EULER, SC(physics.initial.euler), DEG, NULL },
+    { "initial", "euler_sequence", NT_KEY_EULER_SEQ, SC(physics.initial.euler_sequence), 0, NULL },
+    { "initial", "frame", NT_KEY_ENUM, SC(physics.initial.frame), 0, frame_names },
+    { "damper", "inertia", NT_KEY_DOUBLE, SC(physics.damper.inertia), 1.0, NULL },
+    { "damper", "damping", NT_KEY_DOUBLE, SC(physics.damper.damping), 1.0, NULL },
+    { "control", "law", NT_KEY_ENUM, SC(physics.control.law), 0, law_names },
+    { "control", "k_omega", NT_KEY_DOUBLE, SC(physics.control.k_omega), 1.0, NULL },
+    { "control", "k_q", NT_KEY_DOUBLE, SC(physics.control.k_q), 1.0, NULL },
+    { "control", "target", NT_KEY_QUAT, SC(physics.control.target), 0, NULL },
+    { "orbit", "radius", NT_KEY_DOUBLE, SC(physics.orbit.radius), 1.0, NULL },
+    { "orbit", "altitude", NT_KEY_ALTITUDE, SC(physics.orbit.radius), 1.0, NULL },
+    { "orbit", "eccentricity", NT_KEY_DOUBLE, SC(physics.orbit.eccentricity), 1.0, NULL },
+    { "orbit", "inclination_deg", NT_KEY_DOUBLE, SC(physics.orbit.inclination), DEG, NULL },
+    { "orbit", "inclination", NT_KEY_DOUBLE, SC(physics.orbit.inclination), 1.0, NULL },
+    { "orbit", "mu", NT_KEY_DOUBLE, SC(physics.orbit.mu), 1.0, NULL },
+    { "orbit", "gravity_gradient", NT_KEY_BOOL, SC(physics.orbit.gravity_gradient), 0, NULL },
+    { "integrator", "method", NT_KEY_ENUM, SC(physics.integrator.method), 0, method_names },
+    { "integrator", "rtol", NT_KEY_DOUBLE, SC(physics.integrator.rtol), 1.0, NULL },
+    { "integrator", "atol", NT_KEY_DOUBLE, SC(physics.integrator.atol), 1.0, NULL },
+    { "integrator", "step", NT_KEY_DOUBLE, SC(physics.integrator.step), 1.0, NULL },
     { "view", "show_h", NT_KEY_BOOL, SC(view.show_h), 0, NULL },
     { "view", "show_omega", NT_KEY_BOOL, SC(view.show_omega), 0, NULL },
     { "view", "show_axes", NT_KEY_BOOL, SC(view.show_axes), 0, NULL },
@@ -262,8 +262,8 @@ static bool parse_bool(const char *s, bool *out)
 static void refresh_euler(nt_scenario *sc)
 {
     nt_euler_seq seq;
-    if (sc->initial.has_euler && nt_euler_seq_parse(sc->initial.euler_sequence, &seq))
-        sc->initial.attitude = nt_euler_to_quat(seq, sc->initial.euler);
+    if (sc->physics.initial.has_euler && nt_euler_seq_parse(sc->physics.initial.euler_sequence, &seq))
+        sc->physics.initial.attitude = nt_euler_to_quat(seq, sc->physics.initial.euler);
 }
 
 bool nt_key_text_ok(const char *value, char *why, size_t why_size)
@@ -298,7 +298,7 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             snprintf(why, why_size, "at most %d wheels", NT_MAX_WHEELS);
             return false;
         }
-        base = (char *)&sc->wheels[wheel - 1];
+        base = (char *)&sc->physics.wheels[wheel - 1];
     } else if (nt_key_caption_index(section, &wheel)) {
         if (wheel > NT_MAX_CAPTIONS) {
             snprintf(why, why_size, "at most %d captions", NT_MAX_CAPTIONS);
@@ -313,8 +313,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
         if (!parse_exact(value, v, 1, why, why_size))
             return false;
         *(double *)field = v[0] * k->scale;
-        if (field == &sc->duration)
-            sc->duration_given = true;
+        if (field == &sc->physics.duration)
+            sc->record.duration_given = true;
         return true;
     case NT_KEY_ALTITUDE:
         if (!parse_exact(value, v, 1, why, why_size))
@@ -327,7 +327,7 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             return false;
         *(nt_vec3 *)field = (nt_vec3){ v[0] * k->scale, v[1] * k->scale, v[2] * k->scale };
         if (k->type == NT_KEY_EULER) {
-            sc->initial.has_euler = true;
+            sc->physics.initial.has_euler = true;
             refresh_euler(sc);
         }
         return true;
@@ -345,8 +345,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             return false;
         }
         *(nt_quat *)field = (nt_quat){ v[0] / n, v[1] / n, v[2] / n, v[3] / n };
-        if (field == &sc->initial.attitude)
-            sc->initial.has_euler = false;
+        if (field == &sc->physics.initial.attitude)
+            sc->physics.initial.has_euler = false;
         return true;
     }
     case NT_KEY_INERTIA: {
@@ -358,8 +358,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             return false;
         }
         double ixy = n == 6 ? v[3] : 0.0, ixz = n == 6 ? v[4] : 0.0, iyz = n == 6 ? v[5] : 0.0;
-        sc->body.inertia = (nt_mat3){ { { v[0], -ixy, -ixz }, { -ixy, v[1], -iyz }, { -ixz, -iyz, v[2] } } };
-        sc->body.has_inertia = true;
+        sc->physics.body.inertia = (nt_mat3){ { { v[0], -ixy, -ixz }, { -ixy, v[1], -iyz }, { -ixz, -iyz, v[2] } } };
+        sc->physics.body.has_inertia = true;
         return true;
     }
     case NT_KEY_BOOL: {
@@ -386,10 +386,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
         for (int i = 0; k->names[i]; i++) {
             if (strcasecmp(value, k->names[i]) == 0) {
                 *(int *)field = i;
-                if (field == &sc->body.shape)
-                    sc->shape_given = true;
-                if (field == &sc->integrator.method)
-                    sc->integrator_given = true;
+                if (field == &sc->physics.body.shape)
+                    sc->record.shape_given = true;
                 return true;
             }
         }
@@ -407,7 +405,7 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             snprintf(why, why_size, "'%s' is not an Euler sequence (one of 121 123 131 132 212 213 231 232 312 313 321 323)", value);
             return false;
         }
-        sc->initial.euler_sequence = digits;
+        sc->physics.initial.euler_sequence = digits;
         refresh_euler(sc);
         return true;
     }

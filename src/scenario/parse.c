@@ -11,65 +11,18 @@
 #include <string.h>
 
 #include "keys.h"
+#include "validate.h"
 #include "nutate/scenario.h"
-
-nt_body_def nt_body_def_default(void)
-{
-    return (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 1.0, 1.0, 1.0 }, .radius = 0.5, .length = 1.0,
-                          .mass = 1.0 };
-}
-
-nt_wheel_def nt_wheel_def_default(void)
-{
-    return (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4,
-                           .transverse_inertia = 1.0e-4 };
-}
-
-nt_view_def nt_view_def_default(void)
-{
-    return (nt_view_def){ .show_h = true, .show_omega = true, .show_axes = true, .show_cones = false,
-                          .show_trace = true, .show_labels = true, .magnify = 1.0, .trace_seconds = 0.0,
-                          .elevation = 20.0 * NT_PI / 180.0, .azimuth = 30.0 * NT_PI / 180.0 };
-}
-
-void nt_scenario_default(nt_scenario *sc)
-{
-    memset(sc, 0, sizeof *sc);
-    snprintf(sc->name, sizeof sc->name, "scenario");
-    snprintf(sc->file, sizeof sc->file, "(defaults)");
-    sc->duration = 20.0;
-    sc->body = nt_body_def_default();
-    sc->initial.attitude = nt_quat_identity();
-    sc->initial.frame = NT_FRAME_INERTIAL;
-    sc->initial.euler_sequence = 313;
-    for (int i = 0; i < NT_MAX_WHEELS; i++)
-        sc->wheels[i] = nt_wheel_def_default();
-    sc->control.law = NT_CONTROL_NONE;
-    sc->control.k_omega = 0.01;
-    sc->control.k_q = 0.001;
-    sc->control.target = nt_quat_identity();
-    sc->orbit.radius = 7.0e6;
-    sc->orbit.mu = 3.986004418e14;
-    sc->orbit.gravity_gradient = true;
-    sc->integrator.method = NT_METHOD_DOP853;
-    sc->integrator.rtol = 1e-10;
-    sc->integrator.atol = 1e-12;
-    sc->integrator.step = 0.0;
-    sc->damper.inertia = 0.2;
-    sc->damper.damping = 0.05;
-    sc->view = nt_view_def_default();
-}
 
 static void record_origin(nt_scenario *sc, const char *key, int line)
 {
-    for (int i = 0; i < sc->key_count; i++) {
-        if (strcmp(sc->keys[i].key, key) == 0) {
-            sc->keys[i].line = line;
-            return;
-        }
+    int i = nt_record_key_index(&sc->record, key);
+    if (i >= 0) {
+        sc->record.keys[i].line = line;
+        return;
     }
-    if (sc->key_count < NT_MAX_KEYS) {
-        nt_key_origin *o = &sc->keys[sc->key_count++];
+    if (sc->record.key_count < NT_MAX_KEYS) {
+        nt_key_origin *o = &sc->record.keys[sc->record.key_count++];
         snprintf(o->key, sizeof o->key, "%s", key);
         o->line = line;
     }
@@ -77,10 +30,13 @@ static void record_origin(nt_scenario *sc, const char *key, int line)
 
 int nt_scenario_key_line(const nt_scenario *sc, const char *key)
 {
-    for (int i = 0; i < sc->key_count; i++)
-        if (strcmp(sc->keys[i].key, key) == 0)
-            return sc->keys[i].line;
-    return 0;
+    int i = nt_record_key_index(&sc->record, key);
+    return i >= 0 ? sc->record.keys[i].line : 0;
+}
+
+bool nt_scenario_key_given(const nt_scenario *sc, const char *key)
+{
+    return nt_record_key_index(&sc->record, key) >= 0;
 }
 
 /* Marks a section as present: [damper] and [orbit] switch their models on. */
@@ -88,15 +44,15 @@ static void note_section(nt_scenario *sc, const char *section)
 {
     int wheel;
     if (strcmp(section, "damper") == 0)
-        sc->damper.enabled = true;
+        sc->physics.damper.enabled = true;
     else if (strcmp(section, "orbit") == 0)
-        sc->orbit.enabled = true;
+        sc->physics.orbit.enabled = true;
     else if (nt_key_wheel_index(section, &wheel) && wheel <= NT_MAX_WHEELS) {
-        sc->wheel_defined[wheel - 1] = true;
-        if (wheel > sc->wheel_count)
-            sc->wheel_count = wheel;
+        sc->record.wheel_defined[wheel - 1] = true;
+        if (wheel > sc->physics.wheel_count)
+            sc->physics.wheel_count = wheel;
     } else if (nt_key_caption_index(section, &wheel) && wheel <= NT_MAX_CAPTIONS) {
-        sc->caption_defined[wheel - 1] = true;
+        sc->record.caption_defined[wheel - 1] = true;
         if (wheel > sc->caption_count)
             sc->caption_count = wheel;
     }
@@ -135,8 +91,8 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, const c
     char full[NT_NAME_MAX];
     snprintf(full, sizeof full, "%s.%s", section, name);
     record_origin(sc, full, line);
-    if (strcmp(full, "body.inertia") == 0 && !sc->shape_given)
-        sc->body.shape = NT_SHAPE_AUTO;
+    if (strcmp(full, "body.inertia") == 0 && !sc->record.shape_given)
+        sc->physics.body.shape = NT_SHAPE_AUTO;
     return NT_OK;
 }
 
@@ -278,7 +234,7 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     ini_stop_on_first_error = true;
     ini_allow_no_value = false;
 
-    snprintf(sc->file, sizeof sc->file, "%s", file);
+    snprintf(sc->record.file, sizeof sc->record.file, "%s", file);
     nt_result r = scan_sections(sc, file, text, err);
     if (r != NT_OK)
         return r;

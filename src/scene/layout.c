@@ -150,12 +150,12 @@ nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
  * the wheel mark's apparent rate can be chosen per video second. */
 static double time_scale_of(const nt_scenario *sc, double traj_duration)
 {
-    return nt_video_time_scale(sc->duration > 0.0 ? sc->duration : traj_duration, sc->view.time_scale);
+    return nt_video_time_scale(sc->physics.duration > 0.0 ? sc->physics.duration : traj_duration, sc->view.time_scale);
 }
 
 static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_scene_layout *dest)
 {
-    for (int w = 0; w < sc->wheel_count && w < NT_MAX_WHEELS; w++) {
+    for (int w = 0; w < sc->physics.wheel_count && w < NT_MAX_WHEELS; w++) {
         double wmax = 0.0, sign = 0.0;
         for (int i = 0; i < traj->count; i++) {
             const nt_sample *s = &traj->samples[i];
@@ -212,7 +212,7 @@ static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
     if (lvlh)
         return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
     if (k == NT_VIEW_CAMERA_ORBIT)
-        return sc->orbit.enabled ? k : NT_VIEW_CAMERA_INERTIAL;
+        return sc->physics.orbit.enabled ? k : NT_VIEW_CAMERA_INERTIAL;
     return k == NT_VIEW_CAMERA_AUTO || k == NT_VIEW_CAMERA_LVLH ? NT_VIEW_CAMERA_INERTIAL : k;
 }
 
@@ -244,7 +244,7 @@ static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double
 {
     nt_vec3 nrm = nt_vec3_normalize(nt_vec3_cross(s0->r, s0->v));
     nt_vec3 e1 = nt_vec3_normalize(s0->r), e2 = nt_vec3_cross(nrm, e1);
-    double apo = sc->orbit.radius * (1.0 + sc->orbit.eccentricity) / (1.0 - sc->orbit.eccentricity);
+    double apo = sc->physics.orbit.radius * (1.0 + sc->physics.orbit.eccentricity) / (1.0 - sc->physics.orbit.eccentricity);
     double R = 1.12 * apo;  /* room for the enlarged satellite and its triad */
     double az = sc->view.azimuth, el = 75.0 * NT_PI / 180.0;
     nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
@@ -303,7 +303,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     memset(dest, 0, sizeof *dest);
 
     nt_scene_hull hull;
-    nt_scene_hull_shape(&sc->body, &hull);
+    nt_scene_hull_shape(&sc->physics.body, &hull);
     dest->body_size = hull.body_size;
     dest->body_radius = hull.bound_radius;
     dest->h_length = 1.5 * hull.body_size;
@@ -314,13 +314,13 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         mp = *nt_model_mass_props(model);
         dest->spin_axis = nt_model_spin_axis(model);
     } else {
-        nt_system_mass_props(sc, &mp);
-        dest->spin_axis = nt_spin_axis(&mp, sc->initial.omega, NULL);
+        nt_system_mass_props(&sc->physics, &mp);
+        dest->spin_axis = nt_spin_axis(&mp, sc->physics.initial.omega, NULL);
     }
-    precession_of(&mp, sc->initial.omega, dest);
+    precession_of(&mp, sc->physics.initial.omega, dest);
     dest->moments = mp.principal_moments;
     dest->principal_axes = mp.principal_axes;
-    dest->two_t = nt_vec3_dot(sc->initial.omega, nt_mat3_mulv(mp.inertia, sc->initial.omega));
+    dest->two_t = nt_vec3_dot(sc->physics.initial.omega, nt_mat3_mulv(mp.inertia, sc->physics.initial.omega));
     nt_vec3 sa = dest->spin_axis;
     dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
                       + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
@@ -330,16 +330,16 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     const nt_sample *s0 = &traj->samples[0];
     double dur = traj->dt * (traj->count - 1);
     dest->time_scale = time_scale_of(sc, dur);
-    dest->magnify = sc->control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
-    dest->nominal = nt_quat_normalize(sc->control.target);
+    dest->magnify = sc->physics.control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
+    dest->nominal = nt_quat_normalize(sc->physics.control.target);
     wheel_marks(sc, traj, dest);
-    dest->lvlh = sc->orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
+    dest->lvlh = sc->physics.orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
                  && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);
     dest->theme = sc->view.theme == NT_THEME_LIGHT ? NT_THEME_LIGHT : NT_THEME_DARK;
     dest->camera_kind = camera_kind_of(sc, dest->lvlh);
     dest->q0 = s0->q;
-    if (sc->orbit.enabled)
-        dest->orbit_period = nt_orbit_period(&sc->orbit);
+    if (sc->physics.orbit.enabled)
+        dest->orbit_period = nt_orbit_period(&sc->physics.orbit);
 
     double h0 = nt_vec3_norm(s0->h);
     double hmax = 0.0;

@@ -125,13 +125,13 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
 {
     const nt_palette *pal = nt_palette_of(l->theme);
     nt_scene_hull hull;
-    nt_scene_hull_shape(&sc->body, &hull);
+    nt_scene_hull_shape(&sc->physics.body, &hull);
     nt_quat rot = nt_quat_mul(pose, hull.axes);
     /* With wheels inside, the hull is see-through so the wheels show. */
-    bool see_through = sc->wheel_count > 0;
+    bool see_through = sc->physics.wheel_count > 0;
     nt_color c = pal->hull;
     if (see_through)  /* fainter still where the wheels' imbalance marks are the point */
-        c.a = nt_scenario_has_imbalance(sc) ? 0.24f : 0.38f;
+        c.a = nt_physics_has_imbalance(&sc->physics) ? 0.24f : 0.38f;
     nt_vec3 o = { 0, 0, 0 };
     switch (hull.shape) {
     case NT_SHAPE_BOX:
@@ -157,8 +157,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         break;
     }
     bool static_named = false, dynamic_named = false;
-    for (int w = 0; w < sc->wheel_count; w++) {
-        const nt_wheel_def *wd = &sc->wheels[w];
+    for (int w = 0; w < sc->physics.wheel_count; w++) {
+        const nt_wheel_def *wd = &sc->physics.wheels[w];
         double r = nt_scene_wheel_radius(wd, hull.body_size);
         double angle = nt_scene_wheel_mark_angle(l, sc, smp, w);
         nt_vec3 e = nt_vec3_normalize(wd->axis);
@@ -217,9 +217,9 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
 
 double nt_scene_wheel_mark_angle(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, int w)
 {
-    const nt_wheel_def *wd = &sc->wheels[w];
+    const nt_wheel_def *wd = &sc->physics.wheels[w];
     /* The true angle while it reads, else a steady apparent rate (scene.h). */
-    bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->wheel_count > NT_MAX_WHEELS;
+    bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->physics.wheel_count > NT_MAX_WHEELS;
     return truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase) : wd->phase + l->wheel_mark_rate[w] * smp->t;
 }
 
@@ -686,7 +686,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     const nt_sample *s0 = &traj->samples[0];
     nt_vec3 o1 = nt_vec3_normalize(s0->r);
     nt_vec3 o2 = nt_vec3_normalize(nt_vec3_cross(nt_vec3_cross(s0->r, s0->v), s0->r));
-    double ecc = sc->orbit.eccentricity, pr = sc->orbit.radius * (1.0 + ecc);  /* semi-latus rectum */
+    double ecc = sc->physics.orbit.eccentricity, pr = sc->physics.orbit.radius * (1.0 + ecc);  /* semi-latus rectum */
     for (int i = 0; i < ORBIT_PATH_POINTS; i++)
         for (int j = 0; j < 2; j++) {
             double f = 2.0 * NT_PI * (i + j) / ORBIT_PATH_POINTS, rr = pr / (1.0 + ecc * cos(f));

@@ -108,13 +108,13 @@ static bool respond(nt_mat3 kmat, nt_mat3 j, nt_mat3 d, double w, nt_vec3 fr, nt
     return true;
 }
 
-nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *dest, nt_error *err)
+nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estimate *dest, nt_error *err)
 {
     memset(dest, 0, sizeof *dest);
-    if (!nt_scenario_has_imbalance(sc))
+    if (!nt_physics_has_imbalance(def))
         return NT_OK;
     nt_model *m;
-    nt_result r = nt_model_create_kind(sc, NT_MODEL_IMBALANCED, &m, err);
+    nt_result r = nt_model_create_kind(def, NT_MODEL_IMBALANCED, &m, err);
     if (r != NT_OK)
         return r;
     dest->present = true;
@@ -131,7 +131,7 @@ nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *
     for (int k = 0; k < m->nw; k++) {
         nt_vec3 e = m->wheel_axis[k];
         jeff = nt_mat3_add(jeff, nt_mat3_scale(nt_mat3_outer(e, e), -m->wheel_ia[k]));
-        hw = nt_vec3_madd(hw, e, m->wheel_ia[k] * sc->wheels[k].speed);
+        hw = nt_vec3_madd(hw, e, m->wheel_ia[k] * def->wheels[k].speed);
         if (m->control)
             p = nt_mat3_add(p, nt_mat3_outer(e, nt_vec3_make(m->wheel_pinv[k][0], m->wheel_pinv[k][1], m->wheel_pinv[k][2])));
     }
@@ -142,7 +142,7 @@ nt_result nt_jitter_estimate_compute(const nt_scenario *sc, nt_jitter_estimate *
 
     double fastest = 0.0;
     for (int k = 0; k < m->nw; k++) {
-        const nt_wheel_def *wd = &sc->wheels[k];
+        const nt_wheel_def *wd = &def->wheels[k];
         nt_jitter_wheel *jw = &dest->wheels[k];
         double w = wd->speed;
         jw->rate = w;
@@ -190,9 +190,9 @@ void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_v
         *attitude = a;
 }
 
-nt_vec3 nt_jitter_attitude_error(const nt_scenario *sc, nt_quat q)
+nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q)
 {
-    nt_quat nominal = sc->control.law == NT_CONTROL_LYAPUNOV ? sc->control.target : sc->initial.attitude;
+    nt_quat nominal = p->control.law == NT_CONTROL_LYAPUNOV ? p->control.target : p->initial.attitude;
     nt_quat qe = nt_quat_mul(nt_quat_conj(nt_quat_normalize(nominal)), nt_quat_normalize(q));
     double f = qe.w < 0.0 ? -2.0 : 2.0;
     return nt_vec3_make(f * qe.x, f * qe.y, f * qe.z);

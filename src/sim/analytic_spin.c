@@ -66,12 +66,12 @@ void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, n
     dest->inertial_rate = dest->h_norm / a;
 }
 
-nt_vec3 nt_wheels_momentum(const nt_scenario *sc)
+nt_vec3 nt_wheels_momentum(const nt_physics_def *p)
 {
     nt_vec3 h = nt_vec3_zero();
-    int nw = sc->wheel_count < 0 ? 0 : (sc->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : sc->wheel_count);
+    int nw = p->wheel_count < 0 ? 0 : (p->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : p->wheel_count);
     for (int i = 0; i < nw; i++) {
-        const nt_wheel_def *w = &sc->wheels[i];
+        const nt_wheel_def *w = &p->wheels[i];
         h = nt_vec3_madd(h, nt_vec3_normalize(w->axis), w->axial_inertia * w->speed);
     }
     return h;

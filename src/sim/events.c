@@ -156,12 +156,12 @@ static nt_result find_nutation(const nt_model *model, const nt_trajectory *traj,
 }
 
 /* Each wheel with a rated top speed: |speed| rising through it, re-armed below 95 % of it. */
-static nt_result find_full_speed(const nt_scenario *sc, const nt_trajectory *traj, const double *t, double *g,
+static nt_result find_full_speed(const nt_physics_def *p, const nt_trajectory *traj, const double *t, double *g,
                                  nt_event_list *l, int *cap, nt_error *err)
 {
     int n = traj->count;
-    for (int k = 0; k < sc->wheel_count && k < NT_MAX_WHEELS; k++) {
-        double top = sc->wheels[k].max_speed;
+    for (int k = 0; k < p->wheel_count && k < NT_MAX_WHEELS; k++) {
+        double top = p->wheels[k].max_speed;
         if (!(top > 0.0))
             continue;
         for (int i = 0; i < n; i++)
@@ -191,8 +191,7 @@ static int by_time(const void *a, const void *b)
     return (int)x->kind - (int)y->kind;
 }
 
-nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
-                         nt_event_list *dest, nt_error *err)
+nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest, nt_error *err)
 {
     dest->count = 0;
     dest->events = NULL;
@@ -211,7 +210,7 @@ nt_result nt_events_find(const nt_scenario *sc, const nt_model *model, const nt_
     if (r == NT_OK)
         r = find_nutation(model, traj, t, g, dest, &cap, err);
     if (r == NT_OK)
-        r = find_full_speed(sc, traj, t, g, dest, &cap, err);
+        r = find_full_speed(nt_model_physics(model), traj, t, g, dest, &cap, err);
     free(t);
     free(g);
     if (r != NT_OK) {
@@ -227,8 +226,8 @@ nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *l, nt_err
 {
     int cap = l->count;
     for (int i = 0; i < sc->caption_count; i++) {
-        if (!sc->caption_defined[i])
-            continue;
+        if (!sc->captions[i].text[0])
+            continue; /* not given (validation refuses gaps in a file) */
         nt_result r = push(l, &cap, sc->captions[i].t, NT_EVENT_CAPTION, sc->captions[i].text, err);
         if (r != NT_OK)
             return r;
@@ -238,20 +237,20 @@ nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *l, nt_err
     return NT_OK;
 }
 
-nt_result nt_events_compute(const nt_scenario *sc, nt_event_list *dest, nt_error *err)
+nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err)
 {
     dest->count = 0;
     dest->events = NULL;
-    double w = nt_vec3_norm(sc->initial.omega);
-    double n = sc->duration * w / (2.0 * NT_PI) * 24.0 + 1.0;
+    double w = nt_vec3_norm(p->initial.omega);
+    double n = p->duration * w / (2.0 * NT_PI) * 24.0 + 1.0;
     n = fmax(2001.0, fmin(200001.0, n));
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
-    nt_result r = nt_model_create(sc, &model, err);
+    nt_result r = nt_model_create(p, &model, err);
     if (r == NT_OK)
-        r = nt_trajectory_compute(model, sc->duration / (n - 1.0), (int)n, &traj, err);
+        r = nt_trajectory_compute(model, p->duration / (n - 1.0), (int)n, &traj, err);
     if (r == NT_OK)
-        r = nt_events_find(sc, model, &traj, dest, err);
+        r = nt_events_find(model, &traj, dest, err);
     nt_trajectory_destroy(&traj);
     nt_model_destroy(model);
     return r;

@@ -56,19 +56,19 @@
 
 void nt_gyrostat_setup(nt_model *m)
 {
-    const nt_scenario *sc = &m->sc;
-    m->nw = sc->wheel_count;
+    const nt_physics_def *p = &m->physics;
+    m->nw = p->wheel_count;
     m->j_rigid = m->mp.inertia;
-    m->has_damper = sc->damper.enabled;
+    m->has_damper = p->damper.enabled;
     if (m->has_damper) {
-        m->damper_j = sc->damper.inertia;
-        m->damper_c = sc->damper.damping;
+        m->damper_j = p->damper.inertia;
+        m->damper_c = p->damper.damping;
         for (int i = 0; i < 3; i++)
             m->j_rigid.m[i][i] -= m->damper_j;
     }
     nt_mat3 j_eff = m->j_rigid;
     for (int k = 0; k < m->nw; k++) {
-        const nt_wheel_def *w = &sc->wheels[k];
+        const nt_wheel_def *w = &p->wheels[k];
         m->wheel_axis[k] = nt_vec3_normalize(w->axis);
         m->wheel_ia[k] = w->axial_inertia;
         m->wheel_friction[k] = w->friction;
@@ -76,13 +76,13 @@ void nt_gyrostat_setup(nt_model *m)
         j_eff = nt_mat3_add(j_eff, nt_mat3_scale(nt_mat3_outer(m->wheel_axis[k], m->wheel_axis[k]), -w->axial_inertia));
     }
     nt_mat3_inverse(j_eff, &m->j_eff_inv);
-    m->has_orbit = sc->orbit.enabled;
-    m->gravity_gradient = sc->orbit.enabled && sc->orbit.gravity_gradient;
-    m->mu = sc->orbit.mu;
-    m->control = sc->control.law == NT_CONTROL_LYAPUNOV && m->nw > 0;
-    m->k_omega = sc->control.k_omega;
-    m->k_q = sc->control.k_q;
-    m->target = nt_quat_normalize(sc->control.target);
+    m->has_orbit = p->orbit.enabled;
+    m->gravity_gradient = p->orbit.enabled && p->orbit.gravity_gradient;
+    m->mu = p->orbit.mu;
+    m->control = p->control.law == NT_CONTROL_LYAPUNOV && m->nw > 0;
+    m->k_omega = p->control.k_omega;
+    m->k_q = p->control.k_q;
+    m->target = nt_quat_normalize(p->control.target);
     if (m->control)
         nt_control_setup(m);
 

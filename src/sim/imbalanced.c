@@ -80,23 +80,23 @@ void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b)
     *b = nt_vec3_cross(e, *a);
 }
 
-bool nt_scenario_has_imbalance(const nt_scenario *sc)
+bool nt_physics_has_imbalance(const nt_physics_def *p)
 {
-    for (int k = 0; k < sc->wheel_count && k < NT_MAX_WHEELS; k++)
-        if (sc->wheels[k].static_imbalance != 0.0 || sc->wheels[k].dynamic_imbalance != 0.0)
+    for (int k = 0; k < p->wheel_count && k < NT_MAX_WHEELS; k++)
+        if (p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0)
             return true;
     return false;
 }
 
 void nt_imbalanced_setup(nt_model *m)
 {
-    const nt_scenario *sc = &m->sc;
+    const nt_physics_def *p = &m->physics;
     nt_gyrostat_setup(m); /* shared constants, controller and the state layout */
-    m->mass = sc->body.mass;
+    m->mass = p->body.mass;
     nt_vec3 moment = nt_vec3_zero();
-    nt_mat3 jo = nt_body_inertia(&sc->body);
+    nt_mat3 jo = nt_body_inertia(&p->body);
     for (int k = 0; k < m->nw; k++) {
-        const nt_wheel_def *w = &sc->wheels[k];
+        const nt_wheel_def *w = &p->wheels[k];
         nt_vec3 e = m->wheel_axis[k];
         m->wheel_mass[k] = w->mass;
         m->wheel_pos[k] = w->position;

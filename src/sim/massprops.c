@@ -223,29 +223,29 @@ static nt_mat3 wheel_inertia_body(const nt_wheel_def *w)
     return nt_mat3_add(j, nt_mat3_scale(nt_mat3_outer(a, a), w->axial_inertia - w->transverse_inertia));
 }
 
-void nt_system_mass_props(const nt_scenario *sc, nt_mass_props *dest)
+void nt_system_mass_props(const nt_physics_def *p, nt_mass_props *dest)
 {
-    int nw = sc->wheel_count < 0 ? 0 : (sc->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : sc->wheel_count);
+    int nw = p->wheel_count < 0 ? 0 : (p->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : p->wheel_count);
     /* Centre of mass: the hull's CM is the body origin; the damper sphere sits at it. */
-    double mass = sc->body.mass;
+    double mass = p->body.mass;
     nt_vec3 moment = nt_vec3_zero();
     for (int k = 0; k < nw; k++) {
-        mass += sc->wheels[k].mass;
-        moment = nt_vec3_madd(moment, sc->wheels[k].position, sc->wheels[k].mass);
+        mass += p->wheels[k].mass;
+        moment = nt_vec3_madd(moment, p->wheels[k].position, p->wheels[k].mass);
     }
     nt_vec3 cm = mass > 0.0 ? nt_vec3_scale(moment, 1.0 / mass) : nt_vec3_zero();
 
     /* Each part about the system CM: its own inertia plus m (|d|² E − d dᵀ), d = part CM − cm. */
-    nt_mat3 inertia = nt_inertia_shift(nt_body_inertia(&sc->body), sc->body.mass, nt_vec3_neg(cm));
+    nt_mat3 inertia = nt_inertia_shift(nt_body_inertia(&p->body), p->body.mass, nt_vec3_neg(cm));
     for (int k = 0; k < nw; k++) {
-        const nt_wheel_def *w = &sc->wheels[k];
+        const nt_wheel_def *w = &p->wheels[k];
         inertia = nt_mat3_add(inertia, nt_inertia_shift(wheel_inertia_body(w), w->mass,
                                                         nt_vec3_sub(w->position, cm)));
     }
     /* The damper's inner sphere: scalar inertia, the same about any axis through any point for
      * a massless sphere (mass 0 in the shift), so it adds J E. */
-    if (sc->damper.enabled)
-        inertia = nt_mat3_add(inertia, nt_mat3_scale(nt_mat3_identity(), sc->damper.inertia));
+    if (p->damper.enabled)
+        inertia = nt_mat3_add(inertia, nt_mat3_scale(nt_mat3_identity(), p->damper.inertia));
 
     /* Symmetrise: the sum is symmetric to rounding, and downstream code assumes it exactly. */
     for (int i = 0; i < 3; i++)

@@ -9,16 +9,16 @@
 
 static void initial_state(nt_model *m)
 {
-    const nt_scenario *sc = &m->sc;
+    const nt_physics_def *p = &m->physics;
     const nt_state_layout *l = &m->lay;
     double *y = m->y0;
     memset(y, 0, sizeof m->y0);
-    nt_quat q = nt_quat_normalize(sc->initial.attitude);
-    nt_vec3 w = sc->initial.omega;
+    nt_quat q = nt_quat_normalize(p->initial.attitude);
+    nt_vec3 w = p->initial.omega;
     nt_vec3 r = nt_vec3_zero(), v = nt_vec3_zero();
     if (m->has_orbit)
-        nt_orbit_initial(&sc->orbit, &r, &v);
-    if (m->has_orbit && sc->initial.frame == NT_FRAME_LVLH) {
+        nt_orbit_initial(&p->orbit, &r, &v);
+    if (m->has_orbit && p->initial.frame == NT_FRAME_LVLH) {
         /* q and omega are given relative to LVLH: q_IB = q_IL ⊗ q_LB, and the inertial rate is
          * the relative one plus the LVLH frame's own, brought into body axes. */
         nt_quat q_il = nt_orbit_lvlh_quat(r, v);
@@ -34,8 +34,8 @@ static void initial_state(nt_model *m)
     y[l->omega + 1] = w.y;
     y[l->omega + 2] = w.z;
     for (int k = 0; k < m->nw; k++) {
-        y[l->wheel_speed + k] = sc->wheels[k].speed;
-        y[l->wheel_angle + k] = sc->wheels[k].phase;
+        y[l->wheel_speed + k] = p->wheels[k].speed;
+        y[l->wheel_angle + k] = p->wheels[k].phase;
     }
     if (l->damper >= 0) {
         /* the sphere starts turning with the hull */
@@ -50,37 +50,23 @@ static void initial_state(nt_model *m)
     m->spin_axis = nt_spin_axis(&m->mp, w, NULL);
 }
 
-static bool key_set(const nt_scenario *sc, const char *key)
+nt_result nt_model_create(const nt_physics_def *p, nt_model **out, nt_error *err)
 {
-    for (int i = 0; i < sc->key_count; i++)
-        if (strcmp(sc->keys[i].key, key) == 0)
-            return true;
-    return false;
+    return nt_model_create_kind(p, nt_physics_has_imbalance(p) ? NT_MODEL_IMBALANCED : NT_MODEL_GYROSTAT, out, err);
 }
 
-nt_result nt_model_create(const nt_scenario *sc, nt_model **out, nt_error *err)
-{
-    return nt_model_create_kind(sc, nt_scenario_has_imbalance(sc) ? NT_MODEL_IMBALANCED : NT_MODEL_GYROSTAT, out, err);
-}
-
-nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err)
+nt_result nt_model_create_kind(const nt_physics_def *p, nt_model_kind kind, nt_model **out, nt_error *err)
 {
     *out = NULL;
-    if (sc->wheel_count < 0 || sc->wheel_count > NT_MAX_WHEELS)
-        return nt_error_set(err, NT_ERR_INPUT, "model: %d wheels (at most %d)", sc->wheel_count, NT_MAX_WHEELS);
-    if (sc->initial.frame == NT_FRAME_LVLH && !sc->orbit.enabled)
-        return nt_error_set(err, NT_ERR_INPUT, "model: initial.frame = lvlh needs an [orbit]");
-    for (int k = 0; k < sc->wheel_count; k++)
-        if (!(sc->wheels[k].axial_inertia > 0.0) || nt_vec3_norm(sc->wheels[k].axis) == 0.0)
-            return nt_error_set(err, NT_ERR_INPUT, "model: wheel.%d needs an axis and axial_inertia > 0", k + 1);
-    if (sc->damper.enabled && !(sc->damper.inertia > 0.0))
-        return nt_error_set(err, NT_ERR_INPUT, "model: damper.inertia must be > 0");
+    nt_result r = nt_physics_validate(p, err);
+    if (r != NT_OK)
+        return r;
     nt_model *m = calloc(1, sizeof *m);
     if (!m)
         return nt_error_set(err, NT_ERR_NOMEM, "model: out of memory");
-    m->sc = *sc;
+    m->physics = *p;
     m->kind = kind;
-    nt_system_mass_props(sc, &m->mp);
+    nt_system_mass_props(p, &m->mp);
     if (kind == NT_MODEL_IMBALANCED)
         nt_imbalanced_setup(m);
     else
@@ -92,27 +78,18 @@ nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_mod
     }
     initial_state(m);
 
-    nt_integrator_def in = sc->integrator;
-    if (!sc->integrator_given) {
-        /* Default: the 8th-order method; its dense output keeps samples at the tolerance. The
-         * tolerance is the model kind's unless the scenario set one: a key in the file or
-         * --set, or (C API) a value other than nt_scenario_default's 1e-10 / 1e-12. Work-precision
-         * (docs/benchmarks.md): the gyrostat at rtol 1e-13 keeps |h| and the energy of the
-         * torque-free asymmetric body to ~3e-13 over 1000 s (1e-10: 7e-10) for 2.4x the
-         * steps, still ~1 µs each; the imbalanced model, whose step is set by the wheels'
-         * revolution, keeps 1e-10: ~7e-13 over 60 s of the Table 1 cubesat at 5000 rpm, where
-         * 1e-12 would cost 1.7x for nothing the conservation needs. */
-        in.method = NT_METHOD_DOP853;
-        bool imb = kind == NT_MODEL_IMBALANCED;
-        if (!(in.rtol > 0.0) || (in.rtol == 1e-10 && !key_set(sc, "integrator.rtol")))
-            in.rtol = imb ? 1e-10 : 1e-13;
-        if (!(in.atol > 0.0) || (in.atol == 1e-12 && !key_set(sc, "integrator.atol")))
-            in.atol = imb ? 1e-12 : 1e-15;
-    }
-    if (in.method == NT_METHOD_RK4 && !(in.step > 0.0)) {
-        free(m);
-        return nt_error_set(err, NT_ERR_INPUT, "model: integrator rk4 needs step > 0");
-    }
+    /* Default tolerances (rtol, atol 0) are the model kind's. DOP853's dense output keeps
+     * samples at the tolerance. Work-precision (docs/benchmarks.md): the gyrostat at rtol 1e-13
+     * keeps |h| and the energy of the torque-free asymmetric body to ~3e-13 over 1000 s
+     * (1e-10: 7e-10) for 2.4x the steps, still ~1 µs each; the imbalanced model, whose step is
+     * set by the wheels' revolution, keeps 1e-10: ~7e-13 over 60 s of the Table 1 cubesat at
+     * 5000 rpm, where 1e-12 would cost 1.7x for nothing the conservation needs. */
+    nt_integrator_def in = p->integrator;
+    bool imb = kind == NT_MODEL_IMBALANCED;
+    if (in.rtol == 0.0)
+        in.rtol = imb ? 1e-10 : 1e-13;
+    if (in.atol == 0.0)
+        in.atol = imb ? 1e-12 : 1e-15;
     m->ode = (nt_ode_def){ .method = in.method, .rtol = in.rtol, .atol = in.atol, .step = in.step };
     *out = m;
     return NT_OK;
@@ -121,6 +98,11 @@ nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_mod
 void nt_model_destroy(nt_model *m)
 {
     free(m);
+}
+
+const nt_physics_def *nt_model_physics(const nt_model *m)
+{
+    return &m->physics;
 }
 
 const nt_mass_props *nt_model_mass_props(const nt_model *m)

@@ -40,7 +40,7 @@ typedef void (*nt_model_observe_fn)(const nt_model *model, double t, const doubl
 
 struct nt_model {
     nt_model_kind kind;
-    nt_scenario sc;             /* the scenario it was built from */
+    nt_physics_def physics;     /* what it was built from */
     nt_mass_props mp;           /* whole system about its CM (massprops.c) */
     nt_state_layout lay;
     double y0[NT_STATE_MAX];    /* initial state at t = 0 */
@@ -109,7 +109,7 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
  * elimination with partial pivoting; false when singular. */
 bool nt_dense_solve(double *a, double *b, int n);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
-nt_result nt_model_create_kind(const nt_scenario *sc, nt_model_kind kind, nt_model **out, nt_error *err);
+nt_result nt_model_create_kind(const nt_physics_def *p, nt_model_kind kind, nt_model **out, nt_error *err);
 
 
 /* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law; h is the hull +

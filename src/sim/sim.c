@@ -82,7 +82,7 @@ nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
     /* Step until the step in hand covers t (it may end past t), then interpolate. Each step
      * first asks whether to stop (nt_sim_set_cancel); every WORK_WINDOW steps the pace of the last window
      * (simulated s per step) estimates the steps still needed to the scenario's end. */
-    double t_end = fmax(t, s->model->sc.duration);
+    double t_end = fmax(t, s->model->physics.duration);
     while (nt_ode_t(s->ode) < t) {
         if (g_should_stop && g_should_stop(g_cancel_user))
             return nt_error_set(err, NT_ERR_INTERRUPTED, "interrupted at t = %g s", nt_ode_t(s->ode));

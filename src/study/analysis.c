@@ -11,14 +11,14 @@
 
 nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh, nt_error *err)
 {
-    *omega = sc->initial.omega;
+    *omega = sc->physics.initial.omega;
     *body_to_lvlh = nt_quat_identity();
-    if (!sc->orbit.enabled)
+    if (!sc->physics.orbit.enabled)
         return NT_OK;
     nt_model *model = NULL;
     nt_sim *sim = NULL;
     nt_sample s;
-    if (nt_model_create(sc, &model, err) != NT_OK || nt_sim_create(model, &sim, err) != NT_OK ||
+    if (nt_model_create(&sc->physics, &model, err) != NT_OK || nt_sim_create(model, &sim, err) != NT_OK ||
         nt_sim_advance(sim, 0.0, &s, err) != NT_OK) {
         nt_sim_destroy(sim);
         nt_model_destroy(model);
@@ -38,26 +38,26 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
 {
     memset(a, 0, sizeof *a);
     a->sc = sc;
-    nt_system_mass_props(sc, &a->mp);
-    a->hull_inertia = nt_body_inertia(&sc->body);
-    a->omega = sc->initial.omega;
-    a->h_wheels = nt_wheels_momentum(sc);
-    a->body_to_lvlh = sc->initial.attitude;
-    if (sc->orbit.enabled && nt_analysis_flown_state(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
+    nt_system_mass_props(&sc->physics, &a->mp);
+    a->hull_inertia = nt_body_inertia(&sc->physics.body);
+    a->omega = sc->physics.initial.omega;
+    a->h_wheels = nt_wheels_momentum(&sc->physics);
+    a->body_to_lvlh = sc->physics.initial.attitude;
+    if (sc->physics.orbit.enabled && nt_analysis_flown_state(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
         return err->code;
     nt_spin_analyze(&a->mp, a->omega, a->h_wheels, &a->spin);
-    a->rigid_torque_free = nt_vec3_norm(a->h_wheels) == 0.0 && !sc->damper.enabled &&
-                           sc->control.law == NT_CONTROL_NONE &&
-                           !(sc->orbit.enabled && sc->orbit.gravity_gradient);
+    a->rigid_torque_free = nt_vec3_norm(a->h_wheels) == 0.0 && !sc->physics.damper.enabled &&
+                           sc->physics.control.law == NT_CONTROL_NONE &&
+                           !(sc->physics.orbit.enabled && sc->physics.orbit.gravity_gradient);
     if (a->rigid_torque_free)
         a->has_elliptic = nt_elliptic_from_state(a->mp.inertia, a->omega, &a->elliptic, NULL) == NT_OK;
-    if (sc->orbit.enabled) {
+    if (sc->physics.orbit.enabled) {
         a->has_gg = true;
-        nt_gg_analyze(a->mp.inertia, a->body_to_lvlh, &sc->orbit, &a->gg);
+        nt_gg_analyze(a->mp.inertia, a->body_to_lvlh, &sc->physics.orbit, &a->gg);
     }
-    if (nt_jitter_estimate_compute(sc, &a->jitter, err) != NT_OK)
+    if (nt_jitter_estimate_compute(&sc->physics, &a->jitter, err) != NT_OK)
         return err->code;
-    if (with_events && nt_events_compute(sc, &a->events, err) != NT_OK)
+    if (with_events && nt_events_compute(&sc->physics, &a->events, err) != NT_OK)
         return err->code;
     return NT_OK;
 }
@@ -88,8 +88,8 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
     const nt_scenario *sc = a->sc;
     nt_json_str(j, "name", sc->name);
     nt_json_str(j, "title", sc->title);
-    nt_json_str(j, "file", sc->file);
-    nt_json_num(j, "duration", sc->duration);
+    nt_json_str(j, "file", sc->record.file);
+    nt_json_num(j, "duration", sc->physics.duration);
     nt_json_num(j, "mass", a->mp.mass);
     nt_json_vec(j, "cm", a->mp.cm);
     nt_json_mat(j, "inertia", a->mp.inertia);
@@ -97,10 +97,10 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
     nt_json_mat(j, "principal_axes", a->mp.principal_axes);
 
     nt_json_open(j, "hull", '{');
-    nt_json_str(j, "shape", sc->body.shape == NT_SHAPE_AUTO ? "auto" : nt_shape_name(sc->body.shape));
-    nt_json_num(j, "mass", sc->body.mass);
+    nt_json_str(j, "shape", sc->physics.body.shape == NT_SHAPE_AUTO ? "auto" : nt_shape_name(sc->physics.body.shape));
+    nt_json_num(j, "mass", sc->physics.body.mass);
     nt_json_mat(j, "inertia", a->hull_inertia);
-    nt_json_bool(j, "inertia_given", sc->body.has_inertia);
+    nt_json_bool(j, "inertia_given", sc->physics.body.has_inertia);
     nt_json_close(j, '}');
 
     const nt_spin_analysis *s = &a->spin;
@@ -150,7 +150,7 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
         nt_json_str(j, "region", nt_gg_region_name(g->region));
         nt_json_num(j, "pitch_period", g->pitch_period);
         nt_json_num(j, "orbital_rate", g->orbital_rate);
-        nt_json_bool(j, "enabled", sc->orbit.gravity_gradient);
+        nt_json_bool(j, "enabled", sc->physics.orbit.gravity_gradient);
         nt_json_bool(j, "mean_motion", g->elliptic);
         nt_json_num(j, "orbital_period", g->orbital_rate > 0.0 ? 2.0 * NT_PI / g->orbital_rate : NAN);
         nt_json_vec(j, "moments_lvlh", g->moments);
@@ -164,10 +164,10 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
         nt_json_close(j, '}');
     }
 
-    nt_json_int(j, "wheel_count", sc->wheel_count);
+    nt_json_int(j, "wheel_count", sc->physics.wheel_count);
     nt_json_open(j, "wheels", '[');
-    for (int k = 0; k < sc->wheel_count; k++) {
-        const nt_wheel_def *w = &sc->wheels[k];
+    for (int k = 0; k < sc->physics.wheel_count; k++) {
+        const nt_wheel_def *w = &sc->physics.wheels[k];
         nt_json_open(j, NULL, '{');
         nt_json_vec(j, "axis", nt_vec3_normalize(w->axis));
         nt_json_vec(j, "position", w->position);
@@ -205,7 +205,7 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
         nt_json_close(j, ']');
         nt_json_close(j, '}');
     }
-    nt_json_bool(j, "damper", sc->damper.enabled);
+    nt_json_bool(j, "damper", sc->physics.damper.enabled);
     nt_json_bool(j, "rigid_torque_free", a->rigid_torque_free);
     nt_json_open(j, "events", '[');
     for (int k = 0; k < a->events.count; k++) {

@@ -31,16 +31,16 @@ nt_figure_def nt_figure_def_default(void)
 
 int nt_figure_sample_count(const nt_scenario *sc, double rate)
 {
-    double d = sc->duration;
+    double d = sc->physics.duration;
     double n;
     if (rate > 0.0)
         n = d * rate + 1.0;
     else {
-        double w = nt_vec3_norm(sc->initial.omega);
-        for (int k = 0; k < sc->wheel_count; k++)
-            w = fmax(w, fabs(sc->wheels[k].speed) + nt_vec3_norm(sc->initial.omega));
-        if (sc->orbit.enabled)
-            w = fmax(w, nt_orbit_mean_motion(&sc->orbit));
+        double w = nt_vec3_norm(sc->physics.initial.omega);
+        for (int k = 0; k < sc->physics.wheel_count; k++)
+            w = fmax(w, fabs(sc->physics.wheels[k].speed) + nt_vec3_norm(sc->physics.initial.omega));
+        if (sc->physics.orbit.enabled)
+            w = fmax(w, nt_orbit_mean_motion(&sc->physics.orbit));
         n = d * w / (2.0 * NT_PI) * 24.0 + 1.0;
         n = fmax(1001.0, fmin(60001.0, n));
     }
@@ -51,11 +51,11 @@ nt_result nt_figure_run(const nt_scenario *sc, double rate, nt_plot_data *r, nt_
 {
     memset(r, 0, sizeof *r);
     int n = nt_figure_sample_count(sc, rate);
-    double dt = sc->duration / (n - 1);
+    double dt = sc->physics.duration / (n - 1);
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
     nt_result res = NT_OK;
-    if (nt_model_create(sc, &model, err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, err) != NT_OK ||
+    if (nt_model_create(&sc->physics, &model, err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, err) != NT_OK ||
         nt_plot_data_compute(sc, &traj, r, err) != NT_OK) {
         nt_error_prefix(err, "%s", sc->name);
         res = err->code;
@@ -69,8 +69,8 @@ int nt_figure_default_panels(const nt_scenario *panes, int n, nt_plot_kind *dest
 {
     bool wheels = false, orbit = false;
     for (int i = 0; i < n; i++) {
-        wheels = wheels || panes[i].wheel_count > 0;
-        orbit = orbit || panes[i].orbit.enabled;
+        wheels = wheels || panes[i].physics.wheel_count > 0;
+        orbit = orbit || panes[i].physics.orbit.enabled;
     }
     int count = 0;
     dest[count++] = NT_PLOT_OMEGA;
@@ -100,7 +100,7 @@ int nt_figure_missing_panel(const nt_figure_def *def)
     for (int i = 0; i < nk; i++) {
         bool any = false;
         for (int k = 0; k < def->scenario_count; k++)
-            any = any || nt_plot_kind_applies(kinds[i], &def->scenarios[k]);
+            any = any || nt_plot_kind_applies(kinds[i], &def->scenarios[k].physics);
         if (!any)
             return i;
     }
@@ -111,13 +111,13 @@ int nt_figure_missing_panel(const nt_figure_def *def)
 void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size)
 {
     nt_mass_props mp;
-    nt_system_mass_props(sc, &mp);
-    nt_vec3 m = mp.principal_moments, w = sc->initial.omega;
+    nt_system_mass_props(&sc->physics, &mp);
+    nt_vec3 m = mp.principal_moments, w = sc->physics.initial.omega;
     snprintf(buf, size,
              "%s  \xc2\xb7  %.4g kg  \xc2\xb7  principal moments %.4g, %.4g, %.4g kg m^2  \xc2\xb7  "
              "\xcf\x89_0 = (%.4g, %.4g, %.4g) rad/s%s  \xc2\xb7  %s",
-             sc->name, mp.mass, m.x, m.y, m.z, w.x, w.y, w.z, sc->initial.frame == NT_FRAME_LVLH ? " from LVLH" : "",
-             nt_method_name(sc->integrator.method));
+             sc->name, mp.mass, m.x, m.y, m.z, w.x, w.y, w.z, sc->physics.initial.frame == NT_FRAME_LVLH ? " from LVLH" : "",
+             nt_method_name(sc->physics.integrator.method));
 }
 
 nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *err)
@@ -155,9 +155,8 @@ nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *er
     nt_plot_figure_def def = nt_plot_figure_def_default();
     /* The figure follows view.theme where a scenario sets it (else white, for print). */
     for (int i = 0; i < n; i++)
-        for (int k = 0; k < panes[i].key_count; k++)
-            if (strcmp(panes[i].keys[k].key, "view.theme") == 0)
-                def.theme = panes[i].view.theme == NT_THEME_DARK ? NT_PLOT_THEME_DARK : NT_PLOT_THEME_LIGHT;
+        if (nt_scenario_key_given(&panes[i], "view.theme"))
+            def.theme = panes[i].view.theme == NT_THEME_DARK ? NT_PLOT_THEME_DARK : NT_PLOT_THEME_LIGHT;
     snprintf(fig->title, sizeof fig->title, "%s",
              d->title                                  ? d->title
              : d->composite_title && *d->composite_title ? d->composite_title
@@ -204,11 +203,11 @@ void nt_figure_destroy(nt_figure *fig)
 nt_result nt_figure_map_point(const nt_scenario *sc, bool as_flown, nt_gg_analysis *dest, nt_error *err)
 {
     nt_mass_props mp;
-    nt_system_mass_props(sc, &mp);
+    nt_system_mass_props(&sc->physics, &mp);
     nt_quat q = nt_quat_identity();
     nt_vec3 omega;
     if (as_flown && nt_analysis_flown_state(sc, &omega, &q, err) != NT_OK)
         return err->code;
-    nt_gg_analyze(mp.inertia, q, &sc->orbit, dest);
+    nt_gg_analyze(mp.inertia, q, &sc->physics.orbit, dest);
     return NT_OK;
 }

@@ -46,7 +46,7 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
         if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
             return err->code;
     if (def->duration > 0.0)
-        sc->duration = def->duration;
+        sc->physics.duration = def->duration;
     return nt_scenario_validate(sc, err);
 }
 
@@ -62,9 +62,9 @@ nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_pa
  * exists there, else presets (or paths relative to the working directory). */
 static void resolve_pane(const nt_scenario *composite, const char *pane, char *dest, size_t size)
 {
-    const char *slash = strrchr(composite->file, '/');
+    const char *slash = strrchr(composite->record.file, '/');
     if (pane[0] != '/' && slash) {
-        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->file), composite->file, pane);
+        snprintf(dest, size, "%.*s/%s", (int)(slash - composite->record.file), composite->record.file, pane);
         FILE *f = fopen(dest, "rb");
         if (f) {
             fclose(f);
@@ -110,9 +110,9 @@ nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int 
             char where[NT_PATH_MAX + 48];
             int line = nt_scenario_key_line(top, "scenario.panes");
             if (line > 0)
-                snprintf(where, sizeof where, "%s:%d: scenario.panes", top->file, line);
+                snprintf(where, sizeof where, "%s:%d: scenario.panes", top->record.file, line);
             else
-                snprintf(where, sizeof where, "%s: scenario.panes", top->file);
+                snprintf(where, sizeof where, "%s: scenario.panes", top->record.file);
             if ((r = nt_scenario_load(&list[n], path, err)) != NT_OK) {
                 nt_error_prefix(err, "%s", where);
                 break;
@@ -121,8 +121,8 @@ nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int 
                 r = nt_error_set(err, NT_ERR_INPUT, "%s: %s is itself a composite", where, path);
                 break;
             }
-            if (top->duration_given)
-                list[n].duration = top->duration;
+            if (top->record.duration_given)
+                list[n].physics.duration = top->physics.duration;
             if ((r = apply_overrides(def, &list[n], err)) != NT_OK)
                 break;
             n++;
@@ -156,7 +156,7 @@ nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err
         return r;
     }
     for (int i = 0; i < s->pane_count; i++)
-        s->duration = fmax(s->duration, s->scenarios[i].duration);
+        s->duration = fmax(s->duration, s->scenarios[i].physics.duration);
     /* One clock for all panes: the first pane's time scale, or automatic. */
     s->time_scale = nt_video_time_scale(s->duration, s->scenarios[0].view.time_scale);
     *out = s;
@@ -186,9 +186,9 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
                             count_d);
     int count = (int)count_d;
     for (int i = 0; i < s->pane_count; i++) {
-        if (nt_model_create(&s->scenarios[i], &s->models[i], err) != NT_OK ||
+        if (nt_model_create(&s->scenarios[i].physics, &s->models[i], err) != NT_OK ||
             nt_trajectory_compute(s->models[i], dt, count, &s->trajectories[i], err) != NT_OK) {
-            nt_error_prefix(err, "%s", s->scenarios[i].file);
+            nt_error_prefix(err, "%s", s->scenarios[i].record.file);
             return err->code;
         }
         s->panes[i] = (nt_pane){ &s->scenarios[i], s->models[i], &s->trajectories[i] };

@@ -1,0 +1,40 @@
+/* nutate — the validation passes' shared parts (private to the scenario module): the physical
+ * ranges and the one rule for naming the key at fault. */
+#ifndef NT_SCENARIO_VALIDATE_H
+#define NT_SCENARIO_VALIDATE_H
+
+#include <math.h>
+#include <stdbool.h>
+
+#include "nutate/scenario.h"
+
+/* Physical ranges (docs/scenario.md, "Limits"): far beyond any spacecraft, yet small enough
+ * that products like mass x size^2 and the inertia's determinant stay finite in double. */
+#define NT_MAX_DURATION 1.0e7 /* s: about four months of simulated time; beyond that, a typo */
+#define NT_MAX_MASS 1.0e9     /* kg: the ISS is 4.2e5 kg */
+#define NT_MAX_SIZE 1.0e4     /* m: sides, radii, lengths, offsets */
+#define NT_MAX_INERTIA 1.0e15 /* kg m^2: any entry of a tensor, any wheel's or damper's moment */
+
+static inline bool positive(double v) { return isfinite(v) && v > 0.0; }
+static inline bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+
+/* NT_ERR_INPUT with "file:line: key: why" where rec says the key was set in a file,
+ * "--set: key: why" for an override, "file: key: why" for a key left at its default, and
+ * "key: why" without a record (a scenario built in C). */
+nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const char *key, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* The index of key in rec's list (in the order the keys were first set), -1 when not set or
+ * without a record. */
+int nt_record_key_index(const nt_scenario_record *rec, const char *key);
+
+/* scenario.duration: (0, NT_MAX_DURATION] s. */
+nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, nt_error *err);
+
+/* The physics' checks (nt_physics_validate) with rec's lines in the messages (rec may be NULL). */
+nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err);
+
+#endif
