@@ -108,7 +108,7 @@ int main(int argc, char **argv)
 
     /* The panels alone: 512 x 720 (the column at 1280 x 720). */
     nt_plot_video *v = NULL;
-    if (nt_plot_video_create(&with, model, &traj, with.physics.duration, &v, &err) != NT_OK) {
+    if (nt_plot_video_create(&with, model, &traj, (nt_video_clock){ with.physics.duration, 0.0 }, &v, &err) != NT_OK) {
         fprintf(stderr, "bench_plots: %s\n", err.message);
         return 3;
     }

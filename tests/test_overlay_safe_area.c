@@ -54,7 +54,7 @@ static void check_pane(nt_overlay *ov, const char *preset, double seconds, doubl
     nt_scene_safe_area safe;
     nt_overlay_safe_area(ov, &hp, &safe);
     ENSURE_MSG(safe.top * h >= *header, "%s: safe top %.1f px above the header's %.1f px", preset, safe.top * h, *header);
-    ENSURE_OK(nt_scene_layout_compute_safe(&r.sc, r.model, &r.traj, aspect, &safe, &lay, &err), &err);
+    ENSURE_OK(nt_scene_layout_compute_safe(&r.sc, r.model, &r.traj, aspect, &safe, 0.0, &lay, &err), &err);
 
     nt_scene s = { 0 }, s0 = { 0 };
     ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 2.0, &s, &err), &err);

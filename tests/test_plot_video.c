@@ -69,7 +69,7 @@ static void test_video_panels_are_the_plot_panels(void)
     r.sc.view.plots[1] = NT_PLOT_NUTATION;
     nt_error err = { 0 };
     nt_plot_video *v = NULL;
-    ENSURE_OK(nt_plot_video_create(&r.sc, r.model, &r.traj, 30.0, &v, &err), &err);
+    ENSURE_OK(nt_plot_video_create(&r.sc, r.model, &r.traj, (nt_video_clock){ 30.0, 0.0 }, &v, &err), &err);
     if (!v)
         return;
     nt_plot_data d;
@@ -108,7 +108,7 @@ static void test_panel_drawn_and_growing(void)
     r.sc.view.plots[0] = NT_PLOT_NUTATION;
     nt_error err = { 0 };
     nt_plot_video *v = NULL;
-    ENSURE_OK(nt_plot_video_create(&r.sc, r.model, &r.traj, 240.0, &v, &err), &err);
+    ENSURE_OK(nt_plot_video_create(&r.sc, r.model, &r.traj, (nt_video_clock){ 240.0, 0.0 }, &v, &err), &err);
     if (!v)
         return;
     nt_plot_rect rect = { 0, 0, W, H };
@@ -170,7 +170,7 @@ static void test_caption_only_within_window(void)
     ENSURE_OK(nt_model_create(&sc.physics, &model, &err), &err);
     ENSURE_OK(nt_trajectory_compute(model, 0.05, 201, &traj, &err), &err);
     nt_plot_video *v = NULL;
-    ENSURE_OK(nt_plot_video_create(&sc, model, &traj, 10.0, &v, &err), &err);
+    ENSURE_OK(nt_plot_video_create(&sc, model, &traj, (nt_video_clock){ 10.0, 0.0 }, &v, &err), &err);
     if (!v)
         return;
     ENSURE(nt_plot_video_captions(v)->count == 1);

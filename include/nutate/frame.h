@@ -23,6 +23,7 @@
 
 #include "nutate/export.h"
 #include "nutate/image.h"
+#include "nutate/plot_video.h"
 #include "nutate/render.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"

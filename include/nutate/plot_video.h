@@ -26,9 +26,25 @@ extern "C" {
 
 typedef struct nt_plot_rect { int x, y, width, height; } nt_plot_rect; /* px, y down */
 
-/* The animation's clock: simulated s per video s, `view_time_scale` when positive, else 1 up to
- * a minute of simulated time and a 20 s video beyond. */
+/* The animation's time scale: simulated s per video s, `view_time_scale` when positive, else 1
+ * up to a minute of simulated time and a 20 s video beyond. */
 NT_API double nt_video_time_scale(double duration, double view_time_scale);
+
+/* The one clock of the panes shown together in a video or still: every pane's view, overlay,
+ * plots and captions run on it. */
+typedef struct nt_video_clock {
+    double duration;    /* s of simulated time: the longest pane's */
+    double time_scale;  /* simulated s per video s, nt_video_time_scale(duration, the first pane's
+                         * view.time_scale that is set) */
+} nt_video_clock;
+
+/* The clock of panes (nt_pane: nutate/frame.h) shown together: the longest pane's duration (its
+ * scenario's, or its trajectory's span where the scenario has none) and the time scale of the
+ * first pane whose view.time_scale is set, else the automatic one of that duration. The study
+ * (nutate/study.h) and nt_frame_render use it, so every pane's view, overlay, plots and
+ * captions share one clock however long each pane's own run is. trajectory may be NULL. */
+struct nt_pane;
+NT_API nt_video_clock nt_video_clock_of(const struct nt_pane *panes, int count);
 
 /* Whether a frame of sc at t needs the run past t: its panels' ranges are the whole run's, and
  * its captions' events may be confirmed later (a flip is one when the spin axis has gone over). */
@@ -51,9 +67,9 @@ NT_API double nt_caption_alpha(double t, double t_event, double time_scale);
 typedef struct nt_plot_video nt_plot_video;
 
 /* From a pane's scenario, model and trajectory (kept by pointer: they must outlive it) and the
- * longest pane's duration (s, for the clock and the shared time axis). */
+ * clock of the panes shown with it (the longest duration is the shared time axis). */
 NT_API nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
-                                      double duration, nt_plot_video **out, nt_error *err);
+                                      nt_video_clock clock, nt_plot_video **out, nt_error *err);
 NT_API void nt_plot_video_destroy(nt_plot_video *v);
 
 /* The panels drawn (the same set `nutate plot --panels` builds for these kinds) and the

@@ -260,11 +260,13 @@ typedef struct nt_scene_safe_area {
 } nt_scene_safe_area;
 
 /* As nt_scene_layout_compute, with the geometry fitted into the safe area's band (NULL: 12 %
- * top and bottom, what nt_scene_layout_compute keeps). The camera is shifted along screen-up so
- * that the band, not the pane, is what the framing centres on. */
+ * top and bottom, what nt_scene_layout_compute keeps), and the clock of the panes shown with
+ * it: time_scale, simulated s per video s (nt_video_clock_of; 0: the pane's own,
+ * nt_video_time_scale of its duration and view). The camera is shifted along screen-up so that
+ * the band, not the pane, is what the framing centres on. */
 NT_API nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
                                               const nt_trajectory *traj, double aspect,
-                                              const nt_scene_safe_area *safe,
+                                              const nt_scene_safe_area *safe, double time_scale,
                                               nt_scene_layout *dest, nt_error *err);
 
 /* Computes the layout of a pane; model may be NULL (then the inertia comes from the scenario

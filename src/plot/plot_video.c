@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/frame.h"
 #include "nutate/plot_video.h"
 #include "plot_internal.h"
 
@@ -32,6 +33,24 @@ double nt_video_time_scale(double duration, double view_time_scale)
     if (view_time_scale > 0.0)
         return view_time_scale;
     return duration <= 60.0 ? 1.0 : duration / 20.0;
+}
+
+nt_video_clock nt_video_clock_of(const struct nt_pane *panes, int count)
+{
+    nt_video_clock c = { 0.0, 0.0 };
+    double scale = 0.0;
+    for (int i = 0; i < count; i++) {
+        const nt_scenario *sc = panes[i].scenario;
+        const nt_trajectory *tr = panes[i].trajectory;
+        double d = sc && sc->physics.duration > 0.0 ? sc->physics.duration
+                   : tr && tr->count > 1          ? tr->dt * (tr->count - 1)
+                                                  : 0.0;
+        c.duration = fmax(c.duration, d);
+        if (!(scale > 0.0) && sc && sc->view.time_scale > 0.0)
+            scale = sc->view.time_scale;
+    }
+    c.time_scale = nt_video_time_scale(c.duration, scale);
+    return c;
 }
 
 bool nt_plot_video_whole_run(const nt_scenario *sc)
@@ -70,7 +89,7 @@ double nt_caption_alpha(double t, double t_event, double time_scale)
 }
 
 nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
-                               double duration, nt_plot_video **out, nt_error *err)
+                               nt_video_clock clock, nt_plot_video **out, nt_error *err)
 {
     *out = NULL;
     nt_plot_video *v = calloc(1, sizeof *v);
@@ -79,8 +98,8 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
         return nt_error_set(err, NT_ERR_NOMEM, "plots: out of memory");
     }
     v->sc = sc;
-    v->duration = duration > 0.0 ? duration : sc->physics.duration;
-    v->time_scale = nt_video_time_scale(v->duration, sc->view.time_scale);
+    v->duration = clock.duration > 0.0 ? clock.duration : sc->physics.duration;
+    v->time_scale = clock.time_scale > 0.0 ? clock.time_scale : nt_video_time_scale(v->duration, sc->view.time_scale);
     nt_result r = NT_OK;
     if (sc->view.plot_count > 0) {
         r = nt_plot_data_compute(sc, traj, &v->data, err);

@@ -18,6 +18,7 @@ typedef struct pane_cache {
     const nt_sample *samples;
     int count;
     int width, height;
+    double time_scale;  /* the clock's, simulated s per video s */
     nt_scene_layout layout;
     bool valid;
 } pane_cache;
@@ -80,12 +81,13 @@ nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r)
     return nt_renderer_backend(r->gl);
 }
 
-static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int w, int h, nt_error *err)
+static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, nt_video_clock clock, int w, int h,
+                             nt_error *err)
 {
     pane_cache *c = &r->cache[i];
     if (c->valid && c->scenario == p->scenario && c->model == p->model && c->trajectory == p->trajectory
         && c->samples == p->trajectory->samples && c->count == p->trajectory->count && c->width == w
-        && c->height == h)
+        && c->height == h && c->time_scale == clock.time_scale)
         return NT_OK;
     c->valid = false;
     nt_plot_video_destroy(r->plots[i]);
@@ -94,24 +96,22 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, int 
      * the widest) and above its legend or progress bar; without an overlay, the default bands. */
     nt_scene_safe_area safe = { 0.12, 0.12 }, *sp = NULL;
     if (r->overlay) {
-        const nt_trajectory *tr = p->trajectory;
-        double end = p->scenario->physics.duration > 0.0 ? p->scenario->physics.duration : tr->dt * (tr->count - 1);
         /* The header's time text needs the orbit period: a first layout with the default
          * bands gives it (and the lvlh flag), the second one is framed for the header. */
-        nt_result res0 = nt_scene_layout_compute(p->scenario, p->model, p->trajectory, (double)w / (double)h,
-                                                 &c->layout, err);
+        nt_result res0 = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h,
+                                                      NULL, clock.time_scale, &c->layout, err);
         if (res0 != NT_OK)
             return res0;
-        nt_overlay_pane op = { 0, 0, w, h, p->scenario, &c->layout, NULL, end, end, false };
+        nt_overlay_pane op = { 0, 0, w, h, p->scenario, &c->layout, NULL, clock.duration, clock.duration, false };
         nt_overlay_safe_area(r->overlay, &op, &safe);
         sp = &safe;
     }
     nt_result res = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h,
-                                                 sp, &c->layout, err);
+                                                 sp, clock.time_scale, &c->layout, err);
     if (res != NT_OK)
         return res;
     *c = (pane_cache){ p->scenario, p->model, p->trajectory, p->trajectory->samples, p->trajectory->count,
-                       w, h, c->layout, true };
+                       w, h, clock.time_scale, c->layout, true };
     return NT_OK;
 }
 
@@ -129,13 +129,8 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
     nt_result res = nt_renderer_begin(r->gl, err);
     if (res != NT_OK)
         return res;
-    double duration = 0.0;
-    for (int i = 0; i < pane_count; i++) {
-        const nt_trajectory *tr = panes[i].trajectory;
-        double d = panes[i].scenario->physics.duration > 0.0 ? panes[i].scenario->physics.duration : tr->dt * (tr->count - 1);
-        if (d > duration)
-            duration = d;
-    }
+    nt_video_clock clock = nt_video_clock_of(panes, pane_count);
+    double duration = clock.duration;
     /* Each pane: the 3-D view, and beside or below it the plots its scenario asks for. */
     nt_plot_rect views[MAX_PANES], plot_rects[MAX_PANES];
     for (int i = 0; i < pane_count; i++) {
@@ -146,9 +141,9 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
             plot_rects[i] = (nt_plot_rect){ x0, 0, 0, 0 };
         }
         const nt_plot_rect *v = &views[i];
-        res = pane_layout(r, i, &panes[i], v->width, v->height, err);
+        res = pane_layout(r, i, &panes[i], clock, v->width, v->height, err);
         if (res == NT_OK && r->overlay && !r->plots[i])
-            res = nt_plot_video_create(panes[i].scenario, panes[i].model, panes[i].trajectory, duration, &r->plots[i],
+            res = nt_plot_video_create(panes[i].scenario, panes[i].model, panes[i].trajectory, clock, &r->plots[i],
                                        err);
         if (res == NT_OK)
             res = nt_scene_build(&r->cache[i].layout, panes[i].scenario, panes[i].trajectory, t, &r->scenes[i], err);

@@ -39,15 +39,21 @@ int nt_record_key_index(const nt_scenario_record *rec, const char *key)
 static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
 {
     char key[NT_NAME_MAX];
+    /* A file's [caption.N] sections must run 1, 2, ... without gaps, each with its t; captions
+     * built in C (no section in the record) need only their text. */
+    if (sc->caption_count < 0 || sc->caption_count > NT_MAX_CAPTIONS)
+        return nt_validate_fail(&sc->record, err, "caption", "%d captions: 0 to %d", sc->caption_count, NT_MAX_CAPTIONS);
+    bool parsed = nt_record_any(sc->record.caption_defined, sc->caption_count);
     for (int i = 0; i < sc->caption_count; i++) {
         const nt_caption_def *c = &sc->captions[i];
-        if (!sc->record.caption_defined[i]) {
+        if (parsed && !sc->record.caption_defined[i]) {
             snprintf(key, sizeof key, "caption.%d", i + 1);
-            return nt_validate_fail(&sc->record, err, key, "missing: captions are numbered 1, 2, ... without gaps (caption.%d exists)",
-                        sc->caption_count);
+            return nt_validate_fail(&sc->record, err, key,
+                                    "missing: captions are numbered 1, 2, ... without gaps (caption.%d exists)",
+                                    sc->caption_count);
         }
         snprintf(key, sizeof key, "caption.%d.t", i + 1);
-        if (nt_record_key_index(&sc->record, key) < 0)
+        if (parsed && nt_record_key_index(&sc->record, key) < 0)
             return nt_validate_fail(&sc->record, err, key, "missing: each caption needs t (s) and text");
         if (!(c->t >= 0.0 && c->t <= sc->physics.duration))
             return nt_validate_fail(&sc->record, err, key, "must be within the run, 0..%g s (got %g)", sc->physics.duration, c->t);
@@ -93,6 +99,8 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return nt_validate_fail(rec, err, "scenario.title", "%s", why);
     if (!nt_key_text_ok(sc->description, why, sizeof why))
         return nt_validate_fail(rec, err, "scenario.description", "%s", why);
+    if (sc->pane_count < 0 || sc->pane_count > NT_MAX_PANES)
+        return nt_validate_fail(rec, err, "scenario.panes", "%d panes: 0 to %d", sc->pane_count, NT_MAX_PANES);
     if (sc->pane_count > 0) /* a composite: its panes are validated when they are loaded */
         return nt_validate_duration(rec, sc->physics.duration, err);
     nt_result r;

@@ -31,6 +31,15 @@ nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const c
  * without a record. */
 int nt_record_key_index(const nt_scenario_record *rec, const char *key);
 
+/* Whether any of the first n flags is set (sections seen: wheels, captions). */
+static inline bool nt_record_any(const bool *seen, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (seen[i])
+            return true;
+    return false;
+}
+
 /* scenario.duration: (0, NT_MAX_DURATION] s. */
 nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, nt_error *err);
 

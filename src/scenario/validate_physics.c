@@ -73,7 +73,8 @@ static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics
     char key[NT_NAME_MAX];
     for (int i = 0; i < p->wheel_count; i++) {
         const nt_wheel_def *w = &p->wheels[i];
-        if (rec && !rec->wheel_defined[i]) {
+        /* a file's [wheel.N] sections run 1, 2, ... without gaps (wheels built in C have none) */
+        if (rec && nt_record_any(rec->wheel_defined, p->wheel_count) && !rec->wheel_defined[i]) {
             snprintf(key, sizeof key, "wheel.%d", i + 1);
             return nt_validate_fail(rec, err, key, "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
                         p->wheel_count);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "nutate/attitude.h"
+#include "nutate/frame.h"
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
 #include "nutate/plot_video.h"
@@ -146,13 +147,6 @@ nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
     return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), q));
 }
 
-/* Simulated seconds per video second (nutate/plot_video.h's rule, the animation's clock), so
- * the wheel mark's apparent rate can be chosen per video second. */
-static double time_scale_of(const nt_scenario *sc, double traj_duration)
-{
-    return nt_video_time_scale(sc->physics.duration > 0.0 ? sc->physics.duration : traj_duration, sc->view.time_scale);
-}
-
 static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_scene_layout *dest)
 {
     for (int w = 0; w < sc->physics.wheel_count && w < NT_MAX_WHEELS; w++) {
@@ -270,7 +264,7 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
                                   const nt_trajectory *traj, double aspect,
                                   nt_scene_layout *dest, nt_error *err)
 {
-    return nt_scene_layout_compute_safe(sc, model, traj, aspect, NULL, dest, err);
+    return nt_scene_layout_compute_safe(sc, model, traj, aspect, NULL, 0.0, dest, err);
 }
 
 /* Camera-frame coordinates of the fitted points: x right, y up, z towards the camera. With the
@@ -293,7 +287,7 @@ static bool shift_range(const nt_vec3 *c, int n, double d, double T, double ylo,
 
 nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
                                        const nt_trajectory *traj, double aspect,
-                                       const nt_scene_safe_area *safe,
+                                       const nt_scene_safe_area *safe, double time_scale,
                                        nt_scene_layout *dest, nt_error *err)
 {
     if (!sc || !traj || traj->count < 1 || !traj->samples || !dest)
@@ -329,7 +323,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
 
     const nt_sample *s0 = &traj->samples[0];
     double dur = traj->dt * (traj->count - 1);
-    dest->time_scale = time_scale_of(sc, dur);
+    /* the clock (nutate/plot_video.h): the wheel mark's apparent rate is chosen per video s */
+    dest->time_scale = time_scale > 0.0 ? time_scale : nt_video_clock_of(&(nt_pane){ sc, model, traj }, 1).time_scale;
     dest->magnify = sc->physics.control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
     dest->nominal = nt_quat_normalize(sc->physics.control.target);
     wheel_marks(sc, traj, dest);

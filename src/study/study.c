@@ -155,10 +155,12 @@ nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err
         nt_study_destroy(s);
         return r;
     }
+    /* One clock for all panes, the one nt_frame_render draws them on. */
     for (int i = 0; i < s->pane_count; i++)
-        s->duration = fmax(s->duration, s->scenarios[i].physics.duration);
-    /* One clock for all panes: the first pane's time scale, or automatic. */
-    s->time_scale = nt_video_time_scale(s->duration, s->scenarios[0].view.time_scale);
+        s->panes[i] = (nt_pane){ &s->scenarios[i], NULL, NULL };
+    nt_video_clock clock = nt_video_clock_of(s->panes, s->pane_count);
+    s->duration = clock.duration;
+    s->time_scale = clock.time_scale;
     *out = s;
     return NT_OK;
 }
