@@ -31,6 +31,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort();
     }
     nt_image_destroy(&img);
-    nt_video_reader_close(r);
+    nt_video_reader_destroy(r);
     return 0;
 }

@@ -59,7 +59,7 @@ static void test_dzhanibekov_flips_at_elliptic_zeros(void)
     ENSURE(ev.count == expected);
     for (int i = 1; i < ev.count; i++)
         ENSURE(ev.events[i].t > ev.events[i - 1].t);
-    nt_event_list_free(&ev);
+    nt_event_list_destroy(&ev);
     fixture_run_close(&r);
 }
 
@@ -88,7 +88,7 @@ static void test_explorer1_nutation_and_flat_spin(void)
                 ENSURE(fabs(r.traj.samples[k].nutation - NT_PI / 2.0) <= 5.0 * NT_PI / 180.0);
         ENSURE(ev.events[1].t > ev.events[0].t);
     }
-    nt_event_list_free(&ev);
+    nt_event_list_destroy(&ev);
     fixture_run_close(&r);
 }
 
@@ -102,7 +102,7 @@ static void test_stable_spins_have_no_events(void)
         if (!run_events(names[p], 20.0, 30.0, &r, &ev))
             continue;
         ENSURE_MSG(ev.count == 0, "%s: %d events", names[p], ev.count);
-        nt_event_list_free(&ev);
+        nt_event_list_destroy(&ev);
         fixture_run_close(&r);
     }
 }
@@ -138,7 +138,7 @@ static void test_wheel_reaches_full_speed(void)
         ENSURE_MSG(strcmp(ev.events[0].text, "wheel 1 at full speed (3000 rpm)") == 0, "text '%s'", ev.events[0].text);
         nt_model_destroy(m);
     }
-    nt_event_list_free(&ev);
+    nt_event_list_destroy(&ev);
 }
 
 /* The scenario's captions merge in time order, after an event at the same time. */
@@ -159,7 +159,7 @@ static void test_captions_merge_in_time_order(void)
     ENSURE(ev.events[0].kind == NT_EVENT_CAPTION && strcmp(ev.events[0].text, "early") == 0);
     for (int i = 1; i < ev.count; i++)
         ENSURE(ev.events[i].t >= ev.events[i - 1].t);
-    nt_event_list_free(&ev);
+    nt_event_list_destroy(&ev);
     fixture_run_close(&r);
 }
 
@@ -189,7 +189,7 @@ static void test_wobble_about_major_axis_is_no_flip(void)
     nt_event_list ev = { 0 };
     ENSURE_OK(nt_events_find(r.model, &r.traj, &ev, &err), &err);
     ENSURE_MSG(ev.count == 0, "%d events (max |h_2| / |h| = %.3f)", ev.count, cmax);
-    nt_event_list_free(&ev);
+    nt_event_list_destroy(&ev);
     fixture_run_close(&r);
 }
 

@@ -71,8 +71,8 @@ static void check_pane(nt_overlay *ov, const char *preset, double seconds, doubl
     for (int i = 0; i < n; i++)
         if (boxes[i].x0 <= boxes[i].x1)
             *label = fmin(*label, boxes[i].y0);
-    nt_scene_free(&s);
-    nt_scene_free(&s0);
+    nt_scene_destroy(&s);
+    nt_scene_destroy(&s0);
     fixture_run_close(&r);
 }
 

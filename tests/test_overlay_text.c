@@ -32,7 +32,7 @@ static void test_overlay_wheel_line(void)
     ENSURE_MSG(!strstr(buf, "precession"), "%s", buf);
     nt_overlay_time_text(&p, buf, sizeof buf);
     ENSURE_MSG(strcmp(buf, "t = 0.00 s") == 0, "%s", buf);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&r);
 }
 
@@ -55,7 +55,7 @@ static void test_overlay_orbit_time_and_attitude(void)
     nt_overlay_subtitle(&p, buf, sizeof buf);
     snprintf(want, sizeof want, "pitch %+.1f\xc2\xb0", s.sample.rpy.y * 180.0 / NT_PI);
     ENSURE_MSG(strstr(buf, "roll ") && strstr(buf, want) && strstr(buf, "yaw "), "%s (want %s)", buf, want);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&r);
 }
 
@@ -93,7 +93,7 @@ static void test_overlay_labels_do_not_overlap(void)
                            b[1].x1, b[1].y1);
             }
         }
-        nt_scene_free(&s);
+        nt_scene_destroy(&s);
         fixture_run_close(&r);
     }
     nt_overlay_destroy(ov);

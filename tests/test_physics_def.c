@@ -143,7 +143,7 @@ static void test_captions_without_record(void)
     ENSURE(l.count == 2);
     if (l.count == 2)
         ENSURE(l.events[0].t == 0.5 && strcmp(l.events[1].text, "spin-up") == 0);
-    nt_event_list_free(&l);
+    nt_event_list_destroy(&l);
 }
 
 int main(void)

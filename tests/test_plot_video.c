@@ -91,7 +91,7 @@ static void test_video_panels_are_the_plot_panels(void)
         ENSURE(vs->series[1].y[i] == r.traj.samples[i].omega.y);
         ENSURE_NEAR(vs->series[3].y[i], r.traj.samples[i].nutation * 180.0 / NT_PI, 1e-12);
     }
-    nt_plot_data_free(&d);
+    nt_plot_data_destroy(&d);
     nt_plot_video_destroy(v);
     fixture_run_close(&r);
 }

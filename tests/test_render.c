@@ -73,7 +73,7 @@ static void test_render_small_frame_not_blank_and_h_visible(void)
         }
     }
     ENSURE_MSG(probes == 11 && hits >= 8, "h colour found at %d of %d probes", hits, probes);
-    nt_scene_free(&scene);
+    nt_scene_destroy(&scene);
     nt_image_destroy(&img);
     nt_frame_renderer_destroy(fr);
 }

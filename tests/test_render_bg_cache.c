@@ -109,7 +109,7 @@ static void test_render_bg_cache_undrawn_panes_stay_clear(void)
         nt_renderer_destroy(fresh);
     }
     nt_renderer_destroy(kept);
-    nt_scene_free(&scene);
+    nt_scene_destroy(&scene);
     nt_trajectory_destroy(&t1);
     nt_model_destroy(m1);
 }

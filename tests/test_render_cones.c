@@ -103,8 +103,8 @@ static void test_render_cones_three_views(void)
         if (elevations[v] <= 0.0)
             ENSURE_MSG(diff <= 3, "el %.0f: hull pixel changed by %d with the cones on", elevations[v], diff);
         ENSURE_MSG(a[0] + a[1] + a[2] > 3 * 90, "el %.0f: hull pixel %d %d %d is dark", elevations[v], a[0], a[1], a[2]);
-        nt_scene_free(&s_on);
-        nt_scene_free(&s_off);
+        nt_scene_destroy(&s_on);
+        nt_scene_destroy(&s_off);
         nt_image_destroy(&on);
         nt_image_destroy(&off);
     }

@@ -85,7 +85,7 @@ static void test_scene_camera_frames_all_geometry(void)
                 points += s.arrow_count + s.grid.count;
             }
             ENSURE_MSG(outside == 0 && points > 100, "shape %d aspect %.2f: %d points outside", shape, aspects[a], outside);
-            nt_scene_free(&s);
+            nt_scene_destroy(&s);
         }
         nt_trajectory_destroy(&traj);
     }
@@ -133,7 +133,7 @@ static void test_scene_h_arrow_along_h_and_pose_is_q(void)
         ENSURE(s.label_count >= 1 && strcmp(s.labels[0].text, "h") == 0
                && nt_vec3_norm(nt_vec3_sub(s.labels[0].anchor, ha->tip)) == 0.0);
     }
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     nt_trajectory_destroy(&traj);
 }
 
@@ -201,7 +201,7 @@ static void test_scene_inertia_only_body_looks_oblate(void)
     /* oblate: diameter larger than length (C > A means a flat disc) */
     ENSURE_MSG(2.0 * hull->scale.x > hull->scale.z, "r %g l %g", hull->scale.x, hull->scale.z);
     ENSURE(lay.precession == NT_PRECESSION_RETROGRADE);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     nt_trajectory_destroy(&traj);
 }
 
@@ -224,7 +224,7 @@ static void test_scene_traces_end_at_the_tips(void)
     sc.view.show_trace = false;
     ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 8.0, &s, &err), &err);
     ENSURE(s.trace_count == 0);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     nt_trajectory_destroy(&traj);
 }
 

@@ -94,7 +94,7 @@ static void check_preset_cones(const char *name, nt_precession kind)
     for (int i = 0; i < s.label_count; i++)
         found += strcmp(s.labels[i].text, want) == 0;
     ENSURE_MSG(found == 1, "%s: label \"%s\" found %d times", name, want, found);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
 
@@ -146,7 +146,7 @@ static void test_scene_cameras_body_and_momentum(void)
         if (cam == 0)  /* h circles the spin axis at theta = 35 degrees: it moves on screen */
             ENSURE_MSG(h_moved > 0.3, "body camera: h moved only %.3g rad", h_moved);
     }
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
 
@@ -181,7 +181,7 @@ static void test_scene_light_theme(void)
         ENSURE_MSG(contrast >= 3.0, "light colour %zu: contrast %.2f on white", i, contrast);
     }
     ENSURE(dark->background_top.r < 0.2f);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
 
@@ -216,7 +216,7 @@ static void test_scene_orbit_camera(void)
             outside++;
     }
     ENSURE_MSG(outside == 0, "%d orbit points outside the pane", outside);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     /* Without an orbit the lvlh and orbit cameras are refused, naming the key. */
     nt_scenario plain;
     ENSURE_OK(nt_scenario_load(&plain, "direct", &err), &err);

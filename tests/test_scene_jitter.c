@@ -85,8 +85,8 @@ static void test_magnify(const char *name, double magnify)
     }
     /* Visible: at least a few degrees of shaking, below a quarter turn. */
     ENSURE_MSG(seen_max > 2.0 * NT_PI / 180.0 && seen_max < 0.5 * NT_PI, "%s: drawn deviation up to %.3g rad", name, seen_max);
-    nt_scene_free(&sm);
-    nt_scene_free(&s1);
+    nt_scene_destroy(&sm);
+    nt_scene_destroy(&s1);
     fixture_run_close(&run);
 }
 
@@ -134,7 +134,7 @@ static void test_marks_follow_wheels(void)
             labels_static += strcmp(s.labels[i].text, "static imbalance") == 0;
     }
     ENSURE(labels_static == 1);  /* named once, not per wheel */
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
 
@@ -198,7 +198,7 @@ static void test_overlay_statements(void)
     l2.magnify = 1.0;
     l2.time_scale = 1.0;
     ENSURE(nt_overlay_view_note(&p, buf, sizeof buf) == 0 && buf[0] == '\0');
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
 

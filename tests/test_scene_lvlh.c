@@ -96,7 +96,7 @@ static void test_scene_lvlh_nadir_down_and_pose_relative(void)
     /* h and omega are not drawn in LVLH; the local vertical and the limb are. */
     ENSURE(s.h_arrow < 0 && s.omega_arrow < 0);
     ENSURE(s.line_count >= 2 && s.lines[0].count >= 2);
-    nt_scene_free(&s);
+    nt_scene_destroy(&s);
     fixture_run_close(&r);
 }
 

@@ -186,7 +186,7 @@ static long decode_back(const char *path, int w, int h, double *worst_psnr, nt_v
     }
     nt_image_destroy(&got);
     nt_image_destroy(&ref);
-    nt_video_reader_close(r);
+    nt_video_reader_destroy(r);
     return n;
 }
 
@@ -279,7 +279,7 @@ static void test_gif_mean_colour(void)
     }
     nt_image_destroy(&got);
     nt_image_destroy(&ref);
-    nt_video_reader_close(r);
+    nt_video_reader_destroy(r);
 }
 
 static void test_png_sequence(void)
@@ -483,7 +483,7 @@ static void test_reader_rejects_non_video(void)
         fputc((i * 7919) & 0xff, f);
     fclose(f);
     ENSURE(nt_video_reader_open(fs_at("junk.mp4"), &r, err) == NT_ERR_INPUT && r == NULL);
-    nt_video_reader_close(NULL);
+    nt_video_reader_destroy(NULL);
     nt_video_writer_destroy(NULL);
 }
 

@@ -97,7 +97,7 @@ static bool reader_vs_ffmpeg(const char *path, int w, int h, agreement *a)
     ENSURE_OK(nt_video_reader_open(path, &r, err), err);
     if (r)
         ENSURE_OK(nt_video_reader_next(r, &img, &eof, err), err);
-    nt_video_reader_close(r);
+    nt_video_reader_destroy(r);
     bool ok = !eof && img.width == w && img.height == h;
     ENSURE_MSG(ok, "%s: the reader gave %dx%d (eof %d)", path, img.width, img.height, eof);
     if (!ok) {

@@ -58,7 +58,7 @@ NT_API nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *li
 /* Simulates p itself (24 samples a period of the initial rate, 2001..200001 samples) and
  * finds its events: for `info`. */
 NT_API nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err);
-NT_API void nt_event_list_free(nt_event_list *list);
+NT_API void nt_event_list_destroy(nt_event_list *list);
 
 #ifdef __cplusplus
 }

@@ -47,7 +47,7 @@ NT_API nt_figure_def nt_figure_def_default(void);
  * orbit's mean motion), within 1001..60001; always 2..2000001. */
 NT_API int nt_figure_sample_count(const nt_scenario *sc, double rate);
 /* Simulates sc with nt_figure_sample_count samples and computes its series. dest is replaced;
- * free it with nt_plot_data_free. Errors are prefixed with the scenario's name. */
+ * free it with nt_plot_data_destroy. Errors are prefixed with the scenario's name. */
 NT_API nt_result nt_figure_run(const nt_scenario *sc, double rate, nt_plot_data *dest, nt_error *err);
 /* The default panels: omega, nutation, drift, then wheels and attitude where a scenario has
  * wheels or an orbit. Returns how many were written to dest (NT_PLOT_MAX_PANELS room). */

@@ -47,6 +47,10 @@ typedef struct nt_frame_def {
     nt_gl_backend gl_backend;  /* NT_GL_AUTO (0): EGL, else OSMesa (render.h) */
 } nt_frame_def;
 
+/* 1280 x 720 (NT_FRAME_DEFAULT_WIDTH x _HEIGHT), 4x MSAA, with the overlay, the embedded
+ * shaders, NT_GL_AUTO (EGL, else OSMesa; nt_gl_backend_from_env reads NUTATE_GL). */
+NT_API nt_frame_def nt_frame_def_default(void);
+
 typedef struct nt_frame_renderer nt_frame_renderer;
 
 /* NT_ERR_GL when no GL 3.3 core context can be made; NT_ERR_INPUT for a shader_dir whose

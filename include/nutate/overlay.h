@@ -33,6 +33,9 @@ typedef struct nt_overlay_def {
                                   * no bold one loads */
 } nt_overlay_def;
 
+/* The fonts found through fontconfig (both paths NULL). */
+NT_API nt_overlay_def nt_overlay_def_default(void);
+
 typedef struct nt_overlay nt_overlay;
 
 /* A missing or unreadable font is NT_ERR_INPUT naming the path. */

@@ -72,7 +72,7 @@ typedef struct nt_plot_data {
 
 /* From a trajectory of `sc` (its samples in time order). NT_ERR_NOMEM. */
 NT_API nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj, nt_plot_data *dest, nt_error *err);
-NT_API void nt_plot_data_free(nt_plot_data *d);
+NT_API void nt_plot_data_destroy(nt_plot_data *d);
 
 /* Panels and their series for the figure module: one run gives a colour per component; several
  * give a colour per run, components told apart by line style (the legend keys the styles). */

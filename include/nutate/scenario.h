@@ -206,6 +206,18 @@ typedef struct nt_scenario {
 NT_API nt_body_def nt_body_def_default(void);
 NT_API nt_wheel_def nt_wheel_def_default(void);
 NT_API nt_view_def nt_view_def_default(void);
+/* At rest, identity attitude, inertial frame, Euler sequence 3-1-3. */
+NT_API nt_initial_def nt_initial_def_default(void);
+/* Off; a 0.2 kg m^2 sphere at 0.05 N m s when enabled. */
+NT_API nt_damper_def nt_damper_def_default(void);
+/* No law; gains 0.01 N m s and 0.001 N m, identity target, for when the law is set. */
+NT_API nt_control_def nt_control_def_default(void);
+/* Off; a 7000 km circular equatorial Earth orbit with gravity gradient when enabled. */
+NT_API nt_orbit_def nt_orbit_def_default(void);
+/* DOP853 at the model kind's tolerances (rtol, atol 0), no maximum step. */
+NT_API nt_integrator_def nt_integrator_def_default(void);
+/* At t = 0 with no text (a caption without text is not shown). */
+NT_API nt_caption_def nt_caption_def_default(void);
 /* A 20 s torque-free run of the default body, no wheels, no orbit; DOP853 at the model
  * kind's tolerances (integrator rtol and atol 0). */
 NT_API nt_physics_def nt_physics_def_default(void);

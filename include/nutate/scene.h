@@ -298,7 +298,7 @@ NT_API nt_quat nt_scene_drawn_attitude(const nt_scene_layout *layout, nt_quat q)
 /* Builds the scene at time t. `scene` must be zeroed before the first call, and is reused. */
 NT_API nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,
                                 const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
-NT_API void nt_scene_free(nt_scene *scene);
+NT_API void nt_scene_destroy(nt_scene *scene);
 
 /* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
 NT_API void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);

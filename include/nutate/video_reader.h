@@ -43,7 +43,7 @@ NT_API const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
  * NT_ERR_INPUT. */
 NT_API nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err);
 /* Frees everything; close(NULL) does nothing. */
-NT_API void nt_video_reader_close(nt_video_reader *r);
+NT_API void nt_video_reader_destroy(nt_video_reader *r);
 
 #ifdef __cplusplus
 }

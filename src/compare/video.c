@@ -120,7 +120,7 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
     }
     nt_image_destroy(&fa);
     nt_image_destroy(&fb);
-    nt_video_reader_close(ra);
-    nt_video_reader_close(rb);
+    nt_video_reader_destroy(ra);
+    nt_video_reader_destroy(rb);
     return r;
 }

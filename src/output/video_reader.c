@@ -113,7 +113,7 @@ nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_
     *out = r;
     return NT_OK;
 fail:
-    nt_video_reader_close(r);
+    nt_video_reader_destroy(r);
     return res;
 }
 
@@ -261,7 +261,7 @@ nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_
     }
 }
 
-void nt_video_reader_close(nt_video_reader *r)
+void nt_video_reader_destroy(nt_video_reader *r)
 {
     if (!r)
         return;

@@ -22,6 +22,11 @@ struct nt_overlay {
     cairo_font_options_t *options;
 };
 
+nt_overlay_def nt_overlay_def_default(void)
+{
+    return (nt_overlay_def){ .font_path = NULL, .bold_font_path = NULL };
+}
+
 nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err)
 {
     *out = NULL;

@@ -119,7 +119,7 @@ bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p)
 
 /* ---- Columns ------------------------------------------------------------------------------ */
 
-void nt_plot_data_free(nt_plot_data *r)
+void nt_plot_data_destroy(nt_plot_data *r)
 {
     free(r->t);
     for (int k = 0; k < 3; k++) {
@@ -168,14 +168,14 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
     nt_jitter_estimate est;
     nt_result res = nt_jitter_estimate_compute(&sc->physics, &est, err);
     if (res != NT_OK) {
-        nt_plot_data_free(r);
+        nt_plot_data_destroy(r);
         return res;
     }
     r->jitter = est.present;
     for (int k = 0; k < 3 && r->jitter; k++)
         ok = ok && (r->att[k] = column(n)) && (r->lin_omega[k] = column(n)) && (r->lin_att[k] = column(n));
     if (!ok) {
-        nt_plot_data_free(r);
+        nt_plot_data_destroy(r);
         return nt_error_set(err, NT_ERR_NOMEM, "plot data: out of memory (%d samples)", n);
     }
     double h0 = n > 0 ? nt_vec3_norm(traj->samples[0].h) : 0.0, e0 = n > 0 ? traj->samples[0].energy : 0.0;

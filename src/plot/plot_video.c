@@ -137,8 +137,8 @@ void nt_plot_video_destroy(nt_plot_video *v)
     if (v->frame)
         cairo_surface_destroy(v->frame);
     nt_plot_fonts_release(&v->text);
-    nt_event_list_free(&v->captions);
-    nt_plot_data_free(&v->data);
+    nt_event_list_destroy(&v->captions);
+    nt_plot_data_destroy(&v->data);
     free(v->set);
     free(v);
 }

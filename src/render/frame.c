@@ -32,6 +32,12 @@ struct nt_frame_renderer {
     nt_plot_video *plots[MAX_PANES]; /* panels and captions, made with the pane's layout */
 };
 
+nt_frame_def nt_frame_def_default(void)
+{
+    return (nt_frame_def){ .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .msaa_samples = 4,
+                           .no_overlay = false, .shader_dir = NULL, .gl_backend = NT_GL_AUTO };
+}
+
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err)
 {
     *out = NULL;
@@ -46,7 +52,8 @@ nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **
     }
     if (r->def.msaa_samples <= 0)
         r->def.msaa_samples = 4;
-    nt_renderer_def rd = { r->def.width, r->def.height, r->def.msaa_samples, r->def.shader_dir, r->def.gl_backend };
+    nt_renderer_def rd = { .width = r->def.width, .height = r->def.height, .msaa_samples = r->def.msaa_samples,
+                           .shader_dir = r->def.shader_dir, .backend = r->def.gl_backend };
     nt_result res = nt_renderer_create(&rd, &r->gl, err);
     if (res == NT_OK && !r->def.no_overlay)
         res = nt_overlay_create(NULL, &r->overlay, err);
@@ -63,7 +70,7 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r)
     if (!r)
         return;
     for (int i = 0; i < MAX_PANES; i++) {
-        nt_scene_free(&r->scenes[i]);
+        nt_scene_destroy(&r->scenes[i]);
         nt_plot_video_destroy(r->plots[i]);
     }
     nt_overlay_destroy(r->overlay);
@@ -102,7 +109,8 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, nt_v
                                                       NULL, clock.time_scale, &c->layout, err);
         if (res0 != NT_OK)
             return res0;
-        nt_overlay_pane op = { 0, 0, w, h, p->scenario, &c->layout, NULL, clock.duration, clock.duration, false };
+        nt_overlay_pane op = { .width = w, .height = h, .scenario = p->scenario, .layout = &c->layout,
+                               .t = clock.duration, .duration = clock.duration };
         nt_overlay_safe_area(r->overlay, &op, &safe);
         sp = &safe;
     }
@@ -161,8 +169,10 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
         nt_overlay_canvas canvas = { px, stride, W, H };
         for (int i = 0; i < pane_count; i++) {
             const nt_plot_rect *v = &views[i];
-            nt_overlay_pane op = { v->x, v->y, v->width, v->height, panes[i].scenario, &r->cache[i].layout,
-                                   &r->scenes[i], t, duration, pane_count > 1 };
+            nt_overlay_pane op = { .x = v->x, .y = v->y, .width = v->width, .height = v->height,
+                                   .scenario = panes[i].scenario, .layout = &r->cache[i].layout,
+                                   .scene = &r->scenes[i], .t = t, .duration = duration,
+                                   .separator = pane_count > 1 };
             res = nt_overlay_draw_pane(r->overlay, &canvas, &op, err);
             if (res == NT_OK)
                 res = nt_plot_video_draw_plots(r->plots[i], &canvas, plot_rects[i], t, err);

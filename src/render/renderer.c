@@ -60,7 +60,8 @@ struct nt_renderer {
 
 nt_renderer_def nt_renderer_def_default(void)
 {
-    return (nt_renderer_def){ NT_FRAME_DEFAULT_WIDTH, NT_FRAME_DEFAULT_HEIGHT, 4, NULL, NT_GL_AUTO };
+    return (nt_renderer_def){ .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .msaa_samples = 4,
+                              .shader_dir = NULL, .backend = NT_GL_AUTO };
 }
 
 /* ---------------------------------------------------------------- backends */

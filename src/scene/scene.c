@@ -789,7 +789,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     return NT_OK;
 }
 
-void nt_scene_free(nt_scene *s)
+void nt_scene_destroy(nt_scene *s)
 {
     if (!s)
         return;

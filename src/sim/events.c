@@ -26,7 +26,7 @@ const char *nt_event_kind_name(nt_event_kind k)
     return "?";
 }
 
-void nt_event_list_free(nt_event_list *list)
+void nt_event_list_destroy(nt_event_list *list)
 {
     free(list->events);
     list->events = NULL;
@@ -214,7 +214,7 @@ nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_ev
     free(t);
     free(g);
     if (r != NT_OK) {
-        nt_event_list_free(dest);
+        nt_event_list_destroy(dest);
         return r;
     }
     if (dest->count > 1)

@@ -64,7 +64,7 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
 
 void nt_analysis_destroy(nt_analysis *a)
 {
-    nt_event_list_free(&a->events);
+    nt_event_list_destroy(&a->events);
 }
 
 /* A rigid body's spin is stable about the major and the minor axis, not about the intermediate

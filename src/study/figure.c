@@ -196,7 +196,7 @@ void nt_figure_destroy(nt_figure *fig)
     if (!fig)
         return;
     for (int i = 0; i < fig->run_count; i++)
-        nt_plot_data_free(&fig->runs[i]);
+        nt_plot_data_destroy(&fig->runs[i]);
     free(fig);
 }
 

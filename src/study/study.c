@@ -157,7 +157,7 @@ nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err
     }
     /* One clock for all panes, the one nt_frame_render draws them on. */
     for (int i = 0; i < s->pane_count; i++)
-        s->panes[i] = (nt_pane){ &s->scenarios[i], NULL, NULL };
+        s->panes[i] = (nt_pane){ .scenario = &s->scenarios[i] };
     nt_video_clock clock = nt_video_clock_of(s->panes, s->pane_count);
     s->duration = clock.duration;
     s->time_scale = clock.time_scale;
@@ -193,7 +193,7 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
             nt_error_prefix(err, "%s", s->scenarios[i].record.file);
             return err->code;
         }
-        s->panes[i] = (nt_pane){ &s->scenarios[i], s->models[i], &s->trajectories[i] };
+        s->panes[i] = (nt_pane){ .scenario = &s->scenarios[i], .model = s->models[i], .trajectory = &s->trajectories[i] };
     }
     return NT_OK;
 }
