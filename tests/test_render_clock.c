@@ -47,6 +47,16 @@ static int load(int i, const char *preset, double duration, double time_scale)
     return 1;
 }
 
+/* Both panes, the 30 s direct one and the 120 s retrograde one, at the given view.time_scale. */
+static int load_pair(nt_pane *panes, double scale0, double scale1)
+{
+    if (!load(0, "direct", 30.0, scale0) || !load(1, "retrograde", 120.0, scale1))
+        return 0;
+    for (int i = 0; i < 2; i++)
+        panes[i] = (nt_pane){ .scenario = &sc[i], .model = model[i], .trajectory = &traj[i] };
+    return 1;
+}
+
 static int render(nt_frame_renderer *r, const nt_pane *panes, int n, double t, nt_image *img)
 {
     nt_error err = { 0 };
@@ -59,13 +69,11 @@ static int render(nt_frame_renderer *r, const nt_pane *panes, int n, double t, n
 
 static void test_mixed_lengths_share_the_longest_clock(void)
 {
-    nt_pane panes[2] = { { &sc[0], NULL, &traj[0] }, { &sc[1], NULL, &traj[1] } };
-    if (!load(0, "direct", 30.0, 0.0) || !load(1, "retrograde", 120.0, 0.0)) {
+    nt_pane panes[2];
+    if (!load_pair(panes, 0.0, 0.0)) {
         ENSURE(0);
         return;
     }
-    panes[0].model = model[0];
-    panes[1].model = model[1];
     nt_video_clock c = nt_video_clock_of(panes, 2);
     ENSURE(c.duration == 120.0 && c.time_scale == 6.0); /* 120 s in a 20 s video */
     nt_video_clock own = nt_video_clock_of(panes, 1);
@@ -108,24 +116,12 @@ static void test_mixed_lengths_share_the_longest_clock(void)
     nt_image automatic = { 0 }, explicit_clock = { 0 }, own_clock = { 0 };
     ENSURE(render(r, panes, 2, t, &automatic));
 
-    if (!load(0, "direct", 30.0, 6.0) || !load(1, "retrograde", 120.0, 6.0)) {
-        ENSURE(0);
-        return;
-    }
-    panes[0].model = model[0];
-    panes[1].model = model[1];
-    ENSURE(render(r, panes, 2, t, &explicit_clock));
+    ENSURE(load_pair(panes, 6.0, 6.0) && render(r, panes, 2, t, &explicit_clock));
     ENSURE_MSG(automatic.pixels && explicit_clock.pixels && fixture_frames_equal(&automatic, &explicit_clock),
                "the automatic clock of a 30 s and a 120 s pane is not the explicit 6 s per s");
 
     /* the first pane's time scale is the clock's: at 1 s per s both panes are another picture */
-    if (!load(0, "direct", 30.0, 1.0) || !load(1, "retrograde", 120.0, 6.0)) {
-        ENSURE(0);
-        return;
-    }
-    panes[0].model = model[0];
-    panes[1].model = model[1];
-    ENSURE(render(r, panes, 2, t, &own_clock));
+    ENSURE(load_pair(panes, 1.0, 6.0) && render(r, panes, 2, t, &own_clock));
     ENSURE_MSG(own_clock.pixels && explicit_clock.pixels && !fixture_frames_equal(&own_clock, &explicit_clock),
                "the clock's time scale does not reach the frame");
     nt_image_destroy(&automatic);
