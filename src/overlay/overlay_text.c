@@ -66,7 +66,8 @@ static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
     }
     bool on_spin = false;
     if (sc->physics.wheel_count == 1 && p->layout)
-        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->physics.wheels[0].axis), p->layout->spin_axis)) > cos(5.0 * NT_PI / 180.0);
+        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->physics.wheels[0].axis), p->layout->spin_axis))
+                  > cos(5.0 * NT_PI / 180.0);
     int len;
     if (sc->physics.wheel_count == 1) {
         char rpm[32];
@@ -74,7 +75,8 @@ static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
         len = snprintf(buf, n, "%s \xc2\xb7 h_w = %.1f N m s \xc2\xb7 wheel %s rpm", on_spin ? "dual spin" : "gyrostat",
                        nt_vec3_norm(hw), rpm);
     } else {
-        len = snprintf(buf, n, "gyrostat \xc2\xb7 %d wheels \xc2\xb7 |h_w| = %.3g N m s", sc->physics.wheel_count, nt_vec3_norm(hw));
+        len = snprintf(buf, n, "gyrostat \xc2\xb7 %d wheels \xc2\xb7 |h_w| = %.3g N m s", sc->physics.wheel_count,
+                       nt_vec3_norm(hw));
     }
     return len > 0 ? strlen(buf) : 0;
 }

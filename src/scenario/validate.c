@@ -12,8 +12,8 @@
 #include "validate.h"
 
 nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const char *key, const char *fmt, ...)
-{
-    char why[512];
+                           {
+                           char why[512];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(why, sizeof why, fmt, ap);
@@ -42,7 +42,8 @@ static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
     /* A file's [caption.N] sections must run 1, 2, ... without gaps, each with its t; captions
      * built in C (no section in the record) need only their text. */
     if (sc->caption_count < 0 || sc->caption_count > NT_MAX_CAPTIONS)
-        return nt_validate_fail(&sc->record, err, "caption", "%d captions: 0 to %d", sc->caption_count, NT_MAX_CAPTIONS);
+        return nt_validate_fail(&sc->record, err, "caption",
+                                "%d captions: 0 to %d", sc->caption_count, NT_MAX_CAPTIONS);
     bool parsed = nt_record_any(sc->record.caption_defined, sc->caption_count);
     for (int i = 0; i < sc->caption_count; i++) {
         const nt_caption_def *c = &sc->captions[i];
@@ -56,7 +57,8 @@ static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
         if (parsed && nt_record_key_index(&sc->record, key) < 0)
             return nt_validate_fail(&sc->record, err, key, "missing: each caption needs t (s) and text");
         if (!(c->t >= 0.0 && c->t <= sc->physics.duration))
-            return nt_validate_fail(&sc->record, err, key, "must be within the run, 0..%g s (got %g)", sc->physics.duration, c->t);
+            return nt_validate_fail(&sc->record, err, key,
+                                    "must be within the run, 0..%g s (got %g)", sc->physics.duration, c->t);
         snprintf(key, sizeof key, "caption.%d.text", i + 1);
         if (!c->text[0])
             return nt_validate_fail(&sc->record, err, key, "must not be empty");
@@ -79,13 +81,16 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
     if (!(fabs(v->elevation) <= NT_PI / 2.0))
         return nt_validate_fail(&sc->record, err, "view.elevation_deg", "must be within -90..90");
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
-        return nt_validate_fail(&sc->record, err, "view.time_scale", "must be >= 0 simulated s per video s (0: automatic)");
+        return nt_validate_fail(&sc->record, err, "view.time_scale",
+                                "must be >= 0 simulated s per video s (0: automatic)");
     if (!(v->magnify > 0.0) || v->magnify > 1.0e9)
-        return nt_validate_fail(&sc->record, err, "view.magnify", "must be a factor in (0, 1e9] (1: the motion as it is)");
+        return nt_validate_fail(&sc->record, err, "view.magnify",
+                                "must be a factor in (0, 1e9] (1: the motion as it is)");
     /* The deviation is measured from the controller's target: without one there is no nominal
      * attitude to magnify about (a free body's turn is the motion itself). */
     if (v->magnify != 1.0 && sc->physics.control.law == NT_CONTROL_NONE)
-        return nt_validate_fail(&sc->record, err, "view.magnify", "needs [control] (the deviation drawn magnified is from its target attitude)");
+        return nt_validate_fail(&sc->record, err, "view.magnify",
+                                "needs [control] (the deviation drawn magnified is from its target attitude)");
     if ((v->camera == NT_VIEW_CAMERA_LVLH || v->camera == NT_VIEW_CAMERA_ORBIT) && !sc->physics.orbit.enabled)
         return nt_validate_fail(&sc->record, err, "view.camera", "lvlh and orbit need an [orbit] section");
     return NT_OK;
@@ -110,13 +115,14 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return r;
     if ((r = validate_captions(sc, err)) != NT_OK)
         return r;
-    for (int i = 0; i < sc->view.plot_count; i++)
-        if (!nt_plot_kind_applies((nt_plot_kind)sc->view.plots[i], &sc->physics))
-            return nt_validate_fail(rec, err, "view.plots", "%s needs %s",
-                                    nt_plot_kind_name((nt_plot_kind)sc->view.plots[i]),
-                                    sc->view.plots[i] == NT_PLOT_WHEELS || sc->view.plots[i] == NT_PLOT_JITTER ? "wheels"
-                                    : sc->view.plots[i] == NT_PLOT_ATTITUDE_JITTER ? "an imbalanced wheel"
-                                                                                   : "an [orbit]");
+    for (int i = 0; i < sc->view.plot_count; i++) {
+        nt_plot_kind k = (nt_plot_kind)sc->view.plots[i];
+        if (!nt_plot_kind_applies(k, &sc->physics))
+            return nt_validate_fail(rec, err, "view.plots", "%s needs %s", nt_plot_kind_name(k),
+                                    k == NT_PLOT_WHEELS || k == NT_PLOT_JITTER ? "wheels"
+                                    : k == NT_PLOT_ATTITUDE_JITTER             ? "an imbalanced wheel"
+                                                                               : "an [orbit]");
+    }
     return NT_OK;
 }
 

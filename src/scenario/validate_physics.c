@@ -25,25 +25,30 @@ static nt_result validate_body(const nt_scenario_record *rec, const nt_physics_d
 {
     const nt_body_def *b = &p->body;
     if (!positive(b->mass) || b->mass > NT_MAX_MASS)
-        return nt_validate_fail(rec, err, "body.mass", "must be a positive mass up to %g kg (got %g)", NT_MAX_MASS, b->mass);
+        return nt_validate_fail(rec, err, "body.mass",
+                                "must be a positive mass up to %g kg (got %g)", NT_MAX_MASS, b->mass);
     switch (b->shape) {
     case NT_SHAPE_BOX:
         if (!in_size(b->size.x) || !in_size(b->size.y) || !in_size(b->size.z))
-            return nt_validate_fail(rec, err, "body.size", "every side must be positive, up to %g m (got %g %g %g)", NT_MAX_SIZE,
-                        b->size.x, b->size.y, b->size.z);
+            return nt_validate_fail(rec, err, "body.size",
+                                    "every side must be positive, up to %g m (got %g %g %g)", NT_MAX_SIZE,
+                                    b->size.x, b->size.y, b->size.z);
         break;
     case NT_SHAPE_CYLINDER:
     case NT_SHAPE_SHELL:
         if (!in_size(b->length))
-            return nt_validate_fail(rec, err, "body.length", "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->length);
+            return nt_validate_fail(rec, err, "body.length",
+                                    "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->length);
         /* fall through */
     case NT_SHAPE_SPHERE:
         if (!in_size(b->radius))
-            return nt_validate_fail(rec, err, "body.radius", "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->radius);
+            return nt_validate_fail(rec, err, "body.radius",
+                                    "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->radius);
         break;
     case NT_SHAPE_AUTO:
         if (!b->has_inertia)
-            return nt_validate_fail(rec, err, "body.shape", "give a shape (box, cylinder, shell, sphere) or an inertia");
+            return nt_validate_fail(rec, err, "body.shape",
+                                    "give a shape (box, cylinder, shell, sphere) or an inertia");
         break;
     }
     if (b->has_inertia) {
@@ -51,7 +56,8 @@ static nt_result validate_body(const nt_scenario_record *rec, const nt_physics_d
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 if (!isfinite(b->inertia.m[i][j]) || fabs(b->inertia.m[i][j]) > NT_MAX_INERTIA)
-                    return nt_validate_fail(rec, err, "body.inertia", "every entry must be finite, up to %g kg m^2", NT_MAX_INERTIA);
+                    return nt_validate_fail(rec, err, "body.inertia",
+                                            "every entry must be finite, up to %g kg m^2", NT_MAX_INERTIA);
         if (!nt_inertia_check(b->inertia, why, sizeof why))
             return nt_validate_fail(rec, err, "body.inertia", "a body that cannot exist: %s", why);
     }
@@ -76,8 +82,9 @@ static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics
         /* a file's [wheel.N] sections run 1, 2, ... without gaps (wheels built in C have none) */
         if (rec && nt_record_any(rec->wheel_defined, p->wheel_count) && !rec->wheel_defined[i]) {
             snprintf(key, sizeof key, "wheel.%d", i + 1);
-            return nt_validate_fail(rec, err, key, "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
-                        p->wheel_count);
+            return nt_validate_fail(rec, err, key,
+                                    "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
+                                    p->wheel_count);
         }
 #define WKEY(k) (snprintf(key, sizeof key, "wheel.%d." k, i + 1), key)
         if (!finite3(w->axis) || nt_vec3_norm(w->axis) < 1e-12)
@@ -87,34 +94,40 @@ static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics
         if (!nonnegative(w->mass) || w->mass > NT_MAX_MASS)
             return nt_validate_fail(rec, err, WKEY("mass"), "must be >= 0 kg, up to %g (got %g)", NT_MAX_MASS, w->mass);
         if (!in_inertia(w->axial_inertia))
-            return nt_validate_fail(rec, err, WKEY("axial_inertia"), "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
-                        w->axial_inertia);
+            return nt_validate_fail(rec, err, WKEY("axial_inertia"),
+                                    "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
+                                    w->axial_inertia);
         if (!in_inertia(w->transverse_inertia))
             return nt_validate_fail(rec, err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)",
-                        NT_MAX_INERTIA, w->transverse_inertia);
+                                    NT_MAX_INERTIA, w->transverse_inertia);
         /* A rotor's principal moments obey the triangle inequality too: axial <= 2 transverse
          * (equality for a flat disc). */
         if (w->axial_inertia > 2.0 * w->transverse_inertia * (1.0 + 1e-9))
             return nt_validate_fail(rec, err, WKEY("axial_inertia"),
-                        "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
-                        w->transverse_inertia);
+                                    "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
+                                    w->transverse_inertia);
         if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
             return nt_validate_fail(rec, err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
         if (!nonnegative(w->max_speed) || w->max_speed > 1.0e5)
-            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"), "must be >= 0 and below about 1e6 rpm (0: no rated speed)");
+            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"),
+                                    "must be >= 0 and below about 1e6 rpm (0: no rated speed)");
         if (w->max_speed > 0.0 && !(fabs(w->speed) < w->max_speed))
-            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"), "%g rpm: the wheel starts at %g rpm, at or above it",
-                        w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
+            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"),
+                                    "%g rpm: the wheel starts at %g rpm, at or above it",
+                                    w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
         if (!nonnegative(w->static_imbalance))
-            return nt_validate_fail(rec, err, WKEY("static_imbalance"), "must be >= 0 kg m (got %g)", w->static_imbalance);
+            return nt_validate_fail(rec, err, WKEY("static_imbalance"),
+                                    "must be >= 0 kg m (got %g)", w->static_imbalance);
         if (w->mass > 0.0 && w->static_imbalance / w->mass > 0.1)
             return nt_validate_fail(rec, err, WKEY("static_imbalance"), "CM offset %g m is larger than a wheel",
-                        w->static_imbalance / w->mass);
+                                    w->static_imbalance / w->mass);
         if (!nonnegative(w->dynamic_imbalance))
-            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"), "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
+            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"),
+                                    "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
         if (w->dynamic_imbalance > 0.5 * w->axial_inertia)
-            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"), "%g kg m^2 is not small against the axial inertia %g",
-                        w->dynamic_imbalance, w->axial_inertia);
+            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"),
+                                    "%g kg m^2 is not small against the axial inertia %g",
+                                    w->dynamic_imbalance, w->axial_inertia);
         if (!isfinite(w->phase))
             return nt_validate_fail(rec, err, WKEY("phase_deg"), "must be finite");
         if (!nonnegative(w->friction))
@@ -123,9 +136,9 @@ static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics
          * integrator needs a few steps per time constant. */
         if (too_stiff(p, w->friction / w->axial_inertia))
             return nt_validate_fail(rec, err, WKEY("friction"),
-                        "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
-                        "(more than %.0e steps)",
-                        w->friction / w->axial_inertia, p->duration, (double)NT_SIM_MAX_STEPS);
+                                    "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
+                                    "(more than %.0e steps)",
+                                    w->friction / w->axial_inertia, p->duration, (double)NT_SIM_MAX_STEPS);
         if (!isfinite(w->motor_torque) || fabs(w->motor_torque) > 1.0e6)
             return nt_validate_fail(rec, err, WKEY("motor_torque"), "must be finite, up to 1e6 N m in size");
 #undef WKEY
@@ -150,19 +163,21 @@ static nt_result validate_wheel_imbalance(const nt_scenario_record *rec, const n
             char why[256];
             if (!nt_inertia_check(j, why, sizeof why)) {
                 snprintf(key, sizeof key, "wheel.%d.dynamic_imbalance", i + 1);
-                return nt_validate_fail(rec, err, key, "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
-                            it, d, it, d, ia, why);
+                return nt_validate_fail(rec, err, key,
+                                        "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
+                                        it, d, it, d, ia, why);
             }
         }
         if (w->static_imbalance != 0.0) {
             snprintf(key, sizeof key, "wheel.%d.static_imbalance", i + 1);
             if (!(w->mass > 0.0))
-                return nt_validate_fail(rec, err, key, "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
+                return nt_validate_fail(rec, err, key,
+                                        "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
             double sigma = w->static_imbalance / w->mass, radius = sqrt(2.0 * w->axial_inertia / w->mass);
             if (sigma >= radius)
                 return nt_validate_fail(rec, err, key,
-                            "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
-                            "the solid disc with its mass and axial inertia)", sigma, radius);
+                                        "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
+                                        "the solid disc with its mass and axial inertia)", sigma, radius);
         }
     }
     return NT_OK;
@@ -173,8 +188,9 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
     if (p->damper.enabled) {
         const nt_damper_def *d = &p->damper;
         if (!in_inertia(d->inertia))
-            return nt_validate_fail(rec, err, "damper.inertia", "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
-                        d->inertia);
+            return nt_validate_fail(rec, err, "damper.inertia",
+                                    "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
+                                    d->inertia);
         if (!nonnegative(d->damping))
             return nt_validate_fail(rec, err, "damper.damping", "must be >= 0 N m s (got %g)", d->damping);
         /* The sphere's slip decays at damping / inertia (faster still with the hull's share):
@@ -185,15 +201,16 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
             nt_system_mass_props(p, &mp);
             bool tiny = d->inertia < 1e-6 * mp.principal_moments.x;
             return nt_validate_fail(rec, err, tiny ? "damper.inertia" : "damper.damping",
-                        "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
-                        "%.0e steps): %s",
-                        rate, p->duration, (double)NT_SIM_MAX_STEPS,
-                        tiny ? "raise damper.inertia" : "lower damper.damping");
+                                    "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
+                                    "%.0e steps): %s",
+                                    rate, p->duration, (double)NT_SIM_MAX_STEPS,
+                                    tiny ? "raise damper.inertia" : "lower damper.damping");
         }
     }
     if (p->control.law == NT_CONTROL_LYAPUNOV) {
         if (!positive(p->control.k_omega))
-            return nt_validate_fail(rec, err, "control.k_omega", "must be positive, N m s (got %g)", p->control.k_omega);
+            return nt_validate_fail(rec, err, "control.k_omega",
+                                    "must be positive, N m s (got %g)", p->control.k_omega);
         if (!nonnegative(p->control.k_q))
             return nt_validate_fail(rec, err, "control.k_q", "must be >= 0 N m (got %g)", p->control.k_q);
         /* The rate loop closes at about k_omega / the smallest moment. */
@@ -201,12 +218,12 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
         nt_system_mass_props(p, &mp);
         if (too_stiff(p, p->control.k_omega / mp.principal_moments.x))
             return nt_validate_fail(rec, err, "control.k_omega",
-                        "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
-                        p->control.k_omega, mp.principal_moments.x / p->control.k_omega, p->duration,
-                        (double)NT_SIM_MAX_STEPS);
+                                    "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
+                                    p->control.k_omega, mp.principal_moments.x / p->control.k_omega, p->duration,
+                                    (double)NT_SIM_MAX_STEPS);
         if (too_stiff(p, sqrt(p->control.k_q / mp.principal_moments.x)))
             return nt_validate_fail(rec, err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s",
-                        p->control.k_q, p->duration);
+                                    p->control.k_q, p->duration);
         /* The wheels must be able to make a torque about every axis. */
         nt_mat3 gram = nt_mat3_zero();
         for (int i = 0; i < p->wheel_count; i++) {
@@ -214,8 +231,9 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
             gram = nt_mat3_add(gram, nt_mat3_outer(e, e));
         }
         if (p->wheel_count < 3 || fabs(nt_mat3_det(gram)) < 1e-6)
-            return nt_validate_fail(rec, err, "control.law", "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
-                        p->wheel_count, p->wheel_count == 1 ? "" : "s");
+            return nt_validate_fail(rec, err, "control.law",
+                                    "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
+                                    p->wheel_count, p->wheel_count == 1 ? "" : "s");
     }
     if (p->orbit.enabled) {
         const nt_orbit_def *o = &p->orbit;
@@ -227,7 +245,8 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
         if (!positive(o->mu))
             return nt_validate_fail(rec, err, "orbit.mu", "must be positive, m^3/s^2 (got %g)", o->mu);
         if (!(o->eccentricity >= 0.0 && o->eccentricity < 1.0))
-            return nt_validate_fail(rec, err, "orbit.eccentricity", "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
+            return nt_validate_fail(rec, err, "orbit.eccentricity",
+                                    "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
         if (!isfinite(o->inclination))
             return nt_validate_fail(rec, err, "orbit.inclination_deg", "must be finite");
     }
@@ -260,15 +279,17 @@ static nt_result validate_integrator(const nt_scenario_record *rec, const nt_phy
         return nt_validate_fail(rec, err, "integrator.step", "rk4 needs a positive fixed step, s");
     /* rk4's step, or an adaptive method's largest: the run takes at least duration / step steps. */
     if (in->step > 0.0 && !(p->duration / in->step <= (double)NT_SIM_MAX_STEPS))
-        return nt_validate_fail(rec, err, "integrator.step", "%g s makes %.3g steps over %g s, more than the limit of %.0e",
-                    in->step, p->duration / in->step, p->duration, (double)NT_SIM_MAX_STEPS);
+        return nt_validate_fail(rec, err, "integrator.step",
+                                "%g s makes %.3g steps over %g s, more than the limit of %.0e",
+                                in->step, p->duration / in->step, p->duration, (double)NT_SIM_MAX_STEPS);
     return NT_OK;
 }
 
 /* What the model inverts (src/sim/gyrostat.c): the system's inertia without the damper
  * sphere's and without the wheels' axial moments. It must be positive definite with a finite
  * inverse, else the model cannot be built. */
-static nt_result validate_effective_inertia(const nt_scenario_record *rec, const nt_physics_def *p, const nt_mass_props *mp, nt_error *err)
+static nt_result validate_effective_inertia(const nt_scenario_record *rec, const nt_physics_def *p,
+                                            const nt_mass_props *mp, nt_error *err)
 {
     nt_mat3 j = mp->inertia;
     if (p->damper.enabled)
@@ -306,12 +327,12 @@ static nt_result validate_effective_inertia(const nt_scenario_record *rec, const
     if (!key)
         key = p->body.has_inertia ? "body.inertia" : "body.mass";
     return nt_validate_fail(rec, err, key,
-                "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
-                "the wheels and the damper must fit inside the hull",
-                p->damper.enabled && p->wheel_count ? "damper's and the wheels' moments"
-                : p->damper.enabled                  ? "damper's moment"
-                                                      : "wheels' axial moments",
-                mp->principal_moments.x);
+                            "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
+                            "the wheels and the damper must fit inside the hull",
+                            p->damper.enabled && p->wheel_count ? "damper's and the wheels' moments"
+                            : p->damper.enabled                  ? "damper's moment"
+                                                                 : "wheels' axial moments",
+                            mp->principal_moments.x);
 }
 
 nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, nt_error *err)

@@ -324,7 +324,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     const nt_sample *s0 = &traj->samples[0];
     double dur = traj->dt * (traj->count - 1);
     /* the clock (nutate/plot_video.h): the wheel mark's apparent rate is chosen per video s */
-    dest->time_scale = time_scale > 0.0 ? time_scale : nt_video_clock_of(&(nt_pane){ .scenario = sc, .model = model, .trajectory = traj }, 1).time_scale;
+    nt_pane self = { .scenario = sc, .model = model, .trajectory = traj };
+    dest->time_scale = time_scale > 0.0 ? time_scale : nt_video_clock_of(&self, 1).time_scale;
     dest->magnify = sc->physics.control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
     dest->nominal = nt_quat_normalize(sc->physics.control.target);
     wheel_marks(sc, traj, dest);

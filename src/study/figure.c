@@ -116,7 +116,8 @@ void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size)
     snprintf(buf, size,
              "%s  \xc2\xb7  %.4g kg  \xc2\xb7  principal moments %.4g, %.4g, %.4g kg m^2  \xc2\xb7  "
              "\xcf\x89_0 = (%.4g, %.4g, %.4g) rad/s%s  \xc2\xb7  %s",
-             sc->name, mp.mass, m.x, m.y, m.z, w.x, w.y, w.z, sc->physics.initial.frame == NT_FRAME_LVLH ? " from LVLH" : "",
+             sc->name, mp.mass, m.x, m.y, m.z, w.x, w.y, w.z,
+             sc->physics.initial.frame == NT_FRAME_LVLH ? " from LVLH" : "",
              nt_method_name(sc->physics.integrator.method));
 }
 
