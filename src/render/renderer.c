@@ -54,6 +54,14 @@ struct nt_renderer {
     int bg_count;
     bool frame_from_cache;           /* begin copied the cache into the frame */
     long frames_begun;               /* nt_renderer_begin calls: the cache starts with the second */
+    /* The depth left dirty (see "Depth clear" below): window px x0, y0, x1, y1 (half-open) that
+     * meshes may have written since the last clear; outside it, every sample holds the clear
+     * depth. depth_known is false until the first whole clear. */
+    bool depth_known;
+    int depth_dirty[4];
+    float mesh_box[NT_MESH_ALL_COUNT][6];  /* each unit mesh's bounds: min x, y, z, max x, y, z */
+    mat4 draw_vp;                          /* the pane being drawn: view-projection, viewport */
+    int draw_viewport[4];
     uint8_t *readback;           /* width * height * 4, BGRA top-down */
     float line_width;            /* px */
 };
@@ -219,6 +227,16 @@ static nt_result upload_meshes(nt_renderer *r, nt_error *err)
         gl->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)(3 * sizeof(float)));
         gl->EnableVertexAttribArray(1);
         m->count = md.count;
+        float *box = r->mesh_box[k];
+        for (int c = 0; c < 3; c++) {
+            box[c] = md.count > 0 ? md.vertices[c] : 0.0f;
+            box[3 + c] = box[c];
+        }
+        for (int v = 0; v < md.count; v++)
+            for (int c = 0; c < 3; c++) {
+                box[c] = fminf(box[c], md.vertices[6 * v + c]);
+                box[3 + c] = fmaxf(box[3 + c], md.vertices[6 * v + c]);
+            }
         nt_mesh_data_free(&md);
     }
     gl->GenVertexArrays(1, &r->empty_vao);
@@ -433,7 +451,18 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     }
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     gl->Viewport(0, 0, r->width, r->height);
-    gl->Clear(r->frame_from_cache ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    GLbitfield bits = (r->frame_from_cache ? 0u : GL_COLOR_BUFFER_BIT) | (r->depth_known ? 0u : GL_DEPTH_BUFFER_BIT);
+    if (bits)
+        gl->Clear(bits);
+    const int *d = r->depth_dirty;
+    if (r->depth_known && d[2] > d[0] && d[3] > d[1]) {
+        gl->Scissor(d[0], d[1], d[2] - d[0], d[3] - d[1]);
+        gl->Enable(GL_SCISSOR_TEST);
+        gl->Clear(GL_DEPTH_BUFFER_BIT);
+        gl->Disable(GL_SCISSOR_TEST);
+    }
+    r->depth_known = true;
+    r->depth_dirty[0] = r->depth_dirty[1] = r->depth_dirty[2] = r->depth_dirty[3] = 0;
     return NT_OK;
 }
 
@@ -540,6 +569,55 @@ static bool closed_mesh(int kind)
            || kind == NT_MESH_SHAFT;
 }
 
+/* Depth clear. Clearing the 4x multisampled depth buffer of a 1280 x 720 frame (14.7 MB) was
+ * the dearest single step of a frame on llvmpipe: 11.7 % of `render`'s CPU (perf), ~7 ms a
+ * frame on the 2-core machine, more than the drawing of all lines. Only meshes write depth
+ * (lines and the cones' fills are drawn with DepthMask(GL_FALSE)), and every mesh goes through
+ * draw_mesh, which widens depth_dirty by the window rectangle its unit mesh's bounds project
+ * to (conservative: the bounding box's eight corners, 2 px more on each side for rasterisation
+ * and rounding; the whole pane when a corner lies behind the eye). The next frame clears
+ * depth inside that rectangle only, so every sample again starts at the clear depth: the bytes
+ * are those of a whole clear (tests/test_render_bg_cache.c compares with a fresh renderer). */
+static void mark_depth(nt_renderer *r, int kind, mat4 model)
+{
+    const int *vpt = r->draw_viewport;
+    mat4 mvp;
+    glm_mat4_mul(r->draw_vp, model, mvp);
+    const float *b = r->mesh_box[kind];
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    bool whole = false;
+    for (int c = 0; c < 8 && !whole; c++) {
+        vec4 corner = { b[(c & 1) ? 3 : 0], b[(c & 2) ? 4 : 1], b[(c & 4) ? 5 : 2], 1.0f }, clip;
+        glm_mat4_mulv(mvp, corner, clip);
+        if (!(clip[3] > 1e-6f) || !isfinite(clip[0]) || !isfinite(clip[1])) {
+            whole = true;
+            break;
+        }
+        double wx = vpt[0] + 0.5 * ((double)clip[0] / clip[3] + 1.0) * vpt[2];
+        double wy = vpt[1] + 0.5 * ((double)clip[1] / clip[3] + 1.0) * vpt[3];
+        x0 = fmin(x0, wx); x1 = fmax(x1, wx);
+        y0 = fmin(y0, wy); y1 = fmax(y1, wy);
+    }
+    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] };  /* the pane: its scissor */
+    if (!whole) {
+        rc[0] = (int)fmax(rc[0], fmin(rc[2], floor(x0) - 2.0));
+        rc[1] = (int)fmax(rc[1], fmin(rc[3], floor(y0) - 2.0));
+        rc[2] = (int)fmin(rc[2], fmax(rc[0], ceil(x1) + 2.0));
+        rc[3] = (int)fmin(rc[3], fmax(rc[1], ceil(y1) + 2.0));
+    }
+    if (rc[2] <= rc[0] || rc[3] <= rc[1])
+        return;
+    int *d = r->depth_dirty;
+    if (d[2] <= d[0] || d[3] <= d[1]) {
+        memcpy(d, rc, sizeof rc);
+        return;
+    }
+    d[0] = rc[0] < d[0] ? rc[0] : d[0];
+    d[1] = rc[1] < d[1] ? rc[1] : d[1];
+    d[2] = rc[2] > d[2] ? rc[2] : d[2];
+    d[3] = rc[3] > d[3] ? rc[3] : d[3];
+}
+
 static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color,
                       int pattern, float emissive)
 {
@@ -548,6 +626,7 @@ static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 
     mat4 model;
     mat3 normal;
     model_matrix(pos, q, scale, model, normal);
+    mark_depth(r, kind, model);
     gl->UniformMatrix4fv(p->u_model, 1, GL_FALSE, &model[0][0]);
     gl->UniformMatrix3fv(p->u_normal_matrix, 1, GL_FALSE, &normal[0][0]);
     set_color(gl, p->u_color, color);
@@ -705,7 +784,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Viewport(x, y, w, h);
     gl->Scissor(x, y, w, h);
     gl->Enable(GL_SCISSOR_TEST);
-    /* No depth clear here: nt_renderer_begin cleared the whole frame's depth and panes never
+    /* No depth clear here: nt_renderer_begin cleared the depth meshes left and panes never
      * overlap. A scissored clear is no cheap memset on llvmpipe (st/mesa draws it as a quad over
      * the 4x multisampled depth buffer): it cost ~4.7 ms of CPU a 1280 x 720 frame. */
     gl->FrontFace(GL_CW);  /* the y flip mirrors the winding */
@@ -736,6 +815,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     for (int c = 0; c < 4; c++)
         p4[c][1] = -p4[c][1];
     glm_mat4_mul(p4, v4, vp);
+    glm_mat4_copy(vp, r->draw_vp);
+    r->draw_viewport[0] = x; r->draw_viewport[1] = y; r->draw_viewport[2] = w; r->draw_viewport[3] = h;
     nt_vec3 eye = s->camera.eye;
     nt_vec3 fwd = nt_vec3_normalize(nt_vec3_sub(s->camera.target, eye));
     nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(fwd, s->camera.up));
