@@ -21,14 +21,27 @@ typedef void (*nt_gl_proc)(void);
 
 typedef struct nt_gl_backend_ops {
     const char *name;
-    /* Creates a GL >= 3.3 core context; *ctx is the backend's own state. */
+    /* Creates a GL >= 3.3 core context, not current yet; *ctx is the backend's own state. */
     nt_result (*create)(void **ctx, nt_error *err);
-    /* Makes the context current on the calling thread (cheap when it already is). */
+    /* Makes the context current on the calling thread (cheap when the backend's library says
+     * it already is). Called through nt_gl_make_current only (gl_current.c). */
     nt_result (*make_current)(void *ctx, nt_error *err);
+    /* Makes no context of this backend current on the calling thread. */
+    void (*release)(void);
     nt_gl_proc (*get_proc)(void *ctx, const char *name);
-    /* Releases the context (making it not current first); NULL is a no-op. */
+    /* Releases the context (making it not current first); NULL is a no-op. Called through
+     * nt_gl_context_destroy only. */
     void (*destroy)(void *ctx);
 } nt_gl_backend_ops;
+
+/* The current context across the backends (gl_current.c). Both libraries set the one current
+ * context that Mesa's GL dispatch has per thread, but each remembers only its own: once OSMesa
+ * has made a context current, libglvnd's EGL still reports its last context as current and
+ * treats eglMakeCurrent of it as a no-op, so the GL calls would run in OSMesa's context. So a
+ * context is made current only through nt_gl_make_current, which first releases the context of
+ * the other backend when that one was current here; nt_gl_context_destroy forgets it. */
+nt_result nt_gl_make_current(const nt_gl_backend_ops *ops, void *ctx, nt_error *err);
+void nt_gl_context_destroy(const nt_gl_backend_ops *ops, void *ctx);
 
 /* Loading a backend's library (backend_dl.c). nt_backend_dlopen opens the file the environment
  * variable `env` names when it is set (that one only), else the first of `names` (NULL-ended)

@@ -168,6 +168,11 @@ static nt_result egl_make_current(void *p, nt_error *err)
     return NT_OK;
 }
 
+static void egl_release(void)
+{
+    egl.eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 static void egl_destroy(void *p)
 {
     EGLContext ctx = p;
@@ -207,11 +212,6 @@ static nt_result egl_create(void **out, nt_error *err)
     if (ctx == EGL_NO_CONTEXT)
         return nt_error_set(err, NT_ERR_GL, "EGL (%s): cannot create a GL 3.3 core context (%s)", egl_platform,
                             egl_error_name(egl.eglGetError()));
-    nt_result r = egl_make_current(ctx, err);
-    if (r != NT_OK) {
-        egl.eglDestroyContext(egl_display, ctx);
-        return r;
-    }
     *out = ctx;
     return NT_OK;
 }
@@ -223,5 +223,5 @@ static nt_gl_proc egl_get_proc(void *p, const char *name)
 }
 
 const nt_gl_backend_ops nt_gl_backend_egl = {
-    "egl", egl_create, egl_make_current, egl_get_proc, egl_destroy
+    "egl", egl_create, egl_make_current, egl_release, egl_get_proc, egl_destroy
 };

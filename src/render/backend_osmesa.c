@@ -108,6 +108,11 @@ static nt_result osm_make_current(void *p, nt_error *err)
     return NT_OK;
 }
 
+static void osm_release(void)
+{
+    osm.OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+}
+
 static void osm_destroy(void *p)
 {
     osmesa_ctx *o = p;
@@ -147,11 +152,6 @@ static nt_result osm_create(void **out, nt_error *err)
         return nt_error_set(err, NT_ERR_GL, "OSMesa: cannot create a GL 3.3 core context "
                             "(OSMesaCreateContextAttribs failed; is libosmesa6 Mesa >= 17 with llvmpipe?)");
     }
-    nt_result r = osm_make_current(o, err);
-    if (r != NT_OK) {
-        osm_destroy(o);
-        return r;
-    }
     *out = o;
     return NT_OK;
 }
@@ -163,5 +163,5 @@ static nt_gl_proc osm_get_proc(void *p, const char *name)
 }
 
 const nt_gl_backend_ops nt_gl_backend_osmesa = {
-    "osmesa", osm_create, osm_make_current, osm_get_proc, osm_destroy
+    "osmesa", osm_create, osm_make_current, osm_release, osm_get_proc, osm_destroy
 };

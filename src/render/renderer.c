@@ -83,11 +83,13 @@ static nt_result open_backend(nt_renderer *r, nt_gl_backend b, nt_error *err)
     if (res != NT_OK)
         return res;
     const char *missing = nt_gl_load(&r->gl, r->backend->get_proc, r->backend_ctx);
-    if (!missing)
-        return NT_OK;
-    r->backend->destroy(r->backend_ctx);
-    r->backend_ctx = NULL;
-    return nt_error_set(err, NT_ERR_GL, "%s: GL entry point %s not found", r->backend->name, missing);
+    res = missing ? nt_error_set(err, NT_ERR_GL, "%s: GL entry point %s not found", r->backend->name, missing)
+                  : nt_gl_make_current(r->backend, r->backend_ctx, err);
+    if (res != NT_OK) {
+        nt_gl_context_destroy(r->backend, r->backend_ctx);
+        r->backend_ctx = NULL;
+    }
+    return res;
 }
 
 /* NT_GL_AUTO: EGL first, OSMesa second (docs/rendering.md: EGL is what Mesa keeps and what
@@ -347,7 +349,7 @@ void nt_renderer_destroy(nt_renderer *r)
 {
     if (!r)
         return;
-    if (r->backend_ctx && r->backend->make_current(r->backend_ctx, NULL) == NT_OK && r->gl.DeleteBuffers) {
+    if (r->backend_ctx && nt_gl_make_current(r->backend, r->backend_ctx, NULL) == NT_OK && r->gl.DeleteBuffers) {
         nt_gl *gl = &r->gl;
         for (int k = 0; k < NT_MESH_ALL_COUNT; k++) {
             if (r->meshes[k].vbo) gl->DeleteBuffers(1, &r->meshes[k].vbo);
@@ -368,7 +370,7 @@ void nt_renderer_destroy(nt_renderer *r)
         if (r->rb_color_bg) gl->DeleteRenderbuffers(1, &r->rb_color_bg);
     }
     if (r->backend_ctx)
-        r->backend->destroy(r->backend_ctx);
+        nt_gl_context_destroy(r->backend, r->backend_ctx);
     free(r->line_data);
     free(r->readback);
     free(r);
@@ -434,7 +436,7 @@ static bool rect_overlap(const int a[4], int x, int y, int w, int h)
 
 nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
 {
-    nt_result res = r->backend->make_current(r->backend_ctx, err);
+    nt_result res = nt_gl_make_current(r->backend, r->backend_ctx, err);
     if (res != NT_OK)
         return res;
     nt_gl *gl = &r->gl;
