@@ -3,8 +3,10 @@
  * turn, give byte-identical frames on llvmpipe (the same rasteriser behind two context APIs, so
  * the expected difference is zero: any byte would be a context attribute or state of ours), and
  * each keeps giving its own bytes after the other drew (the two share Mesa's per-thread GL
- * dispatch, which each make-current must take back); the names and NUTATE_GL parse as
- * docs/rendering.md says. Exits 77 (skipped) where either backend gives no llvmpipe context. */
+ * dispatch, which each make-current must take back); an EGL renderer still draws in its own
+ * context after an OSMesa renderer made after it drew and was destroyed; the names and NUTATE_GL
+ * parse as docs/rendering.md says. Exits 77 (skipped) where either backend gives no llvmpipe
+ * context. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -104,6 +106,59 @@ static void test_render_backends_interleaved_same_bytes(void)
     }
 }
 
+/* Where libglvnd's EGL kept reporting its context as current after OSMesa's make-current
+ * (src/render/gl_current.c), the EGL renderer's calls ran in the OSMesa context, and once that
+ * was destroyed, in none: every GL call a no-op, no GL error, and the frame came back undrawn
+ * (the read-back buffer's previous frame under this frame's overlay). Its frames before, between
+ * and after must be a fresh EGL renderer's bytes. */
+static void test_render_backends_egl_keeps_its_context_after_osmesa(void)
+{
+    fixture_run run;
+    if (!fixture_run_open(&run, "direct", 2.0, 30.0)) {
+        ENSURE(0);
+        fixture_run_close(&run);
+        return;
+    }
+    nt_pane pane = { &run.sc, run.model, &run.traj };
+    nt_frame_def def = { .width = W, .height = H, .msaa_samples = 4, .gl_backend = NT_GL_EGL };
+    nt_error err = { 0 };
+    nt_image want[2] = { { 0 } };
+    for (int k = 0; k < 2; k++) {
+        nt_frame_renderer *fresh = NULL;
+        ENSURE_MSG(nt_frame_renderer_create(&def, &fresh, &err) == NT_OK, "%s", err.message);
+        if (fresh)
+            ENSURE_MSG(nt_frame_render(fresh, &pane, 1, 0.5 + k, &want[k], &err) == NT_OK, "%s", err.message);
+        nt_frame_renderer_destroy(fresh);
+    }
+    nt_frame_renderer *egl = NULL, *osm = NULL;
+    ENSURE_MSG(nt_frame_renderer_create(&def, &egl, &err) == NT_OK, "%s", err.message);
+    def.gl_backend = NT_GL_OSMESA;
+    ENSURE_MSG(nt_frame_renderer_create(&def, &osm, &err) == NT_OK, "%s", err.message);
+    if (egl && osm && want[0].pixels && want[1].pixels) {
+        /* EGL after OSMesa's creation; OSMesa; EGL after OSMesa's frame; EGL after its destruction. */
+        const int order[4] = { 0, 1, 0, 0 };
+        const double times[4] = { 0.5, 0.5, 1.5, 0.5 };
+        for (int k = 0; k < 4; k++) {
+            if (k == 3) {
+                nt_frame_renderer_destroy(osm);
+                osm = NULL;
+            }
+            nt_image got = { 0 };
+            ENSURE_MSG(nt_frame_render(order[k] ? osm : egl, &pane, 1, times[k], &got, &err) == NT_OK, "%s",
+                       err.message);
+            ENSURE_MSG(got.pixels && fixture_frames_equal(&got, &want[times[k] > 1.0]),
+                       "step %d (%s, t = %g s) differs from a fresh EGL renderer's", k, order[k] ? "osmesa" : "egl",
+                       times[k]);
+            nt_image_destroy(&got);
+        }
+    }
+    nt_frame_renderer_destroy(osm);
+    nt_frame_renderer_destroy(egl);
+    nt_image_destroy(&want[0]);
+    nt_image_destroy(&want[1]);
+    fixture_run_close(&run);
+}
+
 int main(void)
 {
     RUN(test_render_backends_names_and_env);
@@ -114,5 +169,6 @@ int main(void)
         return nt_test_failures ? nt_test_finish() : 77;
     }
     RUN(test_render_backends_interleaved_same_bytes);
+    RUN(test_render_backends_egl_keeps_its_context_after_osmesa);
     return nt_test_finish();
 }
