@@ -2,9 +2,9 @@
  *
  * The renderer only ever draws into framebuffer objects of its own, so a backend needs to give
  * nothing but a current context and its entry points: no window, no default framebuffer of any
- * useful size. Two backends fit the same four operations (create a context, make it current
- * on the calling thread, look entry points up, destroy): OSMesa (backend_osmesa.c: Mesa's
- * llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
+ * useful size. Two backends fit the same five operations (create a context, make it current
+ * on the calling thread, release it, look entry points up, destroy): OSMesa (backend_osmesa.c:
+ * Mesa's llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
  * (backend_egl.c: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device; llvmpipe or a
  * GPU). Both libraries are dlopen'ed on the first context, so one binary runs with either;
  * renderer.c picks one per nt_renderer_def.backend (docs/rendering.md). */

@@ -579,7 +579,11 @@ static bool closed_mesh(int kind)
  * to (conservative: the bounding box's eight corners, 2 px more on each side for rasterisation
  * and rounding; the whole pane when a corner lies behind the eye). The next frame clears
  * depth inside that rectangle only, so every sample again starts at the clear depth: the bytes
- * are those of a whole clear (tests/test_render_bg_cache.c compares with a fresh renderer). */
+ * are those of a whole clear (tests/test_render_bg_cache.c compares with a fresh renderer).
+ * The rectangle describes this renderer's own depth buffer, so it holds only while the
+ * renderer's calls reach its own context: with an OSMesa and an EGL renderer in one process
+ * they once did not (src/render/gl_current.c), the two drew into one buffer, and one frame of
+ * tests/test_render_backends.c kept depth that the other renderer had left there. */
 static void mark_depth(nt_renderer *r, int kind, mat4 model)
 {
     const int *vpt = r->draw_viewport;
