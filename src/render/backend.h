@@ -2,9 +2,9 @@
  *
  * The renderer only ever draws into framebuffer objects of its own, so a backend needs to give
  * nothing but a current context and its entry points: no window, no default framebuffer of any
- * useful size. Two backends fit the same four operations (create a context, make it current
- * on the calling thread, look entry points up, destroy): OSMesa (backend_osmesa.c: Mesa's
- * llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
+ * useful size. Two backends fit the same five operations (create a context, make it current
+ * on the calling thread, release it, look entry points up, destroy): OSMesa (backend_osmesa.c:
+ * Mesa's llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
  * (backend_egl.c: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device; llvmpipe or a
  * GPU). Both libraries are dlopen'ed on the first context, so one binary runs with either;
  * renderer.c picks one per nt_renderer_def.backend (docs/rendering.md). */
@@ -21,14 +21,27 @@ typedef void (*nt_gl_proc)(void);
 
 typedef struct nt_gl_backend_ops {
     const char *name;
-    /* Creates a GL >= 3.3 core context; *ctx is the backend's own state. */
+    /* Creates a GL >= 3.3 core context, not current yet; *ctx is the backend's own state. */
     nt_result (*create)(void **ctx, nt_error *err);
-    /* Makes the context current on the calling thread (cheap when it already is). */
+    /* Makes the context current on the calling thread (cheap when the backend's library says
+     * it already is). Called through nt_gl_make_current only (gl_current.c). */
     nt_result (*make_current)(void *ctx, nt_error *err);
+    /* Makes no context of this backend current on the calling thread. */
+    void (*release)(void);
     nt_gl_proc (*get_proc)(void *ctx, const char *name);
-    /* Releases the context (making it not current first); NULL is a no-op. */
+    /* Releases the context (making it not current first); NULL is a no-op. Called through
+     * nt_gl_context_destroy only. */
     void (*destroy)(void *ctx);
 } nt_gl_backend_ops;
+
+/* The current context across the backends (gl_current.c). Both libraries set the one current
+ * context that Mesa's GL dispatch has per thread, but each remembers only its own: once OSMesa
+ * has made a context current, libglvnd's EGL still reports its last context as current and
+ * treats eglMakeCurrent of it as a no-op, so the GL calls would run in OSMesa's context. So a
+ * context is made current only through nt_gl_make_current, which first releases the context of
+ * the other backend when that one was current here; nt_gl_context_destroy forgets it. */
+nt_result nt_gl_make_current(const nt_gl_backend_ops *ops, void *ctx, nt_error *err);
+void nt_gl_context_destroy(const nt_gl_backend_ops *ops, void *ctx);
 
 /* Loading a backend's library (backend_dl.c). nt_backend_dlopen opens the file the environment
  * variable `env` names when it is set (that one only), else the first of `names` (NULL-ended)
