@@ -100,7 +100,11 @@ static void test_model_create_checks_the_physics(void)
     p.duration = 0.0;
     expect_refused(p, "scenario.duration: must be in (0, 1e+07]");
     nt_error err = { 0 };
+    nt_model *none = NULL;
+    ENSURE(nt_model_create(NULL, &none, &err) == NT_ERR_INPUT && none == NULL);
+    ENSURE(nt_physics_validate(NULL, &err) == NT_ERR_INPUT);
     nt_physics_def d = nt_physics_def_default();
+    ENSURE(nt_model_create(&d, NULL, &err) == NT_ERR_INPUT);
     ENSURE_OK(nt_physics_validate(&d, &err), &err);
 }
 

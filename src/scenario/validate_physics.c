@@ -345,6 +345,8 @@ nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, n
 
 nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
 {
+    if (!p)
+        return nt_error_set(err, NT_ERR_INPUT, "physics: none given (NULL)");
     nt_result r = nt_validate_duration(rec, p->duration, err);
     if (r != NT_OK)
         return r;

@@ -82,6 +82,8 @@ void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b)
 
 bool nt_physics_has_imbalance(const nt_physics_def *p)
 {
+    if (!p)
+        return false;
     for (int k = 0; k < p->wheel_count && k < NT_MAX_WHEELS; k++)
         if (p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0)
             return true;

@@ -57,6 +57,8 @@ nt_result nt_model_create(const nt_physics_def *p, nt_model **out, nt_error *err
 
 nt_result nt_model_create_kind(const nt_physics_def *p, nt_model_kind kind, nt_model **out, nt_error *err)
 {
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "model: nowhere to put it (out is NULL)");
     *out = NULL;
     nt_result r = nt_physics_validate(p, err);
     if (r != NT_OK)
