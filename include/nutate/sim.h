@@ -1,4 +1,4 @@
-/* nutate — the simulation: a model built from a validated scenario, integrated with dense
+/* nutate — the simulation: a model built from the physics of a scenario (nt_physics_def), integrated with dense
  * output so samples land exactly on requested times. No GL, no I/O.
  *
  * Owner: the sim module. Public fields and signatures here are used by scene, cli and bench;
