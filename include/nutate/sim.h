@@ -1,5 +1,5 @@
-/* nutate — the simulation: a model built from the physics of a scenario (nt_physics_def), integrated with dense
- * output so samples land exactly on requested times. No GL, no I/O.
+/* nutate — the simulation: a model built from the physics of a scenario (nt_physics_def),
+ * integrated with dense output so samples land exactly on requested times. No GL, no I/O.
  *
  * Owner: the sim module. Public fields and signatures here are used by scene, cli and bench;
  * extend them, do not rename them. */

@@ -1,5 +1,6 @@
-/* nutate — building a model from the physics of a scenario (nt_physics_def, checked first): mass properties, the initial state
- * (inertial or LVLH start), the spin axis, the integrator settings. */
+/* nutate — building a model from the physics of a scenario (nt_physics_def, checked first):
+ * mass properties, the initial state (inertial or LVLH start), the spin axis, the integrator
+ * settings. */
 #include <stdlib.h>
 #include <string.h>
 
