@@ -4,6 +4,7 @@
 
 #include "nt_test.h"
 #include "nutate/analytic.h"
+#include "nutate/scenario.h"
 
 #define DEG (180.0 / NT_PI)
 

@@ -5,6 +5,7 @@
 
 #include "nt_test.h"
 #include "nutate/massprops.h"
+#include "nutate/scenario.h"
 
 /* Formulas evaluated in a different order than the library: agreement to 1e-12 relative is
  * rounding (a few ulps), anything else is a wrong formula. */

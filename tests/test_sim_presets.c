@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "nt_test.h"
+#include "nutate/scenario.h"
 #include "nutate/sim.h"
 
 static nt_error err_storage;

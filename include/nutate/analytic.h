@@ -2,7 +2,8 @@
  * torque-free axisymmetric motion (body and space cones, rates, direct or retrograde), the spin
  * analysis of a general body, the torque-free asymmetric body (Jacobi elliptic, Landau &
  * Lifshitz §37) with its polhode and herpolhode, and the linear gravity-gradient stability
- * theory (pitch test, roll-yaw k1-k3 regions). Pure functions, SI units, no I/O. */
+ * theory (pitch test, roll-yaw k1-k3 regions). Pure functions, SI units, no I/O.
+ * Owner: the sim module. */
 #ifndef NUTATE_ANALYTIC_H
 #define NUTATE_ANALYTIC_H
 
@@ -12,7 +13,7 @@
 #include "nutate/export.h"
 #include "nutate/massprops.h"
 #include "nutate/result.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/vecmath.h"
 
 #ifdef __cplusplus

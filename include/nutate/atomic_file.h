@@ -9,7 +9,8 @@
  *   /dev/stderr, /dev/fd/N, /proc/self/fd/N): "direct", written in place, since atomicity cannot
  *   apply there (and replacing /dev/null with a file would be a disaster);
  * - a directory, a block device, a socket, a name in a missing or unwritable directory:
- *   NT_ERR_INPUT, before anything is computed. */
+ *   NT_ERR_INPUT, before anything is computed.
+ * Owner: the core module. */
 #ifndef NUTATE_ATOMIC_FILE_H
 #define NUTATE_ATOMIC_FILE_H
 

@@ -14,13 +14,14 @@
  *              run, the end at least 5 % of the run later
  *   wheel_full_speed  a wheel's |speed| rises through its rated top speed ([wheel.N]
  *              max_speed_rpm), once per wheel (re-armed below 95 % of it)
- *   caption    the scenario's own [caption.N] (nt_events_add_captions) */
+ *   caption    the scenario's own [caption.N] (nt_events_add_captions, scenario.h)
+ * Owner: the sim module. */
 #ifndef NUTATE_EVENTS_H
 #define NUTATE_EVENTS_H
 
 #include "nutate/export.h"
 #include "nutate/result.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/sim.h"
 
 #ifdef __cplusplus
@@ -37,10 +38,12 @@ typedef enum nt_event_kind {
 
 NT_API const char *nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption", "wheel_full_speed" */
 
+#define NT_EVENT_TEXT_MAX 256 /* bytes of an event's text, its terminator included (a caption's) */
+
 typedef struct nt_event {
     double t;                 /* s of simulated time */
     nt_event_kind kind;
-    char text[NT_TEXT_MAX];   /* UTF-8, what a caption says */
+    char text[NT_EVENT_TEXT_MAX]; /* UTF-8, what a caption says */
 } nt_event;
 
 typedef struct nt_event_list {
@@ -52,9 +55,11 @@ typedef struct nt_event_list {
  * NT_ERR_NOMEM. */
 NT_API nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest,
                                 nt_error *err);
-/* Merges the scenario's [caption.N] (those with a text) into the list, keeping time order (a caption at the time of
- * an event comes after it). */
-NT_API nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *list, nt_error *err);
+/* Appends one event (text cut to NT_EVENT_TEXT_MAX bytes); the list is out of time order until
+ * nt_event_list_sort. NT_ERR_NOMEM. */
+NT_API nt_result nt_event_list_add(nt_event_list *list, double t, nt_event_kind kind, const char *text, nt_error *err);
+/* Sorts the list in time order (at one time, by kind: a caption after the physics' events). */
+NT_API void nt_event_list_sort(nt_event_list *list);
 /* Simulates p itself (24 samples a period of the initial rate, 2001..200001 samples) and
  * finds its events: for `info`. */
 NT_API nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err);

@@ -4,7 +4,8 @@
  * visible outside libnutate.so only when its public declaration carries NT_API, so the shared
  * library's dynamic symbol table is the public API and nothing else. Every declaration in
  * include/nutate/ carries it; scripts/check-headers (run by the test suite) says where one
- * does not, and `scripts/check-headers --fix` adds it. */
+ * does not, and `scripts/check-headers --fix` adds it.
+ * Owner: the core module. */
 #ifndef NUTATE_EXPORT_H
 #define NUTATE_EXPORT_H
 

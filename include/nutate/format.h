@@ -1,6 +1,6 @@
 /* nutate — numbers as text: written for the files the library and the command write (CSV), and
  * read, by one parser, from scenario files, --set values and the command's options.
- * Owner: core. */
+ * Owner: the core module. */
 #ifndef NUTATE_FORMAT_H
 #define NUTATE_FORMAT_H
 

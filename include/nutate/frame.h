@@ -15,7 +15,7 @@
  * sizes the text does not cover the scene (nt_overlay_safe_area, nt_scene_layout_compute_safe). The per-pane layout is computed once per pane and
  * cached while the pane's scenario, model and trajectory pointers and sample count stay the
  * same. Same inputs give the same bytes, in one process and across processes.
- * Owner: the render module. */
+ * Owner: the frame module. */
 #ifndef NUTATE_FRAME_H
 #define NUTATE_FRAME_H
 
@@ -23,6 +23,7 @@
 
 #include "nutate/export.h"
 #include "nutate/image.h"
+#include "nutate/pane.h"
 #include "nutate/plot_video.h"
 #include "nutate/render.h"
 #include "nutate/result.h"
@@ -32,12 +33,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-typedef struct nt_pane {
-    const nt_scenario *scenario;
-    const nt_model *model;
-    const nt_trajectory *trajectory;  /* sampled from t = 0; frames at t use samples up to t */
-} nt_pane;
 
 typedef struct nt_frame_def {
     int width, height;         /* px; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT, negative: NT_ERR_INPUT */

@@ -18,7 +18,8 @@
  *
  *   nt_framemd5 *f; nt_framemd5_open(path, fps, 1, &f, &err);
  *   for each frame: nt_framemd5_add(f, &img, &err);
- *   nt_framemd5_close(f, &err);      (or nt_framemd5_abort(f) on failure: nothing is left) */
+ *   nt_framemd5_close(f, &err);      (or nt_framemd5_abort(f) on failure: nothing is left)
+ * Owner: the output module. */
 #ifndef NUTATE_FRAMEMD5_H
 #define NUTATE_FRAMEMD5_H
 

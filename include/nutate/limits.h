@@ -2,7 +2,7 @@
  * scale of 1e-4, 8192 x 8192) is a clear error at the start instead of hours of work, gigabytes
  * of memory or a full disk (docs/output.md). The command's --no-limits lifts them; the hard
  * limits of each format stay (16384 px a side, 1000 fps).
- * Owner: the output module. */
+ * Owner: the core module. */
 #ifndef NUTATE_LIMITS_H
 #define NUTATE_LIMITS_H
 

@@ -1,5 +1,6 @@
 /* nutate — mass properties: shapes, parallel-axis theorem, principal axes, the whole system's
- * mass and inertia about its centre of mass. Double precision, SI units, body frame. */
+ * mass and inertia about its centre of mass. Double precision, SI units, body frame.
+ * Owner: the sim module. */
 #ifndef NUTATE_MASSPROPS_H
 #define NUTATE_MASSPROPS_H
 
@@ -7,7 +8,7 @@
 
 #include "nutate/export.h"
 #include "nutate/result.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/vecmath.h"
 
 #ifdef __cplusplus

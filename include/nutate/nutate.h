@@ -1,6 +1,9 @@
 /* nutate — the whole public C API in one include.
  *
+ *   physics.h    the physics of a satellite (hull, wheels, damper, control, orbit), validated
  *   scenario.h   parse, override, validate scenario files; built-in presets
+ *   view.h       how a scenario is shown: the view, themes, cameras, the panel kinds
+ *   pane.h       a scenario with its run, and the one clock of panes shown together
  *   sim.h        models, integration with dense output, trajectories
  *   study.h      scenarios side by side (composites expanded), their runs and one frame clock
  *   analysis.h   what `info` reports, computed into a struct, and its JSON
@@ -46,6 +49,8 @@
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
+#include "nutate/pane.h"
+#include "nutate/physics.h"
 #include "nutate/overlay.h"
 #include "nutate/plot.h"
 #include "nutate/plot_panels.h"
@@ -60,5 +65,6 @@
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"
+#include "nutate/view.h"
 
 #endif

@@ -6,7 +6,7 @@
 #define NUTATE_ORBIT_H
 
 #include "nutate/export.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/vecmath.h"
 
 #ifdef __cplusplus

@@ -8,7 +8,7 @@
  *
  * The canvas is the renderer's readback: top-down rows of B, G, R, A bytes with A = 255, which
  * is cairo's CAIRO_FORMAT_ARGB32 on a little-endian machine (premultiplied and opaque are the
- * same thing there), so text is drawn in place with no conversion. Owner: the render module. */
+ * same thing there), so text is drawn in place with no conversion. Owner: the overlay module. */
 #ifndef NUTATE_OVERLAY_H
 #define NUTATE_OVERLAY_H
 

@@ -5,7 +5,8 @@
  * Text is DejaVu Sans loaded by path, hinting off, so output is reproducible.
  *
  * Labels take a small markup: `_x` or `_{...}` subscript, `^x` or `^{...}` superscript
- * ("ω_x (rad/s)", "×10^{-3}"); `\_` and `\^` are literal characters. */
+ * ("ω_x (rad/s)", "×10^{-3}"); `\_` and `\^` are literal characters.
+ * Owner: the plot module. */
 #ifndef NUTATE_PLOT_H
 #define NUTATE_PLOT_H
 

@@ -1,14 +1,15 @@
-/* nutate — the time-series panels of a simulated run: which quantities there are (one table of
- * panel kinds), their columns computed once from a trajectory, and the panels and series built
- * from them for the figure module (plot.h). `nutate plot` and the animation's "view + plots"
- * layout (overlay_plots.h) both draw these, so a panel looks the same in a paper figure and in
- * a video.
+/* nutate — the time-series panels of a simulated run: their columns computed once from a
+ * trajectory, and the panels and series built from them for the figure module (plot.h).
+ * `nutate plot` and the animation's "view + plots" layout (plot_video.h) both draw these, so a
+ * panel looks the same in a paper figure and in a video.
  *
- * Adding a kind: a value of nt_plot_kind, its row in the table of src/plot/plot_panels.c
- * (name, help, axis label, components; a builder of its own for a kind of several panels or
- * several curve kinds, e.g. one panel per axis with the simulation, a closed form and its
- * bounds), and its columns in nt_plot_data_compute. Then `nutate plot --panels NAME` and
- * `[view] plots = NAME` both have it. */
+ * Adding a kind: a value of nt_plot_kind and its name and help (the scenario's vocabulary:
+ * nutate/view.h, src/scenario/view.c), its row in the table of src/plot/plot_panels.c (axis
+ * label, components; a builder of its own for a kind of several panels or several curve kinds,
+ * e.g. one panel per axis with the simulation, a closed form and its bounds), and its columns
+ * in nt_plot_data_compute. Then `nutate plot --panels NAME` and `[view] plots = NAME` both
+ * have it.
+ * Owner: the plot module. */
 #ifndef NUTATE_PLOT_PANELS_H
 #define NUTATE_PLOT_PANELS_H
 
@@ -25,31 +26,7 @@
 extern "C" {
 #endif
 
-typedef enum nt_plot_kind {
-    NT_PLOT_OMEGA,     /* angular velocity, body frame (rad/s) */
-    NT_PLOT_NUTATION,  /* angle between h and the spin axis (deg) */
-    NT_PLOT_DRIFT,     /* |h| and energy, relative change from t = 0 */
-    NT_PLOT_MOMENTUM,  /* |h| (N m s) */
-    NT_PLOT_ENERGY,    /* kinetic energy (J) */
-    NT_PLOT_WHEELS,    /* wheel speeds relative to the hull (rpm) */
-    NT_PLOT_ATTITUDE,  /* roll, pitch, yaw from LVLH (deg; needs an orbit) */
-    NT_PLOT_JITTER,    /* three panels, omega per body axis: simulation, linear approximation,
-                        * estimated bound (rad/s; needs wheels: balanced ones give omega alone) */
-    NT_PLOT_ATTITUDE_JITTER, /* the same for the small rotation from the nominal attitude (rad;
-                              * needs an imbalanced wheel) */
-    NT_PLOT_KIND_COUNT
-} nt_plot_kind;
-
 #define NT_PLOT_MAX_PANELS 8
-
-NT_API const char *nt_plot_kind_name(nt_plot_kind k);  /* "omega", ... */
-NT_API const char *nt_plot_kind_help(nt_plot_kind k);  /* one line, for usage texts and docs */
-/* The kind named by the first len bytes of name (also "rpy" for attitude), or -1. */
-NT_API int nt_plot_kind_find(const char *name, size_t len);
-/* The names, comma-separated, for messages: "omega, nutation, ...". */
-NT_API const char *nt_plot_kind_list(void);
-/* Whether a scenario has the quantity (wheels need wheels, attitude an orbit). */
-NT_API bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p);
 
 /* The columns of one run, each `count` long, in the panels' units (deg, rpm). */
 typedef struct nt_plot_data {

@@ -6,7 +6,8 @@
  * The panels are nt_plot_panel_set's (plot_panels.h), drawn by the figure module's two
  * layers (plot.h): the frame layer (axes, ticks, labels, legends) once per size, cached as an
  * opaque image; per frame that image is copied and the curves up to t and the cursor drawn
- * over it. The columns are computed once from the trajectory. Used by nt_frame_render. */
+ * over it. The columns are computed once from the trajectory. Used by nt_frame_render.
+ * Owner: the plot module. */
 #ifndef NUTATE_PLOT_VIDEO_H
 #define NUTATE_PLOT_VIDEO_H
 
@@ -15,6 +16,7 @@
 #include "nutate/events.h"
 #include "nutate/export.h"
 #include "nutate/overlay.h"
+#include "nutate/pane.h"
 #include "nutate/plot_panels.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
@@ -25,26 +27,6 @@ extern "C" {
 #endif
 
 typedef struct nt_plot_rect { int x, y, width, height; } nt_plot_rect; /* px, y down */
-
-/* The animation's time scale: simulated s per video s, `view_time_scale` when positive, else 1
- * up to a minute of simulated time and a 20 s video beyond. */
-NT_API double nt_video_time_scale(double duration, double view_time_scale);
-
-/* The one clock of the panes shown together in a video or still: every pane's view, overlay,
- * plots and captions run on it. */
-typedef struct nt_video_clock {
-    double duration;    /* s of simulated time: the longest pane's */
-    double time_scale;  /* simulated s per video s, nt_video_time_scale(duration, the first pane's
-                         * view.time_scale that is set) */
-} nt_video_clock;
-
-/* The clock of panes (nt_pane: nutate/frame.h) shown together: the longest pane's duration (its
- * scenario's, or its trajectory's span where the scenario has none) and the time scale of the
- * first pane whose view.time_scale is set, else the automatic one of that duration. The study
- * (nutate/study.h) and nt_frame_render use it, so every pane's view, overlay, plots and
- * captions share one clock however long each pane's own run is. trajectory may be NULL. */
-struct nt_pane;
-NT_API nt_video_clock nt_video_clock_of(const struct nt_pane *panes, int count);
 
 /* Whether a frame of sc at t needs the run past t: its panels' ranges are the whole run's, and
  * its captions' events may be confirmed later (a flip is one when the spin axis has gone over). */

@@ -42,13 +42,6 @@ NT_API const char *nt_gl_backend_name(nt_gl_backend b);
  * The library reads NUTATE_GL only here: a renderer uses the backend of its definition. */
 NT_API nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err);
 
-/* The one default frame size (px) and the one rule for sizes, for the renderer, the frame
- * renderer, the video writer and the command: a side of 0 (or both) takes its default, a side
- * that is negative or over NT_FRAME_MAX_SIDE is NT_ERR_INPUT naming the size. */
-#define NT_FRAME_DEFAULT_WIDTH 1280
-#define NT_FRAME_DEFAULT_HEIGHT 720
-#define NT_FRAME_MAX_SIDE 16384
-NT_API nt_result nt_frame_size_resolve(int *width, int *height, nt_error *err);
 
 typedef struct nt_renderer_def {
     int width, height;       /* px, whole frame; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT (nt_frame_size_resolve) */
@@ -84,9 +77,6 @@ NT_API nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *scene, int x, 
  * top to bottom of B, G, R, A bytes (A = 255): exactly cairo's CAIRO_FORMAT_ARGB32 on a
  * little-endian machine, so the overlay can draw on it in place. Valid until the next call. */
 NT_API nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err);
-/* Converts a top-down BGRA buffer (as above) into an RGBA nt_image of the same size (created
- * when dest->pixels is NULL), alpha forced to 255. */
-NT_API nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err);
 
 #ifdef __cplusplus
 }

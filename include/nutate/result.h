@@ -4,7 +4,7 @@
  * an nt_error, fills it with a one-line message. The library never prints and
  * never exits: the caller decides what to show and what to do; the command's
  * exit codes are the command's (src/cli/common.c, nt_cli_exit_code).
- */
+ * Owner: the core module. */
 #ifndef NUTATE_RESULT_H
 #define NUTATE_RESULT_H
 

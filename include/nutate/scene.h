@@ -38,7 +38,7 @@
  * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional
  * to |omega| otherwise; the body axes stick out 0.3 x the dimension beyond the hull.
  *
- * Owner: the render module. */
+ * Owner: the scene module. */
 #ifndef NUTATE_SCENE_H
 #define NUTATE_SCENE_H
 
@@ -275,9 +275,6 @@ NT_API nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *
                                          const nt_trajectory *traj, double aspect,
                                          nt_scene_layout *dest, nt_error *err);
 
-/* The state at time t (s): linear interpolation between the bracketing samples (quaternion by
- * normalised lerp on the shorter arc), clamped to the trajectory's span. */
-NT_API void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
 
 /* The imbalance marks (src/scene/scene.c): the static offset mass is drawn on the wheel's face
  * NT_SCENE_MARK_RADIUS wheel radii off the axis along the wheel frame's x axis

@@ -11,7 +11,7 @@
 #include "nutate/export.h"
 #include "nutate/massprops.h"
 #include "nutate/result.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/vecmath.h"
 
 #ifdef __cplusplus
@@ -105,6 +105,10 @@ typedef struct nt_trajectory {
 
 NT_API nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err);
 NT_API void nt_trajectory_destroy(nt_trajectory *traj);
+/* The state at time t (s): linear interpolation between the bracketing samples (quaternion by
+ * normalised lerp on the shorter arc), clamped to the trajectory's span. A NULL or empty
+ * trajectory, or a NULL dest, leaves dest as it is. */
+NT_API void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *dest);
 
 #ifdef __cplusplus
 }

@@ -8,7 +8,7 @@
  * copy (3.7 MB a 1280x720 frame): the caller's buffer and the free slot's change places.
  * The first error on the encode thread stops it; the next add (or finish) returns it. */
 #include "nutate/video.h"
-#include "nutate/render.h"
+#include "nutate/image.h"
 
 #include <errno.h>
 #include <pthread.h>

@@ -1,6 +1,7 @@
 /* nutate plot — the panel kinds of a simulated run and the panels built from them (see
- * include/nutate/plot_panels.h). One table says, per kind, its name, its axis label, whether
- * 0 is in range, and where its components' columns are. */
+ * include/nutate/plot_panels.h). One table says, per kind (names and help: the scenario's
+ * vocabulary, src/scenario/view.c), its axis label, whether 0 is in range, and where its
+ * components' columns are. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,8 +37,6 @@ typedef struct kind_spec kind_spec;
 typedef void (*panel_builder)(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 
 struct kind_spec {
-    const char *name;
-    const char *help;
     const char *ylabel;            /* markup; '\n' splits lines */
     bool include_zero;
     double min_span;               /* see nt_plot_panel */
@@ -51,71 +50,25 @@ static void add_panel(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_d
 static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 
 static const kind_spec kinds[NT_PLOT_KIND_COUNT] = {
-    [NT_PLOT_OMEGA] = { "omega", "angular velocity, body frame (rad/s)", "\xcf\x89 (rad/s)\nbody frame", true, 0.0,
+    [NT_PLOT_OMEGA] = { "\xcf\x89 (rad/s)\nbody frame", true, 0.0,
                         3, omega_names, c_omega, NULL },
     /* A spin with h on the axis has nutation 0 plus integrator noise (1e-13 deg): show at
      * least a millionth of a degree so the noise is not magnified. */
-    [NT_PLOT_NUTATION] = { "nutation", "angle between h and the spin axis (deg)", "nutation (deg)", false, 1e-6, 1,
+    [NT_PLOT_NUTATION] = { "nutation (deg)", false, 1e-6, 1,
                            NULL, c_nutation, NULL },
-    [NT_PLOT_DRIFT] = { "drift", "|h| and energy, relative change from t = 0", "relative change\nfrom t = 0", true,
+    [NT_PLOT_DRIFT] = { "relative change\nfrom t = 0", true,
                         0.0, 2, drift_names, c_drift, NULL },
-    [NT_PLOT_MOMENTUM] = { "momentum", "|h| (N m s)", "|h| (N m s)", false, 0.0, 1, NULL, c_momentum, NULL },
-    [NT_PLOT_ENERGY] = { "energy", "kinetic energy (J)", "energy (J)", false, 0.0, 1, NULL, c_energy, NULL },
-    [NT_PLOT_WHEELS] = { "wheels", "wheel speeds relative to the hull (rpm)", "wheel speed\n(rpm)", false, 0.0, 0,
+    [NT_PLOT_MOMENTUM] = { "|h| (N m s)", false, 0.0, 1, NULL, c_momentum, NULL },
+    [NT_PLOT_ENERGY] = { "energy (J)", false, 0.0, 1, NULL, c_energy, NULL },
+    [NT_PLOT_WHEELS] = { "wheel speed\n(rpm)", false, 0.0, 0,
                          wheel_names, c_wheel, NULL },
-    [NT_PLOT_ATTITUDE] = { "attitude", "roll, pitch, yaw from LVLH (deg; needs [orbit])", "attitude (deg)\nfrom LVLH",
+    [NT_PLOT_ATTITUDE] = { "attitude (deg)\nfrom LVLH",
                            true, 0.0, 3, rpy_names, c_rpy, NULL },
-    [NT_PLOT_JITTER] = { "jitter", "omega per body axis: simulation, linear approximation, bound (rad/s)", NULL, true,
+    [NT_PLOT_JITTER] = { NULL, true,
                          0.0, 3, NULL, NULL, add_jitter_panels },
-    [NT_PLOT_ATTITUDE_JITTER] = { "attitude-jitter", "the same for the rotation from the nominal attitude (rad)", NULL,
+    [NT_PLOT_ATTITUDE_JITTER] = { NULL,
                                   true, 0.0, 3, NULL, NULL, add_jitter_panels },
 };
-
-const char *nt_plot_kind_name(nt_plot_kind k)
-{
-    return k >= 0 && k < NT_PLOT_KIND_COUNT ? kinds[k].name : "?";
-}
-
-const char *nt_plot_kind_help(nt_plot_kind k)
-{
-    return k >= 0 && k < NT_PLOT_KIND_COUNT ? kinds[k].help : "";
-}
-
-int nt_plot_kind_find(const char *name, size_t len)
-{
-    for (int k = 0; k < NT_PLOT_KIND_COUNT; k++)
-        if (strlen(kinds[k].name) == len && strncmp(name, kinds[k].name, len) == 0)
-            return k;
-    if (len == 3 && strncmp(name, "rpy", 3) == 0)
-        return NT_PLOT_ATTITUDE;
-    return -1;
-}
-
-const char *nt_plot_kind_list(void)
-{
-    static char list[256];
-    if (!list[0]) {
-        size_t used = 0;
-        for (int k = 0; k < NT_PLOT_KIND_COUNT; k++)
-            used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", k ? ", " : "", kinds[k].name);
-    }
-    return list;
-}
-
-bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p)
-{
-    if (k == NT_PLOT_WHEELS)
-        return p->wheel_count > 0;
-    if (k == NT_PLOT_ATTITUDE)
-        return p->orbit.enabled;
-    /* jitter on balanced wheels is omega alone (the reference pane of a comparison); the
-     * attitude error needs the closed form's nominal, which only an imbalance brings. */
-    if (k == NT_PLOT_JITTER)
-        return p->wheel_count > 0;
-    if (k == NT_PLOT_ATTITUDE_JITTER)
-        return nt_physics_has_imbalance(p);
-    return k >= 0 && k < NT_PLOT_KIND_COUNT;
-}
 
 /* ---- Columns ------------------------------------------------------------------------------ */
 

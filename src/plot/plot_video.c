@@ -3,7 +3,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nutate/frame.h"
 #include "nutate/plot_video.h"
 #include "plot_internal.h"
 
@@ -27,31 +26,6 @@ struct nt_plot_video {
     nt_plot_figure_layout layout;
     nt_plot_canvas text;             /* fonts for the captions (cr set per draw) */
 };
-
-double nt_video_time_scale(double duration, double view_time_scale)
-{
-    if (view_time_scale > 0.0)
-        return view_time_scale;
-    return duration <= 60.0 ? 1.0 : duration / 20.0;
-}
-
-nt_video_clock nt_video_clock_of(const struct nt_pane *panes, int count)
-{
-    nt_video_clock c = { 0.0, 0.0 };
-    double scale = 0.0;
-    for (int i = 0; i < count; i++) {
-        const nt_scenario *sc = panes[i].scenario;
-        const nt_trajectory *tr = panes[i].trajectory;
-        double d = sc && sc->physics.duration > 0.0 ? sc->physics.duration
-                   : tr && tr->count > 1          ? tr->dt * (tr->count - 1)
-                                                  : 0.0;
-        c.duration = fmax(c.duration, d);
-        if (!(scale > 0.0) && sc && sc->view.time_scale > 0.0)
-            scale = sc->view.time_scale;
-    }
-    c.time_scale = nt_video_time_scale(c.duration, scale);
-    return c;
-}
 
 bool nt_plot_video_whole_run(const nt_scenario *sc)
 {
@@ -107,7 +81,7 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
             nt_plot_kind kinds[NT_PLOT_MAX_PANELS];
             int n = sc->view.plot_count < NT_PLOT_MAX_PANELS ? sc->view.plot_count : NT_PLOT_MAX_PANELS;
             for (int i = 0; i < n; i++)
-                kinds[i] = (nt_plot_kind)sc->view.plots[i];
+                kinds[i] = sc->view.plots[i];
             nt_plot_panel_set_build(v->set, kinds, n, &v->data, 1);
         }
     }

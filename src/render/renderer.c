@@ -1014,27 +1014,3 @@ nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride,
     *stride = (size_t)r->width * 4;
     return NT_OK;
 }
-
-nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err)
-{
-    if (!dest->pixels) {
-        nt_result res = nt_image_create(dest, width, height, err);
-        if (res != NT_OK)
-            return res;
-    } else if (dest->width != width || dest->height != height) {
-        return nt_error_set(err, NT_ERR_INTERNAL, "image is %dx%d, frame is %dx%d", dest->width, dest->height, width, height);
-    }
-    /* Whole pixels as little-endian words: B G R A -> R G B 255 swaps the low and third bytes
-     * (the compiler vectorises this; byte by byte it was ~1 ms a 1280 x 720 frame). */
-    for (int y = 0; y < height; y++) {
-        const uint8_t *s = bgra + (size_t)y * stride;
-        uint8_t *d = nt_image_row(dest, y);
-        for (int x = 0; x < width; x++) {
-            uint32_t v;
-            memcpy(&v, s + 4 * x, 4);
-            v = (v & 0x0000FF00u) | ((v >> 16) & 0xFFu) | ((v & 0xFFu) << 16) | 0xFF000000u;
-            memcpy(d + 4 * x, &v, 4);
-        }
-    }
-    return NT_OK;
-}

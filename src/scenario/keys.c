@@ -15,7 +15,6 @@
 #include "nutate/format.h"
 
 #include "nutate/attitude.h"
-#include "nutate/plot_panels.h"
 
 #define DEG (NT_PI / 180.0)
 #define RPM (2.0 * NT_PI / 60.0)
@@ -441,7 +440,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
     }
     case NT_KEY_PLOTS: {
         /* "omega, nutation" (commas or spaces); "" or "none": no panels. */
-        int count = 0, kinds[8];
+        int count = 0;
+        nt_plot_kind kinds[8];
         const char *p = value;
         while (*p) {
             while (isspace((unsigned char)*p) || *p == ',')
@@ -461,11 +461,11 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
                     snprintf(why, why_size, "at most 8 panels");
                     return false;
                 }
-                kinds[count++] = kind;
+                kinds[count++] = (nt_plot_kind)kind;
             }
             p += n;
         }
-        memcpy(sc->view.plots, kinds, sizeof(int) * (size_t)count);
+        memcpy(sc->view.plots, kinds, sizeof kinds[0] * (size_t)count);
         sc->view.plot_count = count;
         return true;
     }

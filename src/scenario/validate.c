@@ -1,13 +1,13 @@
 /* nutate — the validation pass: a parsed scenario is checked for sense before anything runs:
- * its physics (validate_physics.c), then the view, the captions and the panels. Every message
- * names where the offending key was set: "file:line: key: why". */
+ * its physics (nt_physics_validate, src/sim/validate_physics.c, with what only a file can get
+ * wrong), then the view, the captions and the panels. Every message names where the offending
+ * key was set: "file:line: key: why". */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "keys.h"
-#include "nutate/plot_panels.h"
 #include "nutate/scenario.h"
 #include "validate.h"
 
@@ -34,6 +34,38 @@ int nt_record_key_index(const nt_scenario_record *rec, const char *key)
         if (strcmp(rec->keys[i].key, key) == 0)
             return i;
     return -1;
+}
+
+/* The physics, as nt_physics_validate checks it, and what only a file can get wrong: [wheel.N]
+ * sections with a gap, a tolerance written as 0 (in C, 0 is the model kind's). Its message,
+ * "key: why", gets the line where the key was set; a file that gave the orbit's altitude after
+ * (or instead of) its radius is told about the altitude. */
+static nt_result validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+{
+    char key[NT_NAME_MAX];
+    if (p->wheel_count > 0 && p->wheel_count <= NT_MAX_WHEELS && nt_record_any(rec->wheel_defined, p->wheel_count))
+        for (int i = 0; i < p->wheel_count; i++)
+            if (!rec->wheel_defined[i]) {
+                snprintf(key, sizeof key, "wheel.%d", i + 1);
+                return nt_validate_fail(rec, err, key,
+                                        "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
+                                        p->wheel_count);
+            }
+    if (p->integrator.rtol == 0.0 && nt_record_key_index(rec, "integrator.rtol") >= 0)
+        return nt_validate_fail(rec, err, "integrator.rtol", "must be in (0, 1) (got 0)");
+    if (p->integrator.atol == 0.0 && nt_record_key_index(rec, "integrator.atol") >= 0)
+        return nt_validate_fail(rec, err, "integrator.atol", "must be positive (got 0)");
+    nt_error e = { 0 };
+    if (nt_physics_validate(p, &e) == NT_OK)
+        return NT_OK;
+    const char *colon = strstr(e.message, ": ");
+    if (!colon || (size_t)(colon - e.message) >= sizeof key)
+        return nt_validate_fail(rec, err, "physics", "%s", e.message);
+    snprintf(key, sizeof key, "%.*s", (int)(colon - e.message), e.message);
+    if (strcmp(key, "orbit.radius") == 0
+        && nt_record_key_index(rec, "orbit.altitude") > nt_record_key_index(rec, "orbit.radius"))
+        snprintf(key, sizeof key, "orbit.altitude");
+    return nt_validate_fail(rec, err, key, "%s", colon + 2);
 }
 
 static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
@@ -106,17 +138,20 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return nt_validate_fail(rec, err, "scenario.description", "%s", why);
     if (sc->pane_count < 0 || sc->pane_count > NT_MAX_PANES)
         return nt_validate_fail(rec, err, "scenario.panes", "%d panes: 0 to %d", sc->pane_count, NT_MAX_PANES);
-    if (sc->pane_count > 0) /* a composite: its panes are validated when they are loaded */
-        return nt_validate_duration(rec, sc->physics.duration, err);
     nt_result r;
-    if ((r = nt_validate_physics(rec, &sc->physics, err)) != NT_OK)
+    if (sc->pane_count > 0) { /* a composite: its panes are validated when they are loaded */
+        nt_physics_def own = nt_physics_def_default(); /* its duration alone is its own */
+        own.duration = sc->physics.duration;
+        return validate_physics(rec, &own, err);
+    }
+    if ((r = validate_physics(rec, &sc->physics, err)) != NT_OK)
         return r;
     if ((r = validate_view(sc, err)) != NT_OK)
         return r;
     if ((r = validate_captions(sc, err)) != NT_OK)
         return r;
     for (int i = 0; i < sc->view.plot_count; i++) {
-        nt_plot_kind k = (nt_plot_kind)sc->view.plots[i];
+        nt_plot_kind k = sc->view.plots[i];
         if (!nt_plot_kind_applies(k, &sc->physics))
             return nt_validate_fail(rec, err, "view.plots", "%s needs %s", nt_plot_kind_name(k),
                                     k == NT_PLOT_WHEELS || k == NT_PLOT_JITTER ? "wheels"
@@ -124,26 +159,4 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
                                                                                : "an [orbit]");
     }
     return NT_OK;
-}
-
-const char *nt_shape_name(nt_shape s)
-{
-    switch (s) {
-    case NT_SHAPE_BOX: return "box";
-    case NT_SHAPE_CYLINDER: return "cylinder";
-    case NT_SHAPE_SHELL: return "shell";
-    case NT_SHAPE_SPHERE: return "sphere";
-    case NT_SHAPE_AUTO: return "auto";
-    }
-    return "unknown";
-}
-
-const char *nt_method_name(nt_method m)
-{
-    switch (m) {
-    case NT_METHOD_RK4: return "rk4";
-    case NT_METHOD_DOPRI5: return "dopri5";
-    case NT_METHOD_DOP853: return "dop853";
-    }
-    return "unknown";
 }

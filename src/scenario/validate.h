@@ -8,13 +8,7 @@
 
 #include "nutate/scenario.h"
 
-/* Physical ranges (docs/scenario.md, "Limits"): far beyond any spacecraft, yet small enough
- * that products like mass x size^2 and the inertia's determinant stay finite in double. */
-#define NT_MAX_DURATION 1.0e7 /* s: about four months of simulated time; beyond that, a typo */
-#define NT_MAX_MASS 1.0e9     /* kg: the ISS is 4.2e5 kg */
-#define NT_MAX_SIZE 1.0e4     /* m: sides, radii, lengths, offsets */
-#define NT_MAX_INERTIA 1.0e15 /* kg m^2: any entry of a tensor, any wheel's or damper's moment */
-
+/* The physical ranges (NT_MAX_MASS, ...) are the physics' (nutate/physics.h). */
 static inline bool positive(double v) { return isfinite(v) && v > 0.0; }
 static inline bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
 
@@ -39,11 +33,5 @@ static inline bool nt_record_any(const bool *seen, int n)
             return true;
     return false;
 }
-
-/* scenario.duration: (0, NT_MAX_DURATION] s. */
-nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, nt_error *err);
-
-/* The physics' checks (nt_physics_validate) with rec's lines in the messages (rec may be NULL). */
-nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err);
 
 #endif

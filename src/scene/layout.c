@@ -5,10 +5,9 @@
 #include <string.h>
 
 #include "nutate/attitude.h"
-#include "nutate/frame.h"
+#include "nutate/pane.h"
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
-#include "nutate/plot_video.h"
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
@@ -202,7 +201,7 @@ static void precession_of(const nt_mass_props *mp, nt_vec3 omega0, nt_scene_layo
 /* Where the camera rides (scene.h): the scenario's choice, AUTO resolved; lvlh needs an orbit. */
 static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
 {
-    nt_view_camera k = (nt_view_camera)sc->view.camera;
+    nt_view_camera k = sc->view.camera;
     if (lvlh)
         return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
     if (k == NT_VIEW_CAMERA_ORBIT)

@@ -28,6 +28,8 @@ const char *nt_event_kind_name(nt_event_kind k)
 
 void nt_event_list_destroy(nt_event_list *list)
 {
+    if (!list)
+        return;
     free(list->events);
     list->events = NULL;
     list->count = 0;
@@ -169,7 +171,7 @@ static nt_result find_full_speed(const nt_physics_def *p, const nt_trajectory *t
         bool armed = g[0] < 0.0;
         for (int i = 1; i < n; i++) {
             if (armed && g[i - 1] < 0.0 && g[i] >= 0.0) {
-                char text[NT_TEXT_MAX];
+                char text[NT_EVENT_TEXT_MAX];
                 snprintf(text, sizeof text, "wheel %d at full speed (%.0f rpm)", k + 1, top * 60.0 / (2.0 * NT_PI));
                 nt_result r = push(l, cap, root(t, g, n, i), NT_EVENT_WHEEL_FULL_SPEED, text, err);
                 if (r != NT_OK)
@@ -222,19 +224,18 @@ nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_ev
     return NT_OK;
 }
 
-nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *l, nt_error *err)
+nt_result nt_event_list_add(nt_event_list *list, double t, nt_event_kind kind, const char *text, nt_error *err)
 {
-    int cap = l->count;
-    for (int i = 0; i < sc->caption_count; i++) {
-        if (!sc->captions[i].text[0])
-            continue; /* not given (validation refuses gaps in a file) */
-        nt_result r = push(l, &cap, sc->captions[i].t, NT_EVENT_CAPTION, sc->captions[i].text, err);
-        if (r != NT_OK)
-            return r;
-    }
-    if (l->count > 1)
-        qsort(l->events, (size_t)l->count, sizeof *l->events, by_time);
-    return NT_OK;
+    if (!list || !text)
+        return nt_error_set(err, NT_ERR_INPUT, "events: %s is NULL", list ? "the text" : "the list");
+    int cap = list->count;
+    return push(list, &cap, t, kind, text, err);
+}
+
+void nt_event_list_sort(nt_event_list *list)
+{
+    if (list && list->count > 1)
+        qsort(list->events, (size_t)list->count, sizeof *list->events, by_time);
 }
 
 nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err)

@@ -11,7 +11,7 @@
 #include <stdbool.h>
 
 #include "nutate/result.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 
 /* dydt = f(t, y); y and dydt have n entries. */
 typedef void (*nt_ode_fn)(double t, const double *y, double *dydt, void *ctx);

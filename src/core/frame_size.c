@@ -1,5 +1,5 @@
-/* nutate — the default frame size and the rule for bad sizes (see nutate/render.h). */
-#include "nutate/render.h"
+/* nutate — the default frame size and the rule for bad sizes (see nutate/image.h). */
+#include "nutate/image.h"
 
 nt_result nt_frame_size_resolve(int *width, int *height, nt_error *err)
 {

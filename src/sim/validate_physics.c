@@ -1,14 +1,31 @@
 /* nutate — the physics' validation (nt_physics_validate): what nt_model_create needs to build a
- * model that can exist and can be integrated within the work bound. Messages name the scenario
- * key at fault, with its file and line when a parse record is given (validate.h). */
+ * model that can exist and can be integrated within the work bound. Messages start with the
+ * scenario key at fault, "key: why"; the scenario's validation adds the file and line. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "nutate/massprops.h"
-#include "nutate/scenario.h"
+#include "nutate/physics.h"
 #include "nutate/sim.h"
-#include "validate.h"
+
+static bool positive(double v) { return isfinite(v) && v > 0.0; }
+static bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+
+/* NT_ERR_INPUT with "key: why". */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static nt_result fail(nt_error *err, const char *key, const char *fmt, ...)
+{
+    char why[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof why, fmt, ap);
+    va_end(ap);
+    return nt_error_set(err, NT_ERR_INPUT, "%s: %s", key, why);
+}
 
 static bool finite3(nt_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
 static bool in_size(double v) { return positive(v) && v <= NT_MAX_SIZE; }
@@ -21,33 +38,33 @@ static bool too_stiff(const nt_physics_def *p, double rate)
     return !(rate * p->duration <= (double)NT_SIM_MAX_STEPS);
 }
 
-static nt_result validate_body(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_body(const nt_physics_def *p, nt_error *err)
 {
     const nt_body_def *b = &p->body;
     if (!positive(b->mass) || b->mass > NT_MAX_MASS)
-        return nt_validate_fail(rec, err, "body.mass",
+        return fail(err, "body.mass",
                                 "must be a positive mass up to %g kg (got %g)", NT_MAX_MASS, b->mass);
     switch (b->shape) {
     case NT_SHAPE_BOX:
         if (!in_size(b->size.x) || !in_size(b->size.y) || !in_size(b->size.z))
-            return nt_validate_fail(rec, err, "body.size",
+            return fail(err, "body.size",
                                     "every side must be positive, up to %g m (got %g %g %g)", NT_MAX_SIZE,
                                     b->size.x, b->size.y, b->size.z);
         break;
     case NT_SHAPE_CYLINDER:
     case NT_SHAPE_SHELL:
         if (!in_size(b->length))
-            return nt_validate_fail(rec, err, "body.length",
+            return fail(err, "body.length",
                                     "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->length);
         /* fall through */
     case NT_SHAPE_SPHERE:
         if (!in_size(b->radius))
-            return nt_validate_fail(rec, err, "body.radius",
+            return fail(err, "body.radius",
                                     "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->radius);
         break;
     case NT_SHAPE_AUTO:
         if (!b->has_inertia)
-            return nt_validate_fail(rec, err, "body.shape",
+            return fail(err, "body.shape",
                                     "give a shape (box, cylinder, shell, sphere) or an inertia");
         break;
     }
@@ -56,91 +73,84 @@ static nt_result validate_body(const nt_scenario_record *rec, const nt_physics_d
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 if (!isfinite(b->inertia.m[i][j]) || fabs(b->inertia.m[i][j]) > NT_MAX_INERTIA)
-                    return nt_validate_fail(rec, err, "body.inertia",
+                    return fail(err, "body.inertia",
                                             "every entry must be finite, up to %g kg m^2", NT_MAX_INERTIA);
         if (!nt_inertia_check(b->inertia, why, sizeof why))
-            return nt_validate_fail(rec, err, "body.inertia", "a body that cannot exist: %s", why);
+            return fail(err, "body.inertia", "a body that cannot exist: %s", why);
     }
     return NT_OK;
 }
 
-static nt_result validate_initial(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_initial(const nt_physics_def *p, nt_error *err)
 {
     const nt_initial_def *in = &p->initial;
     if (!finite3(in->omega) || nt_vec3_norm(in->omega) > 1.0e4)
-        return nt_validate_fail(rec, err, "initial.omega", "must be finite and below 1e4 rad/s");
+        return fail(err, "initial.omega", "must be finite and below 1e4 rad/s");
     if (in->frame == NT_FRAME_LVLH && !p->orbit.enabled)
-        return nt_validate_fail(rec, err, "initial.frame", "lvlh needs an [orbit] section");
+        return fail(err, "initial.frame", "lvlh needs an [orbit] section");
     return NT_OK;
 }
 
-static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_wheels(const nt_physics_def *p, nt_error *err)
 {
-    char key[NT_NAME_MAX];
+    char key[64];
     for (int i = 0; i < p->wheel_count; i++) {
         const nt_wheel_def *w = &p->wheels[i];
-        /* a file's [wheel.N] sections run 1, 2, ... without gaps (wheels built in C have none) */
-        if (rec && nt_record_any(rec->wheel_defined, p->wheel_count) && !rec->wheel_defined[i]) {
-            snprintf(key, sizeof key, "wheel.%d", i + 1);
-            return nt_validate_fail(rec, err, key,
-                                    "missing: wheels are numbered 1, 2, ... without gaps (wheel.%d exists)",
-                                    p->wheel_count);
-        }
 #define WKEY(k) (snprintf(key, sizeof key, "wheel.%d." k, i + 1), key)
         if (!finite3(w->axis) || nt_vec3_norm(w->axis) < 1e-12)
-            return nt_validate_fail(rec, err, WKEY("axis"), "must be a non-zero direction");
+            return fail(err, WKEY("axis"), "must be a non-zero direction");
         if (!finite3(w->position) || nt_vec3_norm(w->position) > 1.0e3)
-            return nt_validate_fail(rec, err, WKEY("position"), "must be finite, within 1000 m of the hull CM");
+            return fail(err, WKEY("position"), "must be finite, within 1000 m of the hull CM");
         if (!nonnegative(w->mass) || w->mass > NT_MAX_MASS)
-            return nt_validate_fail(rec, err, WKEY("mass"), "must be >= 0 kg, up to %g (got %g)", NT_MAX_MASS, w->mass);
+            return fail(err, WKEY("mass"), "must be >= 0 kg, up to %g (got %g)", NT_MAX_MASS, w->mass);
         if (!in_inertia(w->axial_inertia))
-            return nt_validate_fail(rec, err, WKEY("axial_inertia"),
+            return fail(err, WKEY("axial_inertia"),
                                     "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
                                     w->axial_inertia);
         if (!in_inertia(w->transverse_inertia))
-            return nt_validate_fail(rec, err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)",
+            return fail(err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)",
                                     NT_MAX_INERTIA, w->transverse_inertia);
         /* A rotor's principal moments obey the triangle inequality too: axial <= 2 transverse
          * (equality for a flat disc). */
         if (w->axial_inertia > 2.0 * w->transverse_inertia * (1.0 + 1e-9))
-            return nt_validate_fail(rec, err, WKEY("axial_inertia"),
+            return fail(err, WKEY("axial_inertia"),
                                     "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
                                     w->transverse_inertia);
         if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
-            return nt_validate_fail(rec, err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
+            return fail(err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
         if (!nonnegative(w->max_speed) || w->max_speed > 1.0e5)
-            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"),
+            return fail(err, WKEY("max_speed_rpm"),
                                     "must be >= 0 and below about 1e6 rpm (0: no rated speed)");
         if (w->max_speed > 0.0 && !(fabs(w->speed) < w->max_speed))
-            return nt_validate_fail(rec, err, WKEY("max_speed_rpm"),
+            return fail(err, WKEY("max_speed_rpm"),
                                     "%g rpm: the wheel starts at %g rpm, at or above it",
                                     w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
         if (!nonnegative(w->static_imbalance))
-            return nt_validate_fail(rec, err, WKEY("static_imbalance"),
+            return fail(err, WKEY("static_imbalance"),
                                     "must be >= 0 kg m (got %g)", w->static_imbalance);
         if (w->mass > 0.0 && w->static_imbalance / w->mass > 0.1)
-            return nt_validate_fail(rec, err, WKEY("static_imbalance"), "CM offset %g m is larger than a wheel",
+            return fail(err, WKEY("static_imbalance"), "CM offset %g m is larger than a wheel",
                                     w->static_imbalance / w->mass);
         if (!nonnegative(w->dynamic_imbalance))
-            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"),
+            return fail(err, WKEY("dynamic_imbalance"),
                                     "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
         if (w->dynamic_imbalance > 0.5 * w->axial_inertia)
-            return nt_validate_fail(rec, err, WKEY("dynamic_imbalance"),
+            return fail(err, WKEY("dynamic_imbalance"),
                                     "%g kg m^2 is not small against the axial inertia %g",
                                     w->dynamic_imbalance, w->axial_inertia);
         if (!isfinite(w->phase))
-            return nt_validate_fail(rec, err, WKEY("phase_deg"), "must be finite");
+            return fail(err, WKEY("phase_deg"), "must be finite");
         if (!nonnegative(w->friction))
-            return nt_validate_fail(rec, err, WKEY("friction"), "must be >= 0 N m s (got %g)", w->friction);
+            return fail(err, WKEY("friction"), "must be >= 0 N m s (got %g)", w->friction);
         /* Friction relaxes the wheel's speed at the rate friction / axial_inertia; an explicit
          * integrator needs a few steps per time constant. */
         if (too_stiff(p, w->friction / w->axial_inertia))
-            return nt_validate_fail(rec, err, WKEY("friction"),
+            return fail(err, WKEY("friction"),
                                     "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
                                     "(more than %.0e steps)",
                                     w->friction / w->axial_inertia, p->duration, (double)NT_SIM_MAX_STEPS);
         if (!isfinite(w->motor_torque) || fabs(w->motor_torque) > 1.0e6)
-            return nt_validate_fail(rec, err, WKEY("motor_torque"), "must be finite, up to 1e6 N m in size");
+            return fail(err, WKEY("motor_torque"), "must be finite, up to 1e6 N m in size");
 #undef WKEY
     }
     return NT_OK;
@@ -152,7 +162,7 @@ static nt_result validate_wheels(const nt_scenario_record *rec, const nt_physics
  * static_imbalance / mass must lie inside the wheel; the wheel's radius is taken as that of the
  * solid disc with its mass and axial moment, sqrt(2 Ia / m), the largest a disc of that
  * inertia needs (a ring's is sqrt(Ia / m)); an offset mass needs a mass. */
-static nt_result validate_wheel_imbalance(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_wheel_imbalance(const nt_physics_def *p, nt_error *err)
 {
     char key[64];
     for (int i = 0; i < p->wheel_count; i++) {
@@ -163,7 +173,7 @@ static nt_result validate_wheel_imbalance(const nt_scenario_record *rec, const n
             char why[256];
             if (!nt_inertia_check(j, why, sizeof why)) {
                 snprintf(key, sizeof key, "wheel.%d.dynamic_imbalance", i + 1);
-                return nt_validate_fail(rec, err, key,
+                return fail(err, key,
                                         "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
                                         it, d, it, d, ia, why);
             }
@@ -171,11 +181,11 @@ static nt_result validate_wheel_imbalance(const nt_scenario_record *rec, const n
         if (w->static_imbalance != 0.0) {
             snprintf(key, sizeof key, "wheel.%d.static_imbalance", i + 1);
             if (!(w->mass > 0.0))
-                return nt_validate_fail(rec, err, key,
+                return fail(err, key,
                                         "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
             double sigma = w->static_imbalance / w->mass, radius = sqrt(2.0 * w->axial_inertia / w->mass);
             if (sigma >= radius)
-                return nt_validate_fail(rec, err, key,
+                return fail(err, key,
                                         "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
                                         "the solid disc with its mass and axial inertia)", sigma, radius);
         }
@@ -183,16 +193,16 @@ static nt_result validate_wheel_imbalance(const nt_scenario_record *rec, const n
     return NT_OK;
 }
 
-static nt_result validate_models(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_models(const nt_physics_def *p, nt_error *err)
 {
     if (p->damper.enabled) {
         const nt_damper_def *d = &p->damper;
         if (!in_inertia(d->inertia))
-            return nt_validate_fail(rec, err, "damper.inertia",
+            return fail(err, "damper.inertia",
                                     "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
                                     d->inertia);
         if (!nonnegative(d->damping))
-            return nt_validate_fail(rec, err, "damper.damping", "must be >= 0 N m s (got %g)", d->damping);
+            return fail(err, "damper.damping", "must be >= 0 N m s (got %g)", d->damping);
         /* The sphere's slip decays at damping / inertia (faster still with the hull's share):
          * blame the inertia when it is the one out of scale with the hull. */
         double rate = d->damping / d->inertia;
@@ -200,7 +210,7 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
             nt_mass_props mp;
             nt_system_mass_props(p, &mp);
             bool tiny = d->inertia < 1e-6 * mp.principal_moments.x;
-            return nt_validate_fail(rec, err, tiny ? "damper.inertia" : "damper.damping",
+            return fail(err, tiny ? "damper.inertia" : "damper.damping",
                                     "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
                                     "%.0e steps): %s",
                                     rate, p->duration, (double)NT_SIM_MAX_STEPS,
@@ -209,20 +219,20 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
     }
     if (p->control.law == NT_CONTROL_LYAPUNOV) {
         if (!positive(p->control.k_omega))
-            return nt_validate_fail(rec, err, "control.k_omega",
+            return fail(err, "control.k_omega",
                                     "must be positive, N m s (got %g)", p->control.k_omega);
         if (!nonnegative(p->control.k_q))
-            return nt_validate_fail(rec, err, "control.k_q", "must be >= 0 N m (got %g)", p->control.k_q);
+            return fail(err, "control.k_q", "must be >= 0 N m (got %g)", p->control.k_q);
         /* The rate loop closes at about k_omega / the smallest moment. */
         nt_mass_props mp;
         nt_system_mass_props(p, &mp);
         if (too_stiff(p, p->control.k_omega / mp.principal_moments.x))
-            return nt_validate_fail(rec, err, "control.k_omega",
+            return fail(err, "control.k_omega",
                                     "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
                                     p->control.k_omega, mp.principal_moments.x / p->control.k_omega, p->duration,
                                     (double)NT_SIM_MAX_STEPS);
         if (too_stiff(p, sqrt(p->control.k_q / mp.principal_moments.x)))
-            return nt_validate_fail(rec, err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s",
+            return fail(err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s",
                                     p->control.k_q, p->duration);
         /* The wheels must be able to make a torque about every axis. */
         nt_mat3 gram = nt_mat3_zero();
@@ -231,55 +241,54 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
             gram = nt_mat3_add(gram, nt_mat3_outer(e, e));
         }
         if (p->wheel_count < 3 || fabs(nt_mat3_det(gram)) < 1e-6)
-            return nt_validate_fail(rec, err, "control.law",
+            return fail(err, "control.law",
                                     "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
                                     p->wheel_count, p->wheel_count == 1 ? "" : "s");
     }
     if (p->orbit.enabled) {
         const nt_orbit_def *o = &p->orbit;
-        /* blame the key the file used: the later of radius and altitude */
-        bool by_altitude = nt_record_key_index(rec, "orbit.altitude") > nt_record_key_index(rec, "orbit.radius");
-        const char *rkey = by_altitude ? "orbit.altitude" : "orbit.radius";
+        /* (a scenario file that gave orbit.altitude is told so: nt_scenario_validate) */
         if (!positive(o->radius) || o->radius < 1.0e3)
-            return nt_validate_fail(rec, err, rkey, "the orbit radius must be at least 1 km (got %g m)", o->radius);
+            return fail(err, "orbit.radius", "the orbit radius must be at least 1 km (got %g m)", o->radius);
         if (!positive(o->mu))
-            return nt_validate_fail(rec, err, "orbit.mu", "must be positive, m^3/s^2 (got %g)", o->mu);
+            return fail(err, "orbit.mu", "must be positive, m^3/s^2 (got %g)", o->mu);
         if (!(o->eccentricity >= 0.0 && o->eccentricity < 1.0))
-            return nt_validate_fail(rec, err, "orbit.eccentricity",
+            return fail(err, "orbit.eccentricity",
                                     "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
         if (!isfinite(o->inclination))
-            return nt_validate_fail(rec, err, "orbit.inclination_deg", "must be finite");
+            return fail(err, "orbit.inclination_deg", "must be finite");
     }
     return NT_OK;
 }
 
-static nt_result validate_integrator(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+static nt_result validate_integrator(const nt_physics_def *p, nt_error *err)
 {
     const nt_integrator_def *in = &p->integrator;
-    /* 0 is the model kind's tolerance (nt_model_integrator), unless a file or --set wrote it */
-    if (in->rtol != 0.0 || nt_record_key_index(rec, "integrator.rtol") >= 0) {
+    /* 0 is the model kind's tolerance (nt_model_integrator; a file or --set that writes 0 is
+     * refused by nt_scenario_validate) */
+    if (in->rtol != 0.0) {
         if (!(in->rtol > 0.0 && in->rtol < 1.0))
-            return nt_validate_fail(rec, err, "integrator.rtol", "must be in (0, 1) (got %g)", in->rtol);
+            return fail(err, "integrator.rtol", "must be in (0, 1) (got %g)", in->rtol);
         if (in->rtol < 1e-15)
-            return nt_validate_fail(rec, err, "integrator.rtol", "%g is below double precision (use >= 1e-15)",
+            return fail(err, "integrator.rtol", "%g is below double precision (use >= 1e-15)",
                                     in->rtol);
     }
-    if (in->atol != 0.0 || nt_record_key_index(rec, "integrator.atol") >= 0) {
+    if (in->atol != 0.0) {
         if (!positive(in->atol))
-            return nt_validate_fail(rec, err, "integrator.atol", "must be positive (got %g)", in->atol);
+            return fail(err, "integrator.atol", "must be positive (got %g)", in->atol);
         if (!(in->atol >= 1e-30))
-            return nt_validate_fail(rec, err, "integrator.atol", "%g is below any state's scale (use >= 1e-30)",
+            return fail(err, "integrator.atol", "%g is below any state's scale (use >= 1e-30)",
                                     in->atol);
     }
     if (in->method != NT_METHOD_RK4 && in->method != NT_METHOD_DOPRI5 && in->method != NT_METHOD_DOP853)
-        return nt_validate_fail(rec, err, "integrator.method", "unknown method %d", (int)in->method);
+        return fail(err, "integrator.method", "unknown method %d", (int)in->method);
     if (!nonnegative(in->step))
-        return nt_validate_fail(rec, err, "integrator.step", "must be >= 0 s (got %g)", in->step);
+        return fail(err, "integrator.step", "must be >= 0 s (got %g)", in->step);
     if (in->method == NT_METHOD_RK4 && !positive(in->step))
-        return nt_validate_fail(rec, err, "integrator.step", "rk4 needs a positive fixed step, s");
+        return fail(err, "integrator.step", "rk4 needs a positive fixed step, s");
     /* rk4's step, or an adaptive method's largest: the run takes at least duration / step steps. */
     if (in->step > 0.0 && !(p->duration / in->step <= (double)NT_SIM_MAX_STEPS))
-        return nt_validate_fail(rec, err, "integrator.step",
+        return fail(err, "integrator.step",
                                 "%g s makes %.3g steps over %g s, more than the limit of %.0e",
                                 in->step, p->duration / in->step, p->duration, (double)NT_SIM_MAX_STEPS);
     return NT_OK;
@@ -288,7 +297,7 @@ static nt_result validate_integrator(const nt_scenario_record *rec, const nt_phy
 /* What the model inverts (src/sim/gyrostat.c): the system's inertia without the damper
  * sphere's and without the wheels' axial moments. It must be positive definite with a finite
  * inverse, else the model cannot be built. */
-static nt_result validate_effective_inertia(const nt_scenario_record *rec, const nt_physics_def *p,
+static nt_result validate_effective_inertia(const nt_physics_def *p,
                                             const nt_mass_props *mp, nt_error *err)
 {
     nt_mat3 j = mp->inertia;
@@ -296,7 +305,7 @@ static nt_result validate_effective_inertia(const nt_scenario_record *rec, const
         for (int i = 0; i < 3; i++)
             j.m[i][i] -= p->damper.inertia;
     const char *key = p->damper.enabled ? "damper.inertia" : NULL;
-    char wkey[NT_NAME_MAX];
+    char wkey[64];
     double biggest = 0.0;
     for (int k = 0; k < p->wheel_count; k++) {
         nt_vec3 a = nt_vec3_normalize(p->wheels[k].axis);
@@ -326,7 +335,7 @@ static nt_result validate_effective_inertia(const nt_scenario_record *rec, const
         return NT_OK;
     if (!key)
         key = p->body.has_inertia ? "body.inertia" : "body.mass";
-    return nt_validate_fail(rec, err, key,
+    return fail(err, key,
                             "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
                             "the wheels and the damper must fit inside the hull",
                             p->damper.enabled && p->wheel_count ? "damper's and the wheels' moments"
@@ -335,34 +344,26 @@ static nt_result validate_effective_inertia(const nt_scenario_record *rec, const
                             mp->principal_moments.x);
 }
 
-nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, nt_error *err)
-{
-    if (!positive(duration) || duration > NT_MAX_DURATION)
-        return nt_validate_fail(rec, err, "scenario.duration", "must be in (0, %g] s (got %g)", NT_MAX_DURATION,
-                                duration);
-    return NT_OK;
-}
-
-nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
+nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err)
 {
     if (!p)
         return nt_error_set(err, NT_ERR_INPUT, "physics: none given (NULL)");
-    nt_result r = nt_validate_duration(rec, p->duration, err);
-    if (r != NT_OK)
-        return r;
+    if (!positive(p->duration) || p->duration > NT_MAX_DURATION)
+        return fail(err, "scenario.duration", "must be in (0, %g] s (got %g)", NT_MAX_DURATION, p->duration);
+    nt_result r;
     if (p->wheel_count < 0 || p->wheel_count > NT_MAX_WHEELS)
-        return nt_validate_fail(rec, err, "wheel", "%d wheels: 0 to %d", p->wheel_count, NT_MAX_WHEELS);
-    if ((r = validate_body(rec, p, err)) != NT_OK)
+        return fail(err, "wheel", "%d wheels: 0 to %d", p->wheel_count, NT_MAX_WHEELS);
+    if ((r = validate_body(p, err)) != NT_OK)
         return r;
-    if ((r = validate_initial(rec, p, err)) != NT_OK)
+    if ((r = validate_initial(p, err)) != NT_OK)
         return r;
-    if ((r = validate_wheels(rec, p, err)) != NT_OK)
+    if ((r = validate_wheels(p, err)) != NT_OK)
         return r;
-    if ((r = validate_wheel_imbalance(rec, p, err)) != NT_OK)
+    if ((r = validate_wheel_imbalance(p, err)) != NT_OK)
         return r;
-    if ((r = validate_models(rec, p, err)) != NT_OK)
+    if ((r = validate_models(p, err)) != NT_OK)
         return r;
-    if ((r = validate_integrator(rec, p, err)) != NT_OK)
+    if ((r = validate_integrator(p, err)) != NT_OK)
         return r;
     /* Last, the whole system: the shape's own inertia (when no tensor was given) and the sum
      * of hull, wheels and damper must be a body that can exist. */
@@ -370,12 +371,7 @@ nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_de
     nt_mass_props mp;
     nt_system_mass_props(p, &mp);
     if (!nt_inertia_check(mp.inertia, why, sizeof why))
-        return nt_validate_fail(rec, err, p->body.has_inertia ? "body.inertia" : "body.shape",
+        return fail(err, p->body.has_inertia ? "body.inertia" : "body.shape",
                                 "the whole system's inertia is impossible: %s", why);
-    return validate_effective_inertia(rec, p, &mp, err);
-}
-
-nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err)
-{
-    return nt_validate_physics(NULL, p, err);
+    return validate_effective_inertia(p, &mp, err);
 }
