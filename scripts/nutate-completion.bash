@@ -64,7 +64,11 @@ _nutate() {
             mapfile -t COMPREPLY < <(compgen -W "$(_nutate_set_words "$cur")" -- "$cur")
             return;;
         -t|--time|--width|--height|--fps|--duration|--rate|--crf|--preset|--msaa|--panels|--title|\
-        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold)
+        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold|\
+        --vary|--lhs|--seed|--max-tasks|--task|--jobs|--plot)
+            return;;
+        --render)
+            mapfile -t COMPREPLY < <(compgen -W "still video" -- "$cur")
             return;;
     esac
     local w after_dashdash=0

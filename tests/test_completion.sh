@@ -31,4 +31,8 @@ want "--set sections" body. info --set ""
 want "--set wheel section" wheel.1. info --set wh
 want "--set keys" body.mass= info --set body.m
 want "--set wheel keys" wheel.1.static_imbalance= info --set wheel.1.st
+want "verbs: sweep" sweep sw
+want "options of sweep" --vary sweep --va
+want "sweep --render" still sweep --render st
+want "options of gather" --partial gather --pa
 exit $fail

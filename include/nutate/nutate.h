@@ -57,6 +57,7 @@
 #include "nutate/scene.h"
 #include "nutate/sim.h"
 #include "nutate/study.h"
+#include "nutate/sweep.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"
