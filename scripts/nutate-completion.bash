@@ -55,6 +55,9 @@ _nutate() {
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$cur")
             return;;
+        --theme)
+            mapfile -t COMPREPLY < <(compgen -W "dark light" -- "$cur")
+            return;;
         --shaders)
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -d -- "$cur")
@@ -76,7 +79,7 @@ _nutate() {
     compopt -o filenames 2> /dev/null
     case $verb in
         compare) mapfile -t COMPREPLY < <(compgen -f -- "$cur");;
-        presets) ;;
+        presets|palette) ;;
         *) mapfile -t COMPREPLY < <(compgen -W "$(_nutate_presets)" -- "$cur"; compgen -f -X '!*.ini' -- "$cur"; compgen -d -- "$cur");;
     esac
 }

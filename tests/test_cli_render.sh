@@ -74,6 +74,13 @@ PY' "a still decodes as 320x180 RGBA8 and is not blank"
 ok '[ -s "$tmp/direct.mp4" ]' "default output name: SCENARIO.mp4 in the working directory"
 ok '[ -z "$(ls -A "$tmp" | grep tmp-)" ]' "no temporaries left behind"
 
+# --preview: half the size asked for (even), the same frames; a still's preview likewise.
+"$NUTATE" render direct --width 322 --height 182 --duration 0.4 --fps 10 --preview -o "$tmp/pv.mp4" --quiet
+ok '[ "$(probe "$tmp/pv.mp4" width)x$(probe "$tmp/pv.mp4" height)" = 162x92 ]' "render --preview: half of 322x182, even"
+ok '[ "$(probe "$tmp/pv.mp4" nb_read_frames)" = 4 ]' "render --preview: every frame"
+"$NUTATE" still direct --width 320 --height 180 --preview -o "$tmp/pv.png" --quiet
+ok '[ "$(probe "$tmp/pv.png" width)x$(probe "$tmp/pv.png" height)" = 160x90 ]' "still --preview: 160x90"
+
 # Every example scenario renders, whole, at low resolution (5 fps, 160x90).
 for p in $("$NUTATE" presets | awk '{print $1}'); do
   "$NUTATE" render "$p" --width 160 --height 90 --fps 5 -o "$tmp/preset-$p.mp4" --quiet

@@ -152,8 +152,8 @@ static void test_captions_merge_in_time_order(void)
     int n = ev.count;
     r.sc.caption_count = 2;
     r.sc.record.caption_defined[0] = r.sc.record.caption_defined[1] = true;
-    r.sc.captions[0] = (nt_caption_def){ 20.0, "late" };
-    r.sc.captions[1] = (nt_caption_def){ 1.0, "early" };
+    r.sc.captions[0] = (nt_caption_def){ .t = 20.0, .text = "late" };
+    r.sc.captions[1] = (nt_caption_def){ .t = 1.0, .text = "early" };
     ENSURE_OK(nt_events_add_captions(&r.sc, &ev, &err), &err);
     ENSURE(ev.count == n + 2);
     ENSURE(ev.events[0].kind == NT_EVENT_CAPTION && strcmp(ev.events[0].text, "early") == 0);

@@ -84,4 +84,38 @@ done
 compare_expect 0 "caption before its time" plain_1.9.png cap_1.9.png
 compare_expect 1 "caption within its window" plain_2.5.png cap_2.5.png
 compare_expect 0 "caption after its window" plain_6.png cap_6.png
+
+expect_error "caption.1.position: 'middle' is not one of: bottom top center" cap.ini --set caption.1.t=1 \
+    --set caption.1.position=middle
+expect_error "caption.1.duration: must be 0 (the default hold) to 1e9 s (got -1)" cap.ini --set caption.1.t=1 \
+    --set caption.1.duration=-1
+
+# A quick look with --duration shorter than the file's captions: those past it are dropped with
+# one warning (here two of three), not refused.
+cat > late.ini <<'INI'
+[scenario]
+duration = 10
+[body]
+mass = 1
+[initial]
+omega = 0 0 1
+[caption.1]
+t = 1
+text = early
+position = top
+duration = 4
+[caption.2]
+t = 6
+text = late
+[caption.3]
+t = 8
+text = later
+INI
+set +e; "$NUTATE" still late.ini --duration 2 -t 1.5 --width 320 --height 180 -o late.png --quiet 2> late.err; rc=$?
+set -e
+n_warn=$(grep -c "warning: late.ini: --duration 2 s drops 2 captions after it (the first at 6 s)" late.err || true)
+n_lines=$(wc -l < late.err)
+if [ "$rc" -eq 0 ] && [ "$n_warn" -eq 1 ] && [ "$n_lines" -eq 1 ] && [ -s late.png ]; then
+    echo "ok   --duration 2 drops the two later captions with one warning"
+else echo "FAILED: --duration 2: exit $rc, $n_warn warnings in $n_lines lines: $(cat late.err)"; fail=1; fi
 exit $fail

@@ -119,7 +119,8 @@ static void test_overlay_text_on_rgba_image(void)
             if (x >= 3 && x < 40 && y >= 6 && y <= 30) inside++; else outside++;
             /* straight alpha back from premultiplied: opaque pixels carry the exact colour */
             if (p[3] == 255)
-                ENSURE(p[0] == 255 && abs(p[1] - 194) <= 1 && abs(p[2] - 46) <= 1);
+                ENSURE(abs(p[0] - (int)lround(255.0 * nt_color_h.r)) <= 1 && abs(p[1] - (int)lround(255.0 * nt_color_h.g)) <= 1 &&
+                       abs(p[2] - (int)lround(255.0 * nt_color_h.b)) <= 1);
         }
     ENSURE_MSG(inside > 30 && outside == 0, "%d px inside, %d outside", inside, outside);
     nt_image_destroy(&img);

@@ -41,10 +41,12 @@ static int blue_pixels(int *max_x)
 {
     int n = 0;
     *max_x = -1;
+    nt_plot_rgb c = nt_plot_palette(0); /* the first series' colour */
+    int r = (int)lround(255.0 * c.r), g = (int)lround(255.0 * c.g), b = (int)lround(255.0 * c.b);
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             const uint8_t *p = px + 4 * (y * W + x);
-            if (abs(p[2] - 31) < 30 && abs(p[1] - 119) < 30 && abs(p[0] - 180) < 30) {
+            if (abs(p[2] - r) < 30 && abs(p[1] - g) < 30 && abs(p[0] - b) < 30) {
                 n++;
                 if (x > *max_x)
                     *max_x = x;
@@ -141,17 +143,28 @@ static void test_panel_drawn_and_growing(void)
     fixture_run_close(&r);
 }
 
-/* Caption timing: fade in, hold, fade out, in video seconds (time_scale simulated s each). */
+/* Caption timing: fade in, hold, fade out, in video seconds (time_scale simulated s each). An
+ * event's caption holds 2 s, a scenario's own 3 s or its duration (s simulated). */
 static void test_caption_alpha(void)
 {
     ENSURE(nt_caption_alpha(1.99, 2.0, 1.0) == 0.0);
     ENSURE(nt_caption_alpha(2.0, 2.0, 1.0) == 0.0);
     ENSURE_NEAR(nt_caption_alpha(2.15, 2.0, 1.0), 0.5, 1e-12);
     ENSURE(nt_caption_alpha(3.0, 2.0, 1.0) == 1.0);
-    ENSURE(nt_caption_alpha(5.0, 2.0, 1.0) == 1.0);
-    ENSURE(nt_caption_alpha(5.5, 2.0, 1.0) == 0.0);
-    ENSURE(nt_caption_alpha(21.0, 2.0, 12.0) == 1.0); /* a 12x time lapse holds it 36 s */
-    ENSURE(nt_caption_alpha(44.1, 2.0, 12.0) == 0.0);
+    ENSURE(nt_caption_alpha(4.0, 2.0, 1.0) == 1.0);
+    ENSURE_NEAR(nt_caption_alpha(4.25, 2.0, 1.0), 0.5, 1e-12); /* half way through the fade out */
+    ENSURE(nt_caption_alpha(4.5, 2.0, 1.0) == 0.0);
+    ENSURE(nt_caption_alpha(25.0, 2.0, 12.0) == 1.0); /* a 12x time lapse holds it 24 s */
+    ENSURE(nt_caption_alpha(32.1, 2.0, 12.0) == 0.0);
+    nt_event flip = { .t = 2.0, .kind = NT_EVENT_FLIP };
+    nt_event own = { .t = 2.0, .kind = NT_EVENT_CAPTION };
+    nt_event timed = { .t = 2.0, .kind = NT_EVENT_CAPTION, .duration = 8.0 };
+    ENSURE(nt_caption_hold(&flip, 1.0) == 2.0);
+    ENSURE(nt_caption_hold(&own, 4.0) == 3.0);
+    ENSURE(nt_caption_hold(&timed, 4.0) == 2.0); /* 8 s simulated at 4x: 2 s of video */
+    ENSURE(nt_caption_hold(NULL, 1.0) == 0.0);
+    ENSURE(nt_caption_alpha_hold(9.9, 2.0, 8.0, 1.0) == 1.0);
+    ENSURE(nt_caption_alpha_hold(10.5, 2.0, 8.0, 1.0) == 0.0);
 }
 
 /* A scenario's caption at t = 2 s: on the canvas at 2.5 s, not at 1.9 s nor at 5.6 s. */
@@ -163,7 +176,9 @@ static void test_caption_only_within_window(void)
     sc.physics.duration = 10.0;
     sc.caption_count = 1;
     sc.record.caption_defined[0] = true;
-    sc.captions[0] = (nt_caption_def){ 2.0, "the body spins_steadily" };
+    sc.captions[0] = nt_caption_def_default();
+    sc.captions[0].t = 2.0;
+    snprintf(sc.captions[0].text, sizeof sc.captions[0].text, "the body spins_steadily");
     nt_error err = { 0 };
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
@@ -191,6 +206,29 @@ static void test_caption_only_within_window(void)
     ENSURE(changed(0, H - 60, W, H) == 0);
     ENSURE(changed(0, 0, W, H / 2) == 0);
     ENSURE(changed(0, H / 2, W / 2, H) > 500 && changed(W / 2, H / 2, W, H) > 500);
+    nt_plot_video_destroy(v);
+    /* position = top: under the header (here 50 px), clear of the lower half and of the header;
+     * a duration of 6 s holds it to 8 s, gone 0.5 s later. */
+    sc.captions[0].position = NT_CAPTION_TOP;
+    sc.captions[0].duration = 6.0;
+    ENSURE_OK(nt_plot_video_create(&sc, model, &traj, (nt_video_clock){ 10.0, 0.0 }, &v, &err), &err);
+    fill();
+    ENSURE_OK(nt_plot_video_draw_captions_in(v, &canvas, view, 50.0, 60.0, 7.9, &err), &err);
+    ENSURE(changed(0, 0, W, 50) == 0);
+    ENSURE(changed(0, H / 2, W, H) == 0);
+    ENSURE(changed(0, 50, W, H / 2) > 2000);
+    fill();
+    ENSURE_OK(nt_plot_video_draw_captions_in(v, &canvas, view, 50.0, 60.0, 8.6, &err), &err);
+    ENSURE(changed(0, 0, W, H) == 0);
+    /* center: across the middle line. */
+    nt_plot_video_destroy(v);
+    sc.captions[0].position = NT_CAPTION_CENTER;
+    ENSURE_OK(nt_plot_video_create(&sc, model, &traj, (nt_video_clock){ 10.0, 0.0 }, &v, &err), &err);
+    fill();
+    ENSURE_OK(nt_plot_video_draw_captions_in(v, &canvas, view, 50.0, 60.0, 5.0, &err), &err);
+    ENSURE(changed(0, H / 2, W, H / 2 + 8) > 200);
+    ENSURE(changed(0, 0, W, H / 2 - 2) == 0);
+    ENSURE(nt_plot_video_draw_captions_in(NULL, &canvas, view, 50.0, 60.0, 5.0, &err) == NT_ERR_INPUT);
     nt_plot_video_destroy(v);
     nt_trajectory_destroy(&traj);
     nt_model_destroy(model);

@@ -31,7 +31,9 @@ static int orange_near(const nt_image *img, double x, double y)
         for (int dx = -1; dx <= 1; dx++) {
             const uint8_t *p = px(img, x + dx, y + dy);
             double r = p[0], g = p[1], b = p[2];
-            if (r > 90 && g > 0.4 * r && g < 0.8 * r && b < 0.5 * r)
+            /* The space cone's hue (h's gold): green over red as in the palette, little blue. */
+            nt_color c = nt_palette_of(NT_THEME_DARK)->cone[NT_CONE_SPACE];
+            if (r > 90 && fabs(g / r - c.g / c.r) < 0.2 && b < 0.5 * r)
                 return 1;
         }
     return 0;
@@ -73,7 +75,7 @@ static void test_render_cones_three_views(void)
         const nt_scene_cone *sp = &s_on.cones[NT_CONE_SPACE];
         ENSURE(sp->shown);
         /* Space-cone rim points away from omega and the body cone (the side opposite the
-         * contact line), at three azimuths: the rim's orange shows from every direction. */
+         * contact line), at three azimuths: the rim's gold shows from every direction. */
         nt_vec3 across = nt_vec3_normalize(nt_vec3_sub(s_on.contact, nt_vec3_scale(sp->axis, nt_vec3_dot(s_on.contact, sp->axis))));
         nt_vec3 side = nt_vec3_cross(sp->axis, across);
         int seen = 0, probes = 0;
@@ -87,7 +89,7 @@ static void test_render_cones_three_views(void)
                 continue;
             probes++;
             seen += orange_near(&on, x, y);
-            ENSURE_MSG(!orange_near(&off, x, y), "el %.0f: orange at the rim with the cones off", elevations[v]);
+            ENSURE_MSG(!orange_near(&off, x, y), "el %.0f: gold at the rim with the cones off", elevations[v]);
         }
         ENSURE_MSG(probes == 3 && seen == 3, "el %.0f: space cone rim seen at %d of %d probes", elevations[v], seen, probes);
         /* The hull below its CM (along -spin axis, 0.3 of its length): the cones open the other

@@ -41,6 +41,8 @@ typedef struct nt_event {
     double t;                 /* s of simulated time */
     nt_event_kind kind;
     char text[NT_TEXT_MAX];   /* UTF-8, what a caption says */
+    double duration;          /* s of simulated time a [caption.N] holds; 0: the default hold */
+    int position;             /* where its caption sits: nt_caption_position (bottom for events) */
 } nt_event;
 
 typedef struct nt_event_list {

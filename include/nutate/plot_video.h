@@ -57,12 +57,18 @@ NT_API bool nt_plot_video_whole_run(const nt_scenario *sc);
 NT_API bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect *view, nt_plot_rect *plots);
 
 /* Caption timing, in video seconds from the event: fade in over 0.3 s, hold, fade out over
- * 0.5 s, gone 3.5 s after it. */
+ * 0.5 s. An event's caption holds 2 s (gone 2.5 s after it); a [caption.N] holds its
+ * `duration` (s simulated), or 3 s of video without one. */
 #define NT_CAPTION_FADE_IN 0.3
-#define NT_CAPTION_HOLD 3.0
+#define NT_CAPTION_HOLD 2.0
+#define NT_CAPTION_HOLD_OWN 3.0
 #define NT_CAPTION_FADE_OUT 0.5
-/* Opacity 0..1 of a caption of an event at t_event (s simulated) at time t (s simulated). */
+/* Opacity 0..1 of an event's caption at t_event (s simulated) at time t (s simulated). */
 NT_API double nt_caption_alpha(double t, double t_event, double time_scale);
+/* The same for a caption held `hold` s of video from t_event before it fades. */
+NT_API double nt_caption_alpha_hold(double t, double t_event, double hold, double time_scale);
+/* How long (s of video) the caption of e holds at time_scale (s simulated per video s). 0 for NULL. */
+NT_API double nt_caption_hold(const nt_event *e, double time_scale);
 
 typedef struct nt_plot_video nt_plot_video;
 
@@ -83,6 +89,10 @@ NT_API nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_can
 /* Draws the captions visible at t, centred low in `view` above `bottom` px. */
 NT_API nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                              double bottom, double t, nt_error *err);
+/* The same with the header's bottom given (`top`, px below view's top): captions at position
+ * top stack down from under it, centred ones from the middle, low ones up from `bottom`. */
+NT_API nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
+                                                double top, double bottom, double t, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -136,9 +136,13 @@ typedef struct nt_view_def {
 
 /* A caption of the scenario's own, shown on the frame from t for a few seconds. */
 #define NT_MAX_CAPTIONS 32
+/* Where a caption sits in the 3-D view: low (the default), under the title band, or centred. */
+typedef enum nt_caption_position { NT_CAPTION_BOTTOM, NT_CAPTION_TOP, NT_CAPTION_CENTER } nt_caption_position;
 typedef struct nt_caption_def {
     double t;                /* s of simulated time */
     char text[NT_TEXT_MAX];  /* UTF-8 */
+    double duration;         /* s of simulated time it holds before it fades; 0: 3 s of video */
+    int position;            /* nt_caption_position */
 } nt_caption_def;
 
 /* What the physics needs: one satellite (hull, wheels, damper, controller, orbit), its start,

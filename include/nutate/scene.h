@@ -233,7 +233,8 @@ typedef struct nt_scene {
     int storage_capacity;   /* points */
 } nt_scene;
 
-/* The colours of one theme, shared by the scene, the renderer and the overlay. */
+/* The colours of one theme, shared by the scene, the renderer, the overlay and the plots. */
+#define NT_PALETTE_SERIES 6
 typedef struct nt_palette {
     nt_color h, omega, axis[3], hull, wheel, trace_omega, trace_spin;
     nt_color cone[NT_CONE_COUNT];  /* body, space, nutation: outlines (fills at low alpha) */
@@ -241,8 +242,28 @@ typedef struct nt_palette {
     nt_color text, text_dim, halo;  /* overlay text, its secondary lines, the halo behind it */
     nt_color panel, panel_edge;     /* the parameter box */
     nt_color imbalance;             /* the wheels' imbalance marks */
+    nt_color series[NT_PALETTE_SERIES]; /* the plots' series, in order (the same in both themes) */
+    nt_color plot_background;       /* a figure's page */
 } nt_palette;
 NT_API const nt_palette *nt_palette_of(nt_theme theme);
+
+/* One element of a palette with a meaning of its own, for `nutate palette` and the colour-vision
+ * check (docs/rendering.md, "Colour"): the elements of one group are shown together, and
+ * each must stay apart from the others and from the group's backgrounds under simulated
+ * deuteranopia, protanopia and tritanopia. An element given another's colour on purpose names it
+ * in same_as and counts as that one. */
+typedef struct nt_palette_entry {
+    const char *name;     /* "h", "omega", "axis.1", "cone.body", "trace.omega", "series.1", "background.top" */
+    const char *what;     /* what it is, in words */
+    const char *group;    /* "scene" or "plot": shown together */
+    const char *role;     /* "element" or "background" */
+    const char *same_as;  /* NULL, or the element whose colour it shares on purpose */
+    nt_color color;       /* sRGB 0..1, alpha as drawn */
+} nt_palette_entry;
+#define NT_PALETTE_MAX_ENTRIES 32
+/* The elements of a theme's palette (at most max of them into dest; *count is how many there
+ * are). NT_ERR_INPUT for NULL dest or count. */
+NT_API nt_result nt_palette_entries(nt_theme theme, nt_palette_entry *dest, int max, int *count, nt_error *err);
 
 /* Colours of the dark theme, shared by the renderer and the overlay's legend. */
 NT_API extern const nt_color nt_color_h;       /* gold */

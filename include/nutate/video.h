@@ -56,6 +56,10 @@ NT_API nt_result nt_video_output_check_distinct(const char *path, const char *wh
 #define NT_VIDEO_GIF_HEIGHT 360
 #define NT_VIDEO_GIF_FPS 15
 NT_API void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps);
+/* A preview (render --preview): half the width and height (even, at least 16 px each), no
+ * multisampling (*msaa = 1) and, where no x264 preset was chosen (*preset NULL), "ultrafast",
+ * to check a scenario quickly before the real render. NULLs are skipped. */
+NT_API void nt_video_preview(int *width, int *height, int *msaa, const char **preset);
 
 /* A PNG sequence numbers its frames from 0: "f_%03d.png" gives f_000.png, f_001.png, ...
  * ("%%" is a literal percent); the conversion is in the file name, which ends in .png. The

@@ -55,6 +55,7 @@ typedef struct nt_render_opts {
     const char *preset;   /* x264 preset */
     int msaa;             /* 0: default */
     bool no_overlay;
+    bool preview;         /* --preview: half size, no multisampling */
     const char *shaders;  /* directory */
     const char *framemd5; /* path */
     const char *gl;       /* --gl: auto, osmesa, egl; NULL: NUTATE_GL, else auto */
@@ -118,6 +119,7 @@ int nt_cli_simulate(int argc, char **argv);
 int nt_cli_info(int argc, char **argv);
 int nt_cli_plot(int argc, char **argv);
 int nt_cli_compare(int argc, char **argv);
+int nt_cli_palette(int argc, char **argv);
 int nt_cli_presets(int argc, char **argv);
 
 #endif

@@ -18,6 +18,7 @@ static void usage(FILE *f)
             "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate presets\n"
+            "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
             "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
@@ -58,7 +59,7 @@ static const struct {
 } verbs[] = {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-    { "presets", nt_cli_presets },
+    { "presets", nt_cli_presets },   { "palette", nt_cli_palette },
 };
 
 static int find_verb(const char *name)
@@ -71,8 +72,16 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets, palette)\n", name);
     return 2;
+}
+
+/* The library's warnings (a --duration that drops captions, a layout that folds) on stderr. */
+static void log_to_stderr(nt_log_level level, const char *message, void *user)
+{
+    (void)user;
+    if (level == NT_LOG_WARN)
+        fprintf(stderr, "nutate: warning: %s\n", message);
 }
 
 int main(int argc, char **argv)
@@ -82,6 +91,7 @@ int main(int argc, char **argv)
         return 2;
     }
     nt_cli_interrupt_install();
+    nt_log_set_callback(log_to_stderr, NULL);
     const char *verb = argv[1];
     if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */

@@ -34,6 +34,7 @@ static void help(void)
            "  --preset NAME          x264 preset (default veryfast; MP4 only, else a warning)\n"
            "  --msaa N               multisampling (1, 2, 4, 8; default 4)\n"
            "  --no-overlay           3-D scene only, no text\n"
+           "  --preview              half the size, no multisampling: a quick look, several times faster\n"
            "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"
            "  --framemd5 FILE        also write the MD5 of every rendered RGBA frame, one line a frame\n"
            "  --gl auto|osmesa|egl   GL backend (default: $NUTATE_GL, else auto: EGL, then OSMesa)\n"
@@ -45,8 +46,8 @@ static void help(void)
 int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const char *verb)
 {
     const char *a = argv[*i];
-    if (strcmp(a, "--no-overlay") == 0) {
-        o->no_overlay = true;
+    if (strcmp(a, "--no-overlay") == 0 || strcmp(a, "--preview") == 0) {
+        *(a[2] == 'n' ? &o->no_overlay : &o->preview) = true;
         return 1;
     }
     static const char *const with_value[] = { "--crf", "--preset", "--msaa", "--shaders", "--framemd5", "--gl" };
@@ -154,6 +155,8 @@ int nt_cli_render(int argc, char **argv)
     if (o.crf >= 0 && (format == NT_VIDEO_GIF || format == NT_VIDEO_PNG_SEQUENCE))
         nt_cli_warn("render", "--crf sets MP4 and WebM quality: ignored for %s (%s)", out,
                     format == NT_VIDEO_GIF ? "a fixed palette" : "lossless");
+    if (o.preview)
+        nt_video_preview(&width, &height, &o.msaa, &o.preset);
 
     nt_study_def sdef = nt_cli_study_def(&c, "direct-vs-retrograde");
     nt_study *study = NULL;

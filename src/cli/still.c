@@ -6,6 +6,7 @@
 #include "cli/cli.h"
 #include "nutate/limits.h"
 #include "nutate/png.h"
+#include "nutate/video.h"
 
 static void help(void)
 {
@@ -15,7 +16,7 @@ static void help(void)
            "time SECONDS (default 0) to a PNG (RGBA, sRGB). Two or more scenarios: side by side.\n"
            "\n"
            "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
-           "         --no-overlay  --shaders DIR  --duration S  --quiet\n"
+           "         --no-overlay  --preview  --shaders DIR  --duration S  --quiet\n"
            "         --gl auto|osmesa|egl  (GL backend; default $NUTATE_GL, else auto: EGL, then OSMesa)\n"
            "         --no-limits  (allow more than 4096 x 4096 px)\n"
            "OUT may be a character device, FIFO or /dev/stdout (written in place) or a link\n"
@@ -61,6 +62,8 @@ int nt_cli_still(int argc, char **argv)
     int width = c.width, height = c.height; /* 0: the default size; the options are 1..8192 */
     if (nt_frame_size_resolve(&width, &height, &err) != NT_OK)
         return nt_cli_usage_error("still", "%s", err.message);
+    if (o.preview)
+        nt_video_preview(&width, &height, &o.msaa, NULL);
     if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
                                        "pixels", "a smaller frame", &err) != NT_OK)
         return nt_cli_usage_error("still", "%s", err.message);

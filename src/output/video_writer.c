@@ -70,6 +70,20 @@ void nt_video_default_size(nt_video_format format, int *width, int *height, int 
         *fps = gif ? NT_VIDEO_GIF_FPS : 30;
 }
 
+void nt_video_preview(int *width, int *height, int *msaa, const char **preset)
+{
+    if (preset && !*preset)
+        *preset = "ultrafast";
+    int *side[2] = { width, height };
+    for (int i = 0; i < 2; i++)
+        if (side[i] && *side[i] > 0) {
+            int half = (*side[i] / 2 + 1) & ~1; /* even: H.264's 4:2:0 needs it */
+            *side[i] = half < 16 ? (*side[i] < 16 ? *side[i] : 16) : half;
+        }
+    if (msaa)
+        *msaa = 1;
+}
+
 nt_video_format nt_video_format_from_path(const char *path)
 {
     if (!path)

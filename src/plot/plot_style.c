@@ -1,13 +1,13 @@
 /* nutate plot — colours and dash patterns. */
+#include "nutate/scene.h"
 #include "plot_internal.h"
 
 nt_plot_rgb nt_plot_palette(int index)
 {
-    /* Tableau 10, matplotlib's default cycle: distinct, print- and projector-friendly. */
-    static const unsigned hex[10] = { 0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
-                                      0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf };
-    unsigned c = hex[((index % 10) + 10) % 10];
-    return (nt_plot_rgb){ ((c >> 16) & 255) / 255.0, ((c >> 8) & 255) / 255.0, (c & 255) / 255.0 };
+    /* The palette's series (src/scene/palette.c): apart under the common colour-vision
+     * deficiencies on both pages; past the sixth, colours repeat and dashes tell them apart. */
+    nt_color c = nt_palette_of(NT_THEME_DARK)->series[((index % NT_PALETTE_SERIES) + NT_PALETTE_SERIES) % NT_PALETTE_SERIES];
+    return (nt_plot_rgb){ c.r, c.g, c.b };
 }
 
 void nt_plot_set_color(cairo_t *cr, nt_plot_rgb c)
@@ -52,5 +52,6 @@ void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw)
  * colour of the animation's background, so a figure and a video sit together on a slide). */
 nt_plot_rgb nt_plot_background(nt_plot_theme theme)
 {
-    return theme == NT_PLOT_THEME_DARK ? (nt_plot_rgb){ 0.063, 0.075, 0.106 } : (nt_plot_rgb){ 1.0, 1.0, 1.0 };
+    nt_color c = nt_palette_of(theme == NT_PLOT_THEME_DARK ? NT_THEME_DARK : NT_THEME_LIGHT)->plot_background;
+    return (nt_plot_rgb){ c.r, c.g, c.b };
 }

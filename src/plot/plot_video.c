@@ -77,15 +77,38 @@ bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect 
     return true;
 }
 
-double nt_caption_alpha(double t, double t_event, double time_scale)
+double nt_caption_alpha_hold(double t, double t_event, double hold, double time_scale)
 {
     double u = (t - t_event) / (time_scale > 0.0 ? time_scale : 1.0); /* video s since the event */
-    if (!(u >= 0.0) || u >= NT_CAPTION_HOLD + NT_CAPTION_FADE_OUT)
+    if (!(hold > NT_CAPTION_FADE_IN))
+        hold = NT_CAPTION_FADE_IN; /* at least the fade in, at most what a run can last */
+    if (!(u >= 0.0) || u >= hold + NT_CAPTION_FADE_OUT)
         return 0.0;
     double a = u < NT_CAPTION_FADE_IN ? u / NT_CAPTION_FADE_IN : 1.0;
-    if (u > NT_CAPTION_HOLD)
-        a = fmin(a, 1.0 - (u - NT_CAPTION_HOLD) / NT_CAPTION_FADE_OUT);
+    if (u > hold)
+        a = fmin(a, 1.0 - (u - hold) / NT_CAPTION_FADE_OUT);
     return a * a * (3.0 - 2.0 * a); /* smoothstep: no visible jump at either end */
+}
+
+double nt_caption_alpha(double t, double t_event, double time_scale)
+{
+    return nt_caption_alpha_hold(t, t_event, NT_CAPTION_HOLD, time_scale);
+}
+
+double nt_caption_hold(const nt_event *e, double time_scale)
+{
+    if (!e)
+        return 0.0;
+    if (e->kind != NT_EVENT_CAPTION)
+        return NT_CAPTION_HOLD;
+    if (e->duration > 0.0)
+        return e->duration / (time_scale > 0.0 ? time_scale : 1.0);
+    return NT_CAPTION_HOLD_OWN;
+}
+
+static double event_alpha(const nt_event *e, double t, double time_scale)
+{
+    return nt_caption_alpha_hold(t, e->t, nt_caption_hold(e, time_scale), time_scale);
 }
 
 nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
@@ -259,9 +282,17 @@ static void escape_markup(const char *in, char *out, size_t size)
 nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                       double bottom, double t, nt_error *err)
 {
+    return nt_plot_video_draw_captions_in(v, canvas, view, 0.14 * view.height, bottom, t, err);
+}
+
+nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
+                                         double top, double bottom, double t, nt_error *err)
+{
+    if (!v || !canvas)
+        return nt_error_set(err, NT_ERR_INPUT, "captions: NULL plot video or canvas");
     int shown[8], n = 0;
     for (int i = 0; i < v->captions.count && n < 8; i++)
-        if (nt_caption_alpha(t, v->captions.events[i].t, v->time_scale) > 0.0)
+        if (event_alpha(&v->captions.events[i], t, v->time_scale) > 0.0)
             shown[n++] = i;
     if (n == 0)
         return NT_OK;
@@ -281,33 +312,43 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
     v->text.format = NT_PLOT_FORMAT_PNG;
     nt_plot_fonts_options(cr);
     double size = fmax(13.0, fmin(30.0, view.height * 0.034)), pad = 0.55 * size;
-    double y = view.y + view.height - bottom - 0.6 * size; /* the newest caption lowest */
-    for (int k = n - 1; k >= 0; k--) {
-        const nt_event *e = &v->captions.events[shown[k]];
-        double a = nt_caption_alpha(t, e->t, v->time_scale);
-        char text[2 * NT_TEXT_MAX];
-        escape_markup(e->text, text, sizeof text);
-        double w = nt_plot_text_width(&v->text, NT_PLOT_FONT_BOLD, size, text);
-        double maxw = view.width - 4.0 * pad;
-        double s = w > maxw ? size * maxw / w : size;
-        w = fmin(w, maxw);
-        double bh = 1.0 * s + 2.0 * pad, bw = w + 2.4 * pad;
-        double x0 = view.x + 0.5 * (view.width - bw), y0 = y - bh;
-        double r = 0.35 * bh;
-        nt_overlay_rounded_rect(cr, x0, y0, bw, bh, r);
-        cairo_set_source_rgba(cr, 0.04, 0.05, 0.07, 0.78 * a);
-        cairo_fill_preserve(cr);
-        /* An event's caption is edged in amber, the scenario's own in grey. */
-        if (e->kind == NT_EVENT_CAPTION)
-            cairo_set_source_rgba(cr, 0.6, 0.62, 0.66, 0.9 * a);
-        else
-            cairo_set_source_rgba(cr, 0.98, 0.72, 0.22, 0.95 * a);
-        cairo_set_line_width(cr, fmax(1.0, 0.09 * s));
-        cairo_stroke(cr);
-        cairo_set_source_rgba(cr, 0.97, 0.97, 0.98, a);
-        nt_plot_text_draw(&v->text, NT_PLOT_FONT_BOLD, s, text, view.x + 0.5 * view.width, y0 + 0.5 * bh, 0.5, 0.5,
-                          0.0);
-        y = y0 - 0.5 * pad;
+    /* Each position stacks its own: low ones upwards from the footer (the newest lowest), top
+     * ones downwards from under the header, centred ones downwards from the middle. */
+    double y_at[3] = { view.y + view.height - bottom - 0.6 * size, view.y + top + 0.4 * size,
+                       view.y + 0.5 * view.height };
+    for (int pos = NT_CAPTION_BOTTOM; pos <= NT_CAPTION_CENTER; pos++) {
+        double y = y_at[pos];
+        for (int j = 0; j < n; j++) {
+            int k = pos == NT_CAPTION_BOTTOM ? n - 1 - j : j;
+            const nt_event *e = &v->captions.events[shown[k]];
+            if (e->position != pos)
+                continue;
+            double a = event_alpha(e, t, v->time_scale);
+            char text[2 * NT_TEXT_MAX];
+            escape_markup(e->text, text, sizeof text);
+            double w = nt_plot_text_width(&v->text, NT_PLOT_FONT_BOLD, size, text);
+            double maxw = view.width - 4.0 * pad;
+            double s = w > maxw ? size * maxw / w : size;
+            w = fmin(w, maxw);
+            double bh = 1.0 * s + 2.0 * pad, bw = w + 2.4 * pad;
+            double x0 = view.x + 0.5 * (view.width - bw);
+            double y0 = pos == NT_CAPTION_BOTTOM ? y - bh : y;
+            double r = 0.35 * bh;
+            nt_overlay_rounded_rect(cr, x0, y0, bw, bh, r);
+            cairo_set_source_rgba(cr, 0.04, 0.05, 0.07, 0.78 * a);
+            cairo_fill_preserve(cr);
+            /* An event's caption is edged in amber, the scenario's own in grey. */
+            if (e->kind == NT_EVENT_CAPTION)
+                cairo_set_source_rgba(cr, 0.6, 0.62, 0.66, 0.9 * a);
+            else
+                cairo_set_source_rgba(cr, 0.98, 0.72, 0.22, 0.95 * a);
+            cairo_set_line_width(cr, fmax(1.0, 0.09 * s));
+            cairo_stroke(cr);
+            cairo_set_source_rgba(cr, 0.97, 0.97, 0.98, a);
+            nt_plot_text_draw(&v->text, NT_PLOT_FONT_BOLD, s, text, view.x + 0.5 * view.width, y0 + 0.5 * bh, 0.5,
+                              0.5, 0.0);
+            y = pos == NT_CAPTION_BOTTOM ? y0 - 0.5 * pad : y0 + bh + 0.5 * pad;
+        }
     }
     v->text.cr = NULL;
     return nt_overlay_canvas_finish(cr, surf, err);

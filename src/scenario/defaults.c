@@ -52,7 +52,7 @@ nt_integrator_def nt_integrator_def_default(void)
 
 nt_caption_def nt_caption_def_default(void)
 {
-    return (nt_caption_def){ .t = 0.0, .text = "" };
+    return (nt_caption_def){ .t = 0.0, .duration = 0.0, .position = NT_CAPTION_BOTTOM, .text = "" };
 }
 
 nt_physics_def nt_physics_def_default(void)

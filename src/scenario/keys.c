@@ -26,6 +26,7 @@ static const char *const law_names[] = { "none", "lyapunov", NULL };
 static const char *const method_names[] = { "rk4", "dopri5", "dop853", NULL };
 static const char *const theme_names[] = { "dark", "light", NULL };
 static const char *const camera_names[] = { "auto", "inertial", "body", "momentum", "lvlh", "orbit", NULL };
+static const char *const caption_position_names[] = { "bottom", "top", "center", NULL };
 
 #define SC(field) offsetof(nt_scenario, field)
 #define WH(field) offsetof(nt_wheel_def, field)
@@ -90,6 +91,8 @@ static const nt_key_spec scenario_keys[] = {
 static const nt_key_spec caption_keys[] = {
     { "caption", "t", NT_KEY_DOUBLE, CP(t), 1.0, NULL },
     { "caption", "text", NT_KEY_STRING, CP(text), sizeof(((nt_caption_def *)0)->text), NULL },
+    { "caption", "duration", NT_KEY_DOUBLE, CP(duration), 1.0, NULL },
+    { "caption", "position", NT_KEY_ENUM, CP(position), 0, caption_position_names },
     { NULL, NULL, 0, 0, 0, NULL },
 };
 

@@ -59,6 +59,13 @@ static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
         if (!(c->t >= 0.0 && c->t <= sc->physics.duration))
             return nt_validate_fail(&sc->record, err, key,
                                     "must be within the run, 0..%g s (got %g)", sc->physics.duration, c->t);
+        snprintf(key, sizeof key, "caption.%d.duration", i + 1);
+        if (!(c->duration >= 0.0 && c->duration <= 1e9))
+            return nt_validate_fail(&sc->record, err, key, "must be 0 (the default hold) to 1e9 s (got %g)",
+                                    c->duration);
+        snprintf(key, sizeof key, "caption.%d.position", i + 1);
+        if (c->position < NT_CAPTION_BOTTOM || c->position > NT_CAPTION_CENTER)
+            return nt_validate_fail(&sc->record, err, key, "must be bottom, top or center");
         snprintf(key, sizeof key, "caption.%d.text", i + 1);
         if (!c->text[0])
             return nt_validate_fail(&sc->record, err, key, "must not be empty");

@@ -12,49 +12,6 @@
 #include "nutate/scene.h"
 #include "scene_internal.h"
 
-const nt_color nt_color_h = { 1.00f, 0.76f, 0.18f, 1.0f };
-const nt_color nt_color_omega = { 0.20f, 0.88f, 0.95f, 1.0f };
-const nt_color nt_color_axis[3] = { { 0.92f, 0.26f, 0.24f, 1.0f },
-                                    { 0.30f, 0.80f, 0.32f, 1.0f },
-                                    { 0.30f, 0.52f, 1.00f, 1.0f } };
-const nt_color nt_color_hull = { 0.72f, 0.75f, 0.80f, 1.0f };
-const nt_color nt_color_wheel = { 0.85f, 0.55f, 0.25f, 1.0f };
-const nt_color nt_color_trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f };
-const nt_color nt_color_trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f };
-
-/* Dark: the colours above on a blue-black gradient. Light: a white page; each colour darkened
- * until it holds at least 3:1 contrast on white (WCAG's floor for graphics), hues kept so the
- * two themes read alike, and the cones told apart by hue and lightness both (print in grey). */
-static const nt_palette palettes[2] = {
-    { .h = { 1.00f, 0.76f, 0.18f, 1.0f }, .omega = { 0.20f, 0.88f, 0.95f, 1.0f },
-      .axis = { { 0.92f, 0.26f, 0.24f, 1.0f }, { 0.30f, 0.80f, 0.32f, 1.0f }, { 0.30f, 0.52f, 1.00f, 1.0f } },
-      .hull = { 0.72f, 0.75f, 0.80f, 1.0f }, .wheel = { 0.85f, 0.55f, 0.25f, 1.0f },
-      .trace_omega = { 0.20f, 0.88f, 0.95f, 0.85f }, .trace_spin = { 0.95f, 0.45f, 0.85f, 0.85f },
-      .cone = { { 0.45f, 0.66f, 1.00f, 1.0f }, { 1.00f, 0.60f, 0.22f, 1.0f }, { 0.95f, 0.45f, 0.85f, 1.0f } },
-      .grid = { 0.55f, 0.62f, 0.75f, 0.22f },
-      .background_top = { 0.105f, 0.125f, 0.175f, 1.0f }, .background_bottom = { 0.020f, 0.024f, 0.038f, 1.0f },
-      .text = { 0.95f, 0.96f, 0.98f, 1.0f }, .text_dim = { 0.72f, 0.76f, 0.84f, 1.0f },
-      .halo = { 0.0f, 0.0f, 0.0f, 0.30f },
-      .panel = { 0.04f, 0.06f, 0.10f, 0.70f }, .panel_edge = { 0.50f, 0.56f, 0.68f, 0.55f },
-      .imbalance = { 0.98f, 0.98f, 1.00f, 1.0f } },
-    { .h = { 0.78f, 0.48f, 0.00f, 1.0f }, .omega = { 0.00f, 0.52f, 0.70f, 1.0f },
-      .axis = { { 0.80f, 0.12f, 0.10f, 1.0f }, { 0.10f, 0.55f, 0.16f, 1.0f }, { 0.12f, 0.32f, 0.86f, 1.0f } },
-      .hull = { 0.66f, 0.69f, 0.75f, 1.0f }, .wheel = { 0.80f, 0.48f, 0.18f, 1.0f },
-      .trace_omega = { 0.00f, 0.52f, 0.70f, 0.90f }, .trace_spin = { 0.72f, 0.16f, 0.62f, 0.90f },
-      .cone = { { 0.14f, 0.36f, 0.86f, 1.0f }, { 0.86f, 0.40f, 0.00f, 1.0f }, { 0.70f, 0.14f, 0.60f, 1.0f } },
-      .grid = { 0.30f, 0.36f, 0.48f, 0.35f },
-      .background_top = { 1.0f, 1.0f, 1.0f, 1.0f }, .background_bottom = { 0.93f, 0.94f, 0.96f, 1.0f },
-      .text = { 0.08f, 0.09f, 0.12f, 1.0f }, .text_dim = { 0.30f, 0.33f, 0.40f, 1.0f },
-      .halo = { 1.0f, 1.0f, 1.0f, 0.60f },
-      .panel = { 1.0f, 1.0f, 1.0f, 0.85f }, .panel_edge = { 0.55f, 0.60f, 0.70f, 0.80f },
-      .imbalance = { 0.10f, 0.10f, 0.14f, 1.0f } },
-};
-
-const nt_palette *nt_palette_of(nt_theme theme)
-{
-    return &palettes[theme == NT_THEME_LIGHT ? 1 : 0];
-}
-
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest)
 {
     memset(dest, 0, sizeof *dest);

@@ -231,6 +231,8 @@ nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *l, nt_err
         nt_result r = push(l, &cap, sc->captions[i].t, NT_EVENT_CAPTION, sc->captions[i].text, err);
         if (r != NT_OK)
             return r;
+        l->events[l->count - 1].duration = sc->captions[i].duration;
+        l->events[l->count - 1].position = sc->captions[i].position;
     }
     if (l->count > 1)
         qsort(l->events, (size_t)l->count, sizeof *l->events, by_time);

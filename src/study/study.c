@@ -40,13 +40,41 @@ void nt_study_name_of(const char *arg, char *dest, size_t size)
     dest[n] = 0;
 }
 
+/* A --duration shorter than the file's run drops the captions after its end, with one warning
+ * for the file, so a quick look needs no edited copy. */
+static void drop_late_captions(nt_scenario *sc)
+{
+    int kept = 0, dropped = 0;
+    double first = 0.0;
+    for (int i = 0; i < sc->caption_count; i++) {
+        if (sc->captions[i].t > sc->physics.duration) {
+            if (dropped++ == 0 || sc->captions[i].t < first)
+                first = sc->captions[i].t;
+            continue;
+        }
+        sc->captions[kept] = sc->captions[i];
+        sc->record.caption_defined[kept] = sc->record.caption_defined[i];
+        kept++;
+    }
+    if (dropped == 0)
+        return;
+    for (int i = kept; i < sc->caption_count; i++)
+        sc->record.caption_defined[i] = false;
+    sc->caption_count = kept;
+    nt_log(NT_LOG_WARN, "%s: --duration %g s drops %d caption%s after it (the first at %g s)",
+           sc->record.file[0] ? sc->record.file : sc->name, sc->physics.duration, dropped, dropped == 1 ? "" : "s",
+           first);
+}
+
 static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_error *err)
 {
     for (int k = 0; k < def->set_count; k++)
         if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
             return err->code;
-    if (def->duration > 0.0)
+    if (def->duration > 0.0) {
         sc->physics.duration = def->duration;
+        drop_late_captions(sc);
+    }
     return nt_scenario_validate(sc, err);
 }
 
