@@ -15,6 +15,8 @@ nt_result nt_events_add_captions(const nt_scenario *sc, nt_event_list *l, nt_err
         nt_result r = nt_event_list_add(l, sc->captions[i].t, NT_EVENT_CAPTION, sc->captions[i].text, err);
         if (r != NT_OK)
             return r;
+        l->events[l->count - 1].duration = sc->captions[i].duration;
+        l->events[l->count - 1].position = sc->captions[i].position;
     }
     nt_event_list_sort(l);
     return NT_OK;

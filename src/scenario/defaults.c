@@ -8,7 +8,7 @@
 
 nt_caption_def nt_caption_def_default(void)
 {
-    return (nt_caption_def){ .t = 0.0, .text = "" };
+    return (nt_caption_def){ .t = 0.0, .duration = 0.0, .position = NT_CAPTION_BOTTOM, .text = "" };
 }
 
 void nt_scenario_default(nt_scenario *sc)
