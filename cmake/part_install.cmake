@@ -7,7 +7,8 @@
 #                                            nutate_add_image_test() (NutateImageTest.cmake)
 #   bin/nutate, share/man/man1/nutate.1, share/bash-completion/completions/nutate,
 #   share/doc/nutate/LICENSE
-# tests/test_install.sh installs into a temporary prefix and builds two consumers against it.
+# tests/test_install.sh installs into a temporary prefix and builds the examples against it with the
+# README's lines.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -41,6 +42,9 @@ foreach(t nutate_shared nutate_static)
   target_include_directories(${t} INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 endforeach()
 target_link_libraries(nutate_static INTERFACE "$<INSTALL_INTERFACE:${NT_STATIC_DEPS};Threads::Threads>")
+# The headers' own needs, for both: vecmath.h's inline functions call sqrt, acos, ... (libm).
+# pkg-config's Libs carries the same -lm (cmake/nutate.pc.in).
+target_link_libraries(nutate_shared INTERFACE m)
 
 add_library(nutate::nutate ALIAS nutate_shared)
 add_library(nutate::static ALIAS nutate_static)

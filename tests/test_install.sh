@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The install works for a C user: `cmake --install` of this build into a temporary prefix, then
-#   1. a CMake project with find_package(nutate) (tests/install_consumer) builds the shipped
-#      example examples/api/precession_still.c against nutate::nutate (shared) and
-#      nutate::static, and finds the command as nutate::cli;
+#   1. a CMake project with find_package(nutate) (tests/install_consumer) builds every shipped
+#      example examples/api/*.c against nutate::nutate (shared) and nutate::static with the
+#      README's one line and nothing more (no -lm: the targets carry what the headers need),
+#      and finds the command as nutate::cli;
 #   1b. examples/ci (nutate_add_image_test) configures against it and its tests run;
-#   2. the same source built by hand with `pkg-config --cflags --libs nutate` (shared), and
-#      `pkg-config --static` linking libnutate.a;
+#   2. the same sources built by hand with exactly the README's `cc my.c $(pkg-config --cflags
+#      --libs nutate)` (shared), and precession_still with `pkg-config --static` linking
+#      libnutate.a;
 # each program runs (it checks the simulation against the closed form itself) and renders a
 # still, which must decode as a 640x360 PNG that is not blank. The prefix holds no source
 # paths: the headers compile from it alone, and the .pc file is relocated by ${pcfiledir}.
@@ -14,7 +16,7 @@ set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
 fail=0
-src="$NUTATE_SOURCE_DIR/examples/api/precession_still.c"
+src="$NUTATE_SOURCE_DIR/examples/api/precession_still.c"  # the one --static builds
 P="$W/prefix"
 
 cmake --install "$NUTATE_BUILD_DIR" --prefix "$P" > install.log
@@ -62,16 +64,22 @@ PY
     then echo "ok   $name: ran and wrote a 640x360 picture"; else echo "FAILED: $name: bad PNG"; fail=1; fi
 }
 
-# 1. find_package(nutate)
+# 1. find_package(nutate): every example, each with the README's one line
+#    (target_link_libraries(my PRIVATE nutate::nutate), or nutate::static) and nothing added.
 cc=$(sed -n 's/^CMAKE_C_COMPILER:[A-Z]*=//p' "$NUTATE_BUILD_DIR/CMakeCache.txt")
+examples=("$NUTATE_SOURCE_DIR"/examples/api/*.c)
 if cmake -S "$NUTATE_SOURCE_DIR/tests/install_consumer" -B cm -G Ninja -DCMAKE_PREFIX_PATH="$P" \
         -DCMAKE_C_COMPILER="${cc:-cc}" -DCMAKE_C_FLAGS="${cflags[*]:-}" -DCMAKE_BUILD_TYPE=Release \
-        -DNT_CONSUMER_SOURCE="$src" > cm.log 2>&1 && cmake --build cm >> cm.log 2>&1; then
-    echo "ok   find_package(nutate): built against nutate::nutate and nutate::static"
-    check_still cmake_shared cm/consumer_shared
-    check_still cmake_static cm/consumer_static
-    if readelf -d cm/consumer_shared | grep -q 'NEEDED.*libnutate.so'; then echo "ok   nutate::nutate is the shared library"
-    else echo "FAILED: consumer_shared does not need libnutate.so"; fail=1; fi
+        -DNT_CONSUMER_SOURCES="$(IFS=';'; echo "${examples[*]}")" > cm.log 2>&1 && cmake --build cm >> cm.log 2>&1; then
+    echo "ok   find_package(nutate): ${#examples[@]} examples built against nutate::nutate and nutate::static"
+    check_still cmake_shared cm/precession_still_shared
+    check_still cmake_static cm/precession_still_static
+    for kind in shared static; do
+        if cm/cubesat_wheels_$kind > cubesat_$kind.log 2>&1; then echo "ok   cubesat_wheels ($kind) ran"
+        else echo "FAILED: cubesat_wheels ($kind): $(tail -3 cubesat_$kind.log)"; fail=1; fi
+    done
+    if readelf -d cm/precession_still_shared | grep -q 'NEEDED.*libnutate.so'; then echo "ok   nutate::nutate is the shared library"
+    else echo "FAILED: precession_still_shared does not need libnutate.so"; fail=1; fi
     if [ "$(cat cm/cli_path.txt)" = "$P/bin/nutate" ] && "$(cat cm/cli_path.txt)" --version > /dev/null; then
         echo "ok   nutate::cli is $P/bin/nutate"
     else echo "FAILED: nutate::cli is '$(cat cm/cli_path.txt)'"; fail=1; fi
@@ -90,14 +98,26 @@ else
     echo "FAILED: examples/ci against the install: $(tail -15 ci.log)"; fail=1
 fi
 
-# 2. pkg-config
+# 2. pkg-config: every example with the README's line, `cc my.c $(pkg-config --cflags --libs
+#    nutate)`, and nothing added (the sanitizer build's runtime aside).
 export PKG_CONFIG_PATH="$P/$libdir/pkgconfig"
-if ${cc:-cc} -std=c17 "${cflags[@]}" -o pc_shared "$src" $(pkg-config --cflags --libs nutate) -lm > pc.log 2>&1; then
-    check_still pkgconfig_shared env LD_LIBRARY_PATH="$P/$libdir" ./pc_shared
-    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_shared | grep -q "$P/$libdir/libnutate.so"; then echo "ok   pkg-config: linked the installed libnutate.so"
-    else echo "FAILED: pc_shared does not load $P/$libdir/libnutate.so"; fail=1; fi
-else
-    echo "FAILED: pkg-config --cflags --libs nutate: $(tail -5 pc.log)"; fail=1
+for src in "${examples[@]}"; do
+    name=$(basename "$src" .c)
+    # shellcheck disable=SC2046
+    if ${cc:-cc} "${cflags[@]}" "$src" -o "pc_$name" $(pkg-config --cflags --libs nutate) > "pc_$name.log" 2>&1; then
+        echo "ok   pkg-config: $name built with the README's line"
+    else
+        echo "FAILED: cc $name.c \$(pkg-config --cflags --libs nutate): $(tail -5 "pc_$name.log")"; fail=1
+    fi
+done
+if [ -x pc_precession_still ]; then
+    check_still pkgconfig_shared env LD_LIBRARY_PATH="$P/$libdir" ./pc_precession_still
+    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_precession_still | grep -q "$P/$libdir/libnutate.so"; then echo "ok   pkg-config: linked the installed libnutate.so"
+    else echo "FAILED: pc_precession_still does not load $P/$libdir/libnutate.so"; fail=1; fi
+fi
+if [ -x pc_cubesat_wheels ]; then
+    if LD_LIBRARY_PATH="$P/$libdir" ./pc_cubesat_wheels > pc_cubesat.log 2>&1; then echo "ok   pkg-config: cubesat_wheels ran"
+    else echo "FAILED: pkg-config cubesat_wheels: $(tail -3 pc_cubesat.log)"; fail=1; fi
 fi
 if ${cc:-cc} -std=c17 "${cflags[@]}" -static-libgcc -o pc_static "$src" $(pkg-config --cflags nutate) \
         "$P/$libdir/libnutate.a" $(pkg-config --static --libs nutate | sed 's/-lnutate//') > pcs.log 2>&1; then
