@@ -2,7 +2,8 @@
 """SciPy baseline for bench_sim: the torque-free rigid body of bench_sim.c (full inertia
 tensor, state q (4) + omega (3), q' = 1/2 q (x) (0, omega), I omega' = -omega x I omega),
 integrated by scipy.integrate.solve_ivp(method="DOP853") at the same tolerances over the same
-time. Prints one line: "scipy_dop853 <median wall s> <steps> <nfev> <rel energy error>".
+time. Prints one line: "scipy_dop853 <median wall s> <steps> <nfev> <rel energy error>
+<median CPU s>" (the CPU time of the integration alone, time.process_time).
 Usage: scipy_torque_free.py [T=100] [rtol=1e-10] [atol=1e-12] [repeats=5]"""
 import sys
 import time
@@ -40,16 +41,19 @@ def energy(y):
 
 def main():
     y0 = np.concatenate((Q0, W0))
-    times = []
+    times, cpus = [], []
     sol = None
     for _ in range(REPEATS):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         sol = solve_ivp(rhs, (0.0, T), y0, method="DOP853", rtol=RTOL, atol=ATOL)
         times.append(time.perf_counter() - start)
+        cpus.append(time.process_time() - cpu)
     times.sort()
+    cpus.sort()
     e0 = energy(y0)
     err = abs(energy(sol.y[:, -1]) - e0) / e0
-    print("scipy_dop853 %.6f %d %d %.3g" % (times[len(times) // 2], len(sol.t) - 1, sol.nfev, err))
+    print("scipy_dop853 %.6f %d %d %.3g %.6f" % (times[len(times) // 2], len(sol.t) - 1, sol.nfev, err,
+                                               cpus[len(cpus) // 2]))
 
 
 if __name__ == "__main__":

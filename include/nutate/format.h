@@ -1,6 +1,6 @@
 /* nutate — numbers as text: written for the files the library and the command write (CSV), and
  * read, by one parser, from scenario files, --set values and the command's options.
- * Owner: core. */
+ * Owner: core. Threads: any (no shared state). */
 #ifndef NUTATE_FORMAT_H
 #define NUTATE_FORMAT_H
 
@@ -16,9 +16,11 @@ extern "C" {
 /* The room nt_format_double needs at most: sign, 17 digits, point, "e-308", NUL. */
 #define NT_FORMAT_DOUBLE_MAX 32
 
-/* Writes v as the first of %.15g, %.16g and %.17g that strtod reads back to exactly v: the
- * fewest significant digits (0.1 is "0.1", not "0.10000000000000001"; 17 significant digits always suffice for a double),
- * in the C locale's notation as printf writes it ("1e-05", "-0", "inf", "nan"). Returns the
+/* Writes v in the fewest significant digits that strtod reads back to exactly v, the nearest
+ * such decimal when several are as short (0.1 is "0.1", not "0.10000000000000001"; at most 17),
+ * laid out as printf's %.15g would write those digits (%.16g, %.17g for 16, 17 digits), in the
+ * C locale's notation ("1e-05", "-0", "5e-324", "inf", "nan"). No printf, no strtod, no locale:
+ * safe and fast from any thread. Returns the
  * length, as snprintf does (the text is truncated, NUL-terminated, when size is too small;
  * NT_FORMAT_DOUBLE_MAX is always enough). */
 NT_API int nt_format_double(char *buf, size_t size, double v);
