@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "nutate/frame.h"
+#include "nutate/render.h"
 #include "nutate/scenario.h"
 #include "nutate/sim.h"
 #include "nutate/video.h"
@@ -149,6 +150,17 @@ int main(int argc, char **argv)
     }
     printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
            nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
+    {   /* the device: a renderer of the same backend says which (EGL chooses one per process) */
+        nt_renderer_def rdef = nt_renderer_def_default();
+        rdef.width = rdef.height = 16;
+        rdef.msaa_samples = 1;
+        rdef.backend = nt_frame_renderer_backend(fr);
+        nt_renderer *probe = NULL;
+        if (nt_renderer_create(&rdef, &probe, NULL) == NT_OK)
+            printf("GL device: %s (NUTATE_GL_DEVICE=%s)\n", nt_renderer_gl_device(probe),
+                   getenv("NUTATE_GL_DEVICE") ? getenv("NUTATE_GL_DEVICE") : "auto");
+        nt_renderer_destroy(probe);
+    }
     nt_image *imgs = calloc((size_t)frames, sizeof *imgs);
     double encode_cpu_ms[50], e2e_cpu[50], still_cpu[50], one_cpu[50], mpl_cpu[50], mpl1_cpu[50], mpl_still_cpu[50];
     double render_ms[50], render_cpu_ms[50], encode_ms[50], e2e_s[50], still_s[50], mpl_s[50], plain_ms[50], one_s[50],

@@ -72,6 +72,10 @@ NT_API const char *nt_renderer_info(const nt_renderer *r);
 NT_API nt_gl_backend nt_renderer_backend(const nt_renderer *r);
 NT_API const char *nt_renderer_gl_renderer(const nt_renderer *r);
 NT_API const char *nt_renderer_gl_version(const nt_renderer *r);
+/* Which device draws: "hardware: EGL device 0 of 2 (/dev/dri/renderD128)", "EGL surfaceless
+ * platform (no hardware EGL device among 1)", "software: OSMesa (...)"; NUTATE_GL_DEVICE chooses
+ * among EGL's devices (docs/rendering.md). "" for NULL. */
+NT_API const char *nt_renderer_gl_device(const nt_renderer *r);
 NT_API int nt_renderer_samples(const nt_renderer *r);
 
 /* Starts a frame (makes the context current on this thread) and clears colour and depth of the

@@ -52,11 +52,14 @@ int nt_cli_gl_report(nt_gl_backend want, bool as_json)
         json_string(nt_renderer_gl_renderer(r));
         printf(", \"version\": ");
         json_string(nt_renderer_gl_version(r));
+        printf(", \"device\": ");
+        json_string(nt_renderer_gl_device(r));
         printf("}}\n");
     } else {
         printf("%-10s %s%s\n", "backend", backend, want == NT_GL_AUTO ? " (auto)" : "");
         printf("%-10s %s\n", "renderer", nt_renderer_gl_renderer(r));
         printf("%-10s %s\n", "version", nt_renderer_gl_version(r));
+        printf("%-10s %s\n", "device", nt_renderer_gl_device(r));
     }
     nt_renderer_destroy(r);
     return 0;

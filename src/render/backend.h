@@ -2,8 +2,8 @@
  *
  * The renderer only ever draws into framebuffer objects of its own, so a backend needs to give
  * nothing but a current context and its entry points: no window, no default framebuffer of any
- * useful size. Two backends fit the same five operations (create a context, make it current
- * on the calling thread, release it, look entry points up, destroy): OSMesa (backend_osmesa.c:
+ * useful size. Two backends fit the same six operations (create a context, make it current
+ * on the calling thread, release it, look entry points up, destroy, name the device): OSMesa (backend_osmesa.c:
  * Mesa's llvmpipe, no GPU, no display; gone from Mesa >= 25.1) and EGL without a window system
  * (backend_egl.c: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device; llvmpipe or a
  * GPU). Both libraries are dlopen'ed on the first context, so one binary runs with either;
@@ -32,6 +32,9 @@ typedef struct nt_gl_backend_ops {
     /* Releases the context (making it not current first); NULL is a no-op. Called through
      * nt_gl_context_destroy only. */
     void (*destroy)(void *ctx);
+    /* Which device draws, once a context was created ("hardware: EGL device 0 of 2
+     * (/dev/dri/renderD128)", "EGL surfaceless platform (...)"): for reports. */
+    const char *(*device)(void);
 } nt_gl_backend_ops;
 
 /* The current context across the backends (gl_current.c). Both libraries set the one current
@@ -49,6 +52,10 @@ void nt_gl_context_destroy(const nt_gl_backend_ops *ops, void *ctx);
  * nt_backend_dlsym copies symbol `name` into the function pointer at dest (size bytes). */
 void *nt_backend_dlopen(const char *env, const char *const *names, char *why, size_t why_size);
 bool nt_backend_dlsym(void *lib, const char *name, void *dest, size_t size, char *why, size_t why_size);
+
+/* Whether NUTATE_GL_DEVICE's value is one backend_egl.c knows: unset, empty, auto, hardware,
+ * software, a device number from 0, or a path (gl_backend.c). */
+bool nt_gl_device_name_valid(const char *name);
 
 extern const nt_gl_backend_ops nt_gl_backend_osmesa;
 extern const nt_gl_backend_ops nt_gl_backend_egl;

@@ -1,8 +1,12 @@
 /* nutate — the EGL context backend: a GL 3.3 core context with no window system and no surface.
  *
- * The display comes from EGL_MESA_platform_surfaceless (Mesa: a GPU's render node when Mesa
- * has a driver for it, else llvmpipe), else from EGL_EXT_platform_device (the first device that
- * gives a context: NVIDIA's driver, or Mesa's software device). The context is bound with
+ * The display: NUTATE_GL_DEVICE chooses (docs/rendering.md). Unset or `auto`, a hardware
+ * device of EGL_EXT_platform_device is preferred (one without EGL_MESA_device_software: a GPU
+ * under Mesa's or NVIDIA's driver), the first that initialises; with none (or with Mesa's own
+ * LIBGL_ALWAYS_SOFTWARE set), EGL_MESA_platform_surfaceless (llvmpipe where there is no GPU),
+ * then any device. `hardware`, `software`, a device number (0 = the first eglQueryDevicesEXT
+ * gives) or a /dev/dri file (the device's DRM node or render node) take that device or fail:
+ * no silent fallback when a device was named. The context is bound with
  * eglBindAPI(EGL_OPENGL_API), made current with no surface (EGL_KHR_surfaceless_context): the
  * renderer draws only into its own framebuffer objects, exactly as with OSMesa.
  *
@@ -45,12 +49,14 @@ static struct {
 #undef NT_EGL_MEMBER
     PFNEGLGETPLATFORMDISPLAYEXTPROC eglGetPlatformDisplayEXT;
     PFNEGLQUERYDEVICESEXTPROC eglQueryDevicesEXT;
+    PFNEGLQUERYDEVICESTRINGEXTPROC eglQueryDeviceStringEXT;
 } egl;
 
 static bool egl_loaded;
 static char egl_failure[NT_ERROR_MESSAGE_MAX];
 static EGLDisplay egl_display = EGL_NO_DISPLAY;
 static char egl_platform[64];   /* how egl_display was found, for messages */
+static char egl_device[160];    /* which device it is, for nutate info --gl and bench_render */
 
 /* Whether the space-separated extension list has `name` as a whole word. */
 static bool has_extension(const char *list, const char *name)
@@ -122,27 +128,80 @@ static void egl_load_once(void)
         snprintf(egl_failure, sizeof egl_failure, "libEGL has no client extensions or eglGetPlatformDisplayEXT");
         return;
     }
-    char why_surfaceless[160] = "EGL_MESA_platform_surfaceless not offered";
-    char why_device[200] = "EGL_EXT_platform_device not offered";
-    if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
-        egl_display = try_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, why_surfaceless,
-                                  sizeof why_surfaceless);
-        snprintf(egl_platform, sizeof egl_platform, "surfaceless platform");
+    char want[80];
+    const char *env = getenv("NUTATE_GL_DEVICE");
+    snprintf(want, sizeof want, "%s", env && *env ? env : "auto");
+    bool by_path = want[0] == '/';
+    bool by_index = !by_path && want[0] >= '0' && want[0] <= '9';
+    long index = by_index ? strtol(want, NULL, 10) : -1;
+    if (!nt_gl_device_name_valid(want)) {
+        snprintf(egl_failure, sizeof egl_failure, "NUTATE_GL_DEVICE: '%.40s' names no device (auto, hardware, "
+                 "software, a device number from 0, or a /dev/dri file)", want);
+        return;
     }
-    if (egl_display == EGL_NO_DISPLAY && has_extension(client, "EGL_EXT_platform_device")) {
+    const char *sw_env = getenv("LIBGL_ALWAYS_SOFTWARE");
+    bool prefer_hw = strcmp(want, "auto") == 0 && !(sw_env && *sw_env && strcmp(sw_env, "0") != 0);
+
+    EGLDeviceEXT devices[16];
+    EGLint n = 0;
+    if (has_extension(client, "EGL_EXT_platform_device")) {
         egl.eglQueryDevicesEXT = (PFNEGLQUERYDEVICESEXTPROC)egl.eglGetProcAddress("eglQueryDevicesEXT");
-        EGLDeviceEXT devices[16];
-        EGLint n = 0;
-        if (!egl.eglQueryDevicesEXT || !egl.eglQueryDevicesEXT(16, devices, &n) || n < 1)
-            snprintf(why_device, sizeof why_device, "no EGL device");
+        egl.eglQueryDeviceStringEXT =
+            (PFNEGLQUERYDEVICESTRINGEXTPROC)egl.eglGetProcAddress("eglQueryDeviceStringEXT");
+        if (!egl.eglQueryDevicesEXT || !egl.eglQueryDeviceStringEXT || !egl.eglQueryDevicesEXT(16, devices, &n))
+            n = 0;
+    }
+    char why_device[200] = "no EGL device (EGL_EXT_platform_device)";
+    char listed[200] = "";
+    if (n > 0)
+        snprintf(why_device, sizeof why_device, "none matched");
+    char why_surfaceless[160] = "EGL_MESA_platform_surfaceless not offered";
+    /* Pass 0: the device named, or a hardware one; pass 1 (auto only): surfaceless, then any. */
+    for (EGLint i = 0; i < n && egl_display == EGL_NO_DISPLAY; i++) {
+        const char *ext = egl.eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
+        bool software = has_extension(ext, "EGL_MESA_device_software");
+        const char *node = has_extension(ext, "EGL_EXT_device_drm_render_node")
+                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_RENDER_NODE_FILE_EXT) : NULL;
+        const char *card = has_extension(ext, "EGL_EXT_device_drm")
+                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_DEVICE_FILE_EXT) : NULL;
+        size_t len = strlen(listed);
+        snprintf(listed + len, sizeof listed - len, "%s%d %s%s%s", i ? ", " : "", (int)i,
+                 software ? "software" : "hardware", node || card ? " " : "", node ? node : card ? card : "");
+        bool named = by_index   ? index == i
+                     : by_path  ? (node && strcmp(node, want) == 0) || (card && strcmp(card, want) == 0)
+                     : strcmp(want, "software") == 0 ? software
+                                                     : !software && (prefer_hw || strcmp(want, "hardware") == 0);
+        if (!named)
+            continue;
+        egl_display = try_display(EGL_PLATFORM_DEVICE_EXT, devices[i], why_device, sizeof why_device);
+        snprintf(egl_platform, sizeof egl_platform, "device platform, device %d of %d", (int)i, (int)n);
+        snprintf(egl_device, sizeof egl_device, "%s: EGL device %d of %d%s%s%s", software ? "software" : "hardware",
+                 (int)i, (int)n, node || card ? " (" : "", node ? node : card ? card : "", node || card ? ")" : "");
+    }
+    if (egl_display == EGL_NO_DISPLAY && strcmp(want, "auto") == 0) {
+        if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
+            egl_display = try_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, why_surfaceless,
+                                      sizeof why_surfaceless);
+            snprintf(egl_platform, sizeof egl_platform, "surfaceless platform");
+            if (prefer_hw)
+                snprintf(egl_device, sizeof egl_device, "EGL surfaceless platform (no hardware EGL device among %d)",
+                         (int)n);
+            else
+                snprintf(egl_device, sizeof egl_device, "EGL surfaceless platform (LIBGL_ALWAYS_SOFTWARE set)");
+        }
         for (EGLint i = 0; i < n && egl_display == EGL_NO_DISPLAY; i++) {
             egl_display = try_display(EGL_PLATFORM_DEVICE_EXT, devices[i], why_device, sizeof why_device);
-            snprintf(egl_platform, sizeof egl_platform, "device platform, device %d of %d", (int)i + 1, (int)n);
+            snprintf(egl_platform, sizeof egl_platform, "device platform, device %d of %d", (int)i, (int)n);
+            snprintf(egl_device, sizeof egl_device, "EGL device %d of %d", (int)i, (int)n);
         }
     }
     if (egl_display == EGL_NO_DISPLAY) {
-        snprintf(egl_failure, sizeof egl_failure, "no display without a window system (surfaceless: %s; device: %s)",
-                 why_surfaceless, why_device);
+        if (strcmp(want, "auto") == 0)
+            snprintf(egl_failure, sizeof egl_failure, "no display without a window system (surfaceless: %s; "
+                     "device: %s)", why_surfaceless, why_device);
+        else
+            snprintf(egl_failure, sizeof egl_failure, "NUTATE_GL_DEVICE=%.40s: no such EGL device gives a display "
+                     "(the devices: %s; %s)", want, n ? listed : "none", why_device);
         return;
     }
     egl_loaded = true;
@@ -216,6 +275,11 @@ static nt_result egl_create(void **out, nt_error *err)
     return NT_OK;
 }
 
+static const char *egl_device_name(void)
+{
+    return egl_device;
+}
+
 static nt_gl_proc egl_get_proc(void *p, const char *name)
 {
     (void)p;
@@ -223,5 +287,5 @@ static nt_gl_proc egl_get_proc(void *p, const char *name)
 }
 
 const nt_gl_backend_ops nt_gl_backend_egl = {
-    "egl", egl_create, egl_make_current, egl_release, egl_get_proc, egl_destroy
+    "egl", egl_create, egl_make_current, egl_release, egl_get_proc, egl_destroy, egl_device_name
 };

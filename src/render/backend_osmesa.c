@@ -162,6 +162,11 @@ static nt_gl_proc osm_get_proc(void *p, const char *name)
     return (nt_gl_proc)osm.OSMesaGetProcAddress(name);
 }
 
+static const char *osm_device(void)
+{
+    return "software: OSMesa (Mesa's off-screen library, llvmpipe)";
+}
+
 const nt_gl_backend_ops nt_gl_backend_osmesa = {
-    "osmesa", osm_create, osm_make_current, osm_release, osm_get_proc, osm_destroy
+    "osmesa", osm_create, osm_make_current, osm_release, osm_get_proc, osm_destroy, osm_device
 };

@@ -35,7 +35,7 @@ struct nt_renderer {
     nt_gl gl;
     int width, height, samples;
     char info[320];
-    char gl_renderer[128], gl_version[128];
+    char gl_renderer[128], gl_version[128], gl_device[160];
     program mesh_prog, line_prog, bg_prog;
     gpu_mesh meshes[NT_MESH_ALL_COUNT];
     GLuint empty_vao;
@@ -95,9 +95,13 @@ static nt_result open_backend(nt_renderer *r, nt_gl_backend b, nt_error *err)
 
 /* NT_GL_AUTO: EGL first, OSMesa second (docs/rendering.md: EGL is what Mesa keeps and what
  * reaches a GPU; on llvmpipe the two give the same bytes). When neither gives a context, the
- * error names both and why each failed. */
+ * error names both and why each failed. NUTATE_GL_DEVICE naming a device (anything but auto)
+ * asks for EGL's device: no OSMesa in its place. */
 static nt_result open_any_backend(nt_renderer *r, nt_gl_backend want, nt_error *err)
 {
+    const char *device = getenv("NUTATE_GL_DEVICE");
+    if (want == NT_GL_AUTO && device && *device && strcmp(device, "auto") != 0)
+        want = NT_GL_EGL;
     if (want != NT_GL_AUTO)
         return open_backend(r, want, err);
     nt_error egl_err = { 0 }, osm_err = { 0 };
@@ -333,6 +337,7 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
         const char *ren = (const char *)gl->GetString(GL_RENDERER);
         snprintf(r->gl_version, sizeof r->gl_version, "%s", ver ? ver : "?");
         snprintf(r->gl_renderer, sizeof r->gl_renderer, "%s", ren ? ren : "?");
+        snprintf(r->gl_device, sizeof r->gl_device, "%s", r->backend->device());
         snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s backend", r->gl_version, r->gl_renderer, r->samples,
                  r->backend->name);
         if (gl->GetError() != GL_NO_ERROR)
@@ -381,6 +386,7 @@ const char *nt_renderer_info(const nt_renderer *r) { return r->info; }
 nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r->backend_id; }
 const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r->gl_renderer; }
 const char *nt_renderer_gl_version(const nt_renderer *r) { return r->gl_version; }
+const char *nt_renderer_gl_device(const nt_renderer *r) { return r ? r->gl_device : ""; }
 int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
 
 /* ---------------------------------------------------------------- frames */
