@@ -55,6 +55,9 @@ _nutate() {
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$cur")
             return;;
+        --theme)
+            mapfile -t COMPREPLY < <(compgen -W "dark light" -- "$cur")
+            return;;
         --shaders)
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -d -- "$cur")
@@ -64,7 +67,11 @@ _nutate() {
             mapfile -t COMPREPLY < <(compgen -W "$(_nutate_set_words "$cur")" -- "$cur")
             return;;
         -t|--time|--width|--height|--fps|--duration|--rate|--crf|--preset|--msaa|--panels|--title|\
-        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold)
+        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold|\
+        --vary|--lhs|--seed|--max-tasks|--task|--jobs|--plot)
+            return;;
+        --render)
+            mapfile -t COMPREPLY < <(compgen -W "still video" -- "$cur")
             return;;
     esac
     local w after_dashdash=0
@@ -76,7 +83,7 @@ _nutate() {
     compopt -o filenames 2> /dev/null
     case $verb in
         compare) mapfile -t COMPREPLY < <(compgen -f -- "$cur");;
-        presets) ;;
+        presets|palette) ;;
         *) mapfile -t COMPREPLY < <(compgen -W "$(_nutate_presets)" -- "$cur"; compgen -f -X '!*.ini' -- "$cur"; compgen -d -- "$cur");;
     esac
 }
