@@ -42,7 +42,8 @@ NT_API nt_result nt_output_target_resolve(const char *path, nt_output_target *t,
  * canonical name (so a hard link, "./x" and "x", and a link and its target all match). */
 NT_API bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b);
 /* NT_ERR_INPUT "what_a A and what_b B are the same file" when a and b name one file; NT_OK when
- * not (or when either cannot be resolved: that error belongs to its own check). */
+ * not (or when either cannot be resolved: that error belongs to its own check). A NULL a or b
+ * is no output (NT_OK); a NULL what_a or what_b reads "output". */
 NT_API nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b,
                                           nt_error *err);
 /* Opens a direct target for writing ("wb"; a descriptor alias is dup'ed, so `>>` appends). A

@@ -40,7 +40,7 @@ NT_API nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt
  * dimensions; a frame of another size is NT_ERR_INPUT). */
 NT_API nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err);
 /* Writes out, renames into place and frees. On failure nothing is left at the path; f is freed
- * either way. */
+ * either way. A NULL f is nothing to close (NT_OK), as _destroy(NULL) is. */
 NT_API nt_result nt_framemd5_close(nt_framemd5 *f, nt_error *err);
 /* Removes the temporary and frees; abort(NULL) does nothing. */
 NT_API void nt_framemd5_abort(nt_framemd5 *f);

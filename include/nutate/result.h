@@ -37,10 +37,11 @@ typedef struct nt_error {
     char message[NT_ERROR_MESSAGE_MAX];
 } nt_error;
 
-/* Fills err (may be NULL) with code and a printf-style message; returns code. The message is
- * kept printable and one line whatever the input it quotes: control characters (newlines, ESC,
- * ...) and bytes that are not UTF-8 are written as \xNN (nt_text_escape), and a message longer
- * than NT_ERROR_MESSAGE_MAX is cut visibly, ending in "…". */
+/* Fills err (may be NULL) with code and a printf-style message (fmt NULL: an empty one);
+ * returns code. The message is kept printable and one line whatever the input it quotes:
+ * control characters (newlines, ESC, ...) and bytes that are not UTF-8 are written as \xNN
+ * (nt_text_escape), and a message longer than NT_ERROR_MESSAGE_MAX is cut visibly, ending in
+ * "…". */
 NT_API nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
 #if defined(__GNUC__)
            __attribute__((format(printf, 3, 4)))

@@ -46,7 +46,8 @@ NT_API void nt_video_encoded_size(nt_video_format format, int width, int height,
  * place (NT_ERR_INPUT). For checking before any work starts. */
 NT_API nt_result nt_video_output_check(const char *path, nt_error *err);
 /* NT_ERR_INPUT when `other` (another output of the same command, named `what` in the message)
- * is the video file itself or, for a PNG sequence, one of the frames it would write or remove. */
+ * is the video file itself or, for a PNG sequence, one of the frames it would write or remove.
+ * A NULL path or other is no output (NT_OK); a NULL what reads "output". */
 NT_API nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err);
 
 /* The frame size and rate a format is made at when the user gives none: 1280 x 720 at 30 fps,

@@ -127,12 +127,16 @@ nt_compare_limits nt_compare_limits_default(void)
 
 bool nt_compare_limits_any(const nt_compare_limits *lim)
 {
+    if (!lim)
+        return false;
     return lim->has_max_diff || lim->has_max_bad || lim->has_max_rmse || lim->has_min_psnr ||
            lim->has_min_ssim;
 }
 
 nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim)
 {
+    if (!m || !lim)
+        return (nt_compare_verdict){ 0 };
     nt_compare_verdict v = { true, true, true, true, true, true };
     if (!nt_compare_limits_any(lim)) {
         v.max_diff = m->max_diff == 0;

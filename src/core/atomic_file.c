@@ -17,6 +17,8 @@ static atomic_int temp_counter;
 
 nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_error *err)
 {
+    if (!path || !temp)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_atomic_temp_path: %s is NULL", !path ? "path" : "temp");
     const char *slash = strrchr(path, '/');
     int dir_len = slash ? (int)(slash - path + 1) : 0;
     const char *base = slash ? slash + 1 : path;
@@ -105,6 +107,8 @@ static nt_result classify(const char *given, const struct stat *st, nt_output_ta
 
 nt_result nt_output_target_resolve(const char *path, nt_output_target *t, nt_error *err)
 {
+    if (!path || !t)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_output_target_resolve: %s is NULL", !path ? "path" : "t");
     memset(t, 0, sizeof *t);
     t->fd = -1;
     if (!path || !*path)
@@ -176,6 +180,8 @@ nt_result nt_output_target_resolve(const char *path, nt_output_target *t, nt_err
 
 bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b)
 {
+    if (!a || !b)
+        return false;
     if (a->exists && b->exists)
         return a->dev == b->dev && a->ino == b->ino;
     return strcmp(a->canon, b->canon) == 0;
@@ -185,6 +191,10 @@ nt_result nt_output_check_distinct(const char *what_a, const char *a, const char
                                    nt_error *err)
 {
     static _Thread_local nt_output_target ta, tb; /* 8 KiB each: not on the stack */
+    if (!a || !b)
+        return NT_OK;
+    what_a = what_a ? what_a : "output";
+    what_b = what_b ? what_b : "output";
     if (nt_output_target_resolve(a, &ta, NULL) != NT_OK || nt_output_target_resolve(b, &tb, NULL) != NT_OK)
         return NT_OK;
     /* Two descriptors onto one terminal or pipe are not one file anyone could lose. */
@@ -215,6 +225,8 @@ static FILE *fdopen_or_close(int fd)
 
 FILE *nt_output_target_fopen(const nt_output_target *t)
 {
+    if (!t)
+        return NULL;
     if (t->fd >= 0)
         return fdopen_or_close(dup(t->fd));
     if (!t->fifo)
@@ -276,6 +288,8 @@ nt_result nt_output_copy_to(const char *staged, const nt_output_target *t, const
 
 nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err)
 {
+    if (!f || !path)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_atomic_file_open: %s is NULL", !f ? "f" : "path");
     memset(f, 0, sizeof *f);
     if (strlen(path) >= sizeof f->path)
         return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", path);
@@ -307,6 +321,8 @@ nt_result nt_atomic_file_open(nt_atomic_file *f, const char *path, nt_error *err
 
 nt_result nt_atomic_file_commit(nt_atomic_file *f, nt_error *err)
 {
+    if (!f)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_atomic_file_commit: %s is NULL", "f");
     if (!f->fp)
         return nt_error_set(err, NT_ERR_INTERNAL, "%s: not open", f->path);
     errno = 0;

@@ -113,6 +113,8 @@ int nt_format_double(char *buf, size_t size, double v)
 
 nt_parse_status nt_parse_double_at(const char *s, const char *stops, const char **end, double *out)
 {
+    if (!s || !end || !out)
+        return NT_PARSE_NOT_A_NUMBER;
     char *e;
     errno = 0;
     double v = strtod(s, &e);

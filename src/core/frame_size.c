@@ -3,6 +3,8 @@
 
 nt_result nt_frame_size_resolve(int *width, int *height, nt_error *err)
 {
+    if (!width || !height)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_frame_size_resolve: %s is NULL", !width ? "width" : "height");
     if (*width == 0)
         *width = NT_FRAME_DEFAULT_WIDTH;
     if (*height == 0)

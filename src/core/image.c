@@ -6,6 +6,8 @@
 
 nt_result nt_image_create(nt_image *img, int width, int height, nt_error *err)
 {
+    if (!img)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_image_create: %s is NULL", "img");
     *img = (nt_image){ 0 };
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         return nt_error_set(err, NT_ERR_INPUT, "image size %dx%d: must be 1..16384 on each side", width, height);
@@ -28,6 +30,8 @@ void nt_image_destroy(nt_image *img)
 
 nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int height, nt_image *dest, nt_error *err)
 {
+    if (!bgra || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_bgra_to_image: %s is NULL", !bgra ? "bgra" : "dest");
     if (!dest->pixels) {
         nt_result res = nt_image_create(dest, width, height, err);
         if (res != NT_OK)

@@ -6,6 +6,9 @@ nt_result nt_limit_check(const char *what, long long value, long long limit, con
 {
     if (value <= limit)
         return NT_OK;
+    what = what ? what : "value";
+    unit = unit ? unit : "";
+    advice = advice ? advice : "lower it";
     return nt_error_set(err, NT_ERR_INPUT, "%s: %lld %s is over the limit of %lld (%s, or --no-limits to go beyond)",
                         what, value, unit, limit, advice);
 }

@@ -1,6 +1,7 @@
 /* nutate — result codes, error messages, log callback. */
 #include "nutate/result.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -77,8 +78,9 @@ nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list 
     if (err) {
         /* Format in full first (messages quote input, which may be long), then escape and
          * cut into the message: one place keeps every message printable. */
-        char full[4 * NT_ERROR_MESSAGE_MAX];
-        vsnprintf(full, sizeof full, fmt, ap);
+        char full[4 * NT_ERROR_MESSAGE_MAX] = "";
+        if (fmt)
+            vsnprintf(full, sizeof full, fmt, ap);
         err->code = code;
         nt_text_escape(err->message, sizeof err->message, full);
     }
@@ -135,23 +137,32 @@ const char *nt_result_string(nt_result r)
     return "unknown";
 }
 
+/* The callback and its argument, set and read as a pair under one lock: any thread may log
+ * while another sets them. The callback itself runs outside the lock, on the logging thread. */
 static nt_log_fn g_log_fn;
 static void *g_log_user;
+static pthread_mutex_t g_log_lock = PTHREAD_MUTEX_INITIALIZER;
 
 void nt_log_set_callback(nt_log_fn fn, void *user)
 {
+    pthread_mutex_lock(&g_log_lock);
     g_log_fn = fn;
     g_log_user = user;
+    pthread_mutex_unlock(&g_log_lock);
 }
 
 void nt_log(nt_log_level level, const char *fmt, ...)
 {
-    if (!g_log_fn)
+    pthread_mutex_lock(&g_log_lock);
+    nt_log_fn fn = g_log_fn;
+    void *user = g_log_user;
+    pthread_mutex_unlock(&g_log_lock);
+    if (!fn || !fmt)
         return;
     char buf[1024];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    g_log_fn(level, buf, g_log_user);
+    fn(level, buf, user);
 }

@@ -40,6 +40,11 @@ nt_frame_def nt_frame_def_default(void)
 
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!def || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_frame_renderer_create: %s is NULL", !def ? "def" : "out");
     *out = NULL;
     nt_frame_renderer *r = calloc(1, sizeof *r);
     if (!r)
@@ -80,11 +85,15 @@ void nt_frame_renderer_destroy(nt_frame_renderer *r)
 
 const char *nt_frame_renderer_info(const nt_frame_renderer *r)
 {
+    if (!r)
+        return "";
     return nt_renderer_info(r->gl);
 }
 
 nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r)
 {
+    if (!r)
+        return (nt_gl_backend)0;
     return nt_renderer_backend(r->gl);
 }
 

@@ -7,6 +7,8 @@
 
 void nt_csv_write_header(FILE *f, const nt_scenario *sc)
 {
+    if (!f || !sc)
+        return;
     fputs("t,qw,qx,qy,qz,wx,wy,wz,hx,hy,hz,px,py,pz,energy,nutation", f);
     for (int k = 0; k < sc->physics.wheel_count; k++)
         fprintf(f, ",wheel%d_speed,wheel%d_angle", k + 1, k + 1);
@@ -17,6 +19,8 @@ void nt_csv_write_header(FILE *f, const nt_scenario *sc)
 
 void nt_csv_write_row(FILE *f, const nt_sample *s)
 {
+    if (!f || !s)
+        return;
     double v[16 + 2 * NT_MAX_WHEELS + 6] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y,
                                              s->omega.z, s->h.x, s->h.y, s->h.z, s->p.x, s->p.y, s->p.z,
                                              s->energy, s->nutation };

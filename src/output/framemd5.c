@@ -19,6 +19,8 @@ struct nt_framemd5 {
 
 void nt_framemd5_hash(const nt_image *frame, char hex[33])
 {
+    if (!frame || !hex)
+        return;
     /* Without FFmpeg (nt_framemd5_open reports that) the sum stays zero. */
     struct AVMD5 *md5 = nt_av_load(NULL) == NT_OK ? nt_av.av_md5_alloc() : NULL;
     uint8_t sum[16] = { 0 };
@@ -35,6 +37,8 @@ void nt_framemd5_hash(const nt_image *frame, char hex[33])
 
 nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framemd5 **out, nt_error *err)
 {
+    if (!path || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_framemd5_open: %s is NULL", !path ? "path" : "out");
     *out = NULL;
     if (fps_num <= 0 || fps_den <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "%s: frame rate %d/%d must be positive", path, fps_num, fps_den);
@@ -57,6 +61,8 @@ nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt_framem
 
 nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err)
 {
+    if (!f || !frame)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_framemd5_add: %s is NULL", !f ? "f" : "frame");
     if (f->index == 0) {
         f->width = frame->width;
         f->height = frame->height;

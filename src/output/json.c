@@ -46,6 +46,8 @@ static int utf8_length(const unsigned char *p)
 
 void nt_json_write_string(FILE *f, const char *s)
 {
+    if (!f || !s)
+        return;
     fputc('"', f);
     for (const unsigned char *p = (const unsigned char *)s; *p;) {
         if (*p == '"' || *p == '\\') {
@@ -70,6 +72,8 @@ void nt_json_write_string(FILE *f, const char *s)
 
 void nt_json_write_number(FILE *f, double v, int digits)
 {
+    if (!f)
+        return;
     if (v == 0.0)
         v = 0.0; /* -0 (e.g. a negated zero product of inertia) prints as 0 */
     if (isfinite(v))
@@ -99,6 +103,8 @@ static void key(nt_json *j, const char *k)
 
 void nt_json_open(nt_json *j, const char *k, char bracket)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     fputc(bracket, j->f);
     if (j->depth < NT_JSON_MAX_DEPTH)
@@ -108,6 +114,8 @@ void nt_json_open(nt_json *j, const char *k, char bracket)
 
 void nt_json_close(nt_json *j, char bracket)
 {
+    if (!j || !j->f)
+        return;
     bool empty = j->first[j->depth];
     if (j->depth > 0)
         j->depth--;
@@ -118,24 +126,32 @@ void nt_json_close(nt_json *j, char bracket)
 
 void nt_json_num(nt_json *j, const char *k, double v)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     nt_json_write_number(j->f, v, 17);
 }
 
 void nt_json_int(nt_json *j, const char *k, int v)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     fprintf(j->f, "%d", v);
 }
 
 void nt_json_bool(nt_json *j, const char *k, bool v)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     fputs(v ? "true" : "false", j->f);
 }
 
 void nt_json_str(nt_json *j, const char *k, const char *s)
 {
+    if (!j || !s)
+        return;
     key(j, k);
     nt_json_write_string(j->f, s);
 }
@@ -153,12 +169,16 @@ static void vec_raw(FILE *f, nt_vec3 v)
 
 void nt_json_vec(nt_json *j, const char *k, nt_vec3 v)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     vec_raw(j->f, v);
 }
 
 void nt_json_mat(nt_json *j, const char *k, nt_mat3 m)
 {
+    if (!j || !j->f)
+        return;
     key(j, k);
     fputc('[', j->f);
     for (int i = 0; i < 3; i++) {

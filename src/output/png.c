@@ -194,11 +194,15 @@ static bool read_stream(png_ctx *ctx, nt_image *img, long long max_pixels)
 
 nt_result nt_png_read(const char *path, nt_image *img, nt_error *err)
 {
+    if (!path || !img)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_png_read: %s is NULL", !path ? "path" : "img");
     return nt_png_read_limit(path, NT_PNG_READ_MAX_PIXELS, img, err);
 }
 
 nt_result nt_png_read_limit(const char *path, long long max_pixels, nt_image *img, nt_error *err)
 {
+    if (!path || !img)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_png_read_limit: %s is NULL", !path ? "path" : "img");
     *img = (nt_image){ 0 };
     png_ctx ctx = { .message = "" };
     ctx.file = fopen(path, "rb");

@@ -34,11 +34,15 @@ static nt_result av_fail(nt_error *err, const char *path, const char *what, int 
 
 nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err)
 {
+    if (!path || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_video_reader_open: %s is NULL", !path ? "path" : "out");
     return nt_video_reader_open_limit(path, 0, out, err);
 }
 
 nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_video_reader **out, nt_error *err)
 {
+    if (!path || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_video_reader_open_limit: %s is NULL", !path ? "path" : "out");
     *out = NULL;
     nt_result loaded = nt_output_av_init(err);
     if (loaded != NT_OK)
@@ -214,6 +218,8 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
 
 nt_result nt_video_reader_next(nt_video_reader *r, nt_image *img, bool *eof, nt_error *err)
 {
+    if (!r || !img || !eof)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_video_reader_next: %s is NULL", !r ? "r" : !img ? "img" : "eof");
     *eof = false;
     if (r->at_end) {
         *eof = true;

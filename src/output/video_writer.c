@@ -53,6 +53,8 @@ nt_video_def nt_video_def_default(void)
 
 void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width, int *enc_height)
 {
+    if (!enc_width || !enc_height)
+        return;
     int pad = format == NT_VIDEO_MP4 ? 1 : 0;
     *enc_width = width + (width & pad);
     *enc_height = height + (height & pad);
@@ -60,6 +62,8 @@ void nt_video_encoded_size(nt_video_format format, int width, int height, int *e
 
 void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps)
 {
+    if (!width || !height || !fps)
+        return;
     bool gif = format == NT_VIDEO_GIF;
     int w = gif ? NT_VIDEO_GIF_WIDTH : NT_FRAME_DEFAULT_WIDTH, h = gif ? NT_VIDEO_GIF_HEIGHT : NT_FRAME_DEFAULT_HEIGHT;
     if (*width <= 0)
@@ -127,6 +131,9 @@ nt_result nt_video_output_check(const char *path, nt_error *err)
 
 nt_result nt_video_output_check_distinct(const char *path, const char *what, const char *other, nt_error *err)
 {
+    if (!path || !other)
+        return NT_OK;
+    what = what ? what : "output";
     if (nt_video_format_from_path(path) == NT_VIDEO_PNG_SEQUENCE) {
         if (nt_png_sequence_would_write(path, other))
             return nt_error_set(err, NT_ERR_INPUT, "%s %s is one of the frames of -o %s", what, other, path);
@@ -167,6 +174,8 @@ static void *encode_thread(void *arg)
 
 nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err)
 {
+    if (!def || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_video_writer_create: %s is NULL", !def ? "def" : "out");
     *out = NULL;
     if (!def || !def->path || !*def->path)
         return nt_error_set(err, NT_ERR_INPUT, "video output: no path given");

@@ -29,6 +29,8 @@ nt_overlay_def nt_overlay_def_default(void)
 
 nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err)
 {
+    if (!def || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_create: %s is NULL", !def ? "def" : "out");
     *out = NULL;
     nt_overlay *ov = calloc(1, sizeof *ov);
     if (!ov)
@@ -410,6 +412,8 @@ double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *p)
 
 double nt_overlay_footer_height(const nt_overlay_pane *p)
 {
+    if (!p)
+        return NAN;
     double k = p->height / 720.0;
     /* The legend's block reaches 12 % up at 720 px; below 300 px there is no legend, only the
      * progress bar (fmax(3, 6 k) px) and the pane's margin. */
@@ -430,6 +434,8 @@ double nt_overlay_footer_height(const nt_overlay_pane *p)
 
 void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_safe_area *dest)
 {
+    if (!ov || !p || !dest)
+        return;
     double hgt = p->height > 0 ? p->height : 1;
     /* 12 % as before at full size, more when the header is taller; a gap of a third of the
      * label size so arrow tips do not touch the subtitle. */
@@ -506,6 +512,8 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
 
 int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_box *boxes, int max)
 {
+    if (!ov || !p || !boxes)
+        return 0;
     if (!p->scene)
         return 0;
     cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
@@ -521,6 +529,8 @@ int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
 
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
 {
+    if (!ov || !canvas || !p)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_pane: %s is NULL", !ov ? "ov" : !canvas ? "canvas" : "p");
     cairo_surface_t *surf;
     cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
@@ -617,6 +627,8 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
 
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
 {
+    if (!ov || !canvas)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_progress: %s is NULL", !ov ? "ov" : "canvas");
     if (!(duration > 0.0))
         return NT_OK;
     const nt_palette *pal = nt_palette_of(ov ? ov->theme : NT_THEME_DARK);
@@ -648,6 +660,8 @@ static uint8_t unpremultiply(unsigned v, unsigned a)
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
                                const char *utf8, nt_color color, nt_error *err)
 {
+    if (!ov || !img || !utf8)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
     size_t stride = (size_t)img->width * 4;
     uint8_t *buf = malloc(stride * (size_t)img->height);
     if (!buf)

@@ -7,6 +7,8 @@
 
 cairo_t *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **surf, nt_error *err)
 {
+    if (!c || !surf)
+        return NULL;
     *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
     if (cairo_surface_status(*surf) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(*surf);
@@ -21,6 +23,8 @@ cairo_t *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **s
  * a Cairo error (sticky on the context) into an nt_result. */
 nt_result nt_overlay_canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error *err)
 {
+    if (!cr || !surf)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_canvas_finish: %s is NULL", !cr ? "cr" : "surf");
     cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_flush(surf);
@@ -32,6 +36,8 @@ nt_result nt_overlay_canvas_finish(cairo_t *cr, cairo_surface_t *surf, nt_error 
 
 void nt_overlay_rounded_rect(cairo_t *cr, double x, double y, double w, double h, double r)
 {
+    if (!cr)
+        return;
     cairo_new_sub_path(cr);
     cairo_arc(cr, x + w - r, y + r, r, -0.5 * NT_PI, 0.0);
     cairo_arc(cr, x + w - r, y + h - r, r, 0.0, 0.5 * NT_PI);

@@ -26,6 +26,8 @@ static void grouped(double v, char *buf, size_t n)
 
 size_t nt_overlay_time_text(const nt_overlay_pane *p, char *buf, size_t n)
 {
+    if (!p || !buf)
+        return 0;
     double T = p->layout ? p->layout->orbit_period : 0.0;
     int len;
     /* Orbits only when the run is a visible part of one (a 0.3 s jitter run is 6e-5 orbits);

@@ -529,6 +529,8 @@ static void draw_data_layer(nt_plot_canvas *c, const nt_plot_figure_def *def, co
 
 bool nt_plot_series_value(const nt_plot_series *s, double x, double *dest)
 {
+    if (!s || !dest)
+        return false;
     if (!s->x || !s->y || s->count < 1 || !(x >= s->x[0]) || x > s->x[s->count - 1])
         return false;
     int lo = 0, hi = s->count - 1; /* x[lo] <= x <= x[hi] */
@@ -561,6 +563,11 @@ static void region_canvas(nt_plot_canvas *c, cairo_t *cr, double w, double h)
 nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
                                     nt_plot_figure_layout *dest, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!cr || !def || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_figure_draw_frame: %s is NULL", !cr ? "cr" : !def ? "def" : "dest");
     memset(dest, 0, sizeof *dest);
     if (def->panel_count < 1 || def->panel_count > 8 || !def->panels)
         return nt_error_set(err, NT_ERR_INPUT, "figure: 1 to 8 panels (got %d)", def->panel_count);
@@ -581,6 +588,8 @@ nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double heig
 void nt_plot_figure_draw_data(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
                               const nt_plot_figure_layout *layout, double x_limit, bool cursor)
 {
+    if (!cr || !def || !layout)
+        return;
     nt_plot_canvas c;
     region_canvas(&c, cr, width, height);
     cairo_save(cr);
@@ -590,6 +599,8 @@ void nt_plot_figure_draw_data(struct _cairo *cr, double width, double height, co
 
 nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char *path, nt_error *err)
 {
+    if (!def || !path)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_figure_write: %s is NULL", !def ? "def" : "path");
     nt_plot_format format;
     nt_result r = nt_plot_format_from_path(path, &format, err);
     if (r != NT_OK)

@@ -74,6 +74,8 @@ static const kind_spec kinds[NT_PLOT_KIND_COUNT] = {
 
 void nt_plot_data_destroy(nt_plot_data *r)
 {
+    if (!r)
+        return;
     free(r->t);
     for (int k = 0; k < 3; k++) {
         free(r->omega[k]);
@@ -107,6 +109,8 @@ static void break_wraps(double *y, int n)
 
 nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj, nt_plot_data *r, nt_error *err)
 {
+    if (!sc || !traj || !r)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_data_compute: %s is NULL", !sc ? "sc" : !traj ? "traj" : "r");
     memset(r, 0, sizeof *r);
     int n = traj->count;
     r->count = n;
@@ -262,6 +266,8 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
 void nt_plot_panel_set_build(nt_plot_panel_set *b, const nt_plot_kind *qs, int nq, const nt_plot_data *runs,
                              int nruns)
 {
+    if (!b || !qs || !runs)
+        return;
     b->series_count = 0;
     b->panel_count = 0;
     int wheels = 0;

@@ -316,6 +316,8 @@ static void draw_map(nt_plot_canvas *c, const nt_plot_stability_map_def *def)
 
 nt_result nt_plot_stability_map_write(const nt_plot_stability_map_def *def, const char *path, nt_error *err)
 {
+    if (!def || !path)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_stability_map_write: %s is NULL", !def ? "def" : "path");
     nt_plot_format format;
     nt_result r = nt_plot_format_from_path(path, &format, err);
     if (r != NT_OK)

@@ -30,6 +30,8 @@ static void put_number(char *buf, size_t size, const char *num)
 
 void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *dest)
 {
+    if (!dest)
+        return;
     memset(dest, 0, sizeof *dest);
     if (max_count < 2)
         max_count = 2;
@@ -87,6 +89,8 @@ void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *d
 
 void nt_plot_tick_label(const nt_plot_ticks *t, double value, char *buf, size_t size)
 {
+    if (!t || !buf)
+        return;
     double d = (value - t->offset) / pow(10.0, t->exponent);
     double scaled_step = t->step / pow(10.0, t->exponent);
     if (fabs(d) < scaled_step * 1e-6)
@@ -100,6 +104,8 @@ void nt_plot_tick_label(const nt_plot_ticks *t, double value, char *buf, size_t 
 
 void nt_plot_ticks_note(const nt_plot_ticks *t, char *buf, size_t size)
 {
+    if (!t || !buf)
+        return;
     char scale[64] = "", off[96] = "";
     if (t->exponent != 0) {
         char e[16], em[32];
@@ -126,6 +132,8 @@ void nt_plot_ticks_note(const nt_plot_ticks *t, char *buf, size_t size)
 
 void nt_plot_axis_range(double min, double max, double pad, bool include_zero, double *lo, double *hi)
 {
+    if (!lo || !hi)
+        return;
     if (!isfinite(min) || !isfinite(max) || min > max) {
         min = 0.0;
         max = include_zero ? 1.0 : 0.0;

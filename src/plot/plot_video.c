@@ -29,11 +29,15 @@ struct nt_plot_video {
 
 bool nt_plot_video_whole_run(const nt_scenario *sc)
 {
+    if (!sc)
+        return false;
     return sc->view.plot_count > 0 || sc->caption_count > 0;
 }
 
 bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect *view, nt_plot_rect *plots)
 {
+    if (!sc || !view || !plots)
+        return false;
     *view = pane;
     *plots = (nt_plot_rect){ pane.x, pane.y, 0, 0 };
     /* Below 480 x 270 px the column's text would be too small to read: the view alone. */
@@ -88,6 +92,8 @@ static double event_alpha(const nt_event *e, double t, double time_scale)
 nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
                                nt_video_clock clock, nt_plot_video **out, nt_error *err)
 {
+    if (!sc || !model || !traj || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_create: %s is NULL", !sc ? "sc" : !model ? "model" : !traj ? "traj" : "out");
     *out = NULL;
     nt_plot_video *v = calloc(1, sizeof *v);
     if (!v || !(v->set = calloc(1, sizeof *v->set))) {
@@ -142,6 +148,8 @@ void nt_plot_video_destroy(nt_plot_video *v)
 
 const nt_plot_panel_set *nt_plot_video_panels(const nt_plot_video *v)
 {
+    if (!v)
+        return NULL;
     return v->set;
 }
 
@@ -195,6 +203,8 @@ static nt_result frame_layer(nt_plot_video *v, int w, int h, int fig_h, bool bes
 nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect rect, double t,
                                    nt_error *err)
 {
+    if (!v || !canvas)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_draw_plots: %s is NULL", !v ? "v" : "canvas");
     if (v->set->panel_count < 1 || rect.width < 16 || rect.height < 16)
         return NT_OK;
     /* A column on the frame's bottom edge keeps clear of the overlay's progress bar there
@@ -262,6 +272,9 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
 nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                          double top, double bottom, double t, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
     if (!v || !canvas)
         return nt_error_set(err, NT_ERR_INPUT, "captions: NULL plot video or canvas");
     int shown[8], n = 0;

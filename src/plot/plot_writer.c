@@ -11,6 +11,8 @@
 
 nt_result nt_plot_format_from_path(const char *path, nt_plot_format *dest, nt_error *err)
 {
+    if (!path || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_format_from_path: %s is NULL", !path ? "path" : "dest");
     const char *slash = strrchr(path, '/');
     const char *base = slash ? slash + 1 : path;
     const char *dot = strrchr(base, '.');
@@ -40,6 +42,9 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data, uns
 
 nt_result nt_plot_canvas_open(nt_plot_canvas *c, const char *path, double width, double height, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
     memset(c, 0, sizeof *c);
     nt_result r = nt_plot_format_from_path(path, &c->format, err);
     if (r != NT_OK)

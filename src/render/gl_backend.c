@@ -35,6 +35,8 @@ bool nt_gl_device_name_valid(const char *name)
 
 nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err)
 {
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_gl_backend_from_env: %s is NULL", "out");
     const char *v = getenv("NUTATE_GL");
     *out = NT_GL_AUTO;
     const char *device = getenv("NUTATE_GL_DEVICE");

@@ -296,6 +296,11 @@ static nt_result make_framebuffers(nt_renderer *r, nt_error *err)
 
 nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!def || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_create: %s is NULL", !def ? "def" : "out");
     *out = NULL;
     nt_renderer_def d = def ? *def : nt_renderer_def_default();
     if (d.msaa_samples == 0) d.msaa_samples = 4;
@@ -383,11 +388,11 @@ void nt_renderer_destroy(nt_renderer *r)
 }
 
 const char *nt_renderer_info(const nt_renderer *r) { return r->info; }
-nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r->backend_id; }
+nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r ? r->backend_id : NT_GL_AUTO; }
 const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r->gl_renderer; }
 const char *nt_renderer_gl_version(const nt_renderer *r) { return r->gl_version; }
 const char *nt_renderer_gl_device(const nt_renderer *r) { return r ? r->gl_device : ""; }
-int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
+int nt_renderer_samples(const nt_renderer *r) { return r ? r->samples : 0; }
 
 /* ---------------------------------------------------------------- frames */
 
@@ -443,6 +448,8 @@ static bool rect_overlap(const int a[4], int x, int y, int w, int h)
 
 nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
 {
+    if (!r)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_begin: %s is NULL", "r");
     nt_result res = nt_gl_make_current(r->backend, r->backend_ctx, err);
     if (res != NT_OK)
         return res;
@@ -789,6 +796,8 @@ static int cmp_far_first(const void *a, const void *b)
 
 nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int w, int h, nt_error *err)
 {
+    if (!r || !s)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_draw: %s is NULL", !r ? "r" : "s");
     nt_gl *gl = &r->gl;
     if (w < 1 || h < 1 || x < 0 || y < 0 || x + w > r->width || y + h > r->height)
         return nt_error_set(err, NT_ERR_INTERNAL, "pane %d,%d %dx%d outside the %dx%d frame", x, y, w, h, r->width, r->height);
@@ -1003,6 +1012,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
 
 nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err)
 {
+    if (!r || !pixels || !stride)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_end_bgra: %s is NULL", !r ? "r" : !pixels ? "pixels" : "stride");
     nt_gl *gl = &r->gl;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     leave_cache(r);  /* cached panes this frame did not draw: back to the clear colour */

@@ -13,6 +13,8 @@ nt_caption_def nt_caption_def_default(void)
 
 void nt_scenario_default(nt_scenario *sc)
 {
+    if (!sc)
+        return;
     memset(sc, 0, sizeof *sc);
     snprintf(sc->name, sizeof sc->name, "scenario");
     snprintf(sc->record.file, sizeof sc->record.file, "(defaults)");

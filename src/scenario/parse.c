@@ -30,12 +30,16 @@ static void record_origin(nt_scenario *sc, const char *key, int line)
 
 int nt_scenario_key_line(const nt_scenario *sc, const char *key)
 {
+    if (!sc || !key)
+        return 0;
     int i = nt_record_key_index(&sc->record, key);
     return i >= 0 ? sc->record.keys[i].line : 0;
 }
 
 bool nt_scenario_key_given(const nt_scenario *sc, const char *key)
 {
+    if (!sc || !key)
+        return false;
     return nt_record_key_index(&sc->record, key) >= 0;
 }
 
@@ -216,6 +220,8 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
 
 nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err)
 {
+    if (!sc || !file || !text)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_scenario_parse: %s is NULL", !sc ? "sc" : !file ? "file" : "text");
     /* Debian's libinih exposes its options as globals: '#' and ';' start comments anywhere
      * (docs/interface.md), no multi-line values (an indented line is a key of its own), long lines. */
     static char comment_prefixes[] = ";#";
@@ -319,6 +325,8 @@ static void set_name_from_path(nt_scenario *sc, const char *path)
 
 nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err)
 {
+    if (!sc || !path_or_preset)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_scenario_load: %s is NULL", !sc ? "sc" : "path_or_preset");
     nt_scenario_default(sc);
     FILE *probe = fopen(path_or_preset, "rb");
     if (probe) {
@@ -348,6 +356,8 @@ nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error
 
 nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err)
 {
+    if (!sc || !assignment)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_scenario_set: %s is NULL", !sc ? "sc" : "assignment");
     const char *eq = strchr(assignment, '=');
     const char *dot = eq ? memchr(assignment, '.', (size_t)(eq - assignment)) : NULL;
     if (!eq || !dot)

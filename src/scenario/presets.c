@@ -47,6 +47,8 @@ const nt_preset *nt_preset_get(int index)
 
 const nt_preset *nt_preset_find(const char *name)
 {
+    if (!name)
+        return NULL;
     load_presets();
     for (int i = 0; i < preset_total; i++)
         if (strcmp(presets[i].name, name) == 0)

@@ -137,6 +137,8 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
 
 nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
 {
+    if (!sc)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_scenario_validate: %s is NULL", "sc");
     const nt_scenario_record *rec = &sc->record;
     char why[160];
     if (!nt_key_text_ok(sc->title, why, sizeof why))

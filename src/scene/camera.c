@@ -6,6 +6,8 @@
 
 void nt_camera_view_matrix(const nt_camera *cam, double m[16])
 {
+    if (!cam || !m)
+        return;
     nt_vec3 f = nt_vec3_normalize(nt_vec3_sub(cam->target, cam->eye));
     nt_vec3 s = nt_vec3_normalize(nt_vec3_cross(f, cam->up));
     nt_vec3 u = nt_vec3_cross(s, f);
@@ -17,6 +19,8 @@ void nt_camera_view_matrix(const nt_camera *cam, double m[16])
 
 void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double m[16])
 {
+    if (!cam || !m)
+        return;
     double f = 1.0 / tan(0.5 * cam->fov_y);
     double n = cam->near_plane, fa = cam->far_plane;
     for (int i = 0; i < 16; i++)
@@ -36,6 +40,8 @@ static void mul_point(const double m[16], const double p[4], double out[4])
 
 bool nt_camera_project(const nt_camera *cam, double w, double h, nt_vec3 p, double *x, double *y)
 {
+    if (!cam || !x || !y)
+        return false;
     double view[16], proj[16];
     nt_camera_view_matrix(cam, view);
     nt_camera_projection_matrix(cam, w / h, proj);

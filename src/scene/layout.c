@@ -79,6 +79,8 @@ nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s)
 
 nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
 {
+    if (!l)
+        return (nt_quat){ 0 };
     if (!(l->magnify > 0.0) || l->magnify == 1.0)
         return q;
     /* q = q_n dq, dq = (cos(phi/2), sin(phi/2) n) on the shorter arc; the drawn deviation turns

@@ -171,6 +171,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
 
 double nt_scene_wheel_mark_angle(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, int w)
 {
+    if (!l || !sc || !smp)
+        return NAN;
     const nt_wheel_def *wd = &sc->physics.wheels[w];
     /* The true angle while it reads, else a steady apparent rate (scene.h). */
     bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->physics.wheel_count > NT_MAX_WHEELS;

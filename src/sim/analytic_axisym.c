@@ -62,6 +62,8 @@ double nt_shape_critical_aspect(nt_shape shape)
 
 void nt_axisym_analyze(double a, double c, nt_vec3 omega, nt_axisym_motion *dest)
 {
+    if (!dest)
+        return;
     double n = omega.z;
     double wt = hypot(omega.x, omega.y);
     dest->spin = n;

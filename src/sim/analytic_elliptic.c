@@ -128,6 +128,8 @@ static void sort_moments(nt_vec3 moments, double out[3])
 nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
                                       nt_elliptic_motion *dest, nt_error *err)
 {
+    if (!dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_elliptic_from_invariants: %s is NULL", "dest");
     memset(dest, 0, sizeof *dest);
     double I[3];
     sort_moments(moments, I);
@@ -174,6 +176,8 @@ static double ellint_f(double phi, double k, double big_k)
 
 nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest, nt_error *err)
 {
+    if (!dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_elliptic_from_state: %s is NULL", "dest");
     memset(dest, 0, sizeof *dest);
     nt_vec3 mom;
     nt_mat3 axes;
@@ -231,6 +235,8 @@ nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_mot
 
 nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t)
 {
+    if (!m)
+        return (nt_vec3){ 0 };
     if (m->kind == NT_POLHODE_STEADY)
         return m->omega0;
     double u = m->rate * t + m->u0;
@@ -255,6 +261,8 @@ nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t)
 
 nt_vec3 nt_elliptic_omega_body(const nt_elliptic_motion *m, double t)
 {
+    if (!m)
+        return (nt_vec3){ 0 };
     return nt_mat3_tmulv(m->axes, nt_elliptic_omega(m, t));
 }
 

@@ -41,6 +41,8 @@ nt_gg_region nt_gg_classify(double k1, double k3, nt_gg_conditions *cond)
 
 void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit, nt_gg_analysis *dest)
 {
+    if (!orbit || !dest)
+        return;
     /* I_L = R I_B R^T with v_L = R v_B. */
     nt_mat3 r = nt_quat_to_mat3(nt_quat_normalize(body_to_lvlh));
     nt_mat3 il = nt_mat3_mul(nt_mat3_mul(r, inertia), nt_mat3_transpose(r));

@@ -110,6 +110,8 @@ static bool respond(nt_mat3 kmat, nt_mat3 j, nt_mat3 d, double w, nt_vec3 fr, nt
 
 nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estimate *dest, nt_error *err)
 {
+    if (!def || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_jitter_estimate_compute: %s is NULL", !def ? "def" : "dest");
     memset(dest, 0, sizeof *dest);
     if (!nt_physics_has_imbalance(def))
         return NT_OK;
@@ -177,6 +179,8 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
 
 void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude)
 {
+    if (!est || !theta || !omega || !attitude)
+        return;
     nt_vec3 w = nt_vec3_zero(), a = nt_vec3_zero();
     for (int k = 0; k < est->wheel_count; k++) {
         const nt_jitter_part *p = &est->wheels[k].total;
@@ -192,6 +196,8 @@ void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_v
 
 nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q)
 {
+    if (!p)
+        return (nt_vec3){ 0 };
     nt_quat nominal = p->control.law == NT_CONTROL_LYAPUNOV ? p->control.target : p->initial.attitude;
     nt_quat qe = nt_quat_mul(nt_quat_conj(nt_quat_normalize(nominal)), nt_quat_normalize(q));
     double f = qe.w < 0.0 ? -2.0 : 2.0;

@@ -12,6 +12,8 @@
 
 nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index)
 {
+    if (!mp)
+        return (nt_vec3){ 0 };
     int best = 2; /* omega = 0: the axis of the largest moment (principal rows are ascending) */
     double wn = nt_vec3_norm(omega);
     if (wn > 0.0 && isfinite(wn)) {
@@ -36,6 +38,8 @@ nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index)
 
 void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, nt_spin_analysis *dest)
 {
+    if (!mp || !dest)
+        return;
     int k;
     nt_vec3 axis = nt_spin_axis(mp, omega, &k);
     double m[3] = { mp->principal_moments.x, mp->principal_moments.y, mp->principal_moments.z };
@@ -68,6 +72,8 @@ void nt_spin_analyze(const nt_mass_props *mp, nt_vec3 omega, nt_vec3 h_wheels, n
 
 nt_vec3 nt_wheels_momentum(const nt_physics_def *p)
 {
+    if (!p)
+        return (nt_vec3){ 0 };
     nt_vec3 h = nt_vec3_zero();
     int nw = p->wheel_count < 0 ? 0 : (p->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : p->wheel_count);
     for (int i = 0; i < nw; i++) {

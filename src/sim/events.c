@@ -195,6 +195,8 @@ static int by_time(const void *a, const void *b)
 
 nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest, nt_error *err)
 {
+    if (!model || !traj || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_events_find: %s is NULL", !model ? "model" : !traj ? "traj" : "dest");
     dest->count = 0;
     dest->events = NULL;
     int n = traj->count, cap = 0;
@@ -240,6 +242,8 @@ void nt_event_list_sort(nt_event_list *list)
 
 nt_result nt_events_compute(const nt_physics_def *p, nt_event_list *dest, nt_error *err)
 {
+    if (!p || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_events_compute: %s is NULL", !p ? "p" : "dest");
     dest->count = 0;
     dest->events = NULL;
     double w = nt_vec3_norm(p->initial.omega);

@@ -70,6 +70,8 @@
 
 void nt_wheel_frame(nt_vec3 e, nt_vec3 *a, nt_vec3 *b)
 {
+    if (!a || !b)
+        return;
     double c[3] = { fabs(e.x), fabs(e.y), fabs(e.z) };
     int j = 0;
     for (int i = 1; i < 3; i++)

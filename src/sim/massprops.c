@@ -198,6 +198,8 @@ bool nt_inertia_check(nt_mat3 inertia, char *why, size_t why_size)
 
 nt_mat3 nt_body_inertia(const nt_body_def *body)
 {
+    if (!body)
+        return (nt_mat3){ 0 };
     if (body->has_inertia)
         return body->inertia;
     switch (body->shape) {
@@ -225,6 +227,8 @@ static nt_mat3 wheel_inertia_body(const nt_wheel_def *w)
 
 void nt_system_mass_props(const nt_physics_def *p, nt_mass_props *dest)
 {
+    if (!p || !dest)
+        return;
     int nw = p->wheel_count < 0 ? 0 : (p->wheel_count > NT_MAX_WHEELS ? NT_MAX_WHEELS : p->wheel_count);
     /* Centre of mass: the hull's CM is the body origin; the damper sphere sits at it. */
     double mass = p->body.mass;
@@ -271,6 +275,8 @@ static bool nearly_equal(double a, double b)
 
 void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest)
 {
+    if (!body || !dest)
+        return;
     memset(dest, 0, sizeof *dest);
     dest->shape = body->shape;
     dest->axes = nt_mat3_identity();

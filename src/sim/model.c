@@ -115,15 +115,21 @@ const nt_mass_props *nt_model_mass_props(const nt_model *m)
 
 nt_vec3 nt_model_spin_axis(const nt_model *m)
 {
+    if (!m)
+        return (nt_vec3){ 0 };
     return m->spin_axis;
 }
 
 nt_integrator_def nt_model_integrator(const nt_model *m)
 {
+    if (!m)
+        return (nt_integrator_def){ 0 };
     return (nt_integrator_def){ .method = m->ode.method, .rtol = m->ode.rtol, .atol = m->ode.atol, .step = m->ode.step };
 }
 
 void nt_model_initial_sample(const nt_model *m, nt_sample *dest)
 {
+    if (!m || !dest)
+        return;
     m->observe(m, 0.0, m->y0, dest);
 }

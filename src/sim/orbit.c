@@ -2,6 +2,7 @@
  *
  * Two-body motion r'' = -mu r / |r|^3 is integrated with the attitude (gyrostat.c); here are
  * only the geometric pieces. */
+#include <math.h>
 #include "model.h"
 #include "nutate/attitude.h"
 #include "nutate/orbit.h"
@@ -31,6 +32,8 @@ nt_vec3 nt_orbit_lvlh_rate(nt_vec3 r, nt_vec3 v)
  * so the orbit normal is (0, -sin i, cos i) (z for i = 0: prograde about inertial z). */
 void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v)
 {
+    if (!orbit || !r || !v)
+        return;
     double rp = orbit->radius;
     double speed = sqrt(orbit->mu * (1.0 + orbit->eccentricity) / rp);
     *r = nt_vec3_make(rp, 0.0, 0.0);
@@ -41,18 +44,24 @@ void nt_orbit_initial(const nt_orbit_def *orbit, nt_vec3 *r, nt_vec3 *v)
  * validated): a from the periapsis radius. */
 double nt_orbit_semi_major_axis(const nt_orbit_def *orbit)
 {
+    if (!orbit)
+        return NAN;
     double e = orbit->eccentricity;
     return e > 0.0 && e < 1.0 ? orbit->radius / (1.0 - e) : orbit->radius;
 }
 
 double nt_orbit_mean_motion(const nt_orbit_def *orbit)
 {
+    if (!orbit)
+        return NAN;
     double a = nt_orbit_semi_major_axis(orbit);
     return a > 0.0 && orbit->mu > 0.0 ? sqrt(orbit->mu / (a * a * a)) : 0.0;
 }
 
 double nt_orbit_period(const nt_orbit_def *orbit)
 {
+    if (!orbit)
+        return NAN;
     if (!(orbit->mu > 0.0) || !(orbit->eccentricity < 1.0))
         return 0.0;
     double a = nt_orbit_semi_major_axis(orbit);

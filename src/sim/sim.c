@@ -1,5 +1,6 @@
 /* nutate — running a model: one integrator, advanced on demand, sampled by dense output. */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,13 +20,18 @@ struct nt_sim {
     double window_t;         /* s, simulated time at the start of the current window */
 };
 
+/* The cancel callback and its argument, set and read as a pair under one lock (any thread may
+ * set it while others integrate); nt_sim_advance reads it once per call. */
 static nt_sim_cancel_fn g_should_stop;
 static void *g_cancel_user;
+static pthread_mutex_t g_cancel_lock = PTHREAD_MUTEX_INITIALIZER;
 
 void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user)
 {
+    pthread_mutex_lock(&g_cancel_lock);
     g_should_stop = should_stop;
     g_cancel_user = user;
+    pthread_mutex_unlock(&g_cancel_lock);
 }
 
 /* The keys that set the step: rk4's own step, else the physics (a stiff body, a damper, a
@@ -47,6 +53,8 @@ static nt_result too_much_work(const nt_sim *s, double t_end, double estimate, n
 
 nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err)
 {
+    if (!model || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_sim_create: %s is NULL", !model ? "model" : "out");
     *out = NULL;
     nt_sim *s = calloc(1, sizeof *s);
     if (!s)
@@ -76,6 +84,8 @@ void nt_sim_destroy(nt_sim *s)
 
 nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
 {
+    if (!s || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_sim_advance: %s is NULL", !s ? "s" : "out");
     if (!(t >= s->t_last) || !isfinite(t))
         return nt_error_set(err, NT_ERR_INPUT, "sim: time %.17g s is before the last time reached (%.17g s)", t,
                             s->t_last);
@@ -83,8 +93,12 @@ nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
      * first asks whether to stop (nt_sim_set_cancel); every WORK_WINDOW steps the pace of the last window
      * (simulated s per step) estimates the steps still needed to the scenario's end. */
     double t_end = fmax(t, s->model->physics.duration);
+    pthread_mutex_lock(&g_cancel_lock);
+    nt_sim_cancel_fn should_stop = g_should_stop;
+    void *cancel_user = g_cancel_user;
+    pthread_mutex_unlock(&g_cancel_lock);
     while (nt_ode_t(s->ode) < t) {
-        if (g_should_stop && g_should_stop(g_cancel_user))
+        if (should_stop && should_stop(cancel_user))
             return nt_error_set(err, NT_ERR_INTERRUPTED, "interrupted at t = %g s", nt_ode_t(s->ode));
         nt_result r = nt_ode_step(s->ode, err);
         if (r != NT_OK)
@@ -111,12 +125,16 @@ nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
 
 nt_sim_stats nt_sim_get_stats(const nt_sim *s)
 {
+    if (!s)
+        return (nt_sim_stats){ 0 };
     return (nt_sim_stats){ .steps = nt_ode_steps(s->ode), .rejected = nt_ode_rejected(s->ode),
                            .rhs_evals = nt_ode_evals(s->ode) };
 }
 
 nt_result nt_trajectory_compute(const nt_model *model, double dt, int count, nt_trajectory *dest, nt_error *err)
 {
+    if (!model || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_trajectory_compute: %s is NULL", !model ? "model" : "dest");
     memset(dest, 0, sizeof *dest);
     if (count < 1 || !(dt > 0.0) || !isfinite(dt))
         return nt_error_set(err, NT_ERR_INPUT, "trajectory: needs count >= 1 and dt > 0 (got %d, %g s)", count, dt);

@@ -11,6 +11,11 @@
 
 nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!sc || !omega || !body_to_lvlh)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_analysis_flown_state: %s is NULL", !sc ? "sc" : !omega ? "omega" : "body_to_lvlh");
     *omega = sc->physics.initial.omega;
     *body_to_lvlh = nt_quat_identity();
     if (!sc->physics.orbit.enabled)
@@ -36,6 +41,11 @@ nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat
 
 nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analysis *a, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!sc || !a)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_analysis_compute: %s is NULL", !sc ? "sc" : "a");
     memset(a, 0, sizeof *a);
     a->sc = sc;
     nt_system_mass_props(&sc->physics, &a->mp);
@@ -64,6 +74,8 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
 
 void nt_analysis_destroy(nt_analysis *a)
 {
+    if (!a)
+        return;
     nt_event_list_destroy(&a->events);
 }
 
@@ -71,6 +83,8 @@ void nt_analysis_destroy(nt_analysis *a)
  * one (with equal moments, the unique one decides). */
 const char *nt_analysis_axis_kind(const nt_analysis *a)
 {
+    if (!a)
+        return "";
     const nt_spin_analysis *s = &a->spin;
     nt_vec3 m = a->mp.principal_moments;
     double c = s->axial_inertia, tol = 1e-9 * m.z;
@@ -85,6 +99,8 @@ const char *nt_analysis_axis_kind(const nt_analysis *a)
 
 void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
 {
+    if (!j || !a)
+        return;
     const nt_scenario *sc = a->sc;
     nt_json_str(j, "name", sc->name);
     nt_json_str(j, "title", sc->title);

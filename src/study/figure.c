@@ -31,6 +31,8 @@ nt_figure_def nt_figure_def_default(void)
 
 int nt_figure_sample_count(const nt_scenario *sc, double rate)
 {
+    if (!sc)
+        return 0;
     double d = sc->physics.duration;
     double n;
     if (rate > 0.0)
@@ -49,6 +51,11 @@ int nt_figure_sample_count(const nt_scenario *sc, double rate)
 
 nt_result nt_figure_run(const nt_scenario *sc, double rate, nt_plot_data *r, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!sc || !r)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_figure_run: %s is NULL", !sc ? "sc" : "r");
     memset(r, 0, sizeof *r);
     int n = nt_figure_sample_count(sc, rate);
     double dt = sc->physics.duration / (n - 1);
@@ -67,6 +74,8 @@ nt_result nt_figure_run(const nt_scenario *sc, double rate, nt_plot_data *r, nt_
 
 int nt_figure_default_panels(const nt_scenario *panes, int n, nt_plot_kind *dest)
 {
+    if (!panes || !dest)
+        return 0;
     bool wheels = false, orbit = false;
     for (int i = 0; i < n; i++) {
         wheels = wheels || panes[i].physics.wheel_count > 0;
@@ -95,6 +104,8 @@ static int panels_of(const nt_figure_def *def, nt_plot_kind *dest)
 
 int nt_figure_missing_panel(const nt_figure_def *def)
 {
+    if (!def)
+        return 0;
     nt_plot_kind kinds[NT_PLOT_MAX_PANELS];
     int nk = panels_of(def, kinds);
     for (int i = 0; i < nk; i++) {
@@ -110,6 +121,8 @@ int nt_figure_missing_panel(const nt_figure_def *def)
 /* "retrograde · 100 kg · moments 28, 28, 50 kg m² · ω₀ = (0.3, 0, 2) rad/s · dop853" */
 void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size)
 {
+    if (!sc || !buf)
+        return;
     nt_mass_props mp;
     nt_system_mass_props(&sc->physics, &mp);
     nt_vec3 m = mp.principal_moments, w = sc->physics.initial.omega;
@@ -123,6 +136,8 @@ void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size)
 
 nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *err)
 {
+    if (!d || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_figure_create: %s is NULL", !d ? "d" : "out");
     *out = NULL;
     int n = d->scenario_count;
     if (n < 1 || n > NT_FIGURE_MAX_SCENARIOS)
@@ -181,6 +196,8 @@ nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *er
 
 nt_result nt_figure_write(const nt_figure *fig, const char *path, nt_error *err)
 {
+    if (!fig || !path)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_figure_write: %s is NULL", !fig ? "fig" : "path");
     nt_plot_figure_def def = fig->def;
     /* The default is 1600 px wide, or 800 pt for vector formats (the same figure on a page);
      * a side not given follows the other at 16:10. */
@@ -203,6 +220,11 @@ void nt_figure_destroy(nt_figure *fig)
 
 nt_result nt_figure_map_point(const nt_scenario *sc, bool as_flown, nt_gg_analysis *dest, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!sc || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_figure_map_point: %s is NULL", !sc ? "sc" : "dest");
     nt_mass_props mp;
     nt_system_mass_props(&sc->physics, &mp);
     nt_quat q = nt_quat_identity();

@@ -28,6 +28,8 @@ nt_study_def nt_study_def_default(void)
 
 void nt_study_name_of(const char *arg, char *dest, size_t size)
 {
+    if (!arg || !dest)
+        return;
     const char *base = strrchr(arg, '/');
     base = base ? base + 1 : arg;
     size_t n = strlen(base);
@@ -68,6 +70,9 @@ static void drop_late_captions(nt_scenario *sc)
 
 static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
     for (int k = 0; k < def->set_count; k++)
         if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
             return err->code;
@@ -81,6 +86,11 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
 nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_path, nt_scenario *dest,
                                  nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!def || !name_or_path || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_scenario: %s is NULL", !def ? "def" : !name_or_path ? "name_or_path" : "dest");
     if (nt_scenario_load(dest, name_or_path, err) != NT_OK)
         return err->code;
     return apply_overrides(def, dest, err);
@@ -105,6 +115,8 @@ static void resolve_pane(const nt_scenario *composite, const char *pane, char *d
 nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int *pane_count, char *title,
                               size_t title_size, nt_error *err)
 {
+    if (!def || !panes || !pane_count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_panes: %s is NULL", !def ? "def" : !panes ? "panes" : "pane_count");
     *pane_count = 0;
     *panes = NULL;
     if (title && title_size)
@@ -168,6 +180,8 @@ nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int 
 
 nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err)
 {
+    if (!def || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_create: %s is NULL", !def ? "def" : "out");
     *out = NULL;
     nt_study *s = calloc(1, sizeof *s);
     if (!s)
@@ -195,6 +209,11 @@ nt_result nt_study_create(const nt_study_def *def, nt_study **out, nt_error *err
 
 nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err)
 {
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!s)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_integrate: %s is NULL", "s");
     /* Panels show the whole run's ranges, and captions may come from events found later: a
      * still of such a scenario integrates it all, so it is the video's frame at t. */
     for (int i = 0; i < s->pane_count; i++)
@@ -238,19 +257,26 @@ void nt_study_destroy(nt_study *s)
     free(s);
 }
 
-int nt_study_pane_count(const nt_study *s) { return s->pane_count; }
+int nt_study_pane_count(const nt_study *s) { return s ? s->pane_count : 0; }
 const nt_pane *nt_study_panes(const nt_study *s) { return s->panes; }
-const nt_scenario *nt_study_scenario(const nt_study *s, int pane) { return &s->scenarios[pane]; }
-double nt_study_duration(const nt_study *s) { return s->duration; }
-double nt_study_time_scale(const nt_study *s) { return s->time_scale; }
+const nt_scenario *nt_study_scenario(const nt_study *s, int pane)
+{
+    return s && pane >= 0 && pane < s->pane_count ? &s->scenarios[pane] : NULL;
+}
+double nt_study_duration(const nt_study *s) { return s ? s->duration : 0.0; }
+double nt_study_time_scale(const nt_study *s) { return s ? s->time_scale : 0.0; }
 const char *nt_study_name(const nt_study *s) { return s->name; }
 
 double nt_study_frame_count(const nt_study *s, int fps)
 {
+    if (!s)
+        return NAN;
     return fmax(1.0, round(s->duration / s->time_scale * fps));
 }
 
 double nt_study_frame_time(const nt_study *s, long k, int fps)
 {
+    if (!s)
+        return NAN;
     return fmin((double)k * s->time_scale / fps, s->duration);
 }
