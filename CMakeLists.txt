@@ -48,6 +48,8 @@ function(nt_embed out symbol)
     COMMENT "Embedding ${symbol}" VERBATIM)
 endfunction()
 nt_embed("${NT_GEN}/presets.c" nt_embedded_presets ${NT_PRESET_FILES})
+# include/nutate/version.h: NT_VERSION_MAJOR, _MINOR, _PATCH and _STRING from project(VERSION).
+configure_file("${CMAKE_SOURCE_DIR}/cmake/version.h.in" "${CMAKE_BINARY_DIR}/include/nutate/version.h" @ONLY)
 nt_embed("${NT_GEN}/shaders.c" nt_embedded_shaders ${NT_SHADER_FILES})
 
 # The library: every module under src/ except the command-line front end, compiled once
@@ -61,6 +63,7 @@ add_library(nutate_lib OBJECT ${NT_LIB_SOURCES} "${NT_GEN}/presets.c" "${NT_GEN}
 set_target_properties(nutate_lib PROPERTIES POSITION_INDEPENDENT_CODE ON
                       C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(nutate_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>"
+                           "$<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>"
                            PRIVATE "${CMAKE_SOURCE_DIR}/src/core")
 target_compile_options(nutate_lib PRIVATE ${NT_WARNINGS})
 target_compile_definitions(nutate_lib PUBLIC NUTATE_VERSION="${PROJECT_VERSION}"

@@ -19,6 +19,6 @@ if grep -q '^NUTATE_SANITIZE:BOOL=ON' "$NUTATE_BUILD_DIR/CMakeCache.txt"; then
 fi
 python3 "$NUTATE_SOURCE_DIR/tests/null_args.py" "$NUTATE_SOURCE_DIR/include/nutate" calls.c
 cc -std=c17 -D_POSIX_C_SOURCE=200809L -O0 "${cflags[@]}" -w -I "$NUTATE_SOURCE_DIR/include" calls.c \
-    "$NUTATE_SOURCE_DIR/tests/null_args_driver.c" -o null_args -L "$(dirname "$lib")" -lnutate -lm \
+    -I "$NUTATE_BUILD_DIR/include" "$NUTATE_SOURCE_DIR/tests/null_args_driver.c" -o null_args -L "$(dirname "$lib")" -lnutate -lm \
     -Wl,-rpath,"$(dirname "$lib")"
 ./null_args

@@ -26,6 +26,7 @@
  *   plot_panels.h  the panel kinds of a run (omega, nutation, ...) and their series
  *   plot_video.h the "view + plots" layout and the captions inside the animation
  *   events.h     events found in a run (the Dzhanibekov flip, nutation 45 deg, flat spin)
+ *   version.h    NT_VERSION_* and nt_version() (generated at configure time)
  * The library never prints and never exits: every call that can fail returns an nt_result and
  * fills an nt_error (result.h). Every declaration is marked NT_API (export.h): what the shared
  * library exports. */
@@ -65,6 +66,7 @@
 #include "nutate/sweep.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
+#include "nutate/version.h"
 #include "nutate/video_reader.h"
 #include "nutate/view.h"
 

@@ -70,7 +70,8 @@ typedef struct nt_overlay_pane {
 } nt_overlay_pane;
 
 NT_API nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane, nt_error *err);
-/* The bar along the bottom of the whole canvas, filled to t / duration. */
+/* The bar along the bottom of the whole canvas, filled to t / duration; ov may be NULL (the
+ * dark theme's colours). */
 NT_API nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
 
 /* The texts the pane shows, for tests and logs (UTF-8, NUL-terminated, truncated to n):

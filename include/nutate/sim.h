@@ -92,7 +92,8 @@ NT_API void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user);
 NT_API nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
 NT_API void nt_sim_destroy(nt_sim *sim);
 /* Integrates forward to time t (>= the last time reached) and fills out with the state at t,
- * interpolated by the method's dense output (accurate to the integrator's tolerance). */
+ * interpolated by the method's dense output (accurate to the integrator's tolerance); out may
+ * be NULL (only advances). */
 NT_API nt_result nt_sim_advance(nt_sim *sim, double t, nt_sample *out, nt_error *err);
 NT_API nt_sim_stats nt_sim_get_stats(const nt_sim *sim);
 

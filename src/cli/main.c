@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "nutate/version.h"
 
 static void usage(FILE *f)
 {
@@ -35,7 +36,7 @@ static void usage(FILE *f)
             "  130/143 interrupted (SIGINT/SIGTERM), 141 standard output closed by its reader (| head)\n"
             "\n"
             "See nutate(1), docs/interface.md.\n",
-            NUTATE_VERSION);
+            nt_version());
 }
 
 /* A full disk behind stdout (info --json, presets, simulate -o -, any --help or --version) is a
@@ -110,7 +111,7 @@ int main(int argc, char **argv)
         return stdout_status(0);
     }
     if (strcmp(verb, "--version") == 0 || strcmp(verb, "version") == 0) {
-        printf("nutate %s\n", NUTATE_VERSION);
+        printf("nutate %s\n", nt_version());
         return stdout_status(0);
     }
     int v = find_verb(verb);

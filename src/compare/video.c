@@ -36,8 +36,8 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
                             nt_compare_video_metrics *out, nt_image *worst_expected,
                             nt_image *worst_actual, nt_error *err)
 {
-    if (!expected || !actual || !def || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_videos: %s is NULL", !expected ? "expected" : !actual ? "actual" : !def ? "def" : "out");
+    if (!expected || !actual || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_videos: %s is NULL", !expected ? "expected" : !actual ? "actual" : "out");
     *out = (nt_compare_video_metrics){ .max_diff_frame = -1, .psnr_frame = -1, .ssim_frame = -1 };
     out->worst = (nt_compare_metrics){ .psnr = INFINITY, .ssim = 1.0 };
     nt_video_reader *ra = NULL, *rb = NULL;

@@ -107,8 +107,8 @@ static nt_result classify(const char *given, const struct stat *st, nt_output_ta
 
 nt_result nt_output_target_resolve(const char *path, nt_output_target *t, nt_error *err)
 {
-    if (!path || !t)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_output_target_resolve: %s is NULL", !path ? "path" : "t");
+    if (!t)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_output_target_resolve: %s is NULL", "t");
     memset(t, 0, sizeof *t);
     t->fd = -1;
     if (!path || !*path)

@@ -43,8 +43,8 @@ nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **
     nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
     if (!err)
         err = &scratch;
-    if (!def || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_frame_renderer_create: %s is NULL", !def ? "def" : "out");
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_frame_renderer_create: %s is NULL", "out");
     *out = NULL;
     nt_frame_renderer *r = calloc(1, sizeof *r);
     if (!r)

@@ -174,8 +174,8 @@ static void *encode_thread(void *arg)
 
 nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out, nt_error *err)
 {
-    if (!def || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_video_writer_create: %s is NULL", !def ? "def" : "out");
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_video_writer_create: %s is NULL", "out");
     *out = NULL;
     if (!def || !def->path || !*def->path)
         return nt_error_set(err, NT_ERR_INPUT, "video output: no path given");

@@ -29,8 +29,8 @@ nt_overlay_def nt_overlay_def_default(void)
 
 nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_error *err)
 {
-    if (!def || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_create: %s is NULL", !def ? "def" : "out");
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_create: %s is NULL", "out");
     *out = NULL;
     nt_overlay *ov = calloc(1, sizeof *ov);
     if (!ov)
@@ -627,8 +627,8 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
 
 nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
 {
-    if (!ov || !canvas)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_progress: %s is NULL", !ov ? "ov" : "canvas");
+    if (!canvas)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_progress: %s is NULL", "canvas");
     if (!(duration > 0.0))
         return NT_OK;
     const nt_palette *pal = nt_palette_of(ov ? ov->theme : NT_THEME_DARK);

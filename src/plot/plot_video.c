@@ -36,7 +36,7 @@ bool nt_plot_video_whole_run(const nt_scenario *sc)
 
 bool nt_plot_video_split(const nt_scenario *sc, nt_plot_rect pane, nt_plot_rect *view, nt_plot_rect *plots)
 {
-    if (!sc || !view || !plots)
+    if (!view || !plots)
         return false;
     *view = pane;
     *plots = (nt_plot_rect){ pane.x, pane.y, 0, 0 };

@@ -299,8 +299,8 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
     nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
     if (!err)
         err = &scratch;
-    if (!def || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_create: %s is NULL", !def ? "def" : "out");
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_create: %s is NULL", "out");
     *out = NULL;
     nt_renderer_def d = def ? *def : nt_renderer_def_default();
     if (d.msaa_samples == 0) d.msaa_samples = 4;

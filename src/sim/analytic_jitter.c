@@ -179,7 +179,7 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
 
 void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude)
 {
-    if (!est || !theta || !omega || !attitude)
+    if (!est || !theta)
         return;
     nt_vec3 w = nt_vec3_zero(), a = nt_vec3_zero();
     for (int k = 0; k < est->wheel_count; k++) {

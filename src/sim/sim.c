@@ -84,8 +84,8 @@ void nt_sim_destroy(nt_sim *s)
 
 nt_result nt_sim_advance(nt_sim *s, double t, nt_sample *out, nt_error *err)
 {
-    if (!s || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_sim_advance: %s is NULL", !s ? "s" : "out");
+    if (!s)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_sim_advance: %s is NULL", "s");
     if (!(t >= s->t_last) || !isfinite(t))
         return nt_error_set(err, NT_ERR_INPUT, "sim: time %.17g s is before the last time reached (%.17g s)", t,
                             s->t_last);
