@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(NUTATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NUTATE_TSAN "Build with ThreadSanitizer (the thread rules: .ci/run)" OFF)
 option(NUTATE_WERROR "Treat warnings as errors" ON)
 
 find_package(PkgConfig REQUIRED)
@@ -34,6 +35,10 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(NUTATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(NUTATE_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Embedded files: presets (examples/*.ini) and shaders (shaders/*.glsl), one source of truth.

@@ -7,7 +7,8 @@
  *   nt_analysis a; nt_analysis_compute(&sc, true, &a, &err);
  *   nt_json j = nt_json_def_default(stdout);
  *   nt_json_open(&j, NULL, '{'); nt_analysis_write_json(&j, &a); nt_json_close(&j, '}');
- *   nt_analysis_destroy(&a); */
+ *   nt_analysis_destroy(&a);
+ * Threads: any thread, one at a time per nt_analysis; different ones in parallel. */
 #ifndef NUTATE_ANALYSIS_H
 #define NUTATE_ANALYSIS_H
 

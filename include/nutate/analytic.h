@@ -3,7 +3,8 @@
  * analysis of a general body, the torque-free asymmetric body (Jacobi elliptic, Landau &
  * Lifshitz §37) with its polhode and herpolhode, and the linear gravity-gradient stability
  * theory (pitch test, roll-yaw k1-k3 regions). Pure functions, SI units, no I/O.
- * Owner: the sim module. */
+ * Owner: the sim module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_ANALYTIC_H
 #define NUTATE_ANALYTIC_H
 

@@ -10,7 +10,8 @@
  *   apply there (and replacing /dev/null with a file would be a disaster);
  * - a directory, a block device, a socket, a name in a missing or unwritable directory:
  *   NT_ERR_INPUT, before anything is computed.
- * Owner: the core module. */
+ * Owner: the core module.
+ * Threads: any thread, one at a time per nt_atomic_file; scratch buffers are thread-local. */
 #ifndef NUTATE_ATOMIC_FILE_H
 #define NUTATE_ATOMIC_FILE_H
 

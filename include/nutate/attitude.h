@@ -6,7 +6,8 @@
  * the result is the body frame. So q = q_i(a) ⊗ q_j(b) ⊗ q_k(c).
  * All 12 sequences are supported: 6 symmetric (121 131 212 232 313 323), 6 asymmetric
  * (123 132 213 231 312 321).
- * Owner: the sim module. */
+ * Owner: the sim module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_ATTITUDE_H
 #define NUTATE_ATTITUDE_H
 

@@ -12,7 +12,8 @@
  *   ssim          Wang et al. 2004 on BT.601 luma of the sRGB-encoded values: 11x11 Gaussian
  *                 window (sigma 1.5), K1 = 0.01, K2 = 0.03, L = 255, mean over the 'valid'
  *                 window positions, no downsampling
- * Owner: the compare module. */
+ * Owner: the compare module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_COMPARE_H
 #define NUTATE_COMPARE_H
 

@@ -4,7 +4,8 @@
  *
  * Columns: t, qw, qx, qy, qz, wx, wy, wz, hx, hy, hz, px, py, pz, energy, nutation, then
  * wheelN_speed, wheelN_angle per wheel, then rx, ry, rz, roll, pitch, yaw with an orbit. SI
- * units, radians (nt_sample's fields, nutate/sim.h). */
+ * units, radians (nt_sample's fields, nutate/sim.h).
+ * Threads: any thread, one at a time per FILE. */
 #ifndef NUTATE_CSV_H
 #define NUTATE_CSV_H
 

@@ -15,7 +15,7 @@
  *   wheel_full_speed  a wheel's |speed| rises through its rated top speed ([wheel.N]
  *              max_speed_rpm), once per wheel (re-armed below 95 % of it)
  *   caption    the scenario's own [caption.N] (nt_events_add_captions, scenario.h)
- * Owner: the sim module. */
+ * Owner: the sim module. Threads: any thread, one at a time per nt_event_list. */
 #ifndef NUTATE_EVENTS_H
 #define NUTATE_EVENTS_H
 

@@ -5,7 +5,7 @@
  * library's dynamic symbol table is the public API and nothing else. Every declaration in
  * include/nutate/ carries it; scripts/check-headers (run by the test suite) says where one
  * does not, and `scripts/check-headers --fix` adds it.
- * Owner: the core module. */
+ * Owner: the core module. Threads: macros only. */
 #ifndef NUTATE_EXPORT_H
 #define NUTATE_EXPORT_H
 

@@ -8,7 +8,8 @@
  *   nt_figure *fig; nt_figure_create(&def, &fig, &err);      (simulates)
  *   nt_figure_write(fig, "omega.svg", &err); nt_figure_destroy(fig);
  *
- * Owner: the study module. */
+ * Owner: the study module.
+ * Threads: any thread, one at a time per nt_figure; different ones in parallel. */
 #ifndef NUTATE_FIGURE_H
 #define NUTATE_FIGURE_H
 

@@ -15,7 +15,9 @@
  * sizes the text does not cover the scene (nt_overlay_safe_area, nt_scene_layout_compute_safe). The per-pane layout is computed once per pane and
  * cached while the pane's scenario, model and trajectory pointers and sample count stay the
  * same. Same inputs give the same bytes, in one process and across processes.
- * Owner: the frame module. */
+ * Owner: the frame module.
+ * Threads: any thread, one at a time per nt_frame_renderer (each owns its GL context);
+ * different ones in parallel. */
 #ifndef NUTATE_FRAME_H
 #define NUTATE_FRAME_H
 

@@ -19,7 +19,8 @@
  *   nt_framemd5 *f; nt_framemd5_open(path, fps, 1, &f, &err);
  *   for each frame: nt_framemd5_add(f, &img, &err);
  *   nt_framemd5_close(f, &err);      (or nt_framemd5_abort(f) on failure: nothing is left)
- * Owner: the output module. */
+ * Owner: the output module.
+ * Threads: any thread, one at a time per nt_framemd5; different ones in parallel. */
 #ifndef NUTATE_FRAMEMD5_H
 #define NUTATE_FRAMEMD5_H
 

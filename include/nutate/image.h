@@ -1,6 +1,6 @@
 /* nutate — an 8-bit RGBA image in memory, rows top to bottom, the currency between render,
  * overlay, output and compare. Colours are sRGB-encoded, alpha straight (not premultiplied).
- * Owner: the core module. */
+ * Owner: the core module. Threads: any thread, one at a time per nt_image. */
 #ifndef NUTATE_IMAGE_H
 #define NUTATE_IMAGE_H
 

@@ -9,7 +9,8 @@
  * The structured writer pretty-prints objects, one member a line indented by two spaces a level:
  *
  *   nt_json j = nt_json_def_default(stdout);
- *   nt_json_open(&j, NULL, '{'); nt_json_num(&j, "mass", 12.5); nt_json_close(&j, '}'); */
+ *   nt_json_open(&j, NULL, '{'); nt_json_num(&j, "mass", 12.5); nt_json_close(&j, '}');
+ * Threads: any thread, one at a time per nt_json (and its FILE). */
 #ifndef NUTATE_JSON_H
 #define NUTATE_JSON_H
 

@@ -2,7 +2,8 @@
  * scale of 1e-4, 8192 x 8192) is a clear error at the start instead of hours of work, gigabytes
  * of memory or a full disk (docs/output.md). The command's --no-limits lifts them; the hard
  * limits of each format stay (16384 px a side, 1000 fps).
- * Owner: the core module. */
+ * Owner: the core module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_LIMITS_H
 #define NUTATE_LIMITS_H
 

@@ -1,6 +1,7 @@
 /* nutate — mass properties: shapes, parallel-axis theorem, principal axes, the whole system's
  * mass and inertia about its centre of mass. Double precision, SI units, body frame.
- * Owner: the sim module. */
+ * Owner: the sim module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_MASSPROPS_H
 #define NUTATE_MASSPROPS_H
 

@@ -1,7 +1,8 @@
 /* nutate — the orbit's geometry: the LVLH frame (docs/interface.md: 3 nadir, 2 negative orbit
  * normal, 1 = 2 x 3, along-track for a circular orbit), its rate, the initial state, and the
  * orbital rate and period. The one owner of these rules: the simulation, the gravity-gradient
- * analysis, the scene and the figures call them. Owner: the sim module (src/sim/orbit.c). */
+ * analysis, the scene and the figures call them. Owner: the sim module (src/sim/orbit.c).
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_ORBIT_H
 #define NUTATE_ORBIT_H
 

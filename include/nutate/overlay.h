@@ -8,7 +8,8 @@
  *
  * The canvas is the renderer's readback: top-down rows of B, G, R, A bytes with A = 255, which
  * is cairo's CAIRO_FORMAT_ARGB32 on a little-endian machine (premultiplied and opaque are the
- * same thing there), so text is drawn in place with no conversion. Owner: the overlay module. */
+ * same thing there), so text is drawn in place with no conversion. Owner: the overlay module.
+ * Threads: any thread, one at a time per nt_overlay and canvas; different ones in parallel. */
 #ifndef NUTATE_OVERLAY_H
 #define NUTATE_OVERLAY_H
 

@@ -1,6 +1,7 @@
 /* nutate — a pane: one scenario with its model and trajectory, drawn side by side with others
  * on one time axis, and the one clock of the panes shown together (the scene, the frame, the
- * in-video plots and the study all run on it). Owner: the scenario module. */
+ * in-video plots and the study all run on it). Owner: the scenario module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_PANE_H
 #define NUTATE_PANE_H
 

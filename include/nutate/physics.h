@@ -1,7 +1,8 @@
 /* nutate — the physics of one satellite: its hull, wheels, damper, controller, orbit, start
  * and integrator (nt_physics_def), their defaults and their validation. All that
  * nt_model_create (sim.h) takes; a scenario (scenario.h) holds one. Units in each field's
- * comment. Owner: the sim module. */
+ * comment. Owner: the sim module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_PHYSICS_H
 #define NUTATE_PHYSICS_H
 

@@ -6,7 +6,8 @@
  *
  * Labels take a small markup: `_x` or `_{...}` subscript, `^x` or `^{...}` superscript
  * ("ω_x (rad/s)", "×10^{-3}"); `\_` and `\^` are literal characters.
- * Owner: the plot module. */
+ * Owner: the plot module.
+ * Threads: any thread, one at a time per cairo context; fonts load under a lock. */
 #ifndef NUTATE_PLOT_H
 #define NUTATE_PLOT_H
 

@@ -9,7 +9,8 @@
  * e.g. one panel per axis with the simulation, a closed form and its bounds), and its columns
  * in nt_plot_data_compute. Then `nutate plot --panels NAME` and `[view] plots = NAME` both
  * have it.
- * Owner: the plot module. */
+ * Owner: the plot module.
+ * Threads: any thread, one at a time per nt_plot_data and nt_plot_panel_set. */
 #ifndef NUTATE_PLOT_PANELS_H
 #define NUTATE_PLOT_PANELS_H
 

@@ -7,7 +7,8 @@
  * layers (plot.h): the frame layer (axes, ticks, labels, legends) once per size, cached as an
  * opaque image; per frame that image is copied and the curves up to t and the cursor drawn
  * over it. The columns are computed once from the trajectory. Used by nt_frame_render.
- * Owner: the plot module. */
+ * Owner: the plot module.
+ * Threads: any thread, one at a time per nt_plot_video; different ones in parallel. */
 #ifndef NUTATE_PLOT_VIDEO_H
 #define NUTATE_PLOT_VIDEO_H
 

@@ -1,5 +1,5 @@
 /* nutate — PNG files through libpng.
- * Owner: the output module. */
+ * Owner: the output module. Threads: any thread; a file is written whole or not at all. */
 #ifndef NUTATE_PNG_H
 #define NUTATE_PNG_H
 

@@ -9,7 +9,9 @@
  * made once, reused by every frame.
  *
  * Frames are drawn with the image's row 0 at the top (the projection flips y), so the readback
- * needs no flip. Owner: the render module. */
+ * needs no flip. Owner: the render module.
+ * Threads: any thread, one at a time per nt_renderer (each owns its GL context; the backend
+ * loads once); different ones in parallel. */
 #ifndef NUTATE_RENDER_H
 #define NUTATE_RENDER_H
 

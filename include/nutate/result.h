@@ -4,7 +4,9 @@
  * an nt_error, fills it with a one-line message. The library never prints and
  * never exits: the caller decides what to show and what to do; the command's
  * exit codes are the command's (src/cli/common.c, nt_cli_exit_code).
- * Owner: the core module. */
+ * Owner: the core module.
+ * Threads: any thread; the log callback and its argument are set and read under one lock, and
+ * the callback runs on the logging thread. */
 #ifndef NUTATE_RESULT_H
 #define NUTATE_RESULT_H
 
@@ -29,6 +31,11 @@ typedef enum nt_result {
     NT_ERR_INTERRUPTED /* stopped on request (nt_sim_set_cancel: a signal), nothing finished
                         * (exit 130; the command uses 128 + the signal's number) */
 } nt_result;
+
+/* Descriptors (nt_*_def) follow one zero-initialisation policy: a field left 0, false or NULL
+ * takes its documented default, never an extreme (a zeroed nt_video_def is not lossless, a
+ * zeroed size is the default size). Start from nt_*_def_default() and set what differs with
+ * designated initialisers; a field whose 0 is a real value says so in its comment. */
 
 #define NT_ERROR_MESSAGE_MAX 768
 

@@ -1,7 +1,9 @@
 /* nutate — the scenario: a validated description of one satellite, its motion's start, and how
  * to show it. Parsed from an INI file (libinih) or a built-in preset, overridden by --set, then
  * validated in a pass of its own. Keys and units: docs/interface.md.
- * Owner: the scenario module. */
+ * Owner: the scenario module.
+ * Threads: any thread, one at a time per nt_scenario; the preset table fills once
+ * (pthread_once). */
 #ifndef NUTATE_SCENARIO_H
 #define NUTATE_SCENARIO_H
 

@@ -38,7 +38,8 @@
  * body dimension; omega is 1.2 x that dimension at the largest |omega| of the run, proportional
  * to |omega| otherwise; the body axes stick out 0.3 x the dimension beyond the hull.
  *
- * Owner: the scene module. */
+ * Owner: the scene module.
+ * Threads: any thread, one at a time per nt_scene; the colours are constants. */
 #ifndef NUTATE_SCENE_H
 #define NUTATE_SCENE_H
 

@@ -2,7 +2,9 @@
  * integrated with dense output so samples land exactly on requested times. No GL, no I/O.
  *
  * Owner: the sim module. Public fields and signatures here are used by scene, cli and bench;
- * extend them, do not rename them. */
+ * extend them, do not rename them.
+ * Threads: any thread, one at a time per nt_sim; a built nt_model is read-only and may be
+ * shared; the cancel callback is process-wide, set and read under one lock. */
 #ifndef NUTATE_SIM_H
 #define NUTATE_SIM_H
 

@@ -12,7 +12,8 @@
  *   nt_study_destroy(s);
  *
  * Scenarios are loaded, overridden (def.sets, def.duration) and validated in that order; a
- * composite scenario ([scenario] panes = ...) expands into its panes. Owner: the study module. */
+ * composite scenario ([scenario] panes = ...) expands into its panes. Owner: the study module.
+ * Threads: any thread, one at a time per nt_study; different ones in parallel. */
 #ifndef NUTATE_STUDY_H
 #define NUTATE_STUDY_H
 

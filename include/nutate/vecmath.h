@@ -4,7 +4,8 @@
  * unit norm, rotating body-frame vectors into the inertial frame: v_I = q ⊗ v_B ⊗ q*.
  * Matrices are row-major, m[row][col]. Everything here is pure and inline; the renderer's
  * float math is cglm's, converted at the renderer's boundary only.
- * Owner: the core module. */
+ * Owner: the core module.
+ * Threads: any thread, no shared state: each call works on what it is given. */
 #ifndef NUTATE_VECMATH_H
 #define NUTATE_VECMATH_H
 

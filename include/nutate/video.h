@@ -1,9 +1,13 @@
 /* nutate — video files through libavformat/libavcodec/libswscale: H.264 MP4 (yuv420p,
  * +faststart), VP9 WebM, GIF, or a numbered PNG sequence. Frames are encoded on a thread of
  * their own behind a bounded queue, so rendering and encoding overlap.
- * Owner: the output module. */
+ * Owner: the output module.
+ * Threads: any thread, one at a time per nt_video_writer (each encodes on a thread of its own);
+ * different ones in parallel. */
 #ifndef NUTATE_VIDEO_H
 #define NUTATE_VIDEO_H
+
+#include <stdbool.h>
 
 #include "nutate/export.h"
 #include "nutate/image.h"
@@ -28,9 +32,11 @@ typedef struct nt_video_def {
                                 width/height to even by repeating the last column/row, so a 65x47
                                 MP4 is 66x48; WebM, GIF and PNG keep the exact size */
     int fps;                 /* frames per second, 1..1000 */
-    int crf;                 /* quality: H.264 0-51, VP9 0-63; -1 = the codec's default here (18 / 32) */
+    int crf;                 /* quality: H.264 1-51, VP9 1-63; 0 (or -1) = the codec's default here
+                              * (18 / 32): a zeroed descriptor is never lossless by accident */
     const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
+    bool lossless;           /* MP4, WebM: crf 0, the codec's lossless mode (`render --crf 0`) */
 } nt_video_def;
 
 NT_API nt_video_def nt_video_def_default(void);

@@ -5,7 +5,8 @@
  * is tagged with (BT.709 for what nutate writes), BT.601 when untagged; the range from its tag
  * (limited when untagged; full for the yuvj formats); each chroma sample replicated over its
  * 2x2 block (no chroma interpolation).
- * Owner: the output module. */
+ * Owner: the output module.
+ * Threads: any thread, one at a time per nt_video_reader; different ones in parallel. */
 #ifndef NUTATE_VIDEO_READER_H
 #define NUTATE_VIDEO_READER_H
 

@@ -1,7 +1,8 @@
 /* nutate — how a scenario is shown: the view's settings (nt_view_def) and their vocabulary,
  * the colour themes, the camera placements and the time-series panel kinds, with the names a
  * scenario file and `nutate plot --panels` use. The scenario owns them; scene, overlay and plot
- * read them. Owner: the scenario module. */
+ * read them. Owner: the scenario module.
+ * Threads: any thread; the panel names list fills once (pthread_once). */
 #ifndef NUTATE_VIEW_H
 #define NUTATE_VIEW_H
 

@@ -191,6 +191,7 @@ int nt_cli_render(int argc, char **argv)
     vdef.height = fdef.height;
     vdef.fps = fps;
     vdef.crf = o.crf;
+    vdef.lossless = o.crf == 0;
     vdef.preset = o.preset;
     nt_cli_output_begin();
     if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK)

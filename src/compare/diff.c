@@ -42,13 +42,10 @@ static rgb heat(int d)
 nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
                                 const nt_compare_def *def, nt_image *dest, nt_error *err)
 {
-    if (!expected || !actual || !expected->pixels || !actual->pixels)
-        return nt_error_set(err, NT_ERR_INPUT, "diff image: an image is empty");
-    if (expected->width != actual->width || expected->height != actual->height)
-        return nt_error_set(err, NT_ERR_INPUT,
-                            "the images differ in size: expected is %dx%d, actual is %dx%d",
-                            expected->width, expected->height, actual->width, actual->height);
-    nt_result r = nt_image_create(dest, expected->width, expected->height, err);
+    nt_result r = nt_compare_check_sizes(expected, actual, err);
+    if (r != NT_OK)
+        return r;
+    r = nt_image_create(dest, expected->width, expected->height, err);
     if (r != NT_OK)
         return r;
     rgb lut[256];

@@ -33,7 +33,7 @@ double nt_compare_psnr_from_mse(double mse)
     return 10.0 * log10(255.0 * 255.0 / mse);
 }
 
-static nt_result check_sizes(const nt_image *a, const nt_image *b, nt_error *err)
+nt_result nt_compare_check_sizes(const nt_image *a, const nt_image *b, nt_error *err)
 {
     if (!a || !b || !a->pixels || !b->pixels)
         return nt_error_set(err, NT_ERR_INPUT, "compare: an image is empty");
@@ -58,7 +58,7 @@ static inline int pixel_diff(const uint8_t *p, const uint8_t *q)
 nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
                             const nt_compare_def *def, nt_compare_metrics *out, nt_error *err)
 {
-    nt_result r = check_sizes(expected, actual, err);
+    nt_result r = nt_compare_check_sizes(expected, actual, err);
     if (r != NT_OK)
         return r;
     const int w = expected->width, h = expected->height;

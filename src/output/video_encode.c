@@ -123,13 +123,13 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
 
     char crf[16];
     if (e->format == NT_VIDEO_MP4) {
-        snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 18);
+        snprintf(crf, sizeof crf, "%d", def->lossless ? 0 : def->crf > 0 ? def->crf : 18);
         nt_av.av_opt_set(enc->priv_data, "crf", crf, 0);
         ret = nt_av.av_opt_set(enc->priv_data, "preset", def->preset ? def->preset : NT_VIDEO_DEFAULT_PRESET, 0);
         if (ret < 0)
             return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\"", e->target, def->preset);
     } else if (e->format == NT_VIDEO_WEBM) {
-        snprintf(crf, sizeof crf, "%d", def->crf >= 0 ? def->crf : 32);
+        snprintf(crf, sizeof crf, "%d", def->lossless ? 0 : def->crf > 0 ? def->crf : 32);
         enc->bit_rate = 0;
         nt_av.av_opt_set(enc->priv_data, "crf", crf, 0);
         nt_av.av_opt_set(enc->priv_data, "deadline", "good", 0);
