@@ -12,6 +12,7 @@
 #define NUTATE_ANALYSIS_H
 
 #include <stdbool.h>
+#include <stdio.h>
 
 #include "nutate/analytic.h"
 #include "nutate/events.h"
@@ -38,7 +39,10 @@ typedef struct nt_analysis {
     bool has_gg;               /* an orbit: body_to_lvlh and gg are set */
     nt_quat body_to_lvlh;      /* the attitude as flown at t = 0 */
     nt_gg_analysis gg;
-    nt_jitter_estimate jitter; /* .present when a wheel has an imbalance */
+    nt_jitter_estimate jitter; /* the closed form: .present when a wheel has an imbalance and the
+                                * craft is free or held inertially */
+    nt_jitter_estimate jitter_lr; /* the linear response: .present when a wheel has an imbalance */
+    bool controlled;           /* a controller acts: the torque-free closed forms do not apply */
     nt_event_list events;      /* found in a simulated run when asked for (else empty) */
 } nt_analysis;
 
@@ -64,6 +68,10 @@ NT_API const char *nt_analysis_axis_kind(const nt_analysis *a);
 /* Writes the analysis as members of the JSON object open in j (docs/interface.md, `info --json`:
  * SI units, radians except the *_deg members, null where a value does not exist). */
 NT_API void nt_analysis_write_json(nt_json *j, const nt_analysis *a);
+
+/* Writes the imbalance jitter as `info` prints it (both estimates where both exist, each wheel,
+ * the phasor total beside the bound, the step) to out; nothing without an imbalance. */
+NT_API void nt_analysis_write_jitter_text(FILE *out, const nt_analysis *a);
 
 #ifdef __cplusplus
 }

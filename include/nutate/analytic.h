@@ -13,6 +13,7 @@
 #include "nutate/massprops.h"
 #include "nutate/result.h"
 #include "nutate/scenario.h"
+#include "nutate/sim.h"
 #include "nutate/vecmath.h"
 
 #ifdef __cplusplus
@@ -222,14 +223,32 @@ typedef struct nt_jitter_wheel {
     nt_jitter_part stat;               /* from the static imbalance alone */
     nt_jitter_part dyn;                /* from the dynamic imbalance alone */
     nt_jitter_part total;              /* both (they share the frequency: phasors add) */
+    nt_jitter_part second;             /* linear response only: both imbalances' response at
+                                        * twice the rate, omega(t) = Re[(re + i im) e^{2 i theta}]
+                                        * (second order in the imbalance; zero in the closed form) */
 } nt_jitter_wheel;
+
+typedef enum nt_jitter_method {
+    NT_JITTER_CLOSED_FORM,             /* the paper's closed forms (analytic_jitter.c) */
+    NT_JITTER_LINEAR_RESPONSE          /* the model's closed loop linearised (linear_response.c) */
+} nt_jitter_method;
+
+/* "closed_form", "linear_response". */
+NT_API const char *nt_jitter_method_name(nt_jitter_method m);
 
 typedef struct nt_jitter_estimate {
     bool present;                      /* a wheel has an imbalance (else the rest is zero) */
     bool controlled;                   /* linearised under the Lyapunov law (else a free hull) */
+    nt_jitter_method method;
+    bool lvlh;                         /* the law holds the target relative to LVLH */
     nt_vec3 omega_amplitude;           /* rad/s per body axis: sum over wheels of their totals
                                         * (wheels at different rates drift in phase: the bound) */
     nt_vec3 attitude_amplitude;        /* rad per body axis, likewise */
+    nt_vec3 omega_phasor;              /* rad/s per body axis: the phasor total at the wheels'
+                                        * actual speeds and phases, the largest |sum_k omega_k(t)|
+                                        * over the run (exact for wheels at one rate; else sampled
+                                        * at 64 points a revolution of the fastest: within 0.12 %) */
+    nt_vec3 attitude_phasor;           /* rad per body axis, likewise */
     int wheel_count;
     nt_jitter_wheel wheels[NT_MAX_WHEELS];
     double step;                       /* s, the integrator step the fastest imbalanced wheel
@@ -241,18 +260,37 @@ typedef struct nt_jitter_estimate {
  * about the nominal state (the hull at rest at the controller's target, or at rest without
  * control; wheels at their initial speeds), first order in the imbalances, each wheel's
  * forcing solved as a rotating phasor. The damper, friction, motor torques, the orbit and
- * gravity gradient are left out of the estimate. Errors: NT_ERR_INPUT when the model cannot
+ * gravity gradient are left out of the estimate. It exists for inertial holding and the free
+ * hull: with control.target_frame = lvlh dest->present is false (the linear response is the
+ * estimate there). Errors: NT_ERR_INPUT when the model cannot
  * be built or the linear system is singular (a free hull with a wheel at rest). */
 NT_API nt_result nt_jitter_estimate_compute(const nt_physics_def *p, nt_jitter_estimate *dest, nt_error *err);
 
+/* The linear-response estimate (src/sim/linear_response.c, docs/imbalance.md): the model's own
+ * closed loop linearised about its held state (the hull at the controller's reference, inertial
+ * or LVLH, or at rest without control; the wheels at their speeds), each wheel's imbalance
+ * forcing taken from the model at its rate and twice it, through the loop's frequency response.
+ * Valid for any controller the model has; for inertial holding it reproduces
+ * nt_jitter_estimate_compute to ~1e-7. dest->present is false without an imbalance. Errors:
+ * NT_ERR_INPUT for NULL arguments, a model that cannot be built, or a loop singular at a wheel's
+ * rate. */
+NT_API nt_result nt_jitter_linear_response(const nt_physics_def *p, nt_jitter_estimate *dest, nt_error *err);
+
 /* The linear approximation at time t (s) from the wheel angles theta (rad, one per wheel, as
- * the simulation has them): omega (rad/s) and attitude (rad), body axes; either may be NULL. */
+ * the simulation has them): omega (rad/s, the rate relative to the controller's reference) and
+ * attitude (rad), body axes, both harmonics; either may be NULL. */
 NT_API void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude);
 
 /* The attitude the estimate's "attitude" is measured from, as a small rotation vector (rad,
  * body axes): 2 q_e,vec of q_e = nominal* ⊗ q taken the short way, the nominal attitude being
  * the controller's target (or the initial attitude without control). q: body to inertial. */
 NT_API nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q);
+
+/* The same measured from the reference the controller holds at the sample s
+ * (nt_control_reference: the target, or the target in the LVLH frame of s's orbit), and the
+ * rate relative to it, omega - nt_control_reference_rate (rad/s, body axes). NULL p or s: zero. */
+NT_API nt_vec3 nt_jitter_attitude_error_at(const nt_physics_def *p, const nt_sample *s);
+NT_API nt_vec3 nt_jitter_omega_error_at(const nt_physics_def *p, const nt_sample *s);
 
 #ifdef __cplusplus
 }

@@ -63,10 +63,13 @@ typedef struct nt_plot_data {
     double *rpy[3];                     /* deg, 1-2-3 from LVLH; a wrap breaks the line (NaN) */
     int wheels;
     bool orbit;
-    /* imbalance jitter: the simulated attitude error, the closed form's linear approximation
+    /* imbalance jitter: the simulated attitude error, the linear-response estimate (any controller)
      * at the simulated wheel angles, the bounds (2-point horizontal lines over the run) */
     bool jitter;
     double *att[3], *lin_omega[3], *lin_att[3];
+    double *omega_err[3];               /* rad/s, with jitter: omega relative to the controller's
+                                         * reference rate (= omega holding inertially; the LVLH
+                                         * frame's rate taken out holding LVLH) */
     double bound_t[2], bound_omega[3][2][2], bound_att[3][2][2]; /* [axis][+/-][point] */
 } nt_plot_data;
 

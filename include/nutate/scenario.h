@@ -49,6 +49,10 @@ typedef struct nt_initial_def {
     bool has_euler;    /* attitude was given as euler_deg (kept so euler_sequence may follow) */
     nt_vec3 euler;     /* rad, the angles of euler_deg */
     int euler_sequence; /* e.g. 313, 123 (default 313) */
+    bool attitude_target; /* attitude = target: the controller's target, in its target_frame */
+    bool omega_steady;  /* omega = steady (needs attitude_target): the linearised steady state the
+                         * controller holds with the wheels at speed, the jitter at t = 0 included;
+                         * omega and attitude are then set by the model (nt_model_create) */
 } nt_initial_def;
 
 typedef struct nt_wheel_def {
@@ -79,7 +83,9 @@ typedef struct nt_control_def {
     nt_control_law law;
     double k_omega;  /* N m s */
     double k_q;      /* N m */
-    nt_quat target;  /* body to inertial */
+    nt_quat target;  /* body to target_frame */
+    nt_frame target_frame; /* inertial (default) or lvlh: hold target relative to the orbit's
+                            * LVLH frame (needs [orbit]; src/sim/control.c) */
 } nt_control_def;
 
 typedef struct nt_orbit_def {

@@ -203,6 +203,9 @@ typedef struct nt_scene_layout {
      * magnify. 1 (or no controller): the attitude as it is. */
     double magnify;
     nt_quat nominal;             /* body to inertial: the attitude the deviation is measured from */
+    bool nominal_lvlh;           /* control.target_frame = lvlh: the deviation is measured from
+                                  * the target in each sample's LVLH frame (nominal is then the
+                                  * target, body to LVLH) */
 } nt_scene_layout;
 
 typedef struct nt_scene {

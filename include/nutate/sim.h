@@ -65,6 +65,19 @@ NT_API nt_integrator_def nt_model_integrator(const nt_model *model);
 /* The sample at t = 0 (the initial state, with its derived quantities). */
 NT_API void nt_model_initial_sample(const nt_model *model, nt_sample *dest);
 
+/* The attitude the controller of p holds at the sample s (body to inertial): control.target for
+ * target_frame = inertial, q_LVLH(s->r, s->v) ⊗ target for lvlh (src/sim/control.c); the target
+ * alone when s has no orbit. NULL p or s: the identity. */
+NT_API nt_quat nt_control_reference(const nt_physics_def *p, const nt_sample *s);
+/* The rate of that reference, rad/s, body axes of s: zero for inertial holding, the LVLH frame's
+ * inertial rate (r x v)/|r|^2 brought into the body for lvlh. NULL p or s: zero. */
+NT_API nt_vec3 nt_control_reference_rate(const nt_physics_def *p, const nt_sample *s);
+
+/* The controller's slowest time constant near its reference, s: the slow root of
+ * J s² + k_omega s + k_q / 2 = 0 for the largest principal moment J (about 2 k_omega / k_q when
+ * overdamped, 2 J / k_omega when not; J / k_omega with k_q = 0). 0 without control or for NULL. */
+NT_API double nt_control_transient(const nt_physics_def *p);
+
 typedef struct nt_sim_stats {
     long steps;       /* accepted steps */
     long rejected;    /* rejected steps */

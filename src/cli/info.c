@@ -102,6 +102,10 @@ static void text_analysis(const nt_analysis *a)
     print_mat("principal axes", a->mp.principal_axes, "rows, body frame");
 
     const nt_spin_analysis *s = &a->spin;
+    if (a->controlled) {
+        printf("\nSpin\n  %-20s the controller acts: the torque-free closed forms do not apply\n", "");
+        print_vec("omega (t = 0)", a->omega, "rad/s, body frame, inertial rate");
+    } else {
     printf("\nSpin (torque-free closed forms)\n");
     print_vec("omega (t = 0)", a->omega, "rad/s, body frame, inertial rate");
     print_vec("spin axis", s->axis, "body frame");
@@ -124,6 +128,7 @@ static void text_analysis(const nt_analysis *a)
     print_period("inertial rate", s->inertial_rate);
     printf("  %-20s (the spin axis about h: |h|/A)\n", "");
     printf("  %-20s %.6g N m s; energy %.6g J\n", "|h|", s->h_norm, s->energy);
+    }
 
     if (a->has_elliptic && !s->transverse_equal) {
         const nt_elliptic_motion *e = &a->elliptic;
@@ -182,30 +187,7 @@ static void text_analysis(const nt_analysis *a)
         }
         print_vec("wheel momentum", a->h_wheels, "N m s, body frame");
     }
-    if (a->jitter.present) {
-        const nt_jitter_estimate *je = &a->jitter;
-        printf("\nImbalance jitter (closed form, steady state, linearised about the hull at rest%s)\n",
-               je->controlled ? " at the target, under the controller" : ", no control");
-        print_vec("omega amplitude", je->omega_amplitude, "rad/s, body axes (sum over wheels)");
-        print_vec("attitude amplitude", je->attitude_amplitude, "rad, body axes (sum over wheels)");
-        for (int k = 0; k < je->wheel_count; k++) {
-            const nt_jitter_wheel *w = &je->wheels[k];
-            if (sc->physics.wheels[k].static_imbalance == 0.0 && sc->physics.wheels[k].dynamic_imbalance == 0.0)
-                continue;
-            char label[32];
-            snprintf(label, sizeof label, "wheel %d omega", k + 1);
-            print_vec(label, w->total.omega_amplitude, "rad/s");
-            if (sc->physics.wheels[k].static_imbalance != 0.0 && sc->physics.wheels[k].dynamic_imbalance != 0.0) {
-                print_vec("  static", w->stat.omega_amplitude, "rad/s");
-                print_vec("  dynamic", w->dyn.omega_amplitude, "rad/s");
-            }
-            snprintf(label, sizeof label, "wheel %d attitude", k + 1);
-            print_vec(label, w->total.attitude_amplitude, "rad");
-        }
-        if (je->step > 0.0)
-            printf("  %-20s about %.3g s (the wheel at %.6g rpm must be resolved: ~%.0f steps per simulated s)\n",
-                   "integration step", je->step, je->fastest_rpm, 1.0 / je->step);
-    }
+    nt_analysis_write_jitter_text(stdout, a);
     if (sc->physics.damper.enabled)
         printf("\nDamper\n  %-20s %.6g kg m^2, damping %.6g N m s\n", "sphere inertia", sc->physics.damper.inertia,
                sc->physics.damper.damping);

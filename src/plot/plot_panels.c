@@ -128,6 +128,7 @@ void nt_plot_data_destroy(nt_plot_data *r)
         free(r->att[k]);
         free(r->lin_omega[k]);
         free(r->lin_att[k]);
+        free(r->omega_err[k]);
     }
     free(r->nutation);
     free(r->h_rel);
@@ -166,14 +167,15 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
     for (int k = 0; k < r->wheels; k++)
         ok = ok && (r->wheel[k] = column(n));
     nt_jitter_estimate est;
-    nt_result res = nt_jitter_estimate_compute(&sc->physics, &est, err);
+    nt_result res = nt_jitter_linear_response(&sc->physics, &est, err);
     if (res != NT_OK) {
         nt_plot_data_destroy(r);
         return res;
     }
     r->jitter = est.present;
     for (int k = 0; k < 3 && r->jitter; k++)
-        ok = ok && (r->att[k] = column(n)) && (r->lin_omega[k] = column(n)) && (r->lin_att[k] = column(n));
+        ok = ok && (r->att[k] = column(n)) && (r->lin_omega[k] = column(n)) && (r->lin_att[k] = column(n)) &&
+             (r->omega_err[k] = column(n));
     if (!ok) {
         nt_plot_data_destroy(r);
         return nt_error_set(err, NT_ERR_NOMEM, "plot data: out of memory (%d samples)", n);
@@ -196,10 +198,11 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
         r->rpy[1][i] = s->rpy.y * RAD2DEG;
         r->rpy[2][i] = s->rpy.z * RAD2DEG;
         if (r->jitter) {
-            nt_vec3 a = nt_jitter_attitude_error(&sc->physics, s->q), lw, la;
+            nt_vec3 a = nt_jitter_attitude_error_at(&sc->physics, s), we = nt_jitter_omega_error_at(&sc->physics, s), lw, la;
             nt_jitter_evaluate(&est, s->wheel_angle, &lw, &la);
             for (int k = 0; k < 3; k++) {
                 r->att[k][i] = nt_vec3_get(a, k);
+                r->omega_err[k][i] = nt_vec3_get(we, k);
                 r->lin_omega[k][i] = nt_vec3_get(lw, k);
                 r->lin_att[k][i] = nt_vec3_get(la, k);
             }
@@ -284,7 +287,7 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
                 }
                 continue;
             }
-            const double *sim = attitude ? d->att[k] : d->omega[k];
+            const double *sim = attitude ? d->att[k] : d->omega_err[k];
             const double *lin = attitude ? d->lin_att[k] : d->lin_omega[k];
             const double(*bound)[2] = attitude ? d->bound_att[k] : d->bound_omega[k];
             nt_plot_rgb cs = multi ? nt_plot_palette(r) : nt_plot_palette(3);

@@ -54,6 +54,7 @@ static const nt_key_spec scenario_keys[] = {
     { "control", "k_omega", NT_KEY_DOUBLE, SC(physics.control.k_omega), 1.0, NULL },
     { "control", "k_q", NT_KEY_DOUBLE, SC(physics.control.k_q), 1.0, NULL },
     { "control", "target", NT_KEY_QUAT, SC(physics.control.target), 0, NULL },
+    { "control", "target_frame", NT_KEY_ENUM, SC(physics.control.target_frame), 0, frame_names },
     { "orbit", "radius", NT_KEY_DOUBLE, SC(physics.orbit.radius), 1.0, NULL },
     { "orbit", "altitude", NT_KEY_ALTITUDE, SC(physics.orbit.radius), 1.0, NULL },
     { "orbit", "eccentricity", NT_KEY_DOUBLE, SC(physics.orbit.eccentricity), 1.0, NULL },
@@ -288,6 +289,20 @@ bool nt_key_text_ok(const char *value, char *why, size_t why_size)
     return true;
 }
 
+/* value is the one word w, blanks around it allowed, any case */
+static bool is_word(const char *value, const char *w)
+{
+    while (isspace((unsigned char)*value))
+        value++;
+    size_t n = strlen(w);
+    if (strncasecmp(value, w, n) != 0)
+        return false;
+    for (value += n; *value; value++)
+        if (!isspace((unsigned char)*value))
+            return false;
+    return true;
+}
+
 bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
                   char *why, size_t why_size)
 {
@@ -323,8 +338,19 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
         return true;
     case NT_KEY_VEC3:
     case NT_KEY_EULER: {
+        /* initial.omega = steady: the controlled craft's steady state (model.c) */
+        bool omega = field == &sc->physics.initial.omega;
+        if (omega && is_word(value, "steady")) {
+            sc->physics.initial.omega_steady = true;
+            sc->physics.initial.omega = nt_vec3_zero();
+            return true;
+        }
         if (!parse_exact(value, v, 3, why, why_size))
             return false;
+        if (omega)
+            sc->physics.initial.omega_steady = false;
+        if (k->type == NT_KEY_EULER)
+            sc->physics.initial.attitude_target = false;
         *(nt_vec3 *)field = (nt_vec3){ v[0] * k->scale, v[1] * k->scale, v[2] * k->scale };
         if (k->type == NT_KEY_EULER) {
             sc->physics.initial.has_euler = true;
@@ -333,8 +359,17 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
         return true;
     }
     case NT_KEY_QUAT: {
+        /* initial.attitude = target: the controller's target, in its target_frame (model.c) */
+        bool attitude = field == &sc->physics.initial.attitude;
+        if (attitude && is_word(value, "target")) {
+            sc->physics.initial.attitude_target = true;
+            sc->physics.initial.has_euler = false;
+            return true;
+        }
         if (!parse_exact(value, v, 4, why, why_size))
             return false;
+        if (attitude)
+            sc->physics.initial.attitude_target = false;
         double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
         if (!(n > 1e-9)) {
             snprintf(why, why_size, "a zero quaternion is not an attitude");

@@ -71,6 +71,11 @@ static nt_result validate_initial(const nt_scenario_record *rec, const nt_physic
         return nt_validate_fail(rec, err, "initial.omega", "must be finite and below 1e4 rad/s");
     if (in->frame == NT_FRAME_LVLH && !p->orbit.enabled)
         return nt_validate_fail(rec, err, "initial.frame", "lvlh needs an [orbit] section");
+    if (in->attitude_target && p->control.law == NT_CONTROL_NONE)
+        return nt_validate_fail(rec, err, "initial.attitude", "target needs a controller ([control] law = lyapunov)");
+    if (in->omega_steady && !in->attitude_target)
+        return nt_validate_fail(rec, err, "initial.omega",
+                                "steady is the state the controller holds at its target: give initial.attitude = target too");
     return NT_OK;
 }
 
@@ -208,6 +213,8 @@ static nt_result validate_models(const nt_scenario_record *rec, const nt_physics
         }
     }
     if (p->control.law == NT_CONTROL_LYAPUNOV) {
+        if (p->control.target_frame == NT_FRAME_LVLH && !p->orbit.enabled)
+            return nt_validate_fail(rec, err, "control.target_frame", "lvlh needs an [orbit] section");
         if (!positive(p->control.k_omega))
             return nt_validate_fail(rec, err, "control.k_omega",
                                     "must be positive, N m s (got %g)", p->control.k_omega);

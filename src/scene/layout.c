@@ -121,14 +121,14 @@ nt_quat nt_scene_display_q(const nt_scene_layout *l, const nt_sample *s)
     return nt_quat_normalize(nt_orbit_lvlh_quat(s->r, s->v)); /* the display pose, unit */
 }
 
-nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
+static nt_quat drawn_about(const nt_scene_layout *l, nt_quat nominal, nt_quat q)
 {
     if (!(l->magnify > 0.0) || l->magnify == 1.0)
         return q;
     /* q = q_n dq, dq = (cos(phi/2), sin(phi/2) n) on the shorter arc; the drawn deviation turns
      * about the same body axis n by magnify phi. atan2 keeps phi's relative precision at
      * micro-radians (acos of w would lose it all). */
-    nt_quat dq = nt_quat_mul(nt_quat_conj(l->nominal), q);
+    nt_quat dq = nt_quat_mul(nt_quat_conj(nominal), q);
     if (dq.w < 0.0)
         dq = (nt_quat){ -dq.w, -dq.x, -dq.y, -dq.z };
     nt_vec3 v = { dq.x, dq.y, dq.z };
@@ -136,12 +136,20 @@ nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
     if (!(sv > 0.0))
         return q;
     double phi = 2.0 * atan2(sv, dq.w);
-    return nt_quat_normalize(nt_quat_mul(l->nominal, nt_quat_from_axis_angle(nt_vec3_scale(v, 1.0 / sv), l->magnify * phi)));
+    return nt_quat_normalize(nt_quat_mul(nominal, nt_quat_from_axis_angle(nt_vec3_scale(v, 1.0 / sv), l->magnify * phi)));
+}
+
+nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
+{
+    return drawn_about(l, l->nominal, q);
 }
 
 nt_quat nt_scene_body_pose(const nt_scene_layout *l, const nt_sample *s)
 {
-    nt_quat q = nt_scene_drawn_attitude(l, s->q);
+    nt_quat nominal = l->nominal;
+    if (l->nominal_lvlh && s->has_orbit && nt_vec3_norm(nt_vec3_cross(s->r, s->v)) > 0.0)
+        nominal = nt_quat_normalize(nt_quat_mul(nt_orbit_lvlh_quat(s->r, s->v), l->nominal));
+    nt_quat q = drawn_about(l, nominal, s->q);
     if (!l->lvlh)
         return q;
     return nt_quat_normalize(nt_quat_mul(nt_quat_conj(nt_scene_display_q(l, s)), q));
@@ -328,6 +336,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     dest->time_scale = time_scale > 0.0 ? time_scale : nt_video_clock_of(&self, 1).time_scale;
     dest->magnify = sc->physics.control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
     dest->nominal = nt_quat_normalize(sc->physics.control.target);
+    dest->nominal_lvlh = sc->physics.control.law != NT_CONTROL_NONE && sc->physics.control.target_frame == NT_FRAME_LVLH;
     wheel_marks(sc, traj, dest);
     dest->lvlh = sc->physics.orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
                  && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);

@@ -108,13 +108,79 @@ static bool respond(nt_mat3 kmat, nt_mat3 j, nt_mat3 d, double w, nt_vec3 fr, nt
     return true;
 }
 
+const char *nt_jitter_method_name(nt_jitter_method m)
+{
+    return m == NT_JITTER_LINEAR_RESPONSE ? "linear_response" : "closed_form";
+}
+
+/* |sum_k Re[(re_k + i im_k) e^{i m theta_k(t)}]| per axis, both harmonics, at the wheel angles
+ * theta_k = Omega_k t + phase_k. */
+static void add_part(const nt_jitter_part *p, double c, double s, nt_vec3 *w, nt_vec3 *a)
+{
+    *w = nt_vec3_add(*w, nt_vec3_sub(nt_vec3_scale(p->omega_re, c), nt_vec3_scale(p->omega_im, s)));
+    *a = nt_vec3_add(*a, nt_vec3_sub(nt_vec3_scale(p->attitude_re, c), nt_vec3_scale(p->attitude_im, s)));
+}
+
+static nt_vec3 vabs_max(nt_vec3 m, nt_vec3 v)
+{
+    return nt_vec3_make(fmax(m.x, fabs(v.x)), fmax(m.y, fabs(v.y)), fmax(m.z, fabs(v.z)));
+}
+
+/* The integration step the fastest imbalanced wheel needs, and the phasor total over the run:
+ * sampled at 64 points a revolution of the fastest wheel over the duration (at most 2e6
+ * samples; the largest of a sum of sinusoids sampled so is within 1 - cos(pi/64) = 0.12 % of
+ * the true one), or over one revolution when every imbalanced wheel turns at the same rate
+ * (the sum is then periodic with it). */
+void nt_jitter_step_and_phasor(const nt_physics_def *p, nt_jitter_estimate *e)
+{
+    double fastest = 0.0, common = NAN;
+    bool one_rate = true;
+    for (int k = 0; k < e->wheel_count; k++) {
+        const nt_wheel_def *wd = &p->wheels[k];
+        if (wd->static_imbalance == 0.0 && wd->dynamic_imbalance == 0.0)
+            continue;
+        fastest = fmax(fastest, fabs(wd->speed));
+        if (isnan(common))
+            common = wd->speed;
+        else if (wd->speed != common)
+            one_rate = false;
+    }
+    e->step = e->fastest_rpm = 0.0;
+    e->omega_phasor = e->attitude_phasor = nt_vec3_zero();
+    if (!(fastest > 0.0))
+        return;
+    e->step = 2.0 * NT_PI / (fastest * NT_STEPS_PER_REV);
+    e->fastest_rpm = fastest * 60.0 / (2.0 * NT_PI);
+    double rev = 2.0 * NT_PI / fastest;
+    double span = one_rate || !(p->duration > rev) ? rev : p->duration;
+    double n = fmin(2e6, ceil(64.0 * span / rev));
+    for (double i = 0; i <= n; i++) {
+        double t = span * i / n;
+        nt_vec3 w = nt_vec3_zero(), a = nt_vec3_zero();
+        for (int k = 0; k < e->wheel_count; k++) {
+            double th = p->wheels[k].speed * t + p->wheels[k].phase;
+            add_part(&e->wheels[k].total, cos(th), sin(th), &w, &a);
+            add_part(&e->wheels[k].second, cos(2.0 * th), sin(2.0 * th), &w, &a);
+        }
+        e->omega_phasor = vabs_max(e->omega_phasor, w);
+        e->attitude_phasor = vabs_max(e->attitude_phasor, a);
+    }
+}
+
 nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estimate *dest, nt_error *err)
 {
+    if (!dest)
+        return nt_error_set(err, NT_ERR_INPUT, "jitter: nowhere to put the estimate (dest is NULL)");
     memset(dest, 0, sizeof *dest);
-    if (!nt_physics_has_imbalance(def))
+    if (!def)
+        return nt_error_set(err, NT_ERR_INPUT, "jitter: no physics (p is NULL)");
+    if (!nt_physics_has_imbalance(def) ||
+        (def->control.law != NT_CONTROL_NONE && def->control.target_frame == NT_FRAME_LVLH))
         return NT_OK;
     nt_model *m;
-    nt_result r = nt_model_create_kind(def, NT_MODEL_IMBALANCED, &m, err);
+    nt_physics_def own = *def;
+    own.initial.omega_steady = own.initial.attitude_target = false; /* the estimate needs no start */
+    nt_result r = nt_model_create_kind(&own, NT_MODEL_IMBALANCED, &m, err);
     if (r != NT_OK)
         return r;
     dest->present = true;
@@ -140,7 +206,6 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
                                nt_mat3_scale(nt_mat3_mul(free_part, nt_mat3_skew(hw)), -1.0));
     nt_mat3 stiff = nt_mat3_scale(p, m->control ? 0.5 * m->k_q : 0.0);
 
-    double fastest = 0.0;
     for (int k = 0; k < m->nw; k++) {
         const nt_wheel_def *wd = &def->wheels[k];
         nt_jitter_wheel *jw = &dest->wheels[k];
@@ -148,7 +213,6 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
         jw->rate = w;
         if (wd->static_imbalance == 0.0 && wd->dynamic_imbalance == 0.0)
             continue;
-        fastest = fmax(fastest, fabs(w));
         if (w == 0.0)
             continue; /* a wheel at rest forces nothing */
         nt_vec3 a = m->wheel_a[k], b = m->wheel_b[k];
@@ -167,10 +231,7 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
         dest->omega_amplitude = nt_vec3_add(dest->omega_amplitude, jw->total.omega_amplitude);
         dest->attitude_amplitude = nt_vec3_add(dest->attitude_amplitude, jw->total.attitude_amplitude);
     }
-    if (fastest > 0.0) {
-        dest->step = 2.0 * NT_PI / (fastest * NT_STEPS_PER_REV);
-        dest->fastest_rpm = fastest * 60.0 / (2.0 * NT_PI);
-    }
+    nt_jitter_step_and_phasor(def, dest);
     nt_model_destroy(m);
     return NT_OK;
 }
@@ -178,11 +239,9 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
 void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_vec3 *omega, nt_vec3 *attitude)
 {
     nt_vec3 w = nt_vec3_zero(), a = nt_vec3_zero();
-    for (int k = 0; k < est->wheel_count; k++) {
-        const nt_jitter_part *p = &est->wheels[k].total;
-        double c = cos(theta[k]), s = sin(theta[k]);
-        w = nt_vec3_add(w, nt_vec3_sub(nt_vec3_scale(p->omega_re, c), nt_vec3_scale(p->omega_im, s)));
-        a = nt_vec3_add(a, nt_vec3_sub(nt_vec3_scale(p->attitude_re, c), nt_vec3_scale(p->attitude_im, s)));
+    for (int k = 0; est && theta && k < est->wheel_count; k++) {
+        add_part(&est->wheels[k].total, cos(theta[k]), sin(theta[k]), &w, &a);
+        add_part(&est->wheels[k].second, cos(2.0 * theta[k]), sin(2.0 * theta[k]), &w, &a);
     }
     if (omega)
         *omega = w;
@@ -190,10 +249,33 @@ void nt_jitter_evaluate(const nt_jitter_estimate *est, const double *theta, nt_v
         *attitude = a;
 }
 
-nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q)
+static nt_vec3 error_from(nt_quat nominal, nt_quat q)
 {
-    nt_quat nominal = p->control.law == NT_CONTROL_LYAPUNOV ? p->control.target : p->initial.attitude;
     nt_quat qe = nt_quat_mul(nt_quat_conj(nt_quat_normalize(nominal)), nt_quat_normalize(q));
     double f = qe.w < 0.0 ? -2.0 : 2.0;
     return nt_vec3_make(f * qe.x, f * qe.y, f * qe.z);
+}
+
+nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q)
+{
+    if (!p)
+        return nt_vec3_zero();
+    return error_from(p->control.law == NT_CONTROL_LYAPUNOV ? p->control.target : p->initial.attitude, q);
+}
+
+nt_vec3 nt_jitter_attitude_error_at(const nt_physics_def *p, const nt_sample *s)
+{
+    if (!p || !s)
+        return nt_vec3_zero();
+    if (p->control.law != NT_CONTROL_LYAPUNOV)
+        return nt_jitter_attitude_error(p, s->q);
+    return error_from(nt_control_reference(p, s), s->q);
+}
+
+nt_vec3 nt_jitter_omega_error_at(const nt_physics_def *p, const nt_sample *s)
+{
+    if (!p || !s)
+        return nt_vec3_zero();
+    return nt_vec3_sub(s->omega, p->control.law == NT_CONTROL_LYAPUNOV ? nt_control_reference_rate(p, s)
+                                                                        : nt_vec3_zero());
 }

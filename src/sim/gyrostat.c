@@ -75,6 +75,7 @@ void nt_gyrostat_setup(nt_model *m)
         m->wheel_motor[k] = w->motor_torque;
         j_eff = nt_mat3_add(j_eff, nt_mat3_scale(nt_mat3_outer(m->wheel_axis[k], m->wheel_axis[k]), -w->axial_inertia));
     }
+    m->j_eff = j_eff;
     nt_mat3_inverse(j_eff, &m->j_eff_inv);
     m->has_orbit = p->orbit.enabled;
     m->gravity_gradient = p->orbit.enabled && p->orbit.gravity_gradient;
@@ -83,6 +84,7 @@ void nt_gyrostat_setup(nt_model *m)
     m->k_omega = p->control.k_omega;
     m->k_q = p->control.k_q;
     m->target = nt_quat_normalize(p->control.target);
+    m->target_lvlh = m->control && m->has_orbit && p->control.target_frame == NT_FRAME_LVLH;
     if (m->control)
         nt_control_setup(m);
 
@@ -120,12 +122,19 @@ void nt_gyrostat_setup(nt_model *m)
 static void wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3 omega, nt_vec3 h, double *u)
 {
     if (m->control)
-        nt_control_wheel_torques(m, q, omega, h, u);
+        nt_control_wheel_torques(m, y, q, omega, h, m->j_rigid, u);
     else
         for (int k = 0; k < m->nw; k++)
             u[k] = 0.0;
     for (int k = 0; k < m->nw; k++)
         u[k] += m->wheel_motor[k] - m->wheel_friction[k] * y[m->lay.wheel_speed + k];
+}
+
+nt_vec3 nt_model_gg_torque(const nt_model *m, nt_quat q, nt_vec3 r, nt_mat3 j)
+{
+    double rr = nt_vec3_norm(r);
+    nt_vec3 o3 = nt_quat_rotate_inv(nt_quat_normalize(q), nt_vec3_scale(r, -1.0 / rr));
+    return nt_vec3_scale(nt_vec3_cross(o3, nt_mat3_mulv(j, o3)), 3.0 * m->mu / (rr * rr * rr));
 }
 
 nt_vec3 nt_model_shared_rhs(const nt_model *m, const double *y, nt_quat q, nt_vec3 w, nt_mat3 j, double *dy)
@@ -151,10 +160,8 @@ nt_vec3 nt_model_shared_rhs(const nt_model *m, const double *y, nt_quat q, nt_ve
         double k = m->mu / (rr * rr * rr);
         put3(dy, l->r, get3(y, l->v));
         put3(dy, l->v, nt_vec3_scale(r, -k));
-        if (m->gravity_gradient) {
-            nt_vec3 o3 = nt_quat_rotate_inv(nt_quat_normalize(q), nt_vec3_scale(r, -1.0 / rr));
-            tau = nt_vec3_add(tau, nt_vec3_scale(nt_vec3_cross(o3, nt_mat3_mulv(j, o3)), 3.0 * k));
-        }
+        if (m->gravity_gradient)
+            tau = nt_vec3_add(tau, nt_model_gg_torque(m, q, r, j));
     }
     return tau;
 }

@@ -250,7 +250,7 @@ void nt_imbalanced_rhs(double t, const double *y, double *dy, void *model)
 
     double u[NT_MAX_WHEELS];
     if (m->control)
-        nt_control_wheel_torques(m, q, w, h, u);
+        nt_control_wheel_torques(m, y, q, w, h, cf.j, u);
     else
         for (int k = 0; k < nw; k++)
             u[k] = 0.0;

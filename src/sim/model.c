@@ -19,7 +19,15 @@ static void initial_state(nt_model *m)
     nt_vec3 r = nt_vec3_zero(), v = nt_vec3_zero();
     if (m->has_orbit)
         nt_orbit_initial(&p->orbit, &r, &v);
-    if (m->has_orbit && p->initial.frame == NT_FRAME_LVLH) {
+    if (p->initial.attitude_target && m->control) {
+        /* attitude = target: the controller's reference at t = 0, rate relative to it as given */
+        q = m->target;
+        if (m->target_lvlh) {
+            nt_quat q_il = nt_orbit_lvlh_quat(r, v);
+            q = nt_quat_normalize(nt_quat_mul(q_il, q));
+            w = nt_vec3_add(w, nt_quat_rotate_inv(q, nt_orbit_lvlh_rate(r, v)));
+        }
+    } else if (m->has_orbit && p->initial.frame == NT_FRAME_LVLH) {
         /* q and omega are given relative to LVLH: q_IB = q_IL ⊗ q_LB, and the inertial rate is
          * the relative one plus the LVLH frame's own, brought into body axes. */
         nt_quat q_il = nt_orbit_lvlh_quat(r, v);
@@ -47,6 +55,10 @@ static void initial_state(nt_model *m)
     if (m->has_orbit) {
         y[l->r] = r.x; y[l->r + 1] = r.y; y[l->r + 2] = r.z;
         y[l->v] = v.x; y[l->v + 1] = v.y; y[l->v + 2] = v.z;
+    }
+    if (p->initial.omega_steady && m->control) {
+        nt_linear_response_steady(m, y);
+        w = nt_get3(y, l->omega);
     }
     m->spin_axis = nt_spin_axis(&m->mp, w, NULL);
 }

@@ -12,6 +12,7 @@
 
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
+#include "nutate/analytic.h"
 #include "nutate/sim.h"
 #include "ode.h"
 
@@ -56,7 +57,8 @@ struct nt_model {
     double wheel_friction[NT_MAX_WHEELS]; /* N m s */
     double wheel_motor[NT_MAX_WHEELS];    /* N m, constant motor torque */
     nt_mat3 j_rigid;     /* kg m^2: hull + wheels frozen to it, about the system CM (no damper sphere) */
-    nt_mat3 j_eff_inv;   /* (j_rigid - sum_k Ia_k e_k e_kᵀ)^-1, 1/(kg m^2) */
+    nt_mat3 j_eff;       /* j_rigid - sum_k Ia_k e_k e_kᵀ, kg m^2 */
+    nt_mat3 j_eff_inv;   /* its inverse, 1/(kg m^2) */
     bool has_damper;
     double damper_j;     /* kg m^2 */
     double damper_c;     /* N m s */
@@ -65,7 +67,8 @@ struct nt_model {
     bool control;        /* Lyapunov law through the wheels */
     double k_omega;      /* N m s */
     double k_q;          /* N m */
-    nt_quat target;      /* body -> inertial */
+    nt_quat target;      /* body -> the target frame */
+    bool target_lvlh;    /* the target is held relative to LVLH (control.c) */
     double wheel_pinv[NT_MAX_WHEELS][3]; /* pseudo-inverse of the wheel-axis matrix [e_1 .. e_n] */
 
     /* imbalanced-wheel constants (imbalanced.c explains each); body frame, origin the hull CM */
@@ -93,6 +96,9 @@ static inline void nt_put3(double *y, int at, nt_vec3 v)
  * gradient (with the system inertia j about the CM, body frame) on the hull, N m.
  * shared_observe fills q, omega, t, the damper's part of h and energy, h (inertial), the
  * nutation, the orbit's r, v, p = M v and rpy from h_body (hull + wheels, N m s) and energy. */
+/* gyrostat.c: the gravity-gradient torque on the system of inertia j (kg m^2, body) at
+ * attitude q and orbital position r (m, inertial), N m, body frame. */
+nt_vec3 nt_model_gg_torque(const nt_model *m, nt_quat q, nt_vec3 r, nt_mat3 j);
 nt_vec3 nt_model_shared_rhs(const nt_model *m, const double *y, nt_quat q, nt_vec3 w, nt_mat3 j, double *dy);
 void nt_model_shared_observe(const nt_model *m, double t, const double *y, nt_vec3 h_body, double energy, nt_sample *s);
 
@@ -108,13 +114,22 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
 /* analytic_jitter.c: a x = b for a dense n x n row-major a (overwritten), b becomes x; Gaussian
  * elimination with partial pivoting; false when singular. */
 bool nt_dense_solve(double *a, double *b, int n);
+/* analytic_jitter.c: the step estimate and the phasor total of an estimate whose wheels are set. */
+void nt_jitter_step_and_phasor(const nt_physics_def *p, nt_jitter_estimate *e);
+/* linear_response.c: the linear-response estimate of p, and (y_held, may be NULL) the held
+ * state it linearises about, in the imbalanced model's layout; nt_linear_response_steady writes
+ * into y (the model's layout) the held state plus the estimate at t = 0 (initial.omega = steady). */
+nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_held, nt_error *err);
+void nt_linear_response_steady(const nt_model *m, double *y);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
 nt_result nt_model_create_kind(const nt_physics_def *p, nt_model_kind kind, nt_model **out, nt_error *err);
 
 
-/* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law; h is the hull +
- * wheels angular momentum J_rigid omega + h_w, body frame, N m s. */
-void nt_control_wheel_torques(const nt_model *m, nt_quat q, nt_vec3 omega, nt_vec3 h, double *u);
+/* control.c: wheel motor torques u (N m, one per wheel) of the Lyapunov law at the state y
+ * (its orbit, for lvlh); h is the hull + wheels angular momentum J omega + h_w, body frame,
+ * N m s; j the system inertia about the CM (kg m^2, body frame) the gravity gradient uses. */
+void nt_control_wheel_torques(const nt_model *m, const double *y, nt_quat q, nt_vec3 omega, nt_vec3 h, nt_mat3 j,
+                              double *u);
 void nt_control_setup(nt_model *m);
 
 #endif

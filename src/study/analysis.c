@@ -13,7 +13,7 @@ nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat
 {
     *omega = sc->physics.initial.omega;
     *body_to_lvlh = nt_quat_identity();
-    if (!sc->physics.orbit.enabled)
+    if (!sc->physics.orbit.enabled && !sc->physics.initial.omega_steady && !sc->physics.initial.attitude_target)
         return NT_OK;
     nt_model *model = NULL;
     nt_sim *sim = NULL;
@@ -43,8 +43,11 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
     a->omega = sc->physics.initial.omega;
     a->h_wheels = nt_wheels_momentum(&sc->physics);
     a->body_to_lvlh = sc->physics.initial.attitude;
-    if (sc->physics.orbit.enabled && nt_analysis_flown_state(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
+    if (nt_analysis_flown_state(sc, &a->omega, &a->body_to_lvlh, err) != NT_OK)
         return err->code;
+    if (!sc->physics.orbit.enabled)
+        a->body_to_lvlh = sc->physics.initial.attitude;
+    a->controlled = sc->physics.control.law != NT_CONTROL_NONE;
     nt_spin_analyze(&a->mp, a->omega, a->h_wheels, &a->spin);
     a->rigid_torque_free = nt_vec3_norm(a->h_wheels) == 0.0 && !sc->physics.damper.enabled &&
                            sc->physics.control.law == NT_CONTROL_NONE &&
@@ -55,7 +58,8 @@ nt_result nt_analysis_compute(const nt_scenario *sc, bool with_events, nt_analys
         a->has_gg = true;
         nt_gg_analyze(a->mp.inertia, a->body_to_lvlh, &sc->physics.orbit, &a->gg);
     }
-    if (nt_jitter_estimate_compute(&sc->physics, &a->jitter, err) != NT_OK)
+    if (nt_jitter_estimate_compute(&sc->physics, &a->jitter, err) != NT_OK ||
+        nt_jitter_linear_response(&sc->physics, &a->jitter_lr, err) != NT_OK)
         return err->code;
     if (with_events && nt_events_compute(&sc->physics, &a->events, err) != NT_OK)
         return err->code;
@@ -83,6 +87,105 @@ const char *nt_analysis_axis_kind(const nt_analysis *a)
     return "intermediate";
 }
 
+static void write_jitter_json(nt_json *j, const nt_jitter_estimate *je)
+{
+    nt_json_str(j, "method", nt_jitter_method_name(je->method));
+    nt_json_vec(j, "omega_amplitude", je->omega_amplitude);
+    nt_json_vec(j, "attitude_amplitude", je->attitude_amplitude);
+    nt_json_vec(j, "omega_phasor", je->omega_phasor);
+    nt_json_vec(j, "attitude_phasor", je->attitude_phasor);
+    nt_json_bool(j, "controlled", je->controlled);
+    nt_json_str(j, "target_frame", je->lvlh ? "lvlh" : "inertial");
+    nt_json_num(j, "step", je->step);
+    nt_json_open(j, "wheels", '[');
+    for (int k = 0; k < je->wheel_count; k++) {
+        const nt_jitter_wheel *w = &je->wheels[k];
+        nt_json_open(j, NULL, '{');
+        nt_json_num(j, "rate", w->rate);
+        nt_json_vec(j, "omega_amplitude", w->total.omega_amplitude);
+        nt_json_vec(j, "attitude_amplitude", w->total.attitude_amplitude);
+        nt_json_vec(j, "static_omega_amplitude", w->stat.omega_amplitude);
+        nt_json_vec(j, "static_attitude_amplitude", w->stat.attitude_amplitude);
+        nt_json_vec(j, "dynamic_omega_amplitude", w->dyn.omega_amplitude);
+        nt_json_vec(j, "dynamic_attitude_amplitude", w->dyn.attitude_amplitude);
+        if (je->method == NT_JITTER_LINEAR_RESPONSE) {
+            nt_json_vec(j, "second_omega_amplitude", w->second.omega_amplitude);
+            nt_json_vec(j, "second_attitude_amplitude", w->second.attitude_amplitude);
+        }
+        nt_json_close(j, '}');
+    }
+    nt_json_close(j, ']');
+}
+
+static void text_vec(FILE *out, const char *label, nt_vec3 v, const char *unit)
+{
+    fprintf(out, "  %-20s %12.6g %12.6g %12.6g  %s\n", label, v.x, v.y, v.z, unit);
+}
+
+static void jitter_text(FILE *out, const nt_physics_def *p, const nt_jitter_estimate *je)
+{
+    if (je->method == NT_JITTER_CLOSED_FORM)
+        fprintf(out, "\nImbalance jitter (closed form, steady state, linearised about the hull at rest%s)\n",
+                je->controlled ? " at the target, under the controller" : ", no control");
+    else
+        fprintf(out, "\nImbalance jitter (linear response: the model's closed loop linearised about the hull %s, "
+                "forced at each wheel's rate)\n",
+                je->lvlh ? "held at the target in LVLH" : je->controlled ? "held at the target" : "at rest, no control");
+    const char *rate_unit = je->lvlh ? "rad/s, body axes, relative to LVLH (sum over wheels: the bound)"
+                                     : "rad/s, body axes (sum over wheels: the bound)";
+    text_vec(out, "omega amplitude", je->omega_amplitude, rate_unit);
+    text_vec(out, "attitude amplitude", je->attitude_amplitude, "rad, body axes (sum over wheels: the bound)");
+    int n = 0;
+    for (int k = 0; k < je->wheel_count; k++)
+        n += p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0;
+    if (n > 1) {
+        text_vec(out, "omega phasor total", je->omega_phasor, "rad/s: the largest over the run at the wheels' speeds and phases");
+        text_vec(out, "attitude phasor tot.", je->attitude_phasor, "rad, likewise");
+    }
+    for (int k = 0; k < je->wheel_count; k++) {
+        const nt_jitter_wheel *w = &je->wheels[k];
+        bool st = p->wheels[k].static_imbalance != 0.0, dy = p->wheels[k].dynamic_imbalance != 0.0;
+        if (!st && !dy)
+            continue;
+        char label[32];
+        snprintf(label, sizeof label, "wheel %d omega", k + 1);
+        text_vec(out, label, w->total.omega_amplitude, "rad/s");
+        if (st && dy) {
+            text_vec(out, "  static", w->stat.omega_amplitude, "rad/s");
+            text_vec(out, "  dynamic", w->dyn.omega_amplitude, "rad/s");
+        }
+        snprintf(label, sizeof label, "wheel %d attitude", k + 1);
+        text_vec(out, label, w->total.attitude_amplitude, "rad");
+    }
+    if (je->step > 0.0)
+        fprintf(out, "  %-20s about %.3g s (the wheel at %.6g rpm must be resolved: ~%.0f steps per simulated s)\n",
+                "integration step", je->step, je->fastest_rpm, 1.0 / je->step);
+}
+
+void nt_analysis_write_jitter_text(FILE *out, const nt_analysis *a)
+{
+    if (!out || !a)
+        return;
+    const nt_physics_def *p = &a->sc->physics;
+    if (a->jitter.present)
+        jitter_text(out, p, &a->jitter);
+    if (a->jitter_lr.present) {
+        if (!a->jitter.present) {
+            jitter_text(out, p, &a->jitter_lr);
+            return;
+        }
+        /* both: the linear response beside the closed form, as the largest relative difference */
+        double worst = 0.0;
+        for (int i = 0; i < 3; i++) {
+            double c = nt_vec3_get(a->jitter.omega_amplitude, i), l = nt_vec3_get(a->jitter_lr.omega_amplitude, i);
+            if (c > 0.0)
+                worst = fmax(worst, fabs(l - c) / c);
+        }
+        text_vec(out, "linear response", a->jitter_lr.omega_amplitude, "rad/s, the general method's bound");
+        fprintf(out, "  %-20s differs from the closed form by %.2g at most (relative)\n", "", worst);
+    }
+}
+
 void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
 {
     const nt_scenario *sc = a->sc;
@@ -105,6 +208,7 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
 
     const nt_spin_analysis *s = &a->spin;
     nt_json_open(j, "spin", '{');
+    nt_json_bool(j, "applies", !a->controlled); /* the torque-free closed forms: no control acts */
     nt_json_vec(j, "axis", s->axis);
     nt_json_num(j, "transverse_inertia", s->transverse_inertia);
     nt_json_num(j, "axial_inertia", s->axial_inertia);
@@ -182,27 +286,17 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
     }
     nt_json_close(j, ']');
     nt_json_vec(j, "wheel_momentum", a->h_wheels);
-    if (a->jitter.present) {
-        const nt_jitter_estimate *je = &a->jitter;
+    if (a->jitter.present || a->jitter_lr.present) {
+        /* the closed form where it exists (the fields as before), else the linear response;
+         * with both, the linear response also as jitter.linear_response */
+        bool both = a->jitter.present && a->jitter_lr.present;
         nt_json_open(j, "jitter", '{');
-        nt_json_vec(j, "omega_amplitude", je->omega_amplitude);
-        nt_json_vec(j, "attitude_amplitude", je->attitude_amplitude);
-        nt_json_bool(j, "controlled", je->controlled);
-        nt_json_num(j, "step", je->step);
-        nt_json_open(j, "wheels", '[');
-        for (int k = 0; k < je->wheel_count; k++) {
-            const nt_jitter_wheel *w = &je->wheels[k];
-            nt_json_open(j, NULL, '{');
-            nt_json_num(j, "rate", w->rate);
-            nt_json_vec(j, "omega_amplitude", w->total.omega_amplitude);
-            nt_json_vec(j, "attitude_amplitude", w->total.attitude_amplitude);
-            nt_json_vec(j, "static_omega_amplitude", w->stat.omega_amplitude);
-            nt_json_vec(j, "static_attitude_amplitude", w->stat.attitude_amplitude);
-            nt_json_vec(j, "dynamic_omega_amplitude", w->dyn.omega_amplitude);
-            nt_json_vec(j, "dynamic_attitude_amplitude", w->dyn.attitude_amplitude);
+        write_jitter_json(j, a->jitter.present ? &a->jitter : &a->jitter_lr);
+        if (both) {
+            nt_json_open(j, "linear_response", '{');
+            write_jitter_json(j, &a->jitter_lr);
             nt_json_close(j, '}');
         }
-        nt_json_close(j, ']');
         nt_json_close(j, '}');
     }
     nt_json_bool(j, "damper", sc->physics.damper.enabled);

@@ -47,7 +47,15 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
             return err->code;
     if (def->duration > 0.0)
         sc->physics.duration = def->duration;
-    return nt_scenario_validate(sc, err);
+    nt_result r = nt_scenario_validate(sc, err);
+    /* A controlled craft started off its steady state spends the transient getting there. */
+    double tr = nt_control_transient(&sc->physics);
+    if (r == NT_OK && tr > sc->physics.duration && !sc->physics.initial.omega_steady)
+        nt_log(NT_LOG_WARN,
+               "%s: the controller's transient (time constant %.3g s) is longer than the duration (%.3g s): the run "
+               "shows mostly the settling; initial.omega = steady with initial.attitude = target starts on the steady state",
+               sc->record.file[0] ? sc->record.file : sc->name, tr, sc->physics.duration);
+    return r;
 }
 
 nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_path, nt_scenario *dest,
