@@ -70,4 +70,42 @@ check "plot --panels jitter on a balanced craft: exit 2, no file" "[ $rc -eq 2 ]
 # simulate: the imbalanced model runs; the wheels turn; px py pz are the system momentum
 "$NUTATE" simulate rw-dynamic-imbalance --duration 0.1 -o s.csv --quiet
 check "simulate: rows and columns" "[ \$(wc -l < s.csv) -gt 5 ] && head -1 s.csv | grep -q 'px,py,pz'"
+
+# orbital stabilisation: the linear response is the only estimate; inertial holding has both
+"$NUTATE" info rw-orbital-static --json > o.json
+"$NUTATE" info rw-static-imbalance --json > i.json
+/usr/bin/python3 - o.json i.json <<'PY' || fail=1
+import json, sys
+o = json.load(open(sys.argv[1]))["jitter"]
+i = json.load(open(sys.argv[2]))
+assert o["method"] == "linear_response" and o["target_frame"] == "lvlh" and "linear_response" not in o, o.keys()
+assert i["jitter"]["method"] == "closed_form" and i["jitter"]["linear_response"]["method"] == "linear_response"
+assert i["spin"]["applies"] is False
+for axis in range(3):
+    c, l = i["jitter"]["omega_amplitude"][axis], i["jitter"]["linear_response"]["omega_amplitude"][axis]
+    assert abs(c - l) <= 1e-6 * c, (c, l)
+    # three wheels at one speed: the phasor total is the modulus of their sum, at most the bound
+    p = i["jitter"]["omega_phasor"][axis]
+    assert 0 < p <= c * (1 + 1e-12), (p, c)
+print("ok   info --json: closed form and linear response, phasor total, spin.applies")
+PY
+"$NUTATE" info rw-orbital-dynamic > od.txt
+check "info text, controlled: no torque-free closed forms, the linear response" \
+    "! grep -q 'torque-free closed forms)' od.txt && grep -q 'Imbalance jitter (linear response' od.txt && grep -q 'phasor total' od.txt"
+
+# steady start and target_frame refused where they cannot apply: file:line: key: why, exit 2
+printf '[initial]\nomega = steady\n[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 0 0 1\n[control]\nlaw = lyapunov\n' > st.ini
+set +e
+"$NUTATE" info st.ini > /dev/null 2> st.err; rc=$?
+set -e
+check "omega = steady without attitude = target: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: st.ini:2: initial.omega: ' st.err"
+printf 'target_frame = lvlh\n' >> st.ini
+sed -i 's/^omega = steady/attitude = target/' st.ini
+set +e
+"$NUTATE" info st.ini > /dev/null 2> tf.err; rc=$?
+set -e
+check "target_frame = lvlh without an orbit: exit 2" "[ $rc -eq 2 ] && grep -q '^nutate: st.ini:11: control.target_frame: .*orbit' tf.err"
+# a controlled craft started off its steady state over a run shorter than its transient: a warning
+"$NUTATE" simulate rw-static-imbalance --set initial.omega='0 0 0' --duration 0.01 -o w.csv --quiet 2> w.err || fail=1
+check "transient longer than the run: warned" "grep -q 'transient' w.err"
 exit $fail

@@ -75,6 +75,14 @@ static int not_a_verb(const char *name)
     return 2;
 }
 
+/* the library's warnings (nt_log) on standard error */
+static void log_warning(nt_log_level level, const char *message, void *user)
+{
+    (void)user;
+    if (level == NT_LOG_WARN)
+        fprintf(stderr, "nutate: warning: %s\n", message);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -82,6 +90,7 @@ int main(int argc, char **argv)
         return 2;
     }
     nt_cli_interrupt_install();
+    nt_log_set_callback(log_warning, NULL);
     const char *verb = argv[1];
     if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */
