@@ -188,7 +188,7 @@ static void to_part(const lr_ctx *c, const double *zr, const double *zi, nt_jitt
 /* Wheel k's response (harmonics 1 and 2) to the imbalances that `which` keeps (1 static,
  * 2 dynamic, 3 both) of def. */
 static nt_result wheel_response(const lr_ctx *c, const double *a, const nt_physics_def *def, int k, int which,
-                                nt_jitter_part *first, nt_jitter_part *second, nt_error *err)
+                                nt_jitter_part *first, nt_jitter_part *second, double *z0, nt_error *err)
 {
     nt_physics_def one = *def;
     for (int j = 0; j < one.wheel_count; j++) {
@@ -226,6 +226,10 @@ static nt_result wheel_response(const lr_ctx *c, const double *a, const nt_physi
         if (!solve(a, n, (h + 1) * w, gr[h], gi[h], zr, zi))
             return nt_error_set(err, NT_ERR_INPUT, "jitter: the linearised loop is singular at wheel.%d's rate", k + 1);
         to_part(c, zr, zi, h == 0 ? first : second);
+        /* the whole state's value at t = 0: Re[z e^{i m phase}] */
+        double ph = (h + 1) * def->wheels[k].phase;
+        for (int i = 0; z0 && i < n; i++)
+            z0[i] += zr[i] * cos(ph) - zi[i] * sin(ph);
     }
     return NT_OK;
 }
@@ -240,8 +244,9 @@ static nt_physics_def balanced_of(const nt_physics_def *p)
     return b;
 }
 
-nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_held, nt_error *err)
+nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_steady, nt_error *err)
 {
+    double z0[LR_MAX] = { 0 };
     memset(dest, 0, sizeof *dest);
     nt_physics_def bal = balanced_of(p), own = *p;
     own.initial.omega_steady = false;
@@ -252,8 +257,6 @@ nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *
         return r;
     lr_ctx c = { .bal = m, .nz = 6 + m->nw + (m->lay.damper >= 0 ? 3 : 0) };
     held_state(m, c.ys, &c.qs, &c.ws);
-    if (y_held)
-        memcpy(y_held, c.ys, sizeof c.ys);
     dynamic_rows(&c, m, c.ys, c.base);
     double a[LR_MAX * LR_MAX];
     jacobian(&c, a);
@@ -267,16 +270,18 @@ nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *
         jw->rate = p->wheels[k].speed;
         if (jw->rate == 0.0)
             continue; /* a wheel at rest forces nothing */
-        r = wheel_response(&c, a, &own, k, 1, &jw->stat, NULL, err);
+        r = wheel_response(&c, a, &own, k, 1, &jw->stat, NULL, NULL, err);
         if (r == NT_OK)
-            r = wheel_response(&c, a, &own, k, 2, &jw->dyn, NULL, err);
+            r = wheel_response(&c, a, &own, k, 2, &jw->dyn, NULL, NULL, err);
         if (r == NT_OK)
-            r = wheel_response(&c, a, &own, k, 3, &jw->total, &jw->second, err);
+            r = wheel_response(&c, a, &own, k, 3, &jw->total, &jw->second, z0, err);
         dest->omega_amplitude = nt_vec3_add(dest->omega_amplitude,
                                             nt_vec3_add(jw->total.omega_amplitude, jw->second.omega_amplitude));
         dest->attitude_amplitude = nt_vec3_add(dest->attitude_amplitude,
                                                nt_vec3_add(jw->total.attitude_amplitude, jw->second.attitude_amplitude));
     }
+    if (r == NT_OK && y_steady)
+        to_state(&c, z0, y_steady);
     nt_model_destroy(m);
     if (r != NT_OK) {
         memset(dest, 0, sizeof *dest);
@@ -304,28 +309,20 @@ nt_result nt_jitter_linear_response(const nt_physics_def *p, nt_jitter_estimate 
 
 void nt_linear_response_steady(const nt_model *m, double *y)
 {
-    /* the held state plus the estimate's value at t = 0 (every harmonic, every wheel) */
+    /* the held state plus the whole linear response's value at t = 0 (every harmonic, every
+     * wheel, the wheel speeds' and the sphere's share included) */
     nt_jitter_estimate e;
     double ys[NT_STATE_MAX];
     if (nt_linear_response_state(&m->physics, &e, ys, NULL) != NT_OK)
         return;
     const nt_state_layout *l = &m->lay;
-    nt_vec3 dw = nt_vec3_zero(), da = nt_vec3_zero();
-    double phase[NT_MAX_WHEELS];
+    for (int i = 0; i < 4; i++)
+        y[l->q + i] = ys[l->q + i];
+    for (int i = 0; i < 3; i++)
+        y[l->omega + i] = ys[l->omega + i];
     for (int k = 0; k < m->nw; k++)
-        phase[k] = m->physics.wheels[k].phase;
-    nt_jitter_evaluate(&e, phase, &dw, &da);
-    /* omega_e = domega + alpha x omega_s: domega = omega_e - alpha x omega_s */
-    nt_quat qs = { ys[l->q], ys[l->q + 1], ys[l->q + 2], ys[l->q + 3] };
-    nt_vec3 ws = nt_get3(ys, l->omega);
-    double an = nt_vec3_norm(da);
-    nt_quat q = an > 0.0 ? nt_quat_mul(qs, nt_quat_from_axis_angle(nt_vec3_scale(da, 1.0 / an), an)) : qs;
-    nt_vec3 w = nt_vec3_add(ws, nt_vec3_sub(dw, nt_vec3_cross(da, ws)));
-    y[l->q] = q.w;
-    y[l->q + 1] = q.x;
-    y[l->q + 2] = q.y;
-    y[l->q + 3] = q.z;
-    nt_put3(y, l->omega, w);
+        y[l->wheel_speed + k] = ys[l->wheel_speed + k];
     if (l->damper >= 0)
-        nt_put3(y, l->damper, w);
+        for (int i = 0; i < 3; i++)
+            y[l->damper + i] = ys[l->damper + i];
 }

@@ -116,10 +116,11 @@ void nt_imbalanced_observe(const nt_model *m, double t, const double *y, nt_samp
 bool nt_dense_solve(double *a, double *b, int n);
 /* analytic_jitter.c: the step estimate and the phasor total of an estimate whose wheels are set. */
 void nt_jitter_step_and_phasor(const nt_physics_def *p, nt_jitter_estimate *e);
-/* linear_response.c: the linear-response estimate of p, and (y_held, may be NULL) the held
- * state it linearises about, in the imbalanced model's layout; nt_linear_response_steady writes
- * into y (the model's layout) the held state plus the estimate at t = 0 (initial.omega = steady). */
-nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_held, nt_error *err);
+/* linear_response.c: the linear-response estimate of p, and (y_steady, may be NULL) the held
+ * state it linearises about plus the response's value at t = 0, in the imbalanced model's
+ * layout; nt_linear_response_steady writes that into y (the model's layout; initial.omega =
+ * steady). */
+nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_steady, nt_error *err);
 void nt_linear_response_steady(const nt_model *m, double *y);
 /* nt_model_create with the kind forced (tests: the imbalanced model with zero imbalance). */
 nt_result nt_model_create_kind(const nt_physics_def *p, nt_model_kind kind, nt_model **out, nt_error *err);
