@@ -25,8 +25,9 @@ static int sample_count(const nt_physics_def *p)
     return (int)fmax(2001.0, fmin(400001.0, n + 1.0));
 }
 
-/* What the run shows: per body axis, half the peak-to-peak of omega and of the attitude
- * (nt_jitter_attitude_error: from the controller's target, else the initial attitude) over the
+/* What the run shows: per body axis, half the peak-to-peak of omega and of the attitude, both
+ * relative to the controller's reference (nt_jitter_omega_error_at, nt_jitter_attitude_error_at:
+ * the target, turning with LVLH for target_frame = lvlh; else the initial attitude) over the
  * samples of the last half; the largest relative change of |h| and of the energy. */
 typedef struct measured {
     double t_from, t_to;
@@ -53,9 +54,9 @@ static void measure(const nt_physics_def *p, const nt_trajectory *tr, measured *
             m->energy_drift = fmax(m->energy_drift, fabs(s->energy / e0 - 1.0));
         if (i < first)
             continue;
-        nt_vec3 a = nt_jitter_attitude_error(p, s->q);
+        nt_vec3 a = nt_jitter_attitude_error_at(p, s), wr = nt_jitter_omega_error_at(p, s);
         for (int k = 0; k < 3; k++) {
-            double w = nt_vec3_get(s->omega, k), x = nt_vec3_get(a, k);
+            double w = nt_vec3_get(wr, k), x = nt_vec3_get(a, k);
             lo_w[k] = fmin(lo_w[k], w);
             hi_w[k] = fmax(hi_w[k], w);
             lo_a[k] = fmin(lo_a[k], x);
