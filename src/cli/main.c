@@ -20,6 +20,7 @@ static void usage(FILE *f)
             "  nutate presets\n"
             "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
             "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
+            "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
             "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
@@ -61,6 +62,7 @@ static const struct {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
     { "presets", nt_cli_presets },   { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
+    { "palette", nt_cli_palette },
 };
 
 static int find_verb(const char *name)
@@ -73,12 +75,13 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets, sweep, gather)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets, sweep, gather, palette)\n",
+            name);
     return 2;
 }
 
-/* the library's warnings (nt_log) on standard error */
-static void log_warning(nt_log_level level, const char *message, void *user)
+/* The library's warnings (a --duration that drops captions, a layout that folds) on stderr. */
+static void log_to_stderr(nt_log_level level, const char *message, void *user)
 {
     (void)user;
     if (level == NT_LOG_WARN)
@@ -92,7 +95,7 @@ int main(int argc, char **argv)
         return 2;
     }
     nt_cli_interrupt_install();
-    nt_log_set_callback(log_warning, NULL);
+    nt_log_set_callback(log_to_stderr, NULL);
     const char *verb = argv[1];
     if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */
