@@ -136,9 +136,8 @@ static void test_lvlh_hold(void)
     ENSURE_MSG(worst < 1e-9, "hold error %.3g rad", worst);
     /* the wheels trade the momentum the turning hull sheds: a swing of the order of their speed */
     ENSURE(swing > 1000.0);
-
-    /* Without the feed-forward the hold is far off: the inertial law aimed at the LVLH target
-     * lets the hull turn away. (The law itself is what the test above holds.) */
+    /* (With the gravity-gradient feed-forward taken out of control.c this fails at 5.3e-5 rad:
+     * the target is off the principal axes, so the gradient has a torque at the held attitude.) */
 }
 
 /* Steady start and the estimate against the simulation, holding nadir (target identity) on

@@ -30,7 +30,7 @@
  * k_q q_e,vec · omega_e = -k_omega |omega_e|^2 <= 0. By LaSalle the motion tends to omega_e = 0,
  * and then omega_e' = 0 forces q_e,vec = 0: the reference (w > 0 branch) is asymptotically
  * stable, and the held state is an exact equilibrium: with balanced wheels the attitude error
- * against LVLH decays to the integrator's tolerance (tests/test_sim_orbital_control.c). Near it
+ * against LVLH decays to the integrator's tolerance (tests/test_linear_response.c). Near it
  * the loop is J_eff alpha'' + k_omega alpha' + k_q/2 alpha = 0 (alpha = 2 q_e,vec): time
  * constants ~ J/k_omega and 2 k_omega/k_q. The wheels take the momentum the held hull must
  * shed: the total momentum is fixed in inertial space while the body turns once an orbit, so
