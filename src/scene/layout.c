@@ -99,6 +99,8 @@ static nt_quat drawn_about(const nt_scene_layout *l, nt_quat nominal, nt_quat q)
 
 nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
 {
+    if (!l)
+        return q;
     return drawn_about(l, l->nominal, q);
 }
 
