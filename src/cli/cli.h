@@ -119,5 +119,6 @@ int nt_cli_info(int argc, char **argv);
 int nt_cli_plot(int argc, char **argv);
 int nt_cli_compare(int argc, char **argv);
 int nt_cli_presets(int argc, char **argv);
+int nt_cli_export(int argc, char **argv);
 
 #endif

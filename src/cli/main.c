@@ -17,6 +17,7 @@ static void usage(FILE *f)
             "  nutate info     [SCENARIO] [--json]\n"
             "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
+            "  nutate export   [SCENARIO ...] -o OUT.glb|.gltf|.html   3-D model, or a page to turn it in\n"
             "  nutate presets\n"
             "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
@@ -58,7 +59,7 @@ static const struct {
 } verbs[] = {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-    { "presets", nt_cli_presets },
+    { "presets", nt_cli_presets },   { "export", nt_cli_export },
 };
 
 static int find_verb(const char *name)
@@ -71,7 +72,7 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets)\n", name);
     return 2;
 }
 

@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "nutate/atomic_file.h"
 #include "nutate/image.h"
@@ -74,5 +75,9 @@ void nt_gif_palette(uint32_t pal[256]);
 /* RGBA8 -> palette indices with 4x4 ordered (Bayer) dithering. */
 void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height,
                      uint8_t *dst, size_t dst_stride);
+
+/* gltf.c: `n` bytes as base64 (RFC 4648, padded) to f; `size` bytes to path, atomically. */
+void nt_output_base64(FILE *f, const unsigned char *p, size_t n);
+nt_result nt_output_write_bytes(const char *path, const void *bytes, size_t size, nt_error *err);
 
 #endif

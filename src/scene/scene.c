@@ -72,7 +72,7 @@ static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_q
     if (s->mesh_count >= NT_SCENE_MAX_MESHES)
         return NULL;
     nt_scene_mesh *m = &s->meshes[s->mesh_count++];
-    *m = (nt_scene_mesh){ kind, pos, rot, scale, color, pattern, translucent };
+    *m = (nt_scene_mesh){ kind, pos, rot, scale, color, pattern, translucent, "" };
     return m;
 }
 
@@ -80,8 +80,25 @@ static int add_arrow(nt_scene *s, nt_vec3 origin, nt_vec3 tip, double radius, nt
 {
     if (s->arrow_count >= NT_SCENE_MAX_ARROWS)
         return -1;
-    s->arrows[s->arrow_count] = (nt_scene_arrow){ origin, tip, radius, color, 0.0, false };
+    s->arrows[s->arrow_count] = (nt_scene_arrow){ origin, tip, radius, color, 0.0, false, "" };
     return s->arrow_count++;
+}
+
+/* Names a mesh (NULL: the scene was full) for the exports that address its parts. */
+static void name_mesh(nt_scene_mesh *m, const char *name, int index)
+{
+    if (!m)
+        return;
+    if (index > 0)
+        snprintf(m->name, sizeof m->name, "%s.%d", name, index);
+    else
+        snprintf(m->name, sizeof m->name, "%s", name);
+}
+
+static void name_arrow(nt_scene *s, int arrow, const char *name)
+{
+    if (arrow >= 0)
+        snprintf(s->arrows[arrow].name, sizeof s->arrows[arrow].name, "%s", name);
 }
 
 static void add_label(nt_scene *s, const char *text, nt_vec3 anchor, nt_color color)
@@ -135,25 +152,27 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     nt_vec3 o = { 0, 0, 0 };
     switch (hull.shape) {
     case NT_SHAPE_BOX:
-        add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_PANELS, see_through);
+        name_mesh(add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_PANELS, see_through), "hull", 0);
         break;
     case NT_SHAPE_SPHERE:
-        add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c, NT_PATTERN_HULL, see_through);
+        name_mesh(add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c, NT_PATTERN_HULL,
+                           see_through), "hull", 0);
         break;
     case NT_SHAPE_SHELL: {
         nt_vec3 sc3 = { hull.radius, hull.radius, hull.length };
-        add_mesh(s, NT_MESH_TUBE, o, rot, sc3, c, NT_PATTERN_HULL, see_through);
+        name_mesh(add_mesh(s, NT_MESH_TUBE, o, rot, sc3, c, NT_PATTERN_HULL, see_through), "hull", 0);
         nt_color end = pal->hull;
         end.a = 0.18f;
         for (int k = -1; k <= 1; k += 2) {
             nt_vec3 p = nt_quat_rotate(rot, (nt_vec3){ 0, 0, 0.5 * k * hull.length });
-            add_mesh(s, NT_MESH_DISC, p, rot, (nt_vec3){ hull.radius, hull.radius, 1.0 }, end, NT_PATTERN_NONE, true);
+            name_mesh(add_mesh(s, NT_MESH_DISC, p, rot, (nt_vec3){ hull.radius, hull.radius, 1.0 }, end, NT_PATTERN_NONE, true),
+                      "hull.end", k < 0 ? 1 : 2);
         }
         break;
     }
     default:
-        add_mesh(s, NT_MESH_CYLINDER, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.length }, c,
-                 NT_PATTERN_HULL, see_through);
+        name_mesh(add_mesh(s, NT_MESH_CYLINDER, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.length }, c,
+                           NT_PATTERN_HULL, see_through), "hull", 0);
         break;
     }
     bool static_named = false, dynamic_named = false;
@@ -176,7 +195,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
         /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
-        add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false);
+        name_mesh(add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false),
+                  "wheel", w + 1);
         if (!imbalanced)
             continue;
         /* The imbalance, exaggerated (the true offset is micrometres, the true tilt
@@ -190,7 +210,9 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
             double sg = wd->static_imbalance > 0.0 ? 1.0 : -1.0;
             nt_vec3 dot = nt_vec3_add(p, nt_vec3_add(nt_vec3_scale(u, sg * NT_SCENE_MARK_RADIUS * r), nt_vec3_scale(ed, 0.26 * r)));
             double rs = 0.24 * r;
-            add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE, false);
+            nt_scene_mesh *m = add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE, false);
+            if (m)
+                snprintf(m->name, sizeof m->name, "wheel.%d.static", w + 1);
             if (!static_named && sc->view.show_labels) {
                 add_label(s, "static imbalance", dot, mark);
                 static_named = true;
@@ -200,7 +222,10 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
             double sg = wd->dynamic_imbalance * (wd->axial_inertia - wd->transverse_inertia) >= 0.0 ? 1.0 : -1.0;
             nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)), nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
             double len = 2.8 * r, rr = 0.07 * r;
-            add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE, false);
+            nt_scene_mesh *m = add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE,
+                                        false);
+            if (m)
+                snprintf(m->name, sizeof m->name, "wheel.%d.dynamic", w + 1);
             if (!dynamic_named && sc->view.show_labels) {
                 add_label(s, "dynamic imbalance", nt_vec3_madd(p, dir, 0.5 * len), mark);
                 dynamic_named = true;
@@ -211,7 +236,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     for (int a = 0; a < 3 && sc->view.show_axes; a++) {
         nt_vec3 e = { 0, 0, 0 };
         nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
-        add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, pal->axis[a]);
+        name_arrow(s, add_arrow(s, o, nt_quat_rotate(pose, e), 0.011 * hull.body_size, pal->axis[a]),
+                   (const char *const[]){ "axis.x", "axis.y", "axis.z" }[a]);
     }
 }
 
@@ -445,8 +471,9 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
             continue;
         }
         double height = c->slant * cos(c->half_angle), radius = c->slant * sin(c->half_angle);
-        add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
-                 with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true);
+        name_mesh(add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
+                           with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true),
+                  (const char *const[]){ "cone.body", "cone.space", "cone.nutation" }[k], 0);
         nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
         nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
         nt_scene_line_set *rim = add_line_set(s, p, with_alpha(c->color, 0.95f));
@@ -531,7 +558,8 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
     nt_vec3 semi = { k * sqrt(l->two_t / I.x), k * sqrt(l->two_t / I.y), k * sqrt(l->two_t / I.z) };
     nt_quat pose = nt_scene_body_pose(l, smp);
     nt_quat rot = nt_quat_normalize(nt_quat_mul(pose, nt_quat_from_mat3(nt_mat3_transpose(l->principal_axes))));
-    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f), NT_PATTERN_NONE, true);
+    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f), NT_PATTERN_NONE,
+                       true), "ellipsoid", 0);
     /* Separatrices: on the ellipsoid and the sphere |I omega|^2 = 2T I2 at once, which leaves
      * I1 (I2 - I1) w1^2 = I3 (I3 - I2) w3^2: the planes w3 = +-c w1 through axis 2. */
     double c2 = I.z > I.y && I.y > I.x ? I.x * (I.y - I.x) / (I.z * (I.z - I.y)) : -1.0;
@@ -562,8 +590,8 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
      * runs, wide enough for its path (the herpolhode, the omega trace). */
     double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
     nt_vec3 centre = nt_vec3_scale(hd, d);
-    add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
-             NT_PATTERN_NONE, true);
+    name_mesh(add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
+                       NT_PATTERN_NONE, true), "invariable_plane", 0);
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)
         return;
@@ -589,6 +617,8 @@ static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *
     s->nadir_arrow = add_arrow(s, (nt_vec3){ 0, 0, g.nadir_z0 }, (nt_vec3){ 0, 0, g.nadir_z1 }, 0.02 * D, nadir_c);
     s->along_arrow = add_arrow(s, (nt_vec3){ -g.along_half, 0, g.along_z }, (nt_vec3){ g.along_half, 0, g.along_z },
                                0.012 * D, along_c);
+    name_arrow(s, s->nadir_arrow, "nadir");
+    name_arrow(s, s->along_arrow, "along_track");
     if (sc->view.show_labels) {
         add_label(s, "to Earth", (nt_vec3){ 0, 0, 0.5 * (g.nadir_z0 + g.nadir_z1) }, nadir_c);
         add_label(s, "along-track", (nt_vec3){ g.along_half, 0, g.along_z }, along_c);
@@ -654,7 +684,8 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
      * far side's lines). Inertial z is the pole. */
     double Re = ORBIT_EARTH_RADIUS;
     nt_color earth = l->theme == NT_THEME_LIGHT ? (nt_color){ 0.55f, 0.70f, 0.90f, 1.0f } : (nt_color){ 0.18f, 0.38f, 0.72f, 1.0f };
-    add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth, NT_PATTERN_NONE, false);
+    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth, NT_PATTERN_NONE,
+                       false), "earth", 0);
     nt_vec3 *p = s->storage;
     nt_scene_line_set *grid = add_line_set(s, p, with_alpha(pal->text, 0.35f));
     if (!grid)
@@ -766,6 +797,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     if (sc->view.show_h && hn > 0.0) {
         nt_vec3 tip = nt_vec3_scale(smp->h, l->h_length / hn);
         s->h_arrow = add_arrow(s, o, tip, 0.022 * l->body_size, pal->h);
+        name_arrow(s, s->h_arrow, "h");
         if (sc->view.show_labels)
             add_label(s, "h", tip, pal->h);
     }
@@ -774,6 +806,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         /* Thinner than h, with a dark rim, and lifted towards the camera by h's radius plus
          * its own: when omega is (nearly) along h it shows over h's shaft instead of inside. */
         s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, pal->omega);
+        name_arrow(s, s->omega_arrow, "omega");
         if (s->omega_arrow >= 0) {
             s->arrows[s->omega_arrow].outline = true;
             s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
