@@ -25,6 +25,8 @@ want "verbs by prefix" plot pl
 want "help VERB" render help re
 want "options of render" --framemd5 render --fr
 want "options of simulate" --rate simulate --ra
+want "the export verb" export ex
+want "options of export" --tolerance export --to
 want "options end with --" -- info --
 want "presets" dzhanibekov render dz
 want "--set sections" body. info --set ""

@@ -3,6 +3,7 @@
  *   scenario.h   parse, override, validate scenario files; built-in presets
  *   sim.h        models, integration with dense output, trajectories
  *   study.h      scenarios side by side (composites expanded), their runs and one frame clock
+ *   study_export.h  a study as glTF 2.0 or an HTML page (what `export` writes)
  *   analysis.h   what `info` reports, computed into a struct, and its JSON
  *   json.h       JSON out (always valid UTF-8)
  *   analytic.h   closed forms: axisymmetric and elliptic torque-free motion, gravity gradient
@@ -16,6 +17,7 @@
  *   png.h, video.h, video_reader.h   files in and out; atomic_file.h: all-or-nothing outputs
  *   csv.h        the trajectory as CSV (simulate's rows and columns)
  *   framemd5.h   per-frame MD5 files in FFmpeg's framemd5 format
+ *   gltf.h       glTF 2.0 documents (.glb, .gltf) and the self-contained HTML viewer
  *   format.h     doubles as the shortest text that reads back exactly (the CSV's numbers)
  *   compare.h    image metrics and diff images
  *   figure.h     what `plot` draws: runs sampled for their fastest motion, panels, the map
@@ -39,6 +41,7 @@
 #include "nutate/figure.h"
 #include "nutate/format.h"
 #include "nutate/framemd5.h"
+#include "nutate/gltf.h"
 #include "nutate/events.h"
 #include "nutate/frame.h"
 #include "nutate/image.h"
@@ -57,6 +60,7 @@
 #include "nutate/scene.h"
 #include "nutate/sim.h"
 #include "nutate/study.h"
+#include "nutate/study_export.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"

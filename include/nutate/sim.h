@@ -88,6 +88,9 @@ typedef struct nt_sim nt_sim;
  * handler's flag; NULL (the default) turns it off. */
 typedef bool (*nt_sim_cancel_fn)(void *user);
 NT_API void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user);
+/* Whether the function nt_sim_set_cancel set says stop now (false when none is set): for work
+ * built on a finished trajectory (the export) to stop as the integration does. */
+NT_API bool nt_sim_cancel_requested(void);
 
 NT_API nt_result nt_sim_create(const nt_model *model, nt_sim **out, nt_error *err);
 NT_API void nt_sim_destroy(nt_sim *sim);

@@ -61,6 +61,8 @@ int nt_cli_export(int argc, char **argv)
         nt_cli_output_end();
     }
     nt_study_destroy(study);
+    if (r != NT_OK && nt_cli_interrupted())
+        return nt_cli_interrupt_fail(c.output);
     if (r != NT_OK)
         return nt_cli_fail(&err);
     if (!c.quiet)

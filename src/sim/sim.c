@@ -28,6 +28,11 @@ void nt_sim_set_cancel(nt_sim_cancel_fn should_stop, void *user)
     g_cancel_user = user;
 }
 
+bool nt_sim_cancel_requested(void)
+{
+    return g_should_stop && g_should_stop(g_cancel_user);
+}
+
 /* The keys that set the step: rk4's own step, else the physics (a stiff body, a damper, a
  * wheel) and the tolerances. */
 static nt_result too_much_work(const nt_sim *s, double t_end, double estimate, nt_error *err)

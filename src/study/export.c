@@ -21,6 +21,7 @@
 #include "nutate/plot_panels.h"
 #include "nutate/plot_video.h"
 #include "nutate/render.h"
+#include "nutate/sim.h"
 #include "nutate/study_export.h"
 
 #define TRS 10 /* doubles a sample: translation 3, rotation 4 (x y z w), scale 3 */
@@ -283,6 +284,7 @@ typedef struct pane_ctx {
     float *trace[2];   /* omega's tip, the spin axis's tip: 3 floats a sample */
     int trace_n[2];
     nt_color trace_color[2];
+    int stride;        /* samples a row of the page's table and a trace point stand for */
 } pane_ctx;
 
 static nt_result record_arrow(pane_ctx *c, const nt_scene_arrow *a, nt_quat pose, int k, nt_error *err)
@@ -365,7 +367,8 @@ static nt_result record_sample(pane_ctx *c, const nt_scene *s, int k, nt_error *
             if (r != NT_OK)
                 return r;
         }
-    for (int j = 0; j < 2 && j < s->trace_count; j++)
+    bool row = k % c->stride == 0 || k == p->samples - 1;  /* a row of the page's table */
+    for (int j = 0; j < 2 && j < s->trace_count && row; j++)
         if (s->traces[j].count > 0 && c->trace[j]) {
             nt_vec3 v = s->traces[j].points[s->traces[j].count - 1];
             float *o = c->trace[j] + 3 * (size_t)c->trace_n[j]++;
@@ -588,7 +591,10 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
         free(values);
         return oom(err);
     }
-    double len_tol = b->tol * c->layout.body_size;
+    /* Keys are chosen at 0.9 of the tolerance: between two samples the motion bulges from the
+     * chord a little more than at them, and floats round (tests/test_export_validator.sh checks
+     * the hull against the run at 8x the samples). */
+    double rot_tol = 0.9 * b->tol, len_tol = 0.9 * b->tol * c->layout.body_size;
     for (int e = 0; e < p->count && r == NT_OK; e++) {
         const elem *el = &p->elems[e];
         nt_gltf_node nd = { .parent = el->parent < 0 ? root_index : node_of[el->parent], .mesh = el->mesh,
@@ -600,7 +606,7 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
         }
         r = add_channel(b, p, el, node_of[e], NT_GLTF_TRANSLATION, times, len_tol, values, keys, err);
         if (r == NT_OK)
-            r = add_channel(b, p, el, node_of[e], NT_GLTF_ROTATION, times, b->tol, values, keys, err);
+            r = add_channel(b, p, el, node_of[e], NT_GLTF_ROTATION, times, rot_tol, values, keys, err);
         if (r == NT_OK)
             r = add_channel(b, p, el, node_of[e], NT_GLTF_SCALE, times, len_tol, values, keys, err);
     }
@@ -698,6 +704,14 @@ static void write_plots(FILE *f, const nt_scenario *sc, const nt_trajectory *tra
     nt_plot_data_destroy(&data);
 }
 
+/* The page's rows: every stride-th sample and the last. */
+static int next_row(int k, int stride, int count)
+{
+    if (k >= count - 1)
+        return count;
+    return k + stride < count ? k + stride : count - 1;
+}
+
 /* What the page reads beside the glb (docs/export.md): per pane, its samples (t, q body to
  * inertial w x y z as `simulate` writes it, omega body frame, theta and gamma), legend, key
  * numbers and plots. */
@@ -769,7 +783,7 @@ static void write_pane_data(FILE *f, const pane_ctx *c, const char *name)
     fputs(",\"samples\":{", f);
     for (int col = 0; col < 10; col++) {
         fprintf(f, "%s\"%s\":[", col ? "," : "", cols[col]);
-        for (int k = 0; k < tr->count; k++) {
+        for (int k = 0; k < tr->count; k = next_row(k, c->stride, tr->count)) {
             const nt_sample *s = &tr->samples[k];
             nt_vec3 hb = nt_quat_rotate_inv(s->q, s->h);
             double v[10] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y, s->omega.z,
@@ -827,6 +841,10 @@ static nt_result build_pane(pane_ctx *c, const nt_pane *pane, double aspect, dou
         return oom(err);
     nt_scene s = { 0 };
     for (int k = 0; k < n && r == NT_OK; k++) {
+        if (nt_sim_cancel_requested()) {
+            r = nt_error_set(err, NT_ERR_INTERRUPTED, "export: interrupted");
+            break;
+        }
         times[k] = pane->trajectory->samples[k].t;
         r = nt_scene_build(&c->layout, pane->scenario, pane->trajectory, times[k], &s, err);
         if (r == NT_OK)
@@ -855,11 +873,36 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
     if (!(tol < 0.1) || rate > 2000)
         return nt_error_set(err, NT_ERR_INPUT, "export: tolerance %g (< 0.1) or sample rate %d (<= 2000) out of range",
                             tol, rate);
-    r = nt_study_integrate(s, -1.0, nt_study_time_scale(s) / rate, err);
+    /* Samples: `rate` per video second, refined m times where the hull (or a wheel's mark)
+     * would turn more than MAX_STEP between two (the keys' check between samples is then
+     * below the tolerance's tenth); the page's table and the traces keep every m-th. */
+    double ts = nt_study_time_scale(s), dt = ts / rate;
+    r = nt_study_integrate(s, -1.0, dt, err);
     if (r != NT_OK)
         return r;
     int np = nt_study_pane_count(s);
     const nt_pane *panes = nt_study_panes(s);
+    double wmax = 0.0; /* rad/s: the fastest turn drawn, the hull's (magnified) or a wheel mark's */
+    for (int p = 0; p < np; p++) {
+        const nt_trajectory *tr = panes[p].trajectory;
+        double w = 0.0;
+        for (int k = 0; k < tr->count; k++)
+            w = fmax(w, nt_vec3_norm(tr->samples[k].omega));
+        w *= fmax(1.0, panes[p].scenario->view.magnify);
+        if (panes[p].scenario->physics.wheel_count > 0)  /* a mark turns 1.5 turns a video s at most */
+            w += 1.5 * 2.0 * 3.14159265358979323846 / ts;
+        wmax = fmax(wmax, w);
+    }
+    const double MAX_STEP = 0.02; /* rad */
+    int m = (int)fmin(ceil(dt * wmax / MAX_STEP), floor((NT_STUDY_MAX_SAMPLES - 2) / (nt_study_duration(s) / dt + 2.0)));
+    if (m > 1) {
+        r = nt_study_integrate(s, -1.0, dt / m, err);
+        if (r != NT_OK)
+            return r;
+        panes = nt_study_panes(s);
+    } else {
+        m = 1;
+    }
     nt_video_clock clock = nt_video_clock_of(panes, np);
     builder b = { .tol = tol };
     b.report.panes = np;
@@ -876,7 +919,7 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
         fprintf(df, ",\"width\":%d,\"height\":%d,\"panes\":[", width, height);
     }
     for (int p = 0; p < np && r == NT_OK; p++) {
-        pane_ctx c = { .sc = panes[p].scenario, .traj = panes[p].trajectory, .b = &b };
+        pane_ctx c = { .sc = panes[p].scenario, .traj = panes[p].trajectory, .b = &b, .stride = m };
         double *times = malloc(sizeof(double) * (size_t)(panes[p].trajectory->count > 0 ? panes[p].trajectory->count : 1));
         if (!times)
             r = oom(err);
@@ -932,7 +975,9 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
         b.report.channels = b.channel_count;
         unsigned char *bytes = NULL;
         size_t size = 0;
-        if (html) {
+        if (nt_sim_cancel_requested()) {
+            r = nt_error_set(err, NT_ERR_INTERRUPTED, "export: interrupted");
+        } else if (html) {
             r = nt_gltf_encode(&doc, true, &bytes, &size, err);
             if (r == NT_OK)
                 r = nt_html_viewer_write(def->path, bytes, size, data, err);

@@ -34,8 +34,12 @@ static double deviation(const double *t, const double *v, int width, int a, int 
     if (width == 4) {
         double q[4];
         nt_export_slerp(va, vb, f, q);
-        double d = fabs(q[0] * vk[0] + q[1] * vk[1] + q[2] * vk[2] + q[3] * vk[3]);
-        return 2.0 * acos(fmin(1.0, d));
+        /* The angle of q* vk: 2 atan2(|vector part|, |scalar part|), exact near 0 where acos is not. */
+        double w = q[3] * vk[3] + q[0] * vk[0] + q[1] * vk[1] + q[2] * vk[2];
+        double x = q[3] * vk[0] - q[0] * vk[3] - (q[1] * vk[2] - q[2] * vk[1]);
+        double y = q[3] * vk[1] - q[1] * vk[3] - (q[2] * vk[0] - q[0] * vk[2]);
+        double z = q[3] * vk[2] - q[2] * vk[3] - (q[0] * vk[1] - q[1] * vk[0]);
+        return 2.0 * atan2(sqrt(x * x + y * y + z * z), fabs(w));
     }
     double e = 0.0;
     for (int i = 0; i < width; i++) {

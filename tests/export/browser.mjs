@@ -1,9 +1,10 @@
 // nutate tests — opens an exported page in headless Chromium (Debian's chromium, driven by
 // puppeteer-core) from file:// with the network off, and writes what it saw for the shell test
-// to check: console messages (an error fails here), state() at #t=T, and two screenshots:
-// OUT/page.png (with the overlay) and OUT/clean.png (#overlay=0: the 3-D view alone).
-//   node tests/export/browser.mjs PAGE.html T WIDTH HEIGHT OUT_DIR
-import { mkdtemp, rm, writeFile } from 'node:fs/promises';
+// to check: console messages (an error fails here), and for each page OUT/STEM/state.json
+// (state() at #t=T) and two screenshots: OUT/STEM/page.png (with the overlay) and
+// OUT/STEM/clean.png (#overlay=0: the 3-D view alone). One browser for all the pages.
+//   node tests/export/browser.mjs T WIDTH HEIGHT OUT_DIR PAGE.html...
+import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
@@ -11,7 +12,7 @@ import path from 'node:path';
 const require = createRequire(path.join(process.env.NUTATE_SOURCE_DIR || process.cwd(), 'package.json'));
 const puppeteer = require('puppeteer-core');
 
-const [page_path, t, width, height, out] = process.argv.slice(2);
+const [t, width, height, out, ...pages] = process.argv.slice(2);
 const chromium = process.env.NUTATE_CHROMIUM || '/usr/bin/chromium';
 const profile = await mkdtemp(path.join(os.tmpdir(), 'nutate-chromium-'));
 const browser = await puppeteer.launch({
@@ -32,7 +33,7 @@ try {
   page.on('requestfailed', (r) => messages.push(`requestfailed: ${r.url()}`));
   // Anything but the page itself and its own blob: modules is a fetch the page must not make.
   await page.setRequestInterception(true);
-  const url = 'file://' + path.resolve(page_path);
+  let url = '';
   page.on('request', (r) => {
     const u = r.url();
     if (u.startsWith(url) || u === 'about:blank' || u.startsWith('blob:') || u.startsWith('data:')) r.continue();
@@ -43,13 +44,18 @@ try {
     await page.goto(`${url}#${hash}`, { waitUntil: 'load' });
     await page.waitForFunction('window.nutate && window.nutate.ready', { timeout: 60000 });
     await page.evaluate((tt) => window.nutate.seek(tt), Number(t));
-    await page.screenshot({ path: path.join(out, file) });
+    await page.screenshot({ path: file });
     return page.evaluate(() => window.nutate.state());
   };
-  const state = await shot(`t=${t}`, 'page.png');
-  await shot(`t=${t}&overlay=0`, 'clean.png');
-  await writeFile(path.join(out, 'state.json'), JSON.stringify(state, null, 1) + '\n');
-  console.log(`state at t=${t}: ${JSON.stringify(state)}`);
+  for (const p of pages) {
+    url = 'file://' + path.resolve(p);
+    const dir = path.join(out, path.basename(p, '.html'));
+    await mkdir(dir, { recursive: true });
+    const state = await shot(`t=${t}`, path.join(dir, 'page.png'));
+    await shot(`t=${t}&overlay=0`, path.join(dir, 'clean.png'));
+    await writeFile(path.join(dir, 'state.json'), JSON.stringify(state, null, 1) + '\n');
+    console.log(`${p}: state at t=${t}: ${JSON.stringify(state)}`);
+  }
 } catch (e) {
   messages.push(`error: ${e.message}`);
 } finally {
