@@ -303,6 +303,11 @@ NT_API nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario
                                 const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
 NT_API void nt_scene_destroy(nt_scene *scene);
 
+/* An arrow's head (m) as drawn: its length for an arrow of length len and shaft radius radius
+ * (m), min(0.35 len, 6.5 radius); its base radius is NT_SCENE_ARROW_HEAD_WIDTH x radius. */
+NT_API double nt_scene_arrow_head_length(double len, double radius);
+#define NT_SCENE_ARROW_HEAD_WIDTH 2.4
+
 /* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
 NT_API void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
 NT_API void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double dest[16]);

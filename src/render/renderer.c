@@ -649,11 +649,6 @@ static double world_per_px(const nt_camera *cam, double depth, int h)
     return 2.0 * depth * tan(0.5 * cam->fov_y) / h;
 }
 
-static double head_length(double len, double radius)
-{
-    return fmin(0.35 * len, 6.5 * radius);
-}
-
 static void draw_arrow_body(nt_renderer *r, nt_vec3 origin, nt_vec3 u, double len, double radius, double head_r,
                             double head_len, nt_color c)
 {
@@ -683,13 +678,13 @@ static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera 
         /* A dark rim: an arrow 1.35 x as thick whose head starts 0.5 radius before the arrow's
          * and ends 0.9 beyond, lifted 1.5 radii less, so its front lies between the arrow's
          * and that of a coaxial arrow up to 1.6 radii thick (scene.c sets the lift). */
-        double hl = head_length(len, radius);
+        double hl = nt_scene_arrow_head_length(len, radius);
         nt_vec3 oo = nt_vec3_madd(a->origin, towards, fmax(a->lift - 1.5 * radius, 0.0));
-        draw_arrow_body(r, oo, u, len + 0.9 * radius, 1.35 * radius, 2.4 * radius + 0.9 * radius, hl + 1.4 * radius,
+        draw_arrow_body(r, oo, u, len + 0.9 * radius, 1.35 * radius, NT_SCENE_ARROW_HEAD_WIDTH * radius + 0.9 * radius, hl + 1.4 * radius,
                         (nt_color){ 0.02f, 0.04f, 0.09f, 1.0f });
     }
-    draw_arrow_body(r, nt_vec3_madd(a->origin, towards, a->lift), u, len, radius, 2.4 * radius,
-                    head_length(len, radius), c);
+    draw_arrow_body(r, nt_vec3_madd(a->origin, towards, a->lift), u, len, radius, NT_SCENE_ARROW_HEAD_WIDTH * radius,
+                    nt_scene_arrow_head_length(len, radius), c);
 }
 
 static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)

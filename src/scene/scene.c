@@ -822,6 +822,11 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     return NT_OK;
 }
 
+double nt_scene_arrow_head_length(double len, double radius)
+{
+    return fmin(0.35 * len, 6.5 * radius);
+}
+
 void nt_scene_destroy(nt_scene *s)
 {
     if (!s)

@@ -269,12 +269,6 @@ static bool round_mesh(const nt_scene_mesh *m)
     return m->pattern == NT_PATTERN_NONE && m->kind != NT_MESH_BOX && fabs(m->scale.x - m->scale.y) <= 1e-12 * fabs(m->scale.x);
 }
 
-/* The arrow's head length, as the renderer draws it (src/render/renderer.c). */
-static double head_length(double len, double radius)
-{
-    return fmin(0.35 * len, 6.5 * radius);
-}
-
 typedef struct pane_ctx {
     const nt_scenario *sc;
     const nt_trajectory *traj;
@@ -314,7 +308,8 @@ static nt_result record_arrow(pane_ctx *c, const nt_scene_arrow *a, nt_quat pose
     int hd = elem_add(p, nm, g, head_mesh, false);
     if (sh < 0 || hd < 0)
         return oom(err);
-    double hl = head_length(len, a->radius), shaft = len - hl, r = a->radius, hr = 2.4 * a->radius;
+    double hl = nt_scene_arrow_head_length(len, a->radius), shaft = len - hl, r = a->radius,
+           hr = NT_SCENE_ARROW_HEAD_WIDTH * a->radius;
     elem_set(p, g, k, o, nt_quat_z_to(nt_vec3_scale(d, 1.0 / len)), (nt_vec3){ 1, 1, 1 });
     nt_quat id = nt_quat_identity();
     elem_set(p, sh, k, (nt_vec3){ 0, 0, 0.5 * fmax(shaft, 0.0) },
