@@ -61,6 +61,7 @@
 #include "nutate/sim.h"
 #include "nutate/study.h"
 #include "nutate/study_export.h"
+#include "nutate/sweep.h"
 #include "nutate/vecmath.h"
 #include "nutate/video.h"
 #include "nutate/video_reader.h"

@@ -19,6 +19,9 @@ static void usage(FILE *f)
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate export   [SCENARIO ...] -o OUT.glb|.gltf|.html   3-D model, or a page to turn it in\n"
             "  nutate presets\n"
+            "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
+            "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
+            "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
             "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
             "\n"
             "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
@@ -59,7 +62,8 @@ static const struct {
 } verbs[] = {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-    { "presets", nt_cli_presets },   { "export", nt_cli_export },
+    { "presets", nt_cli_presets },   { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
+    { "palette", nt_cli_palette },   { "export", nt_cli_export },
 };
 
 static int find_verb(const char *name)
@@ -72,8 +76,17 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets, sweep, "
+                    "gather, palette)\n", name);
     return 2;
+}
+
+/* The library's warnings (a --duration that drops captions, a layout that folds) on stderr. */
+static void log_to_stderr(nt_log_level level, const char *message, void *user)
+{
+    (void)user;
+    if (level == NT_LOG_WARN)
+        fprintf(stderr, "nutate: warning: %s\n", message);
 }
 
 int main(int argc, char **argv)
@@ -83,6 +96,7 @@ int main(int argc, char **argv)
         return 2;
     }
     nt_cli_interrupt_install();
+    nt_log_set_callback(log_to_stderr, NULL);
     const char *verb = argv[1];
     if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */
