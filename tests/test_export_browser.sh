@@ -4,7 +4,8 @@
 # (tests/export/browser.mjs) and checks:
 #   - no console error, no failed request, nothing fetched;
 #   - at #t=4, window.nutate.state()'s quaternion equals `nutate simulate`'s CSV row at t = 4
-#     to 1e-6, and the hull node's (the glTF animation's slerp) to 1e-4 rad;
+#     to 1e-6, and the hull node's (the glTF animation's slerp) to 1e-4 rad; so for a
+#     composite's second pane (#pane=1);
 #   - the 3-D view alone (#overlay=0) against `nutate still -t 4 --no-overlay` of the same size,
 #     both with only the hull shown: the hull's pixels overlap, IoU >= 0.90
 #     (tests/export/hull_overlap.py); against the still at t = 8 they do not (the check can fail).
@@ -34,15 +35,21 @@ only=(--set view.show_h=false --set view.show_omega=false --set view.show_axes=f
       --set view.show_trace=false --set view.show_labels=false --set view.show_ellipsoid=false)
 # Its title would end the page's script blocks if the writer did not escape it.
 "$NUTATE" export direct "${only[@]}" --set 'scenario.title=</script><!-- "x" \ é' --width $W --height $H -o hull.html --quiet
-timeout 240 node "$NUTATE_SOURCE_DIR/tests/export/browser.mjs" $T $W $H shots run.html hull.html > browser.log 2>&1
+# A composite: its second pane (retrograde) picked by the fragment.
+"$NUTATE" export direct-vs-retrograde --width $W --height $H -o both.html --quiet
+timeout 240 node "$NUTATE_SOURCE_DIR/tests/export/browser.mjs" $T $W $H shots run.html hull.html 'both.html#pane=1' \
+    > browser.log 2>&1
 brc=$?
 grep -v "GPU stall due to ReadPixels" browser.log
-nt_check '[ $brc -eq 0 ]' "both pages load in chromium with no console error and fetch nothing (exit $brc)"
+nt_check '[ $brc -eq 0 ]' "the three pages load in chromium with no console error and fetch nothing (exit $brc)"
 cp shots/run/page.png "$art/page.png" 2>/dev/null
 cp shots/console.txt "$art/console.txt" 2>/dev/null
 
 "$NUTATE" simulate direct -o sim.csv --quiet
-/usr/bin/python3 - sim.csv shots/run/state.json $T <<'PY' || fail=1
+"$NUTATE" simulate retrograde -o retro.csv --quiet
+for pair in "sim.csv shots/run/state.json 0" "retro.csv shots/both/state.json 1"; do
+set -- $pair
+/usr/bin/python3 - "$1" "$2" $T "$3" <<'PY' || fail=1
 import csv, json, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 t = float(sys.argv[3])
@@ -61,11 +68,13 @@ def angle(a, b):  # of the rotation between unit quaternions (w, x, y, z), well-
          a[0] * b[3] - b[0] * a[3] - (a[1] * b[2] - a[2] * b[1])]
     return 2 * math.atan2(math.sqrt(sum(x * x for x in v)), abs(w))
 ang = angle(st['hull'], q)
-ok = abs(st['t'] - t) < 1e-12 and dq <= 1e-6 and dw <= 1e-6 and ang <= 1e-4 and not st['playing']
-print(f"{'ok  ' if ok else 'FAILED:'} state() at t={st['t']}: |q - csv| {dq:.2e} (<= 1e-6), |omega - csv| {dw:.2e},"
-      f" hull node {ang:.2e} rad from csv (<= 1e-4), paused {not st['playing']}")
+ok = abs(st['t'] - t) < 1e-12 and dq <= 1e-6 and dw <= 1e-6 and ang <= 1e-4 and not st['playing'] \
+    and st['pane'] == int(sys.argv[4])
+print(f"{'ok  ' if ok else 'FAILED:'} {sys.argv[2]}: state() at t={st['t']}, pane {st['pane']}: |q - csv| {dq:.2e}"
+      f" (<= 1e-6), |omega - csv| {dw:.2e}, hull node {ang:.2e} rad from csv (<= 1e-4), paused {not st['playing']}")
 sys.exit(0 if ok else 1)
 PY
+done
 
 # The page's 3-D view against nutate's still, the hull alone in both.
 "$NUTATE" still direct "${only[@]}" -t $T --width $W --height $H --no-overlay -o still.png --quiet

@@ -10,8 +10,8 @@ const $ = (id) => document.getElementById(id);
 const data = JSON.parse($('nt-data').textContent);
 const bytes = Uint8Array.from(atob($('nt-glb').textContent.trim()), (c) => c.charCodeAt(0));
 
-// The glb's own JSON chunk: node names as nutate wrote them (three.js renames "wheel.1" to
-// "wheel_1" and makes repeated names unique).
+// The glb's own JSON chunk: node names as nutate wrote them (three.js drops the dots,
+// "wheel.1" is its "wheel1", and makes repeated names unique).
 const gltfJson = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + new DataView(bytes.buffer).getUint32(12, true))));
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
@@ -24,13 +24,17 @@ const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(bytes
 
 function buildPane(index) {
   const scene = gltf.scenes[index];
+  // nutate's node names, by walking the glb's node tree beside three.js's (the loader keeps the
+  // order of scenes' nodes and of children; its associations map holds one scene only).
   const named = {};
+  const walk = (node, o) => {
+    if (!o) return;
+    named[gltfJson.nodes[node].name] = o;
+    (gltfJson.nodes[node].children || []).forEach((c, j) => walk(c, o.children[j]));
+  };
+  gltfJson.scenes[index].nodes.forEach((n, j) => walk(n, scene.children[j]));
   const objectNames = new Set();
-  scene.traverse((o) => {
-    objectNames.add(o.name);
-    const a = gltf.parser.associations.get(o);
-    if (a && a.nodes !== undefined && gltfJson.nodes[a.nodes]) named[gltfJson.nodes[a.nodes].name] = o;
-  });
+  scene.traverse((o) => objectNames.add(o.name));
   const clip = gltf.animations[0];
   const tracks = clip ? clip.tracks.filter((t) => objectNames.has(t.name.slice(0, t.name.lastIndexOf('.')))) : [];
   const mixer = new THREE.AnimationMixer(scene);

@@ -3,7 +3,7 @@
 // to check: console messages (an error fails here), and for each page OUT/STEM/state.json
 // (state() at #t=T) and two screenshots: OUT/STEM/page.png (with the overlay) and
 // OUT/STEM/clean.png (#overlay=0: the 3-D view alone). One browser for all the pages.
-//   node tests/export/browser.mjs T WIDTH HEIGHT OUT_DIR PAGE.html...
+//   node tests/export/browser.mjs T WIDTH HEIGHT OUT_DIR PAGE.html[#pane=I]...
 import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import os from 'node:os';
@@ -47,12 +47,14 @@ try {
     await page.screenshot({ path: file });
     return page.evaluate(() => window.nutate.state());
   };
-  for (const p of pages) {
+  for (const arg of pages) {
+    const [p, extra] = arg.split('#');  /* PAGE.html#pane=1: more of the fragment */
     url = 'file://' + path.resolve(p);
     const dir = path.join(out, path.basename(p, '.html'));
     await mkdir(dir, { recursive: true });
-    const state = await shot(`t=${t}`, path.join(dir, 'page.png'));
-    await shot(`t=${t}&overlay=0`, path.join(dir, 'clean.png'));
+    const more = extra ? `&${extra}` : '';
+    const state = await shot(`t=${t}${more}`, path.join(dir, 'page.png'));
+    await shot(`t=${t}&overlay=0${more}`, path.join(dir, 'clean.png'));
     await writeFile(path.join(dir, 'state.json'), JSON.stringify(state, null, 1) + '\n');
     console.log(`${p}: state at t=${t}: ${JSON.stringify(state)}`);
   }
