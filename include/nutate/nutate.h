@@ -14,6 +14,7 @@
  *   orbit.h      the LVLH frame and its rate, the initial state, mean motion and period
  *   attitude.h   quaternions, rotation matrices, the 12 Euler sequences
  *   scene.h      what a pane shows at time t: layout, camera, bodies, vectors, traces
+ *   mesh.h       the unit meshes the scene's parts scale, as triangles
  *   render.h     the off-screen GL renderer (OSMesa, loaded at run time)
  *   overlay.h    the Cairo text and legend over a rendered pane
  *   frame.h      a whole rendered frame (scene + GL + overlay) for one or more panes
@@ -51,6 +52,7 @@
 #include "nutate/json.h"
 #include "nutate/limits.h"
 #include "nutate/massprops.h"
+#include "nutate/mesh.h"
 #include "nutate/orbit.h"
 #include "nutate/pane.h"
 #include "nutate/physics.h"

@@ -11,7 +11,7 @@
 #include "backend.h"
 #include "embedded.h"
 #include "gl_api.h"
-#include "mesh.h"
+#include "nutate/mesh.h"
 #include "nutate/attitude.h"
 #include "nutate/render.h"
 

@@ -14,7 +14,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "../render/mesh.h"
+#include "nutate/mesh.h"
 #include "export_internal.h"
 #include "nutate/attitude.h"
 #include "nutate/json.h"

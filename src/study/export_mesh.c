@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../render/mesh.h"
+#include "nutate/mesh.h"
 #include "export_internal.h"
 
 float nt_export_linear(float c)

@@ -1,9 +1,9 @@
-/* nutate — unit mesh generation. */
+/* nutate — the unit meshes (nutate/mesh.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh.h"
+#include "nutate/mesh.h"
 
 /* Segments around a round mesh. The scene's bodies can fill half a pane: 64 keep a silhouette
  * of radius r px within r (1 - cos(pi / 64)) = 0.0012 r px of the circle (0.07 px at r = 60).
@@ -129,6 +129,8 @@ static int cone_side(nt_mesh_data *m, double za, double zb, int seg)
 
 nt_result nt_mesh_build(int kind, nt_mesh_data *dest, nt_error *err)
 {
+    if (!dest)
+        return nt_error_set(err, NT_ERR_INPUT, "mesh: no place for the mesh");
     memset(dest, 0, sizeof *dest);
     int ok = 0;
     switch (kind) {
@@ -142,7 +144,7 @@ nt_result nt_mesh_build(int kind, nt_mesh_data *dest, nt_error *err)
     case NT_MESH_SHAFT:
         ok = tube_side(dest, SEG_ARROW) && disc(dest, 0.5, 1, SEG_ARROW) && disc(dest, -0.5, 0, SEG_ARROW);
         break;
-    default: return nt_error_set(err, NT_ERR_INTERNAL, "mesh: unknown kind %d", kind);
+    default: return nt_error_set(err, NT_ERR_INPUT, "mesh: unknown kind %d", kind);
     }
     if (!ok) {
         nt_mesh_data_free(dest);
