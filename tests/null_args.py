@@ -7,7 +7,8 @@ them, each call in a forked child.
     tests/null_args.py INCLUDE_DIR OUT.c
 
 The other pointer arguments point to a zeroed buffer (an empty string, a zeroed struct, an
-out-pointer holding NULL), the other values are zero; a handle of an opaque type (typedef
+out-pointer holding NULL), the other values are zero; each call runs twice, with the integer
+arguments (sizes, counts, indices) 0 and then 4, so a size that guards nothing is tried too; a handle of an opaque type (typedef
 struct nt_x nt_x; with no body in the headers) and a FILE * are NULL in every call, since no
 zeroed memory is a valid one. A child that dies of a signal or hangs is a failure; so is an
 nt_result function that returns NT_OK with NULL in a pointer argument its header does not
@@ -24,6 +25,10 @@ check_headers = importlib.machinery.SourceFileLoader(
     "check_headers", os.path.join(here, "..", "scripts", "check-headers")).load_module()
 
 DECL = re.compile(r"\bNT_API\s+(?!extern\b)([^;{}]*?)\b(nt_[a-z0-9_]+)\s*\(([^;{}]*?)\)\s*(?:__attribute__\s*\(\(.*?\)\))?\s*;", re.S)
+
+
+INTEGERS = {"int", "size_t", "long", "long long", "unsigned", "unsigned int", "int64_t", "uint64_t", "int32_t",
+            "uint32_t", "uint8_t", "ptrdiff_t"}
 
 
 def split_params(params):
@@ -87,6 +92,7 @@ def main():
     w.append('/* Written by tests/null_args.py from include/nutate/*.h: do not edit. */')
     w.append('#include <stdarg.h>\n#include <stdio.h>\n#include <string.h>\n#include "nutate/nutate.h"')
     w.append('extern unsigned char nt_zero[1 << 20];')
+    w.append('extern int nt_null_int;')
     w.append('int nt_null_case_count(int f);')
     w.append('int nt_null_call(int f, int which, int *returns_result);')
     w.append('const char *nt_null_name(int f);')
@@ -123,6 +129,8 @@ def main():
                 else:
                     idx = ptrs.index(k)
                     body.append(f"    {t} {v} = (which == {idx} || which == {len(ptrs)}) ? NULL : ({t})(void *)nt_zero;")
+            elif re.sub(r"\bconst\b", "", t).strip() in INTEGERS:
+                body.append(f"    {t} {v} = ({t})nt_null_int;")
             else:
                 body.append(f"    {t} {v};")
                 body.append(f"    memset(&{v}, 0, sizeof {v});")

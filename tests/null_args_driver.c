@@ -17,6 +17,7 @@ int nt_null_may_be_ok(int f, int which);
 int nt_null_function_count(void);
 
 _Alignas(64) unsigned char nt_zero[1 << 20];
+int nt_null_int; /* the integer arguments' value: 0, then 4 */
 
 int main(void)
 {
@@ -24,7 +25,9 @@ int main(void)
     for (int f = 0; f < nt_null_function_count(); f++) {
         if (nt_null_case_count(f) > 0)
             functions++;
+        for (int round = 0; round < 2; round++)
         for (int which = 0; which < nt_null_case_count(f); which++) {
+            nt_null_int = round ? 4 : 0;
             calls++;
             fflush(stdout);
             pid_t pid = fork();
@@ -45,7 +48,8 @@ int main(void)
             }
             int status = 0;
             waitpid(pid, &status, 0);
-            const char *what = nt_null_param(f, which);
+            char what[160];
+            snprintf(what, sizeof what, "%s (integers %d)", nt_null_param(f, which), nt_null_int);
             if (WIFSIGNALED(status)) {
                 printf("FAILED: %s, NULL in %s: %s\n", nt_null_name(f), what,
                        WTERMSIG(status) == SIGALRM ? "hangs (20 s)" : strsignal(WTERMSIG(status)));

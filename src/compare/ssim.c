@@ -55,6 +55,8 @@ static void filter_row(const float *a, const float *b, int ow, const float *w, i
 nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
                                double *ssim, nt_error *err)
 {
+    if (!a || !b || !ssim)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_ssim_luma: %s is NULL", !a ? "a" : !b ? "b" : "ssim");
     if (width <= 0 || height <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: empty image %dx%d", width, height);
     int size = SSIM_MAX_SIZE;

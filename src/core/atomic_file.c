@@ -33,6 +33,8 @@ nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_erro
 
 nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err)
 {
+    if (!temp || size == 0)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_output_stage_path: %s", !temp ? "temp is NULL" : "size is 0");
     const char *dir = getenv("TMPDIR");
     if (!dir || !*dir)
         dir = "/tmp";

@@ -7,7 +7,7 @@
 
 int nt_utf8_sequence(const unsigned char *s, size_t avail)
 {
-    if (avail == 0)
+    if (!s || avail == 0)
         return 0;
     unsigned c = s[0];
     if (c < 0x80)
@@ -39,10 +39,14 @@ size_t nt_text_escape(char *dest, size_t size, const char *src)
 {
     static const char ellipsis[] = "\xe2\x80\xa6"; /* U+2026 HORIZONTAL ELLIPSIS */
     const size_t keep = sizeof ellipsis - 1;
+    if (!dest || size == 0)
+        return 0;
+    if (!src) {
+        dest[0] = 0;
+        return 0;
+    }
     const unsigned char *s = (const unsigned char *)src;
     size_t avail = strlen(src), n = 0;
-    if (size == 0)
-        return 0;
     while (avail > 0) {
         int len = nt_utf8_sequence(s, avail);
         char piece[8];

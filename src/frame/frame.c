@@ -135,6 +135,8 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, nt_v
 nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
                           nt_image *dest, nt_error *err)
 {
+    if (!r || !dest)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_frame_render: %s is NULL", !r ? "r" : "dest");
     if (pane_count < 1 || pane_count > MAX_PANES || !panes)
         return nt_error_set(err, NT_ERR_INPUT, "frame: %d panes (1..%d)", pane_count, MAX_PANES);
     int W = r->def.width, H = r->def.height;

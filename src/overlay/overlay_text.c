@@ -85,8 +85,12 @@ static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
 
 size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
 {
-    if (n == 0)
+    if (!buf || n == 0)
         return 0;
+    if (!p) {
+        buf[0] = 0;
+        return 0;
+    }
     buf[0] = '\0';
     const nt_scene_layout *l = p->layout;
     int len = 0;
@@ -154,8 +158,12 @@ static void factor_text(double f, char *buf, size_t n)
 
 size_t nt_overlay_view_note(const nt_overlay_pane *p, char *buf, size_t n)
 {
-    if (n == 0)
+    if (!buf || n == 0)
         return 0;
+    if (!p) {
+        buf[0] = 0;
+        return 0;
+    }
     buf[0] = '\0';
     const nt_scene_layout *l = p->layout;
     if (!l)
@@ -187,8 +195,12 @@ size_t nt_overlay_view_note(const nt_overlay_pane *p, char *buf, size_t n)
 
 size_t nt_overlay_wheel_lines(const nt_overlay_pane *p, char *buf, size_t n)
 {
-    if (n == 0)
+    if (!buf || n == 0)
         return 0;
+    if (!p) {
+        buf[0] = 0;
+        return 0;
+    }
     buf[0] = '\0';
     const nt_scenario *sc = p->scenario;
     if (!sc || !nt_physics_has_imbalance(&sc->physics))

@@ -268,6 +268,8 @@ nt_vec3 nt_elliptic_omega_body(const nt_elliptic_motion *m, double t)
 
 nt_result nt_elliptic_polhode(const nt_elliptic_motion *m, int count, nt_vec3 *points, nt_error *err)
 {
+    if (!m)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_elliptic_polhode: m is NULL");
     if (count <= 0 || !points)
         return nt_error_set(err, NT_ERR_INPUT, "polhode: need at least one point");
     if (m->kind == NT_POLHODE_SEPARATRIX)
