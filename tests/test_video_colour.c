@@ -68,6 +68,7 @@ static nt_result write_clip(const char *path, int crf, const nt_image *img)
     def.width = img->width;
     def.height = img->height;
     def.crf = crf;
+    def.lossless = crf == 0; /* crf 0 alone is the default: lossless is asked for (video.h) */
     nt_video_writer *vw = NULL;
     nt_result r = nt_video_writer_create(&def, &vw, err);
     for (int i = 0; i < 3 && r == NT_OK; i++)
