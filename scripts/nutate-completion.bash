@@ -65,7 +65,7 @@ _nutate() {
             return;;
         -t|--time|--width|--height|--fps|--duration|--rate|--crf|--preset|--msaa|--panels|--title|\
         --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold|\
-        --vary|--lhs|--seed|--max-tasks|--task|--jobs|--plot)
+        --vary|--lhs|--seed|--max-tasks|--task|--jobs|--plot|--frames|--chunk)
             return;;
         --render)
             mapfile -t COMPREPLY < <(compgen -W "still video" -- "$cur")
@@ -79,7 +79,7 @@ _nutate() {
     fi
     compopt -o filenames 2> /dev/null
     case $verb in
-        compare) mapfile -t COMPREPLY < <(compgen -f -- "$cur");;
+        compare|concat) mapfile -t COMPREPLY < <(compgen -f -- "$cur");;
         presets) ;;
         *) mapfile -t COMPREPLY < <(compgen -W "$(_nutate_presets)" -- "$cur"; compgen -f -X '!*.ini' -- "$cur"; compgen -d -- "$cur");;
     esac

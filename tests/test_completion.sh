@@ -35,4 +35,6 @@ want "verbs: sweep" sweep sw
 want "options of sweep" --vary sweep --va
 want "sweep --render" still sweep --render st
 want "options of gather" --partial gather --pa
+want "options of render: --chunk" --chunk render --chu
+want "options of concat" --quiet concat --qu
 exit $fail

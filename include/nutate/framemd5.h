@@ -38,6 +38,9 @@ NT_API nt_result nt_framemd5_open(const char *path, int fps_num, int fps_den, nt
 /* Hashes one frame and writes its line (the header comes with the first frame, which fixes the
  * dimensions; a frame of another size is NT_ERR_INPUT). */
 NT_API nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err);
+/* Numbers the lines from frame `first` (>= 0; before the first add): a chunk's lines are then
+ * those of the whole render (render --frames A:B writes lines A+1 ... B of the whole one's). */
+NT_API nt_result nt_framemd5_set_first_frame(nt_framemd5 *f, long first, nt_error *err);
 /* Writes out, renames into place and frees. On failure nothing is left at the path; f is freed
  * either way. */
 NT_API nt_result nt_framemd5_close(nt_framemd5 *f, nt_error *err);

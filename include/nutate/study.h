@@ -16,6 +16,7 @@
 #ifndef NUTATE_STUDY_H
 #define NUTATE_STUDY_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "nutate/export.h"
@@ -90,6 +91,34 @@ NT_API const char *nt_study_name(const nt_study *s);
 NT_API double nt_study_frame_count(const nt_study *s, int fps);
 /* Simulated time of frame k (s): k * time_scale / fps, never past the duration. */
 NT_API double nt_study_frame_time(const nt_study *s, long k, int fps);
+
+/* ---- Frame ranges: one render split into chunks (frame_range.c) ---------------------------- */
+
+/* Frames [first, last) of a render of `frames` frames (>= 1): `frames_spec` "A:B" (0 <= A < B
+ * <= frames; "A:" runs to the end), or `chunk_spec` "K/N", the K-th (from 1) of N near-equal
+ * chunks: [floor((K-1) frames / N), floor(K frames / N)). Neither given: [0, frames). Both, or
+ * a range outside the render, is NT_ERR_INPUT naming the option. */
+NT_API nt_result nt_study_frame_range(long frames, const char *frames_spec, const char *chunk_spec, long *first,
+                                      long *last, nt_error *err);
+
+/* Renders frames [def->first, def->last) of s (integrated) with fr into img, in order, each
+ * hashed into def->md5 and queued on def->video (either may be NULL); stops at the first error,
+ * or with NT_ERR_INTERRUPTED when def->should_stop returns nonzero before a frame. */
+typedef struct nt_study_render_def {
+    int fps;                        /* frames per second of the video clock */
+    long first, last;               /* the frames to render */
+    struct nt_video_writer *video;  /* nutate/video.h */
+    struct nt_framemd5 *md5;        /* nutate/framemd5.h */
+    int (*should_stop)(void);       /* NULL: never */
+    void (*progress)(long done, long total, void *user); /* NULL: none; after every frame */
+    void *user;
+} nt_study_render_def;
+
+/* 30 fps, no frames, no outputs. */
+NT_API nt_study_render_def nt_study_render_def_default(void);
+
+NT_API nt_result nt_study_render_frames(const nt_study *s, nt_frame_renderer *fr, const nt_study_render_def *def,
+                                        nt_image *img, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -5,6 +5,8 @@
 #ifndef NUTATE_VIDEO_H
 #define NUTATE_VIDEO_H
 
+#include <stdbool.h>
+
 #include "nutate/export.h"
 #include "nutate/image.h"
 #include "nutate/result.h"
@@ -31,6 +33,12 @@ typedef struct nt_video_def {
     int crf;                 /* quality: H.264 0-51, VP9 0-63; -1 = the codec's default here (18 / 32) */
     const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
+    long first_frame;        /* the global index of the first frame (render --frames A:B): pts
+                                and PNG numbers start there; 0 for a whole render */
+    bool part;               /* one chunk of a longer render, to be joined by nt_video_concat:
+                                H.264 without B-frames (decode order is display order, so the
+                                parts' timestamps run on monotonically when joined), and a PNG
+                                sequence leaves the other chunks' frames alone */
 } nt_video_def;
 
 NT_API nt_video_def nt_video_def_default(void);
@@ -83,6 +91,13 @@ NT_API nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
 NT_API long nt_video_writer_stale_removed(const nt_video_writer *w);
 /* Frees everything; when finish was not called (or failed), removes the temporary output. */
 NT_API void nt_video_writer_destroy(nt_video_writer *w);
+
+/* Joins the MP4 or WebM parts of one render (nt_video_def.part), in order, into out without
+ * re-encoding (libavformat stream copy), written atomically. Each part must begin with a
+ * keyframe and have the first part's codec parameters (codec, size, pixel format, colour tags,
+ * frame rate, codec configuration), and each must start where the one before ends: the first
+ * at 0, no gap, no overlap, none out of order. NT_ERR_INPUT names the part at fault and why. */
+NT_API nt_result nt_video_concat(const char *const *parts, int count, const char *out, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -121,5 +121,6 @@ int nt_cli_compare(int argc, char **argv);
 int nt_cli_presets(int argc, char **argv);
 int nt_cli_sweep(int argc, char **argv);
 int nt_cli_gather(int argc, char **argv);
+int nt_cli_concat(int argc, char **argv);
 
 #endif

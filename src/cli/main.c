@@ -18,6 +18,7 @@ static void usage(FILE *f)
             "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate presets\n"
+            "  nutate concat   PART... -o OUT.mp4|.webm   join render --frames/--chunk parts, no re-encoding\n"
             "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
             "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
             "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
@@ -61,6 +62,7 @@ static const struct {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
     { "presets", nt_cli_presets },   { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
+    { "concat", nt_cli_concat },
 };
 
 static int find_verb(const char *name)
@@ -73,7 +75,7 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets, sweep, gather)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, presets, concat, sweep, gather)\n", name);
     return 2;
 }
 

@@ -37,6 +37,10 @@ static void help(void)
            "  --shaders DIR          load the GLSL shaders from DIR instead of the built-in ones\n"
            "  --framemd5 FILE        also write the MD5 of every rendered RGBA frame, one line a frame\n"
            "  --gl auto|osmesa|egl   GL backend (default: $NUTATE_GL, else auto: EGL, then OSMesa)\n"
+           "  --frames A:B           only frames [A, B) of the whole render (timestamps, PNG numbers and\n"
+           "                         --framemd5 lines those of the whole; join parts with `nutate concat`)\n"
+           "  --chunk K/N            the K-th of N near-equal chunks (K from 1)\n"
+           "  --plan                 print the render's frames, fps and duration as JSON; render nothing\n"
            "  --quiet                no progress line\n"
            "  --no-limits            allow more than 4096 x 4096 px a frame and 1 000 000 frames\n");
 }
@@ -85,11 +89,18 @@ int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const ch
     return 0;
 }
 
-static void progress(long k, long n, double started)
+static double now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
-    double elapsed = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - started;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void progress(long k, long n, void *started)
+{
+    if (k % 5 != 0 && k != n)
+        return;
+    double elapsed = now_s() - *(double *)started;
     int width = 30, filled = (int)((double)width * (double)k / (double)n);
     char bar[64];
     for (int i = 0; i < width; i++)
@@ -99,18 +110,22 @@ static void progress(long k, long n, double started)
     fprintf(stderr, "\rrendering [%s] %ld/%ld frames, %.1f s, %.0f s left ", bar, k, n, elapsed, eta);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int nt_cli_render(int argc, char **argv)
 {
     nt_cli_common c = { 0 };
     nt_render_opts o = { .crf = -1 };
+    const char *range[2] = { NULL, NULL }; /* --frames, --chunk */
+    bool plan = false;
     for (int i = 1; i < argc; i++) {
+        bool frames_opt = strcmp(argv[i], "--frames") == 0, chunk_opt = strcmp(argv[i], "--chunk") == 0;
+        if ((frames_opt || chunk_opt) && i + 1 < argc) {
+            range[chunk_opt] = argv[++i];
+            continue;
+        }
+        if (strcmp(argv[i], "--plan") == 0) {
+            plan = true;
+            continue;
+        }
         int used = nt_cli_common_arg(&c, argc, argv, &i);
         if (used == 0)
             used = nt_cli_render_arg(&o, argc, argv, &i, "render");
@@ -169,7 +184,17 @@ int nt_cli_render(int argc, char **argv)
         nt_study_destroy(study);
         return nt_cli_usage_error("render", "%.0f frames: too many even without limits", frames_d);
     }
-    long frames = (long)frames_d;
+    long frames = (long)frames_d, first, last;
+    if (nt_study_frame_range(frames, range[0], range[1], &first, &last, &err) != NT_OK) {
+        nt_study_destroy(study);
+        return nt_cli_usage_error("render", "%s", err.message);
+    }
+    if (plan) {
+        printf("{\"frames\": %ld, \"fps\": %d, \"duration\": %.17g, \"simulated_duration\": %.17g, \"first\": %ld, "
+               "\"last\": %ld}\n", frames, fps, (double)frames / fps, nt_study_duration(study), first, last);
+        nt_study_destroy(study);
+        return 0;
+    }
     if (nt_study_integrate(study, -1.0, 0.0, &err) != NT_OK) {
         nt_study_destroy(study);
         return nt_cli_fail(&err);
@@ -189,28 +214,23 @@ int nt_cli_render(int argc, char **argv)
     vdef.fps = fps;
     vdef.crf = o.crf;
     vdef.preset = o.preset;
+    vdef.first_frame = first;
+    vdef.part = range[0] || range[1];
     nt_cli_output_begin();
     if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK)
         goto fail;
-    if (o.framemd5 && nt_framemd5_open(o.framemd5, fps, 1, &md5, &err) != NT_OK)
+    if (o.framemd5 && (nt_framemd5_open(o.framemd5, fps, 1, &md5, &err) != NT_OK ||
+                       nt_framemd5_set_first_frame(md5, first, &err) != NT_OK))
         goto fail;
     if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK)
         goto fail;
     bool show_progress = !c.quiet && nt_cli_isatty_stderr();
     double started = now_s();
-    for (long k = 0; k < frames; k++) {
-        if (nt_cli_interrupted())
-            goto fail; /* the temporary goes with the writer */
-        double t = nt_study_frame_time(study, k, fps);
-        if (nt_frame_render(fr, nt_study_panes(study), nt_study_pane_count(study), t, &img, &err) != NT_OK)
-            goto fail;
-        if (md5 && nt_framemd5_add(md5, &img, &err) != NT_OK)
-            goto fail;
-        if (nt_video_writer_add_swap(vw, &img, &err) != NT_OK)
-            goto fail;
-        if (show_progress && (k % 5 == 0 || k + 1 == frames))
-            progress(k + 1, frames, started);
-    }
+    nt_study_render_def rdef = { .fps = fps, .first = first, .last = last, .video = vw, .md5 = md5,
+                                 .should_stop = nt_cli_interrupted, .progress = show_progress ? progress : NULL,
+                                 .user = &started };
+    if (nt_study_render_frames(study, fr, &rdef, &img, &err) != NT_OK)
+        goto fail; /* the temporary goes with the writer */
     if (nt_video_writer_finish(vw, &err) != NT_OK)
         goto fail;
     if (md5) {
@@ -228,8 +248,11 @@ int nt_cli_render(int argc, char **argv)
     if (!c.quiet) {
         int ew, eh;
         nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
-        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, ew, eh,
-                fps, (double)frames / fps, nt_study_duration(study));
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)", out, last - first, ew, eh,
+                fps, (double)(last - first) / fps, nt_study_duration(study));
+        if (vdef.part)
+            fprintf(stderr, ": frames %ld to %ld of %ld", first, last - 1, frames);
+        fputc('\n', stderr);
         if (ew != fdef.width || eh != fdef.height)
             fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n",
                     fdef.width, fdef.height, ew, eh,

@@ -14,11 +14,6 @@ static void progress(int finished, int total, void *user)
         fprintf(stderr, "\rsweep: %d/%d points%s", finished, total, finished == total ? "\n" : " ");
 }
 
-static const char *value_of(int argc, char **argv, int *i)
-{
-    return *i + 1 < argc ? argv[++*i] : NULL;
-}
-
 int nt_cli_sweep(int argc, char **argv)
 {
     nt_sweep_axis axes[NT_SWEEP_MAX_AXES];
@@ -42,18 +37,18 @@ int nt_cli_sweep(int argc, char **argv)
             axes[def.axis_count - 1].log = true;
         } else if (strcmp(a, "--quiet") == 0) {
             quiet = true;
-        } else if (strcmp(a, "--vary") == 0 && (v = value_of(argc, argv, &i)) && strchr(v, '=')) {
+        } else if (strcmp(a, "--vary") == 0 && (v = (i + 1 < argc ? argv[++i] : NULL)) && strchr(v, '=')) {
             if (def.axis_count == NT_SWEEP_MAX_AXES)
                 return nt_cli_usage_error("sweep", "at most %d --vary", NT_SWEEP_MAX_AXES);
             char *eq = strchr(argv[i], '=');
             *eq = 0;
             axes[def.axis_count++] = (nt_sweep_axis){ .key = argv[i], .spec = eq + 1 };
-        } else if (strcmp(a, "-o") == 0 && (v = value_of(argc, argv, &i))) {
+        } else if (strcmp(a, "-o") == 0 && (v = (i + 1 < argc ? argv[++i] : NULL))) {
             out = v;
-        } else if (strcmp(a, "--render") == 0 && (v = value_of(argc, argv, &i)) && nt_sweep_render_parse(v, &render)) {
+        } else if (strcmp(a, "--render") == 0 && (v = (i + 1 < argc ? argv[++i] : NULL)) && nt_sweep_render_parse(v, &render)) {
         } else if ((strcmp(a, "--lhs") == 0 || strcmp(a, "--seed") == 0 || strcmp(a, "--max-tasks") == 0 ||
                     strcmp(a, "--task") == 0 || strcmp(a, "--jobs") == 0) &&
-                   (v = value_of(argc, argv, &i)) && nt_parse_int(v, &n) && n >= 0) {
+                   (v = (i + 1 < argc ? argv[++i] : NULL)) && nt_parse_int(v, &n) && n >= 0) {
             *(a[2] == 'l' ? &def.lhs : a[2] == 'm' ? &def.max_tasks : a[2] == 't' ? &task : a[2] == 'j' ? &jobs : &n) = n;
             if (a[2] == 's')
                 def.seed = (unsigned long long)n;
@@ -68,13 +63,10 @@ int nt_cli_sweep(int argc, char **argv)
     nt_error err = { 0 };
     nt_sweep_tally t;
     if (out || def.axis_count > 0) {
-        char self[PATH_MAX];
+        char self[PATH_MAX] = "";
         ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
-        if (len > 0)
-            self[len] = 0, def.program = self;
-        def.base = operand;
-        def.axes = axes;
-        def.render = render;
+        def = (nt_sweep_def){ .base = operand, .axes = axes, .axis_count = def.axis_count, .lhs = def.lhs, .seed = def.seed,
+                              .max_tasks = def.max_tasks, .render = render, .program = len > 0 ? self : NULL };
         nt_sweep_info info;
         if (!out)
             return nt_cli_usage_error("sweep", "-o DIR: where to write the plan");

@@ -41,6 +41,7 @@
     X(NT_AV_UTIL, av_opt_set_int) \
     X(NT_AV_UTIL, av_pix_fmt_desc_get) \
     X(NT_AV_UTIL, av_strerror) \
+    X(NT_AV_UTIL, av_compare_ts) \
     X(NT_AV_SWSCALE, sws_getContext) \
     X(NT_AV_SWSCALE, sws_getCoefficients) \
     X(NT_AV_SWSCALE, sws_setColorspaceDetails) \
@@ -56,6 +57,7 @@
     X(NT_AV_CODEC, avcodec_open2) \
     X(NT_AV_CODEC, avcodec_parameters_from_context) \
     X(NT_AV_CODEC, avcodec_parameters_to_context) \
+    X(NT_AV_CODEC, avcodec_parameters_copy) \
     X(NT_AV_CODEC, avcodec_send_frame) \
     X(NT_AV_CODEC, avcodec_receive_packet) \
     X(NT_AV_CODEC, avcodec_send_packet) \

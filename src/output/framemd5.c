@@ -15,7 +15,17 @@ struct nt_framemd5 {
     int fps_num, fps_den;
     int width, height;  /* px, of the first frame; 0 before it */
     int64_t index;      /* frames written */
+    int64_t first;      /* the dts / pts of the first (a chunk's global frame index) */
 };
+
+nt_result nt_framemd5_set_first_frame(nt_framemd5 *f, long first, nt_error *err)
+{
+    if (!f || first < 0 || f->index > 0)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_framemd5_set_first_frame: %s",
+                            !f ? "NULL file" : first < 0 ? "a negative frame" : "after the first frame");
+    f->first = first;
+    return NT_OK;
+}
 
 void nt_framemd5_hash(const nt_image *frame, char hex[33])
 {
@@ -76,8 +86,8 @@ nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err)
     long long size = (long long)frame->width * frame->height * 4;
     /* "%d, %10"PRId64", %10"PRId64", %8"PRId64", %8d, " then the hash, as hashenc.c. */
     errno = 0;
-    if (fprintf(f->file.fp, "0, %10" PRId64 ", %10" PRId64 ", %8d, %8lld, %s\n", f->index, f->index, 1,
-                size, hex) < 0)
+    if (fprintf(f->file.fp, "0, %10" PRId64 ", %10" PRId64 ", %8d, %8lld, %s\n", f->first + f->index,
+                f->first + f->index, 1, size, hex) < 0)
         return nt_error_set(err, NT_ERR_IO, "%s: write failed: %s", f->file.path, strerror(errno ? errno : EIO));
     f->index++;
     return NT_OK;

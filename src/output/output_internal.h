@@ -41,7 +41,7 @@ nt_result nt_png_sequence_check(const char *pattern, nt_error *err);
 /* True when `path` names a file the sequence would write (same directory, a name the pattern
  * gives) or would remove as stale. */
 bool nt_png_sequence_would_write(const char *pattern, const char *path);
-nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err);
+nt_result nt_png_sequence_open(const char *pattern, long first, bool part, nt_png_sequence **out, nt_error *err);
 /* Writes the next frame (numbered from 0) into the temporary directory. */
 nt_result nt_png_sequence_write(nt_png_sequence *s, const nt_image *img, nt_error *err);
 /* Moves every frame into place and removes frames of the same pattern numbered past this

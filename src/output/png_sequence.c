@@ -29,6 +29,8 @@ struct nt_png_sequence {
     char dir[4096];            /* the pattern's directory, "." for none */
     char tmpdir[4200];         /* the temporary directory; "" once gone */
     long frames;               /* frames written into tmpdir */
+    long first;                /* the file number of the first (a chunk's global frame index) */
+    bool part;                 /* a chunk: other frames of the pattern are other chunks', kept */
     bool committed;
 };
 
@@ -76,7 +78,7 @@ nt_result nt_png_sequence_check(const char *pattern, nt_error *err)
     return r;
 }
 
-nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err)
+nt_result nt_png_sequence_open(const char *pattern, long first, bool part, nt_png_sequence **out, nt_error *err)
 {
     *out = NULL;
     nt_png_sequence *s = calloc(1, sizeof *s);
@@ -87,6 +89,8 @@ nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_er
         free(s);
         return r;
     }
+    s->first = first;
+    s->part = part;
     const char *name = strrchr(pattern, '/');
     name = name ? name + 1 : pattern;
     int n = snprintf(s->tmpdir, sizeof s->tmpdir, "%s/.%s.tmp-XXXXXX", s->dir, name);
@@ -102,7 +106,7 @@ nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_er
 nt_result nt_png_sequence_write(nt_png_sequence *s, const nt_image *img, nt_error *err)
 {
     char base[4096], name[8400];
-    if (!nt_frame_pattern_format(&s->base, s->frames, base, sizeof base) ||
+    if (!nt_frame_pattern_format(&s->base, s->first + s->frames, base, sizeof base) ||
         snprintf(name, sizeof name, "%s/%s", s->tmpdir, base) >= (int)sizeof name)
         return nt_error_set(err, NT_ERR_INPUT, "%s: path too long", s->pattern_text);
     nt_result r = nt_png_write(name, img, err);
@@ -202,7 +206,7 @@ nt_result nt_png_sequence_commit(nt_png_sequence *s, long *stale_removed, nt_err
     nt_result r = NT_OK;
     for (long i = 0; r == NT_OK && i < s->frames; i++) {
         char base[4096], from[8400], to[8400];
-        nt_frame_pattern_format(&s->base, i, base, sizeof base);
+        nt_frame_pattern_format(&s->base, s->first + i, base, sizeof base);
         snprintf(from, sizeof from, "%s/%s", s->tmpdir, base);
         snprintf(to, sizeof to, "%s/%s", s->dir, base);
         if (rename(from, to) != 0)
@@ -212,7 +216,7 @@ nt_result nt_png_sequence_commit(nt_png_sequence *s, long *stale_removed, nt_err
     if (r == NT_OK) {
         s->committed = true;
         /* Frames of the same pattern past this run's last: an earlier, longer run's. */
-        DIR *d = opendir(s->dir);
+        DIR *d = s->part ? NULL : opendir(s->dir);
         struct dirent *e;
         while (d && (e = readdir(d)) != NULL) {
             long k = index_of(&s->base, e->d_name);
@@ -239,7 +243,7 @@ void nt_png_sequence_destroy(nt_png_sequence *s)
         /* Whatever is still here was not moved in (everything, unless committed). */
         char base[4096], name[8400];
         for (long i = 0; i < s->frames; i++)
-            if (nt_frame_pattern_format(&s->base, i, base, sizeof base) &&
+            if (nt_frame_pattern_format(&s->base, s->first + i, base, sizeof base) &&
                 snprintf(name, sizeof name, "%s/%s", s->tmpdir, base) < (int)sizeof name)
                 remove(name);
         DIR *d = opendir(s->tmpdir);

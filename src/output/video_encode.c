@@ -112,6 +112,8 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     enc->time_base = (AVRational){ 1, def->fps };
     enc->framerate = (AVRational){ def->fps, 1 };
     enc->sample_aspect_ratio = (AVRational){ 1, 1 };
+    if (def->part)
+        enc->max_b_frames = 0; /* parts join by stream copy: dts must run on across them */
     if (pix == AV_PIX_FMT_YUV420P) {
         enc->color_primaries = AVCOL_PRI_BT709;
         enc->color_trc = AVCOL_TRC_BT709;
@@ -203,8 +205,10 @@ nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const
     e->height = def->height;
     snprintf(e->target, sizeof e->target, "%s", target);
     snprintf(e->tmp, sizeof e->tmp, "%s", tmp ? tmp : "");
-    nt_result r = format == NT_VIDEO_PNG_SEQUENCE ? nt_png_sequence_open(def->path, &e->seq, err)
-                                                  : open_av(e, def, err);
+    e->next_pts = def->first_frame;
+    nt_result r = format == NT_VIDEO_PNG_SEQUENCE
+                      ? nt_png_sequence_open(def->path, def->first_frame, def->part, &e->seq, err)
+                      : open_av(e, def, err);
     if (r != NT_OK) {
         nt_encoder_destroy(e);
         return r;

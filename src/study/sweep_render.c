@@ -48,12 +48,12 @@ nt_result nt_sweep_point_render(const char *dir, int index, nt_sweep_render rend
         vdef.height = fdef.height;
         vdef.fps = VIDEO_FPS;
         r = nt_video_writer_create(&vdef, &vw, err);
-        for (long k = 0; r == NT_OK && k < frames; k++) {
-            r = nt_frame_render(fr, nt_study_panes(s), nt_study_pane_count(s), nt_study_frame_time(s, k, VIDEO_FPS),
-                                &img, err);
-            if (r == NT_OK)
-                r = nt_video_writer_add_swap(vw, &img, err);
-        }
+        nt_study_render_def rdef = nt_study_render_def_default();
+        rdef.fps = VIDEO_FPS;
+        rdef.last = frames;
+        rdef.video = vw;
+        if (r == NT_OK)
+            r = nt_study_render_frames(s, fr, &rdef, &img, err);
         if (r == NT_OK)
             r = nt_video_writer_finish(vw, err);
     }
