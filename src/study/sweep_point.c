@@ -25,45 +25,86 @@ static int sample_count(const nt_physics_def *p)
     return (int)fmax(2001.0, fmin(400001.0, n + 1.0));
 }
 
-/* What the run shows: per body axis, half the peak-to-peak of omega and of the attitude
- * (nt_jitter_attitude_error: from the controller's target, else the initial attitude) over the
- * samples of the last half; the largest relative change of |h| and of the energy. */
+/* What the run shows, per body axis over the samples of its last half: the jitter (half the
+ * peak-to-peak of omega and of the attitude, nt_jitter_attitude_error: from the controller's
+ * target, else the initial attitude, once the running mean over one turn of the slowest
+ * imbalanced wheel is taken out: what the closed form predicts, without the slow transient of
+ * the controller settling), the range (half the peak-to-peak as it is, transient included), and
+ * the largest relative change of |h| and of the energy over the whole run. Without an imbalanced
+ * wheel the jitter is the range. */
 typedef struct measured {
-    double t_from, t_to;
+    double t_from, t_to, window;
     int samples;
-    nt_vec3 omega_amplitude, attitude_amplitude;
+    nt_vec3 omega_jitter, attitude_jitter, omega_range, attitude_range;
     double h_drift, energy_drift;
     nt_event_list events;
 } measured;
 
-static void measure(const nt_physics_def *p, const nt_trajectory *tr, measured *m)
+/* Half the peak-to-peak of x[0..n) less its running mean over w samples (w <= 1: as it is). */
+static double half_range(const double *x, int n, int w)
 {
-    double lo_w[3] = { INFINITY, INFINITY, INFINITY }, hi_w[3] = { -INFINITY, -INFINITY, -INFINITY };
-    double lo_a[3] = { INFINITY, INFINITY, INFINITY }, hi_a[3] = { -INFINITY, -INFINITY, -INFINITY };
+    double lo = INFINITY, hi = -INFINITY, sum = 0.0;
+    if (w <= 1 || w >= n) {
+        for (int i = 0; i < n; i++)
+            lo = fmin(lo, x[i]), hi = fmax(hi, x[i]);
+        return n > 0 ? 0.5 * (hi - lo) : 0.0;
+    }
+    for (int i = 0; i < w; i++)
+        sum += x[i];
+    for (int i = 0; i + w <= n; i++) {
+        double r = x[i + w / 2] - sum / w;
+        lo = fmin(lo, r);
+        hi = fmax(hi, r);
+        if (i + w < n)
+            sum += x[i + w] - x[i];
+    }
+    return 0.5 * (hi - lo);
+}
+
+static nt_result measure(const nt_physics_def *p, const nt_trajectory *tr, measured *m, nt_error *err)
+{
     double h0 = nt_vec3_norm(tr->samples[0].h), e0 = tr->samples[0].energy;
-    int first = tr->count / 2;
+    int first = tr->count / 2, n = tr->count - first;
     m->t_from = tr->samples[first].t;
     m->t_to = tr->samples[tr->count - 1].t;
-    m->samples = tr->count - first;
+    m->samples = n;
     for (int i = 0; i < tr->count; i++) {
         const nt_sample *s = &tr->samples[i];
         if (h0 > 0.0)
             m->h_drift = fmax(m->h_drift, fabs(nt_vec3_norm(s->h) / h0 - 1.0));
         if (e0 > 0.0)
             m->energy_drift = fmax(m->energy_drift, fabs(s->energy / e0 - 1.0));
-        if (i < first)
-            continue;
+    }
+    double slowest = INFINITY;
+    for (int k = 0; k < p->wheel_count; k++)
+        if ((p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0) && p->wheels[k].speed != 0.0)
+            slowest = fmin(slowest, fabs(p->wheels[k].speed));
+    m->window = isfinite(slowest) ? 2.0 * NT_PI / slowest : 0.0;
+    int w = m->window > 0.0 ? (int)lround(m->window / tr->dt) : 0;
+    double *col = malloc((size_t)n * 6 * sizeof *col);
+    if (!col)
+        return nt_error_set(err, NT_ERR_NOMEM, "sweep: out of memory (%d samples)", n);
+    for (int i = 0; i < n; i++) {
+        const nt_sample *s = &tr->samples[first + i];
         nt_vec3 a = nt_jitter_attitude_error(p, s->q);
         for (int k = 0; k < 3; k++) {
-            double w = nt_vec3_get(s->omega, k), x = nt_vec3_get(a, k);
-            lo_w[k] = fmin(lo_w[k], w);
-            hi_w[k] = fmax(hi_w[k], w);
-            lo_a[k] = fmin(lo_a[k], x);
-            hi_a[k] = fmax(hi_a[k], x);
+            col[k * n + i] = nt_vec3_get(s->omega, k);
+            col[(3 + k) * n + i] = nt_vec3_get(a, k);
         }
     }
-    m->omega_amplitude = (nt_vec3){ 0.5 * (hi_w[0] - lo_w[0]), 0.5 * (hi_w[1] - lo_w[1]), 0.5 * (hi_w[2] - lo_w[2]) };
-    m->attitude_amplitude = (nt_vec3){ 0.5 * (hi_a[0] - lo_a[0]), 0.5 * (hi_a[1] - lo_a[1]), 0.5 * (hi_a[2] - lo_a[2]) };
+    double v[4][3];
+    for (int k = 0; k < 3; k++) {
+        v[0][k] = half_range(col + k * n, n, w);
+        v[1][k] = half_range(col + (3 + k) * n, n, w);
+        v[2][k] = half_range(col + k * n, n, 0);
+        v[3][k] = half_range(col + (3 + k) * n, n, 0);
+    }
+    free(col);
+    m->omega_jitter = (nt_vec3){ v[0][0], v[0][1], v[0][2] };
+    m->attitude_jitter = (nt_vec3){ v[1][0], v[1][1], v[1][2] };
+    m->omega_range = (nt_vec3){ v[2][0], v[2][1], v[2][2] };
+    m->attitude_range = (nt_vec3){ v[3][0], v[3][1], v[3][2] };
+    return NT_OK;
 }
 
 static nt_result simulate(const nt_scenario *sc, measured *m, nt_error *err)
@@ -74,10 +115,10 @@ static nt_result simulate(const nt_scenario *sc, measured *m, nt_error *err)
     nt_result r = nt_model_create(&sc->physics, &model, err);
     if (r == NT_OK)
         r = nt_trajectory_compute(model, sc->physics.duration / (n - 1), n, &tr, err);
-    if (r == NT_OK) {
-        measure(&sc->physics, &tr, m);
+    if (r == NT_OK)
+        r = measure(&sc->physics, &tr, m, err);
+    if (r == NT_OK)
         r = nt_events_find(model, &tr, &m->events, err);
-    }
     nt_trajectory_destroy(&tr);
     nt_model_destroy(model);
     return r;
@@ -162,8 +203,11 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
             nt_json_num(&j, "t_from", m.t_from);
             nt_json_num(&j, "t_to", m.t_to);
             nt_json_int(&j, "samples", m.samples);
-            nt_json_vec(&j, "omega_amplitude", m.omega_amplitude);
-            nt_json_vec(&j, "attitude_amplitude", m.attitude_amplitude);
+            nt_json_num(&j, "mean_window", m.window);
+            nt_json_vec(&j, "omega_amplitude", m.omega_jitter);
+            nt_json_vec(&j, "attitude_amplitude", m.attitude_jitter);
+            nt_json_vec(&j, "omega_range", m.omega_range);
+            nt_json_vec(&j, "attitude_range", m.attitude_range);
             nt_json_num(&j, "h_drift", m.h_drift);
             nt_json_num(&j, "energy_drift", m.energy_drift);
             nt_json_open(&j, "events", '[');
