@@ -107,12 +107,14 @@ NT_API nt_result nt_sweep_run_task(const char *dir, int task, nt_sweep_render re
                                    nt_error *err);
 
 /* Called in the parent of nt_sweep_run_local about 5 times a second and at the end: points
- * finished (skipped ones included) out of total. */
-typedef void (*nt_sweep_progress_fn)(int finished, int total, void *user);
+ * finished (skipped ones included) out of total. Returning false stops the run: the workers get
+ * SIGTERM (and stop as their handler and nt_sim_set_cancel make them; a point stopped so writes
+ * no result), and the call returns NT_ERR_INTERRUPTED. */
+typedef bool (*nt_sweep_progress_fn)(int finished, int total, void *user);
 
 /* Runs every point not yet done in `jobs` processes (fork; <= 0: the online CPUs), each taking
- * the next point as it finishes one. Interruptible through nt_sim_set_cancel (the children stop
- * within one integrator step; a point stopped so writes no result). */
+ * the next point as it finishes one. A signal to the whole process group stops the workers
+ * through nt_sim_set_cancel within one integrator step; progress may stop them too. */
 NT_API nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, nt_sweep_progress_fn progress,
                                     void *user, nt_sweep_tally *tally, nt_error *err);
 

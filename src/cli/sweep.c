@@ -8,10 +8,11 @@
 #include "cli/cli.h"
 #include "nutate/sweep.h"
 
-static void progress(int finished, int total, void *user)
+static bool progress(int finished, int total, void *user)
 {
     if (*(bool *)user)
         fprintf(stderr, "\rsweep: %d/%d points%s", finished, total, finished == total ? "\n" : " ");
+    return !nt_cli_interrupted();
 }
 
 int nt_cli_sweep(int argc, char **argv)

@@ -222,18 +222,25 @@ nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, 
         pid_t pid = waitpid(-1, &status, WNOHANG);
         if (pid > 0) {
             running--;
+            for (int k = 0; k < started; k++)
+                if (pids[k] == pid)
+                    pids[k] = 0; /* reaped: its number may be reused, never signal it */
             if ((WIFEXITED(status) && WEXITSTATUS(status) != 0) || WIFSIGNALED(status))
                 interrupted = 1;
             continue;
         }
         if (pid < 0 && errno != EINTR)
             break;
-        if (progress)
-            progress(__atomic_load_n(&sh->finished, __ATOMIC_SEQ_CST), info.point_count, user);
+        if (progress && !progress(__atomic_load_n(&sh->finished, __ATOMIC_SEQ_CST), info.point_count, user) &&
+            !interrupted) {
+            interrupted = 1;
+            for (int k = 0; k < started; k++)
+                if (pids[k] > 0)
+                    kill(pids[k], SIGTERM);
+        }
         struct timespec ts = { 0, 200 * 1000 * 1000 };
         nanosleep(&ts, NULL);
     }
-    (void)pids;
     if (progress)
         progress(sh->finished, info.point_count, user);
     if (tally)
