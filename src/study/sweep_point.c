@@ -26,8 +26,9 @@ static int sample_count(const nt_physics_def *p)
 }
 
 /* What the run shows, per body axis over the samples of its last half: the jitter (half the
- * peak-to-peak of omega and of the attitude, nt_jitter_attitude_error: from the controller's
- * target, else the initial attitude, once the running mean over one turn of the slowest
+ * peak-to-peak of omega and of the attitude, both relative to the controller's reference:
+ * nt_jitter_omega_error_at, nt_jitter_attitude_error_at, the target, turning with LVLH for
+ * target_frame = lvlh, else the initial attitude; once the running mean over one turn of the slowest
  * imbalanced wheel is taken out: what the closed form predicts, without the slow transient of
  * the controller settling), the range (half the peak-to-peak as it is, transient included), and
  * the largest relative change of |h| and of the energy over the whole run. Without an imbalanced
@@ -86,9 +87,9 @@ static nt_result measure(const nt_physics_def *p, const nt_trajectory *tr, measu
         return nt_error_set(err, NT_ERR_NOMEM, "sweep: out of memory (%d samples)", n);
     for (int i = 0; i < n; i++) {
         const nt_sample *s = &tr->samples[first + i];
-        nt_vec3 a = nt_jitter_attitude_error(p, s->q);
+        nt_vec3 a = nt_jitter_attitude_error_at(p, s), wr = nt_jitter_omega_error_at(p, s);
         for (int k = 0; k < 3; k++) {
-            col[k * n + i] = nt_vec3_get(s->omega, k);
+            col[k * n + i] = nt_vec3_get(wr, k);
             col[(3 + k) * n + i] = nt_vec3_get(a, k);
         }
     }
