@@ -84,6 +84,8 @@ typedef struct nt_scene_mesh {
     nt_color color;
     nt_pattern pattern;
     bool translucent;   /* drawn after opaque geometry, blended, no depth writes */
+    char name[24];      /* what it is, stable from frame to frame ("hull", "wheel.1", "cone.body",
+                         * docs/export.md); "" for parts without a name of their own */
 } nt_scene_mesh;
 
 typedef struct nt_scene_arrow {
@@ -94,6 +96,7 @@ typedef struct nt_scene_arrow {
     double lift;        /* m: drawn this much nearer the camera (a sub-pixel parallax), so that
                          * it shows over a coaxial arrow it would otherwise sit inside */
     bool outline;       /* a dark rim around it, so it reads over an arrow of another colour */
+    char name[24];      /* "h", "omega", "axis.x", ... (docs/export.md), "" when unnamed */
 } nt_scene_arrow;
 
 /* A polyline, oldest point first; alpha fades from 0 at the oldest to color.a at the newest. */
@@ -320,6 +323,11 @@ NT_API nt_quat nt_scene_drawn_attitude(const nt_scene_layout *layout, nt_quat q)
 NT_API nt_result nt_scene_build(const nt_scene_layout *layout, const nt_scenario *sc,
                                 const nt_trajectory *traj, double t, nt_scene *scene, nt_error *err);
 NT_API void nt_scene_destroy(nt_scene *scene);
+
+/* An arrow's head (m) as drawn: its length for an arrow of length len and shaft radius radius
+ * (m), min(0.35 len, 6.5 radius); its base radius is NT_SCENE_ARROW_HEAD_WIDTH x radius. */
+NT_API double nt_scene_arrow_head_length(double len, double radius);
+#define NT_SCENE_ARROW_HEAD_WIDTH 2.4
 
 /* Column-major 4x4 view and projection matrices (OpenGL conventions, clip z in [-1, 1]). */
 NT_API void nt_camera_view_matrix(const nt_camera *cam, double dest[16]);
