@@ -36,6 +36,12 @@ typedef struct nt_video_def {
                               * (18 / 32): a zeroed descriptor is never lossless by accident */
     const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
     int queue_frames;        /* bounded queue length, frames; 0 = 8 */
+    long first_frame;        /* the global index of the first frame (render --frames A:B): pts
+                                and PNG numbers start there; 0 for a whole render */
+    bool part;               /* one chunk of a longer render, to be joined by nt_video_concat:
+                                H.264 without B-frames (decode order is display order, so the
+                                parts' timestamps run on monotonically when joined), and a PNG
+                                sequence leaves the other chunks' frames alone */
     bool lossless;           /* MP4, WebM: crf 0, the codec's lossless mode (`render --crf 0`) */
 } nt_video_def;
 
@@ -94,6 +100,13 @@ NT_API nt_result nt_video_writer_finish(nt_video_writer *w, nt_error *err);
 NT_API long nt_video_writer_stale_removed(const nt_video_writer *w);
 /* Frees everything; when finish was not called (or failed), removes the temporary output. */
 NT_API void nt_video_writer_destroy(nt_video_writer *w);
+
+/* Joins the MP4 or WebM parts of one render (nt_video_def.part), in order, into out without
+ * re-encoding (libavformat stream copy), written atomically. Each part must begin with a
+ * keyframe and have the first part's codec parameters (codec, size, pixel format, colour tags,
+ * frame rate, codec configuration), and each must start where the one before ends: the first
+ * at 0, no gap, no overlap, none out of order. NT_ERR_INPUT names the part at fault and why. */
+NT_API nt_result nt_video_concat(const char *const *parts, int count, const char *out, nt_error *err);
 
 #ifdef __cplusplus
 }
