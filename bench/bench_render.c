@@ -6,12 +6,15 @@
  *   - `nutate still` latency from process start,
  *   - optionally Matplotlib + FFMpegWriter making the same animation (bench/matplotlib_precession.py),
  *     two panes and one, and Matplotlib's still of the same frame (its --still),
+ *   - optionally VTK making `nutate render retrograde`'s content (bench/vtk_precession.py, under an
+ *     Xvfb this program starts once, before the runs, and stops after them), and VTK's still
+ *     against `nutate still retrograde -t 1`,
  *   - the CPU time (user + system, all threads) of each, which a shared machine disturbs less.
  * Each figure is the median of several runs; ratios come from one run's numbers. The GL backend
  * is NUTATE_GL's (auto, osmesa, egl; docs/rendering.md), for the frames rendered here and for
  * the `nutate` processes, which inherit it; the report names the one used and its renderer.
  *
- *   bench_render [--frames N] [--runs N] [--no-matplotlib]
+ *   bench_render [--frames N] [--runs N] [--no-matplotlib] [--no-vtk]
  */
 #include <limits.h>
 #include <math.h>
@@ -19,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -116,10 +120,45 @@ static int load_default(panes_set *p, int frames, int fps)
     return 0;
 }
 
+/* An Xvfb for VTK (Debian's draws through X11), started once so that its start is no part of
+ * VTK's figures; DISPLAY is set for the children. Returns its pid, or -1 (no Xvfb: no VTK). */
+static pid_t start_xvfb(void)
+{
+    char display[16], sock[64];
+    for (int n = 90 + (int)(getpid() % 100); n < 400; n += 7) {
+        snprintf(display, sizeof display, ":%d", n);
+        snprintf(sock, sizeof sock, "/tmp/.X11-unix/X%d", n);
+        if (access(sock, F_OK) == 0)
+            continue;
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", 1, 0);
+        posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", 1, 0);
+        char *xargv[] = { "/usr/bin/Xvfb", display, "-screen", "0", "1280x720x24", "-nolisten", "tcp", NULL };
+        pid_t pid;
+        int rc = posix_spawn(&pid, xargv[0], &fa, NULL, xargv, environ);
+        posix_spawn_file_actions_destroy(&fa);
+        if (rc != 0)
+            return -1;
+        for (int i = 0; i < 100 && access(sock, F_OK) != 0; i++) { /* up to 10 s */
+            struct timespec ts = { 0, 100000000L };
+            nanosleep(&ts, NULL);
+        }
+        if (access(sock, F_OK) != 0) {
+            kill(pid, SIGTERM);
+            waitpid(pid, NULL, 0);
+            return -1;
+        }
+        setenv("DISPLAY", display, 1);
+        return pid;
+    }
+    return -1;
+}
+
 int main(int argc, char **argv)
 {
     int frames = 150, runs = 5, fps = 30, width = 1280, height = 720;
-    int matplotlib = 1;
+    int matplotlib = 1, use_vtk = 1;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
             frames = atoi(argv[++i]);
@@ -127,8 +166,10 @@ int main(int argc, char **argv)
             runs = atoi(argv[++i]);
         else if (strcmp(argv[i], "--no-matplotlib") == 0)
             matplotlib = 0;
+        else if (strcmp(argv[i], "--no-vtk") == 0)
+            use_vtk = 0;
         else {
-            fprintf(stderr, "usage: bench_render [--frames N] [--runs N] [--no-matplotlib]\n");
+            fprintf(stderr, "usage: bench_render [--frames N] [--runs N] [--no-matplotlib] [--no-vtk]\n");
             return 2;
         }
     }
@@ -252,6 +293,18 @@ int main(int argc, char **argv)
     char *mpl1_argv[] = { "/usr/bin/python3", script, "--single", "--frames", nframes, "-o", mpl_out, NULL };
     char *mpls_argv[] = { "/usr/bin/python3", script, "--still", "1", "-o", mpl_png, NULL };
     int mruns = matplotlib ? (runs < 3 ? runs : 3) : 0;
+    /* VTK, like Matplotlib, interleaved and at most 3 times; nutate's one-pane still beside it. */
+    char vscript[PATH_MAX], vtk_out[PATH_MAX], vtk_png[PATH_MAX], still1_out[PATH_MAX];
+    snprintf(vscript, sizeof vscript, "%s/bench/vtk_precession.py", NUTATE_SOURCE_DIR);
+    snprintf(vtk_out, sizeof vtk_out, "%s/vtk.mp4", tmpdir);
+    snprintf(vtk_png, sizeof vtk_png, "%s/vtk.png", tmpdir);
+    snprintf(still1_out, sizeof still1_out, "%s/still1.png", tmpdir);
+    char *vtk_argv[] = { "/usr/bin/python3", vscript, "--frames", nframes, "-o", vtk_out, NULL };
+    char *vtks_argv[] = { "/usr/bin/python3", vscript, "--still", "1", "-o", vtk_png, NULL };
+    char *still1_argv[] = { nutate, "still", "retrograde", "-t", "1", "-o", still1_out, "--quiet", NULL };
+    double vtk_s[50], vtk_cpu[50], vtk_still_s[50], vtk_still_cpu[50], still1_s[50], still1_cpu[50];
+    pid_t xvfb = use_vtk && access(vscript, R_OK) == 0 ? start_xvfb() : -1;
+    int vruns = xvfb > 0 ? (runs < 3 ? runs : 3) : 0;
     for (int r = 0; r < runs; r++) {
         e2e_s[r] = run_process(e2e_argv);
         e2e_cpu[r] = last_process_cpu;
@@ -263,6 +316,16 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_render: running %s failed\n", nutate);
             return 1;
         }
+        still1_s[r] = run_process(still1_argv);
+        still1_cpu[r] = last_process_cpu;
+        if (r < vruns) {
+            vtk_s[r] = run_process(vtk_argv);
+            vtk_cpu[r] = last_process_cpu;
+            vtk_still_s[r] = run_process(vtks_argv);
+            vtk_still_cpu[r] = last_process_cpu;
+            if (vtk_s[r] < 0 || vtk_still_s[r] < 0)
+                vruns = 0; /* python3-vtk9 missing, or the script failed: no VTK figures */
+        }
         if (r < mruns) {
             mpl_s[r] = run_process(mpl_argv);
             mpl_cpu[r] = last_process_cpu;
@@ -271,6 +334,10 @@ int main(int argc, char **argv)
             mpl_still_s[r] = run_process(mpls_argv);
             mpl_still_cpu[r] = last_process_cpu;
         }
+    }
+    if (xvfb > 0) {
+        kill(xvfb, SIGTERM);
+        waitpid(xvfb, NULL, 0);
     }
     /* One run's Matplotlib ratios: run 0's figures, before the medians sort them. */
     double mpl_ratio0 = mruns > 0 ? mpl_s[0] / e2e_s[0] : -1.0, mpl1_ratio0 = mruns > 0 ? mpl1_s[0] / one_s[0] : -1.0;
@@ -327,6 +394,19 @@ int main(int argc, char **argv)
     }
     if (matplotlib && mpl <= 0)
         printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
+    if (vruns > 0) {
+        double m1c = nt_bench_median(one_cpu, runs), s1 = nt_bench_median(still1_s, runs);
+        double s1c = nt_bench_median(still1_cpu, runs);
+        double v = nt_bench_median(vtk_s, vruns), vc = nt_bench_median(vtk_cpu, vruns);
+        double vs = nt_bench_median(vtk_still_s, vruns), vsc = nt_bench_median(vtk_still_cpu, vruns);
+        printf("\nVTK 9 (bench/vtk_precession.py, Xvfb, the same content as `render retrograde`; medians of %d)\n", vruns);
+        printf("  one pane, VTK / nutate: wall %.2fx (%.2f s vs %.2f s), CPU %.2fx (%.2f s vs %.2f s); target >= 5x, >= 4x\n",
+               v / m1, v, m1, vc / m1c, vc, m1c);
+        printf("  still from process start (retrograde, t = 1 s), VTK / nutate: wall %.2fx (%.3f s vs %.3f s), "
+               "CPU %.2fx (%.3f s vs %.3f s); target >= 5x\n", vs / s1, vs, s1, vsc / s1c, vsc, s1c);
+    } else if (use_vtk) {
+        printf("  VTK comparison skipped (Xvfb, python3-vtk9 or the script not available)\n");
+    }
     char cmd[PATH_MAX + 16];
     snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
     if (system(cmd) != 0)

@@ -11,7 +11,7 @@
  * 1 to 15 significant digits must come back as exactly that decimal's %.15g text.
  *
  *   test_format [N [K]]   N random patterns (10 000 000), every K-th against the references
- *                         (250); the slow-labelled run (test_format_full) is 20 000 000 and 20. */
+ *                         (250); the slow-labelled run (test_format_full) is 20 000 000 and 100. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>

@@ -1,4 +1,6 @@
-/* nutate — the OpenGL renderer: context, unit meshes, programs, MSAA framebuffer, readback.
+/* nutate — the OpenGL renderer: context, unit meshes, MSAA framebuffer, drawing, readback
+ * (the programs: shaders.c; the background cache: bg_cache.c; what they share:
+ * renderer_internal.h).
  * cglm (float) is used here only, at the boundary where the scene's double data enters GL;
  * nt_quat (w, x, y, z) becomes cglm's versor [x, y, z, w] in model_matrix() and nowhere else. */
 #include <math.h>
@@ -9,62 +11,11 @@
 #include <cglm/cglm.h>
 
 #include "backend.h"
-#include "embedded.h"
 #include "gl_api.h"
 #include "mesh.h"
+#include "renderer_internal.h"
 #include "nutate/attitude.h"
 #include "nutate/render.h"
-
-typedef struct program {
-    GLuint id;
-    GLint u_model, u_normal_matrix, u_view_proj, u_color, u_pattern, u_eye, u_key_dir, u_fill_dir,
-          u_emissive, u_viewport, u_top, u_bottom;
-} program;
-
-#define BG_MAX_RECTS 8
-
-typedef struct gpu_mesh {
-    GLuint vao, vbo;
-    GLsizei count;
-} gpu_mesh;
-
-struct nt_renderer {
-    nt_gl_backend backend_id;
-    const nt_gl_backend_ops *backend;
-    void *backend_ctx;
-    nt_gl gl;
-    int width, height, samples;
-    char info[320];
-    char gl_renderer[128], gl_version[128], gl_device[160];
-    program mesh_prog, line_prog, bg_prog;
-    gpu_mesh meshes[NT_MESH_ALL_COUNT];
-    GLuint empty_vao;
-    GLuint line_vao, line_vbo;
-    size_t line_capacity;        /* floats */
-    float *line_data;            /* staging for the line VBO */
-    GLuint fbo_ms, rb_color_ms, rb_depth_ms;
-    GLuint fbo_resolve, rb_color_resolve;
-    /* The background cache (see "Background cache" below): a multisampled colour buffer holding
-     * the background of the panes in bg_rects, black elsewhere. */
-    GLuint fbo_bg, rb_color_bg;
-    int bg_rects[BG_MAX_RECTS][4];  /* x, y, w, h px */
-    nt_color bg_colors[BG_MAX_RECTS][2]; /* top, bottom of each cached pane's gradient */
-    nt_color bg_top, bg_bottom;     /* the gradient of the pane being drawn */
-    bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
-    int bg_count;
-    bool frame_from_cache;           /* begin copied the cache into the frame */
-    long frames_begun;               /* nt_renderer_begin calls: the cache starts with the second */
-    /* The depth left dirty (see "Depth clear" below): window px x0, y0, x1, y1 (half-open) that
-     * meshes may have written since the last clear; outside it, every sample holds the clear
-     * depth. depth_known is false until the first whole clear. */
-    bool depth_known;
-    int depth_dirty[4];
-    float mesh_box[NT_MESH_ALL_COUNT][6];  /* each unit mesh's bounds: min x, y, z, max x, y, z */
-    mat4 draw_vp;                          /* the pane being drawn: view-projection, viewport */
-    int draw_viewport[4];
-    uint8_t *readback;           /* width * height * 4, BGRA top-down */
-    float line_width;            /* px */
-};
 
 nt_renderer_def nt_renderer_def_default(void)
 {
@@ -109,108 +60,6 @@ static nt_result open_any_backend(nt_renderer *r, nt_gl_backend want, nt_error *
         return NT_OK;
     return nt_error_set(err, NT_ERR_GL, "no GL 3.3 core context from EGL or from OSMesa (NUTATE_GL=auto): %.360s; %.360s",
                         egl_err.message, osm_err.message);
-}
-
-/* ---------------------------------------------------------------- shaders */
-
-static char *read_text_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *buf = NULL;
-    if (fseek(f, 0, SEEK_END) == 0) {
-        long n = ftell(f);
-        if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (buf = malloc((size_t)n + 1)) != NULL) {
-            if (fread(buf, 1, (size_t)n, f) != (size_t)n) {
-                free(buf);
-                buf = NULL;
-            } else {
-                buf[n] = '\0';
-            }
-        }
-    }
-    fclose(f);
-    return buf;
-}
-
-/* The shader text for `stem`: from dir when given, else embedded. *owned is set when the text
- * was allocated and must be freed. */
-static const char *shader_text(const char *dir, const char *stem, char **owned, nt_error *err)
-{
-    *owned = NULL;
-    if (dir && dir[0]) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/%s.glsl", dir, stem);
-        *owned = read_text_file(path);
-        if (!*owned)
-            nt_error_set(err, NT_ERR_INPUT, "%s: cannot read shader", path);
-        return *owned;
-    }
-    for (int i = 0; i < nt_embedded_shaders_count; i++)
-        if (strcmp(nt_embedded_shaders[i].stem, stem) == 0)
-            return nt_embedded_shaders[i].text;
-    nt_error_set(err, NT_ERR_INTERNAL, "shader %s.glsl is not embedded", stem);
-    return NULL;
-}
-
-static nt_result compile_shader(nt_renderer *r, const char *dir, GLenum type, const char *stem,
-                                GLuint *out, nt_error *err)
-{
-    nt_gl *gl = &r->gl;
-    char *owned;
-    const char *src = shader_text(dir, stem, &owned, err);
-    if (!src)
-        return err ? err->code : NT_ERR_INPUT;
-    GLuint s = gl->CreateShader(type);
-    gl->ShaderSource(s, 1, &src, NULL);
-    gl->CompileShader(s);
-    free(owned);
-    GLint ok = 0;
-    gl->GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[600] = "";
-        gl->GetShaderInfoLog(s, (GLsizei)sizeof log, NULL, log);
-        gl->DeleteShader(s);
-        return nt_error_set(err, dir ? NT_ERR_INPUT : NT_ERR_GL, "shader %s.glsl does not compile: %s", stem, log);
-    }
-    *out = s;
-    return NT_OK;
-}
-
-static nt_result link_program(nt_renderer *r, const char *dir, const char *vs, const char *fs,
-                              program *p, nt_error *err)
-{
-    nt_gl *gl = &r->gl;
-    GLuint v = 0, f = 0;
-    nt_result res = compile_shader(r, dir, GL_VERTEX_SHADER, vs, &v, err);
-    if (res != NT_OK)
-        return res;
-    res = compile_shader(r, dir, GL_FRAGMENT_SHADER, fs, &f, err);
-    if (res != NT_OK) {
-        gl->DeleteShader(v);
-        return res;
-    }
-    GLuint id = gl->CreateProgram();
-    gl->AttachShader(id, v);
-    gl->AttachShader(id, f);
-    gl->LinkProgram(id);
-    gl->DeleteShader(v);
-    gl->DeleteShader(f);
-    GLint ok = 0;
-    gl->GetProgramiv(id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[600] = "";
-        gl->GetProgramInfoLog(id, (GLsizei)sizeof log, NULL, log);
-        gl->DeleteProgram(id);
-        return nt_error_set(err, dir ? NT_ERR_INPUT : NT_ERR_GL, "shaders %s + %s do not link: %s", vs, fs, log);
-    }
-    p->id = id;
-#define LOC(name) p->name = gl->GetUniformLocation(id, #name)
-    LOC(u_model); LOC(u_normal_matrix); LOC(u_view_proj); LOC(u_color); LOC(u_pattern); LOC(u_eye);
-    LOC(u_key_dir); LOC(u_fill_dir); LOC(u_emissive); LOC(u_viewport); LOC(u_top); LOC(u_bottom);
-#undef LOC
-    return NT_OK;
 }
 
 /* ---------------------------------------------------------------- set-up */
@@ -314,11 +163,11 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
     if (res == NT_OK)
         res = open_any_backend(r, d.backend, err);
     if (res == NT_OK)
-        res = link_program(r, d.shader_dir, "mesh_vs", "mesh_fs", &r->mesh_prog, err);
+        res = nt_render_link_program(r, d.shader_dir, "mesh_vs", "mesh_fs", &r->mesh_prog, err);
     if (res == NT_OK)
-        res = link_program(r, d.shader_dir, "line_vs", "line_fs", &r->line_prog, err);
+        res = nt_render_link_program(r, d.shader_dir, "line_vs", "line_fs", &r->line_prog, err);
     if (res == NT_OK)
-        res = link_program(r, d.shader_dir, "background_vs", "background_fs", &r->bg_prog, err);
+        res = nt_render_link_program(r, d.shader_dir, "background_vs", "background_fs", &r->bg_prog, err);
     if (res == NT_OK)
         res = upload_meshes(r, err);
     if (res == NT_OK)
@@ -391,56 +240,6 @@ int nt_renderer_samples(const nt_renderer *r) { return r->samples; }
 
 /* ---------------------------------------------------------------- frames */
 
-/* Background cache. The background of a pane depends on nothing but its rectangle, yet drawing
- * it was the dearest single pass on llvmpipe (~9 ms of CPU a 1280 x 720 frame at 4x MSAA: 1152
- * small triangles a pane, all edge, no interior). So it is drawn once per pane rectangle into a
- * second multisampled buffer, and each frame starts as a copy of that buffer instead of a clear:
- * a same-size, same-format multisampled blit, which llvmpipe does as a plain copy of every
- * sample, costing what the colour clear did. The frame's bytes stay exactly those of clearing
- * and drawing the background: the cache holds the very samples that drawing gave, and black
- * (the clear colour) outside the cached panes. A frame whose panes differ from the cached ones
- * falls back to clearing what the cache put there and drawing backgrounds itself, and the cache
- * then learns the new panes. A still never makes the cache: it starts with the second frame. */
-
-/* Clears the frame's colour to the clear colour inside x, y, w, h (scissored). */
-static void clear_rect(nt_gl *gl, const int rc[4])
-{
-    gl->Scissor(rc[0], rc[1], rc[2], rc[3]);
-    gl->Enable(GL_SCISSOR_TEST);
-    gl->Clear(GL_COLOR_BUFFER_BIT);
-    gl->Disable(GL_SCISSOR_TEST);
-}
-
-/* The frame no longer follows the cache: what the cache put into panes not drawn yet this frame
- * goes back to the clear colour. */
-static void leave_cache(nt_renderer *r)
-{
-    if (!r->frame_from_cache)
-        return;
-    for (int i = 0; i < r->bg_count; i++)
-        if (!r->bg_drawn[i])
-            clear_rect(&r->gl, r->bg_rects[i]);
-    r->frame_from_cache = false;
-}
-
-static bool color_equal(nt_color a, nt_color b)
-{
-    return a.r == b.r && a.g == b.g && a.b == b.b;
-}
-
-/* Cached pane i is this rectangle with the current pane's gradient. */
-static bool bg_equal(const nt_renderer *r, int i, int x, int y, int w, int h)
-{
-    const int *a = r->bg_rects[i];
-    return a[0] == x && a[1] == y && a[2] == w && a[3] == h && color_equal(r->bg_colors[i][0], r->bg_top)
-           && color_equal(r->bg_colors[i][1], r->bg_bottom);
-}
-
-static bool rect_overlap(const int a[4], int x, int y, int w, int h)
-{
-    return a[0] < x + w && x < a[0] + a[2] && a[1] < y + h && y < a[1] + a[3];
-}
-
 nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
 {
     nt_result res = nt_gl_make_current(r->backend, r->backend_ctx, err);
@@ -449,15 +248,8 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     nt_gl *gl = &r->gl;
     gl->Disable(GL_SCISSOR_TEST);
     gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    r->frame_from_cache = r->bg_count > 0;
     r->frames_begun++;
-    for (int i = 0; i < r->bg_count; i++)
-        r->bg_drawn[i] = false;
-    if (r->frame_from_cache) {
-        gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_bg);
-        gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_ms);
-        gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+    nt_bg_cache_begin(r);
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     gl->Viewport(0, 0, r->width, r->height);
     GLbitfield bits = (r->frame_from_cache ? 0u : GL_COLOR_BUFFER_BIT) | (r->depth_known ? 0u : GL_DEPTH_BUFFER_BIT);
@@ -472,77 +264,6 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     }
     r->depth_known = true;
     r->depth_dirty[0] = r->depth_dirty[1] = r->depth_dirty[2] = r->depth_dirty[3] = 0;
-    return NT_OK;
-}
-
-/* Sets up and draws the background of the viewport x, y, w, h into the bound framebuffer. */
-static void draw_background(nt_renderer *r, int x, int y, int w, int h)
-{
-    nt_gl *gl = &r->gl;
-    gl->UseProgram(r->bg_prog.id);
-    gl->Uniform4fv(r->bg_prog.u_viewport, 1, (float[4]){ (float)x, (float)y, (float)w, (float)h });
-    gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ r->bg_top.r, r->bg_top.g, r->bg_top.b });
-    gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ r->bg_bottom.r, r->bg_bottom.g, r->bg_bottom.b });
-    gl->BindVertexArray(r->empty_vao);
-    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
-}
-
-/* The background of pane x, y, w, h into the frame: from the cache when begin copied it there,
- * else drawn, and then also drawn into the cache. Viewport and scissor are the pane's. */
-static nt_result pane_background(nt_renderer *r, int x, int y, int w, int h, nt_error *err)
-{
-    nt_gl *gl = &r->gl;
-    for (int i = 0; i < r->bg_count; i++) {
-        if (bg_equal(r, i, x, y, w, h)) {
-            if (r->frame_from_cache && !r->bg_drawn[i]) {
-                r->bg_drawn[i] = true;
-                return NT_OK;
-            }
-            break;
-        }
-    }
-    leave_cache(r);
-    gl->Scissor(x, y, w, h);
-    gl->Enable(GL_SCISSOR_TEST);
-    draw_background(r, x, y, w, h);
-    int known = -1, overlap = 0;
-    for (int i = 0; i < r->bg_count; i++) {
-        if (bg_equal(r, i, x, y, w, h))
-            known = i;
-        else if (rect_overlap(r->bg_rects[i], x, y, w, h))
-            overlap = 1;
-    }
-    if (known >= 0)
-        return NT_OK;  /* drawn twice in one frame: the cache has it already */
-    /* A single frame (a still) would pay for the cache (a multisampled buffer's fresh pages, its
-     * clear, a second drawing) and never copy from it: it starts with the second frame. */
-    if (r->frames_begun < 2)
-        return NT_OK;
-    if (!r->fbo_bg) {
-        gl->GenFramebuffers(1, &r->fbo_bg);
-        gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
-        gl->GenRenderbuffers(1, &r->rb_color_bg);
-        gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_color_bg);
-        gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, GL_RGBA8, r->width, r->height);
-        gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_bg);
-        if (gl->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            return nt_error_set(err, NT_ERR_GL, "background cache framebuffer incomplete");
-        overlap = 1;  /* start from black */
-    }
-    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
-    if (overlap || r->bg_count == BG_MAX_RECTS) {
-        gl->Disable(GL_SCISSOR_TEST);
-        gl->Clear(GL_COLOR_BUFFER_BIT);
-        gl->Enable(GL_SCISSOR_TEST);
-        r->bg_count = 0;
-    }
-    draw_background(r, x, y, w, h);
-    r->bg_drawn[r->bg_count] = true;
-    r->bg_colors[r->bg_count][0] = r->bg_top;
-    r->bg_colors[r->bg_count][1] = r->bg_bottom;
-    int *rc = r->bg_rects[r->bg_count++];
-    rc[0] = x; rc[1] = y; rc[2] = w; rc[3] = h;
-    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     return NT_OK;
 }
 
@@ -812,7 +533,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         r->bg_top = (nt_color){ 0.105f, 0.125f, 0.175f, 1.0f };
         r->bg_bottom = (nt_color){ 0.020f, 0.024f, 0.038f, 1.0f };
     }
-    nt_result bres = pane_background(r, x, y, w, h, err);
+    nt_result bres = nt_bg_cache_pane(r, x, y, w, h, err);
     if (bres != NT_OK)
         return bres;
 
@@ -1005,7 +726,7 @@ nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride,
 {
     nt_gl *gl = &r->gl;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    leave_cache(r);  /* cached panes this frame did not draw: back to the clear colour */
+    nt_bg_cache_leave(r);  /* cached panes this frame did not draw: back to the clear colour */
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
