@@ -25,6 +25,8 @@ want "verbs by prefix" plot pl
 want "help VERB" render help re
 want "options of render" --framemd5 render --fr
 want "options of simulate" --rate simulate --ra
+want "the export verb" export ex
+want "options of export" --tolerance export --to
 want "options end with --" -- info --
 want "presets" dzhanibekov render dz
 want "--set sections" body. info --set ""
@@ -35,4 +37,6 @@ want "verbs: sweep" sweep sw
 want "options of sweep" --vary sweep --va
 want "sweep --render" still sweep --render st
 want "options of gather" --partial gather --pa
+want "options of render: --chunk" --chunk render --chu
+want "options of concat" --quiet concat --qu
 exit $fail
