@@ -30,6 +30,8 @@ altitude = 500e3
 INI
 "$NUTATE" simulate "$tmp/wheels.ini" -o "$tmp/w.csv" --rate 10 || exit 1
 "$NUTATE" simulate retrograde -o - --rate 1 --duration 1 >"$tmp/stdout.csv" || exit 1
+"$NUTATE" simulate retrograde -o "$tmp/tiny.csv" --rate 10 --duration 1e-9 || exit 1
+"$NUTATE" simulate retrograde -o "$tmp/near3.csv" --rate 1 --duration 2.9999999995 || exit 1
 
 /usr/bin/python3 - "$tmp" <<'PY'
 import csv, math, sys
@@ -88,6 +90,11 @@ ensure(abs(r0 - (6378137 + 500e3)) < 1e-3, "orbit radius from the altitude")
 
 s = list(csv.reader(open(f"{tmp}/stdout.csv")))
 ensure(s[0] == base and len(s) == 3, "-o - writes the CSV to standard output")
+# Both ends always, the last row at exactly the duration (the CSV's numbers read back exactly).
+t = [r[0] for r in csv.reader(open(f"{tmp}/tiny.csv"))][1:]
+ensure(t == ["0", "1e-09"], f"1e-9 s at 10 Hz: rows at 0 and 1e-9 (got {t})")
+t = [r[0] for r in csv.reader(open(f"{tmp}/near3.csv"))][1:]
+ensure(t == ["0", "1", "2", "2.9999999995"], f"2.9999999995 s at 1 Hz ends at the duration, not at 3 (got {t})")
 print(f"{checks - fails} passed, {fails} failed")
 sys.exit(1 if fails else 0)
 PY

@@ -48,4 +48,31 @@ if "$NUTATE" render retrograde --width 65 --height 47 --duration 0.5 --fps 4 -o 
 else
     bad "render 65x47: $(tail -3 render.err)"
 fi
+
+# Small ones of the second hardening round.
+set +e
+"$NUTATE" help help > helphelp.out 2>&1; rc=$?
+set -e
+[ $rc -eq 0 ] && cmp -s helphelp.out help.out && ok "help help: the usage, exit 0" || bad "help help: exit $rc"
+"$NUTATE" still retrograde -o a.png --width 32 --height 18 --time=1 --quiet && cp a.png b.png
+set +e
+"$NUTATE" compare a.png b.png --max-diff=200 --max-rmse=1 --diff=d.png > cmp.out 2> cmp.err; rc=$?
+"$NUTATE" compare a.png b.png --max-diff > /dev/null 2> cmp2.err
+"$NUTATE" compare a.png > /dev/null 2> cmp3.err
+"$NUTATE" info retrograde --set view.time_scale=1e10 > /dev/null 2> ts.err
+"$NUTATE" render retrograde -o x.mp4 --set view.time_scale=1e-300 --no-limits > /dev/null 2> frames.err
+printf '[caption.1000]\nt = 1\ntext = a\n' > c1000.ini
+"$NUTATE" info c1000.ini > /dev/null 2> c1000.err
+set -e
+[ $rc -eq 0 ] && [ -s d.png ] && ok "compare --max-diff=200 --diff=d.png: --opt=value works" || bad "compare --opt=value: exit $rc: $(cat cmp.err)"
+for f in cmp2.err cmp3.err; do
+    [ "$(grep -c '(see' $f)" = 1 ] && ok "$f: one \"(see ...)\" hint" || bad "$f: $(cat $f)"
+done
+grep -q "view.time_scale: must be in \[0, 1e7\]" ts.err && ok "a range message states both bounds" || bad "time_scale: $(cat ts.err)"
+[ "$(wc -c < frames.err)" -lt 200 ] && grep -q "e+" frames.err && ok "a huge frame count is short: $(head -1 frames.err)" \
+    || bad "frame count: $(head -c 300 frames.err)"
+grep -q "c1000.ini:1: \[caption.1000\]: at most 32 captions" c1000.err && ok "[caption.1000]: at most 32 captions" \
+    || bad "[caption.1000]: $(cat c1000.err)"
+"$NUTATE" render rw-jitter -o j.gif --duration 0.05 --width 32 --height 18 --fps 5 2> j.err
+grep -q "(0.05 s simulated)" j.err && ok "render reports 0.05 s simulated" || bad "simulated: $(cat j.err)"
 exit $fail

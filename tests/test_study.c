@@ -163,6 +163,17 @@ static void test_csv(void)
     ENSURE(nt_csv_needs_end_row(2, 0.015, 100.0));
     ENSURE(nt_csv_row_time(2, 2, 0.015, 100.0) == 0.015);
     ENSURE(nt_csv_row_time(1, 2, 0.015, 100.0) == 0.01);
+    /* Both ends however short the run, and the last row at exactly the duration: 1e-9 s at
+     * 10 Hz is t = 0 and t = 1e-9; 2.9999999995 s at 1 Hz ends at 2.9999999995, never at 3. */
+    long rows = (long)nt_csv_row_count(1e-9, 10.0);
+    ENSURE(rows == 1 && nt_csv_needs_end_row(rows, 1e-9, 10.0) && nt_csv_row_time(1, rows, 1e-9, 10.0) == 1e-9);
+    ENSURE(nt_csv_row_time(0, rows, 1e-9, 10.0) == 0.0);
+    rows = (long)nt_csv_row_count(2.9999999995, 1.0);
+    long last = rows - 1 + (nt_csv_needs_end_row(rows, 2.9999999995, 1.0) ? 1 : 0);
+    ENSURE(nt_csv_row_time(last, rows, 2.9999999995, 1.0) == 2.9999999995);
+    ENSURE(nt_csv_row_time(last - 1, rows, 2.9999999995, 1.0) == 2.0);
+    rows = (long)nt_csv_row_count(0.3, 10.0); /* 0.3 * 10 rounds to 3: the grid's last is the end */
+    ENSURE(rows == 4 && !nt_csv_needs_end_row(rows, 0.3, 10.0) && nt_csv_row_time(3, rows, 0.3, 10.0) == 0.3);
 
     static nt_scenario sc;
     nt_error err = { 0 };

@@ -56,7 +56,8 @@ NT_API void nt_output_set_cancel(nt_output_cancel_fn fn);
  * For outputs that must be finished before they can be streamed (an MP4 moves its index to
  * the front when complete). A write error is NT_ERR_IO. */
 NT_API nt_result nt_output_copy_to(const char *staged, const nt_output_target *t, const char *what, nt_error *err);
-/* A fresh name for a staging file in $TMPDIR (or /tmp): "nutate-stage-PID-N". */
+/* A fresh name for a staging file in $TMPDIR (or /tmp): "nutate-stage-PID-N"; NT_ERR_INPUT
+ * naming $TMPDIR and the staging path when that directory is missing or cannot take files. */
 NT_API nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err);
 
 typedef struct nt_atomic_file {

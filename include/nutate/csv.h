@@ -27,11 +27,12 @@ NT_API void nt_csv_write_row(FILE *f, const nt_sample *s);
 /* The rows of a run of `duration` s sampled at `rate` Hz, t = k / rate for k = 0 .. rows - 1:
  * floor(duration * rate) + 1, a double so that callers can check limits before converting.
  * needs_end_row is true when the last of them falls short of the duration: one more row at
- * t = duration follows (both ends are always included). */
+ * t = duration follows (both ends are always included, however short the run). A last grid
+ * row within 1e-9 of a row's spacing of the duration is the end row itself. */
 NT_API double nt_csv_row_count(double duration, double rate);
 NT_API bool nt_csv_needs_end_row(long rows, double duration, double rate);
-/* The time of row k (s) of a run with `rows` rows at `rate` Hz: k / rate, or the duration for
- * the extra end row (k == rows). */
+/* The time of row k (s) of a run with `rows` rows at `rate` Hz: k / rate, and exactly the
+ * duration for the last row (the extra end row k == rows, or the grid's last when it is the end). */
 NT_API double nt_csv_row_time(long k, long rows, double duration, double rate);
 
 #ifdef __cplusplus

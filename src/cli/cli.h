@@ -36,6 +36,10 @@ typedef struct nt_cli_common {
  * printing a usage error (missing value, bad number). */
 int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i);
 
+/* "--name=VALUE" (every option of every verb may be written so): copies "--name" into name
+ * and returns VALUE; NULL (name = arg) for anything else. */
+const char *nt_cli_option_split(const char *arg, char *name, size_t size);
+
 /* The study (nutate/study.h) that c's scenarios and overrides (--set, --duration) describe,
  * `default_name` when c names none. */
 nt_study_def nt_cli_study_def(const nt_cli_common *c, const char *default_name);
@@ -73,15 +77,16 @@ void nt_cli_warn(const char *verb, const char *fmt, ...)
 #endif
     ;
 
-/* Exit code when standard output (or an output FIFO) was a pipe that its reader closed
- * (`nutate simulate -o - | head`): the verb stops without a message, and the shell sees what it
- * sees for coreutils killed by SIGPIPE (128 + 13), but the process exits normally. */
+/* Exit code when an output (standard output, /dev/stdout, a FIFO) was a pipe that its reader
+ * closed (`nutate simulate -o - | head`): the verb stops without a message, and the shell sees
+ * what it sees for coreutils killed by SIGPIPE (128 + 13), but the process exits normally. */
 #define NT_CLI_EXIT_PIPE 141
 
 /* The command's exit code for a library result (docs/interface.md): 0 done, 2 bad input
  * (NT_ERR_INPUT), 3 any failure while running. */
 int nt_cli_exit_code(nt_result r);
-/* Prints "nutate: message" to stderr and returns the exit code for err->code. */
+/* Prints "nutate: message" to stderr and returns the exit code for err->code; a failure after a
+ * reader closed its pipe (nt_cli_pipe_closed) is NT_CLI_EXIT_PIPE, without a message. */
 int nt_cli_fail(const nt_error *err);
 /* Prints "nutate VERB: message" (printf-style) to stderr and returns 2. */
 int nt_cli_usage_error(const char *verb, const char *fmt, ...)
@@ -90,11 +95,11 @@ int nt_cli_usage_error(const char *verb, const char *fmt, ...)
 #endif
     ;
 
-/* SIGINT / SIGTERM (interrupt.c): installed once by main. Outside begin/end the signal ends
- * the process at once (exit 128 + N); between them it is only recorded, and the verb polls
- * nt_cli_interrupted() (0, or the exit code to return) and unwinds through its failure path so
- * that the temporary beside OUT is removed. SIGPIPE is ignored: a closed pipe is a write error. */
+/* Signals (interrupt.c, docs/signals.md), installed once by main. Between begin and end a
+ * stopping signal is only recorded: the verb polls nt_cli_interrupted() (0, or the exit code)
+ * and unwinds through its failure path. nt_cli_pipe_closed: a SIGPIPE came. */
 void nt_cli_interrupt_install(void);
+bool nt_cli_pipe_closed(void);
 void nt_cli_output_begin(void);
 void nt_cli_output_end(void);
 int nt_cli_interrupted(void);

@@ -74,8 +74,20 @@ int nt_cli_exit_code(nt_result r)
 
 int nt_cli_fail(const nt_error *err)
 {
+    if (err->code != NT_ERR_INPUT && nt_cli_pipe_closed())
+        return NT_CLI_EXIT_PIPE; /* the reader has what it wanted (`| head`): quietly */
     fprintf(stderr, "nutate: %s\n", err->message[0] ? err->message : nt_result_string(err->code));
     return nt_cli_exit_code(err->code);
+}
+
+const char *nt_cli_option_split(const char *arg, char *name, size_t size)
+{
+    const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
+    size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
+    n = n < size ? n : size - 1;
+    memcpy(name, arg, n);
+    name[n] = 0;
+    return eq ? eq + 1 : NULL;
 }
 
 /* Value of an option given as "--name VALUE" or "--name=VALUE"; NULL when argv[*i] is not it. */

@@ -95,13 +95,18 @@ int nt_cli_compare(int argc, char **argv)
     int npos = 0;
     bool operands_only = false; /* after "--" */
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+        char a[64];
+        const char *eq = operands_only ? NULL : nt_cli_option_split(argv[i], a, sizeof a);
+        const char *val = eq ? eq : i + 1 < argc ? argv[i + 1] : NULL;
+        int next = eq ? 0 : 1; /* argv entries a value takes */
         double x;
-        if (operands_only || (a[0] != '-' || !a[1])) {
+        if (operands_only || (argv[i][0] != '-' || !argv[i][1])) {
             if (npos == 2)
-                return nt_cli_usage_error("compare", "takes two files, EXPECTED and ACTUAL; '%s' is a third", a);
-            pos[npos++] = a;
+                return nt_cli_usage_error("compare", "takes two files, EXPECTED and ACTUAL; '%s' is a third", argv[i]);
+            pos[npos++] = argv[i];
+        } else if (eq && (!strcmp(a, "--json") || !strcmp(a, "--quiet") || !strcmp(a, "--antialias") ||
+                          !strcmp(a, "--no-limits") || !strcmp(a, "--help"))) {
+            return nt_cli_usage_error("compare", "%s takes no value", a);
         } else if (!strcmp(a, "--")) {
             operands_only = true;
         } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -118,7 +123,8 @@ int nt_cli_compare(int argc, char **argv)
         } else if (!strcmp(a, "--diff")) {
             if (!val)
                 return nt_cli_usage_error("compare", "--diff needs a file name");
-            o.diff_path = argv[++i];
+            o.diff_path = val;
+            i += next;
         } else if (!strcmp(a, "--max-diff") || !strcmp(a, "--pixel-threshold")) {
             if (!nt_parse_double(val, &x) || x < 0 || x > 255 || x != floor(x))
                 return nt_cli_usage_error("compare", "%s needs an integer 0-255, not '%s'", a, val ? val : "");
@@ -126,7 +132,7 @@ int nt_cli_compare(int argc, char **argv)
                 o.limits.has_max_diff = true, o.limits.max_diff = (int)x;
             else
                 o.def.pixel_threshold = (int)x;
-            i++;
+            i += next;
         } else if (!strcmp(a, "--max-bad-pixels")) {
             char buf[64];
             size_t n = val ? strlen(val) : 0;
@@ -141,7 +147,7 @@ int nt_cli_compare(int argc, char **argv)
             o.limits.has_max_bad = true;
             o.limits.bad_is_fraction = pct;
             o.limits.max_bad = pct ? x / 100.0 : x;
-            i++;
+            i += next;
         } else if (!strcmp(a, "--max-rmse") || !strcmp(a, "--min-psnr") || !strcmp(a, "--min-ssim")) {
             if (!nt_parse_double(val, &x))
                 return nt_cli_usage_error("compare", "%s needs a number, not '%s'", a, val ? val : "");
@@ -156,13 +162,13 @@ int nt_cli_compare(int argc, char **argv)
                     return nt_cli_usage_error("compare", "--min-ssim must be in -1..1");
                 o.limits.has_min_ssim = true, o.limits.min_ssim = x;
             }
-            i++;
+            i += next;
         } else {
-            return nt_cli_usage_error("compare", "unknown option '%s' (see nutate compare --help)", a);
+            return nt_cli_usage_error("compare", "unknown option '%s'", argv[i]);
         }
     }
     if (npos != 2)
-        return nt_cli_usage_error("compare", "needs two files, EXPECTED and ACTUAL (see nutate compare --help)");
+        return nt_cli_usage_error("compare", "needs two files, EXPECTED and ACTUAL");
     o.expected = pos[0];
     o.actual = pos[1];
     if (o.diff_path) {

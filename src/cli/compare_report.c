@@ -57,7 +57,7 @@ void nt_cmp_report_image(const nt_cmp_options *o, const nt_compare_metrics *m, c
         if (l->bad_is_fraction)
             snprintf(lim, sizeof lim, "<= %g%%", 100.0 * l->max_bad);
         else
-            snprintf(lim, sizeof lim, "<= %.0f", l->max_bad);
+            snprintf(lim, sizeof lim, "<= %.15g", l->max_bad);
     }
     printf("  bad_pixels    %-14s %-16s %s   (> %d%s)\n", val, lim, verdict(l->has_max_bad, v->bad),
            o->def.pixel_threshold, o->def.antialias ? ", antialiasing excused" : "");

@@ -304,10 +304,6 @@ int nt_cli_info(int argc, char **argv)
                 text_analysis(&an[p]);
             }
         }
-        if (fflush(stdout) != 0 || ferror(stdout)) {
-            fprintf(stderr, "nutate: info: cannot write to standard output\n");
-            rc = 3;
-        }
     }
     for (int p = 0; p < count; p++)
         nt_analysis_destroy(&an[p]);

@@ -1,15 +1,10 @@
-/* nutate — Ctrl-C and SIGTERM without a crash and without leftovers (docs/interface.md: "never a
- * crash or a signal"; "on any failure nothing is left at OUT").
- *
- * While no output is open there is nothing to clean up, so the handler ends the process at
- * once with the shell's code for the signal (128 + N: 130 for SIGINT). While a verb writes an
- * output (between nt_cli_output_begin and _end) a temporary file exists beside OUT: the handler
- * only records the signal, and the verb's loop, which polls nt_cli_interrupted() once a frame or
- * a row, unwinds through its ordinary failure path (which removes the temporary). The same flag
- * stops the library's integration (nt_sim_set_cancel): a run stuck in the integrator (a stiff
- * scenario, thousands of steps between two rows) returns NT_ERR_INTERRUPTED within one step, so
- * the verb's loop sees the signal as promptly as between rows. A pipe closed
- * by the reader (`nutate simulate -o - | head`) becomes a write error (EPIPE), not SIGPIPE. */
+/* nutate — signals without a crash and without leftovers; docs/signals.md says what each does.
+ * Stopping signals end the process at once while no output is open (128 + N); while a verb
+ * writes one (between nt_cli_output_begin and _end) they are only recorded, and the verb's loop
+ * (nt_cli_interrupted, once a frame or a row) and the integrator (nt_sim_set_cancel, within a
+ * step) unwind through the failure path, which removes the temporaries. SIGXFSZ is ignored (the
+ * write fails: EFBIG); SIGPIPE is recorded, the write fails (EPIPE), and nt_cli_fail makes the
+ * failure a quiet 141. */
 #include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
@@ -20,6 +15,7 @@
 
 static volatile sig_atomic_t g_signal;   /* the signal received, 0 if none */
 static volatile sig_atomic_t g_writing;  /* > 0 while an output's temporary exists */
+static volatile sig_atomic_t g_pipe;     /* a SIGPIPE came: a reader closed its pipe */
 
 static bool signalled(void *user)
 {
@@ -29,7 +25,12 @@ static bool signalled(void *user)
 
 static void on_signal(int sig)
 {
-    g_signal = sig;
+    if (sig == SIGPIPE) {
+        g_pipe = 1;
+        return;
+    }
+    if (!g_signal)
+        g_signal = sig;
     if (!g_writing)
         _exit(128 + sig);
 }
@@ -43,13 +44,17 @@ static bool signal_received(void)
 void nt_cli_interrupt_install(void)
 {
     nt_output_set_cancel(signal_received);
-    struct sigaction sa = { 0 };
+    static const int stops[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2, SIGPIPE };
+    struct sigaction sa = { 0 }, old;
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
+    for (size_t k = 0; k < sizeof stops / sizeof stops[0]; k++)
+        sigaddset(&sa.sa_mask, stops[k]); /* one handler at a time: the first signal's code wins */
     sa.sa_flags = SA_RESTART; /* no EINTR inside the encoder's or libpng's writes */
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    signal(SIGPIPE, SIG_IGN);
+    for (size_t k = 0; k < sizeof stops / sizeof stops[0]; k++)
+        if (stops[k] != SIGHUP || (sigaction(SIGHUP, NULL, &old) == 0 && old.sa_handler != SIG_IGN))
+            sigaction(stops[k], &sa, NULL);
+    signal(SIGXFSZ, SIG_IGN);
     nt_sim_set_cancel(signalled, NULL);
 }
 
@@ -62,6 +67,11 @@ void nt_cli_output_end(void)
 {
     if (g_writing > 0)
         g_writing = g_writing - 1;
+}
+
+bool nt_cli_pipe_closed(void)
+{
+    return g_pipe != 0;
 }
 
 int nt_cli_interrupted(void)

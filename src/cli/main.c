@@ -29,7 +29,8 @@ static void usage(FILE *f)
             "`nutate info --gl` names the one a render would use.\n"
             "\n"
             "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
-            "  130/143 interrupted (SIGINT/SIGTERM), 141 standard output closed by its reader (| head)\n"
+            "  128+N stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP), 141 an output pipe closed\n"
+            "  by its reader (| head); docs/signals.md\n"
             "\n"
             "See nutate(1), docs/interface.md.\n",
             NUTATE_VERSION);
@@ -37,14 +38,12 @@ static void usage(FILE *f)
 
 /* A full disk behind stdout (info --json, presets, simulate -o -, any --help or --version) is a
  * failure while running, not "done": exit 3, the same for every verb; a pipe its reader closed
- * (`| head`) ends the verb quietly, as coreutils do. The write that failed may be the verb's
- * (its errno) or the final flush's. */
+ * (`| head`) ends the verb quietly, as coreutils do (the one rule of nt_cli_fail). */
 static int stdout_status(int rc)
 {
-    int verb_errno = errno;
     errno = 0;
     if ((fflush(stdout) != 0 || ferror(stdout)) && rc < 2) {
-        if (errno == EPIPE || (errno == 0 && verb_errno == EPIPE))
+        if (nt_cli_pipe_closed())
             return NT_CLI_EXIT_PIPE;
         fprintf(stderr, "nutate: standard output: write failed: %s\n", strerror(errno ? errno : EIO));
         rc = 3;
@@ -83,7 +82,8 @@ int main(int argc, char **argv)
     }
     nt_cli_interrupt_install();
     const char *verb = argv[1];
-    if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0) {
+    if (strcmp(verb, "help") == 0 && argc > 2 && strcmp(argv[2], "--help") != 0 && strcmp(argv[2], "-h") != 0 &&
+        strcmp(argv[2], "help") != 0) {
         /* `nutate help VERB` is `nutate VERB --help` */
         int v = find_verb(argv[2]);
         if (v < 0 || argc > 3)

@@ -167,7 +167,7 @@ int nt_cli_render(int argc, char **argv)
     }
     if (!(frames_d < 2e9)) {
         nt_study_destroy(study);
-        return nt_cli_usage_error("render", "%.0f frames: too many even without limits", frames_d);
+        return nt_cli_usage_error("render", "%.3g frames: too many even without limits", frames_d);
     }
     long frames = (long)frames_d;
     if (nt_study_integrate(study, -1.0, 0.0, &err) != NT_OK) {
@@ -228,7 +228,7 @@ int nt_cli_render(int argc, char **argv)
     if (!c.quiet) {
         int ew, eh;
         nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
-        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)\n", out, frames, ew, eh,
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%g s simulated)\n", out, frames, ew, eh,
                 fps, (double)frames / fps, nt_study_duration(study));
         if (ew != fdef.width || eh != fdef.height)
             fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n",

@@ -77,7 +77,7 @@ int nt_cli_simulate(int argc, char **argv)
                                        "lower --rate or the duration", &err) != NT_OK)
         return nt_cli_usage_error("simulate", "%s", err.message);
     if (!(rows_d - 1.0 < 1e15))
-        return nt_cli_usage_error("simulate", "%.0f rows: too many even without limits", rows_d - 1.0);
+        return nt_cli_usage_error("simulate", "%.3g rows: too many even without limits", rows_d - 1.0);
     long rows = (long)rows_d; /* t = k / rate, k = 0 .. rows-1 */
     bool extra_end = nt_csv_needs_end_row(rows, sc.physics.duration, rate);
 
@@ -101,10 +101,6 @@ int nt_cli_simulate(int argc, char **argv)
             goto fail;
         nt_csv_write_row(f, &s);
         if (ferror(f)) { /* a full disk or a closed pipe: no point integrating on */
-            if (errno == EPIPE) { /* the reader has what it wanted (`| head`): stop quietly */
-                rc = NT_CLI_EXIT_PIPE;
-                goto fail;
-            }
             nt_error_set(&err, NT_ERR_IO, "%s: write failed: %s", to_stdout ? "standard output" : c.output,
                          strerror(errno ? errno : EIO));
             goto fail;
@@ -127,7 +123,5 @@ fail:
     nt_cli_output_end();
     nt_sim_destroy(sim);
     nt_model_destroy(model);
-    if (rc == NT_CLI_EXIT_PIPE)
-        return rc;
     return nt_cli_interrupted() ? nt_cli_interrupt_fail(to_stdout ? "the CSV" : c.output) : nt_cli_fail(&err);
 }

@@ -30,10 +30,12 @@ int nt_cli_still(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i]; /* the option, before its value moves i on */
         int used = nt_cli_common_arg(&c, argc, argv, &i);
-        if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
-            if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &t) || t < 0.0)
+        char name[8];
+        const char *eq = nt_cli_option_split(argv[i], name, sizeof name);
+        if (used == 0 && (strcmp(name, "-t") == 0 || strcmp(name, "--time") == 0)) {
+            const char *v = eq ? eq : i + 1 < argc ? argv[++i] : NULL;
+            if (!v || !nt_parse_double(v, &t) || t < 0.0)
                 return nt_cli_usage_error("still", "-t: needs a time >= 0 in seconds");
-            i++;
             continue;
         }
         if (used == 0)

@@ -32,11 +32,19 @@ nt_result nt_atomic_temp_path(const char *path, char *temp, size_t size, nt_erro
 nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err)
 {
     const char *dir = getenv("TMPDIR");
-    if (!dir || !*dir)
+    bool given = dir && *dir;
+    if (!given)
         dir = "/tmp";
     int n = snprintf(temp, size, "%s/nutate-stage-%ld-%d", dir, (long)getpid(), atomic_fetch_add(&temp_counter, 1));
     if (n < 0 || (size_t)n >= size)
-        return nt_error_set(err, NT_ERR_INPUT, "TMPDIR: path too long");
+        return nt_error_set(err, NT_ERR_INPUT, "$TMPDIR: path too long");
+    /* The output is a device or a FIFO: its fault is not the output's, so name the place. */
+    struct stat st;
+    int e = stat(dir, &st) != 0 ? errno : !S_ISDIR(st.st_mode) ? ENOTDIR : access(dir, W_OK | X_OK) != 0 ? errno : 0;
+    if (e)
+        return nt_error_set(err, NT_ERR_INPUT, "%s%s: cannot make the staging file %s (an output to a device or FIFO is "
+                            "made there first): %s", given ? "$TMPDIR=" : "/tmp ($TMPDIR unset)", given ? dir : "", temp,
+                            strerror(e));
     return NT_OK;
 }
 

@@ -1,6 +1,7 @@
 /* nutate — the trajectory as CSV (see nutate/csv.h). */
 #include "nutate/csv.h"
 
+#include <float.h>
 #include <math.h>
 
 #include "nutate/format.h"
@@ -43,18 +44,28 @@ void nt_csv_write_row(FILE *f, const nt_sample *s)
     fwrite(line, 1, len, f);
 }
 
+/* How close, in rows, the last grid row k / rate may come to the duration and still be the end
+ * row: 1e-9 of a row, or the rounding of duration * rate itself when that is larger. */
+static double end_tolerance(double duration, double rate)
+{
+    return fmax(1e-9, 4.0 * DBL_EPSILON * duration * rate);
+}
+
 double nt_csv_row_count(double duration, double rate)
 {
-    /* The 1e-9 keeps t = duration a row when duration * rate is whole but rounds just below. */
-    return floor(duration * rate + 1e-9) + 1.0;
+    return floor(duration * rate + end_tolerance(duration, rate)) + 1.0;
 }
 
 bool nt_csv_needs_end_row(long rows, double duration, double rate)
 {
-    return fabs((double)(rows - 1) / rate - duration) > 1e-9 * fmax(1.0, duration);
+    /* t = 0 is never the end: a run shorter than a row's spacing still has its end row */
+    return rows <= 1 || fabs((double)(rows - 1) - duration * rate) > end_tolerance(duration, rate);
 }
 
 double nt_csv_row_time(long k, long rows, double duration, double rate)
 {
-    return k < rows ? (double)k / rate : duration;
+    /* The last row is at the duration exactly, whether it is the grid's last or one more. */
+    if (k >= rows || (k == rows - 1 && !nt_csv_needs_end_row(rows, duration, rate)))
+        return duration;
+    return (double)k / rate;
 }

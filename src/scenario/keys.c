@@ -131,7 +131,7 @@ static bool numbered_section(const char *section, const char *prefix, int *index
     if (strncmp(section, prefix, k) != 0)
         return false;
     const char *p = section + k;
-    if (!*p || strlen(p) > 3)
+    if (!*p || strlen(p) > 9) /* any count the int holds: "at most 32 captions", not "unknown" */
         return false;
     for (const char *c = p; *c; c++)
         if (!isdigit((unsigned char)*c))

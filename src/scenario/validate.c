@@ -73,16 +73,18 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
 {
     const nt_view_def *v = &sc->view;
     if (!nonnegative(v->trace_seconds))
-        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be >= 0 s");
+        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be a finite number of s >= 0 (got %g)", v->trace_seconds);
     if (!nonnegative(v->camera_distance))
-        return nt_validate_fail(&sc->record, err, "view.camera_distance", "must be >= 0 m (0: automatic)");
+        return nt_validate_fail(&sc->record, err, "view.camera_distance", "must be a finite number of m >= 0 (0: automatic; got %g)",
+                                v->camera_distance);
     if (!isfinite(v->azimuth))
         return nt_validate_fail(&sc->record, err, "view.azimuth_deg", "must be finite");
     if (!(fabs(v->elevation) <= NT_PI / 2.0))
-        return nt_validate_fail(&sc->record, err, "view.elevation_deg", "must be within -90..90");
+        return nt_validate_fail(&sc->record, err, "view.elevation_deg", "must be within -90..90 (got %g)",
+                                v->elevation * 180.0 / NT_PI);
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return nt_validate_fail(&sc->record, err, "view.time_scale",
-                                "must be >= 0 simulated s per video s (0: automatic)");
+                                "must be in [0, 1e7] simulated s per video s (0: automatic; got %g)", v->time_scale);
     if (!(v->magnify > 0.0) || v->magnify > 1.0e9)
         return nt_validate_fail(&sc->record, err, "view.magnify",
                                 "must be a factor in (0, 1e9] (1: the motion as it is)");

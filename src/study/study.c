@@ -184,7 +184,7 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
     double count_d = ceil(t_end / dt) + 2;
     if (!(count_d <= 20000000.0))
         return nt_error_set(err, NT_ERR_INPUT,
-                            "%.0f trajectory samples: too many (lower the duration or raise view.time_scale)",
+                            "%.3g trajectory samples: too many (lower the duration or raise view.time_scale)",
                             count_d);
     int count = (int)count_d;
     for (int i = 0; i < s->pane_count; i++) {
