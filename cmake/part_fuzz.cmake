@@ -1,5 +1,5 @@
 # The fuzzers (fuzz/*.c, libFuzzer): the scenario parser with --set, the PNG reader and the
-# video reader of `compare`. Built only in a configure of their own, with clang:
+# video reader of `compare`, and the whole command line (fuzz_cli: argv and environment). Built only in a configure of their own, with clang:
 #
 #   CC=clang-14 cmake -S . -B build-fuzz -G Ninja -DNUTATE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 #   cmake --build build-fuzz --target fuzzers
@@ -29,6 +29,10 @@ if(NUTATE_FUZZ)
     target_link_libraries(${name} PRIVATE nutate_lib)
     add_dependencies(fuzzers ${name})
   endforeach()
+  # fuzz_cli runs the command itself (built here with the same sanitizers)
+  target_compile_definitions(fuzz_cli PRIVATE NT_FUZZ_NUTATE="$<TARGET_FILE:nutate>"
+                             NT_FUZZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(fuzz_cli nutate)
   add_custom_target(fuzz_corpus
     COMMAND bash "${CMAKE_SOURCE_DIR}/fuzz/make_corpus.sh" "${CMAKE_BINARY_DIR}/corpus"
     COMMENT "Seeding the fuzz corpora" VERBATIM)
@@ -41,16 +45,20 @@ if(BUILD_TESTING AND NOT NUTATE_FUZZ)
   set(NT_FUZZ_REPLAY_scenario "${CMAKE_SOURCE_DIR}/examples")
   set(NT_FUZZ_REPLAY_png "${CMAKE_SOURCE_DIR}/tests/golden/direct.png" "${CMAKE_SOURCE_DIR}/fuzz/seeds/png")
   set(NT_FUZZ_REPLAY_video "${CMAKE_SOURCE_DIR}/fuzz/seeds/video")
-  foreach(name scenario png video)
+  set(NT_FUZZ_REPLAY_cli "${CMAKE_SOURCE_DIR}/fuzz/seeds/cli")
+  foreach(name scenario png video cli)
     if(IS_DIRECTORY "${CMAKE_SOURCE_DIR}/fuzz/regressions/${name}")
       list(APPEND NT_FUZZ_REPLAY_${name} "${CMAKE_SOURCE_DIR}/fuzz/regressions/${name}")
     endif()
   endforeach()
-  foreach(name scenario png video)
+  foreach(name scenario png video cli)
     add_executable(test_fuzz_replay_${name} "${CMAKE_SOURCE_DIR}/fuzz/fuzz_${name}.c"
                    "${CMAKE_SOURCE_DIR}/fuzz/replay_main.c")
     target_compile_options(test_fuzz_replay_${name} PRIVATE ${NT_WARNINGS})
     target_link_libraries(test_fuzz_replay_${name} PRIVATE nutate_lib)
     add_test(NAME test_fuzz_replay_${name} COMMAND test_fuzz_replay_${name} ${NT_FUZZ_REPLAY_${name}})
   endforeach()
+  target_compile_definitions(test_fuzz_replay_cli PRIVATE NT_FUZZ_NUTATE="$<TARGET_FILE:nutate>"
+                             NT_FUZZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(test_fuzz_replay_cli nutate)
 endif()

@@ -8,7 +8,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$1"
-mkdir -p "$out/scenario" "$out/png" "$out/video"
+mkdir -p "$out/scenario" "$out/png" "$out/video" "$out/cli"
 for f in "$here"/examples/*.ini; do
   b="$(basename "$f" .ini)"
   cp "$f" "$out/scenario/$b.ini"
@@ -19,7 +19,8 @@ for f in "$here"/tests/golden/*.png; do
 done
 cp "$here"/fuzz/seeds/png/* "$out/png/"
 cp "$here"/fuzz/seeds/video/* "$out/video/"
+cp "$here"/fuzz/seeds/cli/* "$out/cli/"
 # and what the fuzzers found, fixed since: the corpus keeps exploring around it
-for h in scenario png video; do
+for h in scenario png video cli; do
   if [ -d "$here/fuzz/regressions/$h" ]; then cp "$here/fuzz/regressions/$h"/* "$out/$h/"; fi
 done

@@ -152,7 +152,7 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("[wheel.x]\nmass = 1\n", "t.ini:1: [wheel.x]:", "unknown section");
     expect_error("[integrator]\nmethod = euler\n", "t.ini:2: integrator.method:", "rk4 dopri5 dop853");
     expect_error("[integrator]\natol = -1\n", "t.ini:2: integrator.atol:", "positive");
-    expect_error("[view]\ntime_scale = -1\n", "t.ini:2: view.time_scale:", ">= 0");
+    expect_error("[view]\ntime_scale = -1\n", "t.ini:2: view.time_scale:", "[0, 1e7]");
     static char long_line[20000];
     memset(long_line, '9', sizeof long_line - 1);
     memcpy(long_line, "[body]\nmass = ", 14);
@@ -160,19 +160,19 @@ static void test_bad_inputs_name_file_line_key(void)
 }
 
 /* What libinih lets through by itself, pinned: text after a section's ']' is an error (inih
- * drops it), an empty value is a bad value of that key, a repeated key takes the last value
- * (and errors found later name its line), indented key lines are ordinary keys, "[ body ]" is
- * [body], and CRLF with a BOM reads like LF. */
+ * drops it), an empty value is a bad value of that key, a repeated key is refused naming both
+ * lines (inih would take the last), indented key lines are ordinary keys, "[ body ]" is [body],
+ * and CRLF with a BOM reads like LF. */
 static void test_inih_quirks(void)
 {
     expect_error("[body] mass = 3\n", "t.ini:1: [body]:", "text after ']'");
     expect_error("[scenario]\n\n[body]x\nmass = 3\n", "t.ini:3: [body]:", "text after ']'");
     expect_error("[body]\nmass =\n", "t.ini:2: body.mass:", "expected a number");
-    expect_error("[body]\nmass = 1\nmass = -1\n", "t.ini:3: body.mass:", "positive");
+    expect_error("[body]\nmass = 1\nmass = -1\n", "t.ini:3: body.mass:", "given twice (first at line 2)");
     nt_error err = { 0 };
-    ENSURE_OK(parse("[body]   # the hull\nmass = 2\n  mass = 3\n\tsize = 1 2 3\n", &err), &err);
-    ENSURE_NEAR(sc.physics.body.mass, 3.0, 0.0);
-    ENSURE(nt_scenario_key_line(&sc, "body.mass") == 3);
+    ENSURE_OK(parse("[body]   # the hull\nmass = 2\n  length = 3\n\tsize = 1 2 3\n", &err), &err);
+    ENSURE_NEAR(sc.physics.body.length, 3.0, 0.0);
+    ENSURE(nt_scenario_key_line(&sc, "body.length") == 3);
     ENSURE_NEAR(sc.physics.body.size.z, 3.0, 0.0);
     ENSURE_OK(parse("\xEF\xBB\xBF[body]\r\nmass = 5\r\n[damper] ; on\r\n", &err), &err);
     ENSURE_NEAR(sc.physics.body.mass, 5.0, 0.0);

@@ -1,6 +1,7 @@
 /* nutate — the scenario: a validated description of one satellite, its motion's start, and how
  * to show it. Parsed from an INI file (libinih) or a built-in preset, overridden by --set, then
- * validated in a pass of its own. Keys and units: docs/interface.md. */
+ * validated in a pass of its own. Keys and units: docs/interface.md.
+ * Thread rule: any function from any thread at once, each call on its own nt_scenario (parsing included). */
 #ifndef NUTATE_SCENARIO_H
 #define NUTATE_SCENARIO_H
 
@@ -161,11 +162,16 @@ typedef struct nt_physics_def {
 
 /* Where each key was set, for errors found after parsing. */
 typedef struct nt_key_origin {
-    char key[NT_NAME_MAX];  /* "section.key", e.g. "body.mass", "wheel.1.axis" */
-    int line;               /* 1-based line in `file`, 0 for --set */
+    char key[NT_NAME_MAX];  /* "section.key" as written, e.g. "body.mass", "wheel.1.speed"; a
+                             * section's header as "[wheel.1]" */
+    int line;               /* 1-based line in `file`; 0 when an option set it */
+    char option[16];        /* the command-line option that set it ("--set", "--duration"), else "" */
 } nt_key_origin;
 
-#define NT_MAX_KEYS 256
+/* Every key and section header of the largest scenario the limits allow (16 wheels, 32
+ * captions, every key once: src/scenario/keys.c checks it at compile time), so the record
+ * never runs out, whatever the file's size. */
+#define NT_MAX_KEYS 512
 
 /* The parse record: where the scenario came from and which keys and sections it set, so that
  * errors found after parsing name "file:line: key", and a file's choices can be told from
@@ -231,23 +237,32 @@ NT_API nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err);
 NT_API void nt_scenario_default(nt_scenario *sc);
 
 /* Parses INI text (UTF-8, optional BOM, LF or CRLF) into sc, on top of its current values.
- * `file` names the source in messages. Errors: NT_ERR_INPUT with "file:line: key: why". */
+ * `file` names the source in messages. Errors: NT_ERR_INPUT with "file:line: key: why"; a key or
+ * a section given twice (also under two names of one value: speed and speed_rpm) names both
+ * lines. Safe from several threads at once (each on its own nt_scenario): libinih's process
+ * settings are written once, before the first parse. */
 NT_API nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err);
 
 /* Loads a scenario from a path or a preset name (a path wins when the file exists; a name with
  * no such preset and no such file is an error). Defaults, parse, no validation. */
 NT_API nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error *err);
 
-/* Applies one "section.key=value" override with the same parsing as the file. */
+/* Applies one "section.key=value" override with the same parsing as the file. It overrides
+ * what the file gave (that is its purpose); messages name --set ("--set: key: why"). */
 NT_API nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
+/* nt_scenario_set for a value that a command-line option gave (`option`, e.g. "--duration",
+ * at most 15 bytes): messages then name that option ("--duration: scenario.duration: why"). */
+NT_API nt_result nt_scenario_set_option(nt_scenario *sc, const char *option, const char *assignment,
+                                        nt_error *err);
 
 /* Checks the physics (as nt_physics_validate), the view, the captions and the panels;
  * messages name the file and line where the offending key was set. */
 NT_API nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err);
 
-/* Line where "section.key" was set, 0 when not set or set by --set. */
+/* Line where "section.key" was set (under either of its names: wheel.1.speed for
+ * wheel.1.speed_rpm), 0 when not set or set by an option. */
 NT_API int nt_scenario_key_line(const nt_scenario *sc, const char *key);
-/* Whether a file or --set gave "section.key" (else it has its default). */
+/* Whether a file or an option gave "section.key" (else it has its default). */
 NT_API bool nt_scenario_key_given(const nt_scenario *sc, const char *key);
 
 /* Built-in presets: the files of examples/ compiled in. */

@@ -116,6 +116,12 @@ static const nt_key_spec wheel_keys[] = {
 static const char *const section_names[] = { "scenario", "body", "initial", "damper", "control",
                                              "orbit", "integrator", "view", NULL };
 
+#define COUNT(table) (sizeof(table) / sizeof((table)[0]) - 1)
+/* The parse record holds every key and section header of the largest file (nt_key_record). */
+_Static_assert(COUNT(scenario_keys) + COUNT(section_names) + NT_MAX_WHEELS * (COUNT(wheel_keys) + 1) +
+                   NT_MAX_CAPTIONS * (COUNT(caption_keys) + 1) <= NT_MAX_KEYS,
+               "NT_MAX_KEYS is too small for every key of the largest scenario");
+
 bool nt_key_section_known(const char *section)
 {
     for (int i = 0; section_names[i]; i++)
@@ -131,7 +137,9 @@ static bool numbered_section(const char *section, const char *prefix, int *index
     if (strncmp(section, prefix, k) != 0)
         return false;
     const char *p = section + k;
-    if (!*p || strlen(p) > 9) /* any count the int holds: "at most 32 captions", not "unknown" */
+    /* any count an int holds ("at most 32 captions", not "unknown"); one spelling each (wheel.1,
+     * never wheel.01: nt_key_leading_zero) */
+    if (!*p || strlen(p) > 9 || *p == '0')
         return false;
     for (const char *c = p; *c; c++)
         if (!isdigit((unsigned char)*c))
@@ -140,6 +148,17 @@ static bool numbered_section(const char *section, const char *prefix, int *index
     if (n < 1)
         return false;
     *index = n;
+    return true;
+}
+
+bool nt_key_leading_zero(const char *section)
+{
+    const char *p = strncmp(section, "wheel.", 6) == 0 ? section + 6 : strncmp(section, "caption.", 8) == 0 ? section + 8 : NULL;
+    if (!p || p[0] != '0' || !p[1])
+        return false;
+    for (; *p; p++)
+        if (!isdigit((unsigned char)*p))
+            return false;
     return true;
 }
 
@@ -177,6 +196,33 @@ const nt_key_spec *nt_key_find(const char *section, const char *name)
         if (strcmp(k->section, sec) == 0 && strcmp(k->name, name) == 0)
             return k;
     return NULL;
+}
+
+int nt_key_record_find(const nt_scenario_record *rec, const char *key)
+{
+    if (!rec || !key)
+        return -1;
+    for (int i = 0; i < rec->key_count; i++)
+        if (strcmp(rec->keys[i].key, key) == 0)
+            return i;
+    /* The other name of the same value: the same section, a key of the same field. */
+    const char *dot = strrchr(key, '.');
+    char section[NT_NAME_MAX];
+    size_t n = dot ? (size_t)(dot - key) : 0;
+    if (!dot || key[0] == '[' || n >= sizeof section)
+        return -1;
+    memcpy(section, key, n);
+    section[n] = 0;
+    const nt_key_spec *k = nt_key_find(section, dot + 1);
+    for (int i = 0; k && i < rec->key_count; i++) {
+        const char *r = rec->keys[i].key, *rdot = strrchr(r, '.');
+        if (!rdot || (size_t)(rdot - r) != n || strncmp(r, key, n) != 0)
+            continue;
+        const nt_key_spec *other = nt_key_find(section, rdot + 1);
+        if (other && other->offset == k->offset)
+            return i;
+    }
+    return -1;
 }
 
 void nt_key_list(const char *section, char *dest, size_t size)

@@ -37,6 +37,12 @@ bool nt_key_section_known(const char *section);
 bool nt_key_wheel_index(const char *section, int *index);
 bool nt_key_caption_index(const char *section, int *index); /* [caption.N], N >= 1 */
 const nt_key_spec *nt_key_find(const char *section, const char *name);
+/* [wheel.01], [caption.007]: a numbered section spelled with leading zeros (refused: one
+ * spelling each, so [wheel.1] and [wheel.01] cannot both be wheel 1). */
+bool nt_key_leading_zero(const char *section);
+/* The index in rec of "section.key" or of the other name of the same value (wheel.1.speed for
+ * wheel.1.speed_rpm, orbit.altitude for orbit.radius), -1 when not set or rec is NULL. */
+int nt_key_record_find(const nt_scenario_record *rec, const char *key);
 /* Comma-separated names of a section's keys, for "unknown key" messages. */
 void nt_key_list(const char *section, char *dest, size_t size);
 /* Text keys (titles, descriptions): valid UTF-8 without control characters; false with the

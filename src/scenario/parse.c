@@ -6,6 +6,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,29 +15,45 @@
 #include "validate.h"
 #include "nutate/scenario.h"
 
-static void record_origin(nt_scenario *sc, const char *key, int line)
+/* Records that `key` (as written; "[name]" for a section header) was set at `line` of the file
+ * or, with line 0, by `option`. Entries from `first` on are this parse's: a key (under either of
+ * its names) or a section that one file gives twice is refused naming both lines; an option
+ * overrides whatever was there. */
+static nt_result record_origin(nt_scenario *sc, int first, const char *loc, const char *key, int line,
+                               const char *option, nt_error *err)
 {
-    int i = nt_record_key_index(&sc->record, key);
-    if (i >= 0) {
-        sc->record.keys[i].line = line;
-        return;
+    nt_scenario_record *rec = &sc->record;
+    int i = nt_key_record_find(rec, key);
+    if (i >= first && first >= 0 && line > 0 && rec->keys[i].line > 0) {
+        if (strcmp(rec->keys[i].key, key) != 0)
+            return nt_error_set(err, NT_ERR_INPUT, "%s: %s: given twice: line %d gave it as %s (one value, two names)",
+                                loc, key, rec->keys[i].line, rec->keys[i].key);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s: given twice (first at line %d): a file gives each %s once "
+                            "(--set overrides a file's value)", loc, key, rec->keys[i].line,
+                            key[0] == '[' ? "section" : "key");
     }
-    if (sc->record.key_count < NT_MAX_KEYS) {
-        nt_key_origin *o = &sc->record.keys[sc->record.key_count++];
-        snprintf(o->key, sizeof o->key, "%s", key);
-        o->line = line;
+    if (i >= 0) { /* an earlier parse's or an option's: this one replaces it, at the end */
+        memmove(&rec->keys[i], &rec->keys[i + 1], (size_t)(rec->key_count - i - 1) * sizeof rec->keys[0]);
+        rec->key_count--;
     }
+    if (rec->key_count >= NT_MAX_KEYS) /* cannot happen: keys.c checks the bound */
+        return nt_error_set(err, NT_ERR_INTERNAL, "%s: %s: more than %d keys in the record", loc, key, NT_MAX_KEYS);
+    nt_key_origin *o = &rec->keys[rec->key_count++];
+    snprintf(o->key, sizeof o->key, "%s", key);
+    o->line = line;
+    snprintf(o->option, sizeof o->option, "%s", line > 0 ? "" : option);
+    return NT_OK;
 }
 
 int nt_scenario_key_line(const nt_scenario *sc, const char *key)
 {
-    int i = nt_record_key_index(&sc->record, key);
+    int i = sc ? nt_key_record_find(&sc->record, key) : -1;
     return i >= 0 ? sc->record.keys[i].line : 0;
 }
 
 bool nt_scenario_key_given(const nt_scenario *sc, const char *key)
 {
-    return nt_record_key_index(&sc->record, key) >= 0;
+    return sc && nt_key_record_find(&sc->record, key) >= 0;
 }
 
 /* Marks a section as present: [damper] and [orbit] switch their models on. */
@@ -58,8 +75,9 @@ static void note_section(nt_scenario *sc, const char *section)
     }
 }
 
-/* Applies section.key = value from `where` (file) at `line`; on error fills err. */
-static nt_result apply_key(nt_scenario *sc, const char *where, int line, const char *section,
+/* Applies section.key = value from `where` (the file, with `line` and `first` as for
+ * record_origin; or the option, with line 0); on error fills err. */
+static nt_result apply_key(nt_scenario *sc, const char *where, int line, int first, const char *section,
                            const char *name, const char *value, nt_error *err)
 {
     char loc[NT_PATH_MAX + 32];
@@ -71,6 +89,8 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, const c
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s: key outside any [section]", loc, name);
     if (!nt_key_section_known(section)) {
         int wheel;
+        if (nt_key_leading_zero(section))
+            return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: section numbers have no leading zeros", loc, section);
         if (strncmp(section, "wheel", 5) == 0 && !nt_key_wheel_index(section, &wheel))
             return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: unknown section (wheels are [wheel.1], [wheel.2], ...)", loc, section);
         return nt_error_set(err, NT_ERR_INPUT,
@@ -84,13 +104,16 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, const c
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s.%s: unknown key (known in [%s]: %s)", loc, section, name,
                             section, known);
     }
+    char full[NT_NAME_MAX];
+    snprintf(full, sizeof full, "%s.%s", section, name);
+    /* a duplicate is refused before its value is even parsed: both lines are the news */
+    nt_result r = record_origin(sc, first, loc, full, line, where, err);
+    if (r != NT_OK)
+        return r;
     char why[400];
     if (!nt_key_apply(sc, section, k, value, why, sizeof why))
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s.%s: %s", loc, section, name, why);
     note_section(sc, section);
-    char full[NT_NAME_MAX];
-    snprintf(full, sizeof full, "%s.%s", section, name);
-    record_origin(sc, full, line);
     if (strcmp(full, "body.inertia") == 0 && !sc->record.shape_given)
         sc->physics.body.shape = NT_SHAPE_AUTO;
     return NT_OK;
@@ -104,7 +127,7 @@ typedef struct parse_ctx {
     int too_long;       /* first line longer than inih's buffer, 0 if none */
     nt_error *err;
     bool failed;
-    char last_section[NT_NAME_MAX];
+    int first;          /* the record's first entry of this parse */
 } parse_ctx;
 
 static char *reader(char *str, int num, void *stream)
@@ -152,7 +175,7 @@ static int handler(void *user, const char *section, const char *name, const char
         n = sizeof trimmed - 1;
     memcpy(trimmed, section, n);
     trimmed[n] = 0;
-    if (apply_key(ctx->sc, ctx->file, ctx->line, trimmed, name, value ? value : "", ctx->err) != NT_OK) {
+    if (apply_key(ctx->sc, ctx->file, ctx->line, ctx->first, trimmed, name, value ? value : "", ctx->err) != NT_OK) {
         ctx->failed = true;
         return 0;
     }
@@ -161,7 +184,7 @@ static int handler(void *user, const char *section, const char *name, const char
 
 /* Sections with no keys never reach the handler: find them ourselves, so `[damper]` alone
  * switches the damper on and `[nonsense]` alone is still an error. */
-static nt_result scan_sections(nt_scenario *sc, const char *file, const char *text, nt_error *err)
+static nt_result scan_sections(nt_scenario *sc, const char *file, const char *text, int first, nt_error *err)
 {
     int line = 0;
     const char *p = text;
@@ -188,6 +211,9 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                     n = sizeof name - 1;
                 memcpy(name, a, n);
                 name[n] = 0;
+                if (nt_key_leading_zero(name))
+                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: section numbers have no leading zeros "
+                                        "(one spelling for each: [wheel.1], [caption.2])", file, line, name);
                 if (!nt_key_section_known(name))
                     return nt_error_set(err, NT_ERR_INPUT,
                                         "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N)",
@@ -199,6 +225,12 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                 if (nt_key_caption_index(name, &wheel) && wheel > NT_MAX_CAPTIONS)
                     return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d captions", file, line, name,
                                         NT_MAX_CAPTIONS);
+                char header[NT_NAME_MAX + 2], loc[NT_PATH_MAX + 16];
+                snprintf(header, sizeof header, "[%s]", name);
+                snprintf(loc, sizeof loc, "%s:%d", file, line);
+                nt_result r = record_origin(sc, first, loc, header, line, "", err);
+                if (r != NT_OK)
+                    return r;
                 note_section(sc, name);
                 /* inih drops whatever follows the ']' without a word; only a comment may. */
                 const char *rest = close + 1;
@@ -214,10 +246,13 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
     return NT_OK;
 }
 
-nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err)
+/* Debian's libinih exposes its options as process globals: set once, before the first parse
+ * (pthread_once orders those writes before every parse's reads), never written again, so
+ * parses on several threads at once share only constant settings. '#' and ';' start comments
+ * anywhere (docs/interface.md), no multi-line values (an indented line is a key of its own),
+ * long lines. */
+static void set_inih_options(void)
 {
-    /* Debian's libinih exposes its options as globals: '#' and ';' start comments anywhere
-     * (docs/interface.md), no multi-line values (an indented line is a key of its own), long lines. */
     static char comment_prefixes[] = ";#";
     ini_allow_multiline = false;
     ini_allow_inline_comments = true;
@@ -233,12 +268,19 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     ini_initial_alloc = NT_SCENARIO_MAX_LINE + 2;
     ini_stop_on_first_error = true;
     ini_allow_no_value = false;
+}
+
+nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text, nt_error *err)
+{
+    static pthread_once_t inih_once = PTHREAD_ONCE_INIT;
+    pthread_once(&inih_once, set_inih_options);
 
     snprintf(sc->record.file, sizeof sc->record.file, "%s", file);
-    nt_result r = scan_sections(sc, file, text, err);
+    int first = sc->record.key_count;
+    nt_result r = scan_sections(sc, file, text, first, err);
     if (r != NT_OK)
         return r;
-    parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err };
+    parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err, .first = first };
     int rc = ini_parse_stream(reader, &ctx, handler, &ctx);
     if (ctx.too_long)
         return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters (bytes; the limit of one line)", file,
@@ -348,10 +390,20 @@ nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, nt_error
 
 nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err)
 {
+    return nt_scenario_set_option(sc, "--set", assignment, err);
+}
+
+nt_result nt_scenario_set_option(nt_scenario *sc, const char *option, const char *assignment, nt_error *err)
+{
+    if (!sc || !option || !assignment)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: no scenario or no assignment (NULL)", option ? option : "--set");
+    if (strlen(option) >= sizeof sc->record.keys[0].option)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: an option name of at most %zu bytes", option,
+                            sizeof sc->record.keys[0].option - 1);
     const char *eq = strchr(assignment, '=');
     const char *dot = eq ? memchr(assignment, '.', (size_t)(eq - assignment)) : NULL;
     if (!eq || !dot)
-        return nt_error_set(err, NT_ERR_INPUT, "--set: expected SECTION.KEY=VALUE (got '%s')", assignment);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: expected SECTION.KEY=VALUE (got '%s')", option, assignment);
     /* The section is everything before the last dot of the name, so wheel.2.mass works. */
     const char *last = dot;
     for (const char *p = dot; p < eq; p++)
@@ -360,8 +412,8 @@ nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err
     char section[NT_NAME_MAX], name[NT_NAME_MAX];
     size_t ls = (size_t)(last - assignment), ln = (size_t)(eq - last - 1);
     if (ls >= sizeof section || ln >= sizeof name)
-        return nt_error_set(err, NT_ERR_INPUT, "--set: the key name (%zu characters before '=') is longer than %d",
-                            (size_t)(eq - assignment), NT_NAME_MAX - 1);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: the key name (%zu characters before '=') is longer than %d",
+                            option, (size_t)(eq - assignment), NT_NAME_MAX - 1);
     memcpy(section, assignment, ls);
     section[ls] = 0;
     memcpy(name, last + 1, ln);
@@ -378,10 +430,10 @@ nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err
         vl--;
     char *value = malloc(vl + 1);
     if (!value)
-        return nt_error_set(err, NT_ERR_NOMEM, "--set: out of memory");
+        return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", option);
     memcpy(value, v, vl);
     value[vl] = 0;
-    nt_result r = apply_key(sc, "--set", 0, section, name, value, err);
+    nt_result r = apply_key(sc, option, 0, -1, section, name, value, err);
     free(value);
     return r;
 }

@@ -20,20 +20,19 @@ nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const c
     va_end(ap);
     if (!rec)
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s", key, why);
+    /* the key as the user wrote it (wheel.1.speed, not wheel.1.speed_rpm), where it was written */
     int i = nt_record_key_index(rec, key);
-    if (i >= 0 && rec->keys[i].line > 0)
-        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: %s: %s", rec->file, rec->keys[i].line, key, why);
-    if (i >= 0)
-        return nt_error_set(err, NT_ERR_INPUT, "--set: %s: %s", key, why);
+    const nt_key_origin *o = i >= 0 ? &rec->keys[i] : NULL;
+    if (o && o->line > 0)
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: %s: %s", rec->file, o->line, o->key, why);
+    if (o)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", o->option[0] ? o->option : "--set", o->key, why);
     return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", rec->file, key, why);
 }
 
 int nt_record_key_index(const nt_scenario_record *rec, const char *key)
 {
-    for (int i = 0; rec && i < rec->key_count; i++)
-        if (strcmp(rec->keys[i].key, key) == 0)
-            return i;
-    return -1;
+    return nt_key_record_find(rec, key);
 }
 
 static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
@@ -108,8 +107,18 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return nt_validate_fail(rec, err, "scenario.description", "%s", why);
     if (sc->pane_count < 0 || sc->pane_count > NT_MAX_PANES)
         return nt_validate_fail(rec, err, "scenario.panes", "%d panes: 0 to %d", sc->pane_count, NT_MAX_PANES);
-    if (sc->pane_count > 0) /* a composite: its panes are validated when they are loaded */
+    if (sc->pane_count > 0) { /* a composite: its panes are validated when they are loaded */
+        /* and it has nothing else of its own: a [body] or [view] beside the panes would be ignored */
+        for (int i = 0; i < rec->key_count; i++) {
+            const nt_key_origin *o = &rec->keys[i];
+            if (o->line > 0 && strcmp(o->key, "[scenario]") != 0 && strncmp(o->key, "scenario.", 9) != 0)
+                return nt_error_set(err, NT_ERR_INPUT,
+                                    "%s:%d: %s: a composite (scenario.panes) has only [scenario] (title, description, "
+                                    "duration, panes): put it in the panes' files, or --set it for every pane",
+                                    rec->file, o->line, o->key);
+        }
         return nt_validate_duration(rec, sc->physics.duration, err);
+    }
     nt_result r;
     if ((r = nt_validate_physics(rec, &sc->physics, err)) != NT_OK)
         return r;

@@ -45,8 +45,12 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
     for (int k = 0; k < def->set_count; k++)
         if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
             return err->code;
-    if (def->duration > 0.0)
-        sc->physics.duration = def->duration;
+    if (def->duration > 0.0) { /* blamed on --duration, not on the file's duration line */
+        char set[64];
+        snprintf(set, sizeof set, "scenario.duration=%.17g", def->duration);
+        if (nt_scenario_set_option(sc, "--duration", set, err) != NT_OK)
+            return err->code;
+    }
     return nt_scenario_validate(sc, err);
 }
 
