@@ -112,7 +112,7 @@ for src in "${examples[@]}"; do
 done
 if [ -x pc_precession_still ]; then
     check_still pkgconfig_shared env LD_LIBRARY_PATH="$P/$libdir" ./pc_precession_still
-    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_precession_still | grep -q "$P/$libdir/libnutate.so"; then echo "ok   pkg-config: linked the installed libnutate.so"
+    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_precession_still | grep "$P/$libdir/libnutate.so" >/dev/null; then echo "ok   pkg-config: linked the installed libnutate.so"
     else echo "FAILED: pc_precession_still does not load $P/$libdir/libnutate.so"; fail=1; fi
 fi
 if [ -x pc_cubesat_wheels ]; then
