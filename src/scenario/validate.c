@@ -20,26 +20,25 @@ nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const c
     va_end(ap);
     if (!rec)
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s", key, why);
+    /* the key as the user wrote it (wheel.1.speed, not wheel.1.speed_rpm), where it was written */
     int i = nt_record_key_index(rec, key);
-    if (i >= 0 && rec->keys[i].line > 0)
-        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: %s: %s", rec->file, rec->keys[i].line, key, why);
-    if (i >= 0)
-        return nt_error_set(err, NT_ERR_INPUT, "--set: %s: %s", key, why);
+    const nt_key_origin *o = i >= 0 ? &rec->keys[i] : NULL;
+    if (o && o->line > 0)
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: %s: %s", rec->file, o->line, o->key, why);
+    if (o)
+        return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", o->option[0] ? o->option : "--set", o->key, why);
     return nt_error_set(err, NT_ERR_INPUT, "%s: %s: %s", rec->file, key, why);
 }
 
 int nt_record_key_index(const nt_scenario_record *rec, const char *key)
 {
-    for (int i = 0; rec && i < rec->key_count; i++)
-        if (strcmp(rec->keys[i].key, key) == 0)
-            return i;
-    return -1;
+    return nt_key_record_find(rec, key);
 }
 
 /* The physics, as nt_physics_validate checks it, and what only a file can get wrong: [wheel.N]
  * sections with a gap, a tolerance written as 0 (in C, 0 is the model kind's). Its message,
- * "key: why", gets the line where the key was set; a file that gave the orbit's altitude after
- * (or instead of) its radius is told about the altitude. */
+ * "key: why", gets the line where the key was set, and the key as the file wrote it (a file
+ * that gave the orbit's altitude is told about the altitude: nt_key_record_find). */
 static nt_result validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err)
 {
     char key[NT_NAME_MAX];
@@ -62,9 +61,6 @@ static nt_result validate_physics(const nt_scenario_record *rec, const nt_physic
     if (!colon || (size_t)(colon - e.message) >= sizeof key)
         return nt_validate_fail(rec, err, "physics", "%s", e.message);
     snprintf(key, sizeof key, "%.*s", (int)(colon - e.message), e.message);
-    if (strcmp(key, "orbit.radius") == 0
-        && nt_record_key_index(rec, "orbit.altitude") > nt_record_key_index(rec, "orbit.radius"))
-        snprintf(key, sizeof key, "orbit.altitude");
     return nt_validate_fail(rec, err, key, "%s", colon + 2);
 }
 
@@ -112,16 +108,18 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
 {
     const nt_view_def *v = &sc->view;
     if (!nonnegative(v->trace_seconds))
-        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be >= 0 s");
+        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be a finite number of s >= 0 (got %g)", v->trace_seconds);
     if (!nonnegative(v->camera_distance))
-        return nt_validate_fail(&sc->record, err, "view.camera_distance", "must be >= 0 m (0: automatic)");
+        return nt_validate_fail(&sc->record, err, "view.camera_distance", "must be a finite number of m >= 0 (0: automatic; got %g)",
+                                v->camera_distance);
     if (!isfinite(v->azimuth))
         return nt_validate_fail(&sc->record, err, "view.azimuth_deg", "must be finite");
     if (!(fabs(v->elevation) <= NT_PI / 2.0))
-        return nt_validate_fail(&sc->record, err, "view.elevation_deg", "must be within -90..90");
+        return nt_validate_fail(&sc->record, err, "view.elevation_deg", "must be within -90..90 (got %g)",
+                                v->elevation * 180.0 / NT_PI);
     if (!nonnegative(v->time_scale) || v->time_scale > 1.0e7)
         return nt_validate_fail(&sc->record, err, "view.time_scale",
-                                "must be >= 0 simulated s per video s (0: automatic)");
+                                "must be in [0, 1e7] simulated s per video s (0: automatic; got %g)", v->time_scale);
     if (!(v->magnify > 0.0) || v->magnify > 1.0e9)
         return nt_validate_fail(&sc->record, err, "view.magnify",
                                 "must be a factor in (0, 1e9] (1: the motion as it is)");
@@ -149,6 +147,15 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return nt_validate_fail(rec, err, "scenario.panes", "%d panes: 0 to %d", sc->pane_count, NT_MAX_PANES);
     nt_result r;
     if (sc->pane_count > 0) { /* a composite: its panes are validated when they are loaded */
+        /* and it has nothing else of its own: a [body] or [view] beside the panes would be ignored */
+        for (int i = 0; i < rec->key_count; i++) {
+            const nt_key_origin *o = &rec->keys[i];
+            if (o->line > 0 && strcmp(o->key, "[scenario]") != 0 && strncmp(o->key, "scenario.", 9) != 0)
+                return nt_error_set(err, NT_ERR_INPUT,
+                                    "%s:%d: %s: a composite (scenario.panes) has only [scenario] (title, description, "
+                                    "duration, panes): put it in the panes' files, or --set it for every pane",
+                                    rec->file, o->line, o->key);
+        }
         nt_physics_def own = nt_physics_def_default(); /* its duration alone is its own */
         own.duration = sc->physics.duration;
         return validate_physics(rec, &own, err);
