@@ -228,8 +228,62 @@ static void test_scene_traces_end_at_the_tips(void)
     nt_trajectory_destroy(&traj);
 }
 
+/* What the physics does stays visible: in Explorer I's flat spin omega lies along h and is set
+ * beside h's shaft (parallel to omega, across the line of sight, NT_SCENE_OMEGA_BESIDE hull sizes
+ * off); the damper is a ball at the CM, labelled; in the orbit camera the nadir arrow lies
+ * outside the Earth and points down at the satellite. */
+static void test_scene_flat_spin_damper_and_nadir(void)
+{
+    fixture_run r;
+    ENSURE(fixture_run_open(&r, "explorer1", 240.0, 10.0));
+    if (!r.model)
+        return;
+    nt_scene_layout lay;
+    nt_scene s = { 0 };
+    nt_error err = { 0 };
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 235.0, &s, &err), &err);
+    ENSURE(s.h_arrow >= 0 && s.omega_arrow >= 0);
+    if (s.h_arrow >= 0 && s.omega_arrow >= 0) {
+        const nt_scene_arrow *w = &s.arrows[s.omega_arrow];
+        nt_vec3 h = s.arrows[s.h_arrow].tip, view = nt_vec3_sub(s.camera.target, s.camera.eye);
+        ENSURE_NEAR(nt_vec3_norm(w->origin), NT_SCENE_OMEGA_BESIDE * lay.body_size, 1e-9 * lay.body_size);
+        ENSURE_NEAR(nt_vec3_dot(w->origin, h), 0.0, 1e-9 * nt_vec3_norm(h) * lay.body_size);
+        ENSURE_NEAR(nt_vec3_dot(w->origin, view), 0.0, 1e-9 * nt_vec3_norm(view) * lay.body_size);
+        ENSURE(nt_vec3_angle(nt_vec3_sub(w->tip, w->origin), h) < 0.05);
+    }
+    int balls = 0, named = 0;
+    for (int i = 0; i < s.mesh_count; i++)
+        balls += s.meshes[i].kind == NT_MESH_SPHERE && nt_vec3_norm(s.meshes[i].position) < 1e-12;
+    for (int i = 0; i < s.label_count; i++)
+        named += strcmp(s.labels[i].text, "damper") == 0;
+    ENSURE(balls == 1 && named == 1);
+    /* Early on (nutation 16 deg) omega is far from h: drawn from the CM as before. */
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 1.0, &s, &err), &err);
+    ENSURE(s.omega_arrow >= 0 && nt_vec3_norm(s.arrows[s.omega_arrow].origin) == 0.0);
+    fixture_run_close(&r);
+
+    ENSURE(fixture_run_open(&r, "gravity-gradient", 600.0, 1.0));
+    if (!r.model)
+        return;
+    r.sc.view.camera = NT_VIEW_CAMERA_ORBIT;
+    ENSURE_OK(nt_scene_layout_compute(&r.sc, r.model, &r.traj, 16.0 / 9.0, &lay, &err), &err);
+    ENSURE_OK(nt_scene_build(&lay, &r.sc, &r.traj, 100.0, &s, &err), &err);
+    ENSURE(s.nadir_arrow >= 0);
+    if (s.nadir_arrow >= 0) {
+        const nt_scene_arrow *a = &s.arrows[s.nadir_arrow];
+        double re = 6378137.0, rn = nt_vec3_norm(s.sample.r);
+        ENSURE(nt_vec3_norm(a->tip) > re && nt_vec3_norm(a->origin) > nt_vec3_norm(a->tip));
+        ENSURE(nt_vec3_angle(nt_vec3_sub(a->tip, a->origin), nt_vec3_scale(s.sample.r, -1.0)) < 1e-6);
+        ENSURE(nt_vec3_norm(a->tip) > rn); /* above the satellite, pointing down at it */
+    }
+    nt_scene_destroy(&s);
+    fixture_run_close(&r);
+}
+
 int main(void)
 {
+    RUN(test_scene_flat_spin_damper_and_nadir);
     RUN(test_scene_camera_frames_all_geometry);
     RUN(test_scene_h_arrow_along_h_and_pose_is_q);
     RUN(test_scene_interpolates_between_samples);

@@ -233,6 +233,14 @@ typedef struct nt_scene {
     int storage_capacity;   /* points */
 } nt_scene;
 
+/* omega whose tip lies within NT_SCENE_OMEGA_HIDDEN hull sizes of h's axis (inside h's shaft:
+ * a flat spin, a pure spin) is drawn beside that shaft, NT_SCENE_OMEGA_BESIDE hull sizes across
+ * the line of sight, so that both arrows read; the damper is a ball of NT_SCENE_DAMPER_RADIUS of
+ * the hull's smallest half extent at its CM. */
+#define NT_SCENE_OMEGA_HIDDEN 0.05
+#define NT_SCENE_OMEGA_BESIDE 0.09
+#define NT_SCENE_DAMPER_RADIUS 0.55
+
 /* The colours of one theme, shared by the scene, the renderer, the overlay and the plots. */
 #define NT_PALETTE_SERIES 6
 typedef struct nt_palette {

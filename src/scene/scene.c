@@ -127,8 +127,9 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     nt_scene_hull hull;
     nt_scene_hull_shape(&sc->physics.body, &hull);
     nt_quat rot = nt_quat_mul(pose, hull.axes);
-    /* With wheels inside, the hull is see-through so the wheels show. */
-    bool see_through = sc->physics.wheel_count > 0;
+    /* With wheels or a damper inside, the hull is see-through so that they show. */
+    bool damper = sc->physics.damper.enabled;
+    bool see_through = sc->physics.wheel_count > 0 || damper;
     nt_color c = pal->hull;
     if (see_through)  /* fainter still where the wheels' imbalance marks are the point */
         c.a = nt_physics_has_imbalance(&sc->physics) ? 0.24f : 0.38f;
@@ -155,6 +156,17 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         add_mesh(s, NT_MESH_CYLINDER, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.length }, c,
                  NT_PATTERN_HULL, see_through);
         break;
+    }
+    if (damper) {
+        /* The spherical damper at the hull's CM (its fluid turns against the hull and takes
+         * the energy): a copper ball, NT_SCENE_DAMPER_RADIUS of the hull's smallest half
+         * extent, labelled. */
+        double e = fmin(hull.half_extent.x, fmin(hull.half_extent.y, hull.half_extent.z));
+        double r = NT_SCENE_DAMPER_RADIUS * e;
+        add_mesh(s, NT_MESH_SPHERE, nt_quat_rotate(pose, nt_vec3_zero()), rot, (nt_vec3){ r, r, r }, pal->wheel,
+                 NT_PATTERN_NONE, false);
+        if (sc->view.show_labels)
+            add_label(s, "damper", nt_quat_rotate(rot, (nt_vec3){ r, 0, 0 }), pal->text_dim);
     }
     bool static_named = false, dynamic_named = false;
     for (int w = 0; w < sc->physics.wheel_count; w++) {
@@ -699,11 +711,21 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     nt_color cols[3] = { pal->text, pal->axis[1], { 0.45f, 0.75f, 1.00f, 1.0f } };
     double len = 0.22 * rn;
     for (int a = 0; a < 3; a++) {
-        nt_vec3 e = { a == 0, a == 1, a == 2 };
-        nt_vec3 tip = nt_vec3_madd(smp->r, nt_quat_rotate(ql, e), len);
-        add_arrow(s, smp->r, tip, 0.006 * rn, cols[a]);
+        nt_vec3 e = nt_quat_rotate(ql, (nt_vec3){ a == 0, a == 1, a == 2 });
+        nt_vec3 from = smp->r, tip = nt_vec3_madd(smp->r, e, len), label_at = tip;
+        if (a == 2) {
+            /* Nadir points into the Earth, which would hide it: drawn on the zenith side
+             * instead, pointing down at the satellite, labelled at its tail. */
+            double gap = 0.1 * rn;
+            from = nt_vec3_madd(smp->r, e, -(gap + 0.7 * len));
+            tip = nt_vec3_madd(smp->r, e, -gap);
+            label_at = from;
+        }
+        int id = add_arrow(s, from, tip, (a == 2 ? 0.011 : 0.006) * rn, cols[a]);
+        if (a == 2)
+            s->nadir_arrow = id;
         if (sc->view.show_labels && a != 1)
-            add_label(s, names[a], tip, cols[a]);
+            add_label(s, names[a], label_at, cols[a]);
     }
 }
 
@@ -772,8 +794,21 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     nt_vec3 wt = omega_tip(l, smp);
     if (sc->view.show_omega && nt_vec3_norm(wt) > 1e-3 * l->body_size) {
         /* Thinner than h, with a dark rim, and lifted towards the camera by h's radius plus
-         * its own: when omega is (nearly) along h it shows over h's shaft instead of inside. */
-        s->omega_arrow = add_arrow(s, o, wt, 0.014 * l->body_size, pal->omega);
+         * its own: when omega is (nearly) along h it shows over h's shaft instead of inside.
+         * When its tip lies within h's shaft (a flat spin, a pure spin: closer to h's axis than
+         * NT_SCENE_OMEGA_HIDDEN hull sizes) it is also set beside that shaft, across the line of
+         * sight, so that both arrows read whole; otherwise it stays on the cones' apex. */
+        nt_vec3 wo = o;
+        double off_axis = nt_vec3_norm(wt) * sin(nt_vec3_angle(wt, smp->h));
+        if (s->h_arrow >= 0 && off_axis < NT_SCENE_OMEGA_HIDDEN * l->body_size) {
+            nt_vec3 view = nt_vec3_sub(s->camera.target, s->camera.eye);
+            nt_vec3 side = nt_vec3_cross(smp->h, view);
+            if (nt_vec3_norm(side) > 0.0) {
+                wo = nt_vec3_scale(nt_vec3_normalize(side), NT_SCENE_OMEGA_BESIDE * l->body_size);
+                wt = nt_vec3_add(wt, wo);
+            }
+        }
+        s->omega_arrow = add_arrow(s, wo, wt, 0.014 * l->body_size, pal->omega);
         if (s->omega_arrow >= 0) {
             s->arrows[s->omega_arrow].outline = true;
             s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
