@@ -281,8 +281,71 @@ static void test_scene_flat_spin_damper_and_nadir(void)
     fixture_run_close(&r);
 }
 
+/* [camera.N] keyframes: at each keyframe the camera looks from its azimuth and elevation at its
+ * target, half way between two keyframes it is half way (smoothstep), before the first it eases
+ * from the view's own; [annotation.N]: a leader label at the point it follows, only in its window. */
+static void test_scene_camera_keys_and_annotations(void)
+{
+    nt_scenario sc;
+    nt_trajectory traj;
+    nt_scene_layout lay;
+    nt_scene s = { 0 };
+    nt_error err = { 0 };
+    cylinder_scenario(&sc, 1.0, 0.6);
+    fixture_axisym_trajectory(28.0, 50.0, 0.6, 2.0, 1.0 / 30.0, 301, &traj);
+    sc.camera_key_count = 2;
+    sc.camera_keys[0] = nt_camera_key_def_default();
+    sc.camera_keys[0].t = 4.0;
+    sc.camera_keys[0].azimuth = 90.0 * NT_PI / 180.0;
+    sc.camera_keys[1] = nt_camera_key_def_default();
+    sc.camera_keys[1].t = 8.0;
+    sc.camera_keys[1].elevation = 60.0 * NT_PI / 180.0;
+    sc.camera_keys[1].target = NT_CAMERA_TARGET_H;
+    sc.camera_keys[1].distance = 25.0;
+    sc.annotation_count = 1;
+    sc.annotations[0] = (nt_annotation_def){ .t = 2.0, .duration = 3.0, .text = "the spin axis", .at = "axis.3" };
+    ENSURE_OK(nt_scenario_validate(&sc, &err), &err);
+    ENSURE_OK(nt_scene_layout_compute(&sc, NULL, &traj, 16.0 / 9.0, &lay, &err), &err);
+    nt_vec3 e1 = { 1, 0, 0 };
+    e1 = nt_vec3_normalize(nt_vec3_sub(e1, nt_vec3_scale(lay.up, nt_vec3_dot(lay.up, e1))));
+    nt_vec3 e2 = nt_vec3_cross(lay.up, e1);
+    const double times[4] = { 0.0, 2.0, 4.0, 8.0 };
+    const double want_az[4] = { 30.0, 60.0, 90.0, 90.0 }, want_el[4] = { 20.0, 20.0, 20.0, 60.0 };
+    for (int k = 0; k < 4; k++) {
+        ENSURE_OK(nt_scene_build(&lay, &sc, &traj, times[k], &s, &err), &err);
+        nt_vec3 d = nt_vec3_normalize(nt_vec3_sub(s.camera.eye, s.camera.target));
+        double el = asin(nt_vec3_dot(d, lay.up)) * 180.0 / NT_PI;
+        double az = atan2(nt_vec3_dot(d, e2), nt_vec3_dot(d, e1)) * 180.0 / NT_PI;
+        ENSURE_MSG(fabs(az - want_az[k]) < 1e-9 && fabs(el - want_el[k]) < 1e-9, "t %g: az %.9f el %.9f, want %g %g",
+                   times[k], az, el, want_az[k], want_el[k]);
+        ENSURE(nt_vec3_dot(s.camera.up, d) < 1e-12 && fabs(nt_vec3_norm(s.camera.up) - 1.0) < 1e-12);
+        int leaders = 0;
+        for (int i = 0; i < s.label_count; i++)
+            leaders += s.labels[i].leader && strcmp(s.labels[i].text, "the spin axis") == 0;
+        ENSURE_MSG(leaders == (times[k] >= 2.0 && times[k] <= 5.0), "t %g: %d annotations", times[k], leaders);
+    }
+    /* At the last keyframe: 25 m from h's tip. */
+    double hn = nt_vec3_norm(s.sample.h);
+    nt_vec3 htip = nt_vec3_scale(s.sample.h, lay.h_length / hn);
+    ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(s.camera.target, htip)), 0.0, 1e-9);
+    ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(s.camera.eye, s.camera.target)), 25.0, 1e-9);
+    /* A keyframe out of order, an elevation past 90, an anchor that is none: refused. */
+    sc.camera_keys[1].t = 3.0;
+    ENSURE(nt_scenario_validate(&sc, &err) == NT_ERR_INPUT && strstr(err.message, "time order"));
+    sc.camera_keys[1].t = 8.0;
+    sc.camera_keys[1].elevation = 2.0;
+    ENSURE(nt_scenario_validate(&sc, &err) == NT_ERR_INPUT && strstr(err.message, "-90..90"));
+    sc.camera_keys[1].elevation = 1.0;
+    snprintf(sc.annotations[0].at, sizeof sc.annotations[0].at, "axis.4");
+    ENSURE(nt_scenario_validate(&sc, &err) == NT_ERR_INPUT && strstr(err.message, "annotation.1.at"));
+    ENSURE(nt_scene_camera_at(NULL, &sc, &s.sample, 0.0, &s.camera, &err) == NT_ERR_INPUT);
+    nt_scene_destroy(&s);
+    nt_trajectory_destroy(&traj);
+}
+
 int main(void)
 {
+    RUN(test_scene_camera_keys_and_annotations);
     RUN(test_scene_flat_spin_damper_and_nadir);
     RUN(test_scene_camera_frames_all_geometry);
     RUN(test_scene_h_arrow_along_h_and_pose_is_q);

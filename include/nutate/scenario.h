@@ -145,6 +145,40 @@ typedef struct nt_caption_def {
     int position;            /* nt_caption_position */
 } nt_caption_def;
 
+/* A camera keyframe ([camera.N]): at t the inertial (or momentum) camera looks from azimuth
+ * and elevation (as view.azimuth_deg, view.elevation_deg) at its target from `distance`;
+ * between keyframes it eases in and out (smoothstep in time), from t = 0's view before the
+ * first. A value not given holds the previous keyframe's (NaN, target -1). */
+#define NT_MAX_CAMERA_KEYS 16
+typedef enum nt_camera_target {
+    NT_CAMERA_TARGET_ORIGIN,  /* the point the view frames by default: the centre of all it draws */
+    NT_CAMERA_TARGET_BODY,    /* the hull's centre */
+    NT_CAMERA_TARGET_H        /* h's tip */
+} nt_camera_target;
+typedef struct nt_camera_key_def {
+    double t;          /* s of simulated time */
+    double azimuth;    /* rad; NaN: the previous keyframe's */
+    double elevation;  /* rad, -pi/2..pi/2; NaN: the previous keyframe's */
+    double distance;   /* m from the target; 0: the view's own fit; NaN: the previous keyframe's */
+    int target;        /* nt_camera_target; -1: the previous keyframe's */
+} nt_camera_key_def;
+
+/* An annotation ([annotation.N]): from t for `duration` (s simulated; 0: to the end) a text with
+ * a leader line to a point that moves with the body: `at` is "h", "omega", "axis.1".."axis.3"
+ * (the tip of that arrow) or three numbers, a body-frame point in m. */
+#define NT_MAX_ANNOTATIONS 16
+typedef struct nt_annotation_def {
+    double t;                 /* s of simulated time */
+    double duration;          /* s of simulated time; 0: to the end of the run */
+    char text[NT_TEXT_MAX];   /* UTF-8 */
+    char at[NT_NAME_MAX];     /* what it points at (above) */
+} nt_annotation_def;
+/* What an annotation's `at` names. */
+typedef enum nt_annotation_anchor { NT_ANCHOR_POINT, NT_ANCHOR_H, NT_ANCHOR_OMEGA, NT_ANCHOR_AXIS } nt_annotation_anchor;
+/* Reads `at`: the kind, the axis index 0..2 (NT_ANCHOR_AXIS) and the body-frame point (m,
+ * NT_ANCHOR_POINT). false when it is none of those. */
+NT_API bool nt_annotation_anchor_parse(const char *at, nt_annotation_anchor *kind, int *axis, nt_vec3 *point);
+
 /* What the physics needs: one satellite (hull, wheels, damper, controller, orbit), its start,
  * and how long and how it is integrated. nt_model_create builds a model from this alone; a C
  * user fills one from nt_physics_def_default() with designated initialisers:
@@ -181,6 +215,8 @@ typedef struct nt_scenario_record {
     bool duration_given;               /* [scenario] duration was set */
     bool wheel_defined[NT_MAX_WHEELS]; /* [wheel.N] sections seen */
     bool caption_defined[NT_MAX_CAPTIONS]; /* [caption.N] sections seen */
+    bool camera_defined[NT_MAX_CAMERA_KEYS]; /* [camera.N] sections seen */
+    bool annotation_defined[NT_MAX_ANNOTATIONS]; /* [annotation.N] sections seen */
     int key_count;
     nt_key_origin keys[NT_MAX_KEYS];
 } nt_scenario_record;
@@ -200,6 +236,10 @@ typedef struct nt_scenario {
     nt_caption_def captions[NT_MAX_CAPTIONS];
     int pane_count;                  /* a composite's panes: presets or paths relative to this file */
     char panes[NT_MAX_PANES][NT_PATH_MAX];
+    int camera_key_count;            /* highest N of the [camera.N] sections */
+    nt_camera_key_def camera_keys[NT_MAX_CAMERA_KEYS];
+    int annotation_count;            /* highest N of the [annotation.N] sections */
+    nt_annotation_def annotations[NT_MAX_ANNOTATIONS];
     nt_scenario_record record;
 } nt_scenario;
 
@@ -222,6 +262,8 @@ NT_API nt_orbit_def nt_orbit_def_default(void);
 NT_API nt_integrator_def nt_integrator_def_default(void);
 /* At t = 0 with no text (a caption without text is not shown). */
 NT_API nt_caption_def nt_caption_def_default(void);
+/* At t = 0, every value the previous keyframe's (NaN, target -1). */
+NT_API nt_camera_key_def nt_camera_key_def_default(void);
 /* A 20 s torque-free run of the default body, no wheels, no orbit; DOP853 at the model
  * kind's tolerances (integrator rtol and atol 0). */
 NT_API nt_physics_def nt_physics_def_default(void);

@@ -130,9 +130,10 @@ typedef struct nt_scene_cone {
 } nt_scene_cone;
 
 typedef struct nt_scene_label {
-    char text[40];      /* UTF-8 */
+    char text[96];      /* UTF-8 (an annotation's cut at a character boundary) */
     nt_vec3 anchor;     /* m, display frame: the point the label names */
     nt_color color;
+    bool leader;        /* an annotation: set off from its anchor, with a line to it */
 } nt_scene_label;
 
 typedef struct nt_camera {
@@ -240,6 +241,14 @@ typedef struct nt_scene {
 #define NT_SCENE_OMEGA_HIDDEN 0.05
 #define NT_SCENE_OMEGA_BESIDE 0.09
 #define NT_SCENE_DAMPER_RADIUS 0.55
+
+/* The camera at time t (s) under the scenario's [camera.N] keyframes (scenario.h): from the
+ * view's own at t = 0 to each keyframe's azimuth, elevation, distance and target in turn, eased
+ * in and out (smoothstep in time), held after the last. The layout's camera as it is when there
+ * are no keyframes or the camera is not inertial or momentum (body, lvlh and orbit cameras
+ * have their own rules). NT_ERR_INPUT for NULLs. */
+NT_API nt_result nt_scene_camera_at(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, double t,
+                                    nt_camera *dest, nt_error *err);
 
 /* The colours of one theme, shared by the scene, the renderer, the overlay and the plots. */
 #define NT_PALETTE_SERIES 6

@@ -441,6 +441,7 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
 typedef struct label_place {
     bool drawn, bold;
     double x, y, size;     /* px: baseline start, font size */
+    double ax, ay;         /* px: the anchor, where an annotation's leader line ends */
     nt_overlay_box box;    /* px, ink box */
 } label_place;
 
@@ -471,11 +472,15 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
         sy += p->y;
         bool word = strlen(l->text) > 3;
         q->bold = !word;
-        q->size = word ? fmax(9.0, 0.68 * label_fs) : label_fs;
+        q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : label_fs;
+        q->ax = sx;
+        q->ay = sy;
         set_font(ov, cr, q->bold, q->size);
         cairo_text_extents_t e;
         cairo_text_extents(cr, l->text, &e);
-        double fs = q->size, gap = 0.35 * fs;
+        double fs = q->size, gap = (l->leader ? 2.2 : 0.35) * fs; /* an annotation stands off, on its leader */
+        if (l->leader)
+            sy -= 1.6 * fs;
         double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.x_advance, sy - 0.25 * fs },
                               { sx + gap, sy + 0.95 * fs }, { sx - gap - e.x_advance, sy + 0.95 * fs },
                               { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
@@ -583,6 +588,24 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
             if (!lp[i].drawn)
                 continue;
             set_font(ov, cr, lp[i].bold, lp[i].size);
+            if (p->scene->labels[i].leader) {
+                /* The leader: from the anchor to the nearest point of the text's box, a dot at the anchor. */
+                const nt_overlay_box *b = &lp[i].box;
+                double ex = fmin(fmax(lp[i].ax, b->x0 - 2.0), b->x1 + 2.0), ey = fmin(fmax(lp[i].ay, b->y0 - 2.0), b->y1 + 2.0);
+                nt_color c = p->scene->labels[i].color;
+                cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
+                cairo_set_source_rgba(cr, pal->halo.r, pal->halo.g, pal->halo.b, 0.8);
+                cairo_move_to(cr, lp[i].ax, lp[i].ay);
+                cairo_line_to(cr, ex, ey);
+                cairo_stroke(cr);
+                cairo_set_line_width(cr, fmax(0.8, 1.0 * k));
+                cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.9);
+                cairo_move_to(cr, lp[i].ax, lp[i].ay);
+                cairo_line_to(cr, ex, ey);
+                cairo_stroke(cr);
+                cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
+                cairo_fill(cr);
+            }
             outlined_text(cr, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
         }
     }

@@ -1,5 +1,6 @@
 /* nutate — the defaults of a scenario and of its parts: what the parser starts from, and what a
  * C user starts from with designated initialisers (include/nutate/scenario.h). */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -48,6 +49,11 @@ nt_integrator_def nt_integrator_def_default(void)
 {
     /* rtol, atol 0: the model kind's (nt_model_integrator) */
     return (nt_integrator_def){ .method = NT_METHOD_DOP853, .rtol = 0.0, .atol = 0.0, .step = 0.0 };
+}
+
+nt_camera_key_def nt_camera_key_def_default(void)
+{
+    return (nt_camera_key_def){ .t = 0.0, .azimuth = NAN, .elevation = NAN, .distance = NAN, .target = -1 };
 }
 
 nt_caption_def nt_caption_def_default(void)

@@ -27,6 +27,7 @@ static const char *const method_names[] = { "rk4", "dopri5", "dop853", NULL };
 static const char *const theme_names[] = { "dark", "light", NULL };
 static const char *const camera_names[] = { "auto", "inertial", "body", "momentum", "lvlh", "orbit", NULL };
 static const char *const caption_position_names[] = { "bottom", "top", "center", NULL };
+static const char *const camera_target_names[] = { "origin", "body", "h", NULL };
 
 #define SC(field) offsetof(nt_scenario, field)
 #define WH(field) offsetof(nt_wheel_def, field)
@@ -96,6 +97,27 @@ static const nt_key_spec caption_keys[] = {
     { NULL, NULL, 0, 0, 0, NULL },
 };
 
+/* Keys of each [camera.N]; offsets into nt_camera_key_def. */
+#define CK(field) offsetof(nt_camera_key_def, field)
+static const nt_key_spec camera_keys[] = {
+    { "camera", "t", NT_KEY_DOUBLE, CK(t), 1.0, NULL },
+    { "camera", "azimuth_deg", NT_KEY_DOUBLE, CK(azimuth), DEG, NULL },
+    { "camera", "elevation_deg", NT_KEY_DOUBLE, CK(elevation), DEG, NULL },
+    { "camera", "distance", NT_KEY_DOUBLE, CK(distance), 1.0, NULL },
+    { "camera", "target", NT_KEY_ENUM, CK(target), 0, camera_target_names },
+    { NULL, NULL, 0, 0, 0, NULL },
+};
+
+/* Keys of each [annotation.N]; offsets into nt_annotation_def. */
+#define AN(field) offsetof(nt_annotation_def, field)
+static const nt_key_spec annotation_keys[] = {
+    { "annotation", "t", NT_KEY_DOUBLE, AN(t), 1.0, NULL },
+    { "annotation", "duration", NT_KEY_DOUBLE, AN(duration), 1.0, NULL },
+    { "annotation", "text", NT_KEY_STRING, AN(text), sizeof(((nt_annotation_def *)0)->text), NULL },
+    { "annotation", "at", NT_KEY_STRING, AN(at), sizeof(((nt_annotation_def *)0)->at), NULL },
+    { NULL, NULL, 0, 0, 0, NULL },
+};
+
 /* Keys of each [wheel.N]; offsets into nt_wheel_def. */
 static const nt_key_spec wheel_keys[] = {
     { "wheel", "axis", NT_KEY_VEC3, WH(axis), 1.0, NULL },
@@ -125,7 +147,8 @@ bool nt_key_section_known(const char *section)
         if (strcmp(section, section_names[i]) == 0)
             return true;
     int n;
-    return nt_key_wheel_index(section, &n) || nt_key_caption_index(section, &n);
+    return nt_key_wheel_index(section, &n) || nt_key_caption_index(section, &n) || nt_key_camera_index(section, &n) ||
+           nt_key_annotation_index(section, &n);
 }
 
 static bool numbered_section(const char *section, const char *prefix, int *index)
@@ -156,6 +179,31 @@ bool nt_key_caption_index(const char *section, int *index)
     return numbered_section(section, "caption.", index);
 }
 
+bool nt_key_camera_index(const char *section, int *index)
+{
+    return numbered_section(section, "camera.", index);
+}
+
+bool nt_key_annotation_index(const char *section, int *index)
+{
+    return numbered_section(section, "annotation.", index);
+}
+
+void nt_key_section_begin(nt_scenario *sc, const char *section)
+{
+    int n;
+    if (nt_key_camera_index(section, &n) && n <= NT_MAX_CAMERA_KEYS && !sc->record.camera_defined[n - 1]) {
+        sc->camera_keys[n - 1] = nt_camera_key_def_default(); /* values not given hold the previous key's */
+        sc->record.camera_defined[n - 1] = true;
+        if (n > sc->camera_key_count)
+            sc->camera_key_count = n;
+    } else if (nt_key_annotation_index(section, &n) && n <= NT_MAX_ANNOTATIONS) {
+        sc->record.annotation_defined[n - 1] = true;
+        if (n > sc->annotation_count)
+            sc->annotation_count = n;
+    }
+}
+
 /* The key table and its section name for a section ("wheel" for [wheel.N], ...). */
 static const nt_key_spec *table_of(const char *section, const char **sec)
 {
@@ -168,6 +216,14 @@ static const nt_key_spec *table_of(const char *section, const char **sec)
     if (nt_key_caption_index(section, &n)) {
         *sec = "caption";
         return caption_keys;
+    }
+    if (nt_key_camera_index(section, &n)) {
+        *sec = "camera";
+        return camera_keys;
+    }
+    if (nt_key_annotation_index(section, &n)) {
+        *sec = "annotation";
+        return annotation_keys;
     }
     return scenario_keys;
 }
@@ -308,6 +364,19 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
             return false;
         }
         base = (char *)&sc->captions[wheel - 1];
+    } else if (nt_key_camera_index(section, &wheel)) {
+        if (wheel > NT_MAX_CAMERA_KEYS) {
+            snprintf(why, why_size, "at most %d camera keyframes", NT_MAX_CAMERA_KEYS);
+            return false;
+        }
+        nt_key_section_begin(sc, section);
+        base = (char *)&sc->camera_keys[wheel - 1];
+    } else if (nt_key_annotation_index(section, &wheel)) {
+        if (wheel > NT_MAX_ANNOTATIONS) {
+            snprintf(why, why_size, "at most %d annotations", NT_MAX_ANNOTATIONS);
+            return false;
+        }
+        base = (char *)&sc->annotations[wheel - 1];
     }
     void *field = base + k->offset;
     double v[6];

@@ -36,6 +36,10 @@ typedef struct nt_key_spec {
 bool nt_key_section_known(const char *section);
 bool nt_key_wheel_index(const char *section, int *index);
 bool nt_key_caption_index(const char *section, int *index); /* [caption.N], N >= 1 */
+bool nt_key_camera_index(const char *section, int *index);  /* [camera.N], N >= 1 */
+bool nt_key_annotation_index(const char *section, int *index); /* [annotation.N], N >= 1 */
+/* Notes a [camera.N] or [annotation.N] as seen (a camera keyframe starts from its defaults). */
+void nt_key_section_begin(nt_scenario *sc, const char *section);
 const nt_key_spec *nt_key_find(const char *section, const char *name);
 /* Comma-separated names of a section's keys, for "unknown key" messages. */
 void nt_key_list(const char *section, char *dest, size_t size);

@@ -55,6 +55,8 @@ static void note_section(nt_scenario *sc, const char *section)
         sc->record.caption_defined[wheel - 1] = true;
         if (wheel > sc->caption_count)
             sc->caption_count = wheel;
+    } else {
+        nt_key_section_begin(sc, section);
     }
 }
 
@@ -74,7 +76,7 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, const c
         if (strncmp(section, "wheel", 5) == 0 && !nt_key_wheel_index(section, &wheel))
             return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: unknown section (wheels are [wheel.1], [wheel.2], ...)", loc, section);
         return nt_error_set(err, NT_ERR_INPUT,
-                            "%s: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N)",
+                            "%s: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
                             loc, section);
     }
     const nt_key_spec *k = nt_key_find(section, name);
@@ -190,7 +192,7 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                 name[n] = 0;
                 if (!nt_key_section_known(name))
                     return nt_error_set(err, NT_ERR_INPUT,
-                                        "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N)",
+                                        "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
                                         file, line, name);
                 int wheel;
                 if (nt_key_wheel_index(name, &wheel) && wheel > NT_MAX_WHEELS)
@@ -199,6 +201,10 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                 if (nt_key_caption_index(name, &wheel) && wheel > NT_MAX_CAPTIONS)
                     return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d captions", file, line, name,
                                         NT_MAX_CAPTIONS);
+                if ((nt_key_camera_index(name, &wheel) && wheel > NT_MAX_CAMERA_KEYS) ||
+                    (nt_key_annotation_index(name, &wheel) && wheel > NT_MAX_ANNOTATIONS))
+                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d camera keyframes and %d annotations",
+                                        file, line, name, NT_MAX_CAMERA_KEYS, NT_MAX_ANNOTATIONS);
                 note_section(sc, name);
                 /* inih drops whatever follows the ']' without a word; only a comment may. */
                 const char *rest = close + 1;

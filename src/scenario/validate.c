@@ -122,6 +122,8 @@ nt_result nt_scenario_validate(const nt_scenario *sc, nt_error *err)
         return r;
     if ((r = validate_captions(sc, err)) != NT_OK)
         return r;
+    if ((r = nt_validate_moves(sc, err)) != NT_OK)
+        return r;
     for (int i = 0; i < sc->view.plot_count; i++) {
         nt_plot_kind k = (nt_plot_kind)sc->view.plots[i];
         if (!nt_plot_kind_applies(k, &sc->physics))

@@ -45,5 +45,7 @@ nt_result nt_validate_duration(const nt_scenario_record *rec, double duration, n
 
 /* The physics' checks (nt_physics_validate) with rec's lines in the messages (rec may be NULL). */
 nt_result nt_validate_physics(const nt_scenario_record *rec, const nt_physics_def *p, nt_error *err);
+/* The camera keyframes and the annotations (validate_moves.c). */
+nt_result nt_validate_moves(const nt_scenario *sc, nt_error *err);
 
 #endif

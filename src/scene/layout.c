@@ -124,7 +124,7 @@ static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_sce
 }
 
 /* Horizontal reference direction perpendicular to up: inertial x projected, else y. */
-static nt_vec3 horizontal_ref(nt_vec3 up)
+nt_vec3 nt_scene_horizontal_ref(nt_vec3 up)
 {
     nt_vec3 x = { 1, 0, 0 };
     nt_vec3 e = nt_vec3_sub(x, nt_vec3_scale(up, nt_vec3_dot(up, x)));
@@ -345,7 +345,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     /* Every point any frame draws far from the CM: the hull's bounding sphere, the ground
      * circle, and the tips of h, omega, the body axes and the spin axis at every sample; in
      * LVLH the body axes and traced axis as seen in LVLH, and the furniture below and above. */
-    nt_vec3 e1 = dest->lvlh ? (nt_vec3){ 1, 0, 0 } : horizontal_ref(dest->up);
+    nt_vec3 e1 = dest->lvlh ? (nt_vec3){ 1, 0, 0 } : nt_scene_horizontal_ref(dest->up);
     nt_vec3 e2 = nt_vec3_cross(dest->up, e1);
     nt_vec3 dirs[3] = { e1, e2, dest->up };
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;

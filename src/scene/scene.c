@@ -90,8 +90,52 @@ static void add_label(nt_scene *s, const char *text, nt_vec3 anchor, nt_color co
         return;
     nt_scene_label *l = &s->labels[s->label_count++];
     snprintf(l->text, sizeof l->text, "%s", text);
+    size_t n = sizeof l->text - 1;
+    if (strlen(text) > n) { /* cut: at the start of a UTF-8 sequence, not inside one */
+        while (n > 0 && ((unsigned char)text[n] & 0xC0) == 0x80)
+            n--;
+        l->text[n] = 0;
+    }
     l->anchor = anchor;
     l->color = color;
+    l->leader = false;
+}
+
+static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp);
+
+/* The scenario's annotations shown at t: each a label set off from the point it follows, with
+ * a leader line (drawn by the overlay). */
+static void add_annotations(const nt_scene_layout *l, const nt_scenario *sc, const nt_sample *smp, double t,
+                            nt_quat pose, nt_scene *s)
+{
+    const nt_palette *pal = nt_palette_of(l->theme);
+    nt_scene_hull hull;
+    nt_scene_hull_shape(&sc->physics.body, &hull);
+    for (int i = 0; i < sc->annotation_count && i < NT_MAX_ANNOTATIONS; i++) {
+        const nt_annotation_def *a = &sc->annotations[i];
+        if (!(t >= a->t) || (a->duration > 0.0 && t > a->t + a->duration) || !a->text[0])
+            continue;
+        nt_annotation_anchor kind;
+        int axis;
+        nt_vec3 p;
+        if (!nt_annotation_anchor_parse(a->at, &kind, &axis, &p))
+            continue;
+        nt_vec3 at = nt_quat_rotate(pose, p);
+        if (kind == NT_ANCHOR_H) {
+            double hn = nt_vec3_norm(smp->h);
+            at = s->h_arrow >= 0 ? s->arrows[s->h_arrow].tip : hn > 0.0 ? nt_vec3_scale(smp->h, l->h_length / hn) : at;
+        } else if (kind == NT_ANCHOR_OMEGA) {
+            at = s->omega_arrow >= 0 ? s->arrows[s->omega_arrow].tip : omega_tip(l, smp);
+        } else if (kind == NT_ANCHOR_AXIS) {
+            nt_vec3 e = { 0, 0, 0 };
+            nt_vec3_set(&e, axis, nt_vec3_get(hull.axis_extent, axis) + 0.3 * hull.body_size);
+            at = nt_quat_rotate(pose, e);
+        }
+        int before = s->label_count;
+        add_label(s, a->text, at, pal->text);
+        if (s->label_count > before)
+            s->labels[before].leader = true;
+    }
 }
 
 static nt_scene_line_set *add_line_set(nt_scene *s, nt_vec3 *points, nt_color color)
@@ -757,6 +801,8 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
     s->camera.eye = nt_quat_rotate(turn, l->camera.eye);
     s->camera.target = nt_quat_rotate(turn, l->camera.target);
     s->camera.up = nt_quat_rotate(turn, l->camera.up);
+    if (sc->camera_key_count > 0) /* keyframed moves (inertial and momentum cameras only) */
+        nt_scene_camera_at(l, sc, smp, t, &s->camera, NULL);
     nt_vec3 o = nt_vec3_zero();
     s->display_q = nt_scene_display_q(l, smp);
 
@@ -816,6 +862,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         if (sc->view.show_labels)
             add_label(s, "\xcf\x89", wt, pal->omega); /* ω */
     }
+    add_annotations(l, sc, smp, t, nt_scene_body_pose(l, smp), s);
     /* After the arrows, so that their labels keep the first places. */
     if (sc->view.show_ellipsoid)
         add_poinsot(l, smp, s, s->storage + used + GRID_POINTS + CONE_POINTS, sc->view.show_labels);

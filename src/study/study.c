@@ -40,30 +40,49 @@ void nt_study_name_of(const char *arg, char *dest, size_t size)
     dest[n] = 0;
 }
 
-/* A --duration shorter than the file's run drops the captions after its end, with one warning
- * for the file, so a quick look needs no edited copy. */
+/* A --duration shorter than the file's run drops the captions, camera keyframes and annotations
+ * after its end, with one warning for the file, so a quick look needs no edited copy. */
 static void drop_late_captions(nt_scenario *sc)
 {
-    int kept = 0, dropped = 0;
-    double first = 0.0;
+    double end = sc->physics.duration, first = INFINITY;
+    int kept = 0, captions = 0, others = 0;
     for (int i = 0; i < sc->caption_count; i++) {
-        if (sc->captions[i].t > sc->physics.duration) {
-            if (dropped++ == 0 || sc->captions[i].t < first)
-                first = sc->captions[i].t;
+        if (sc->captions[i].t > end) {
+            captions++;
+            first = fmin(first, sc->captions[i].t);
             continue;
         }
         sc->captions[kept] = sc->captions[i];
-        sc->record.caption_defined[kept] = sc->record.caption_defined[i];
-        kept++;
+        sc->record.caption_defined[kept++] = sc->record.caption_defined[i];
     }
-    if (dropped == 0)
-        return;
     for (int i = kept; i < sc->caption_count; i++)
         sc->record.caption_defined[i] = false;
     sc->caption_count = kept;
-    nt_log(NT_LOG_WARN, "%s: --duration %g s drops %d caption%s after it (the first at %g s)",
-           sc->record.file[0] ? sc->record.file : sc->name, sc->physics.duration, dropped, dropped == 1 ? "" : "s",
-           first);
+    /* Camera keyframes are in time order: those past the end go from the top. */
+    while (sc->camera_key_count > 0 && sc->camera_keys[sc->camera_key_count - 1].t > end) {
+        first = fmin(first, sc->camera_keys[sc->camera_key_count - 1].t);
+        sc->record.camera_defined[--sc->camera_key_count] = false;
+        others++;
+    }
+    kept = 0;
+    for (int i = 0; i < sc->annotation_count; i++) {
+        if (sc->annotations[i].t > end) {
+            others++;
+            first = fmin(first, sc->annotations[i].t);
+            continue;
+        }
+        sc->annotations[kept] = sc->annotations[i];
+        sc->record.annotation_defined[kept++] = sc->record.annotation_defined[i];
+    }
+    for (int i = kept; i < sc->annotation_count; i++)
+        sc->record.annotation_defined[i] = false;
+    sc->annotation_count = kept;
+    int n = captions + others;
+    if (n == 0)
+        return;
+    nt_log(NT_LOG_WARN, "%s: --duration %g s drops %d %s after it (the first at %g s)",
+           sc->record.file[0] ? sc->record.file : sc->name, end, n,
+           others == 0 ? (n == 1 ? "caption" : "captions") : "captions, camera keyframes or annotations", first);
 }
 
 static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_error *err)
