@@ -264,6 +264,8 @@ NT_API nt_integrator_def nt_integrator_def_default(void);
 NT_API nt_caption_def nt_caption_def_default(void);
 /* At t = 0, every value the previous keyframe's (NaN, target -1). */
 NT_API nt_camera_key_def nt_camera_key_def_default(void);
+/* At t = 0 to the end, no text, at h. */
+NT_API nt_annotation_def nt_annotation_def_default(void);
 /* A 20 s torque-free run of the default body, no wheels, no orbit; DOP853 at the model
  * kind's tolerances (integrator rtol and atol 0). */
 NT_API nt_physics_def nt_physics_def_default(void);

@@ -56,6 +56,11 @@ nt_camera_key_def nt_camera_key_def_default(void)
     return (nt_camera_key_def){ .t = 0.0, .azimuth = NAN, .elevation = NAN, .distance = NAN, .target = -1 };
 }
 
+nt_annotation_def nt_annotation_def_default(void)
+{
+    return (nt_annotation_def){ .t = 0.0, .duration = 0.0, .text = "", .at = "h" };
+}
+
 nt_caption_def nt_caption_def_default(void)
 {
     return (nt_caption_def){ .t = 0.0, .duration = 0.0, .position = NT_CAPTION_BOTTOM, .text = "" };
