@@ -177,7 +177,8 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
             if (res == NT_OK)
                 res = nt_plot_video_draw_plots(r->plots[i], &canvas, plot_rects[i], t, err);
             if (res == NT_OK)
-                res = nt_plot_video_draw_captions(r->plots[i], &canvas, *v, nt_overlay_footer_height(&op), t, err);
+                res = nt_plot_video_draw_captions_in(r->plots[i], &canvas, *v, nt_overlay_header_bottom(r->overlay, &op),
+                                                     nt_overlay_footer_height(&op), t, err);
             if (res != NT_OK)
                 return res;
         }
