@@ -60,6 +60,12 @@ NT_API nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r);
  * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
 NT_API nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
                                  nt_image *dest, nt_error *err);
+/* Writes where the last frame rendered put things, as JSON (atomic; `still --layout-json`):
+ * {"width", "height", "t", "panes": [{"view": [x0, y0, x1, y1], "plots" (when shown),
+ * "header", "footer", "labels": [{"text", "box", "leader"}], "arrows": [{"name", "segment":
+ * [x0, y0, x1, y1]}]}]}, canvas px, y down; a segment runs from the arrow's origin to its tip.
+ * NT_ERR_INPUT for NULLs or before any frame; NT_ERR_IO when the file cannot be written. */
+NT_API nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -17,6 +17,7 @@ static void help(void)
            "\n"
            "options: -t SECONDS  --width PX --height PX  --set SECTION.KEY=V  --msaa N\n"
            "         --no-overlay  --preview  --shaders DIR  --duration S  --quiet\n"
+           "         --layout-json FILE  (also write where the labels, arrows and boxes went, as JSON)\n"
            "         --gl auto|osmesa|egl  (GL backend; default $NUTATE_GL, else auto: EGL, then OSMesa)\n"
            "         --no-limits  (allow more than 4096 x 4096 px)\n"
            "OUT may be a character device, FIFO or /dev/stdout (written in place) or a link\n"
@@ -27,10 +28,17 @@ int nt_cli_still(int argc, char **argv)
 {
     nt_cli_common c = { 0 };
     nt_render_opts o = { .crf = -1 };
+    const char *layout_json = NULL;
     double t = 0.0;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i]; /* the option, before its value moves i on */
         int used = nt_cli_common_arg(&c, argc, argv, &i);
+        if (used == 0 && strcmp(argv[i], "--layout-json") == 0) {
+            if (i + 1 >= argc)
+                return nt_cli_usage_error("still", "--layout-json: needs a file");
+            layout_json = argv[++i];
+            continue;
+        }
         if (used == 0 && (strcmp(argv[i], "-t") == 0 || strcmp(argv[i], "--time") == 0)) {
             if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &t) || t < 0.0)
                 return nt_cli_usage_error("still", "-t: needs a time >= 0 in seconds");
@@ -95,6 +103,8 @@ int nt_cli_still(int argc, char **argv)
     if (r == NT_OK) {
         nt_cli_output_begin(); /* a signal now waits for the PNG to be whole (or removed) */
         r = nt_png_write(c.output, &img, &err);
+        if (r == NT_OK && layout_json)
+            r = nt_frame_layout_write(fr, layout_json, &err);
         nt_cli_output_end();
     }
     nt_image_destroy(&img);

@@ -3,7 +3,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nutate/atomic_file.h"
 #include "nutate/frame.h"
+#include "nutate/json.h"
 #include "nutate/overlay.h"
 #include "nutate/plot_video.h"
 #include "nutate/render.h"
@@ -30,6 +32,11 @@ struct nt_frame_renderer {
     pane_cache cache[MAX_PANES];
     nt_scene scenes[MAX_PANES];
     nt_plot_video *plots[MAX_PANES]; /* panels and captions, made with the pane's layout */
+    /* The last frame rendered, for nt_frame_layout_write. */
+    int last_count;
+    double last_t, last_duration;
+    nt_plot_rect last_views[MAX_PANES], last_plots[MAX_PANES];
+    const nt_scenario *last_scenarios[MAX_PANES];
 };
 
 nt_frame_def nt_frame_def_default(void)
@@ -186,5 +193,90 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
         if (res != NT_OK)
             return res;
     }
+    r->last_count = pane_count;
+    r->last_t = t;
+    r->last_duration = duration;
+    for (int i = 0; i < pane_count; i++) {
+        r->last_views[i] = views[i];
+        r->last_plots[i] = plot_rects[i];
+        r->last_scenarios[i] = panes[i].scenario;
+    }
     return nt_bgra_to_image(px, stride, W, H, dest, err);
+}
+
+static void json_box(nt_json *j, const char *key, double x0, double y0, double x1, double y1)
+{
+    nt_json_open(j, key, '[');
+    nt_json_num(j, NULL, x0);
+    nt_json_num(j, NULL, y0);
+    nt_json_num(j, NULL, x1);
+    nt_json_num(j, NULL, y1);
+    nt_json_close(j, ']');
+}
+
+nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error *err)
+{
+    if (!r || !path)
+        return nt_error_set(err, NT_ERR_INPUT, "layout: NULL renderer or path");
+    if (r->last_count < 1)
+        return nt_error_set(err, NT_ERR_INPUT, "layout: no frame rendered yet");
+    nt_atomic_file f;
+    nt_result res = nt_atomic_file_open(&f, path, err);
+    if (res != NT_OK)
+        return res;
+    nt_json j = nt_json_def_default(f.fp);
+    nt_json_open(&j, NULL, '{');
+    nt_json_int(&j, "width", r->def.width);
+    nt_json_int(&j, "height", r->def.height);
+    nt_json_num(&j, "t", r->last_t);
+    nt_json_open(&j, "panes", '[');
+    for (int i = 0; i < r->last_count; i++) {
+        const nt_plot_rect *v = &r->last_views[i], *pl = &r->last_plots[i];
+        const nt_scene *s = &r->scenes[i];
+        nt_overlay_pane op = { .x = (int)v->x, .y = (int)v->y, .width = (int)v->width, .height = (int)v->height,
+                               .scenario = r->last_scenarios[i], .layout = &r->cache[i].layout, .scene = s,
+                               .t = r->last_t, .duration = r->last_duration, .separator = r->last_count > 1 };
+        nt_json_open(&j, NULL, '{');
+        json_box(&j, "view", v->x, v->y, v->x + v->width, v->y + v->height);
+        if (pl->width > 0 && pl->height > 0)
+            json_box(&j, "plots", pl->x, pl->y, pl->x + pl->width, pl->y + pl->height);
+        if (r->overlay) {
+            double hb = nt_overlay_header_bottom(r->overlay, &op), fh = nt_overlay_footer_height(&op);
+            json_box(&j, "header", v->x, v->y, v->x + v->width, v->y + hb);
+            json_box(&j, "footer", v->x, v->y + v->height - fh, v->x + v->width, v->y + v->height);
+        }
+        /* The labels as the overlay places them (canvas px, y down), with their text. */
+        nt_json_open(&j, "labels", '[');
+        nt_overlay_box boxes[NT_SCENE_MAX_LABELS];
+        int n = r->overlay && op.scenario->view.show_labels ? nt_overlay_label_boxes(r->overlay, &op, boxes, NT_SCENE_MAX_LABELS)
+                                                            : 0;
+        for (int k = 0; k < n; k++) {
+            if (boxes[k].x0 > boxes[k].x1)
+                continue; /* not drawn */
+            nt_json_open(&j, NULL, '{');
+            nt_json_str(&j, "text", s->labels[k].text);
+            json_box(&j, "box", boxes[k].x0, boxes[k].y0, boxes[k].x1, boxes[k].y1);
+            nt_json_bool(&j, "leader", s->labels[k].leader);
+            nt_json_close(&j, '}');
+        }
+        nt_json_close(&j, ']');
+        /* Each arrow's shaft on screen: origin to tip, projected (canvas px). */
+        nt_json_open(&j, "arrows", '[');
+        for (int k = 0; k < s->arrow_count; k++) {
+            double x0, y0, x1, y1;
+            if (!nt_camera_project(&s->camera, v->width, v->height, s->arrows[k].origin, &x0, &y0) ||
+                !nt_camera_project(&s->camera, v->width, v->height, s->arrows[k].tip, &x1, &y1))
+                continue;
+            nt_json_open(&j, NULL, '{');
+            nt_json_str(&j, "name", s->arrows[k].name);
+            json_box(&j, "segment", x0 + v->x, y0 + v->y, x1 + v->x, y1 + v->y);
+            nt_json_close(&j, '}');
+        }
+        nt_json_close(&j, ']');
+        nt_json_close(&j, '}');
+    }
+    nt_json_close(&j, ']');
+    nt_json_close(&j, '}');
+    fputc('\n', f.fp);
+    return nt_atomic_file_commit(&f, err);
 }
