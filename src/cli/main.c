@@ -19,6 +19,7 @@ static void usage(FILE *f)
             "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
             "  nutate export   [SCENARIO ...] -o OUT.glb|.gltf|.html   3-D model, or a page to turn it in\n"
             "  nutate presets\n"
+            "  nutate concat   PART... -o OUT.mp4|.webm   join render --frames/--chunk parts, no re-encoding\n"
             "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
             "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
             "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
@@ -63,7 +64,7 @@ static const struct {
     { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
     { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
     { "presets", nt_cli_presets },   { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
-    { "palette", nt_cli_palette },   { "export", nt_cli_export },
+    { "concat", nt_cli_concat },     { "palette", nt_cli_palette },  { "export", nt_cli_export },
 };
 
 static int find_verb(const char *name)
@@ -76,8 +77,8 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets, sweep, "
-                    "gather, palette)\n", name);
+    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets, concat, "
+                    "sweep, gather, palette)\n", name);
     return 2;
 }
 
