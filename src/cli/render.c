@@ -185,7 +185,7 @@ int nt_cli_render(int argc, char **argv)
     }
     if (!(frames_d < 2e9)) {
         nt_study_destroy(study);
-        return nt_cli_usage_error("render", "%.0f frames: too many even without limits", frames_d);
+        return nt_cli_usage_error("render", "%.3g frames: too many even without limits", frames_d);
     }
     long frames = (long)frames_d, first, last;
     if (nt_study_frame_range(frames, range[0], range[1], &first, &last, &err) != NT_OK) {
@@ -251,7 +251,7 @@ int nt_cli_render(int argc, char **argv)
     if (!c.quiet) {
         int ew, eh;
         nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
-        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%.1f s simulated)", out, last - first, ew, eh,
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%g s simulated)", out, last - first, ew, eh,
                 fps, (double)(last - first) / fps, nt_study_duration(study));
         if (vdef.part)
             fprintf(stderr, ": frames %ld to %ld of %ld", first, last - 1, frames);

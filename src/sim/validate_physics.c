@@ -122,10 +122,10 @@ static nt_result validate_wheels(const nt_physics_def *p, nt_error *err)
                                     "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
                                     w->transverse_inertia);
         if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
-            return fail(err, WKEY("speed_rpm"), "must be finite and below about 1e6 rpm");
+            return fail(err, WKEY("speed_rpm"), "must be finite, below about 1e5 rad/s (1e6 rpm)");
         if (!nonnegative(w->max_speed) || w->max_speed > 1.0e5)
             return fail(err, WKEY("max_speed_rpm"),
-                                    "must be >= 0 and below about 1e6 rpm (0: no rated speed)");
+                                    "must be >= 0, below about 1e5 rad/s (1e6 rpm; 0: no rated speed)");
         if (w->max_speed > 0.0 && !(fabs(w->speed) < w->max_speed))
             return fail(err, WKEY("max_speed_rpm"),
                                     "%g rpm: the wheel starts at %g rpm, at or above it",
