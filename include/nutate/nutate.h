@@ -34,6 +34,7 @@
 #include "nutate/atomic_file.h"
 #include "nutate/attitude.h"
 #include "nutate/compare.h"
+#include "nutate/compare_set.h"
 #include "nutate/csv.h"
 #include "nutate/export.h"
 #include "nutate/figure.h"

@@ -1,22 +1,19 @@
-/* nutate compare EXPECTED ACTUAL — image (PNG) or video regression comparison.
- * Exit 0 within every threshold, 1 beyond any, 2 for bad input (docs/interface.md). */
-#include <math.h>
+/* nutate compare EXPECTED ACTUAL — two images, two videos, or two directories of them: the
+ * arguments, then nt_compare_set_run and its writers (nutate/compare_set.h). Exit 0 within every
+ * threshold, 1 beyond any (or a file missing), 2 bad input, 3 a file of a directory unreadable. */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
-#include "cli/compare_report.h"
 #include "nutate/atomic_file.h"
-#include "nutate/compare.h"
-#include "nutate/png.h"
+#include "nutate/compare_set.h"
 
 static const char usage[] =
     "usage: nutate compare EXPECTED ACTUAL [options]\n"
-    "Compares two PNG images, or two videos frame by frame. Exit 0 when within every threshold\n"
-    "(with none given: identical pixels), 1 when beyond any, 2 for bad input.\n"
-    "\n"
-    "thresholds:\n"
+    "Compares two PNG images, two videos frame by frame, or two directories of them (paired by\n"
+    "relative path). Exit 0 when within every threshold (with none given: identical pixels), 1 when\n"
+    "beyond any or a file is missing or extra, 2 for bad usage, 3 when a file of a directory cannot\n"
+    "be read.\n\nthresholds:\n"
     "  --max-diff N          largest channel difference, 0-255 (R, G, B, A)\n"
     "  --max-bad-pixels N|P% pixels differing by more than --pixel-threshold (count, or percent)\n"
     "  --max-rmse X          root mean square difference over R, G, B, 0-255\n"
@@ -25,163 +22,112 @@ static const char usage[] =
     "options:\n"
     "  --pixel-threshold N   a pixel is bad when a channel differs by more than N (default 16)\n"
     "  --antialias           do not count pixels that look like antialiased edges as bad\n"
-    "  --diff OUT.png        write a difference image (videos: of the worst frame); never one\n"
-    "                        of the inputs\n"
+    "  --baseline FILE       another valid baseline for EXPECTED (repeatable): any one may match\n"
+    "  --diff OUT.png        write a difference image (videos: of the worst frame); two files only\n"
+    "  --report DIR          write DIR/index.html: expected | actual | diff, slider, zoom, metrics\n"
+    "  --junit FILE          write JUnit XML for CI test reporters (one testcase per pair)\n"
+    "  --github              print GitHub Actions ::error annotations for the pairs that fail\n"
+    "  --jobs N, -j N        compare N pairs at once (default: the processors)\n"
     "  --no-limits           decode images and frames over 8192 x 8192 px (up to 16384 a side)\n"
-    "  --json                print the metrics as one JSON object\n"
+    "  --json                print the metrics as JSON\n"
     "  --quiet               print nothing; the exit status tells\n"
-    "Metrics and defaults: docs/compare.md.\n";
+    "Metrics, defaults, the report: docs/compare.md.\n";
 
-/* First 8 bytes are the PNG signature. Returns 1 PNG, 0 not, -1 unreadable. */
-static int is_png(const char *path)
-{
-    static const unsigned char sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return -1;
-    unsigned char buf[8];
-    size_t n = fread(buf, 1, 8, f);
-    fclose(f);
-    return n == 8 && memcmp(buf, sig, 8) == 0;
-}
+typedef struct outputs {
+    const char *junit, *baselines[NT_COMPARE_MAX_BASELINES];
+    int nbase;
+    bool json, quiet, github;
+} outputs;
 
-static int compare_pngs(const nt_cmp_options *o)
+static int parse(int argc, char **argv, nt_compare_set_def *d, outputs *o, const char **pos)
 {
-    nt_error err = { 0 };
-    nt_image a = { 0 }, b = { 0 };
-    int rc = 0;
-    long long limit = o->def.max_pixels;
-    if (nt_png_read_limit(o->expected, limit, &a, &err) != NT_OK ||
-        nt_png_read_limit(o->actual, limit, &b, &err) != NT_OK) {
-        rc = nt_cli_usage_error("compare", "%s", err.message);
-        goto done;
-    }
-    if (a.width != b.width || a.height != b.height) {
-        rc = nt_cli_usage_error("compare", "different sizes: %s is %dx%d, %s is %dx%d", o->expected,
-                                a.width, a.height, o->actual, b.width, b.height);
-        goto done;
-    }
-    nt_compare_metrics m;
-    if (nt_compare_images(&a, &b, &o->def, &m, &err) != NT_OK) {
-        rc = nt_cli_fail(&err);
-        goto done;
-    }
-    nt_compare_verdict v = nt_compare_judge(&m, &o->limits);
-    if (o->diff_path) {
-        nt_image d = { 0 };
-        nt_cli_output_begin();
-        bool bad = nt_compare_diff_image(&a, &b, &o->def, &d, &err) != NT_OK ||
-                   nt_png_write(o->diff_path, &d, &err) != NT_OK;
-        nt_cli_output_end();
-        if (bad) {
-            nt_image_destroy(&d);
-            rc = nt_cli_fail(&err);
-            goto done;
-        }
-        nt_image_destroy(&d);
-    }
-    nt_cmp_report_image(o, &m, &v);
-    rc = v.all ? 0 : 1;
-done:
-    nt_image_destroy(&a);
-    nt_image_destroy(&b);
-    return rc;
-}
-
-int nt_cli_compare(int argc, char **argv)
-{
-    nt_cmp_options o = { .def = nt_compare_def_default(), .limits = nt_compare_limits_default() };
-    const char *pos[2];
     int npos = 0;
     bool operands_only = false; /* after "--" */
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-        double x;
-        if (operands_only || (a[0] != '-' || !a[1])) {
+        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        nt_error err = { 0 };
+        int used = 0;
+        if (operands_only || a[0] != '-' || !a[1]) {
             if (npos == 2)
-                return nt_cli_usage_error("compare", "takes two files, EXPECTED and ACTUAL; '%s' is a third", a);
+                return nt_cli_usage_error("compare", "takes two files or directories, EXPECTED and ACTUAL; '%s' is "
+                                          "a third", a);
             pos[npos++] = a;
         } else if (!strcmp(a, "--")) {
             operands_only = true;
         } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             fputs(usage, stdout);
-            return 0;
-        } else if (!strcmp(a, "--json")) {
-            o.json = true;
-        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-            o.quiet = true;
-        } else if (!strcmp(a, "--antialias")) {
-            o.def.antialias = true;
-        } else if (!strcmp(a, "--no-limits")) {
-            o.def.max_pixels = 0;
-        } else if (!strcmp(a, "--diff")) {
+            return -1;
+        } else if (!strcmp(a, "--json") || !strcmp(a, "--quiet") || !strcmp(a, "-q") || !strcmp(a, "--github")) {
+            *(a[2] == 'j' ? &o->json : a[2] == 'g' ? &o->github : &o->quiet) = true;
+        } else if (!strcmp(a, "--diff") || !strcmp(a, "--report") || !strcmp(a, "--junit") ||
+                   !strcmp(a, "--baseline")) {
             if (!val)
-                return nt_cli_usage_error("compare", "--diff needs a file name");
-            o.diff_path = argv[++i];
-        } else if (!strcmp(a, "--max-diff") || !strcmp(a, "--pixel-threshold")) {
-            if (!nt_parse_double(val, &x) || x < 0 || x > 255 || x != floor(x))
-                return nt_cli_usage_error("compare", "%s needs an integer 0-255, not '%s'", a, val ? val : "");
-            if (a[2] == 'm')
-                o.limits.has_max_diff = true, o.limits.max_diff = (int)x;
-            else
-                o.def.pixel_threshold = (int)x;
+                return nt_cli_usage_error("compare", "%s needs a %s", a, a[2] == 'r' ? "directory" : "file name");
+            if (a[2] == 'b' && o->nbase == NT_COMPARE_MAX_BASELINES - 1)
+                return nt_cli_usage_error("compare", "at most %d --baseline", NT_COMPARE_MAX_BASELINES - 1);
+            *(a[2] == 'd' ? &d->diff : a[2] == 'r' ? &d->report_dir : a[2] == 'j' ? &o->junit
+                                                                                  : &o->baselines[o->nbase++]) = val;
             i++;
-        } else if (!strcmp(a, "--max-bad-pixels")) {
-            char buf[64];
-            size_t n = val ? strlen(val) : 0;
-            bool pct = n > 0 && n < sizeof buf && val[n - 1] == '%';
-            if (pct) {
-                memcpy(buf, val, n - 1);
-                buf[n - 1] = 0;
-            }
-            if (!nt_parse_double(pct ? buf : val, &x) || x < 0 || (pct && x > 100))
-                return nt_cli_usage_error("compare", "--max-bad-pixels needs a count or a percentage (0.5%%), not '%s'",
-                                          val ? val : "");
-            o.limits.has_max_bad = true;
-            o.limits.bad_is_fraction = pct;
-            o.limits.max_bad = pct ? x / 100.0 : x;
-            i++;
-        } else if (!strcmp(a, "--max-rmse") || !strcmp(a, "--min-psnr") || !strcmp(a, "--min-ssim")) {
-            if (!nt_parse_double(val, &x))
-                return nt_cli_usage_error("compare", "%s needs a number, not '%s'", a, val ? val : "");
-            if (a[2] == 'm' && a[3] == 'a') {
-                if (x < 0)
-                    return nt_cli_usage_error("compare", "--max-rmse must be >= 0");
-                o.limits.has_max_rmse = true, o.limits.max_rmse = x;
-            } else if (!strcmp(a, "--min-psnr")) {
-                o.limits.has_min_psnr = true, o.limits.min_psnr = x;
-            } else {
-                if (x < -1 || x > 1)
-                    return nt_cli_usage_error("compare", "--min-ssim must be in -1..1");
-                o.limits.has_min_ssim = true, o.limits.min_ssim = x;
-            }
-            i++;
-        } else {
+        } else if (nt_compare_option(d, a, val, &used, &err) != NT_OK) {
+            return nt_cli_usage_error("compare", "%s", err.message);
+        } else if (used == 0) {
             return nt_cli_usage_error("compare", "unknown option '%s' (see nutate compare --help)", a);
+        } else {
+            i += used - 1;
         }
     }
     if (npos != 2)
-        return nt_cli_usage_error("compare", "needs two files, EXPECTED and ACTUAL (see nutate compare --help)");
-    o.expected = pos[0];
-    o.actual = pos[1];
-    if (o.diff_path) {
-        /* Checked before anything is decoded; and never over an input. */
-        nt_error err = { 0 };
-        int rc = nt_cli_check_output(o.diff_path);
+        return nt_cli_usage_error("compare", "needs two files or directories, EXPECTED and ACTUAL (see nutate compare "
+                                  "--help)");
+    d->expected = pos[0], d->actual = pos[1];
+    d->alternates = o->baselines, d->alternate_count = o->nbase;
+    nt_error err = { 0 };
+    const char *outs[2] = { d->diff, o->junit }, *names[2] = { "--diff", "--junit" };
+    for (int k = 0; k < 2; k++) { /* checked before anything is decoded; and never over an input */
+        int rc = outs[k] ? nt_cli_check_output(outs[k]) : 0;
         if (rc)
             return rc;
-        if (nt_output_check_distinct("--diff", o.diff_path, "EXPECTED", o.expected, &err) != NT_OK ||
-            nt_output_check_distinct("--diff", o.diff_path, "ACTUAL", o.actual, &err) != NT_OK)
+        if (outs[k] && (nt_output_check_distinct(names[k], outs[k], "EXPECTED", d->expected, &err) != NT_OK ||
+                        nt_output_check_distinct(names[k], outs[k], "ACTUAL", d->actual, &err) != NT_OK))
             return nt_cli_usage_error("compare", "%s", err.message);
     }
-    int ka = is_png(o.expected), kb = is_png(o.actual);
-    if (ka < 0 || kb < 0)
-        return nt_cli_usage_error("compare", "%s: cannot open", ka < 0 ? o.expected : o.actual);
-    if (ka && kb)
-        return compare_pngs(&o);
-    if (ka != kb)
-        return nt_cli_usage_error("compare", "%s is a PNG image but %s is not: compare two images or two videos",
-                                  ka ? o.expected : o.actual, ka ? o.actual : o.expected);
-    return nt_cmp_videos(&o);
+    return 0;
+}
+
+int nt_cli_compare(int argc, char **argv)
+{
+    nt_compare_set_def d = nt_compare_set_def_default();
+    outputs o = { 0 };
+    const char *pos[2] = { 0 };
+    int rc = parse(argc, argv, &d, &o, pos);
+    if (rc)
+        return rc < 0 ? 0 : rc;
+    nt_error err = { 0 };
+    nt_compare_set *set = NULL;
+    nt_cli_output_begin(); /* a Ctrl-C stops the workers after their pair; nothing is left half-written */
+    nt_result r = nt_compare_set_run(&d, &set, &err);
+    const nt_compare_pair *one = set && !set->directories && set->count == 1 ? &set->pairs[0] : NULL;
+    if (r == NT_OK && one && one->status != NT_PAIR_PASS && one->status != NT_PAIR_FAIL)
+        r = nt_error_set(&err, NT_ERR_INPUT, "%s", one->message); /* two files: bad input, as ever */
+    if (r == NT_OK && d.report_dir)
+        r = nt_compare_report_write(set, &err);
+    if (r == NT_OK && o.junit)
+        r = nt_compare_junit_write(set, o.junit, &err);
+    nt_cli_output_end();
+    if (r == NT_OK && one && one->message[0])
+        fprintf(stderr, "nutate compare: %s\n", one->message); /* different frame counts */
+    for (int i = 0; r == NT_OK && set->directories && i < set->count; i++)
+        if (set->pairs[i].status == NT_PAIR_UNREADABLE)
+            fprintf(stderr, "nutate compare: %s: %s\n", set->pairs[i].name, set->pairs[i].message);
+    if (r == NT_OK && !o.quiet)
+        r = o.json ? nt_compare_json_write(set, stdout, &err) : nt_compare_text_write(set, stdout, &err);
+    if (r == NT_OK && o.github)
+        r = nt_compare_github_write(set, stdout, &err);
+    rc = r == NT_ERR_INTERRUPTED ? nt_cli_interrupt_fail(d.report_dir ? d.report_dir : o.junit)
+         : r == NT_ERR_INPUT     ? nt_cli_usage_error("compare", "%s", err.message)
+         : r != NT_OK            ? nt_cli_fail(&err)
+         : set->unreadable       ? 3
+                                 : set->failed > 0;
+    nt_compare_set_destroy(set);
+    return rc;
 }

@@ -3,9 +3,12 @@
 #include "nutate/compare.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "nutate/video_reader.h"
+
+#include "compare_internal.h"
 
 static nt_result copy_image(const nt_image *src, nt_image *dst, nt_error *err)
 {
@@ -32,9 +35,35 @@ static nt_result count_rest(nt_video_reader *r, nt_image *img, long long *count,
     }
 }
 
+/* Appends v to a growing array of per-frame values (NULL `*arr`: not wanted). */
+static nt_result push_frame_value(double **arr, long long i, double v, nt_error *err)
+{
+    if (!arr)
+        return NT_OK;
+    if ((i & (i - 1)) == 0) { /* i is 0 or a power of two: grow to 2i (at least 1) */
+        double *grown = realloc(*arr, (size_t)(i ? 2 * i : 1) * sizeof *grown);
+        if (!grown)
+            return nt_error_set(err, NT_ERR_NOMEM, "compare: out of memory for %lld frames", i);
+        *arr = grown;
+    }
+    (*arr)[i] = v;
+    return NT_OK;
+}
+
 nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
                             nt_compare_video_metrics *out, nt_image *worst_expected,
                             nt_image *worst_actual, nt_error *err)
+{
+    if (!expected || !actual || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "compare videos: %s is NULL",
+                            !expected ? "expected" : !actual ? "actual" : "out");
+    return nt_compare_videos_frames(expected, actual, def, out, worst_expected, worst_actual, NULL, NULL, NULL, err);
+}
+
+nt_result nt_compare_videos_frames(const char *expected, const char *actual, const nt_compare_def *def,
+                                   nt_compare_video_metrics *out, nt_image *worst_expected,
+                                   nt_image *worst_actual, double **frame_psnr, double **frame_ssim,
+                                   bool *mismatch, nt_error *err)
 {
     *out = (nt_compare_video_metrics){ .max_diff_frame = -1, .psnr_frame = -1, .ssim_frame = -1 };
     out->worst = (nt_compare_metrics){ .psnr = INFINITY, .ssim = 1.0 };
@@ -71,11 +100,15 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
             break;
         }
         if (fa.width != fb.width || fa.height != fb.height) {
+            if (mismatch)
+                *mismatch = true;
             r = nt_error_set(err, NT_ERR_INPUT, "frame %lld differs in size: %s is %dx%d, %s is %dx%d",
                              out->frames, expected, fa.width, fa.height, actual, fb.width, fb.height);
             break;
         }
         if (out->frames > 0 && (fa.width != out->worst.width || fa.height != out->worst.height)) {
+            if (mismatch)
+                *mismatch = true;
             r = nt_error_set(err, NT_ERR_INPUT, "frame %lld of %s is %dx%d, the first was %dx%d",
                              out->frames, expected, fa.width, fa.height, out->worst.width, out->worst.height);
             break;
@@ -110,6 +143,10 @@ nt_result nt_compare_videos(const char *expected, const char *actual, const nt_c
         }
         mse_sum += m.mse;
         ssim_sum += m.ssim;
+        if (r == NT_OK)
+            r = push_frame_value(frame_psnr, i, m.psnr, err);
+        if (r == NT_OK)
+            r = push_frame_value(frame_ssim, i, m.ssim, err);
     }
     if (r == NT_OK && out->frames == 0)
         r = nt_error_set(err, NT_ERR_INPUT, "%s: no video frames to compare",

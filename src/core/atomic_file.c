@@ -3,6 +3,8 @@
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "nutate/atomic_file.h"
 
+#include "output_cancel.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -200,6 +202,12 @@ static _Atomic(nt_output_cancel_fn) cancel_hook;
 void nt_output_set_cancel(nt_output_cancel_fn fn)
 {
     atomic_store(&cancel_hook, fn);
+}
+
+bool nt_output_cancel_requested(void)
+{
+    nt_output_cancel_fn cancel = atomic_load(&cancel_hook);
+    return cancel && cancel();
 }
 
 static FILE *fdopen_or_close(int fd)
