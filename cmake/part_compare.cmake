@@ -8,3 +8,7 @@ if(BUILD_TESTING)
     include("${CMAKE_SOURCE_DIR}/tests/golden/golden.cmake")
   endif()
 endif()
+if(BUILD_TESTING AND TEST test_compare_report_browser)
+  # A browser: run once (.ci/run leaves integration tests out of its re-runs); 77 = not installed.
+  set_tests_properties(test_compare_report_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+endif()
