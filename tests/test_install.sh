@@ -3,7 +3,8 @@
 #   1. a CMake project with find_package(nutate) (tests/install_consumer) builds the shipped
 #      example examples/api/precession_still.c against nutate::nutate (shared) and
 #      nutate::static, and finds the command as nutate::cli;
-#   1b. examples/ci (nutate_add_image_test) configures against it and its tests run;
+#   1b. examples/ci (nutate_add_image_test: its own renderer's PNG, a video, nutate stills)
+#       configures against it, its tests run, fail when the image changes, pass on an alternate;
 #   2. the same source built by hand with `pkg-config --cflags --libs nutate` (shared), and
 #      `pkg-config --static` linking libnutate.a;
 # each program runs (it checks the simulation against the closed form itself) and renders a
@@ -79,15 +80,33 @@ else
     echo "FAILED: find_package consumer: $(tail -15 cm.log)"; fail=1
 fi
 
-# 1b. the image-test module from the install, in the CI example (examples/ci, a project with no
-# language enabled): the first run writes its baselines, the second compares against them.
+# 1b. the image-test module from the install, in the CI example (examples/ci): a project with its
+# own renderer (a C program run through COMMAND, its PNG as IMAGE), a video, and nutate stills.
+# The first run writes the baselines, the second compares against them; the renderer's disc moved
+# by 2 px fails and leaves the diff and the report; that render added as reference/disc_1.png (an
+# alternate baseline found beside the first) passes, the report naming baseline 2 of 2.
 cp -r "$NUTATE_SOURCE_DIR/examples/ci" ci
-if cmake -S ci -B ci/build -DCMAKE_PREFIX_PATH="$P" > ci.log 2>&1 &&
+if cmake -S ci -B ci/build -DCMAKE_PREFIX_PATH="$P" -DCMAKE_C_COMPILER="${cc:-cc}" -DCMAKE_C_FLAGS="${cflags[*]:-}" \
+        > ci.log 2>&1 && cmake --build ci/build >> ci.log 2>&1 &&
    NUTATE_UPDATE_BASELINES=1 ctest --test-dir ci/build >> ci.log 2>&1 && ctest --test-dir ci/build >> ci.log 2>&1 &&
-   [ -s ci/reference/retrograde_t2.png ]; then
-    echo "ok   nutate_add_image_test from the install: baselines written, then matched"
+   [ -s ci/reference/retrograde_t2.png ] && [ -s ci/reference/disc.png ] && [ -s ci/reference/retrograde.webm ]; then
+    echo "ok   nutate_add_image_test from the install: baselines written (own renderer, video, stills), then matched"
 else
     echo "FAILED: examples/ci against the install: $(tail -15 ci.log)"; fail=1
+fi
+out=ci/build/nutate-image-tests
+if DISC_SHIFT=2 ctest --test-dir ci/build -R '^disc$' --output-on-failure > shift.log 2>&1; then
+    echo "FAILED: the disc moved by 2 px passed"; fail=1
+elif [ -s $out/disc-diff.png ] && grep -q 'class="pair bad"' $out/disc-report/index.html && grep -q "rmse" shift.log; then
+    echo "ok   own renderer's image moved 2 px: fails, leaves disc-diff.png and disc-report/index.html"
+else
+    echo "FAILED: no diff or report after the failure: $(tail -5 shift.log)"; fail=1
+fi
+cp ci/build/out/disc.png ci/reference/disc_1.png
+if DISC_SHIFT=2 ctest --test-dir ci/build -R '^disc$' -V > alt.log 2>&1 && grep -q "baseline 2 of 2 matches" alt.log; then
+    echo "ok   with reference/disc_1.png beside reference/disc.png the moved disc passes (baseline 2 of 2)"
+else
+    echo "FAILED: the alternate baseline: $(tail -8 alt.log)"; fail=1
 fi
 
 # 2. pkg-config

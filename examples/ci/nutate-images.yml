@@ -24,35 +24,39 @@ jobs:
           nutate/scripts/bootstrap
           sudo cmake --install nutate/build --prefix /usr/local
 
-      # Option 1: straight from the shell — render, compare, keep the diff images.
-      - name: Render and compare
-        run: |
-          mkdir -p out
-          status=0
-          for scene in scenarios/*.ini; do
-            name=$(basename "$scene" .ini)
-            nutate still "$scene" -t 5 -o "out/$name.png" --width 320 --height 180 --quiet
-            # The documented defaults (nutate's docs/compare.md): RMSE <= 0.25, SSIM >= 0.9999.
-            nutate compare "reference/$name.png" "out/$name.png" --max-rmse 0.25 --min-ssim 0.9999 \
-                --diff "out/$name-diff.png" || status=1
-          done
-          exit $status
-
-      # Option 2: through CTest, with nutate_add_image_test() in your CMakeLists.txt
-      # (the diff images land in build/**/nutate-image-tests/).
+      # Option 1: through CTest, with nutate_add_image_test() in your CMakeLists.txt (your own
+      # renderer's images and videos, or nutate's stills; the diffs and reports land in
+      # build/**/nutate-image-tests/).
       - name: CTest image tests
         run: |
           cmake -S . -B build -G Ninja
           cmake --build build
           ctest --test-dir build -L nutate-image --output-on-failure
 
-      - name: Upload difference images
+      # Option 2: a whole directory of renders against the references in one command: an HTML
+      # report, JUnit XML for the test view, and ::error annotations on the changed files.
+      - name: Render and compare a directory
+        run: |
+          mkdir -p out
+          for scene in scenarios/*.ini; do
+            nutate still "$scene" -t 5 -o "out/$(basename "$scene" .ini).png" --width 320 --height 180 --quiet
+          done
+          # The documented defaults (nutate's docs/compare.md): RMSE <= 0.25, SSIM >= 0.9999.
+          nutate compare reference/ out/ --max-rmse 0.25 --min-ssim 0.9999 \
+              --report report --junit junit.xml --github
+
+      - name: Test report
+        if: always()
+        uses: mikepenz/action-junit-report@v4
+        with:
+          report_paths: junit.xml
+
+      - name: Upload the report and the difference images
         if: failure()
         uses: actions/upload-artifact@v4
         with:
-          name: nutate-diff-images
+          name: nutate-image-report
           path: |
-            out/*-diff.png
-            out/*.png
-            build/**/nutate-image-tests/*.png
+            report/
+            build/**/nutate-image-tests/
           if-no-files-found: ignore
