@@ -51,11 +51,11 @@ _nutate() {
         return
     fi
     case $prev in
-        -o|--output|--diff|--framemd5)
+        -o|--output|--diff|--framemd5|--junit|--baseline)
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$cur")
             return;;
-        --shaders)
+        --shaders|--report)
             compopt -o filenames 2> /dev/null
             mapfile -t COMPREPLY < <(compgen -d -- "$cur")
             return;;
@@ -64,7 +64,7 @@ _nutate() {
             mapfile -t COMPREPLY < <(compgen -W "$(_nutate_set_words "$cur")" -- "$cur")
             return;;
         -t|--time|--width|--height|--fps|--duration|--rate|--crf|--preset|--msaa|--panels|--title|\
-        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold)
+        --max-diff|--max-bad-pixels|--max-rmse|--min-psnr|--min-ssim|--pixel-threshold|--jobs|-j)
             return;;
     esac
     local w after_dashdash=0

@@ -26,6 +26,9 @@ want "help VERB" render help re
 want "options of render" --framemd5 render --fr
 want "options of simulate" --rate simulate --ra
 want "options end with --" -- info --
+want "options of compare" --report compare --rep
+want "options of compare" --junit compare --ju
+want "options of compare" --jobs compare --jo
 want "presets" dzhanibekov render dz
 want "--set sections" body. info --set ""
 want "--set wheel section" wheel.1. info --set wh
