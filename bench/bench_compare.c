@@ -1,6 +1,7 @@
 /* nutate — speed of the compare metrics on two 1280x720 frames (docs/design.md: < 50 ms for all
- * metrics). Prints the median of 15 runs of nt_compare_images (all metrics, antialias on), of
- * SSIM alone, and of the diff image. Usage: bench_compare [EXPECTED.png ACTUAL.png] */
+ * metrics). Prints the median of 15 runs of nt_compare_images (all metrics, antialias on: wall
+ * and CPU time on one thread, wall on as many threads as processors), of SSIM alone, and of
+ * the diff image. Usage: bench_compare [EXPECTED.png ACTUAL.png] */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,6 +9,16 @@
 #include "nutate/compare.h"
 #include "nutate/png.h"
 #include "bench_util.h"
+
+#include <unistd.h>
+
+/* CPU time of the process, s (user + sys of every thread). */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* A synthetic frame: gradients and discs, the second one shifted by a pixel in a band. */
 static void synth(nt_image *img, int shift)
@@ -41,15 +52,23 @@ int main(int argc, char **argv)
         synth(&b, 1);
     }
     enum { RUNS = 15 };
-    double t_all[RUNS], t_ssim[RUNS], t_diff[RUNS], t_png[RUNS];
+    double t_all[RUNS], c_all[RUNS], t_par[RUNS], t_ssim[RUNS], t_diff[RUNS], t_png[RUNS];
+    long procs = sysconf(_SC_NPROCESSORS_ONLN);
     nt_compare_def def = nt_compare_def_default();
     def.antialias = true;
+    def.threads = 1;
     nt_compare_metrics m = { 0 };
     float *la = malloc(sizeof(float) * (size_t)a.width * (size_t)a.height * 2);
     for (int i = 0; i < RUNS; i++) {
-        double t0 = nt_bench_now();
+        double c0 = cpu_now(), t0 = nt_bench_now();
         nt_compare_images(&a, &b, &def, &m, &err);
         double t1 = nt_bench_now();
+        c_all[i] = cpu_now() - c0;
+        def.threads = (int)procs;
+        nt_compare_images(&a, &b, &def, &m, &err);
+        t_par[i] = nt_bench_now() - t1;
+        def.threads = 1;
+        t1 = nt_bench_now();
         double s;
         nt_compare_luma(&a, la);
         nt_compare_luma(&b, la + (size_t)a.width * a.height);
@@ -72,10 +91,11 @@ int main(int argc, char **argv)
             t_png[i] = 0;
         }
     }
-    printf("%dx%d: all metrics %.1f ms (ssim alone %.1f ms), diff image %.1f ms, reading both PNGs %.1f ms "
-           "(medians of %d)\n", a.width, a.height, 1e3 * nt_bench_median(t_all, RUNS),
-           1e3 * nt_bench_median(t_ssim, RUNS), 1e3 * nt_bench_median(t_diff, RUNS),
-           1e3 * nt_bench_median(t_png, RUNS), RUNS);
+    printf("%dx%d: all metrics %.1f ms (cpu %.1f ms; on %ld threads %.1f ms; ssim alone %.1f ms), diff image "
+           "%.1f ms, reading both PNGs %.1f ms (medians of %d)\n", a.width, a.height,
+           1e3 * nt_bench_median(t_all, RUNS), 1e3 * nt_bench_median(c_all, RUNS), procs,
+           1e3 * nt_bench_median(t_par, RUNS), 1e3 * nt_bench_median(t_ssim, RUNS),
+           1e3 * nt_bench_median(t_diff, RUNS), 1e3 * nt_bench_median(t_png, RUNS), RUNS);
     printf("max_diff %d bad %lld aa %lld rmse %.4f psnr %.3f ssim %.6f\n", m.max_diff, m.bad_pixels,
            m.aa_pixels, m.rmse, m.psnr, m.ssim);
     free(la);

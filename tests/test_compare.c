@@ -158,6 +158,35 @@ static void test_ssim_uniform_offset(void)
     nt_image_destroy(&b);
 }
 
+/* SSIM on several threads (bands of rows) is the very same double as on one: each row's sum is
+ * computed alone and the rows are added in order. 300 x 700 of pseudo-random noise, and a
+ * copy with every 7th pixel changed, on 1 to 7 threads (700 rows: bands of 98 to 690 rows). */
+static void test_ssim_threads_same_value(void)
+{
+    nt_image a = make(300, 700, 0, 0, 0, 255), b = make(300, 700, 0, 0, 0, 255);
+    unsigned seed = 12345;
+    for (int y = 0; y < 700; y++)
+        for (int x = 0; x < 300; x++) {
+            seed = seed * 1103515245u + 12345u;
+            uint8_t v = (uint8_t)(seed >> 16);
+            set_px(&a, x, y, v, (uint8_t)(v / 2), (uint8_t)(255 - v));
+            set_px(&b, x, y, (uint8_t)((x + y) % 7 ? v : v / 3), (uint8_t)(v / 2), (uint8_t)(255 - v));
+        }
+    nt_compare_def def = nt_compare_def_default();
+    nt_compare_metrics one, many;
+    nt_error err_, *err = &err_;
+    def.threads = 1;
+    ENSURE_OK(nt_compare_images(&a, &b, &def, &one, err), err);
+    ENSURE(one.ssim > 0.3 && one.ssim < 0.99);
+    for (int t = 2; t <= 7; t++) {
+        def.threads = t;
+        ENSURE_OK(nt_compare_images(&a, &b, &def, &many, err), err);
+        ENSURE(many.ssim == one.ssim);
+    }
+    nt_image_destroy(&a);
+    nt_image_destroy(&b);
+}
+
 /* An antialiased edge: a black square on white; the expected has a grey edge column of blend
  * values, the actual has a slightly different blend there. The pixels differ by 40 (over the
  * threshold) but they are edge pixels between two solid regions: excused with antialias. A lone
@@ -206,6 +235,7 @@ int main(void)
     RUN(test_size_mismatch_is_bad_input);
     RUN(test_ssim_single_window_by_hand);
     RUN(test_ssim_uniform_offset);
+    RUN(test_ssim_threads_same_value);
     RUN(test_antialiased_edge_is_excused);
     return nt_test_finish();
 }

@@ -36,6 +36,8 @@ typedef struct nt_compare_def {
     bool skip_ssim;       /* true: leave ssim at 1 (saves most of the time) */
     long long max_pixels; /* videos: frames larger than this (width x height) are refused before
                              decoding (default NT_LIMIT_READ_PIXELS; <= 0: no limit) */
+    int threads;          /* SSIM of one pair on up to this many threads (bands of rows; the
+                             same value for any count); <= 0: one */
 } nt_compare_def;
 
 #define NT_COMPARE_PIXEL_THRESHOLD 16 /* 0-255, see docs/compare.md */

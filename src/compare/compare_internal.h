@@ -8,6 +8,10 @@
 #include "nutate/compare.h"
 #include "nutate/compare_set.h"
 
+/* nt_compare_ssim_luma on up to `threads` threads (bands of rows; the same result for any count). */
+nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
+                                       double *ssim, nt_error *err);
+
 /* nt_compare_videos, and the per-frame PSNR (dB) and SSIM when frame_psnr / frame_ssim are not
  * NULL (malloc'd arrays of out->frames values, freed by the caller also on error); *mismatch
  * (may be NULL) is set when the error is frames of different sizes. */
@@ -41,7 +45,7 @@ void nt_compare_appendf(char *dest, size_t size, size_t *len, const char *fmt, .
     ;
 
 /* Writes s to f with XML's five special characters escaped, and control characters other than
- * tab and newline (not allowed in XML 1.0) as U+FFFD. */
+ * tab and newline (not allowed in XML 1.0) and bytes that are not UTF-8 as U+FFFD. */
 void nt_compare_xml_escape(FILE *f, const char *s);
 
 #endif

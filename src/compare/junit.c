@@ -19,7 +19,10 @@
 
 void nt_compare_xml_escape(FILE *f, const char *s)
 {
-    for (const unsigned char *c = (const unsigned char *)(s ? s : ""); *c; c++) {
+    const unsigned char *c = (const unsigned char *)(s ? s : "");
+    size_t left = strlen((const char *)c);
+    while (*c) {
+        int n = 1;
         switch (*c) {
         case '<': fputs("&lt;", f); break;
         case '>': fputs("&gt;", f); break;
@@ -27,11 +30,19 @@ void nt_compare_xml_escape(FILE *f, const char *s)
         case '"': fputs("&quot;", f); break;
         case '\'': fputs("&apos;", f); break;
         default:
-            if (*c < 0x20 && *c != '\t' && *c != '\n')
-                fputs("\xEF\xBF\xBD", f); /* U+FFFD: XML 1.0 has no other control characters */
-            else
-                fputc(*c, f);
+            if (*c < 0x80) {
+                if (*c < 0x20 && *c != '\t' && *c != '\n')
+                    fputs("\xEF\xBF\xBD", f); /* U+FFFD: XML 1.0 has no other control characters */
+                else
+                    fputc(*c, f);
+            } else if ((n = nt_utf8_sequence(c, left)) > 0) {
+                fwrite(c, 1, (size_t)n, f);
+            } else {
+                fputs("\xEF\xBF\xBD", f); /* a byte of a file name that is not UTF-8 */
+                n = 1;
+            }
         }
+        c += n, left -= (size_t)n;
     }
 }
 

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include "antialias.h"
+#include "compare_internal.h"
 
 nt_compare_def nt_compare_def_default(void)
 {
@@ -115,7 +116,7 @@ nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
         return nt_error_set(err, NT_ERR_NOMEM, "compare: out of memory for a %dx%d image", w, h);
     nt_compare_luma(expected, la);
     nt_compare_luma(actual, la + np);
-    r = nt_compare_ssim_luma(la, la + np, w, h, &out->ssim, err);
+    r = nt_compare_ssim_luma_threads(la, la + np, w, h, def ? def->threads : 1, &out->ssim, err);
     free(la);
     return r;
 }

@@ -105,7 +105,7 @@ static bool compared_extension(const char *name)
     return false;
 }
 
-/* Every compared file below root/rel, as paths relative to root. */
+/* Every compared file below root/rel, as paths relative to root (not inside a nutate report). */
 static nt_result walk(const char *root, const char *rel, int depth, names *out, nt_error *err)
 {
     char dir[4096];
@@ -131,6 +131,10 @@ static nt_result walk(const char *root, const char *rel, int depth, names *out, 
         struct stat st;
         if (stat(full, &st) != 0)
             continue; /* a dangling link: not a file of either side */
+        char marker[8300];
+        snprintf(marker, sizeof marker, "%s/.nutate-report", full);
+        if (S_ISDIR(st.st_mode) && access(marker, F_OK) == 0)
+            continue; /* a report written inside a compared directory is not a render */
         if (S_ISDIR(st.st_mode))
             r = walk(root, sub, depth + 1, out, err);
         else if (S_ISREG(st.st_mode) && compared_extension(e->d_name))
@@ -458,6 +462,9 @@ nt_result nt_compare_set_run(const nt_compare_set_def *def, nt_compare_set **out
         atomic_init(&j.next, 0);
         pthread_mutex_init(&j.lock, NULL);
         int jobs = def->jobs > 0 ? (def->jobs > MAX_JOBS ? MAX_JOBS : def->jobs) : processors();
+        /* Fewer pairs than threads: the spare ones go to each pair's SSIM. */
+        if (s->def.threads <= 0)
+            s->def.threads = jobs > s->count ? jobs / s->count : 1;
         jobs = jobs > s->count ? s->count : jobs;
         s->jobs = jobs;
         pthread_t threads[MAX_JOBS];
