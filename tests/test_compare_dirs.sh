@@ -115,7 +115,7 @@ nt_check '[ $rc -eq 1 ] && grep -q "\"frames_expected\": 10, \"frames_actual\": 
 # Hostile names and places: a name that is not UTF-8 and one with XML's specials still give valid
 # JUnit; a report written inside ACTUAL is not taken for renders on the next run.
 rm -rf he ha && mkdir he ha
-for n in $'bad\xffname.png' 'a&b<"c">.png'; do cp e/same.png "he/$n"; cp e/sub/moved.png "ha/$n"; done
+for n in $'bad\xffname.png' 'a&b<"c">.png'; do cp e/same.png "he/$n"; cp a/sub/moved.png "ha/$n"; done
 set +e; "$NUTATE" compare he ha --junit hostile.xml --report ha/rep -q; rc=$?; "$NUTATE" compare he ha --json > again.json; set -e
 nt_check '[ $rc -eq 1 ] && xmllint --noout --schema "$XSD" hostile.xml 2> /dev/null' "JUnit of names with invalid UTF-8 and <&\" validates"
 nt_check '[ "$(json_field again.json count)" = 2 ]' "a report inside ACTUAL is not paired on the next run"

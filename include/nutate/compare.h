@@ -85,7 +85,8 @@ NT_API nt_compare_limits nt_compare_limits_default(void);
 /* True when any threshold is enabled. */
 NT_API bool nt_compare_limits_any(const nt_compare_limits *lim);
 
-/* Which checks pass; `all` is the verdict. With no threshold enabled, max_diff must be 0. */
+/* Which checks pass; `all` is the verdict. With no threshold enabled (or lim NULL), max_diff must
+ * be 0; m NULL passes nothing. */
 typedef struct nt_compare_verdict {
     bool max_diff, bad, rmse, psnr, ssim;
     bool all;

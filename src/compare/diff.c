@@ -42,6 +42,8 @@ static rgb heat(int d)
 nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
                                 const nt_compare_def *def, nt_image *dest, nt_error *err)
 {
+    if (!dest)
+        return nt_error_set(err, NT_ERR_INPUT, "diff image: dest is NULL");
     if (!expected || !actual || !expected->pixels || !actual->pixels)
         return nt_error_set(err, NT_ERR_INPUT, "diff image: an image is empty");
     if (expected->width != actual->width || expected->height != actual->height)

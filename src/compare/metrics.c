@@ -59,6 +59,8 @@ static inline int pixel_diff(const uint8_t *p, const uint8_t *q)
 nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
                             const nt_compare_def *def, nt_compare_metrics *out, nt_error *err)
 {
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "compare: out is NULL");
     nt_result r = check_sizes(expected, actual, err);
     if (r != NT_OK)
         return r;
@@ -128,6 +130,8 @@ nt_compare_limits nt_compare_limits_default(void)
 
 bool nt_compare_limits_any(const nt_compare_limits *lim)
 {
+    if (!lim)
+        return false;
     return lim->has_max_diff || lim->has_max_bad || lim->has_max_rmse || lim->has_min_psnr ||
            lim->has_min_ssim;
 }
@@ -135,6 +139,10 @@ bool nt_compare_limits_any(const nt_compare_limits *lim)
 nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim)
 {
     nt_compare_verdict v = { true, true, true, true, true, true };
+    if (!m) /* nothing measured passes nothing */
+        return (nt_compare_verdict){ false, false, false, false, false, false };
+    if (!lim)
+        lim = &(nt_compare_limits){ 0 };
     if (!nt_compare_limits_any(lim)) {
         v.max_diff = m->max_diff == 0;
     } else {

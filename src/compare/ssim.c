@@ -225,6 +225,8 @@ nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int he
 
 void nt_compare_luma(const nt_image *img, float *dest)
 {
+    if (!img || !img->pixels || !dest)
+        return;
     for (int y = 0; y < img->height; y++) {
         const uint8_t *p = nt_image_row(img, y);
         float *d = dest + (size_t)y * img->width;
