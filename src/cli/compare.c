@@ -3,6 +3,9 @@
  * threshold, 1 beyond any (or a file missing), 2 bad input, 3 a file of a directory unreadable. */
 #include <stdio.h>
 #include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli/cli.h"
 #include "nutate/atomic_file.h"
@@ -102,6 +105,13 @@ int nt_cli_compare(int argc, char **argv)
     int rc = parse(argc, argv, &d, &o, pos);
     if (rc)
         return rc < 0 ? 0 : rc;
+#ifdef __GLIBC__
+    /* Pair after pair needs the same large buffers (images, luma): keep freed ones for reuse
+     * instead of giving them back to the kernel and faulting fresh zeroed pages in again (on a
+     * VM that was a third of the time of a directory of 1280x720 pairs; bench/compare_dirs.sh). */
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
     nt_error err = { 0 };
     nt_compare_set *set = NULL;
     nt_cli_output_begin(); /* a Ctrl-C stops the workers after their pair; nothing is left half-written */
