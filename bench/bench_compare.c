@@ -53,6 +53,8 @@ int main(int argc, char **argv)
     }
     enum { RUNS = 15 };
     double t_all[RUNS], c_all[RUNS], t_par[RUNS], t_ssim[RUNS], t_diff[RUNS], t_png[RUNS];
+    double t_def[RUNS], c_def[RUNS], t_defpar[RUNS];
+    nt_compare_def plain = nt_compare_def_default(); /* what `nutate compare` does by default */
     long procs = sysconf(_SC_NPROCESSORS_ONLN);
     nt_compare_def def = nt_compare_def_default();
     def.antialias = true;
@@ -68,6 +70,16 @@ int main(int argc, char **argv)
         nt_compare_images(&a, &b, &def, &m, &err);
         t_par[i] = nt_bench_now() - t1;
         def.threads = 1;
+        plain.threads = 1;
+        double c3 = cpu_now(), t3p = nt_bench_now();
+        nt_compare_images(&a, &b, &plain, &m, &err);
+        t_def[i] = nt_bench_now() - t3p;
+        c_def[i] = cpu_now() - c3;
+        plain.threads = (int)procs;
+        t3p = nt_bench_now();
+        nt_compare_images(&a, &b, &plain, &m, &err);
+        t_defpar[i] = nt_bench_now() - t3p;
+        nt_compare_images(&a, &b, &def, &m, &err); /* m: the antialias run's, printed below */
         t1 = nt_bench_now();
         double s;
         nt_compare_luma(&a, la);
@@ -96,6 +108,9 @@ int main(int argc, char **argv)
            1e3 * nt_bench_median(t_all, RUNS), 1e3 * nt_bench_median(c_all, RUNS), procs,
            1e3 * nt_bench_median(t_par, RUNS), 1e3 * nt_bench_median(t_ssim, RUNS),
            1e3 * nt_bench_median(t_diff, RUNS), 1e3 * nt_bench_median(t_png, RUNS), RUNS);
+    printf("%dx%d defaults (no antialias, SSIM included): %.1f ms (cpu %.1f ms; on %ld threads %.1f ms)\n",
+           a.width, a.height, 1e3 * nt_bench_median(t_def, RUNS), 1e3 * nt_bench_median(c_def, RUNS), procs,
+           1e3 * nt_bench_median(t_defpar, RUNS));
     printf("max_diff %d bad %lld aa %lld rmse %.4f psnr %.3f ssim %.6f\n", m.max_diff, m.bad_pixels,
            m.aa_pixels, m.rmse, m.psnr, m.ssim);
     free(la);

@@ -6,7 +6,7 @@
 #     --jobs threads, default the processors) against the loop, wall and CPU (user + sys) each;
 #   - RMSE: nutate's (0-255) against ImageMagick's normalised RMSE x 255, every pair, to 1e-3;
 #   - PSNR: nutate's against FFmpeg's psnr filter (rgb24 "average"), PSNR_CHECKS pairs, to 1e-3 dB;
-#   - one 3840x2160 pair (two nutate renders): bench_compare's time for all metrics with SSIM.
+#   - one 3840x2160 pair (two nutate renders): bench_compare's time for the metrics with SSIM.
 #
 #   bench/compare_dirs.sh [BUILD_DIR] [PAIRS]      (defaults: build, 200 pairs of 1280x720)
 # The inputs: two 1280x720 nutate renders; pair i is render (i mod 2) rolled by 7 i px (so no two
@@ -38,7 +38,7 @@ for i in range(n):
     e = np.roll(base[i % 2], 7 * i, axis=1)
     a = e.copy().astype(np.int16)
     a[300:330, :, :] += i % 9
-    if i % 3 == 0:
+    if i % 3 == 1:
         a[100:140, 200 + i:240 + i, :] = (i * 37) % 256
     a = np.clip(a, 0, 255).astype(np.uint8)
     Image.fromarray(e).save(f"exp/f{i:04d}.png", compress_level=1)
@@ -89,10 +89,12 @@ done
 echo "psnr: largest |nutate - FFmpeg| over $checked pairs = $worst dB (want <= 1e-3)"
 /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) <= 1e-3 else 1)" "$worst" || ok=1
 
-# One 3840x2160 pair: all metrics (SSIM and antialiasing included), in-process medians.
+# One 3840x2160 pair: the default metrics (SSIM included) and with antialiasing, in-process
+# medians, wall and CPU.
 "$nutate" still retrograde -t 2 --width 3840 --height 2160 -o big0.png --quiet
 "$nutate" still retrograde -t 2.02 --width 3840 --height 2160 -o big1.png --quiet
-echo "3840x2160 (bench_compare, load $(cut -d' ' -f1 /proc/loadavg)): $("$build/bench_compare" big0.png big1.png | head -1)"
+echo "3840x2160 (bench_compare, load $(cut -d' ' -f1 /proc/loadavg)):"
+"$build/bench_compare" big0.png big1.png | head -2
 { time "$nutate" compare big0.png big1.png --min-ssim 0 -q || true; } 2> big.time
 echo "3840x2160 whole nutate compare process (PNG decoding included): wall/user/sys $(cat big.time) s"
 exit $ok

@@ -158,8 +158,8 @@ static void test_ssim_uniform_offset(void)
     nt_image_destroy(&b);
 }
 
-/* SSIM on several threads (bands of rows) is the very same double as on one: each row's sum is
- * computed alone and the rows are added in order. 300 x 700 of pseudo-random noise, and a
+/* SSIM on several threads (bands of rows) is the very same double as on one, and as from whole
+ * luma planes: each row's sum is computed alone and the rows are added in order. 300 x 700 of pseudo-random noise, and a
  * copy with every 7th pixel changed, on 1 to 7 threads (700 rows: bands of 98 to 690 rows). */
 static void test_ssim_threads_same_value(void)
 {
@@ -178,6 +178,17 @@ static void test_ssim_threads_same_value(void)
     def.threads = 1;
     ENSURE_OK(nt_compare_images(&a, &b, &def, &one, err), err);
     ENSURE(one.ssim > 0.3 && one.ssim < 0.99);
+    /* nt_compare_images computes luma row by row: the same double as from whole luma planes. */
+    float *la = malloc(2 * sizeof(float) * 300 * 700);
+    double from_planes = -2;
+    ENSURE(la != NULL);
+    if (la) {
+        nt_compare_luma(&a, la);
+        nt_compare_luma(&b, la + 300 * 700);
+        ENSURE_OK(nt_compare_ssim_luma(la, la + 300 * 700, 300, 700, &from_planes, err), err);
+        free(la);
+    }
+    ENSURE(from_planes == one.ssim);
     for (int t = 2; t <= 7; t++) {
         def.threads = t;
         ENSURE_OK(nt_compare_images(&a, &b, &def, &many, err), err);

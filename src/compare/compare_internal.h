@@ -12,6 +12,11 @@
 nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
                                        double *ssim, nt_error *err);
 
+/* SSIM of two RGBA images' luma (as nt_compare_luma) without a luma plane: each band computes
+ * its rows' luma as it goes. The same value as nt_compare_ssim_luma on nt_compare_luma's planes. */
+nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, int threads, double *ssim,
+                                         nt_error *err);
+
 /* nt_compare_videos, and the per-frame PSNR (dB) and SSIM when frame_psnr / frame_ssim are not
  * NULL (malloc'd arrays of out->frames values, freed by the caller also on error); *mismatch
  * (may be NULL) is set when the error is frames of different sizes. */

@@ -112,15 +112,7 @@ nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
         return NT_OK;
     if (max_diff == 0)
         return NT_OK; /* identical pixels: SSIM is exactly 1 */
-    size_t np = (size_t)w * (size_t)h;
-    float *la = malloc(2 * np * sizeof *la);
-    if (!la)
-        return nt_error_set(err, NT_ERR_NOMEM, "compare: out of memory for a %dx%d image", w, h);
-    nt_compare_luma(expected, la);
-    nt_compare_luma(actual, la + np);
-    r = nt_compare_ssim_luma_threads(la, la + np, w, h, def ? def->threads : 1, &out->ssim, err);
-    free(la);
-    return r;
+    return nt_compare_ssim_images_threads(expected, actual, def ? def->threads : 1, &out->ssim, err);
 }
 
 nt_compare_limits nt_compare_limits_default(void)

@@ -103,9 +103,21 @@ static void ssim_row(float *const vsum[M_COUNT], int ow, float c1, float c2, flo
     }
 }
 
-/* A band of output rows [y0, y1), computed by one thread with its own buffers. */
+/* BT.601 luma of row y of img into d, the same float expression as nt_compare_luma. */
+NT_SSIM_CLONES
+static void luma_row(const nt_image *img, int y, float *d)
+{
+    const uint8_t *p = nt_image_row(img, y);
+    for (int x = 0; x < img->width; x++, p += 4)
+        d[x] = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+}
+
+/* A band of output rows [y0, y1), computed by one thread with its own buffers. Its input is
+ * either two luma planes (a, b) or two RGBA images (ia, ib), whose luma is computed row by row
+ * into the band's scratch, so no plane of the whole image is ever allocated. */
 typedef struct ssim_band {
     const float *a, *b;
+    const nt_image *ia, *ib;
     int width, size, y0, y1;
     const float *w;
     double *row_sums; /* one per output row, shared; the band writes only its own */
@@ -119,7 +131,7 @@ static void *ssim_band_run(void *arg)
     /* ring[r][m]: horizontally filtered moment m of input row (y mod size); then 3 scratch rows
      * of `width` for the products, M_COUNT rows for the vertical sums, one for the SSIM row. */
     size_t row_floats = (size_t)ow;
-    size_t total = (size_t)size * M_COUNT * row_floats + 3 * (size_t)width + (M_COUNT + 1) * row_floats;
+    size_t total = (size_t)size * M_COUNT * row_floats + 5 * (size_t)width + (M_COUNT + 1) * row_floats;
     float *mem = malloc(total * sizeof *mem);
     if (!mem) {
         band->failed = true;
@@ -134,12 +146,20 @@ static void *ssim_band_run(void *arg)
     for (int m = 0; m < M_COUNT; m++)
         vsum[m] = tmp + 3 * (size_t)width + (size_t)m * row_floats;
     float *values = vsum[M_COUNT - 1] + row_floats;
+    float *la = values + row_floats, *lb = la + width;
     const float c1 = (float)((0.01 * 255) * (0.01 * 255));
     const float c2 = (float)((0.03 * 255) * (0.03 * 255));
     /* Output row t uses input rows t .. t + size - 1. */
     for (int y = band->y0; y < band->y1 + size - 1; y++) {
-        filter_row(band->a + (size_t)y * width, band->b + (size_t)y * width, ow, band->w, size,
-                   &ring[(y % size) * M_COUNT], tmp, tmp + width, tmp + 2 * width, width);
+        const float *ra = la, *rb = lb;
+        if (band->ia) {
+            luma_row(band->ia, y, la);
+            luma_row(band->ib, y, lb);
+        } else {
+            ra = band->a + (size_t)y * width, rb = band->b + (size_t)y * width;
+        }
+        filter_row(ra, rb, ow, band->w, size, &ring[(y % size) * M_COUNT], tmp, tmp + width, tmp + 2 * width,
+                   width);
         if (y < band->y0 + size - 1)
             continue;
         int top = y - size + 1;
@@ -156,11 +176,10 @@ static void *ssim_band_run(void *arg)
     return NULL;
 }
 
-nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
-                                       double *ssim, nt_error *err)
+/* Either input: luma planes a, b or images ia, ib (the same size, width x height). */
+static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, const nt_image *ib, int width,
+                          int height, int threads, double *ssim, nt_error *err)
 {
-    if (!a || !b || !ssim)
-        return nt_error_set(err, NT_ERR_INPUT, "ssim: %s is NULL", !a ? "a" : !b ? "b" : "ssim");
     if (width <= 0 || height <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: empty image %dx%d", width, height);
     int size = SSIM_MAX_SIZE;
@@ -192,7 +211,7 @@ nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width
     pthread_t tid[SSIM_MAX_THREADS];
     bool started[SSIM_MAX_THREADS] = { false };
     for (int t = 0; t < threads; t++) {
-        bands[t] = (ssim_band){ .a = a, .b = b, .width = width, .size = size, .w = w,
+        bands[t] = (ssim_band){ .a = a, .b = b, .ia = ia, .ib = ib, .width = width, .size = size, .w = w,
                                 .y0 = (int)((long long)oh * t / threads), .y1 = (int)((long long)oh * (t + 1) / threads),
                                 .row_sums = row_sums };
         if (t > 0)
@@ -215,6 +234,24 @@ nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width
         return nt_error_set(err, NT_ERR_NOMEM, "ssim: out of memory for a %dx%d image", width, height);
     *ssim = total_ssim / ((double)ow * (double)oh);
     return NT_OK;
+}
+
+nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
+                                       double *ssim, nt_error *err)
+{
+    if (!a || !b || !ssim)
+        return nt_error_set(err, NT_ERR_INPUT, "ssim: %s is NULL", !a ? "a" : !b ? "b" : "ssim");
+    return ssim_run(a, b, NULL, NULL, width, height, threads, ssim, err);
+}
+
+nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, int threads, double *ssim,
+                                         nt_error *err)
+{
+    if (!a || !b || !a->pixels || !b->pixels || !ssim)
+        return nt_error_set(err, NT_ERR_INPUT, "ssim: an image or the result is NULL");
+    if (a->width != b->width || a->height != b->height)
+        return nt_error_set(err, NT_ERR_INPUT, "ssim: the images differ in size");
+    return ssim_run(NULL, NULL, a, b, a->width, a->height, threads, ssim, err);
 }
 
 nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
