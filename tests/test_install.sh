@@ -13,6 +13,8 @@
 # still, which must decode as a 640x360 PNG that is not blank. The prefix holds no source
 # paths: the headers compile from it alone, and the .pc file is relocated by ${pcfiledir}.
 set -euo pipefail
+# (No `cmd | grep -q` here: with pipefail, grep -q leaving early kills a long writer by SIGPIPE
+# and fails the check now and then; grep > /dev/null reads it all.)
 : "${NUTATE_SOURCE_DIR:?}" "${NUTATE_BUILD_DIR:?}"
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
@@ -79,7 +81,7 @@ if cmake -S "$NUTATE_SOURCE_DIR/tests/install_consumer" -B cm -G Ninja -DCMAKE_P
         if cm/cubesat_wheels_$kind > cubesat_$kind.log 2>&1; then echo "ok   cubesat_wheels ($kind) ran"
         else echo "FAILED: cubesat_wheels ($kind): $(tail -3 cubesat_$kind.log)"; fail=1; fi
     done
-    if readelf -d cm/precession_still_shared | grep -q 'NEEDED.*libnutate.so'; then echo "ok   nutate::nutate is the shared library"
+    if readelf -d cm/precession_still_shared | grep 'NEEDED.*libnutate.so' > /dev/null; then echo "ok   nutate::nutate is the shared library"
     else echo "FAILED: precession_still_shared does not need libnutate.so"; fail=1; fi
     if [ "$(cat cm/cli_path.txt)" = "$P/bin/nutate" ] && "$(cat cm/cli_path.txt)" --version > /dev/null; then
         echo "ok   nutate::cli is $P/bin/nutate"
@@ -131,7 +133,7 @@ for src in "${examples[@]}"; do
 done
 if [ -x pc_precession_still ]; then
     check_still pkgconfig_shared env LD_LIBRARY_PATH="$P/$libdir" ./pc_precession_still
-    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_precession_still | grep -q "$P/$libdir/libnutate.so"; then echo "ok   pkg-config: linked the installed libnutate.so"
+    if LD_LIBRARY_PATH="$P/$libdir" ldd ./pc_precession_still | grep "$P/$libdir/libnutate.so" > /dev/null; then echo "ok   pkg-config: linked the installed libnutate.so"
     else echo "FAILED: pc_precession_still does not load $P/$libdir/libnutate.so"; fail=1; fi
 fi
 if [ -x pc_cubesat_wheels ]; then

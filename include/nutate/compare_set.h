@@ -3,7 +3,8 @@
  * threads; and what the result is written as: text and JSON, the HTML report,
  * JUnit XML and GitHub annotations (docs/compare.md).
  * Thread rule: an nt_compare_set belongs to one thread at a time; nt_compare_set_run starts and
- * joins its own workers (def.jobs) and may be called from several threads on distinct sets. */
+ * joins its own workers (def.jobs) and may be called from several threads on distinct sets.
+ * Owner: the compare module. */
 #ifndef NUTATE_COMPARE_SET_H
 #define NUTATE_COMPARE_SET_H
 
