@@ -47,16 +47,22 @@ static int parse(int argc, char **argv, nt_compare_set_def *d, outputs *o, const
     int npos = 0;
     bool operands_only = false; /* after "--" */
     for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        char a[64];
+        const char *eq = operands_only ? NULL : nt_cli_option_split(argv[i], a, sizeof a);
+        const char *val = eq ? eq : i + 1 < argc ? argv[i + 1] : NULL;
+        int next = eq ? 0 : 1; /* argv entries a value takes */
         nt_error err = { 0 };
         int used = 0;
-        if (operands_only || a[0] != '-' || !a[1]) {
+        if (operands_only || argv[i][0] != '-' || !argv[i][1]) {
             if (npos == 2)
                 return nt_cli_usage_error("compare", "takes two files or directories, EXPECTED and ACTUAL; '%s' is "
-                                          "a third", a);
-            pos[npos++] = a;
+                                          "a third", argv[i]);
+            pos[npos++] = argv[i];
         } else if (!strcmp(a, "--")) {
             operands_only = true;
+        } else if (eq && (!strcmp(a, "--json") || !strcmp(a, "--quiet") || !strcmp(a, "--github") ||
+                          !strcmp(a, "--antialias") || !strcmp(a, "--no-limits") || !strcmp(a, "--help"))) {
+            return nt_cli_usage_error("compare", "%s takes no value", a);
         } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             fputs(usage, stdout);
             return -1;
@@ -70,18 +76,17 @@ static int parse(int argc, char **argv, nt_compare_set_def *d, outputs *o, const
                 return nt_cli_usage_error("compare", "at most %d --baseline", NT_COMPARE_MAX_BASELINES - 1);
             *(a[2] == 'd' ? &d->diff : a[2] == 'r' ? &d->report_dir : a[2] == 'j' ? &o->junit
                                                                                   : &o->baselines[o->nbase++]) = val;
-            i++;
+            i += next;
         } else if (nt_compare_option(d, a, val, &used, &err) != NT_OK) {
             return nt_cli_usage_error("compare", "%s", err.message);
         } else if (used == 0) {
-            return nt_cli_usage_error("compare", "unknown option '%s' (see nutate compare --help)", a);
+            return nt_cli_usage_error("compare", "unknown option '%s'", argv[i]);
         } else {
-            i += used - 1;
+            i += used == 2 ? next : 0;
         }
     }
     if (npos != 2)
-        return nt_cli_usage_error("compare", "needs two files or directories, EXPECTED and ACTUAL (see nutate compare "
-                                  "--help)");
+        return nt_cli_usage_error("compare", "needs two files or directories, EXPECTED and ACTUAL");
     d->expected = pos[0], d->actual = pos[1];
     d->alternates = o->baselines, d->alternate_count = o->nbase;
     nt_error err = { 0 };

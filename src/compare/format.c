@@ -200,7 +200,7 @@ static void text_image(FILE *f, const nt_compare_set *s, const nt_compare_pair *
     if (l->has_max_bad && l->bad_is_fraction)
         snprintf(lim, sizeof lim, "<= %g%%", 100.0 * l->max_bad);
     else if (l->has_max_bad)
-        snprintf(lim, sizeof lim, "<= %.0f", l->max_bad);
+        snprintf(lim, sizeof lim, "<= %.15g", l->max_bad);
     fprintf(f, "  bad_pixels    %-14s %-16s %s   (> %d%s)\n", val, lim, verdict(l->has_max_bad, v->bad),
             s->def.pixel_threshold, s->def.antialias ? ", antialiasing excused" : "");
     lim[0] = 0;

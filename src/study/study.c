@@ -71,8 +71,11 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
     for (int k = 0; k < def->set_count; k++)
         if (nt_scenario_set(sc, def->sets[k], err) != NT_OK)
             return err->code;
-    if (def->duration > 0.0) {
-        sc->physics.duration = def->duration;
+    if (def->duration > 0.0) { /* blamed on --duration, not on the file's duration line */
+        char set[64];
+        snprintf(set, sizeof set, "scenario.duration=%.17g", def->duration);
+        if (nt_scenario_set_option(sc, "--duration", set, err) != NT_OK)
+            return err->code;
         drop_late_captions(sc);
     }
     nt_result r = nt_scenario_validate(sc, err);
@@ -220,7 +223,7 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
     double count_d = ceil(t_end / dt) + 2;
     if (!(count_d <= 20000000.0))
         return nt_error_set(err, NT_ERR_INPUT,
-                            "%.0f trajectory samples: too many (lower the duration or raise view.time_scale)",
+                            "%.3g trajectory samples: too many (lower the duration or raise view.time_scale)",
                             count_d);
     int count = (int)count_d;
     for (int i = 0; i < s->pane_count; i++) {
