@@ -34,4 +34,7 @@ static inline bool nt_record_any(const bool *seen, int n)
     return false;
 }
 
+/* The camera keyframes and the annotations (validate_moves.c). */
+nt_result nt_validate_moves(const nt_scenario *sc, nt_error *err);
+
 #endif
