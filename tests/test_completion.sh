@@ -28,6 +28,9 @@ want "options of simulate" --rate simulate --ra
 want "the export verb" export ex
 want "options of export" --tolerance export --to
 want "options end with --" -- info --
+want "options of compare" --report compare --rep
+want "options of compare" --junit compare --ju
+want "options of compare" --jobs compare --jo
 want "presets" dzhanibekov render dz
 want "--set sections" body. info --set ""
 want "--set wheel section" wheel.1. info --set wh

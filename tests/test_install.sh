@@ -4,7 +4,8 @@
 #      example examples/api/*.c against nutate::nutate (shared) and nutate::static with the
 #      README's one line and nothing more (no -lm: the targets carry what the headers need),
 #      and finds the command as nutate::cli;
-#   1b. examples/ci (nutate_add_image_test) configures against it and its tests run;
+#   1b. examples/ci (nutate_add_image_test: its own renderer's PNG, a video, nutate stills)
+#       configures against it, its tests run, fail when the image changes, pass on an alternate;
 #   2. the same sources built by hand with exactly the README's `cc my.c $(pkg-config --cflags
 #      --libs nutate)` (shared), and precession_still with `pkg-config --static` linking
 #      libnutate.a;
@@ -12,6 +13,8 @@
 # still, which must decode as a 640x360 PNG that is not blank. The prefix holds no source
 # paths: the headers compile from it alone, and the .pc file is relocated by ${pcfiledir}.
 set -euo pipefail
+# (No `cmd | grep -q` here: with pipefail, grep -q leaving early kills a long writer by SIGPIPE
+# and fails the check now and then; grep > /dev/null reads it all.)
 : "${NUTATE_SOURCE_DIR:?}" "${NUTATE_BUILD_DIR:?}"
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 nt_workdir
@@ -78,7 +81,7 @@ if cmake -S "$NUTATE_SOURCE_DIR/tests/install_consumer" -B cm -G Ninja -DCMAKE_P
         if cm/cubesat_wheels_$kind > cubesat_$kind.log 2>&1; then echo "ok   cubesat_wheels ($kind) ran"
         else echo "FAILED: cubesat_wheels ($kind): $(tail -3 cubesat_$kind.log)"; fail=1; fi
     done
-    if readelf -d cm/precession_still_shared | grep -q 'NEEDED.*libnutate.so'; then echo "ok   nutate::nutate is the shared library"
+    if readelf -d cm/precession_still_shared | grep 'NEEDED.*libnutate.so' > /dev/null; then echo "ok   nutate::nutate is the shared library"
     else echo "FAILED: precession_still_shared does not need libnutate.so"; fail=1; fi
     if [ "$(cat cm/cli_path.txt)" = "$P/bin/nutate" ] && "$(cat cm/cli_path.txt)" --version > /dev/null; then
         echo "ok   nutate::cli is $P/bin/nutate"
@@ -87,15 +90,33 @@ else
     echo "FAILED: find_package consumer: $(tail -15 cm.log)"; fail=1
 fi
 
-# 1b. the image-test module from the install, in the CI example (examples/ci, a project with no
-# language enabled): the first run writes its baselines, the second compares against them.
+# 1b. the image-test module from the install, in the CI example (examples/ci): a project with its
+# own renderer (a C program run through COMMAND, its PNG as IMAGE), a video, and nutate stills.
+# The first run writes the baselines, the second compares against them; the renderer's disc moved
+# by 2 px fails and leaves the diff and the report; that render added as reference/disc_1.png (an
+# alternate baseline found beside the first) passes, the report naming baseline 2 of 2.
 cp -r "$NUTATE_SOURCE_DIR/examples/ci" ci
-if cmake -S ci -B ci/build -DCMAKE_PREFIX_PATH="$P" > ci.log 2>&1 &&
+if cmake -S ci -B ci/build -DCMAKE_PREFIX_PATH="$P" -DCMAKE_C_COMPILER="${cc:-cc}" -DCMAKE_C_FLAGS="${cflags[*]:-}" \
+        > ci.log 2>&1 && cmake --build ci/build >> ci.log 2>&1 &&
    NUTATE_UPDATE_BASELINES=1 ctest --test-dir ci/build >> ci.log 2>&1 && ctest --test-dir ci/build >> ci.log 2>&1 &&
-   [ -s ci/reference/retrograde_t2.png ]; then
-    echo "ok   nutate_add_image_test from the install: baselines written, then matched"
+   [ -s ci/reference/retrograde_t2.png ] && [ -s ci/reference/disc.png ] && [ -s ci/reference/retrograde.webm ]; then
+    echo "ok   nutate_add_image_test from the install: baselines written (own renderer, video, stills), then matched"
 else
     echo "FAILED: examples/ci against the install: $(tail -15 ci.log)"; fail=1
+fi
+out=ci/build/nutate-image-tests
+if DISC_SHIFT=2 ctest --test-dir ci/build -R '^disc$' --output-on-failure > shift.log 2>&1; then
+    echo "FAILED: the disc moved by 2 px passed"; fail=1
+elif [ -s $out/disc-diff.png ] && grep -q 'class="pair bad"' $out/disc-report/index.html && grep -q "rmse" shift.log; then
+    echo "ok   own renderer's image moved 2 px: fails, leaves disc-diff.png and disc-report/index.html"
+else
+    echo "FAILED: no diff or report after the failure: $(tail -5 shift.log)"; fail=1
+fi
+cp ci/build/out/disc.png ci/reference/disc_1.png
+if DISC_SHIFT=2 ctest --test-dir ci/build -R '^disc$' -V > alt.log 2>&1 && grep -q "baseline 2 of 2 matches" alt.log; then
+    echo "ok   with reference/disc_1.png beside reference/disc.png the moved disc passes (baseline 2 of 2)"
+else
+    echo "FAILED: the alternate baseline: $(tail -8 alt.log)"; fail=1
 fi
 
 # 2. pkg-config: every example with the README's line, `cc my.c $(pkg-config --cflags --libs

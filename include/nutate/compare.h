@@ -37,6 +37,8 @@ typedef struct nt_compare_def {
     bool skip_ssim;       /* true: leave ssim at 1 (saves most of the time) */
     long long max_pixels; /* videos: frames larger than this (width x height) are refused before
                              decoding (default NT_LIMIT_READ_PIXELS; <= 0: no limit) */
+    int threads;          /* SSIM of one pair on up to this many threads (bands of rows; the
+                             same value for any count); <= 0: one */
 } nt_compare_def;
 
 #define NT_COMPARE_PIXEL_THRESHOLD 16 /* 0-255, see docs/compare.md */
@@ -84,7 +86,8 @@ NT_API nt_compare_limits nt_compare_limits_default(void);
 /* True when any threshold is enabled. */
 NT_API bool nt_compare_limits_any(const nt_compare_limits *lim);
 
-/* Which checks pass; `all` is the verdict. With no threshold enabled, max_diff must be 0. */
+/* Which checks pass; `all` is the verdict. With no threshold enabled (or lim NULL), max_diff must
+ * be 0; m NULL passes nothing. */
 typedef struct nt_compare_verdict {
     bool max_diff, bad, rmse, psnr, ssim;
     bool all;

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include "antialias.h"
+#include "compare_internal.h"
 
 nt_compare_def nt_compare_def_default(void)
 {
@@ -58,6 +59,8 @@ static inline int pixel_diff(const uint8_t *p, const uint8_t *q)
 nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
                             const nt_compare_def *def, nt_compare_metrics *out, nt_error *err)
 {
+    if (!out)
+        return nt_error_set(err, NT_ERR_INPUT, "compare: out is NULL");
     nt_result r = nt_compare_check_sizes(expected, actual, err);
     if (r != NT_OK)
         return r;
@@ -109,15 +112,7 @@ nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
         return NT_OK;
     if (max_diff == 0)
         return NT_OK; /* identical pixels: SSIM is exactly 1 */
-    size_t np = (size_t)w * (size_t)h;
-    float *la = malloc(2 * np * sizeof *la);
-    if (!la)
-        return nt_error_set(err, NT_ERR_NOMEM, "compare: out of memory for a %dx%d image", w, h);
-    nt_compare_luma(expected, la);
-    nt_compare_luma(actual, la + np);
-    r = nt_compare_ssim_luma(la, la + np, w, h, &out->ssim, err);
-    free(la);
-    return r;
+    return nt_compare_ssim_images_threads(expected, actual, def ? def->threads : 1, &out->ssim, err);
 }
 
 nt_compare_limits nt_compare_limits_default(void)
@@ -135,9 +130,11 @@ bool nt_compare_limits_any(const nt_compare_limits *lim)
 
 nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim)
 {
-    if (!m || !lim)
-        return (nt_compare_verdict){ 0 };
     nt_compare_verdict v = { true, true, true, true, true, true };
+    if (!m) /* nothing measured passes nothing */
+        return (nt_compare_verdict){ false, false, false, false, false, false };
+    if (!lim)
+        lim = &(nt_compare_limits){ 0 };
     if (!nt_compare_limits_any(lim)) {
         v.max_diff = m->max_diff == 0;
     } else {
