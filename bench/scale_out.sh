@@ -51,7 +51,7 @@ for r in $(seq "$runs"); do
     echo "   run $r: $wg s wall, $cg s CPU, $(($(wc -l < big.csv) - 1)) rows"
 done
 echo; echo "4. a 4-chunk render plus concat against the whole render (load: $(cut -d' ' -f1-3 /proc/loadavg))"
-opts=(direct-vs-retrograde --quiet)
+opts=(direct-vs-retrograde --duration 10 --quiet) # 300 frames, 1280x720
 for r in $(seq "$runs"); do
     read -r ww cw < <(times_of "$NUTATE" render "${opts[@]}" -o whole.mp4)
     cc=0; wc_=0

@@ -217,6 +217,7 @@ nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, 
         pids[started] = pid;
     }
     int running = started, interrupted = 0;
+    long ticks = 0;
     while (running > 0) {
         int status;
         pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -231,14 +232,17 @@ nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, 
         }
         if (pid < 0 && errno != EINTR)
             break;
-        if (progress && !progress(__atomic_load_n(&sh->finished, __ATOMIC_SEQ_CST), info.point_count, user) &&
+        /* Reaped within 5 ms of a worker's end (a sweep of cheap points is over in a fraction
+         * of a second); progress 5 times a second. */
+        bool report = ++ticks % 40 == 0;
+        if (report && progress && !progress(__atomic_load_n(&sh->finished, __ATOMIC_SEQ_CST), info.point_count, user) &&
             !interrupted) {
             interrupted = 1;
             for (int k = 0; k < started; k++)
                 if (pids[k] > 0)
                     kill(pids[k], SIGTERM);
         }
-        struct timespec ts = { 0, 200 * 1000 * 1000 };
+        struct timespec ts = { 0, 5 * 1000 * 1000 };
         nanosleep(&ts, NULL);
     }
     if (progress)
