@@ -174,7 +174,7 @@ typedef struct pane_build {
     int samples;
 } pane_build;
 
-static int elem_find(pane_build *p, const char *name)
+static int elem_find(const pane_build *p, const char *name)
 {
     for (int i = 0; i < p->count; i++)
         if (strcmp(p->elems[i].name, name) == 0)
@@ -727,13 +727,15 @@ static void write_pane_data(FILE *f, const pane_ctx *c, const char *name)
     fputs(",\"panel\":", f);
     hex_color(f, pal->panel);
     fputs(",\"legend\":[", f);
+    /* What the pane's nodes hold (pane_ctx's parts are still there). */
+    const pane_build *pb = &c->pb;
     const struct { const char *label; nt_color color; bool on; } legend[] = {
-        { "h  angular momentum", pal->h, c->sc->view.show_h && !l->lvlh },
-        { "\xcf\x89  angular velocity", pal->omega, c->sc->view.show_omega && !l->lvlh },
-        { "body cone", pal->cone[NT_CONE_BODY], c->sc->view.show_cones && l->has_motion && !l->lvlh },
-        { "space cone", pal->cone[NT_CONE_SPACE], c->sc->view.show_cones && l->has_motion && !l->lvlh },
-        { "nutation cone", pal->cone[NT_CONE_NUTATION], c->sc->view.show_cones && l->has_motion && !l->lvlh },
-        { "x, y, z body axes", pal->axis[0], c->sc->view.show_axes },
+        { "h  angular momentum", pal->h, elem_find(pb, "h") >= 0 },
+        { "\xcf\x89  angular velocity", pal->omega, elem_find(pb, "omega") >= 0 },
+        { "body cone", pal->cone[NT_CONE_BODY], elem_find(pb, "cone.body") >= 0 },
+        { "space cone", pal->cone[NT_CONE_SPACE], elem_find(pb, "cone.space") >= 0 },
+        { "nutation cone", pal->cone[NT_CONE_NUTATION], elem_find(pb, "cone.nutation") >= 0 },
+        { "x, y, z body axes", pal->axis[0], elem_find(pb, "axis.x") >= 0 },
     };
     bool first = true;
     for (size_t i = 0; i < sizeof legend / sizeof legend[0]; i++) {
