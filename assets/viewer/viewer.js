@@ -119,7 +119,24 @@ function updateTraces(info, time) {
   const k1 = sampleAt(info, time).index;
   let k0 = k1;
   while (k0 > 0 && s[k0 - 1] >= time - info.trace_seconds - 1e-9) k0--;
-  for (const o of pane.groups.traces) if (o.geometry) o.geometry.setDrawRange(k0, k1 - k0 + 1);
+  // The last trace_seconds, fading from transparent at the oldest point to the trace's colour
+  // at the newest, as nutate draws them (an RGBA vertex colour multiplies the material's).
+  const span = Math.max(1, k1 - k0);
+  for (const o of pane.groups.traces) {
+    const g = o.geometry;
+    if (!g || !g.getAttribute('position')) continue;
+    g.setDrawRange(k0, k1 - k0 + 1);
+    let c = g.getAttribute('color');
+    if (!c) {
+      c = new THREE.BufferAttribute(new Float32Array(4 * g.getAttribute('position').count).fill(1), 4);
+      g.setAttribute('color', c);
+      o.material.vertexColors = true;
+      o.material.transparent = true;
+      o.material.needsUpdate = true;
+    }
+    for (let i = k0; i <= k1; i++) c.array[4 * i + 3] = (i - k0) / span;
+    c.needsUpdate = true;
+  }
 }
 
 const deg = (r) => (r * 180 / Math.PI).toFixed(2) + '°';
