@@ -41,6 +41,16 @@ static const struct {
     { "first_event_t", "measured/events/0/t" },
     { "wall_s", "wall_s" },
     { "message", "message" },
+    /* after the first set, so positional readers keep their columns: the estimate's method and
+     * the phasor total at the wheels' actual speeds and phases (what a run shows for wheels at
+     * one rate; the est_*_amp columns are the bound, the sum over the wheels) */
+    { "est_method", "estimate/jitter/method" },
+    { "est_omega_phasor_x", "estimate/jitter/omega_phasor/0" },
+    { "est_omega_phasor_y", "estimate/jitter/omega_phasor/1" },
+    { "est_omega_phasor_z", "estimate/jitter/omega_phasor/2" },
+    { "est_attitude_phasor_x", "estimate/jitter/attitude_phasor/0" },
+    { "est_attitude_phasor_y", "estimate/jitter/attitude_phasor/1" },
+    { "est_attitude_phasor_z", "estimate/jitter/attitude_phasor/2" },
 };
 #define FIXED_COUNT ((int)(sizeof fixed / sizeof fixed[0]))
 
