@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "nutate/atomic_file.h"
 #include "nutate/image.h"
@@ -41,7 +42,7 @@ nt_result nt_png_sequence_check(const char *pattern, nt_error *err);
 /* True when `path` names a file the sequence would write (same directory, a name the pattern
  * gives) or would remove as stale. */
 bool nt_png_sequence_would_write(const char *pattern, const char *path);
-nt_result nt_png_sequence_open(const char *pattern, nt_png_sequence **out, nt_error *err);
+nt_result nt_png_sequence_open(const char *pattern, long first, bool part, nt_png_sequence **out, nt_error *err);
 /* Writes the next frame (numbered from 0) into the temporary directory. */
 nt_result nt_png_sequence_write(nt_png_sequence *s, const nt_image *img, nt_error *err);
 /* Moves every frame into place and removes frames of the same pattern numbered past this
@@ -74,5 +75,9 @@ void nt_gif_palette(uint32_t pal[256]);
 /* RGBA8 -> palette indices with 4x4 ordered (Bayer) dithering. */
 void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height,
                      uint8_t *dst, size_t dst_stride);
+
+/* gltf.c: `n` bytes as base64 (RFC 4648, padded) to f; `size` bytes to path, atomically. */
+void nt_output_base64(FILE *f, const unsigned char *p, size_t n);
+nt_result nt_output_write_bytes(const char *path, const void *bytes, size_t size, nt_error *err);
 
 #endif
