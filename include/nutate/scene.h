@@ -85,7 +85,7 @@ typedef struct nt_scene_mesh {
     nt_color color;
     nt_pattern pattern;
     bool translucent;   /* drawn after opaque geometry, blended, no depth writes */
-    char name[24];      /* what it is, stable from frame to frame ("hull", "wheel.1", "cone.body",
+    char name[32];      /* what it is, stable from frame to frame ("hull", "wheel.1", "cone.body",
                          * docs/export.md); "" for parts without a name of their own */
 } nt_scene_mesh;
 
@@ -97,7 +97,7 @@ typedef struct nt_scene_arrow {
     double lift;        /* m: drawn this much nearer the camera (a sub-pixel parallax), so that
                          * it shows over a coaxial arrow it would otherwise sit inside */
     bool outline;       /* a dark rim around it, so it reads over an arrow of another colour */
-    char name[24];      /* "h", "omega", "axis.x", ... (docs/export.md), "" when unnamed */
+    char name[32];      /* "h", "omega", "axis.x", ... (docs/export.md), "" when unnamed */
 } nt_scene_arrow;
 
 /* A polyline, oldest point first; alpha fades from 0 at the oldest to color.a at the newest. */
