@@ -235,7 +235,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
             nt_scene_mesh *m = add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE,
                                         false);
             if (m)
-                snprintf(m->name, sizeof m->name, "wheel.%d.dynamic", w + 1);
+                snprintf(m->name, sizeof m->name, "wheel.%d.dynamic", (w + 1) % 100); /* w < NT_MAX_WHEELS: 2 digits */
             if (!dynamic_named && sc->view.show_labels) {
                 add_label(s, "dynamic imbalance", nt_vec3_madd(p, dir, 0.5 * len), mark);
                 dynamic_named = true;
