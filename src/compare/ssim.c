@@ -180,8 +180,6 @@ static void *ssim_band_run(void *arg)
 static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, const nt_image *ib, int width,
                           int height, int threads, double *ssim, nt_error *err)
 {
-    if (!a || !b || !ssim)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_ssim_luma: %s is NULL", !a ? "a" : !b ? "b" : "ssim");
     if (width <= 0 || height <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: empty image %dx%d", width, height);
     int size = SSIM_MAX_SIZE;
