@@ -265,6 +265,10 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
                             count_d);
     int count = (int)count_d;
     for (int i = 0; i < s->pane_count; i++) {
+        /* A second call (export refines its samples) replaces the first call's run. */
+        nt_trajectory_destroy(&s->trajectories[i]);
+        nt_model_destroy(s->models[i]);
+        s->models[i] = NULL;
         if (nt_model_create(&s->scenarios[i].physics, &s->models[i], err) != NT_OK ||
             nt_trajectory_compute(s->models[i], dt, count, &s->trajectories[i], err) != NT_OK) {
             nt_error_prefix(err, "%s", s->scenarios[i].record.file);
