@@ -42,7 +42,7 @@ static int chunk(FILE *f, const char *type, const unsigned char *data, uint32_t 
     uint32_t c = crc(0xffffffffu, (const unsigned char *)type, 4);
     c = crc(c, data, n) ^ 0xffffffffu;
     be32(tail, c);
-    return fwrite(len, 1, 4, f) == 4 && fwrite(type, 1, 4, f) == 4 && fwrite(data, 1, n, f) == n &&
+    return fwrite(len, 1, 4, f) == 4 && fwrite(type, 1, 4, f) == 4 && (n == 0 || fwrite(data, 1, n, f) == n) &&
            fwrite(tail, 1, 4, f) == 4;
 }
 
