@@ -74,9 +74,10 @@ static void metrics_table(FILE *f, const nt_compare_set *s, const nt_compare_pai
     fprintf(f, "<table class=\"metrics\"><tr><th>metric</th><th>value%s</th><th>threshold</th><th></th></tr>\n",
             p->video ? " (worst frame)" : "");
     snprintf(val, sizeof val, "%d", m->max_diff);
-    if (any)
-        snprintf(lim, sizeof lim, l->has_max_diff ? "&le; %d" : "", l->max_diff);
-    else
+    lim[0] = 0;
+    if (any && l->has_max_diff)
+        snprintf(lim, sizeof lim, "&le; %d", l->max_diff);
+    else if (!any)
         snprintf(lim, sizeof lim, "= 0 (identical pixels)");
     metric_row(f, "max_diff", val, lim, !any || l->has_max_diff, v->max_diff);
     snprintf(val, sizeof val, "%lld (%.4f%%) over %d", m->bad_pixels, 100 * m->bad_fraction, s->def.pixel_threshold);
@@ -87,16 +88,22 @@ static void metrics_table(FILE *f, const nt_compare_set *s, const nt_compare_pai
         snprintf(lim, sizeof lim, "&le; %.0f", l->max_bad);
     metric_row(f, "bad_pixels", val, lim, l->has_max_bad, v->bad);
     snprintf(val, sizeof val, "%.4f", m->rmse);
-    snprintf(lim, sizeof lim, l->has_max_rmse ? "&le; %g" : "", l->max_rmse);
+    lim[0] = 0;
+    if (l->has_max_rmse)
+        snprintf(lim, sizeof lim, "&le; %g", l->max_rmse);
     metric_row(f, "rmse", val, lim, l->has_max_rmse, v->rmse);
     if (isfinite(m->psnr))
         snprintf(val, sizeof val, "%.3f dB", m->psnr);
     else
         snprintf(val, sizeof val, "&infin; (identical)");
-    snprintf(lim, sizeof lim, l->has_min_psnr ? "&ge; %g dB" : "", l->min_psnr);
+    lim[0] = 0;
+    if (l->has_min_psnr)
+        snprintf(lim, sizeof lim, "&ge; %g dB", l->min_psnr);
     metric_row(f, "psnr", val, lim, l->has_min_psnr, v->psnr);
     snprintf(val, sizeof val, "%.6f", m->ssim);
-    snprintf(lim, sizeof lim, l->has_min_ssim ? "&ge; %g" : "", l->min_ssim);
+    lim[0] = 0;
+    if (l->has_min_ssim)
+        snprintf(lim, sizeof lim, "&ge; %g", l->min_ssim);
     metric_row(f, "ssim", val, lim, l->has_min_ssim, v->ssim);
     if (p->video) {
         const nt_compare_video_metrics *vm = &p->video_metrics;
