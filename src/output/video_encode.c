@@ -35,7 +35,8 @@
  *   the pts in the muxer's 1/100 s time base; the muxer's loop=0 (forever).
  * - Colour: frames are sRGB; RGB->YUV with BT.709 coefficients to limited ("MPEG") range, and
  *   the stream is tagged BT.709 primaries / transfer / matrix, limited range, so players do not
- *   guess BT.601.
+ *   guess BT.601. The conversion is nt_rgba_to_yuv420 (yuv420.c): libswscale's bilinear 4:2:0
+ *   at a quarter of its CPU.
  * - Time: encoder time base 1/fps, pts = frame index, every packet lasts one frame (so the
  *   last frame has a duration and ffprobe reports frames / fps as the duration). */
 #include "output_internal.h"
@@ -65,7 +66,7 @@ struct nt_encoder {
     AVStream *stream;
     AVFrame *frame;
     AVPacket *pkt;
-    struct SwsContext *sws;
+    uint16_t *yuv_scratch;      /* nt_rgba_to_yuv420's row of sums, enc_width * 4 */
     uint8_t *pad;               /* RGBA scratch for odd sizes padded to even */
     bool file_open;             /* fmt->pb opened: the temp file exists */
     bool header_written;
@@ -157,13 +158,9 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
 
     if (pix == AV_PIX_FMT_YUV420P) {
-        e->sws = nt_av.sws_getContext(e->enc_width, e->enc_height, AV_PIX_FMT_RGBA, e->enc_width, e->enc_height,
-                                AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND, NULL, NULL, NULL);
-        if (!e->sws)
-            return nt_error_set(err, NT_ERR_ENCODE, "%s: cannot create the colour converter", e->target);
-        /* table (RGB -> YUV) BT.709, destination limited range; source RGB full range. */
-        const int *bt709 = nt_av.sws_getCoefficients(SWS_CS_ITU709);
-        nt_av.sws_setColorspaceDetails(e->sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+        e->yuv_scratch = malloc((size_t)e->enc_width * 4 * sizeof *e->yuv_scratch);
+        if (!e->yuv_scratch)
+            return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", e->target);
         if (e->enc_width != e->width || e->enc_height != e->height) {
             e->pad = malloc((size_t)e->enc_width * (size_t)e->enc_height * 4);
             if (!e->pad)
@@ -270,9 +267,8 @@ nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt
             rgba = pad_even(e, rgba, stride);
             stride = (size_t)e->enc_width * 4;
         }
-        const uint8_t *src[4] = { rgba, NULL, NULL, NULL };
-        const int src_stride[4] = { (int)stride, 0, 0, 0 };
-        nt_av.sws_scale(e->sws, src, src_stride, 0, e->enc_height, e->frame->data, e->frame->linesize);
+        nt_rgba_to_yuv420(rgba, stride, e->enc_width, e->enc_height, e->frame->data, e->frame->linesize,
+                          e->yuv_scratch);
         e->frame->color_primaries = AVCOL_PRI_BT709;
         e->frame->color_trc = AVCOL_TRC_BT709;
         e->frame->colorspace = AVCOL_SPC_BT709;
@@ -324,9 +320,9 @@ void nt_encoder_destroy(nt_encoder *e)
         nt_av.avcodec_free_context(&e->enc);
         nt_av.av_frame_free(&e->frame);
         nt_av.av_packet_free(&e->pkt);
-        nt_av.sws_freeContext(e->sws);
     }
     free(e->pad);
+    free(e->yuv_scratch);
     nt_png_sequence_destroy(e->seq); /* not committed: its temporary directory goes */
     if (!e->finished && e->format != NT_VIDEO_PNG_SEQUENCE && e->tmp[0])
         remove(e->tmp);
