@@ -1,8 +1,8 @@
 /* nutate — the writer's RGBA -> YUV 4:2:0 (src/output/yuv420.c) against the formula in double:
  * BT.709 to limited range, luma per pixel, each chroma sample from the mean of its 2 columns and
  * rows 2j-1 .. 2j+2 weighted 1/8, 3/8, 3/8, 1/8 (edge rows repeated), the filter libswscale's
- * bilinear 4:2:0 has (measured on impulses). Random frames of several sizes (1280 wide: the
- * vectorised loops' tails) must give the rounded formula within one level, off by one only at
+ * bilinear 4:2:0 has (measured on impulses); odd sizes (VP9's) repeat the last column / row.
+ * Random frames of several sizes (1280 wide: the vectorised loops' tails; odd ones) must give the rounded formula within one level, off by one only at
  * ties (< 0.1 % of the samples); flat colours their known codes; one bright row its filter's
  * weights. A wrong coefficient, matrix, range or tap fails. */
 #include <math.h>
@@ -27,10 +27,10 @@ static void yuv_alloc(yuv *f, int w, int h)
     f->h = h;
     /* linesizes wider than the planes, as FFmpeg's frames have */
     f->ls[0] = w + 32;
-    f->ls[1] = f->ls[2] = w / 2 + 16;
+    f->ls[1] = f->ls[2] = (w + 1) / 2 + 16;
     f->p[0] = calloc((size_t)f->ls[0] * (size_t)h, 1);
-    f->p[1] = calloc((size_t)f->ls[1] * (size_t)(h / 2), 1);
-    f->p[2] = calloc((size_t)f->ls[2] * (size_t)(h / 2), 1);
+    f->p[1] = calloc((size_t)f->ls[1] * (size_t)((h + 1) / 2), 1);
+    f->p[2] = calloc((size_t)f->ls[2] * (size_t)((h + 1) / 2), 1);
 }
 
 static void yuv_free(yuv *f)
@@ -53,7 +53,7 @@ static long double_y(const uint8_t *px)
 }
 
 /* Cb (plane 1) or Cr (plane 2) at chroma sample (i, j) by the formula. */
-static long double_c(const uint8_t *rgba, size_t stride, int h, int i, int j, int plane)
+static long double_c(const uint8_t *rgba, size_t stride, int w, int h, int i, int j, int plane)
 {
     static const int dy[4] = { -1, 0, 1, 2 };
     static const double wt[4] = { 0.125, 0.375, 0.375, 0.125 };
@@ -61,9 +61,11 @@ static long double_c(const uint8_t *rgba, size_t stride, int h, int i, int j, in
     for (int k = 0; k < 4; k++) {
         int row = 2 * j + dy[k];
         row = row < 0 ? 0 : row > h - 1 ? h - 1 : row;
-        for (int dx = 0; dx < 2; dx++)
+        for (int dx = 0; dx < 2; dx++) {
+            int col = 2 * i + dx < w ? 2 * i + dx : w - 1;  /* an odd width's last column repeated */
             for (int ch = 0; ch < 3; ch++)
-                c[ch] += 0.5 * wt[k] * rgba[(size_t)row * stride + 4 * (size_t)(2 * i + dx) + (size_t)ch];
+                c[ch] += 0.5 * wt[k] * rgba[(size_t)row * stride + 4 * (size_t)col + (size_t)ch];
+        }
     }
     double y = KR * c[0] + (1.0 - KR - KB) * c[1] + KB * c[2];
     double v = plane == 1 ? (c[2] - y) / (2.0 * (1.0 - KB)) : (c[0] - y) / (2.0 * (1.0 - KR));
@@ -72,7 +74,7 @@ static long double_c(const uint8_t *rgba, size_t stride, int h, int i, int j, in
 
 static void test_random_frames(void)
 {
-    static const int sizes[][2] = { { 2, 2 }, { 16, 8 }, { 66, 34 }, { 1280, 12 }, { 1282, 720 } };
+    static const int sizes[][2] = { { 2, 2 }, { 16, 8 }, { 66, 34 }, { 1280, 12 }, { 1282, 720 }, { 65, 47 }, { 1281, 9 }, { 1, 1 } };
     srand(21);
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
         int w = sizes[s][0], h = sizes[s][1];
@@ -92,16 +94,17 @@ static void test_random_frames(void)
                 n++;
             }
         for (int plane = 1; plane <= 2; plane++)
-            for (int j = 0; j < h / 2; j++)
-                for (int i = 0; i < w / 2; i++) {
-                    long d = labs(f.p[plane][(size_t)j * (size_t)f.ls[plane] + (size_t)i] - double_c(rgba, stride, h, i, j, plane));
+            for (int j = 0; j < (h + 1) / 2; j++)
+                for (int i = 0; i < (w + 1) / 2; i++) {
+                    long d = labs(f.p[plane][(size_t)j * (size_t)f.ls[plane] + (size_t)i] -
+                                  double_c(rgba, stride, w, h, i, j, plane));
                     worst = d > worst ? d : worst;
                     off += d != 0;
                     n++;
                 }
         printf("  %dx%d: worst %ld level(s), %ld of %ld samples off by one\n", w, h, worst, off, n);
         ENSURE_MSG(worst <= 1, "%dx%d: a sample %ld levels from the formula", w, h, worst);
-        ENSURE_MSG(off * 1000 <= n, "%dx%d: %ld of %ld samples off (ties only, < 0.1 %%)", w, h, off, n);
+        ENSURE_MSG(off * 1000 <= n || off <= 1, "%dx%d: %ld of %ld samples off (ties only, < 0.1 %%)", w, h, off, n);
         yuv_free(&f);
         free(rgba);
     }

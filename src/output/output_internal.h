@@ -69,9 +69,10 @@ long nt_encoder_stale_removed(const nt_encoder *e);
  * sequence's frames). destroy(NULL) does nothing. */
 void nt_encoder_destroy(nt_encoder *e);
 
-/* RGBA8 (full range; alpha ignored) width x height, both even, to the Y, Cb, Cr planes of YUV 4:2:0,
- * BT.709 limited range, chroma filtered as libswscale's bilinear (yuv420.c). `scratch` holds
- * width * 4 values. */
+/* RGBA8 (full range; alpha ignored) width x height to the Y, Cb, Cr planes of YUV 4:2:0 (chroma
+ * planes (width + 1) / 2 x (height + 1) / 2: an odd side's last column / row is repeated), BT.709
+ * limited range, chroma filtered as libswscale's bilinear (yuv420.c). `scratch` holds width * 4
+ * values. */
 void nt_rgba_to_yuv420(const uint8_t *rgba, size_t stride, int width, int height, uint8_t *const planes[3],
                        const int linesize[3], uint16_t *scratch);
 

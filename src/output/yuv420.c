@@ -61,17 +61,24 @@ void nt_rgba_to_yuv420(const uint8_t *rgba, size_t stride, int width, int height
     for (int y = 0; y < height; y++)
         luma_row(&k, rgba + (size_t)y * stride, planes[0] + (size_t)y * (size_t)linesize[0], width);
     const size_t n = (size_t)width * 4;
-    for (int j = 0; j < height / 2; j++) {
-        int r0 = 2 * j - 1 < 0 ? 0 : 2 * j - 1, r3 = 2 * j + 2 > height - 1 ? height - 1 : 2 * j + 2;
-        const uint8_t *restrict a = rgba + (size_t)r0 * stride, *restrict b = rgba + (size_t)(2 * j) * stride;
-        const uint8_t *restrict c = rgba + (size_t)(2 * j + 1) * stride, *restrict d = rgba + (size_t)r3 * stride;
+    const int last = height - 1;
+    for (int j = 0; j < (height + 1) / 2; j++) {
+        /* rows 2j-1 .. 2j+2, the frame's edge rows repeated (an odd height's last chroma row too) */
+        int r[4];
+        for (int t = 0; t < 4; t++) {
+            int row = 2 * j - 1 + t;
+            r[t] = row < 0 ? 0 : row > last ? last : row;
+        }
+        const uint8_t *restrict a = rgba + (size_t)r[0] * stride, *restrict b = rgba + (size_t)r[1] * stride;
+        const uint8_t *restrict c = rgba + (size_t)r[2] * stride, *restrict d = rgba + (size_t)r[3] * stride;
         /* The vertical 1, 3, 3, 1 sum of every byte (channel-blind, so it vectorises): <= 2040. */
         for (size_t i = 0; i < n; i++)
             scratch[i] = (uint16_t)(a[i] + 3 * (b[i] + c[i]) + d[i]);
         uint8_t *u = planes[1] + (size_t)j * (size_t)linesize[1], *v = planes[2] + (size_t)j * (size_t)linesize[2];
-        for (int i = 0; i < width / 2; i++) {
+        for (int i = 0; i < (width + 1) / 2; i++) {
             const uint16_t *p = scratch + 8 * i;
-            int32_t R = p[0] + p[4], G = p[1] + p[5], B = p[2] + p[6];
+            int e = 2 * i + 1 < width ? 4 : 0;  /* an odd width's last column pairs with itself */
+            int32_t R = p[0] + p[e], G = p[1] + p[e + 1], B = p[2] + p[e + 2];
             u[i] = clamp_level((k.ur * R + k.ug * G + k.ub * B + (128 << FRAC) + ROUND) >> FRAC);
             v[i] = clamp_level((k.vr * R + k.vg * G + k.vb * B + (128 << FRAC) + ROUND) >> FRAC);
         }
