@@ -108,4 +108,19 @@ check "target_frame = lvlh without an orbit: exit 2" "[ $rc -eq 2 ] && grep -q '
 # a controlled craft started off its steady state over a run shorter than its transient: a warning
 "$NUTATE" simulate rw-static-imbalance --set initial.omega='0 0 0' --duration 0.01 -o w.csv --quiet 2> w.err || fail=1
 check "transient longer than the run: warned" "grep -q 'transient' w.err"
+# camera = orbit on the orbital preset (whose camera_distance = 1 m is the hull views'): the
+# Earth fills a good part of the frame and the satellite on it shows its wheels' colour (the
+# distance taken literally put the eye inside the Earth: a frame of background only)
+"$NUTATE" still rw-orbital-static -t 0.15 --set view.camera=orbit --no-overlay --width 640 --height 360 -o orbit.png --quiet || fail=1
+/usr/bin/python3 - orbit.png <<'PY' || fail=1
+import sys
+from PIL import Image
+im = Image.open(sys.argv[1]).convert("RGB")
+px = list(im.getdata())
+earth = sum(1 for r, g, b in px if b > 100 and b > r + 40)
+wheel = sum(1 for r, g, b in px if r > 150 and r - g > 40 and g - b > 25)
+assert earth > 0.10 * len(px), ("the Earth covers", earth / len(px))
+assert wheel >= 2, ("wheel-coloured pixels", wheel)
+print("ok   camera = orbit with camera_distance = 1 m: the Earth (%.0f %% of the frame), the wheels (%d px)" % (100.0 * earth / len(px), wheel))
+PY
 exit $fail

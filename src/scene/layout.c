@@ -215,7 +215,10 @@ static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double
     cam->fov_y = 30.0 * NT_PI / 180.0;
     double half = 0.5 * cam->fov_y, half_x = atan(aspect * tan(half));
     double dist = R / sin(fmin(half, half_x) * 0.80);
-    if (sc->view.camera_distance > 0.0)
+    /* view.camera_distance is the hull views' distance (a metre or so in the presets): here it
+     * would put the eye inside the Earth and show nothing. It is taken only where it keeps the
+     * whole of this frame (the Earth, the orbit, the enlarged satellite) in front of the eye. */
+    if (sc->view.camera_distance >= 1.5 * R)
         dist = sc->view.camera_distance;
     dest->up = nrm;
     dest->frame_center = nt_vec3_zero();

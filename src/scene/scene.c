@@ -680,8 +680,10 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     if (!smp->has_orbit || !(rn > 0.0))
         return;
     double k = 0.14 * rn / l->body_size;
-    int m0 = s->mesh_count, a0 = s->arrow_count;
-    add_hull(l, sc, smp, smp->q, s);
+    int m0 = s->mesh_count, a0 = s->arrow_count, l0 = s->label_count;
+    add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s); /* magnified as the caption says */
+    for (int i = l0; i < s->label_count; i++) /* the marks' names go with them */
+        s->labels[i].anchor = nt_vec3_madd(smp->r, s->labels[i].anchor, k);
     for (int i = m0; i < s->mesh_count; i++) {
         s->meshes[i].position = nt_vec3_madd(smp->r, s->meshes[i].position, k);
         s->meshes[i].scale = nt_vec3_scale(s->meshes[i].scale, k);
