@@ -7,11 +7,17 @@
  *   rad over an orbit once the transient has passed, for a target off the principal axes (so the
  *   gravity-gradient feed-forward matters: without it the hold is ~1e-4 rad off);
  * - holding LVLH, the estimate agrees with the simulation within 5 % (measured: ~1e-4) in
- *   amplitude, and initial.omega = steady starts on it (no transient). */
+ *   amplitude, and initial.omega = steady starts on it (no transient);
+ * - the presets rw-static/dynamic-imbalance and rw-orbital-static/dynamic, measured as the
+ *   estimate predicts (the first harmonic at the wheel rates, fitted beside a slow part), agree
+ *   with it within 5 % on every axis. */
+#include <math.h>
 #include <string.h>
 
 #include "nt_test.h"
 #include "nutate/analytic.h"
+#include "nutate/scenario.h"
+#include "nutate/sim.h"
 #include "sim/model.h"
 #include "sim_fixture.h"
 
@@ -206,10 +212,83 @@ static void test_orbital_vs_simulation(void)
     ENSURE_MSG(ws < 0.05 && as < 0.05 && wd < 0.05 && ad < 0.05, "%.3g %.3g %.3g %.3g", ws, as, wd, ad);
 }
 
+/* The fit itself (src/sim/jitter_fit.c), on a made-up run of a free hull: omega is a wheel-rate
+ * harmonic of known phasor over a slow quadratic; the fit returns the phasor's modulus and the
+ * slow part's half range to rounding, the estimate (absent) zero. */
+static void test_fit_recovers_harmonic(void)
+{
+    nt_scenario sc;
+    nt_fixture_imbalanced_cubesat(&sc, 5000.0);
+    sc.physics.control.law = NT_CONTROL_NONE;
+    nt_jitter_estimate none = { 0 };
+    enum { N = 4001 };
+    static nt_sample s[N];
+    double W = 5000.0 * RPM, T = 0.3;
+    for (int i = 0; i < N; i++) {
+        double t = T * i / (N - 1), th = W * t + 0.3, tau = 2.0 * t / T - 1.0;
+        memset(&s[i], 0, sizeof s[i]);
+        s[i].t = t;
+        s[i].q = sc.physics.initial.attitude;
+        s[i].wheel_count = 3;
+        for (int k = 0; k < 3; k++)
+            s[i].wheel_angle[k] = th + 2.0 * k;
+        s[i].omega = (nt_vec3){ 3e-4 * cos(th) - 4e-4 * sin(th) + 1e-6 * tau * tau, 2e-5 * sin(th) + 5e-7 * tau, 0.0 };
+    }
+    nt_jitter_fit f;
+    nt_error err;
+    ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &none, s, N, &f, &err), &err);
+    ENSURE(f.frequencies == 1);
+    ENSURE_MSG(fabs(f.omega_harmonic.x - 5e-4) < 1e-12 && fabs(f.omega_harmonic.y - 2e-5) < 1e-12 &&
+               f.omega_harmonic.z < 1e-15, "%.12g %.12g %.3g", f.omega_harmonic.x, f.omega_harmonic.y, f.omega_harmonic.z);
+    ENSURE_MSG(fabs(f.omega_slow.x - 0.5e-6) < 1e-12 && fabs(f.omega_slow.y - 5e-7) < 1e-12, "%.12g %.12g",
+               f.omega_slow.x, f.omega_slow.y);
+    ENSURE(nt_vec3_norm(f.est_omega_harmonic) == 0.0);
+    ENSURE(nt_jitter_fit_harmonics(&sc.physics, &none, s, 8, &f, &err) == NT_ERR_INPUT);
+    ENSURE(nt_jitter_fit_harmonics(NULL, &none, s, N, &f, NULL) == NT_ERR_INPUT);
+    ENSURE(nt_jitter_relative_error((nt_vec3){ 1.0, 2.0, 1e-3 }, (nt_vec3){ 1.04, 1.0, 1.0 }) == 0.5);
+}
+
+/* The presets over their own runs, measured as the estimate predicts: per body axis the first
+ * harmonic at the wheel rates fitted beside a slow part (nt_jitter_fit_harmonics), the
+ * simulation's against the estimate's at the simulated wheel angles. Every axis within 5 % (the
+ * issue's bound; measured ~1e-4). Half the peak-to-peak of the same runs reads the attitude's y
+ * axis 13-14 % high: the slow part (two wheels at one rate, phases locked: docs/imbalance.md). */
+static void test_presets_vs_simulation(void)
+{
+    const char *names[] = { "rw-static-imbalance", "rw-dynamic-imbalance", "rw-orbital-static", "rw-orbital-dynamic" };
+    for (int p = 0; p < 4; p++) {
+        nt_scenario sc;
+        nt_error err;
+        ENSURE_OK(nt_scenario_load(&sc, names[p], &err), &err);
+        nt_jitter_estimate est;
+        ENSURE_OK(nt_jitter_linear_response(&sc.physics, &est, &err), &err);
+        nt_model *m;
+        nt_trajectory tr = { 0 };
+        ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
+        int n = (int)ceil(sc.physics.duration * sc.physics.wheels[0].speed / (2.0 * NT_PI) * 64.0) + 1;
+        ENSURE_OK(nt_trajectory_compute(m, sc.physics.duration / (n - 1), n, &tr, &err), &err);
+        nt_jitter_fit f;
+        ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &est, tr.samples, tr.count, &f, &err), &err);
+        nt_trajectory_destroy(&tr);
+        nt_model_destroy(m);
+        for (int i = 0; i < 3; i++) {
+            double ew = nt_vec3_get(f.est_omega_harmonic, i), sw = nt_vec3_get(f.omega_harmonic, i);
+            double ea = nt_vec3_get(f.est_attitude_harmonic, i), sa = nt_vec3_get(f.attitude_harmonic, i);
+            printf("  %s %c: omega estimate %.4e sim %.4e (%+.4f %%), attitude estimate %.4e sim %.4e (%+.4f %%), "
+                   "slow part %.2e rad\n", names[p], "xyz"[i], ew, sw, 100 * (sw - ew) / ew, ea, sa, 100 * (sa - ea) / ea,
+                   nt_vec3_get(f.attitude_slow, i));
+            ENSURE_MSG(fabs(sw - ew) < 0.05 * ew && fabs(sa - ea) < 0.05 * ea, "%s axis %d: %.4g %.4g", names[p], i, sw / ew,
+                       sa / ea);
+        }
+    }
+}
+
 int main(void)
 {
     RUN(test_reproduces_closed_form);
     RUN(test_lvlh_hold);
     RUN(test_orbital_vs_simulation);
+    RUN(test_fit_recovers_harmonic);
+    RUN(test_presets_vs_simulation);
     return nt_test_finish();
 }

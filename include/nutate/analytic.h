@@ -294,6 +294,36 @@ NT_API nt_vec3 nt_jitter_attitude_error(const nt_physics_def *p, nt_quat q);
 NT_API nt_vec3 nt_jitter_attitude_error_at(const nt_physics_def *p, const nt_sample *s);
 NT_API nt_vec3 nt_jitter_omega_error_at(const nt_physics_def *p, const nt_sample *s);
 
+/* The jitter a run shows, measured as the estimate predicts it (src/sim/jitter_fit.c): per
+ * body axis of the rate and the attitude relative to the controller's reference
+ * (nt_jitter_*_error_at), a least-squares fit over the samples of a slow part (c0 + c1 tau +
+ * c2 tau², tau the time scaled to [-1, 1]) and the first harmonic at each wheel rate (imbalanced
+ * wheels whose |rate| differs by less than one turn over the samples share one). */
+typedef struct nt_jitter_fit {
+    nt_vec3 omega_harmonic;            /* rad/s per body axis: the largest |fitted harmonics' sum|
+                                        * over the samples (one rate: the modulus) */
+    nt_vec3 attitude_harmonic;         /* rad per body axis, likewise */
+    nt_vec3 omega_slow;                /* rad/s per body axis: half the range of the slow part over
+                                        * the samples (settling, second-order drift) */
+    nt_vec3 attitude_slow;             /* rad per body axis, likewise */
+    nt_vec3 est_omega_harmonic;        /* rad/s per body axis: the estimate (both harmonics)
+                                        * evaluated at the samples' wheel angles, fitted alike */
+    nt_vec3 est_attitude_harmonic;     /* rad per body axis, likewise */
+    int frequencies;                   /* the wheel rates fitted (0: no imbalanced wheel turns a
+                                        * whole turn over the samples; the harmonics are zero) */
+} nt_jitter_fit;
+
+/* Fits samples[0..count) of a run of p (at least 4 samples per unknown, times increasing), and
+ * est (nt_jitter_linear_response of p) evaluated at their wheel angles. Errors: NT_ERR_INPUT for
+ * NULL arguments, too few samples, or a singular fit. */
+NT_API nt_result nt_jitter_fit_harmonics(const nt_physics_def *p, const nt_jitter_estimate *est,
+                                         const nt_sample *samples, int count, nt_jitter_fit *dest,
+                                         nt_error *err);
+
+/* The worst relative difference |measured - estimate| / estimate over the body axes whose
+ * estimate is at least 1 % of the largest (0 when the estimate is zero). */
+NT_API double nt_jitter_relative_error(nt_vec3 estimate, nt_vec3 measured);
+
 #ifdef __cplusplus
 }
 #endif

@@ -57,6 +57,30 @@ static const struct {
     { "est_attitude_phasor_x", "estimate/jitter/attitude_phasor/0" },
     { "est_attitude_phasor_y", "estimate/jitter/attitude_phasor/1" },
     { "est_attitude_phasor_z", "estimate/jitter/attitude_phasor/2" },
+    /* after those: the jitter as the linear estimate predicts it (the first harmonic at the
+     * wheel rates, fitted beside a slow part: drift, settling), the slow part's excursion, and
+     * the linear response evaluated at the run's wheel angles and fitted alike, and the worst
+     * relative difference of the two harmonics */
+    { "sim_omega_harm_x", "measured/omega_harmonic/0" },
+    { "sim_omega_harm_y", "measured/omega_harmonic/1" },
+    { "sim_omega_harm_z", "measured/omega_harmonic/2" },
+    { "sim_attitude_harm_x", "measured/attitude_harmonic/0" },
+    { "sim_attitude_harm_y", "measured/attitude_harmonic/1" },
+    { "sim_attitude_harm_z", "measured/attitude_harmonic/2" },
+    { "sim_omega_slow_x", "measured/omega_slow/0" },
+    { "sim_omega_slow_y", "measured/omega_slow/1" },
+    { "sim_omega_slow_z", "measured/omega_slow/2" },
+    { "sim_attitude_slow_x", "measured/attitude_slow/0" },
+    { "sim_attitude_slow_y", "measured/attitude_slow/1" },
+    { "sim_attitude_slow_z", "measured/attitude_slow/2" },
+    { "est_omega_harm_x", "measured/est_omega_harmonic/0" },
+    { "est_omega_harm_y", "measured/est_omega_harmonic/1" },
+    { "est_omega_harm_z", "measured/est_omega_harmonic/2" },
+    { "est_attitude_harm_x", "measured/est_attitude_harmonic/0" },
+    { "est_attitude_harm_y", "measured/est_attitude_harmonic/1" },
+    { "est_attitude_harm_z", "measured/est_attitude_harmonic/2" },
+    { "omega_error", "measured/omega_harmonic_error" },
+    { "attitude_error", "measured/attitude_harmonic_error" },
 };
 #define FIXED_COUNT ((int)(sizeof fixed / sizeof fixed[0]))
 

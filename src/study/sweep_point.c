@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "nutate/analysis.h"
+#include "nutate/analytic.h"
 #include "nutate/atomic_file.h"
 #include "nutate/events.h"
 #include "nutate/json.h"
@@ -39,6 +40,14 @@ typedef struct measured {
     nt_vec3 omega_jitter, attitude_jitter, omega_range, attitude_range;
     double h_drift, energy_drift;
     nt_event_list events;
+    /* With an imbalanced wheel: the jitter as the linear estimate predicts it, the first
+     * harmonic at the wheel rates fitted beside a slow part over the same last half
+     * (nt_jitter_fit_harmonics), and its worst relative difference from the linear response
+     * fitted alike (evaluated at the run's wheel angles) over the axes carrying at least 1 % of
+     * the largest. */
+    bool has_fit;
+    nt_jitter_fit fit;
+    double omega_error, attitude_error;
 } measured;
 
 /* Half the peak-to-peak of x[0..n) less its running mean over w samples (w <= 1: as it is). */
@@ -62,7 +71,8 @@ static double half_range(const double *x, int n, int w)
     return 0.5 * (hi - lo);
 }
 
-static nt_result measure(const nt_physics_def *p, const nt_trajectory *tr, measured *m, nt_error *err)
+static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est, const nt_trajectory *tr,
+                         measured *m, nt_error *err)
 {
     double h0 = nt_vec3_norm(tr->samples[0].h), e0 = tr->samples[0].energy;
     int first = tr->count / 2, n = tr->count - first;
@@ -105,10 +115,18 @@ static nt_result measure(const nt_physics_def *p, const nt_trajectory *tr, measu
     m->attitude_jitter = (nt_vec3){ v[1][0], v[1][1], v[1][2] };
     m->omega_range = (nt_vec3){ v[2][0], v[2][1], v[2][2] };
     m->attitude_range = (nt_vec3){ v[3][0], v[3][1], v[3][2] };
+    if (est->present) {
+        nt_result r = nt_jitter_fit_harmonics(p, est, tr->samples + first, n, &m->fit, err);
+        if (r != NT_OK)
+            return r;
+        m->has_fit = true;
+        m->omega_error = nt_jitter_relative_error(m->fit.est_omega_harmonic, m->fit.omega_harmonic);
+        m->attitude_error = nt_jitter_relative_error(m->fit.est_attitude_harmonic, m->fit.attitude_harmonic);
+    }
     return NT_OK;
 }
 
-static nt_result simulate(const nt_scenario *sc, measured *m, nt_error *err)
+static nt_result simulate(const nt_scenario *sc, const nt_jitter_estimate *est, measured *m, nt_error *err)
 {
     nt_model *model = NULL;
     nt_trajectory tr = { 0 };
@@ -117,7 +135,7 @@ static nt_result simulate(const nt_scenario *sc, measured *m, nt_error *err)
     if (r == NT_OK)
         r = nt_trajectory_compute(model, sc->physics.duration / (n - 1), n, &tr, err);
     if (r == NT_OK)
-        r = measure(&sc->physics, &tr, m, err);
+        r = measure(&sc->physics, est, &tr, m, err);
     if (r == NT_OK)
         r = nt_events_find(model, &tr, &m->events, err);
     nt_trajectory_destroy(&tr);
@@ -175,7 +193,7 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
     if (r == NT_OK)
         r = nt_analysis_compute(sc, false, &an, &perr);
     if (r == NT_OK)
-        r = simulate(sc, &m, &perr);
+        r = simulate(sc, &an.jitter_lr, &m, &perr);
     if (r == NT_OK && render != NT_SWEEP_RENDER_NONE)
         r = nt_sweep_point_render(dir, index, render, &perr);
     free(text);
@@ -219,6 +237,16 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
                 nt_json_close(&j, '}');
             }
             nt_json_close(&j, ']');
+            if (m.has_fit) {  /* after the first set: readers of the first keep their fields */
+                nt_json_vec(&j, "omega_harmonic", m.fit.omega_harmonic);
+                nt_json_vec(&j, "attitude_harmonic", m.fit.attitude_harmonic);
+                nt_json_vec(&j, "omega_slow", m.fit.omega_slow);
+                nt_json_vec(&j, "attitude_slow", m.fit.attitude_slow);
+                nt_json_vec(&j, "est_omega_harmonic", m.fit.est_omega_harmonic);
+                nt_json_vec(&j, "est_attitude_harmonic", m.fit.est_attitude_harmonic);
+                nt_json_num(&j, "omega_harmonic_error", m.omega_error);
+                nt_json_num(&j, "attitude_harmonic_error", m.attitude_error);
+            }
             nt_json_close(&j, '}');
             if (render != NT_SWEEP_RENDER_NONE) {
                 char picture[32];
