@@ -119,7 +119,7 @@ static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est,
         nt_result r = nt_jitter_fit_harmonics(p, est, tr->samples + first, n, &m->fit, err);
         if (r != NT_OK)
             return r;
-        m->has_fit = true;
+        m->has_fit = m->fit.frequencies > 0;  /* no wheel turned a whole turn: nothing to compare */
         m->omega_error = nt_jitter_relative_error(m->fit.est_omega_harmonic, m->fit.omega_harmonic);
         m->attitude_error = nt_jitter_relative_error(m->fit.est_attitude_harmonic, m->fit.attitude_harmonic);
     }
