@@ -83,6 +83,17 @@ nt_check 'grep -q "^::error file=a/sub/moved.png,title=nutate compare sub/moved.
 nt_check '[ -s rep/index.html ] && [ -e rep/.nutate-report ]' "--report wrote rep/index.html"
 missing_imgs=$(grep -o 'src="[^"]*"' rep/index.html | sed 's/src="//; s/"$//' | while read -r s; do [ -s "rep/$s" ] || echo "$s"; done)
 nt_check '[ -z "$missing_imgs" ] && grep -q "src=\"img/" rep/index.html' "every image of the report is there ${missing_imgs}"
+lone=$(python3 - << 'PY'
+import re
+html = open("rep/index.html").read()
+for name, role in (("gone.png", "expected"), ("new.png", "actual")):
+    sec = next(s for s in html.split("<section")[1:] if "</span>" + name + "</h2>" in s)
+    m = re.search(r'src="(img/[0-9]+-%s\.png)"' % role, sec)
+    print("%s:%s" % (name, m.group(1) if m else "none"), end=" ")
+PY
+)
+nt_check '[[ "$lone" != *none* ]] && cmp -s e/gone.png "rep/$(echo "$lone" | sed "s/.*gone.png:\([^ ]*\).*/\1/")"' \
+    "the missing pair shows its expected image and the extra one its actual image: $lone"
 order=$(grep -o 'data-status="[a-z]*"' rep/index.html | sed 's/.*="//; s/"//' | tr '\n' ' ')
 nt_check '[[ "$order" =~ ^((fail|missing|extra|mismatch|unreadable)\ )+(pass\ )+$ ]]' "report order: failures first: $order"
 nt_check '! grep -Eiq "(src|href)=\"(https?:)?//" rep/index.html' "the report loads nothing from elsewhere"

@@ -32,6 +32,11 @@ nt_result nt_compare_videos_frames(const char *expected, const char *actual, con
 nt_result nt_compare_pair_run(const nt_compare_set *set, nt_compare_pair *pair, char *const *baselines,
                               int baseline_count, int index, const char *diff, nt_error *err);
 
+/* A MISSING or EXTRA pair's one file, when it is a PNG image, copied into the report as
+ * report_stage/img/INDEX-expected.png or INDEX-actual.png, so the report shows what is there.
+ * A video or an unreadable file gets no picture (the row says why). */
+nt_result nt_compare_pair_report_lone(const nt_compare_set *set, nt_compare_pair *pair, int index, nt_error *err);
+
 /* The report writer's last step: replaces set->report_dir by the finished staging directory. */
 nt_result nt_compare_report_commit(nt_compare_set *set, nt_error *err);
 

@@ -142,18 +142,19 @@ static nt_result copy_file(const char *from, const char *to, nt_error *err)
     return NT_OK;
 }
 
+static const char *const report_role[3] = { "expected", "actual", "diff" };
+
 /* The report's three pictures of the pair, into set->report_stage/img/. */
 static nt_result write_report_images(const nt_compare_set *set, nt_compare_pair *p, const candidate *c,
                                      const nt_image *diff, int index, nt_error *err)
 {
-    static const char *const role[3] = { "expected", "actual", "diff" };
     nt_result r = NT_OK;
     for (int k = 0; k < 3 && r == NT_OK; k++) {
         const nt_image *img = k == 0 ? &c->expected : k == 1 ? &c->actual : diff;
         if (!img->pixels)
             continue;
         char rel[64], path[4200];
-        snprintf(rel, sizeof rel, "img/%04d-%s.png", index + 1, role[k]);
+        snprintf(rel, sizeof rel, "img/%04d-%s.png", index + 1, report_role[k]);
         snprintf(path, sizeof path, "%s/%s", set->report_stage, rel);
         if (!p->video && k < 2)
             r = copy_file(k == 0 ? p->expected : p->actual, path, err); /* the file as it is */
@@ -238,5 +239,20 @@ report:
     }
     candidate_free(&best, &actual);
     nt_image_destroy(&actual);
+    return r;
+}
+
+nt_result nt_compare_pair_report_lone(const nt_compare_set *set, nt_compare_pair *p, int index, nt_error *err)
+{
+    int k = p->expected ? 0 : 1;
+    const char *file = k == 0 ? p->expected : p->actual;
+    if (!set->report_stage || !file || png_kind(file) != 1)
+        return NT_OK;
+    char rel[64], path[4200];
+    snprintf(rel, sizeof rel, "img/%04d-%s.png", index + 1, report_role[k]);
+    snprintf(path, sizeof path, "%s/%s", set->report_stage, rel);
+    nt_result r = copy_file(file, path, err);
+    if (r == NT_OK && !(p->report_images[k] = nt_compare_strdup(rel)))
+        r = nt_error_set(err, NT_ERR_NOMEM, "compare: out of memory");
     return r;
 }

@@ -64,6 +64,16 @@ static void metric_row(FILE *f, const char *name, const char *value, const char 
             name, value, limit, !checked ? "" : pass ? "pass" : "FAIL");
 }
 
+/* A row held to `op limit unit` when `has`, else shown unchecked. */
+static void limit_row(FILE *f, const char *name, const char *value, bool has, const char *op, double limit,
+                      const char *unit, bool pass)
+{
+    char lim[64] = "";
+    if (has)
+        snprintf(lim, sizeof lim, "%s %g%s", op, limit, unit);
+    metric_row(f, name, value, lim, has, pass);
+}
+
 static void metrics_table(FILE *f, const nt_compare_set *s, const nt_compare_pair *p)
 {
     const nt_compare_limits *l = &s->limits;
@@ -88,23 +98,14 @@ static void metrics_table(FILE *f, const nt_compare_set *s, const nt_compare_pai
         snprintf(lim, sizeof lim, "&le; %.0f", l->max_bad);
     metric_row(f, "bad_pixels", val, lim, l->has_max_bad, v->bad);
     snprintf(val, sizeof val, "%.4f", m->rmse);
-    lim[0] = 0;
-    if (l->has_max_rmse)
-        snprintf(lim, sizeof lim, "&le; %g", l->max_rmse);
-    metric_row(f, "rmse", val, lim, l->has_max_rmse, v->rmse);
+    limit_row(f, "rmse", val, l->has_max_rmse, "&le;", l->max_rmse, "", v->rmse);
     if (isfinite(m->psnr))
         snprintf(val, sizeof val, "%.3f dB", m->psnr);
     else
         snprintf(val, sizeof val, "&infin; (identical)");
-    lim[0] = 0;
-    if (l->has_min_psnr)
-        snprintf(lim, sizeof lim, "&ge; %g dB", l->min_psnr);
-    metric_row(f, "psnr", val, lim, l->has_min_psnr, v->psnr);
+    limit_row(f, "psnr", val, l->has_min_psnr, "&ge;", l->min_psnr, " dB", v->psnr);
     snprintf(val, sizeof val, "%.6f", m->ssim);
-    lim[0] = 0;
-    if (l->has_min_ssim)
-        snprintf(lim, sizeof lim, "&ge; %g", l->min_ssim);
-    metric_row(f, "ssim", val, lim, l->has_min_ssim, v->ssim);
+    limit_row(f, "ssim", val, l->has_min_ssim, "&ge;", l->min_ssim, "", v->ssim);
     if (p->video) {
         const nt_compare_video_metrics *vm = &p->video_metrics;
         snprintf(val, sizeof val, "%lld vs %lld (%lld compared)", vm->frames_expected, vm->frames_actual, vm->frames);

@@ -184,13 +184,16 @@ static void *worker(void *arg)
         if (i >= j->set->count)
             break;
         nt_compare_pair *p = &j->set->pairs[i];
-        if (p->status != NT_PAIR_PASS || !p->actual || !p->expected)
-            continue; /* MISSING or EXTRA: decided when pairing */
+        bool lone = p->status != NT_PAIR_PASS || !p->actual || !p->expected; /* MISSING or EXTRA */
+        if (lone && !j->set->report_stage)
+            continue; /* decided when pairing */
         nt_result r;
         nt_error e = { 0 };
         struct timespec t0, t1;
         clock_gettime(CLOCK_MONOTONIC, &t0);
-        if (nt_output_cancel_requested())
+        if (lone)
+            r = nt_compare_pair_report_lone(j->set, p, i, &e);
+        else if (nt_output_cancel_requested())
             r = nt_error_set(&e, NT_ERR_INTERRUPTED, "compare: interrupted");
         else
             r = nt_compare_pair_run(j->set, p, j->baselines[i], j->baseline_count[i], i, j->diff, &e);
