@@ -68,6 +68,7 @@ NT_API nt_result nt_video_output_check_distinct(const char *path, const char *wh
 #define NT_VIDEO_GIF_WIDTH 640
 #define NT_VIDEO_GIF_HEIGHT 360
 #define NT_VIDEO_GIF_FPS 15
+#define NT_VIDEO_GIF_MAX_FPS 50 /* frames/s: a delay of 2/100 s, the shortest browsers honour */
 NT_API void nt_video_default_size(nt_video_format format, int *width, int *height, int *fps);
 /* A preview (render --preview): half the width and height (even, at least 16 px each), no
  * multisampling (*msaa = 1) and, where no x264 preset was chosen (*preset NULL), "ultrafast",

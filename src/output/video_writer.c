@@ -189,6 +189,11 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
                             def->path, def->width, def->height);
     if (def->fps <= 0 || def->fps > 1000)
         return nt_error_set(err, NT_ERR_INPUT, "%s: fps %d: must be 1..1000", def->path, def->fps);
+    if (format == NT_VIDEO_GIF && def->fps > NT_VIDEO_GIF_MAX_FPS)
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: fps %d: a GIF's frame delays are whole hundredths of a second, and browsers "
+                            "slow a delay under 2/100 s to 1/10 s, so a GIF plays at most %d fps: lower --fps, "
+                            "or write .mp4 or .webm", def->path, def->fps, NT_VIDEO_GIF_MAX_FPS);
     int max_crf = format == NT_VIDEO_WEBM ? 63 : 51;
     if ((format == NT_VIDEO_MP4 || format == NT_VIDEO_WEBM) && def->crf > max_crf)
         return nt_error_set(err, NT_ERR_INPUT, "%s: crf %d: must be 0..%d", def->path, def->crf, max_crf);
