@@ -41,7 +41,7 @@ static void yuv_free(yuv *f)
 
 static void convert(const uint8_t *rgba, size_t stride, yuv *f)
 {
-    uint16_t *scratch = malloc((size_t)f->w * 4 * sizeof *scratch);
+    int32_t *scratch = malloc((size_t)f->w * 2 * sizeof *scratch);
     nt_rgba_to_yuv420(rgba, stride, f->w, f->h, f->p, f->ls, scratch);
     free(scratch);
 }

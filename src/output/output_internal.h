@@ -71,10 +71,10 @@ void nt_encoder_destroy(nt_encoder *e);
 
 /* RGBA8 (full range; alpha ignored) width x height to the Y, Cb, Cr planes of YUV 4:2:0 (chroma
  * planes (width + 1) / 2 x (height + 1) / 2: an odd side's last column / row is repeated), BT.709
- * limited range, chroma filtered as libswscale's bilinear (yuv420.c). `scratch` holds width * 4
- * values. */
+ * limited range, chroma filtered as libswscale's bilinear (yuv420.c). `scratch` holds
+ * 2 * width values. */
 void nt_rgba_to_yuv420(const uint8_t *rgba, size_t stride, int width, int height, uint8_t *const planes[3],
-                       const int linesize[3], uint16_t *scratch);
+                       const int linesize[3], int32_t *scratch);
 
 /* The GIF palette: a fixed 6x7x6 colour cube (252 entries; 7 levels of green, to which the eye
  * is most sensitive), as 0xAARRGGBB words for AV_PIX_FMT_PAL8. */

@@ -66,7 +66,7 @@ struct nt_encoder {
     AVStream *stream;
     AVFrame *frame;
     AVPacket *pkt;
-    uint16_t *yuv_scratch;      /* nt_rgba_to_yuv420's row of sums, enc_width * 4 */
+    int32_t *yuv_scratch;       /* nt_rgba_to_yuv420's row of sums, 2 * enc_width */
     uint8_t *pad;               /* RGBA scratch for odd sizes padded to even */
     bool file_open;             /* fmt->pb opened: the temp file exists */
     bool header_written;
@@ -158,7 +158,7 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
         return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory for a frame", e->target);
 
     if (pix == AV_PIX_FMT_YUV420P) {
-        e->yuv_scratch = malloc((size_t)e->enc_width * 4 * sizeof *e->yuv_scratch);
+        e->yuv_scratch = malloc((size_t)e->enc_width * 2 * sizeof *e->yuv_scratch);
         if (!e->yuv_scratch)
             return nt_error_set(err, NT_ERR_NOMEM, "%s: out of memory", e->target);
         if (e->enc_width != e->width || e->enc_height != e->height) {

@@ -15,6 +15,14 @@
 
 #include <math.h>
 
+/* The row loops also in an AVX2 build, chosen at load time (glibc's ifunc) where the CPU has it:
+ * 2-3x faster than SSE2's, which lacks 32-bit multiplies and byte shuffles. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define ROW_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define ROW_LOOP
+#endif
+
 #define FRAC 20
 #define ROUND (1 << (FRAC - 1))
 
@@ -40,13 +48,8 @@ static coefs make_coefs(void)
     };
 }
 
-static inline uint8_t clamp_level(int32_t v)
-{
-    return (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : v);
-}
-
 /* One row of luma: a loop the compiler vectorises (the channels are every 4th byte). */
-static void luma_row(const coefs *k, const uint8_t *restrict src, uint8_t *restrict dst, int width)
+ROW_LOOP static void luma_row(const coefs *k, const uint8_t *restrict src, uint8_t *restrict dst, int width)
 {
     for (int x = 0; x < width; x++) {
         int32_t y = k->yr * src[4 * x] + k->yg * src[4 * x + 1] + k->yb * src[4 * x + 2] + (16 << FRAC) + ROUND;
@@ -54,33 +57,49 @@ static void luma_row(const coefs *k, const uint8_t *restrict src, uint8_t *restr
     }
 }
 
+/* Chroma row j's Cb and Cr before the horizontal pair: per pixel column, the 1, 3, 3, 1 sum of
+ * rows a..d through the chroma coefficients (linear, so summing two columns after is the same
+ * as before): one vectorisable loop. |value| < 2^27. */
+ROW_LOOP static void chroma_columns(const coefs *k, const uint8_t *restrict a, const uint8_t *restrict b,
+                           const uint8_t *restrict c, const uint8_t *restrict d, int32_t *restrict cu,
+                           int32_t *restrict cv, int width)
+{
+    for (int x = 0; x < width; x++) {
+        int32_t R = a[4 * x] + 3 * (b[4 * x] + c[4 * x]) + d[4 * x];
+        int32_t G = a[4 * x + 1] + 3 * (b[4 * x + 1] + c[4 * x + 1]) + d[4 * x + 1];
+        int32_t B = a[4 * x + 2] + 3 * (b[4 * x + 2] + c[4 * x + 2]) + d[4 * x + 2];
+        cu[x] = k->ur * R + k->ug * G + k->ub * B;
+        cv[x] = k->vr * R + k->vg * G + k->vb * B;
+    }
+}
+
+/* Cb or Cr of a chroma row: the mean of column pairs, offset and rounded; 16..240 by
+ * construction (the formula maps every RGB there), so no clamp. */
+ROW_LOOP static void chroma_pairs(const int32_t *restrict c, uint8_t *restrict dst, int width)
+{
+    for (int i = 0; i < width / 2; i++)
+        dst[i] = (uint8_t)((c[2 * i] + c[2 * i + 1] + (128 << FRAC) + ROUND) >> FRAC);
+    if (width & 1)  /* an odd width's last column pairs with itself */
+        dst[width / 2] = (uint8_t)((2 * c[width - 1] + (128 << FRAC) + ROUND) >> FRAC);
+}
+
 void nt_rgba_to_yuv420(const uint8_t *rgba, size_t stride, int width, int height, uint8_t *const planes[3],
-                       const int linesize[3], uint16_t *scratch)
+                       const int linesize[3], int32_t *scratch)
 {
     const coefs k = make_coefs();
-    for (int y = 0; y < height; y++)
-        luma_row(&k, rgba + (size_t)y * stride, planes[0] + (size_t)y * (size_t)linesize[0], width);
-    const size_t n = (size_t)width * 4;
     const int last = height - 1;
+    /* Chroma row by chroma row, with its two luma rows, so the rows read stay in cache. */
     for (int j = 0; j < (height + 1) / 2; j++) {
+        for (int y = 2 * j; y <= 2 * j + 1 && y <= last; y++)
+            luma_row(&k, rgba + (size_t)y * stride, planes[0] + (size_t)y * (size_t)linesize[0], width);
         /* rows 2j-1 .. 2j+2, the frame's edge rows repeated (an odd height's last chroma row too) */
-        int r[4];
+        const uint8_t *r[4];
         for (int t = 0; t < 4; t++) {
             int row = 2 * j - 1 + t;
-            r[t] = row < 0 ? 0 : row > last ? last : row;
+            r[t] = rgba + (size_t)(row < 0 ? 0 : row > last ? last : row) * stride;
         }
-        const uint8_t *restrict a = rgba + (size_t)r[0] * stride, *restrict b = rgba + (size_t)r[1] * stride;
-        const uint8_t *restrict c = rgba + (size_t)r[2] * stride, *restrict d = rgba + (size_t)r[3] * stride;
-        /* The vertical 1, 3, 3, 1 sum of every byte (channel-blind, so it vectorises): <= 2040. */
-        for (size_t i = 0; i < n; i++)
-            scratch[i] = (uint16_t)(a[i] + 3 * (b[i] + c[i]) + d[i]);
-        uint8_t *u = planes[1] + (size_t)j * (size_t)linesize[1], *v = planes[2] + (size_t)j * (size_t)linesize[2];
-        for (int i = 0; i < (width + 1) / 2; i++) {
-            const uint16_t *p = scratch + 8 * i;
-            int e = 2 * i + 1 < width ? 4 : 0;  /* an odd width's last column pairs with itself */
-            int32_t R = p[0] + p[e], G = p[1] + p[e + 1], B = p[2] + p[e + 2];
-            u[i] = clamp_level((k.ur * R + k.ug * G + k.ub * B + (128 << FRAC) + ROUND) >> FRAC);
-            v[i] = clamp_level((k.vr * R + k.vg * G + k.vb * B + (128 << FRAC) + ROUND) >> FRAC);
-        }
+        chroma_columns(&k, r[0], r[1], r[2], r[3], scratch, scratch + width, width);
+        chroma_pairs(scratch, planes[1] + (size_t)j * (size_t)linesize[1], width);
+        chroma_pairs(scratch + width, planes[2] + (size_t)j * (size_t)linesize[2], width);
     }
 }
