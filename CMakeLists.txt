@@ -23,6 +23,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)  # cairo-ft's own library
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig) # finding fonts (src/core/fonts.c)
+# Text shaping and layout (src/core/text.c): Pango over HarfBuzz, drawn through Cairo; pangoft2
+# for a font map over a private fontconfig configuration (font files given by path).
+pkg_check_modules(PANGO REQUIRED IMPORTED_TARGET pangocairo pangoft2)
 find_package(Threads REQUIRED)
 
 set(NT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -79,7 +82,7 @@ target_compile_definitions(nutate_lib PUBLIC NUTATE_VERSION="${PROJECT_VERSION}"
 target_include_directories(nutate_lib PUBLIC ${OSMESA_INCLUDE_DIRS} ${FFMPEG_INCLUDE_DIRS})
 target_link_libraries(nutate_lib PUBLIC PkgConfig::PNG
                       PkgConfig::CGLM PkgConfig::INIH PkgConfig::CAIRO PkgConfig::GSL
-                      PkgConfig::FREETYPE PkgConfig::FONTCONFIG Threads::Threads m ${CMAKE_DL_LIBS})
+                      PkgConfig::FREETYPE PkgConfig::FONTCONFIG PkgConfig::PANGO Threads::Threads m ${CMAKE_DL_LIBS})
 add_library(nutate_static STATIC)
 set_target_properties(nutate_static PROPERTIES OUTPUT_NAME nutate)
 target_link_libraries(nutate_static PUBLIC "$<BUILD_INTERFACE:nutate_lib>")

@@ -34,8 +34,9 @@ set_target_properties(nutate PROPERTIES EXPORT_NAME cli)
 
 # What the installed targets need from the consumer's side: the public headers, and, for the
 # static library, the libraries its objects call (nm -u libnutate.a: libpng, cairo, FreeType,
-# fontconfig, GSL, inih, pthreads, libdl, libm; cglm is header-only math, OSMesa and FFmpeg are dlopen'ed).
-set(NT_STATIC_DEPS ${PNG_LIBRARIES} ${CAIRO_LIBRARIES} ${FREETYPE_LIBRARIES} ${FONTCONFIG_LIBRARIES} ${GSL_LIBRARIES}
+# fontconfig, Pango (pangocairo, pangoft2, pango, gobject, glib, harfbuzz), GSL, inih, pthreads,
+# libdl, libm; cglm is header-only math, OSMesa and FFmpeg are dlopen'ed).
+set(NT_STATIC_DEPS ${PNG_LIBRARIES} ${PANGO_LIBRARIES} ${CAIRO_LIBRARIES} ${FREETYPE_LIBRARIES} ${FONTCONFIG_LIBRARIES} ${GSL_LIBRARIES}
     ${INIH_LIBRARIES} ${CMAKE_DL_LIBS} m)
 list(REMOVE_DUPLICATES NT_STATIC_DEPS)
 foreach(t nutate_shared nutate_static)

@@ -1,10 +1,13 @@
 /* nutate — text on the frame, drawn with Cairo: per pane the title, the precession kind, the
  * time, a legend and the labels at the arrow tips; across the frame a thin progress bar.
  *
- * Reproducible text: the font is loaded by path through FreeType (DejaVu Sans by default), with
- * hinting off and grey antialiasing, so the same frame gives the same bytes on any machine with
- * the same font file. Fonts are loaded once per process and kept (a static cache: never freed,
- * never reported as a leak).
+ * Text is shaped by Pango with HarfBuzz (right-to-left scripts, combining marks) in DejaVu Sans
+ * found through fontconfig, with hinting off and grey antialiasing, so the same frame gives the
+ * same bytes on any machine with the same font file. The scenario's title and annotations are
+ * Pango markup (`<i>`, `<b>`, `<sub>`, `<sup>`, `&lt;`, `&amp;`; docs/scenario.md): a text that
+ * is not valid markup is drawn as written. Everything else (labels, legend, readouts) is plain
+ * text. Each overlay keeps its own font map and a cache of laid-out texts (freed by
+ * nt_overlay_destroy).
  *
  * The canvas is the renderer's readback: top-down rows of B, G, R, A bytes with A = 255, which
  * is cairo's CAIRO_FORMAT_ARGB32 on a little-endian machine (premultiplied and opaque are the
@@ -91,8 +94,10 @@ NT_API size_t nt_overlay_view_note(const nt_overlay_pane *pane, char *buf, size_
 NT_API size_t nt_overlay_wheel_lines(const nt_overlay_pane *pane, char *buf, size_t n);
 
 /* The boxes (px, canvas coordinates, y down) of the arrow labels as drawn: one per label of
- * pane->scene, in order; a label that is not drawn (behind the camera) has x0 > x1. Labels
- * are placed beside their anchors clear of the labels before them. Returns the count. */
+ * pane->scene, in order; each is the text's logical box (nt_overlay_text_measure: advance
+ * width x line height, at the baseline it is drawn on); a label that is not drawn (behind the
+ * camera) has x0 > x1. Labels are placed beside their anchors clear of the labels before them.
+ * Returns the count. */
 typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
 NT_API int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
 
@@ -105,10 +110,32 @@ NT_API double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *pa
 NT_API double nt_overlay_footer_height(const nt_overlay_pane *pane);
 NT_API void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *pane, nt_scene_safe_area *dest);
 
+/* Text styles of nt_overlay_text_measure and nt_overlay_text_rgba_flags: the bold face; Pango
+ * markup (not valid markup: measured and drawn as written). 0: regular, plain text. */
+#define NT_OVERLAY_TEXT_BOLD 1u
+#define NT_OVERLAY_TEXT_MARKUP 2u
+
+/* A text's size as Pango lays it out (px, y down): the logical rectangle (the advance width and
+ * the line height from ascent to descent: what label boxes are made of) and the ink rectangle
+ * of the glyphs, both relative to the left end of the (first) baseline. */
+typedef struct nt_overlay_text_extents {
+    double width, height; /* px: logical advance width and height (all lines) */
+    double ascent;        /* px: from the logical top down to the first baseline */
+    nt_overlay_box ink;   /* px: the glyphs' ink, from the baseline's left end (y0 < 0 above it) */
+} nt_overlay_text_extents;
+
+/* Measures UTF-8 text at size_px (> 0) in the style of flags (NT_OVERLAY_TEXT_*), exactly as the
+ * overlay lays it out. Broken UTF-8 is measured and drawn with U+FFFD for each bad byte. */
+NT_API nt_result nt_overlay_text_measure(nt_overlay *ov, const char *utf8, double size_px, unsigned flags,
+                                         nt_overlay_text_extents *out, nt_error *err);
+
 /* Text of the given size (px) with its baseline's left end at (x, y) on an RGBA nt_image (any
- * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. */
+ * alpha): converts to cairo's premultiplied ARGB32 and back. For figures and tests. The _flags
+ * form takes NT_OVERLAY_TEXT_* (markup, bold). */
 NT_API nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
                                       const char *utf8, nt_color color, nt_error *err);
+NT_API nt_result nt_overlay_text_rgba_flags(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                                            const char *utf8, unsigned flags, nt_color color, nt_error *err);
 
 #ifdef __cplusplus
 }

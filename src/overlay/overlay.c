@@ -1,25 +1,22 @@
-/* nutate — the frame's text, drawn with Cairo over FreeType faces (src/core/fonts.c). */
+/* nutate — the frame's text, shaped by Pango (src/core/text.c) and drawn with Cairo. */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include <cairo-ft.h>
 #include <cairo.h>
 
 #include "nutate/overlay.h"
-#include "fonts.h"
+#include "text.h"
 
 /* ---------------------------------------------------------------- overlay */
 
 struct nt_overlay {
-    nt_theme theme;               /* the last pane's: the progress bar follows it */
-    cairo_font_face_t *regular;
-    cairo_font_face_t *bold;
-    cairo_font_options_t *options;
+    nt_theme theme;      /* the last pane's: the progress bar follows it */
+    nt_text *text;       /* Pango: shapes, measures and caches every text of the frame */
+    unsigned pen_flags;  /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
+    double pen_size;     /* px */
 };
 
 nt_overlay_def nt_overlay_def_default(void)
@@ -35,23 +32,12 @@ nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_erro
     nt_overlay *ov = calloc(1, sizeof *ov);
     if (!ov)
         return nt_error_set(err, NT_ERR_NOMEM, "overlay: out of memory");
-    /* No hinting: glyph shapes and advances do not depend on the size grid, so text lays out
-     * the same everywhere. */
-    const int flags = FT_LOAD_NO_HINTING | FT_LOAD_NO_AUTOHINT;
-    ov->regular = def && def->font_path ? nt_fonts_face(def->font_path, flags, err) : nt_fonts_sans(false, flags, err);
-    if (!ov->regular) {
+    nt_result r = nt_text_create(def ? def->font_path : NULL, def ? def->bold_font_path : NULL, &ov->text, err);
+    if (r != NT_OK) {
         free(ov);
-        return err ? err->code : NT_ERR_INPUT;
+        return r;
     }
-    ov->bold = def && def->bold_font_path ? nt_fonts_face(def->bold_font_path, flags, NULL)
-                                          : nt_fonts_sans(true, flags, NULL);
-    if (!ov->bold)
-        ov->bold = ov->regular;
-    ov->options = cairo_font_options_create();
-    cairo_font_options_set_hint_style(ov->options, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(ov->options, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(ov->options, CAIRO_ANTIALIAS_GRAY);
-    cairo_font_options_set_subpixel_order(ov->options, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+    ov->pen_size = 12.0;
     *out = ov;
     return NT_OK;
 }
@@ -60,16 +46,21 @@ void nt_overlay_destroy(nt_overlay *ov)
 {
     if (!ov)
         return;
-    cairo_font_options_destroy(ov->options);
+    nt_text_destroy(ov->text);
     free(ov);
 }
 
-
-static void set_font(const nt_overlay *ov, cairo_t *cr, bool bold, double size)
+/* The public NT_OVERLAY_TEXT_* flags as the engine's. */
+static unsigned text_flags(unsigned f)
 {
-    cairo_set_font_face(cr, bold ? ov->bold : ov->regular);
-    cairo_set_font_size(cr, size);
-    cairo_set_font_options(cr, ov->options);
+    return (f & NT_OVERLAY_TEXT_BOLD ? NT_TEXT_BOLD : 0u) | (f & NT_OVERLAY_TEXT_MARKUP ? NT_TEXT_MARKUP : 0u);
+}
+
+/* The style of the texts that follow: flags NT_TEXT_BOLD, NT_TEXT_MARKUP; size px. */
+static void set_font(nt_overlay *ov, unsigned flags, double size)
+{
+    ov->pen_flags = flags;
+    ov->pen_size = size;
 }
 
 static void rgb(cairo_t *cr, nt_color c, double alpha)
@@ -77,114 +68,128 @@ static void rgb(cairo_t *cr, nt_color c, double alpha)
     cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
 }
 
-/* Text with a dark halo, so it reads on the hull as well as on the background: the glyphs
- * drawn dark at eight offsets around the spot, then in colour on top. show_text composites
- * cached glyph masks, several times cheaper than stroking the glyphs' outlines each frame. */
-static void outlined_text(cairo_t *cr, nt_color halo, double x, double y, const char *s, nt_color c, double outline)
+/* s in the pen's style, ended with "…" past max_w px (0: no limit). */
+static PangoLayout *pen_layout(nt_overlay *ov, const char *s, double max_w)
+{
+    return nt_text_layout(ov->text, s, ov->pen_size, ov->pen_flags, max_w, 0, 0);
+}
+
+static double text_width(nt_overlay *ov, const char *s)
+{
+    nt_text_extents e;
+    nt_text_layout_extents(pen_layout(ov, s, 0.0), &e);
+    return e.width;
+}
+
+/* s in the pen's style with its baseline's left end at (x, y), in the context's source. */
+static void show(cairo_t *cr, nt_overlay *ov, double x, double y, const char *s)
+{
+    nt_text_show(cr, pen_layout(ov, s, 0.0), x, y);
+}
+
+/* A layout with a dark halo, so it reads on the hull as well as on the background: the glyphs
+ * drawn dark at eight offsets around the spot, then in colour on top. Showing a laid-out text
+ * composites cached glyph masks, several times cheaper than stroking the glyphs' outlines. */
+static void outlined_layout(cairo_t *cr, PangoLayout *l, nt_color halo, double x, double y, nt_color c, double outline)
 {
     double o = fmax(0.75, 0.5 * outline);
     cairo_set_source_rgba(cr, halo.r, halo.g, halo.b, halo.a);
     for (int k = 0; k < 8; k++) {
         double a = k * 0.785398163397448;
-        cairo_move_to(cr, x + o * cos(a), y + o * sin(a));
-        cairo_show_text(cr, s);
+        nt_text_show(cr, l, x + o * cos(a), y + o * sin(a));
     }
     rgb(cr, c, 1.0);
-    cairo_move_to(cr, x, y);
-    cairo_show_text(cr, s);
+    nt_text_show(cr, l, x, y);
 }
 
-/* Shrinks the font (down to 70 %) and then drops characters (UTF-8 aware, adding an ellipsis)
- * until the text fits max_w px. */
-static void fit_text(cairo_t *cr, const nt_overlay *ov, bool bold, double size, const char *in, double max_w,
-                     char *out, size_t out_size)
+static void outlined_text(cairo_t *cr, nt_overlay *ov, nt_color halo, double x, double y, const char *s, nt_color c,
+                          double outline)
 {
-    snprintf(out, out_size, "%s", in);
-    cairo_text_extents_t e;
-    set_font(ov, cr, bold, size);
-    cairo_text_extents(cr, out, &e);
-    if (e.x_advance <= max_w)
-        return;
-    double s2 = fmax(0.7 * size, size * max_w / e.x_advance);
-    set_font(ov, cr, bold, s2);
-    cairo_text_extents(cr, out, &e);
-    size_t n = strlen(out);
-    while (e.x_advance > max_w && n > 0) {
-        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
-        if (n + 4 > out_size)
-            continue;
-        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
-        cairo_text_extents(cr, out, &e);
+    outlined_layout(cr, pen_layout(ov, s, 0.0), halo, x, y, c, outline);
+}
+
+/* Shrinks the pen (down to 70 %) until s fits max_w px; what still does not fit is ended with
+ * "…" by Pango. Returns the layout, and its width in *w. */
+static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const char *s, double max_w, double *w)
+{
+    set_font(ov, flags, size);
+    double w0 = text_width(ov, s);
+    PangoLayout *l = NULL;
+    if (w0 <= max_w) {
+        l = pen_layout(ov, s, 0.0);
+    } else {
+        set_font(ov, flags, fmax(0.7 * size, size * max_w / w0));
+        l = pen_layout(ov, s, text_width(ov, s) > max_w ? max_w : 0.0);
     }
-}
-
-/* Cuts text (UTF-8 aware) until it fits max_w px at the current font, ending it with "…". */
-static void truncate_text(cairo_t *cr, char *out, size_t out_size, double max_w)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, out, &e);
-    size_t n = strlen(out);
-    while (e.x_advance > max_w && n > 0) {
-        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
-        while (n > 0 && out[n - 1] == ' ')
-            n--;
-        if (n + 4 > out_size)
-            continue;
-        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
-        cairo_text_extents(cr, out, &e);
-    }
-}
-
-static double text_width(cairo_t *cr, const char *s)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s, &e);
-    return e.x_advance;
+    nt_text_extents e;
+    nt_text_layout_extents(l, &e);
+    *w = e.width;
+    return l;
 }
 
 /* The title in what room there is: as it is; else one size step smaller (85 %); else two lines
  * at that size, broken at the last space that lets the first line fit room1 (the second may
- * use room2, the pane's width below the time); only then cut with "…". Returns the lines. */
-static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char *in, double room1, double room2,
-                     char *l1, char *l2, size_t n, double *size_out)
+ * use room2, the pane's width below the time); only then cut with "…". Titles are Pango markup
+ * (drawn as written when they are not): the break is a byte of the plain text, each line keeps
+ * its part of the markup's attributes. Sets h's lines as ranges of the plain text. */
+typedef struct title_fit {
+    int lines;
+    double size;               /* px */
+    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
+    double room1, room2;       /* px: each line's ellipsis width (0: none) */
+} title_fit;
+
+static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
 {
-    snprintf(l1, n, "%s", in);
-    l2[0] = '\0';
-    *size_out = size;
-    set_font(ov, cr, true, size);
-    if (text_width(cr, l1) <= room1)
-        return 1;
+    const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
+    *f = (title_fit){ .lines = 1, .size = size };
+    set_font(ov, flags, size);
+    if (text_width(ov, in) <= room1)
+        return;
     double s2 = 0.85 * size;
-    *size_out = s2;
-    set_font(ov, cr, true, s2);
-    if (text_width(cr, l1) <= room1)
-        return 1;
+    f->size = s2;
+    set_font(ov, flags, s2);
+    if (text_width(ov, in) <= room1)
+        return;
+    char plain[2 * NT_TEXT_MAX + 8];
+    snprintf(plain, sizeof plain, "%s", nt_text_plain(ov->text, in, flags));
     /* A break before "(" reads best ("Retrograde precession / (oblate body, C > A)"). */
-    size_t len = strlen(in), cut = 0, paren = 0;
-    for (size_t i = 1; i < len && i < n; i++) {
-        if (in[i] != ' ')
+    size_t len = strlen(plain), cut = 0, paren = 0;
+    for (size_t i = 1; i < len; i++) {
+        if (plain[i] != ' ')
             continue;
-        char head[NT_TEXT_MAX + 8];
-        snprintf(head, sizeof head, "%.*s", (int)i, in);
-        if (text_width(cr, head) > room1)
+        nt_text_extents e;
+        nt_text_layout_extents(nt_text_layout(ov->text, in, s2, flags, 0.0, 0, i), &e);
+        if (e.width > room1)
             break;
         cut = i;
-        if (in[i + 1] == '(')
+        if (plain[i + 1] == '(')
             paren = i;
     }
     if (paren > 0)
         cut = paren;
     if (cut == 0) {
-        truncate_text(cr, l1, n, room1);
-        return 1;
+        f->room1 = room1;
+        return;
     }
-    snprintf(l1, n, "%.*s", (int)cut, in);
-    snprintf(l2, n, "%s", in + cut + 1);
-    truncate_text(cr, l2, n, room2);
-    return 2;
+    f->lines = 2;
+    f->cut = cut + 1;
+    f->room1 = room1;
+    f->room2 = room2;
 }
 
-static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
+/* Line i (0, 1) of a fitted title. */
+static PangoLayout *title_line(nt_overlay *ov, const char *title, const title_fit *f, int i)
+{
+    const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
+    if (f->lines == 1)
+        return nt_text_layout(ov->text, title, f->size, flags, f->room1, 0, 0);
+    size_t len = strlen(nt_text_plain(ov->text, title, flags));
+    return i == 0 ? nt_text_layout(ov->text, title, f->size, flags, f->room1, 0, f->cut - 1)
+                  : nt_text_layout(ov->text, title, f->size, flags, f->room2, f->cut, len);
+}
+
+static void legend(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
 {
     const nt_view_def *v = &p->scenario->view;
     const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
@@ -211,7 +216,7 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
     double line = 1.45 * fs;
     double x = p->x + 16.0 * k;
     double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     for (int i = 0; i < NROWS; i++) {
         if (!rows[i].on)
             continue;
@@ -261,43 +266,39 @@ static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, 
         }
         double tx = x + sw + 8.0 * k;
         if (rows[i].kind < 2) {
-            set_font(ov, cr, true, fs);
-            outlined_text(cr, pal->halo, tx, y, rows[i].sym, rows[i].kind == 0 ? pal->h : pal->omega, 2.0 * k);
-            cairo_text_extents_t e;
-            cairo_text_extents(cr, rows[i].sym, &e);
-            tx += e.x_advance + 0.4 * fs;
-            set_font(ov, cr, false, fs);
+            set_font(ov, NT_TEXT_BOLD, fs);
+            outlined_text(cr, ov, pal->halo, tx, y, rows[i].sym, rows[i].kind == 0 ? pal->h : pal->omega, 2.0 * k);
+            tx += text_width(ov, rows[i].sym) + 0.4 * fs;
+            set_font(ov, 0, fs);
         } else if (rows[i].kind == 2) {
             for (int a = 0; a < 3; a++) {
                 const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
-                set_font(ov, cr, true, fs);
-                outlined_text(cr, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
-                cairo_text_extents_t e;
-                cairo_text_extents(cr, s, &e);
-                tx += e.x_advance + 0.25 * fs;
+                set_font(ov, NT_TEXT_BOLD, fs);
+                outlined_text(cr, ov, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
+                tx += text_width(ov, s) + 0.25 * fs;
             }
             tx += 0.15 * fs;
-            set_font(ov, cr, false, fs);
+            set_font(ov, 0, fs);
         }
-        outlined_text(cr, pal->halo, tx, y, rows[i].text, pal->text, 2.0 * k);
+        outlined_text(cr, ov, pal->halo, tx, y, rows[i].text, pal->text, 2.0 * k);
         y += line;
     }
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
  * "+00.0°", so the line holds still while the values change. */
-static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
+static void draw_rpy(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
                      nt_color c, double k)
 {
     static const char *names[3] = { "roll", "pitch", "yaw" };
-    set_font(ov, cr, false, fs);
-    double slot = text_width(cr, "+00.0\xc2\xb0"), gap = 1.0 * fs;
+    set_font(ov, 0, fs);
+    double slot = text_width(ov, "+00.0\xc2\xb0"), gap = 1.0 * fs;
     for (int i = 0; i < 3; i++) {
         char num[32];
         snprintf(num, sizeof num, "%+.1f\xc2\xb0", nt_vec3_get(rpy, i) * 180.0 / NT_PI);
-        outlined_text(cr, pal->halo, x, y, names[i], c, 2.5 * k + 0.5);
-        x += text_width(cr, names[i]) + 0.2 * fs;
-        outlined_text(cr, pal->halo, x + slot - text_width(cr, num), y, num, pal->text, 2.5 * k + 0.5);
+        outlined_text(cr, ov, pal->halo, x, y, names[i], c, 2.5 * k + 0.5);
+        x += text_width(ov, names[i]) + 0.2 * fs;
+        outlined_text(cr, ov, pal->halo, x + slot - text_width(ov, num), y, num, pal->text, 2.5 * k + 0.5);
         x += slot + gap;
     }
 }
@@ -305,7 +306,7 @@ static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, d
 /* The parameter box, bottom right: the closed forms of the axisymmetric motion at t = 0
  * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
  * the name left, the value right-aligned. */
-static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
+static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
                       double fs)
 {
     const nt_scene_layout *l = p->layout;
@@ -323,14 +324,14 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     snprintf(val[5], sizeof val[5], "%.3f rad/s", mo->precession_rate);
     snprintf(val[6], sizeof val[6], "%s precession", mo->type == NT_PRECESSION_DIRECT ? "direct"
                                                      : mo->type == NT_PRECESSION_RETROGRADE ? "retrograde" : "no");
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     double name_w = 0.0, val_w = 0.0;
     for (int i = 0; i < 6; i++) {
-        name_w = fmax(name_w, text_width(cr, names[i]));
-        val_w = fmax(val_w, text_width(cr, val[i]));
+        name_w = fmax(name_w, text_width(ov, names[i]));
+        val_w = fmax(val_w, text_width(ov, val[i]));
     }
-    set_font(ov, cr, true, fs);
-    double last_w = text_width(cr, val[6]);
+    set_font(ov, NT_TEXT_BOLD, fs);
+    double last_w = text_width(ov, val[6]);
     double pad = 0.6 * fs, gap = 1.0 * fs, line = 1.38 * fs;
     double w = fmax(name_w + gap + val_w, last_w) + 2.0 * pad, h = 7.0 * line + 0.9 * pad;
     double m = 16.0 * k;
@@ -346,19 +347,16 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     cairo_set_line_width(cr, fmax(1.0, 1.2 * k));
     cairo_stroke(cr);
     double y = y0 + pad + 0.85 * fs;
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     for (int i = 0; i < 6; i++, y += line) {
         rgb(cr, pal->text_dim, 1.0);
-        cairo_move_to(cr, x0 + pad, y);
-        cairo_show_text(cr, names[i]);
+        show(cr, ov, x0 + pad, y, names[i]);
         rgb(cr, pal->text, 1.0);
-        cairo_move_to(cr, x0 + w - pad - text_width(cr, val[i]), y);
-        cairo_show_text(cr, val[i]);
+        show(cr, ov, x0 + w - pad - text_width(ov, val[i]), y, val[i]);
     }
-    set_font(ov, cr, true, fs);
+    set_font(ov, NT_TEXT_BOLD, fs);
     rgb(cr, mo->type == NT_PRECESSION_RETROGRADE ? pal->cone[NT_CONE_BODY] : pal->cone[NT_CONE_SPACE], 1.0);
-    cairo_move_to(cr, x0 + pad, y);
-    cairo_show_text(cr, val[6]);
+    show(cr, ov, x0 + pad, y, val[6]);
 }
 
 static double label_font_size(const nt_overlay_pane *p)
@@ -368,13 +366,14 @@ static double label_font_size(const nt_overlay_pane *p)
 
 /* Where the header's text goes: the time, the title in one or two lines, the subtitle. */
 typedef struct header_metrics {
-    char time[64], l1[NT_TEXT_MAX + 8], l2[NT_TEXT_MAX + 8];
-    double time_w, tsize, base, sub_y;  /* px; base and sub_y are canvas baselines */
-    int lines;
+    char time[64];
+    char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
+    title_fit fit;                      /* its lines and size */
+    double time_w, base, sub_y;         /* px; base and sub_y are canvas baselines */
     double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
 
-static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
+static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
 {
     double k = p->height / 720.0;
     double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), m = fmax(5.0, 18.0 * k);
@@ -384,15 +383,18 @@ static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_p
     nt_overlay_pane last = *p;
     last.t = fmax(p->t, p->duration);
     nt_overlay_time_text(&last, h->time, sizeof h->time);
-    set_font(ov, cr, false, sub_fs * 1.15);
-    double widest = text_width(cr, h->time);
+    set_font(ov, 0, sub_fs * 1.15);
+    double widest = text_width(ov, h->time);
     nt_overlay_time_text(p, h->time, sizeof h->time);
-    h->time_w = text_width(cr, h->time);
+    h->time_w = text_width(ov, h->time);
     h->base = p->y + m + title_fs * 0.8;
-    const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
+    if (p->scenario->title[0])
+        snprintf(h->title, sizeof h->title, "%s", p->scenario->title);
+    else
+        nt_markup_escape(p->scenario->name, h->title, sizeof h->title);
     double room = p->width - 3.0 * m - fmax(widest, h->time_w);
-    h->lines = fit_title(cr, ov, title_fs, title, room, p->width - 2.0 * m, h->l1, h->l2, sizeof h->l1, &h->tsize);
-    h->sub_y = h->base + (h->lines - 1) * 1.15 * h->tsize + 1.5 * sub_fs;
+    fit_title(ov, title_fs, h->title, room, p->width - 2.0 * m, &h->fit);
+    h->sub_y = h->base + (h->fit.lines - 1) * 1.15 * h->fit.size + 1.5 * sub_fs;
     /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
     h->bottom = h->sub_y + 0.24 * 1.1 * sub_fs + 2.5 * k + 0.5;
 }
@@ -401,12 +403,8 @@ double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *p)
 {
     if (!ov || !p || !p->scenario)
         return 0.0;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
+    measure_header(ov, p, &hm);
     return hm.bottom - p->y;
 }
 
@@ -445,10 +443,11 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
 }
 
 typedef struct label_place {
-    bool drawn, bold;
+    bool drawn;
+    unsigned flags;        /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
     double x, y, size;     /* px: baseline start, font size */
     double ax, ay;         /* px: the anchor, where an annotation's leader line ends */
-    nt_overlay_box box;    /* px, ink box */
+    nt_overlay_box box;    /* px: Pango's logical box (advance x line height) */
 } label_place;
 
 static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
@@ -459,13 +458,13 @@ static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
 /* Each label beside its anchor: up and to the right as a rule; when that would touch an earlier
  * label (omega's tip near h's), the first of left, below right, below left, higher, lower that
  * is clear. Short symbols (h, ω) bold at label_fs, words smaller and regular. */
-static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double label_fs, label_place *lp)
+static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs, label_place *lp)
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
-    double head_y = hm.bottom + 1.0;  /* px, canvas: the highest a label's ink may reach */
+    measure_header(ov, p, &hm);
+    double head_y = hm.bottom + 1.0;  /* px, canvas: the highest a label's box may reach */
     for (int i = 0; i < n; i++) {
         const nt_scene_label *l = &sc->labels[i];
         label_place *q = &lp[i];
@@ -476,27 +475,28 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
             continue;
         sx += p->x;
         sy += p->y;
-        bool word = strlen(l->text) > 3;
-        q->bold = !word;
+        /* Annotations are the user's markup; the scene's own labels are plain text. */
+        q->flags = l->leader ? NT_TEXT_MARKUP : 0;
+        bool word = strlen(nt_text_plain(ov->text, l->text, q->flags)) > 3;
+        q->flags |= word ? 0 : NT_TEXT_BOLD;
         q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : label_fs;
         q->ax = sx;
         q->ay = sy;
-        set_font(ov, cr, q->bold, q->size);
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, l->text, &e);
+        nt_text_extents e;
+        nt_text_measure(ov->text, l->text, q->size, q->flags, &e);
         double fs = q->size, gap = (l->leader ? 2.2 : 0.35) * fs; /* an annotation stands off, on its leader */
         if (l->leader)
             sy -= 1.6 * fs;
-        double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.x_advance, sy - 0.25 * fs },
-                              { sx + gap, sy + 0.95 * fs }, { sx - gap - e.x_advance, sy + 0.95 * fs },
+        double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.width, sy - 0.25 * fs },
+                              { sx + gap, sy + 0.95 * fs }, { sx - gap - e.width, sy + 0.95 * fs },
                               { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
-        /* Never in the header band: a candidate whose ink would reach into it moves down. */
+        /* Never in the header band: a candidate whose box would reach into it moves down. */
         for (int c = 0; c < 6; c++)
-            cand[c][1] = fmax(cand[c][1], head_y - e.y_bearing);
+            cand[c][1] = fmax(cand[c][1], head_y + e.ascent);
         int pick = 0;
         for (int c = 0; c < 6; c++) {
-            nt_overlay_box b = { cand[c][0] + e.x_bearing, cand[c][1] + e.y_bearing,
-                                 cand[c][0] + e.x_bearing + e.width, cand[c][1] + e.y_bearing + e.height };
+            nt_overlay_box b = { cand[c][0], cand[c][1] - e.ascent, cand[c][0] + e.width,
+                                 cand[c][1] - e.ascent + e.height };
             bool clear = true;
             for (int j = 0; j < i && clear; j++)
                 if (lp[j].drawn && boxes_meet(b, lp[j].box, 2.0))
@@ -508,8 +508,7 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
         }
         q->x = cand[pick][0];
         q->y = cand[pick][1];
-        q->box = (nt_overlay_box){ q->x + e.x_bearing, q->y + e.y_bearing, q->x + e.x_bearing + e.width,
-                                   q->y + e.y_bearing + e.height };
+        q->box = (nt_overlay_box){ q->x, q->y - e.ascent, q->x + e.width, q->y - e.ascent + e.height };
         q->drawn = true;
     }
     return n;
@@ -521,14 +520,10 @@ int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
         return 0;
     if (!p->scene)
         return 0;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     label_place lp[NT_SCENE_MAX_LABELS];
-    int n = place_labels(cr, ov, p, label_font_size(p), lp);
+    int n = place_labels(ov, p, label_font_size(p), lp);
     for (int i = 0; i < n && i < max; i++)
         boxes[i] = lp[i].box;
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
     return n < max ? n : max;
 }
 
@@ -559,25 +554,24 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
 
     /* Time, top right: DejaVu's digits share one advance, so the text does not jitter. */
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
-    set_font(ov, cr, false, sub_fs * 1.15);
-    outlined_text(cr, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
+    measure_header(ov, p, &hm);
+    set_font(ov, 0, sub_fs * 1.15);
+    outlined_text(cr, ov, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
-    char fitted[NT_TEXT_MAX + 8];
-    set_font(ov, cr, true, hm.tsize);
-    outlined_text(cr, pal->halo, p->x + m, hm.base, hm.l1, white, 3.0 * k + 0.5);
-    if (hm.lines == 2)
-        outlined_text(cr, pal->halo, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
+    outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 0), pal->halo, p->x + m, hm.base, white, 3.0 * k + 0.5);
+    if (hm.fit.lines == 2)
+        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.base + 1.15 * hm.fit.size,
+                        white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
     /* What the picture is not (magnified, slowed), under the time, right-aligned, in the
      * colour of the time so it is not missed; the subtitle keeps what room is left. */
     double note_room = 0.0;
     char note[128];
     if (nt_overlay_view_note(p, note, sizeof note) > 0) {
-        fit_text(cr, ov, false, sub_fs, note, 0.6 * (p->width - 2.0 * m), fitted, sizeof fitted);
-        double nw = text_width(cr, fitted);
-        outlined_text(cr, pal->halo, p->x + p->width - m - nw, sub_y, fitted, white, 2.5 * k + 0.5);
+        double nw;
+        PangoLayout *l = fit_text(ov, 0, sub_fs, note, 0.6 * (p->width - 2.0 * m), &nw);
+        outlined_layout(cr, l, pal->halo, p->x + p->width - m - nw, sub_y, white, 2.5 * k + 0.5);
         note_room = nw + m;
     }
     if (p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene) {
@@ -585,19 +579,20 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     } else {
         char pbuf[128];
         if (nt_overlay_subtitle(p, pbuf, sizeof pbuf) > 0) {
-            fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m - note_room, fitted, sizeof fitted);
-            outlined_text(cr, pal->halo, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
+            double pw;
+            PangoLayout *l = fit_text(ov, 0, sub_fs, pbuf, p->width - 2.0 * m - note_room, &pw);
+            outlined_layout(cr, l, pal->halo, p->x + m, sub_y, grey, 2.5 * k + 0.5);
         }
     }
 
     /* Labels beside the arrow tips, clear of each other. */
     if (p->scene && p->scenario->view.show_labels) {
         label_place lp[NT_SCENE_MAX_LABELS];
-        int n = place_labels(cr, ov, p, label_fs, lp);
+        int n = place_labels(ov, p, label_fs, lp);
         for (int i = 0; i < n; i++) {
             if (!lp[i].drawn)
                 continue;
-            set_font(ov, cr, lp[i].bold, lp[i].size);
+            set_font(ov, lp[i].flags, lp[i].size);
             if (p->scene->labels[i].leader) {
                 /* The leader: from the anchor to the nearest point of the text's box, a dot at the anchor. */
                 const nt_overlay_box *b = &lp[i].box;
@@ -616,7 +611,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
                 cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
                 cairo_fill(cr);
             }
-            outlined_text(cr, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
+            outlined_text(cr, ov, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
         }
     }
 
@@ -628,12 +623,12 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
             rows += *c == '\n';
         double line = 1.45 * legend_fs;
         double y = p->y + p->height - 28.0 * k - (rows - 1) * line;
-        set_font(ov, cr, false, legend_fs);
+        set_font(ov, 0, legend_fs);
         for (char *c = wl; c && *c; y += line) {
             char *e = strchr(c, '\n');
             if (e)
                 *e = '\0';
-            outlined_text(cr, pal->halo, p->x + p->width - m - text_width(cr, c), y, c, grey, 2.0 * k);
+            outlined_text(cr, ov, pal->halo, p->x + p->width - m - text_width(ov, c), y, c, grey, 2.0 * k);
             c = e ? e + 1 : NULL;
         }
     }
@@ -680,11 +675,33 @@ static uint8_t unpremultiply(unsigned v, unsigned a)
     return (uint8_t)(u > 255u ? 255u : u);
 }
 
+nt_result nt_overlay_text_measure(nt_overlay *ov, const char *utf8, double size_px, unsigned flags,
+                                  nt_overlay_text_extents *out, nt_error *err)
+{
+    if (!ov || !utf8 || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: %s is NULL", !ov ? "ov" : !utf8 ? "utf8" : "out");
+    if (!(size_px > 0.0) || !isfinite(size_px))
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: size %g px is not positive", size_px);
+    nt_text_extents e;
+    nt_text_measure(ov->text, utf8, size_px, text_flags(flags), &e);
+    *out = (nt_overlay_text_extents){ .width = e.width, .height = e.height, .ascent = e.ascent,
+                                      .ink = { e.ink_x0, e.ink_y0, e.ink_x1, e.ink_y1 } };
+    return NT_OK;
+}
+
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
                                const char *utf8, nt_color color, nt_error *err)
 {
     if (!ov || !img || !utf8)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
+    return nt_overlay_text_rgba_flags(ov, img, x, y, size_px, utf8, 0, color, err);
+}
+
+nt_result nt_overlay_text_rgba_flags(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                                     const char *utf8, unsigned flags, nt_color color, nt_error *err)
+{
+    if (!ov || !img || !utf8)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba_flags: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
     size_t stride = (size_t)img->width * 4;
     uint8_t *buf = malloc(stride * (size_t)img->height);
     if (!buf)
@@ -708,10 +725,9 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
         free(buf);
         return NT_ERR_INTERNAL;
     }
-    set_font(ov, cr, false, size_px);
+    set_font(ov, text_flags(flags), size_px);
     rgb(cr, color, 1.0);
-    cairo_move_to(cr, x, y);
-    cairo_show_text(cr, utf8);
+    show(cr, ov, x, y, utf8);
     nt_result drawn = nt_overlay_canvas_finish(cr, surf, err);
     if (drawn != NT_OK) {
         free(buf);

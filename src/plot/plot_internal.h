@@ -16,7 +16,7 @@ typedef struct nt_plot_canvas {
     cairo_surface_t *surface;
     cairo_t *cr;
     nt_atomic_file file;         /* the temporary being written, renamed by commit */
-    cairo_font_face_t *fonts[2]; /* regular, bold */
+    struct nt_text *text;        /* the Pango engine of the canvas's texts (src/core/text.h) */
 } nt_plot_canvas;
 
 /* Checks the extension, opens the temporary beside `path` (unwritable: NT_ERR_INPUT), makes
@@ -27,12 +27,15 @@ nt_result nt_plot_canvas_commit(nt_plot_canvas *c, nt_error *err);
 /* Drops everything and removes the temporary; safe after commit or on a zeroed canvas. */
 void nt_plot_canvas_abort(nt_plot_canvas *c);
 
-/* Fonts (plot_text.c): the sans face through fontconfig and FreeType (src/core/fonts.c),
- * hinting off; NT_ERR_INPUT when no font is installed. */
+/* Fonts (plot_text.c): a Pango engine over the sans family found through fontconfig
+ * (src/core/text.h), hinting off; NT_ERR_INPUT when no font is installed. Load does nothing
+ * when the canvas has its engine already. */
 nt_result nt_plot_fonts_load(nt_plot_canvas *c, nt_error *err);
 void nt_plot_fonts_release(nt_plot_canvas *c);
-/* The text options of every figure (hinting off, grey antialiasing) on a context. */
-void nt_plot_fonts_options(cairo_t *cr);
+
+/* What a text is: the plot's own markup (`_x`, `^{...}`, see plot.h), Pango markup (the user's
+ * captions: drawn as written when not valid markup), or plain text. */
+typedef enum nt_plot_text_kind { NT_PLOT_TEXT_PLOT, NT_PLOT_TEXT_MARKUP, NT_PLOT_TEXT_PLAIN } nt_plot_text_kind;
 
 /* Marked-up text (see plot.h): width in user units at font size `size`. */
 double nt_plot_text_width(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup);
@@ -41,6 +44,10 @@ double nt_plot_text_width(nt_plot_canvas *c, nt_plot_font font, double size, con
  * on the page (pi/2 for a vertical axis label read bottom to top). */
 void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x,
                        double y, double halign, double valign, double angle);
+/* The same for text of any kind. */
+double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind);
+void nt_plot_text_draw_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind,
+                          double x, double y, double halign, double valign, double angle);
 
 /* Line styles (plot_style.c): sets colour and the dash pattern scaled to line width lw. */
 void nt_plot_set_color(cairo_t *cr, nt_plot_rgb c);

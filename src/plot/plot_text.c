@@ -1,78 +1,52 @@
-/* nutate plot — fonts and marked-up text. The sans face is found through fontconfig and loaded
- * through FreeType (src/core/fonts.c, shared with the overlay) with hinting off, so a figure's
- * glyph positions depend on the font file alone. */
+/* nutate plot — fonts and marked-up text, shaped by Pango (src/core/text.c, shared with the
+ * overlay): the sans family through fontconfig with hinting off, so a figure's glyph positions
+ * depend on the font file alone. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fonts.h"
+#include "text.h"
 #include "plot_internal.h"
 
 nt_result nt_plot_fonts_load(nt_plot_canvas *c, nt_error *err)
 {
-    /* Load flags 0: hinting is off through the font options below. A bold face that does not
-     * load falls back to the regular one; no font at all is an error. */
-    for (int i = 0; i < 2; i++) {
-        cairo_font_face_t *f = nt_fonts_sans(i == 1, 0, i == 0 ? err : NULL);
-        if (!f && i == 1)
-            f = c->fonts[0];
-        if (!f) /* only the regular face can fail, before anything is held */
-            return err ? err->code : NT_ERR_INPUT;
-        c->fonts[i] = cairo_font_face_reference(f); /* the cache keeps its own */
-    }
-    nt_plot_fonts_options(c->cr);
-    return NT_OK;
-}
-
-void nt_plot_fonts_options(cairo_t *cr)
-{
-    cairo_font_options_t *fo = cairo_font_options_create();
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    cairo_set_font_options(cr, fo);
-    cairo_font_options_destroy(fo);
+    /* One Pango engine per canvas (text.h): the sans family through fontconfig, hinting off;
+     * no font at all is an error. */
+    if (c->text)
+        return NT_OK;
+    return nt_text_create(NULL, NULL, &c->text, err);
 }
 
 void nt_plot_fonts_release(nt_plot_canvas *c)
 {
-    for (int i = 0; i < 2; i++) {
-        if (c->fonts[i])
-            cairo_font_face_destroy(c->fonts[i]);
-        c->fonts[i] = NULL;
-    }
+    nt_text_destroy(c->text);
+    c->text = NULL;
 }
 
-/* Markup runs: plain text, or one sub/superscript group. */
-typedef struct run {
-    char text[256];
-    int level; /* 0 normal, -1 subscript, +1 superscript */
-} run;
-
-#define MAX_RUNS 32
-#define SCRIPT_SCALE 0.7
-
-static size_t utf8_len(unsigned char c)
+/* The plot's markup as Pango's: `_x` / `_{...}` a subscript, `^x` / `^{...}` a superscript,
+ * `\_` and `\^` literal, everything else as written (&, <, > escaped). Truncated to n. */
+static void plot_markup(const char *s, char *out, size_t n)
 {
-    return c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 1;
-}
-
-static int parse_markup(const char *s, run *runs)
-{
-    int n = 0;
-    size_t len = 0;
-    runs[0].level = 0;
-    runs[0].text[0] = 0;
-    for (const char *p = s; *p && n < MAX_RUNS - 2;) {
+    size_t k = 0;
+    out[0] = '\0';
+#define PUT(str)                                                                                                     \
+    do {                                                                                                             \
+        size_t l_ = strlen(str);                                                                                     \
+        if (k + l_ >= n)                                                                                             \
+            return;                                                                                                  \
+        memcpy(out + k, str, l_);                                                                                    \
+        k += l_;                                                                                                     \
+        out[k] = '\0';                                                                                               \
+    } while (0)
+    for (const char *p = s; *p;) {
         if (*p == '\\' && (p[1] == '_' || p[1] == '^')) {
-            if (len + 1 < sizeof runs[n].text)
-                runs[n].text[len++] = p[1];
-            runs[n].text[len] = 0;
+            char one[2] = { p[1], 0 };
+            PUT(one);
             p += 2;
             continue;
         }
         if (*p == '_' || *p == '^') {
-            int level = *p == '_' ? -1 : 1;
+            const char *tag = *p == '_' ? "sub" : "sup";
             p++;
             const char *start = p, *end;
             if (*p == '{') {
@@ -82,86 +56,94 @@ static int parse_markup(const char *s, run *runs)
                     end = p + strlen(p);
                 p = *end ? end + 1 : end;
             } else {
-                end = p + (*p ? utf8_len((unsigned char)*p) : 0);
+                end = p;
+                if (*end) /* one character, UTF-8 aware */
+                    do {
+                        end++;
+                    } while ((*(const unsigned char *)end & 0xC0) == 0x80);
                 p = end;
             }
-            if (len > 0)
-                n++;
-            size_t k = (size_t)(end - start);
-            if (k >= sizeof runs[n].text)
-                k = sizeof runs[n].text - 1;
-            memcpy(runs[n].text, start, k);
-            runs[n].text[k] = 0;
-            runs[n].level = level;
-            n++;
-            runs[n].level = 0;
-            runs[n].text[0] = 0;
-            len = 0;
+            char group[256], esc[768], open_[8], close_[8];
+            size_t len = (size_t)(end - start) < sizeof group ? (size_t)(end - start) : sizeof group - 1;
+            memcpy(group, start, len);
+            group[len] = '\0';
+            nt_markup_escape(group, esc, sizeof esc);
+            snprintf(open_, sizeof open_, "<%s>", tag);
+            snprintf(close_, sizeof close_, "</%s>", tag);
+            if (k + strlen(open_) + strlen(esc) + strlen(close_) >= n)
+                return;
+            PUT(open_);
+            PUT(esc);
+            PUT(close_);
             continue;
         }
-        if (len + 1 < sizeof runs[n].text)
-            runs[n].text[len++] = *p;
-        runs[n].text[len] = 0;
-        p++;
+        char one[8];
+        size_t len = 1;
+        while ((((const unsigned char *)p)[len] & 0xC0) == 0x80 && len < 4)
+            len++;
+        if (*p == '&' || *p == '<' || *p == '>') {
+            nt_markup_escape((char[]){ *p, 0 }, one, sizeof one);
+        } else {
+            memcpy(one, p, len);
+            one[len] = '\0';
+        }
+        PUT(one);
+        p += len;
     }
-    return runs[n].text[0] ? n + 1 : n;
+#undef PUT
 }
 
-static double run_size(const run *r, double size)
+/* text in the kind's form as the engine's markup and flags. */
+static unsigned prepare(nt_plot_text_kind kind, nt_plot_font font, const char *text, char *buf, size_t n,
+                        const char **out)
 {
-    return r->level ? size * SCRIPT_SCALE : size;
+    unsigned flags = font == NT_PLOT_FONT_BOLD ? NT_TEXT_BOLD : 0u;
+    if (kind == NT_PLOT_TEXT_PLOT) {
+        plot_markup(text ? text : "", buf, n);
+        *out = buf;
+        return flags | NT_TEXT_MARKUP;
+    }
+    *out = text ? text : "";
+    return flags | (kind == NT_PLOT_TEXT_MARKUP ? NT_TEXT_MARKUP : 0u);
 }
 
-/* Baseline shift of a run, up positive, in font sizes. */
-static double run_rise(const run *r, double size)
+double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind)
 {
-    return r->level < 0 ? -0.22 * size : (r->level > 0 ? 0.42 * size : 0.0);
+    char buf[2048];
+    const char *s;
+    unsigned flags = prepare(kind, font, text, buf, sizeof buf, &s);
+    return nt_text_width(c->text, s, size, flags);
 }
 
 double nt_plot_text_width(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup)
 {
-    run runs[MAX_RUNS];
-    int n = parse_markup(markup ? markup : "", runs);
-    cairo_save(c->cr);
-    cairo_set_font_face(c->cr, c->fonts[font]);
-    double w = 0.0;
-    for (int i = 0; i < n; i++) {
-        cairo_text_extents_t ext;
-        cairo_set_font_size(c->cr, run_size(&runs[i], size));
-        cairo_text_extents(c->cr, runs[i].text, &ext);
-        w += ext.x_advance;
-    }
-    cairo_restore(c->cr);
-    return w;
+    return nt_plot_text_width_as(c, font, size, markup, NT_PLOT_TEXT_PLOT);
 }
 
 /* Capital height of DejaVu Sans: 1493 / 2048 em. */
 #define CAP_HEIGHT 0.729
 
-void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x,
-                       double y, double halign, double valign, double angle)
+void nt_plot_text_draw_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind,
+                          double x, double y, double halign, double valign, double angle)
 {
-    if (!markup || !*markup)
+    if (!text || !*text)
         return;
-    double w = nt_plot_text_width(c, font, size, markup);
-    run runs[MAX_RUNS];
-    int n = parse_markup(markup, runs);
+    char buf[2048];
+    const char *s;
+    unsigned flags = prepare(kind, font, text, buf, sizeof buf, &s);
+    PangoLayout *l = nt_text_layout(c->text, s, size, flags, 0.0, 0, 0);
+    nt_text_extents e;
+    nt_text_layout_extents(l, &e);
     cairo_t *cr = c->cr;
     cairo_save(cr);
     cairo_translate(cr, x, y);
     cairo_rotate(cr, -angle);
-    cairo_set_font_face(cr, c->fonts[font]);
-    double pen = -halign * w;
-    double base = CAP_HEIGHT * size * (1.0 - valign);
-    for (int i = 0; i < n; i++) {
-        double s = run_size(&runs[i], size);
-        cairo_set_font_size(cr, s);
-        cairo_move_to(cr, pen, base - run_rise(&runs[i], size));
-        cairo_show_text(cr, runs[i].text);
-        cairo_text_extents_t ext;
-        cairo_text_extents(cr, runs[i].text, &ext);
-        pen += ext.x_advance;
-    }
-    cairo_new_path(cr); /* show_text leaves a current point; the path outlives cairo_restore */
+    nt_text_show(cr, l, -halign * e.width, CAP_HEIGHT * size * (1.0 - valign));
     cairo_restore(cr);
+}
+
+void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x,
+                       double y, double halign, double valign, double angle)
+{
+    nt_plot_text_draw_as(c, font, size, markup, NT_PLOT_TEXT_PLOT, x, y, halign, valign, angle);
 }

@@ -251,18 +251,6 @@ nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *ca
     return nt_overlay_canvas_finish(cr, surf, err);
 }
 
-/* The user's text shown as is: escape the figure module's markup characters. */
-static void escape_markup(const char *in, char *out, size_t size)
-{
-    size_t k = 0;
-    for (const char *p = in; *p && k + 2 < size; p++) {
-        if (*p == '_' || *p == '^' || *p == '\\')
-            out[k++] = '\\';
-        out[k++] = *p;
-    }
-    out[k] = 0;
-}
-
 nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                       double bottom, double t, nt_error *err)
 {
@@ -287,17 +275,12 @@ nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canv
     cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
         return NT_ERR_NOMEM;
-    if (!v->text.fonts[0]) {
-        v->text.cr = cr;
-        if (nt_plot_fonts_load(&v->text, err) != NT_OK) {
-            v->text.cr = NULL;
-            nt_overlay_canvas_finish(cr, surf, NULL);
-            return err->code;
-        }
+    if (nt_plot_fonts_load(&v->text, err) != NT_OK) {
+        nt_overlay_canvas_finish(cr, surf, NULL);
+        return err->code;
     }
     v->text.cr = cr;
     v->text.format = NT_PLOT_FORMAT_PNG;
-    nt_plot_fonts_options(cr);
     double size = fmax(13.0, fmin(30.0, view.height * 0.034)), pad = 0.55 * size;
     /* Each position stacks its own: low ones upwards from the footer (the newest lowest), top
      * ones downwards from under the header, centred ones downwards from the middle. */
@@ -311,9 +294,11 @@ nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canv
             if (e->position != pos)
                 continue;
             double a = event_alpha(e, t, v->time_scale);
-            char text[2 * NT_TEXT_MAX];
-            escape_markup(e->text, text, sizeof text);
-            double w = nt_plot_text_width(&v->text, NT_PLOT_FONT_BOLD, size, text);
+            /* The scenario's captions are its author's markup (docs/scenario.md); an event's
+             * caption is the library's plain text. */
+            nt_plot_text_kind kind = e->kind == NT_EVENT_CAPTION ? NT_PLOT_TEXT_MARKUP : NT_PLOT_TEXT_PLAIN;
+            const char *text = e->text;
+            double w = nt_plot_text_width_as(&v->text, NT_PLOT_FONT_BOLD, size, text, kind);
             double maxw = view.width - 4.0 * pad;
             double s = w > maxw ? size * maxw / w : size;
             w = fmin(w, maxw);
@@ -332,8 +317,8 @@ nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canv
             cairo_set_line_width(cr, fmax(1.0, 0.09 * s));
             cairo_stroke(cr);
             cairo_set_source_rgba(cr, 0.97, 0.97, 0.98, a);
-            nt_plot_text_draw(&v->text, NT_PLOT_FONT_BOLD, s, text, view.x + 0.5 * view.width, y0 + 0.5 * bh, 0.5,
-                              0.5, 0.0);
+            nt_plot_text_draw_as(&v->text, NT_PLOT_FONT_BOLD, s, text, kind, view.x + 0.5 * view.width, y0 + 0.5 * bh,
+                                 0.5, 0.5, 0.0);
             y = pos == NT_CAPTION_BOTTOM ? y0 - 0.5 * pad : y0 + bh + 0.5 * pad;
         }
     }

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "keys.h"
+#include "text.h"
 #include "validate.h"
 #include "nutate/scenario.h"
 
@@ -77,6 +78,19 @@ static void note_section(nt_scenario *sc, const char *section)
     }
 }
 
+/* The title, captions and annotations are Pango markup (docs/scenario.md). Text that is not
+ * valid markup is drawn as written; when it looks meant as markup (a tag, an entity) that is
+ * worth one warning, naming the line. Plain text that merely holds "<" or "&" is not. */
+static void check_markup(const char *loc, const char *section, const char *name, const char *value)
+{
+    bool markup = (strcmp(section, "scenario") == 0 && strcmp(name, "title") == 0)
+                  || ((strncmp(section, "caption.", 8) == 0 || strncmp(section, "annotation.", 11) == 0)
+                      && strcmp(name, "text") == 0);
+    char why[200];
+    if (markup && nt_markup_intended(value) && !nt_markup_check(value, why, sizeof why))
+        nt_log(NT_LOG_WARN, "%s: %s.%s: not valid markup (%s): drawn as written", loc, section, name, why);
+}
+
 /* Applies section.key = value from `where` (the file, with `line` and `first` as for
  * record_origin; or the option, with line 0); on error fills err. */
 static nt_result apply_key(nt_scenario *sc, const char *where, int line, int first, const char *section,
@@ -116,6 +130,7 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, int fir
     if (!nt_key_apply(sc, section, k, value, why, sizeof why))
         return nt_error_set(err, NT_ERR_INPUT, "%s: %s.%s: %s", loc, section, name, why);
     note_section(sc, section);
+    check_markup(loc, section, name, value);
     if (strcmp(full, "body.inertia") == 0 && !sc->record.shape_given)
         sc->physics.body.shape = NT_SHAPE_AUTO;
     return NT_OK;
