@@ -82,7 +82,8 @@ pipe() { # NAME ARGS...
 }
 pipe framemd5 render retrograde -o fm.mp4 --framemd5 /dev/stdout --width 16 --height 16 --fps 240 --duration 20 --quiet
 pipe simulate simulate retrograde -o - --rate 1000 --duration 100
-pipe mp4 render retrograde -o out.mp4 --width 64 --height 36 --fps 30 --duration 20 --quiet
+# (big enough, ~150 kB, that it cannot all fit in the 64 kB pipe buffer before head exits)
+pipe mp4 render retrograde -o out.mp4 --width 160 --height 90 --fps 30 --duration 20 --quiet
 pipe still still retrograde -o out.png --width 640 --height 360
 pipe plot plot retrograde -o out.svg
 nt_check '[ ! -e fm.mp4 ] && [ -z "$(compgen -G ".*.tmp-*")" ]' "the render that lost its --framemd5 reader left no video and no temporary"
