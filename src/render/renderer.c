@@ -271,6 +271,7 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     }
     r->depth_known = true;
     r->depth_dirty[0] = r->depth_dirty[1] = r->depth_dirty[2] = r->depth_dirty[3] = 0;
+    r->color_dirty[0] = r->color_dirty[1] = r->color_dirty[2] = r->color_dirty[3] = 0;
     return NT_OK;
 }
 
@@ -319,6 +320,21 @@ static bool closed_mesh(int kind)
  * renderer's calls reach its own context: with an OSMesa and an EGL renderer in one process
  * they once did not (src/render/gl_current.c), the two drew into one buffer, and one frame of
  * tests/test_render_backends.c kept depth that the other renderer had left there. */
+/* d (x0, y0, x1, y1, half-open; empty when x1 <= x0 or y1 <= y0) grows to hold rc. */
+static void rect_union(int d[4], const int rc[4])
+{
+    if (rc[2] <= rc[0] || rc[3] <= rc[1])
+        return;
+    if (d[2] <= d[0] || d[3] <= d[1]) {
+        memcpy(d, rc, 4 * sizeof *d);
+        return;
+    }
+    d[0] = rc[0] < d[0] ? rc[0] : d[0];
+    d[1] = rc[1] < d[1] ? rc[1] : d[1];
+    d[2] = rc[2] > d[2] ? rc[2] : d[2];
+    d[3] = rc[3] > d[3] ? rc[3] : d[3];
+}
+
 static void mark_depth(nt_renderer *r, int kind, mat4 model)
 {
     const int *vpt = r->draw_viewport;
@@ -346,17 +362,53 @@ static void mark_depth(nt_renderer *r, int kind, mat4 model)
         rc[2] = (int)fmin(rc[2], fmax(rc[0], ceil(x1) + 2.0));
         rc[3] = (int)fmin(rc[3], fmax(rc[1], ceil(y1) + 2.0));
     }
-    if (rc[2] <= rc[0] || rc[3] <= rc[1])
-        return;
-    int *d = r->depth_dirty;
-    if (d[2] <= d[0] || d[3] <= d[1]) {
-        memcpy(d, rc, sizeof rc);
-        return;
+    rect_union(r->depth_dirty, rc);
+    rect_union(r->color_dirty, rc);  /* a mesh also writes colour there, and only there */
+}
+
+/* Partial resolve. Resolving the 4x multisampled frame into the single-sampled buffer that is
+ * read back cost ~7 ms of CPU a 1280 x 720 frame on llvmpipe (measured by resolving twice),
+ * about a fifth of `render retrograde`'s CPU, though most of a frame is background that the
+ * cache (bg_cache.c) gives unchanged every frame. So each frame records the window rectangle
+ * of everything it drew over the background (color_dirty: the meshes' rectangles from
+ * mark_depth, and those of every vertex of the line buffer, 2 px and the line width wider;
+ * the whole pane when a vertex lies behind the eye), and resolves only that rectangle and the
+ * last frame's: outside both, the multisampled frame holds the cache's background, and the
+ * resolve buffer holds it already, resolved by an earlier frame. That holds only in a chain of
+ * frames that all followed the cache whole (every cached pane drawn from it, no pane drawn
+ * anew); any other frame resolves whole and starts a new chain. The bytes are those of a whole
+ * resolve (the same per-pixel average; tests/test_render_bg_cache.c: a renderer's frames equal
+ * a fresh renderer's). */
+static void mark_lines(nt_renderer *r, const float *data, size_t vertices)
+{
+    const int *vpt = r->draw_viewport;
+    const float(*m)[4] = (const float(*)[4])r->draw_vp;
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    bool whole = false;
+    for (size_t i = 0; i < vertices && !whole; i++) {
+        const float *p = data + 4 * i;
+        float cx = m[0][0] * p[0] + m[1][0] * p[1] + m[2][0] * p[2] + m[3][0];
+        float cy = m[0][1] * p[0] + m[1][1] * p[1] + m[2][1] * p[2] + m[3][1];
+        float cw = m[0][3] * p[0] + m[1][3] * p[1] + m[2][3] * p[2] + m[3][3];
+        if (!(cw > 1e-6f) || !isfinite(cx) || !isfinite(cy)) {
+            whole = true;
+            break;
+        }
+        double wx = 0.5 * ((double)cx / cw + 1.0), wy = 0.5 * ((double)cy / cw + 1.0);
+        x0 = fmin(x0, wx); x1 = fmax(x1, wx);
+        y0 = fmin(y0, wy); y1 = fmax(y1, wy);
     }
-    d[0] = rc[0] < d[0] ? rc[0] : d[0];
-    d[1] = rc[1] < d[1] ? rc[1] : d[1];
-    d[2] = rc[2] > d[2] ? rc[2] : d[2];
-    d[3] = rc[3] > d[3] ? rc[3] : d[3];
+    if (vertices == 0)
+        return;
+    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] };  /* the pane: its scissor */
+    if (!whole) {
+        double margin = ceil(r->line_width) + 2.0;
+        rc[0] = (int)fmax(rc[0], fmin(rc[2], floor(vpt[0] + x0 * vpt[2]) - margin));
+        rc[1] = (int)fmax(rc[1], fmin(rc[3], floor(vpt[1] + y0 * vpt[3]) - margin));
+        rc[2] = (int)fmin(rc[2], fmax(rc[0], ceil(vpt[0] + x1 * vpt[2]) + margin));
+        rc[3] = (int)fmin(rc[3], fmax(rc[1], ceil(vpt[1] + y1 * vpt[3]) + margin));
+    }
+    rect_union(r->color_dirty, rc);
 }
 
 static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color,
@@ -647,6 +699,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         gl->BindVertexArray(r->line_vao);
         gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
         gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)((size_t)(d - r->line_data) * sizeof(float)), r->line_data);
+        mark_lines(r, r->line_data, (size_t)(d - r->line_data) / 4);
         gl->LineWidth(1.0f);
         set_color(gl, r->line_prog.u_color, s->grid.color);
         if (s->grid.count > 0)
@@ -732,10 +785,21 @@ nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride,
         return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_end_bgra: %s is NULL", !r ? "r" : !pixels ? "pixels" : "stride");
     nt_gl *gl = &r->gl;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    bool cached_whole = r->frame_from_cache;  /* "Partial resolve" above */
+    for (int i = 0; i < r->bg_count; i++)
+        cached_whole = cached_whole && r->bg_drawn[i];
     nt_bg_cache_leave(r);  /* cached panes this frame did not draw: back to the clear colour */
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
-    gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    int rc[4] = { 0, 0, r->width, r->height };
+    if (cached_whole && r->resolve_chain) {
+        memcpy(rc, r->color_dirty, sizeof rc);
+        rect_union(rc, r->color_dirty_last);
+    }
+    if (rc[2] > rc[0] && rc[3] > rc[1])
+        gl->BlitFramebuffer(rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    r->resolve_chain = cached_whole;
+    memcpy(r->color_dirty_last, r->color_dirty, sizeof rc);
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_resolve);
     gl->ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl->PixelStorei(GL_PACK_ALIGNMENT, 4);

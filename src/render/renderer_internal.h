@@ -58,6 +58,12 @@ struct nt_renderer {
      * depth. depth_known is false until the first whole clear. */
     bool depth_known;
     int depth_dirty[4];
+    /* The resolve (see "Partial resolve" in renderer.c): window px x0, y0, x1, y1 (half-open) of
+     * what this frame drew over the background, and what the last frame drew; resolve_chain:
+     * the resolve buffer holds the last frame, which started from the background cache and drew
+     * every cached pane (so outside its drawing it holds the cache's background, resolved). */
+    int color_dirty[4], color_dirty_last[4];
+    bool resolve_chain;
     float mesh_box[NT_MESH_ALL_COUNT][6];  /* each unit mesh's bounds: min x, y, z, max x, y, z */
     mat4 draw_vp;                          /* the pane being drawn: view-projection, viewport */
     int draw_viewport[4];
