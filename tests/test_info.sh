@@ -56,6 +56,13 @@ EOF
 "$NUTATE" info "$tmp/example_orbit.ini" --json > "$tmp/example_orbit.json"
 "$NUTATE" info "$tmp/lagrange.ini" --json > "$tmp/lagrange.json"
 "$NUTATE" info --json > "$tmp/default.json"
+# The video a render would make, beside render --plan's (a long run time-scaled, a composite,
+# another rate).
+for args in "gravity-gradient" "direct-vs-retrograde" "retrograde --fps 24 --duration 7.3"; do
+    tag=$(echo "$args" | tr -c 'a-z0-9\n' _)
+    "$NUTATE" info --json $args > "$tmp/video_$tag.json"
+    "$NUTATE" render --plan $args > "$tmp/plan_$tag.json"
+done
 
 python3 - "$tmp" <<'EOF'
 import json, math, sys
@@ -126,6 +133,15 @@ near(g["pitch_period"], tp, 1e-9 * tp, "pitch_period")
 dflt = load("default.json")
 assert dflt["name"] == "retrograde", dflt["name"]
 assert dflt["spin"]["precession"] == "retrograde"
+import glob
+for path in sorted(glob.glob(f"{tmp}/video_*.json")):
+    tag = path[len(tmp) + 7:]
+    v, plan = load("video_" + tag), load("plan_" + tag)
+    for key, want in (("frames", plan["frames"]), ("fps", plan["fps"]), ("video_duration", plan["duration"]),
+                      ("duration", plan["simulated_duration"])):
+        assert v[key] == want, f"info --json {tag}: {key} {v[key]!r}, render --plan says {want!r}"
+assert load("video_retrograde___fps_24___duration_7_3.json")["frames"] == 175, "7.3 s at 24 fps: 175 frames"
+assert "panes" in load("video_direct_vs_retrograde.json")
 print("info json ok")
 EOF
 

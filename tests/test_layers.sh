@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The layers of docs/design.md hold (scripts/check-layers: includes point down only, every
-# public header names its owner, and each header's functions are defined in its owner's
-# folder), and the check can fail: a copy of the tree with an upward include, a header without
-# an owner and a function defined in the wrong folder is refused, naming each.
+# public header names its owner, each header's functions are defined in its owner's folder,
+# and src/cli/ stays within its 2 000 lines), and the check can fail: a copy of the tree with
+# an upward include, a header without an owner, a function defined in the wrong folder and
+# 2 001 more lines in src/cli/ is refused, naming each.
 set -euo pipefail
 : "${NUTATE_SOURCE_DIR:?}"
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -23,13 +24,15 @@ printf '#include "cli/cli.h"\n' >> bad/src/study/study.c                      # 
 sed -i 's/Owner: the overlay module/Owner: nobody in particular/' bad/include/nutate/overlay.h
 printf 'void nt_scene_destroy(nt_scene *s) { (void)s; }\n' > bad/src/render/stray.c
 rm -f bad/src/scene/scene.c
+printf '/* padding */\n%.0s' $(seq 2001) > bad/src/cli/padding.c             # src/cli/ over its budget
 set +e; "$check" bad > bad.log 2>&1; rc=$?; set -e
 nt_check '[ $rc -eq 1 ]' "a tree that breaks the layers is refused (exit $rc)"
 for want in "src/sim/attitude.c: sim includes nutate/render.h, which is render's" \
             "include/nutate/scene.h: scene includes nutate/frame.h, which is frame's" \
             "src/study/study.c: includes cli/cli.h, a private header of src/cli/" \
             "include/nutate/overlay.h: owner 'nobody' is not a layer" \
-            "include/nutate/scene.h: declares nt_scene_destroy, owned by scene, but src/render/ defines it"; do
+            "include/nutate/scene.h: declares nt_scene_destroy, owned by scene, but src/render/ defines it" \
+            "src/cli/: $(( $(cat "$NUTATE_SOURCE_DIR"/src/cli/*.[ch] | wc -l) + 2001 )) lines, over its budget of 2000"; do
     nt_check 'grep -qF "$want" bad.log' "refused: $want"
 done
 [ $fail -eq 0 ] || cat bad.log

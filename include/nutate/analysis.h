@@ -74,6 +74,20 @@ NT_API void nt_analysis_write_json(nt_json *j, const nt_analysis *a);
  * the phasor total beside the bound, the step) to out; nothing without an imbalance. */
 NT_API void nt_analysis_write_jitter_text(FILE *out, const nt_analysis *a);
 
+/* Frames per second of the video `info --json` describes when none is asked for: render's MP4
+ * default. */
+#define NT_ANALYSIS_DEFAULT_FPS 30
+
+/* `nutate info`'s report of the analyses of one scenario argument, in order (count > 1: a
+ * composite's panes, under its title; title may be NULL) to out: the readable text, or one JSON
+ * object (docs/interface.md, `info --json`) ending in a newline. The JSON also carries the video
+ * a render at fps frames per second (<= 0: NT_ANALYSIS_DEFAULT_FPS) would make of the panes on
+ * their one clock, as `render --plan` gives it: "frames", "fps", "video_duration" (s of video),
+ * and for a composite "duration" (s simulated, the longest pane's). NT_ERR_INPUT for a NULL out
+ * or an, count < 1, or an analysis not computed. */
+NT_API nt_result nt_analysis_write_report(FILE *out, const nt_analysis *an, int count, const char *title, int fps,
+                                          bool as_json, nt_error *err);
+
 #ifdef __cplusplus
 }
 #endif

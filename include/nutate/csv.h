@@ -36,6 +36,27 @@ NT_API bool nt_csv_needs_end_row(long rows, double duration, double rate);
  * duration for the last row (the extra end row k == rows, or the grid's last when it is the end). */
 NT_API double nt_csv_row_time(long k, long rows, double duration, double rate);
 
+/* A whole run written as CSV (`nutate simulate`, src/output/csv_run.c). */
+typedef struct nt_csv_run_def {
+    const nt_scenario *sc;          /* validated, not a composite */
+    double rate;                    /* Hz: rows at t = k / rate, and at the duration */
+    const char *path;               /* written whole or not at all (nutate/atomic_file.h);
+                                     * NULL: to `stream` as the rows come */
+    FILE *stream;                   /* with path NULL; default stdout */
+    int (*should_stop)(void);       /* NULL: never; nonzero after a row: NT_ERR_INTERRUPTED */
+    void (*progress)(long row, double t, double duration, void *user); /* NULL: none; every row */
+    void *user;
+} nt_csv_run_def;
+
+/* rate 100 Hz, to stdout. */
+NT_API nt_csv_run_def nt_csv_run_def_default(void);
+
+/* Integrates def->sc from t = 0 and writes the header and every row (nt_csv_row_count,
+ * nt_csv_row_time), each from the integrator's dense output. A failed write (a full disk, a
+ * closed pipe) stops the run: NT_ERR_IO naming the path or "standard output"; nothing is left
+ * at def->path on any failure. */
+NT_API nt_result nt_csv_write_run(const nt_csv_run_def *def, nt_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -56,6 +56,10 @@ NT_API int nt_figure_default_panels(const nt_scenario *scenarios, int n, nt_plot
 /* The index in def->panels (after defaults) of the first panel that no scenario has data for
  * (wheels, an orbit, an imbalanced wheel), or -1 when every panel applies. */
 NT_API int nt_figure_missing_panel(const nt_figure_def *def);
+/* Before any work: a figure `width` x `height` px (0: that side follows the other at 16:10;
+ * both 0: the default) written to path as a PNG (a .png path, any case; SVG and PDF have no
+ * pixels) is NT_ERR_INPUT past NT_LIMIT_FRAME_PIXELS (nutate/limits.h). */
+NT_API nt_result nt_figure_check_pixels(const char *path, int width, int height, nt_error *err);
 /* One scenario's subtitle: name, mass, principal moments, initial rate, integrator. */
 NT_API void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size);
 

@@ -38,6 +38,9 @@ typedef struct nt_video_clock {
  * (nutate/study.h) and nt_frame_render use it, so every pane's view, overlay, plots and
  * captions share one clock however long each pane's own run is. trajectory may be NULL. */
 NT_API nt_video_clock nt_video_clock_of(const nt_pane *panes, int count);
+/* Frames of a video of the clock at fps frames per second: round(duration / time_scale * fps),
+ * at least 1; a double so that callers can check limits before converting. */
+NT_API double nt_video_clock_frames(nt_video_clock clock, int fps);
 
 #ifdef __cplusplus
 }

@@ -101,6 +101,12 @@ NT_API double nt_study_frame_time(const nt_study *s, long k, int fps);
  * a range outside the render, is NT_ERR_INPUT naming the option. */
 NT_API nt_result nt_study_frame_range(long frames, const char *frames_spec, const char *chunk_spec, long *first,
                                       long *last, nt_error *err);
+/* The frames of a video of s at fps (nt_study_frame_count), refused past the work limit
+ * NT_LIMIT_FRAMES unless no_limits (nutate/limits.h) and at 2e9 regardless, and the range
+ * [*first, *last) of frames_spec or chunk_spec (nt_study_frame_range): `render`'s checks before
+ * any integration. NT_ERR_INPUT says what to change. */
+NT_API nt_result nt_study_video_frames(const nt_study *s, int fps, bool no_limits, const char *frames_spec,
+                                       const char *chunk_spec, long *frames, long *first, long *last, nt_error *err);
 
 /* Renders frames [def->first, def->last) of s (integrated) with fr into img, in order, each
  * hashed into def->md5 and queued on def->video (either may be NULL); stops at the first error,
@@ -120,6 +126,28 @@ NT_API nt_study_render_def nt_study_render_def_default(void);
 
 NT_API nt_result nt_study_render_frames(const nt_study *s, nt_frame_renderer *fr, const nt_study_render_def *def,
                                         nt_image *img, nt_error *err);
+
+/* ---- A video of a study: `nutate render`'s work (render_video.c) --------------------------- */
+
+typedef struct nt_study_video_def {
+    nt_frame_def frame;         /* the renderer (nutate/frame.h) */
+    struct nt_video_def *video; /* the output (nutate/video.h): path, size, fps, codec options;
+                                 * its first_frame is set to `first` */
+    const char *framemd5;       /* also the MD5 of every frame at video->fps, one line each
+                                 * (nutate/framemd5.h); NULL: none */
+    long first, last;           /* frames [first, last) on the study's clock at video->fps */
+    int (*should_stop)(void);   /* NULL: never; nonzero before a frame: NT_ERR_INTERRUPTED */
+    void (*progress)(long done, long total, void *user); /* NULL: none; after every frame */
+    void *user;
+} nt_study_video_def;
+
+/* nt_frame_def_default(), no video (NT_ERR_INPUT until one is given), no MD5s, no frames. */
+NT_API nt_study_video_def nt_study_video_def_default(void);
+/* Renders frames [def->first, def->last) of s (integrated) into def->video and def->framemd5,
+ * each written whole or not at all. stale_removed (may be NULL) gets the frames of a longer
+ * earlier PNG sequence removed (nt_video_writer_stale_removed). */
+NT_API nt_result nt_study_render_video(const nt_study *s, const nt_study_video_def *def, long *stale_removed,
+                                       nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -131,7 +131,7 @@ int nt_cli_compare(int argc, char **argv)
     nt_cli_output_end();
     if (r == NT_OK && one && one->message[0])
         fprintf(stderr, "nutate compare: %s\n", one->message); /* different frame counts */
-    for (int i = 0; r == NT_OK && set->directories && i < set->count; i++)
+    for (int i = 0; r == NT_OK && set && set->directories && i < set->count; i++)
         if (set->pairs[i].status == NT_PAIR_UNREADABLE)
             fprintf(stderr, "nutate compare: %s: %s\n", set->pairs[i].name, set->pairs[i].message);
     if (r == NT_OK && !o.quiet)

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "nutate/json.h"
 #include "nutate/render.h"
 
 int nt_cli_gl_backend(const char *value, const char *verb, nt_gl_backend *out)
@@ -15,20 +16,6 @@ int nt_cli_gl_backend(const char *value, const char *verb, nt_gl_backend *out)
     if (nt_gl_backend_from_env(out, &err) != NT_OK)
         return nt_cli_fail(&err);
     return 0;
-}
-
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            printf("\\%c", *s);
-        else if ((unsigned char)*s < 0x20)
-            printf("\\u%04x", (unsigned)(unsigned char)*s);
-        else
-            putchar(*s);
-    }
-    putchar('"');
 }
 
 int nt_cli_gl_report(nt_gl_backend want, bool as_json)
@@ -45,15 +32,15 @@ int nt_cli_gl_report(nt_gl_backend want, bool as_json)
     const char *backend = nt_gl_backend_name(nt_renderer_backend(r));
     if (as_json) {
         printf("{\"gl\": {\"asked\": ");
-        json_string(nt_gl_backend_name(want));
+        nt_json_write_string(stdout, nt_gl_backend_name(want));
         printf(", \"backend\": ");
-        json_string(backend);
+        nt_json_write_string(stdout, backend);
         printf(", \"renderer\": ");
-        json_string(nt_renderer_gl_renderer(r));
+        nt_json_write_string(stdout, nt_renderer_gl_renderer(r));
         printf(", \"version\": ");
-        json_string(nt_renderer_gl_version(r));
+        nt_json_write_string(stdout, nt_renderer_gl_version(r));
         printf(", \"device\": ");
-        json_string(nt_renderer_gl_device(r));
+        nt_json_write_string(stdout, nt_renderer_gl_device(r));
         printf("}}\n");
     } else {
         printf("%-10s %s%s\n", "backend", backend, want == NT_GL_AUTO ? " (auto)" : "");

@@ -1,16 +1,13 @@
 /* nutate plot — time-series figures of simulated scenarios, and the gravity-gradient k1-k3
  * stability map with scenarios marked: the options, then the library's figures
  * (nutate/figure.h, src/study/figure.c). */
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "cli/cli.h"
 #include "nutate/analytic.h"
 #include "nutate/atomic_file.h"
 #include "nutate/figure.h"
-#include "nutate/limits.h"
 #include "nutate/plot.h"
 #include "nutate/plot_panels.h"
 #include "nutate/sim.h"
@@ -239,7 +236,7 @@ int nt_cli_plot(int argc, char **argv)
     int count = o.c.scenario_count;
     for (int i = 0; i < count; i++)
         names[i] = o.c.scenarios[i];
-    if (count == 0) {
+    if (count <= 0) {
         names[0] = "retrograde";
         count = 1;
     }
@@ -258,15 +255,8 @@ int nt_cli_plot(int argc, char **argv)
     rc = check_output(out);
     if (rc)
         return rc;
-    size_t out_len = strlen(out);
     nt_error lerr = { 0 };
-    /* The figure's pixels: a side not given follows the other at 16:10 (at least; taller
-     * beyond four panels). */
-    long long fig_w = o.c.width > 0 ? o.c.width : (long long)(o.c.height * 1.6);
-    long long fig_h = o.c.height > 0 ? o.c.height : (long long)(o.c.width * 0.625);
-    if (!o.c.no_limits && out_len >= 4 && strcasecmp(out + out_len - 4, ".png") == 0 &&
-        nt_limit_check("--width x --height", fig_w * fig_h, NT_LIMIT_FRAME_PIXELS, "pixels",
-                       "a smaller figure, or .svg / .pdf", &lerr) != NT_OK)
+    if (!o.c.no_limits && nt_figure_check_pixels(out, o.c.width, o.c.height, &lerr) != NT_OK)
         return nt_cli_usage_error("plot", "%s", lerr.message);
     nt_scenario *panes = NULL;
     int n = 0;

@@ -1,13 +1,10 @@
 /* nutate render — the animation: every pane side by side on one clock, encoded to MP4 (H.264),
  * WebM (VP9), GIF or a PNG sequence while the next frames render. */
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-#include "nutate/framemd5.h"
 #include "cli/cli.h"
-#include "nutate/atomic_file.h"
 #include "nutate/limits.h"
 #include "nutate/video.h"
 
@@ -177,18 +174,8 @@ int nt_cli_render(int argc, char **argv)
     nt_study *study = NULL;
     if (nt_study_create(&sdef, &study, &err) != NT_OK)
         return nt_cli_fail(&err);
-    double frames_d = nt_study_frame_count(study, fps);
-    if (!c.no_limits && nt_limit_check("the video", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
-                                       "lower --fps or --duration, or raise view.time_scale", &err) != NT_OK) {
-        nt_study_destroy(study);
-        return nt_cli_usage_error("render", "%s", err.message);
-    }
-    if (!(frames_d < 2e9)) {
-        nt_study_destroy(study);
-        return nt_cli_usage_error("render", "%.3g frames: too many even without limits", frames_d);
-    }
-    long frames = (long)frames_d, first, last;
-    if (nt_study_frame_range(frames, range[0], range[1], &first, &last, &err) != NT_OK) {
+    long frames, first, last;
+    if (nt_study_video_frames(study, fps, c.no_limits, range[0], range[1], &frames, &first, &last, &err) != NT_OK) {
         nt_study_destroy(study);
         return nt_cli_usage_error("render", "%s", err.message);
     }
@@ -203,79 +190,52 @@ int nt_cli_render(int argc, char **argv)
         return nt_cli_fail(&err);
     }
 
-    nt_frame_renderer *fr = NULL;
-    nt_video_writer *vw = NULL;
-    nt_framemd5 *md5 = NULL;
-    nt_image img = { 0 };
-    nt_frame_def fdef = { .width = width, .height = height,
-                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders,
-                          .gl_backend = gl };
     nt_video_def vdef = nt_video_def_default();
     vdef.path = out;
-    vdef.width = fdef.width;
-    vdef.height = fdef.height;
+    vdef.width = width;
+    vdef.height = height;
     vdef.fps = fps;
     vdef.crf = o.crf;
     vdef.lossless = o.crf == 0;
     vdef.preset = o.preset;
-    vdef.first_frame = first;
     vdef.part = range[0] || range[1];
-    nt_cli_output_begin();
-    if (nt_video_writer_create(&vdef, &vw, &err) != NT_OK)
-        goto fail;
-    if (o.framemd5 && (nt_framemd5_open(o.framemd5, fps, 1, &md5, &err) != NT_OK ||
-                       nt_framemd5_set_first_frame(md5, first, &err) != NT_OK))
-        goto fail;
-    if (nt_frame_renderer_create(&fdef, &fr, &err) != NT_OK)
-        goto fail;
     bool show_progress = !c.quiet && nt_cli_isatty_stderr();
     double started = now_s();
-    nt_study_render_def rdef = { .fps = fps, .first = first, .last = last, .video = vw, .md5 = md5,
-                                 .should_stop = nt_cli_interrupted, .progress = show_progress ? progress : NULL,
-                                 .user = &started };
-    if (nt_study_render_frames(study, fr, &rdef, &img, &err) != NT_OK)
-        goto fail; /* the temporary goes with the writer */
-    if (nt_video_writer_finish(vw, &err) != NT_OK)
-        goto fail;
-    if (md5) {
-        nt_framemd5 *m = md5;
-        md5 = NULL;
-        if (nt_framemd5_close(m, &err) != NT_OK)
-            goto fail;
-    }
+    nt_study_video_def def = nt_study_video_def_default();
+    def.frame = (nt_frame_def){ .width = width, .height = height, .msaa_samples = o.msaa, .no_overlay = o.no_overlay,
+                                .shader_dir = o.shaders, .gl_backend = gl };
+    def.video = &vdef;
+    def.framemd5 = o.framemd5;
+    def.first = first;
+    def.last = last;
+    def.should_stop = nt_cli_interrupted;
+    def.progress = show_progress ? progress : NULL;
+    def.user = &started;
+    long stale = 0;
+    nt_cli_output_begin();
+    nt_result r = nt_study_render_video(study, &def, &stale, &err);
+    nt_cli_output_end();
     if (show_progress)
         fprintf(stderr, "\n");
-    long stale = nt_video_writer_stale_removed(vw);
+    if (r != NT_OK) {
+        nt_study_destroy(study);
+        return nt_cli_interrupted() ? nt_cli_interrupt_fail(out) : nt_cli_fail(&err);
+    }
     if (stale > 0 && !c.quiet)
         fprintf(stderr, "nutate render: removed %ld frame%s of %s past frame %ld, left by an earlier, longer run\n",
                 stale, stale == 1 ? "" : "s", out, frames - 1);
     if (!c.quiet) {
         int ew, eh;
-        nt_video_encoded_size(nt_video_format_from_path(out), fdef.width, fdef.height, &ew, &eh);
+        nt_video_encoded_size(format, width, height, &ew, &eh);
         fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%g s simulated)", out, last - first, ew, eh,
                 fps, (double)(last - first) / fps, nt_study_duration(study));
         if (vdef.part)
             fprintf(stderr, ": frames %ld to %ld of %ld", first, last - 1, frames);
         fputc('\n', stderr);
-        if (ew != fdef.width || eh != fdef.height)
-            fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n",
-                    fdef.width, fdef.height, ew, eh,
-                    ew != fdef.width && eh != fdef.height ? "column and row" : ew != fdef.width ? "column" : "row");
+        if (ew != width || eh != height)
+            fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n", width,
+                    height, ew, eh, ew != width && eh != height ? "column and row" : ew != width ? "column" : "row");
     }
-    nt_image_destroy(&img);
-    nt_frame_renderer_destroy(fr);
-    nt_video_writer_destroy(vw);
-    nt_cli_output_end();
     nt_study_destroy(study);
     return 0;
-fail:
-    if (!c.quiet && nt_cli_isatty_stderr())
-        fprintf(stderr, "\n");
-    nt_image_destroy(&img);
-    nt_framemd5_abort(md5);
-    nt_frame_renderer_destroy(fr);
-    nt_video_writer_destroy(vw);
-    nt_cli_output_end();
-    nt_study_destroy(study);
-    return nt_cli_interrupted() ? nt_cli_interrupt_fail(out) : nt_cli_fail(&err);
 }

@@ -1,15 +1,11 @@
 /* nutate simulate — the trajectory as CSV (docs/interface.md): rows at t = 0, 1/HZ, ..., duration,
  * each from the integrator's dense output (not a coarse interpolation). */
-#include <errno.h>
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
-#include "nutate/atomic_file.h"
-#include "nutate/limits.h"
 #include "nutate/csv.h"
-#include "nutate/sim.h"
+#include "nutate/limits.h"
 
 static void help(void)
 {
@@ -29,6 +25,13 @@ static void help(void)
            "\n"
            "options: --rate HZ  --set SECTION.KEY=VALUE  --duration S  --quiet\n"
            "         --no-limits  (allow more than 10 000 000 rows)\n");
+}
+
+static void progress(long row, double t, double duration, void *user)
+{
+    (void)user;
+    if (row % 1000 == 0)
+        fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / duration);
 }
 
 int nt_cli_simulate(int argc, char **argv)
@@ -78,50 +81,18 @@ int nt_cli_simulate(int argc, char **argv)
         return nt_cli_usage_error("simulate", "%s", err.message);
     if (!(rows_d - 1.0 < 1e15))
         return nt_cli_usage_error("simulate", "%.3g rows: too many even without limits", rows_d - 1.0);
-    long rows = (long)rows_d; /* t = k / rate, k = 0 .. rows-1 */
-    bool extra_end = nt_csv_needs_end_row(rows, sc.physics.duration, rate);
-
-    nt_model *model = NULL;
-    nt_sim *sim = NULL;
-    nt_atomic_file out = { 0 };
-    FILE *f = stdout;
-    if (nt_model_create(&sc.physics, &model, &err) != NT_OK || nt_sim_create(model, &sim, &err) != NT_OK)
-        goto fail;
+    nt_csv_run_def def = nt_csv_run_def_default();
+    def.sc = &sc;
+    def.rate = rate;
+    def.path = to_stdout ? NULL : c.output;
+    def.should_stop = nt_cli_interrupted;
+    def.progress = !c.quiet && nt_cli_isatty_stderr() ? progress : NULL;
     nt_cli_output_begin();
-    if (!to_stdout) {
-        if (nt_atomic_file_open(&out, c.output, &err) != NT_OK)
-            goto fail;
-        f = out.fp;
-    }
-    nt_csv_write_header(f, &sc);
-    nt_sample s;
-    for (long k = 0; k < rows + (extra_end ? 1 : 0); k++) {
-        double t = nt_csv_row_time(k, rows, sc.physics.duration, rate);
-        if (nt_sim_advance(sim, t, &s, &err) != NT_OK)
-            goto fail;
-        nt_csv_write_row(f, &s);
-        if (ferror(f)) { /* a full disk or a closed pipe: no point integrating on */
-            nt_error_set(&err, NT_ERR_IO, "%s: write failed: %s", to_stdout ? "standard output" : c.output,
-                         strerror(errno ? errno : EIO));
-            goto fail;
-        }
-        if (nt_cli_interrupted())
-            goto fail;
-        if (!c.quiet && nt_cli_isatty_stderr() && (k % 1000 == 0))
-            fprintf(stderr, "\rsimulating: %5.1f %%", 100.0 * t / sc.physics.duration);
-    }
-    if (!c.quiet && nt_cli_isatty_stderr())
+    nt_result r = nt_csv_write_run(&def, &err);
+    nt_cli_output_end();
+    if (r == NT_OK && def.progress)
         fprintf(stderr, "\rsimulating: done      \n");
-    if (!to_stdout && nt_atomic_file_commit(&out, &err) != NT_OK)
-        goto fail;
-    nt_cli_output_end();
-    nt_sim_destroy(sim);
-    nt_model_destroy(model);
-    return 0;
-fail:
-    nt_atomic_file_abort(&out);
-    nt_cli_output_end();
-    nt_sim_destroy(sim);
-    nt_model_destroy(model);
+    if (r == NT_OK)
+        return 0;
     return nt_cli_interrupted() ? nt_cli_interrupt_fail(to_stdout ? "the CSV" : c.output) : nt_cli_fail(&err);
 }

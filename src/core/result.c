@@ -109,11 +109,11 @@ void nt_error_prefix(nt_error *err, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(raw, sizeof raw, fmt, ap);
     va_end(ap);
-    nt_text_escape(prefix, sizeof prefix, raw); /* prefixes quote input (paths) as messages do */
+    size_t lp = nt_text_escape(prefix, sizeof prefix, raw); /* prefixes quote input (paths) as messages do */
     /* Build "prefix: old" by hand: snprintf into a buffer of the same size would (rightly)
      * warn about truncation, and truncating is exactly what we want here. */
     char out[NT_ERROR_MESSAGE_MAX];
-    size_t lp = strlen(prefix), lo = strnlen(err->message, sizeof err->message);
+    size_t lo = strnlen(err->message, sizeof err->message);
     size_t cap = sizeof out - 1, n = 0;
     for (size_t i = 0; i < lp && n < cap; i++)
         out[n++] = prefix[i];

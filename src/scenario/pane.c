@@ -27,3 +27,8 @@ nt_video_clock nt_video_clock_of(const nt_pane *panes, int count)
     c.time_scale = nt_video_time_scale(c.duration, scale);
     return c;
 }
+
+double nt_video_clock_frames(nt_video_clock clock, int fps)
+{
+    return fmax(1.0, round(clock.duration / clock.time_scale * fps));
+}

@@ -5,8 +5,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "nutate/analysis.h"
+#include "nutate/limits.h"
 #include "nutate/massprops.h"
 #include "nutate/orbit.h"
 #include "nutate/sim.h"
@@ -116,6 +118,19 @@ int nt_figure_missing_panel(const nt_figure_def *def)
             return i;
     }
     return -1;
+}
+
+nt_result nt_figure_check_pixels(const char *path, int width, int height, nt_error *err)
+{
+    if (!path)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_figure_check_pixels: path is NULL");
+    size_t len = strlen(path);
+    if (len < 4 || strcasecmp(path + len - 4, ".png") != 0)
+        return NT_OK;
+    long long w = width > 0 ? width : (long long)(height * 1.6);
+    long long h = height > 0 ? height : (long long)(width * 0.625);
+    return nt_limit_check("--width x --height", w * h, NT_LIMIT_FRAME_PIXELS, "pixels",
+                          "a smaller figure, or .svg / .pdf", err);
 }
 
 /* "retrograde · 100 kg · moments 28, 28, 50 kg m² · ω₀ = (0.3, 0, 2) rad/s · dop853" */

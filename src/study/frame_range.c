@@ -1,12 +1,14 @@
 /* nutate — one render split into chunks (see nutate/study.h): the frame range of --frames A:B
  * or --chunk K/N, and the rendering of a range on the render's own clock, so that a chunk's
  * frames are those of the whole render, byte for byte. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "nutate/study.h"
 
 #include "nutate/framemd5.h"
+#include "nutate/limits.h"
 #include "nutate/video.h"
 
 /* A whole number >= 0 at *s, up to `stop`; false if there is none or it overflows. */
@@ -57,6 +59,22 @@ nt_result nt_study_frame_range(long frames, const char *frames_spec, const char 
         *last = (long)((long long)k * frames / n);
     }
     return NT_OK;
+}
+
+nt_result nt_study_video_frames(const nt_study *s, int fps, bool no_limits, const char *frames_spec,
+                                const char *chunk_spec, long *frames, long *first, long *last, nt_error *err)
+{
+    if (!s || !frames || !first || !last)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_video_frames: %s is NULL", !s ? "s" : "an out-pointer");
+    *frames = *first = *last = 0;
+    double frames_d = nt_study_frame_count(s, fps);
+    if (!no_limits && nt_limit_check("the video", (long long)fmin(frames_d, 9e18), NT_LIMIT_FRAMES, "frames",
+                                     "lower --fps or --duration, or raise view.time_scale", err) != NT_OK)
+        return NT_ERR_INPUT;
+    if (!(frames_d < 2e9))
+        return nt_error_set(err, NT_ERR_INPUT, "%.3g frames: too many even without limits", frames_d);
+    *frames = (long)frames_d;
+    return nt_study_frame_range(*frames, frames_spec, chunk_spec, first, last, err);
 }
 
 nt_study_render_def nt_study_render_def_default(void)

@@ -305,7 +305,7 @@ double nt_study_frame_count(const nt_study *s, int fps)
 {
     if (!s)
         return NAN;
-    return fmax(1.0, round(s->duration / s->time_scale * fps));
+    return nt_video_clock_frames((nt_video_clock){ s->duration, s->time_scale }, fps);
 }
 
 double nt_study_frame_time(const nt_study *s, long k, int fps)
