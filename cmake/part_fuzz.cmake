@@ -27,6 +27,7 @@ if(NUTATE_FUZZ)
                            -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${name} PRIVATE nutate_lib)
+    target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/src") # core's private helpers
     add_dependencies(fuzzers ${name})
   endforeach()
   # fuzz_cli runs the command itself (built here with the same sanitizers)
@@ -56,6 +57,7 @@ if(BUILD_TESTING AND NOT NUTATE_FUZZ)
                    "${CMAKE_SOURCE_DIR}/fuzz/replay_main.c")
     target_compile_options(test_fuzz_replay_${name} PRIVATE ${NT_WARNINGS})
     target_link_libraries(test_fuzz_replay_${name} PRIVATE nutate_lib)
+    target_include_directories(test_fuzz_replay_${name} PRIVATE "${CMAKE_SOURCE_DIR}/src") # core's private helpers
     add_test(NAME test_fuzz_replay_${name} COMMAND test_fuzz_replay_${name} ${NT_FUZZ_REPLAY_${name}})
   endforeach()
   target_compile_definitions(test_fuzz_replay_cli PRIVATE NT_FUZZ_NUTATE="$<TARGET_FILE:nutate>"

@@ -33,6 +33,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "core/remove_tree.h"
+
 #ifndef NT_FUZZ_NUTATE
 #error "NT_FUZZ_NUTATE: the path of the nutate binary (cmake/part_fuzz.cmake)"
 #endif
@@ -84,29 +86,6 @@ static void copy_file(const char *from, const char *dir, const char *name)
     write_file(dir, name, buf, n);
 }
 
-static void remove_tree(const char *path)
-{
-    struct stat st;
-    if (lstat(path, &st) != 0)
-        return;
-    if (S_ISDIR(st.st_mode)) {
-        DIR *d = opendir(path);
-        struct dirent *e;
-        while (d && (e = readdir(d))) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-                continue;
-            char sub[4400];
-            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
-            remove_tree(sub);
-        }
-        if (d)
-            closedir(d);
-        rmdir(path);
-    } else {
-        unlink(path);
-    }
-}
-
 /* The first temporary under path (depth-first), or NULL. */
 static const char *find_temporary(const char *path, char *found, size_t size)
 {
@@ -135,7 +114,7 @@ static int init(void)
 {
     const char *tmp = getenv("TMPDIR");
     snprintf(g_base, sizeof g_base, "%s/nutate-fuzz-cli-%ld", tmp && *tmp ? tmp : "/tmp", (long)getpid());
-    remove_tree(g_base);
+    nt_remove_tree(g_base);
     char outside[4400];
     snprintf(outside, sizeof outside, "%s/outside", g_base);
     if (mkdir(g_base, 0700) != 0 || mkdir(outside, 0700) != 0) {
@@ -367,6 +346,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     make_run_dir();
     run(argv, env, envc);
-    remove_tree(g_run);
+    nt_remove_tree(g_run);
     return 0;
 }

@@ -55,6 +55,11 @@ NT_API nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ..
 #endif
            ;
 NT_API nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
+#ifdef __clang_analyzer__
+/* For the static analyzer (scripts/check-tidy), which does not see into result.c: the call
+ * returns its code, so `r = nt_error_set(err, NT_ERR_NOMEM, ...)` leaves r an error. */
+#define nt_error_set(err, code, ...) (nt_error_set((err), (code), __VA_ARGS__), (code))
+#endif
 
 /* Copies `src` to `dest` (size > 0, always terminated) with every control character (below
  * 0x20, and 0x7f) and every byte that is not part of valid UTF-8 written as \xNN; cut at a

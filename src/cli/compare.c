@@ -141,7 +141,7 @@ int nt_cli_compare(int argc, char **argv)
     rc = r == NT_ERR_INTERRUPTED ? nt_cli_interrupt_fail(d.report_dir ? d.report_dir : o.junit)
          : r == NT_ERR_INPUT     ? nt_cli_usage_error("compare", "%s", err.message)
          : r != NT_OK            ? nt_cli_fail(&err)
-         : set->unreadable       ? 3
+         : !set || set->unreadable ? 3
                                  : set->failed > 0;
     nt_compare_set_destroy(set);
     return rc;

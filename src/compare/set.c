@@ -19,6 +19,7 @@
 
 #include "compare_internal.h"
 #include "output_cancel.h"
+#include "remove_tree.h"
 
 #define WALK_MAX_DEPTH 64
 #define MAX_JOBS 256
@@ -221,7 +222,7 @@ static int processors(void)
 static nt_result add_pair(nt_compare_set *s, int *cap, char ****bl, int **bc, const char *name,
                           const char *expected, const char *actual, nt_error *err)
 {
-    if (s->count == *cap) {
+    if (s->count == *cap || !*bl || !*bc) { /* the lists grow together from none */
         int c = *cap ? 2 * *cap : 16;
         nt_compare_pair *p = realloc(s->pairs, (size_t)c * sizeof *p);
         if (p)
@@ -277,10 +278,10 @@ static nt_result pair_directories(nt_compare_set *s, int *cap, char ****bl, int 
     nt_result r = walk(s->expected_root, "", 0, &ex, err);
     if (r == NT_OK)
         r = walk(s->actual_root, "", 0, &ac, err);
-    if (r == NT_OK) {
+    if (r == NT_OK && ex.n > 1) /* an empty list has no array to pass */
         qsort(ex.v, (size_t)ex.n, sizeof *ex.v, cmp_str);
+    if (r == NT_OK && ac.n > 1)
         qsort(ac.v, (size_t)ac.n, sizeof *ac.v, cmp_str);
-    }
     char base[4096], pe[8200], pa[8200];
     /* Which expected names are alternates (their base is a baseline, they have no actual). */
     bool *alt = r == NT_OK ? calloc((size_t)ex.n + 1, sizeof *alt) : NULL;
@@ -317,30 +318,6 @@ static nt_result pair_directories(nt_compare_set *s, int *cap, char ****bl, int 
     return r;
 }
 
-/* Removes a directory tree (no link followed). */
-static void remove_tree(const char *path)
-{
-    struct stat st;
-    if (lstat(path, &st) != 0)
-        return;
-    if (S_ISDIR(st.st_mode)) {
-        DIR *d = opendir(path);
-        struct dirent *e;
-        while (d && (e = readdir(d))) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-                continue;
-            char sub[4200];
-            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
-            remove_tree(sub);
-        }
-        if (d)
-            closedir(d);
-        rmdir(path);
-    } else {
-        unlink(path);
-    }
-}
-
 /* The report's staging directory beside report_dir, with img/ in it. An existing report_dir
  * must be a directory that is empty or holds an earlier report (nt_compare_report_write). */
 static nt_result stage_report(nt_compare_set *s, const char *dir, nt_error *err)
@@ -355,7 +332,7 @@ static nt_result stage_report(nt_compare_set *s, const char *dir, nt_error *err)
         int entries = 0;
         struct dirent *e;
         while (d && (e = readdir(d)))
-            entries += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+            entries += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
         if (d)
             closedir(d);
         if (entries > 0 && access(marker, F_OK) != 0)
@@ -379,7 +356,7 @@ static nt_result stage_report(nt_compare_set *s, const char *dir, nt_error *err)
     snprintf(img, sizeof img, "%s/img", stage);
     s->report_stage = nt_compare_strdup(stage);
     if (mkdir(img, 0777) != 0) {
-        remove_tree(stage);
+        nt_remove_tree(stage);
         return nt_error_set(err, NT_ERR_IO, "%s: cannot create: %s", img, strerror(errno));
     }
     s->report_dir = nt_compare_strdup(dir);
@@ -403,7 +380,7 @@ nt_result nt_compare_report_commit(nt_compare_set *s, nt_error *err)
                             strerror(e));
     }
     if (moved)
-        remove_tree(old);
+        nt_remove_tree(old);
     free(s->report_stage);
     s->report_stage = NULL;
     return NT_OK;
@@ -519,7 +496,7 @@ void nt_compare_set_destroy(nt_compare_set *s)
     }
     free(s->pairs);
     if (s->report_stage)
-        remove_tree(s->report_stage);
+        nt_remove_tree(s->report_stage);
     free(s->report_stage);
     free(s->report_dir);
     free(s->expected_root);

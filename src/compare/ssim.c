@@ -197,7 +197,7 @@ static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, co
         w[k] = (float)(w[k] / wsum);
 
     int ow = width - size + 1, oh = height - size + 1;
-    double *row_sums = malloc((size_t)oh * sizeof *row_sums);
+    double *row_sums = calloc((size_t)oh, sizeof *row_sums); /* each band fills its rows */
     if (!row_sums)
         return nt_error_set(err, NT_ERR_NOMEM, "ssim: out of memory for a %dx%d image", width, height);
     /* Bands of at least 64 output rows (each recomputes size - 1 rows of its neighbour). */

@@ -91,7 +91,8 @@ nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list 
     return code;
 }
 
-nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
+/* The name in parentheses: result.h's macro for the static analyzer is not expanded here. */
+nt_result(nt_error_set)(nt_error *err, nt_result code, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);

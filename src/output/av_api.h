@@ -78,7 +78,7 @@
     X(NT_AV_FORMAT, avio_feof)
 
 typedef struct nt_av_api {
-#define NT_AV_MEMBER(lib, name) __typeof__(name) *name;
+#define NT_AV_MEMBER(lib, name) __typeof__(name) *name; /* NOLINT(bugprone-macro-parentheses): a declarator */
     NT_AV_FUNCTIONS(NT_AV_MEMBER)
 #undef NT_AV_MEMBER
 } nt_av_api;

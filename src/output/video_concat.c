@@ -28,7 +28,7 @@ static nt_result open_part(const char *path, int index, part_info *p, nt_error *
     if (ret < 0)
         return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: cannot read: %s", index, path,
                             nt_output_av_err(ret, buf, sizeof buf));
-    if ((ret = nt_av.avformat_find_stream_info(p->in, NULL)) < 0 ||
+    if (nt_av.avformat_find_stream_info(p->in, NULL) < 0 ||
         (p->stream = nt_av.av_find_best_stream(p->in, AVMEDIA_TYPE_VIDEO, -1, -1, NULL, 0)) < 0 ||
         p->in->nb_streams != 1)
         return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: not a video of one stream", index, path);

@@ -97,7 +97,7 @@ void nt_plot_data_destroy(nt_plot_data *r)
 
 static double *column(int n)
 {
-    return malloc((size_t)(n > 0 ? n : 1) * sizeof(double));
+    return calloc((size_t)(n > 0 ? n : 1), sizeof(double));
 }
 
 /* Wrapped angles (deg) jump by ~360 at +-180: break the line there instead of drawing the jump. */

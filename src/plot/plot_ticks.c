@@ -53,7 +53,8 @@ void nt_plot_ticks_compute(double lo, double hi, int max_count, nt_plot_ticks *d
     double step = decade, k0 = 0.0;
     int count = 0;
     for (int guard = 0; guard < 30; guard++) {
-        step = mult[guard % 3] * decade * pow(10.0, guard / 3);
+        int decades = guard / 3; /* whole decades above the first */
+        step = mult[guard % 3] * decade * pow(10.0, decades);
         count = tick_count(lo, hi, step, &k0);
         if (count <= max_count && count >= 1)
             break;

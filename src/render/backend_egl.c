@@ -44,7 +44,7 @@
 
 /* Members named and typed as egl.h declares the functions. */
 static struct {
-#define NT_EGL_MEMBER(name) __typeof__(name) *name;
+#define NT_EGL_MEMBER(name) __typeof__(name) *name; /* NOLINT(bugprone-macro-parentheses): a declarator */
     NT_EGL_FUNCTIONS(NT_EGL_MEMBER)
 #undef NT_EGL_MEMBER
     PFNEGLGETPLATFORMDISPLAYEXTPROC eglGetPlatformDisplayEXT;

@@ -58,7 +58,7 @@ OSMESAproc OSMesaGetProcAddress(const char *funcName);
 
 /* Members named and typed as osmesa.h declares the functions. */
 static struct {
-#define NT_OSMESA_MEMBER(name) __typeof__(name) *name;
+#define NT_OSMESA_MEMBER(name) __typeof__(name) *name; /* NOLINT(bugprone-macro-parentheses): a declarator */
     NT_OSMESA_FUNCTIONS(NT_OSMESA_MEMBER)
 #undef NT_OSMESA_MEMBER
 } osm;

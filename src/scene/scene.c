@@ -707,7 +707,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
         double lon = 2.0 * NT_PI * m / ORBIT_MERIDIANS;
         for (int i = 0; i < ORBIT_GRID_SEGMENTS / 2; i++)
             for (int j = 0; j < 2; j++) {
-                double lat = -0.5 * NT_PI + NT_PI * (i + j) / (ORBIT_GRID_SEGMENTS / 2);
+                double lat = -0.5 * NT_PI + NT_PI * (i + j) / (0.5 * ORBIT_GRID_SEGMENTS);
                 p[grid->count++] = (nt_vec3){ rg * cos(lat) * cos(lon), rg * cos(lat) * sin(lon), rg * sin(lat) };
             }
     }
@@ -735,7 +735,6 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
             double f = 2.0 * NT_PI * (i + j) / ORBIT_PATH_POINTS, rr = pr / (1.0 + ecc * cos(f));
             p[path->count++] = nt_vec3_add(nt_vec3_scale(o1, rr * cos(f)), nt_vec3_scale(o2, rr * sin(f)));
         }
-    p += path->count;
     /* The LVLH triad at the satellite. */
     nt_quat ql = nt_quat_normalize(nt_orbit_lvlh_quat(smp->r, smp->v));
     const char *names[3] = { "along-track", "-orbit normal", "nadir" };

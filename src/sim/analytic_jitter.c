@@ -154,8 +154,8 @@ void nt_jitter_step_and_phasor(const nt_physics_def *p, nt_jitter_estimate *e)
     double rev = 2.0 * NT_PI / fastest;
     double span = one_rate || !(p->duration > rev) ? rev : p->duration;
     double n = fmin(2e6, ceil(64.0 * span / rev));
-    for (double i = 0; i <= n; i++) {
-        double t = span * i / n;
+    for (long i = 0; i <= (long)n; i++) {
+        double t = span * (double)i / n;
         nt_vec3 w = nt_vec3_zero(), a = nt_vec3_zero();
         for (int k = 0; k < e->wheel_count; k++) {
             double th = p->wheels[k].speed * t + p->wheels[k].phase;

@@ -966,8 +966,9 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
                             .node_count = b.node_count, .scenes = b.scenes, .scene_count = np,
                             .channels = b.channels, .channel_count = b.channel_count, .animation_name = "run",
                             .extras = asset };
+        int pane_width = width / np; /* px, whole: each pane's viewport */
         for (int i = 0; i < np; i++)
-            b.cameras[i].aspect = (double)(width / np) / height;
+            b.cameras[i].aspect = (double)pane_width / height;
         b.report.nodes = b.node_count;
         b.report.channels = b.channel_count;
         unsigned char *bytes = NULL;

@@ -69,7 +69,8 @@ static nt_result parse_axis(const nt_sweep_axis *a, bool lhs, axis_values *v, nt
     memset(v, 0, sizeof *v);
     const char *spec = a->spec ? a->spec : "";
     const char *key = a->key ? a->key : "";
-    if (!strchr(key, '.') || key[0] == '.' || key[strlen(key) - 1] == '.')
+    size_t key_len = strlen(key);
+    if (key_len < 3 || !strchr(key, '.') || key[0] == '.' || key[key_len - 1] == '.')
         return nt_error_set(err, NT_ERR_INPUT, "--vary %s: the key must be SECTION.KEY", key);
     int n = 1;
     for (const char *p = spec; *p; p++)
@@ -290,7 +291,7 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
             const char *eq = memchr(t, '=', n);
             size_t kk;
             const char *k = eq ? trim(t, eq, &kk) : t;
-            if (eq && kk == kn && strncmp(k, dot + 1, kn) == 0) {
+            if (eq && kk == kn && memcmp(k, dot + 1, kn) == 0) {
                 p = next; /* the old line goes: the new one stands under the header */
                 continue;
             }

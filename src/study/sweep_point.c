@@ -82,7 +82,7 @@ static nt_result measure(const nt_physics_def *p, const nt_trajectory *tr, measu
             slowest = fmin(slowest, fabs(p->wheels[k].speed));
     m->window = isfinite(slowest) ? 2.0 * NT_PI / slowest : 0.0;
     int w = m->window > 0.0 ? (int)lround(m->window / tr->dt) : 0;
-    double *col = malloc((size_t)n * 6 * sizeof *col);
+    double *col = calloc((size_t)n * 6, sizeof *col);
     if (!col)
         return nt_error_set(err, NT_ERR_NOMEM, "sweep: out of memory (%d samples)", n);
     for (int i = 0; i < n; i++) {

@@ -181,8 +181,8 @@ nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, 
         *tally = (nt_sweep_tally){ .first_bad = -1 };
     if (!dir)
         return nt_error_set(err, NT_ERR_INPUT, "nt_sweep_run_local: NULL directory");
-    nt_sweep_info info;
-    nt_json_doc doc;
+    nt_sweep_info info = { 0 };
+    nt_json_doc doc = { 0 };
     if (nt_sweep_manifest_read(dir, &info, &doc, err) != NT_OK)
         return err ? err->code : NT_ERR_INPUT;
     if (render == NT_SWEEP_RENDER_DEFAULT)
