@@ -1,8 +1,8 @@
 # The lecture figure's layout, checked through `still --layout-json` for every preset at three
 # instants (a tenth, a half and nine tenths of its run) and three sizes (1280x720, 960x540,
-# 640x360): every label drawn lies inside the frame and below the header band, and no label
-# overlaps another. Labels crossing an arrow's shaft and text under 9 px are measured and
-# reported (the label placer of issue 17's item 1 is to bring those to zero; not asserted yet).
+# 640x360): every label drawn lies inside the frame and below the header band, no label
+# overlaps another, none is crossed by an arrow's shaft (origin to tip, as drawn), and none is
+# set in under 9 px.
 set -eu
 : "${NUTATE:?NUTATE must name the nutate binary}"
 tmp=$(mktemp -d)
@@ -56,10 +56,13 @@ for p in presets:
                     for m in labels[i + 1:]:
                         if meet(b, m["box"]):
                             fails.append("%s: labels %r and %r overlap" % (where, l["text"], m["text"]))
+                    if l.get("size", 0) < 9.0:
+                        fails.append("%s: label %r set in %.2f px (under 9)" % (where, l["text"], l.get("size", 0)))
                     for a in pane["arrows"]:
                         if crosses(b, a["segment"]):
                             crossings += 1
-print("%d frames, %d labels; %d label/arrow crossings measured (not asserted)" % (frames, checked, crossings))
+                            fails.append("%s: arrow %r crosses label %r" % (where, a["name"], l["text"]))
+print("%d frames, %d labels; %d label/arrow crossings" % (frames, checked, crossings))
 for x in fails[:40]:
     print("FAILED:", x)
 sys.exit(1 if fails else 0)

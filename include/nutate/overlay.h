@@ -92,9 +92,24 @@ NT_API size_t nt_overlay_wheel_lines(const nt_overlay_pane *pane, char *buf, siz
 
 /* The boxes (px, canvas coordinates, y down) of the arrow labels as drawn: one per label of
  * pane->scene, in order; a label that is not drawn (behind the camera) has x0 > x1. Labels
- * are placed beside their anchors clear of the labels before them. Returns the count. */
+ * are placed by the label placer (see nt_overlay_labels). Returns the count. */
 typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
 NT_API int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
+
+/* The labels as drawn, one per label of pane->scene in order (at most max into dest; *count is
+ * how many there are): the ink box (x0 > x1 when not drawn: behind the camera), the font size,
+ * the anchor the label names, whether it is drawn with a leader line to that anchor (an
+ * annotation always; another label when the placer set it off), and how many arrow shafts its
+ * box still crosses (0 unless no spot around the anchor was clear). NT_ERR_INPUT for NULLs. */
+typedef struct nt_overlay_label_info {
+    nt_overlay_box box;  /* px, canvas, y down */
+    double size;         /* px, font size */
+    double ax, ay;       /* px, canvas: the anchor */
+    bool leader;
+    int crossings;
+} nt_overlay_label_info;
+NT_API nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_label_info *dest, int max,
+                                   int *count, nt_error *err);
 
 /* The header band and the footer band of a pane (px from the pane's top, and px up from its
  * bottom): the title's one or two lines and the subtitle as nt_overlay_draw_pane lays them out

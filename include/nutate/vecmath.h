@@ -48,6 +48,19 @@ static inline void nt_vec3_set(nt_vec3 *a, int i, double v)
 {
     if (i == 0) a->x = v; else if (i == 1) a->y = v; else a->z = v;
 }
+/* The unit vector along hint's part perpendicular to the unit a: a horizontal reference for an
+ * up direction, the zero azimuth of a cone about its axis. When hint lies within 17.5 degrees of
+ * +-a (that part shorter than 0.3 |hint|, where its direction turns fast with a), the same for
+ * x, or for y when a is within 25 degrees of x. */
+static inline nt_vec3 nt_vec3_perpendicular(nt_vec3 a, nt_vec3 hint)
+{
+    nt_vec3 p = nt_vec3_sub(hint, nt_vec3_scale(a, nt_vec3_dot(a, hint)));
+    if (nt_vec3_norm(p) < 0.3 * nt_vec3_norm(hint)) {
+        nt_vec3 other = fabs(a.x) < 0.9 ? (nt_vec3){ 1.0, 0.0, 0.0 } : (nt_vec3){ 0.0, 1.0, 0.0 };
+        p = nt_vec3_sub(other, nt_vec3_scale(a, nt_vec3_dot(a, other)));
+    }
+    return nt_vec3_normalize(p);
+}
 /* Angle between two vectors, rad, robust near 0 and pi. */
 static inline double nt_vec3_angle(nt_vec3 a, nt_vec3 b)
 {

@@ -258,16 +258,23 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
         }
         /* The labels as the overlay places them (canvas px, y down), with their text. */
         nt_json_open(&j, "labels", '[');
-        nt_overlay_box boxes[NT_SCENE_MAX_LABELS];
-        int n = r->overlay && op.scenario->view.show_labels ? nt_overlay_label_boxes(r->overlay, &op, boxes, NT_SCENE_MAX_LABELS)
-                                                            : 0;
-        for (int k = 0; k < n; k++) {
-            if (boxes[k].x0 > boxes[k].x1)
+        nt_overlay_label_info li[NT_SCENE_MAX_LABELS];
+        int n = 0;
+        if (r->overlay && op.scenario->view.show_labels)
+            nt_overlay_labels(r->overlay, &op, li, NT_SCENE_MAX_LABELS, &n, NULL);
+        for (int k = 0; k < n && k < NT_SCENE_MAX_LABELS; k++) {
+            if (li[k].box.x0 > li[k].box.x1)
                 continue; /* not drawn */
             nt_json_open(&j, NULL, '{');
             nt_json_str(&j, "text", s->labels[k].text);
-            json_box(&j, "box", boxes[k].x0, boxes[k].y0, boxes[k].x1, boxes[k].y1);
-            nt_json_bool(&j, "leader", s->labels[k].leader);
+            json_box(&j, "box", li[k].box.x0, li[k].box.y0, li[k].box.x1, li[k].box.y1);
+            nt_json_bool(&j, "leader", li[k].leader);
+            nt_json_bool(&j, "annotation", s->labels[k].leader);
+            nt_json_num(&j, "size", li[k].size);
+            nt_json_open(&j, "anchor", '[');
+            nt_json_num(&j, NULL, li[k].ax);
+            nt_json_num(&j, NULL, li[k].ay);
+            nt_json_close(&j, ']');
             nt_json_close(&j, '}');
         }
         nt_json_close(&j, ']');

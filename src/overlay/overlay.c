@@ -12,6 +12,7 @@
 
 #include "nutate/overlay.h"
 #include "fonts.h"
+#include "overlay_internal.h"
 
 /* ---------------------------------------------------------------- overlay */
 
@@ -184,104 +185,121 @@ static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char 
     return 2;
 }
 
-static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
+/* The legend's rows: what the pane shows, most important first (the cones' rows are the first
+ * to go when there is no room). */
+enum { LEGEND_ROWS = 7 };
+typedef struct legend_row { const char *sym; const char *text; int kind; } legend_row;
+
+static int legend_rows(const nt_overlay_pane *p, legend_row *rows)
 {
     const nt_view_def *v = &p->scenario->view;
-    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
     bool orbit = p->layout && p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT;  /* no h, omega either */
     const nt_scene *sc = p->scene;
     bool cones = v->show_cones && sc && !lvlh;
     bool contact = cones && sc->cones[NT_CONE_BODY].shown && sc->cones[NT_CONE_SPACE].shown;
-    enum { NROWS = 7 };
-    struct { bool on; const char *sym; const char *text; int kind; } rows[NROWS] = {
-        { v->show_h && !lvlh && !orbit, "h", "angular momentum", 0 },
-        { v->show_omega && !lvlh && !orbit, "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 },
-        { v->show_axes, "x y z", "body axes", 2 },
-        { lvlh, "", "local vertical", 3 },
-        { cones && sc->cones[NT_CONE_BODY].shown, "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY },
-        { cones && sc->cones[NT_CONE_SPACE].shown, "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE },
-        { cones && sc->cones[NT_CONE_NUTATION].shown, "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION },
+    struct { bool on; legend_row row; } all[LEGEND_ROWS] = {
+        { v->show_h && !lvlh && !orbit, { "h", "angular momentum", 0 } },
+        { v->show_omega && !lvlh && !orbit,
+          { "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 } },
+        { v->show_axes, { "x y z", "body axes", 2 } },
+        { lvlh, { "", "local vertical", 3 } },
+        { cones && sc->cones[NT_CONE_BODY].shown, { "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY } },
+        { cones && sc->cones[NT_CONE_SPACE].shown, { "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE } },
+        { cones && sc->cones[NT_CONE_NUTATION].shown, { "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION } },
     };
     int n = 0;
-    for (int i = 0; i < NROWS; i++)
-        n += rows[i].on;
-    if (n == 0)
-        return;
+    for (int i = 0; i < LEGEND_ROWS; i++)
+        if (all[i].on)
+            rows[n++] = all[i].row;
+    return n;
+}
+
+/* One legend row with its baseline's left end at (x, y): a swatch, the symbol, the words.
+ * With draw false only measured. Returns its width, px. */
+static double legend_row_draw(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, const legend_row *r, double x,
+                              double y, double k, double fs, bool draw)
+{
+    double sw = 22.0 * k;
+    double cy = y - 0.33 * fs;
+    if (draw) {
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_line_width(cr, fmax(1.5, 3.0 * k));
+    }
+    if (!draw) {
+    } else if (r->kind < 2) {
+        rgb(cr, r->kind == 0 ? pal->h : pal->omega, 1.0);
+        cairo_move_to(cr, x, cy);
+        cairo_line_to(cr, x + sw, cy);
+        cairo_stroke(cr);
+    } else if (r->kind >= 4) {
+        /* A small cone seen from the side: apex left, rim an ellipse at the right. */
+        nt_color c = pal->cone[r->kind - 4];
+        double hh = 0.42 * fs;
+        cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
+        cairo_move_to(cr, x, cy);
+        cairo_line_to(cr, x + sw, cy - hh);
+        cairo_line_to(cr, x + sw, cy + hh);
+        cairo_close_path(cr);
+        rgb(cr, c, 0.30);
+        cairo_fill_preserve(cr);
+        rgb(cr, c, 1.0);
+        cairo_stroke(cr);
+        cairo_save(cr);
+        cairo_translate(cr, x + sw, cy);
+        cairo_scale(cr, 0.32 * hh, hh);
+        cairo_arc(cr, 0, 0, 1.0, 0, 2.0 * NT_PI);
+        cairo_restore(cr);
+        cairo_stroke(cr);
+    } else if (r->kind == 3) {
+        cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
+        cairo_set_line_width(cr, fmax(1.0, 1.5 * k));
+        for (int a = 0; a < 3; a++) {
+            cairo_move_to(cr, x + a * sw / 3.0, cy);
+            cairo_line_to(cr, x + (a + 0.55) * sw / 3.0, cy);
+        }
+        cairo_stroke(cr);
+    } else {
+        for (int a = 0; a < 3; a++) {
+            rgb(cr, pal->axis[a], 1.0);
+            cairo_move_to(cr, x + a * sw / 3.0, cy);
+            cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
+            cairo_stroke(cr);
+        }
+    }
+    double tx = x + sw + 8.0 * k;
+    if (r->kind < 2) {
+        set_font(ov, cr, true, fs);
+        if (draw)
+            outlined_text(cr, pal->halo, tx, y, r->sym, r->kind == 0 ? pal->h : pal->omega, 2.0 * k);
+        tx += text_width(cr, r->sym) + 0.4 * fs;
+    } else if (r->kind == 2) {
+        for (int a = 0; a < 3; a++) {
+            const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
+            set_font(ov, cr, true, fs);
+            if (draw)
+                outlined_text(cr, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
+            tx += text_width(cr, s) + 0.25 * fs;
+        }
+        tx += 0.15 * fs;
+    }
+    set_font(ov, cr, false, fs);
+    if (draw)
+        outlined_text(cr, pal->halo, tx, y, r->text, pal->text, 2.0 * k);
+    return tx + text_width(cr, r->text) - x;
+}
+
+/* The legend, bottom left: one row a line, the last one 28 k px above the pane's bottom. */
+static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
+{
+    legend_row rows[LEGEND_ROWS];
+    int n = legend_rows(p, rows);
+    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     double line = 1.45 * fs;
     double x = p->x + 16.0 * k;
     double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
-    set_font(ov, cr, false, fs);
-    for (int i = 0; i < NROWS; i++) {
-        if (!rows[i].on)
-            continue;
-        double sw = 22.0 * k;
-        double cy = y - 0.33 * fs;
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-        cairo_set_line_width(cr, fmax(1.5, 3.0 * k));
-        if (rows[i].kind < 2) {
-            rgb(cr, rows[i].kind == 0 ? pal->h : pal->omega, 1.0);
-            cairo_move_to(cr, x, cy);
-            cairo_line_to(cr, x + sw, cy);
-            cairo_stroke(cr);
-        } else if (rows[i].kind >= 4) {
-            /* A small cone seen from the side: apex left, rim an ellipse at the right. */
-            nt_color c = pal->cone[rows[i].kind - 4];
-            double hh = 0.42 * fs;
-            cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
-            cairo_move_to(cr, x, cy);
-            cairo_line_to(cr, x + sw, cy - hh);
-            cairo_line_to(cr, x + sw, cy + hh);
-            cairo_close_path(cr);
-            rgb(cr, c, 0.30);
-            cairo_fill_preserve(cr);
-            rgb(cr, c, 1.0);
-            cairo_stroke(cr);
-            cairo_save(cr);
-            cairo_translate(cr, x + sw, cy);
-            cairo_scale(cr, 0.32 * hh, hh);
-            cairo_arc(cr, 0, 0, 1.0, 0, 2.0 * NT_PI);
-            cairo_restore(cr);
-            cairo_stroke(cr);
-        } else if (rows[i].kind == 3) {
-            cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
-            cairo_set_line_width(cr, fmax(1.0, 1.5 * k));
-            for (int a = 0; a < 3; a++) {
-                cairo_move_to(cr, x + a * sw / 3.0, cy);
-                cairo_line_to(cr, x + (a + 0.55) * sw / 3.0, cy);
-            }
-            cairo_stroke(cr);
-        } else {
-            for (int a = 0; a < 3; a++) {
-                rgb(cr, pal->axis[a], 1.0);
-                cairo_move_to(cr, x + a * sw / 3.0, cy);
-                cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
-                cairo_stroke(cr);
-            }
-        }
-        double tx = x + sw + 8.0 * k;
-        if (rows[i].kind < 2) {
-            set_font(ov, cr, true, fs);
-            outlined_text(cr, pal->halo, tx, y, rows[i].sym, rows[i].kind == 0 ? pal->h : pal->omega, 2.0 * k);
-            cairo_text_extents_t e;
-            cairo_text_extents(cr, rows[i].sym, &e);
-            tx += e.x_advance + 0.4 * fs;
-            set_font(ov, cr, false, fs);
-        } else if (rows[i].kind == 2) {
-            for (int a = 0; a < 3; a++) {
-                const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
-                set_font(ov, cr, true, fs);
-                outlined_text(cr, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
-                cairo_text_extents_t e;
-                cairo_text_extents(cr, s, &e);
-                tx += e.x_advance + 0.25 * fs;
-            }
-            tx += 0.15 * fs;
-            set_font(ov, cr, false, fs);
-        }
-        outlined_text(cr, pal->halo, tx, y, rows[i].text, pal->text, 2.0 * k);
-        y += line;
-    }
+    for (int i = 0; i < n; i++, y += line)
+        legend_row_draw(cr, ov, pal, &rows[i], x, y, k, fs, true);
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
@@ -445,71 +463,63 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
 }
 
 typedef struct label_place {
-    bool drawn, bold;
+    bool drawn, bold, leader;
     double x, y, size;     /* px: baseline start, font size */
-    double ax, ay;         /* px: the anchor, where an annotation's leader line ends */
+    double ax, ay;         /* px: the anchor, where a leader line ends */
     nt_overlay_box box;    /* px, ink box */
+    int crossings;         /* arrow shafts its box crosses (0 unless no spot was clear) */
 } label_place;
 
-static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
-{
-    return a.x0 < b.x1 + pad && b.x0 < a.x1 + pad && a.y0 < b.y1 + pad && b.y0 < a.y1 + pad;
-}
-
-/* Each label beside its anchor: up and to the right as a rule; when that would touch an earlier
- * label (omega's tip near h's), the first of left, below right, below left, higher, lower that
- * is clear. Short symbols (h, ω) bold at label_fs, words smaller and regular. */
-static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double label_fs, label_place *lp)
+/* The labels, placed by the label placer (overlay_labels.c) clear of each other, the arrow
+ * shafts, the overlay's own boxes (extra, may be NULL) and the frame's edges, below the header.
+ * Short symbols (h, ω) bold at label_fs, words smaller and regular, never under 9 px. */
+static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double label_fs,
+                        const nt_overlay_box *extra, int extra_n, label_place *lp)
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
     header_metrics hm;
     measure_header(cr, ov, p, &hm);
-    double head_y = hm.bottom + 1.0;  /* px, canvas: the highest a label's ink may reach */
+    nt_ov_obstacles obs = { 0 };
+    nt_ov_obstacles_of_scene(p, &obs);
+    double edge = fmax(2.0, 4.0 * p->height / 720.0);
+    obs.area = (nt_overlay_box){ p->x + edge, hm.bottom + 1.0, p->x + p->width - edge,
+                                 p->y + p->height - fmax(3.0, 6.0 * p->height / 720.0) - edge };
+    for (int i = 0; i < extra_n; i++)
+        nt_ov_obstacles_add_box(&obs, extra[i]);
+    nt_ov_label_in in[NT_SCENE_MAX_LABELS];
+    int idx[NT_SCENE_MAX_LABELS], m = 0;
     for (int i = 0; i < n; i++) {
         const nt_scene_label *l = &sc->labels[i];
         label_place *q = &lp[i];
-        q->drawn = false;
+        memset(q, 0, sizeof *q);
         q->box = (nt_overlay_box){ 1, 0, 0, 0 };
         double sx, sy;
-        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy))
+        /* A label whose point is off the pane names nothing that shows: not drawn. */
+        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy) || sx < 0.0 || sy < 0.0
+            || sx > p->width || sy > p->height)
             continue;
-        sx += p->x;
-        sy += p->y;
         bool word = strlen(l->text) > 3;
         q->bold = !word;
-        q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : label_fs;
-        q->ax = sx;
-        q->ay = sy;
+        q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : fmax(9.0, label_fs);
+        q->ax = sx + p->x;
+        q->ay = sy + p->y;
         set_font(ov, cr, q->bold, q->size);
         cairo_text_extents_t e;
         cairo_text_extents(cr, l->text, &e);
-        double fs = q->size, gap = (l->leader ? 2.2 : 0.35) * fs; /* an annotation stands off, on its leader */
-        if (l->leader)
-            sy -= 1.6 * fs;
-        double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.x_advance, sy - 0.25 * fs },
-                              { sx + gap, sy + 0.95 * fs }, { sx - gap - e.x_advance, sy + 0.95 * fs },
-                              { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
-        /* Never in the header band: a candidate whose ink would reach into it moves down. */
-        for (int c = 0; c < 6; c++)
-            cand[c][1] = fmax(cand[c][1], head_y - e.y_bearing);
-        int pick = 0;
-        for (int c = 0; c < 6; c++) {
-            nt_overlay_box b = { cand[c][0] + e.x_bearing, cand[c][1] + e.y_bearing,
-                                 cand[c][0] + e.x_bearing + e.width, cand[c][1] + e.y_bearing + e.height };
-            bool clear = true;
-            for (int j = 0; j < i && clear; j++)
-                if (lp[j].drawn && boxes_meet(b, lp[j].box, 2.0))
-                    clear = false;
-            if (clear) {
-                pick = c;
-                break;
-            }
-        }
-        q->x = cand[pick][0];
-        q->y = cand[pick][1];
-        q->box = (nt_overlay_box){ q->x + e.x_bearing, q->y + e.y_bearing, q->x + e.x_bearing + e.width,
-                                   q->y + e.y_bearing + e.height };
+        in[m] = (nt_ov_label_in){ q->ax, q->ay, e.x_bearing, e.y_bearing, e.width, e.height, q->size, l->leader };
+        idx[m++] = i;
+    }
+    nt_ov_label_out out[NT_SCENE_MAX_LABELS];
+    nt_ov_place_labels(&obs, in, m, out);
+    nt_ov_obstacles_free(&obs);
+    for (int k = 0; k < m; k++) {
+        label_place *q = &lp[idx[k]];
+        q->x = out[k].x;
+        q->y = out[k].y;
+        q->box = out[k].box;
+        q->leader = out[k].leader;
+        q->crossings = out[k].crossings;
         q->drawn = true;
     }
     return n;
@@ -524,12 +534,33 @@ int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
     cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
     cairo_t *cr = cairo_create(surf);
     label_place lp[NT_SCENE_MAX_LABELS];
-    int n = place_labels(cr, ov, p, label_font_size(p), lp);
+    int n = place_labels(cr, ov, p, label_font_size(p), NULL, 0, lp);
     for (int i = 0; i < n && i < max; i++)
         boxes[i] = lp[i].box;
     cairo_destroy(cr);
     cairo_surface_destroy(surf);
     return n < max ? n : max;
+}
+
+nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_label_info *dest, int max, int *count,
+                            nt_error *err)
+{
+    if (!ov || !p || !dest || !count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_labels: %s is NULL",
+                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+    *count = 0;
+    if (!p->scene || !p->scenario)
+        return NT_OK;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *cr = cairo_create(surf);
+    label_place lp[NT_SCENE_MAX_LABELS];
+    int n = place_labels(cr, ov, p, label_font_size(p), NULL, 0, lp);
+    for (int i = 0; i < n && i < max; i++)
+        dest[i] = (nt_overlay_label_info){ lp[i].box, lp[i].size, lp[i].ax, lp[i].ay, lp[i].leader, lp[i].crossings };
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+    *count = n;
+    return NT_OK;
 }
 
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
@@ -590,21 +621,27 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
         }
     }
 
-    /* Labels beside the arrow tips, clear of each other. */
+    /* Labels where the placer puts them; one set off from its anchor gets a thin leader (an
+     * annotation also a dot at its point), each a halo in the background's colour behind it. */
     if (p->scene && p->scenario->view.show_labels) {
         label_place lp[NT_SCENE_MAX_LABELS];
-        int n = place_labels(cr, ov, p, label_fs, lp);
+        int n = place_labels(cr, ov, p, label_fs, NULL, 0, lp);
         for (int i = 0; i < n; i++) {
             if (!lp[i].drawn)
                 continue;
             set_font(ov, cr, lp[i].bold, lp[i].size);
-            if (p->scene->labels[i].leader) {
-                /* The leader: from the anchor to the nearest point of the text's box, a dot at the anchor. */
+            const nt_scene_label *sl = &p->scene->labels[i];
+            double f = fmin(fmax((lp[i].y - p->y) / fmax(1.0, p->height), 0.0), 1.0);
+            nt_color bt = p->scene->background_top, bb = p->scene->background_bottom;
+            nt_color bg = { bt.r + (bb.r - bt.r) * (float)f, bt.g + (bb.g - bt.g) * (float)f,
+                            bt.b + (bb.b - bt.b) * (float)f, 0.55f };
+            if (lp[i].leader) {
+                /* From the anchor to the nearest point of the text's box. */
                 const nt_overlay_box *b = &lp[i].box;
                 double ex = fmin(fmax(lp[i].ax, b->x0 - 2.0), b->x1 + 2.0), ey = fmin(fmax(lp[i].ay, b->y0 - 2.0), b->y1 + 2.0);
-                nt_color c = p->scene->labels[i].color;
+                nt_color c = sl->color;
                 cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
-                cairo_set_source_rgba(cr, pal->halo.r, pal->halo.g, pal->halo.b, 0.8);
+                cairo_set_source_rgba(cr, bg.r, bg.g, bg.b, 0.8);
                 cairo_move_to(cr, lp[i].ax, lp[i].ay);
                 cairo_line_to(cr, ex, ey);
                 cairo_stroke(cr);
@@ -613,10 +650,12 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
                 cairo_move_to(cr, lp[i].ax, lp[i].ay);
                 cairo_line_to(cr, ex, ey);
                 cairo_stroke(cr);
-                cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
-                cairo_fill(cr);
+                if (sl->leader) {
+                    cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
+                    cairo_fill(cr);
+                }
             }
-            outlined_text(cr, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
+            outlined_text(cr, bg, lp[i].x, lp[i].y, sl->text, sl->color, 3.0 * k + 1.2);
         }
     }
 

@@ -83,18 +83,15 @@ static nt_quat drawn_about(const nt_scene_layout *l, nt_quat nominal, nt_quat q)
         return (nt_quat){ 0 };
     if (!(l->magnify > 0.0) || l->magnify == 1.0)
         return q;
-    /* q = q_n dq, dq = (cos(phi/2), sin(phi/2) n) on the shorter arc; the drawn deviation turns
-     * about the same body axis n by magnify phi. atan2 keeps phi's relative precision at
-     * micro-radians (acos of w would lose it all). */
+    /* q = q_n dq; the drawn deviation turns about dq's axis by magnify times its angle (the
+     * shorter arc, kept to relative precision at micro-radians: nt_quat_to_axis_angle). */
     nt_quat dq = nt_quat_mul(nt_quat_conj(nominal), q);
-    if (dq.w < 0.0)
-        dq = (nt_quat){ -dq.w, -dq.x, -dq.y, -dq.z };
-    nt_vec3 v = { dq.x, dq.y, dq.z };
-    double sv = nt_vec3_norm(v);
-    if (!(sv > 0.0))
+    nt_vec3 axis;
+    double phi;
+    nt_quat_to_axis_angle(dq, &axis, &phi);
+    if (!(phi > 0.0))
         return q;
-    double phi = 2.0 * atan2(sv, dq.w);
-    return nt_quat_normalize(nt_quat_mul(nominal, nt_quat_from_axis_angle(nt_vec3_scale(v, 1.0 / sv), l->magnify * phi)));
+    return nt_quat_normalize(nt_quat_mul(nominal, nt_quat_from_axis_angle(axis, l->magnify * phi)));
 }
 
 nt_quat nt_scene_drawn_attitude(const nt_scene_layout *l, nt_quat q)
@@ -132,18 +129,6 @@ static void wheel_marks(const nt_scenario *sc, const nt_trajectory *traj, nt_sce
         dest->wheel_mark_true[w] = turns <= 1.5;
         dest->wheel_mark_rate[w] = dest->wheel_mark_true[w] ? 0.0 : sign * 0.75 * 2.0 * NT_PI / dest->time_scale;
     }
-}
-
-/* Horizontal reference direction perpendicular to up: inertial x projected, else y. */
-nt_vec3 nt_scene_horizontal_ref(nt_vec3 up)
-{
-    nt_vec3 x = { 1, 0, 0 };
-    nt_vec3 e = nt_vec3_sub(x, nt_vec3_scale(up, nt_vec3_dot(up, x)));
-    if (nt_vec3_norm(e) < 0.3) {
-        nt_vec3 y = { 0, 1, 0 };
-        e = nt_vec3_sub(y, nt_vec3_scale(up, nt_vec3_dot(up, y)));
-    }
-    return nt_vec3_normalize(e);
 }
 
 /* Axisymmetry, C/A and the precession kind of the spin axis, from the analytic module. The
@@ -357,7 +342,7 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     /* Every point any frame draws far from the CM: the hull's bounding sphere, the ground
      * circle, and the tips of h, omega, the body axes and the spin axis at every sample; in
      * LVLH the body axes and traced axis as seen in LVLH, and the furniture below and above. */
-    nt_vec3 e1 = dest->lvlh ? (nt_vec3){ 1, 0, 0 } : nt_scene_horizontal_ref(dest->up);
+    nt_vec3 e1 = dest->lvlh ? (nt_vec3){ 1, 0, 0 } : nt_vec3_perpendicular(dest->up, (nt_vec3){ 1, 0, 0 });
     nt_vec3 e2 = nt_vec3_cross(dest->up, e1);
     nt_vec3 dirs[3] = { e1, e2, dest->up };
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;

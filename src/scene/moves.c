@@ -69,7 +69,7 @@ nt_result nt_scene_camera_at(const nt_scene_layout *l, const nt_scenario *sc, co
     double dist = prev.dist + u * (next.dist - prev.dist);
     nt_vec3 a = target_point(l, smp, prev.target), b = target_point(l, smp, next.target);
     nt_vec3 target = nt_vec3_add(a, nt_vec3_scale(nt_vec3_sub(b, a), u));
-    nt_vec3 e1 = nt_scene_horizontal_ref(l->up), e2 = nt_vec3_cross(l->up, e1);
+    nt_vec3 e1 = nt_vec3_perpendicular(l->up, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(l->up, e1);
     nt_vec3 flat = nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az)));
     nt_vec3 dir = nt_vec3_add(nt_vec3_scale(flat, cos(el)), nt_vec3_scale(l->up, sin(el)));
     dest->target = target;

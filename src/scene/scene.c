@@ -396,17 +396,6 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
 #define ARC_SEGMENTS 24
 #define CONE_POINTS (NT_CONE_COUNT * 2 * (CONE_RIM + CONE_GENERATORS) + 4 + 2 * 2 * ARC_SEGMENTS)
 
-/* The unit vector along hint's part perpendicular to the unit a (another axis if hint is along a). */
-static nt_vec3 perpendicular(nt_vec3 a, nt_vec3 hint)
-{
-    nt_vec3 p = nt_vec3_sub(hint, nt_vec3_scale(a, nt_vec3_dot(a, hint)));
-    if (nt_vec3_norm(p) < 1e-6) {
-        nt_vec3 other = fabs(a.x) < 0.9 ? (nt_vec3){ 1, 0, 0 } : (nt_vec3){ 0, 1, 0 };
-        p = nt_vec3_sub(other, nt_vec3_scale(a, nt_vec3_dot(a, other)));
-    }
-    return nt_vec3_normalize(p);
-}
-
 /* The point of cone c at azimuth phi (rad) from e1 about its axis, at distance f slant from the apex. */
 static nt_vec3 cone_point(const nt_scene_cone *c, nt_vec3 e1, nt_vec3 e2, double phi, double f)
 {
@@ -474,7 +463,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l), pal->cone[NT_CONE_NUTATION] };
     /* Generators start from a direction fixed where the cone is: the body's for the body cone
      * (they turn with the hull, so the rolling shows), inertial x for the other two. */
-    nt_vec3 ref_body = nt_quat_rotate(pose, perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
+    nt_vec3 ref_body = nt_quat_rotate(pose, nt_vec3_perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
     const float fill_alpha[NT_CONE_COUNT] = { 0.20f, 0.20f, 0.07f };
     for (int k = 0; k < NT_CONE_COUNT; k++) {
         nt_scene_cone *c = &s->cones[k];
@@ -486,7 +475,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
         name_mesh(add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
                            with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true),
                   (const char *const[]){ "cone.body", "cone.space", "cone.nutation" }[k], 0);
-        nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
+        nt_vec3 e1 = nt_vec3_perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
         nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
         nt_scene_line_set *rim = add_line_set(s, p, with_alpha(c->color, 0.95f));
         if (!rim)
@@ -607,7 +596,7 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)
         return;
-    nt_vec3 e1 = perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
+    nt_vec3 e1 = nt_vec3_perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
     for (int i = 0; i < POINSOT_RIM; i++)
         for (int j = 0; j < 2; j++) {
             double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;

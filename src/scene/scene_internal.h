@@ -18,8 +18,6 @@ typedef struct nt_scene_hull {
 } nt_scene_hull;
 
 void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest);
-/* The horizontal reference perpendicular to up (unit): inertial x projected, else y. */
-nt_vec3 nt_scene_horizontal_ref(nt_vec3 up);
 double nt_scene_wheel_radius(const nt_wheel_def *w, double body_size);  /* m */
 
 /* Display frame to inertial for a sample: identity, or its LVLH frame when the layout is LVLH. */
