@@ -2,7 +2,8 @@
 # instants (a tenth, a half and nine tenths of its run) and three sizes (1280x720, 960x540,
 # 640x360): every label drawn lies inside the frame and below the header band, no label
 # overlaps another, none is crossed by an arrow's shaft (origin to tip, as drawn), and none is
-# set in under 9 px.
+# set in under 9 px; the overlay's blocks (header, legend, parameter box, wheels' speeds) lie
+# inside the frame, apart from each other and from the labels, none set in under 9 px.
 set -eu
 : "${NUTATE:?NUTATE must name the nutate binary}"
 tmp=$(mktemp -d)
@@ -45,6 +46,19 @@ for p in presets:
             where = "%s t=%.3g %dx%d" % (p, f * dur, w, h)
             for pane in doc["panes"]:
                 labels = pane["labels"]
+                items = pane.get("overlay", [])
+                for i, it in enumerate(items):
+                    b = it["box"]
+                    if b[0] < -0.5 or b[1] < -0.5 or b[2] > w + 0.5 or b[3] > h + 0.5:
+                        fails.append("%s: %s outside the frame %s" % (where, it["name"], b))
+                    if it["size"] < 9.0:
+                        fails.append("%s: %s set in %.2f px (under 9)" % (where, it["name"], it["size"]))
+                    for o in items[i + 1:]:
+                        if meet(b, o["box"]):
+                            fails.append("%s: %s and %s overlap" % (where, it["name"], o["name"]))
+                    for l in labels:
+                        if it["name"] != "header" and meet(b, l["box"]):
+                            fails.append("%s: label %r over the %s" % (where, l["text"], it["name"]))
                 top = pane["header"][3] if "header" in pane else pane["view"][1]
                 for i, l in enumerate(labels):
                     b = l["box"]

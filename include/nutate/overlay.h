@@ -111,6 +111,27 @@ typedef struct nt_overlay_label_info {
 NT_API nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_label_info *dest, int max,
                                    int *count, nt_error *err);
 
+/* The overlay's text blocks as the pane lays them out (at most max into dest; *count is how
+ * many there are): "header" (the title, time and subtitle; size the title's px), "legend",
+ * "parameters" (the closed forms' box) and "wheels" (the wheels' speeds), each with its box and
+ * its smallest font size; a block left out for want of room is not listed (the drawing logs
+ * what it left out or folded, NT_LOG_WARN, once per overlay). NT_ERR_INPUT for NULLs. */
+typedef struct nt_overlay_item {
+    char name[16];
+    nt_overlay_box box;  /* px, canvas, y down */
+    double size;         /* px, smallest font size in it */
+} nt_overlay_item;
+#define NT_OVERLAY_MAX_ITEMS 4
+NT_API nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_item *dest, int max,
+                                  int *count, nt_error *err);
+
+/* Boxes (px, canvas) that what is drawn over the frame later takes (the captions shown at t),
+ * kept by ov for the labels of the draws and queries that follow: labels keep clear of them.
+ * At most NT_OVERLAY_MAX_KEEP_CLEAR; count 0 forgets them. NT_ERR_INPUT for NULL ov, or NULL
+ * boxes with count > 0. */
+#define NT_OVERLAY_MAX_KEEP_CLEAR 8
+NT_API nt_result nt_overlay_keep_clear(nt_overlay *ov, const nt_overlay_box *boxes, int count, nt_error *err);
+
 /* The header band and the footer band of a pane (px from the pane's top, and px up from its
  * bottom): the title's one or two lines and the subtitle as nt_overlay_draw_pane lays them out
  * for pane->t (pass the run's end so that the widest time text is measured), and the legend or

@@ -76,6 +76,11 @@ NT_API nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_
  * top stack down from under it, centred ones from the middle, low ones up from `bottom`. */
 NT_API nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                                 double top, double bottom, double t, nt_error *err);
+/* The boxes (px, canvas) of the captions nt_plot_video_draw_captions_in would draw with the same
+ * arguments, at most max into dest, *count of them: the label placer keeps clear of them.
+ * NT_ERR_INPUT for NULLs. */
+NT_API nt_result nt_plot_video_caption_boxes(nt_plot_video *v, nt_plot_rect view, double top, double bottom, double t,
+                                             nt_overlay_box *dest, int max, int *count, nt_error *err);
 
 #ifdef __cplusplus
 }

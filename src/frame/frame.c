@@ -191,15 +191,22 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
                                    .scenario = panes[i].scenario, .layout = &r->cache[i].layout,
                                    .scene = &r->scenes[i], .t = t, .duration = duration,
                                    .separator = pane_count > 1 };
+            /* The captions are drawn last; the labels keep clear of where they will be. */
+            double hb = nt_overlay_header_bottom(r->overlay, &op), fh = nt_overlay_footer_height(&op);
+            nt_overlay_box caps[8];
+            int nc = 0;
+            if (r->plots[i])
+                nt_plot_video_caption_boxes(r->plots[i], *v, hb, fh, t, caps, 8, &nc, NULL);
+            nt_overlay_keep_clear(r->overlay, caps, nc, NULL);
             res = nt_overlay_draw_pane(r->overlay, &canvas, &op, err);
             if (res == NT_OK)
                 res = nt_plot_video_draw_plots(r->plots[i], &canvas, plot_rects[i], t, err);
             if (res == NT_OK)
-                res = nt_plot_video_draw_captions_in(r->plots[i], &canvas, *v, nt_overlay_header_bottom(r->overlay, &op),
-                                                     nt_overlay_footer_height(&op), t, err);
+                res = nt_plot_video_draw_captions_in(r->plots[i], &canvas, *v, hb, fh, t, err);
             if (res != NT_OK)
                 return res;
         }
+        nt_overlay_keep_clear(r->overlay, NULL, 0, NULL);
         res = nt_overlay_draw_progress(r->overlay, &canvas, t, duration, err);
         if (res != NT_OK)
             return res;
@@ -247,6 +254,13 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
         nt_overlay_pane op = { .x = (int)v->x, .y = (int)v->y, .width = (int)v->width, .height = (int)v->height,
                                .scenario = r->last_scenarios[i], .layout = &r->cache[i].layout, .scene = s,
                                .t = r->last_t, .duration = r->last_duration, .separator = r->last_count > 1 };
+        nt_overlay_box caps[8];
+        int nc = 0;
+        if (r->overlay && r->plots[i])
+            nt_plot_video_caption_boxes(r->plots[i], *v, nt_overlay_header_bottom(r->overlay, &op),
+                                        nt_overlay_footer_height(&op), r->last_t, caps, 8, &nc, NULL);
+        if (r->overlay)
+            nt_overlay_keep_clear(r->overlay, caps, nc, NULL);
         nt_json_open(&j, NULL, '{');
         json_box(&j, "view", v->x, v->y, v->x + v->width, v->y + v->height);
         if (pl->width > 0 && pl->height > 0)
@@ -255,6 +269,28 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
             double hb = nt_overlay_header_bottom(r->overlay, &op), fh = nt_overlay_footer_height(&op);
             json_box(&j, "header", v->x, v->y, v->x + v->width, v->y + hb);
             json_box(&j, "footer", v->x, v->y + v->height - fh, v->x + v->width, v->y + v->height);
+        }
+        /* The overlay's text blocks (header, legend, parameter box, wheels' speeds). */
+        if (r->overlay) {
+            nt_overlay_item items[NT_OVERLAY_MAX_ITEMS];
+            int ni = 0;
+            nt_overlay_items(r->overlay, &op, items, NT_OVERLAY_MAX_ITEMS, &ni, NULL);
+            nt_json_open(&j, "overlay", '[');
+            for (int k = 0; k < ni && k < NT_OVERLAY_MAX_ITEMS; k++) {
+                nt_json_open(&j, NULL, '{');
+                nt_json_str(&j, "name", items[k].name);
+                json_box(&j, "box", items[k].box.x0, items[k].box.y0, items[k].box.x1, items[k].box.y1);
+                nt_json_num(&j, "size", items[k].size);
+                nt_json_close(&j, '}');
+            }
+            for (int k = 0; k < nc; k++) {
+                nt_json_open(&j, NULL, '{');
+                nt_json_str(&j, "name", "caption");
+                json_box(&j, "box", caps[k].x0, caps[k].y0, caps[k].x1, caps[k].y1);
+                nt_json_num(&j, "size", 13.0);
+                nt_json_close(&j, '}');
+            }
+            nt_json_close(&j, ']');
         }
         /* The labels as the overlay places them (canvas px, y down), with their text. */
         nt_json_open(&j, "labels", '[');
@@ -295,6 +331,8 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
     }
     nt_json_close(&j, ']');
     nt_json_close(&j, '}');
+    if (r->overlay)
+        nt_overlay_keep_clear(r->overlay, NULL, 0, NULL);
     fputc('\n', f.fp);
     return nt_atomic_file_commit(&f, err);
 }

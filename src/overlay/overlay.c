@@ -21,7 +21,42 @@ struct nt_overlay {
     cairo_font_face_t *regular;
     cairo_font_face_t *bold;
     cairo_font_options_t *options;
+    /* The layout's notes already logged (FNV-1a of the text), so each is said once. */
+    uint64_t said[16];
+    int said_n;
+    nt_overlay_box keep_clear[NT_OVERLAY_MAX_KEEP_CLEAR];  /* px, canvas: nt_overlay_keep_clear's */
+    int keep_clear_n;
 };
+
+nt_result nt_overlay_keep_clear(nt_overlay *ov, const nt_overlay_box *boxes, int count, nt_error *err)
+{
+    if (!ov || (!boxes && count > 0))
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_keep_clear: %s is NULL", !ov ? "ov" : "boxes");
+    ov->keep_clear_n = 0;
+    for (int i = 0; i < count && i < NT_OVERLAY_MAX_KEEP_CLEAR; i++)
+        ov->keep_clear[ov->keep_clear_n++] = boxes[i];
+    return NT_OK;
+}
+
+/* Logs a note of the overlay layout's (what it folded or left out) once per overlay. */
+static void say_once(nt_overlay *ov, const nt_overlay_pane *p, const char *why)
+{
+    if (!why[0])
+        return;
+    uint64_t h = 1469598103934665603ull;
+    for (const char *c = why; *c; c++)
+        h = (h ^ (unsigned char)*c) * 1099511628211ull;
+    const char *name = p->scenario->name[0] ? p->scenario->name : p->scenario->title;
+    for (const char *c = name; *c; c++)
+        h = (h ^ (unsigned char)*c) * 1099511628211ull;
+    for (int i = 0; i < ov->said_n; i++)
+        if (ov->said[i] == h)
+            return;
+    ov->said[ov->said_n++ % 16] = h;
+    if (ov->said_n > 16)
+        ov->said_n = 16;
+    nt_log(NT_LOG_WARN, "%s: %s", name, why);
+}
 
 nt_overlay_def nt_overlay_def_default(void)
 {
@@ -106,7 +141,7 @@ static void fit_text(cairo_t *cr, const nt_overlay *ov, bool bold, double size, 
     cairo_text_extents(cr, out, &e);
     if (e.x_advance <= max_w)
         return;
-    double s2 = fmax(0.7 * size, size * max_w / e.x_advance);
+    double s2 = fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / e.x_advance));  /* never under 9 px */
     set_font(ov, cr, bold, s2);
     cairo_text_extents(cr, out, &e);
     size_t n = strlen(out);
@@ -155,7 +190,7 @@ static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char 
     set_font(ov, cr, true, size);
     if (text_width(cr, l1) <= room1)
         return 1;
-    double s2 = 0.85 * size;
+    double s2 = fmax(fmin(size, 9.0), 0.85 * size);  /* never under 9 px */
     *size_out = s2;
     set_font(ov, cr, true, s2);
     if (text_width(cr, l1) <= room1)
@@ -289,19 +324,6 @@ static double legend_row_draw(cairo_t *cr, const nt_overlay *ov, const nt_palett
     return tx + text_width(cr, r->text) - x;
 }
 
-/* The legend, bottom left: one row a line, the last one 28 k px above the pane's bottom. */
-static void legend(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
-{
-    legend_row rows[LEGEND_ROWS];
-    int n = legend_rows(p, rows);
-    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
-    double line = 1.45 * fs;
-    double x = p->x + 16.0 * k;
-    double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
-    for (int i = 0; i < n; i++, y += line)
-        legend_row_draw(cr, ov, pal, &rows[i], x, y, k, fs, true);
-}
-
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
  * "+00.0°", so the line holds still while the values change. */
 static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
@@ -324,7 +346,7 @@ static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, d
  * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
  * the name left, the value right-aligned. */
 static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
-                      double fs)
+                      double fs, double x0, double y0, bool draw, double *w_out, double *h_out)
 {
     const nt_scene_layout *l = p->layout;
     const nt_axisym_motion *mo = &l->motion;
@@ -351,11 +373,10 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     double last_w = text_width(cr, val[6]);
     double pad = 0.6 * fs, gap = 1.0 * fs, line = 1.38 * fs;
     double w = fmax(name_w + gap + val_w, last_w) + 2.0 * pad, h = 7.0 * line + 0.9 * pad;
-    double m = 16.0 * k;
-    double x0 = p->x + p->width - m - w, yb = p->y + p->height - 18.0 * k - 10.0 * k + 0.35 * fs;
-    double y0 = yb - h;
-    if (x0 < p->x + 0.5 * p->width)
-        return;  /* no room beside the legend */
+    *w_out = w;
+    *h_out = h;
+    if (!draw)
+        return;
     double rr = 0.4 * fs;
     nt_overlay_rounded_rect(cr, x0, y0, w, h, rr);
     rgb(cr, pal->panel, 1.0);
@@ -395,7 +416,7 @@ typedef struct header_metrics {
 static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
 {
     double k = p->height / 720.0;
-    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), m = fmax(5.0, 18.0 * k);
+    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(9.0, 17.0 * k), m = fmax(5.0, 18.0 * k);
     /* The title's room is what the widest time text of the run leaves (the one at its end:
      * DejaVu's digits share one advance), so the title does not rewrap when t gains a digit
      * and the header band the camera keeps free holds for the whole video. */
@@ -440,12 +461,18 @@ double nt_overlay_footer_height(const nt_overlay_pane *p)
          * (legend(): rows 1.45 fs apart above a 28 k margin, fs = 16 k, plus the ascent). */
         const nt_scene_layout *l = p->layout;
         const nt_view_def *v = p->scenario ? &p->scenario->view : NULL;
+        double band = 0.12 * p->height;
         if (l && v && !l->lvlh && l->has_motion && v->show_cones) {
             int rows = v->show_h + v->show_omega + v->show_axes + 3;
-            double fs = fmax(8.5, 16.0 * k);
-            return fmax(0.12 * p->height, 28.0 * k + (rows - 1) * 1.45 * fs + 1.1 * fs);
+            double fs = fmax(9.0, 16.0 * k);
+            band = fmax(band, 28.0 * k + (rows - 1) * 1.45 * fs + 1.1 * fs);
         }
-        return 0.12 * p->height;
+        /* The parameter box (param_box: seven rows 1.38 fs apart and its padding), when shown. */
+        if (l && v && !l->lvlh && l->has_motion && v->show_params) {
+            double fs = fmax(9.0, 14.5 * k);
+            band = fmax(band, fmax(14.0, 28.0 * k) - 0.35 * fs + 7.0 * 1.38 * fs + 0.54 * fs);
+        }
+        return band;
     }
     return fmax(3.0, 6.0 * k) + fmax(5.0, 18.0 * k);
 }
@@ -460,6 +487,160 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
     double gap = 0.35 * label_font_size(p);
     dest->top = fmax(0.12, (nt_overlay_header_bottom(ov, p) + gap) / hgt);
     dest->bottom = fmax(0.0, nt_overlay_footer_height(p) / hgt);
+}
+
+/* The overlay's boxes at the pane's bottom, laid out together so that none overlaps or clips
+ * another: the legend at the left (in one column, or two when one would take more than a third
+ * of the pane's height), at the right the parameter box with the wheels' speeds above it. When
+ * they do not fit side by side the least important goes first: the parameter box, then the
+ * wheels' speeds, then the legend's cone rows, then the legend; the line `why` says what went. */
+typedef struct overlay_plan {
+    double k, legend_fs, params_fs, line;
+    legend_row rows[LEGEND_ROWS];
+    int rows_n, cols, per_col;          /* legend rows drawn, columns, rows in the first column */
+    double col_x[2], first_y;           /* px: columns' left edges, the first row's baseline */
+    bool legend, params, wheels;
+    char wheel_text[NT_MAX_WHEELS * 40];
+    int wheel_rows;
+    double wheel_right, wheel_last_y;   /* px: right edge, last row's baseline */
+    nt_overlay_box legend_box, params_box, wheels_box;  /* px, canvas; x0 > x1 when not drawn */
+} overlay_plan;
+
+static double legend_width(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from,
+                           int to)
+{
+    double w = 0.0;
+    for (int i = from; i < to; i++)
+        w = fmax(w, legend_row_draw(cr, ov, pal, &o->rows[i], 0.0, 0.0, o->k, o->legend_fs, false));
+    return w;
+}
+
+static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, overlay_plan *o, char *why,
+                         size_t why_n)
+{
+    memset(o, 0, sizeof *o);
+    why[0] = '\0';
+    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
+    double k = p->height / 720.0;
+    o->k = k;
+    o->legend_fs = fmax(9.0, 16.0 * k);
+    o->params_fs = fmax(9.0, 14.5 * k);
+    o->line = 1.45 * o->legend_fs;
+    nt_overlay_box none = { 1, 0, 0, 0 };
+    o->legend_box = o->params_box = o->wheels_box = none;
+    double mx = fmax(6.0, 16.0 * k), gap = fmax(8.0, 1.2 * o->legend_fs);
+    double bottom = p->y + p->height - fmax(14.0, 28.0 * k);  /* the last row's baseline, above the bar */
+    double room = p->width - 2.0 * mx, max_h = p->height / 3.0;
+    int all = legend_rows(p, o->rows);
+    bool want_params = p->layout && p->layout->has_motion && !p->layout->lvlh && p->scenario->view.show_params;
+    bool want_wheels = nt_overlay_wheel_lines(p, o->wheel_text, sizeof o->wheel_text) > 0;
+    if (p->height < 300 || p->width < 280) {
+        /* Text of 9 px and more leaves no room for the geometry in a smaller pane. */
+        if (all > 0 || want_params || want_wheels)
+            snprintf(why, why_n, "%dx%d px: the legend%s left out (a pane under 280x300 px keeps its room for the view)",
+                     p->width, p->height, want_params ? ", the parameter box" : "");
+        return;
+    }
+    /* The right column's boxes. */
+    double pw = 0.0, ph = 0.0, ww = 0.0, wh = 0.0;
+    if (want_params)
+        param_box(cr, ov, p, pal, k, o->params_fs, 0.0, 0.0, false, &pw, &ph);
+    if (want_wheels) {
+        set_font(ov, cr, false, o->legend_fs);
+        o->wheel_rows = 1;
+        char tmp[sizeof o->wheel_text];
+        snprintf(tmp, sizeof tmp, "%s", o->wheel_text);
+        for (char *c = tmp; c && *c;) {
+            char *e = strchr(c, '\n');
+            if (e) {
+                *e = '\0';
+                o->wheel_rows++;
+            }
+            ww = fmax(ww, text_width(cr, c));
+            c = e ? e + 1 : NULL;
+        }
+        wh = (o->wheel_rows - 1) * o->line + 1.05 * o->legend_fs;
+    }
+    /* Configurations, most complete first: legend rows kept, columns, parameter box, wheels. */
+    int core_rows = 0;
+    for (int i = 0; i < all; i++)
+        core_rows += o->rows[i].kind < 4;
+    struct { int rows, cols; bool params, wheels; } tries[] = {
+        { all, 1, true, true }, { all, 2, true, true }, { all, 1, false, true }, { all, 2, false, true },
+        { all, 1, false, false }, { all, 2, false, false }, { core_rows, 1, false, false }, { core_rows, 2, false, false },
+        { 0, 1, false, false },
+    };
+    for (int t = 0; t < (int)(sizeof tries / sizeof tries[0]); t++) {
+        int n = tries[t].rows, cols = n > 1 ? tries[t].cols : 1;
+        int per = (n + cols - 1) / cols;
+        double lw = n == 0 ? 0.0
+                  : cols == 1 ? legend_width(cr, ov, pal, o, 0, n)
+                              : legend_width(cr, ov, pal, o, 0, per) + gap + legend_width(cr, ov, pal, o, per, n);
+        double lh = n == 0 ? 0.0 : (per - 1) * o->line + 1.05 * o->legend_fs;
+        bool p_on = want_params && tries[t].params, w_on = want_wheels && tries[t].wheels;
+        double rw = fmax(p_on ? pw : 0.0, w_on ? ww : 0.0);
+        double rh = (p_on ? ph : 0.0) + (w_on ? wh + (p_on ? 0.6 * o->legend_fs : 0.0) : 0.0);
+        bool fits = lw + (lw > 0.0 && rw > 0.0 ? gap : 0.0) + rw <= room && lh <= max_h && rh <= 0.5 * p->height;
+        /* Two columns only when one would be too tall; a dropped box only when it is wanted. */
+        if (tries[t].cols == 2 && n > 1 && (n - 1) * o->line + 1.05 * o->legend_fs <= max_h)
+            fits = false;
+        if (fits) {
+            o->rows_n = n;
+            o->cols = cols;
+            o->per_col = per;
+            o->legend = n > 0;
+            o->params = p_on;
+            o->wheels = w_on;
+            double x = p->x + mx;
+            o->col_x[0] = x;
+            o->col_x[1] = x + legend_width(cr, ov, pal, o, 0, per) + gap;
+            o->first_y = bottom - (per - 1) * o->line;
+            if (o->legend)
+                o->legend_box = (nt_overlay_box){ x, o->first_y - 0.8 * o->legend_fs, x + lw, bottom + 0.25 * o->legend_fs };
+            double right = p->x + p->width - mx, ybot = bottom + 0.35 * o->params_fs;
+            if (p_on) {
+                o->params_box = (nt_overlay_box){ right - pw, ybot - ph, right, ybot };
+                ybot -= ph + 0.6 * o->legend_fs;
+            }
+            if (w_on) {
+                o->wheel_right = right;
+                o->wheel_last_y = p_on ? ybot - 0.25 * o->legend_fs : bottom;
+                o->wheels_box = (nt_overlay_box){ right - ww, o->wheel_last_y - (o->wheel_rows - 1) * o->line - 0.8 * o->legend_fs,
+                                                  right, o->wheel_last_y + 0.25 * o->legend_fs };
+            }
+            break;
+        }
+    }
+    /* What the picture lost, said once (the caller logs it). */
+    char lost[160] = "";
+    size_t u = 0;
+    if (want_params && !o->params)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe parameter box", u ? ", " : "");
+    if (want_wheels && !o->wheels)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe wheels' speeds", u ? ", " : "");
+    if (o->rows_n < all && o->rows_n > 0)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe legend's cone rows", u ? ", " : "");
+    if (all > 0 && o->rows_n == 0)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe legend", u ? ", " : "");
+    if (u > 0)
+        snprintf(why, why_n, "%dx%d px: %s left out (no room beside the rest%s)", p->width, p->height, lost,
+                 o->cols == 2 ? "; the legend in two columns" : "");
+    else if (o->cols == 2)
+        snprintf(why, why_n, "%dx%d px: the legend in two columns (one would take over a third of the height)",
+                 p->width, p->height);
+}
+
+/* What labels keep clear of beside the scene: the overlay's boxes and the pane's keep_clear
+ * (nt_overlay_keep_clear's). Returns the count put in dest. */
+static int keep_clear_of(const nt_overlay *ov, const overlay_plan *plan, nt_overlay_box *dest)
+{
+    int n = 0;
+    dest[n++] = plan->legend_box;
+    dest[n++] = plan->params_box;
+    dest[n++] = plan->wheels_box;
+    for (int i = 0; i < ov->keep_clear_n; i++)
+        dest[n++] = ov->keep_clear[i];
+    return n;
 }
 
 typedef struct label_place {
@@ -554,11 +735,53 @@ nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay
     cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
     cairo_t *cr = cairo_create(surf);
     label_place lp[NT_SCENE_MAX_LABELS];
-    int n = place_labels(cr, ov, p, label_font_size(p), NULL, 0, lp);
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(cr, ov, p, &plan, why, sizeof why);
+    nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
+    int n_taken = keep_clear_of(ov, &plan, taken);
+    int n = place_labels(cr, ov, p, label_font_size(p), taken, n_taken, lp);
     for (int i = 0; i < n && i < max; i++)
         dest[i] = (nt_overlay_label_info){ lp[i].box, lp[i].size, lp[i].ax, lp[i].ay, lp[i].leader, lp[i].crossings };
     cairo_destroy(cr);
     cairo_surface_destroy(surf);
+    *count = n;
+    return NT_OK;
+}
+
+nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_item *dest, int max, int *count,
+                           nt_error *err)
+{
+    if (!ov || !p || !dest || !count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_items: %s is NULL",
+                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+    *count = 0;
+    if (!p->scenario)
+        return NT_OK;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *cr = cairo_create(surf);
+    header_metrics hm;
+    measure_header(cr, ov, p, &hm);
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(cr, ov, p, &plan, why, sizeof why);
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+    double k = p->height / 720.0;
+    nt_overlay_item all[NT_OVERLAY_MAX_ITEMS] = {
+        { "header", { p->x, p->y, p->x + p->width, hm.bottom }, fmin(hm.tsize, fmax(9.0, 17.0 * k)) },
+        { "legend", plan.legend_box, plan.legend_fs },
+        { "parameters", plan.params_box, plan.params_fs },
+        { "wheels", plan.wheels_box, plan.legend_fs },
+    };
+    int n = 0;
+    for (int i = 0; i < NT_OVERLAY_MAX_ITEMS; i++) {
+        if (!(all[i].box.x0 < all[i].box.x1))
+            continue;
+        if (n < max)
+            dest[n] = all[i];
+        n++;
+    }
     *count = n;
     return NT_OK;
 }
@@ -575,8 +798,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     cairo_clip(cr);
     /* Sizes follow the pane's height (720 px = 1), with floors that keep 320 x 180 legible. */
     double k = p->height / 720.0;
-    double sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
-    double legend_fs = fmax(8.5, 16.0 * k);
+    double sub_fs = fmax(9.0, 17.0 * k), label_fs = label_font_size(p);
     double m = fmax(5.0, 18.0 * k);
     const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     const nt_color white = pal->text, grey = pal->text_dim;
@@ -621,11 +843,19 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
         }
     }
 
+    /* The boxes at the bottom first: the labels keep clear of them. */
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(cr, ov, p, &plan, why, sizeof why);
+    say_once(ov, p, why);
+
     /* Labels where the placer puts them; one set off from its anchor gets a thin leader (an
      * annotation also a dot at its point), each a halo in the background's colour behind it. */
     if (p->scene && p->scenario->view.show_labels) {
         label_place lp[NT_SCENE_MAX_LABELS];
-        int n = place_labels(cr, ov, p, label_fs, NULL, 0, lp);
+        nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
+        int n_taken = keep_clear_of(ov, &plan, taken);
+        int n = place_labels(cr, ov, p, label_fs, taken, n_taken, lp);
         for (int i = 0; i < n; i++) {
             if (!lp[i].drawn)
                 continue;
@@ -660,29 +890,27 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     }
 
     /* The wheels' true speeds, bottom right (their marks turn slower: scene.h). */
-    char wl[NT_MAX_WHEELS * 40];
-    if (p->height >= 300 && p->width >= 280 && nt_overlay_wheel_lines(p, wl, sizeof wl) > 0) {
-        int rows = 1;
-        for (const char *c = wl; *c; c++)
-            rows += *c == '\n';
-        double line = 1.45 * legend_fs;
-        double y = p->y + p->height - 28.0 * k - (rows - 1) * line;
-        set_font(ov, cr, false, legend_fs);
-        for (char *c = wl; c && *c; y += line) {
+    if (plan.wheels) {
+        double y = plan.wheel_last_y - (plan.wheel_rows - 1) * plan.line;
+        set_font(ov, cr, false, plan.legend_fs);
+        for (char *c = plan.wheel_text; c && *c; y += plan.line) {
             char *e = strchr(c, '\n');
             if (e)
                 *e = '\0';
-            outlined_text(cr, pal->halo, p->x + p->width - m - text_width(cr, c), y, c, grey, 2.0 * k);
+            outlined_text(cr, pal->halo, plan.wheel_right - text_width(cr, c), y, c, grey, 2.0 * k);
             c = e ? e + 1 : NULL;
         }
     }
-
-    /* Legend, bottom left, when the pane is big enough for it to be read. */
-    if (p->height >= 300 && p->width >= 280)
-        legend(cr, ov, p, k, legend_fs);
-    if (p->height >= 300 && p->width >= 280 && p->layout && p->layout->has_motion && !p->layout->lvlh
-        && p->scenario->view.show_params)
-        param_box(cr, ov, p, pal, k, fmax(8.5, 14.5 * k));
+    /* Legend, bottom left, in one column or two. */
+    for (int i = 0; plan.legend && i < plan.rows_n; i++) {
+        int col = i < plan.per_col ? 0 : 1, row = col ? i - plan.per_col : i;
+        legend_row_draw(cr, ov, pal, &plan.rows[i], plan.col_x[col], plan.first_y + row * plan.line, k, plan.legend_fs,
+                        true);
+    }
+    if (plan.params) {
+        double pw, ph;
+        param_box(cr, ov, p, pal, k, plan.params_fs, plan.params_box.x0, plan.params_box.y0, true, &pw, &ph);
+    }
 
     return nt_overlay_canvas_finish(cr, surf, err);
 }

@@ -269,29 +269,22 @@ nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas 
     return nt_plot_video_draw_captions_in(v, canvas, view, 0.14 * view.height, bottom, t, err);
 }
 
-nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
-                                         double top, double bottom, double t, nt_error *err)
+/* The captions visible at t on cr: each one's box (px, canvas) into boxes (at most max, *count
+ * of them), and drawn when draw is set. The fonts load on first use. */
+static nt_result captions_walk(nt_plot_video *v, cairo_t *cr, nt_plot_rect view, double top, double bottom, double t,
+                               bool draw, nt_overlay_box *boxes, int max, int *count, nt_error *err)
 {
-    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
-    if (!err)
-        err = &scratch;
-    if (!v || !canvas)
-        return nt_error_set(err, NT_ERR_INPUT, "captions: NULL plot video or canvas");
+    *count = 0;
     int shown[8], n = 0;
     for (int i = 0; i < v->captions.count && n < 8; i++)
         if (event_alpha(&v->captions.events[i], t, v->time_scale) > 0.0)
             shown[n++] = i;
     if (n == 0)
         return NT_OK;
-    cairo_surface_t *surf;
-    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
-    if (!cr)
-        return NT_ERR_NOMEM;
     if (!v->text.fonts[0]) {
         v->text.cr = cr;
         if (nt_plot_fonts_load(&v->text, err) != NT_OK) {
             v->text.cr = NULL;
-            nt_overlay_canvas_finish(cr, surf, NULL);
             return err->code;
         }
     }
@@ -320,6 +313,12 @@ nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canv
             double bh = 1.0 * s + 2.0 * pad, bw = w + 2.4 * pad;
             double x0 = view.x + 0.5 * (view.width - bw);
             double y0 = pos == NT_CAPTION_BOTTOM ? y - bh : y;
+            if (*count < max)
+                boxes[*count] = (nt_overlay_box){ x0, y0, x0 + bw, y0 + bh };
+            (*count)++;
+            y = pos == NT_CAPTION_BOTTOM ? y0 - 0.5 * pad : y0 + bh + 0.5 * pad;
+            if (!draw)
+                continue;
             double r = 0.35 * bh;
             nt_overlay_rounded_rect(cr, x0, y0, bw, bh, r);
             cairo_set_source_rgba(cr, 0.04, 0.05, 0.07, 0.78 * a);
@@ -334,9 +333,50 @@ nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canv
             cairo_set_source_rgba(cr, 0.97, 0.97, 0.98, a);
             nt_plot_text_draw(&v->text, NT_PLOT_FONT_BOLD, s, text, view.x + 0.5 * view.width, y0 + 0.5 * bh, 0.5,
                               0.5, 0.0);
-            y = pos == NT_CAPTION_BOTTOM ? y0 - 0.5 * pad : y0 + bh + 0.5 * pad;
         }
     }
     v->text.cr = NULL;
+    return NT_OK;
+}
+
+nt_result nt_plot_video_draw_captions_in(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
+                                         double top, double bottom, double t, nt_error *err)
+{
+    nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
+    if (!err)
+        err = &scratch;
+    if (!v || !canvas)
+        return nt_error_set(err, NT_ERR_INPUT, "captions: NULL plot video or canvas");
+    cairo_surface_t *surf;
+    cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
+    if (!cr)
+        return NT_ERR_NOMEM;
+    nt_overlay_box boxes[8];
+    int count;
+    nt_result res = captions_walk(v, cr, view, top, bottom, t, true, boxes, 8, &count, err);
+    if (res != NT_OK) {
+        nt_overlay_canvas_finish(cr, surf, NULL);
+        return res;
+    }
     return nt_overlay_canvas_finish(cr, surf, err);
+}
+
+nt_result nt_plot_video_caption_boxes(nt_plot_video *v, nt_plot_rect view, double top, double bottom, double t,
+                                      nt_overlay_box *dest, int max, int *count, nt_error *err)
+{
+    nt_error scratch = { 0 };
+    if (!err)
+        err = &scratch;
+    if (!v || !dest || !count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_caption_boxes: %s is NULL",
+                            !v ? "v" : !dest ? "dest" : "count");
+    *count = 0;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *cr = cairo_create(surf);
+    nt_result res = captions_walk(v, cr, view, top, bottom, t, false, dest, max, count, err);
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+    if (*count > max)
+        *count = max;
+    return res;
 }

@@ -329,9 +329,11 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     ts->count = 0;
     /* Under the body camera the traces ride with the hull: omega's body-frame path carried by
      * the pose drawn (the polhode, as seen from the body), and no spin-axis trace (that axis
-     * is fixed in the body: its tip would be a dot). */
+     * is fixed in the body: its tip would be a dot). The true attitude carries it, as it does
+     * omega's arrow, so that under view.magnify the trace still ends at the arrow's tip and
+     * stays where the layout framed it (the body camera turns with the true attitude). */
     bool riding = l->camera_kind == NT_VIEW_CAMERA_BODY;
-    nt_quat pose_now = nt_scene_body_pose(l, now);
+    nt_quat pose_now = l->lvlh ? nt_scene_body_pose(l, now) : now->q;
     double wscale = l->omega_max > 0.0 ? l->omega_length / l->omega_max : 0.0;
     /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
     int start = k1 - ((k1 - k0) / stride) * stride;
