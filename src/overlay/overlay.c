@@ -1,26 +1,23 @@
-/* nutate — the frame's text, drawn with Cairo over FreeType faces (src/core/fonts.c). */
+/* nutate — the frame's text, shaped by Pango (src/core/text.c) and drawn with Cairo. */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include <cairo-ft.h>
 #include <cairo.h>
 
 #include "nutate/overlay.h"
-#include "fonts.h"
 #include "overlay_internal.h"
+#include "text.h"
 
 /* ---------------------------------------------------------------- overlay */
 
 struct nt_overlay {
-    nt_theme theme;               /* the last pane's: the progress bar follows it */
-    cairo_font_face_t *regular;
-    cairo_font_face_t *bold;
-    cairo_font_options_t *options;
+    nt_theme theme;      /* the last pane's: the progress bar follows it */
+    nt_text *text;       /* Pango: shapes, measures and caches every text of the frame */
+    unsigned pen_flags;  /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
+    double pen_size;     /* px */
     /* The layout's notes already logged (FNV-1a of the text), so each is said once. */
     uint64_t said[16];
     int said_n;
@@ -38,8 +35,8 @@ nt_result nt_overlay_keep_clear(nt_overlay *ov, const nt_overlay_box *boxes, int
     return NT_OK;
 }
 
-/* Logs a note of the overlay layout's (what it folded or left out) once per overlay. */
-static void say_once(nt_overlay *ov, const nt_overlay_pane *p, const char *why)
+/* Logs a note of the overlay layout's (what it folded or left out) once per overlay and pane. */
+static void say_once(nt_overlay *ov, const nt_overlay_pane *p, nt_log_level level, const char *why)
 {
     if (!why[0])
         return;
@@ -55,7 +52,7 @@ static void say_once(nt_overlay *ov, const nt_overlay_pane *p, const char *why)
     ov->said[ov->said_n++ % 16] = h;
     if (ov->said_n > 16)
         ov->said_n = 16;
-    nt_log(NT_LOG_WARN, "%s: %s", name, why);
+    nt_log(level, "%s: %s", name, why);
 }
 
 nt_overlay_def nt_overlay_def_default(void)
@@ -71,23 +68,12 @@ nt_result nt_overlay_create(const nt_overlay_def *def, nt_overlay **out, nt_erro
     nt_overlay *ov = calloc(1, sizeof *ov);
     if (!ov)
         return nt_error_set(err, NT_ERR_NOMEM, "overlay: out of memory");
-    /* No hinting: glyph shapes and advances do not depend on the size grid, so text lays out
-     * the same everywhere. */
-    const int flags = FT_LOAD_NO_HINTING | FT_LOAD_NO_AUTOHINT;
-    ov->regular = def && def->font_path ? nt_fonts_face(def->font_path, flags, err) : nt_fonts_sans(false, flags, err);
-    if (!ov->regular) {
+    nt_result r = nt_text_create(def ? def->font_path : NULL, def ? def->bold_font_path : NULL, &ov->text, err);
+    if (r != NT_OK) {
         free(ov);
-        return err ? err->code : NT_ERR_INPUT;
+        return r;
     }
-    ov->bold = def && def->bold_font_path ? nt_fonts_face(def->bold_font_path, flags, NULL)
-                                          : nt_fonts_sans(true, flags, NULL);
-    if (!ov->bold)
-        ov->bold = ov->regular;
-    ov->options = cairo_font_options_create();
-    cairo_font_options_set_hint_style(ov->options, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(ov->options, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(ov->options, CAIRO_ANTIALIAS_GRAY);
-    cairo_font_options_set_subpixel_order(ov->options, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+    ov->pen_size = 12.0;
     *out = ov;
     return NT_OK;
 }
@@ -96,16 +82,21 @@ void nt_overlay_destroy(nt_overlay *ov)
 {
     if (!ov)
         return;
-    cairo_font_options_destroy(ov->options);
+    nt_text_destroy(ov->text);
     free(ov);
 }
 
-
-static void set_font(const nt_overlay *ov, cairo_t *cr, bool bold, double size)
+/* The public NT_OVERLAY_TEXT_* flags as the engine's. */
+static unsigned text_flags(unsigned f)
 {
-    cairo_set_font_face(cr, bold ? ov->bold : ov->regular);
-    cairo_set_font_size(cr, size);
-    cairo_set_font_options(cr, ov->options);
+    return (f & NT_OVERLAY_TEXT_BOLD ? NT_TEXT_BOLD : 0u) | (f & NT_OVERLAY_TEXT_MARKUP ? NT_TEXT_MARKUP : 0u);
+}
+
+/* The style of the texts that follow: flags NT_TEXT_BOLD, NT_TEXT_MARKUP; size px. */
+static void set_font(nt_overlay *ov, unsigned flags, double size)
+{
+    ov->pen_flags = flags;
+    ov->pen_size = size;
 }
 
 static void rgb(cairo_t *cr, nt_color c, double alpha)
@@ -113,111 +104,125 @@ static void rgb(cairo_t *cr, nt_color c, double alpha)
     cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
 }
 
-/* Text with a dark halo, so it reads on the hull as well as on the background: the glyphs
- * drawn dark at eight offsets around the spot, then in colour on top. show_text composites
- * cached glyph masks, several times cheaper than stroking the glyphs' outlines each frame. */
-static void outlined_text(cairo_t *cr, nt_color halo, double x, double y, const char *s, nt_color c, double outline)
+/* s in the pen's style, ended with "…" past max_w px (0: no limit). */
+static PangoLayout *pen_layout(nt_overlay *ov, const char *s, double max_w)
+{
+    return nt_text_layout(ov->text, s, ov->pen_size, ov->pen_flags, max_w, 0, 0);
+}
+
+static double text_width(nt_overlay *ov, const char *s)
+{
+    nt_text_extents e;
+    nt_text_layout_extents(pen_layout(ov, s, 0.0), &e);
+    return e.width;
+}
+
+/* s in the pen's style with its baseline's left end at (x, y), in the context's source. */
+static void show(cairo_t *cr, nt_overlay *ov, double x, double y, const char *s)
+{
+    nt_text_show(cr, pen_layout(ov, s, 0.0), x, y);
+}
+
+/* A layout with a dark halo, so it reads on the hull as well as on the background: the glyphs
+ * drawn dark at eight offsets around the spot, then in colour on top. Showing a laid-out text
+ * composites cached glyph masks, several times cheaper than stroking the glyphs' outlines. */
+static void outlined_layout(cairo_t *cr, PangoLayout *l, nt_color halo, double x, double y, nt_color c, double outline)
 {
     double o = fmax(0.75, 0.5 * outline);
     cairo_set_source_rgba(cr, halo.r, halo.g, halo.b, halo.a);
     for (int k = 0; k < 8; k++) {
         double a = k * 0.785398163397448;
-        cairo_move_to(cr, x + o * cos(a), y + o * sin(a));
-        cairo_show_text(cr, s);
+        nt_text_show(cr, l, x + o * cos(a), y + o * sin(a));
     }
     rgb(cr, c, 1.0);
-    cairo_move_to(cr, x, y);
-    cairo_show_text(cr, s);
+    nt_text_show(cr, l, x, y);
 }
 
-/* Shrinks the font (down to 70 %) and then drops characters (UTF-8 aware, adding an ellipsis)
- * until the text fits max_w px. */
-static void fit_text(cairo_t *cr, const nt_overlay *ov, bool bold, double size, const char *in, double max_w,
-                     char *out, size_t out_size)
+static void outlined_text(cairo_t *cr, nt_overlay *ov, nt_color halo, double x, double y, const char *s, nt_color c,
+                          double outline)
 {
-    snprintf(out, out_size, "%s", in);
-    cairo_text_extents_t e;
-    set_font(ov, cr, bold, size);
-    cairo_text_extents(cr, out, &e);
-    if (e.x_advance <= max_w)
-        return;
-    double s2 = fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / e.x_advance));  /* never under 9 px */
-    set_font(ov, cr, bold, s2);
-    cairo_text_extents(cr, out, &e);
-    size_t n = strlen(out);
-    while (e.x_advance > max_w && n > 0) {
-        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
-        if (n + 4 > out_size)
-            continue;
-        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
-        cairo_text_extents(cr, out, &e);
+    outlined_layout(cr, pen_layout(ov, s, 0.0), halo, x, y, c, outline);
+}
+
+/* Shrinks the pen (down to 70 %) until s fits max_w px; what still does not fit is ended with
+ * "…" by Pango. Returns the layout, and its width in *w. */
+static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const char *s, double max_w, double *w)
+{
+    set_font(ov, flags, size);
+    double w0 = text_width(ov, s);
+    PangoLayout *l = NULL;
+    if (w0 <= max_w) {
+        l = pen_layout(ov, s, 0.0);
+    } else {
+        set_font(ov, flags, fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / w0)));  /* never under 9 px */
+        l = pen_layout(ov, s, text_width(ov, s) > max_w ? max_w : 0.0);
     }
-}
-
-/* Cuts text (UTF-8 aware) until it fits max_w px at the current font, ending it with "…". */
-static void truncate_text(cairo_t *cr, char *out, size_t out_size, double max_w)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, out, &e);
-    size_t n = strlen(out);
-    while (e.x_advance > max_w && n > 0) {
-        do { n--; } while (n > 0 && ((unsigned char)out[n] & 0xC0) == 0x80);
-        while (n > 0 && out[n - 1] == ' ')
-            n--;
-        if (n + 4 > out_size)
-            continue;
-        memcpy(out + n, "\xe2\x80\xa6", 4); /* … */
-        cairo_text_extents(cr, out, &e);
-    }
-}
-
-static double text_width(cairo_t *cr, const char *s)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s, &e);
-    return e.x_advance;
+    nt_text_extents e;
+    nt_text_layout_extents(l, &e);
+    *w = e.width;
+    return l;
 }
 
 /* The title in what room there is: as it is; else one size step smaller (85 %); else two lines
  * at that size, broken at the last space that lets the first line fit room1 (the second may
- * use room2, the pane's width below the time); only then cut with "…". Returns the lines. */
-static int fit_title(cairo_t *cr, const nt_overlay *ov, double size, const char *in, double room1, double room2,
-                     char *l1, char *l2, size_t n, double *size_out)
+ * use room2, the pane's width below the time); only then cut with "…". Titles are Pango markup
+ * (drawn as written when they are not): the break is a byte of the plain text, each line keeps
+ * its part of the markup's attributes. Sets h's lines as ranges of the plain text. */
+typedef struct title_fit {
+    int lines;
+    double size;               /* px */
+    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
+    double room1, room2;       /* px: each line's ellipsis width (0: none) */
+} title_fit;
+
+static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
 {
-    snprintf(l1, n, "%s", in);
-    l2[0] = '\0';
-    *size_out = size;
-    set_font(ov, cr, true, size);
-    if (text_width(cr, l1) <= room1)
-        return 1;
+    const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
+    *f = (title_fit){ .lines = 1, .size = size };
+    set_font(ov, flags, size);
+    if (text_width(ov, in) <= room1)
+        return;
     double s2 = fmax(fmin(size, 9.0), 0.85 * size);  /* never under 9 px */
-    *size_out = s2;
-    set_font(ov, cr, true, s2);
-    if (text_width(cr, l1) <= room1)
-        return 1;
+    f->size = s2;
+    set_font(ov, flags, s2);
+    if (text_width(ov, in) <= room1)
+        return;
+    char plain[2 * NT_TEXT_MAX + 8];
+    snprintf(plain, sizeof plain, "%s", nt_text_plain(ov->text, in, flags));
     /* A break before "(" reads best ("Retrograde precession / (oblate body, C > A)"). */
-    size_t len = strlen(in), cut = 0, paren = 0;
-    for (size_t i = 1; i < len && i < n; i++) {
-        if (in[i] != ' ')
+    size_t len = strlen(plain), cut = 0, paren = 0;
+    for (size_t i = 1; i < len; i++) {
+        if (plain[i] != ' ')
             continue;
-        char head[NT_TEXT_MAX + 8];
-        snprintf(head, sizeof head, "%.*s", (int)i, in);
-        if (text_width(cr, head) > room1)
+        nt_text_extents e;
+        nt_text_layout_extents(nt_text_layout(ov->text, in, s2, flags, 0.0, 0, i), &e);
+        if (e.width > room1)
             break;
         cut = i;
-        if (in[i + 1] == '(')
+        if (plain[i + 1] == '(')
             paren = i;
     }
     if (paren > 0)
         cut = paren;
     if (cut == 0) {
-        truncate_text(cr, l1, n, room1);
-        return 1;
+        f->room1 = room1;
+        return;
     }
-    snprintf(l1, n, "%.*s", (int)cut, in);
-    snprintf(l2, n, "%s", in + cut + 1);
-    truncate_text(cr, l2, n, room2);
-    return 2;
+    f->lines = 2;
+    f->cut = cut + 1;
+    f->room1 = room1;
+    f->room2 = room2;
+}
+
+/* Line i (0, 1) of a fitted title. */
+static PangoLayout *title_line(nt_overlay *ov, const char *title, const title_fit *f, int i)
+{
+    const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
+    if (f->lines == 1)
+        return nt_text_layout(ov->text, title, f->size, flags, f->room1, 0, 0);
+    size_t len = strlen(nt_text_plain(ov->text, title, flags));
+    return i == 0 ? nt_text_layout(ov->text, title, f->size, flags, f->room1, 0, f->cut - 1)
+                  : nt_text_layout(ov->text, title, f->size, flags, f->room2, f->cut, len);
 }
 
 /* The legend's rows: what the pane shows, most important first (the cones' rows are the first
@@ -252,7 +257,7 @@ static int legend_rows(const nt_overlay_pane *p, legend_row *rows)
 
 /* One legend row with its baseline's left end at (x, y): a swatch, the symbol, the words.
  * With draw false only measured. Returns its width, px. */
-static double legend_row_draw(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, const legend_row *r, double x,
+static double legend_row_draw(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, const legend_row *r, double x,
                               double y, double k, double fs, bool draw)
 {
     double sw = 22.0 * k;
@@ -304,40 +309,40 @@ static double legend_row_draw(cairo_t *cr, const nt_overlay *ov, const nt_palett
     }
     double tx = x + sw + 8.0 * k;
     if (r->kind < 2) {
-        set_font(ov, cr, true, fs);
+        set_font(ov, NT_TEXT_BOLD, fs);
         if (draw)
-            outlined_text(cr, pal->halo, tx, y, r->sym, r->kind == 0 ? pal->h : pal->omega, 2.0 * k);
-        tx += text_width(cr, r->sym) + 0.4 * fs;
+            outlined_text(cr, ov, pal->halo, tx, y, r->sym, r->kind == 0 ? pal->h : pal->omega, 2.0 * k);
+        tx += text_width(ov, r->sym) + 0.4 * fs;
     } else if (r->kind == 2) {
         for (int a = 0; a < 3; a++) {
             const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
-            set_font(ov, cr, true, fs);
+            set_font(ov, NT_TEXT_BOLD, fs);
             if (draw)
-                outlined_text(cr, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
-            tx += text_width(cr, s) + 0.25 * fs;
+                outlined_text(cr, ov, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
+            tx += text_width(ov, s) + 0.25 * fs;
         }
         tx += 0.15 * fs;
     }
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     if (draw)
-        outlined_text(cr, pal->halo, tx, y, r->text, pal->text, 2.0 * k);
-    return tx + text_width(cr, r->text) - x;
+        outlined_text(cr, ov, pal->halo, tx, y, r->text, pal->text, 2.0 * k);
+    return tx + text_width(ov, r->text) - x;
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
  * "+00.0°", so the line holds still while the values change. */
-static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
+static void draw_rpy(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
                      nt_color c, double k)
 {
     static const char *names[3] = { "roll", "pitch", "yaw" };
-    set_font(ov, cr, false, fs);
-    double slot = text_width(cr, "+00.0\xc2\xb0"), gap = 1.0 * fs;
+    set_font(ov, 0, fs);
+    double slot = text_width(ov, "+00.0\xc2\xb0"), gap = 1.0 * fs;
     for (int i = 0; i < 3; i++) {
         char num[32];
         snprintf(num, sizeof num, "%+.1f\xc2\xb0", nt_vec3_get(rpy, i) * 180.0 / NT_PI);
-        outlined_text(cr, pal->halo, x, y, names[i], c, 2.5 * k + 0.5);
-        x += text_width(cr, names[i]) + 0.2 * fs;
-        outlined_text(cr, pal->halo, x + slot - text_width(cr, num), y, num, pal->text, 2.5 * k + 0.5);
+        outlined_text(cr, ov, pal->halo, x, y, names[i], c, 2.5 * k + 0.5);
+        x += text_width(ov, names[i]) + 0.2 * fs;
+        outlined_text(cr, ov, pal->halo, x + slot - text_width(ov, num), y, num, pal->text, 2.5 * k + 0.5);
         x += slot + gap;
     }
 }
@@ -345,7 +350,7 @@ static void draw_rpy(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, d
 /* The parameter box, bottom right: the closed forms of the axisymmetric motion at t = 0
  * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
  * the name left, the value right-aligned. */
-static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
+static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
                       double fs, double x0, double y0, bool draw, double *w_out, double *h_out)
 {
     const nt_scene_layout *l = p->layout;
@@ -363,14 +368,14 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     snprintf(val[5], sizeof val[5], "%.3f rad/s", mo->precession_rate);
     snprintf(val[6], sizeof val[6], "%s precession", mo->type == NT_PRECESSION_DIRECT ? "direct"
                                                      : mo->type == NT_PRECESSION_RETROGRADE ? "retrograde" : "no");
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     double name_w = 0.0, val_w = 0.0;
     for (int i = 0; i < 6; i++) {
-        name_w = fmax(name_w, text_width(cr, names[i]));
-        val_w = fmax(val_w, text_width(cr, val[i]));
+        name_w = fmax(name_w, text_width(ov, names[i]));
+        val_w = fmax(val_w, text_width(ov, val[i]));
     }
-    set_font(ov, cr, true, fs);
-    double last_w = text_width(cr, val[6]);
+    set_font(ov, NT_TEXT_BOLD, fs);
+    double last_w = text_width(ov, val[6]);
     double pad = 0.6 * fs, gap = 1.0 * fs, line = 1.38 * fs;
     double w = fmax(name_w + gap + val_w, last_w) + 2.0 * pad, h = 7.0 * line + 0.9 * pad;
     *w_out = w;
@@ -385,19 +390,16 @@ static void param_box(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *
     cairo_set_line_width(cr, fmax(1.0, 1.2 * k));
     cairo_stroke(cr);
     double y = y0 + pad + 0.85 * fs;
-    set_font(ov, cr, false, fs);
+    set_font(ov, 0, fs);
     for (int i = 0; i < 6; i++, y += line) {
         rgb(cr, pal->text_dim, 1.0);
-        cairo_move_to(cr, x0 + pad, y);
-        cairo_show_text(cr, names[i]);
+        show(cr, ov, x0 + pad, y, names[i]);
         rgb(cr, pal->text, 1.0);
-        cairo_move_to(cr, x0 + w - pad - text_width(cr, val[i]), y);
-        cairo_show_text(cr, val[i]);
+        show(cr, ov, x0 + w - pad - text_width(ov, val[i]), y, val[i]);
     }
-    set_font(ov, cr, true, fs);
+    set_font(ov, NT_TEXT_BOLD, fs);
     rgb(cr, mo->type == NT_PRECESSION_RETROGRADE ? pal->cone[NT_CONE_BODY] : pal->cone[NT_CONE_SPACE], 1.0);
-    cairo_move_to(cr, x0 + pad, y);
-    cairo_show_text(cr, val[6]);
+    show(cr, ov, x0 + pad, y, val[6]);
 }
 
 static double label_font_size(const nt_overlay_pane *p)
@@ -407,13 +409,14 @@ static double label_font_size(const nt_overlay_pane *p)
 
 /* Where the header's text goes: the time, the title in one or two lines, the subtitle. */
 typedef struct header_metrics {
-    char time[64], l1[NT_TEXT_MAX + 8], l2[NT_TEXT_MAX + 8];
-    double time_w, tsize, base, sub_y;  /* px; base and sub_y are canvas baselines */
-    int lines;
+    char time[64];
+    char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
+    title_fit fit;                      /* its lines and size */
+    double time_w, base, sub_y;         /* px; base and sub_y are canvas baselines */
     double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
 
-static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
+static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
 {
     double k = p->height / 720.0;
     double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(9.0, 17.0 * k), m = fmax(5.0, 18.0 * k);
@@ -423,15 +426,18 @@ static void measure_header(cairo_t *cr, const nt_overlay *ov, const nt_overlay_p
     nt_overlay_pane last = *p;
     last.t = fmax(p->t, p->duration);
     nt_overlay_time_text(&last, h->time, sizeof h->time);
-    set_font(ov, cr, false, sub_fs * 1.15);
-    double widest = text_width(cr, h->time);
+    set_font(ov, 0, sub_fs * 1.15);
+    double widest = text_width(ov, h->time);
     nt_overlay_time_text(p, h->time, sizeof h->time);
-    h->time_w = text_width(cr, h->time);
+    h->time_w = text_width(ov, h->time);
     h->base = p->y + m + title_fs * 0.8;
-    const char *title = p->scenario->title[0] ? p->scenario->title : p->scenario->name;
+    if (p->scenario->title[0])
+        snprintf(h->title, sizeof h->title, "%s", p->scenario->title);
+    else
+        nt_markup_escape(p->scenario->name, h->title, sizeof h->title);
     double room = p->width - 3.0 * m - fmax(widest, h->time_w);
-    h->lines = fit_title(cr, ov, title_fs, title, room, p->width - 2.0 * m, h->l1, h->l2, sizeof h->l1, &h->tsize);
-    h->sub_y = h->base + (h->lines - 1) * 1.15 * h->tsize + 1.5 * sub_fs;
+    fit_title(ov, title_fs, h->title, room, p->width - 2.0 * m, &h->fit);
+    h->sub_y = h->base + (h->fit.lines - 1) * 1.15 * h->fit.size + 1.5 * sub_fs;
     /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
     h->bottom = h->sub_y + 0.24 * 1.1 * sub_fs + 2.5 * k + 0.5;
 }
@@ -440,12 +446,8 @@ double nt_overlay_header_bottom(nt_overlay *ov, const nt_overlay_pane *p)
 {
     if (!ov || !p || !p->scenario)
         return 0.0;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
+    measure_header(ov, p, &hm);
     return hm.bottom - p->y;
 }
 
@@ -500,23 +502,23 @@ typedef struct overlay_plan {
     int rows_n, cols, per_col;          /* legend rows drawn, columns, rows in the first column */
     double col_x[2], first_y;           /* px: columns' left edges, the first row's baseline */
     bool legend, params, wheels;
+    bool small;                         /* a pane under 280 x 300 px: none of them, by rule */
     char wheel_text[NT_MAX_WHEELS * 40];
     int wheel_rows;
     double wheel_right, wheel_last_y;   /* px: right edge, last row's baseline */
     nt_overlay_box legend_box, params_box, wheels_box;  /* px, canvas; x0 > x1 when not drawn */
 } overlay_plan;
 
-static double legend_width(cairo_t *cr, const nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from,
+static double legend_width(nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from,
                            int to)
 {
     double w = 0.0;
     for (int i = from; i < to; i++)
-        w = fmax(w, legend_row_draw(cr, ov, pal, &o->rows[i], 0.0, 0.0, o->k, o->legend_fs, false));
+        w = fmax(w, legend_row_draw(NULL, ov, pal, &o->rows[i], 0.0, 0.0, o->k, o->legend_fs, false));
     return w;
 }
 
-static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, overlay_plan *o, char *why,
-                         size_t why_n)
+static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan *o, char *why, size_t why_n)
 {
     memset(o, 0, sizeof *o);
     why[0] = '\0';
@@ -536,6 +538,7 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
     bool want_wheels = nt_overlay_wheel_lines(p, o->wheel_text, sizeof o->wheel_text) > 0;
     if (p->height < 300 || p->width < 280) {
         /* Text of 9 px and more leaves no room for the geometry in a smaller pane. */
+        o->small = true;
         if (all > 0 || want_params || want_wheels)
             snprintf(why, why_n, "%dx%d px: the legend%s left out (a pane under 280x300 px keeps its room for the view)",
                      p->width, p->height, want_params ? ", the parameter box" : "");
@@ -544,9 +547,9 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
     /* The right column's boxes. */
     double pw = 0.0, ph = 0.0, ww = 0.0, wh = 0.0;
     if (want_params)
-        param_box(cr, ov, p, pal, k, o->params_fs, 0.0, 0.0, false, &pw, &ph);
+        param_box(NULL, ov, p, pal, k, o->params_fs, 0.0, 0.0, false, &pw, &ph);
     if (want_wheels) {
-        set_font(ov, cr, false, o->legend_fs);
+        set_font(ov, 0, o->legend_fs);
         o->wheel_rows = 1;
         char tmp[sizeof o->wheel_text];
         snprintf(tmp, sizeof tmp, "%s", o->wheel_text);
@@ -556,7 +559,7 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
                 *e = '\0';
                 o->wheel_rows++;
             }
-            ww = fmax(ww, text_width(cr, c));
+            ww = fmax(ww, text_width(ov, c));
             c = e ? e + 1 : NULL;
         }
         wh = (o->wheel_rows - 1) * o->line + 1.05 * o->legend_fs;
@@ -574,8 +577,8 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
         int n = tries[t].rows, cols = n > 1 ? tries[t].cols : 1;
         int per = (n + cols - 1) / cols;
         double lw = n == 0 ? 0.0
-                  : cols == 1 ? legend_width(cr, ov, pal, o, 0, n)
-                              : legend_width(cr, ov, pal, o, 0, per) + gap + legend_width(cr, ov, pal, o, per, n);
+                  : cols == 1 ? legend_width(ov, pal, o, 0, n)
+                              : legend_width(ov, pal, o, 0, per) + gap + legend_width(ov, pal, o, per, n);
         double lh = n == 0 ? 0.0 : (per - 1) * o->line + 1.05 * o->legend_fs;
         bool p_on = want_params && tries[t].params, w_on = want_wheels && tries[t].wheels;
         double rw = fmax(p_on ? pw : 0.0, w_on ? ww : 0.0);
@@ -593,7 +596,7 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
             o->wheels = w_on;
             double x = p->x + mx;
             o->col_x[0] = x;
-            o->col_x[1] = x + legend_width(cr, ov, pal, o, 0, per) + gap;
+            o->col_x[1] = x + legend_width(ov, pal, o, 0, per) + gap;
             o->first_y = bottom - (per - 1) * o->line;
             if (o->legend)
                 o->legend_box = (nt_overlay_box){ x, o->first_y - 0.8 * o->legend_fs, x + lw, bottom + 0.25 * o->legend_fs };
@@ -632,7 +635,7 @@ static void plan_overlay(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pan
 
 /* What labels keep clear of beside the scene: the overlay's boxes and the pane's keep_clear
  * (nt_overlay_keep_clear's). Returns the count put in dest. */
-static int keep_clear_of(const nt_overlay *ov, const overlay_plan *plan, nt_overlay_box *dest)
+static int keep_clear_of(nt_overlay *ov, const overlay_plan *plan, nt_overlay_box *dest)
 {
     int n = 0;
     dest[n++] = plan->legend_box;
@@ -644,23 +647,24 @@ static int keep_clear_of(const nt_overlay *ov, const overlay_plan *plan, nt_over
 }
 
 typedef struct label_place {
-    bool drawn, bold, leader;
+    bool drawn, leader;
+    unsigned flags;        /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
     double x, y, size;     /* px: baseline start, font size */
     double ax, ay;         /* px: the anchor, where a leader line ends */
-    nt_overlay_box box;    /* px, ink box */
+    nt_overlay_box box;    /* px: Pango's logical box (advance x line height) */
     int crossings;         /* arrow shafts its box crosses (0 unless no spot was clear) */
 } label_place;
 
 /* The labels, placed by the label placer (overlay_labels.c) clear of each other, the arrow
  * shafts, the overlay's own boxes (extra, may be NULL) and the frame's edges, below the header.
  * Short symbols (h, ω) bold at label_fs, words smaller and regular, never under 9 px. */
-static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane *p, double label_fs,
+static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs,
                         const nt_overlay_box *extra, int extra_n, label_place *lp)
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
+    measure_header(ov, p, &hm);
     nt_ov_obstacles obs = { 0 };
     nt_ov_obstacles_of_scene(p, &obs);
     double edge = fmax(2.0, 4.0 * p->height / 720.0);
@@ -680,15 +684,17 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
         if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy) || sx < 0.0 || sy < 0.0
             || sx > p->width || sy > p->height)
             continue;
-        bool word = strlen(l->text) > 3;
-        q->bold = !word;
+        /* Annotations are the user's markup; the scene's own labels are plain text. */
+        q->flags = l->leader ? NT_TEXT_MARKUP : 0;
+        bool word = strlen(nt_text_plain(ov->text, l->text, q->flags)) > 3;
+        q->flags |= word ? 0 : NT_TEXT_BOLD;
         q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : fmax(9.0, label_fs);
         q->ax = sx + p->x;
         q->ay = sy + p->y;
-        set_font(ov, cr, q->bold, q->size);
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, l->text, &e);
-        in[m] = (nt_ov_label_in){ q->ax, q->ay, e.x_bearing, e.y_bearing, e.width, e.height, q->size, l->leader };
+        /* The box placed is the text's logical one (advance x line height, from its top). */
+        nt_text_extents e;
+        nt_text_measure(ov->text, l->text, q->size, q->flags, &e);
+        in[m] = (nt_ov_label_in){ q->ax, q->ay, 0.0, -e.ascent, e.width, e.height, q->size, l->leader };
         idx[m++] = i;
     }
     nt_ov_label_out out[NT_SCENE_MAX_LABELS];
@@ -706,20 +712,27 @@ static int place_labels(cairo_t *cr, const nt_overlay *ov, const nt_overlay_pane
     return n;
 }
 
+/* The labels of the pane as drawn: placed clear of the overlay's own boxes and the keep-clear ones. */
+static int placed_labels(nt_overlay *ov, const nt_overlay_pane *p, label_place *lp)
+{
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(ov, p, &plan, why, sizeof why);
+    nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
+    int n_taken = keep_clear_of(ov, &plan, taken);
+    return place_labels(ov, p, label_font_size(p), taken, n_taken, lp);
+}
+
 int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_box *boxes, int max)
 {
     if (!ov || !p || !boxes)
         return 0;
-    if (!p->scene)
+    if (!p->scene || !p->scenario)
         return 0;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     label_place lp[NT_SCENE_MAX_LABELS];
-    int n = place_labels(cr, ov, p, label_font_size(p), NULL, 0, lp);
+    int n = placed_labels(ov, p, lp);
     for (int i = 0; i < n && i < max; i++)
         boxes[i] = lp[i].box;
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
     return n < max ? n : max;
 }
 
@@ -732,19 +745,10 @@ nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay
     *count = 0;
     if (!p->scene || !p->scenario)
         return NT_OK;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     label_place lp[NT_SCENE_MAX_LABELS];
-    overlay_plan plan;
-    char why[256];
-    plan_overlay(cr, ov, p, &plan, why, sizeof why);
-    nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
-    int n_taken = keep_clear_of(ov, &plan, taken);
-    int n = place_labels(cr, ov, p, label_font_size(p), taken, n_taken, lp);
+    int n = placed_labels(ov, p, lp);
     for (int i = 0; i < n && i < max; i++)
         dest[i] = (nt_overlay_label_info){ lp[i].box, lp[i].size, lp[i].ax, lp[i].ay, lp[i].leader, lp[i].crossings };
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
     *count = n;
     return NT_OK;
 }
@@ -758,18 +762,14 @@ nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
     *count = 0;
     if (!p->scenario)
         return NT_OK;
-    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(surf);
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
+    measure_header(ov, p, &hm);
     overlay_plan plan;
     char why[256];
-    plan_overlay(cr, ov, p, &plan, why, sizeof why);
-    cairo_destroy(cr);
-    cairo_surface_destroy(surf);
+    plan_overlay(ov, p, &plan, why, sizeof why);
     double k = p->height / 720.0;
     nt_overlay_item all[NT_OVERLAY_MAX_ITEMS] = {
-        { "header", { p->x, p->y, p->x + p->width, hm.bottom }, fmin(hm.tsize, fmax(9.0, 17.0 * k)) },
+        { "header", { p->x, p->y, p->x + p->width, hm.bottom }, fmin(hm.fit.size, fmax(9.0, 17.0 * k)) },
         { "legend", plan.legend_box, plan.legend_fs },
         { "parameters", plan.params_box, plan.params_fs },
         { "wheels", plan.wheels_box, plan.legend_fs },
@@ -812,25 +812,24 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
 
     /* Time, top right: DejaVu's digits share one advance, so the text does not jitter. */
     header_metrics hm;
-    measure_header(cr, ov, p, &hm);
-    set_font(ov, cr, false, sub_fs * 1.15);
-    outlined_text(cr, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
+    measure_header(ov, p, &hm);
+    set_font(ov, 0, sub_fs * 1.15);
+    outlined_text(cr, ov, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
-    char fitted[NT_TEXT_MAX + 8];
-    set_font(ov, cr, true, hm.tsize);
-    outlined_text(cr, pal->halo, p->x + m, hm.base, hm.l1, white, 3.0 * k + 0.5);
-    if (hm.lines == 2)
-        outlined_text(cr, pal->halo, p->x + m, hm.base + 1.15 * hm.tsize, hm.l2, white, 3.0 * k + 0.5);
+    outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 0), pal->halo, p->x + m, hm.base, white, 3.0 * k + 0.5);
+    if (hm.fit.lines == 2)
+        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.base + 1.15 * hm.fit.size,
+                        white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
     /* What the picture is not (magnified, slowed), under the time, right-aligned, in the
      * colour of the time so it is not missed; the subtitle keeps what room is left. */
     double note_room = 0.0;
     char note[128];
     if (nt_overlay_view_note(p, note, sizeof note) > 0) {
-        fit_text(cr, ov, false, sub_fs, note, 0.6 * (p->width - 2.0 * m), fitted, sizeof fitted);
-        double nw = text_width(cr, fitted);
-        outlined_text(cr, pal->halo, p->x + p->width - m - nw, sub_y, fitted, white, 2.5 * k + 0.5);
+        double nw;
+        PangoLayout *l = fit_text(ov, 0, sub_fs, note, 0.6 * (p->width - 2.0 * m), &nw);
+        outlined_layout(cr, l, pal->halo, p->x + p->width - m - nw, sub_y, white, 2.5 * k + 0.5);
         note_room = nw + m;
     }
     if (p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene) {
@@ -838,16 +837,17 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     } else {
         char pbuf[128];
         if (nt_overlay_subtitle(p, pbuf, sizeof pbuf) > 0) {
-            fit_text(cr, ov, false, sub_fs, pbuf, p->width - 2.0 * m - note_room, fitted, sizeof fitted);
-            outlined_text(cr, pal->halo, p->x + m, sub_y, fitted, grey, 2.5 * k + 0.5);
+            double pw;
+            PangoLayout *l = fit_text(ov, 0, sub_fs, pbuf, p->width - 2.0 * m - note_room, &pw);
+            outlined_layout(cr, l, pal->halo, p->x + m, sub_y, grey, 2.5 * k + 0.5);
         }
     }
 
     /* The boxes at the bottom first: the labels keep clear of them. */
     overlay_plan plan;
     char why[256];
-    plan_overlay(cr, ov, p, &plan, why, sizeof why);
-    say_once(ov, p, why);
+    plan_overlay(ov, p, &plan, why, sizeof why);
+    say_once(ov, p, plan.small ? NT_LOG_INFO : NT_LOG_WARN, why);
 
     /* Labels where the placer puts them; one set off from its anchor gets a thin leader (an
      * annotation also a dot at its point), each a halo in the background's colour behind it. */
@@ -855,11 +855,11 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
         label_place lp[NT_SCENE_MAX_LABELS];
         nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
         int n_taken = keep_clear_of(ov, &plan, taken);
-        int n = place_labels(cr, ov, p, label_fs, taken, n_taken, lp);
+        int n = place_labels(ov, p, label_fs, taken, n_taken, lp);
         for (int i = 0; i < n; i++) {
             if (!lp[i].drawn)
                 continue;
-            set_font(ov, cr, lp[i].bold, lp[i].size);
+            set_font(ov, lp[i].flags, lp[i].size);
             const nt_scene_label *sl = &p->scene->labels[i];
             double f = fmin(fmax((lp[i].y - p->y) / fmax(1.0, p->height), 0.0), 1.0);
             nt_color bt = p->scene->background_top, bb = p->scene->background_bottom;
@@ -885,19 +885,19 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
                     cairo_fill(cr);
                 }
             }
-            outlined_text(cr, bg, lp[i].x, lp[i].y, sl->text, sl->color, 3.0 * k + 1.2);
+            outlined_text(cr, ov, bg, lp[i].x, lp[i].y, sl->text, sl->color, 3.0 * k + 1.2);
         }
     }
 
     /* The wheels' true speeds, bottom right (their marks turn slower: scene.h). */
     if (plan.wheels) {
         double y = plan.wheel_last_y - (plan.wheel_rows - 1) * plan.line;
-        set_font(ov, cr, false, plan.legend_fs);
+        set_font(ov, 0, plan.legend_fs);
         for (char *c = plan.wheel_text; c && *c; y += plan.line) {
             char *e = strchr(c, '\n');
             if (e)
                 *e = '\0';
-            outlined_text(cr, pal->halo, plan.wheel_right - text_width(cr, c), y, c, grey, 2.0 * k);
+            outlined_text(cr, ov, pal->halo, plan.wheel_right - text_width(ov, c), y, c, grey, 2.0 * k);
             c = e ? e + 1 : NULL;
         }
     }
@@ -947,11 +947,33 @@ static uint8_t unpremultiply(unsigned v, unsigned a)
     return (uint8_t)(u > 255u ? 255u : u);
 }
 
+nt_result nt_overlay_text_measure(nt_overlay *ov, const char *utf8, double size_px, unsigned flags,
+                                  nt_overlay_text_extents *out, nt_error *err)
+{
+    if (!ov || !utf8 || !out)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: %s is NULL", !ov ? "ov" : !utf8 ? "utf8" : "out");
+    if (!(size_px > 0.0) || !isfinite(size_px))
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: size %g px is not positive", size_px);
+    nt_text_extents e;
+    nt_text_measure(ov->text, utf8, size_px, text_flags(flags), &e);
+    *out = (nt_overlay_text_extents){ .width = e.width, .height = e.height, .ascent = e.ascent,
+                                      .ink = { e.ink_x0, e.ink_y0, e.ink_x1, e.ink_y1 } };
+    return NT_OK;
+}
+
 nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
                                const char *utf8, nt_color color, nt_error *err)
 {
     if (!ov || !img || !utf8)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
+    return nt_overlay_text_rgba_flags(ov, img, x, y, size_px, utf8, 0, color, err);
+}
+
+nt_result nt_overlay_text_rgba_flags(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
+                                     const char *utf8, unsigned flags, nt_color color, nt_error *err)
+{
+    if (!ov || !img || !utf8)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba_flags: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
     size_t stride = (size_t)img->width * 4;
     uint8_t *buf = malloc(stride * (size_t)img->height);
     if (!buf)
@@ -975,10 +997,9 @@ nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y
         free(buf);
         return NT_ERR_INTERNAL;
     }
-    set_font(ov, cr, false, size_px);
+    set_font(ov, text_flags(flags), size_px);
     rgb(cr, color, 1.0);
-    cairo_move_to(cr, x, y);
-    cairo_show_text(cr, utf8);
+    show(cr, ov, x, y, utf8);
     nt_result drawn = nt_overlay_canvas_finish(cr, surf, err);
     if (drawn != NT_OK) {
         free(buf);
