@@ -1,8 +1,9 @@
 # The lecture figure's layout, checked through `still --layout-json` for every preset at three
 # instants (a tenth, a half and nine tenths of its run) and three sizes (1280x720, 960x540,
-# 640x360): every label drawn lies inside the frame and below the header band, and no label
-# overlaps another. Labels crossing an arrow's shaft and text under 9 px are measured and
-# reported (the label placer of issue 17's item 1 is to bring those to zero; not asserted yet).
+# 640x360): every label drawn lies inside the frame and below the header band, no label
+# overlaps another, none is crossed by an arrow's shaft (origin to tip, as drawn), and none is
+# set in under 9 px; the overlay's blocks (header, legend, parameter box, wheels' speeds) lie
+# inside the frame, apart from each other and from the labels, none set in under 9 px.
 set -eu
 : "${NUTATE:?NUTATE must name the nutate binary}"
 tmp=$(mktemp -d)
@@ -45,6 +46,19 @@ for p in presets:
             where = "%s t=%.3g %dx%d" % (p, f * dur, w, h)
             for pane in doc["panes"]:
                 labels = pane["labels"]
+                items = pane.get("overlay", [])
+                for i, it in enumerate(items):
+                    b = it["box"]
+                    if b[0] < -0.5 or b[1] < -0.5 or b[2] > w + 0.5 or b[3] > h + 0.5:
+                        fails.append("%s: %s outside the frame %s" % (where, it["name"], b))
+                    if it["size"] < 9.0:
+                        fails.append("%s: %s set in %.2f px (under 9)" % (where, it["name"], it["size"]))
+                    for o in items[i + 1:]:
+                        if meet(b, o["box"]):
+                            fails.append("%s: %s and %s overlap" % (where, it["name"], o["name"]))
+                    for l in labels:
+                        if it["name"] != "header" and meet(b, l["box"]):
+                            fails.append("%s: label %r over the %s" % (where, l["text"], it["name"]))
                 top = pane["header"][3] if "header" in pane else pane["view"][1]
                 for i, l in enumerate(labels):
                     b = l["box"]
@@ -56,10 +70,13 @@ for p in presets:
                     for m in labels[i + 1:]:
                         if meet(b, m["box"]):
                             fails.append("%s: labels %r and %r overlap" % (where, l["text"], m["text"]))
+                    if l.get("size", 0) < 9.0:
+                        fails.append("%s: label %r set in %.2f px (under 9)" % (where, l["text"], l.get("size", 0)))
                     for a in pane["arrows"]:
                         if crosses(b, a["segment"]):
                             crossings += 1
-print("%d frames, %d labels; %d label/arrow crossings measured (not asserted)" % (frames, checked, crossings))
+                            fails.append("%s: arrow %r crosses label %r" % (where, a["name"], l["text"]))
+print("%d frames, %d labels; %d label/arrow crossings" % (frames, checked, crossings))
 for x in fails[:40]:
     print("FAILED:", x)
 sys.exit(1 if fails else 0)

@@ -329,9 +329,11 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     ts->count = 0;
     /* Under the body camera the traces ride with the hull: omega's body-frame path carried by
      * the pose drawn (the polhode, as seen from the body), and no spin-axis trace (that axis
-     * is fixed in the body: its tip would be a dot). */
+     * is fixed in the body: its tip would be a dot). The true attitude carries it, as it does
+     * omega's arrow, so that under view.magnify the trace still ends at the arrow's tip and
+     * stays where the layout framed it (the body camera turns with the true attitude). */
     bool riding = l->camera_kind == NT_VIEW_CAMERA_BODY;
-    nt_quat pose_now = nt_scene_body_pose(l, now);
+    nt_quat pose_now = l->lvlh ? nt_scene_body_pose(l, now) : now->q;
     double wscale = l->omega_max > 0.0 ? l->omega_length / l->omega_max : 0.0;
     /* Keep the newest sample (k1) whatever the stride, so the trace reaches the arrow tip. */
     int start = k1 - ((k1 - k0) / stride) * stride;
@@ -395,17 +397,6 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
 #define CONE_GENERATORS 6    /* generator lines drawn on each cone */
 #define ARC_SEGMENTS 24
 #define CONE_POINTS (NT_CONE_COUNT * 2 * (CONE_RIM + CONE_GENERATORS) + 4 + 2 * 2 * ARC_SEGMENTS)
-
-/* The unit vector along hint's part perpendicular to the unit a (another axis if hint is along a). */
-static nt_vec3 perpendicular(nt_vec3 a, nt_vec3 hint)
-{
-    nt_vec3 p = nt_vec3_sub(hint, nt_vec3_scale(a, nt_vec3_dot(a, hint)));
-    if (nt_vec3_norm(p) < 1e-6) {
-        nt_vec3 other = fabs(a.x) < 0.9 ? (nt_vec3){ 1, 0, 0 } : (nt_vec3){ 0, 1, 0 };
-        p = nt_vec3_sub(other, nt_vec3_scale(a, nt_vec3_dot(a, other)));
-    }
-    return nt_vec3_normalize(p);
-}
 
 /* The point of cone c at azimuth phi (rad) from e1 about its axis, at distance f slant from the apex. */
 static nt_vec3 cone_point(const nt_scene_cone *c, nt_vec3 e1, nt_vec3 e2, double phi, double f)
@@ -474,7 +465,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l), pal->cone[NT_CONE_NUTATION] };
     /* Generators start from a direction fixed where the cone is: the body's for the body cone
      * (they turn with the hull, so the rolling shows), inertial x for the other two. */
-    nt_vec3 ref_body = nt_quat_rotate(pose, perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
+    nt_vec3 ref_body = nt_quat_rotate(pose, nt_vec3_perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
     const float fill_alpha[NT_CONE_COUNT] = { 0.20f, 0.20f, 0.07f };
     for (int k = 0; k < NT_CONE_COUNT; k++) {
         nt_scene_cone *c = &s->cones[k];
@@ -486,7 +477,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
         name_mesh(add_mesh(s, NT_MESH_CONE, nt_vec3_zero(), nt_quat_z_to(c->axis), (nt_vec3){ radius, radius, height },
                            with_alpha(c->color, fill_alpha[k]), NT_PATTERN_NONE, true),
                   (const char *const[]){ "cone.body", "cone.space", "cone.nutation" }[k], 0);
-        nt_vec3 e1 = perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
+        nt_vec3 e1 = nt_vec3_perpendicular(c->axis, k == NT_CONE_BODY ? ref_body : (nt_vec3){ 1, 0, 0 });
         nt_vec3 e2 = nt_vec3_cross(c->axis, e1);
         nt_scene_line_set *rim = add_line_set(s, p, with_alpha(c->color, 0.95f));
         if (!rim)
@@ -607,7 +598,7 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)
         return;
-    nt_vec3 e1 = perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
+    nt_vec3 e1 = nt_vec3_perpendicular(hd, (nt_vec3){ 1, 0, 0 }), e2 = nt_vec3_cross(hd, e1);
     for (int i = 0; i < POINSOT_RIM; i++)
         for (int j = 0; j < 2; j++) {
             double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
@@ -680,8 +671,10 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     if (!smp->has_orbit || !(rn > 0.0))
         return;
     double k = 0.14 * rn / l->body_size;
-    int m0 = s->mesh_count, a0 = s->arrow_count;
-    add_hull(l, sc, smp, smp->q, s);
+    int m0 = s->mesh_count, a0 = s->arrow_count, l0 = s->label_count;
+    add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s); /* magnified as the caption says */
+    for (int i = l0; i < s->label_count; i++) /* the marks' names go with them */
+        s->labels[i].anchor = nt_vec3_madd(smp->r, s->labels[i].anchor, k);
     for (int i = m0; i < s->mesh_count; i++) {
         s->meshes[i].position = nt_vec3_madd(smp->r, s->meshes[i].position, k);
         s->meshes[i].scale = nt_vec3_scale(s->meshes[i].scale, k);
