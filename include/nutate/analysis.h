@@ -28,23 +28,23 @@ extern "C" {
 #endif
 
 typedef struct nt_analysis {
-    const nt_scenario *sc;     /* the scenario analysed (borrowed: it must outlive the analysis) */
-    nt_mass_props mp;          /* the whole system, about its CM, body frame */
-    nt_mat3 hull_inertia;      /* kg m^2, about the hull CM, body frame */
-    nt_vec3 omega;             /* rad/s, inertial rate at t = 0, body frame */
-    nt_vec3 h_wheels;          /* N m s, the wheels' momentum relative to the hull, body frame */
+    const nt_scenario *sc; /* the scenario analysed (borrowed: it must outlive the analysis) */
+    nt_mass_props mp;      /* the whole system, about its CM, body frame */
+    nt_mat3 hull_inertia;  /* kg m^2, about the hull CM, body frame */
+    nt_vec3 omega;         /* rad/s, inertial rate at t = 0, body frame */
+    nt_vec3 h_wheels;      /* N m s, the wheels' momentum relative to the hull, body frame */
     nt_spin_analysis spin;
-    bool rigid_torque_free;    /* no wheel momentum, damper, control or gravity gradient */
-    bool has_elliptic;         /* rigid torque-free: elliptic is set */
+    bool rigid_torque_free; /* no wheel momentum, damper, control or gravity gradient */
+    bool has_elliptic;      /* rigid torque-free: elliptic is set */
     nt_elliptic_motion elliptic;
-    bool has_gg;               /* an orbit: body_to_lvlh and gg are set */
-    nt_quat body_to_lvlh;      /* the attitude as flown at t = 0 */
+    bool has_gg;          /* an orbit: body_to_lvlh and gg are set */
+    nt_quat body_to_lvlh; /* the attitude as flown at t = 0 */
     nt_gg_analysis gg;
-    nt_jitter_estimate jitter; /* the closed form: .present when a wheel has an imbalance and the
+    nt_jitter_estimate jitter;    /* the closed form: .present when a wheel has an imbalance and the
                                 * craft is free or held inertially */
     nt_jitter_estimate jitter_lr; /* the linear response: .present when a wheel has an imbalance */
-    bool controlled;           /* a controller acts: the torque-free closed forms do not apply */
-    nt_event_list events;      /* found in a simulated run when asked for (else empty) */
+    bool controlled;              /* a controller acts: the torque-free closed forms do not apply */
+    nt_event_list events;         /* found in a simulated run when asked for (else empty) */
 } nt_analysis;
 
 /* Analyses sc (validated). With an orbit, omega relative to LVLH and the attitude relative to
@@ -58,8 +58,7 @@ NT_API void nt_analysis_destroy(nt_analysis *a);
  * attitude relative to LVLH (body to LVLH), both from the model's initial state so that the
  * orbit's conventions have one source (src/sim/model.c); without an orbit omega is
  * sc->initial.omega and the attitude the identity (there is no LVLH). */
-NT_API nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh,
-                                         nt_error *err);
+NT_API nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat *body_to_lvlh, nt_error *err);
 
 /* Which principal axis the spin is about: "major", "minor", "intermediate" (a rigid body's spin
  * is stable about the major and the minor axis only) or "spherical" (all moments equal, to 1e-9

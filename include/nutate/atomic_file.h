@@ -28,12 +28,12 @@ extern "C" {
 #define NT_OUTPUT_PATH_MAX 4096
 
 typedef struct nt_output_target {
-    char path[NT_OUTPUT_PATH_MAX];   /* where the bytes go: the path given, or a link's final target */
-    char canon[NT_OUTPUT_PATH_MAX];  /* realpath of its directory + its name (for comparisons) */
-    bool direct;                     /* written in place (device, FIFO, descriptor): no temporary */
-    bool fifo;                       /* a FIFO: opening it waits for a reader */
-    int fd;                          /* the descriptor an fd alias names (/dev/stdout: 1), else -1 */
-    bool exists;                     /* dev and ino are valid */
+    char path[NT_OUTPUT_PATH_MAX];  /* where the bytes go: the path given, or a link's final target */
+    char canon[NT_OUTPUT_PATH_MAX]; /* realpath of its directory + its name (for comparisons) */
+    bool direct;                    /* written in place (device, FIFO, descriptor): no temporary */
+    bool fifo;                      /* a FIFO: opening it waits for a reader */
+    int fd;                         /* the descriptor an fd alias names (/dev/stdout: 1), else -1 */
+    bool exists;                    /* dev and ino are valid */
     unsigned long long dev, ino;
 } nt_output_target;
 
@@ -64,11 +64,11 @@ NT_API nt_result nt_output_copy_to(const char *staged, const nt_output_target *t
 NT_API nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err);
 
 typedef struct nt_atomic_file {
-    FILE *fp;            /* open for writing ("wb") after nt_atomic_file_open */
-    char path[1024];     /* the target as given (for messages) */
-    char temp[1100];     /* the temporary beside it; "" when direct */
-    char dest[1024];     /* where commit renames the temporary (a link's target) */
-    bool direct;         /* fp writes the target itself (device, FIFO, descriptor) */
+    FILE *fp;        /* open for writing ("wb") after nt_atomic_file_open */
+    char path[1024]; /* the target as given (for messages) */
+    char temp[1100]; /* the temporary beside it; "" when direct */
+    char dest[1024]; /* where commit renames the temporary (a link's target) */
+    bool direct;     /* fp writes the target itself (device, FIFO, descriptor) */
 } nt_atomic_file;
 
 /* Makes a temporary path beside `path` (".NAME.tmp-PID-N") into temp (size >= 1100). */

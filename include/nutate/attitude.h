@@ -21,7 +21,9 @@ extern "C" {
 #endif
 
 /* An Euler sequence as three axis indices 0..2 (axis 1 is index 0). */
-typedef struct nt_euler_seq { int i, j, k; } nt_euler_seq;
+typedef struct nt_euler_seq {
+    int i, j, k;
+} nt_euler_seq;
 
 /* Parses "313", "123", ...; returns false for anything that is not one of the 12 valid sequences. */
 /* The rotation taking +z onto the unit vector a (a mesh's axis onto a direction): about z x a

@@ -38,12 +38,12 @@ NT_API double nt_csv_row_time(long k, long rows, double duration, double rate);
 
 /* A whole run written as CSV (`nutate simulate`, src/output/csv_run.c). */
 typedef struct nt_csv_run_def {
-    const nt_scenario *sc;          /* validated, not a composite */
-    double rate;                    /* Hz: rows at t = k / rate, and at the duration */
-    const char *path;               /* written whole or not at all (nutate/atomic_file.h);
+    const nt_scenario *sc;    /* validated, not a composite */
+    double rate;              /* Hz: rows at t = k / rate, and at the duration */
+    const char *path;         /* written whole or not at all (nutate/atomic_file.h);
                                      * NULL: to `stream` as the rows come */
-    FILE *stream;                   /* with path NULL; default stdout */
-    int (*should_stop)(void);       /* NULL: never; nonzero after a row: NT_ERR_INTERRUPTED */
+    FILE *stream;             /* with path NULL; default stdout */
+    int (*should_stop)(void); /* NULL: never; nonzero after a row: NT_ERR_INTERRUPTED */
     void (*progress)(long row, double t, double duration, void *user); /* NULL: none; every row */
     void *user;
 } nt_csv_run_def;

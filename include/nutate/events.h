@@ -36,27 +36,27 @@ typedef enum nt_event_kind {
     NT_EVENT_WHEEL_FULL_SPEED
 } nt_event_kind;
 
-NT_API const char *nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption", "wheel_full_speed" */
+NT_API const char *
+nt_event_kind_name(nt_event_kind k); /* "flip", "nutation_45", "flat_spin", "caption", "wheel_full_speed" */
 
 #define NT_EVENT_TEXT_MAX 256 /* bytes of an event's text, its terminator included (a caption's) */
 
 typedef struct nt_event {
-    double t;                 /* s of simulated time */
+    double t; /* s of simulated time */
     nt_event_kind kind;
     char text[NT_EVENT_TEXT_MAX]; /* UTF-8, what a caption says */
-    double duration;          /* s of simulated time a [caption.N] holds; 0: the default hold */
-    int position;             /* where its caption sits: nt_caption_position (bottom for events) */
+    double duration;              /* s of simulated time a [caption.N] holds; 0: the default hold */
+    int position;                 /* where its caption sits: nt_caption_position (bottom for events) */
 } nt_event;
 
 typedef struct nt_event_list {
     int count;
-    nt_event *events;         /* malloc'd, in time order */
+    nt_event *events; /* malloc'd, in time order */
 } nt_event_list;
 
 /* The physics events of a run of `model` sampled in `traj`, in time order. dest is replaced.
  * NT_ERR_NOMEM. */
-NT_API nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest,
-                                nt_error *err);
+NT_API nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest, nt_error *err);
 /* Appends one event (text cut to NT_EVENT_TEXT_MAX bytes); the list is out of time order until
  * nt_event_list_sort. NT_ERR_NOMEM. */
 NT_API nt_result nt_event_list_add(nt_event_list *list, double t, nt_event_kind kind, const char *text, nt_error *err);

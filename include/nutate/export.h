@@ -10,17 +10,17 @@
 #define NUTATE_EXPORT_H
 
 #if defined(_WIN32) || defined(__CYGWIN__)
-#  if defined(NUTATE_BUILDING_SHARED)
-#    define NT_API __declspec(dllexport)
-#  elif defined(NUTATE_SHARED)
-#    define NT_API __declspec(dllimport)
-#  else
-#    define NT_API
-#  endif
-#elif defined(__GNUC__) || defined(__clang__)
-#  define NT_API __attribute__((visibility("default")))
+#if defined(NUTATE_BUILDING_SHARED)
+#define NT_API __declspec(dllexport)
+#elif defined(NUTATE_SHARED)
+#define NT_API __declspec(dllimport)
 #else
-#  define NT_API
+#define NT_API
+#endif
+#elif defined(__GNUC__) || defined(__clang__)
+#define NT_API __attribute__((visibility("default")))
+#else
+#define NT_API
 #endif
 
 #endif

@@ -30,14 +30,14 @@ extern "C" {
 #define NT_FIGURE_MAX_SCENARIOS 64
 
 typedef struct nt_figure_def {
-    const nt_scenario *scenarios;  /* validated, borrowed until nt_figure_create returns */
-    int scenario_count;            /* 1 .. NT_FIGURE_MAX_SCENARIOS */
-    const nt_plot_kind *panels;    /* top to bottom; NULL or 0 of them: nt_figure_default_panels */
-    int panel_count;               /* at most NT_PLOT_MAX_PANELS */
-    double rate;                   /* samples per simulated s; 0: nt_figure_sample_count's rule */
-    const char *title;             /* NULL: composite_title, else the scenario's title or name */
-    const char *composite_title;   /* a composite's own title, or NULL */
-    double width, height;          /* px (PNG) or pt (SVG, PDF); 0: from the other at 16:10, taller
+    const nt_scenario *scenarios; /* validated, borrowed until nt_figure_create returns */
+    int scenario_count;           /* 1 .. NT_FIGURE_MAX_SCENARIOS */
+    const nt_plot_kind *panels;   /* top to bottom; NULL or 0 of them: nt_figure_default_panels */
+    int panel_count;              /* at most NT_PLOT_MAX_PANELS */
+    double rate;                  /* samples per simulated s; 0: nt_figure_sample_count's rule */
+    const char *title;            /* NULL: composite_title, else the scenario's title or name */
+    const char *composite_title;  /* a composite's own title, or NULL */
+    double width, height;         /* px (PNG) or pt (SVG, PDF); 0: from the other at 16:10, taller
                                     * beyond four panels; both 0: 1600 px (PNG) or 800 pt wide */
 } nt_figure_def;
 

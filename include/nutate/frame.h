@@ -37,11 +37,11 @@ extern "C" {
 #endif
 
 typedef struct nt_frame_def {
-    int width, height;         /* px; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT, negative: NT_ERR_INPUT */
-    int msaa_samples;          /* 0 = 4 */
-    bool no_overlay;           /* true: 3-D scene only (no text) */
-    const char *shader_dir;    /* NULL: the shaders embedded at build time */
-    nt_gl_backend gl_backend;  /* NT_GL_AUTO (0): EGL, else OSMesa (render.h) */
+    int width, height;        /* px; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT, negative: NT_ERR_INPUT */
+    int msaa_samples;         /* 0 = 4 */
+    bool no_overlay;          /* true: 3-D scene only (no text) */
+    const char *shader_dir;   /* NULL: the shaders embedded at build time */
+    nt_gl_backend gl_backend; /* NT_GL_AUTO (0): EGL, else OSMesa (render.h) */
 } nt_frame_def;
 
 /* 1280 x 720 (NT_FRAME_DEFAULT_WIDTH x _HEIGHT), 4x MSAA, with the overlay, the embedded
@@ -60,8 +60,8 @@ NT_API const char *nt_frame_renderer_info(const nt_frame_renderer *r);
 NT_API nt_gl_backend nt_frame_renderer_backend(const nt_frame_renderer *r);
 /* Renders all panes (1..8) at time t (s) into dest (created by the call when dest->pixels is
  * NULL, else it must be width x height). t outside the trajectory clamps to its ends. */
-NT_API nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
-                                 nt_image *dest, nt_error *err);
+NT_API nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t, nt_image *dest,
+                                 nt_error *err);
 /* Writes where the last frame rendered put things, as JSON (atomic; `still --layout-json`):
  * {"width", "height", "t", "panes": [{"view": [x0, y0, x1, y1], "plots" (when shown),
  * "header", "footer", "labels": [{"text", "box", "leader"}], "arrows": [{"name", "segment":

@@ -28,8 +28,8 @@ extern "C" {
 
 typedef struct nt_json {
     FILE *f;
-    int depth;                           /* open objects and arrays */
-    bool first[NT_JSON_MAX_DEPTH + 1];   /* no comma before the next member at this depth */
+    int depth;                         /* open objects and arrays */
+    bool first[NT_JSON_MAX_DEPTH + 1]; /* no comma before the next member at this depth */
 } nt_json;
 
 /* A writer to f at depth 0. */
@@ -49,8 +49,8 @@ NT_API void nt_json_num(nt_json *j, const char *key, double v);
 NT_API void nt_json_int(nt_json *j, const char *key, int v);
 NT_API void nt_json_bool(nt_json *j, const char *key, bool v);
 NT_API void nt_json_str(nt_json *j, const char *key, const char *s);
-NT_API void nt_json_vec(nt_json *j, const char *key, nt_vec3 v);        /* [x, y, z] */
-NT_API void nt_json_mat(nt_json *j, const char *key, nt_mat3 m);        /* rows: [[..], [..], [..]] */
+NT_API void nt_json_vec(nt_json *j, const char *key, nt_vec3 v); /* [x, y, z] */
+NT_API void nt_json_mat(nt_json *j, const char *key, nt_mat3 m); /* rows: [[..], [..], [..]] */
 
 #ifdef __cplusplus
 }

@@ -27,8 +27,8 @@ extern "C" {
 /* NT_ERR_INPUT "WHAT: VALUE UNIT is over the limit of LIMIT (ADVICE, or --no-limits)" when
  * value > limit; NT_OK otherwise. what, unit and advice are text for the message only: each
  * may be NULL (left out). */
-NT_API nt_result nt_limit_check(const char *what, long long value, long long limit, const char *unit, const char *advice,
-                                nt_error *err);
+NT_API nt_result nt_limit_check(const char *what, long long value, long long limit, const char *unit,
+                                const char *advice, nt_error *err);
 
 #ifdef __cplusplus
 }

@@ -56,11 +56,11 @@ NT_API void nt_system_mass_props(const nt_physics_def *p, nt_mass_props *dest);
  * (or a solid cylinder when two moments are equal), with the dimensions in m and the
  * orientation of its principal axes. */
 typedef struct nt_equivalent_shape {
-    nt_shape shape;     /* NT_SHAPE_BOX or NT_SHAPE_CYLINDER (or the given shape) */
-    nt_vec3 size;       /* m, box extents along the shape axes */
-    double radius;      /* m */
-    double length;      /* m */
-    nt_mat3 axes;       /* rows: the shape's x, y, z axes in the body frame */
+    nt_shape shape; /* NT_SHAPE_BOX or NT_SHAPE_CYLINDER (or the given shape) */
+    nt_vec3 size;   /* m, box extents along the shape axes */
+    double radius;  /* m */
+    double length;  /* m */
+    nt_mat3 axes;   /* rows: the shape's x, y, z axes in the body frame */
 } nt_equivalent_shape;
 NT_API void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest);
 

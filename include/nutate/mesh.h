@@ -13,13 +13,15 @@
 extern "C" {
 #endif
 
-enum { NT_MESH_HEAD = NT_MESH_KIND_COUNT, /* arrow head, closed cone: base radius 1 at z = 0, apex at z = 1 */
-       NT_MESH_SHAFT,                      /* arrow shaft: NT_MESH_CYLINDER with fewer segments */
-       NT_MESH_ALL_COUNT };
+enum {
+    NT_MESH_HEAD = NT_MESH_KIND_COUNT, /* arrow head, closed cone: base radius 1 at z = 0, apex at z = 1 */
+    NT_MESH_SHAFT,                     /* arrow shaft: NT_MESH_CYLINDER with fewer segments */
+    NT_MESH_ALL_COUNT
+};
 
 typedef struct nt_mesh_data {
-    float *vertices;  /* 6 floats a vertex: position (m, unit mesh) and unit normal */
-    int count;        /* vertices */
+    float *vertices; /* 6 floats a vertex: position (m, unit mesh) and unit normal */
+    int count;       /* vertices */
     int capacity;
 } nt_mesh_data;
 

@@ -17,7 +17,7 @@ extern "C" {
 typedef struct nt_pane {
     const nt_scenario *scenario;
     const nt_model *model;
-    const nt_trajectory *trajectory;  /* sampled from t = 0; frames at t use samples up to t */
+    const nt_trajectory *trajectory; /* sampled from t = 0; frames at t use samples up to t */
 } nt_pane;
 
 /* The animation's time scale: simulated s per video s, `view_time_scale` when positive, else 1
@@ -27,8 +27,8 @@ NT_API double nt_video_time_scale(double duration, double view_time_scale);
 /* The one clock of the panes shown together in a video or still: every pane's view, overlay,
  * plots and captions run on it. */
 typedef struct nt_video_clock {
-    double duration;    /* s of simulated time: the longest pane's */
-    double time_scale;  /* simulated s per video s, nt_video_time_scale(duration, the first pane's
+    double duration;   /* s of simulated time: the longest pane's */
+    double time_scale; /* simulated s per video s, nt_video_time_scale(duration, the first pane's
                          * view.time_scale that is set) */
 } nt_video_clock;
 

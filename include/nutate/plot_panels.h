@@ -32,27 +32,28 @@ extern "C" {
 /* The columns of one run, each `count` long, in the panels' units (deg, rpm). */
 typedef struct nt_plot_data {
     int count;
-    double *t;                          /* s */
-    double *omega[3];                   /* rad/s, body frame */
-    double *nutation;                   /* deg */
-    double *h_rel, *e_rel;              /* |h|/|h0| - 1, E/E0 - 1 (NaN when the start is 0) */
-    double *h, *e;                      /* N m s, J */
-    double *wheel[NT_MAX_WHEELS];       /* rpm, relative to the hull */
-    double *rpy[3];                     /* deg, 1-2-3 from LVLH; a wrap breaks the line (NaN) */
+    double *t;                    /* s */
+    double *omega[3];             /* rad/s, body frame */
+    double *nutation;             /* deg */
+    double *h_rel, *e_rel;        /* |h|/|h0| - 1, E/E0 - 1 (NaN when the start is 0) */
+    double *h, *e;                /* N m s, J */
+    double *wheel[NT_MAX_WHEELS]; /* rpm, relative to the hull */
+    double *rpy[3];               /* deg, 1-2-3 from LVLH; a wrap breaks the line (NaN) */
     int wheels;
     bool orbit;
     /* imbalance jitter: the simulated attitude error, the linear-response estimate (any controller)
      * at the simulated wheel angles, the bounds (2-point horizontal lines over the run) */
     bool jitter;
     double *att[3], *lin_omega[3], *lin_att[3];
-    double *omega_err[3];               /* rad/s, with jitter: omega relative to the controller's
+    double *omega_err[3]; /* rad/s, with jitter: omega relative to the controller's
                                          * reference rate (= omega holding inertially; the LVLH
                                          * frame's rate taken out holding LVLH) */
     double bound_t[2], bound_omega[3][2][2], bound_att[3][2][2]; /* [axis][+/-][point] */
 } nt_plot_data;
 
 /* From a trajectory of `sc` (its samples in time order). NT_ERR_NOMEM. */
-NT_API nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj, nt_plot_data *dest, nt_error *err);
+NT_API nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj, nt_plot_data *dest,
+                                      nt_error *err);
 NT_API void nt_plot_data_destroy(nt_plot_data *d);
 
 /* Panels and their series for the figure module: one run gives a colour per component; several

@@ -44,12 +44,11 @@ NT_API const char *nt_gl_backend_name(nt_gl_backend b);
  * The library reads NUTATE_GL only here: a renderer uses the backend of its definition. */
 NT_API nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err);
 
-
 typedef struct nt_renderer_def {
-    int width, height;       /* px, whole frame; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT (nt_frame_size_resolve) */
-    int msaa_samples;        /* 0 = 4; 1 = no multisampling; clamped to GL_MAX_SAMPLES */
-    const char *shader_dir;  /* NULL: embedded shaders; else reads DIR/<stem>.glsl */
-    nt_gl_backend backend;   /* NT_GL_AUTO (the default): EGL, else OSMesa */
+    int width, height;      /* px, whole frame; 0: NT_FRAME_DEFAULT_WIDTH x _HEIGHT (nt_frame_size_resolve) */
+    int msaa_samples;       /* 0 = 4; 1 = no multisampling; clamped to GL_MAX_SAMPLES */
+    const char *shader_dir; /* NULL: embedded shaders; else reads DIR/<stem>.glsl */
+    nt_gl_backend backend;  /* NT_GL_AUTO (the default): EGL, else OSMesa */
 } nt_renderer_def;
 
 NT_API nt_renderer_def nt_renderer_def_default(void);

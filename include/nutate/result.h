@@ -21,13 +21,13 @@ extern "C" {
 
 typedef enum nt_result {
     NT_OK = 0,
-    NT_ERR_INPUT,    /* bad input: scenario, argument, unreadable input file, unwritable output path (exit 2) */
-    NT_ERR_IO,       /* disk failure while running (exit 3) */
-    NT_ERR_GL,       /* rendering context or GL failure (exit 3) */
-    NT_ERR_ENCODE,   /* encoder or muxer failure (exit 3) */
-    NT_ERR_NOMEM,    /* out of memory (exit 3) */
-    NT_ERR_NUMERIC,  /* integrator failure: step size underflow, non-finite state (exit 3) */
-    NT_ERR_INTERNAL, /* a bug: should never happen (exit 3) */
+    NT_ERR_INPUT,      /* bad input: scenario, argument, unreadable input file, unwritable output path (exit 2) */
+    NT_ERR_IO,         /* disk failure while running (exit 3) */
+    NT_ERR_GL,         /* rendering context or GL failure (exit 3) */
+    NT_ERR_ENCODE,     /* encoder or muxer failure (exit 3) */
+    NT_ERR_NOMEM,      /* out of memory (exit 3) */
+    NT_ERR_NUMERIC,    /* integrator failure: step size underflow, non-finite state (exit 3) */
+    NT_ERR_INTERNAL,   /* a bug: should never happen (exit 3) */
     NT_ERR_INTERRUPTED /* stopped on request (nt_sim_set_cancel: a signal), nothing finished
                         * (exit 130; the command uses 128 + the signal's number) */
 } nt_result;
@@ -51,9 +51,9 @@ typedef struct nt_error {
  * "…". */
 NT_API nt_result nt_error_set(nt_error *err, nt_result code, const char *fmt, ...)
 #if defined(__GNUC__)
-           __attribute__((format(printf, 3, 4)))
+    __attribute__((format(printf, 3, 4)))
 #endif
-           ;
+    ;
 NT_API nt_result nt_error_setv(nt_error *err, nt_result code, const char *fmt, va_list ap);
 #ifdef __clang_analyzer__
 /* For the static analyzer (scripts/check-tidy), which does not see into result.c: the call
@@ -72,9 +72,9 @@ NT_API int nt_utf8_sequence(const unsigned char *s, size_t avail);
 /* Prepends "prefix: " to an existing message (for adding context upwards). */
 NT_API void nt_error_prefix(nt_error *err, const char *fmt, ...)
 #if defined(__GNUC__)
-           __attribute__((format(printf, 2, 3)))
+    __attribute__((format(printf, 2, 3)))
 #endif
-           ;
+    ;
 
 /* Short name of a result code, e.g. "bad input". */
 NT_API const char *nt_result_string(nt_result r);
@@ -85,9 +85,9 @@ typedef void (*nt_log_fn)(nt_log_level level, const char *message, void *user);
 NT_API void nt_log_set_callback(nt_log_fn fn, void *user);
 NT_API void nt_log(nt_log_level level, const char *fmt, ...)
 #if defined(__GNUC__)
-           __attribute__((format(printf, 2, 3)))
+    __attribute__((format(printf, 2, 3)))
 #endif
-           ;
+    ;
 
 #ifdef __cplusplus
 }

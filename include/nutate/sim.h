@@ -22,26 +22,26 @@ extern "C" {
 
 /* The state of the whole system at one instant, with the derived quantities of the CSV. */
 typedef struct nt_sample {
-    double t;                 /* s */
-    nt_quat q;                /* body to inertial */
-    nt_vec3 omega;            /* rad/s, hull relative to inertial, body frame */
-    nt_vec3 h;                /* N m s, total angular momentum about the system CM, inertial frame */
-    nt_vec3 p;                /* N s, total linear momentum, inertial frame: the sum of every
+    double t;        /* s */
+    nt_quat q;       /* body to inertial */
+    nt_vec3 omega;   /* rad/s, hull relative to inertial, body frame */
+    nt_vec3 h;       /* N m s, total angular momentum about the system CM, inertial frame */
+    nt_vec3 p;       /* N s, total linear momentum, inertial frame: the sum of every
                                * part's m v (hull, each wheel), = mass x CM velocity */
-    double energy;            /* J, kinetic energy relative to the system CM (rotation of every
+    double energy;   /* J, kinetic energy relative to the system CM (rotation of every
                                * part, and the translation of the hull and the wheels about it) */
-    double nutation;          /* rad, angle between h and the spin axis */
+    double nutation; /* rad, angle between h and the spin axis */
     int wheel_count;
     double wheel_speed[NT_MAX_WHEELS]; /* rad/s, relative to the hull */
     double wheel_angle[NT_MAX_WHEELS]; /* rad */
     bool has_orbit;
-    nt_vec3 r;                /* m, inertial position of the system CM */
-    nt_vec3 v;                /* m/s, inertial velocity of the system CM */
-    nt_vec3 rpy;              /* rad, roll pitch yaw: 1-2-3 from LVLH to body */
-    double wheel_work;        /* J, work of the wheels' internal torques since t = 0:
+    nt_vec3 r;          /* m, inertial position of the system CM */
+    nt_vec3 v;          /* m/s, inertial velocity of the system CM */
+    nt_vec3 rpy;        /* rad, roll pitch yaw: 1-2-3 from LVLH to body */
+    double wheel_work;  /* J, work of the wheels' internal torques since t = 0:
                                * integral of sum_k u_k Omega_k (motor, control, friction) */
-    double damper_loss;       /* J, energy the damper dissipated since t = 0 */
-    nt_vec3 hull_cm;          /* m, the hull CM relative to the system CM, inertial frame
+    double damper_loss; /* J, energy the damper dissipated since t = 0 */
+    nt_vec3 hull_cm;    /* m, the hull CM relative to the system CM, inertial frame
                                * (moves with statically imbalanced wheels; else constant in body) */
 } nt_sample;
 
@@ -81,9 +81,9 @@ NT_API nt_vec3 nt_control_reference_rate(const nt_physics_def *p, const nt_sampl
 NT_API double nt_control_transient(const nt_physics_def *p);
 
 typedef struct nt_sim_stats {
-    long steps;       /* accepted steps */
-    long rejected;    /* rejected steps */
-    long rhs_evals;   /* right-hand-side evaluations */
+    long steps;     /* accepted steps */
+    long rejected;  /* rejected steps */
+    long rhs_evals; /* right-hand-side evaluations */
 } nt_sim_stats;
 
 typedef struct nt_sim nt_sim;
@@ -118,7 +118,7 @@ NT_API nt_sim_stats nt_sim_get_stats(const nt_sim *sim);
 /* A run sampled at t_k = k * dt, k = 0 .. count-1. */
 typedef struct nt_trajectory {
     int count;
-    double dt;           /* s */
+    double dt; /* s */
     nt_sample *samples;
 } nt_trajectory;
 

@@ -43,7 +43,7 @@ typedef struct nt_study_def {
     const char *default_scenario; /* default "direct-vs-retrograde" */
     const char *const *sets;      /* "section.key=value" overrides, applied in order */
     int set_count;
-    double duration;              /* s; > 0: replaces every scenario's duration */
+    double duration; /* s; > 0: replaces every scenario's duration */
 } nt_study_def;
 
 NT_API nt_study_def nt_study_def_default(void);
@@ -112,11 +112,11 @@ NT_API nt_result nt_study_video_frames(const nt_study *s, int fps, bool no_limit
  * hashed into def->md5 and queued on def->video (either may be NULL); stops at the first error,
  * or with NT_ERR_INTERRUPTED when def->should_stop returns nonzero before a frame. */
 typedef struct nt_study_render_def {
-    int fps;                        /* frames per second of the video clock */
-    long first, last;               /* the frames to render */
-    struct nt_video_writer *video;  /* nutate/video.h */
-    struct nt_framemd5 *md5;        /* nutate/framemd5.h */
-    int (*should_stop)(void);       /* NULL: never */
+    int fps;                                             /* frames per second of the video clock */
+    long first, last;                                    /* the frames to render */
+    struct nt_video_writer *video;                       /* nutate/video.h */
+    struct nt_framemd5 *md5;                             /* nutate/framemd5.h */
+    int (*should_stop)(void);                            /* NULL: never */
     void (*progress)(long done, long total, void *user); /* NULL: none; after every frame */
     void *user;
 } nt_study_render_def;
@@ -130,13 +130,13 @@ NT_API nt_result nt_study_render_frames(const nt_study *s, nt_frame_renderer *fr
 /* ---- A video of a study: `nutate render`'s work (render_video.c) --------------------------- */
 
 typedef struct nt_study_video_def {
-    nt_frame_def frame;         /* the renderer (nutate/frame.h) */
-    struct nt_video_def *video; /* the output (nutate/video.h): path, size, fps, codec options;
+    nt_frame_def frame;                                  /* the renderer (nutate/frame.h) */
+    struct nt_video_def *video;                          /* the output (nutate/video.h): path, size, fps, codec options;
                                  * its first_frame is set to `first` */
-    const char *framemd5;       /* also the MD5 of every frame at video->fps, one line each
+    const char *framemd5;                                /* also the MD5 of every frame at video->fps, one line each
                                  * (nutate/framemd5.h); NULL: none */
-    long first, last;           /* frames [first, last) on the study's clock at video->fps */
-    int (*should_stop)(void);   /* NULL: never; nonzero before a frame: NT_ERR_INTERRUPTED */
+    long first, last;                                    /* frames [first, last) on the study's clock at video->fps */
+    int (*should_stop)(void);                            /* NULL: never; nonzero before a frame: NT_ERR_INTERRUPTED */
     void (*progress)(long done, long total, void *user); /* NULL: none; after every frame */
     void *user;
 } nt_study_video_def;

@@ -26,20 +26,20 @@ extern "C" {
 #endif
 
 typedef struct nt_export_def {
-    const char *path;          /* .glb, .gltf or .html (case-insensitive) */
-    int width, height;         /* px of the view the default camera frames; 0: 1280 x 720 */
-    double tolerance;          /* rad for rotations, body sizes for lengths; 0: 1e-4 */
-    int sample_rate;           /* trajectory samples per s of video time; 0: 120 */
+    const char *path;  /* .glb, .gltf or .html (case-insensitive) */
+    int width, height; /* px of the view the default camera frames; 0: 1280 x 720 */
+    double tolerance;  /* rad for rotations, body sizes for lengths; 0: 1e-4 */
+    int sample_rate;   /* trajectory samples per s of video time; 0: 120 */
 } nt_export_def;
 
 NT_API nt_export_def nt_export_def_default(void);
 
 typedef struct nt_export_report {
-    size_t bytes;              /* of the file written */
-    size_t glb_bytes;          /* of the glb (inside the HTML page for .html) */
-    int panes, nodes, channels, keys;  /* keys: in all channels together */
-    int samples;               /* trajectory samples of the longest pane */
-    double rotation_error;     /* rad: the largest slerp deviation from a sample, every channel */
+    size_t bytes;                     /* of the file written */
+    size_t glb_bytes;                 /* of the glb (inside the HTML page for .html) */
+    int panes, nodes, channels, keys; /* keys: in all channels together */
+    int samples;                      /* trajectory samples of the longest pane */
+    double rotation_error;            /* rad: the largest slerp deviation from a sample, every channel */
 } nt_export_report;
 
 /* Integrates the study (def->sample_rate samples per video s) and writes def->path.

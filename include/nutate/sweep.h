@@ -57,16 +57,16 @@ typedef struct nt_sweep_axis {
 } nt_sweep_axis;
 
 typedef struct nt_sweep_def {
-    const char *base;          /* scenario file or preset (one scenario, not a composite) */
+    const char *base; /* scenario file or preset (one scenario, not a composite) */
     const nt_sweep_axis *axes;
-    int axis_count;            /* 1..NT_SWEEP_MAX_AXES */
-    int lhs;                   /* > 0: a Latin hypercube of this many points, else the full grid
+    int axis_count;          /* 1..NT_SWEEP_MAX_AXES */
+    int lhs;                 /* > 0: a Latin hypercube of this many points, else the full grid
                                 * (the last axis varying fastest) */
-    unsigned long long seed;   /* the hypercube's (same seed, same points) */
-    int max_tasks;             /* the job array's size at most (points are batched beyond it);
+    unsigned long long seed; /* the hypercube's (same seed, same points) */
+    int max_tasks;           /* the job array's size at most (points are batched beyond it);
                                 * 0: 1000 */
-    nt_sweep_render render;    /* recorded in the manifest: what each point draws */
-    const char *program;       /* the command jobs.txt and sweep.sbatch run; NULL: "nutate" */
+    nt_sweep_render render;  /* recorded in the manifest: what each point draws */
+    const char *program;     /* the command jobs.txt and sweep.sbatch run; NULL: "nutate" */
 } nt_sweep_def;
 
 NT_API nt_sweep_def nt_sweep_def_default(void);
@@ -74,13 +74,13 @@ NT_API nt_sweep_def nt_sweep_def_default(void);
 /* What a plan holds. */
 typedef struct nt_sweep_info {
     int point_count;
-    int task_count;            /* job array tasks, jobs.txt lines */
-    int points_per_task;       /* task i runs points [i * ppt, (i + 1) * ppt) */
+    int task_count;      /* job array tasks, jobs.txt lines */
+    int points_per_task; /* task i runs points [i * ppt, (i + 1) * ppt) */
     nt_sweep_render render;
     int key_count;
     char keys[NT_SWEEP_MAX_AXES][NT_NAME_MAX];
-    double point_cost;         /* s of CPU, the dearest point's estimate (steps x the cost of one) */
-    int task_minutes;          /* the time sweep.sbatch asks for each task */
+    double point_cost; /* s of CPU, the dearest point's estimate (steps x the cost of one) */
+    int task_minutes;  /* the time sweep.sbatch asks for each task */
 } nt_sweep_info;
 
 /* Validates every point (a key the scenario does not have, or a value it refuses, is

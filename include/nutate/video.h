@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 typedef enum nt_video_format {
-    NT_VIDEO_AUTO = 0,   /* from the path's extension */
+    NT_VIDEO_AUTO = 0, /* from the path's extension */
     NT_VIDEO_MP4,
     NT_VIDEO_WEBM,
     NT_VIDEO_GIF,
@@ -26,23 +26,23 @@ typedef enum nt_video_format {
 } nt_video_format;
 
 typedef struct nt_video_def {
-    const char *path;        /* output path (or pattern for a PNG sequence) */
-    nt_video_format format;  /* 0: from the extension */
-    int width, height;       /* px, 1..16384; any size: MP4 (yuv420p needs even sizes) pads an odd
+    const char *path;       /* output path (or pattern for a PNG sequence) */
+    nt_video_format format; /* 0: from the extension */
+    int width, height;      /* px, 1..16384; any size: MP4 (yuv420p needs even sizes) pads an odd
                                 width/height to even by repeating the last column/row, so a 65x47
                                 MP4 is 66x48; WebM, GIF and PNG keep the exact size */
-    int fps;                 /* frames per second, 1..1000 */
-    int crf;                 /* quality: H.264 1-51, VP9 1-63; 0 (or -1) = the codec's default here
+    int fps;                /* frames per second, 1..1000 */
+    int crf;                /* quality: H.264 1-51, VP9 1-63; 0 (or -1) = the codec's default here
                               * (18 / 32): a zeroed descriptor is never lossless by accident */
-    const char *preset;      /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
-    int queue_frames;        /* bounded queue length, frames; 0 = 8 */
-    long first_frame;        /* the global index of the first frame (render --frames A:B): pts
+    const char *preset;     /* x264 preset (ultrafast ... placebo); NULL = "veryfast"; MP4 only */
+    int queue_frames;       /* bounded queue length, frames; 0 = 8 */
+    long first_frame;       /* the global index of the first frame (render --frames A:B): pts
                                 and PNG numbers start there; 0 for a whole render */
-    bool part;               /* one chunk of a longer render, to be joined by nt_video_concat:
+    bool part;              /* one chunk of a longer render, to be joined by nt_video_concat:
                                 H.264 without B-frames (decode order is display order, so the
                                 parts' timestamps run on monotonically when joined), and a PNG
                                 sequence leaves the other chunks' frames alone */
-    bool lossless;           /* MP4, WebM: crf 0, the codec's lossless mode (`render --crf 0`) */
+    bool lossless;          /* MP4, WebM: crf 0, the codec's lossless mode (`render --crf 0`) */
 } nt_video_def;
 
 NT_API nt_video_def nt_video_def_default(void);
@@ -51,8 +51,7 @@ NT_API nt_video_def nt_video_def_default(void);
 NT_API nt_video_format nt_video_format_from_path(const char *path);
 /* The frame size (px) a file of `format` has for frames of width x height: MP4 pads an odd
  * side to even (yuv420p; H.264 crops in steps of 2 px), the other formats keep the size. */
-NT_API void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width,
-                                  int *enc_height);
+NT_API void nt_video_encoded_size(nt_video_format format, int width, int height, int *enc_width, int *enc_height);
 /* What create would refuse about `path` itself, without writing anything: an unknown type, a
  * pattern that is no PNG pattern, a directory or other unsuitable target, an unwritable
  * place (NT_ERR_INPUT). For checking before any work starts. */

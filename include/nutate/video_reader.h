@@ -21,11 +21,11 @@ extern "C" {
 #endif
 
 typedef struct nt_video_info {
-    int width, height;      /* px, of the decoded frames */
-    int fps_num, fps_den;   /* frame rate as a fraction (frames per second = num / den); 0/1 when unknown */
-    double duration;        /* s; 0 when unknown */
-    long long frame_count;  /* frames the container declares; 0 when unknown (count by decoding) */
-    char codec[32];         /* the decoder's short name: "h264", "vp9", "gif", "png", ... */
+    int width, height;     /* px, of the decoded frames */
+    int fps_num, fps_den;  /* frame rate as a fraction (frames per second = num / den); 0/1 when unknown */
+    double duration;       /* s; 0 when unknown */
+    long long frame_count; /* frames the container declares; 0 when unknown (count by decoding) */
+    char codec[32];        /* the decoder's short name: "h264", "vp9", "gif", "png", ... */
 } nt_video_info;
 
 typedef struct nt_video_reader nt_video_reader;
@@ -35,7 +35,8 @@ typedef struct nt_video_reader nt_video_reader;
 NT_API nt_result nt_video_reader_open(const char *path, nt_video_reader **out, nt_error *err);
 /* The same, refusing (NT_ERR_INPUT) frames larger than max_pixels (width x height) as the
  * container's header gives them, before anything is decoded; <= 0: no limit. */
-NT_API nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_video_reader **out, nt_error *err);
+NT_API nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_video_reader **out,
+                                            nt_error *err);
 /* What the container and stream header say (valid until close). */
 NT_API const nt_video_info *nt_video_reader_info(const nt_video_reader *r);
 /* Decodes the next frame into `img` (allocated or reallocated here to the frame's size:

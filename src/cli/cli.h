@@ -19,16 +19,16 @@
 typedef struct nt_cli_common {
     const char *scenarios[NT_CLI_MAX_SCENARIOS];
     int scenario_count;
-    const char *sets[NT_CLI_MAX_SETS];  /* "section.key=value" */
+    const char *sets[NT_CLI_MAX_SETS]; /* "section.key=value" */
     int set_count;
-    const char *output;   /* -o */
-    int width, height;    /* --width --height, px */
-    int fps;              /* --fps */
-    double duration;      /* --duration, s (overrides scenario.duration) */
-    bool quiet;           /* --quiet */
-    bool no_limits;       /* --no-limits: lift nutate/limits.h's work-size limits */
-    bool help;            /* --help / -h */
-    bool operands_only;   /* after "--": every argument is a scenario, even "-x" */
+    const char *output; /* -o */
+    int width, height;  /* --width --height, px */
+    int fps;            /* --fps */
+    double duration;    /* --duration, s (overrides scenario.duration) */
+    bool quiet;         /* --quiet */
+    bool no_limits;     /* --no-limits: lift nutate/limits.h's work-size limits */
+    bool help;          /* --help / -h */
+    bool operands_only; /* after "--": every argument is a scenario, even "-x" */
 } nt_cli_common;
 
 /* Tries to consume argv[*i] (and its value) as a common option or a positional scenario.
@@ -50,14 +50,14 @@ int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_sc
 
 /* nt_study_load_panes for `names` with c's overrides (*panes is malloc'd: free it). Returns 0
  * or the exit code after printing. */
-int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
-                      int *pane_count, char *title, size_t title_size);
+int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes, int *pane_count,
+                      char *title, size_t title_size);
 
 /* Options render and still share beyond the common ones. */
 typedef struct nt_render_opts {
-    int crf;              /* -1: the codec's default */
-    const char *preset;   /* x264 preset */
-    int msaa;             /* 0: default */
+    int crf;            /* -1: the codec's default */
+    const char *preset; /* x264 preset */
+    int msaa;           /* 0: default */
     bool no_overlay;
     bool preview;         /* --preview: half size, no multisampling */
     const char *shaders;  /* directory */

@@ -22,7 +22,8 @@ static void say_escaped(const char *fmt, va_list ap)
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
-static void say(const char *fmt, ...)
+static void
+say(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -159,8 +160,8 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
         if ((v = option_value(int_opts[k], argc, argv, i, &missing)) || missing) {
             int n;
             if (missing || !nt_parse_int(v, &n) || n < 1 || n > (k == 2 ? 240 : 8192)) {
-                say("nutate: %s: needs a whole number in 1..%d%s%s%s", int_opts[k],
-                        k == 2 ? 240 : 8192, missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
+                say("nutate: %s: needs a whole number in 1..%d%s%s%s", int_opts[k], k == 2 ? 240 : 8192,
+                    missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
                 return -1;
             }
             if (k == 0)
@@ -175,8 +176,8 @@ int nt_cli_common_arg(nt_cli_common *c, int argc, char **argv, int *i)
     if ((v = option_value("--duration", argc, argv, i, &missing)) || missing) {
         double d;
         if (missing || !nt_parse_double(v, &d) || !(d > 0.0)) {
-            say("nutate: --duration: needs a positive number of seconds%s%s%s",
-                    missing ? "" : " (got '", missing ? "" : v, missing ? "" : "')");
+            say("nutate: --duration: needs a positive number of seconds%s%s%s", missing ? "" : " (got '",
+                missing ? "" : v, missing ? "" : "')");
             return -1;
         }
         c->duration = d;
@@ -213,8 +214,8 @@ int nt_cli_load_scenario(const nt_cli_common *c, const char *name_or_path, nt_sc
     return nt_study_load_scenario(&def, name_or_path, dest, &err) == NT_OK ? 0 : nt_cli_fail(&err);
 }
 
-int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes,
-                      int *pane_count, char *title, size_t title_size)
+int nt_cli_load_panes(const nt_cli_common *c, const char *const *names, int count, nt_scenario **panes, int *pane_count,
+                      char *title, size_t title_size)
 {
     nt_study_def def = nt_cli_study_def(c, NULL);
     def.scenarios = names;

@@ -27,8 +27,8 @@ int nt_cli_export(int argc, char **argv)
         const char *arg = argv[i];
         int used = nt_cli_common_arg(&c, argc, argv, &i);
         if (used == 0 && strcmp(argv[i], "--tolerance") == 0) {
-            if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &def.tolerance) || !(def.tolerance > 0.0)
-                || !(def.tolerance < 0.1))
+            if (i + 1 >= argc || !nt_parse_double(argv[i + 1], &def.tolerance) || !(def.tolerance > 0.0) ||
+                !(def.tolerance < 0.1))
                 return nt_cli_usage_error("export", "--tolerance: needs an angle in (0, 0.1) rad");
             i++;
             continue;
@@ -66,7 +66,8 @@ int nt_cli_export(int argc, char **argv)
     if (r != NT_OK)
         return nt_cli_fail(&err);
     if (!c.quiet)
-        fprintf(stderr, "nutate export: %s: %zu bytes (glb %zu), %d pane(s), %d nodes, %d keys, max slerp error %.2g rad\n",
+        fprintf(stderr,
+                "nutate export: %s: %zu bytes (glb %zu), %d pane(s), %d nodes, %d keys, max slerp error %.2g rad\n",
                 c.output, rep.bytes, rep.glb_bytes, rep.panes, rep.nodes, rep.keys, rep.rotation_error);
     return 0;
 }

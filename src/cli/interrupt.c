@@ -13,9 +13,9 @@
 #include "nutate/atomic_file.h"
 #include "nutate/sim.h"
 
-static volatile sig_atomic_t g_signal;   /* the signal received, 0 if none */
-static volatile sig_atomic_t g_writing;  /* > 0 while an output's temporary exists */
-static volatile sig_atomic_t g_pipe;     /* a SIGPIPE came: a reader closed its pipe */
+static volatile sig_atomic_t g_signal;  /* the signal received, 0 if none */
+static volatile sig_atomic_t g_writing; /* > 0 while an output's temporary exists */
+static volatile sig_atomic_t g_pipe;    /* a SIGPIPE came: a reader closed its pipe */
 
 static bool signalled(void *user)
 {
@@ -50,7 +50,7 @@ void nt_cli_interrupt_install(void)
     sigemptyset(&sa.sa_mask);
     for (size_t k = 0; k < sizeof stops / sizeof stops[0]; k++)
         sigaddset(&sa.sa_mask, stops[k]); /* one handler at a time: the first signal's code wins */
-    sa.sa_flags = SA_RESTART; /* no EINTR inside the encoder's or libpng's writes */
+    sa.sa_flags = SA_RESTART;             /* no EINTR inside the encoder's or libpng's writes */
     for (size_t k = 0; k < sizeof stops / sizeof stops[0]; k++)
         if (stops[k] != SIGHUP || (sigaction(SIGHUP, NULL, &old) == 0 && old.sa_handler != SIG_IGN))
             sigaction(stops[k], &sa, NULL);

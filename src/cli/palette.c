@@ -55,8 +55,9 @@ int nt_cli_palette(int argc, char **argv)
         nt_json_str(&j, "group", e[i].group);
         nt_json_str(&j, "role", e[i].role);
         nt_json_str(&j, "same_as", e[i].same_as ? e[i].same_as : "");
-        nt_json_vec(&j, "srgb", (nt_vec3){ round(1e4 * e[i].color.r) / 1e4, round(1e4 * e[i].color.g) / 1e4,
-                                         round(1e4 * e[i].color.b) / 1e4 });
+        nt_json_vec(&j, "srgb",
+                    (nt_vec3){ round(1e4 * e[i].color.r) / 1e4, round(1e4 * e[i].color.g) / 1e4,
+                               round(1e4 * e[i].color.b) / 1e4 });
         nt_json_str(&j, "hex", hex);
         nt_json_num(&j, "alpha", e[i].color.a);
         nt_json_str(&j, "what", e[i].what);

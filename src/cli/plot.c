@@ -12,7 +12,6 @@
 #include "nutate/plot_panels.h"
 #include "nutate/sim.h"
 
-
 static void usage(void)
 {
     printf("usage: nutate plot [SCENARIO ...] [-o FIG.png|FIG.svg|FIG.pdf] [options]\n"
@@ -73,9 +72,9 @@ typedef struct options {
     nt_cli_common c;
     bool map, as_flown, bare;
     const char *title;
-    double rate;               /* Hz, 0 = auto */
+    double rate; /* Hz, 0 = auto */
     nt_plot_kind panels[8];
-    int panel_count;           /* 0 = default */
+    int panel_count; /* 0 = default */
 } options;
 
 static int parse_panels(options *o, const char *list)
@@ -112,13 +111,13 @@ static int parse_args(options *o, int argc, char **argv)
         size_t name_len = eq ? (size_t)(eq - a) : strlen(a);
         const char *value = eq ? eq + 1 : (i + 1 < argc ? argv[i + 1] : NULL);
 #define IS(name) (strlen(name) == name_len && strncmp(a, name, name_len) == 0)
-#define TAKE()                                                                   \
-        do {                                                                     \
-            if (!value)                                                          \
-                return nt_cli_usage_error("plot", "%s: needs a value", a);       \
-            if (!eq)                                                             \
-                i++;                                                             \
-        } while (0)
+#define TAKE()                                                                                                         \
+    do {                                                                                                               \
+        if (!value)                                                                                                    \
+            return nt_cli_usage_error("plot", "%s: needs a value", a);                                                 \
+        if (!eq)                                                                                                       \
+            i++;                                                                                                       \
+    } while (0)
         if (IS("--stability-map") && !eq)
             o->map = true;
         else if (IS("--as-flown") && !eq)

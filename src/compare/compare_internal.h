@@ -9,8 +9,8 @@
 #include "nutate/compare_set.h"
 
 /* nt_compare_ssim_luma on up to `threads` threads (bands of rows; the same result for any count). */
-nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
-                                       double *ssim, nt_error *err);
+nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads, double *ssim,
+                                       nt_error *err);
 
 /* SSIM of two RGBA images' luma (as nt_compare_luma) without a luma plane: each band computes
  * its rows' luma as it goes. The same value as nt_compare_ssim_luma on nt_compare_luma's planes. */
@@ -21,9 +21,8 @@ nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, i
  * NULL (malloc'd arrays of out->frames values, freed by the caller also on error); *mismatch
  * (may be NULL) is set when the error is frames of different sizes. */
 nt_result nt_compare_videos_frames(const char *expected, const char *actual, const nt_compare_def *def,
-                                   nt_compare_video_metrics *out, nt_image *worst_expected,
-                                   nt_image *worst_actual, double **frame_psnr, double **frame_ssim,
-                                   bool *mismatch, nt_error *err);
+                                   nt_compare_video_metrics *out, nt_image *worst_expected, nt_image *worst_actual,
+                                   double **frame_psnr, double **frame_ssim, bool *mismatch, nt_error *err);
 
 /* Compares one pair against its baselines (pair->expected is replaced by the one reported) and
  * fills the pair's status, metrics and verdict; writes `diff` (may be NULL) and, when report_stage

@@ -13,12 +13,17 @@
 
 #include "antialias.h"
 
-typedef struct rgb { uint8_t r, g, b; } rgb;
+typedef struct rgb {
+    uint8_t r, g, b;
+} rgb;
 
 /* Heat ramp stops on t = sqrt(d / 255): d = 1, 16, 64, 255. */
 static rgb heat(int d)
 {
-    static const struct { double t; double r, g, b; } stops[] = {
+    static const struct {
+        double t;
+        double r, g, b;
+    } stops[] = {
         { 0.0626, 255, 236, 120 }, /* d = 1: pale yellow */
         { 0.2505, 255, 150, 0 },   /* d = 16: orange */
         { 0.5010, 230, 0, 0 },     /* d = 64: red */
@@ -39,8 +44,8 @@ static rgb heat(int d)
     return (rgb){ 110, 0, 20 };
 }
 
-nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
-                                const nt_compare_def *def, nt_image *dest, nt_error *err)
+nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual, const nt_compare_def *def,
+                                nt_image *dest, nt_error *err)
 {
     if (!dest)
         return nt_error_set(err, NT_ERR_INPUT, "diff image: dest is NULL");
@@ -70,8 +75,9 @@ nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual
                 double yl = (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]) * p[3] / 255.0 + (255 - p[3]);
                 uint8_t g = (uint8_t)lround(255.0 + 0.1 * (yl - 255.0));
                 c = (rgb){ g, g, g };
-            } else if (aa && d > thr && (nt_compare_is_antialiased(expected, actual, x, y) ||
-                                         nt_compare_is_antialiased(actual, expected, x, y))) {
+            } else if (aa && d > thr &&
+                       (nt_compare_is_antialiased(expected, actual, x, y) ||
+                        nt_compare_is_antialiased(actual, expected, x, y))) {
                 c = (rgb){ 0, 200, 230 };
             } else {
                 c = lut[d];

@@ -89,11 +89,11 @@ static void json_str_or_null(FILE *f, const char *s)
 static void json_image(FILE *f, const nt_compare_set *s, const nt_compare_pair *p)
 {
     const nt_compare_metrics *m = &p->metrics;
-    fprintf(f, ", \"width\": %d, \"height\": %d, \"max_diff\": %d, \"bad_pixels\": %lld, \"bad_fraction\": ",
-            m->width, m->height, m->max_diff, m->bad_pixels);
+    fprintf(f, ", \"width\": %d, \"height\": %d, \"max_diff\": %d, \"bad_pixels\": %lld, \"bad_fraction\": ", m->width,
+            m->height, m->max_diff, m->bad_pixels);
     nt_json_write_number(f, m->bad_fraction, 10);
-    fprintf(f, ", \"pixel_threshold\": %d, \"antialias\": %s, \"aa_pixels\": %lld, \"rmse\": ",
-            s->def.pixel_threshold, s->def.antialias ? "true" : "false", m->aa_pixels);
+    fprintf(f, ", \"pixel_threshold\": %d, \"antialias\": %s, \"aa_pixels\": %lld, \"rmse\": ", s->def.pixel_threshold,
+            s->def.antialias ? "true" : "false", m->aa_pixels);
     nt_json_write_number(f, m->rmse, 10);
     fprintf(f, ", \"psnr\": ");
     nt_json_write_number(f, m->psnr, 10);
@@ -105,11 +105,12 @@ static void json_video(FILE *f, const nt_compare_set *s, const nt_compare_pair *
 {
     const nt_compare_video_metrics *v = &p->video_metrics;
     const nt_compare_metrics *w = &v->worst;
-    fprintf(f, ", \"video\": true, \"width\": %d, \"height\": %d, \"frames\": %lld, \"frames_expected\": %lld, "
+    fprintf(f,
+            ", \"video\": true, \"width\": %d, \"height\": %d, \"frames\": %lld, \"frames_expected\": %lld, "
             "\"frames_actual\": %lld, \"max_diff\": %d, \"max_diff_frame\": %lld, \"bad_pixels\": %lld, "
             "\"bad_fraction\": ",
-            w->width, w->height, v->frames, v->frames_expected, v->frames_actual, w->max_diff,
-            v->max_diff_frame, w->bad_pixels);
+            w->width, w->height, v->frames, v->frames_expected, v->frames_actual, w->max_diff, v->max_diff_frame,
+            w->bad_pixels);
     nt_json_write_number(f, w->bad_fraction, 10);
     fprintf(f, ", \"pixel_threshold\": %d, \"rmse\": ", s->def.pixel_threshold);
     nt_json_write_number(f, w->rmse, 10);
@@ -172,8 +173,10 @@ nt_result nt_compare_json_write(const nt_compare_set *s, FILE *f, nt_error *err)
             fputs(i ? ",\n  " : "\n  ", f);
             json_pair(f, s, &s->pairs[i]);
         }
-        fprintf(f, "], \"count\": %d, \"passed\": %d, \"failed\": %d, \"unreadable\": %d, \"jobs\": %d, "
-                "\"seconds\": ", s->count, s->passed, s->failed, s->unreadable, s->jobs);
+        fprintf(f,
+                "], \"count\": %d, \"passed\": %d, \"failed\": %d, \"unreadable\": %d, \"jobs\": %d, "
+                "\"seconds\": ",
+                s->count, s->passed, s->failed, s->unreadable, s->jobs);
         nt_json_write_number(f, s->seconds, 6);
         fprintf(f, ", \"pass\": %s}\n", s->passed == s->count ? "true" : "false");
     }

@@ -113,8 +113,10 @@ nt_result nt_compare_junit_write(const nt_compare_set *s, const char *path, nt_e
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     fprintf(f, "<testsuites name=\"nutate compare\" tests=\"%d\" failures=\"%d\" errors=\"%d\" time=\"%.6f\">\n",
             s->count, failures, errors, s->seconds);
-    fprintf(f, "  <testsuite name=\"nutate compare\" tests=\"%d\" failures=\"%d\" errors=\"%d\" skipped=\"0\" "
-            "time=\"%.6f\" timestamp=\"%s\"", s->count, failures, errors, s->seconds, stamp);
+    fprintf(f,
+            "  <testsuite name=\"nutate compare\" tests=\"%d\" failures=\"%d\" errors=\"%d\" skipped=\"0\" "
+            "time=\"%.6f\" timestamp=\"%s\"",
+            s->count, failures, errors, s->seconds, stamp);
     attr(f, "hostname", "localhost");
     fputs(">\n    <properties>\n      <property name=\"expected\"", f);
     attr(f, "value", s->expected_root);

@@ -14,7 +14,8 @@
 
 nt_compare_def nt_compare_def_default(void)
 {
-    return (nt_compare_def){ .pixel_threshold = NT_COMPARE_PIXEL_THRESHOLD, .antialias = false,
+    return (nt_compare_def){ .pixel_threshold = NT_COMPARE_PIXEL_THRESHOLD,
+                             .antialias = false,
                              .max_pixels = NT_LIMIT_READ_PIXELS };
 }
 
@@ -39,8 +40,7 @@ nt_result nt_compare_check_sizes(const nt_image *a, const nt_image *b, nt_error 
     if (!a || !b || !a->pixels || !b->pixels)
         return nt_error_set(err, NT_ERR_INPUT, "compare: an image is empty");
     if (a->width != b->width || a->height != b->height)
-        return nt_error_set(err, NT_ERR_INPUT,
-                            "the images differ in size: expected is %dx%d, actual is %dx%d",
+        return nt_error_set(err, NT_ERR_INPUT, "the images differ in size: expected is %dx%d, actual is %dx%d",
                             a->width, a->height, b->width, b->height);
     return NT_OK;
 }
@@ -56,8 +56,8 @@ static inline int pixel_diff(const uint8_t *p, const uint8_t *q)
     return m;
 }
 
-nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
-                            const nt_compare_def *def, nt_compare_metrics *out, nt_error *err)
+nt_result nt_compare_images(const nt_image *expected, const nt_image *actual, const nt_compare_def *def,
+                            nt_compare_metrics *out, nt_error *err)
 {
     if (!out)
         return nt_error_set(err, NT_ERR_INPUT, "compare: out is NULL");
@@ -124,8 +124,7 @@ bool nt_compare_limits_any(const nt_compare_limits *lim)
 {
     if (!lim)
         return false;
-    return lim->has_max_diff || lim->has_max_bad || lim->has_max_rmse || lim->has_min_psnr ||
-           lim->has_min_ssim;
+    return lim->has_max_diff || lim->has_max_bad || lim->has_max_rmse || lim->has_min_psnr || lim->has_min_ssim;
 }
 
 nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compare_limits *lim)
@@ -141,8 +140,7 @@ nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compar
         if (lim->has_max_diff)
             v.max_diff = m->max_diff <= lim->max_diff;
         if (lim->has_max_bad)
-            v.bad = lim->bad_is_fraction ? m->bad_fraction <= lim->max_bad
-                                         : (double)m->bad_pixels <= lim->max_bad;
+            v.bad = lim->bad_is_fraction ? m->bad_fraction <= lim->max_bad : (double)m->bad_pixels <= lim->max_bad;
         if (lim->has_max_rmse)
             v.rmse = m->rmse <= lim->max_rmse;
         /* psnr is +INFINITY for identical RGB, which passes any minimum. */

@@ -16,12 +16,13 @@ static nt_result number(const char *name, const char *value, double *x, nt_error
     return NT_OK;
 }
 
-nt_result nt_compare_option(nt_compare_set_def *def, const char *name, const char *value, int *consumed,
-                            nt_error *err)
+nt_result nt_compare_option(nt_compare_set_def *def, const char *name, const char *value, int *consumed, nt_error *err)
 {
     if (!def || !name || !consumed)
         return nt_error_set(err, NT_ERR_INPUT, "nt_compare_option: %s is NULL",
-                            !def ? "def" : !name ? "name" : "consumed");
+                            !def    ? "def"
+                            : !name ? "name"
+                                    : "consumed");
     *consumed = 1;
     nt_compare_limits *l = &def->limits;
     double x = 0;

@@ -100,8 +100,8 @@ static nt_result measure_video(const nt_compare_set *set, const char *baseline, 
     bool counts = c->video.frames_expected == c->video.frames_actual;
     c->status = c->verdict.all && counts ? NT_PAIR_PASS : NT_PAIR_FAIL;
     if (!counts)
-        snprintf(c->message, sizeof c->message, "%s has %lld frames, %s has %lld (compared the first %lld)",
-                 baseline, c->video.frames_expected, actual_path, c->video.frames_actual, c->video.frames);
+        snprintf(c->message, sizeof c->message, "%s has %lld frames, %s has %lld (compared the first %lld)", baseline,
+                 c->video.frames_expected, actual_path, c->video.frames_actual, c->video.frames);
     return NT_OK;
 }
 
@@ -166,8 +166,8 @@ static nt_result write_report_images(const nt_compare_set *set, nt_compare_pair 
     return r;
 }
 
-nt_result nt_compare_pair_run(const nt_compare_set *set, nt_compare_pair *p, char *const *baselines,
-                              int baseline_count, int index, const char *diff_path, nt_error *err)
+nt_result nt_compare_pair_run(const nt_compare_set *set, nt_compare_pair *p, char *const *baselines, int baseline_count,
+                              int index, const char *diff_path, nt_error *err)
 {
     nt_image actual = { 0 };
     candidate best = { 0 }, cur = { 0 };

@@ -219,8 +219,8 @@ static int processors(void)
 }
 
 /* Adds a pair; baselines[0] is expected (NULL for EXTRA). */
-static nt_result add_pair(nt_compare_set *s, int *cap, char ****bl, int **bc, const char *name,
-                          const char *expected, const char *actual, nt_error *err)
+static nt_result add_pair(nt_compare_set *s, int *cap, char ****bl, int **bc, const char *name, const char *expected,
+                          const char *actual, nt_error *err)
 {
     if (s->count == *cap || !*bl || !*bc) { /* the lists grow together from none */
         int c = *cap ? 2 * *cap : 16;
@@ -254,8 +254,8 @@ static nt_result add_pair(nt_compare_set *s, int *cap, char ****bl, int **bc, co
         snprintf(p->message, sizeof p->message, "%s has no baseline in %s", actual, s->expected_root);
     } else if (!actual) {
         p->status = NT_PAIR_MISSING;
-        snprintf(p->message, sizeof p->message, "%s has no actual file in %s (expected %s)", name,
-                 s->actual_root, expected);
+        snprintf(p->message, sizeof p->message, "%s has no actual file in %s (expected %s)", name, s->actual_root,
+                 expected);
     }
     return NT_OK;
 }
@@ -336,8 +336,10 @@ static nt_result stage_report(nt_compare_set *s, const char *dir, nt_error *err)
         if (d)
             closedir(d);
         if (entries > 0 && access(marker, F_OK) != 0)
-            return nt_error_set(err, NT_ERR_INPUT, "--report %s: a directory that is not a nutate report "
-                                "(no .nutate-report in it): refusing to replace it", dir);
+            return nt_error_set(err, NT_ERR_INPUT,
+                                "--report %s: a directory that is not a nutate report "
+                                "(no .nutate-report in it): refusing to replace it",
+                                dir);
     }
     size_t n = strlen(dir);
     while (n > 1 && dir[n - 1] == '/')
@@ -349,8 +351,8 @@ static nt_result stage_report(nt_compare_set *s, const char *dir, nt_error *err)
     static atomic_int serial;
     char stage[4200], img[4300];
     int len = slash ? (int)(slash - dir + 1) : 0;
-    snprintf(stage, sizeof stage, "%.*s.%.*s.tmp-%ld-%d", len, dir, (int)(n - (size_t)len), dir + len,
-             (long)getpid(), atomic_fetch_add(&serial, 1));
+    snprintf(stage, sizeof stage, "%.*s.%.*s.tmp-%ld-%d", len, dir, (int)(n - (size_t)len), dir + len, (long)getpid(),
+             atomic_fetch_add(&serial, 1));
     if (mkdir(stage, 0777) != 0)
         return nt_error_set(err, NT_ERR_INPUT, "--report %s: cannot create %s: %s", dir, stage, strerror(errno));
     snprintf(img, sizeof img, "%s/img", stage);
@@ -400,10 +402,11 @@ nt_result nt_compare_set_run(const nt_compare_set_def *def, nt_compare_set **out
     *out = NULL;
     if (!def || !def->expected || !def->actual)
         return nt_error_set(err, NT_ERR_INPUT, "nt_compare_set_run: %s is NULL",
-                            !def ? "def" : !def->expected ? "expected" : "actual");
+                            !def             ? "def"
+                            : !def->expected ? "expected"
+                                             : "actual");
     if (def->alternate_count < 0 || (def->alternate_count > 0 && !def->alternates))
-        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_set_run: %d alternates and no list",
-                            def->alternate_count);
+        return nt_error_set(err, NT_ERR_INPUT, "nt_compare_set_run: %d alternates and no list", def->alternate_count);
     double t0 = now_s();
     nt_compare_set *s = calloc(1, sizeof *s);
     if (!s)
@@ -419,8 +422,10 @@ nt_result nt_compare_set_run(const nt_compare_set_def *def, nt_compare_set **out
     bool de = stat(def->expected, &se) == 0 && S_ISDIR(se.st_mode);
     bool da = stat(def->actual, &sa) == 0 && S_ISDIR(sa.st_mode);
     if (de != da)
-        return nt_error_set(err, NT_ERR_INPUT, "%s is a directory but %s is not: compare two files or two "
-                            "directories", de ? def->expected : def->actual, de ? def->actual : def->expected);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s is a directory but %s is not: compare two files or two "
+                            "directories",
+                            de ? def->expected : def->actual, de ? def->actual : def->expected);
     s->directories = de;
     if (s->directories && def->diff)
         return nt_error_set(err, NT_ERR_INPUT, "--diff is for two files; with directories use --report DIR");

@@ -44,9 +44,8 @@ enum { M_A, M_B, M_AA, M_BB, M_AB, M_COUNT };
 
 /* Horizontal pass over one input row: dst[m][x] for x in [0, ow). */
 NT_SSIM_CLONES
-static void filter_row(const float *a, const float *b, int ow, const float *w, int size,
-                       float *const dst[M_COUNT], float *tmp_aa, float *tmp_bb, float *tmp_ab,
-                       int width)
+static void filter_row(const float *a, const float *b, int ow, const float *w, int size, float *const dst[M_COUNT],
+                       float *tmp_aa, float *tmp_bb, float *tmp_ab, int width)
 {
     for (int x = 0; x < width; x++) {
         tmp_aa[x] = a[x] * a[x];
@@ -158,8 +157,7 @@ static void *ssim_band_run(void *arg)
         } else {
             ra = band->a + (size_t)y * width, rb = band->b + (size_t)y * width;
         }
-        filter_row(ra, rb, ow, band->w, size, &ring[(y % size) * M_COUNT], tmp, tmp + width, tmp + 2 * width,
-                   width);
+        filter_row(ra, rb, ow, band->w, size, &ring[(y % size) * M_COUNT], tmp, tmp + width, tmp + 2 * width, width);
         if (y < band->y0 + size - 1)
             continue;
         int top = y - size + 1;
@@ -177,8 +175,8 @@ static void *ssim_band_run(void *arg)
 }
 
 /* Either input: luma planes a, b or images ia, ib (the same size, width x height). */
-static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, const nt_image *ib, int width,
-                          int height, int threads, double *ssim, nt_error *err)
+static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, const nt_image *ib, int width, int height,
+                          int threads, double *ssim, nt_error *err)
 {
     if (width <= 0 || height <= 0)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: empty image %dx%d", width, height);
@@ -211,8 +209,15 @@ static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, co
     pthread_t tid[SSIM_MAX_THREADS];
     bool started[SSIM_MAX_THREADS] = { false };
     for (int t = 0; t < threads; t++) {
-        bands[t] = (ssim_band){ .a = a, .b = b, .ia = ia, .ib = ib, .width = width, .size = size, .w = w,
-                                .y0 = (int)((long long)oh * t / threads), .y1 = (int)((long long)oh * (t + 1) / threads),
+        bands[t] = (ssim_band){ .a = a,
+                                .b = b,
+                                .ia = ia,
+                                .ib = ib,
+                                .width = width,
+                                .size = size,
+                                .w = w,
+                                .y0 = (int)((long long)oh * t / threads),
+                                .y1 = (int)((long long)oh * (t + 1) / threads),
                                 .row_sums = row_sums };
         if (t > 0)
             started[t] = pthread_create(&tid[t], NULL, ssim_band_run, &bands[t]) == 0;
@@ -236,16 +241,15 @@ static nt_result ssim_run(const float *a, const float *b, const nt_image *ia, co
     return NT_OK;
 }
 
-nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads,
-                                       double *ssim, nt_error *err)
+nt_result nt_compare_ssim_luma_threads(const float *a, const float *b, int width, int height, int threads, double *ssim,
+                                       nt_error *err)
 {
     if (!a || !b || !ssim)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: %s is NULL", !a ? "a" : !b ? "b" : "ssim");
     return ssim_run(a, b, NULL, NULL, width, height, threads, ssim, err);
 }
 
-nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, int threads, double *ssim,
-                                         nt_error *err)
+nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, int threads, double *ssim, nt_error *err)
 {
     if (!a || !b || !a->pixels || !b->pixels || !ssim)
         return nt_error_set(err, NT_ERR_INPUT, "ssim: an image or the result is NULL");
@@ -254,8 +258,7 @@ nt_result nt_compare_ssim_images_threads(const nt_image *a, const nt_image *b, i
     return ssim_run(NULL, NULL, a, b, a->width, a->height, threads, ssim, err);
 }
 
-nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
-                               double *ssim, nt_error *err)
+nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height, double *ssim, nt_error *err)
 {
     return nt_compare_ssim_luma_threads(a, b, width, height, 1, ssim, err);
 }

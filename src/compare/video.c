@@ -51,19 +51,20 @@ static nt_result push_frame_value(double **arr, long long i, double v, nt_error 
 }
 
 nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
-                            nt_compare_video_metrics *out, nt_image *worst_expected,
-                            nt_image *worst_actual, nt_error *err)
+                            nt_compare_video_metrics *out, nt_image *worst_expected, nt_image *worst_actual,
+                            nt_error *err)
 {
     if (!expected || !actual || !out)
         return nt_error_set(err, NT_ERR_INPUT, "compare videos: %s is NULL",
-                            !expected ? "expected" : !actual ? "actual" : "out");
+                            !expected ? "expected"
+                            : !actual ? "actual"
+                                      : "out");
     return nt_compare_videos_frames(expected, actual, def, out, worst_expected, worst_actual, NULL, NULL, NULL, err);
 }
 
 nt_result nt_compare_videos_frames(const char *expected, const char *actual, const nt_compare_def *def,
-                                   nt_compare_video_metrics *out, nt_image *worst_expected,
-                                   nt_image *worst_actual, double **frame_psnr, double **frame_ssim,
-                                   bool *mismatch, nt_error *err)
+                                   nt_compare_video_metrics *out, nt_image *worst_expected, nt_image *worst_actual,
+                                   double **frame_psnr, double **frame_ssim, bool *mismatch, nt_error *err)
 {
     *out = (nt_compare_video_metrics){ .max_diff_frame = -1, .psnr_frame = -1, .ssim_frame = -1 };
     out->worst = (nt_compare_metrics){ .psnr = INFINITY, .ssim = 1.0 };
@@ -78,9 +79,10 @@ nt_result nt_compare_videos_frames(const char *expected, const char *actual, con
         const nt_video_info *info = nt_video_reader_info(k ? rb : ra);
         long long px = (long long)info->width * info->height;
         if (px > def->max_pixels)
-            r = nt_error_set(err, NT_ERR_INPUT, "%s: %dx%d frames are %lld pixels, over the limit of %lld "
-                             "(--no-limits to go beyond)", k ? actual : expected, info->width, info->height, px,
-                             def->max_pixels);
+            r = nt_error_set(err, NT_ERR_INPUT,
+                             "%s: %dx%d frames are %lld pixels, over the limit of %lld "
+                             "(--no-limits to go beyond)",
+                             k ? actual : expected, info->width, info->height, px, def->max_pixels);
     }
     double mse_sum = 0, ssim_sum = 0;
     while (r == NT_OK) {
@@ -102,15 +104,15 @@ nt_result nt_compare_videos_frames(const char *expected, const char *actual, con
         if (fa.width != fb.width || fa.height != fb.height) {
             if (mismatch)
                 *mismatch = true;
-            r = nt_error_set(err, NT_ERR_INPUT, "frame %lld differs in size: %s is %dx%d, %s is %dx%d",
-                             out->frames, expected, fa.width, fa.height, actual, fb.width, fb.height);
+            r = nt_error_set(err, NT_ERR_INPUT, "frame %lld differs in size: %s is %dx%d, %s is %dx%d", out->frames,
+                             expected, fa.width, fa.height, actual, fb.width, fb.height);
             break;
         }
         if (out->frames > 0 && (fa.width != out->worst.width || fa.height != out->worst.height)) {
             if (mismatch)
                 *mismatch = true;
-            r = nt_error_set(err, NT_ERR_INPUT, "frame %lld of %s is %dx%d, the first was %dx%d",
-                             out->frames, expected, fa.width, fa.height, out->worst.width, out->worst.height);
+            r = nt_error_set(err, NT_ERR_INPUT, "frame %lld of %s is %dx%d, the first was %dx%d", out->frames, expected,
+                             fa.width, fa.height, out->worst.width, out->worst.height);
             break;
         }
         nt_compare_metrics m;

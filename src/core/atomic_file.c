@@ -48,9 +48,10 @@ nt_result nt_output_stage_path(char *temp, size_t size, nt_error *err)
     struct stat st;
     int e = stat(dir, &st) != 0 ? errno : !S_ISDIR(st.st_mode) ? ENOTDIR : access(dir, W_OK | X_OK) != 0 ? errno : 0;
     if (e)
-        return nt_error_set(err, NT_ERR_INPUT, "%s%s: cannot make the staging file %s (an output to a device or FIFO is "
-                            "made there first): %s", given ? "$TMPDIR=" : "/tmp ($TMPDIR unset)", given ? dir : "", temp,
-                            strerror(e));
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s%s: cannot make the staging file %s (an output to a device or FIFO is "
+                            "made there first): %s",
+                            given ? "$TMPDIR=" : "/tmp ($TMPDIR unset)", given ? dir : "", temp, strerror(e));
     return NT_OK;
 }
 
@@ -112,8 +113,10 @@ static nt_result classify(const char *given, const struct stat *st, nt_output_ta
         t->fifo = S_ISFIFO(st->st_mode);
         return NT_OK;
     }
-    const char *what = S_ISDIR(st->st_mode) ? "a directory" : S_ISBLK(st->st_mode) ? "a block device"
-                     : S_ISSOCK(st->st_mode) ? "a socket" : "not a regular file";
+    const char *what = S_ISDIR(st->st_mode)    ? "a directory"
+                       : S_ISBLK(st->st_mode)  ? "a block device"
+                       : S_ISSOCK(st->st_mode) ? "a socket"
+                                               : "not a regular file";
     return nt_error_set(err, NT_ERR_INPUT, "%s: cannot write: is %s (give a file name)", given, what);
 }
 
@@ -199,8 +202,7 @@ bool nt_output_target_same(const nt_output_target *a, const nt_output_target *b)
     return strcmp(a->canon, b->canon) == 0;
 }
 
-nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b,
-                                   nt_error *err)
+nt_result nt_output_check_distinct(const char *what_a, const char *a, const char *what_b, const char *b, nt_error *err)
 {
     static _Thread_local nt_output_target ta, tb; /* 8 KiB each: not on the stack */
     if (!a || !b)

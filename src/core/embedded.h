@@ -4,9 +4,9 @@
 #define NUTATE_EMBEDDED_H
 
 typedef struct nt_embedded_file {
-    const char *stem;  /* file name without extension */
-    const char *name;  /* file name */
-    const char *text;  /* contents, NUL-terminated */
+    const char *stem; /* file name without extension */
+    const char *name; /* file name */
+    const char *text; /* contents, NUL-terminated */
 } nt_embedded_file;
 
 extern const nt_embedded_file nt_embedded_presets[];

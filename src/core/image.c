@@ -37,7 +37,8 @@ nt_result nt_bgra_to_image(const uint8_t *bgra, size_t stride, int width, int he
         if (res != NT_OK)
             return res;
     } else if (dest->width != width || dest->height != height) {
-        return nt_error_set(err, NT_ERR_INTERNAL, "image is %dx%d, frame is %dx%d", dest->width, dest->height, width, height);
+        return nt_error_set(err, NT_ERR_INTERNAL, "image is %dx%d, frame is %dx%d", dest->width, dest->height, width,
+                            height);
     }
     /* Whole pixels as little-endian words: B G R A -> R G B 255 swaps the low and third bytes
      * (the compiler vectorises this; byte by byte it was ~1 ms a 1280 x 720 frame). */

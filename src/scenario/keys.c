@@ -138,13 +138,14 @@ static const nt_key_spec wheel_keys[] = {
     { NULL, NULL, 0, 0, 0, NULL },
 };
 
-static const char *const section_names[] = { "scenario", "body", "initial", "damper", "control",
-                                             "orbit", "integrator", "view", NULL };
+static const char *const section_names[] = { "scenario", "body",       "initial", "damper", "control",
+                                             "orbit",    "integrator", "view",    NULL };
 
 #define COUNT(table) (sizeof(table) / sizeof((table)[0]) - 1)
 /* The parse record holds every key and section header of the largest file (nt_key_record). */
 _Static_assert(COUNT(scenario_keys) + COUNT(section_names) + NT_MAX_WHEELS * (COUNT(wheel_keys) + 1) +
-                   NT_MAX_CAPTIONS * (COUNT(caption_keys) + 1) <= NT_MAX_KEYS,
+                       NT_MAX_CAPTIONS * (COUNT(caption_keys) + 1) <=
+                   NT_MAX_KEYS,
                "NT_MAX_KEYS is too small for every key of the largest scenario");
 
 bool nt_key_section_known(const char *section)
@@ -179,7 +180,9 @@ static bool numbered_section(const char *section, const char *prefix, int *index
 
 bool nt_key_leading_zero(const char *section)
 {
-    const char *p = strncmp(section, "wheel.", 6) == 0 ? section + 6 : strncmp(section, "caption.", 8) == 0 ? section + 8 : NULL;
+    const char *p = strncmp(section, "wheel.", 6) == 0     ? section + 6
+                    : strncmp(section, "caption.", 8) == 0 ? section + 8
+                                                           : NULL;
     if (!p || p[0] != '0' || !p[1])
         return false;
     for (; *p; p++)
@@ -407,8 +410,8 @@ static bool is_word(const char *value, const char *w)
     return true;
 }
 
-bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value,
-                  char *why, size_t why_size)
+bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, const char *value, char *why,
+                  size_t why_size)
 {
     char *base = (char *)sc;
     int wheel;
@@ -554,7 +557,8 @@ bool nt_key_apply(nt_scenario *sc, const char *section, const nt_key_spec *k, co
         /* Range first: converting a double outside int's range is undefined behaviour. */
         int digits = fabs(v[0]) < 1000.0 ? (int)v[0] : 0;
         if ((double)digits != v[0] || !nt_euler_seq_parse(digits, NULL)) {
-            snprintf(why, why_size, "'%s' is not an Euler sequence (one of 121 123 131 132 212 213 231 232 312 313 321 323)", value);
+            snprintf(why, why_size,
+                     "'%s' is not an Euler sequence (one of 121 123 131 132 212 213 231 232 312 313 321 323)", value);
             return false;
         }
         sc->physics.initial.euler_sequence = digits;

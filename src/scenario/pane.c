@@ -18,8 +18,8 @@ nt_video_clock nt_video_clock_of(const nt_pane *panes, int count)
         const nt_scenario *sc = panes[i].scenario;
         const nt_trajectory *tr = panes[i].trajectory;
         double d = sc && sc->physics.duration > 0.0 ? sc->physics.duration
-                   : tr && tr->count > 1          ? tr->dt * (tr->count - 1)
-                                                  : 0.0;
+                   : tr && tr->count > 1            ? tr->dt * (tr->count - 1)
+                                                    : 0.0;
         c.duration = fmax(c.duration, d);
         if (!(scale > 0.0) && sc && sc->view.time_scale > 0.0)
             scale = sc->view.time_scale;

@@ -12,8 +12,8 @@
 #include "validate.h"
 
 nt_result nt_validate_fail(const nt_scenario_record *rec, nt_error *err, const char *key, const char *fmt, ...)
-                           {
-                           char why[512];
+{
+    char why[512];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(why, sizeof why, fmt, ap);
@@ -70,8 +70,8 @@ static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
     /* A file's [caption.N] sections must run 1, 2, ... without gaps, each with its t; captions
      * built in C (no section in the record) need only their text. */
     if (sc->caption_count < 0 || sc->caption_count > NT_MAX_CAPTIONS)
-        return nt_validate_fail(&sc->record, err, "caption",
-                                "%d captions: 0 to %d", sc->caption_count, NT_MAX_CAPTIONS);
+        return nt_validate_fail(&sc->record, err, "caption", "%d captions: 0 to %d", sc->caption_count,
+                                NT_MAX_CAPTIONS);
     bool parsed = nt_record_any(sc->record.caption_defined, sc->caption_count);
     for (int i = 0; i < sc->caption_count; i++) {
         const nt_caption_def *c = &sc->captions[i];
@@ -85,8 +85,8 @@ static nt_result validate_captions(const nt_scenario *sc, nt_error *err)
         if (parsed && nt_record_key_index(&sc->record, key) < 0)
             return nt_validate_fail(&sc->record, err, key, "missing: each caption needs t (s) and text");
         if (!(c->t >= 0.0 && c->t <= sc->physics.duration))
-            return nt_validate_fail(&sc->record, err, key,
-                                    "must be within the run, 0..%g s (got %g)", sc->physics.duration, c->t);
+            return nt_validate_fail(&sc->record, err, key, "must be within the run, 0..%g s (got %g)",
+                                    sc->physics.duration, c->t);
         snprintf(key, sizeof key, "caption.%d.duration", i + 1);
         if (!(c->duration >= 0.0 && c->duration <= 1e9))
             return nt_validate_fail(&sc->record, err, key, "must be 0 (the default hold) to 1e9 s (got %g)",
@@ -108,10 +108,11 @@ static nt_result validate_view(const nt_scenario *sc, nt_error *err)
 {
     const nt_view_def *v = &sc->view;
     if (!nonnegative(v->trace_seconds))
-        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be a finite number of s >= 0 (got %g)", v->trace_seconds);
+        return nt_validate_fail(&sc->record, err, "view.trace_seconds", "must be a finite number of s >= 0 (got %g)",
+                                v->trace_seconds);
     if (!nonnegative(v->camera_distance))
-        return nt_validate_fail(&sc->record, err, "view.camera_distance", "must be a finite number of m >= 0 (0: automatic; got %g)",
-                                v->camera_distance);
+        return nt_validate_fail(&sc->record, err, "view.camera_distance",
+                                "must be a finite number of m >= 0 (0: automatic; got %g)", v->camera_distance);
     if (!isfinite(v->azimuth))
         return nt_validate_fail(&sc->record, err, "view.azimuth_deg", "must be finite");
     if (!(fabs(v->elevation) <= NT_PI / 2.0))

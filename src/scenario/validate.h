@@ -9,8 +9,14 @@
 #include "nutate/scenario.h"
 
 /* The physical ranges (NT_MAX_MASS, ...) are the physics' (nutate/physics.h). */
-static inline bool positive(double v) { return isfinite(v) && v > 0.0; }
-static inline bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+static inline bool positive(double v)
+{
+    return isfinite(v) && v > 0.0;
+}
+static inline bool nonnegative(double v)
+{
+    return isfinite(v) && v >= 0.0;
+}
 
 /* NT_ERR_INPUT with "file:line: key: why" where rec says the key was set in a file,
  * "--set: key: why" for an override, "file: key: why" for a key left at its default, and

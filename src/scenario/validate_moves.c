@@ -42,8 +42,8 @@ bool nt_annotation_anchor_parse(const char *at, nt_annotation_anchor *kind, int 
 }
 
 /* Sections numbered 1, 2, ... without gaps, each with its t within the run. */
-static nt_result numbered(const nt_scenario_record *rec, const bool *defined, int count, const char *name,
-                          double t, int i, double duration, nt_error *err)
+static nt_result numbered(const nt_scenario_record *rec, const bool *defined, int count, const char *name, double t,
+                          int i, double duration, nt_error *err)
 {
     char key[NT_NAME_MAX];
     bool parsed = nt_record_any(defined, count);
@@ -76,8 +76,9 @@ nt_result nt_validate_moves(const nt_scenario *sc, nt_error *err)
             return r;
         snprintf(key, sizeof key, "camera.%d.t", i + 1);
         if (i > 0 && !(k->t > sc->camera_keys[i - 1].t))
-            return nt_validate_fail(rec, err, key, "must come after camera.%d's t (%g s): keyframes in time order (got %g)",
-                                    i, sc->camera_keys[i - 1].t, k->t);
+            return nt_validate_fail(rec, err, key,
+                                    "must come after camera.%d's t (%g s): keyframes in time order (got %g)", i,
+                                    sc->camera_keys[i - 1].t, k->t);
         snprintf(key, sizeof key, "camera.%d.elevation_deg", i + 1);
         if (!isnan(k->elevation) && !(fabs(k->elevation) <= 0.5 * NT_PI + 1e-12))
             return nt_validate_fail(rec, err, key, "must be within -90..90 (got %g)", k->elevation * 180.0 / NT_PI);
@@ -111,8 +112,8 @@ nt_result nt_validate_moves(const nt_scenario *sc, nt_error *err)
         int axis;
         nt_vec3 p;
         if (!nt_annotation_anchor_parse(a->at, &kind, &axis, &p))
-            return nt_validate_fail(rec, err, key, "'%s': h, omega, axis.1, axis.2, axis.3 or a body-frame point x y z (m)",
-                                    a->at);
+            return nt_validate_fail(rec, err, key,
+                                    "'%s': h, omega, axis.1, axis.2, axis.3 or a body-frame point x y z (m)", a->at);
     }
     return NT_OK;
 }

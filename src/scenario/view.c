@@ -80,7 +80,14 @@ bool nt_plot_kind_applies(nt_plot_kind k, const nt_physics_def *p)
 
 nt_view_def nt_view_def_default(void)
 {
-    return (nt_view_def){ .show_h = true, .show_omega = true, .show_axes = true, .show_cones = false,
-                          .show_trace = true, .show_labels = true, .magnify = 1.0, .trace_seconds = 0.0,
-                          .elevation = 20.0 * NT_PI / 180.0, .azimuth = 30.0 * NT_PI / 180.0 };
+    return (nt_view_def){ .show_h = true,
+                          .show_omega = true,
+                          .show_axes = true,
+                          .show_cones = false,
+                          .show_trace = true,
+                          .show_labels = true,
+                          .magnify = 1.0,
+                          .trace_seconds = 0.0,
+                          .elevation = 20.0 * NT_PI / 180.0,
+                          .azimuth = 30.0 * NT_PI / 180.0 };
 }

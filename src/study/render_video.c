@@ -18,7 +18,9 @@ nt_result nt_study_render_video(const nt_study *s, const nt_study_video_def *def
         *stale_removed = 0;
     if (!s || !def || !def->video)
         return nt_error_set(err, NT_ERR_INPUT, "nt_study_render_video: %s is NULL",
-                            !s ? "s" : !def ? "def" : "def->video");
+                            !s     ? "s"
+                            : !def ? "def"
+                                   : "def->video");
     nt_video_def vdef = *def->video;
     vdef.first_frame = def->first;
     nt_frame_renderer *fr = NULL;
@@ -30,8 +32,14 @@ nt_result nt_study_render_video(const nt_study *s, const nt_study_video_def *def
         r = nt_framemd5_set_first_frame(md5, def->first, err);
     if (r == NT_OK)
         r = nt_frame_renderer_create(&def->frame, &fr, err);
-    nt_study_render_def rdef = { .fps = vdef.fps, .first = def->first, .last = def->last, .video = vw, .md5 = md5,
-                                 .should_stop = def->should_stop, .progress = def->progress, .user = def->user };
+    nt_study_render_def rdef = { .fps = vdef.fps,
+                                 .first = def->first,
+                                 .last = def->last,
+                                 .video = vw,
+                                 .md5 = md5,
+                                 .should_stop = def->should_stop,
+                                 .progress = def->progress,
+                                 .user = def->user };
     if (r == NT_OK)
         r = nt_study_render_frames(s, fr, &rdef, &img, err); /* on failure the temporary goes with the writer */
     if (r == NT_OK)
