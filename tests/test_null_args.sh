@@ -15,7 +15,10 @@ lib=$(find "$NUTATE_BUILD_DIR" -maxdepth 1 -name 'libnutate.so' | head -1)
 cflags=()
 if grep -q '^NUTATE_SANITIZE:BOOL=ON' "$NUTATE_BUILD_DIR/CMakeCache.txt"; then
     cflags=(-fsanitize=address,undefined)
-    export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0:handle_segv=0:handle_abort=0"
+    # A sanitizer's report must not pass for a call that returned an error (exit 1): it exits
+    # 86, which the driver counts as a failure (above 2).
+    export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0:handle_segv=0:handle_abort=0:exitcode=86"
+    export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1:halt_on_error=1:exitcode=86"
 fi
 python3 "$NUTATE_SOURCE_DIR/tests/null_args.py" "$NUTATE_SOURCE_DIR/include/nutate" calls.c
 cc -std=c17 -D_POSIX_C_SOURCE=200809L -O0 "${cflags[@]}" -w -I "$NUTATE_SOURCE_DIR/include" calls.c \

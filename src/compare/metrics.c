@@ -132,8 +132,9 @@ nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt_compar
     nt_compare_verdict v = { true, true, true, true, true, true };
     if (!m) /* nothing measured passes nothing */
         return (nt_compare_verdict){ false, false, false, false, false, false };
+    static const nt_compare_limits none = { 0 }; /* a compound literal here would die with the if */
     if (!lim)
-        lim = &(nt_compare_limits){ 0 };
+        lim = &none;
     if (!nt_compare_limits_any(lim)) {
         v.max_diff = m->max_diff == 0;
     } else {

@@ -103,7 +103,7 @@ nt_result(nt_error_set)(nt_error *err, nt_result code, const char *fmt, ...)
 
 void nt_error_prefix(nt_error *err, const char *fmt, ...)
 {
-    if (!err)
+    if (!err || !fmt)
         return;
     char raw[1024], prefix[256];
     va_list ap;

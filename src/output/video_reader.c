@@ -123,7 +123,7 @@ fail:
 
 const nt_video_info *nt_video_reader_info(const nt_video_reader *r)
 {
-    return &r->info;
+    return r ? &r->info : NULL;
 }
 
 /* The swscale matrix for a frame's tagged colour space. Untagged (or tagged with something

@@ -155,7 +155,7 @@ const nt_plot_panel_set *nt_plot_video_panels(const nt_plot_video *v)
 
 const nt_event_list *nt_plot_video_captions(const nt_plot_video *v)
 {
-    return &v->captions;
+    return v ? &v->captions : NULL;
 }
 
 /* The frame layer for a w x h column: ground, a rule on the side facing the view, the axes of

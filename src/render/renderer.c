@@ -236,10 +236,10 @@ void nt_renderer_destroy(nt_renderer *r)
     free(r);
 }
 
-const char *nt_renderer_info(const nt_renderer *r) { return r->info; }
+const char *nt_renderer_info(const nt_renderer *r) { return r ? r->info : ""; }
 nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r ? r->backend_id : NT_GL_AUTO; }
-const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r->gl_renderer; }
-const char *nt_renderer_gl_version(const nt_renderer *r) { return r->gl_version; }
+const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r ? r->gl_renderer : ""; }
+const char *nt_renderer_gl_version(const nt_renderer *r) { return r ? r->gl_version : ""; }
 const char *nt_renderer_gl_device(const nt_renderer *r) { return r ? r->gl_device : ""; }
 int nt_renderer_samples(const nt_renderer *r) { return r ? r->samples : 0; }
 

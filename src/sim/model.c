@@ -117,12 +117,12 @@ void nt_model_destroy(nt_model *m)
 
 const nt_physics_def *nt_model_physics(const nt_model *m)
 {
-    return &m->physics;
+    return m ? &m->physics : NULL;
 }
 
 const nt_mass_props *nt_model_mass_props(const nt_model *m)
 {
-    return &m->mp;
+    return m ? &m->mp : NULL;
 }
 
 nt_vec3 nt_model_spin_axis(const nt_model *m)

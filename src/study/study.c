@@ -292,14 +292,14 @@ void nt_study_destroy(nt_study *s)
 }
 
 int nt_study_pane_count(const nt_study *s) { return s ? s->pane_count : 0; }
-const nt_pane *nt_study_panes(const nt_study *s) { return s->panes; }
+const nt_pane *nt_study_panes(const nt_study *s) { return s ? s->panes : NULL; }
 const nt_scenario *nt_study_scenario(const nt_study *s, int pane)
 {
     return s && pane >= 0 && pane < s->pane_count ? &s->scenarios[pane] : NULL;
 }
 double nt_study_duration(const nt_study *s) { return s ? s->duration : 0.0; }
 double nt_study_time_scale(const nt_study *s) { return s ? s->time_scale : 0.0; }
-const char *nt_study_name(const nt_study *s) { return s->name; }
+const char *nt_study_name(const nt_study *s) { return s ? s->name : ""; }
 
 double nt_study_frame_count(const nt_study *s, int fps)
 {
