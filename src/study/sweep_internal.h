@@ -18,11 +18,19 @@ typedef struct nt_json_leaf {
     bool is_string;
 } nt_json_leaf;
 
+/* A growing text: s malloc'd, len bytes used, cap allocated. */
+typedef struct nt_sweep_text {
+    char *s;
+    size_t len, cap;
+} nt_sweep_text;
+
+/* Appends n bytes of p and a NUL (not counted in len); false when out of memory (t unchanged). */
+bool nt_sweep_text_add(nt_sweep_text *t, const char *p, size_t n);
+
 typedef struct nt_json_doc {
     int count;
     nt_json_leaf *leaves; /* malloc'd, document order */
-    char *text;           /* malloc'd: paths and values point into it */
-    size_t text_used, text_size;
+    nt_sweep_text text;   /* paths and values point into it, each ending in its NUL */
     int cap;
 } nt_json_doc;
 

@@ -30,23 +30,32 @@ static void skip_ws(reader *r)
         r->s++;
 }
 
-/* Appends n bytes (and a NUL) to the doc's text; returns the offset or -1. */
+bool nt_sweep_text_add(nt_sweep_text *t, const char *p, size_t n)
+{
+    if (t->len + n + 1 > t->cap) {
+        size_t cap = t->cap ? t->cap : 4096;
+        while (t->len + n + 1 > cap)
+            cap *= 2;
+        char *s = realloc(t->s, cap);
+        if (!s)
+            return false;
+        t->s = s;
+        t->cap = cap;
+    }
+    memcpy(t->s + t->len, p, n);
+    t->len += n;
+    t->s[t->len] = 0;
+    return true;
+}
+
+/* Appends n bytes and their NUL to the doc's text, the next string after the NUL; returns the
+ * offset or -1. */
 static long text_add(nt_json_doc *d, const char *p, size_t n)
 {
-    if (d->text_used + n + 1 > d->text_size) {
-        size_t size = d->text_size ? d->text_size : 4096;
-        while (d->text_used + n + 1 > size)
-            size *= 2;
-        char *t = realloc(d->text, size);
-        if (!t)
-            return -1;
-        d->text = t;
-        d->text_size = size;
-    }
-    long at = (long)d->text_used;
-    memcpy(d->text + at, p, n);
-    d->text[at + (long)n] = 0;
-    d->text_used += n + 1;
+    long at = (long)d->text.len;
+    if (!nt_sweep_text_add(&d->text, p, n))
+        return -1;
+    d->text.len++; /* the NUL stays: paths and values are read as C strings */
     return at;
 }
 
@@ -232,8 +241,8 @@ nt_result nt_json_doc_parse(nt_json_doc *doc, const char *src, const char *what,
         return res;
     }
     for (int i = 0; i < doc->count; i++) {
-        doc->leaves[i].path = doc->text + (size_t)doc->leaves[i].path;
-        doc->leaves[i].value = doc->text + (size_t)doc->leaves[i].value;
+        doc->leaves[i].path = doc->text.s + (size_t)doc->leaves[i].path;
+        doc->leaves[i].value = doc->text.s + (size_t)doc->leaves[i].value;
     }
     return NT_OK;
 }
@@ -290,7 +299,7 @@ void nt_json_doc_destroy(nt_json_doc *doc)
     if (!doc)
         return;
     free(doc->leaves);
-    free(doc->text);
+    free(doc->text.s);
     memset(doc, 0, sizeof *doc);
 }
 

@@ -203,29 +203,6 @@ static nt_result lhs_values(const nt_sweep_axis *a, axis_values *v, int n, unsig
 
 /* ---- A point's scenario text -------------------------------------------------------------- */
 
-typedef struct text_buf {
-    char *s;
-    size_t len, cap;
-} text_buf;
-
-static bool buf_add(text_buf *b, const char *p, size_t n)
-{
-    if (b->len + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 8192;
-        while (b->len + n + 1 > cap)
-            cap *= 2;
-        char *s = realloc(b->s, cap);
-        if (!s)
-            return false;
-        b->s = s;
-        b->cap = cap;
-    }
-    memcpy(b->s + b->len, p, n);
-    b->len += n;
-    b->s[b->len] = 0;
-    return true;
-}
-
 static const char *trim(const char *p, const char *end, size_t *len)
 {
     while (p < end && (*p == ' ' || *p == '\t'))
@@ -259,7 +236,7 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
 {
     const char *dot = strrchr(full_key, '.');
     size_t sn = (size_t)(dot - full_key), kn = strlen(dot + 1), nn = 0;
-    text_buf out = { 0 };
+    nt_sweep_text out = { 0 };
     bool in_section = false, set_here = false, any = false;
     const char *p = text;
     char line[NT_NAME_MAX * 2 + NT_FORMAT_DOUBLE_MAX + 8];
@@ -272,15 +249,15 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
         if (n > 0 && t[0] == '[') {
             const char *close = memchr(t, ']', n);
             const char *name = close ? trim(t + 1, close, &nn) : t;
-            if (in_section && !set_here && !buf_add(&out, line, (size_t)ln))
+            if (in_section && !set_here && !nt_sweep_text_add(&out, line, (size_t)ln))
                 goto nomem;
             in_section = close && section_matches(name, nn, full_key, sn);
             set_here = false;
-            if (!buf_add(&out, p, (size_t)(next - p)) || (next == p + strlen(p) && !buf_add(&out, "\n", 1)))
+            if (!nt_sweep_text_add(&out, p, (size_t)(next - p)) || (next == p + strlen(p) && !nt_sweep_text_add(&out, "\n", 1)))
                 goto nomem;
             if (in_section) {
                 any = true;
-                if (!buf_add(&out, line, (size_t)ln)) /* right under the header: before any key */
+                if (!nt_sweep_text_add(&out, line, (size_t)ln)) /* right under the header: before any key */
                     goto nomem;
                 set_here = true;
             }
@@ -296,7 +273,7 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
                 continue;
             }
         }
-        if (!buf_add(&out, p, (size_t)(next - p)))
+        if (!nt_sweep_text_add(&out, p, (size_t)(next - p)))
             goto nomem;
         p = next;
     }
@@ -308,8 +285,8 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
         }
         char header[NT_NAME_MAX + 8];
         int hn = snprintf(header, sizeof header, "\n[%.*s]\n", (int)sn, full_key);
-        if ((out.len && out.s[out.len - 1] != '\n' && !buf_add(&out, "\n", 1)) || !buf_add(&out, header, (size_t)hn) ||
-            !buf_add(&out, line, (size_t)ln))
+        if ((out.len && out.s[out.len - 1] != '\n' && !nt_sweep_text_add(&out, "\n", 1)) || !nt_sweep_text_add(&out, header, (size_t)hn) ||
+            !nt_sweep_text_add(&out, line, (size_t)ln))
             goto nomem;
     }
     return out.s;
