@@ -283,6 +283,53 @@ static void test_presets_vs_simulation(void)
     }
 }
 
+/* The second-order mean (linear_response.c): rw-static-imbalance's three statically imbalanced
+ * wheels at one rate drift off the target at a constant angular acceleration the first-order
+ * solution leaves out; the estimate's mean_acceleration matches the run's (the slow part's
+ * curvature over 0.1 s, nt_jitter_fit_harmonics) within 10 % on every axis carrying a tenth of
+ * the largest (measured 2-5 %: over 0.1 s the rate loop, k_omega / J = 1/s about z, has
+ * already taken a few percent off). One imbalanced wheel alone, or the wheels at distinct rates:
+ * no mean (the run shows none either: docs/imbalance.md). */
+static void test_mean_acceleration(void)
+{
+    nt_scenario sc;
+    nt_error err;
+    ENSURE_OK(nt_scenario_load(&sc, "rw-static-imbalance", &err), &err);
+    sc.physics.duration = 0.1;
+    nt_jitter_estimate est;
+    ENSURE_OK(nt_jitter_linear_response(&sc.physics, &est, &err), &err);
+    nt_model *m;
+    nt_trajectory tr = { 0 };
+    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
+    int n = (int)ceil(sc.physics.duration * sc.physics.wheels[0].speed / (2.0 * NT_PI) * 64.0) + 1;
+    ENSURE_OK(nt_trajectory_compute(m, sc.physics.duration / (n - 1), n, &tr, &err), &err);
+    nt_jitter_fit f;
+    ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &est, tr.samples, tr.count, &f, &err), &err);
+    nt_trajectory_destroy(&tr);
+    nt_model_destroy(m);
+    nt_vec3 e = est.mean_acceleration, s = f.attitude_acceleration;
+    double big = fmax(fabs(e.x), fmax(fabs(e.y), fabs(e.z)));
+    for (int i = 0; i < 3; i++) {
+        double ei = nt_vec3_get(e, i), si = nt_vec3_get(s, i);
+        printf("  axis %c: mean acceleration estimate %+.4e, run %+.4e rad/s^2 (%+.2f %%); held offset %+.3e rad\n", "xyz"[i],
+               ei, si, 100.0 * (si - ei) / ei, nt_vec3_get(est.mean_offset, i));
+        if (fabs(ei) >= 0.1 * big)
+            ENSURE_MSG(fabs(si - ei) < 0.1 * fabs(ei), "axis %d: %.4g against %.4g", i, si, ei);
+    }
+    ENSURE(big > 1e-7);
+    /* the law holds it at 2 J a / k_q while the phases stay locked: ~7e-5 rad about y here */
+    ENSURE_NEAR(est.mean_offset.y, 2.0 * 0.03 * e.y / sc.physics.control.k_q, 0.05 * fabs(est.mean_offset.y));
+    nt_scenario one = sc;
+    one.physics.wheels[1].static_imbalance = one.physics.wheels[2].static_imbalance = 0.0;
+    nt_jitter_estimate e1;
+    ENSURE_OK(nt_jitter_linear_response(&one.physics, &e1, &err), &err);
+    ENSURE_MSG(nt_vec3_norm(e1.mean_acceleration) < 1e-3 * big, "one wheel: %.3g", nt_vec3_norm(e1.mean_acceleration));
+    one = sc;
+    one.physics.wheels[2].speed *= 1.2;
+    ENSURE_OK(nt_jitter_linear_response(&one.physics, &e1, &err), &err);
+    ENSURE(nt_vec3_norm(e1.mean_acceleration) == 0.0);
+}
+
 int main(void)
 {
     RUN(test_reproduces_closed_form);
@@ -290,5 +337,6 @@ int main(void)
     RUN(test_orbital_vs_simulation);
     RUN(test_fit_recovers_harmonic);
     RUN(test_presets_vs_simulation);
+    RUN(test_mean_acceleration);
     return nt_test_finish();
 }

@@ -256,6 +256,13 @@ typedef struct nt_jitter_estimate {
     double step;                       /* s, the integrator step the fastest imbalanced wheel
                                         * needs at the model's default tolerance (0: none) */
     double fastest_rpm;                /* rpm of that wheel */
+    nt_vec3 mean_acceleration;         /* rad/s² body (linear response only): the second-order
+                                        * mean of the angular acceleration over the first-order
+                                        * motion of every wheel together, where the imbalanced
+                                        * wheels turn at one |rate| (else zero) */
+    nt_vec3 mean_offset;               /* rad body: the attitude offset the controller settles at
+                                        * under that mean while the wheels' phases stay locked
+                                        * (zero without an attitude loop) */
 } nt_jitter_estimate;
 
 /* The closed-form jitter of p's imbalanced wheels (docs/imbalance.md): the motion linearised
@@ -309,6 +316,9 @@ typedef struct nt_jitter_fit {
     nt_vec3 est_omega_harmonic;        /* rad/s per body axis: the estimate (both harmonics)
                                         * evaluated at the samples' wheel angles, fitted alike */
     nt_vec3 est_attitude_harmonic;     /* rad per body axis, likewise */
+    nt_vec3 attitude_acceleration;     /* rad/s² per body axis: the slow part's curvature 2 c2 /
+                                        * (half the window)², its mean angular acceleration;
+                                        * compare with nt_jitter_estimate.mean_acceleration */
     int frequencies;                   /* the wheel rates fitted (0: no imbalanced wheel turns a
                                         * whole turn over the samples; the harmonics are zero) */
 } nt_jitter_fit;

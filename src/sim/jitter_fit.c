@@ -4,9 +4,9 @@
  * Why not half the peak-to-peak. The linear estimate is the steady response at the wheels'
  * rates. A run also carries a slow part the estimate does not describe: the controller's
  * settling when it starts off the steady state, and, started on it, a second-order mean torque
- * (the imbalance forcing depends on the wheel angle relative to the hull, which the hull's own
- * jitter about the wheel's axis modulates; the product of the two has a mean where two wheels
- * turn at one rate with their phases locked). Over a short window that slow part is a drift,
+ * where imbalanced wheels turn at one rate with their phases locked (each wheel's forcing
+ * modulated by the jitter the others cause: nt_jitter_estimate.mean_acceleration,
+ * linear_response.c). Over a short window that slow part is a drift,
  * and a peak-based measure adds it to the axis it lands on: on an axis where the wheels'
  * phasors nearly cancel it is a large share (docs/imbalance.md). The fit separates the two.
  *
@@ -112,6 +112,8 @@ nt_result nt_jitter_fit_harmonics(const nt_physics_def *p, const nt_jitter_estim
             hi = fmax(hi, v);
         }
         nt_vec3_set(c < 3 ? &dest->omega_slow : &dest->attitude_slow, c % 3, 0.5 * (hi - lo));
+        if (c >= 3)
+            nt_vec3_set(&dest->attitude_acceleration, c - 3, 2.0 * c2 / (half * half));
     }
     /* The harmonic amplitude: the modulus for one frequency, else the largest over the samples. */
     nt_vec3 *harm[4] = { &dest->omega_harmonic, &dest->attitude_harmonic, &dest->est_omega_harmonic,

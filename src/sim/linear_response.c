@@ -23,7 +23,8 @@
  * angle, sampled at N = 16 angles and expanded in harmonics G_m = (2/N) sum_j g(theta_j)
  * e^{-i m theta_j}, m = 1, 2 (the 2 Omega terms arise at second order in the imbalance: the
  * offset mass's m s sᵀ inertia, products through the mass matrix; ~1e-7 of the first for the
- * paper's Table 1). The constant part (a bias, also second order) is left out.
+ * paper's Table 1). The constant part (a bias, also second order) is left out here: the mean
+ * that matters comes from wheels acting together (below).
  *
  * Response. theta_k = Omega_k t + phase, so harmonic m forces at m Omega_k and the steady state
  * is z_m = (i m Omega_k I - A)^-1 G_m, z(t) = Re sum_m z_m e^{i m theta_k(t)}: a complex solve
@@ -33,7 +34,18 @@
  * is the only estimate nutate has. It fails where the linearisation does: forcing near a loop
  * mode (m Omega_k ~ sqrt(k_q / 2J), k_omega / J: a few rpm), a wheel speed that drifts over the
  * run (holding LVLH, the wheels trade momentum over the orbit), and imbalances large enough
- * that the response's own products matter (docs/imbalance.md has the measured map). */
+ * that the response's own products matter (docs/imbalance.md has the measured map).
+ *
+ * Second order, the mean. Where imbalanced wheels turn at one rate, their first-order motions
+ * share a frequency, and products of one wheel's forcing with the motion another causes (its
+ * speed and angle relative to the hull modulated by the hull's jitter about its axis, the
+ * response's own products through the mass matrix) have a mean: a constant angular
+ * acceleration the first-order solution leaves out. It is computed from the model in the same
+ * way: the mean over a turn of the rate rows of the all-imbalanced model along the first-order
+ * motion of every wheel together (the wheel angles including their first-order modulation),
+ * less the held state's. Under an attitude loop it settles at the offset the (alpha, omega) block
+ * of A gives for it, as long as the wheels' phases stay locked (tests/test_linear_response.c:
+ * rw-static-imbalance's measured drift within 2-5 %). */
 #include <math.h>
 #include <string.h>
 
@@ -188,7 +200,8 @@ static void to_part(const lr_ctx *c, const double *zr, const double *zi, nt_jitt
 /* Wheel k's response (harmonics 1 and 2) to the imbalances that `which` keeps (1 static,
  * 2 dynamic, 3 both) of def. */
 static nt_result wheel_response(const lr_ctx *c, const double *a, const nt_physics_def *def, int k, int which,
-                                nt_jitter_part *first, nt_jitter_part *second, double *z0, nt_error *err)
+                                nt_jitter_part *first, nt_jitter_part *second, double *z0, double *z1r, double *z1i,
+                                nt_error *err)
 {
     nt_physics_def one = *def;
     for (int j = 0; j < one.wheel_count; j++) {
@@ -226,12 +239,81 @@ static nt_result wheel_response(const lr_ctx *c, const double *a, const nt_physi
         if (!solve(a, n, (h + 1) * w, gr[h], gi[h], zr, zi))
             return nt_error_set(err, NT_ERR_INPUT, "jitter: the linearised loop is singular at wheel.%d's rate", k + 1);
         to_part(c, zr, zi, h == 0 ? first : second);
+        if (h == 0 && z1r && z1i)
+            for (int i = 0; i < n; i++)
+                z1r[i] = zr[i], z1i[i] = zi[i];
         /* the whole state's value at t = 0: Re[z e^{i m phase}] */
         double ph = (h + 1) * def->wheels[k].phase;
         for (int i = 0; z0 && i < n; i++)
             z0[i] += zr[i] * cos(ph) - zi[i] * sin(ph);
     }
     return NT_OK;
+}
+
+/* The second-order mean of the rate rows along the first-order motion of every wheel together:
+ * the mean over one turn of f(z_s + z1(theta); all imbalances; the wheels' angles) less the held
+ * state's f, z1 = sum_k Re[z_k e^{i theta_k}]. It exists (is not averaged away by the phases'
+ * drift) only where the imbalanced wheels turn at one |rate|; elsewhere it is left zero. */
+static nt_result mean_acceleration(const lr_ctx *c, const nt_physics_def *own, double z1r[][LR_MAX],
+                                   double z1i[][LR_MAX], nt_vec3 *dest, nt_error *err)
+{
+    *dest = nt_vec3_zero();
+    double rate = 0.0;
+    for (int k = 0; k < own->wheel_count; k++) {
+        const nt_wheel_def *w = &own->wheels[k];
+        if ((w->static_imbalance == 0.0 && w->dynamic_imbalance == 0.0) || w->speed == 0.0)
+            continue;
+        if (rate == 0.0)
+            rate = fabs(w->speed);
+        else if (fabs(fabs(w->speed) - rate) > 1e-12 * rate)
+            return NT_OK;
+    }
+    nt_model *m;
+    nt_result r = nt_model_create_kind(own, NT_MODEL_IMBALANCED, &m, err);
+    if (r != NT_OK)
+        return r;
+    enum { TURN = 64 };
+    nt_vec3 sum = nt_vec3_zero();
+    for (int s = 0; s < TURN; s++) {
+        double th = 2.0 * NT_PI * s / TURN, z[LR_MAX] = { 0 }, y[NT_STATE_MAX], g[LR_MAX];
+        for (int k = 0; k < own->wheel_count; k++) {
+            double tk = (own->wheels[k].speed < 0.0 ? -th : th) + own->wheels[k].phase;
+            for (int i = 0; i < c->nz; i++)
+                z[i] += z1r[k][i] * cos(tk) - z1i[k][i] * sin(tk);
+        }
+        to_state(c, z, y);
+        for (int k = 0; k < own->wheel_count; k++) {
+            /* the wheel's angle, modulated by its first-order speed change: the integral of
+             * Re[dOmega_k e^{i theta_j}] is Re[dOmega_k e^{i theta_j} / (i Omega_j)] */
+            double d = 0.0;
+            for (int j = 0; j < own->wheel_count; j++) {
+                if (own->wheels[j].speed == 0.0)
+                    continue;
+                double tj = (own->wheels[j].speed < 0.0 ? -th : th) + own->wheels[j].phase;
+                d += (z1r[j][6 + k] * sin(tj) + z1i[j][6 + k] * cos(tj)) / own->wheels[j].speed;
+            }
+            y[m->lay.wheel_angle + k] = (own->wheels[k].speed < 0.0 ? -th : th) + own->wheels[k].phase + d;
+        }
+        dynamic_rows(c, m, y, g);
+        sum = nt_vec3_add(sum, nt_vec3_make(g[3] - c->base[3], g[4] - c->base[4], g[5] - c->base[5]));
+    }
+    nt_model_destroy(m);
+    *dest = nt_vec3_scale(sum, 1.0 / TURN);
+    return NT_OK;
+}
+
+/* The attitude the loop settles at under a constant angular acceleration d (rad/s², the rate
+ * rows), the wheel speeds and the sphere left free: [A_aa A_aw; A_wa A_ww] (alpha, omega) =
+ * -(0, d). Zero where that block is singular (no attitude loop: a free hull). */
+static nt_vec3 held_offset(const double *a, int n, nt_vec3 d)
+{
+    double m[36], b[6] = { 0, 0, 0, -d.x, -d.y, -d.z };
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++)
+            m[i * 6 + j] = a[i * n + j];
+    if (!nt_dense_solve(m, b, 6))
+        return nt_vec3_zero();
+    return nt_vec3_make(b[0], b[1], b[2]);
 }
 
 static nt_physics_def balanced_of(const nt_physics_def *p)
@@ -246,7 +328,7 @@ static nt_physics_def balanced_of(const nt_physics_def *p)
 
 nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *dest, double *y_steady, nt_error *err)
 {
-    double z0[LR_MAX] = { 0 };
+    double z0[LR_MAX] = { 0 }, z1r[NT_MAX_WHEELS][LR_MAX] = { { 0 } }, z1i[NT_MAX_WHEELS][LR_MAX] = { { 0 } };
     memset(dest, 0, sizeof *dest);
     nt_physics_def bal = balanced_of(p), own = *p;
     own.initial.omega_steady = false;
@@ -270,11 +352,11 @@ nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *
         jw->rate = p->wheels[k].speed;
         if (jw->rate == 0.0)
             continue; /* a wheel at rest forces nothing */
-        r = wheel_response(&c, a, &own, k, 1, &jw->stat, NULL, NULL, err);
+        r = wheel_response(&c, a, &own, k, 1, &jw->stat, NULL, NULL, NULL, NULL, err);
         if (r == NT_OK)
-            r = wheel_response(&c, a, &own, k, 2, &jw->dyn, NULL, NULL, err);
+            r = wheel_response(&c, a, &own, k, 2, &jw->dyn, NULL, NULL, NULL, NULL, err);
         if (r == NT_OK)
-            r = wheel_response(&c, a, &own, k, 3, &jw->total, &jw->second, z0, err);
+            r = wheel_response(&c, a, &own, k, 3, &jw->total, &jw->second, z0, z1r[k], z1i[k], err);
         dest->omega_amplitude = nt_vec3_add(dest->omega_amplitude,
                                             nt_vec3_add(jw->total.omega_amplitude, jw->second.omega_amplitude));
         dest->attitude_amplitude = nt_vec3_add(dest->attitude_amplitude,
@@ -282,6 +364,10 @@ nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *
     }
     if (r == NT_OK && y_steady)
         to_state(&c, z0, y_steady);
+    if (r == NT_OK && dest->present)
+        r = mean_acceleration(&c, &own, z1r, z1i, &dest->mean_acceleration, err);
+    if (r == NT_OK && m->control)
+        dest->mean_offset = held_offset(a, c.nz, dest->mean_acceleration);
     nt_model_destroy(m);
     if (r != NT_OK) {
         memset(dest, 0, sizeof *dest);

@@ -111,6 +111,10 @@ static void write_jitter_json(nt_json *j, const nt_jitter_estimate *je)
     nt_json_bool(j, "controlled", je->controlled);
     nt_json_str(j, "target_frame", je->lvlh ? "lvlh" : "inertial");
     nt_json_num(j, "step", je->step);
+    if (je->method == NT_JITTER_LINEAR_RESPONSE) {
+        nt_json_vec(j, "mean_acceleration", je->mean_acceleration);
+        nt_json_vec(j, "mean_offset", je->mean_offset);
+    }
     nt_json_open(j, "wheels", '[');
     for (int k = 0; k < je->wheel_count; k++) {
         const nt_jitter_wheel *w = &je->wheels[k];
@@ -136,6 +140,17 @@ static void text_vec(FILE *out, const char *label, nt_vec3 v, const char *unit)
     fprintf(out, "  %-20s %12.6g %12.6g %12.6g  %s\n", label, v.x, v.y, v.z, unit);
 }
 
+/* The second-order mean of the linear response (linear_response.c), where it exists. */
+static void mean_text(FILE *out, const nt_jitter_estimate *je)
+{
+    if (!(nt_vec3_norm(je->mean_acceleration) > 0.0))
+        return;
+    text_vec(out, "mean acceleration", je->mean_acceleration,
+             "rad/s^2: second order, the wheels at one rate with their phases locked");
+    if (je->controlled)
+        text_vec(out, "  held offset", je->mean_offset, "rad: where the controller holds it while they stay locked");
+}
+
 static void jitter_text(FILE *out, const nt_physics_def *p, const nt_jitter_estimate *je)
 {
     if (je->method == NT_JITTER_CLOSED_FORM)
@@ -156,6 +171,7 @@ static void jitter_text(FILE *out, const nt_physics_def *p, const nt_jitter_esti
         text_vec(out, "omega phasor total", je->omega_phasor, "rad/s: the largest over the run at the wheels' speeds and phases");
         text_vec(out, "attitude phasor tot.", je->attitude_phasor, "rad, likewise");
     }
+    mean_text(out, je);
     for (int k = 0; k < je->wheel_count; k++) {
         const nt_jitter_wheel *w = &je->wheels[k];
         bool st = p->wheels[k].static_imbalance != 0.0, dy = p->wheels[k].dynamic_imbalance != 0.0;
@@ -197,6 +213,7 @@ void nt_analysis_write_jitter_text(FILE *out, const nt_analysis *a)
         }
         text_vec(out, "linear response", a->jitter_lr.omega_amplitude, "rad/s, the general method's bound");
         fprintf(out, "  %-20s differs from the closed form by %.2g at most (relative)\n", "", worst);
+        mean_text(out, &a->jitter_lr);
     }
 }
 

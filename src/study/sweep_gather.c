@@ -81,6 +81,13 @@ static const struct {
     { "est_attitude_harm_z", "measured/est_attitude_harmonic/2" },
     { "omega_error", "measured/omega_harmonic_error" },
     { "attitude_error", "measured/attitude_harmonic_error" },
+    /* the slow part's mean angular acceleration, and the linear response's second-order mean */
+    { "sim_attitude_accel_x", "measured/attitude_acceleration/0" },
+    { "sim_attitude_accel_y", "measured/attitude_acceleration/1" },
+    { "sim_attitude_accel_z", "measured/attitude_acceleration/2" },
+    { "est_attitude_accel_x", "measured/est_mean_acceleration/0" },
+    { "est_attitude_accel_y", "measured/est_mean_acceleration/1" },
+    { "est_attitude_accel_z", "measured/est_mean_acceleration/2" },
 };
 #define FIXED_COUNT ((int)(sizeof fixed / sizeof fixed[0]))
 

@@ -246,6 +246,8 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
                 nt_json_vec(&j, "est_attitude_harmonic", m.fit.est_attitude_harmonic);
                 nt_json_num(&j, "omega_harmonic_error", m.omega_error);
                 nt_json_num(&j, "attitude_harmonic_error", m.attitude_error);
+                nt_json_vec(&j, "attitude_acceleration", m.fit.attitude_acceleration);
+                nt_json_vec(&j, "est_mean_acceleration", an.jitter_lr.mean_acceleration);
             }
             nt_json_close(&j, '}');
             if (render != NT_SWEEP_RENDER_NONE) {
