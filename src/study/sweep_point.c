@@ -115,11 +115,10 @@ static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est,
     m->attitude_jitter = (nt_vec3){ v[1][0], v[1][1], v[1][2] };
     m->omega_range = (nt_vec3){ v[2][0], v[2][1], v[2][2] };
     m->attitude_range = (nt_vec3){ v[3][0], v[3][1], v[3][2] };
-    if (est->present) {
-        nt_result r = nt_jitter_fit_harmonics(p, est, tr->samples + first, n, &m->fit, err);
-        if (r != NT_OK)
-            return r;
-        m->has_fit = m->fit.frequencies > 0;  /* no wheel turned a whole turn: nothing to compare */
+    /* A fit that cannot be made (too few samples, singular) leaves the fields out; the point's
+     * other figures stand. No wheel turned a whole turn: nothing to compare either. */
+    if (est->present && nt_jitter_fit_harmonics(p, est, tr->samples + first, n, &m->fit, NULL) == NT_OK) {
+        m->has_fit = m->fit.frequencies > 0;
         m->omega_error = nt_jitter_relative_error(m->fit.est_omega_harmonic, m->fit.omega_harmonic);
         m->attitude_error = nt_jitter_relative_error(m->fit.est_attitude_harmonic, m->fit.attitude_harmonic);
     }
