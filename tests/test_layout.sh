@@ -3,7 +3,8 @@
 # 640x360): every label drawn lies inside the frame and below the header band, no label
 # overlaps another, none is crossed by an arrow's shaft (origin to tip, as drawn), and none is
 # set in under 9 px; the overlay's blocks (header, legend, parameter box, wheels' speeds) lie
-# inside the frame, apart from each other and from the labels, none set in under 9 px.
+# inside the frame, apart from each other and from the labels, none set in under 9 px; h and ω
+# (fitted over the whole run) lie in the view below the header, and every trace in the view.
 set -eu
 : "${NUTATE:?NUTATE must name the nutate binary}"
 tmp=$(mktemp -d)
@@ -46,6 +47,24 @@ for p in presets:
             where = "%s t=%.3g %dx%d" % (p, f * dur, w, h)
             for pane in doc["panes"]:
                 labels = pane["labels"]
+                v = pane["view"]
+                head = pane["header"][3] if "header" in pane else v[1]
+                # h and omega, fitted over the whole run, stay in the view and out of the header
+                for a in pane["arrows"]:
+                    if a["name"] not in ("h", "omega"):
+                        continue
+                    x0, y0, x1, y1 = a["segment"]
+                    for x, y in ((x0, y0), (x1, y1)):
+                        if x < v[0] - 0.5 or x > v[2] + 0.5 or y < head - 0.5 or y > v[3] + 0.5:
+                            fails.append("%s: arrow %s reaches (%.1f, %.1f), outside the view %s below the header (%.1f)"
+                                         % (where, a["name"], x, y, v, head))
+                # the traces stay in the view (a scenario's own camera_distance may bring the
+                # spin axis's tip up to the header: rw-dynamic-imbalance's, by 7 px at 720 px)
+                for tr in pane.get("traces", []):
+                    b = tr["box"]
+                    if b[0] < v[0] - 0.5 or b[2] > v[2] + 0.5 or b[1] < v[1] - 0.5 or b[3] > v[3] + 0.5:
+                        fails.append("%s: a trace reaches %s, outside the view %s"
+                                     % (where, [round(c, 1) for c in b], v))
                 items = pane.get("overlay", [])
                 for i, it in enumerate(items):
                     b = it["box"]

@@ -314,6 +314,26 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
             nt_json_close(&j, '}');
         }
         nt_json_close(&j, ']');
+        /* Each trace's extent on screen (canvas px): the box of its points in front of the camera. */
+        nt_json_open(&j, "traces", '[');
+        for (int k = 0; k < s->trace_count; k++) {
+            double bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
+            for (int q = 0; q < s->traces[k].count; q++) {
+                double x, y;
+                if (!nt_camera_project(&s->camera, v->width, v->height, s->traces[k].points[q], &x, &y))
+                    continue;
+                bx0 = x < bx0 ? x : bx0;
+                by0 = y < by0 ? y : by0;
+                bx1 = x > bx1 ? x : bx1;
+                by1 = y > by1 ? y : by1;
+            }
+            if (bx0 > bx1)
+                continue;
+            nt_json_open(&j, NULL, '{');
+            json_box(&j, "box", bx0 + v->x, by0 + v->y, bx1 + v->x, by1 + v->y);
+            nt_json_close(&j, '}');
+        }
+        nt_json_close(&j, ']');
         /* Each arrow's shaft on screen: origin to tip, projected (canvas px). */
         nt_json_open(&j, "arrows", '[');
         for (int k = 0; k < s->arrow_count; k++) {

@@ -241,10 +241,10 @@ static bool shift_range(const nt_vec3 *c, int n, double d, double T, double ylo,
     return a <= b;
 }
 
-nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
-                                       const nt_trajectory *traj, double aspect,
-                                       const nt_scene_safe_area *safe, double time_scale,
-                                       nt_scene_layout *dest, nt_error *err)
+/* The layout with h and omega drawn h_scale and w_scale times their usual lengths. */
+static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj, double aspect,
+                            const nt_scene_safe_area *safe, double time_scale, double h_scale, double w_scale,
+                            nt_scene_layout *dest, nt_error *err)
 {
     if (!sc || !traj || traj->count < 1 || !traj->samples || !dest)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene layout: missing scenario or empty trajectory");
@@ -256,8 +256,8 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     nt_scene_hull_shape(&sc->physics.body, &hull);
     dest->body_size = hull.body_size;
     dest->body_radius = hull.bound_radius;
-    dest->h_length = 1.5 * hull.body_size;
-    dest->omega_length = 1.2 * hull.body_size;
+    dest->h_length = 1.5 * hull.body_size * h_scale;
+    dest->omega_length = 1.2 * hull.body_size * w_scale;
 
     nt_mass_props mp;
     if (model) {
@@ -530,5 +530,104 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     cam->eye = nt_vec3_madd(cam->target, dir, dist);
     cam->near_plane = fmax(dist - 1.5 * radius, 0.01 * dist);
     cam->far_plane = dist + 1.5 * radius;
+    return NT_OK;
+}
+
+/* The NDC band the fit keeps geometry in (nt_scene_layout_compute_safe's rule). */
+static void safe_band(const nt_scene_safe_area *safe, double *ylo, double *yhi)
+{
+    double top = 0.12, bottom = 0.12;
+    if (safe) {
+        top = fmin(fmax(safe->top, 0.0), 0.6);
+        bottom = fmin(fmax(safe->bottom, 0.0), 0.6);
+        if (top + bottom > 0.8) {
+            double f = 0.8 / (top + bottom);
+            top *= f;
+            bottom *= f;
+        }
+    }
+    *ylo = -1.0 + 2.0 * bottom;
+    *yhi = 1.0 - 2.0 * top;
+}
+
+/* Whether the point (display frame, m) projects inside the band and 0.88 of the half width. */
+static bool in_band(const nt_camera *cam, double aspect, double ylo, double yhi, nt_vec3 p)
+{
+    double x, y, w = 1000.0 * aspect, h = 1000.0;
+    if (!nt_camera_project(cam, w, h, p, &x, &y))
+        return false;
+    double nx = 2.0 * x / w - 1.0, ny = 1.0 - 2.0 * y / h;
+    return fabs(nx) <= 0.88 && ny >= ylo && ny <= yhi;
+}
+
+/* The largest f in [0.2, 1] (to 1 %) with f p in the band, or 1 when p is already in it. */
+static double room_along(const nt_camera *cam, double aspect, double ylo, double yhi, nt_vec3 p)
+{
+    if (in_band(cam, aspect, ylo, yhi, p))
+        return 1.0;
+    double lo = 0.2, hi = 1.0;
+    if (!in_band(cam, aspect, ylo, yhi, nt_vec3_scale(p, lo)))
+        return lo;
+    while (hi - lo > 0.01) {
+        double mid = 0.5 * (lo + hi);
+        if (in_band(cam, aspect, ylo, yhi, nt_vec3_scale(p, mid)))
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* With the camera set (view.camera_distance), how far h's and omega's tips (omega's are also
+ * its trace) may reach over the run: the factors on their lengths that keep every tip in the
+ * band (1 for one not drawn: h hidden, or omega with its trace, cones and ellipsoid). */
+static void arrow_room(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj, double aspect,
+                       const nt_scene_safe_area *safe, double *fh, double *fw)
+{
+    double ylo, yhi;
+    safe_band(safe, &ylo, &yhi);
+    *fh = *fw = 1.0;
+    const nt_view_def *v = &sc->view;
+    bool h_drawn = v->show_h, w_drawn = v->show_omega || v->show_trace || v->show_cones || v->show_ellipsoid;
+    int stride = traj->count > 2000 ? traj->count / 2000 : 1;
+    for (int i = 0; i < traj->count; i += stride) {
+        const nt_sample *s = &traj->samples[i];
+        nt_quat back = nt_quat_conj(nt_scene_camera_turn(l, s));
+        double hn = nt_vec3_norm(s->h);
+        if (h_drawn && hn > 0.0)
+            *fh = fmin(*fh, room_along(&l->camera, aspect, ylo, yhi,
+                                       nt_quat_rotate(back, nt_vec3_scale(s->h, l->h_length / hn))));
+        if (w_drawn && l->omega_max > 0.0)
+            *fw = fmin(*fw, room_along(&l->camera, aspect, ylo, yhi,
+                                       nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), l->omega_length / l->omega_max))));
+    }
+}
+
+nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
+                                       const nt_trajectory *traj, double aspect,
+                                       const nt_scene_safe_area *safe, double time_scale,
+                                       nt_scene_layout *dest, nt_error *err)
+{
+    nt_result res = layout_fit(sc, model, traj, aspect, safe, time_scale, 1.0, 1.0, dest, err);
+    if (res != NT_OK || !(sc->view.camera_distance > 0.0) || dest->lvlh || dest->camera_kind == NT_VIEW_CAMERA_ORBIT)
+        return res;
+    if (!(aspect > 0.0))
+        aspect = 16.0 / 9.0;
+    /* A camera set by the scenario (view.camera_distance) frames what it frames: where h's or
+     * omega's tips (and so omega's trace and the cones on it) would leave the frame from there,
+     * those arrows, whose lengths are only a drawing scale, are drawn shorter (to a fifth at
+     * most), and the framing is fitted again around them. */
+    double sh = 1.0, sw = 1.0;
+    for (int it = 0; it < 3; it++) {
+        double fh, fw;
+        arrow_room(dest, sc, traj, aspect, safe, &fh, &fw);
+        if (fh >= 0.995 && fw >= 0.995)
+            break;
+        sh = fmax(0.2, sh * fh);
+        sw = fmax(0.2, sw * fw);
+        res = layout_fit(sc, model, traj, aspect, safe, time_scale, sh, sw, dest, err);
+        if (res != NT_OK)
+            return res;
+    }
     return NT_OK;
 }
