@@ -580,13 +580,14 @@ static double room_along(const nt_camera *cam, double aspect, double ylo, double
 
 /* With the camera set (view.camera_distance), how far h's and omega's tips (omega's are also
  * its trace) may reach over the run: the factors on their lengths that keep every tip in the
- * band (1 for one not drawn: h hidden, or omega with its trace, cones and ellipsoid). */
+ * band (1 for one not drawn: h hidden, or omega with its trace, cones and ellipsoid), and the
+ * factor on the traced axis's length that keeps its trace's tip in the band. */
 static void arrow_room(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj, double aspect,
-                       const nt_scene_safe_area *safe, double *fh, double *fw)
+                       const nt_scene_safe_area *safe, double *fh, double *fw, double *ft)
 {
     double ylo, yhi;
     safe_band(safe, &ylo, &yhi);
-    *fh = *fw = 1.0;
+    *fh = *fw = *ft = 1.0;
     const nt_view_def *v = &sc->view;
     bool h_drawn = v->show_h, w_drawn = v->show_omega || v->show_trace || v->show_cones || v->show_ellipsoid;
     int stride = traj->count > 2000 ? traj->count / 2000 : 1;
@@ -597,6 +598,10 @@ static void arrow_room(const nt_scene_layout *l, const nt_scenario *sc, const nt
         if (h_drawn && hn > 0.0)
             *fh = fmin(*fh, room_along(&l->camera, aspect, ylo, yhi,
                                        nt_quat_rotate(back, nt_vec3_scale(s->h, l->h_length / hn))));
+        if (v->show_trace)
+            *ft = fmin(*ft, room_along(&l->camera, aspect, ylo, yhi,
+                                       nt_quat_rotate(back, nt_quat_rotate(nt_scene_body_pose(l, s),
+                                                                           nt_vec3_scale(l->trace_axis, l->trace_length)))));
         if (w_drawn && l->omega_max > 0.0)
             *fw = fmin(*fw, room_along(&l->camera, aspect, ylo, yhi,
                                        nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), l->omega_length / l->omega_max))));
@@ -616,11 +621,11 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
     /* A camera set by the scenario (view.camera_distance) frames what it frames: where h's or
      * omega's tips (and so omega's trace and the cones on it) would leave the frame from there,
      * those arrows, whose lengths are only a drawing scale, are drawn shorter (to a fifth at
-     * most), and the framing is fitted again around them. */
-    double sh = 1.0, sw = 1.0;
+     * most), and the framing is fitted again around them; the spin axis's trace likewise. */
+    double sh = 1.0, sw = 1.0, ft = 1.0;
     for (int it = 0; it < 3; it++) {
         double fh, fw;
-        arrow_room(dest, sc, traj, aspect, safe, &fh, &fw);
+        arrow_room(dest, sc, traj, aspect, safe, &fh, &fw, &ft);
         if (fh >= 0.995 && fw >= 0.995)
             break;
         sh = fmax(0.2, sh * fh);
@@ -628,6 +633,11 @@ nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *mo
         res = layout_fit(sc, model, traj, aspect, safe, time_scale, sh, sw, dest, err);
         if (res != NT_OK)
             return res;
+        double fh2, fw2;
+        arrow_room(dest, sc, traj, aspect, safe, &fh2, &fw2, &ft);
     }
+    /* The spin axis's trace is a point on the axis drawn: nearer the hull where its tip would
+     * leave the frame (the framing stays as it is). */
+    dest->trace_length *= ft;
     return NT_OK;
 }
