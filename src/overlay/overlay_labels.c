@@ -12,8 +12,7 @@ static bool seg_add(nt_ov_obstacles *o, double x0, double y0, double x1, double 
     if (o->n == o->cap) {
         int cap = o->cap ? 2 * o->cap : 256;
         nt_ov_seg *s = realloc(o->seg, (size_t)cap * sizeof *s);
-        if (!s)
-            return false;
+        if (!s) return false;
         o->seg = s;
         o->cap = cap;
     }
@@ -23,27 +22,24 @@ static bool seg_add(nt_ov_obstacles *o, double x0, double y0, double x1, double 
 
 void nt_ov_obstacles_free(nt_ov_obstacles *o)
 {
-    if (!o)
-        return;
+    if (!o) return;
     free(o->seg);
     memset(o, 0, sizeof *o);
 }
 
 void nt_ov_obstacles_add_box(nt_ov_obstacles *o, nt_overlay_box b)
 {
-    if (o && o->box_count < NT_OV_MAX_BOXES && b.x0 < b.x1 && b.y0 < b.y1)
-        o->boxes[o->box_count++] = b;
+    if (o && o->box_count < NT_OV_MAX_BOXES && b.x0 < b.x1 && b.y0 < b.y1) o->boxes[o->box_count++] = b;
 }
 
 typedef struct projector {
     const nt_camera *cam;
-    double w, h, ox, oy;  /* px: the pane's size and its corner in the canvas */
+    double w, h, ox, oy; /* px: the pane's size and its corner in the canvas */
 } projector;
 
 static bool project(const projector *pr, nt_vec3 p, double *x, double *y)
 {
-    if (!nt_camera_project(pr->cam, pr->w, pr->h, p, x, y))
-        return false;
+    if (!nt_camera_project(pr->cam, pr->w, pr->h, p, x, y)) return false;
     *x += pr->ox;
     *y += pr->oy;
     return isfinite(*x) && isfinite(*y);
@@ -55,8 +51,7 @@ static double px_across(const projector *pr, nt_vec3 p, double r)
     nt_vec3 view = nt_vec3_normalize(nt_vec3_sub(pr->cam->target, pr->cam->eye));
     nt_vec3 side = nt_vec3_normalize(nt_vec3_cross(view, pr->cam->up));
     double x0, y0, x1, y1;
-    if (!project(pr, p, &x0, &y0) || !project(pr, nt_vec3_madd(p, side, r), &x1, &y1))
-        return 0.0;
+    if (!project(pr, p, &x0, &y0) || !project(pr, nt_vec3_madd(p, side, r), &x1, &y1)) return 0.0;
     return hypot(x1 - x0, y1 - y0);
 }
 
@@ -68,34 +63,27 @@ static bool polyline(nt_ov_obstacles *o, const projector *pr, const nt_vec3 *pts
     for (int i = 0; i + 1 < count; i += step) {
         int j = pairs ? i + 1 : (i + step < count ? i + step : count - 1);
         double x0, y0, x1, y1;
-        if (!project(pr, pts[i], &x0, &y0) || !project(pr, pts[j], &x1, &y1))
-            continue;
-        if (!seg_add(o, x0, y0, x1, y1, pad, kind))
-            return false;
-        if (!pairs && j == count - 1)
-            break;
+        if (!project(pr, pts[i], &x0, &y0) || !project(pr, pts[j], &x1, &y1)) continue;
+        if (!seg_add(o, x0, y0, x1, y1, pad, kind)) return false;
+        if (!pairs && j == count - 1) break;
     }
     return true;
 }
 
 bool nt_ov_obstacles_of_scene(const nt_overlay_pane *p, nt_ov_obstacles *o)
 {
-    if (!p || !o)
-        return false;
+    if (!p || !o) return false;
     const nt_scene *s = p->scene;
-    if (!s)
-        return true;
+    if (!s) return true;
     projector pr = { &s->camera, p->width, p->height, p->x, p->y };
     double k = p->height / 720.0;
     bool ok = true;
     for (int a = 0; a < s->arrow_count && ok; a++) {
         const nt_scene_arrow *ar = &s->arrows[a];
         double x0, y0, x1, y1;
-        if (!project(&pr, ar->origin, &x0, &y0) || !project(&pr, ar->tip, &x1, &y1))
-            continue;
+        if (!project(&pr, ar->origin, &x0, &y0) || !project(&pr, ar->tip, &x1, &y1)) continue;
         double len = nt_vec3_norm(nt_vec3_sub(ar->tip, ar->origin));
-        if (!(len > 0.0))
-            continue;
+        if (!(len > 0.0)) continue;
         double head = nt_scene_arrow_head_length(len, ar->radius);
         nt_vec3 base = nt_vec3_madd(ar->tip, nt_vec3_sub(ar->origin, ar->tip), head / len);
         double r_px = px_across(&pr, base, ar->radius);
@@ -104,8 +92,8 @@ bool nt_ov_obstacles_of_scene(const nt_overlay_pane *p, nt_ov_obstacles *o)
             bx = x1;
             by = y1;
         }
-        ok = seg_add(o, x0, y0, bx, by, r_px + fmax(1.5, 2.0 * k), NT_OV_SEG_ARROW)
-          && seg_add(o, bx, by, x1, y1, NT_SCENE_ARROW_HEAD_WIDTH * r_px + 1.0, NT_OV_SEG_ARROW);
+        ok = seg_add(o, x0, y0, bx, by, r_px + fmax(1.5, 2.0 * k), NT_OV_SEG_ARROW) &&
+             seg_add(o, bx, by, x1, y1, NT_SCENE_ARROW_HEAD_WIDTH * r_px + 1.0, NT_OV_SEG_ARROW);
     }
     double line_pad = fmax(1.5, 2.5 * k);
     for (int l = 0; l < s->line_count && ok; l++)
@@ -128,8 +116,7 @@ static bool seg_meets(const nt_ov_seg *s, nt_overlay_box b)
     double p[4] = { -dx, dx, -dy, dy }, q[4] = { s->x0 - x0, x1 - s->x0, s->y0 - y0, y1 - s->y0 };
     for (int i = 0; i < 4; i++) {
         if (p[i] == 0.0) {
-            if (q[i] < 0.0)
-                return false;
+            if (q[i] < 0.0) return false;
             continue;
         }
         double r = q[i] / p[i];
@@ -137,8 +124,7 @@ static bool seg_meets(const nt_ov_seg *s, nt_overlay_box b)
             t0 = fmax(t0, r);
         else
             t1 = fmin(t1, r);
-        if (t0 > t1)
-            return false;
+        if (t0 > t1) return false;
     }
     return true;
 }
@@ -151,12 +137,13 @@ static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
 /* How far (px) the box reaches outside the area. */
 static double outside(nt_overlay_box b, nt_overlay_box area)
 {
-    return fmax(0.0, area.x0 - b.x0) + fmax(0.0, b.x1 - area.x1) + fmax(0.0, area.y0 - b.y0) + fmax(0.0, b.y1 - area.y1);
+    return fmax(0.0, area.x0 - b.x0) + fmax(0.0, b.x1 - area.x1) + fmax(0.0, area.y0 - b.y0) +
+           fmax(0.0, b.y1 - area.y1);
 }
 
 #define DIRECTIONS 16
-#define RINGS 7
-static const double ring_em[RINGS] = { 0.35, 0.9, 1.6, 2.4, 3.4, 4.6, 6.0 };  /* font sizes from the anchor */
+#define RINGS      7
+static const double ring_em[RINGS] = { 0.35, 0.9, 1.6, 2.4, 3.4, 4.6, 6.0 }; /* font sizes from the anchor */
 
 /* The cost of a spot: hard faults (another label, an arrow, an overlay box, the area's edge)
  * cost 1e6 each, lines and traces crossed 60 and 25 each, other labels' anchors covered 400,
@@ -169,16 +156,13 @@ static double spot_cost(const nt_ov_obstacles *o, const nt_ov_seg *const *near, 
     nt_overlay_box g = { b.x0 - gap, b.y0 - gap, b.x1 + gap, b.y1 + gap };
     cost += 1e6 * (outside(b, o->area) > 0.0) + 1e3 * outside(b, o->area);
     for (int j = 0; j < self; j++)
-        if (boxes_meet(b, placed[j].box, 0.2 * in[self].size))
-            cost += 1e6;
+        if (boxes_meet(b, placed[j].box, 0.2 * in[self].size)) cost += 1e6;
     for (int j = 0; j < o->box_count; j++)
-        if (boxes_meet(b, o->boxes[j], 0.2 * in[self].size))
-            cost += 1e6;
+        if (boxes_meet(b, o->boxes[j], 0.2 * in[self].size)) cost += 1e6;
     int crossed = 0;
     for (int j = 0; j < near_n; j++) {
         const nt_ov_seg *s = near[j];
-        if (!seg_meets(s, s->kind == NT_OV_SEG_ARROW ? b : g))
-            continue;
+        if (!seg_meets(s, s->kind == NT_OV_SEG_ARROW ? b : g)) continue;
         if (s->kind == NT_OV_SEG_ARROW)
             crossed++;
         else
@@ -186,8 +170,7 @@ static double spot_cost(const nt_ov_obstacles *o, const nt_ov_seg *const *near, 
     }
     cost += 1e6 * crossed;
     for (int j = self + 1; j < n; j++)
-        if (in[j].ax > b.x0 && in[j].ax < b.x1 && in[j].ay > b.y0 && in[j].ay < b.y1)
-            cost += 400.0;
+        if (in[j].ax > b.x0 && in[j].ax < b.x1 && in[j].ay > b.y0 && in[j].ay < b.y1) cost += 400.0;
     double dx = fmax(0.0, fmax(b.x0 - in[self].ax, in[self].ax - b.x1));
     double dy = fmax(0.0, fmax(b.y0 - in[self].ay, in[self].ay - b.y1));
     cost += 30.0 * fmax(ring_em[ring], hypot(dx, dy) / in[self].size) + 1.0 * dir;
@@ -207,8 +190,8 @@ void nt_ov_place_labels(const nt_ov_obstacles *o, const nt_ov_label_in *in, int 
         for (int j = 0; near && j < o->n; j++) {
             const nt_ov_seg *s = &o->seg[j];
             double pad = s->pad + reach;
-            if (fmax(s->x0, s->x1) < l->ax - pad || fmin(s->x0, s->x1) > l->ax + pad || fmax(s->y0, s->y1) < l->ay - pad
-                || fmin(s->y0, s->y1) > l->ay + pad)
+            if (fmax(s->x0, s->x1) < l->ax - pad || fmin(s->x0, s->x1) > l->ax + pad ||
+                fmax(s->y0, s->y1) < l->ay - pad || fmin(s->y0, s->y1) > l->ay + pad)
                 continue;
             near[near_n++] = s;
         }
@@ -221,7 +204,7 @@ void nt_ov_place_labels(const nt_ov_obstacles *o, const nt_ov_label_in *in, int 
                 /* Directions from up-right (the rule so far) around clockwise on screen: the box's
                  * point facing the anchor sits at the ring's radius in that direction. */
                 double a = -NT_PI / 4.0 + d * 2.0 * NT_PI / DIRECTIONS;
-                double cx = cos(a), cy = sin(a);  /* y down: a = -45 degrees is up-right */
+                double cx = cos(a), cy = sin(a); /* y down: a = -45 degrees is up-right */
                 double rad = ring_em[r] * fs;
                 double px = l->ax + rad * cx, py = l->ay + rad * cy;
                 /* Squarish placement: the corner or edge midpoint of the box facing the anchor. */
@@ -234,7 +217,8 @@ void nt_ov_place_labels(const nt_ov_obstacles *o, const nt_ov_label_in *in, int 
                 int arrows;
                 double c = spot_cost(o, near, near_n, in, i, n, out, b, r, d, &arrows);
                 if (c < best) {
-                    double ex = fmax(0.0, fmax(b.x0 - l->ax, l->ax - b.x1)), ey = fmax(0.0, fmax(b.y0 - l->ay, l->ay - b.y1));
+                    double ex = fmax(0.0, fmax(b.x0 - l->ax, l->ax - b.x1)),
+                           ey = fmax(0.0, fmax(b.y0 - l->ay, l->ay - b.y1));
                     best = c;
                     best_box = b;
                     best_arrows = arrows;
