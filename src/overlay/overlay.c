@@ -413,6 +413,7 @@ typedef struct header_metrics {
     char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
     title_fit fit;                      /* its lines and size */
     double time_w, base, sub_y;         /* px; base and sub_y are canvas baselines */
+    double time_base;                   /* px, canvas: the time's baseline (base, or a line above) */
     double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
 
@@ -436,6 +437,13 @@ static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metr
     else
         nt_markup_escape(p->scenario->name, h->title, sizeof h->title);
     double room = p->width - 3.0 * m - fmax(widest, h->time_w);
+    h->time_base = h->base;
+    if (room < 0.4 * (p->width - 2.0 * m)) {
+        /* A pane too narrow for the title beside the time: the time on a line of its own above. */
+        h->time_base = p->y + m + 0.8 * 1.15 * sub_fs;
+        h->base = h->time_base + 0.45 * sub_fs + 0.8 * title_fs;
+        room = p->width - 2.0 * m;
+    }
     fit_title(ov, title_fs, h->title, room, p->width - 2.0 * m, &h->fit);
     h->sub_y = h->base + (h->fit.lines - 1) * 1.15 * h->fit.size + 1.5 * sub_fs;
     /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
@@ -563,6 +571,14 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
             c = e ? e + 1 : NULL;
         }
         wh = (o->wheel_rows - 1) * o->line + 1.05 * o->legend_fs;
+    }
+    /* A legend wider than the pane on its own is set smaller first (text scales, never under 9 px). */
+    for (int it = 0; it < 3 && all > 0; it++) {
+        double lw = legend_width(ov, pal, o, 0, all);
+        if (lw <= room || o->legend_fs <= 9.0)
+            break;
+        o->legend_fs = fmax(9.0, o->legend_fs * 0.98 * room / lw);
+        o->line = 1.45 * o->legend_fs;
     }
     /* Configurations, most complete first: legend rows kept, columns, parameter box, wheels. */
     int core_rows = 0;
@@ -814,7 +830,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     header_metrics hm;
     measure_header(ov, p, &hm);
     set_font(ov, 0, sub_fs * 1.15);
-    outlined_text(cr, ov, pal->halo, p->x + p->width - m - hm.time_w, hm.base, hm.time, white, 2.5 * k + 0.5);
+    outlined_text(cr, ov, pal->halo, p->x + p->width - m - hm.time_w, hm.time_base, hm.time, white, 2.5 * k + 0.5);
 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
     outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 0), pal->halo, p->x + m, hm.base, white, 3.0 * k + 0.5);
