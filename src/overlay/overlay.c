@@ -12,11 +12,25 @@
 
 /* ---------------------------------------------------------------- overlay */
 
+typedef struct title_fit {
+    int lines;
+    double size;               /* px */
+    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
+    double room1, room2;       /* px: each line's ellipsis width (0: none) */
+} title_fit;
+
 struct nt_overlay {
     nt_theme theme;      /* the last pane's: the progress bar follows it */
     nt_text *text;       /* Pango: shapes, measures and caches every text of the frame */
     unsigned pen_flags;  /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
     double pen_size;     /* px */
+    /* The last title fitted, its size and room, and the fit: the header is measured several
+     * times a frame with the same title and room (which hold for the whole run). */
+    struct title_memo {
+        char title[2 * NT_TEXT_MAX + 8];
+        double size, room1, room2;
+        title_fit fit;
+    } last_title;
 };
 
 nt_overlay_def nt_overlay_def_default(void)
@@ -132,14 +146,8 @@ static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const 
  * use room2, the pane's width below the time); only then cut with "…". Titles are Pango markup
  * (drawn as written when they are not): the break is a byte of the plain text, each line keeps
  * its part of the markup's attributes. Sets h's lines as ranges of the plain text. */
-typedef struct title_fit {
-    int lines;
-    double size;               /* px */
-    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
-    double room1, room2;       /* px: each line's ellipsis width (0: none) */
-} title_fit;
 
-static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
+static void fit_title_now(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
 {
     const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
     *f = (title_fit){ .lines = 1, .size = size };
@@ -176,6 +184,19 @@ static void fit_title(nt_overlay *ov, double size, const char *in, double room1,
     f->cut = cut + 1;
     f->room1 = room1;
     f->room2 = room2;
+}
+
+static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
+{
+    struct title_memo *m = &ov->last_title;
+    if (m->size != size || m->room1 != room1 || m->room2 != room2 || strcmp(m->title, in) != 0) {
+        fit_title_now(ov, size, in, room1, room2, &m->fit);
+        snprintf(m->title, sizeof m->title, "%s", in);
+        m->size = size;
+        m->room1 = room1;
+        m->room2 = room2;
+    }
+    *f = m->fit;
 }
 
 /* Line i (0, 1) of a fitted title. */
