@@ -390,7 +390,8 @@ typedef struct header_metrics {
     char time[64];
     char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
     title_fit fit;                      /* its lines and size */
-    double time_w, base, sub_y;         /* px; base and sub_y are canvas baselines */
+    double time_w, base, line2, sub_y;  /* px; base (title and time), line2 (the title's second line)
+                                         * and sub_y are canvas baselines */
     double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
 
@@ -415,7 +416,18 @@ static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metr
         nt_markup_escape(p->scenario->name, h->title, sizeof h->title);
     double room = p->width - 3.0 * m - fmax(widest, h->time_w);
     fit_title(ov, title_fs, h->title, room, p->width - 2.0 * m, &h->fit);
-    h->sub_y = h->base + (h->fit.lines - 1) * 1.15 * h->fit.size + 1.5 * sub_fs;
+    /* Markup may make the title taller than its size (<big>, <span size=...>): its ink stays
+     * inside the frame, its second line below the first, the subtitle below both. Titles of
+     * one size keep the spacing the layout always had (1.15 sizes, subtitle 1.5 sub_fs). */
+    nt_text_extents e1, e2 = { 0 };
+    nt_text_layout_extents(title_line(ov, h->title, &h->fit, 0), &e1);
+    if (h->fit.lines == 2)
+        nt_text_layout_extents(title_line(ov, h->title, &h->fit, 1), &e2);
+    h->base = fmax(h->base, p->y + 0.5 * m - e1.ink_y0);
+    h->line2 = h->base + fmax(1.15 * h->fit.size, e1.ink_y1 - e2.ink_y0 + 0.1 * h->fit.size);
+    double last_base = h->fit.lines == 2 ? h->line2 : h->base;
+    double ink_bottom = last_base + (h->fit.lines == 2 ? e2.ink_y1 : e1.ink_y1);
+    h->sub_y = fmax(last_base + 1.5 * sub_fs, ink_bottom + 0.9 * sub_fs);
     /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
     h->bottom = h->sub_y + 0.24 * 1.1 * sub_fs + 2.5 * k + 0.5;
 }
@@ -582,8 +594,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
     outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 0), pal->halo, p->x + m, hm.base, white, 3.0 * k + 0.5);
     if (hm.fit.lines == 2)
-        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.base + 1.15 * hm.fit.size,
-                        white, 3.0 * k + 0.5);
+        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.line2, white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
     /* What the picture is not (magnified, slowed), under the time, right-aligned, in the
      * colour of the time so it is not missed; the subtitle keeps what room is left. */
