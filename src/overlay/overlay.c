@@ -8,6 +8,7 @@
 #include <cairo.h>
 
 #include "nutate/overlay.h"
+#include "overlay_internal.h"
 #include "text.h"
 
 /* ---------------------------------------------------------------- overlay */
@@ -31,7 +32,42 @@ struct nt_overlay {
         double size, room1, room2;
         title_fit fit;
     } last_title;
+    /* The layout's notes already logged (FNV-1a of the text), so each is said once. */
+    uint64_t said[16];
+    int said_n;
+    nt_overlay_box keep_clear[NT_OVERLAY_MAX_KEEP_CLEAR];  /* px, canvas: nt_overlay_keep_clear's */
+    int keep_clear_n;
 };
+
+nt_result nt_overlay_keep_clear(nt_overlay *ov, const nt_overlay_box *boxes, int count, nt_error *err)
+{
+    if (!ov || (!boxes && count > 0))
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_keep_clear: %s is NULL", !ov ? "ov" : "boxes");
+    ov->keep_clear_n = 0;
+    for (int i = 0; i < count && i < NT_OVERLAY_MAX_KEEP_CLEAR; i++)
+        ov->keep_clear[ov->keep_clear_n++] = boxes[i];
+    return NT_OK;
+}
+
+/* Logs a note of the overlay layout's (what it folded or left out) once per overlay and pane. */
+static void say_once(nt_overlay *ov, const nt_overlay_pane *p, nt_log_level level, const char *why)
+{
+    if (!why[0])
+        return;
+    uint64_t h = 1469598103934665603ull;
+    for (const char *c = why; *c; c++)
+        h = (h ^ (unsigned char)*c) * 1099511628211ull;
+    const char *name = p->scenario->name[0] ? p->scenario->name : p->scenario->title;
+    for (const char *c = name; *c; c++)
+        h = (h ^ (unsigned char)*c) * 1099511628211ull;
+    for (int i = 0; i < ov->said_n; i++)
+        if (ov->said[i] == h)
+            return;
+    ov->said[ov->said_n++ % 16] = h;
+    if (ov->said_n > 16)
+        ov->said_n = 16;
+    nt_log(level, "%s: %s", name, why);
+}
 
 nt_overlay_def nt_overlay_def_default(void)
 {
@@ -132,7 +168,7 @@ static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const 
     if (w0 <= max_w) {
         l = pen_layout(ov, s, 0.0);
     } else {
-        set_font(ov, flags, fmax(0.7 * size, size * max_w / w0));
+        set_font(ov, flags, fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / w0)));  /* never under 9 px */
         l = pen_layout(ov, s, text_width(ov, s) > max_w ? max_w : 0.0);
     }
     nt_text_extents e;
@@ -154,7 +190,7 @@ static void fit_title_now(nt_overlay *ov, double size, const char *in, double ro
     set_font(ov, flags, size);
     if (text_width(ov, in) <= room1)
         return;
-    double s2 = 0.85 * size;
+    double s2 = fmax(fmin(size, 9.0), 0.85 * size);  /* never under 9 px */
     f->size = s2;
     set_font(ov, flags, s2);
     if (text_width(ov, in) <= room1)
@@ -210,100 +246,108 @@ static PangoLayout *title_line(nt_overlay *ov, const char *title, const title_fi
                   : nt_text_layout(ov->text, title, f->size, flags, f->room2, f->cut, len);
 }
 
-static void legend(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, double k, double fs)
+/* The legend's rows: what the pane shows, most important first (the cones' rows are the first
+ * to go when there is no room). */
+enum { LEGEND_ROWS = 7 };
+typedef struct legend_row { const char *sym; const char *text; int kind; } legend_row;
+
+static int legend_rows(const nt_overlay_pane *p, legend_row *rows)
 {
     const nt_view_def *v = &p->scenario->view;
-    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
     bool orbit = p->layout && p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT;  /* no h, omega either */
     const nt_scene *sc = p->scene;
     bool cones = v->show_cones && sc && !lvlh;
     bool contact = cones && sc->cones[NT_CONE_BODY].shown && sc->cones[NT_CONE_SPACE].shown;
-    enum { NROWS = 7 };
-    struct { bool on; const char *sym; const char *text; int kind; } rows[NROWS] = {
-        { v->show_h && !lvlh && !orbit, "h", "angular momentum", 0 },
-        { v->show_omega && !lvlh && !orbit, "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 },
-        { v->show_axes, "x y z", "body axes", 2 },
-        { lvlh, "", "local vertical", 3 },
-        { cones && sc->cones[NT_CONE_BODY].shown, "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY },
-        { cones && sc->cones[NT_CONE_SPACE].shown, "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE },
-        { cones && sc->cones[NT_CONE_NUTATION].shown, "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION },
+    struct { bool on; legend_row row; } all[LEGEND_ROWS] = {
+        { v->show_h && !lvlh && !orbit, { "h", "angular momentum", 0 } },
+        { v->show_omega && !lvlh && !orbit,
+          { "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 } },
+        { v->show_axes, { "x y z", "body axes", 2 } },
+        { lvlh, { "", "local vertical", 3 } },
+        { cones && sc->cones[NT_CONE_BODY].shown, { "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY } },
+        { cones && sc->cones[NT_CONE_SPACE].shown, { "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE } },
+        { cones && sc->cones[NT_CONE_NUTATION].shown, { "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION } },
     };
     int n = 0;
-    for (int i = 0; i < NROWS; i++)
-        n += rows[i].on;
-    if (n == 0)
-        return;
-    double line = 1.45 * fs;
-    double x = p->x + 16.0 * k;
-    double y = p->y + p->height - 18.0 * k - 10.0 * k - (n - 1) * line;
-    set_font(ov, 0, fs);
-    for (int i = 0; i < NROWS; i++) {
-        if (!rows[i].on)
-            continue;
-        double sw = 22.0 * k;
-        double cy = y - 0.33 * fs;
+    for (int i = 0; i < LEGEND_ROWS; i++)
+        if (all[i].on)
+            rows[n++] = all[i].row;
+    return n;
+}
+
+/* One legend row with its baseline's left end at (x, y): a swatch, the symbol, the words.
+ * With draw false only measured. Returns its width, px. */
+static double legend_row_draw(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, const legend_row *r, double x,
+                              double y, double k, double fs, bool draw)
+{
+    double sw = 22.0 * k;
+    double cy = y - 0.33 * fs;
+    if (draw) {
         cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
         cairo_set_line_width(cr, fmax(1.5, 3.0 * k));
-        if (rows[i].kind < 2) {
-            rgb(cr, rows[i].kind == 0 ? pal->h : pal->omega, 1.0);
-            cairo_move_to(cr, x, cy);
-            cairo_line_to(cr, x + sw, cy);
-            cairo_stroke(cr);
-        } else if (rows[i].kind >= 4) {
-            /* A small cone seen from the side: apex left, rim an ellipse at the right. */
-            nt_color c = pal->cone[rows[i].kind - 4];
-            double hh = 0.42 * fs;
-            cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
-            cairo_move_to(cr, x, cy);
-            cairo_line_to(cr, x + sw, cy - hh);
-            cairo_line_to(cr, x + sw, cy + hh);
-            cairo_close_path(cr);
-            rgb(cr, c, 0.30);
-            cairo_fill_preserve(cr);
-            rgb(cr, c, 1.0);
-            cairo_stroke(cr);
-            cairo_save(cr);
-            cairo_translate(cr, x + sw, cy);
-            cairo_scale(cr, 0.32 * hh, hh);
-            cairo_arc(cr, 0, 0, 1.0, 0, 2.0 * NT_PI);
-            cairo_restore(cr);
-            cairo_stroke(cr);
-        } else if (rows[i].kind == 3) {
-            cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
-            cairo_set_line_width(cr, fmax(1.0, 1.5 * k));
-            for (int a = 0; a < 3; a++) {
-                cairo_move_to(cr, x + a * sw / 3.0, cy);
-                cairo_line_to(cr, x + (a + 0.55) * sw / 3.0, cy);
-            }
-            cairo_stroke(cr);
-        } else {
-            for (int a = 0; a < 3; a++) {
-                rgb(cr, pal->axis[a], 1.0);
-                cairo_move_to(cr, x + a * sw / 3.0, cy);
-                cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
-                cairo_stroke(cr);
-            }
-        }
-        double tx = x + sw + 8.0 * k;
-        if (rows[i].kind < 2) {
-            set_font(ov, NT_TEXT_BOLD, fs);
-            outlined_text(cr, ov, pal->halo, tx, y, rows[i].sym, rows[i].kind == 0 ? pal->h : pal->omega, 2.0 * k);
-            tx += text_width(ov, rows[i].sym) + 0.4 * fs;
-            set_font(ov, 0, fs);
-        } else if (rows[i].kind == 2) {
-            for (int a = 0; a < 3; a++) {
-                const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
-                set_font(ov, NT_TEXT_BOLD, fs);
-                outlined_text(cr, ov, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
-                tx += text_width(ov, s) + 0.25 * fs;
-            }
-            tx += 0.15 * fs;
-            set_font(ov, 0, fs);
-        }
-        outlined_text(cr, ov, pal->halo, tx, y, rows[i].text, pal->text, 2.0 * k);
-        y += line;
     }
+    if (!draw) {
+    } else if (r->kind < 2) {
+        rgb(cr, r->kind == 0 ? pal->h : pal->omega, 1.0);
+        cairo_move_to(cr, x, cy);
+        cairo_line_to(cr, x + sw, cy);
+        cairo_stroke(cr);
+    } else if (r->kind >= 4) {
+        /* A small cone seen from the side: apex left, rim an ellipse at the right. */
+        nt_color c = pal->cone[r->kind - 4];
+        double hh = 0.42 * fs;
+        cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
+        cairo_move_to(cr, x, cy);
+        cairo_line_to(cr, x + sw, cy - hh);
+        cairo_line_to(cr, x + sw, cy + hh);
+        cairo_close_path(cr);
+        rgb(cr, c, 0.30);
+        cairo_fill_preserve(cr);
+        rgb(cr, c, 1.0);
+        cairo_stroke(cr);
+        cairo_save(cr);
+        cairo_translate(cr, x + sw, cy);
+        cairo_scale(cr, 0.32 * hh, hh);
+        cairo_arc(cr, 0, 0, 1.0, 0, 2.0 * NT_PI);
+        cairo_restore(cr);
+        cairo_stroke(cr);
+    } else if (r->kind == 3) {
+        cairo_set_source_rgba(cr, 0.70, 0.78, 0.92, 0.8);
+        cairo_set_line_width(cr, fmax(1.0, 1.5 * k));
+        for (int a = 0; a < 3; a++) {
+            cairo_move_to(cr, x + a * sw / 3.0, cy);
+            cairo_line_to(cr, x + (a + 0.55) * sw / 3.0, cy);
+        }
+        cairo_stroke(cr);
+    } else {
+        for (int a = 0; a < 3; a++) {
+            rgb(cr, pal->axis[a], 1.0);
+            cairo_move_to(cr, x + a * sw / 3.0, cy);
+            cairo_line_to(cr, x + (a + 0.7) * sw / 3.0, cy);
+            cairo_stroke(cr);
+        }
+    }
+    double tx = x + sw + 8.0 * k;
+    if (r->kind < 2) {
+        set_font(ov, NT_TEXT_BOLD, fs);
+        if (draw)
+            outlined_text(cr, ov, pal->halo, tx, y, r->sym, r->kind == 0 ? pal->h : pal->omega, 2.0 * k);
+        tx += text_width(ov, r->sym) + 0.4 * fs;
+    } else if (r->kind == 2) {
+        for (int a = 0; a < 3; a++) {
+            const char *s = a == 0 ? "x" : (a == 1 ? "y" : "z");
+            set_font(ov, NT_TEXT_BOLD, fs);
+            if (draw)
+                outlined_text(cr, ov, pal->halo, tx, y, s, pal->axis[a], 2.0 * k);
+            tx += text_width(ov, s) + 0.25 * fs;
+        }
+        tx += 0.15 * fs;
+    }
+    set_font(ov, 0, fs);
+    if (draw)
+        outlined_text(cr, ov, pal->halo, tx, y, r->text, pal->text, 2.0 * k);
+    return tx + text_width(ov, r->text) - x;
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
@@ -328,7 +372,7 @@ static void draw_rpy(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, double 
  * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
  * the name left, the value right-aligned. */
 static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
-                      double fs)
+                      double fs, double x0, double y0, bool draw, double *w_out, double *h_out)
 {
     const nt_scene_layout *l = p->layout;
     const nt_axisym_motion *mo = &l->motion;
@@ -355,11 +399,10 @@ static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, con
     double last_w = text_width(ov, val[6]);
     double pad = 0.6 * fs, gap = 1.0 * fs, line = 1.38 * fs;
     double w = fmax(name_w + gap + val_w, last_w) + 2.0 * pad, h = 7.0 * line + 0.9 * pad;
-    double m = 16.0 * k;
-    double x0 = p->x + p->width - m - w, yb = p->y + p->height - 18.0 * k - 10.0 * k + 0.35 * fs;
-    double y0 = yb - h;
-    if (x0 < p->x + 0.5 * p->width)
-        return;  /* no room beside the legend */
+    *w_out = w;
+    *h_out = h;
+    if (!draw)
+        return;
     double rr = 0.4 * fs;
     nt_overlay_rounded_rect(cr, x0, y0, w, h, rr);
     rgb(cr, pal->panel, 1.0);
@@ -398,7 +441,7 @@ typedef struct header_metrics {
 static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
 {
     double k = p->height / 720.0;
-    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(8.5, 17.0 * k), m = fmax(5.0, 18.0 * k);
+    double title_fs = fmax(10.0, 26.0 * k), sub_fs = fmax(9.0, 17.0 * k), m = fmax(5.0, 18.0 * k);
     /* The title's room is what the widest time text of the run leaves (the one at its end:
      * DejaVu's digits share one advance), so the title does not rewrap when t gains a digit
      * and the header band the camera keeps free holds for the whole video. */
@@ -453,12 +496,18 @@ double nt_overlay_footer_height(const nt_overlay_pane *p)
          * (legend(): rows 1.45 fs apart above a 28 k margin, fs = 16 k, plus the ascent). */
         const nt_scene_layout *l = p->layout;
         const nt_view_def *v = p->scenario ? &p->scenario->view : NULL;
+        double band = 0.12 * p->height;
         if (l && v && !l->lvlh && l->has_motion && v->show_cones) {
             int rows = v->show_h + v->show_omega + v->show_axes + 3;
-            double fs = fmax(8.5, 16.0 * k);
-            return fmax(0.12 * p->height, 28.0 * k + (rows - 1) * 1.45 * fs + 1.1 * fs);
+            double fs = fmax(9.0, 16.0 * k);
+            band = fmax(band, 28.0 * k + (rows - 1) * 1.45 * fs + 1.1 * fs);
         }
-        return 0.12 * p->height;
+        /* The parameter box (param_box: seven rows 1.38 fs apart and its padding), when shown. */
+        if (l && v && !l->lvlh && l->has_motion && v->show_params) {
+            double fs = fmax(9.0, 14.5 * k);
+            band = fmax(band, fmax(14.0, 28.0 * k) - 0.35 * fs + 7.0 * 1.38 * fs + 0.54 * fs);
+        }
+        return band;
     }
     return fmax(3.0, 6.0 * k) + fmax(5.0, 18.0 * k);
 }
@@ -475,89 +524,299 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
     dest->bottom = fmax(0.0, nt_overlay_footer_height(p) / hgt);
 }
 
-typedef struct label_place {
-    bool drawn;
-    unsigned flags;        /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
-    double x, y, size;     /* px: baseline start, font size */
-    double ax, ay;         /* px: the anchor, where an annotation's leader line ends */
-    nt_overlay_box box;    /* px: Pango's logical box (advance x line height) */
-} label_place;
+/* The overlay's boxes at the pane's bottom, laid out together so that none overlaps or clips
+ * another: the legend at the left (in one column, or two when one would take more than a third
+ * of the pane's height), at the right the parameter box with the wheels' speeds above it. When
+ * they do not fit side by side the least important goes first: the parameter box, then the
+ * wheels' speeds, then the legend's cone rows, then the legend; the line `why` says what went. */
+typedef struct overlay_plan {
+    double k, legend_fs, params_fs, line;
+    legend_row rows[LEGEND_ROWS];
+    int rows_n, cols, per_col;          /* legend rows drawn, columns, rows in the first column */
+    double col_x[2], first_y;           /* px: columns' left edges, the first row's baseline */
+    bool legend, params, wheels;
+    bool small;                         /* a pane under 280 x 300 px: none of them, by rule */
+    char wheel_text[NT_MAX_WHEELS * 40];
+    int wheel_rows;
+    double wheel_right, wheel_last_y;   /* px: right edge, last row's baseline */
+    nt_overlay_box legend_box, params_box, wheels_box;  /* px, canvas; x0 > x1 when not drawn */
+} overlay_plan;
 
-static bool boxes_meet(nt_overlay_box a, nt_overlay_box b, double pad)
+static double legend_width(nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from,
+                           int to)
 {
-    return a.x0 < b.x1 + pad && b.x0 < a.x1 + pad && a.y0 < b.y1 + pad && b.y0 < a.y1 + pad;
+    double w = 0.0;
+    for (int i = from; i < to; i++)
+        w = fmax(w, legend_row_draw(NULL, ov, pal, &o->rows[i], 0.0, 0.0, o->k, o->legend_fs, false));
+    return w;
 }
 
-/* Each label beside its anchor: up and to the right as a rule; when that would touch an earlier
- * label (omega's tip near h's), the first of left, below right, below left, higher, lower that
- * is clear. Short symbols (h, ω) bold at label_fs, words smaller and regular. */
-static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs, label_place *lp)
+static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan *o, char *why, size_t why_n)
+{
+    memset(o, 0, sizeof *o);
+    why[0] = '\0';
+    const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
+    double k = p->height / 720.0;
+    o->k = k;
+    o->legend_fs = fmax(9.0, 16.0 * k);
+    o->params_fs = fmax(9.0, 14.5 * k);
+    o->line = 1.45 * o->legend_fs;
+    nt_overlay_box none = { 1, 0, 0, 0 };
+    o->legend_box = o->params_box = o->wheels_box = none;
+    double mx = fmax(6.0, 16.0 * k), gap = fmax(8.0, 1.2 * o->legend_fs);
+    double bottom = p->y + p->height - fmax(14.0, 28.0 * k);  /* the last row's baseline, above the bar */
+    double room = p->width - 2.0 * mx, max_h = p->height / 3.0;
+    int all = legend_rows(p, o->rows);
+    bool want_params = p->layout && p->layout->has_motion && !p->layout->lvlh && p->scenario->view.show_params;
+    bool want_wheels = nt_overlay_wheel_lines(p, o->wheel_text, sizeof o->wheel_text) > 0;
+    if (p->height < 300 || p->width < 280) {
+        /* Text of 9 px and more leaves no room for the geometry in a smaller pane. */
+        o->small = true;
+        if (all > 0 || want_params || want_wheels)
+            snprintf(why, why_n, "%dx%d px: the legend%s left out (a pane under 280x300 px keeps its room for the view)",
+                     p->width, p->height, want_params ? ", the parameter box" : "");
+        return;
+    }
+    /* The right column's boxes. */
+    double pw = 0.0, ph = 0.0, ww = 0.0, wh = 0.0;
+    if (want_params)
+        param_box(NULL, ov, p, pal, k, o->params_fs, 0.0, 0.0, false, &pw, &ph);
+    if (want_wheels) {
+        set_font(ov, 0, o->legend_fs);
+        o->wheel_rows = 1;
+        char tmp[sizeof o->wheel_text];
+        snprintf(tmp, sizeof tmp, "%s", o->wheel_text);
+        for (char *c = tmp; c && *c;) {
+            char *e = strchr(c, '\n');
+            if (e) {
+                *e = '\0';
+                o->wheel_rows++;
+            }
+            ww = fmax(ww, text_width(ov, c));
+            c = e ? e + 1 : NULL;
+        }
+        wh = (o->wheel_rows - 1) * o->line + 1.05 * o->legend_fs;
+    }
+    /* Configurations, most complete first: legend rows kept, columns, parameter box, wheels. */
+    int core_rows = 0;
+    for (int i = 0; i < all; i++)
+        core_rows += o->rows[i].kind < 4;
+    struct { int rows, cols; bool params, wheels; } tries[] = {
+        { all, 1, true, true }, { all, 2, true, true }, { all, 1, false, true }, { all, 2, false, true },
+        { all, 1, false, false }, { all, 2, false, false }, { core_rows, 1, false, false }, { core_rows, 2, false, false },
+        { 0, 1, false, false },
+    };
+    for (int t = 0; t < (int)(sizeof tries / sizeof tries[0]); t++) {
+        int n = tries[t].rows, cols = n > 1 ? tries[t].cols : 1;
+        int per = (n + cols - 1) / cols;
+        double lw = n == 0 ? 0.0
+                  : cols == 1 ? legend_width(ov, pal, o, 0, n)
+                              : legend_width(ov, pal, o, 0, per) + gap + legend_width(ov, pal, o, per, n);
+        double lh = n == 0 ? 0.0 : (per - 1) * o->line + 1.05 * o->legend_fs;
+        bool p_on = want_params && tries[t].params, w_on = want_wheels && tries[t].wheels;
+        double rw = fmax(p_on ? pw : 0.0, w_on ? ww : 0.0);
+        double rh = (p_on ? ph : 0.0) + (w_on ? wh + (p_on ? 0.6 * o->legend_fs : 0.0) : 0.0);
+        bool fits = lw + (lw > 0.0 && rw > 0.0 ? gap : 0.0) + rw <= room && lh <= max_h && rh <= 0.5 * p->height;
+        /* Two columns only when one would be too tall; a dropped box only when it is wanted. */
+        if (tries[t].cols == 2 && n > 1 && (n - 1) * o->line + 1.05 * o->legend_fs <= max_h)
+            fits = false;
+        if (fits) {
+            o->rows_n = n;
+            o->cols = cols;
+            o->per_col = per;
+            o->legend = n > 0;
+            o->params = p_on;
+            o->wheels = w_on;
+            double x = p->x + mx;
+            o->col_x[0] = x;
+            o->col_x[1] = x + legend_width(ov, pal, o, 0, per) + gap;
+            o->first_y = bottom - (per - 1) * o->line;
+            if (o->legend)
+                o->legend_box = (nt_overlay_box){ x, o->first_y - 0.8 * o->legend_fs, x + lw, bottom + 0.25 * o->legend_fs };
+            double right = p->x + p->width - mx, ybot = bottom + 0.35 * o->params_fs;
+            if (p_on) {
+                o->params_box = (nt_overlay_box){ right - pw, ybot - ph, right, ybot };
+                ybot -= ph + 0.6 * o->legend_fs;
+            }
+            if (w_on) {
+                o->wheel_right = right;
+                o->wheel_last_y = p_on ? ybot - 0.25 * o->legend_fs : bottom;
+                o->wheels_box = (nt_overlay_box){ right - ww, o->wheel_last_y - (o->wheel_rows - 1) * o->line - 0.8 * o->legend_fs,
+                                                  right, o->wheel_last_y + 0.25 * o->legend_fs };
+            }
+            break;
+        }
+    }
+    /* What the picture lost, said once (the caller logs it). */
+    char lost[160] = "";
+    size_t u = 0;
+    if (want_params && !o->params)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe parameter box", u ? ", " : "");
+    if (want_wheels && !o->wheels)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe wheels' speeds", u ? ", " : "");
+    if (o->rows_n < all && o->rows_n > 0)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe legend's cone rows", u ? ", " : "");
+    if (all > 0 && o->rows_n == 0)
+        u += (size_t)snprintf(lost + u, sizeof lost - u, "%sthe legend", u ? ", " : "");
+    if (u > 0)
+        snprintf(why, why_n, "%dx%d px: %s left out (no room beside the rest%s)", p->width, p->height, lost,
+                 o->cols == 2 ? "; the legend in two columns" : "");
+    else if (o->cols == 2)
+        snprintf(why, why_n, "%dx%d px: the legend in two columns (one would take over a third of the height)",
+                 p->width, p->height);
+}
+
+/* What labels keep clear of beside the scene: the overlay's boxes and the pane's keep_clear
+ * (nt_overlay_keep_clear's). Returns the count put in dest. */
+static int keep_clear_of(nt_overlay *ov, const overlay_plan *plan, nt_overlay_box *dest)
+{
+    int n = 0;
+    dest[n++] = plan->legend_box;
+    dest[n++] = plan->params_box;
+    dest[n++] = plan->wheels_box;
+    for (int i = 0; i < ov->keep_clear_n; i++)
+        dest[n++] = ov->keep_clear[i];
+    return n;
+}
+
+typedef struct label_place {
+    bool drawn, leader;
+    unsigned flags;        /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
+    double x, y, size;     /* px: baseline start, font size */
+    double ax, ay;         /* px: the anchor, where a leader line ends */
+    nt_overlay_box box;    /* px: Pango's logical box (advance x line height) */
+    int crossings;         /* arrow shafts its box crosses (0 unless no spot was clear) */
+} label_place;
+
+/* The labels, placed by the label placer (overlay_labels.c) clear of each other, the arrow
+ * shafts, the overlay's own boxes (extra, may be NULL) and the frame's edges, below the header.
+ * Short symbols (h, ω) bold at label_fs, words smaller and regular, never under 9 px. */
+static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs,
+                        const nt_overlay_box *extra, int extra_n, label_place *lp)
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
     header_metrics hm;
     measure_header(ov, p, &hm);
-    double head_y = hm.bottom + 1.0;  /* px, canvas: the highest a label's box may reach */
+    nt_ov_obstacles obs = { 0 };
+    nt_ov_obstacles_of_scene(p, &obs);
+    double edge = fmax(2.0, 4.0 * p->height / 720.0);
+    obs.area = (nt_overlay_box){ p->x + edge, hm.bottom + 1.0, p->x + p->width - edge,
+                                 p->y + p->height - fmax(3.0, 6.0 * p->height / 720.0) - edge };
+    for (int i = 0; i < extra_n; i++)
+        nt_ov_obstacles_add_box(&obs, extra[i]);
+    nt_ov_label_in in[NT_SCENE_MAX_LABELS];
+    int idx[NT_SCENE_MAX_LABELS], m = 0;
     for (int i = 0; i < n; i++) {
         const nt_scene_label *l = &sc->labels[i];
         label_place *q = &lp[i];
-        q->drawn = false;
+        memset(q, 0, sizeof *q);
         q->box = (nt_overlay_box){ 1, 0, 0, 0 };
         double sx, sy;
-        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy))
+        /* A label whose point is off the pane names nothing that shows: not drawn. */
+        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy) || sx < 0.0 || sy < 0.0
+            || sx > p->width || sy > p->height)
             continue;
-        sx += p->x;
-        sy += p->y;
         /* Annotations are the user's markup; the scene's own labels are plain text. */
         q->flags = l->leader ? NT_TEXT_MARKUP : 0;
         bool word = strlen(nt_text_plain(ov->text, l->text, q->flags)) > 3;
         q->flags |= word ? 0 : NT_TEXT_BOLD;
-        q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : label_fs;
-        q->ax = sx;
-        q->ay = sy;
+        q->size = word ? fmax(9.0, (l->leader ? 0.8 : 0.68) * label_fs) : fmax(9.0, label_fs);
+        q->ax = sx + p->x;
+        q->ay = sy + p->y;
+        /* The box placed is the text's logical one (advance x line height, from its top). */
         nt_text_extents e;
         nt_text_measure(ov->text, l->text, q->size, q->flags, &e);
-        double fs = q->size, gap = (l->leader ? 2.2 : 0.35) * fs; /* an annotation stands off, on its leader */
-        if (l->leader)
-            sy -= 1.6 * fs;
-        double cand[6][2] = { { sx + gap, sy - 0.25 * fs }, { sx - gap - e.width, sy - 0.25 * fs },
-                              { sx + gap, sy + 0.95 * fs }, { sx - gap - e.width, sy + 0.95 * fs },
-                              { sx + gap, sy - 1.35 * fs }, { sx + gap, sy + 2.05 * fs } };
-        /* Never in the header band: a candidate whose box would reach into it moves down. */
-        for (int c = 0; c < 6; c++)
-            cand[c][1] = fmax(cand[c][1], head_y + e.ascent);
-        int pick = 0;
-        for (int c = 0; c < 6; c++) {
-            nt_overlay_box b = { cand[c][0], cand[c][1] - e.ascent, cand[c][0] + e.width,
-                                 cand[c][1] - e.ascent + e.height };
-            bool clear = true;
-            for (int j = 0; j < i && clear; j++)
-                if (lp[j].drawn && boxes_meet(b, lp[j].box, 2.0))
-                    clear = false;
-            if (clear) {
-                pick = c;
-                break;
-            }
-        }
-        q->x = cand[pick][0];
-        q->y = cand[pick][1];
-        q->box = (nt_overlay_box){ q->x, q->y - e.ascent, q->x + e.width, q->y - e.ascent + e.height };
+        in[m] = (nt_ov_label_in){ q->ax, q->ay, 0.0, -e.ascent, e.width, e.height, q->size, l->leader };
+        idx[m++] = i;
+    }
+    nt_ov_label_out out[NT_SCENE_MAX_LABELS];
+    nt_ov_place_labels(&obs, in, m, out);
+    nt_ov_obstacles_free(&obs);
+    for (int k = 0; k < m; k++) {
+        label_place *q = &lp[idx[k]];
+        q->x = out[k].x;
+        q->y = out[k].y;
+        q->box = out[k].box;
+        q->leader = out[k].leader;
+        q->crossings = out[k].crossings;
         q->drawn = true;
     }
     return n;
+}
+
+/* The labels of the pane as drawn: placed clear of the overlay's own boxes and the keep-clear ones. */
+static int placed_labels(nt_overlay *ov, const nt_overlay_pane *p, label_place *lp)
+{
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(ov, p, &plan, why, sizeof why);
+    nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
+    int n_taken = keep_clear_of(ov, &plan, taken);
+    return place_labels(ov, p, label_font_size(p), taken, n_taken, lp);
 }
 
 int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_box *boxes, int max)
 {
     if (!ov || !p || !boxes)
         return 0;
-    if (!p->scene)
+    if (!p->scene || !p->scenario)
         return 0;
     label_place lp[NT_SCENE_MAX_LABELS];
-    int n = place_labels(ov, p, label_font_size(p), lp);
+    int n = placed_labels(ov, p, lp);
     for (int i = 0; i < n && i < max; i++)
         boxes[i] = lp[i].box;
     return n < max ? n : max;
+}
+
+nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_label_info *dest, int max, int *count,
+                            nt_error *err)
+{
+    if (!ov || !p || !dest || !count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_labels: %s is NULL",
+                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+    *count = 0;
+    if (!p->scene || !p->scenario)
+        return NT_OK;
+    label_place lp[NT_SCENE_MAX_LABELS];
+    int n = placed_labels(ov, p, lp);
+    for (int i = 0; i < n && i < max; i++)
+        dest[i] = (nt_overlay_label_info){ lp[i].box, lp[i].size, lp[i].ax, lp[i].ay, lp[i].leader, lp[i].crossings };
+    *count = n;
+    return NT_OK;
+}
+
+nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_item *dest, int max, int *count,
+                           nt_error *err)
+{
+    if (!ov || !p || !dest || !count)
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_items: %s is NULL",
+                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+    *count = 0;
+    if (!p->scenario)
+        return NT_OK;
+    header_metrics hm;
+    measure_header(ov, p, &hm);
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(ov, p, &plan, why, sizeof why);
+    double k = p->height / 720.0;
+    nt_overlay_item all[NT_OVERLAY_MAX_ITEMS] = {
+        { "header", { p->x, p->y, p->x + p->width, hm.bottom }, fmin(hm.fit.size, fmax(9.0, 17.0 * k)) },
+        { "legend", plan.legend_box, plan.legend_fs },
+        { "parameters", plan.params_box, plan.params_fs },
+        { "wheels", plan.wheels_box, plan.legend_fs },
+    };
+    int n = 0;
+    for (int i = 0; i < NT_OVERLAY_MAX_ITEMS; i++) {
+        if (!(all[i].box.x0 < all[i].box.x1))
+            continue;
+        if (n < max)
+            dest[n] = all[i];
+        n++;
+    }
+    *count = n;
+    return NT_OK;
 }
 
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
@@ -572,8 +831,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     cairo_clip(cr);
     /* Sizes follow the pane's height (720 px = 1), with floors that keep 320 x 180 legible. */
     double k = p->height / 720.0;
-    double sub_fs = fmax(8.5, 17.0 * k), label_fs = label_font_size(p);
-    double legend_fs = fmax(8.5, 16.0 * k);
+    double sub_fs = fmax(9.0, 17.0 * k), label_fs = label_font_size(p);
     double m = fmax(5.0, 18.0 * k);
     const nt_palette *pal = nt_palette_of(p->layout ? p->layout->theme : NT_THEME_DARK);
     const nt_color white = pal->text, grey = pal->text_dim;
@@ -617,21 +875,35 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
         }
     }
 
-    /* Labels beside the arrow tips, clear of each other. */
+    /* The boxes at the bottom first: the labels keep clear of them. */
+    overlay_plan plan;
+    char why[256];
+    plan_overlay(ov, p, &plan, why, sizeof why);
+    say_once(ov, p, plan.small ? NT_LOG_INFO : NT_LOG_WARN, why);
+
+    /* Labels where the placer puts them; one set off from its anchor gets a thin leader (an
+     * annotation also a dot at its point), each a halo in the background's colour behind it. */
     if (p->scene && p->scenario->view.show_labels) {
         label_place lp[NT_SCENE_MAX_LABELS];
-        int n = place_labels(ov, p, label_fs, lp);
+        nt_overlay_box taken[3 + NT_OVERLAY_MAX_KEEP_CLEAR];
+        int n_taken = keep_clear_of(ov, &plan, taken);
+        int n = place_labels(ov, p, label_fs, taken, n_taken, lp);
         for (int i = 0; i < n; i++) {
             if (!lp[i].drawn)
                 continue;
             set_font(ov, lp[i].flags, lp[i].size);
-            if (p->scene->labels[i].leader) {
-                /* The leader: from the anchor to the nearest point of the text's box, a dot at the anchor. */
+            const nt_scene_label *sl = &p->scene->labels[i];
+            double f = fmin(fmax((lp[i].y - p->y) / fmax(1.0, p->height), 0.0), 1.0);
+            nt_color bt = p->scene->background_top, bb = p->scene->background_bottom;
+            nt_color bg = { bt.r + (bb.r - bt.r) * (float)f, bt.g + (bb.g - bt.g) * (float)f,
+                            bt.b + (bb.b - bt.b) * (float)f, 0.55f };
+            if (lp[i].leader) {
+                /* From the anchor to the nearest point of the text's box. */
                 const nt_overlay_box *b = &lp[i].box;
                 double ex = fmin(fmax(lp[i].ax, b->x0 - 2.0), b->x1 + 2.0), ey = fmin(fmax(lp[i].ay, b->y0 - 2.0), b->y1 + 2.0);
-                nt_color c = p->scene->labels[i].color;
+                nt_color c = sl->color;
                 cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
-                cairo_set_source_rgba(cr, pal->halo.r, pal->halo.g, pal->halo.b, 0.8);
+                cairo_set_source_rgba(cr, bg.r, bg.g, bg.b, 0.8);
                 cairo_move_to(cr, lp[i].ax, lp[i].ay);
                 cairo_line_to(cr, ex, ey);
                 cairo_stroke(cr);
@@ -640,37 +912,37 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
                 cairo_move_to(cr, lp[i].ax, lp[i].ay);
                 cairo_line_to(cr, ex, ey);
                 cairo_stroke(cr);
-                cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
-                cairo_fill(cr);
+                if (sl->leader) {
+                    cairo_arc(cr, lp[i].ax, lp[i].ay, fmax(1.5, 3.0 * k), 0.0, 2.0 * NT_PI);
+                    cairo_fill(cr);
+                }
             }
-            outlined_text(cr, ov, pal->halo, lp[i].x, lp[i].y, p->scene->labels[i].text, p->scene->labels[i].color, 3.0 * k + 0.8);
+            outlined_text(cr, ov, bg, lp[i].x, lp[i].y, sl->text, sl->color, 3.0 * k + 1.2);
         }
     }
 
     /* The wheels' true speeds, bottom right (their marks turn slower: scene.h). */
-    char wl[NT_MAX_WHEELS * 40];
-    if (p->height >= 300 && p->width >= 280 && nt_overlay_wheel_lines(p, wl, sizeof wl) > 0) {
-        int rows = 1;
-        for (const char *c = wl; *c; c++)
-            rows += *c == '\n';
-        double line = 1.45 * legend_fs;
-        double y = p->y + p->height - 28.0 * k - (rows - 1) * line;
-        set_font(ov, 0, legend_fs);
-        for (char *c = wl; c && *c; y += line) {
+    if (plan.wheels) {
+        double y = plan.wheel_last_y - (plan.wheel_rows - 1) * plan.line;
+        set_font(ov, 0, plan.legend_fs);
+        for (char *c = plan.wheel_text; c && *c; y += plan.line) {
             char *e = strchr(c, '\n');
             if (e)
                 *e = '\0';
-            outlined_text(cr, ov, pal->halo, p->x + p->width - m - text_width(ov, c), y, c, grey, 2.0 * k);
+            outlined_text(cr, ov, pal->halo, plan.wheel_right - text_width(ov, c), y, c, grey, 2.0 * k);
             c = e ? e + 1 : NULL;
         }
     }
-
-    /* Legend, bottom left, when the pane is big enough for it to be read. */
-    if (p->height >= 300 && p->width >= 280)
-        legend(cr, ov, p, k, legend_fs);
-    if (p->height >= 300 && p->width >= 280 && p->layout && p->layout->has_motion && !p->layout->lvlh
-        && p->scenario->view.show_params)
-        param_box(cr, ov, p, pal, k, fmax(8.5, 14.5 * k));
+    /* Legend, bottom left, in one column or two. */
+    for (int i = 0; plan.legend && i < plan.rows_n; i++) {
+        int col = i < plan.per_col ? 0 : 1, row = col ? i - plan.per_col : i;
+        legend_row_draw(cr, ov, pal, &plan.rows[i], plan.col_x[col], plan.first_y + row * plan.line, k, plan.legend_fs,
+                        true);
+    }
+    if (plan.params) {
+        double pw, ph;
+        param_box(cr, ov, p, pal, k, plan.params_fs, plan.params_box.x0, plan.params_box.y0, true, &pw, &ph);
+    }
 
     return nt_overlay_canvas_finish(cr, surf, err);
 }
