@@ -92,7 +92,7 @@ static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est,
             slowest = fmin(slowest, fabs(p->wheels[k].speed));
     m->window = isfinite(slowest) ? 2.0 * NT_PI / slowest : 0.0;
     int w = m->window > 0.0 ? (int)lround(m->window / tr->dt) : 0;
-    double *col = malloc((size_t)n * 6 * sizeof *col);
+    double *col = calloc((size_t)n * 6, sizeof *col);
     if (!col)
         return nt_error_set(err, NT_ERR_NOMEM, "sweep: out of memory (%d samples)", n);
     for (int i = 0; i < n; i++) {
@@ -246,6 +246,8 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
                 nt_json_vec(&j, "est_attitude_harmonic", m.fit.est_attitude_harmonic);
                 nt_json_num(&j, "omega_harmonic_error", m.omega_error);
                 nt_json_num(&j, "attitude_harmonic_error", m.attitude_error);
+                nt_json_vec(&j, "attitude_acceleration", m.fit.attitude_acceleration);
+                nt_json_vec(&j, "est_mean_acceleration", an.jitter_lr.mean_acceleration);
             }
             nt_json_close(&j, '}');
             if (render != NT_SWEEP_RENDER_NONE) {
