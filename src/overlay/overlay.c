@@ -13,11 +13,25 @@
 
 /* ---------------------------------------------------------------- overlay */
 
+typedef struct title_fit {
+    int lines;
+    double size;               /* px */
+    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
+    double room1, room2;       /* px: each line's ellipsis width (0: none) */
+} title_fit;
+
 struct nt_overlay {
     nt_theme theme;      /* the last pane's: the progress bar follows it */
     nt_text *text;       /* Pango: shapes, measures and caches every text of the frame */
     unsigned pen_flags;  /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
     double pen_size;     /* px */
+    /* The last title fitted, its size and room, and the fit: the header is measured several
+     * times a frame with the same title and room (which hold for the whole run). */
+    struct title_memo {
+        char title[2 * NT_TEXT_MAX + 8];
+        double size, room1, room2;
+        title_fit fit;
+    } last_title;
     /* The layout's notes already logged (FNV-1a of the text), so each is said once. */
     uint64_t said[16];
     int said_n;
@@ -168,14 +182,8 @@ static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const 
  * use room2, the pane's width below the time); only then cut with "…". Titles are Pango markup
  * (drawn as written when they are not): the break is a byte of the plain text, each line keeps
  * its part of the markup's attributes. Sets h's lines as ranges of the plain text. */
-typedef struct title_fit {
-    int lines;
-    double size;               /* px */
-    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
-    double room1, room2;       /* px: each line's ellipsis width (0: none) */
-} title_fit;
 
-static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
+static void fit_title_now(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
 {
     const unsigned flags = NT_TEXT_BOLD | NT_TEXT_MARKUP;
     *f = (title_fit){ .lines = 1, .size = size };
@@ -212,6 +220,19 @@ static void fit_title(nt_overlay *ov, double size, const char *in, double room1,
     f->cut = cut + 1;
     f->room1 = room1;
     f->room2 = room2;
+}
+
+static void fit_title(nt_overlay *ov, double size, const char *in, double room1, double room2, title_fit *f)
+{
+    struct title_memo *m = &ov->last_title;
+    if (m->size != size || m->room1 != room1 || m->room2 != room2 || strcmp(m->title, in) != 0) {
+        fit_title_now(ov, size, in, room1, room2, &m->fit);
+        snprintf(m->title, sizeof m->title, "%s", in);
+        m->size = size;
+        m->room1 = room1;
+        m->room2 = room2;
+    }
+    *f = m->fit;
 }
 
 /* Line i (0, 1) of a fitted title. */
@@ -412,7 +433,8 @@ typedef struct header_metrics {
     char time[64];
     char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
     title_fit fit;                      /* its lines and size */
-    double time_w, base, sub_y;         /* px; base and sub_y are canvas baselines */
+    double time_w, base, line2, sub_y;  /* px; base (title and time), line2 (the title's second line)
+                                         * and sub_y are canvas baselines */
     double time_base;                   /* px, canvas: the time's baseline (base, or a line above) */
     double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
@@ -437,15 +459,28 @@ static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metr
     else
         nt_markup_escape(p->scenario->name, h->title, sizeof h->title);
     double room = p->width - 3.0 * m - fmax(widest, h->time_w);
-    h->time_base = h->base;
-    if (room < 0.4 * (p->width - 2.0 * m)) {
+    bool own_line = room < 0.4 * (p->width - 2.0 * m);
+    if (own_line) {
         /* A pane too narrow for the title beside the time: the time on a line of its own above. */
         h->time_base = p->y + m + 0.8 * 1.15 * sub_fs;
         h->base = h->time_base + 0.45 * sub_fs + 0.8 * title_fs;
         room = p->width - 2.0 * m;
     }
     fit_title(ov, title_fs, h->title, room, p->width - 2.0 * m, &h->fit);
-    h->sub_y = h->base + (h->fit.lines - 1) * 1.15 * h->fit.size + 1.5 * sub_fs;
+    /* Markup may make the title taller than its size (<big>, <span size=...>): its ink stays
+     * inside the frame, its second line below the first, the subtitle below both. Titles of
+     * one size keep the spacing the layout always had (1.15 sizes, subtitle 1.5 sub_fs). */
+    nt_text_extents e1, e2 = { 0 };
+    nt_text_layout_extents(title_line(ov, h->title, &h->fit, 0), &e1);
+    if (h->fit.lines == 2)
+        nt_text_layout_extents(title_line(ov, h->title, &h->fit, 1), &e2);
+    h->base = fmax(h->base, p->y + 0.5 * m - e1.ink_y0);
+    if (!own_line)
+        h->time_base = h->base;
+    h->line2 = h->base + fmax(1.15 * h->fit.size, e1.ink_y1 - e2.ink_y0 + 0.1 * h->fit.size);
+    double last_base = h->fit.lines == 2 ? h->line2 : h->base;
+    double ink_bottom = last_base + (h->fit.lines == 2 ? e2.ink_y1 : e1.ink_y1);
+    h->sub_y = fmax(last_base + 1.5 * sub_fs, ink_bottom + 0.9 * sub_fs);
     /* DejaVu's descent is 0.24 em; the roll/pitch/yaw line is 1.1 x sub_fs; plus the outline. */
     h->bottom = h->sub_y + 0.24 * 1.1 * sub_fs + 2.5 * k + 0.5;
 }
@@ -835,8 +870,7 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     /* Title, top left, in what room the time leaves (a second line may run under the time). */
     outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 0), pal->halo, p->x + m, hm.base, white, 3.0 * k + 0.5);
     if (hm.fit.lines == 2)
-        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.base + 1.15 * hm.fit.size,
-                        white, 3.0 * k + 0.5);
+        outlined_layout(cr, title_line(ov, hm.title, &hm.fit, 1), pal->halo, p->x + m, hm.line2, white, 3.0 * k + 0.5);
     double sub_y = hm.sub_y;
     /* What the picture is not (magnified, slowed), under the time, right-aligned, in the
      * colour of the time so it is not missed; the subtitle keeps what room is left. */
