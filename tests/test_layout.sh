@@ -1,8 +1,10 @@
 # The lecture figure's layout, checked through `still --layout-json` for every preset at three
 # instants (a tenth, a half and nine tenths of its run) and three sizes (1280x720, 960x540,
-# 640x360): every label drawn lies inside the frame and below the header band, and no label
-# overlaps another. Labels crossing an arrow's shaft and text under 9 px are measured and
-# reported (the label placer of issue 17's item 1 is to bring those to zero; not asserted yet).
+# 640x360): every label drawn lies inside the frame and below the header band, no label
+# overlaps another, none is crossed by an arrow's shaft (origin to tip, as drawn), and none is
+# set in under 9 px; the overlay's blocks (header, legend, parameter box, wheels' speeds) lie
+# inside the frame, apart from each other and from the labels, none set in under 9 px; h and ω
+# (fitted over the whole run) lie in the view below the header, and every trace in the view.
 set -eu
 : "${NUTATE:?NUTATE must name the nutate binary}"
 tmp=$(mktemp -d)
@@ -45,6 +47,37 @@ for p in presets:
             where = "%s t=%.3g %dx%d" % (p, f * dur, w, h)
             for pane in doc["panes"]:
                 labels = pane["labels"]
+                v = pane["view"]
+                head = pane["header"][3] if "header" in pane else v[1]
+                # h and omega, fitted over the whole run, stay in the view and out of the header
+                for a in pane["arrows"]:
+                    if a["name"] not in ("h", "omega"):
+                        continue
+                    x0, y0, x1, y1 = a["segment"]
+                    for x, y in ((x0, y0), (x1, y1)):
+                        if x < v[0] - 0.5 or x > v[2] + 0.5 or y < head - 0.5 or y > v[3] + 0.5:
+                            fails.append("%s: arrow %s reaches (%.1f, %.1f), outside the view %s below the header (%.1f)"
+                                         % (where, a["name"], x, y, v, head))
+                # the traces stay in the view (a scenario's own camera_distance may bring the
+                # spin axis's tip up to the header: rw-dynamic-imbalance's, by 7 px at 720 px)
+                for tr in pane.get("traces", []):
+                    b = tr["box"]
+                    if b[0] < v[0] - 0.5 or b[2] > v[2] + 0.5 or b[1] < v[1] - 0.5 or b[3] > v[3] + 0.5:
+                        fails.append("%s: a trace reaches %s, outside the view %s"
+                                     % (where, [round(c, 1) for c in b], v))
+                items = pane.get("overlay", [])
+                for i, it in enumerate(items):
+                    b = it["box"]
+                    if b[0] < -0.5 or b[1] < -0.5 or b[2] > w + 0.5 or b[3] > h + 0.5:
+                        fails.append("%s: %s outside the frame %s" % (where, it["name"], b))
+                    if it["size"] < 9.0:
+                        fails.append("%s: %s set in %.2f px (under 9)" % (where, it["name"], it["size"]))
+                    for o in items[i + 1:]:
+                        if meet(b, o["box"]):
+                            fails.append("%s: %s and %s overlap" % (where, it["name"], o["name"]))
+                    for l in labels:
+                        if it["name"] != "header" and meet(b, l["box"]):
+                            fails.append("%s: label %r over the %s" % (where, l["text"], it["name"]))
                 top = pane["header"][3] if "header" in pane else pane["view"][1]
                 for i, l in enumerate(labels):
                     b = l["box"]
@@ -56,10 +89,13 @@ for p in presets:
                     for m in labels[i + 1:]:
                         if meet(b, m["box"]):
                             fails.append("%s: labels %r and %r overlap" % (where, l["text"], m["text"]))
+                    if l.get("size", 0) < 9.0:
+                        fails.append("%s: label %r set in %.2f px (under 9)" % (where, l["text"], l.get("size", 0)))
                     for a in pane["arrows"]:
                         if crosses(b, a["segment"]):
                             crossings += 1
-print("%d frames, %d labels; %d label/arrow crossings measured (not asserted)" % (frames, checked, crossings))
+                            fails.append("%s: arrow %r crosses label %r" % (where, a["name"], l["text"]))
+print("%d frames, %d labels; %d label/arrow crossings" % (frames, checked, crossings))
 for x in fails[:40]:
     print("FAILED:", x)
 sys.exit(1 if fails else 0)

@@ -30,14 +30,14 @@ extern "C" {
 #define NT_FIGURE_MAX_SCENARIOS 64
 
 typedef struct nt_figure_def {
-    const nt_scenario *scenarios;  /* validated, borrowed until nt_figure_create returns */
-    int scenario_count;            /* 1 .. NT_FIGURE_MAX_SCENARIOS */
-    const nt_plot_kind *panels;    /* top to bottom; NULL or 0 of them: nt_figure_default_panels */
-    int panel_count;               /* at most NT_PLOT_MAX_PANELS */
-    double rate;                   /* samples per simulated s; 0: nt_figure_sample_count's rule */
-    const char *title;             /* NULL: composite_title, else the scenario's title or name */
-    const char *composite_title;   /* a composite's own title, or NULL */
-    double width, height;          /* px (PNG) or pt (SVG, PDF); 0: from the other at 16:10, taller
+    const nt_scenario *scenarios; /* validated, borrowed until nt_figure_create returns */
+    int scenario_count;           /* 1 .. NT_FIGURE_MAX_SCENARIOS */
+    const nt_plot_kind *panels;   /* top to bottom; NULL or 0 of them: nt_figure_default_panels */
+    int panel_count;              /* at most NT_PLOT_MAX_PANELS */
+    double rate;                  /* samples per simulated s; 0: nt_figure_sample_count's rule */
+    const char *title;            /* NULL: composite_title, else the scenario's title or name */
+    const char *composite_title;  /* a composite's own title, or NULL */
+    double width, height;         /* px (PNG) or pt (SVG, PDF); 0: from the other at 16:10, taller
                                     * beyond four panels; both 0: 1600 px (PNG) or 800 pt wide */
 } nt_figure_def;
 
@@ -56,6 +56,10 @@ NT_API int nt_figure_default_panels(const nt_scenario *scenarios, int n, nt_plot
 /* The index in def->panels (after defaults) of the first panel that no scenario has data for
  * (wheels, an orbit, an imbalanced wheel), or -1 when every panel applies. */
 NT_API int nt_figure_missing_panel(const nt_figure_def *def);
+/* Before any work: a figure `width` x `height` px (0: that side follows the other at 16:10;
+ * both 0: the default) written to path as a PNG (a .png path, any case; SVG and PDF have no
+ * pixels) is NT_ERR_INPUT past NT_LIMIT_FRAME_PIXELS (nutate/limits.h). */
+NT_API nt_result nt_figure_check_pixels(const char *path, int width, int height, nt_error *err);
 /* One scenario's subtitle: name, mass, principal moments, initial rate, integrator. */
 NT_API void nt_figure_subtitle(const nt_scenario *sc, char *buf, size_t size);
 
