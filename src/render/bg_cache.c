@@ -9,6 +9,8 @@
  * (the clear colour) outside the cached panes. A frame whose panes differ from the cached ones
  * falls back to clearing what the cache put there and drawing backgrounds itself, and the cache
  * then learns the new panes. A still never makes the cache: it starts with the second frame. */
+#include <string.h>
+
 #include "renderer_internal.h"
 
 /* Clears the frame's colour to the clear colour inside x, y, w, h (scissored). */
@@ -57,9 +59,15 @@ void nt_bg_cache_begin(nt_renderer *r)
     for (int i = 0; i < r->bg_count; i++)
         r->bg_drawn[i] = false;
     if (r->frame_from_cache) {
+        /* After a frame that followed the cache whole ("Partial resolve" in renderer.c), the
+         * frame differs from the cache only where that frame drew: copy that back, not all. */
+        int rc[4] = { 0, 0, r->width, r->height };
+        if (r->resolve_chain)
+            memcpy(rc, r->color_dirty_last, sizeof rc);
         gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_bg);
         gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_ms);
-        gl->BlitFramebuffer(0, 0, r->width, r->height, 0, 0, r->width, r->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (rc[2] > rc[0] && rc[3] > rc[1])
+            gl->BlitFramebuffer(rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
 }
 

@@ -257,6 +257,10 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
     gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     r->frames_begun++;
     nt_bg_cache_begin(r);
+    /* Until this frame ends in nt_renderer_end_bgra, the frame buffer is no longer the last
+     * frame's: a frame left unfinished (an error) breaks the chain. */
+    r->chain_begun = r->resolve_chain;
+    r->resolve_chain = false;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     gl->Viewport(0, 0, r->width, r->height);
     GLbitfield bits = (r->frame_from_cache ? 0u : GL_COLOR_BUFFER_BIT) | (r->depth_known ? 0u : GL_DEPTH_BUFFER_BIT);
@@ -792,7 +796,7 @@ nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride,
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     int rc[4] = { 0, 0, r->width, r->height };
-    if (cached_whole && r->resolve_chain) {
+    if (cached_whole && r->chain_begun) {
         memcpy(rc, r->color_dirty, sizeof rc);
         rect_union(rc, r->color_dirty_last);
     }

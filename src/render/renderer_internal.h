@@ -64,6 +64,7 @@ struct nt_renderer {
      * every cached pane (so outside its drawing it holds the cache's background, resolved). */
     int color_dirty[4], color_dirty_last[4];
     bool resolve_chain;
+    bool chain_begun;  /* this frame began after one that ended with resolve_chain */
     float mesh_box[NT_MESH_ALL_COUNT][6];  /* each unit mesh's bounds: min x, y, z, max x, y, z */
     mat4 draw_vp;                          /* the pane being drawn: view-projection, viewport */
     int draw_viewport[4];
