@@ -350,6 +350,14 @@ static double legend_row_draw(cairo_t *cr, nt_overlay *ov, const nt_palette *pal
     return tx + text_width(ov, r->text) - x;
 }
 
+/* The width (px) draw_rpy's line takes at fs: three names, three slots, two gaps. */
+static double rpy_width(nt_overlay *ov, double fs)
+{
+    set_font(ov, 0, fs);
+    return text_width(ov, "roll") + text_width(ov, "pitch") + text_width(ov, "yaw") + 3.0 * 0.2 * fs
+         + 3.0 * text_width(ov, "+00.0\xc2\xb0") + 2.0 * fs;
+}
+
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
  * "+00.0°", so the line holds still while the values change. */
 static void draw_rpy(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, double x, double y, nt_vec3 rpy, double fs,
@@ -876,13 +884,16 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
      * colour of the time so it is not missed; the subtitle keeps what room is left. */
     double note_room = 0.0;
     char note[128];
+    bool rpy = p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene;
     if (nt_overlay_view_note(p, note, sizeof note) > 0) {
-        double nw;
-        PangoLayout *l = fit_text(ov, 0, sub_fs, note, 0.6 * (p->width - 2.0 * m), &nw);
+        double nw, note_max = 0.6 * (p->width - 2.0 * m);
+        if (rpy) /* the roll/pitch/yaw line keeps its width: the note gets what it leaves */
+            note_max = fmin(note_max, p->width - 2.0 * m - rpy_width(ov, sub_fs * 1.1) - sub_fs);
+        PangoLayout *l = fit_text(ov, 0, sub_fs, note, fmax(note_max, 2.0 * sub_fs), &nw);
         outlined_layout(cr, l, pal->halo, p->x + p->width - m - nw, sub_y, white, 2.5 * k + 0.5);
         note_room = nw + m;
     }
-    if (p->layout && (p->layout->lvlh || p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT) && p->scene) {
+    if (rpy) {
         draw_rpy(cr, ov, pal, p->x + m, sub_y, p->scene->sample.rpy, sub_fs * 1.1, grey, k);
     } else {
         char pbuf[128];
