@@ -104,15 +104,15 @@ int main(int argc, char **argv)
         }
     }
     printf("%dx%d: all metrics %.1f ms (cpu %.1f ms; on %ld threads %.1f ms; ssim alone %.1f ms), diff image "
-           "%.1f ms, reading both PNGs %.1f ms (medians of %d)\n", a.width, a.height,
-           1e3 * nt_bench_median(t_all, RUNS), 1e3 * nt_bench_median(c_all, RUNS), procs,
-           1e3 * nt_bench_median(t_par, RUNS), 1e3 * nt_bench_median(t_ssim, RUNS),
-           1e3 * nt_bench_median(t_diff, RUNS), 1e3 * nt_bench_median(t_png, RUNS), RUNS);
-    printf("%dx%d defaults (no antialias, SSIM included): %.1f ms (cpu %.1f ms; on %ld threads %.1f ms)\n",
-           a.width, a.height, 1e3 * nt_bench_median(t_def, RUNS), 1e3 * nt_bench_median(c_def, RUNS), procs,
+           "%.1f ms, reading both PNGs %.1f ms (medians of %d)\n",
+           a.width, a.height, 1e3 * nt_bench_median(t_all, RUNS), 1e3 * nt_bench_median(c_all, RUNS), procs,
+           1e3 * nt_bench_median(t_par, RUNS), 1e3 * nt_bench_median(t_ssim, RUNS), 1e3 * nt_bench_median(t_diff, RUNS),
+           1e3 * nt_bench_median(t_png, RUNS), RUNS);
+    printf("%dx%d defaults (no antialias, SSIM included): %.1f ms (cpu %.1f ms; on %ld threads %.1f ms)\n", a.width,
+           a.height, 1e3 * nt_bench_median(t_def, RUNS), 1e3 * nt_bench_median(c_def, RUNS), procs,
            1e3 * nt_bench_median(t_defpar, RUNS));
-    printf("max_diff %d bad %lld aa %lld rmse %.4f psnr %.3f ssim %.6f\n", m.max_diff, m.bad_pixels,
-           m.aa_pixels, m.rmse, m.psnr, m.ssim);
+    printf("max_diff %d bad %lld aa %lld rmse %.4f psnr %.3f ssim %.6f\n", m.max_diff, m.bad_pixels, m.aa_pixels,
+           m.rmse, m.psnr, m.ssim);
     free(la);
     nt_image_destroy(&a);
     nt_image_destroy(&b);

@@ -96,8 +96,7 @@ static void report(const char *name, double *runs, int nruns, int frames, double
 {
     qsort(runs, (size_t)nruns, sizeof *runs, nt_bench_cmp_double);
     printf("%-26s median %7.2f ms/frame  (min %7.2f, max %7.2f; %d runs x %d frames)  %.2f MiB\n", name,
-           1e3 * runs[nruns / 2] / frames, 1e3 * runs[0] / frames, 1e3 * runs[nruns - 1] / frames, nruns,
-           frames, mib);
+           1e3 * runs[nruns / 2] / frames, 1e3 * runs[0] / frames, 1e3 * runs[nruns - 1] / frames, nruns, frames, mib);
     fflush(stdout);
 }
 
@@ -125,7 +124,9 @@ int main(int argc, char **argv)
     }
     printf("encode-only, %dx%d, %d frames at 30 fps\n", w, h, frames);
 
-    struct { const char *name, *file, *preset; } cases[] = {
+    struct {
+        const char *name, *file, *preset;
+    } cases[] = {
         { "h264 medium crf 18", "b.mp4", "medium" },
         { "h264 veryfast crf 18", "b.mp4", "veryfast" },
         { "vp9 crf 32 good/cpu5", "b.webm", NULL },

@@ -15,9 +15,9 @@
 static int load(const char *name, double seconds, nt_scenario *sc, nt_model **model, nt_trajectory *traj)
 {
     nt_error err = { 0 };
-    if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK
-        || nt_model_create(&sc->physics, model, &err) != NT_OK
-        || nt_trajectory_compute(*model, 1.0 / 30.0, (int)(seconds * 30.0) + 1, traj, &err) != NT_OK) {
+    if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK ||
+        nt_model_create(&sc->physics, model, &err) != NT_OK ||
+        nt_trajectory_compute(*model, 1.0 / 30.0, (int)(seconds * 30.0) + 1, traj, &err) != NT_OK) {
         fprintf(stderr, "bench_frame: %s: %s\n", name, err.message);
         return 0;
     }
@@ -36,7 +36,8 @@ int main(int argc, char **argv)
     nt_model *model[2] = { NULL, NULL };
     nt_trajectory traj[2];
     double seconds = frames / 30.0 + 1.0;
-    if (!load("direct", seconds, &sc[0], &model[0], &traj[0]) || !load("retrograde", seconds, &sc[1], &model[1], &traj[1]))
+    if (!load("direct", seconds, &sc[0], &model[0], &traj[0]) ||
+        !load("retrograde", seconds, &sc[1], &model[1], &traj[1]))
         return 3;
     nt_pane panes[2] = { { &sc[0], model[0], &traj[0] }, { &sc[1], model[1], &traj[1] } };
     nt_frame_def def = { .width = width, .height = height, .msaa_samples = 4 };

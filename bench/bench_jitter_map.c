@@ -28,11 +28,11 @@
 
 typedef struct amp {
     nt_vec3 sim_w, sim_a, est_w, est_a;
-    nt_vec3 dev_w, dev_a;  /* the largest |simulation - estimate| per axis */
-    double err;  /* worst relative difference, rate and attitude */
+    nt_vec3 dev_w, dev_a; /* the largest |simulation - estimate| per axis */
+    double err;           /* worst relative difference, rate and attitude */
     long steps;
-    double fit_err;  /* the map: fitted oscillation amplitude vs the estimate, worst axis */
-    double drift;    /* the map: the slow part's excursion over the run / the largest amplitude */
+    double fit_err;        /* the map: fitted oscillation amplitude vs the estimate, worst axis */
+    double drift;          /* the map: the slow part's excursion over the run / the largest amplitude */
     double wave_w, wave_a; /* the map: largest |simulation - estimate| over the run / the largest
                             * estimated amplitude, rate and attitude */
 } amp;
@@ -117,15 +117,18 @@ static bool measure(const nt_scenario *sc, double span, double dt, amp *out, nt_
     }
     out->fit_err = fmax(worst(est.omega_phasor, fw), worst(est.attitude_phasor, fa));
     out->drift = drift;
-    out->wave_w = fmax(out->dev_w.x, fmax(out->dev_w.y, out->dev_w.z)) / fmax(out->est_w.x, fmax(out->est_w.y, out->est_w.z));
-    out->wave_a = fmax(out->dev_a.x, fmax(out->dev_a.y, out->dev_a.z)) / fmax(out->est_a.x, fmax(out->est_a.y, out->est_a.z));
+    out->wave_w = fmax(out->dev_w.x, fmax(out->dev_w.y, out->dev_w.z)) /
+                  fmax(out->est_w.x, fmax(out->est_w.y, out->est_w.z));
+    out->wave_a = fmax(out->dev_a.x, fmax(out->dev_a.y, out->dev_a.z)) /
+                  fmax(out->est_a.x, fmax(out->est_a.y, out->est_a.z));
     return ok;
 }
 
 static void presets(void)
 {
     const char *names[] = { "rw-static-imbalance", "rw-dynamic-imbalance", "rw-orbital-static", "rw-orbital-dynamic" };
-    printf("| preset | axis | ω estimate (rad/s) | ω simulation | difference | attitude estimate (rad) | attitude simulation | difference |\n");
+    printf(
+        "| preset | axis | ω estimate (rad/s) | ω simulation | difference | attitude estimate (rad) | attitude simulation | difference |\n");
     printf("|---|---|---|---|---|---|---|---|\n");
     for (int p = 0; p < 4; p++) {
         nt_scenario sc;
@@ -152,8 +155,9 @@ static void map(FILE *csv)
     const double alt[] = { 300e3, 800e3, 2000e3 };
     const int nr = 9, ni = 5, na = 3;
     if (csv)
-        fprintf(csv, "altitude_m,speed_rpm,static_imbalance_kgm,omega_est,omega_sim,attitude_est,attitude_sim,peak_error,"
-                     "fit_error,drift,wave_omega,wave_attitude,steps\n");
+        fprintf(csv,
+                "altitude_m,speed_rpm,static_imbalance_kgm,omega_est,omega_sim,attitude_est,attitude_sim,peak_error,"
+                "fit_error,drift,wave_omega,wave_attitude,steps\n");
     for (int a = 0; a < na; a++) {
         printf("\naltitude %.0f km: largest |simulation - estimate| over the run, of the largest estimated "
                "amplitude: rate / attitude\n\n",
@@ -190,10 +194,11 @@ static void map(FILE *csv)
                 printf(e < 0.01 ? " %.0e %%" : e < 10 ? " %.2f %%" : " %.0f %%", e);
                 printf(d < 0.01 ? " / %.0e %% |" : d < 10 ? " / %.2f %% |" : " / %.0f %% |", d);
                 if (csv)
-                    fprintf(csv, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", alt[a], rpm[r], imb[i],
-                            fmax(m.est_w.x, fmax(m.est_w.y, m.est_w.z)), fmax(m.sim_w.x, fmax(m.sim_w.y, m.sim_w.z)),
-                            fmax(m.est_a.x, fmax(m.est_a.y, m.est_a.z)), fmax(m.sim_a.x, fmax(m.sim_a.y, m.sim_a.z)),
-                            m.err, m.fit_err, m.drift, m.wave_w, m.wave_a, m.steps);
+                    fprintf(csv, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n",
+                            alt[a], rpm[r], imb[i], fmax(m.est_w.x, fmax(m.est_w.y, m.est_w.z)),
+                            fmax(m.sim_w.x, fmax(m.sim_w.y, m.sim_w.z)), fmax(m.est_a.x, fmax(m.est_a.y, m.est_a.z)),
+                            fmax(m.sim_a.x, fmax(m.sim_a.y, m.sim_a.z)), m.err, m.fit_err, m.drift, m.wave_w, m.wave_a,
+                            m.steps);
             }
             printf("\n");
             fflush(stdout);

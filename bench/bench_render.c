@@ -51,7 +51,8 @@ static double children_cpu(void)
 {
     struct rusage ru;
     getrusage(RUSAGE_CHILDREN, &ru);
-    return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+           1e-6 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
 /* CPU seconds (user + system, all its threads) of the last process run_process ran. */
@@ -191,7 +192,7 @@ int main(int argc, char **argv)
     }
     printf("GL backend: %s (NUTATE_GL=%s): %s\n", nt_gl_backend_name(nt_frame_renderer_backend(fr)),
            nt_gl_backend_name(fdef.gl_backend), nt_frame_renderer_info(fr));
-    {   /* the device: a renderer of the same backend says which (EGL chooses one per process) */
+    { /* the device: a renderer of the same backend says which (EGL chooses one per process) */
         nt_renderer_def rdef = nt_renderer_def_default();
         rdef.width = rdef.height = 16;
         rdef.msaa_samples = 1;
@@ -351,7 +352,8 @@ int main(int argc, char **argv)
     /* One run's ratio: run 0's figures (before sorting for the medians). */
     double ratio0 = e2e_s[0] / ((render_ms[0] + encode_ms[0]) * frames / 1e3);
     double cpu_ratio0 = e2e_cpu[0] / ((render_cpu_ms[0] + encode_cpu_ms[0]) * frames / 1e3);
-    double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs), mt = nt_bench_median(e2e_s, runs);
+    double mr = nt_bench_median(render_ms, runs), me = nt_bench_median(encode_ms, runs),
+           mt = nt_bench_median(e2e_s, runs);
     double ms = nt_bench_median(still_s, runs), m1 = nt_bench_median(one_s, runs);
     printf("\n%-44s %12s\n", "figure", "median");
     printf("%-44s %9.2f ms\n", "render only, per frame", mr);
@@ -371,7 +373,8 @@ int main(int argc, char **argv)
         printf("  Matplotlib+FFMpegWriter / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl / mt, mpl,
                mt);
     if (mpl1 > 0)
-        printf("  one pane, Matplotlib / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl1 / m1, mpl1, m1);
+        printf("  one pane, Matplotlib / nutate (median): %.2fx   (%.2f s vs %.2f s; target >= 4x)\n", mpl1 / m1, mpl1,
+               m1);
     if (mpl_still > 0)
         printf("  still from process start, Matplotlib / nutate (median): %.2fx   (%.3f s vs %.3f s; target >= 3x)\n",
                mpl_still / ms, mpl_still, ms);
@@ -390,7 +393,8 @@ int main(int argc, char **argv)
         printf("  Matplotlib / nutate CPU: two panes %.2fx, one pane %.2fx, still %.2fx (%.2f, %.2f, %.3f s)\n",
                nt_bench_median(mpl_cpu, mruns) / mtc, nt_bench_median(mpl1_cpu, mruns) / nt_bench_median(one_cpu, runs),
                nt_bench_median(mpl_still_cpu, mruns) / nt_bench_median(still_cpu, runs),
-               nt_bench_median(mpl_cpu, mruns), nt_bench_median(mpl1_cpu, mruns), nt_bench_median(mpl_still_cpu, mruns));
+               nt_bench_median(mpl_cpu, mruns), nt_bench_median(mpl1_cpu, mruns),
+               nt_bench_median(mpl_still_cpu, mruns));
     }
     if (matplotlib && mpl <= 0)
         printf("  Matplotlib comparison skipped (python3-matplotlib or the script not available)\n");
@@ -399,11 +403,14 @@ int main(int argc, char **argv)
         double s1c = nt_bench_median(still1_cpu, runs);
         double v = nt_bench_median(vtk_s, vruns), vc = nt_bench_median(vtk_cpu, vruns);
         double vs = nt_bench_median(vtk_still_s, vruns), vsc = nt_bench_median(vtk_still_cpu, vruns);
-        printf("\nVTK 9 (bench/vtk_precession.py, Xvfb, the same content as `render retrograde`; medians of %d)\n", vruns);
-        printf("  one pane, VTK / nutate: wall %.2fx (%.2f s vs %.2f s), CPU %.2fx (%.2f s vs %.2f s); target >= 5x, >= 4x\n",
-               v / m1, v, m1, vc / m1c, vc, m1c);
+        printf("\nVTK 9 (bench/vtk_precession.py, Xvfb, the same content as `render retrograde`; medians of %d)\n",
+               vruns);
+        printf(
+            "  one pane, VTK / nutate: wall %.2fx (%.2f s vs %.2f s), CPU %.2fx (%.2f s vs %.2f s); target >= 5x, >= 4x\n",
+            v / m1, v, m1, vc / m1c, vc, m1c);
         printf("  still from process start (retrograde, t = 1 s), VTK / nutate: wall %.2fx (%.3f s vs %.3f s), "
-               "CPU %.2fx (%.3f s vs %.3f s); target >= 5x\n", vs / s1, vs, s1, vsc / s1c, vsc, s1c);
+               "CPU %.2fx (%.3f s vs %.3f s); target >= 5x\n",
+               vs / s1, vs, s1, vsc / s1c, vsc, s1c);
     } else if (use_vtk) {
         printf("  VTK comparison skipped (Xvfb, python3-vtk9 or the script not available)\n");
     }

@@ -32,7 +32,7 @@ static void torque_free(nt_scenario *sc, nt_method method, double rtol, double a
 }
 
 typedef struct run_result {
-    double wall;       /* s, median */
+    double wall; /* s, median */
     nt_sim_stats stats;
     double energy_err; /* max relative energy error over the samples */
     double h_err;      /* max relative |h(t) - h(0)| */
@@ -109,11 +109,14 @@ int main(int argc, char **argv)
            (double)r.stats.steps / r.wall);
 
     printf("\n2. work-precision, torque-free body, 100 s, sampled every 1 s\n");
-    printf("   %-8s %-12s %8s %10s %12s %12s %s\n", "method", "setting", "steps", "rhs evals", "wall [s]",
-           "max dE/E", "");
-    struct { nt_method m; double rtol, step; } grid[] = {
-        { NT_METHOD_RK4, 0, 1e-2 }, { NT_METHOD_RK4, 0, 3e-3 }, { NT_METHOD_RK4, 0, 1e-3 },
-        { NT_METHOD_RK4, 0, 3e-4 }, { NT_METHOD_DOPRI5, 1e-9, 0 }, { NT_METHOD_DOPRI5, 1e-10, 0 },
+    printf("   %-8s %-12s %8s %10s %12s %12s %s\n", "method", "setting", "steps", "rhs evals", "wall [s]", "max dE/E",
+           "");
+    struct {
+        nt_method m;
+        double rtol, step;
+    } grid[] = {
+        { NT_METHOD_RK4, 0, 1e-2 },     { NT_METHOD_RK4, 0, 3e-3 },     { NT_METHOD_RK4, 0, 1e-3 },
+        { NT_METHOD_RK4, 0, 3e-4 },     { NT_METHOD_DOPRI5, 1e-9, 0 },  { NT_METHOD_DOPRI5, 1e-10, 0 },
         { NT_METHOD_DOPRI5, 1e-11, 0 }, { NT_METHOD_DOPRI5, 1e-12, 0 }, { NT_METHOD_DOP853, 1e-9, 0 },
         { NT_METHOD_DOP853, 1e-10, 0 }, { NT_METHOD_DOP853, 1e-11, 0 }, { NT_METHOD_DOP853, 1e-12, 0 },
     };
@@ -161,7 +164,8 @@ int main(int argc, char **argv)
     int status = p ? pclose(p) : -1;
     double sp_wall = 0.0, sp_err = 0.0;
     long sp_steps = 0, sp_nfev = 0;
-    if (got && status == 0 && sscanf(line, "scipy_dop853 %lf %ld %ld %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_err) == 4) {
+    if (got && status == 0 &&
+        sscanf(line, "scipy_dop853 %lf %ld %ld %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_err) == 4) {
         printf("   nutate: %.6f s, %ld steps, %ld evals, dE/E %.2e\n", r.wall, r.stats.steps, r.stats.rhs_evals,
                r.energy_err);
         printf("   scipy:  %.6f s, %ld steps, %ld evals, dE/E %.2e\n", sp_wall, sp_steps, sp_nfev, sp_err);
@@ -171,7 +175,8 @@ int main(int argc, char **argv)
     }
 
     printf("\n4b. the torque-free body over 1000 s at the defaults and around them (target 1e-11 in |h| and E)\n");
-    printf("   %-14s %8s %10s %12s %12s %12s\n", "rtol (atol)", "steps", "rhs evals", "wall [s]", "max dh/h", "max dE/E");
+    printf("   %-14s %8s %10s %12s %12s %12s\n", "rtol (atol)", "steps", "rhs evals", "wall [s]", "max dh/h",
+           "max dE/E");
     double tf_tol[] = { 1e-10, 1e-11, 1e-12, 1e-13, 1e-14 };
     for (size_t g = 0; g < sizeof tf_tol / sizeof tf_tol[0]; g++) {
         torque_free(&sc, NT_METHOD_DOP853, tf_tol[g], tf_tol[g] * 1e-2, 0.0);
@@ -189,22 +194,26 @@ int main(int argc, char **argv)
     got = p && fgets(line, sizeof line, p) != NULL;
     status = p ? pclose(p) : -1;
     if (got && status == 0 && sscanf(line, "scipy_dop853 %lf %ld %ld %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_err) == 4)
-        printf("   100 s at the default rtol 1e-13: nutate %.6f s (%ld steps), scipy %.6f s (%ld steps): %.0fx\n", r.wall,
-               r.stats.steps, sp_wall, sp_steps, sp_wall / r.wall);
+        printf("   100 s at the default rtol 1e-13: nutate %.6f s (%ld steps), scipy %.6f s (%ld steps): %.0fx\n",
+               r.wall, r.stats.steps, sp_wall, sp_steps, sp_wall / r.wall);
 
     printf("\n5. imbalanced cubesat (Table 1, 3 wheels at 5000 rpm, static + dynamic), 60 s, 100 Hz samples\n");
     printf("   %-8s %-12s %8s %10s %10s %12s %12s\n", "method", "setting", "steps", "rhs evals", "wall [s]", "max dh/h",
            "max dE/E");
-    struct { nt_method m; double rtol, step; } grid5[] = {
-        { NT_METHOD_RK4, 0, 2e-4 }, { NT_METHOD_RK4, 0, 1e-4 }, { NT_METHOD_DOPRI5, 1e-9, 0 },
+    struct {
+        nt_method m;
+        double rtol, step;
+    } grid5[] = {
+        { NT_METHOD_RK4, 0, 2e-4 },     { NT_METHOD_RK4, 0, 1e-4 },     { NT_METHOD_DOPRI5, 1e-9, 0 },
         { NT_METHOD_DOPRI5, 1e-10, 0 }, { NT_METHOD_DOPRI5, 1e-11, 0 }, { NT_METHOD_DOP853, 1e-9, 0 },
         { NT_METHOD_DOP853, 1e-10, 0 }, { NT_METHOD_DOP853, 1e-11, 0 }, { NT_METHOD_DOP853, 1e-12, 0 },
     };
     run_result r5 = { 0 };
     for (size_t g = 0; g < sizeof grid5 / sizeof grid5[0]; g++) {
         nt_fixture_imbalanced_cubesat(&sc, 5000.0);
-        sc.physics.integrator = (nt_integrator_def){ .method = grid5[g].m, .rtol = grid5[g].rtol,
-                                             .atol = grid5[g].rtol * 1e-2, .step = grid5[g].step };
+        sc.physics.integrator = (nt_integrator_def){
+            .method = grid5[g].m, .rtol = grid5[g].rtol, .atol = grid5[g].rtol * 1e-2, .step = grid5[g].step
+        };
         if (run(&sc, 60.0, 0.01, &r))
             return 1;
         char setting[32];
@@ -218,8 +227,8 @@ int main(int argc, char **argv)
     nt_fixture_imbalanced_cubesat(&sc, 5000.0); /* the default integrator */
     if (run(&sc, 60.0, 0.01, &r5))
         return 1;
-    printf("   default: wall %.4f s, %ld steps, %ld evals, max |dh|/|h| %.2e, max dE/E %.2e\n", r5.wall,
-           r5.stats.steps, r5.stats.rhs_evals, r5.h_err, r5.energy_err);
+    printf("   default: wall %.4f s, %ld steps, %ld evals, max |dh|/|h| %.2e, max dE/E %.2e\n", r5.wall, r5.stats.steps,
+           r5.stats.rhs_evals, r5.h_err, r5.energy_err);
     nt_integrator_def in5;
     {
         nt_model *m5;
@@ -240,8 +249,8 @@ int main(int argc, char **argv)
     if (got && status == 0 &&
         sscanf(line, "scipy_imbalance %lf %ld %ld %lf %lf", &sp_wall, &sp_steps, &sp_nfev, &sp_h, &sp_err) == 5) {
         printf("   2 s at rtol %g, atol %g: nutate %.5f s (%ld steps, %ld evals, dh/h %.1e), scipy %.3f s (%ld steps, "
-               "%ld evals, dh/h %.1e)\n", in5.rtol, in5.atol, r.wall, r.stats.steps, r.stats.rhs_evals, r.h_err, sp_wall,
-               sp_steps, sp_nfev, sp_h);
+               "%ld evals, dh/h %.1e)\n",
+               in5.rtol, in5.atol, r.wall, r.stats.steps, r.stats.rhs_evals, r.h_err, sp_wall, sp_steps, sp_nfev, sp_h);
         printf("   ratio per simulated second: nutate is %.0fx faster\n", sp_wall / r.wall);
     } else {
         printf("   scipy comparison skipped: /usr/bin/python3 with scipy not available (or the script failed)\n");

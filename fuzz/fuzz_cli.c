@@ -45,15 +45,15 @@
 #define MAX_ARGS 40
 #define MAX_TOKEN 512
 
-static const char *const inside_paths[] = { "/dev/null", "/dev/stdout", "/dev/full", "sub/a.mp4",
-                                            "sub/f_%03d.png", "sub/", "sub/a.csv", "./a.ini", NULL };
+static const char *const inside_paths[] = { "/dev/null", "/dev/stdout", "/dev/full", "sub/a.mp4", "sub/f_%03d.png",
+                                            "sub/",      "sub/a.csv",   "./a.ini",   NULL };
 
 static const char scenario_text[] = "[scenario]\nduration = 0.5\n[body]\nshape = cylinder\nradius = 0.5\n"
                                     "length = 0.3\nmass = 10\n[initial]\nomega = 0.1 0 1\n";
 static const char composite_text[] = "[scenario]\ntitle = two\npanes = retrograde a.ini\nduration = 0.5\n";
 
-static char g_base[4096];   /* the fuzzer's own directory: outside/ and one run at a time */
-static char g_run[4200];    /* the run's directory */
+static char g_base[4096]; /* the fuzzer's own directory: outside/ and one run at a time */
+static char g_run[4200];  /* the run's directory */
 static unsigned g_runs;
 
 static void die(const char *what, char **argv)
@@ -336,7 +336,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         argv[argc++] = t;
         /* render and still: a small frame unless the input says otherwise */
         if (argc == 2 && (!strcmp(t, "render") || !strcmp(t, "still"))) {
-            static char small[][12] = { "--width", "32", "--height", "18", "--fps", "4", "--duration", "0.5", "--quiet" };
+            static char small[][12] = {
+                "--width", "32", "--height", "18", "--fps", "4", "--duration", "0.5", "--quiet"
+            };
             for (size_t k = 0; k < sizeof small / sizeof small[0]; k++)
                 argv[argc++] = small[k];
         }

@@ -26,42 +26,42 @@ int main(void)
         if (nt_null_case_count(f) > 0)
             functions++;
         for (int round = 0; round < 2; round++)
-        for (int which = 0; which < nt_null_case_count(f); which++) {
-            nt_null_int = round ? 4 : 0;
-            calls++;
-            fflush(stdout);
-            pid_t pid = fork();
-            if (pid < 0) {
-                perror("fork");
-                return 2;
-            }
-            if (pid == 0) {
-                alarm(20);
-                int devnull = open("/dev/null", O_WRONLY);
-                if (devnull >= 0) {
-                    dup2(devnull, 1);
-                    dup2(devnull, 2);
+            for (int which = 0; which < nt_null_case_count(f); which++) {
+                nt_null_int = round ? 4 : 0;
+                calls++;
+                fflush(stdout);
+                pid_t pid = fork();
+                if (pid < 0) {
+                    perror("fork");
+                    return 2;
                 }
-                int returns_result = 0;
-                int r = nt_null_call(f, which, &returns_result);
-                _exit(!returns_result ? 2 : r == 0 ? 0 : 1);
+                if (pid == 0) {
+                    alarm(20);
+                    int devnull = open("/dev/null", O_WRONLY);
+                    if (devnull >= 0) {
+                        dup2(devnull, 1);
+                        dup2(devnull, 2);
+                    }
+                    int returns_result = 0;
+                    int r = nt_null_call(f, which, &returns_result);
+                    _exit(!returns_result ? 2 : r == 0 ? 0 : 1);
+                }
+                int status = 0;
+                waitpid(pid, &status, 0);
+                char what[160];
+                snprintf(what, sizeof what, "%s (integers %d)", nt_null_param(f, which), nt_null_int);
+                if (WIFSIGNALED(status)) {
+                    printf("FAILED: %s, NULL in %s: %s\n", nt_null_name(f), what,
+                           WTERMSIG(status) == SIGALRM ? "hangs (20 s)" : strsignal(WTERMSIG(status)));
+                    failed++;
+                } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !nt_null_may_be_ok(f, which)) {
+                    printf("FAILED: %s, NULL in %s: returns NT_OK\n", nt_null_name(f), what);
+                    failed++;
+                } else if (!WIFEXITED(status) || WEXITSTATUS(status) > 2) {
+                    printf("FAILED: %s, NULL in %s: exit status %d\n", nt_null_name(f), what, WEXITSTATUS(status));
+                    failed++;
+                }
             }
-            int status = 0;
-            waitpid(pid, &status, 0);
-            char what[160];
-            snprintf(what, sizeof what, "%s (integers %d)", nt_null_param(f, which), nt_null_int);
-            if (WIFSIGNALED(status)) {
-                printf("FAILED: %s, NULL in %s: %s\n", nt_null_name(f), what,
-                       WTERMSIG(status) == SIGALRM ? "hangs (20 s)" : strsignal(WTERMSIG(status)));
-                failed++;
-            } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !nt_null_may_be_ok(f, which)) {
-                printf("FAILED: %s, NULL in %s: returns NT_OK\n", nt_null_name(f), what);
-                failed++;
-            } else if (!WIFEXITED(status) || WEXITSTATUS(status) > 2) {
-                printf("FAILED: %s, NULL in %s: exit status %d\n", nt_null_name(f), what, WEXITSTATUS(status));
-                failed++;
-            }
-        }
     }
     printf("%s   %d functions with pointer arguments, %d calls with NULLs, %d failed\n", failed ? "FAILED:" : "ok",
            functions, calls, failed);

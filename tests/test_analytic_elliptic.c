@@ -123,8 +123,10 @@ static double measured_period(nt_mat3 inertia, nt_vec3 w0, double guess)
             double s = -p0 / (p1 - p0);
             for (int it = 0; it < 20; it++) {
                 double s2 = s * s, s3 = s2 * s;
-                double f = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
-                double df = (6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1;
+                double f = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 +
+                           (s3 - s2) * m1;
+                double df = (6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 +
+                            (3 * s2 - 2 * s) * m1;
                 s -= f / df;
             }
             double tc = t + s * dt;
@@ -257,7 +259,8 @@ static void check_herpolhode(nt_mat3 inertia, nt_vec3 w0, nt_quat q0)
     }
     ENSURE_MSG(max_q <= 1e-9, "attitude vs RK4 %.3g", max_q);
     ENSURE_MSG(max_w <= 1e-9, "omega vs RK4 %.3g", max_w);
-    printf("     herpolhode: attitude vs RK4 %.3g rad, omega %.3g, h %.3g, plane %.3g\n", max_q, max_w, max_h, max_plane);
+    printf("     herpolhode: attitude vs RK4 %.3g rad, omega %.3g, h %.3g, plane %.3g\n", max_q, max_w, max_h,
+           max_plane);
     ENSURE_MSG(max_h <= 1e-12, "h not fixed %.3g", max_h);
     ENSURE_MSG(max_plane <= 1e-12, "off the invariable plane %.3g", max_plane);
 }

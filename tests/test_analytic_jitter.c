@@ -149,8 +149,14 @@ static void check_table1(bool dynamic)
     ENSURE_MSG(wo < 1e-3 && wa < 0.05, "omega %.3g, attitude %.3g", wo, wa);
 }
 
-static void test_table1_dynamic(void) { check_table1(true); }
-static void test_table1_static(void) { check_table1(false); }
+static void test_table1_dynamic(void)
+{
+    check_table1(true);
+}
+static void test_table1_static(void)
+{
+    check_table1(false);
+}
 
 /* One wheel on a free hull (no control), the hull axisymmetric about the wheel's axis z
  * (transverse J_t, axial J_z: system moments about the system CM), at 4000 rpm.
@@ -201,7 +207,8 @@ static void test_single_dynamic(void)
     fit f;
     ENSURE(simulate_fit(&sc, 0.0, 2.0, &f));
     printf("single dynamic: d Omega / J_t %.5e, d Omega / (J_t - Ia) %.5e, estimate %.5e %.5e, simulation %.5e %.5e\n",
-           first, linear, est.wheels[0].dyn.omega_amplitude.x, est.wheels[0].dyn.omega_amplitude.y, f.omega[0].x, f.omega[0].y);
+           first, linear, est.wheels[0].dyn.omega_amplitude.x, est.wheels[0].dyn.omega_amplitude.y, f.omega[0].x,
+           f.omega[0].y);
     /* the library's linear solve is the closed form (to rounding) */
     ENSURE_REL(est.wheels[0].dyn.omega_amplitude.x, linear, 1e-9);
     ENSURE_REL(est.wheels[0].dyn.omega_amplitude.y, linear, 1e-9);

@@ -16,7 +16,10 @@ static double uniform(double a, double b)
     return a + (b - a) * (double)(rng_state >> 11) / 9007199254740992.0;
 }
 
-static bool symmetric(nt_euler_seq s) { return s.i == s.k; }
+static bool symmetric(nt_euler_seq s)
+{
+    return s.i == s.k;
+}
 
 /* Angles in the principal range of each sequence, kept away from the singular middle angles. */
 static nt_vec3 random_angles(nt_euler_seq s)
@@ -87,8 +90,8 @@ static void test_euler_round_trip_all_sequences(void)
             nt_vec3 b = nt_euler_from_quat(s, q);
             if (fabs(a.x - b.x) > 1e-12 || fabs(a.y - b.y) > 1e-12 || fabs(a.z - b.z) > 1e-12) {
                 if (bad++ == 0)
-                    fprintf(stderr, "seq %d: (%.15g %.15g %.15g) -> (%.15g %.15g %.15g)\n", sequences[n], a.x, a.y,
-                            a.z, b.x, b.y, b.z);
+                    fprintf(stderr, "seq %d: (%.15g %.15g %.15g) -> (%.15g %.15g %.15g)\n", sequences[n], a.x, a.y, a.z,
+                            b.x, b.y, b.z);
             }
             /* a random unit quaternion (not from angles) also round-trips */
             nt_quat r = nt_quat_normalize((nt_quat){ uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1) });

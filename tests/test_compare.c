@@ -229,9 +229,9 @@ static void test_antialiased_edge_is_excused(void)
     ENSURE_OK(nt_compare_diff_image(&a, &b, &def, &d, err), err);
     const uint8_t *bg = nt_image_row(&d, 0), *edge = nt_image_row(&d, 5) + 4 * 6, *defect = nt_image_row(&d, 5) + 4 * 9;
     ENSURE(bg[0] == bg[1] && bg[1] == bg[2] && bg[0] >= 229); /* faded white */
-    ENSURE(edge[0] == 0 && edge[2] > 200);                   /* cyan: excused */
-    ENSURE(defect[0] > 200 && defect[2] < 60);               /* heat: red-orange */
-    const uint8_t *inside = nt_image_row(&d, 5) + 4 * 3;     /* black, faded: 255 - 0.1 * 255 = 229.5 */
+    ENSURE(edge[0] == 0 && edge[2] > 200);                    /* cyan: excused */
+    ENSURE(defect[0] > 200 && defect[2] < 60);                /* heat: red-orange */
+    const uint8_t *inside = nt_image_row(&d, 5) + 4 * 3;      /* black, faded: 255 - 0.1 * 255 = 229.5 */
     ENSURE(inside[0] == 230);
     nt_image_destroy(&d);
     nt_image_destroy(&a);

@@ -96,8 +96,8 @@ static void test_matches_ffmpeg_framemd5(void)
         fclose(fp);
     ENSURE(frames == 3 && headers == 9);
 
-    snprintf(cmd, sizeof cmd,
-             "ffmpeg -loglevel error -framerate 30 -i %s/f%%d.png -pix_fmt rgba -f framemd5 - 2>&1", dir);
+    snprintf(cmd, sizeof cmd, "ffmpeg -loglevel error -framerate 30 -i %s/f%%d.png -pix_fmt rgba -f framemd5 - 2>&1",
+             dir);
     FILE *ff = popen(cmd, "r");
     ENSURE(ff != NULL);
     int matched = 0;

@@ -76,15 +76,33 @@ static const float rots[12] = { 0, 0, 0, 1, 0, 0, 0.7071068f, 0.7071068f, 0, 0, 
 
 static nt_gltf_doc small_doc(nt_gltf_node *nodes, nt_gltf_channel *ch, nt_gltf_mesh *mesh, nt_gltf_scene *scene)
 {
-    *mesh = (nt_gltf_mesh){ .name = "m", .mode = NT_GLTF_TRIANGLES, .vertex_count = 3, .positions = tri, .material = -1 };
-    nodes[0] = (nt_gltf_node){ .name = "root", .parent = -1, .scene = 0, .mesh = -1, .camera = -1,
-                               .rotation = { 0, 0, 0, 1 }, .scale = { 1, 1, 1 } };
-    nodes[1] = (nt_gltf_node){ .name = "hull", .parent = 0, .mesh = 0, .camera = -1, .rotation = { 0, 0, 0, 1 },
-                               .scale = { 1, 1, 1 }, .extras = "{\"title\":\"t\"}" };
+    *mesh = (nt_gltf_mesh){
+        .name = "m", .mode = NT_GLTF_TRIANGLES, .vertex_count = 3, .positions = tri, .material = -1
+    };
+    nodes[0] = (nt_gltf_node){ .name = "root",
+                               .parent = -1,
+                               .scene = 0,
+                               .mesh = -1,
+                               .camera = -1,
+                               .rotation = { 0, 0, 0, 1 },
+                               .scale = { 1, 1, 1 } };
+    nodes[1] = (nt_gltf_node){ .name = "hull",
+                               .parent = 0,
+                               .mesh = 0,
+                               .camera = -1,
+                               .rotation = { 0, 0, 0, 1 },
+                               .scale = { 1, 1, 1 },
+                               .extras = "{\"title\":\"t\"}" };
     *ch = (nt_gltf_channel){ .node = 1, .path = NT_GLTF_ROTATION, .count = 3, .times = times, .values = rots };
     *scene = (nt_gltf_scene){ .name = "s" };
-    return (nt_gltf_doc){ .meshes = mesh, .mesh_count = 1, .nodes = nodes, .node_count = 2, .scenes = scene,
-                          .scene_count = 1, .channels = ch, .channel_count = 1 };
+    return (nt_gltf_doc){ .meshes = mesh,
+                          .mesh_count = 1,
+                          .nodes = nodes,
+                          .node_count = 2,
+                          .scenes = scene,
+                          .scene_count = 1,
+                          .channels = ch,
+                          .channel_count = 1 };
 }
 
 /* Whether the n bytes at p hold the string s. */

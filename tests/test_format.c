@@ -41,20 +41,35 @@ static const char *fmt(double v)
 
 static void test_fixed_cases(void)
 {
-    static const struct { double v; const char *want; } cases[] = {
-        { 0.1, "0.1" }, { 0.3, "0.3" }, { 1.0, "1" }, { 0.0, "0" }, { -0.0, "-0" }, { 100.0, "100" },
-        { 1e-5, "1e-05" }, { 1.0 / 3.0, "0.3333333333333333" }, { 0.1 + 0.2, "0.30000000000000004" },
-        { 2.0 / 3.0, "0.6666666666666666" }, { 101.26, "101.26" }, { 8.4, "8.4" },
-        { DBL_MAX, "1.7976931348623157e+308" }, { DBL_MIN, "2.2250738585072014e-308" },
+    static const struct {
+        double v;
+        const char *want;
+    } cases[] = {
+        { 0.1, "0.1" },
+        { 0.3, "0.3" },
+        { 1.0, "1" },
+        { 0.0, "0" },
+        { -0.0, "-0" },
+        { 100.0, "100" },
+        { 1e-5, "1e-05" },
+        { 1.0 / 3.0, "0.3333333333333333" },
+        { 0.1 + 0.2, "0.30000000000000004" },
+        { 2.0 / 3.0, "0.6666666666666666" },
+        { 101.26, "101.26" },
+        { 8.4, "8.4" },
+        { DBL_MAX, "1.7976931348623157e+308" },
+        { DBL_MIN, "2.2250738585072014e-308" },
         /* the smallest subnormal: 1 digit reads back (its neighbours are 1e-323 away); the
          * earlier trial of %.15g wrote 4.94065645841247e-324 */
-        { 4.9406564584124654e-324, "5e-324" }, { 1e23, "1e+23" },
+        { 4.9406564584124654e-324, "5e-324" },
+        { 1e23, "1e+23" },
         { 76807129089116592.0, "7.680712908911659e+16" }, /* 16 digits, though more characters */
-        { INFINITY, "inf" }, { -INFINITY, "-inf" },
+        { INFINITY, "inf" },
+        { -INFINITY, "-inf" },
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
-        ENSURE_MSG(strcmp(fmt(cases[i].v), cases[i].want) == 0, "%.17g: '%s', want '%s'", cases[i].v,
-                   fmt(cases[i].v), cases[i].want);
+        ENSURE_MSG(strcmp(fmt(cases[i].v), cases[i].want) == 0, "%.17g: '%s', want '%s'", cases[i].v, fmt(cases[i].v),
+                   cases[i].want);
     ENSURE(strcmp(fmt(NAN), "nan") == 0 || strcmp(fmt(NAN), "-nan") == 0);
     /* snprintf's contract: the full length returned, the text cut and terminated */
     char small[4];
@@ -157,8 +172,7 @@ static bool check_one(double v, bool ref, int *bad, int *differs_trial)
         int n = normalise(buf, got, sizeof got);
         ok = n == k && strcmp(want, got) == 0;
         if (!ok && (*bad)++ < 5)
-            fprintf(stderr, "  %.17g: '%s' (%s, %d digits), reference %s (%d digits)\n", v, buf, got,
-                    n, want, k);
+            fprintf(stderr, "  %.17g: '%s' (%s, %d digits), reference %s (%d digits)\n", v, buf, got, n, want, k);
         char trial[64];
         trial_format(trial, sizeof trial, v);
         if (strcmp(trial, buf) != 0) {
@@ -195,8 +209,10 @@ static void test_random_bits(void)
         refs += ref;
     }
     ENSURE_MSG(bad == 0, "%d of %ld random doubles wrong (%ld against the references)", bad, checked, refs);
-    fprintf(stderr, "  %ld random doubles read back, %ld against the references (%d differ from the trial, "
-            "all in fewer digits)\n", checked, refs, differs);
+    fprintf(stderr,
+            "  %ld random doubles read back, %ld against the references (%d differ from the trial, "
+            "all in fewer digits)\n",
+            checked, refs, differs);
 }
 
 static void test_powers_of_two(void)
@@ -226,9 +242,22 @@ static void test_subnormals_and_limits(void)
         memcpy(&v, &m, sizeof v);
         check_one(v, i % 50 == 0, &bad, &differs);
     }
-    const double limits[] = { 0.0, -0.0, DBL_MAX, -DBL_MAX, DBL_MIN, -DBL_MIN, DBL_TRUE_MIN,
-                              nextafter(DBL_MIN, 0), nextafter(DBL_MAX, 0), 1.0, nextafter(1.0, 2),
-                              nextafter(1.0, 0), 1e22, 1e23, 9007199254740993.0, 5e-324 };
+    const double limits[] = { 0.0,
+                              -0.0,
+                              DBL_MAX,
+                              -DBL_MAX,
+                              DBL_MIN,
+                              -DBL_MIN,
+                              DBL_TRUE_MIN,
+                              nextafter(DBL_MIN, 0),
+                              nextafter(DBL_MAX, 0),
+                              1.0,
+                              nextafter(1.0, 2),
+                              nextafter(1.0, 0),
+                              1e22,
+                              1e23,
+                              9007199254740993.0,
+                              5e-324 };
     for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
         check_one(limits[i], true, &bad, &differs);
     ENSURE_MSG(bad == 0, "%d subnormals or limits wrong", bad);
@@ -248,8 +277,8 @@ static void test_short_decimals_stay_short(void)
         char typed[64], want[64], mdigits[20];
         snprintf(mdigits, sizeof mdigits, "%015llu", (unsigned long long)mant);
         mdigits[0] = (char)('1' + (char)(next_u64() % 9)); /* a leading digit that is not 0 */
-        snprintf(typed, sizeof typed, "%s%c.%.*se%d", (next_u64() & 1) ? "-" : "", mdigits[0], digits - 1,
-                 mdigits + 1, exp10);
+        snprintf(typed, sizeof typed, "%s%c.%.*se%d", (next_u64() & 1) ? "-" : "", mdigits[0], digits - 1, mdigits + 1,
+                 exp10);
         double v = strtod(typed, NULL);
         snprintf(want, sizeof want, "%.15g", v);
         if (strcmp(fmt(v), want) != 0 && bad++ < 5)

@@ -18,9 +18,9 @@ static void test_dark_gradient(void)
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             uint8_t *p = rgba + 4 * (y * W + x);
-            p[0] = (uint8_t)(8 + 24 * x / (W - 1));   /* R 8..32 */
-            p[1] = (uint8_t)(10 + 28 * x / (W - 1));  /* G 10..38 */
-            p[2] = (uint8_t)(14 + 26 * x / (W - 1));  /* B 14..40 */
+            p[0] = (uint8_t)(8 + 24 * x / (W - 1));  /* R 8..32 */
+            p[1] = (uint8_t)(10 + 28 * x / (W - 1)); /* G 10..38 */
+            p[2] = (uint8_t)(14 + 26 * x / (W - 1)); /* B 14..40 */
             p[3] = 255;
         }
     nt_gif_quantize(rgba, W * 4, W, H, idx, W);

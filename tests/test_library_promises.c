@@ -83,8 +83,8 @@ static void test_presets_from_threads(void)
         ENSURE_MSG(s[i].count == want, "thread %d saw %d presets, want %d", i, s[i].count, want);
         for (int k = 0; k < want && k < s[i].count; k++) {
             ENSURE_MSG(s[i].presets[k] == s[0].presets[k], "thread %d preset %d differs", i, k);
-            ENSURE_MSG(s[i].presets[k] && s[i].presets[k]->description[0] != 0,
-                       "thread %d preset %d: no description", i, k);
+            ENSURE_MSG(s[i].presets[k] && s[i].presets[k]->description[0] != 0, "thread %d preset %d: no description",
+                       i, k);
         }
     }
     ENSURE(nt_preset_find("retrograde") != NULL);

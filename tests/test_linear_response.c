@@ -73,8 +73,8 @@ static double reproduce(const nt_scenario *sc, const char *what)
         double s = part_diff(&cf.wheels[k].stat, &lr.wheels[k].stat);
         double d = part_diff(&cf.wheels[k].dyn, &lr.wheels[k].dyn);
         double t = part_diff(&cf.wheels[k].total, &lr.wheels[k].total);
-        printf("  %s wheel %d: static %.2e, dynamic %.2e, total %.2e (2 Omega: %.2e of the first)\n", what, k + 1, s,
-               d, t, nt_vec3_norm(lr.wheels[k].second.omega_amplitude) / nt_vec3_norm(lr.wheels[k].total.omega_amplitude));
+        printf("  %s wheel %d: static %.2e, dynamic %.2e, total %.2e (2 Omega: %.2e of the first)\n", what, k + 1, s, d,
+               t, nt_vec3_norm(lr.wheels[k].second.omega_amplitude) / nt_vec3_norm(lr.wheels[k].total.omega_amplitude));
         worst = fmax(worst, fmax(s, fmax(d, t)));
     }
     return worst;
@@ -91,7 +91,8 @@ static void test_reproduces_closed_form(void)
     table1(&sc, false, false);
     sc.physics.control.law = NT_CONTROL_NONE;
     double c = reproduce(&sc, "free hull");
-    printf("closed forms (10), (12) by the linear response: worst %.3g, %.3g, %.3g of the wheel's amplitude\n", a, b, c);
+    printf("closed forms (10), (12) by the linear response: worst %.3g, %.3g, %.3g of the wheel's amplitude\n", a, b,
+           c);
     ENSURE_MSG(a < 1e-6 && b < 1e-6 && c < 1e-6, "%.3g %.3g %.3g", a, b, c);
 }
 
@@ -103,11 +104,13 @@ static void lvlh_hold(nt_scenario *sc)
     sc->physics.control.k_omega = 0.01;
     sc->physics.control.k_q = 0.001;
     sc->physics.control.target_frame = NT_FRAME_LVLH;
-    sc->physics.control.target = nt_quat_from_axis_angle(nt_vec3_normalize(nt_vec3_make(1, 1, 1)), 30.0 * NT_PI / 180.0);
+    sc->physics.control.target = nt_quat_from_axis_angle(nt_vec3_normalize(nt_vec3_make(1, 1, 1)),
+                                                         30.0 * NT_PI / 180.0);
     sc->physics.orbit.enabled = true;
     sc->physics.orbit.radius = 6378137.0 + 500e3;
     sc->physics.initial.frame = NT_FRAME_LVLH;
-    sc->physics.initial.attitude = nt_quat_normalize(nt_quat_mul(sc->physics.control.target, (nt_quat){ 1.0, 1e-3, -5e-4, 5e-4 }));
+    sc->physics.initial.attitude = nt_quat_normalize(
+        nt_quat_mul(sc->physics.control.target, (nt_quat){ 1.0, 1e-3, -5e-4, 5e-4 }));
     sc->physics.initial.omega = nt_vec3_make(1e-4, 0.0, -1e-4);
 }
 
@@ -190,7 +193,8 @@ static void orbital_vs_sim(bool dynamic, double *worst_omega, double *worst_att)
     *worst_omega = *worst_att = 0.0;
     double bw = fmax(lin_w.x, fmax(lin_w.y, lin_w.z)), ba = fmax(lin_a.x, fmax(lin_a.y, lin_a.z));
     for (int i = 0; i < 3; i++) {
-        double ew = nt_vec3_get(lin_w, i), sw = nt_vec3_get(sim_w, i), ea = nt_vec3_get(lin_a, i), sa = nt_vec3_get(sim_a, i);
+        double ew = nt_vec3_get(lin_w, i), sw = nt_vec3_get(sim_w, i), ea = nt_vec3_get(lin_a, i),
+               sa = nt_vec3_get(sim_a, i);
         printf("  %s axis %d: omega estimate %.4e sim %.4e (%+.4f %%), attitude estimate %.4e sim %.4e (%+.4f %%)\n",
                dynamic ? "dynamic" : "static", i + 1, ew, sw, 100 * (sw - ew) / ew, ea, sa, 100 * (sa - ea) / ea);
         if (ew > 1e-2 * bw)
@@ -239,7 +243,8 @@ static void test_fit_recovers_harmonic(void)
     ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &none, s, N, &f, &err), &err);
     ENSURE(f.frequencies == 1);
     ENSURE_MSG(fabs(f.omega_harmonic.x - 5e-4) < 1e-12 && fabs(f.omega_harmonic.y - 2e-5) < 1e-12 &&
-               f.omega_harmonic.z < 1e-15, "%.12g %.12g %.3g", f.omega_harmonic.x, f.omega_harmonic.y, f.omega_harmonic.z);
+                   f.omega_harmonic.z < 1e-15,
+               "%.12g %.12g %.3g", f.omega_harmonic.x, f.omega_harmonic.y, f.omega_harmonic.z);
     ENSURE_MSG(fabs(f.omega_slow.x - 0.5e-6) < 1e-12 && fabs(f.omega_slow.y - 5e-7) < 1e-12, "%.12g %.12g",
                f.omega_slow.x, f.omega_slow.y);
     ENSURE(nt_vec3_norm(f.est_omega_harmonic) == 0.0);
@@ -275,10 +280,11 @@ static void test_presets_vs_simulation(void)
             double ew = nt_vec3_get(f.est_omega_harmonic, i), sw = nt_vec3_get(f.omega_harmonic, i);
             double ea = nt_vec3_get(f.est_attitude_harmonic, i), sa = nt_vec3_get(f.attitude_harmonic, i);
             printf("  %s %c: omega estimate %.4e sim %.4e (%+.4f %%), attitude estimate %.4e sim %.4e (%+.4f %%), "
-                   "slow part %.2e rad\n", names[p], "xyz"[i], ew, sw, 100 * (sw - ew) / ew, ea, sa, 100 * (sa - ea) / ea,
+                   "slow part %.2e rad\n",
+                   names[p], "xyz"[i], ew, sw, 100 * (sw - ew) / ew, ea, sa, 100 * (sa - ea) / ea,
                    nt_vec3_get(f.attitude_slow, i));
-            ENSURE_MSG(fabs(sw - ew) < 0.05 * ew && fabs(sa - ea) < 0.05 * ea, "%s axis %d: %.4g %.4g", names[p], i, sw / ew,
-                       sa / ea);
+            ENSURE_MSG(fabs(sw - ew) < 0.05 * ew && fabs(sa - ea) < 0.05 * ea, "%s axis %d: %.4g %.4g", names[p], i,
+                       sw / ew, sa / ea);
         }
     }
 }
@@ -311,8 +317,8 @@ static void test_mean_acceleration(void)
     double big = fmax(fabs(e.x), fmax(fabs(e.y), fabs(e.z)));
     for (int i = 0; i < 3; i++) {
         double ei = nt_vec3_get(e, i), si = nt_vec3_get(s, i);
-        printf("  axis %c: mean acceleration estimate %+.4e, run %+.4e rad/s^2 (%+.2f %%); held offset %+.3e rad\n", "xyz"[i],
-               ei, si, 100.0 * (si - ei) / ei, nt_vec3_get(est.mean_offset, i));
+        printf("  axis %c: mean acceleration estimate %+.4e, run %+.4e rad/s^2 (%+.2f %%); held offset %+.3e rad\n",
+               "xyz"[i], ei, si, 100.0 * (si - ei) / ei, nt_vec3_get(est.mean_offset, i));
         if (fabs(ei) >= 0.1 * big)
             ENSURE_MSG(fabs(si - ei) < 0.1 * fabs(ei), "axis %d: %.4g against %.4g", i, si, ei);
     }

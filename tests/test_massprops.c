@@ -80,8 +80,7 @@ static void test_parallel_axis_shift(void)
 static nt_mat3 rotated_tensor(nt_vec3 moments, nt_quat q)
 {
     nt_mat3 r = nt_quat_to_mat3(nt_quat_normalize(q));
-    return nt_mat3_mul(nt_mat3_mul(r, nt_mat3_diag(moments.x, moments.y, moments.z)),
-                       nt_mat3_transpose(r));
+    return nt_mat3_mul(nt_mat3_mul(r, nt_mat3_diag(moments.x, moments.y, moments.z)), nt_mat3_transpose(r));
 }
 
 static void check_decomposition(nt_mat3 t)
@@ -131,8 +130,7 @@ static void test_principal_axes_orthonormal_right_handed(void)
     nt_inertia_principal(nt_mat3_diag(10.0, 10.0, 18.0), &mom, &ax);
     ensure_mat_near(ax, nt_mat3_identity(), 0.0);
     /* The known rotation's moments come back. */
-    nt_inertia_principal(rotated_tensor(nt_vec3_make(0.027, 0.03, 0.01), (nt_quat){ 0.9, 0.2, -0.3, 0.25 }),
-                         &mom, &ax);
+    nt_inertia_principal(rotated_tensor(nt_vec3_make(0.027, 0.03, 0.01), (nt_quat){ 0.9, 0.2, -0.3, 0.25 }), &mom, &ax);
     ENSURE_REL(mom.x, 0.01, 1e-12);
     ENSURE_REL(mom.y, 0.027, 1e-12);
     ENSURE_REL(mom.z, 0.03, 1e-12);
@@ -147,8 +145,8 @@ static void test_inertia_check(void)
     /* 1 + 1 < 3: no body has these moments, in any orientation. */
     ENSURE(!nt_inertia_check(nt_mat3_diag(1, 1, 3), why, sizeof why));
     ENSURE(strstr(why, "triangle") != NULL);
-    ENSURE(!nt_inertia_check(rotated_tensor(nt_vec3_make(3, 1, 1), (nt_quat){ 0.9, 0.2, -0.3, 0.25 }),
-                             why, sizeof why));
+    ENSURE(
+        !nt_inertia_check(rotated_tensor(nt_vec3_make(3, 1, 1), (nt_quat){ 0.9, 0.2, -0.3, 0.25 }), why, sizeof why));
     ENSURE(!nt_inertia_check(nt_mat3_diag(1, 1, 2.0000001), why, sizeof why));
     ENSURE(!nt_inertia_check(nt_mat3_diag(1, -1, 1), why, sizeof why));
     ENSURE(strstr(why, "positive definite") != NULL);

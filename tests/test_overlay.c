@@ -92,11 +92,13 @@ static void test_overlay_progress_bar_fills_fraction(void)
     int gold_before = 0, gold_after = 0;
     for (int x = 0; x < W; x++) {
         int g = row[4 * x + 2] > row[4 * x + 0] + 80;
-        if (x < W / 4 - 1) gold_before += g;
-        if (x > W / 4 + 1) gold_after += g;
+        if (x < W / 4 - 1)
+            gold_before += g;
+        if (x > W / 4 + 1)
+            gold_after += g;
     }
     ENSURE_MSG(gold_before == W / 4 - 1 && gold_after == 0, "gold %d before, %d after", gold_before, gold_after);
-    ENSURE(changed(0, 0, W, H - 3) == 0);  /* 2 px bar at 180 px */
+    ENSURE(changed(0, 0, W, H - 3) == 0); /* 2 px bar at 180 px */
     nt_overlay_destroy(ov);
 }
 
@@ -116,10 +118,14 @@ static void test_overlay_text_on_rgba_image(void)
             const uint8_t *p = nt_image_row(&img, y) + 4 * x;
             if (p[3] == 0)
                 continue;
-            if (x >= 3 && x < 40 && y >= 6 && y <= 30) inside++; else outside++;
+            if (x >= 3 && x < 40 && y >= 6 && y <= 30)
+                inside++;
+            else
+                outside++;
             /* straight alpha back from premultiplied: opaque pixels carry the exact colour */
             if (p[3] == 255)
-                ENSURE(abs(p[0] - (int)lround(255.0 * nt_color_h.r)) <= 1 && abs(p[1] - (int)lround(255.0 * nt_color_h.g)) <= 1 &&
+                ENSURE(abs(p[0] - (int)lround(255.0 * nt_color_h.r)) <= 1 &&
+                       abs(p[1] - (int)lround(255.0 * nt_color_h.g)) <= 1 &&
                        abs(p[2] - (int)lround(255.0 * nt_color_h.b)) <= 1);
         }
     ENSURE_MSG(inside > 30 && outside == 0, "%d px inside, %d outside", inside, outside);

@@ -18,27 +18,33 @@ static double highest_point(const nt_scene *s, int w, int h)
 {
     double top = 1e300, x, y;
     for (int i = 0; i < s->arrow_count; i++) {
-        if (nt_camera_project(&s->camera, w, h, s->arrows[i].origin, &x, &y)) top = fmin(top, y);
-        if (nt_camera_project(&s->camera, w, h, s->arrows[i].tip, &x, &y)) top = fmin(top, y);
+        if (nt_camera_project(&s->camera, w, h, s->arrows[i].origin, &x, &y))
+            top = fmin(top, y);
+        if (nt_camera_project(&s->camera, w, h, s->arrows[i].tip, &x, &y))
+            top = fmin(top, y);
     }
     for (int i = 0; i < s->trace_count; i++)
         for (int k = 0; k < s->traces[i].count; k++)
-            if (nt_camera_project(&s->camera, w, h, s->traces[i].points[k], &x, &y)) top = fmin(top, y);
+            if (nt_camera_project(&s->camera, w, h, s->traces[i].points[k], &x, &y))
+                top = fmin(top, y);
     for (int k = 0; k < s->grid.count; k++)
-        if (nt_camera_project(&s->camera, w, h, s->grid.points[k], &x, &y)) top = fmin(top, y);
+        if (nt_camera_project(&s->camera, w, h, s->grid.points[k], &x, &y))
+            top = fmin(top, y);
     for (int i = 0; i < s->line_count; i++)
         for (int k = 0; k < s->lines[i].count; k++)
-            if (nt_camera_project(&s->camera, w, h, s->lines[i].points[k], &x, &y)) top = fmin(top, y);
+            if (nt_camera_project(&s->camera, w, h, s->lines[i].points[k], &x, &y))
+                top = fmin(top, y);
     for (int i = 0; i < s->mesh_count; i++)
-        if (nt_camera_project(&s->camera, w, h, s->meshes[i].position, &x, &y)) top = fmin(top, y);
+        if (nt_camera_project(&s->camera, w, h, s->meshes[i].position, &x, &y))
+            top = fmin(top, y);
     return top;
 }
 
 /* One pane of w x h px at t = 2 s, framed as frame.c frames it; returns the header's bottom
  * (px) and the highest geometry point and label ink (px) with the safe framing, and the highest
  * geometry point with the old fixed 12 % band. */
-static void check_pane(nt_overlay *ov, const char *preset, double seconds, double fps, int w, int h,
-                       double *header, double *geom, double *label, double *geom_old)
+static void check_pane(nt_overlay *ov, const char *preset, double seconds, double fps, int w, int h, double *header,
+                       double *geom, double *label, double *geom_old)
 {
     fixture_run r;
     ENSURE(fixture_run_open(&r, preset, seconds, fps));
@@ -53,7 +59,8 @@ static void check_pane(nt_overlay *ov, const char *preset, double seconds, doubl
     *header = nt_overlay_header_bottom(ov, &hp);
     nt_scene_safe_area safe;
     nt_overlay_safe_area(ov, &hp, &safe);
-    ENSURE_MSG(safe.top * h >= *header, "%s: safe top %.1f px above the header's %.1f px", preset, safe.top * h, *header);
+    ENSURE_MSG(safe.top * h >= *header, "%s: safe top %.1f px above the header's %.1f px", preset, safe.top * h,
+               *header);
     ENSURE_OK(nt_scene_layout_compute_safe(&r.sc, r.model, &r.traj, aspect, &safe, 0.0, &lay, &err), &err);
 
     nt_scene s = { 0 }, s0 = { 0 };
@@ -81,18 +88,22 @@ static void test_header_band_free(void)
     nt_overlay *ov = NULL;
     nt_error err = { 0 };
     ENSURE_OK(nt_overlay_create(NULL, &ov, &err), &err);
-    struct { const char *preset; double seconds, fps; int w, h; } cases[] = {
-        { "direct", 20.0, 30.0, 160, 180 },       /* the panes of direct-vs-retrograde at 320 x 180 */
+    struct {
+        const char *preset;
+        double seconds, fps;
+        int w, h;
+    } cases[] = {
+        { "direct", 20.0, 30.0, 160, 180 }, /* the panes of direct-vs-retrograde at 320 x 180 */
         { "retrograde", 20.0, 30.0, 160, 180 },
         { "gravity-gradient", 12000.0, 0.1, 320, 180 },
-        { "direct", 20.0, 30.0, 640, 720 },       /* and at 1280 x 720 */
+        { "direct", 20.0, 30.0, 640, 720 }, /* and at 1280 x 720 */
         { "gravity-gradient", 12000.0, 0.1, 1280, 720 },
     };
     int old_intrudes = 0;
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         double header = 0, geom = 0, label = 0, geom_old = 0;
-        check_pane(ov, cases[c].preset, cases[c].seconds, cases[c].fps, cases[c].w, cases[c].h, &header, &geom,
-                   &label, &geom_old);
+        check_pane(ov, cases[c].preset, cases[c].seconds, cases[c].fps, cases[c].w, cases[c].h, &header, &geom, &label,
+                   &geom_old);
         /* Strictly below: the layout fits points to the band in double precision, and the band's
          * top is the header's bottom plus a gap of 0.35 label sizes (>= 3.5 px); 1 px margin. */
         ENSURE_MSG(geom > header + 1.0, "%s %dx%d: geometry at y = %.1f px in the header (bottom %.1f px)",

@@ -50,7 +50,7 @@ static void test_overlay_orbit_time_and_attitude(void)
     nt_overlay_pane p = { 0, 0, 1280, 720, &r.sc, &lay, &s, 1500.0, 12000.0, false };
     char buf[160], want[160];
     nt_overlay_time_text(&p, buf, sizeof buf);
-    snprintf(want, sizeof want, "t = %.2f orbits (1 500 s)", 1500.0 / lay.orbit_period);  /* 0.26 */
+    snprintf(want, sizeof want, "t = %.2f orbits (1 500 s)", 1500.0 / lay.orbit_period); /* 0.26 */
     ENSURE_MSG(strcmp(buf, want) == 0, "%s", buf);
     nt_overlay_subtitle(&p, buf, sizeof buf);
     snprintf(want, sizeof want, "pitch %+.1f\xc2\xb0", s.sample.rpy.y * 180.0 / NT_PI);
@@ -69,7 +69,7 @@ static void test_overlay_labels_do_not_overlap(void)
     /* dzhanibekov at t = 0: omega along h (a pure spin about the intermediate axis). */
     fixture_run r;
     ENSURE(fixture_run_open(&r, "dzhanibekov", 0.2, 30.0));
-    r.sc.view.show_ellipsoid = false;  /* h's and omega's labels alone (Poinsot's add two more) */
+    r.sc.view.show_ellipsoid = false; /* h's and omega's labels alone (Poinsot's add two more) */
     if (r.model) {
         nt_scene_layout lay;
         nt_scene s = { 0 };
@@ -88,9 +88,9 @@ static void test_overlay_labels_do_not_overlap(void)
                 int n = nt_overlay_label_boxes(ov, &p, b, NT_SCENE_MAX_LABELS);
                 ENSURE(n == 2);
                 ENSURE(b[0].x1 > b[0].x0 && b[1].x1 > b[1].x0);
-                ENSURE_MSG(!boxes_overlap(b[0], b[1]), "%dx%d pass %d: h [%.1f %.1f %.1f %.1f] omega [%.1f %.1f %.1f %.1f]",
-                           sizes[k][0], sizes[k][1], pass, b[0].x0, b[0].y0, b[0].x1, b[0].y1, b[1].x0, b[1].y0,
-                           b[1].x1, b[1].y1);
+                ENSURE_MSG(!boxes_overlap(b[0], b[1]),
+                           "%dx%d pass %d: h [%.1f %.1f %.1f %.1f] omega [%.1f %.1f %.1f %.1f]", sizes[k][0],
+                           sizes[k][1], pass, b[0].x0, b[0].y0, b[0].x1, b[0].y1, b[1].x0, b[1].y0, b[1].x1, b[1].y1);
             }
         }
         nt_scene_destroy(&s);

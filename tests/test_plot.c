@@ -45,7 +45,9 @@ static void test_tick_labels(void)
     char buf[64];
     nt_plot_ticks_compute(-0.013, 0.021, 4, &t);
     nt_plot_tick_label(&t, t.values[0], buf, sizeof buf);
-    ENSURE_MSG(strcmp(buf, "\xe2\x88\x92" "0.01") == 0, "got '%s'", buf); /* U+2212 minus */
+    ENSURE_MSG(strcmp(buf, "\xe2\x88\x92"
+                           "0.01") == 0,
+               "got '%s'", buf); /* U+2212 minus */
     nt_plot_tick_label(&t, t.values[1], buf, sizeof buf);
     ENSURE_MSG(strcmp(buf, "0.00") == 0, "got '%s'", buf);
     nt_plot_ticks_note(&t, buf, sizeof buf);
@@ -56,7 +58,10 @@ static void test_tick_labels(void)
     nt_plot_tick_label(&t, t.values[t.count - 1], buf, sizeof buf);
     ENSURE_MSG(strcmp(buf, "1") == 0, "got '%s'", buf);
     nt_plot_ticks_note(&t, buf, sizeof buf);
-    ENSURE_MSG(strcmp(buf, "\xc3\x97" "10^{\xe2\x88\x92" "12}") == 0, "got '%s'", buf);
+    ENSURE_MSG(strcmp(buf, "\xc3\x97"
+                           "10^{\xe2\x88\x92"
+                           "12}") == 0,
+               "got '%s'", buf);
     /* A narrow range far from zero gets an offset. */
     nt_plot_ticks_compute(5000.0001, 5000.0009, 5, &t);
     ENSURE_NEAR(t.offset, 5000.0, 1e-9);
@@ -148,7 +153,9 @@ static void test_region_outlines_match_conditions(void)
                     near = near || region_by_conditions(k1 + a * d, k3 + b * d) != r;
             if (near)
                 continue;
-            int got = inside(lag, nl, k1, k3) ? NT_GG_LAGRANGE : inside(dd, nd, k1, k3) ? NT_GG_DEBRA_DELP : NT_GG_UNSTABLE;
+            int got = inside(lag, nl, k1, k3)  ? NT_GG_LAGRANGE
+                      : inside(dd, nd, k1, k3) ? NT_GG_DEBRA_DELP
+                                               : NT_GG_UNSTABLE;
             checked++;
             in_dd += r == NT_GG_DEBRA_DELP;
             if (got != r && mismatches++ < 5)

@@ -50,7 +50,8 @@ static void test_plot_dark_and_light(void)
         const uint8_t *c = nt_image_row(&img, 0);
         nt_plot_rgb bg = nt_plot_background(dark ? NT_PLOT_THEME_DARK : NT_PLOT_THEME_LIGHT);
         /* The corner is the page: its colour within one level of the theme's background. */
-        ENSURE_MSG(fabs(c[0] - 255.0 * bg.r) <= 1.0 && fabs(c[1] - 255.0 * bg.g) <= 1.0 && fabs(c[2] - 255.0 * bg.b) <= 1.0,
+        ENSURE_MSG(fabs(c[0] - 255.0 * bg.r) <= 1.0 && fabs(c[1] - 255.0 * bg.g) <= 1.0 &&
+                       fabs(c[2] - 255.0 * bg.b) <= 1.0,
                    "%s corner %d %d %d", path, c[0], c[1], c[2]);
         share[dark] = bright_share(&img, dark ? 120 : 200);
         nt_image_destroy(&img);

@@ -118,8 +118,7 @@ static void test_panel_drawn_and_growing(void)
     fill();
     ENSURE_OK(nt_plot_video_draw_plots(v, &canvas, rect, 0.0, &err), &err);
     n0 = blue_pixels(&x0);
-    ENSURE_MSG(changed(0, 0, W, H) > W * H * 9 / 10, "the column is painted (%d of %d px)", changed(0, 0, W, H),
-               W * H);
+    ENSURE_MSG(changed(0, 0, W, H) > W * H * 9 / 10, "the column is painted (%d of %d px)", changed(0, 0, W, H), W * H);
     fill();
     ENSURE_OK(nt_plot_video_draw_plots(v, &canvas, rect, 80.0, &err), &err);
     int n80 = blue_pixels(&x80);

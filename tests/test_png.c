@@ -32,9 +32,8 @@ static void make_pattern(nt_image *img, int w, int h)
 }
 
 /* Writes a PNG straight through libpng, in any layout: rows are packed as libpng expects. */
-static void write_raw_png(const char *path, int w, int h, int depth, int color, int interlace,
-                          png_bytep *rows, png_colorp palette, int npal, png_bytep trans, int ntrans,
-                          png_color_16p trans_color)
+static void write_raw_png(const char *path, int w, int h, int depth, int color, int interlace, png_bytep *rows,
+                          png_colorp palette, int npal, png_bytep trans, int ntrans, png_color_16p trans_color)
 {
     FILE *f = fopen(path, "wb");
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
@@ -140,7 +139,8 @@ static void test_png_reads_grey1_and_grey_alpha16(void)
     /* 16-bit grey+alpha, big-endian samples: grey 0x8080 -> 128, alpha 0x4000 -> 64 (scaled) */
     png_byte ga[1][2 * 4] = { { 0x80, 0x80, 0x40, 0x00, 0xff, 0xff, 0xff, 0xff } };
     png_bytep rows2[1] = { ga[0] };
-    write_raw_png(fs_at("ga16.png"), 2, 1, 16, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_INTERLACE_NONE, rows2, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("ga16.png"), 2, 1, 16, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_INTERLACE_NONE, rows2, NULL, 0, NULL, 0,
+                  NULL);
     ENSURE_OK(nt_png_read(fs_at("ga16.png"), &img, err), err);
     if (img.pixels) {
         uint8_t *p = img.pixels;
@@ -164,7 +164,8 @@ static void test_png_reads_rgba16(void)
                 data[y][x * 8 + c * 2 + 1] = (png_byte)(v & 0xff);
             }
     }
-    write_raw_png(fs_at("rgba16.png"), W, H, 16, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0, NULL);
+    write_raw_png(fs_at("rgba16.png"), W, H, 16, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, rows, NULL, 0, NULL, 0,
+                  NULL);
     nt_image img = { 0 };
     ENSURE_OK(nt_png_read(fs_at("rgba16.png"), &img, err), err);
     ENSURE(img.width == W && img.height == H);
@@ -184,7 +185,7 @@ static void test_png_reads_rgba16(void)
 static void test_png_reads_palette_with_trns(void)
 {
     png_color pal[3] = { { 255, 0, 0 }, { 0, 255, 0 }, { 0, 0, 255 } };
-    png_byte trans[2] = { 0, 128 }; /* entry 0 transparent, 1 half, 2 opaque (no entry) */
+    png_byte trans[2] = { 0, 128 };           /* entry 0 transparent, 1 half, 2 opaque (no entry) */
     png_byte data[1][2] = { { 0x12, 0x00 } }; /* 4-bit indices: 1, 2, 0 */
     png_bytep rows[1] = { data[0] };
     write_raw_png(fs_at("pal.png"), 3, 1, 4, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, rows, pal, 3, trans, 2, NULL);

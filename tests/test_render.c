@@ -89,7 +89,7 @@ static void test_render_identical_bytes_twice_and_two_contexts(void)
     if (!fr)
         return;
     ENSURE_OK(nt_frame_render(fr, &pane, 1, 2.5, &a, &err), &err);
-    ENSURE_OK(nt_frame_render(fr, &pane, 1, 7.0, &b, &err), &err);  /* another frame between */
+    ENSURE_OK(nt_frame_render(fr, &pane, 1, 7.0, &b, &err), &err); /* another frame between */
     ENSURE_OK(nt_frame_render(fr, &pane, 1, 2.5, &b, &err), &err);
     nt_frame_renderer_destroy(fr);
     ENSURE(memcmp(a.pixels, b.pixels, (size_t)a.height * a.stride) == 0);
@@ -153,7 +153,7 @@ static uint64_t frame_hash(double t)
     nt_error err = { 0 };
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
-    uint64_t h = 1469598103934665603ull;  /* FNV-1a over the RGBA bytes */
+    uint64_t h = 1469598103934665603ull; /* FNV-1a over the RGBA bytes */
     if (nt_frame_renderer_create(&def, &fr, &err) == NT_OK) {
         nt_pane pane = { &retro_sc, retro_model, &retro_traj };
         if (nt_frame_render(fr, &pane, 1, t, &img, &err) == NT_OK)
@@ -220,8 +220,8 @@ static void test_render_bad_shader_dir_is_bad_input(void)
 
 int main(int argc, char **argv)
 {
-    if (!fixture_preset("retrograde", 10.0, 30.0, &retro_sc, &retro_model, &retro_traj)
-        || !fixture_preset("direct", 10.0, 30.0, &direct_sc, &direct_model, &direct_traj))
+    if (!fixture_preset("retrograde", 10.0, 30.0, &retro_sc, &retro_model, &retro_traj) ||
+        !fixture_preset("direct", 10.0, 30.0, &direct_sc, &direct_model, &direct_traj))
         return 1;
     if (argc > 1 && strcmp(argv[1], "--hash") == 0) {
         printf("%016llx\n", (unsigned long long)frame_hash(3.3));
@@ -238,8 +238,11 @@ int main(int argc, char **argv)
         nt_test_cases++;
         int before = nt_test_failures;
         test_render_identical_bytes_across_processes(self);
-        if (nt_test_failures != before) { nt_test_cases_failed++; fprintf(stderr, "FAIL test_render_identical_bytes_across_processes\n"); }
-        else printf("ok   test_render_identical_bytes_across_processes\n");
+        if (nt_test_failures != before) {
+            nt_test_cases_failed++;
+            fprintf(stderr, "FAIL test_render_identical_bytes_across_processes\n");
+        } else
+            printf("ok   test_render_identical_bytes_across_processes\n");
     }
     RUN(test_render_bad_shader_dir_is_bad_input);
     nt_trajectory_destroy(&retro_traj);

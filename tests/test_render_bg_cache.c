@@ -47,8 +47,8 @@ static void test_render_bg_cache_same_bytes_as_fresh_renderer_when_panes_change(
         ENSURE_MSG(nt_frame_renderer_create(&def, &fresh, &err) == NT_OK, "%s", err.message);
         if (fresh)
             ENSURE_MSG(nt_frame_render(fresh, all, counts[k], t, &b, &err) == NT_OK, "%s", err.message);
-        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b), "frame %d (%d panes) differs from a fresh renderer's",
-                   k, counts[k]);
+        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b),
+                   "frame %d (%d panes) differs from a fresh renderer's", k, counts[k]);
         nt_frame_renderer_destroy(fresh);
         nt_image_destroy(&a);
         nt_image_destroy(&b);
@@ -99,13 +99,17 @@ static void test_render_bg_cache_undrawn_panes_stay_clear(void)
     ENSURE_MSG(nt_renderer_create(&def, &kept, &err) == NT_OK, "%s", err.message);
     static uint8_t a[W * H * 4], b[W * H * 4];
     const int both[2] = { 0, 1 }, left[1] = { 0 }, right[1] = { 1 };
-    struct { const int *h; int n; } seq[] = { { both, 2 }, { left, 1 }, { right, 1 }, { both, 2 }, { both, 0 }, { both, 2 } };
+    struct {
+        const int *h;
+        int n;
+    } seq[] = { { both, 2 }, { left, 1 }, { right, 1 }, { both, 2 }, { both, 0 }, { both, 2 } };
     for (int k = 0; kept && k < (int)(sizeof seq / sizeof seq[0]); k++) {
         nt_renderer *fresh = NULL;
         ENSURE(nt_renderer_create(&def, &fresh, &err) == NT_OK);
         int ok = draw_halves(kept, &scene, seq[k].h, seq[k].n, a);
         ok = ok && fresh && draw_halves(fresh, &scene, seq[k].h, seq[k].n, b);
-        ENSURE_MSG(ok && memcmp(a, b, sizeof a) == 0, "frame %d (%d panes) differs from a fresh renderer's", k, seq[k].n);
+        ENSURE_MSG(ok && memcmp(a, b, sizeof a) == 0, "frame %d (%d panes) differs from a fresh renderer's", k,
+                   seq[k].n);
         nt_renderer_destroy(fresh);
     }
     nt_renderer_destroy(kept);
@@ -147,8 +151,10 @@ static void test_render_kept_state_same_bytes_as_fresh_renderer_when_meshes_move
         ENSURE_MSG(nt_frame_renderer_create(&def, &fresh, &err) == NT_OK, "%s", err.message);
         if (fresh)
             ENSURE_MSG(nt_frame_render(fresh, &pane, 1, t, &b, &err) == NT_OK, "%s", err.message);
-        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b), "frame %d (%s, t = %g s) differs from a fresh "
-                   "renderer's", k, names[i], t);
+        ENSURE_MSG(a.pixels && b.pixels && fixture_frames_equal(&a, &b),
+                   "frame %d (%s, t = %g s) differs from a fresh "
+                   "renderer's",
+                   k, names[i], t);
         nt_frame_renderer_destroy(fresh);
         nt_image_destroy(&a);
         nt_image_destroy(&b);

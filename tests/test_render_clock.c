@@ -39,8 +39,8 @@ static int load(int i, const char *preset, double duration, double time_scale)
     sc[i].view.time_scale = time_scale;
     sc[i].view.plot_count = 1; /* a plot column: its time axis and captions follow the clock too */
     sc[i].view.plots[0] = NT_PLOT_OMEGA;
-    if (nt_scenario_validate(&sc[i], &err) != NT_OK || nt_model_create(&sc[i].physics, &model[i], &err) != NT_OK
-        || nt_trajectory_compute(model[i], 0.1, (int)(duration / 0.1) + 1, &traj[i], &err) != NT_OK) {
+    if (nt_scenario_validate(&sc[i], &err) != NT_OK || nt_model_create(&sc[i].physics, &model[i], &err) != NT_OK ||
+        nt_trajectory_compute(model[i], 0.1, (int)(duration / 0.1) + 1, &traj[i], &err) != NT_OK) {
         fprintf(stderr, "%s: %s\n", preset, err.message);
         return 0;
     }

@@ -16,10 +16,14 @@ static fixture_run run;
 static const uint8_t *px(const nt_image *img, double x, double y)
 {
     int ix = (int)x, iy = (int)y;
-    if (ix < 0) ix = 0;
-    if (iy < 0) iy = 0;
-    if (ix >= W) ix = W - 1;
-    if (iy >= H) iy = H - 1;
+    if (ix < 0)
+        ix = 0;
+    if (iy < 0)
+        iy = 0;
+    if (ix >= W)
+        ix = W - 1;
+    if (iy >= H)
+        iy = H - 1;
     return nt_image_row(img, iy) + 4 * ix;
 }
 
@@ -44,7 +48,7 @@ static int render(double elevation_deg, bool cones, nt_image *img, nt_scene *sce
     nt_scenario sc = run.sc;
     sc.view.elevation = elevation_deg * NT_PI / 180.0;
     sc.view.show_cones = cones;
-    sc.view.show_trace = false;  /* the traces would cross the probes */
+    sc.view.show_trace = false; /* the traces would cross the probes */
     nt_frame_def def = { .width = W, .height = H, .no_overlay = true };
     nt_frame_renderer *fr = NULL;
     nt_error err = { 0 };
@@ -76,14 +80,16 @@ static void test_render_cones_three_views(void)
         ENSURE(sp->shown);
         /* Space-cone rim points away from omega and the body cone (the side opposite the
          * contact line), at three azimuths: the rim's gold shows from every direction. */
-        nt_vec3 across = nt_vec3_normalize(nt_vec3_sub(s_on.contact, nt_vec3_scale(sp->axis, nt_vec3_dot(s_on.contact, sp->axis))));
+        nt_vec3 across = nt_vec3_normalize(
+            nt_vec3_sub(s_on.contact, nt_vec3_scale(sp->axis, nt_vec3_dot(s_on.contact, sp->axis))));
         nt_vec3 side = nt_vec3_cross(sp->axis, across);
         int seen = 0, probes = 0;
         for (int k = -1; k <= 1; k++) {
             double phi = NT_PI + 0.6 * k;
             nt_vec3 radial = nt_vec3_add(nt_vec3_scale(across, cos(phi)), nt_vec3_scale(side, sin(phi)));
-            nt_vec3 p = nt_vec3_scale(nt_vec3_add(nt_vec3_scale(sp->axis, cos(sp->half_angle)),
-                                                  nt_vec3_scale(radial, sin(sp->half_angle))), sp->slant);
+            nt_vec3 p = nt_vec3_scale(
+                nt_vec3_add(nt_vec3_scale(sp->axis, cos(sp->half_angle)), nt_vec3_scale(radial, sin(sp->half_angle))),
+                sp->slant);
             double x, y;
             if (!nt_camera_project(&s_on.camera, W, H, p, &x, &y))
                 continue;
@@ -91,7 +97,8 @@ static void test_render_cones_three_views(void)
             seen += orange_near(&on, x, y);
             ENSURE_MSG(!orange_near(&off, x, y), "el %.0f: gold at the rim with the cones off", elevations[v]);
         }
-        ENSURE_MSG(probes == 3 && seen == 3, "el %.0f: space cone rim seen at %d of %d probes", elevations[v], seen, probes);
+        ENSURE_MSG(probes == 3 && seen == 3, "el %.0f: space cone rim seen at %d of %d probes", elevations[v], seen,
+                   probes);
         /* The hull below its CM (along -spin axis, 0.3 of its length): the cones open the other
          * way, so from the side and from below the hull is in front of them there and its
          * pixels must not change when they are drawn. From above the fills lie over the hull:
@@ -104,7 +111,8 @@ static void test_render_cones_three_views(void)
         int diff = abs(a[0] - b[0]) + abs(a[1] - b[1]) + abs(a[2] - b[2]);
         if (elevations[v] <= 0.0)
             ENSURE_MSG(diff <= 3, "el %.0f: hull pixel changed by %d with the cones on", elevations[v], diff);
-        ENSURE_MSG(a[0] + a[1] + a[2] > 3 * 90, "el %.0f: hull pixel %d %d %d is dark", elevations[v], a[0], a[1], a[2]);
+        ENSURE_MSG(a[0] + a[1] + a[2] > 3 * 90, "el %.0f: hull pixel %d %d %d is dark", elevations[v], a[0], a[1],
+                   a[2]);
         nt_scene_destroy(&s_on);
         nt_scene_destroy(&s_off);
         nt_image_destroy(&on);

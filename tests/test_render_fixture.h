@@ -44,8 +44,8 @@ static inline int fixture_preset(const char *name, double seconds, double fps, n
                                  nt_trajectory *traj)
 {
     nt_error err = { 0 };
-    if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK
-        || nt_model_create(&sc->physics, model, &err) != NT_OK) {
+    if (nt_scenario_load(sc, name, &err) != NT_OK || nt_scenario_validate(sc, &err) != NT_OK ||
+        nt_model_create(&sc->physics, model, &err) != NT_OK) {
         fprintf(stderr, "fixture %s: %s\n", name, err.message);
         return 0;
     }
@@ -112,7 +112,10 @@ static inline int fixture_count_colors(const nt_image *img)
         const uint8_t *p = nt_image_row(img, y);
         for (int x = 0; x < img->width; x++, p += 4) {
             int key = (p[0] >> 4) << 8 | (p[1] >> 4) << 4 | (p[2] >> 4);
-            if (!seen[key]) { seen[key] = 1; n++; }
+            if (!seen[key]) {
+                seen[key] = 1;
+                n++;
+            }
         }
     }
     return n;

@@ -126,8 +126,8 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("mass = 1\n", "t.ini:1:", "outside any [section]");
     expect_error("[wheel.2]\nmass = 1\n", "t.ini: wheel.1:", "missing");
     expect_error("[wheel.1]\naxis = 0 0 0\n", "t.ini:2: wheel.1.axis:", "non-zero");
-    expect_error("[wheel.1]\naxial_inertia = 1\ntransverse_inertia = 0.1\n", "t.ini:2: wheel.1.axial_inertia:",
-                 "cannot exist");
+    expect_error("[wheel.1]\naxial_inertia = 1\ntransverse_inertia = 0.1\n",
+                 "t.ini:2: wheel.1.axial_inertia:", "cannot exist");
     expect_error("[control]\nlaw = lyapunov\n", "t.ini:2: control.law:", "span");
     expect_error("[orbit]\neccentricity = 1.2\n", "t.ini:2: orbit.eccentricity:", "[0, 1)");
     expect_error("[integrator]\nmethod = rk4\n", "t.ini: integrator.step:", "fixed step");
@@ -139,10 +139,12 @@ static void test_bad_inputs_name_file_line_key(void)
     expect_error("[orbit]\naltitude = -7e6\n", "t.ini:2: orbit.altitude:", "1 km");
     expect_error("[orbit]\nradius = 10\n", "t.ini:2: orbit.radius:", "1 km");
     expect_error("[orbit]\ngravity_gradient = sometimes\n", "t.ini:2: orbit.gravity_gradient:", "true or false");
-    expect_error("[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 1 1 0\n[control]\nlaw = lyapunov\n",
-                 "t.ini:8: control.law:", "span");
-    expect_error("[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 0 0 1\n[control]\nlaw = lyapunov\nk_omega = 0\n",
-                 "t.ini:9: control.k_omega:", "positive");
+    expect_error(
+        "[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 1 1 0\n[control]\nlaw = lyapunov\n",
+        "t.ini:8: control.law:", "span");
+    expect_error(
+        "[wheel.1]\naxis = 1 0 0\n[wheel.2]\naxis = 0 1 0\n[wheel.3]\naxis = 0 0 1\n[control]\nlaw = lyapunov\nk_omega = 0\n",
+        "t.ini:9: control.k_omega:", "positive");
     expect_error("[control]\nlaw = pid\n", "t.ini:2: control.law:", "none lyapunov");
     expect_error("[control]\ntarget = 0 0 0 0\n", "t.ini:2: control.target:", "zero quaternion");
     expect_error("[wheel.1]\nfriction = -0.1\n", "t.ini:2: wheel.1.friction:", ">= 0");

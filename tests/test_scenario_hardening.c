@@ -78,7 +78,9 @@ static void test_long_lines_up_to_the_limit(void)
 
 static void test_text_keys_are_utf8(void)
 {
-    expect_error("[scenario]\ntitle = a\xff" "b\n", NULL, "t.ini:2: scenario.title:", "not valid UTF-8");
+    expect_error("[scenario]\ntitle = a\xff"
+                 "b\n",
+                 NULL, "t.ini:2: scenario.title:", "not valid UTF-8");
     expect_error("[scenario]\ndescription = \xc0\xaf\n", NULL, "t.ini:2: scenario.description:", "not valid UTF-8");
     expect_error("[scenario]\ntitle = \xed\xa0\x80\n", NULL, "t.ini:2: scenario.title:", "not valid UTF-8");
     expect_error("[scenario]\ntitle = cut \xe2\x80\n", NULL, "t.ini:2: scenario.title:", "not valid UTF-8");
@@ -104,13 +106,12 @@ static void test_ranges_name_their_key(void)
     expect_error("", "integrator.step=1e-300", "--set: integrator.step:", "more than the limit of 1e+08");
     expect_error("[integrator]\nmethod = rk4\nstep = 2e-8\n", NULL, "t.ini:3: integrator.step:", "1e+09 steps");
     /* the hull's 1e-15 is lost against the wheel's 1e3 in double: the model's matrix is singular */
-    expect_error("[body]\ninertia = 1e-15 1e-15 1e-15\n[wheel.1]\naxial_inertia = 1e3\ntransverse_inertia = 1e3\n", NULL,
-                 "t.ini:4: wheel.1.axial_inertia:", "fit inside the hull");
+    expect_error("[body]\ninertia = 1e-15 1e-15 1e-15\n[wheel.1]\naxial_inertia = 1e3\ntransverse_inertia = 1e3\n",
+                 NULL, "t.ini:4: wheel.1.axial_inertia:", "fit inside the hull");
     expect_error("[wheel.1]\nfriction = 1e10\n", NULL, "t.ini:2: wheel.1.friction:", "time constant");
     expect_error("[integrator]\natol = 1e-300\n", NULL, "t.ini:2: integrator.atol:", "1e-30");
     /* what validates builds a model and starts its integrator */
-    const char *sets[] = { "body.mass=1e9", "damper.inertia=0.01", "damper.damping=1e3", "integrator.step=2e-7",
-                           NULL };
+    const char *sets[] = { "body.mass=1e9", "damper.inertia=0.01", "damper.damping=1e3", "integrator.step=2e-7", NULL };
     nt_error err = { 0 };
     ENSURE_OK(parse_sets("", sets, &err), &err);
     nt_model *m = NULL;
@@ -144,7 +145,10 @@ static void test_messages_stay_printable(void)
     ENSURE(nt_text_escape(out, sizeof out, "0123456789abcdefgh") == 15 && strcmp(out, "0123456789ab\xe2\x80\xa6") == 0);
 }
 
-static bool read_flag(void *user) { return *(const bool *)user; }
+static bool read_flag(void *user)
+{
+    return *(const bool *)user;
+}
 
 static void test_cancel_flag_stops_within_a_step(void)
 {

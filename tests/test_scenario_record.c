@@ -32,8 +32,8 @@ static void expect(const char *text, const char *set, const char *message)
     nt_error err = { 0 };
     nt_result r = load(text, sets, &err);
     ENSURE_MSG(r == NT_ERR_INPUT, "expected bad input for %.80s (got %d: %s)", text, (int)r, err.message);
-    ENSURE_MSG(strncmp(err.message, message, strlen(message)) == 0, "message '%s' should start with '%s'",
-               err.message, message);
+    ENSURE_MSG(strncmp(err.message, message, strlen(message)) == 0, "message '%s' should start with '%s'", err.message,
+               message);
 }
 
 /* The largest scenario: every key once, 16 wheels, 32 captions (414 keys and headers). */
@@ -57,7 +57,8 @@ static char *largest(const char *extra)
     for (int w = 1; w <= NT_MAX_WHEELS; w++)
         ADD("[wheel.%d]\naxis = 0 0 1\nposition = 0 0 0\nmass = 1\naxial_inertia = 0.01\ntransverse_inertia = 0.006\n"
             "speed_rpm = %d\nstatic_imbalance = 0\ndynamic_imbalance = 0\nphase_deg = 0\nfriction = 0\n"
-            "motor_torque = 0\nmax_speed_rpm = 0\n", w, 100 * w);
+            "motor_torque = 0\nmax_speed_rpm = 0\n",
+            w, 100 * w);
     for (int c = 1; c <= NT_MAX_CAPTIONS; c++)
         ADD("[caption.%d]\nt = %g\ntext = caption %d\n", c, 0.05 * c, c);
     ADD("%s", extra);
@@ -130,10 +131,12 @@ static void test_duplicates_name_both_lines(void)
 {
     expect("[scenario]\nduration = 1\nduration = 2\n", NULL,
            "t.ini:3: scenario.duration: given twice (first at line 2)");
-    expect("[body]\nmass = 1\n[initial]\n[body]\nsize = 1 1 1\n", NULL, "t.ini:4: [body]: given twice (first at line 1)");
+    expect("[body]\nmass = 1\n[initial]\n[body]\nsize = 1 1 1\n", NULL,
+           "t.ini:4: [body]: given twice (first at line 1)");
     expect("[wheel.1]\naxis = 0 0 1\nspeed = 10\nspeed_rpm = 100\n", NULL,
            "t.ini:4: wheel.1.speed_rpm: given twice: line 3 gave it as wheel.1.speed");
-    expect("[orbit]\nradius = 7e6\naltitude = 5e5\n", NULL, "t.ini:3: orbit.altitude: given twice: line 2 gave it as orbit.radius");
+    expect("[orbit]\nradius = 7e6\naltitude = 5e5\n", NULL,
+           "t.ini:3: orbit.altitude: given twice: line 2 gave it as orbit.radius");
     /* --set overrides the file: that is its purpose; and a later --set the earlier one. */
     nt_error err = { 0 };
     const char *sets[] = { "scenario.duration=3", "scenario.duration=4", "wheel.1.speed_rpm=50", NULL };

@@ -23,7 +23,11 @@ static int count_outside(const nt_scene *s, double w, double h)
 {
     int out = 0;
     double x, y;
-#define CHECK(p) do { if (!nt_camera_project(&s->camera, w, h, (p), &x, &y) || x < 0 || y < 0 || x > w || y > h) out++; } while (0)
+#define CHECK(p)                                                                                                       \
+    do {                                                                                                               \
+        if (!nt_camera_project(&s->camera, w, h, (p), &x, &y) || x < 0 || y < 0 || x > w || y > h)                     \
+            out++;                                                                                                     \
+    } while (0)
     for (int i = 0; i < s->mesh_count; i++) {
         const nt_scene_mesh *m = &s->meshes[i];
         if (m->kind == NT_MESH_CONE || m->kind == NT_MESH_DISC) {
@@ -62,13 +66,13 @@ static void test_scene_camera_frames_all_geometry(void)
 {
     nt_scenario sc;
     nt_trajectory traj;
-    const double aspects[3] = { 16.0 / 9.0, 8.0 / 9.0, 1.0 / 3.0 };  /* one, two, five panes */
+    const double aspects[3] = { 16.0 / 9.0, 8.0 / 9.0, 1.0 / 3.0 }; /* one, two, five panes */
     for (int shape = 0; shape < 2; shape++) {
         if (shape == 0) {
-            cylinder_scenario(&sc, 1.0, 0.6);            /* oblate: C = 50, A = 28 */
+            cylinder_scenario(&sc, 1.0, 0.6); /* oblate: C = 50, A = 28 */
             fixture_axisym_trajectory(28.0, 50.0, 0.3, 2.0, 1.0 / 30.0, 301, &traj);
         } else {
-            cylinder_scenario(&sc, 0.3, 2.0);            /* prolate: C = 4.5, A = 35.6 */
+            cylinder_scenario(&sc, 0.3, 2.0); /* prolate: C = 4.5, A = 35.6 */
             fixture_axisym_trajectory(35.58, 4.5, 0.4, 2.0, 1.0 / 30.0, 301, &traj);
         }
         sc.view.show_cones = true;
@@ -84,7 +88,8 @@ static void test_scene_camera_frames_all_geometry(void)
                 outside += count_outside(&s, w, h);
                 points += s.arrow_count + s.grid.count;
             }
-            ENSURE_MSG(outside == 0 && points > 100, "shape %d aspect %.2f: %d points outside", shape, aspects[a], outside);
+            ENSURE_MSG(outside == 0 && points > 100, "shape %d aspect %.2f: %d points outside", shape, aspects[a],
+                       outside);
             nt_scene_destroy(&s);
         }
         nt_trajectory_destroy(&traj);
@@ -125,13 +130,14 @@ static void test_scene_h_arrow_along_h_and_pose_is_q(void)
         /* the hull (mesh 0) is posed by q itself: a cylinder needs no shape-axes rotation */
         const nt_scene_mesh *hull = &s.meshes[0];
         ENSURE(hull->kind == NT_MESH_CYLINDER);
-        ENSURE_NEAR(fabs(hull->rotation.w * smp->q.w + hull->rotation.x * smp->q.x + hull->rotation.y * smp->q.y
-                         + hull->rotation.z * smp->q.z), 1.0, 1e-12);
+        ENSURE_NEAR(fabs(hull->rotation.w * smp->q.w + hull->rotation.x * smp->q.x + hull->rotation.y * smp->q.y +
+                         hull->rotation.z * smp->q.z),
+                    1.0, 1e-12);
         ENSURE_NEAR(hull->scale.x, 1.0, 0.0);
         ENSURE_NEAR(hull->scale.z, 0.6, 0.0);
         /* the label "h" is anchored at the tip */
-        ENSURE(s.label_count >= 1 && strcmp(s.labels[0].text, "h") == 0
-               && nt_vec3_norm(nt_vec3_sub(s.labels[0].anchor, ha->tip)) == 0.0);
+        ENSURE(s.label_count >= 1 && strcmp(s.labels[0].text, "h") == 0 &&
+               nt_vec3_norm(nt_vec3_sub(s.labels[0].anchor, ha->tip)) == 0.0);
     }
     nt_scene_destroy(&s);
     nt_trajectory_destroy(&traj);
@@ -142,7 +148,7 @@ static void test_scene_interpolates_between_samples(void)
     nt_trajectory traj;
     fixture_axisym_trajectory(28.0, 50.0, 0.3, 2.0, 0.1, 11, &traj);
     nt_sample s;
-    nt_trajectory_sample_at(&traj, 0.3, &s);   /* a sample time, up to rounding of 0.3 / 0.1 */
+    nt_trajectory_sample_at(&traj, 0.3, &s); /* a sample time, up to rounding of 0.3 / 0.1 */
     ENSURE(memcmp(&s.q, &traj.samples[3].q, sizeof s.q) == 0);
     nt_trajectory_sample_at(&traj, 0.35, &s);
     /* midway: nlerp of two attitudes 0.1 s apart is within 1e-4 rad of the true motion there
@@ -152,7 +158,7 @@ static void test_scene_interpolates_between_samples(void)
     nt_quat e = nt_quat_mul(nt_quat_conj(fine.samples[7].q), s.q);
     ENSURE_NEAR(2.0 * asin(fmin(1.0, sqrt(e.x * e.x + e.y * e.y + e.z * e.z))), 0.0, 1e-3);
     ENSURE_NEAR(nt_quat_norm(s.q), 1.0, 1e-15);
-    nt_trajectory_sample_at(&traj, 99.0, &s);  /* clamped */
+    nt_trajectory_sample_at(&traj, 99.0, &s); /* clamped */
     ENSURE(s.t == traj.samples[10].t);
     nt_trajectory_destroy(&traj);
     nt_trajectory_destroy(&fine);
@@ -168,7 +174,7 @@ static void test_scene_precession_kind_and_ratio(void)
     fixture_axisym_trajectory(28.0, 50.0, 0.3, 2.0, 0.1, 11, &traj);
     ENSURE_OK(nt_scene_layout_compute(&sc, NULL, &traj, 1.0, &lay, &err), &err);
     ENSURE(lay.axisymmetric && lay.precession == NT_PRECESSION_RETROGRADE);
-    ENSURE_NEAR(lay.ratio, 50.0 / 28.0, 1e-9);  /* C = m r^2/2, A = m(3r^2 + l^2)/12 */
+    ENSURE_NEAR(lay.ratio, 50.0 / 28.0, 1e-9); /* C = m r^2/2, A = m(3r^2 + l^2)/12 */
     cylinder_scenario(&sc, 0.3, 2.0);
     ENSURE_OK(nt_scene_layout_compute(&sc, NULL, &traj, 1.0, &lay, &err), &err);
     ENSURE(lay.axisymmetric && lay.precession == NT_PRECESSION_DIRECT);
@@ -220,7 +226,8 @@ static void test_scene_traces_end_at_the_tips(void)
     /* trace_seconds auto = 6 s at 30 Hz: 181 samples, the newest at the omega arrow's tip */
     ENSURE(s.traces[0].count == 181);
     if (s.trace_count == 2 && s.omega_arrow >= 0 && s.traces[0].count > 0)
-        ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(s.traces[0].points[s.traces[0].count - 1], s.arrows[s.omega_arrow].tip)), 0.0, 1e-12);
+        ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(s.traces[0].points[s.traces[0].count - 1], s.arrows[s.omega_arrow].tip)),
+                    0.0, 1e-12);
     sc.view.show_trace = false;
     ENSURE_OK(nt_scene_build(&lay, &sc, &traj, 8.0, &s, &err), &err);
     ENSURE(s.trace_count == 0);

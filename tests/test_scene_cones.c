@@ -22,7 +22,7 @@ static void check_preset_cones(const char *name, nt_precession kind)
     ENSURE(fixture_run_open(&run, name, 10.0, 10.0));
     if (!run.model)
         return;
-    ENSURE(run.sc.view.show_cones && run.sc.view.show_params);  /* on by default in the preset */
+    ENSURE(run.sc.view.show_cones && run.sc.view.show_params); /* on by default in the preset */
     nt_error err = { 0 };
     nt_scene_layout lay;
     ENSURE_OK(nt_scene_layout_compute(&run.sc, run.model, &run.traj, 16.0 / 9.0, &lay, &err), &err);
@@ -98,8 +98,14 @@ static void check_preset_cones(const char *name, nt_precession kind)
     fixture_run_close(&run);
 }
 
-static void test_scene_cones_direct(void) { check_preset_cones("direct", NT_PRECESSION_DIRECT); }
-static void test_scene_cones_retrograde(void) { check_preset_cones("retrograde", NT_PRECESSION_RETROGRADE); }
+static void test_scene_cones_direct(void)
+{
+    check_preset_cones("direct", NT_PRECESSION_DIRECT);
+}
+static void test_scene_cones_retrograde(void)
+{
+    check_preset_cones("retrograde", NT_PRECESSION_RETROGRADE);
+}
 
 /* Camera-space coordinates (right, up, towards the eye) of the unit vector v. */
 static nt_vec3 in_camera(const nt_camera *c, nt_vec3 v)
@@ -137,13 +143,13 @@ static void test_scene_cameras_body_and_momentum(void)
             }
             cone_moved = fmax(cone_moved, nt_vec3_angle(a, first));
             h_moved = fmax(h_moved, nt_vec3_angle(h, first_h));
-            if (cam == 1)  /* looking straight down h */
+            if (cam == 1) /* looking straight down h */
                 ENSURE_NEAR(nt_vec3_angle(h, (nt_vec3){ 0, 0, 1 }), 0.0, 1e-9);
         }
         /* The body cone's axis is the spin axis, fixed in the body: it holds to the
          * integration's drift of the pose (1e-9 rad over 9 s at the presets' tolerances). */
         ENSURE_MSG(cone_moved < 1e-7, "camera %d: the cone's axis moved %.3g rad on screen", cam, cone_moved);
-        if (cam == 0)  /* h circles the spin axis at theta = 35 degrees: it moves on screen */
+        if (cam == 0) /* h circles the spin axis at theta = 35 degrees: it moves on screen */
             ENSURE_MSG(h_moved > 0.3, "body camera: h moved only %.3g rad", h_moved);
     }
     nt_scene_destroy(&s);
@@ -168,7 +174,7 @@ static void test_scene_light_theme(void)
     ENSURE(s.h_arrow >= 0 && s.arrows[s.h_arrow].color.r == light->h.r && s.arrows[s.h_arrow].color.g == light->h.g);
     ENSURE(s.cones[NT_CONE_BODY].color.b == light->cone[NT_CONE_BODY].b);
     /* Print-safe: every line colour at least 3:1 against white (relative luminance, WCAG). */
-    const nt_color *cs[] = { &light->h, &light->omega, &light->axis[0], &light->axis[1], &light->axis[2],
+    const nt_color *cs[] = { &light->h,       &light->omega,   &light->axis[0], &light->axis[1], &light->axis[2],
                              &light->cone[0], &light->cone[1], &light->cone[2], &light->text };
     for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
         double ch[3] = { cs[i]->r, cs[i]->g, cs[i]->b }, lum = 0.0;

@@ -68,9 +68,9 @@ static void test_magnify(const char *name, double magnify)
          * the two meshes' rotations (both q ⊗ the hull's shape axes, which cancel). */
         nt_quat qd = nt_quat_mul(nt_quat_mul(sm.meshes[0].rotation, nt_quat_conj(s1.meshes[0].rotation)), q);
         nt_quat dev = nt_quat_mul(nt_quat_conj(run.sc.physics.control.target), qd);
-        nt_vec3 truth = nt_jitter_attitude_error(&run.sc.physics, q);  /* 2 q_vec: the true deviation */
+        nt_vec3 truth = nt_jitter_attitude_error(&run.sc.physics, q); /* 2 q_vec: the true deviation */
         double phi = nt_vec3_norm(truth);
-        ENSURE(phi > 1e-8 && phi < 1e-4);  /* micro-radians: the reason for magnify */
+        ENSURE(phi > 1e-8 && phi < 1e-4); /* micro-radians: the reason for magnify */
         seen_max = fmax(seen_max, magnify * phi);
         ENSURE_MSG(fabs(quat_angle(dev) - magnify * phi) <= TOL_MAGNIFY * magnify * phi,
                    "%s t = %.4f: drawn %.12g rad, magnify x true %.12g rad", name, t, quat_angle(dev), magnify * phi);
@@ -84,14 +84,21 @@ static void test_magnify(const char *name, double magnify)
         ENSURE_NEAR(nt_vec3_norm(nt_vec3_sub(sm.meshes[1].position, p1)), 0.0, 1e-12);
     }
     /* Visible: at least a few degrees of shaking, below a quarter turn. */
-    ENSURE_MSG(seen_max > 2.0 * NT_PI / 180.0 && seen_max < 0.5 * NT_PI, "%s: drawn deviation up to %.3g rad", name, seen_max);
+    ENSURE_MSG(seen_max > 2.0 * NT_PI / 180.0 && seen_max < 0.5 * NT_PI, "%s: drawn deviation up to %.3g rad", name,
+               seen_max);
     nt_scene_destroy(&sm);
     nt_scene_destroy(&s1);
     fixture_run_close(&run);
 }
 
-static void test_magnify_static(void) { test_magnify("rw-static-imbalance", 1e5); }
-static void test_magnify_dynamic(void) { test_magnify("rw-dynamic-imbalance", 1e6); }
+static void test_magnify_static(void)
+{
+    test_magnify("rw-static-imbalance", 1e5);
+}
+static void test_magnify_dynamic(void)
+{
+    test_magnify("rw-dynamic-imbalance", 1e6);
+}
 
 /* The static imbalance's ball follows its wheel's angle: its offset from the wheel's centre,
  * in the drawn wheel frame (a, b from nt_wheel_frame, carried by the pose), is at the mark
@@ -111,7 +118,7 @@ static void test_marks_follow_wheels(void)
         nt_quat pose = nt_scene_drawn_attitude(&l, s.sample.q);
         int ball = 0;
         for (int w = 0; w < run.sc.physics.wheel_count; w++) {
-            ENSURE(l.wheel_mark_true[w]);  /* 5000 rpm at 1/100 speed: 0.83 turn per video s */
+            ENSURE(l.wheel_mark_true[w]); /* 5000 rpm at 1/100 speed: 0.83 turn per video s */
             double angle = nt_scene_wheel_mark_angle(&l, &run.sc, &s.sample, w);
             ENSURE_NEAR(angle, s.sample.wheel_angle[w], 0.0);
             nt_vec3 e = nt_vec3_normalize(run.sc.physics.wheels[w].axis), a, b;
@@ -133,7 +140,7 @@ static void test_marks_follow_wheels(void)
         for (int i = 0; i < s.label_count; i++)
             labels_static += strcmp(s.labels[i].text, "static imbalance") == 0;
     }
-    ENSURE(labels_static == 1);  /* named once, not per wheel */
+    ENSURE(labels_static == 1); /* named once, not per wheel */
     nt_scene_destroy(&s);
     fixture_run_close(&run);
 }
@@ -155,16 +162,18 @@ static void test_marks_do_not_strobe(void)
         nt_scene_layout l;
         ENSURE_OK(nt_scene_layout_compute(&run.sc, run.model, &run.traj, 16.0 / 9.0, &l, &err), &err);
         ENSURE(l.wheel_mark_true[0] == (pass == 0));
-        double dt = l.time_scale / fps;  /* simulated s between frames */
+        double dt = l.time_scale / fps; /* simulated s between frames */
         for (double t = 0.0; t + dt <= 0.05; t += dt) {
             nt_sample a, b;
             nt_trajectory_sample_at(&run.traj, t, &a);
             nt_trajectory_sample_at(&run.traj, t + dt, &b);
             for (int w = 0; w < run.sc.physics.wheel_count; w++) {
-                double turn = nt_scene_wheel_mark_angle(&l, &run.sc, &b, w) - nt_scene_wheel_mark_angle(&l, &run.sc, &a, w);
-                if (pass == 0)  /* the true angle: unwrap with the known speed, then compare */
+                double turn = nt_scene_wheel_mark_angle(&l, &run.sc, &b, w) -
+                              nt_scene_wheel_mark_angle(&l, &run.sc, &a, w);
+                if (pass == 0) /* the true angle: unwrap with the known speed, then compare */
                     turn = a.wheel_speed[w] * dt + wrap(turn - a.wheel_speed[w] * dt);
-                ENSURE_MSG(turn > 0.0 && turn < NT_PI, "pass %d wheel %d t = %.4f: %.3f rad a frame", pass, w + 1, t, turn);
+                ENSURE_MSG(turn > 0.0 && turn < NT_PI, "pass %d wheel %d t = %.4f: %.3f rad a frame", pass, w + 1, t,
+                           turn);
             }
         }
         fixture_run_close(&run);
@@ -188,13 +197,15 @@ static void test_overlay_statements(void)
     nt_overlay_wheel_lines(&p, buf, sizeof buf);
     ENSURE_MSG(strcmp(buf, "wheel 1: 5 000 rpm\nwheel 2: 5 000 rpm\nwheel 3: 5 000 rpm") == 0, "wheels: '%s'", buf);
     nt_overlay_time_text(&p, buf, sizeof buf);
-    ENSURE_MSG(strcmp(buf, "t = 0.000 s") == 0, "time: '%s'", buf);  /* not 0.00 orbits */
+    ENSURE_MSG(strcmp(buf, "t = 0.000 s") == 0, "time: '%s'", buf); /* not 0.00 orbits */
     nt_scene_layout l2 = l;
     l2.magnify = 2.5e-3;
     l2.time_scale = 300.0;
     p.layout = &l2;
     nt_overlay_view_note(&p, buf, sizeof buf);
-    ENSURE_MSG(strcmp(buf, "motion \xc3\x97 2.5\xc2\xb7" "10\xe2\x81\xbb\xc2\xb3 \xc2\xb7 300\xc3\x97 speed") == 0, "note: '%s'", buf);
+    ENSURE_MSG(strcmp(buf, "motion \xc3\x97 2.5\xc2\xb7"
+                           "10\xe2\x81\xbb\xc2\xb3 \xc2\xb7 300\xc3\x97 speed") == 0,
+               "note: '%s'", buf);
     l2.magnify = 1.0;
     l2.time_scale = 1.0;
     ENSURE(nt_overlay_view_note(&p, buf, sizeof buf) == 0 && buf[0] == '\0');

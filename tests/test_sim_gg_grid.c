@@ -94,15 +94,16 @@ static void test_gg_grid_bounded_exactly_where_linear_theory_says_stable(void)
         }
         /* The library's classification agrees with the conditions written out above. */
         bool linear = mg > 0.0;
-        ENSURE_MSG((nt_gg_classify(k1, k3, NULL) != NT_GG_UNSTABLE) == linear, "nt_gg_classify at k1 = %g, k3 = %g",
-                   k1, k3);
+        ENSURE_MSG((nt_gg_classify(k1, k3, NULL) != NT_GG_UNSTABLE) == linear, "nt_gg_classify at k1 = %g, k3 = %g", k1,
+                   k3);
         long steps = 0;
         double worst = max_angle(i1, i3, 20, &steps);
         bool bounded = worst < 10.0 * deg;
         ENSURE_MSG(bounded == linear, "k1 = %5.2f k3 = %5.2f: linear %s but max angle %.2f deg", k1, k3,
                    linear ? "stable" : "unstable", worst / deg);
         if (getenv("NT_VERBOSE"))
-            printf("  k1 %5.2f k3 %5.2f margin %6.3f %s max %.2f deg, %ld steps\n", k1, k3, mg, linear ? "stable  " : "unstable", worst / deg, steps);
+            printf("  k1 %5.2f k3 %5.2f margin %6.3f %s max %.2f deg, %ld steps\n", k1, k3, mg,
+                   linear ? "stable  " : "unstable", worst / deg, steps);
         tested++;
         if (linear)
             stable++;

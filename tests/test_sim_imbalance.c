@@ -19,7 +19,9 @@
 static void craft(nt_scenario *sc)
 {
     nt_fixture_cubesat(sc, 0.0);
-    sc->physics.body.inertia = (nt_mat3){ { { 0.027, 0.001, -0.0005 }, { 0.001, 0.03, 0.0008 }, { -0.0005, 0.0008, 0.01 } } };
+    sc->physics.body.inertia = (nt_mat3){
+        { { 0.027, 0.001, -0.0005 }, { 0.001, 0.03, 0.0008 }, { -0.0005, 0.0008, 0.01 } }
+    };
     const double rpm[3] = { 3000.0, -4500.0, 6000.0 };
     const nt_vec3 pos[3] = { { 0.03, 0.01, -0.02 }, { -0.01, 0.04, 0.015 }, { 0.02, -0.015, 0.05 } };
     for (int k = 0; k < 3; k++) {
@@ -63,8 +65,8 @@ static void test_conservation(void)
         dp = fmax(dp, nt_vec3_norm(s.p) / pscale);
         moved = fmax(moved, nt_vec3_norm(nt_vec3_sub(s.hull_cm, s0.hull_cm)));
     }
-    printf("conservation over 2 s: |dh|/|h| %.2e, dT/T %.2e, |p|/p_scale %.2e, hull CM moved %.3g m, %ld steps\n",
-           dh, de, dp, moved, nt_sim_get_stats(sim).steps);
+    printf("conservation over 2 s: |dh|/|h| %.2e, dT/T %.2e, |p|/p_scale %.2e, hull CM moved %.3g m, %ld steps\n", dh,
+           de, dp, moved, nt_sim_get_stats(sim).steps);
     ENSURE_MSG(dh < 1e-10, "h drift %.3g", dh);
     ENSURE_MSG(de < 1e-10, "energy drift %.3g", de);
     ENSURE_MSG(dp < 1e-10, "p %.3g", dp);
@@ -140,7 +142,7 @@ static void test_balanced_limit(void)
             ENSURE_REL(b.energy, a.energy, 1e-12);
             ENSURE(rel(b.h, a.h, nt_vec3_norm(a.h)) < 1e-12);
             ENSURE(rel(b.hull_cm, a.hull_cm, nt_vec3_norm(a.hull_cm)) < 1e-12); /* the same fixed offset */
-            ENSURE(rel(b.p, a.p, nt_vec3_norm(a.p)) < 1e-12);                     /* M v of the orbit */
+            ENSURE(rel(b.p, a.p, nt_vec3_norm(a.p)) < 1e-12);                   /* M v of the orbit */
         }
     }
     printf("balanced limit over 10 s: max |omega_imb - omega_gyro| / max |omega| = %.2e\n", worst / wmax);

@@ -101,7 +101,7 @@ static void test_adaptive_error_near_tolerance(void)
             nt_ode *o = nt_ode_create(2, rhs, NULL);
             nt_ode_def def = { .method = methods[mi], .rtol = tol, .atol = tol, .step = 0.0 };
             double y0[2] = { r0, 0.0 }, y[2], ye[2];
-                    ENSURE_OK(nt_ode_init(o, &def, 0.0, y0, err), err);
+            ENSURE_OK(nt_ode_init(o, &def, 0.0, y0, err), err);
             double emax = 0.0;
             while (nt_ode_t(o) < 10.0) {
                 ENSURE_OK(nt_ode_step(o, err), err);
@@ -113,8 +113,8 @@ static void test_adaptive_error_near_tolerance(void)
                 }
             }
             printf("  %s tol %.0e: %ld steps, %ld rejected, %ld evals, max error %.3g\n",
-                   methods[mi] == NT_METHOD_DOP853 ? "dop853" : "dopri5", tol, nt_ode_steps(o),
-                   nt_ode_rejected(o), nt_ode_evals(o), emax);
+                   methods[mi] == NT_METHOD_DOP853 ? "dop853" : "dopri5", tol, nt_ode_steps(o), nt_ode_rejected(o),
+                   nt_ode_evals(o), emax);
             ENSURE_MSG(emax < 50.0 * tol && emax > 1e-4 * tol, "tol %g: error %g", tol, emax);
             nt_ode_destroy(o);
         }

@@ -19,7 +19,10 @@ typedef struct membuf {
     FILE *f;
 } membuf;
 
-static void mb_open(membuf *m) { m->f = open_memstream(&m->buf, &m->len); }
+static void mb_open(membuf *m)
+{
+    m->f = open_memstream(&m->buf, &m->len);
+}
 static const char *mb_close(membuf *m)
 {
     fclose(m->f);
@@ -39,7 +42,8 @@ static void test_strings(void)
     /* Escapes, and well-formed UTF-8 (2, 3 and 4 bytes) passed through as it is. */
     ENSURE(strcmp(string_json("a\"b\\c\n\x01", &m), "\"a\\\"b\\\\c\\u000a\\u0001\"") == 0);
     free(m.buf);
-    ENSURE(strcmp(string_json("\xc3\xa9\xe2\x82\xac\xf0\x9f\x9b\xb0", &m), "\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x9b\xb0\"") == 0);
+    ENSURE(strcmp(string_json("\xc3\xa9\xe2\x82\xac\xf0\x9f\x9b\xb0", &m),
+                  "\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x9b\xb0\"") == 0);
     free(m.buf);
     /* Latin-1 e-acute, a truncated sequence, an overlong '/', a surrogate, past U+10FFFF, a
      * stray continuation byte: each offending byte becomes one escaped U+FFFD. */

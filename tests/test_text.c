@@ -21,7 +21,10 @@
 static nt_overlay *g_ov;
 static nt_image g_img;
 
-typedef struct ink { int x0, y0, x1, y1; long sum; } ink;
+typedef struct ink {
+    int x0, y0, x1, y1;
+    long sum;
+} ink;
 
 /* s drawn white on transparent black at (X0, BASE), SIZE px, in the flags' style. */
 static void draw(nt_overlay *ov, const char *s, unsigned flags, nt_image *img)
@@ -84,11 +87,13 @@ static void test_sub_and_superscript(void)
     /* The same glyphs without markup sit on one baseline at one size: the measure can fail. */
     draw(ov, "xx", 0, img);
     ink p = ink_of(img, split, W);
-    ENSURE_MSG(abs(p.y1 - b.y1) <= 1 && abs((p.y1 - p.y0) - bh) <= 1, "plain xx: %d..%d vs %d..%d", p.y0, p.y1, b.y0, b.y1);
+    ENSURE_MSG(abs(p.y1 - b.y1) <= 1 && abs((p.y1 - p.y0) - bh) <= 1, "plain xx: %d..%d vs %d..%d", p.y0, p.y1, b.y0,
+               b.y1);
     /* A superscript's ink starts higher than its base's. */
     draw(ov, "x<sup>x</sup>", NT_OVERLAY_TEXT_MARKUP, img);
     ink u = ink_of(img, split, W);
-    ENSURE_MSG(u.y0 < b.y0 - 0.2 * SIZE && u.y1 - u.y0 < 0.85 * bh, "superscript %d..%d, base %d..%d", u.y0, u.y1, b.y0, b.y1);
+    ENSURE_MSG(u.y0 < b.y0 - 0.2 * SIZE && u.y1 - u.y0 < 0.85 * bh, "superscript %d..%d, base %d..%d", u.y0, u.y1, b.y0,
+               b.y1);
     /* The measure API agrees: the subscript's ink reaches further below the baseline. */
     nt_overlay_text_extents m, q;
     ENSURE_OK(nt_overlay_text_measure(ov, "\xcf\x89<sub>z</sub>", SIZE, NT_OVERLAY_TEXT_MARKUP, &m, &err), &err);
@@ -135,7 +140,10 @@ static void test_not_markup_is_drawn_as_written(void)
         /* Broken UTF-8 is drawn with U+FFFD, never passed on to Pango (which would complain on
          * stderr); a measure still comes back. */
         nt_text_extents e;
-        nt_text_measure(t, "ab\xff\xfe" "cd", 20.0, NT_TEXT_MARKUP, &e);
+        nt_text_measure(t,
+                        "ab\xff\xfe"
+                        "cd",
+                        20.0, NT_TEXT_MARKUP, &e);
         ENSURE(e.width > 0.0);
         nt_text_destroy(t);
     }
@@ -151,9 +159,9 @@ static void test_right_to_left(void)
     nt_image *img = &g_img;
     nt_image ref = { 0 }, wrong = { 0 };
     ENSURE(nt_image_create(&ref, W, H, NULL) == NT_OK && nt_image_create(&wrong, W, H, NULL) == NT_OK);
-    const char *shalom = "\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d";                               /* ש ל ו ם */
-    const char *visual = "\xe2\x80\xad\xd7\x9d\xd7\x95\xd7\x9c\xd7\xa9\xe2\x80\xac";       /* LRO ם ו ל ש PDF */
-    const char *typed = "\xe2\x80\xad\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d\xe2\x80\xac";        /* LRO ש ל ו ם PDF */
+    const char *shalom = "\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d";                         /* ש ל ו ם */
+    const char *visual = "\xe2\x80\xad\xd7\x9d\xd7\x95\xd7\x9c\xd7\xa9\xe2\x80\xac"; /* LRO ם ו ל ש PDF */
+    const char *typed = "\xe2\x80\xad\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d\xe2\x80\xac";  /* LRO ש ל ו ם PDF */
     draw(ov, shalom, 0, img);
     draw(ov, visual, 0, &ref);
     draw(ov, typed, 0, &wrong);
@@ -210,8 +218,8 @@ static void test_combining_marks(void)
     nt_overlay_text_extents phi, dotted;
     ENSURE_OK(nt_overlay_text_measure(ov, "\xcf\x86", SIZE, 0, &phi, &err), &err);
     ENSURE_OK(nt_overlay_text_measure(ov, "\xcf\x86\xcc\x87", SIZE, 0, &dotted, &err), &err);
-    ENSURE_MSG(fabs(dotted.width - phi.width) < 0.5 && dotted.ink.y0 < phi.ink.y0 - 0.05 * SIZE
-               && dotted.ink.x1 <= phi.ink.x1 + 1.0,
+    ENSURE_MSG(fabs(dotted.width - phi.width) < 0.5 && dotted.ink.y0 < phi.ink.y0 - 0.05 * SIZE &&
+                   dotted.ink.x1 <= phi.ink.x1 + 1.0,
                "φ̇ width %.1f ink %.1f..%.1f top %.1f; φ %.1f %.1f..%.1f top %.1f", dotted.width, dotted.ink.x0,
                dotted.ink.x1, dotted.ink.y0, phi.width, phi.ink.x0, phi.ink.x1, phi.ink.y0);
     nt_image_destroy(&pre);
@@ -226,11 +234,11 @@ static void test_logical_extents(void)
     nt_error err = { 0 };
     ENSURE_OK(nt_overlay_text_measure(ov, "x", 20.0, 0, &a, &err), &err);
     ENSURE_OK(nt_overlay_text_measure(ov, "\xc3\x81gy", 20.0, 0, &b, &err), &err);
-    ENSURE_MSG(fabs(a.height - b.height) < 1e-9 && a.height > 20.0 && a.height < 26.0 && a.ascent > 15.0
-               && a.ascent < a.height,
+    ENSURE_MSG(fabs(a.height - b.height) < 1e-9 && a.height > 20.0 && a.height < 26.0 && a.ascent > 15.0 &&
+                   a.ascent < a.height,
                "x %.2f/%.2f, Ágy %.2f/%.2f", a.height, a.ascent, b.height, b.ascent);
-    ENSURE_MSG(b.ink.y0 < a.ink.y0 && b.ink.y1 > a.ink.y1 + 2.0 && b.ink.y0 > -b.ascent - 1.0, "ink %.1f..%.1f vs %.1f..%.1f",
-               b.ink.y0, b.ink.y1, a.ink.y0, a.ink.y1);
+    ENSURE_MSG(b.ink.y0 < a.ink.y0 && b.ink.y1 > a.ink.y1 + 2.0 && b.ink.y0 > -b.ascent - 1.0,
+               "ink %.1f..%.1f vs %.1f..%.1f", b.ink.y0, b.ink.y1, a.ink.y0, a.ink.y1);
     ENSURE_OK(nt_overlay_text_measure(ov, "xx", 20.0, 0, &ab, &err), &err);
     ENSURE_MSG(fabs(ab.width - 2.0 * a.width) < 0.05, "xx %.2f, x %.2f", ab.width, a.width);
     ENSURE(nt_overlay_text_measure(NULL, "x", 20.0, 0, &a, &err) == NT_ERR_INPUT);

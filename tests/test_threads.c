@@ -169,8 +169,14 @@ static void test_parallel(bool render)
     }
 }
 
-static void test_parses(void) { test_parallel(false); }
-static void test_renders(void) { test_parallel(true); }
+static void test_parses(void)
+{
+    test_parallel(false);
+}
+static void test_renders(void)
+{
+    test_parallel(true);
+}
 
 int main(void)
 {

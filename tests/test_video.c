@@ -95,7 +95,8 @@ static bool run_ffprobe(const char *path, probe *p)
              "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
              "stream=codec_name,pix_fmt,width,height,nb_frames,nb_read_frames,r_frame_rate,color_space,"
              "color_range,color_primaries,color_transfer -show_entries format=duration "
-             "-of default=noprint_wrappers=1 '%s'", path);
+             "-of default=noprint_wrappers=1 '%s'",
+             path);
     FILE *f = popen(cmd, "r");
     if (!f)
         return false;
@@ -107,7 +108,9 @@ static bool run_ffprobe(const char *path, probe *p)
             continue;
         *eq = '\0';
         const char *k = line, *v = eq + 1;
-#define STR(name, field) if (!strcmp(k, name)) snprintf(p->field, sizeof p->field, "%s", v)
+#define STR(name, field)                                                                                               \
+    if (!strcmp(k, name))                                                                                              \
+    snprintf(p->field, sizeof p->field, "%s", v)
         STR("codec_name", codec);
         STR("pix_fmt", pix_fmt);
         STR("r_frame_rate", rate);
@@ -116,11 +119,16 @@ static bool run_ffprobe(const char *path, probe *p)
         STR("color_primaries", primaries);
         STR("color_transfer", transfer);
 #undef STR
-        if (!strcmp(k, "width")) p->width = atoi(v);
-        if (!strcmp(k, "height")) p->height = atoi(v);
-        if (!strcmp(k, "nb_frames") && strcmp(v, "N/A")) p->nb_frames = atol(v);
-        if (!strcmp(k, "nb_read_frames")) p->nb_read_frames = atol(v);
-        if (!strcmp(k, "duration")) p->duration = atof(v);
+        if (!strcmp(k, "width"))
+            p->width = atoi(v);
+        if (!strcmp(k, "height"))
+            p->height = atoi(v);
+        if (!strcmp(k, "nb_frames") && strcmp(v, "N/A"))
+            p->nb_frames = atol(v);
+        if (!strcmp(k, "nb_read_frames"))
+            p->nb_read_frames = atol(v);
+        if (!strcmp(k, "duration"))
+            p->duration = atof(v);
     }
     return pclose(f) == 0;
 }
@@ -144,8 +152,10 @@ static void mp4_atoms(const char *path, int *moov, int *mdat)
                 size = size << 8 | h[8 + b];
             header = 16;
         }
-        if (!memcmp(h + 4, "moov", 4)) *moov = i;
-        if (!memcmp(h + 4, "mdat", 4)) *mdat = i;
+        if (!memcmp(h + 4, "moov", 4))
+            *moov = i;
+        if (!memcmp(h + 4, "mdat", 4))
+            *mdat = i;
         if (size == 0 || size < header)
             break;
         if (fseek(f, (long)(size - header), SEEK_CUR) != 0)
@@ -211,8 +221,8 @@ static void check_video(const char *name, int w, int h, const char *codec, const
     ENSURE_NEAR(p.duration, 1.0, 1.0 / FPS);
     if (strcmp(codec, "gif") != 0) {
         ENSURE_MSG(!strcmp(p.rate, "30/1"), "%s: r_frame_rate %s", name, p.rate);
-        ENSURE_MSG(!strcmp(p.color_space, "bt709") && !strcmp(p.primaries, "bt709") &&
-                       !strcmp(p.transfer, "bt709") && !strcmp(p.color_range, "tv"),
+        ENSURE_MSG(!strcmp(p.color_space, "bt709") && !strcmp(p.primaries, "bt709") && !strcmp(p.transfer, "bt709") &&
+                       !strcmp(p.color_range, "tv"),
                    "%s: colour tags %s/%s/%s/%s", name, p.color_space, p.primaries, p.transfer, p.color_range);
     }
     double worst = 0;
@@ -225,8 +235,8 @@ static void check_video(const char *name, int w, int h, const char *codec, const
     double fps = info.fps_den > 0 ? (double)info.fps_num / info.fps_den : 0;
     ENSURE_NEAR(fps, FPS, strcmp(codec, "gif") ? 0.0 : 0.5);
     ENSURE_MSG(!strcmp(info.codec, codec), "%s: reader codec %s", name, info.codec);
-    printf("     %s: %dx%d, %ld frames, %.3f s, worst PSNR %.1f dB\n", name, p.width, p.height,
-           p.nb_read_frames, p.duration, worst);
+    printf("     %s: %dx%d, %ld frames, %.3f s, worst PSNR %.1f dB\n", name, p.width, p.height, p.nb_read_frames,
+           p.duration, worst);
 }
 
 /* H.264 at crf 18: > 30 dB is the brief's bar (visually lossless is ~40+ on smooth content). */

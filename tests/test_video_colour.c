@@ -24,8 +24,8 @@ static nt_error *err = &g_err;
 
 enum { W = 256, H = 128, BAR = 32 };
 
-static const uint8_t bars[8][3] = { { 255, 0, 0 },   { 0, 255, 0 },   { 0, 0, 255 },   { 255, 255, 255 },
-                                    { 0, 0, 0 },     { 0, 255, 255 }, { 255, 0, 255 }, { 255, 255, 0 } };
+static const uint8_t bars[8][3] = { { 255, 0, 0 }, { 0, 255, 0 },   { 0, 0, 255 },   { 255, 255, 255 },
+                                    { 0, 0, 0 },   { 0, 255, 255 }, { 255, 0, 255 }, { 255, 255, 0 } };
 
 /* Rows 0-63: the 8 bars, 32 px each; rows 64-127: red, green, blue, grey ramps, 16 rows each,
  * level = x. */
@@ -133,8 +133,7 @@ static void check_reader(const char *name, const char *path, int w, int h)
     agreement a;
     if (!reader_vs_ffmpeg(path, w, h, &a))
         return;
-    printf("  %s: reader vs ffmpeg: flat max %d, frame max %d, PSNR %.2f dB\n", name, a.flat_max, a.frame_max,
-           a.psnr);
+    printf("  %s: reader vs ffmpeg: flat max %d, frame max %d, PSNR %.2f dB\n", name, a.flat_max, a.frame_max, a.psnr);
     ENSURE_MSG(a.flat_max <= 4, "%s: flat patches differ by %d levels", name, a.flat_max);
     ENSURE_MSG(a.psnr > 45, "%s: PSNR %.2f dB against ffmpeg's decode (max %d)", name, a.psnr, a.frame_max);
 }
@@ -179,8 +178,8 @@ static void test_reader_matches_ffmpeg_on_ffmpeg_clips(void)
              fs_at("untagged444.mp4"));
     ENSURE(shell(cmd));
     check_reader("ffmpeg untagged yuv444p", fs_at("untagged444.mp4"), W, H);
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuvj420p '%s'", fs_at("src.png"),
-             fs_at("full420.mp4"));
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -c:v libx264 -crf 10 -pix_fmt yuvj420p '%s'",
+             fs_at("src.png"), fs_at("full420.mp4"));
     ENSURE(shell(cmd));
     check_reader("ffmpeg yuvj420p", fs_at("full420.mp4"), W, H);
     nt_image_destroy(&src);
@@ -216,7 +215,8 @@ static void test_writer_matches_ffmpeg_conversion(void)
     static uint8_t nut[NYUV], ff_exact[NYUV], ff_default[NYUV];
     static bool flat[NYUV];
     char cmd[2048];
-    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt yuv420p -", fs_at("lossless.mp4"));
+    snprintf(cmd, sizeof cmd, "ffmpeg -v error -i '%s' -frames:v 1 -f rawvideo -pix_fmt yuv420p -",
+             fs_at("lossless.mp4"));
     ENSURE_MSG(read_command(cmd, nut, sizeof nut), "no yuv420p frame from %s", fs_at("lossless.mp4"));
     snprintf(cmd, sizeof cmd,
              "ffmpeg -v error -i '%s' -vf scale=out_color_matrix=bt709:out_range=tv:flags=bilinear+accurate_rnd "
@@ -232,8 +232,8 @@ static void test_writer_matches_ffmpeg_conversion(void)
         for (int cy = 0; cy < H / 2; cy++)
             for (int cx = 0; cx < W / 2; cx++) {
                 int x = 2 * cx, y = 2 * cy;
-                flat[NY + plane * NC + cy * (W / 2) + cx] =
-                    y >= 4 && y < H / 2 - 4 && x % BAR >= 4 && x % BAR < BAR - 4;
+                flat[NY + plane * NC + cy * (W / 2) + cx] = y >= 4 && y < H / 2 - 4 && x % BAR >= 4 &&
+                                                            x % BAR < BAR - 4;
             }
     int exact_y = max_abs_diff(nut, ff_exact, NY, NULL);
     int exact_c = max_abs_diff(nut + NY, ff_exact + NY, 2 * NC, NULL);

@@ -62,7 +62,7 @@ static long double_c(const uint8_t *rgba, size_t stride, int w, int h, int i, in
         int row = 2 * j + dy[k];
         row = row < 0 ? 0 : row > h - 1 ? h - 1 : row;
         for (int dx = 0; dx < 2; dx++) {
-            int col = 2 * i + dx < w ? 2 * i + dx : w - 1;  /* an odd width's last column repeated */
+            int col = 2 * i + dx < w ? 2 * i + dx : w - 1; /* an odd width's last column repeated */
             for (int ch = 0; ch < 3; ch++)
                 c[ch] += 0.5 * wt[k] * rgba[(size_t)row * stride + 4 * (size_t)col + (size_t)ch];
         }
@@ -74,11 +74,12 @@ static long double_c(const uint8_t *rgba, size_t stride, int w, int h, int i, in
 
 static void test_random_frames(void)
 {
-    static const int sizes[][2] = { { 2, 2 }, { 16, 8 }, { 66, 34 }, { 1280, 12 }, { 1282, 720 }, { 65, 47 }, { 1281, 9 }, { 1, 1 } };
+    static const int sizes[][2] = { { 2, 2 },      { 16, 8 },  { 66, 34 },  { 1280, 12 },
+                                    { 1282, 720 }, { 65, 47 }, { 1281, 9 }, { 1, 1 } };
     srand(21);
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
         int w = sizes[s][0], h = sizes[s][1];
-        size_t stride = (size_t)w * 4 + 12;  /* rows padded, as a caller's may be */
+        size_t stride = (size_t)w * 4 + 12; /* rows padded, as a caller's may be */
         uint8_t *rgba = malloc(stride * (size_t)h);
         for (size_t i = 0; i < stride * (size_t)h; i++)
             rgba[i] = (uint8_t)(rand() >> 7);
@@ -88,7 +89,8 @@ static void test_random_frames(void)
         long worst = 0, off = 0, n = 0;
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) {
-                long d = labs(f.p[0][(size_t)y * (size_t)f.ls[0] + (size_t)x] - double_y(rgba + (size_t)y * stride + 4 * (size_t)x));
+                long d = labs(f.p[0][(size_t)y * (size_t)f.ls[0] + (size_t)x] -
+                              double_y(rgba + (size_t)y * stride + 4 * (size_t)x));
                 worst = d > worst ? d : worst;
                 off += d != 0;
                 n++;
@@ -117,15 +119,15 @@ static void test_flat_colours(void)
         uint8_t rgb[3];
         int y, cb, cr;
     } want[] = {
-        { { 0, 0, 0 }, 16, 128, 128 },    { { 255, 255, 255 }, 235, 128, 128 }, { { 255, 0, 0 }, 63, 102, 240 },
-        { { 0, 255, 0 }, 173, 42, 26 },   { { 0, 0, 255 }, 32, 240, 118 },     { { 20, 20, 20 }, 33, 128, 128 },
+        { { 0, 0, 0 }, 16, 128, 128 },  { { 255, 255, 255 }, 235, 128, 128 }, { { 255, 0, 0 }, 63, 102, 240 },
+        { { 0, 255, 0 }, 173, 42, 26 }, { { 0, 0, 255 }, 32, 240, 118 },      { { 20, 20, 20 }, 33, 128, 128 },
     };
     enum { W = 8, H = 6 };
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
         uint8_t rgba[W * H * 4];
         for (int i = 0; i < W * H; i++) {
             memcpy(rgba + 4 * i, want[k].rgb, 3);
-            rgba[4 * i + 3] = (uint8_t)(k * 40);  /* alpha plays no part */
+            rgba[4 * i + 3] = (uint8_t)(k * 40); /* alpha plays no part */
         }
         yuv f;
         yuv_alloc(&f, W, H);

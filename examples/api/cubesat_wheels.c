@@ -14,20 +14,20 @@ int main(void)
     /* The physics alone: no file, no parse record, no view. Each part starts from its
      * _def_default() value; designated initialisers name what differs. */
     nt_physics_def p = nt_physics_def_default();
-    p.duration = 60.0;                                              /* s */
+    p.duration = 60.0; /* s */
     p.body = (nt_body_def){
         .shape = NT_SHAPE_BOX,
-        .size = { 0.1, 0.1, 0.3 },                                  /* m, drawn size */
-        .mass = 3.2,                                                /* kg */
+        .size = { 0.1, 0.1, 0.3 }, /* m, drawn size */
+        .mass = 3.2,               /* kg */
         .has_inertia = true,
-        .inertia = nt_mat3_diag(0.027, 0.03, 0.01),                 /* kg m^2, the paper's hull */
+        .inertia = nt_mat3_diag(0.027, 0.03, 0.01), /* kg m^2, the paper's hull */
     };
-    p.initial.omega = nt_vec3_make(0.01, -0.02, 0.03);              /* rad/s */
+    p.initial.omega = nt_vec3_make(0.01, -0.02, 0.03); /* rad/s */
     for (int k = 0; k < 3; k++) {
-        nt_wheel_def w = nt_wheel_def_default(); /* 0.119 kg, axial 1.67e-4, transverse 1e-4 kg m^2 */
-        w.axis = nt_vec3_make(k == 0, k == 1, k == 2);              /* along the principal axes */
-        w.position = nt_vec3_scale(w.axis, 0.03);                   /* m */
-        w.speed = 5000.0 * 2.0 * NT_PI / 60.0;                      /* rad/s */
+        nt_wheel_def w = nt_wheel_def_default();       /* 0.119 kg, axial 1.67e-4, transverse 1e-4 kg m^2 */
+        w.axis = nt_vec3_make(k == 0, k == 1, k == 2); /* along the principal axes */
+        w.position = nt_vec3_scale(w.axis, 0.03);      /* m */
+        w.speed = 5000.0 * 2.0 * NT_PI / 60.0;         /* rad/s */
         p.wheels[p.wheel_count++] = w;
     }
     nt_error err = { 0 };

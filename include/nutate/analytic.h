@@ -25,9 +25,9 @@ extern "C" {
 /* ---- Torque-free axisymmetric body (analytic_axisym.c) ------------------------------------ */
 
 typedef enum nt_precession {
-    NT_PRECESSION_NONE,       /* axial = transverse (within 1e-9 relative): omega stays put */
-    NT_PRECESSION_DIRECT,     /* axial < transverse (prolate) */
-    NT_PRECESSION_RETROGRADE  /* axial > transverse (oblate) */
+    NT_PRECESSION_NONE,      /* axial = transverse (within 1e-9 relative): omega stays put */
+    NT_PRECESSION_DIRECT,    /* axial < transverse (prolate) */
+    NT_PRECESSION_RETROGRADE /* axial > transverse (oblate) */
 } nt_precession;
 
 /* "none", "direct", "retrograde". */
@@ -45,15 +45,15 @@ NT_API double nt_shape_critical_aspect(nt_shape shape);
 
 /* The motion of a torque-free body with A = B (transverse), C (axial, body z). */
 typedef struct nt_axisym_motion {
-    double spin;             /* n = omega_z, rad/s (constant) */
-    double omega_t;          /* |(omega_x, omega_y)|, rad/s (constant) */
-    double body_rate;        /* lambda = (C - A)/A n, rad/s: omega_x + i omega_y turns at it */
-    double h;                /* |h|, N m s */
-    double precession_rate;  /* phi' = |h|/A, rad/s: e_z circles h at it (inertial) */
-    double nutation;         /* theta, rad in [0, pi]: angle h to e_z, tan theta = A omega_t/(C n) */
-    double gamma;            /* rad in [0, pi]: angle omega to e_z, tan gamma = omega_t / n */
-    double body_cone;        /* half-angle of the body cone (omega about e_z) = gamma, rad */
-    double space_cone;       /* half-angle of the space cone (omega about h) = |gamma - theta|, rad */
+    double spin;            /* n = omega_z, rad/s (constant) */
+    double omega_t;         /* |(omega_x, omega_y)|, rad/s (constant) */
+    double body_rate;       /* lambda = (C - A)/A n, rad/s: omega_x + i omega_y turns at it */
+    double h;               /* |h|, N m s */
+    double precession_rate; /* phi' = |h|/A, rad/s: e_z circles h at it (inertial) */
+    double nutation;        /* theta, rad in [0, pi]: angle h to e_z, tan theta = A omega_t/(C n) */
+    double gamma;           /* rad in [0, pi]: angle omega to e_z, tan gamma = omega_t / n */
+    double body_cone;       /* half-angle of the body cone (omega about e_z) = gamma, rad */
+    double space_cone;      /* half-angle of the space cone (omega about h) = |gamma - theta|, rad */
     nt_precession type;
 } nt_axisym_motion;
 
@@ -68,24 +68,24 @@ NT_API void nt_axisym_analyze(double a, double c, nt_vec3 omega, nt_axisym_motio
 NT_API nt_vec3 nt_spin_axis(const nt_mass_props *mp, nt_vec3 omega, int *index);
 
 typedef struct nt_spin_analysis {
-    nt_vec3 axis;               /* unit spin axis, body frame (nt_spin_axis) */
-    int axis_index;             /* 0..2: which principal moment (ascending) is axial */
-    double axial_inertia;       /* C, kg m^2 */
-    double transverse_inertia;  /* A, kg m^2: the mean of the other two principal moments */
-    bool transverse_equal;      /* the other two are equal within 1e-9 relative; when false, A
+    nt_vec3 axis;              /* unit spin axis, body frame (nt_spin_axis) */
+    int axis_index;            /* 0..2: which principal moment (ascending) is axial */
+    double axial_inertia;      /* C, kg m^2 */
+    double transverse_inertia; /* A, kg m^2: the mean of the other two principal moments */
+    bool transverse_equal;     /* the other two are equal within 1e-9 relative; when false, A
                                  * is only their mean and the rates below approximate */
-    double ratio;               /* C / A */
+    double ratio;              /* C / A */
     nt_precession precession;
-    double spin;                /* n = omega . axis, rad/s */
-    double omega_t;             /* |omega - n axis|, rad/s */
-    nt_vec3 h;                  /* N m s, body frame: I omega + wheels' relative momentum */
-    double h_norm;              /* |h|, N m s */
-    double energy;              /* J, 1/2 omega^T I omega (hull and rigidly-carried parts) */
-    double nutation;            /* rad: angle between h and the spin axis */
-    double omega_angle;         /* rad: angle between omega and the spin axis */
-    double body_rate;           /* rad/s: ((C - A) n + h_w . axis) / A, omega about the axis,
+    double spin;          /* n = omega . axis, rad/s */
+    double omega_t;       /* |omega - n axis|, rad/s */
+    nt_vec3 h;            /* N m s, body frame: I omega + wheels' relative momentum */
+    double h_norm;        /* |h|, N m s */
+    double energy;        /* J, 1/2 omega^T I omega (hull and rigidly-carried parts) */
+    double nutation;      /* rad: angle between h and the spin axis */
+    double omega_angle;   /* rad: angle between omega and the spin axis */
+    double body_rate;     /* rad/s: ((C - A) n + h_w . axis) / A, omega about the axis,
                                  * body frame; h_w . axis = 0 for a rigid body */
-    double inertial_rate;       /* rad/s: |h| / A, the spin axis about h */
+    double inertial_rate; /* rad/s: |h| / A, the spin axis about h */
 } nt_spin_analysis;
 
 /* mp: the whole system's mass properties; omega: rad/s, body frame; h_wheels: N m s, body
@@ -111,33 +111,32 @@ NT_API const char *nt_polhode_kind_name(nt_polhode_kind k); /* "minor", "major",
  *   omega_a = s_a amp_a cn(u), omega_2 = s_2 amp_2 sn(u), omega_c = s_c amp_c dn(u),
  *   u = rate t + u0, (a, c) = (1, 3) for MAJOR, (3, 1) for MINOR (I1 and I3 swapped). */
 typedef struct nt_elliptic_motion {
-    double moments[3];      /* I1 <= I2 <= I3, kg m^2 */
-    nt_mat3 axes;           /* rows: principal axes in the body frame (identity from invariants) */
-    double h2;              /* h^2, N^2 m^2 s^2 */
-    double two_t;           /* 2T, J */
+    double moments[3]; /* I1 <= I2 <= I3, kg m^2 */
+    nt_mat3 axes;      /* rows: principal axes in the body frame (identity from invariants) */
+    double h2;         /* h^2, N^2 m^2 s^2 */
+    double two_t;      /* 2T, J */
     nt_polhode_kind kind;
-    int cn_axis, dn_axis;   /* 0-based principal indices (a and c above); sn is axis index 1 */
-    double k2;              /* parameter m = k^2 of the Jacobi functions, in [0, 1] */
-    double quarter;         /* K(k^2), the complete elliptic integral of the first kind */
-    double rate;            /* rad/s of the argument u */
-    double u0;              /* u at t = 0 */
-    double amp[3];          /* rad/s, per principal axis */
-    double sign[3];         /* +1 or -1, per principal axis; product +1 */
-    double period;          /* s: 4 K / rate, the period of omega(t); INFINITY at the separatrix,
+    int cn_axis, dn_axis; /* 0-based principal indices (a and c above); sn is axis index 1 */
+    double k2;            /* parameter m = k^2 of the Jacobi functions, in [0, 1] */
+    double quarter;       /* K(k^2), the complete elliptic integral of the first kind */
+    double rate;          /* rad/s of the argument u */
+    double u0;            /* u at t = 0 */
+    double amp[3];        /* rad/s, per principal axis */
+    double sign[3];       /* +1 or -1, per principal axis; product +1 */
+    double period;        /* s: 4 K / rate, the period of omega(t); INFINITY at the separatrix,
                              * 0 for steady motion */
-    nt_vec3 omega0;         /* rad/s, principal axes, the initial omega (steady motion) */
+    nt_vec3 omega0;       /* rad/s, principal axes, the initial omega (steady motion) */
 } nt_elliptic_motion;
 
 /* From the moments (kg m^2, any order; sorted ascending) and the invariants h^2 and 2T, with
  * u0 = 0 (omega_2 = 0, omega_a > 0 at t = 0). Errors (NT_ERR_INPUT): moments not positive, or
  * invariants outside 2T I1 <= h^2 <= 2T I3. */
-NT_API nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
-                                             nt_elliptic_motion *dest, nt_error *err);
+NT_API nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t, nt_elliptic_motion *dest,
+                                             nt_error *err);
 
 /* From a body inertia tensor (kg m^2, body frame) and the initial omega (rad/s, body frame):
  * the solution through that state. */
-NT_API nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest,
-                                        nt_error *err);
+NT_API nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_motion *dest, nt_error *err);
 
 /* omega(t), rad/s, principal axes / body frame; t in s. */
 NT_API nt_vec3 nt_elliptic_omega(const nt_elliptic_motion *m, double t);
@@ -153,15 +152,15 @@ NT_API nt_result nt_elliptic_polhode(const nt_elliptic_motion *m, int count, nt_
  * rotation about h (Euler 3-1-3 about h: phi' = |h| (I1 w1^2 + I2 w2^2)/(I1^2 w1^2 + I2^2 w2^2),
  * L&L §37), integrated by Simpson's rule on `substeps` (>= 2, even) intervals per dt.
  * Optionally returns the attitudes (body to inertial) in `attitudes` (may be NULL). */
-NT_API nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count,
-                                        int substeps, nt_vec3 *points, nt_quat *attitudes, nt_error *err);
+NT_API nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count, int substeps,
+                                        nt_vec3 *points, nt_quat *attitudes, nt_error *err);
 
 /* ---- Gravity gradient, linear theory about LVLH (analytic_gg.c) --------------------------- */
 
 typedef enum nt_gg_region {
     NT_GG_UNSTABLE,
-    NT_GG_LAGRANGE,    /* k1 > k3 > 0, all four roll-yaw conditions */
-    NT_GG_DEBRA_DELP   /* k1, k3 < 0, all four roll-yaw conditions */
+    NT_GG_LAGRANGE,  /* k1 > k3 > 0, all four roll-yaw conditions */
+    NT_GG_DEBRA_DELP /* k1, k3 < 0, all four roll-yaw conditions */
 } nt_gg_region;
 
 NT_API const char *nt_gg_region_name(nt_gg_region r); /* "unstable", "lagrange", "debra-delp" */
@@ -181,15 +180,15 @@ typedef struct nt_gg_conditions {
 NT_API nt_gg_region nt_gg_classify(double k1, double k3, nt_gg_conditions *cond);
 
 typedef struct nt_gg_analysis {
-    nt_mat3 inertia_lvlh;   /* kg m^2, the system inertia in LVLH axes (1 along-track, 2 negative
+    nt_mat3 inertia_lvlh; /* kg m^2, the system inertia in LVLH axes (1 along-track, 2 negative
                              * orbit normal, 3 nadir) for the body at the given attitude */
-    nt_vec3 moments;        /* kg m^2, its diagonal: I1, I2, I3 about the LVLH axes */
-    double misalignment;    /* largest |product of inertia| / largest moment: 0 when the body's
+    nt_vec3 moments;      /* kg m^2, its diagonal: I1, I2, I3 about the LVLH axes */
+    double misalignment;  /* largest |product of inertia| / largest moment: 0 when the body's
                              * principal axes lie along LVLH, as the linear theory assumes */
-    double k1, k3;          /* (I2 - I3)/I1, (I2 - I1)/I3 */
-    bool pitch_stable;      /* I1 > I3 */
+    double k1, k3;        /* (I2 - I3)/I1, (I2 - I1)/I3 */
+    bool pitch_stable;    /* I1 > I3 */
     nt_gg_conditions cond;
-    bool roll_yaw_stable;   /* all four conditions */
+    bool roll_yaw_stable; /* all four conditions */
     nt_gg_region region;
     double orbital_rate;    /* rad/s: sqrt(mu / r^3) circular; sqrt(mu / a^3), the mean motion,
                              * a = r_p / (1 - e), for an elliptic orbit (the linear theory is for
@@ -201,8 +200,7 @@ typedef struct nt_gg_analysis {
 
 /* inertia: kg m^2, body frame; body_to_lvlh: the attitude of the body relative to LVLH
  * (identity: body axes 1, 2, 3 along LVLH's); orbit: its radius, eccentricity and mu. */
-NT_API void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit,
-                          nt_gg_analysis *dest);
+NT_API void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *orbit, nt_gg_analysis *dest);
 
 /* ---- Reaction-wheel imbalance jitter (analytic_jitter.c) ---------------------------------- */
 
@@ -214,53 +212,53 @@ NT_API bool nt_physics_has_imbalance(const nt_physics_def *p);
  * forced at its rate: omega_k(t) = omega_re cos(theta_k(t)) - omega_im sin(theta_k(t)), the same
  * for the attitude, theta_k the wheel angle (phase at t = 0). Amplitudes are per body axis. */
 typedef struct nt_jitter_part {
-    nt_vec3 omega_re, omega_im;        /* rad/s, body axes */
-    nt_vec3 attitude_re, attitude_im;  /* rad: small rotation vector from the nominal attitude */
-    nt_vec3 omega_amplitude;           /* rad/s: |omega_re + i omega_im| per axis */
-    nt_vec3 attitude_amplitude;        /* rad, likewise */
+    nt_vec3 omega_re, omega_im;       /* rad/s, body axes */
+    nt_vec3 attitude_re, attitude_im; /* rad: small rotation vector from the nominal attitude */
+    nt_vec3 omega_amplitude;          /* rad/s: |omega_re + i omega_im| per axis */
+    nt_vec3 attitude_amplitude;       /* rad, likewise */
 } nt_jitter_part;
 
 typedef struct nt_jitter_wheel {
-    double rate;                       /* rad/s, the forcing frequency (signed wheel speed) */
-    nt_jitter_part stat;               /* from the static imbalance alone */
-    nt_jitter_part dyn;                /* from the dynamic imbalance alone */
-    nt_jitter_part total;              /* both (they share the frequency: phasors add) */
-    nt_jitter_part second;             /* linear response only: both imbalances' response at
+    double rate;           /* rad/s, the forcing frequency (signed wheel speed) */
+    nt_jitter_part stat;   /* from the static imbalance alone */
+    nt_jitter_part dyn;    /* from the dynamic imbalance alone */
+    nt_jitter_part total;  /* both (they share the frequency: phasors add) */
+    nt_jitter_part second; /* linear response only: both imbalances' response at
                                         * twice the rate, omega(t) = Re[(re + i im) e^{2 i theta}]
                                         * (second order in the imbalance; zero in the closed form) */
 } nt_jitter_wheel;
 
 typedef enum nt_jitter_method {
-    NT_JITTER_CLOSED_FORM,             /* the paper's closed forms (analytic_jitter.c) */
-    NT_JITTER_LINEAR_RESPONSE          /* the model's closed loop linearised (linear_response.c) */
+    NT_JITTER_CLOSED_FORM,    /* the paper's closed forms (analytic_jitter.c) */
+    NT_JITTER_LINEAR_RESPONSE /* the model's closed loop linearised (linear_response.c) */
 } nt_jitter_method;
 
 /* "closed_form", "linear_response". */
 NT_API const char *nt_jitter_method_name(nt_jitter_method m);
 
 typedef struct nt_jitter_estimate {
-    bool present;                      /* a wheel has an imbalance (else the rest is zero) */
-    bool controlled;                   /* linearised under the Lyapunov law (else a free hull) */
+    bool present;    /* a wheel has an imbalance (else the rest is zero) */
+    bool controlled; /* linearised under the Lyapunov law (else a free hull) */
     nt_jitter_method method;
-    bool lvlh;                         /* the law holds the target relative to LVLH */
-    nt_vec3 omega_amplitude;           /* rad/s per body axis: sum over wheels of their totals
+    bool lvlh;                  /* the law holds the target relative to LVLH */
+    nt_vec3 omega_amplitude;    /* rad/s per body axis: sum over wheels of their totals
                                         * (wheels at different rates drift in phase: the bound) */
-    nt_vec3 attitude_amplitude;        /* rad per body axis, likewise */
-    nt_vec3 omega_phasor;              /* rad/s per body axis: the phasor total at the wheels'
+    nt_vec3 attitude_amplitude; /* rad per body axis, likewise */
+    nt_vec3 omega_phasor;       /* rad/s per body axis: the phasor total at the wheels'
                                         * actual speeds and phases, the largest |sum_k omega_k(t)|
                                         * over the run (exact for wheels at one rate; else sampled
                                         * at 64 points a revolution of the fastest: within 0.12 %) */
-    nt_vec3 attitude_phasor;           /* rad per body axis, likewise */
+    nt_vec3 attitude_phasor;    /* rad per body axis, likewise */
     int wheel_count;
     nt_jitter_wheel wheels[NT_MAX_WHEELS];
-    double step;                       /* s, the integrator step the fastest imbalanced wheel
+    double step;               /* s, the integrator step the fastest imbalanced wheel
                                         * needs at the model's default tolerance (0: none) */
-    double fastest_rpm;                /* rpm of that wheel */
-    nt_vec3 mean_acceleration;         /* rad/s² body (linear response only): the second-order
+    double fastest_rpm;        /* rpm of that wheel */
+    nt_vec3 mean_acceleration; /* rad/s² body (linear response only): the second-order
                                         * mean of the angular acceleration over the first-order
                                         * motion of every wheel together, where the imbalanced
                                         * wheels turn at one |rate| (else zero) */
-    nt_vec3 mean_offset;               /* rad body: the attitude offset the controller settles at
+    nt_vec3 mean_offset;       /* rad body: the attitude offset the controller settles at
                                         * under that mean while the wheels' phases stay locked
                                         * (zero without an attitude loop) */
 } nt_jitter_estimate;
@@ -307,19 +305,19 @@ NT_API nt_vec3 nt_jitter_omega_error_at(const nt_physics_def *p, const nt_sample
  * c2 tau², tau the time scaled to [-1, 1]) and the first harmonic at each wheel rate (imbalanced
  * wheels whose |rate| differs by less than one turn over the samples share one). */
 typedef struct nt_jitter_fit {
-    nt_vec3 omega_harmonic;            /* rad/s per body axis: the largest |fitted harmonics' sum|
+    nt_vec3 omega_harmonic;        /* rad/s per body axis: the largest |fitted harmonics' sum|
                                         * over the samples (one rate: the modulus) */
-    nt_vec3 attitude_harmonic;         /* rad per body axis, likewise */
-    nt_vec3 omega_slow;                /* rad/s per body axis: half the range of the slow part over
+    nt_vec3 attitude_harmonic;     /* rad per body axis, likewise */
+    nt_vec3 omega_slow;            /* rad/s per body axis: half the range of the slow part over
                                         * the samples (settling, second-order drift) */
-    nt_vec3 attitude_slow;             /* rad per body axis, likewise */
-    nt_vec3 est_omega_harmonic;        /* rad/s per body axis: the estimate (both harmonics)
+    nt_vec3 attitude_slow;         /* rad per body axis, likewise */
+    nt_vec3 est_omega_harmonic;    /* rad/s per body axis: the estimate (both harmonics)
                                         * evaluated at the samples' wheel angles, fitted alike */
-    nt_vec3 est_attitude_harmonic;     /* rad per body axis, likewise */
-    nt_vec3 attitude_acceleration;     /* rad/s² per body axis: the slow part's curvature 2 c2 /
+    nt_vec3 est_attitude_harmonic; /* rad per body axis, likewise */
+    nt_vec3 attitude_acceleration; /* rad/s² per body axis: the slow part's curvature 2 c2 /
                                         * (half the window)², its mean angular acceleration;
                                         * compare with nt_jitter_estimate.mean_acceleration */
-    int frequencies;                   /* the wheel rates fitted (0: no imbalanced wheel turns a
+    int frequencies;               /* the wheel rates fitted (0: no imbalanced wheel turns a
                                         * whole turn over the samples; the harmonics are zero) */
 } nt_jitter_fit;
 
@@ -327,8 +325,7 @@ typedef struct nt_jitter_fit {
  * est (nt_jitter_linear_response of p) evaluated at their wheel angles. Errors: NT_ERR_INPUT for
  * NULL arguments, too few samples, or a singular fit. */
 NT_API nt_result nt_jitter_fit_harmonics(const nt_physics_def *p, const nt_jitter_estimate *est,
-                                         const nt_sample *samples, int count, nt_jitter_fit *dest,
-                                         nt_error *err);
+                                         const nt_sample *samples, int count, nt_jitter_fit *dest, nt_error *err);
 
 /* The worst relative difference |measured - estimate| / estimate over the body axes whose
  * estimate is at least 1 % of the largest (0 when the estimate is zero). */

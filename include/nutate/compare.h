@@ -46,27 +46,27 @@ typedef struct nt_compare_def {
 NT_API nt_compare_def nt_compare_def_default(void);
 
 typedef struct nt_compare_metrics {
-    int width, height;        /* px */
-    int max_diff;             /* 0-255, R G B A */
-    long long bad_pixels;     /* pixels */
-    double bad_fraction;      /* bad_pixels / (width * height), 0-1 */
-    long long aa_pixels;      /* pixels over the threshold excused as antialiasing (antialias only) */
-    double mse;               /* (0-255)^2, over R G B samples */
-    double rmse;              /* 0-255 */
-    double psnr;              /* dB; +INFINITY when mse == 0 */
-    double ssim;              /* -1..1, 1 when identical */
+    int width, height;    /* px */
+    int max_diff;         /* 0-255, R G B A */
+    long long bad_pixels; /* pixels */
+    double bad_fraction;  /* bad_pixels / (width * height), 0-1 */
+    long long aa_pixels;  /* pixels over the threshold excused as antialiasing (antialias only) */
+    double mse;           /* (0-255)^2, over R G B samples */
+    double rmse;          /* 0-255 */
+    double psnr;          /* dB; +INFINITY when mse == 0 */
+    double ssim;          /* -1..1, 1 when identical */
 } nt_compare_metrics;
 
 /* Compares two images of the same size. Different sizes are NT_ERR_INPUT naming both. */
-NT_API nt_result nt_compare_images(const nt_image *expected, const nt_image *actual,
-                                   const nt_compare_def *def, nt_compare_metrics *out, nt_error *err);
+NT_API nt_result nt_compare_images(const nt_image *expected, const nt_image *actual, const nt_compare_def *def,
+                                   nt_compare_metrics *out, nt_error *err);
 
 /* The difference image: a faded grey copy of `expected` with every differing pixel painted by a
  * heat map of its largest channel difference (pale yellow for 1, orange, red at 64 and above,
  * dark red at 255); pixels excused as antialiasing (with def->antialias) are painted cyan.
  * `dest` is allocated here (free it with nt_image_destroy). */
-NT_API nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual,
-                                       const nt_compare_def *def, nt_image *dest, nt_error *err);
+NT_API nt_result nt_compare_diff_image(const nt_image *expected, const nt_image *actual, const nt_compare_def *def,
+                                       nt_image *dest, nt_error *err);
 
 /* PSNR in dB for a mean squared error on 0-255 samples; +INFINITY for mse <= 0. */
 NT_API double nt_compare_psnr_from_mse(double mse);
@@ -74,12 +74,17 @@ NT_API double nt_compare_psnr_from_mse(double mse);
 /* Thresholds. A field that is not enabled is not checked. With none enabled the images must be
  * identical (max_diff 0): nt_compare_limits_default(). */
 typedef struct nt_compare_limits {
-    bool has_max_diff;       int max_diff;            /* 0-255 */
-    bool has_max_bad;        double max_bad;          /* pixels, or a fraction 0-1 when bad_is_fraction */
+    bool has_max_diff;
+    int max_diff; /* 0-255 */
+    bool has_max_bad;
+    double max_bad; /* pixels, or a fraction 0-1 when bad_is_fraction */
     bool bad_is_fraction;
-    bool has_max_rmse;       double max_rmse;         /* 0-255 */
-    bool has_min_psnr;       double min_psnr;         /* dB */
-    bool has_min_ssim;       double min_ssim;         /* -1..1 */
+    bool has_max_rmse;
+    double max_rmse; /* 0-255 */
+    bool has_min_psnr;
+    double min_psnr; /* dB */
+    bool has_min_ssim;
+    double min_ssim; /* -1..1 */
 } nt_compare_limits;
 
 NT_API nt_compare_limits nt_compare_limits_default(void);
@@ -97,8 +102,8 @@ NT_API nt_compare_verdict nt_compare_judge(const nt_compare_metrics *m, const nt
 
 /* SSIM alone on two luma planes (row-major, `width` floats a row, values 0-255): exposed for the
  * tests and for callers that already have luma. */
-NT_API nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height,
-                                      double *ssim, nt_error *err);
+NT_API nt_result nt_compare_ssim_luma(const float *a, const float *b, int width, int height, double *ssim,
+                                      nt_error *err);
 
 /* BT.601 luma (0.299 R + 0.587 G + 0.114 B) of every pixel of `img` into `dest` (width*height
  * floats), on the sRGB-encoded values as MATLAB's rgb2gray. */
@@ -109,16 +114,16 @@ NT_API void nt_compare_luma(const nt_image *img, float *dest);
  * nt_compare_judge(&v.worst, ...): worst.max_diff, bad_pixels, bad_fraction and rmse are the
  * largest over the frames, worst.psnr and worst.ssim the smallest. */
 typedef struct nt_compare_video_metrics {
-    nt_compare_metrics worst;      /* see above */
-    long long frames_expected;     /* frames decoded from each file */
+    nt_compare_metrics worst;  /* see above */
+    long long frames_expected; /* frames decoded from each file */
     long long frames_actual;
-    long long frames;              /* compared: the common prefix */
-    double psnr_mean;              /* dB: from the MSE averaged over the frames (as FFmpeg's
+    long long frames;         /* compared: the common prefix */
+    double psnr_mean;         /* dB: from the MSE averaged over the frames (as FFmpeg's
                                       psnr "average"), +INFINITY when every frame is identical */
-    double ssim_mean;              /* mean of the per-frame SSIM */
-    long long max_diff_frame;      /* 0-based index of the frame of worst.max_diff, -1 if none */
-    long long psnr_frame;          /* frame of the lowest PSNR (the worst one) */
-    long long ssim_frame;          /* frame of the lowest SSIM */
+    double ssim_mean;         /* mean of the per-frame SSIM */
+    long long max_diff_frame; /* 0-based index of the frame of worst.max_diff, -1 if none */
+    long long psnr_frame;     /* frame of the lowest PSNR (the worst one) */
+    long long ssim_frame;     /* frame of the lowest SSIM */
 } nt_compare_video_metrics;
 
 /* Reads both videos to the end. Frames of different sizes (either between the files or within
@@ -127,8 +132,8 @@ typedef struct nt_compare_video_metrics {
  * are not NULL they receive copies of the frame pair with the lowest PSNR (for a diff image;
  * free them with nt_image_destroy). */
 NT_API nt_result nt_compare_videos(const char *expected, const char *actual, const nt_compare_def *def,
-                                   nt_compare_video_metrics *out, nt_image *worst_expected,
-                                   nt_image *worst_actual, nt_error *err);
+                                   nt_compare_video_metrics *out, nt_image *worst_expected, nt_image *worst_actual,
+                                   nt_error *err);
 
 #ifdef __cplusplus
 }

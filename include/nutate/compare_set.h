@@ -22,11 +22,11 @@ extern "C" {
 /* What became of one pair. */
 typedef enum nt_compare_status {
     NT_PAIR_PASS = 0,
-    NT_PAIR_FAIL,       /* beyond a threshold, or videos of different frame counts */
-    NT_PAIR_MISSING,    /* a baseline with no actual file (the renderer did not produce it) */
-    NT_PAIR_EXTRA,      /* an actual file with no baseline */
-    NT_PAIR_MISMATCH,   /* different sizes, or an image against a video */
-    NT_PAIR_UNREADABLE  /* a file cannot be opened or decoded */
+    NT_PAIR_FAIL,      /* beyond a threshold, or videos of different frame counts */
+    NT_PAIR_MISSING,   /* a baseline with no actual file (the renderer did not produce it) */
+    NT_PAIR_EXTRA,     /* an actual file with no baseline */
+    NT_PAIR_MISMATCH,  /* different sizes, or an image against a video */
+    NT_PAIR_UNREADABLE /* a file cannot be opened or decoded */
 } nt_compare_status;
 
 /* "pass", "fail", "missing", "extra", "mismatch", "unreadable". */
@@ -36,38 +36,38 @@ NT_API const char *nt_compare_status_name(nt_compare_status s);
 
 /* One pair and its outcome. Strings are owned by the set. */
 typedef struct nt_compare_pair {
-    char *name;             /* the relative path (directories), else ACTUAL as given */
-    char *expected;         /* the baseline reported: the first that passed, else the closest
+    char *name;         /* the relative path (directories), else ACTUAL as given */
+    char *expected;     /* the baseline reported: the first that passed, else the closest
                                (lowest MSE; videos: of the worst frame); NULL when EXTRA */
-    char *actual;           /* NULL when MISSING */
-    int baselines;          /* baselines tried (0 when EXTRA) */
-    int baseline_index;     /* 0-based: which of them `expected` is */
+    char *actual;       /* NULL when MISSING */
+    int baselines;      /* baselines tried (0 when EXTRA) */
+    int baseline_index; /* 0-based: which of them `expected` is */
     bool video;
     nt_compare_status status;
-    char message[NT_ERROR_MESSAGE_MAX]; /* why, for every status but PASS and FAIL; "" else */
-    nt_compare_metrics metrics;         /* images; videos: the worst frame's (as nt_compare_videos) */
+    char message[NT_ERROR_MESSAGE_MAX];     /* why, for every status but PASS and FAIL; "" else */
+    nt_compare_metrics metrics;             /* images; videos: the worst frame's (as nt_compare_videos) */
     nt_compare_video_metrics video_metrics; /* videos only */
-    nt_compare_verdict verdict;         /* of `metrics` against the set's limits */
-    double *frame_psnr;     /* videos: dB of each compared frame (video_metrics.frames), else NULL */
-    double *frame_ssim;     /* videos: SSIM of each compared frame, else NULL */
-    char *diff;             /* the difference image written for this pair, or NULL */
-    char *report_images[3]; /* with a report: expected, actual, diff PNGs, relative to its
+    nt_compare_verdict verdict;             /* of `metrics` against the set's limits */
+    double *frame_psnr;                     /* videos: dB of each compared frame (video_metrics.frames), else NULL */
+    double *frame_ssim;                     /* videos: SSIM of each compared frame, else NULL */
+    char *diff;                             /* the difference image written for this pair, or NULL */
+    char *report_images[3];                 /* with a report: expected, actual, diff PNGs, relative to its
                                directory (videos: the lowest-PSNR frame); NULL where none */
-    double seconds;         /* s of wall time spent on this pair */
+    double seconds;                         /* s of wall time spent on this pair */
 } nt_compare_pair;
 
 /* What to compare. EXPECTED and ACTUAL are both files (one pair) or both directories. */
 typedef struct nt_compare_set_def {
-    const char *expected;         /* a file or a directory of baselines */
-    const char *actual;           /* a file or a directory */
+    const char *expected;          /* a file or a directory of baselines */
+    const char *actual;            /* a file or a directory */
     const char *const *alternates; /* files: more baselines for the one pair (VTK's name_1.png,
                                       name_2.png); directories: ignored (see below) */
     int alternate_count;
-    nt_compare_def def;           /* how pixels are counted */
-    nt_compare_limits limits;     /* thresholds */
-    int jobs;                     /* worker threads; <= 0: the processors online */
-    const char *diff;             /* files: the difference image to write, or NULL */
-    const char *report_dir;       /* the HTML report's directory (nt_compare_report_write): the
+    nt_compare_def def;       /* how pixels are counted */
+    nt_compare_limits limits; /* thresholds */
+    int jobs;                 /* worker threads; <= 0: the processors online */
+    const char *diff;         /* files: the difference image to write, or NULL */
+    const char *report_dir;   /* the HTML report's directory (nt_compare_report_write): the
                                      images are written into its staging area during the run;
                                      NULL for none */
 } nt_compare_set_def;
@@ -86,17 +86,17 @@ NT_API nt_result nt_compare_option(nt_compare_set_def *def, const char *name, co
 typedef struct nt_compare_set {
     nt_compare_pair *pairs;
     int count;
-    bool directories;             /* EXPECTED and ACTUAL were directories */
-    int passed;                   /* PASS */
-    int failed;                   /* FAIL, MISSING, EXTRA, MISMATCH */
-    int unreadable;               /* UNREADABLE */
-    double seconds;               /* s of wall time for the whole run */
-    int jobs;                     /* the worker threads used */
+    bool directories; /* EXPECTED and ACTUAL were directories */
+    int passed;       /* PASS */
+    int failed;       /* FAIL, MISSING, EXTRA, MISMATCH */
+    int unreadable;   /* UNREADABLE */
+    double seconds;   /* s of wall time for the whole run */
+    int jobs;         /* the worker threads used */
     nt_compare_def def;
     nt_compare_limits limits;
     char *expected_root, *actual_root; /* as given */
-    char *report_stage;           /* private: the report's staging directory, or NULL */
-    char *report_dir;             /* private: where the report goes */
+    char *report_stage;                /* private: the report's staging directory, or NULL */
+    char *report_dir;                  /* private: where the report goes */
 } nt_compare_set;
 
 /* Pairs and compares. Directories: every file with an image or video extension (.png, .mp4,
@@ -133,8 +133,7 @@ NT_API nt_result nt_compare_github_write(const nt_compare_set *set, FILE *f, nt_
 
 /* The pair's metrics that are beyond their thresholds, as "rmse 3.2 > 0.25, ssim 0.97 < 0.9999"
  * (or its status's message) into dest; returns dest. */
-NT_API char *nt_compare_pair_summary(const nt_compare_set *set, const nt_compare_pair *p, char *dest,
-                                     size_t size);
+NT_API char *nt_compare_pair_summary(const nt_compare_set *set, const nt_compare_pair *p, char *dest, size_t size);
 
 /* Writes the set as text (one block per pair, as `nutate compare` prints) or as JSON (one
  * pair: the object of docs/interface.md; directories: {"pairs": [...], "passed": n, ...}). */

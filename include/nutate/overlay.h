@@ -31,9 +31,9 @@ extern "C" {
 #endif
 
 typedef struct nt_overlay_def {
-    const char *font_path;       /* NULL: DejaVu Sans through fontconfig (NT_ERR_INPUT when no font
+    const char *font_path;      /* NULL: DejaVu Sans through fontconfig (NT_ERR_INPUT when no font
                                   * is installed at all) */
-    const char *bold_font_path;  /* NULL: its bold face through fontconfig; the regular face when
+    const char *bold_font_path; /* NULL: its bold face through fontconfig; the regular face when
                                   * no bold one loads */
 } nt_overlay_def;
 
@@ -64,19 +64,21 @@ NT_API nt_result nt_overlay_canvas_finish(struct _cairo *cr, struct _cairo_surfa
 NT_API void nt_overlay_rounded_rect(struct _cairo *cr, double x, double y, double w, double h, double r);
 
 typedef struct nt_overlay_pane {
-    int x, y, width, height;          /* px, the pane within the canvas */
-    const nt_scenario *scenario;      /* title, view flags */
-    const nt_scene_layout *layout;    /* precession kind, ratio */
-    const nt_scene *scene;            /* labels and camera */
-    double t;                         /* s */
-    double duration;                  /* s, of the longest pane */
-    bool separator;                   /* a thin line at the pane's left edge (when x > 0) */
+    int x, y, width, height;       /* px, the pane within the canvas */
+    const nt_scenario *scenario;   /* title, view flags */
+    const nt_scene_layout *layout; /* precession kind, ratio */
+    const nt_scene *scene;         /* labels and camera */
+    double t;                      /* s */
+    double duration;               /* s, of the longest pane */
+    bool separator;                /* a thin line at the pane's left edge (when x > 0) */
 } nt_overlay_pane;
 
-NT_API nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane, nt_error *err);
+NT_API nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *pane,
+                                      nt_error *err);
 /* The bar along the bottom of the whole canvas, filled to t / duration; ov may be NULL (the
  * dark theme's colours). */
-NT_API nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err);
+NT_API nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration,
+                                          nt_error *err);
 
 /* The texts the pane shows, for tests and logs (UTF-8, NUL-terminated, truncated to n):
  * the time ("t = 3.00 s", or with an orbit "t = 1.23 orbits (6 981 s)") and the line under the
@@ -98,7 +100,9 @@ NT_API size_t nt_overlay_wheel_lines(const nt_overlay_pane *pane, char *buf, siz
  * width x line height, at the baseline it is drawn on); a label that is not drawn (behind the
  * camera, or its point off the pane) has x0 > x1. Labels are placed by the label placer (see
  * nt_overlay_labels). Returns the count. */
-typedef struct nt_overlay_box { double x0, y0, x1, y1; } nt_overlay_box;
+typedef struct nt_overlay_box {
+    double x0, y0, x1, y1;
+} nt_overlay_box;
 NT_API int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_box *boxes, int max);
 
 /* The labels as drawn, one per label of pane->scene in order (at most max into dest; *count is
@@ -107,9 +111,9 @@ NT_API int nt_overlay_label_boxes(nt_overlay *ov, const nt_overlay_pane *pane, n
  * annotation always; another label when the placer set it off), and how many arrow shafts its
  * box still crosses (0 unless no spot around the anchor was clear). NT_ERR_INPUT for NULLs. */
 typedef struct nt_overlay_label_info {
-    nt_overlay_box box;  /* px, canvas, y down */
-    double size;         /* px, font size */
-    double ax, ay;       /* px, canvas: the anchor */
+    nt_overlay_box box; /* px, canvas, y down */
+    double size;        /* px, font size */
+    double ax, ay;      /* px, canvas: the anchor */
     bool leader;
     int crossings;
 } nt_overlay_label_info;
@@ -123,8 +127,8 @@ NT_API nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *pane, 
  * what it left out or folded, NT_LOG_WARN, once per overlay). NT_ERR_INPUT for NULLs. */
 typedef struct nt_overlay_item {
     char name[16];
-    nt_overlay_box box;  /* px, canvas, y down */
-    double size;         /* px, smallest font size in it */
+    nt_overlay_box box; /* px, canvas, y down */
+    double size;        /* px, smallest font size in it */
 } nt_overlay_item;
 #define NT_OVERLAY_MAX_ITEMS 4
 NT_API nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *pane, nt_overlay_item *dest, int max,

@@ -36,25 +36,25 @@ typedef enum nt_shape {
 
 typedef struct nt_body_def {
     nt_shape shape;
-    double radius;     /* m (cylinder, shell, sphere) */
-    double length;     /* m (cylinder, shell), along body z */
-    nt_vec3 size;      /* m (box: x y z) */
-    double mass;       /* kg */
-    bool has_inertia;  /* true: `inertia` overrides the shape's */
-    nt_mat3 inertia;   /* kg m^2, about the hull CM, body frame */
+    double radius;    /* m (cylinder, shell, sphere) */
+    double length;    /* m (cylinder, shell), along body z */
+    nt_vec3 size;     /* m (box: x y z) */
+    double mass;      /* kg */
+    bool has_inertia; /* true: `inertia` overrides the shape's */
+    nt_mat3 inertia;  /* kg m^2, about the hull CM, body frame */
 } nt_body_def;
 
 typedef enum nt_frame { NT_FRAME_INERTIAL, NT_FRAME_LVLH } nt_frame;
 
 typedef struct nt_initial_def {
-    nt_vec3 omega;     /* rad/s, body frame, relative to `frame` */
-    nt_quat attitude;  /* body to `frame`, unit (normalised by the parser) */
+    nt_vec3 omega;    /* rad/s, body frame, relative to `frame` */
+    nt_quat attitude; /* body to `frame`, unit (normalised by the parser) */
     nt_frame frame;
-    bool has_euler;    /* attitude was given as euler_deg (kept so euler_sequence may follow) */
-    nt_vec3 euler;     /* rad, the angles of euler_deg */
-    int euler_sequence; /* e.g. 313, 123 (default 313) */
+    bool has_euler;       /* attitude was given as euler_deg (kept so euler_sequence may follow) */
+    nt_vec3 euler;        /* rad, the angles of euler_deg */
+    int euler_sequence;   /* e.g. 313, 123 (default 313) */
     bool attitude_target; /* attitude = target: the controller's target, in its target_frame */
-    bool omega_steady;  /* omega = steady (needs attitude_target): the linearised steady state the
+    bool omega_steady;    /* omega = steady (needs attitude_target): the linearised steady state the
                          * controller holds with the wheels at speed, the jitter at t = 0 included;
                          * omega and attitude are then set by the model (nt_model_create) */
 } nt_initial_def;
@@ -77,27 +77,27 @@ typedef struct nt_wheel_def {
 
 typedef struct nt_damper_def {
     bool enabled;
-    double inertia;  /* kg m^2, the sphere's own, at the hull CM */
-    double damping;  /* N m s */
+    double inertia; /* kg m^2, the sphere's own, at the hull CM */
+    double damping; /* N m s */
 } nt_damper_def;
 
 typedef enum nt_control_law { NT_CONTROL_NONE, NT_CONTROL_LYAPUNOV } nt_control_law;
 
 typedef struct nt_control_def {
     nt_control_law law;
-    double k_omega;  /* N m s */
-    double k_q;      /* N m */
-    nt_quat target;  /* body to target_frame */
+    double k_omega;        /* N m s */
+    double k_q;            /* N m */
+    nt_quat target;        /* body to target_frame */
     nt_frame target_frame; /* inertial (default) or lvlh: hold target relative to the orbit's
                             * LVLH frame (needs [orbit]; src/sim/control.c) */
 } nt_control_def;
 
 typedef struct nt_orbit_def {
     bool enabled;
-    double radius;            /* m, periapsis radius */
-    double eccentricity;      /* 0 <= e < 1 */
-    double inclination;       /* rad */
-    double mu;                /* m^3/s^2 */
+    double radius;       /* m, periapsis radius */
+    double eccentricity; /* 0 <= e < 1 */
+    double inclination;  /* rad */
+    double mu;           /* m^3/s^2 */
     bool gravity_gradient;
 } nt_orbit_def;
 
@@ -105,9 +105,9 @@ typedef enum nt_method { NT_METHOD_RK4, NT_METHOD_DOPRI5, NT_METHOD_DOP853 } nt_
 
 typedef struct nt_integrator_def {
     nt_method method;
-    double rtol;   /* relative tolerance (adaptive); 0: the model kind's (nt_model_integrator) */
-    double atol;   /* absolute tolerance (adaptive); 0: the model kind's */
-    double step;   /* s: fixed step (rk4), max step (adaptive; 0 = none) */
+    double rtol; /* relative tolerance (adaptive); 0: the model kind's (nt_model_integrator) */
+    double atol; /* absolute tolerance (adaptive); 0: the model kind's */
+    double step; /* s: fixed step (rk4), max step (adaptive; 0 = none) */
 } nt_integrator_def;
 
 /* What the physics needs: one satellite (hull, wheels, damper, controller, orbit), its start,
@@ -117,7 +117,7 @@ typedef struct nt_integrator_def {
  *     p.body.mass = 4.0;
  *     p.wheels[p.wheel_count++] = (nt_wheel_def){ ... };  (or from nt_wheel_def_default()) */
 typedef struct nt_physics_def {
-    double duration;                    /* s of simulated time */
+    double duration; /* s of simulated time */
     nt_body_def body;
     nt_initial_def initial;
     int wheel_count;

@@ -34,12 +34,12 @@ NT_API nt_result nt_plot_format_from_path(const char *path, nt_plot_format *dest
 #define NT_PLOT_MAX_TICKS 32
 
 typedef struct nt_plot_ticks {
-    int count;                          /* ticks inside [lo, hi] */
-    double values[NT_PLOT_MAX_TICKS];   /* ascending, exact multiples of step (0 snapped to 0) */
-    double step;                        /* 1, 2 or 5 times a power of ten */
-    int exponent;                       /* labels show (value - offset) / 10^exponent */
-    double offset;                      /* 0 unless the range is narrow far from zero */
-    int decimals;                       /* digits after the point in every label */
+    int count;                        /* ticks inside [lo, hi] */
+    double values[NT_PLOT_MAX_TICKS]; /* ascending, exact multiples of step (0 snapped to 0) */
+    double step;                      /* 1, 2 or 5 times a power of ten */
+    int exponent;                     /* labels show (value - offset) / 10^exponent */
+    double offset;                    /* 0 unless the range is narrow far from zero */
+    int decimals;                     /* digits after the point in every label */
 } nt_plot_ticks;
 
 /* Ticks at the multiples of the smallest 1-2-5 step that puts at most max_count (2..32) of
@@ -60,7 +60,9 @@ NT_API void nt_plot_axis_range(double min, double max, double pad, bool include_
 
 /* ---- Styles ------------------------------------------------------------------------------- */
 
-typedef struct nt_plot_rgb { double r, g, b; } nt_plot_rgb; /* 0..1 each */
+typedef struct nt_plot_rgb {
+    double r, g, b;
+} nt_plot_rgb; /* 0..1 each */
 
 /* A series colour that stands for the theme's ink (near-black on the light theme, near-white
  * on the dark one): for lines a print figure would draw black, such as the jitter bounds. */
@@ -69,31 +71,26 @@ typedef struct nt_plot_rgb { double r, g, b; } nt_plot_rgb; /* 0..1 each */
 /* The Tableau 10 palette (matplotlib's default cycle), index taken modulo 10. */
 NT_API nt_plot_rgb nt_plot_palette(int index);
 
-typedef enum nt_plot_dash {
-    NT_PLOT_SOLID,
-    NT_PLOT_DASHED,
-    NT_PLOT_DOTTED,
-    NT_PLOT_DASHDOT
-} nt_plot_dash;
+typedef enum nt_plot_dash { NT_PLOT_SOLID, NT_PLOT_DASHED, NT_PLOT_DOTTED, NT_PLOT_DASHDOT } nt_plot_dash;
 
 /* ---- Time-series figure (plot_figure.c) --------------------------------------------------- */
 
 typedef struct nt_plot_series {
-    const char *label;   /* legend text (markup); NULL or "": not in the panel's legend */
-    const double *x;     /* count values of the shared axis (time, s), ascending */
-    const double *y;     /* count values in the panel's unit; a non-finite value breaks the line */
+    const char *label; /* legend text (markup); NULL or "": not in the panel's legend */
+    const double *x;   /* count values of the shared axis (time, s), ascending */
+    const double *y;   /* count values in the panel's unit; a non-finite value breaks the line */
     int count;
     nt_plot_rgb color;
     nt_plot_dash dash;
 } nt_plot_series;
 
 typedef struct nt_plot_panel {
-    const char *ylabel;            /* quantity and unit (markup), e.g. "ω (rad/s)" */
+    const char *ylabel; /* quantity and unit (markup), e.g. "ω (rad/s)" */
     const nt_plot_series *series;
     int series_count;
-    bool include_zero;             /* the vertical range includes 0 */
-    bool legend;                   /* list the labelled series right of the plot area */
-    double min_span;               /* the vertical range spans at least this (panel unit; 0: no
+    bool include_zero; /* the vertical range includes 0 */
+    bool legend;       /* list the labelled series right of the plot area */
+    double min_span;   /* the vertical range spans at least this (panel unit; 0: no
                                     * minimum), so integrator noise about a constant stays flat */
 } nt_plot_panel;
 
@@ -102,24 +99,24 @@ typedef struct nt_plot_panel {
 typedef enum nt_plot_theme { NT_PLOT_THEME_LIGHT, NT_PLOT_THEME_DARK } nt_plot_theme;
 
 typedef struct nt_plot_legend_entry {
-    const char *label;             /* markup */
+    const char *label; /* markup */
     nt_plot_rgb color;
     nt_plot_dash dash;
 } nt_plot_legend_entry;
 
 typedef struct nt_plot_figure_def {
-    const char *title;             /* top line, bold; NULL: none */
-    const char *subtitle;          /* under it, smaller; NULL: none */
-    const char *xlabel;            /* the shared axis, e.g. "time (s)" */
-    double x_min, x_max;           /* shared range; x_max <= x_min: the data's */
-    const nt_plot_panel *panels;   /* stacked top to bottom */
-    int panel_count;               /* 1..8 */
+    const char *title;                  /* top line, bold; NULL: none */
+    const char *subtitle;               /* under it, smaller; NULL: none */
+    const char *xlabel;                 /* the shared axis, e.g. "time (s)" */
+    double x_min, x_max;                /* shared range; x_max <= x_min: the data's */
+    const nt_plot_panel *panels;        /* stacked top to bottom */
+    int panel_count;                    /* 1..8 */
     const nt_plot_legend_entry *legend; /* figure legend under the title (one per scenario) */
     int legend_count;
-    double width, height;          /* px for PNG, pt for SVG/PDF; 0: 1600 x 1000 px, 800 x 500 pt */
-    nt_plot_theme theme;           /* default light */
-    double scale;                  /* sizes of the 1600 x 1000 design times this; 0: min(W/1600, H/1000) */
-    bool compact;                  /* tighter outer margins (a figure inside a video frame) */
+    double width, height; /* px for PNG, pt for SVG/PDF; 0: 1600 x 1000 px, 800 x 500 pt */
+    nt_plot_theme theme;  /* default light */
+    double scale;         /* sizes of the 1600 x 1000 design times this; 0: min(W/1600, H/1000) */
+    bool compact;         /* tighter outer margins (a figure inside a video frame) */
 } nt_plot_figure_def;
 
 NT_API nt_plot_figure_def nt_plot_figure_def_default(void);
@@ -137,19 +134,19 @@ NT_API nt_result nt_plot_figure_write(const nt_plot_figure_def *def, const char 
  * each curve there) per frame, over a copy of the first. nt_plot_figure_write draws the same
  * two layers. */
 typedef struct nt_plot_area {
-    double x0, y0, x1, y1;         /* a panel's plot area, user units, y0 top */
-    double xlo, xhi, ylo, yhi;     /* the ranges it maps */
+    double x0, y0, x1, y1;     /* a panel's plot area, user units, y0 top */
+    double xlo, xhi, ylo, yhi; /* the ranges it maps */
 } nt_plot_area;
 
 typedef struct nt_plot_figure_layout {
     int panel_count;
     nt_plot_area panels[8];
-    double scale;                  /* the design scale used */
+    double scale; /* the design scale used */
 } nt_plot_figure_layout;
 
 struct _cairo; /* cairo_t */
-NT_API nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
-                                           nt_plot_figure_layout *dest, nt_error *err);
+NT_API nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double height,
+                                           const nt_plot_figure_def *def, nt_plot_figure_layout *dest, nt_error *err);
 NT_API void nt_plot_figure_draw_data(struct _cairo *cr, double width, double height, const nt_plot_figure_def *def,
                                      const nt_plot_figure_layout *layout, double x_limit, bool cursor);
 
@@ -159,15 +156,15 @@ NT_API bool nt_plot_series_value(const nt_plot_series *s, double x, double *dest
 /* ---- Gravity-gradient stability map (plot_stability_map.c, plot_gg_regions.c) ------------ */
 
 typedef struct nt_plot_map_point {
-    const char *label;   /* shown beside the dot (markup) */
-    double k1, k3;       /* (I2 - I3)/I1, (I2 - I1)/I3 */
+    const char *label; /* shown beside the dot (markup) */
+    double k1, k3;     /* (I2 - I3)/I1, (I2 - I1)/I3 */
 } nt_plot_map_point;
 
 typedef struct nt_plot_stability_map_def {
-    const char *title;              /* NULL: "Gravity-gradient stability (linear theory)" */
+    const char *title; /* NULL: "Gravity-gradient stability (linear theory)" */
     const nt_plot_map_point *points;
     int point_count;
-    double width, height;           /* px / pt; 0: 1400 x 1000 px, 700 x 500 pt */
+    double width, height; /* px / pt; 0: 1400 x 1000 px, 700 x 500 pt */
 } nt_plot_stability_map_def;
 
 NT_API nt_plot_stability_map_def nt_plot_stability_map_def_default(void);
@@ -178,8 +175,8 @@ NT_API nt_result nt_plot_stability_map_write(const nt_plot_stability_map_def *de
  * is { k1 in (k1*, 0), max(-1, k3_low(k1)) < k3 < k1 } where the discriminant condition
  * (1 + 3 k1 + k1 k3)^2 = 16 k1 k3 gives k3_low = (7 - 3 k1 - 4 sqrt(3 (1 - k1))) / k1 and it
  * meets k3 = k1 at k1* = (sqrt(45) - 7) / 2. */
-NT_API double nt_plot_debra_delp_lower(double k1);   /* k3_low(k1), for k1 < 0 */
-NT_API double nt_plot_debra_delp_corner(void);       /* k1* = -0.1459... */
+NT_API double nt_plot_debra_delp_lower(double k1); /* k3_low(k1), for k1 < 0 */
+NT_API double nt_plot_debra_delp_corner(void);     /* k1* = -0.1459... */
 
 /* Outline of a stable region inside the square [-1, 1]^2 as a closed polygon (the last vertex
  * joins the first): NT_GG_LAGRANGE (a triangle) or NT_GG_DEBRA_DELP (the discriminant curve

@@ -27,7 +27,9 @@
 extern "C" {
 #endif
 
-typedef struct nt_plot_rect { int x, y, width, height; } nt_plot_rect; /* px, y down */
+typedef struct nt_plot_rect {
+    int x, y, width, height;
+} nt_plot_rect; /* px, y down */
 
 /* Whether a frame of sc at t needs the run past t: its panels' ranges are the whole run's, and
  * its captions' events may be confirmed later (a flip is one when the spin axis has gone over). */
@@ -67,8 +69,8 @@ NT_API const nt_plot_panel_set *nt_plot_video_panels(const nt_plot_video *v);
 NT_API const nt_event_list *nt_plot_video_captions(const nt_plot_video *v);
 
 /* Draws the panels into `rect` of the canvas at time t (s). No panels: nothing. */
-NT_API nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect rect, double t,
-                                          nt_error *err);
+NT_API nt_result nt_plot_video_draw_plots(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect rect,
+                                          double t, nt_error *err);
 /* Draws the captions visible at t, centred low in `view` above `bottom` px. */
 NT_API nt_result nt_plot_video_draw_captions(nt_plot_video *v, const nt_overlay_canvas *canvas, nt_plot_rect view,
                                              double bottom, double t, nt_error *err);

@@ -31,10 +31,10 @@ extern "C" {
 /* Where a caption sits in the 3-D view: low (the default), under the title band, or centred. */
 typedef enum nt_caption_position { NT_CAPTION_BOTTOM, NT_CAPTION_TOP, NT_CAPTION_CENTER } nt_caption_position;
 typedef struct nt_caption_def {
-    double t;                /* s of simulated time */
-    char text[NT_TEXT_MAX];  /* UTF-8 */
-    double duration;         /* s of simulated time it holds before it fades; 0: 3 s of video */
-    int position;            /* nt_caption_position */
+    double t;               /* s of simulated time */
+    char text[NT_TEXT_MAX]; /* UTF-8 */
+    double duration;        /* s of simulated time it holds before it fades; 0: 3 s of video */
+    int position;           /* nt_caption_position */
 } nt_caption_def;
 
 /* A camera keyframe ([camera.N]): at t the inertial (or momentum) camera looks from azimuth
@@ -43,16 +43,16 @@ typedef struct nt_caption_def {
  * first. A value not given holds the previous keyframe's (NaN, target -1). */
 #define NT_MAX_CAMERA_KEYS 16
 typedef enum nt_camera_target {
-    NT_CAMERA_TARGET_ORIGIN,  /* the point the view frames by default: the centre of all it draws */
-    NT_CAMERA_TARGET_BODY,    /* the hull's centre */
-    NT_CAMERA_TARGET_H        /* h's tip */
+    NT_CAMERA_TARGET_ORIGIN, /* the point the view frames by default: the centre of all it draws */
+    NT_CAMERA_TARGET_BODY,   /* the hull's centre */
+    NT_CAMERA_TARGET_H       /* h's tip */
 } nt_camera_target;
 typedef struct nt_camera_key_def {
-    double t;          /* s of simulated time */
-    double azimuth;    /* rad; NaN: the previous keyframe's */
-    double elevation;  /* rad, -pi/2..pi/2; NaN: the previous keyframe's */
-    double distance;   /* m from the target; 0: the view's own fit; NaN: the previous keyframe's */
-    int target;        /* nt_camera_target; -1: the previous keyframe's */
+    double t;         /* s of simulated time */
+    double azimuth;   /* rad; NaN: the previous keyframe's */
+    double elevation; /* rad, -pi/2..pi/2; NaN: the previous keyframe's */
+    double distance;  /* m from the target; 0: the view's own fit; NaN: the previous keyframe's */
+    int target;       /* nt_camera_target; -1: the previous keyframe's */
 } nt_camera_key_def;
 
 /* An annotation ([annotation.N]): from t for `duration` (s simulated; 0: to the end) a text with
@@ -60,23 +60,28 @@ typedef struct nt_camera_key_def {
  * (the tip of that arrow) or three numbers, a body-frame point in m. */
 #define NT_MAX_ANNOTATIONS 16
 typedef struct nt_annotation_def {
-    double t;                 /* s of simulated time */
-    double duration;          /* s of simulated time; 0: to the end of the run */
-    char text[NT_TEXT_MAX];   /* UTF-8 */
-    char at[NT_NAME_MAX];     /* what it points at (above) */
+    double t;               /* s of simulated time */
+    double duration;        /* s of simulated time; 0: to the end of the run */
+    char text[NT_TEXT_MAX]; /* UTF-8 */
+    char at[NT_NAME_MAX];   /* what it points at (above) */
 } nt_annotation_def;
 /* What an annotation's `at` names. */
-typedef enum nt_annotation_anchor { NT_ANCHOR_POINT, NT_ANCHOR_H, NT_ANCHOR_OMEGA, NT_ANCHOR_AXIS } nt_annotation_anchor;
+typedef enum nt_annotation_anchor {
+    NT_ANCHOR_POINT,
+    NT_ANCHOR_H,
+    NT_ANCHOR_OMEGA,
+    NT_ANCHOR_AXIS
+} nt_annotation_anchor;
 /* Reads `at`: the kind, the axis index 0..2 (NT_ANCHOR_AXIS) and the body-frame point (m,
  * NT_ANCHOR_POINT). false when it is none of those. */
 NT_API bool nt_annotation_anchor_parse(const char *at, nt_annotation_anchor *kind, int *axis, nt_vec3 *point);
 
 /* Where each key was set, for errors found after parsing. */
 typedef struct nt_key_origin {
-    char key[NT_NAME_MAX];  /* "section.key" as written, e.g. "body.mass", "wheel.1.speed"; a
+    char key[NT_NAME_MAX]; /* "section.key" as written, e.g. "body.mass", "wheel.1.speed"; a
                              * section's header as "[wheel.1]" */
-    int line;               /* 1-based line in `file`; 0 when an option set it */
-    char option[16];        /* the command-line option that set it ("--set", "--duration"), else "" */
+    int line;              /* 1-based line in `file`; 0 when an option set it */
+    char option[16];       /* the command-line option that set it ("--set", "--duration"), else "" */
 } nt_key_origin;
 
 /* Every key and section header of the largest scenario the limits allow (16 wheels, 32
@@ -89,12 +94,12 @@ typedef struct nt_key_origin {
  * defaults (a composite's own duration, a figure's theme: src/study/). The physics and the view
  * never read it; a scenario built in C may leave it zero. */
 typedef struct nt_scenario_record {
-    char file[NT_PATH_MAX];            /* source for messages: path, "preset:NAME" */
-    bool shape_given;                  /* [body] shape was set (else inertia-only bodies are AUTO) */
-    bool duration_given;               /* [scenario] duration was set */
-    bool wheel_defined[NT_MAX_WHEELS]; /* [wheel.N] sections seen */
-    bool caption_defined[NT_MAX_CAPTIONS]; /* [caption.N] sections seen */
-    bool camera_defined[NT_MAX_CAMERA_KEYS]; /* [camera.N] sections seen */
+    char file[NT_PATH_MAX];                      /* source for messages: path, "preset:NAME" */
+    bool shape_given;                            /* [body] shape was set (else inertia-only bodies are AUTO) */
+    bool duration_given;                         /* [scenario] duration was set */
+    bool wheel_defined[NT_MAX_WHEELS];           /* [wheel.N] sections seen */
+    bool caption_defined[NT_MAX_CAPTIONS];       /* [caption.N] sections seen */
+    bool camera_defined[NT_MAX_CAMERA_KEYS];     /* [camera.N] sections seen */
     bool annotation_defined[NT_MAX_ANNOTATIONS]; /* [annotation.N] sections seen */
     int key_count;
     nt_key_origin keys[NT_MAX_KEYS];
@@ -106,18 +111,18 @@ typedef struct nt_scenario_record {
  * for a composite ([scenario] panes = a b ...), which other scenarios to show side by side
  * (it then has no body of its own), and the parse record. */
 typedef struct nt_scenario {
-    char name[NT_NAME_MAX];          /* preset name or file stem */
-    char title[NT_TEXT_MAX];         /* UTF-8 */
-    char description[NT_TEXT_MAX];   /* UTF-8 */
+    char name[NT_NAME_MAX];        /* preset name or file stem */
+    char title[NT_TEXT_MAX];       /* UTF-8 */
+    char description[NT_TEXT_MAX]; /* UTF-8 */
     nt_physics_def physics;
     nt_view_def view;
-    int caption_count;               /* highest N of the [caption.N] sections */
+    int caption_count; /* highest N of the [caption.N] sections */
     nt_caption_def captions[NT_MAX_CAPTIONS];
-    int pane_count;                  /* a composite's panes: presets or paths relative to this file */
+    int pane_count; /* a composite's panes: presets or paths relative to this file */
     char panes[NT_MAX_PANES][NT_PATH_MAX];
-    int camera_key_count;            /* highest N of the [camera.N] sections */
+    int camera_key_count; /* highest N of the [camera.N] sections */
     nt_camera_key_def camera_keys[NT_MAX_CAMERA_KEYS];
-    int annotation_count;            /* highest N of the [annotation.N] sections */
+    int annotation_count; /* highest N of the [annotation.N] sections */
     nt_annotation_def annotations[NT_MAX_ANNOTATIONS];
     nt_scenario_record record;
 } nt_scenario;
@@ -150,8 +155,7 @@ NT_API nt_result nt_scenario_load(nt_scenario *sc, const char *path_or_preset, n
 NT_API nt_result nt_scenario_set(nt_scenario *sc, const char *assignment, nt_error *err);
 /* nt_scenario_set for a value that a command-line option gave (`option`, e.g. "--duration",
  * at most 15 bytes): messages then name that option ("--duration: scenario.duration: why"). */
-NT_API nt_result nt_scenario_set_option(nt_scenario *sc, const char *option, const char *assignment,
-                                        nt_error *err);
+NT_API nt_result nt_scenario_set_option(nt_scenario *sc, const char *option, const char *assignment, nt_error *err);
 
 /* Checks the physics (as nt_physics_validate), the view, the captions and the panels;
  * messages name the file and line where the offending key was set. */

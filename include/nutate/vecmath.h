@@ -15,24 +15,55 @@
 extern "C" {
 #endif
 
-typedef struct nt_vec3 { double x, y, z; } nt_vec3;
-typedef struct nt_quat { double w, x, y, z; } nt_quat;
-typedef struct nt_mat3 { double m[3][3]; } nt_mat3;
+/* clang-format off: one-line vector functions, read as a table (cglm keeps the same) */
+typedef struct nt_vec3 {
+    double x, y, z;
+} nt_vec3;
+typedef struct nt_quat {
+    double w, x, y, z;
+} nt_quat;
+typedef struct nt_mat3 {
+    double m[3][3];
+} nt_mat3;
 
 #define NT_PI 3.14159265358979323846
 
-static inline nt_vec3 nt_vec3_make(double x, double y, double z) { return (nt_vec3){ x, y, z }; }
-static inline nt_vec3 nt_vec3_zero(void) { return (nt_vec3){ 0.0, 0.0, 0.0 }; }
-static inline nt_vec3 nt_vec3_add(nt_vec3 a, nt_vec3 b) { return (nt_vec3){ a.x + b.x, a.y + b.y, a.z + b.z }; }
-static inline nt_vec3 nt_vec3_sub(nt_vec3 a, nt_vec3 b) { return (nt_vec3){ a.x - b.x, a.y - b.y, a.z - b.z }; }
-static inline nt_vec3 nt_vec3_scale(nt_vec3 a, double s) { return (nt_vec3){ a.x * s, a.y * s, a.z * s }; }
-static inline nt_vec3 nt_vec3_neg(nt_vec3 a) { return (nt_vec3){ -a.x, -a.y, -a.z }; }
-static inline double nt_vec3_dot(nt_vec3 a, nt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline nt_vec3 nt_vec3_make(double x, double y, double z)
+{
+    return (nt_vec3){ x, y, z };
+}
+static inline nt_vec3 nt_vec3_zero(void)
+{
+    return (nt_vec3){ 0.0, 0.0, 0.0 };
+}
+static inline nt_vec3 nt_vec3_add(nt_vec3 a, nt_vec3 b)
+{
+    return (nt_vec3){ a.x + b.x, a.y + b.y, a.z + b.z };
+}
+static inline nt_vec3 nt_vec3_sub(nt_vec3 a, nt_vec3 b)
+{
+    return (nt_vec3){ a.x - b.x, a.y - b.y, a.z - b.z };
+}
+static inline nt_vec3 nt_vec3_scale(nt_vec3 a, double s)
+{
+    return (nt_vec3){ a.x * s, a.y * s, a.z * s };
+}
+static inline nt_vec3 nt_vec3_neg(nt_vec3 a)
+{
+    return (nt_vec3){ -a.x, -a.y, -a.z };
+}
+static inline double nt_vec3_dot(nt_vec3 a, nt_vec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 static inline nt_vec3 nt_vec3_cross(nt_vec3 a, nt_vec3 b)
 {
     return (nt_vec3){ a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
 }
-static inline double nt_vec3_norm(nt_vec3 a) { return sqrt(nt_vec3_dot(a, a)); }
+static inline double nt_vec3_norm(nt_vec3 a)
+{
+    return sqrt(nt_vec3_dot(a, a));
+}
 static inline nt_vec3 nt_vec3_normalize(nt_vec3 a)
 {
     double n = nt_vec3_norm(a);
@@ -43,10 +74,18 @@ static inline nt_vec3 nt_vec3_madd(nt_vec3 a, nt_vec3 b, double s)
 {
     return (nt_vec3){ a.x + s * b.x, a.y + s * b.y, a.z + s * b.z };
 }
-static inline double nt_vec3_get(nt_vec3 a, int i) { return i == 0 ? a.x : (i == 1 ? a.y : a.z); }
+static inline double nt_vec3_get(nt_vec3 a, int i)
+{
+    return i == 0 ? a.x : (i == 1 ? a.y : a.z);
+}
 static inline void nt_vec3_set(nt_vec3 *a, int i, double v)
 {
-    if (i == 0) a->x = v; else if (i == 1) a->y = v; else a->z = v;
+    if (i == 0)
+        a->x = v;
+    else if (i == 1)
+        a->y = v;
+    else
+        a->z = v;
 }
 /* The unit vector along hint's part perpendicular to the unit a: a horizontal reference for an
  * up direction, the zero azimuth of a cone about its axis. When hint lies within 17.5 degrees of
@@ -67,7 +106,11 @@ static inline double nt_vec3_angle(nt_vec3 a, nt_vec3 b)
     return atan2(nt_vec3_norm(nt_vec3_cross(a, b)), nt_vec3_dot(a, b));
 }
 
-static inline nt_mat3 nt_mat3_zero(void) { nt_mat3 r = { { { 0 } } }; return r; }
+static inline nt_mat3 nt_mat3_zero(void)
+{
+    nt_mat3 r = { { { 0 } } };
+    return r;
+}
 static inline nt_mat3 nt_mat3_identity(void)
 {
     nt_mat3 r = { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
@@ -123,9 +166,9 @@ static inline nt_mat3 nt_mat3_scale(nt_mat3 a, double s)
 }
 static inline double nt_mat3_det(nt_mat3 a)
 {
-    return a.m[0][0] * (a.m[1][1] * a.m[2][2] - a.m[1][2] * a.m[2][1])
-         - a.m[0][1] * (a.m[1][0] * a.m[2][2] - a.m[1][2] * a.m[2][0])
-         + a.m[0][2] * (a.m[1][0] * a.m[2][1] - a.m[1][1] * a.m[2][0]);
+    return a.m[0][0] * (a.m[1][1] * a.m[2][2] - a.m[1][2] * a.m[2][1]) -
+           a.m[0][1] * (a.m[1][0] * a.m[2][2] - a.m[1][2] * a.m[2][0]) +
+           a.m[0][2] * (a.m[1][0] * a.m[2][1] - a.m[1][1] * a.m[2][0]);
 }
 /* Inverse; returns 0 when singular (|det| <= tiny relative to the entries). */
 static inline int nt_mat3_inverse(nt_mat3 a, nt_mat3 *dest)
@@ -161,19 +204,32 @@ static inline nt_mat3 nt_mat3_outer(nt_vec3 a, nt_vec3 b)
                     { a.z * b.x, a.z * b.y, a.z * b.z } } };
     return r;
 }
-static inline nt_vec3 nt_mat3_row(nt_mat3 a, int i) { return (nt_vec3){ a.m[i][0], a.m[i][1], a.m[i][2] }; }
-static inline nt_vec3 nt_mat3_col(nt_mat3 a, int j) { return (nt_vec3){ a.m[0][j], a.m[1][j], a.m[2][j] }; }
+static inline nt_vec3 nt_mat3_row(nt_mat3 a, int i)
+{
+    return (nt_vec3){ a.m[i][0], a.m[i][1], a.m[i][2] };
+}
+static inline nt_vec3 nt_mat3_col(nt_mat3 a, int j)
+{
+    return (nt_vec3){ a.m[0][j], a.m[1][j], a.m[2][j] };
+}
 
-static inline nt_quat nt_quat_identity(void) { return (nt_quat){ 1.0, 0.0, 0.0, 0.0 }; }
+static inline nt_quat nt_quat_identity(void)
+{
+    return (nt_quat){ 1.0, 0.0, 0.0, 0.0 };
+}
 static inline nt_quat nt_quat_mul(nt_quat a, nt_quat b)
 {
-    return (nt_quat){ a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-                      a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-                      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-                      a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w };
+    return (nt_quat){ a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+                      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w };
 }
-static inline nt_quat nt_quat_conj(nt_quat q) { return (nt_quat){ q.w, -q.x, -q.y, -q.z }; }
-static inline double nt_quat_norm(nt_quat q) { return sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
+static inline nt_quat nt_quat_conj(nt_quat q)
+{
+    return (nt_quat){ q.w, -q.x, -q.y, -q.z };
+}
+static inline double nt_quat_norm(nt_quat q)
+{
+    return sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+}
 static inline nt_quat nt_quat_normalize(nt_quat q)
 {
     double n = nt_quat_norm(q);
@@ -187,7 +243,11 @@ static inline nt_vec3 nt_quat_rotate(nt_quat q, nt_vec3 v)
     return nt_vec3_add(nt_vec3_add(v, nt_vec3_scale(t, q.w)), nt_vec3_cross(u, t));
 }
 /* v_B = q* ⊗ v_I ⊗ q (inertial to body). */
-static inline nt_vec3 nt_quat_rotate_inv(nt_quat q, nt_vec3 v) { return nt_quat_rotate(nt_quat_conj(q), v); }
+static inline nt_vec3 nt_quat_rotate_inv(nt_quat q, nt_vec3 v)
+{
+    return nt_quat_rotate(nt_quat_conj(q), v);
+}
+/* clang-format on */
 /* Rotation matrix R with v_I = R v_B. */
 static inline nt_mat3 nt_quat_to_mat3(nt_quat q)
 {

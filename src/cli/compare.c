@@ -55,8 +55,10 @@ static int parse(int argc, char **argv, nt_compare_set_def *d, outputs *o, const
         int used = 0;
         if (operands_only || argv[i][0] != '-' || !argv[i][1]) {
             if (npos == 2)
-                return nt_cli_usage_error("compare", "takes two files or directories, EXPECTED and ACTUAL; '%s' is "
-                                          "a third", argv[i]);
+                return nt_cli_usage_error("compare",
+                                          "takes two files or directories, EXPECTED and ACTUAL; '%s' is "
+                                          "a third",
+                                          argv[i]);
             pos[npos++] = argv[i];
         } else if (!strcmp(a, "--")) {
             operands_only = true;
@@ -74,8 +76,10 @@ static int parse(int argc, char **argv, nt_compare_set_def *d, outputs *o, const
                 return nt_cli_usage_error("compare", "%s needs a %s", a, a[2] == 'r' ? "directory" : "file name");
             if (a[2] == 'b' && o->nbase == NT_COMPARE_MAX_BASELINES - 1)
                 return nt_cli_usage_error("compare", "at most %d --baseline", NT_COMPARE_MAX_BASELINES - 1);
-            *(a[2] == 'd' ? &d->diff : a[2] == 'r' ? &d->report_dir : a[2] == 'j' ? &o->junit
-                                                                                  : &o->baselines[o->nbase++]) = val;
+            *(a[2] == 'd'   ? &d->diff
+              : a[2] == 'r' ? &d->report_dir
+              : a[2] == 'j' ? &o->junit
+                            : &o->baselines[o->nbase++]) = val;
             i += next;
         } else if (nt_compare_option(d, a, val, &used, &err) != NT_OK) {
             return nt_cli_usage_error("compare", "%s", err.message);
@@ -138,11 +142,11 @@ int nt_cli_compare(int argc, char **argv)
         r = o.json ? nt_compare_json_write(set, stdout, &err) : nt_compare_text_write(set, stdout, &err);
     if (r == NT_OK && o.github)
         r = nt_compare_github_write(set, stdout, &err);
-    rc = r == NT_ERR_INTERRUPTED ? nt_cli_interrupt_fail(d.report_dir ? d.report_dir : o.junit)
-         : r == NT_ERR_INPUT     ? nt_cli_usage_error("compare", "%s", err.message)
-         : r != NT_OK            ? nt_cli_fail(&err)
+    rc = r == NT_ERR_INTERRUPTED   ? nt_cli_interrupt_fail(d.report_dir ? d.report_dir : o.junit)
+         : r == NT_ERR_INPUT       ? nt_cli_usage_error("compare", "%s", err.message)
+         : r != NT_OK              ? nt_cli_fail(&err)
          : !set || set->unreadable ? 3
-                                 : set->failed > 0;
+                                   : set->failed > 0;
     nt_compare_set_destroy(set);
     return rc;
 }

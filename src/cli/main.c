@@ -8,38 +8,39 @@
 
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "nutate %s — headless renderer of spacecraft attitude dynamics\n"
-            "\n"
-            "usage:\n"
-            "  nutate render   [SCENARIO ...] [-o OUT] [options]   video (.mp4 .webm .gif or %%04d.png); panes side by side\n"
-            "  nutate still    [SCENARIO ...] [-t SECONDS] -o OUT.png [options]\n"
-            "  nutate simulate [SCENARIO] -o OUT.csv [--rate HZ] [options]\n"
-            "  nutate info     [SCENARIO] [--json]\n"
-            "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
-            "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
-            "  nutate export   [SCENARIO ...] -o OUT.glb|.gltf|.html   3-D model, or a page to turn it in\n"
-            "  nutate presets\n"
-            "  nutate concat   PART... -o OUT.mp4|.webm   join render --frames/--chunk parts, no re-encoding\n"
-            "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
-            "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
-            "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
-            "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
-            "\n"
-            "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
-            "  --set SECTION.KEY=VALUE  override a scenario key (repeatable)\n"
-            "  --width PX --height PX --fps N --duration S --quiet\n"
-            "  --no-limits              lift the limits on pixels, frames and CSV rows (docs/output.md)\n"
-            "  --                       ends the options: what follows is a scenario or a file\n"
-            "GL backend of render and still: --gl auto|osmesa|egl or NUTATE_GL (docs/rendering.md);\n"
-            "`nutate info --gl` names the one a render would use.\n"
-            "\n"
-            "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
-            "  128+N stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP), 141 an output pipe closed\n"
-            "  by its reader (| head); docs/signals.md\n"
-            "\n"
-            "See nutate(1), docs/interface.md.\n",
-            nt_version());
+    fprintf(
+        f,
+        "nutate %s — headless renderer of spacecraft attitude dynamics\n"
+        "\n"
+        "usage:\n"
+        "  nutate render   [SCENARIO ...] [-o OUT] [options]   video (.mp4 .webm .gif or %%04d.png); panes side by side\n"
+        "  nutate still    [SCENARIO ...] [-t SECONDS] -o OUT.png [options]\n"
+        "  nutate simulate [SCENARIO] -o OUT.csv [--rate HZ] [options]\n"
+        "  nutate info     [SCENARIO] [--json]\n"
+        "  nutate plot     [SCENARIO ...] -o FIG.png|.svg|.pdf\n"
+        "  nutate compare  EXPECTED ACTUAL [--diff DIFF.png] [--json] [thresholds]\n"
+        "  nutate export   [SCENARIO ...] -o OUT.glb|.gltf|.html   3-D model, or a page to turn it in\n"
+        "  nutate presets\n"
+        "  nutate concat   PART... -o OUT.mp4|.webm   join render --frames/--chunk parts, no re-encoding\n"
+        "  nutate sweep    BASE --vary KEY=LO:HI:N ... -o DIR | DIR --task I | DIR --jobs N\n"
+        "  nutate gather   DIR -o TABLE.csv | DIR --plot X,Y[,GROUP] -o FIG.png\n"
+        "  nutate palette  [--theme dark|light] [--json]      each element's colour\n"
+        "  nutate help VERB | --help | --version   (every verb also takes --help)\n"
+        "\n"
+        "SCENARIO is a scenario file or a preset name (`nutate presets`). Common options:\n"
+        "  --set SECTION.KEY=VALUE  override a scenario key (repeatable)\n"
+        "  --width PX --height PX --fps N --duration S --quiet\n"
+        "  --no-limits              lift the limits on pixels, frames and CSV rows (docs/output.md)\n"
+        "  --                       ends the options: what follows is a scenario or a file\n"
+        "GL backend of render and still: --gl auto|osmesa|egl or NUTATE_GL (docs/rendering.md);\n"
+        "`nutate info --gl` names the one a render would use.\n"
+        "\n"
+        "exit status: 0 done, 1 compare: images differ, 2 bad usage or input, 3 failure while running,\n"
+        "  128+N stopped by signal N (130 SIGINT, 143 SIGTERM, 129 SIGHUP), 141 an output pipe closed\n"
+        "  by its reader (| head); docs/signals.md\n"
+        "\n"
+        "See nutate(1), docs/interface.md.\n",
+        nt_version());
 }
 
 /* A full disk behind stdout (info --json, presets, simulate -o -, any --help or --version) is a
@@ -61,10 +62,10 @@ static const struct {
     const char *name;
     int (*fn)(int, char **);
 } verbs[] = {
-    { "render", nt_cli_render },     { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
-    { "info", nt_cli_info },         { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
-    { "presets", nt_cli_presets },   { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
-    { "concat", nt_cli_concat },     { "palette", nt_cli_palette },  { "export", nt_cli_export },
+    { "render", nt_cli_render },   { "still", nt_cli_still },     { "simulate", nt_cli_simulate },
+    { "info", nt_cli_info },       { "plot", nt_cli_plot },       { "compare", nt_cli_compare },
+    { "presets", nt_cli_presets }, { "sweep", nt_cli_sweep },     { "gather", nt_cli_gather },
+    { "concat", nt_cli_concat },   { "palette", nt_cli_palette }, { "export", nt_cli_export },
 };
 
 static int find_verb(const char *name)
@@ -77,8 +78,10 @@ static int find_verb(const char *name)
 
 static int not_a_verb(const char *name)
 {
-    fprintf(stderr, "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets, concat, "
-                    "sweep, gather, palette)\n", name);
+    fprintf(stderr,
+            "nutate: '%s' is not a verb (render, still, simulate, info, plot, compare, export, presets, concat, "
+            "sweep, gather, palette)\n",
+            name);
     return 2;
 }
 

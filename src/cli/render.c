@@ -43,7 +43,6 @@ static void help(void)
            "  --no-limits            allow more than 4096 x 4096 px a frame and 1 000 000 frames\n");
 }
 
-
 int nt_cli_render_arg(nt_render_opts *o, int argc, char **argv, int *i, const char *verb)
 {
     const char *a = argv[*i];
@@ -181,7 +180,8 @@ int nt_cli_render(int argc, char **argv)
     }
     if (plan) {
         printf("{\"frames\": %ld, \"fps\": %d, \"duration\": %.17g, \"simulated_duration\": %.17g, \"first\": %ld, "
-               "\"last\": %ld}\n", frames, fps, (double)frames / fps, nt_study_duration(study), first, last);
+               "\"last\": %ld}\n",
+               frames, fps, (double)frames / fps, nt_study_duration(study), first, last);
         nt_study_destroy(study);
         return 0;
     }
@@ -202,8 +202,12 @@ int nt_cli_render(int argc, char **argv)
     bool show_progress = !c.quiet && nt_cli_isatty_stderr();
     double started = now_s();
     nt_study_video_def def = nt_study_video_def_default();
-    def.frame = (nt_frame_def){ .width = width, .height = height, .msaa_samples = o.msaa, .no_overlay = o.no_overlay,
-                                .shader_dir = o.shaders, .gl_backend = gl };
+    def.frame = (nt_frame_def){ .width = width,
+                                .height = height,
+                                .msaa_samples = o.msaa,
+                                .no_overlay = o.no_overlay,
+                                .shader_dir = o.shaders,
+                                .gl_backend = gl };
     def.video = &vdef;
     def.framemd5 = o.framemd5;
     def.first = first;
@@ -227,14 +231,17 @@ int nt_cli_render(int argc, char **argv)
     if (!c.quiet) {
         int ew, eh;
         nt_video_encoded_size(format, width, height, &ew, &eh);
-        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%g s simulated)", out, last - first, ew, eh,
-                fps, (double)(last - first) / fps, nt_study_duration(study));
+        fprintf(stderr, "wrote %s: %ld frames, %dx%d, %d fps, %.2f s (%g s simulated)", out, last - first, ew, eh, fps,
+                (double)(last - first) / fps, nt_study_duration(study));
         if (vdef.part)
             fprintf(stderr, ": frames %ld to %ld of %ld", first, last - 1, frames);
         fputc('\n', stderr);
         if (ew != width || eh != height)
             fprintf(stderr, "note: H.264 needs even sizes: %dx%d padded to %dx%d by repeating the last %s\n", width,
-                    height, ew, eh, ew != width && eh != height ? "column and row" : ew != width ? "column" : "row");
+                    height, ew, eh,
+                    ew != width && eh != height ? "column and row"
+                    : ew != width               ? "column"
+                                                : "row");
     }
     nt_study_destroy(study);
     return 0;

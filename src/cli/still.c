@@ -74,8 +74,8 @@ int nt_cli_still(int argc, char **argv)
         return nt_cli_usage_error("still", "%s", err.message);
     if (o.preview)
         nt_video_preview(&width, &height, &o.msaa, NULL);
-    if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS,
-                                       "pixels", "a smaller frame", &err) != NT_OK)
+    if (!c.no_limits && nt_limit_check("--width x --height", (long long)width * height, NT_LIMIT_FRAME_PIXELS, "pixels",
+                                       "a smaller frame", &err) != NT_OK)
         return nt_cli_usage_error("still", "%s", err.message);
     int rc = nt_cli_check_output(c.output); /* a directory or a socket: refused before any work */
     if (rc)
@@ -96,8 +96,11 @@ int nt_cli_still(int argc, char **argv)
     }
     nt_frame_renderer *fr = NULL;
     nt_image img = { 0 };
-    nt_frame_def fdef = { .width = width, .height = height,
-                          .msaa_samples = o.msaa, .no_overlay = o.no_overlay, .shader_dir = o.shaders,
+    nt_frame_def fdef = { .width = width,
+                          .height = height,
+                          .msaa_samples = o.msaa,
+                          .no_overlay = o.no_overlay,
+                          .shader_dir = o.shaders,
                           .gl_backend = gl };
     nt_result r = nt_frame_renderer_create(&fdef, &fr, &err);
     if (r == NT_OK)

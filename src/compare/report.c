@@ -61,7 +61,10 @@ static bool bad(const nt_compare_pair *p)
 static void metric_row(FILE *f, const char *name, const char *value, const char *limit, bool checked, bool pass)
 {
     fprintf(f, "<tr%s><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>\n", checked && !pass ? " class=\"failed\"" : "",
-            name, value, limit, !checked ? "" : pass ? "pass" : "FAIL");
+            name, value, limit,
+            !checked ? ""
+            : pass   ? "pass"
+                     : "FAIL");
 }
 
 /* A row held to `op limit unit` when `has`, else shown unchecked. */
@@ -130,7 +133,8 @@ static void frame_strip(FILE *f, const nt_compare_set *s, const nt_compare_pair 
     lo = floor(lo / 5) * 5 - 5;
     double dx = n > 1 ? w / (double)(n - 1) : 0;
 #define Y(db) (h - h * ((fmin(isfinite(db) ? (db) : top, top) - lo) / (top - lo)))
-    fprintf(f, "<figure><figcaption>PSNR per frame (%.0f to %.0f dB; frame %lld lowest)</figcaption>"
+    fprintf(f,
+            "<figure><figcaption>PSNR per frame (%.0f to %.0f dB; frame %lld lowest)</figcaption>"
             "<svg class=\"strip\" width=\"%.0f\" height=\"%.0f\" viewBox=\"-4 -4 %.0f %.0f\">"
             "<polyline fill=\"none\" stroke=\"#36c\" stroke-width=\"1.5\" points=\"",
             lo, top, p->video_metrics.psnr_frame, w + 8, h + 8, w + 8, h + 8);
@@ -172,7 +176,8 @@ static void views(FILE *f, const nt_compare_pair *p)
         fputs("<div class=\"controls\"><label>expected &#8596; actual <input class=\"slider\" type=\"range\" "
               "min=\"0\" max=\"100\" value=\"50\"></label><button class=\"blink\" type=\"button\">blink</button>"
               "</div>\n<figure><figcaption>actual over expected: left of the slider expected, right actual"
-              "</figcaption><div class=\"frame stack\">", f);
+              "</figcaption><div class=\"frame stack\">",
+              f);
         image(f, p->report_images[0], NULL, p, "expected");
         image(f, p->report_images[1], "top", p, "actual");
         fputs("</div></figure>\n", f);
@@ -230,7 +235,8 @@ nt_result nt_compare_report_write(nt_compare_set *s, nt_error *err)
     f = fopen(path, "wb");
     if (!f)
         return nt_error_set(err, NT_ERR_IO, "%s: cannot write", path);
-    fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    fprintf(f,
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
             "<meta name=\"generator\" content=\"nutate %s\"><title>nutate compare: %d of %d failed</title>\n"
             "<style>%s</style></head><body>\n<h1>nutate compare</h1>\n<p class=\"summary\"><code>",
             NUTATE_VERSION, s->count - s->passed, s->count, style);

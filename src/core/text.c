@@ -17,7 +17,7 @@
 #define LAYOUT_CACHE 96
 
 typedef struct cached_layout {
-    char *text;          /* the key: the caller's text, flags, size, width and range */
+    char *text; /* the key: the caller's text, flags, size, width and range */
     unsigned flags;
     double size, max_w;
     size_t start, end;
@@ -69,14 +69,15 @@ static nt_result open_fonts(nt_text *t, const char *font_path, const char *bold_
         return nt_error_set(err, NT_ERR_INTERNAL, "Pango has no font map");
     if ((font_path || bold_path) && PANGO_IS_FC_FONT_MAP(t->map)) {
         FcConfig *config = FcInitLoadConfigAndFonts();
-        bool added = config && (!font_path || FcConfigAppFontAddFile(config, (const FcChar8 *)font_path))
-                     && (!bold_path || FcConfigAppFontAddFile(config, (const FcChar8 *)bold_path));
+        bool added = config && (!font_path || FcConfigAppFontAddFile(config, (const FcChar8 *)font_path)) &&
+                     (!bold_path || FcConfigAppFontAddFile(config, (const FcChar8 *)bold_path));
         if (added)
             pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(t->map), config);
         if (config)
             FcConfigDestroy(config); /* the font map holds its own reference */
         if (!added)
-            return nt_error_set(err, NT_ERR_INPUT, "%s: fontconfig cannot add the font", font_path ? font_path : bold_path);
+            return nt_error_set(err, NT_ERR_INPUT, "%s: fontconfig cannot add the font",
+                                font_path ? font_path : bold_path);
     }
     for (int i = 0; i < 2; i++) {
         t->face[i] = pango_font_description_new();
@@ -263,8 +264,8 @@ PangoLayout *nt_text_layout(nt_text *t, const char *s, double size_px, unsigned 
     int victim = 0;
     for (int i = 0; i < LAYOUT_CACHE; i++) {
         cached_layout *c = &t->cache[i];
-        if (c->layout && c->flags == flags && c->size == size_px && c->max_w == max_w && c->start == start
-            && c->end == end && strcmp(c->text, s) == 0) {
+        if (c->layout && c->flags == flags && c->size == size_px && c->max_w == max_w && c->start == start &&
+            c->end == end && strcmp(c->text, s) == 0) {
             c->used = ++t->clock;
             return c->layout;
         }
@@ -279,8 +280,14 @@ PangoLayout *nt_text_layout(nt_text *t, const char *s, double size_px, unsigned 
         free(key);
         return NULL;
     }
-    *c = (cached_layout){ .text = key, .flags = flags, .size = size_px, .max_w = max_w, .start = start,
-                          .end = end, .layout = l, .used = ++t->clock };
+    *c = (cached_layout){ .text = key,
+                          .flags = flags,
+                          .size = size_px,
+                          .max_w = max_w,
+                          .start = start,
+                          .end = end,
+                          .layout = l,
+                          .used = ++t->clock };
     return l;
 }
 

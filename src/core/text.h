@@ -31,8 +31,8 @@ enum {
  * height from ascent to descent, what boxes are made of), the ink rectangle, both from the
  * baseline's left end; with several lines, of all of them. */
 typedef struct nt_text_extents {
-    double width, height;       /* px, logical */
-    double ascent;              /* px, from the logical top to the first baseline */
+    double width, height;                  /* px, logical */
+    double ascent;                         /* px, from the logical top to the first baseline */
     double ink_x0, ink_y0, ink_x1, ink_y1; /* px, from the baseline's left end */
 } nt_text_extents;
 
@@ -46,8 +46,8 @@ void nt_text_destroy(nt_text *t);
  * of a title broken by the caller; end = 0: all of it) at size_px, flags NT_TEXT_*, ended with
  * "…" where it would pass max_w px (max_w <= 0: no limit). Borrowed from the engine's cache:
  * valid until the next nt_text_layout on t. NULL only when out of memory. */
-PangoLayout *nt_text_layout(nt_text *t, const char *s, double size_px, unsigned flags, double max_w,
-                            size_t start, size_t end);
+PangoLayout *nt_text_layout(nt_text *t, const char *s, double size_px, unsigned flags, double max_w, size_t start,
+                            size_t end);
 /* The plain text of s (markup parsed when flags have NT_TEXT_MARKUP and it is valid), borrowed
  * like nt_text_layout's result; "" when out of memory. */
 const char *nt_text_plain(nt_text *t, const char *s, unsigned flags);

@@ -20,7 +20,7 @@ typedef struct pane_cache {
     const nt_sample *samples;
     int count;
     int width, height;
-    double time_scale;  /* the clock's, simulated s per video s */
+    double time_scale; /* the clock's, simulated s per video s */
     nt_scene_layout layout;
     bool valid;
 } pane_cache;
@@ -41,8 +41,12 @@ struct nt_frame_renderer {
 
 nt_frame_def nt_frame_def_default(void)
 {
-    return (nt_frame_def){ .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .msaa_samples = 4,
-                           .no_overlay = false, .shader_dir = NULL, .gl_backend = NT_GL_AUTO };
+    return (nt_frame_def){ .width = NT_FRAME_DEFAULT_WIDTH,
+                           .height = NT_FRAME_DEFAULT_HEIGHT,
+                           .msaa_samples = 4,
+                           .no_overlay = false,
+                           .shader_dir = NULL,
+                           .gl_backend = NT_GL_AUTO };
 }
 
 nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **out, nt_error *err)
@@ -64,8 +68,11 @@ nt_result nt_frame_renderer_create(const nt_frame_def *def, nt_frame_renderer **
     }
     if (r->def.msaa_samples <= 0)
         r->def.msaa_samples = 4;
-    nt_renderer_def rd = { .width = r->def.width, .height = r->def.height, .msaa_samples = r->def.msaa_samples,
-                           .shader_dir = r->def.shader_dir, .backend = r->def.gl_backend };
+    nt_renderer_def rd = { .width = r->def.width,
+                           .height = r->def.height,
+                           .msaa_samples = r->def.msaa_samples,
+                           .shader_dir = r->def.shader_dir,
+                           .backend = r->def.gl_backend };
     nt_result res = nt_renderer_create(&rd, &r->gl, err);
     if (res == NT_OK && !r->def.no_overlay)
         res = nt_overlay_create(NULL, &r->overlay, err);
@@ -108,9 +115,9 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, nt_v
                              nt_error *err)
 {
     pane_cache *c = &r->cache[i];
-    if (c->valid && c->scenario == p->scenario && c->model == p->model && c->trajectory == p->trajectory
-        && c->samples == p->trajectory->samples && c->count == p->trajectory->count && c->width == w
-        && c->height == h && c->time_scale == clock.time_scale)
+    if (c->valid && c->scenario == p->scenario && c->model == p->model && c->trajectory == p->trajectory &&
+        c->samples == p->trajectory->samples && c->count == p->trajectory->count && c->width == w && c->height == h &&
+        c->time_scale == clock.time_scale)
         return NT_OK;
     c->valid = false;
     nt_plot_video_destroy(r->plots[i]);
@@ -121,26 +128,30 @@ static nt_result pane_layout(nt_frame_renderer *r, int i, const nt_pane *p, nt_v
     if (r->overlay) {
         /* The header's time text needs the orbit period: a first layout with the default
          * bands gives it (and the lvlh flag), the second one is framed for the header. */
-        nt_result res0 = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h,
-                                                      NULL, clock.time_scale, &c->layout, err);
+        nt_result res0 = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h, NULL,
+                                                      clock.time_scale, &c->layout, err);
         if (res0 != NT_OK)
             return res0;
-        nt_overlay_pane op = { .width = w, .height = h, .scenario = p->scenario, .layout = &c->layout,
-                               .t = clock.duration, .duration = clock.duration };
+        nt_overlay_pane op = { .width = w,
+                               .height = h,
+                               .scenario = p->scenario,
+                               .layout = &c->layout,
+                               .t = clock.duration,
+                               .duration = clock.duration };
         nt_overlay_safe_area(r->overlay, &op, &safe);
         sp = &safe;
     }
-    nt_result res = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h,
-                                                 sp, clock.time_scale, &c->layout, err);
+    nt_result res = nt_scene_layout_compute_safe(p->scenario, p->model, p->trajectory, (double)w / (double)h, sp,
+                                                 clock.time_scale, &c->layout, err);
     if (res != NT_OK)
         return res;
-    *c = (pane_cache){ p->scenario, p->model, p->trajectory, p->trajectory->samples, p->trajectory->count,
-                       w, h, clock.time_scale, c->layout, true };
+    *c = (pane_cache){ p->scenario,      p->model,  p->trajectory, p->trajectory->samples, p->trajectory->count, w, h,
+                       clock.time_scale, c->layout, true };
     return NT_OK;
 }
 
-nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t,
-                          nt_image *dest, nt_error *err)
+nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_count, double t, nt_image *dest,
+                          nt_error *err)
 {
     if (!r || !dest)
         return nt_error_set(err, NT_ERR_INPUT, "nt_frame_render: %s is NULL", !r ? "r" : "dest");
@@ -187,9 +198,15 @@ nt_result nt_frame_render(nt_frame_renderer *r, const nt_pane *panes, int pane_c
         nt_overlay_canvas canvas = { px, stride, W, H };
         for (int i = 0; i < pane_count; i++) {
             const nt_plot_rect *v = &views[i];
-            nt_overlay_pane op = { .x = v->x, .y = v->y, .width = v->width, .height = v->height,
-                                   .scenario = panes[i].scenario, .layout = &r->cache[i].layout,
-                                   .scene = &r->scenes[i], .t = t, .duration = duration,
+            nt_overlay_pane op = { .x = v->x,
+                                   .y = v->y,
+                                   .width = v->width,
+                                   .height = v->height,
+                                   .scenario = panes[i].scenario,
+                                   .layout = &r->cache[i].layout,
+                                   .scene = &r->scenes[i],
+                                   .t = t,
+                                   .duration = duration,
                                    .separator = pane_count > 1 };
             /* The captions are drawn last; the labels keep clear of where they will be. */
             double hb = nt_overlay_header_bottom(r->overlay, &op), fh = nt_overlay_footer_height(&op);
@@ -251,9 +268,16 @@ nt_result nt_frame_layout_write(nt_frame_renderer *r, const char *path, nt_error
     for (int i = 0; i < r->last_count; i++) {
         const nt_plot_rect *v = &r->last_views[i], *pl = &r->last_plots[i];
         const nt_scene *s = &r->scenes[i];
-        nt_overlay_pane op = { .x = (int)v->x, .y = (int)v->y, .width = (int)v->width, .height = (int)v->height,
-                               .scenario = r->last_scenarios[i], .layout = &r->cache[i].layout, .scene = s,
-                               .t = r->last_t, .duration = r->last_duration, .separator = r->last_count > 1 };
+        nt_overlay_pane op = { .x = (int)v->x,
+                               .y = (int)v->y,
+                               .width = (int)v->width,
+                               .height = (int)v->height,
+                               .scenario = r->last_scenarios[i],
+                               .layout = &r->cache[i].layout,
+                               .scene = s,
+                               .t = r->last_t,
+                               .duration = r->last_duration,
+                               .separator = r->last_count > 1 };
         nt_overlay_box caps[8];
         int nc = 0;
         if (r->overlay && r->plots[i])

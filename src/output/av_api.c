@@ -41,14 +41,14 @@ static void av_load_once(void)
     /* ISO C has no conversion from void * to a function pointer; POSIX guarantees dlsym's
      * result is one, and copying the object representation is the conversion POSIX itself
      * suggests. */
-#define NT_AV_LOAD(l, name)                                                   \
-    {                                                                         \
-        void *sym = dlsym(lib[l], #name);                                     \
-        if (!sym) {                                                           \
-            snprintf(av_failure, sizeof av_failure, "%s: %s", av_sonames[l][0], dlerror()); \
-            return;                                                           \
-        }                                                                     \
-        memcpy(&t.name, &sym, sizeof t.name);                                 \
+#define NT_AV_LOAD(l, name)                                                                                            \
+    {                                                                                                                  \
+        void *sym = dlsym(lib[l], #name);                                                                              \
+        if (!sym) {                                                                                                    \
+            snprintf(av_failure, sizeof av_failure, "%s: %s", av_sonames[l][0], dlerror());                            \
+            return;                                                                                                    \
+        }                                                                                                              \
+        memcpy(&t.name, &sym, sizeof t.name);                                                                          \
     }
     NT_AV_FUNCTIONS(NT_AV_LOAD)
 #undef NT_AV_LOAD

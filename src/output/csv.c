@@ -22,9 +22,10 @@ void nt_csv_write_row(FILE *f, const nt_sample *s)
 {
     if (!f || !s)
         return;
-    double v[16 + 2 * NT_MAX_WHEELS + 6] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y,
-                                             s->omega.z, s->h.x, s->h.y, s->h.z, s->p.x, s->p.y, s->p.z,
-                                             s->energy, s->nutation };
+    double v[16 + 2 * NT_MAX_WHEELS + 6] = {
+        s->t,   s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y, s->omega.z,
+        s->h.x, s->h.y, s->h.z, s->p.x, s->p.y, s->p.z,     s->energy,  s->nutation
+    };
     int n = 16;
     for (int k = 0; k < s->wheel_count; k++) {
         v[n++] = s->wheel_speed[k];

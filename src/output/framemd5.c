@@ -13,16 +13,18 @@
 struct nt_framemd5 {
     nt_atomic_file file;
     int fps_num, fps_den;
-    int width, height;  /* px, of the first frame; 0 before it */
-    int64_t index;      /* frames written */
-    int64_t first;      /* the dts / pts of the first (a chunk's global frame index) */
+    int width, height; /* px, of the first frame; 0 before it */
+    int64_t index;     /* frames written */
+    int64_t first;     /* the dts / pts of the first (a chunk's global frame index) */
 };
 
 nt_result nt_framemd5_set_first_frame(nt_framemd5 *f, long first, nt_error *err)
 {
     if (!f || first < 0 || f->index > 0)
         return nt_error_set(err, NT_ERR_INPUT, "nt_framemd5_set_first_frame: %s",
-                            !f ? "NULL file" : first < 0 ? "a negative frame" : "after the first frame");
+                            !f          ? "NULL file"
+                            : first < 0 ? "a negative frame"
+                                        : "after the first frame");
     f->first = first;
     return NT_OK;
 }
@@ -84,8 +86,8 @@ nt_result nt_framemd5_add(nt_framemd5 *f, const nt_image *frame, nt_error *err)
                 "#stream#, dts,        pts, duration,     size, hash\n",
                 f->fps_den, f->fps_num, f->width, f->height);
     } else if (frame->width != f->width || frame->height != f->height) {
-        return nt_error_set(err, NT_ERR_INPUT, "%s: frame %" PRId64 " is %dx%d, the first was %dx%d",
-                            f->file.path, f->index, frame->width, frame->height, f->width, f->height);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: frame %" PRId64 " is %dx%d, the first was %dx%d", f->file.path,
+                            f->index, frame->width, frame->height, f->width, f->height);
     }
     char hex[33];
     nt_framemd5_hash(frame, hex);

@@ -34,7 +34,10 @@ void nt_gif_palette(uint32_t pal[256])
 /* Bayer 4x4 thresholds, (k + 0.5) / 16 - 0.5 in units of 1/16: centred on zero so the dither
  * does not shift the mean colour. */
 static const int bayer4[4][4] = {
-    { -15, 1, -11, 5 }, { 9, -7, 13, -3 }, { -9, 7, -13, 3 }, { 15, -1, 11, -5 },
+    { -15, 1, -11, 5 },
+    { 9, -7, 13, -3 },
+    { -9, 7, -13, 3 },
+    { 15, -1, 11, -5 },
 };
 
 /* Per channel value v: the level just below (or at) it, and where v lies towards the next one
@@ -65,8 +68,7 @@ static inline int level(const bracket *b, int v, int d)
     return b->lo[v] + (b->frac[v] > (d + 15) / 2);
 }
 
-void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height,
-                     uint8_t *dst, size_t dst_stride)
+void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height, uint8_t *dst, size_t dst_stride)
 {
     bracket b6, b7; /* 512 bytes each, built per call: cheaper than any locking */
     make_bracket(levels6, LR, &b6);

@@ -42,8 +42,8 @@ static size_t bin_add(bin_buf *b, const void *src, size_t bytes)
 }
 
 typedef struct writer {
-    FILE *views;      /* the bufferViews array's members */
-    FILE *accessors;  /* the accessors array's members */
+    FILE *views;     /* the bufferViews array's members */
+    FILE *accessors; /* the accessors array's members */
     int view_count, accessor_count;
     bin_buf bin;
 } writer;
@@ -79,7 +79,7 @@ static int add_accessor(writer *w, const float *v, int count, int width, bool bo
             fputs(pass ? ",\"max\":[" : ",\"min\":[", w->accessors);
             for (int c = 0; c < width; c++) {
                 fputs(c ? "," : "", w->accessors);
-                num(w->accessors, pass ? hi[c] : lo[c]);  /* floats: %.9g reads back exactly */
+                num(w->accessors, pass ? hi[c] : lo[c]); /* floats: %.9g reads back exactly */
             }
             fputc(']', w->accessors);
         }
@@ -104,9 +104,9 @@ static nt_result check_doc(const nt_gltf_doc *d, nt_error *err)
 {
     if (d->scene_count < 1 || !d->scenes)
         return nt_error_set(err, NT_ERR_INPUT, "gltf: a document needs a scene");
-    if (d->node_count < 0 || (d->node_count && !d->nodes) || d->mesh_count < 0 || (d->mesh_count && !d->meshes)
-        || d->material_count < 0 || (d->material_count && !d->materials) || d->camera_count < 0
-        || (d->camera_count && !d->cameras) || d->channel_count < 0 || (d->channel_count && !d->channels))
+    if (d->node_count < 0 || (d->node_count && !d->nodes) || d->mesh_count < 0 || (d->mesh_count && !d->meshes) ||
+        d->material_count < 0 || (d->material_count && !d->materials) || d->camera_count < 0 ||
+        (d->camera_count && !d->cameras) || d->channel_count < 0 || (d->channel_count && !d->channels))
         return nt_error_set(err, NT_ERR_INPUT, "gltf: a count without its array");
     if (!extras_ok(d->extras))
         return nt_error_set(err, NT_ERR_INPUT, "gltf: asset extras must be a JSON object");
@@ -116,15 +116,15 @@ static nt_result check_doc(const nt_gltf_doc *d, nt_error *err)
     for (int i = 0; i < d->mesh_count; i++) {
         const nt_gltf_mesh *m = &d->meshes[i];
         int min_count = m->mode == NT_GLTF_TRIANGLES ? 3 : 2;
-        if (m->vertex_count < min_count || !m->positions || m->material >= d->material_count
-            || (m->mode != NT_GLTF_LINES && m->mode != NT_GLTF_LINE_LOOP && m->mode != NT_GLTF_LINE_STRIP
-                && m->mode != NT_GLTF_TRIANGLES))
+        if (m->vertex_count < min_count || !m->positions || m->material >= d->material_count ||
+            (m->mode != NT_GLTF_LINES && m->mode != NT_GLTF_LINE_LOOP && m->mode != NT_GLTF_LINE_STRIP &&
+             m->mode != NT_GLTF_TRIANGLES))
             return nt_error_set(err, NT_ERR_INPUT, "gltf: mesh %d (%s): bad vertices, mode or material", i, m->name);
     }
     for (int i = 0; i < d->node_count; i++) {
         const nt_gltf_node *n = &d->nodes[i];
-        if (n->parent >= i || (n->parent < 0 && (n->scene < 0 || n->scene >= d->scene_count))
-            || n->mesh >= d->mesh_count || n->camera >= d->camera_count || !extras_ok(n->extras))
+        if (n->parent >= i || (n->parent < 0 && (n->scene < 0 || n->scene >= d->scene_count)) ||
+            n->mesh >= d->mesh_count || n->camera >= d->camera_count || !extras_ok(n->extras))
             return nt_error_set(err, NT_ERR_INPUT, "gltf: node %d (%s): bad parent, scene, mesh, camera or extras", i,
                                 n->name);
     }
@@ -135,8 +135,8 @@ static nt_result check_doc(const nt_gltf_doc *d, nt_error *err)
     }
     for (int i = 0; i < d->channel_count; i++) {
         const nt_gltf_channel *c = &d->channels[i];
-        if (c->node < 0 || c->node >= d->node_count || c->count < 1 || !c->times || !c->values
-            || (c->path != NT_GLTF_TRANSLATION && c->path != NT_GLTF_ROTATION && c->path != NT_GLTF_SCALE))
+        if (c->node < 0 || c->node >= d->node_count || c->count < 1 || !c->times || !c->values ||
+            (c->path != NT_GLTF_TRANSLATION && c->path != NT_GLTF_ROTATION && c->path != NT_GLTF_SCALE))
             return nt_error_set(err, NT_ERR_INPUT, "gltf: channel %d: bad node, path or keys", i);
         for (int k = 1; k < c->count; k++)
             if (!(c->times[k] > c->times[k - 1]))
@@ -307,8 +307,7 @@ void nt_output_base64(FILE *f, const unsigned char *p, size_t n)
 }
 
 /* The whole JSON text (malloc'd) and the binary buffer. */
-static nt_result build(const nt_gltf_doc *d, bool binary, char **json, size_t *json_size, bin_buf *bin,
-                       nt_error *err)
+static nt_result build(const nt_gltf_doc *d, bool binary, char **json, size_t *json_size, bin_buf *bin, nt_error *err)
 {
     writer w = { 0 };
     char *vt = NULL, *at = NULL, *body = NULL;
@@ -317,9 +316,12 @@ static nt_result build(const nt_gltf_doc *d, bool binary, char **json, size_t *j
     w.accessors = open_memstream(&at, &an);
     FILE *j = open_memstream(&body, &bn);
     if (!w.views || !w.accessors || !j) {
-        if (w.views) fclose(w.views);
-        if (w.accessors) fclose(w.accessors);
-        if (j) fclose(j);
+        if (w.views)
+            fclose(w.views);
+        if (w.accessors)
+            fclose(w.accessors);
+        if (j)
+            fclose(j);
         free(vt);
         free(at);
         free(body);
@@ -425,17 +427,17 @@ nt_result nt_gltf_encode(const nt_gltf_doc *doc, bool binary, unsigned char **ou
         free(bin.data);
         return nt_error_set(err, NT_ERR_NOMEM, "gltf: out of memory");
     }
-    put_u32(g, 0x46546C67u);  /* "glTF" */
+    put_u32(g, 0x46546C67u); /* "glTF" */
     put_u32(g + 4, 2);
     put_u32(g + 8, (uint32_t)total);
     put_u32(g + 12, (uint32_t)jpad);
-    put_u32(g + 16, 0x4E4F534Au);  /* "JSON" */
+    put_u32(g + 16, 0x4E4F534Au); /* "JSON" */
     memcpy(g + 20, json, jn);
     memset(g + 20 + jn, ' ', jpad - jn);
     if (bin.size) {
         unsigned char *b = g + 20 + jpad;
         put_u32(b, (uint32_t)bpad);
-        put_u32(b + 4, 0x004E4942u);  /* "BIN\0" */
+        put_u32(b + 4, 0x004E4942u); /* "BIN\0" */
         memcpy(b + 8, bin.data, bin.size);
         memset(b + 8 + bin.size, 0, bpad - bin.size);
     }

@@ -21,10 +21,8 @@ static const char *viewer_file(const char *name)
 
 /* The module blocks, in the order boot.js loads them: id and file. */
 static const char *const parts[][2] = {
-    { "nt-three", "three.module.min.js" },
-    { "nt-bgu", "BufferGeometryUtils.js" },
-    { "nt-gltf-loader", "GLTFLoader.js" },
-    { "nt-orbit", "OrbitControls.js" },
+    { "nt-three", "three.module.min.js" }, { "nt-bgu", "BufferGeometryUtils.js" },
+    { "nt-gltf-loader", "GLTFLoader.js" }, { "nt-orbit", "OrbitControls.js" },
     { "nt-viewer", "viewer.js" },
 };
 
@@ -44,7 +42,7 @@ static void put_json(FILE *f, const char *s)
             fputs("<\\/", f);
             s++;
         } else if (s[0] == '<' && s[1] == '!') {
-            fputs("\\u003c", f);  /* "<!--" would open a comment-like state */
+            fputs("\\u003c", f); /* "<!--" would open a comment-like state */
         } else {
             fputc(*s, f);
         }

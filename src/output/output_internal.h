@@ -24,7 +24,7 @@ const char *nt_output_av_err(int code, char *buf, size_t n);
 typedef struct nt_frame_pattern {
     char prefix[1024];
     char suffix[256];
-    int width;   /* zero-padding width; 0 = none */
+    int width; /* zero-padding width; 0 = none */
 } nt_frame_pattern;
 /* True when `path` holds exactly one integer conversion and no other conversion. */
 bool nt_frame_pattern_parse(const char *path, nt_frame_pattern *p);
@@ -56,8 +56,8 @@ void nt_png_sequence_destroy(nt_png_sequence *s);
 typedef struct nt_encoder nt_encoder;
 /* `target` is the final path (for messages and the PNG pattern), `tmp` where a single-file
  * output is written until finish. def->width/height/fps are already validated. */
-nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target,
-                          const char *tmp, nt_encoder **out, nt_error *err);
+nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target, const char *tmp,
+                          nt_encoder **out, nt_error *err);
 /* Encodes one RGBA8 frame of def->width x def->height, rows `stride` bytes apart. */
 nt_result nt_encoder_write(nt_encoder *e, const uint8_t *rgba, size_t stride, nt_error *err);
 /* Flushes, writes the trailer and closes the file (the caller renames it); a PNG sequence is
@@ -80,8 +80,7 @@ void nt_rgba_to_yuv420(const uint8_t *rgba, size_t stride, int width, int height
  * is most sensitive), as 0xAARRGGBB words for AV_PIX_FMT_PAL8. */
 void nt_gif_palette(uint32_t pal[256]);
 /* RGBA8 -> palette indices with 4x4 ordered (Bayer) dithering. */
-void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height,
-                     uint8_t *dst, size_t dst_stride);
+void nt_gif_quantize(const uint8_t *rgba, size_t stride, int width, int height, uint8_t *dst, size_t dst_stride);
 
 /* gltf.c: `n` bytes as base64 (RFC 4648, padded) to f; `size` bytes to path, atomically. */
 void nt_output_base64(FILE *f, const unsigned char *p, size_t n);

@@ -24,10 +24,10 @@
 #define NT_PNG_ZLIB_LEVEL 3
 
 typedef struct png_ctx {
-    char message[256];   /* libpng's error text */
+    char message[256]; /* libpng's error text */
     png_bytep *rows;
     FILE *file;
-    bool over_limit;     /* read: the header's size is past the caller's limit */
+    bool over_limit; /* read: the header's size is past the caller's limit */
 } png_ctx;
 
 static void on_png_error(png_structp png, png_const_charp msg)
@@ -63,9 +63,8 @@ static bool write_stream(png_ctx *ctx, const nt_image *img)
         return false;
     }
     png_init_io(png, ctx->file);
-    png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
-                 PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8, PNG_COLOR_TYPE_RGB_ALPHA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     png_set_compression_level(png, NT_PNG_ZLIB_LEVEL);
     png_set_compression_strategy(png, 1 /* Z_FILTERED */);

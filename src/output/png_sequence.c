@@ -23,14 +23,14 @@
 #include "nutate/png.h"
 
 struct nt_png_sequence {
-    char pattern_text[4096];   /* as given, for messages */
-    nt_frame_pattern pattern;  /* the whole pattern (directory included) */
-    nt_frame_pattern base;     /* the pattern of the file names alone */
-    char dir[4096];            /* the pattern's directory, "." for none */
-    char tmpdir[4200];         /* the temporary directory; "" once gone */
-    long frames;               /* frames written into tmpdir */
-    long first;                /* the file number of the first (a chunk's global frame index) */
-    bool part;                 /* a chunk: other frames of the pattern are other chunks', kept */
+    char pattern_text[4096];  /* as given, for messages */
+    nt_frame_pattern pattern; /* the whole pattern (directory included) */
+    nt_frame_pattern base;    /* the pattern of the file names alone */
+    char dir[4096];           /* the pattern's directory, "." for none */
+    char tmpdir[4200];        /* the temporary directory; "" once gone */
+    long frames;              /* frames written into tmpdir */
+    long first;               /* the file number of the first (a chunk's global frame index) */
+    bool part;                /* a chunk: other frames of the pattern are other chunks', kept */
     bool committed;
 };
 
@@ -50,7 +50,8 @@ static nt_result parse_and_check(nt_png_sequence *s, const char *pattern, nt_err
     if (!nt_frame_pattern_parse(pattern, &s->pattern) || !nt_frame_pattern_is_png(pattern))
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: a PNG sequence needs exactly one %%d or %%0Nd in the file name, and a name "
-                            "ending in .png", pattern);
+                            "ending in .png",
+                            pattern);
     s->base = s->pattern;
     const char *slash = strrchr(s->pattern.prefix, '/');
     if (slash) {

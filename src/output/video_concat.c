@@ -17,7 +17,7 @@ typedef struct part_info {
     AVFormatContext *in;
     int stream;
     AVRational tb;
-    int64_t start, end;     /* the span of pts, in tb: [first pts, last pts + duration) */
+    int64_t start, end; /* the span of pts, in tb: [first pts, last pts + duration) */
     long packets;
 } part_info;
 
@@ -45,8 +45,10 @@ static nt_result scan_part(const char *path, int index, part_info *p, AVPacket *
         if (pkt->stream_index == p->stream && pkt->pts != AV_NOPTS_VALUE) {
             if (first && !(pkt->flags & AV_PKT_FLAG_KEY)) {
                 nt_av.av_packet_unref(pkt);
-                return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: does not begin with a keyframe (render it "
-                                    "with --frames or --chunk)", index, path);
+                return nt_error_set(err, NT_ERR_INPUT,
+                                    "part %d, %s: does not begin with a keyframe (render it "
+                                    "with --frames or --chunk)",
+                                    index, path);
             }
             int64_t end = pkt->pts + (pkt->duration > 0 ? pkt->duration : 1);
             p->start = first || pkt->pts < p->start ? pkt->pts : p->start;
@@ -74,7 +76,8 @@ static const char *mismatch(const AVStream *a, const AVStream *b)
     if (x->color_primaries != y->color_primaries || x->color_trc != y->color_trc || x->color_space != y->color_space ||
         x->color_range != y->color_range)
         return "other colour tags";
-    if (a->avg_frame_rate.num * (int64_t)b->avg_frame_rate.den != b->avg_frame_rate.num * (int64_t)a->avg_frame_rate.den)
+    if (a->avg_frame_rate.num * (int64_t)b->avg_frame_rate.den !=
+        b->avg_frame_rate.num * (int64_t)a->avg_frame_rate.den)
         return "another frame rate";
     if (x->extradata_size != y->extradata_size ||
         (x->extradata_size > 0 && memcmp(x->extradata, y->extradata, (size_t)x->extradata_size) != 0))
@@ -94,22 +97,28 @@ static nt_result check_parts(const char *const *parts, int count, part_info *p, 
             return err ? err->code : NT_ERR_INPUT;
         const char *why = i ? mismatch(p[0].in->streams[p[0].stream], p[i].in->streams[p[i].stream]) : NULL;
         if (why)
-            return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: %s than part 1 (%s): parts must come from one "
-                                "render with the same options", i + 1, parts[i], why, parts[0]);
+            return nt_error_set(err, NT_ERR_INPUT,
+                                "part %d, %s: %s than part 1 (%s): parts must come from one "
+                                "render with the same options",
+                                i + 1, parts[i], why, parts[0]);
     }
     for (int i = 1; i < count; i++)
         if (nt_av.av_compare_ts(p[i].start, p[i].tb, p[i - 1].start, p[i - 1].tb) < 0)
-            return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: starts at %.6g s, before part %d (%s, at %.6g s): "
-                                "the wrong order", i + 1, parts[i], seconds(p[i].start, p[i].tb), i, parts[i - 1],
+            return nt_error_set(err, NT_ERR_INPUT,
+                                "part %d, %s: starts at %.6g s, before part %d (%s, at %.6g s): "
+                                "the wrong order",
+                                i + 1, parts[i], seconds(p[i].start, p[i].tb), i, parts[i - 1],
                                 seconds(p[i - 1].start, p[i - 1].tb));
     if (p[0].start != 0)
-        return nt_error_set(err, NT_ERR_INPUT, "part 1, %s: starts at %.6g s, not 0: the frames before it are "
-                            "missing (a gap)", parts[0], seconds(p[0].start, p[0].tb));
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "part 1, %s: starts at %.6g s, not 0: the frames before it are "
+                            "missing (a gap)",
+                            parts[0], seconds(p[0].start, p[0].tb));
     for (int i = 1; i < count; i++) {
         int c = nt_av.av_compare_ts(p[i].start, p[i].tb, p[i - 1].end, p[i - 1].tb);
         if (c != 0)
-            return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: starts at %.6g s, %s part %d ends (%.6g s): %s",
-                                i + 1, parts[i], seconds(p[i].start, p[i].tb), c > 0 ? "after" : "before", i,
+            return nt_error_set(err, NT_ERR_INPUT, "part %d, %s: starts at %.6g s, %s part %d ends (%.6g s): %s", i + 1,
+                                parts[i], seconds(p[i].start, p[i].tb), c > 0 ? "after" : "before", i,
                                 seconds(p[i - 1].end, p[i - 1].tb), c > 0 ? "a gap" : "an overlap");
     }
     return NT_OK;

@@ -54,8 +54,8 @@
 
 struct nt_encoder {
     nt_video_format format;
-    int width, height;          /* px, of the input frames */
-    int enc_width, enc_height;  /* px, as encoded (even for H.264) */
+    int width, height;         /* px, of the input frames */
+    int enc_width, enc_height; /* px, as encoded (even for H.264) */
     char target[4096];
     char tmp[4096];
     bool finished;
@@ -66,9 +66,9 @@ struct nt_encoder {
     AVStream *stream;
     AVFrame *frame;
     AVPacket *pkt;
-    int32_t *yuv_scratch;       /* nt_rgba_to_yuv420's row of sums, 2 * enc_width */
-    uint8_t *pad;               /* RGBA scratch for odd sizes padded to even */
-    bool file_open;             /* fmt->pb opened: the temp file exists */
+    int32_t *yuv_scratch; /* nt_rgba_to_yuv420's row of sums, 2 * enc_width */
+    uint8_t *pad;         /* RGBA scratch for odd sizes padded to even */
+    bool file_open;       /* fmt->pb opened: the temp file exists */
     bool header_written;
     int64_t next_pts;
 
@@ -184,8 +184,8 @@ static nt_result open_av(nt_encoder *e, const nt_video_def *def, nt_error *err)
     return NT_OK;
 }
 
-nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target,
-                          const char *tmp, nt_encoder **out, nt_error *err)
+nt_result nt_encoder_open(const nt_video_def *def, nt_video_format format, const char *target, const char *tmp,
+                          nt_encoder **out, nt_error *err)
 {
     *out = NULL;
     /* A PNG sequence is written with libpng: it needs no FFmpeg, nor does its destroy. */

@@ -19,9 +19,9 @@ struct nt_video_reader {
     AVPacket *pkt;
     AVFrame *frame;
     struct SwsContext *sws;
-    AVFrame *rgba;   /* swscale's output, rows padded and aligned (see convert) */
+    AVFrame *rgba; /* swscale's output, rows padded and aligned (see convert) */
     int sws_w, sws_h, sws_fmt, sws_cs, sws_range;
-    bool draining;   /* NULL packet sent */
+    bool draining; /* NULL packet sent */
     bool at_end;
     nt_video_info info;
 };
@@ -64,8 +64,10 @@ nt_result nt_video_reader_open_limit(const char *path, long long max_pixels, nt_
         const AVCodecParameters *par = r->fmt->streams[k]->codecpar;
         long long px = (long long)par->width * par->height;
         if (par->codec_type == AVMEDIA_TYPE_VIDEO && px > max_pixels) {
-            res = nt_error_set(err, NT_ERR_INPUT, "%s: %dx%d frames are %lld pixels, over the limit of %lld "
-                               "(--no-limits to go beyond)", path, par->width, par->height, px, max_pixels);
+            res = nt_error_set(err, NT_ERR_INPUT,
+                               "%s: %dx%d frames are %lld pixels, over the limit of %lld "
+                               "(--no-limits to go beyond)",
+                               path, par->width, par->height, px, max_pixels);
             goto fail;
         }
     }
@@ -158,8 +160,8 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
     /* Full range when tagged so, or for the "J" formats that imply it. */
     int range = f->color_range == AVCOL_RANGE_JPEG || f->format == AV_PIX_FMT_YUVJ420P ||
                 f->format == AV_PIX_FMT_YUVJ422P || f->format == AV_PIX_FMT_YUVJ444P;
-    if (!r->sws || r->sws_w != f->width || r->sws_h != f->height || r->sws_fmt != f->format ||
-        r->sws_cs != cs || r->sws_range != range) {
+    if (!r->sws || r->sws_w != f->width || r->sws_h != f->height || r->sws_fmt != f->format || r->sws_cs != cs ||
+        r->sws_range != range) {
         nt_av.sws_freeContext(r->sws);
         /* The flags FFmpeg's own decode uses (ffmpeg's auto-inserted scale filter: bicubic, no
          * accurate_rnd, no full_chroma_int), so that RGB from here equals `ffmpeg -i X -pix_fmt
@@ -169,8 +171,8 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
          * (bilinear, centre-sited), which blends the colours across every sharp edge and, with
          * clipping at saturated edges, differed from FFmpeg by up to 251 levels (PSNR 22 dB on
          * testsrc2; flat areas agreed within 2). Checked by tests/test_video_colour.c. */
-        r->sws = nt_av.sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA,
-                                SWS_BICUBIC, NULL, NULL, NULL);
+        r->sws = nt_av.sws_getContext(f->width, f->height, f->format, f->width, f->height, AV_PIX_FMT_RGBA, SWS_BICUBIC,
+                                      NULL, NULL, NULL);
         if (!r->sws)
             return nt_error_set(err, NT_ERR_INPUT, "%s: cannot convert pixel format %s to RGBA", r->path,
                                 desc ? desc->name : "?");
@@ -201,7 +203,7 @@ static nt_result convert(nt_video_reader *r, nt_image *img, nt_error *err)
         r->sws_range = range;
     }
     nt_av.sws_scale(r->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, r->rgba->data,
-              r->rgba->linesize);
+                    r->rgba->linesize);
     for (int y = 0; y < img->height; y++)
         memcpy(nt_image_row(img, y), r->rgba->data[0] + (size_t)y * (size_t)r->rgba->linesize[0],
                (size_t)img->width * 4);

@@ -24,30 +24,36 @@ struct nt_video_writer {
     nt_video_def def;
     nt_video_format format;
     char path[4096];
-    char tmp[4200];            /* the temporary the encoder writes (beside the target, or staged) */
-    nt_output_target target;   /* where it goes: renamed onto target.path, or copied when direct */
+    char tmp[4200];          /* the temporary the encoder writes (beside the target, or staged) */
+    nt_output_target target; /* where it goes: renamed onto target.path, or copied when direct */
     nt_encoder *enc;
 
     pthread_mutex_t mu;
     pthread_cond_t not_empty, not_full;
-    uint8_t **slots;           /* cap frames of width * height * 4 bytes */
+    uint8_t **slots; /* cap frames of width * height * 4 bytes */
     size_t frame_bytes;
-    int cap, head, count;      /* ring: occupied slots head .. head + count - 1 */
-    bool closing;              /* no more frames: the thread exits once the queue is empty */
-    bool aborting;             /* destroy without finish: exit at once */
-    bool failed;               /* the thread hit an error, in thread_err */
+    int cap, head, count; /* ring: occupied slots head .. head + count - 1 */
+    bool closing;         /* no more frames: the thread exits once the queue is empty */
+    bool aborting;        /* destroy without finish: exit at once */
+    bool failed;          /* the thread hit an error, in thread_err */
     nt_error thread_err;
     pthread_t thread;
-    bool thread_running;       /* started and not yet joined */
-    bool done;                 /* finish has run (successfully or not) */
+    bool thread_running; /* started and not yet joined */
+    bool done;           /* finish has run (successfully or not) */
     bool success;
 };
 
 nt_video_def nt_video_def_default(void)
 {
     return (nt_video_def){
-        .path = NULL, .format = NT_VIDEO_AUTO, .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .fps = 30,
-        .crf = -1, .preset = NULL, .queue_frames = 0,
+        .path = NULL,
+        .format = NT_VIDEO_AUTO,
+        .width = NT_FRAME_DEFAULT_WIDTH,
+        .height = NT_FRAME_DEFAULT_HEIGHT,
+        .fps = 30,
+        .crf = -1,
+        .preset = NULL,
+        .queue_frames = 0,
     };
 }
 
@@ -115,7 +121,8 @@ nt_result nt_video_output_check(const char *path, nt_error *err)
     if (format == NT_VIDEO_AUTO && path && strchr(path, '%'))
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: a frame pattern needs exactly one %%d or %%0Nd in the file name, and a name "
-                            "ending in .png (PNG frames are the only sequence written)", path);
+                            "ending in .png (PNG frames are the only sequence written)",
+                            path);
     if (format == NT_VIDEO_AUTO)
         return nt_error_set(err, NT_ERR_INPUT, "%s: unknown output type (use .mp4, .webm, .gif or a %%04d.png pattern)",
                             path ? path : "(none)");
@@ -183,28 +190,31 @@ nt_result nt_video_writer_create(const nt_video_def *def, nt_video_writer **out,
     if (format == NT_VIDEO_AUTO)
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: unknown output format (use .mp4, .webm, .gif, or a pattern with one "
-                            "%%d or %%0Nd ending in .png for PNG frames)", def->path);
+                            "%%d or %%0Nd ending in .png for PNG frames)",
+                            def->path);
     if (def->width <= 0 || def->height <= 0 || def->width > 16384 || def->height > 16384)
-        return nt_error_set(err, NT_ERR_INPUT, "%s: frame size %dx%d: must be 1..16384 px on each side",
-                            def->path, def->width, def->height);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: frame size %dx%d: must be 1..16384 px on each side", def->path,
+                            def->width, def->height);
     if (def->fps <= 0 || def->fps > 1000)
         return nt_error_set(err, NT_ERR_INPUT, "%s: fps %d: must be 1..1000", def->path, def->fps);
     if (format == NT_VIDEO_GIF && def->fps > NT_VIDEO_GIF_MAX_FPS)
         return nt_error_set(err, NT_ERR_INPUT,
                             "%s: fps %d: a GIF's frame delays are whole hundredths of a second, and browsers "
                             "slow a delay under 2/100 s to 1/10 s, so a GIF plays at most %d fps: lower --fps, "
-                            "or write .mp4 or .webm", def->path, def->fps, NT_VIDEO_GIF_MAX_FPS);
+                            "or write .mp4 or .webm",
+                            def->path, def->fps, NT_VIDEO_GIF_MAX_FPS);
     int max_crf = format == NT_VIDEO_WEBM ? 63 : 51;
     if ((format == NT_VIDEO_MP4 || format == NT_VIDEO_WEBM) && def->crf > max_crf)
         return nt_error_set(err, NT_ERR_INPUT, "%s: crf %d: must be 0..%d", def->path, def->crf, max_crf);
     if (format == NT_VIDEO_MP4 && def->preset) {
-        static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast",
-                                               "medium", "slow", "slower", "veryslow", "placebo" };
+        static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster",   "fast",
+                                               "medium",    "slow",      "slower",   "veryslow", "placebo" };
         bool known = false;
         for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++)
             known = known || strcmp(def->preset, presets[i]) == 0;
         if (!known)
-            return nt_error_set(err, NT_ERR_INPUT, "%s: unknown x264 preset \"%s\" (ultrafast, superfast, "
+            return nt_error_set(err, NT_ERR_INPUT,
+                                "%s: unknown x264 preset \"%s\" (ultrafast, superfast, "
                                 "veryfast, faster, fast, medium, slow, slower, veryslow, placebo)",
                                 def->path, def->preset);
     }

@@ -33,7 +33,7 @@
 #define FIX(v) ((int32_t)lround((v) * (double)(1 << FRAC)))
 
 typedef struct coefs {
-    int32_t yr, yg, yb;          /* per 8-bit level */
+    int32_t yr, yg, yb;             /* per 8-bit level */
     int32_t ur, ug, ub, vr, vg, vb; /* per unit of a 16-weight chroma sum (2 columns x 1,3,3,1) */
 } coefs;
 
@@ -42,9 +42,15 @@ static coefs make_coefs(void)
     const double ys = 219.0 / 255.0, cs = 224.0 / 255.0;
     const double cu = cs / (2.0 * (1.0 - KB)), cv = cs / (2.0 * (1.0 - KR));
     return (coefs){
-        .yr = FIX(ys * KR), .yg = FIX(ys * KG), .yb = FIX(ys * KB),
-        .ur = FIX(-cu * KR / 16.0), .ug = FIX(-cu * KG / 16.0), .ub = FIX(cu * (1.0 - KB) / 16.0),
-        .vr = FIX(cv * (1.0 - KR) / 16.0), .vg = FIX(-cv * KG / 16.0), .vb = FIX(-cv * KB / 16.0),
+        .yr = FIX(ys * KR),
+        .yg = FIX(ys * KG),
+        .yb = FIX(ys * KB),
+        .ur = FIX(-cu * KR / 16.0),
+        .ug = FIX(-cu * KG / 16.0),
+        .ub = FIX(cu * (1.0 - KB) / 16.0),
+        .vr = FIX(cv * (1.0 - KR) / 16.0),
+        .vg = FIX(-cv * KG / 16.0),
+        .vb = FIX(-cv * KB / 16.0),
     };
 }
 
@@ -53,7 +59,7 @@ ROW_LOOP static void luma_row(const coefs *k, const uint8_t *restrict src, uint8
 {
     for (int x = 0; x < width; x++) {
         int32_t y = k->yr * src[4 * x] + k->yg * src[4 * x + 1] + k->yb * src[4 * x + 2] + (16 << FRAC) + ROUND;
-        dst[x] = (uint8_t)(y >> FRAC);  /* 16..235 by construction: no clamp needed */
+        dst[x] = (uint8_t)(y >> FRAC); /* 16..235 by construction: no clamp needed */
     }
 }
 
@@ -61,8 +67,8 @@ ROW_LOOP static void luma_row(const coefs *k, const uint8_t *restrict src, uint8
  * rows a..d through the chroma coefficients (linear, so summing two columns after is the same
  * as before): one vectorisable loop. |value| < 2^27. */
 ROW_LOOP static void chroma_columns(const coefs *k, const uint8_t *restrict a, const uint8_t *restrict b,
-                           const uint8_t *restrict c, const uint8_t *restrict d, int32_t *restrict cu,
-                           int32_t *restrict cv, int width)
+                                    const uint8_t *restrict c, const uint8_t *restrict d, int32_t *restrict cu,
+                                    int32_t *restrict cv, int width)
 {
     for (int x = 0; x < width; x++) {
         int32_t R = a[4 * x] + 3 * (b[4 * x] + c[4 * x]) + d[4 * x];
@@ -79,7 +85,7 @@ ROW_LOOP static void chroma_pairs(const int32_t *restrict c, uint8_t *restrict d
 {
     for (int i = 0; i < width / 2; i++)
         dst[i] = (uint8_t)((c[2 * i] + c[2 * i + 1] + (128 << FRAC) + ROUND) >> FRAC);
-    if (width & 1)  /* an odd width's last column pairs with itself */
+    if (width & 1) /* an odd width's last column pairs with itself */
         dst[width / 2] = (uint8_t)((2 * c[width - 1] + (128 << FRAC) + ROUND) >> FRAC);
 }
 

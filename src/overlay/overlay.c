@@ -15,16 +15,16 @@
 
 typedef struct title_fit {
     int lines;
-    double size;               /* px */
-    size_t cut;                /* the plain text's byte where line 2 starts (after the space) */
-    double room1, room2;       /* px: each line's ellipsis width (0: none) */
+    double size;         /* px */
+    size_t cut;          /* the plain text's byte where line 2 starts (after the space) */
+    double room1, room2; /* px: each line's ellipsis width (0: none) */
 } title_fit;
 
 struct nt_overlay {
-    nt_theme theme;      /* the last pane's: the progress bar follows it */
-    nt_text *text;       /* Pango: shapes, measures and caches every text of the frame */
-    unsigned pen_flags;  /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
-    double pen_size;     /* px */
+    nt_theme theme;     /* the last pane's: the progress bar follows it */
+    nt_text *text;      /* Pango: shapes, measures and caches every text of the frame */
+    unsigned pen_flags; /* the text style set_font chose: NT_TEXT_BOLD, NT_TEXT_MARKUP */
+    double pen_size;    /* px */
     /* The last title fitted, its size and room, and the fit: the header is measured several
      * times a frame with the same title and room (which hold for the whole run). */
     struct title_memo {
@@ -35,7 +35,7 @@ struct nt_overlay {
     /* The layout's notes already logged (FNV-1a of the text), so each is said once. */
     uint64_t said[16];
     int said_n;
-    nt_overlay_box keep_clear[NT_OVERLAY_MAX_KEEP_CLEAR];  /* px, canvas: nt_overlay_keep_clear's */
+    nt_overlay_box keep_clear[NT_OVERLAY_MAX_KEEP_CLEAR]; /* px, canvas: nt_overlay_keep_clear's */
     int keep_clear_n;
 };
 
@@ -168,7 +168,7 @@ static PangoLayout *fit_text(nt_overlay *ov, unsigned flags, double size, const 
     if (w0 <= max_w) {
         l = pen_layout(ov, s, 0.0);
     } else {
-        set_font(ov, flags, fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / w0)));  /* never under 9 px */
+        set_font(ov, flags, fmax(fmin(size, 9.0), fmax(0.7 * size, size * max_w / w0))); /* never under 9 px */
         l = pen_layout(ov, s, text_width(ov, s) > max_w ? max_w : 0.0);
     }
     nt_text_extents e;
@@ -190,7 +190,7 @@ static void fit_title_now(nt_overlay *ov, double size, const char *in, double ro
     set_font(ov, flags, size);
     if (text_width(ov, in) <= room1)
         return;
-    double s2 = fmax(fmin(size, 9.0), 0.85 * size);  /* never under 9 px */
+    double s2 = fmax(fmin(size, 9.0), 0.85 * size); /* never under 9 px */
     f->size = s2;
     set_font(ov, flags, s2);
     if (text_width(ov, in) <= room1)
@@ -249,24 +249,32 @@ static PangoLayout *title_line(nt_overlay *ov, const char *title, const title_fi
 /* The legend's rows: what the pane shows, most important first (the cones' rows are the first
  * to go when there is no room). */
 enum { LEGEND_ROWS = 7 };
-typedef struct legend_row { const char *sym; const char *text; int kind; } legend_row;
+typedef struct legend_row {
+    const char *sym;
+    const char *text;
+    int kind;
+} legend_row;
 
 static int legend_rows(const nt_overlay_pane *p, legend_row *rows)
 {
     const nt_view_def *v = &p->scenario->view;
-    bool lvlh = p->layout && p->layout->lvlh;  /* no h, omega there; a dashed local vertical */
-    bool orbit = p->layout && p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT;  /* no h, omega either */
+    bool lvlh = p->layout && p->layout->lvlh; /* no h, omega there; a dashed local vertical */
+    bool orbit = p->layout && p->layout->camera_kind == NT_VIEW_CAMERA_ORBIT; /* no h, omega either */
     const nt_scene *sc = p->scene;
     bool cones = v->show_cones && sc && !lvlh;
     bool contact = cones && sc->cones[NT_CONE_BODY].shown && sc->cones[NT_CONE_SPACE].shown;
-    struct { bool on; legend_row row; } all[LEGEND_ROWS] = {
+    struct {
+        bool on;
+        legend_row row;
+    } all[LEGEND_ROWS] = {
         { v->show_h && !lvlh && !orbit, { "h", "angular momentum", 0 } },
         { v->show_omega && !lvlh && !orbit,
           { "\xcf\x89", contact ? "angular velocity (line of contact)" : "angular velocity", 1 } },
         { v->show_axes, { "x y z", "body axes", 2 } },
         { lvlh, { "", "local vertical", 3 } },
         { cones && sc->cones[NT_CONE_BODY].shown, { "", "body cone (half-angle \xce\xb3)", 4 + NT_CONE_BODY } },
-        { cones && sc->cones[NT_CONE_SPACE].shown, { "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE } },
+        { cones && sc->cones[NT_CONE_SPACE].shown,
+          { "", "space cone (|\xce\xb3 \xe2\x88\x92 \xce\xb8|)", 4 + NT_CONE_SPACE } },
         { cones && sc->cones[NT_CONE_NUTATION].shown, { "", "nutation cone (\xce\xb8)", 4 + NT_CONE_NUTATION } },
     };
     int n = 0;
@@ -354,8 +362,8 @@ static double legend_row_draw(cairo_t *cr, nt_overlay *ov, const nt_palette *pal
 static double rpy_width(nt_overlay *ov, double fs)
 {
     set_font(ov, 0, fs);
-    return text_width(ov, "roll") + text_width(ov, "pitch") + text_width(ov, "yaw") + 3.0 * 0.2 * fs
-         + 3.0 * text_width(ov, "+00.0\xc2\xb0") + 2.0 * fs;
+    return text_width(ov, "roll") + text_width(ov, "pitch") + text_width(ov, "yaw") + 3.0 * 0.2 * fs +
+           3.0 * text_width(ov, "+00.0\xc2\xb0") + 2.0 * fs;
 }
 
 /* Roll, pitch and yaw (rad) in degrees, each number right-aligned in a slot as wide as
@@ -379,15 +387,16 @@ static void draw_rpy(cairo_t *cr, nt_overlay *ov, const nt_palette *pal, double 
 /* The parameter box, bottom right: the closed forms of the axisymmetric motion at t = 0
  * (include/nutate/analytic.h, nt_axisym_analyze, as `nutate info` prints them), one a row,
  * the name left, the value right-aligned. */
-static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k,
-                      double fs, double x0, double y0, bool draw, double *w_out, double *h_out)
+static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, const nt_palette *pal, double k, double fs,
+                      double x0, double y0, bool draw, double *w_out, double *h_out)
 {
     const nt_scene_layout *l = p->layout;
     const nt_axisym_motion *mo = &l->motion;
     double A = l->moment_transverse, C = l->moment_axial;
     char val[7][48];
-    const char *names[7] = { "A", "C", "C/A", "n", "\xce\xbb = (C \xe2\x88\x92 A)/A \xc2\xb7 n",
-                             "\xcf\x86\xcc\x87 = |h|/A", NULL };
+    const char *names[7] = {
+        "A", "C", "C/A", "n", "\xce\xbb = (C \xe2\x88\x92 A)/A \xc2\xb7 n", "\xcf\x86\xcc\x87 = |h|/A", NULL
+    };
     snprintf(val[0], sizeof val[0], "%.3g kg m\xc2\xb2", A);
     snprintf(val[1], sizeof val[1], "%.3g kg m\xc2\xb2", C);
     snprintf(val[2], sizeof val[2], "%.3f", A > 0.0 ? C / A : 0.0);
@@ -395,8 +404,10 @@ static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, con
     /* U+2212 for the sign: a hyphen reads as a dash next to a number. */
     snprintf(val[4], sizeof val[4], "%s%.3f rad/s", mo->body_rate < 0.0 ? "\xe2\x88\x92" : "", fabs(mo->body_rate));
     snprintf(val[5], sizeof val[5], "%.3f rad/s", mo->precession_rate);
-    snprintf(val[6], sizeof val[6], "%s precession", mo->type == NT_PRECESSION_DIRECT ? "direct"
-                                                     : mo->type == NT_PRECESSION_RETROGRADE ? "retrograde" : "no");
+    snprintf(val[6], sizeof val[6], "%s precession",
+             mo->type == NT_PRECESSION_DIRECT       ? "direct"
+             : mo->type == NT_PRECESSION_RETROGRADE ? "retrograde"
+                                                    : "no");
     set_font(ov, 0, fs);
     double name_w = 0.0, val_w = 0.0;
     for (int i = 0; i < 6; i++) {
@@ -439,12 +450,12 @@ static double label_font_size(const nt_overlay_pane *p)
 /* Where the header's text goes: the time, the title in one or two lines, the subtitle. */
 typedef struct header_metrics {
     char time[64];
-    char title[2 * NT_TEXT_MAX + 8];    /* markup: the scenario's title, else its name escaped */
-    title_fit fit;                      /* its lines and size */
-    double time_w, base, line2, sub_y;  /* px; base (title and time), line2 (the title's second line)
+    char title[2 * NT_TEXT_MAX + 8];   /* markup: the scenario's title, else its name escaped */
+    title_fit fit;                     /* its lines and size */
+    double time_w, base, line2, sub_y; /* px; base (title and time), line2 (the title's second line)
                                          * and sub_y are canvas baselines */
-    double time_base;                   /* px, canvas: the time's baseline (base, or a line above) */
-    double bottom;                      /* px, canvas y: below the subtitle's descenders and outline */
+    double time_base;                  /* px, canvas: the time's baseline (base, or a line above) */
+    double bottom;                     /* px, canvas y: below the subtitle's descenders and outline */
 } header_metrics;
 
 static void measure_header(nt_overlay *ov, const nt_overlay_pane *p, header_metrics *h)
@@ -550,18 +561,17 @@ void nt_overlay_safe_area(nt_overlay *ov, const nt_overlay_pane *p, nt_scene_saf
 typedef struct overlay_plan {
     double k, legend_fs, params_fs, line;
     legend_row rows[LEGEND_ROWS];
-    int rows_n, cols, per_col;          /* legend rows drawn, columns, rows in the first column */
-    double col_x[2], first_y;           /* px: columns' left edges, the first row's baseline */
+    int rows_n, cols, per_col; /* legend rows drawn, columns, rows in the first column */
+    double col_x[2], first_y;  /* px: columns' left edges, the first row's baseline */
     bool legend, params, wheels;
-    bool small;                         /* a pane under 280 x 300 px: none of them, by rule */
+    bool small; /* a pane under 280 x 300 px: none of them, by rule */
     char wheel_text[NT_MAX_WHEELS * 40];
     int wheel_rows;
-    double wheel_right, wheel_last_y;   /* px: right edge, last row's baseline */
-    nt_overlay_box legend_box, params_box, wheels_box;  /* px, canvas; x0 > x1 when not drawn */
+    double wheel_right, wheel_last_y;                  /* px: right edge, last row's baseline */
+    nt_overlay_box legend_box, params_box, wheels_box; /* px, canvas; x0 > x1 when not drawn */
 } overlay_plan;
 
-static double legend_width(nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from,
-                           int to)
+static double legend_width(nt_overlay *ov, const nt_palette *pal, const overlay_plan *o, int from, int to)
 {
     double w = 0.0;
     for (int i = from; i < to; i++)
@@ -582,7 +592,7 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
     nt_overlay_box none = { 1, 0, 0, 0 };
     o->legend_box = o->params_box = o->wheels_box = none;
     double mx = fmax(6.0, 16.0 * k), gap = fmax(8.0, 1.2 * o->legend_fs);
-    double bottom = p->y + p->height - fmax(14.0, 28.0 * k);  /* the last row's baseline, above the bar */
+    double bottom = p->y + p->height - fmax(14.0, 28.0 * k); /* the last row's baseline, above the bar */
     double room = p->width - 2.0 * mx, max_h = p->height / 3.0;
     int all = legend_rows(p, o->rows);
     bool want_params = p->layout && p->layout->has_motion && !p->layout->lvlh && p->scenario->view.show_params;
@@ -591,8 +601,9 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
         /* Text of 9 px and more leaves no room for the geometry in a smaller pane. */
         o->small = true;
         if (all > 0 || want_params || want_wheels)
-            snprintf(why, why_n, "%dx%d px: the legend%s left out (a pane under 280x300 px keeps its room for the view)",
-                     p->width, p->height, want_params ? ", the parameter box" : "");
+            snprintf(why, why_n,
+                     "%dx%d px: the legend%s left out (a pane under 280x300 px keeps its room for the view)", p->width,
+                     p->height, want_params ? ", the parameter box" : "");
         return;
     }
     /* The right column's boxes. */
@@ -627,17 +638,20 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
     int core_rows = 0;
     for (int i = 0; i < all; i++)
         core_rows += o->rows[i].kind < 4;
-    struct { int rows, cols; bool params, wheels; } tries[] = {
-        { all, 1, true, true }, { all, 2, true, true }, { all, 1, false, true }, { all, 2, false, true },
-        { all, 1, false, false }, { all, 2, false, false }, { core_rows, 1, false, false }, { core_rows, 2, false, false },
-        { 0, 1, false, false },
+    struct {
+        int rows, cols;
+        bool params, wheels;
+    } tries[] = {
+        { all, 1, true, true },         { all, 2, true, true },         { all, 1, false, true },
+        { all, 2, false, true },        { all, 1, false, false },       { all, 2, false, false },
+        { core_rows, 1, false, false }, { core_rows, 2, false, false }, { 0, 1, false, false },
     };
     for (int t = 0; t < (int)(sizeof tries / sizeof tries[0]); t++) {
         int n = tries[t].rows, cols = n > 1 ? tries[t].cols : 1;
         int per = (n + cols - 1) / cols;
-        double lw = n == 0 ? 0.0
-                  : cols == 1 ? legend_width(ov, pal, o, 0, n)
-                              : legend_width(ov, pal, o, 0, per) + gap + legend_width(ov, pal, o, per, n);
+        double lw = n == 0      ? 0.0
+                    : cols == 1 ? legend_width(ov, pal, o, 0, n)
+                                : legend_width(ov, pal, o, 0, per) + gap + legend_width(ov, pal, o, per, n);
         double lh = n == 0 ? 0.0 : (per - 1) * o->line + 1.05 * o->legend_fs;
         bool p_on = want_params && tries[t].params, w_on = want_wheels && tries[t].wheels;
         double rw = fmax(p_on ? pw : 0.0, w_on ? ww : 0.0);
@@ -658,7 +672,8 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
             o->col_x[1] = x + legend_width(ov, pal, o, 0, per) + gap;
             o->first_y = bottom - (per - 1) * o->line;
             if (o->legend)
-                o->legend_box = (nt_overlay_box){ x, o->first_y - 0.8 * o->legend_fs, x + lw, bottom + 0.25 * o->legend_fs };
+                o->legend_box = (nt_overlay_box){ x, o->first_y - 0.8 * o->legend_fs, x + lw,
+                                                  bottom + 0.25 * o->legend_fs };
             double right = p->x + p->width - mx, ybot = bottom + 0.35 * o->params_fs;
             if (p_on) {
                 o->params_box = (nt_overlay_box){ right - pw, ybot - ph, right, ybot };
@@ -667,7 +682,8 @@ static void plan_overlay(nt_overlay *ov, const nt_overlay_pane *p, overlay_plan 
             if (w_on) {
                 o->wheel_right = right;
                 o->wheel_last_y = p_on ? ybot - 0.25 * o->legend_fs : bottom;
-                o->wheels_box = (nt_overlay_box){ right - ww, o->wheel_last_y - (o->wheel_rows - 1) * o->line - 0.8 * o->legend_fs,
+                o->wheels_box = (nt_overlay_box){ right - ww,
+                                                  o->wheel_last_y - (o->wheel_rows - 1) * o->line - 0.8 * o->legend_fs,
                                                   right, o->wheel_last_y + 0.25 * o->legend_fs };
             }
             break;
@@ -707,18 +723,18 @@ static int keep_clear_of(nt_overlay *ov, const overlay_plan *plan, nt_overlay_bo
 
 typedef struct label_place {
     bool drawn, leader;
-    unsigned flags;        /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
-    double x, y, size;     /* px: baseline start, font size */
-    double ax, ay;         /* px: the anchor, where a leader line ends */
-    nt_overlay_box box;    /* px: Pango's logical box (advance x line height) */
-    int crossings;         /* arrow shafts its box crosses (0 unless no spot was clear) */
+    unsigned flags;     /* NT_TEXT_BOLD for symbols, NT_TEXT_MARKUP for annotations */
+    double x, y, size;  /* px: baseline start, font size */
+    double ax, ay;      /* px: the anchor, where a leader line ends */
+    nt_overlay_box box; /* px: Pango's logical box (advance x line height) */
+    int crossings;      /* arrow shafts its box crosses (0 unless no spot was clear) */
 } label_place;
 
 /* The labels, placed by the label placer (overlay_labels.c) clear of each other, the arrow
  * shafts, the overlay's own boxes (extra, may be NULL) and the frame's edges, below the header.
  * Short symbols (h, ω) bold at label_fs, words smaller and regular, never under 9 px. */
-static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs,
-                        const nt_overlay_box *extra, int extra_n, label_place *lp)
+static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_fs, const nt_overlay_box *extra,
+                        int extra_n, label_place *lp)
 {
     const nt_scene *sc = p->scene;
     int n = sc->label_count < NT_SCENE_MAX_LABELS ? sc->label_count : NT_SCENE_MAX_LABELS;
@@ -740,8 +756,8 @@ static int place_labels(nt_overlay *ov, const nt_overlay_pane *p, double label_f
         q->box = (nt_overlay_box){ 1, 0, 0, 0 };
         double sx, sy;
         /* A label whose point is off the pane names nothing that shows: not drawn. */
-        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy) || sx < 0.0 || sy < 0.0
-            || sx > p->width || sy > p->height)
+        if (!nt_camera_project(&sc->camera, p->width, p->height, l->anchor, &sx, &sy) || sx < 0.0 || sy < 0.0 ||
+            sx > p->width || sy > p->height)
             continue;
         /* Annotations are the user's markup; the scene's own labels are plain text. */
         q->flags = l->leader ? NT_TEXT_MARKUP : 0;
@@ -800,7 +816,10 @@ nt_result nt_overlay_labels(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay
 {
     if (!ov || !p || !dest || !count)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_labels: %s is NULL",
-                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+                            !ov     ? "ov"
+                            : !p    ? "pane"
+                            : !dest ? "dest"
+                                    : "count");
     *count = 0;
     if (!p->scene || !p->scenario)
         return NT_OK;
@@ -817,7 +836,10 @@ nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
 {
     if (!ov || !p || !dest || !count)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_items: %s is NULL",
-                            !ov ? "ov" : !p ? "pane" : !dest ? "dest" : "count");
+                            !ov     ? "ov"
+                            : !p    ? "pane"
+                            : !dest ? "dest"
+                                    : "count");
     *count = 0;
     if (!p->scenario)
         return NT_OK;
@@ -848,7 +870,10 @@ nt_result nt_overlay_items(nt_overlay *ov, const nt_overlay_pane *p, nt_overlay_
 nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, const nt_overlay_pane *p, nt_error *err)
 {
     if (!ov || !canvas || !p)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_pane: %s is NULL", !ov ? "ov" : !canvas ? "canvas" : "p");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_pane: %s is NULL",
+                            !ov       ? "ov"
+                            : !canvas ? "canvas"
+                                      : "p");
     cairo_surface_t *surf;
     cairo_t *cr = nt_overlay_canvas_cairo(canvas, &surf, err);
     if (!cr)
@@ -929,7 +954,8 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
             if (lp[i].leader) {
                 /* From the anchor to the nearest point of the text's box. */
                 const nt_overlay_box *b = &lp[i].box;
-                double ex = fmin(fmax(lp[i].ax, b->x0 - 2.0), b->x1 + 2.0), ey = fmin(fmax(lp[i].ay, b->y0 - 2.0), b->y1 + 2.0);
+                double ex = fmin(fmax(lp[i].ax, b->x0 - 2.0), b->x1 + 2.0),
+                       ey = fmin(fmax(lp[i].ay, b->y0 - 2.0), b->y1 + 2.0);
                 nt_color c = sl->color;
                 cairo_set_line_width(cr, fmax(1.0, 1.6 * k));
                 cairo_set_source_rgba(cr, bg.r, bg.g, bg.b, 0.8);
@@ -976,7 +1002,8 @@ nt_result nt_overlay_draw_pane(nt_overlay *ov, const nt_overlay_canvas *canvas, 
     return nt_overlay_canvas_finish(cr, surf, err);
 }
 
-nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration, nt_error *err)
+nt_result nt_overlay_draw_progress(nt_overlay *ov, const nt_overlay_canvas *canvas, double t, double duration,
+                                   nt_error *err)
 {
     if (!canvas)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_draw_progress: %s is NULL", "canvas");
@@ -1012,18 +1039,22 @@ nt_result nt_overlay_text_measure(nt_overlay *ov, const char *utf8, double size_
                                   nt_overlay_text_extents *out, nt_error *err)
 {
     if (!ov || !utf8 || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: %s is NULL", !ov ? "ov" : !utf8 ? "utf8" : "out");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: %s is NULL",
+                            !ov     ? "ov"
+                            : !utf8 ? "utf8"
+                                    : "out");
     if (!(size_px > 0.0) || !isfinite(size_px))
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_measure: size %g px is not positive", size_px);
     nt_text_extents e;
     nt_text_measure(ov->text, utf8, size_px, text_flags(flags), &e);
-    *out = (nt_overlay_text_extents){ .width = e.width, .height = e.height, .ascent = e.ascent,
-                                      .ink = { e.ink_x0, e.ink_y0, e.ink_x1, e.ink_y1 } };
+    *out = (nt_overlay_text_extents){
+        .width = e.width, .height = e.height, .ascent = e.ascent, .ink = { e.ink_x0, e.ink_y0, e.ink_x1, e.ink_y1 }
+    };
     return NT_OK;
 }
 
-nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px,
-                               const char *utf8, nt_color color, nt_error *err)
+nt_result nt_overlay_text_rgba(nt_overlay *ov, nt_image *img, double x, double y, double size_px, const char *utf8,
+                               nt_color color, nt_error *err)
 {
     if (!ov || !img || !utf8)
         return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
@@ -1034,7 +1065,10 @@ nt_result nt_overlay_text_rgba_flags(nt_overlay *ov, nt_image *img, double x, do
                                      const char *utf8, unsigned flags, nt_color color, nt_error *err)
 {
     if (!ov || !img || !utf8)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba_flags: %s is NULL", !ov ? "ov" : !img ? "img" : "utf8");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_overlay_text_rgba_flags: %s is NULL",
+                            !ov    ? "ov"
+                            : !img ? "img"
+                                   : "utf8");
     size_t stride = (size_t)img->width * 4;
     uint8_t *buf = malloc(stride * (size_t)img->height);
     if (!buf)

@@ -12,7 +12,8 @@ cairo_t *nt_overlay_canvas_cairo(const nt_overlay_canvas *c, cairo_surface_t **s
     *surf = cairo_image_surface_create_for_data(c->pixels, CAIRO_FORMAT_ARGB32, c->width, c->height, (int)c->stride);
     if (cairo_surface_status(*surf) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(*surf);
-        nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo surface %dx%d stride %zu refused", c->width, c->height, c->stride);
+        nt_error_set(err, NT_ERR_INTERNAL, "overlay: cairo surface %dx%d stride %zu refused", c->width, c->height,
+                     c->stride);
         return NULL;
     }
     cairo_t *cr = cairo_create(*surf);

@@ -12,7 +12,8 @@ static bool seg_add(nt_ov_obstacles *o, double x0, double y0, double x1, double 
     if (o->n == o->cap) {
         int cap = o->cap ? 2 * o->cap : 256;
         nt_ov_seg *s = realloc(o->seg, (size_t)cap * sizeof *s);
-        if (!s) return false;
+        if (!s)
+            return false;
         o->seg = s;
         o->cap = cap;
     }
@@ -22,14 +23,16 @@ static bool seg_add(nt_ov_obstacles *o, double x0, double y0, double x1, double 
 
 void nt_ov_obstacles_free(nt_ov_obstacles *o)
 {
-    if (!o) return;
+    if (!o)
+        return;
     free(o->seg);
     memset(o, 0, sizeof *o);
 }
 
 void nt_ov_obstacles_add_box(nt_ov_obstacles *o, nt_overlay_box b)
 {
-    if (o && o->box_count < NT_OV_MAX_BOXES && b.x0 < b.x1 && b.y0 < b.y1) o->boxes[o->box_count++] = b;
+    if (o && o->box_count < NT_OV_MAX_BOXES && b.x0 < b.x1 && b.y0 < b.y1)
+        o->boxes[o->box_count++] = b;
 }
 
 typedef struct projector {
@@ -39,7 +42,8 @@ typedef struct projector {
 
 static bool project(const projector *pr, nt_vec3 p, double *x, double *y)
 {
-    if (!nt_camera_project(pr->cam, pr->w, pr->h, p, x, y)) return false;
+    if (!nt_camera_project(pr->cam, pr->w, pr->h, p, x, y))
+        return false;
     *x += pr->ox;
     *y += pr->oy;
     return isfinite(*x) && isfinite(*y);
@@ -51,7 +55,8 @@ static double px_across(const projector *pr, nt_vec3 p, double r)
     nt_vec3 view = nt_vec3_normalize(nt_vec3_sub(pr->cam->target, pr->cam->eye));
     nt_vec3 side = nt_vec3_normalize(nt_vec3_cross(view, pr->cam->up));
     double x0, y0, x1, y1;
-    if (!project(pr, p, &x0, &y0) || !project(pr, nt_vec3_madd(p, side, r), &x1, &y1)) return 0.0;
+    if (!project(pr, p, &x0, &y0) || !project(pr, nt_vec3_madd(p, side, r), &x1, &y1))
+        return 0.0;
     return hypot(x1 - x0, y1 - y0);
 }
 
@@ -63,27 +68,34 @@ static bool polyline(nt_ov_obstacles *o, const projector *pr, const nt_vec3 *pts
     for (int i = 0; i + 1 < count; i += step) {
         int j = pairs ? i + 1 : (i + step < count ? i + step : count - 1);
         double x0, y0, x1, y1;
-        if (!project(pr, pts[i], &x0, &y0) || !project(pr, pts[j], &x1, &y1)) continue;
-        if (!seg_add(o, x0, y0, x1, y1, pad, kind)) return false;
-        if (!pairs && j == count - 1) break;
+        if (!project(pr, pts[i], &x0, &y0) || !project(pr, pts[j], &x1, &y1))
+            continue;
+        if (!seg_add(o, x0, y0, x1, y1, pad, kind))
+            return false;
+        if (!pairs && j == count - 1)
+            break;
     }
     return true;
 }
 
 bool nt_ov_obstacles_of_scene(const nt_overlay_pane *p, nt_ov_obstacles *o)
 {
-    if (!p || !o) return false;
+    if (!p || !o)
+        return false;
     const nt_scene *s = p->scene;
-    if (!s) return true;
+    if (!s)
+        return true;
     projector pr = { &s->camera, p->width, p->height, p->x, p->y };
     double k = p->height / 720.0;
     bool ok = true;
     for (int a = 0; a < s->arrow_count && ok; a++) {
         const nt_scene_arrow *ar = &s->arrows[a];
         double x0, y0, x1, y1;
-        if (!project(&pr, ar->origin, &x0, &y0) || !project(&pr, ar->tip, &x1, &y1)) continue;
+        if (!project(&pr, ar->origin, &x0, &y0) || !project(&pr, ar->tip, &x1, &y1))
+            continue;
         double len = nt_vec3_norm(nt_vec3_sub(ar->tip, ar->origin));
-        if (!(len > 0.0)) continue;
+        if (!(len > 0.0))
+            continue;
         double head = nt_scene_arrow_head_length(len, ar->radius);
         nt_vec3 base = nt_vec3_madd(ar->tip, nt_vec3_sub(ar->origin, ar->tip), head / len);
         double r_px = px_across(&pr, base, ar->radius);
@@ -116,7 +128,8 @@ static bool seg_meets(const nt_ov_seg *s, nt_overlay_box b)
     double p[4] = { -dx, dx, -dy, dy }, q[4] = { s->x0 - x0, x1 - s->x0, s->y0 - y0, y1 - s->y0 };
     for (int i = 0; i < 4; i++) {
         if (p[i] == 0.0) {
-            if (q[i] < 0.0) return false;
+            if (q[i] < 0.0)
+                return false;
             continue;
         }
         double r = q[i] / p[i];
@@ -124,7 +137,8 @@ static bool seg_meets(const nt_ov_seg *s, nt_overlay_box b)
             t0 = fmax(t0, r);
         else
             t1 = fmin(t1, r);
-        if (t0 > t1) return false;
+        if (t0 > t1)
+            return false;
     }
     return true;
 }
@@ -142,7 +156,7 @@ static double outside(nt_overlay_box b, nt_overlay_box area)
 }
 
 #define DIRECTIONS 16
-#define RINGS      7
+#define RINGS 7
 static const double ring_em[RINGS] = { 0.35, 0.9, 1.6, 2.4, 3.4, 4.6, 6.0 }; /* font sizes from the anchor */
 
 /* The cost of a spot: hard faults (another label, an arrow, an overlay box, the area's edge)
@@ -156,13 +170,16 @@ static double spot_cost(const nt_ov_obstacles *o, const nt_ov_seg *const *near, 
     nt_overlay_box g = { b.x0 - gap, b.y0 - gap, b.x1 + gap, b.y1 + gap };
     cost += 1e6 * (outside(b, o->area) > 0.0) + 1e3 * outside(b, o->area);
     for (int j = 0; j < self; j++)
-        if (boxes_meet(b, placed[j].box, 0.2 * in[self].size)) cost += 1e6;
+        if (boxes_meet(b, placed[j].box, 0.2 * in[self].size))
+            cost += 1e6;
     for (int j = 0; j < o->box_count; j++)
-        if (boxes_meet(b, o->boxes[j], 0.2 * in[self].size)) cost += 1e6;
+        if (boxes_meet(b, o->boxes[j], 0.2 * in[self].size))
+            cost += 1e6;
     int crossed = 0;
     for (int j = 0; j < near_n; j++) {
         const nt_ov_seg *s = near[j];
-        if (!seg_meets(s, s->kind == NT_OV_SEG_ARROW ? b : g)) continue;
+        if (!seg_meets(s, s->kind == NT_OV_SEG_ARROW ? b : g))
+            continue;
         if (s->kind == NT_OV_SEG_ARROW)
             crossed++;
         else
@@ -170,7 +187,8 @@ static double spot_cost(const nt_ov_obstacles *o, const nt_ov_seg *const *near, 
     }
     cost += 1e6 * crossed;
     for (int j = self + 1; j < n; j++)
-        if (in[j].ax > b.x0 && in[j].ax < b.x1 && in[j].ay > b.y0 && in[j].ay < b.y1) cost += 400.0;
+        if (in[j].ax > b.x0 && in[j].ax < b.x1 && in[j].ay > b.y0 && in[j].ay < b.y1)
+            cost += 400.0;
     double dx = fmax(0.0, fmax(b.x0 - in[self].ax, in[self].ax - b.x1));
     double dy = fmax(0.0, fmax(b.y0 - in[self].ay, in[self].ay - b.y1));
     cost += 30.0 * fmax(ring_em[ring], hypot(dx, dy) / in[self].size) + 1.0 * dir;

@@ -64,12 +64,13 @@ static size_t wheel_text(const nt_overlay_pane *p, char *buf, size_t n)
         double speed = wheel_speed(p, w);
         if (w == 0)
             speed0 = speed;
-        hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->physics.wheels[w].axis), sc->physics.wheels[w].axial_inertia * speed);
+        hw = nt_vec3_madd(hw, nt_vec3_normalize(sc->physics.wheels[w].axis),
+                          sc->physics.wheels[w].axial_inertia * speed);
     }
     bool on_spin = false;
     if (sc->physics.wheel_count == 1 && p->layout)
-        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->physics.wheels[0].axis), p->layout->spin_axis))
-                  > cos(5.0 * NT_PI / 180.0);
+        on_spin = fabs(nt_vec3_dot(nt_vec3_normalize(sc->physics.wheels[0].axis), p->layout->spin_axis)) >
+                  cos(5.0 * NT_PI / 180.0);
     int len;
     if (sc->physics.wheel_count == 1) {
         char rpm[32];
@@ -106,9 +107,11 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
         if (th > 90.0)
             th = 180.0 - th;
         if (th >= 85.0)
-            len = snprintf(buf, n, "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0: flat spin about the major axis", th);
+            len = snprintf(buf, n,
+                           "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0: flat spin about the major axis", th);
         else
-            len = snprintf(buf, n, "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0, growing to 90\xc2\xb0 (flat spin)", th);
+            len = snprintf(
+                buf, n, "energy sink \xc2\xb7 nutation \xce\xb8 = %.1f\xc2\xb0, growing to 90\xc2\xb0 (flat spin)", th);
     } else if (l && l->axisymmetric) {
         switch (l->precession) {
         case NT_PRECESSION_DIRECT:
@@ -117,9 +120,7 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
         case NT_PRECESSION_RETROGRADE:
             len = snprintf(buf, n, "retrograde precession \xc2\xb7 C/A = %.2f (oblate)", l->ratio);
             break;
-        default:
-            len = snprintf(buf, n, "C/A = %.2f: no precession", l->ratio);
-            break;
+        default: len = snprintf(buf, n, "C/A = %.2f: no precession", l->ratio); break;
         }
     }
     return len > 0 ? strlen(buf) : 0;
@@ -129,8 +130,10 @@ size_t nt_overlay_subtitle(const nt_overlay_pane *p, char *buf, size_t n)
  * mantissa to 2 digits beside it from 10^3 up (or below 10^-2), else the number. */
 static void factor_text(double f, char *buf, size_t n)
 {
-    static const char *const sup[10] = { "\xe2\x81\xb0", "\xc2\xb9", "\xc2\xb2", "\xc2\xb3", "\xe2\x81\xb4",
-                                         "\xe2\x81\xb5", "\xe2\x81\xb6", "\xe2\x81\xb7", "\xe2\x81\xb8", "\xe2\x81\xb9" };
+    static const char *const sup[10] = {
+        "\xe2\x81\xb0", "\xc2\xb9",     "\xc2\xb2",     "\xc2\xb3",     "\xe2\x81\xb4",
+        "\xe2\x81\xb5", "\xe2\x81\xb6", "\xe2\x81\xb7", "\xe2\x81\xb8", "\xe2\x81\xb9"
+    };
     if (!(f > 0.0) || !isfinite(f)) {
         snprintf(buf, n, "%g", f);
         return;
@@ -144,7 +147,7 @@ static void factor_text(double f, char *buf, size_t n)
     char ex[32] = "";
     size_t k = 0;
     if (e < 0) {
-        k += (size_t)snprintf(ex + k, sizeof ex - k, "\xe2\x81\xbb");  /* superscript minus */
+        k += (size_t)snprintf(ex + k, sizeof ex - k, "\xe2\x81\xbb"); /* superscript minus */
     }
     char digits[16];
     snprintf(digits, sizeof digits, "%d", abs(e));
@@ -153,7 +156,10 @@ static void factor_text(double f, char *buf, size_t n)
     if (fabs(mant - 1.0) < 1e-9)
         snprintf(buf, n, "10%s", ex);
     else
-        snprintf(buf, n, "%.2g\xc2\xb7" "10%s", mant, ex);
+        snprintf(buf, n,
+                 "%.2g\xc2\xb7"
+                 "10%s",
+                 mant, ex);
 }
 
 size_t nt_overlay_view_note(const nt_overlay_pane *p, char *buf, size_t n)

@@ -17,9 +17,17 @@ typedef struct ink {
 } ink;
 
 static const ink inks[2] = {
-    { { 0.1, 0.1, 0.1 }, { 0.05, 0.05, 0.05 }, { 0.3, 0.3, 0.3 }, { 0.88, 0.88, 0.88 }, { 0.62, 0.62, 0.62 },
+    { { 0.1, 0.1, 0.1 },
+      { 0.05, 0.05, 0.05 },
+      { 0.3, 0.3, 0.3 },
+      { 0.88, 0.88, 0.88 },
+      { 0.62, 0.62, 0.62 },
       { 0.25, 0.25, 0.25 } },
-    { { 0.86, 0.88, 0.91 }, { 0.95, 0.96, 0.97 }, { 0.70, 0.72, 0.76 }, { 0.24, 0.26, 0.30 }, { 0.42, 0.44, 0.48 },
+    { { 0.86, 0.88, 0.91 },
+      { 0.95, 0.96, 0.97 },
+      { 0.70, 0.72, 0.76 },
+      { 0.24, 0.26, 0.30 },
+      { 0.42, 0.44, 0.48 },
       { 0.55, 0.57, 0.61 } },
 };
 
@@ -29,10 +37,10 @@ static const ink *ink_of(const nt_plot_figure_def *def)
 }
 
 typedef struct style {
-    double s;            /* scale of the design */
+    double s;                                    /* scale of the design */
     double title, subtitle, label, tick, legend; /* font sizes */
-    double line;         /* series line width */
-    double grid, frame;  /* grid and frame line widths */
+    double line;                                 /* series line width */
+    double grid, frame;                          /* grid and frame line widths */
     const struct ink *ink;
 } style;
 
@@ -46,8 +54,16 @@ static nt_plot_rgb series_color(const style *st, nt_plot_rgb c)
 static style make_style(const nt_plot_figure_def *def, double w, double h)
 {
     double s = def->scale > 0.0 ? def->scale : fmin(w / 1600.0, h / 1000.0);
-    return (style){ .s = s, .title = 27 * s, .subtitle = 19 * s, .label = 20 * s, .tick = 17.5 * s,
-                    .legend = 18 * s, .line = 2.2 * s, .grid = 1.0 * s, .frame = 1.3 * s, .ink = ink_of(def) };
+    return (style){ .s = s,
+                    .title = 27 * s,
+                    .subtitle = 19 * s,
+                    .label = 20 * s,
+                    .tick = 17.5 * s,
+                    .legend = 18 * s,
+                    .line = 2.2 * s,
+                    .grid = 1.0 * s,
+                    .frame = 1.3 * s,
+                    .ink = ink_of(def) };
 }
 
 nt_plot_figure_def nt_plot_figure_def_default(void)
@@ -140,8 +156,7 @@ static void data_y_range(const nt_plot_panel *p, double xlo, double xhi, double 
 /* Draws one series clipped to the plot area. Far more points than pixels are reduced per
  * half-pixel column to the first, lowest, highest and last point (in their order), which
  * draws the same picture as every point would, with a bounded path. */
-static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, const nt_plot_series *s,
-                        double x_limit)
+static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, const nt_plot_series *s, double x_limit)
 {
     cairo_t *cr = c->cr;
     double columns = 2.0 * (m->x1 - m->x0) * (c->format == NT_PLOT_FORMAT_PNG ? 1.0 : 4.0);
@@ -149,28 +164,28 @@ static void draw_series(nt_plot_canvas *c, const style *st, const frame_map *m, 
     bool pen = false;
     long col = -1;
     int first = -1, lo = -1, hi = -1, last = -1;
-#define EMIT(i)                                                                      \
-    do {                                                                             \
-        double px_ = map_x(m, s->x[i]), py_ = map_y(m, s->y[i]);                     \
-        if (pen)                                                                     \
-            cairo_line_to(cr, px_, py_);                                             \
-        else                                                                         \
-            cairo_move_to(cr, px_, py_);                                             \
-        pen = true;                                                                  \
+#define EMIT(i)                                                                                                        \
+    do {                                                                                                               \
+        double px_ = map_x(m, s->x[i]), py_ = map_y(m, s->y[i]);                                                       \
+        if (pen)                                                                                                       \
+            cairo_line_to(cr, px_, py_);                                                                               \
+        else                                                                                                           \
+            cairo_move_to(cr, px_, py_);                                                                               \
+        pen = true;                                                                                                    \
     } while (0)
-#define FLUSH()                                                                      \
-    do {                                                                             \
-        if (first >= 0) {                                                            \
-            int a_ = lo < hi ? lo : hi, b_ = lo < hi ? hi : lo;                     \
-            EMIT(first);                                                             \
-            if (a_ != first)                                                         \
-                EMIT(a_);                                                            \
-            if (b_ != a_ && b_ != first)                                             \
-                EMIT(b_);                                                            \
-            if (last != b_ && last != first)                                         \
-                EMIT(last);                                                          \
-        }                                                                            \
-        first = lo = hi = last = -1;                                                 \
+#define FLUSH()                                                                                                        \
+    do {                                                                                                               \
+        if (first >= 0) {                                                                                              \
+            int a_ = lo < hi ? lo : hi, b_ = lo < hi ? hi : lo;                                                        \
+            EMIT(first);                                                                                               \
+            if (a_ != first)                                                                                           \
+                EMIT(a_);                                                                                              \
+            if (b_ != a_ && b_ != first)                                                                               \
+                EMIT(b_);                                                                                              \
+            if (last != b_ && last != first)                                                                           \
+                EMIT(last);                                                                                            \
+        }                                                                                                              \
+        first = lo = hi = last = -1;                                                                                   \
     } while (0)
     int end = s->count;
     while (end > 0 && s->x[end - 1] > x_limit) /* x ascends: the part drawn so far */
@@ -323,14 +338,14 @@ static void draw_grid_and_ticks(nt_plot_canvas *c, const style *st, const frame_
     nt_plot_set_color(cr, st->ink->text);
     for (int i = 0; i < yt->count; i++) {
         nt_plot_tick_label(yt, yt->values[i], buf, sizeof buf);
-        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, m->x0 - tl - 5 * st->s, map_y(m, yt->values[i]),
-                          1.0, 0.5, 0.0);
+        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, m->x0 - tl - 5 * st->s, map_y(m, yt->values[i]), 1.0,
+                          0.5, 0.0);
     }
     if (x_labels)
         for (int i = 0; i < xt->count; i++) {
             nt_plot_tick_label(xt, xt->values[i], buf, sizeof buf);
-            nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, map_x(m, xt->values[i]),
-                              m->y1 + tl + 6 * st->s, 0.5, 0.0, 0.0);
+            nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->tick, buf, map_x(m, xt->values[i]), m->y1 + tl + 6 * st->s,
+                              0.5, 0.0, 0.0);
         }
     nt_plot_ticks_note(yt, buf, sizeof buf);
     if (buf[0])
@@ -391,8 +406,8 @@ static double draw_figure_legend(nt_plot_canvas *c, const style *st, const nt_pl
                 const nt_plot_legend_entry *e = &def->legend[k];
                 draw_swatch(c, st, x, y + 0.5 * row, sw, e->color, e->dash);
                 nt_plot_set_color(c->cr, st->ink->text);
-                nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, e->label, x + sw + gap, y + 0.5 * row, 0.0,
-                                  0.5, 0.0);
+                nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st->legend, e->label, x + sw + gap, y + 0.5 * row, 0.0, 0.5,
+                                  0.0);
                 x += sw + gap + nt_plot_text_width(c, NT_PLOT_FONT_REGULAR, st->legend, e->label) + sep;
             }
         }
@@ -423,8 +438,8 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     if (def->subtitle && def->subtitle[0]) {
         nt_plot_set_color(cr, st.ink->subtitle);
         if (draw)
-            nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.subtitle, def->subtitle, 0.5 * c->width, y + 4 * s, 0.5,
-                              0.0, 0.0);
+            nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.subtitle, def->subtitle, 0.5 * c->width, y + 4 * s, 0.5, 0.0,
+                              0.0);
         y += st.subtitle * 1.35 + 4 * s;
     }
     if (def->legend_count > 0) {
@@ -484,8 +499,8 @@ static nt_result draw_frame_layer(nt_plot_canvas *c, const nt_plot_figure_def *d
     }
     if (def->xlabel && draw) {
         nt_plot_set_color(cr, st.ink->text);
-        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right),
-                          c->height - 16 * s, 0.5, 1.0, 0.0);
+        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, st.label, def->xlabel, 0.5 * (left + right), c->height - 16 * s, 0.5,
+                          1.0, 0.0);
     }
     return NT_OK;
 }
@@ -567,7 +582,10 @@ nt_result nt_plot_figure_draw_frame(struct _cairo *cr, double width, double heig
     if (!err)
         err = &scratch;
     if (!cr || !def || !dest)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_figure_draw_frame: %s is NULL", !cr ? "cr" : !def ? "def" : "dest");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_figure_draw_frame: %s is NULL",
+                            !cr    ? "cr"
+                            : !def ? "def"
+                                   : "dest");
     memset(dest, 0, sizeof *dest);
     if (def->panel_count < 1 || def->panel_count > 8 || !def->panels)
         return nt_error_set(err, NT_ERR_INPUT, "figure: 1 to 8 panels (got %d)", def->panel_count);

@@ -12,11 +12,11 @@ typedef enum nt_plot_font { NT_PLOT_FONT_REGULAR, NT_PLOT_FONT_BOLD } nt_plot_fo
 
 typedef struct nt_plot_canvas {
     nt_plot_format format;
-    double width, height;        /* px (PNG) or pt (SVG, PDF): the user-space size */
+    double width, height; /* px (PNG) or pt (SVG, PDF): the user-space size */
     cairo_surface_t *surface;
     cairo_t *cr;
-    nt_atomic_file file;         /* the temporary being written, renamed by commit */
-    struct nt_text *text;        /* the Pango engine of the canvas's texts (src/core/text.h) */
+    nt_atomic_file file;  /* the temporary being written, renamed by commit */
+    struct nt_text *text; /* the Pango engine of the canvas's texts (src/core/text.h) */
 } nt_plot_canvas;
 
 /* Checks the extension, opens the temporary beside `path` (unwritable: NT_ERR_INPUT), makes
@@ -42,10 +42,11 @@ double nt_plot_text_width(nt_plot_canvas *c, nt_plot_font font, double size, con
 /* Draws text anchored at (x, y): halign 0 left, 0.5 centre, 1 right of the text; valign 0 top,
  * 0.5 middle, 1 bottom of the capital letters (the baseline); angle in rad, counter-clockwise
  * on the page (pi/2 for a vertical axis label read bottom to top). */
-void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x,
-                       double y, double halign, double valign, double angle);
+void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x, double y,
+                       double halign, double valign, double angle);
 /* The same for text of any kind. */
-double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind);
+double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text,
+                             nt_plot_text_kind kind);
 void nt_plot_text_draw_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind,
                           double x, double y, double halign, double valign, double angle);
 

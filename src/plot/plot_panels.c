@@ -13,13 +13,37 @@
 #define RAD2DEG (180.0 / NT_PI)
 #define RPM_PER_RAD_S (60.0 / (2.0 * NT_PI))
 
-static double *c_omega(const nt_plot_data *r, int k) { return r->omega[k]; }
-static double *c_nutation(const nt_plot_data *r, int k) { (void)k; return r->nutation; }
-static double *c_drift(const nt_plot_data *r, int k) { return k == 0 ? r->h_rel : r->e_rel; }
-static double *c_momentum(const nt_plot_data *r, int k) { (void)k; return r->h; }
-static double *c_energy(const nt_plot_data *r, int k) { (void)k; return r->e; }
-static double *c_wheel(const nt_plot_data *r, int k) { return k < r->wheels ? r->wheel[k] : NULL; }
-static double *c_rpy(const nt_plot_data *r, int k) { return r->orbit ? r->rpy[k] : NULL; }
+static double *c_omega(const nt_plot_data *r, int k)
+{
+    return r->omega[k];
+}
+static double *c_nutation(const nt_plot_data *r, int k)
+{
+    (void)k;
+    return r->nutation;
+}
+static double *c_drift(const nt_plot_data *r, int k)
+{
+    return k == 0 ? r->h_rel : r->e_rel;
+}
+static double *c_momentum(const nt_plot_data *r, int k)
+{
+    (void)k;
+    return r->h;
+}
+static double *c_energy(const nt_plot_data *r, int k)
+{
+    (void)k;
+    return r->e;
+}
+static double *c_wheel(const nt_plot_data *r, int k)
+{
+    return k < r->wheels ? r->wheel[k] : NULL;
+}
+static double *c_rpy(const nt_plot_data *r, int k)
+{
+    return r->orbit ? r->rpy[k] : NULL;
+}
 
 static const char *const omega_names[] = { "\xcf\x89_x", "\xcf\x89_y", "\xcf\x89_z" };
 static const char *const drift_names[] = { "|h|/|h_0| \xe2\x88\x92 1", "E/E_0 \xe2\x88\x92 1" };
@@ -37,37 +61,30 @@ typedef struct kind_spec kind_spec;
 typedef void (*panel_builder)(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 
 struct kind_spec {
-    const char *ylabel;            /* markup; '\n' splits lines */
+    const char *ylabel; /* markup; '\n' splits lines */
     bool include_zero;
-    double min_span;               /* see nt_plot_panel */
-    int components;                /* 0: one per wheel */
-    const char *const *names;      /* component labels (NULL for one component) */
+    double min_span;          /* see nt_plot_panel */
+    int components;           /* 0: one per wheel */
+    const char *const *names; /* component labels (NULL for one component) */
     double *(*column)(const nt_plot_data *, int);
-    panel_builder build;           /* NULL: add_panel */
+    panel_builder build; /* NULL: add_panel */
 };
 
 static void add_panel(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_data *runs, int nruns, int m);
 
 static const kind_spec kinds[NT_PLOT_KIND_COUNT] = {
-    [NT_PLOT_OMEGA] = { "\xcf\x89 (rad/s)\nbody frame", true, 0.0,
-                        3, omega_names, c_omega, NULL },
+    [NT_PLOT_OMEGA] = { "\xcf\x89 (rad/s)\nbody frame", true, 0.0, 3, omega_names, c_omega, NULL },
     /* A spin with h on the axis has nutation 0 plus integrator noise (1e-13 deg): show at
      * least a millionth of a degree so the noise is not magnified. */
-    [NT_PLOT_NUTATION] = { "nutation (deg)", false, 1e-6, 1,
-                           NULL, c_nutation, NULL },
-    [NT_PLOT_DRIFT] = { "relative change\nfrom t = 0", true,
-                        0.0, 2, drift_names, c_drift, NULL },
+    [NT_PLOT_NUTATION] = { "nutation (deg)", false, 1e-6, 1, NULL, c_nutation, NULL },
+    [NT_PLOT_DRIFT] = { "relative change\nfrom t = 0", true, 0.0, 2, drift_names, c_drift, NULL },
     [NT_PLOT_MOMENTUM] = { "|h| (N m s)", false, 0.0, 1, NULL, c_momentum, NULL },
     [NT_PLOT_ENERGY] = { "energy (J)", false, 0.0, 1, NULL, c_energy, NULL },
-    [NT_PLOT_WHEELS] = { "wheel speed\n(rpm)", false, 0.0, 0,
-                         wheel_names, c_wheel, NULL },
-    [NT_PLOT_ATTITUDE] = { "attitude (deg)\nfrom LVLH",
-                           true, 0.0, 3, rpy_names, c_rpy, NULL },
-    [NT_PLOT_JITTER] = { NULL, true,
-                         0.0, 3, NULL, NULL, add_jitter_panels },
-    [NT_PLOT_ATTITUDE_JITTER] = { NULL,
-                                  true, 0.0, 3, NULL, NULL, add_jitter_panels },
+    [NT_PLOT_WHEELS] = { "wheel speed\n(rpm)", false, 0.0, 0, wheel_names, c_wheel, NULL },
+    [NT_PLOT_ATTITUDE] = { "attitude (deg)\nfrom LVLH", true, 0.0, 3, rpy_names, c_rpy, NULL },
+    [NT_PLOT_JITTER] = { NULL, true, 0.0, 3, NULL, NULL, add_jitter_panels },
+    [NT_PLOT_ATTITUDE_JITTER] = { NULL, true, 0.0, 3, NULL, NULL, add_jitter_panels },
 };
 
 /* ---- Columns ------------------------------------------------------------------------------ */
@@ -155,7 +172,8 @@ nt_result nt_plot_data_compute(const nt_scenario *sc, const nt_trajectory *traj,
         r->rpy[1][i] = s->rpy.y * RAD2DEG;
         r->rpy[2][i] = s->rpy.z * RAD2DEG;
         if (r->jitter) {
-            nt_vec3 a = nt_jitter_attitude_error_at(&sc->physics, s), we = nt_jitter_omega_error_at(&sc->physics, s), lw, la;
+            nt_vec3 a = nt_jitter_attitude_error_at(&sc->physics, s), we = nt_jitter_omega_error_at(&sc->physics, s),
+                    lw, la;
             nt_jitter_evaluate(&est, s->wheel_angle, &lw, &la);
             for (int k = 0; k < 3; k++) {
                 r->att[k][i] = nt_vec3_get(a, k);
@@ -213,8 +231,9 @@ static void add_panel(nt_plot_panel_set *b, const kind_spec *ks, const nt_plot_d
                            NT_PLOT_SOLID);
         }
     nt_plot_panel *p = &b->panels[b->panel_count++];
-    *p = (nt_plot_panel){ ks->ylabel, &b->series[first], b->series_count - first, ks->include_zero, m > 1,
-                          ks->min_span };
+    *p = (nt_plot_panel){
+        ks->ylabel, &b->series[first], b->series_count - first, ks->include_zero, m > 1, ks->min_span
+    };
 }
 
 /* The paper's Figs 3-8, one panel per body axis: the simulation (solid), the closed form's
@@ -249,7 +268,7 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
             const double(*bound)[2] = attitude ? d->bound_att[k] : d->bound_omega[k];
             nt_plot_rgb cs = multi ? nt_plot_palette(r) : nt_plot_palette(3);
             nt_plot_rgb cl = multi ? nt_plot_palette(r) : nt_plot_palette(0);
-            nt_plot_rgb cb = multi ? nt_plot_palette(r) : NT_PLOT_INK;  /* black on paper, light on dark */
+            nt_plot_rgb cb = multi ? nt_plot_palette(r) : NT_PLOT_INK; /* black on paper, light on dark */
             bool first_run = b->series_count == first;
             add_series(b, first_run ? "simulation" : NULL, d->t, sim, d->count, cs, NT_PLOT_SOLID);
             add_series(b, first_run ? "linear approximation" : NULL, d->t, lin, d->count, cl, NT_PLOT_DASHED);
@@ -266,8 +285,7 @@ static void add_jitter_panels(nt_plot_panel_set *b, const kind_spec *ks, const n
     }
 }
 
-void nt_plot_panel_set_build(nt_plot_panel_set *b, const nt_plot_kind *qs, int nq, const nt_plot_data *runs,
-                             int nruns)
+void nt_plot_panel_set_build(nt_plot_panel_set *b, const nt_plot_kind *qs, int nq, const nt_plot_data *runs, int nruns)
 {
     if (!b || !qs || !runs)
         return;

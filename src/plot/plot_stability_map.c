@@ -23,8 +23,14 @@ typedef struct square {
     double x0, y0, side; /* page units: top-left corner and side of [-1, 1]^2 */
 } square;
 
-static double sq_x(const square *q, double k1) { return q->x0 + (k1 + 1.0) * 0.5 * q->side; }
-static double sq_y(const square *q, double k3) { return q->y0 + (1.0 - k3) * 0.5 * q->side; }
+static double sq_x(const square *q, double k1)
+{
+    return q->x0 + (k1 + 1.0) * 0.5 * q->side;
+}
+static double sq_y(const square *q, double k3)
+{
+    return q->y0 + (1.0 - k3) * 0.5 * q->side;
+}
 
 static nt_plot_rgb tint(nt_plot_rgb c, double amount)
 {
@@ -33,8 +39,14 @@ static nt_plot_rgb tint(nt_plot_rgb c, double amount)
 
 static const nt_plot_rgb grey_fill = { 0.87, 0.87, 0.87 };
 
-static nt_plot_rgb lagrange_color(void) { return nt_plot_palette(0); }
-static nt_plot_rgb debra_color(void) { return nt_plot_palette(1); }
+static nt_plot_rgb lagrange_color(void)
+{
+    return nt_plot_palette(0);
+}
+static nt_plot_rgb debra_color(void)
+{
+    return nt_plot_palette(1);
+}
 
 static void region_path(cairo_t *cr, const square *q, nt_gg_region region)
 {
@@ -180,8 +192,8 @@ static void draw_region_labels(nt_plot_canvas *c, const square *q, double s)
     cairo_set_source_rgb(cr, 0.05, 0.25, 0.45);
     nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, fs, "Lagrange", sq_x(q, 0.68), sq_y(q, 0.24), 0.5, 0.5, 0.0);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, fs * 0.8, "unstable in pitch (k_1 < k_3)", sq_x(q, -0.6),
-                      sq_y(q, 0.62), 0.5, 0.5, 0.0);
+    nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, fs * 0.8, "unstable in pitch (k_1 < k_3)", sq_x(q, -0.6), sq_y(q, 0.62),
+                      0.5, 0.5, 0.0);
     nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, fs * 0.8, "unstable in roll\xe2\x80\x93yaw", sq_x(q, 0.5),
                       sq_y(q, -0.42), 0.5, 0.5, 0.0);
     /* The DeBra-Delp sliver is narrow: its label sits beside it, with a leader line. */
@@ -193,7 +205,10 @@ static void draw_region_labels(nt_plot_canvas *c, const square *q, double s)
     cairo_arc(cr, tx, ty, 3.0 * s, 0, 2 * NT_PI);
     cairo_set_source_rgb(cr, 0.55, 0.27, 0.0);
     cairo_fill(cr);
-    nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, fs, "DeBra\xe2\x80\x93" "Delp", lx, ly, 0.0, 0.5, 0.0);
+    nt_plot_text_draw(c, NT_PLOT_FONT_BOLD, fs,
+                      "DeBra\xe2\x80\x93"
+                      "Delp",
+                      lx, ly, 0.0, 0.5, 0.0);
 }
 
 static void draw_marker(cairo_t *cr, double x, double y, double r, nt_plot_rgb color)
@@ -240,9 +255,14 @@ static void draw_key(nt_plot_canvas *c, const nt_plot_stability_map_def *def, do
 {
     cairo_t *cr = c->cr;
     double fs = 17 * s, row = 1.55 * fs, sw = 36 * s;
-    struct { const char *label; nt_plot_rgb fill, edge; } fills[4] = {
+    struct {
+        const char *label;
+        nt_plot_rgb fill, edge;
+    } fills[4] = {
         { "Lagrange region (k_1 > k_3 > 0)", tint(lagrange_color(), 0.35), lagrange_color() },
-        { "DeBra\xe2\x80\x93" "Delp region", tint(debra_color(), 0.5), debra_color() },
+        { "DeBra\xe2\x80\x93"
+          "Delp region",
+          tint(debra_color(), 0.5), debra_color() },
         { "unstable in pitch (I_1 < I_3)", grey_fill, grey_fill },
         { "unstable in roll\xe2\x80\x93yaw", { 1, 1, 1 }, { 0.6, 0.6, 0.6 } },
     };
@@ -256,7 +276,11 @@ static void draw_key(nt_plot_canvas *c, const nt_plot_stability_map_def *def, do
         y += row;
     }
     y += 0.4 * row;
-    struct { const char *label; nt_plot_dash dash; double lw; } curves[3] = {
+    struct {
+        const char *label;
+        nt_plot_dash dash;
+        double lw;
+    } curves[3] = {
         { "k_1 = k_3", NT_PLOT_SOLID, 1.8 },
         { "1 + 3k_1 + k_1k_3 = 0", NT_PLOT_DASHED, 1.8 },
         { "(1 + 3k_1 + k_1k_3)^2 = 16k_1k_3", NT_PLOT_DOTTED, 2.2 },
@@ -266,8 +290,7 @@ static void draw_key(nt_plot_canvas *c, const nt_plot_stability_map_def *def, do
         cairo_line_to(cr, x + sw, y + 0.5 * row);
         stroke_styled(cr, curve_ink, curves[i].dash, curves[i].lw * s);
         nt_plot_set_color(cr, ink);
-        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, fs, curves[i].label, x + sw + 10 * s, y + 0.5 * row, 0.0, 0.5,
-                          0.0);
+        nt_plot_text_draw(c, NT_PLOT_FONT_REGULAR, fs, curves[i].label, x + sw + 10 * s, y + 0.5 * row, 0.0, 0.5, 0.0);
         y += row;
     }
     if (def->point_count <= 0)
@@ -285,7 +308,10 @@ static void draw_key(nt_plot_canvas *c, const nt_plot_stability_map_def *def, do
                           0.5, 0.0);
         y += row * 0.95;
         snprintf(buf, sizeof buf, "k_1 = %.3f, k_3 = %.3f: %s", p->k1, p->k3,
-                 reg == NT_GG_LAGRANGE ? "Lagrange" : reg == NT_GG_DEBRA_DELP ? "DeBra\xe2\x80\x93" "Delp" : "unstable");
+                 reg == NT_GG_LAGRANGE     ? "Lagrange"
+                 : reg == NT_GG_DEBRA_DELP ? "DeBra\xe2\x80\x93"
+                                             "Delp"
+                                           : "unstable");
         for (char *m = buf; (m = strchr(m, '-')) != NULL;) { /* the typographic minus */
             memmove(m + 3, m + 1, strlen(m + 1) + 1);
             memcpy(m, "\xe2\x88\x92", 3);

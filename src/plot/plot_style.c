@@ -6,7 +6,8 @@ nt_plot_rgb nt_plot_palette(int index)
 {
     /* The palette's series (src/scene/palette.c): apart under the common colour-vision
      * deficiencies on both pages; past the sixth, colours repeat and dashes tell them apart. */
-    nt_color c = nt_palette_of(NT_THEME_DARK)->series[((index % NT_PALETTE_SERIES) + NT_PALETTE_SERIES) % NT_PALETTE_SERIES];
+    nt_color c =
+        nt_palette_of(NT_THEME_DARK)->series[((index % NT_PALETTE_SERIES) + NT_PALETTE_SERIES) % NT_PALETTE_SERIES];
     return (nt_plot_rgb){ c.r, c.g, c.b };
 }
 
@@ -41,8 +42,7 @@ void nt_plot_set_dash(cairo_t *cr, nt_plot_dash dash, double lw)
         cairo_set_dash(cr, d, 4, 0.0);
         cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
         return;
-    case NT_PLOT_SOLID:
-        break;
+    case NT_PLOT_SOLID: break;
     }
     cairo_set_dash(cr, NULL, 0, 0.0);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);

@@ -29,14 +29,14 @@ static void plot_markup(const char *s, char *out, size_t n)
 {
     size_t k = 0;
     out[0] = '\0';
-#define PUT(str)                                                                                                     \
-    do {                                                                                                             \
-        size_t l_ = strlen(str);                                                                                     \
-        if (k + l_ >= n)                                                                                             \
-            return;                                                                                                  \
-        memcpy(out + k, str, l_);                                                                                    \
-        k += l_;                                                                                                     \
-        out[k] = '\0';                                                                                               \
+#define PUT(str)                                                                                                       \
+    do {                                                                                                               \
+        size_t l_ = strlen(str);                                                                                       \
+        if (k + l_ >= n)                                                                                               \
+            return;                                                                                                    \
+        memcpy(out + k, str, l_);                                                                                      \
+        k += l_;                                                                                                       \
+        out[k] = '\0';                                                                                                 \
     } while (0)
     for (const char *p = s; *p;) {
         if (*p == '\\' && (p[1] == '_' || p[1] == '^')) {
@@ -107,7 +107,8 @@ static unsigned prepare(nt_plot_text_kind kind, nt_plot_font font, const char *t
     return flags | (kind == NT_PLOT_TEXT_MARKUP ? NT_TEXT_MARKUP : 0u);
 }
 
-double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text, nt_plot_text_kind kind)
+double nt_plot_text_width_as(nt_plot_canvas *c, nt_plot_font font, double size, const char *text,
+                             nt_plot_text_kind kind)
 {
     char buf[2048];
     const char *s;
@@ -142,8 +143,8 @@ void nt_plot_text_draw_as(nt_plot_canvas *c, nt_plot_font font, double size, con
     cairo_restore(cr);
 }
 
-void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x,
-                       double y, double halign, double valign, double angle)
+void nt_plot_text_draw(nt_plot_canvas *c, nt_plot_font font, double size, const char *markup, double x, double y,
+                       double halign, double valign, double angle)
 {
     nt_plot_text_draw_as(c, font, size, markup, NT_PLOT_TEXT_PLOT, x, y, halign, valign, angle);
 }

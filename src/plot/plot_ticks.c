@@ -112,7 +112,10 @@ void nt_plot_ticks_note(const nt_plot_ticks *t, char *buf, size_t size)
         char e[16], em[32];
         snprintf(e, sizeof e, "%d", t->exponent);
         put_number(em, sizeof em, e);
-        snprintf(scale, sizeof scale, "\xc3\x97" "10^{%s}", em);
+        snprintf(scale, sizeof scale,
+                 "\xc3\x97"
+                 "10^{%s}",
+                 em);
     }
     if (t->offset != 0.0) {
         /* Significant digits down to the decade of the step: enough to state the offset. */

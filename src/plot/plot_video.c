@@ -14,8 +14,8 @@ static const nt_plot_rgb column_rule[2] = { { 0.78, 0.79, 0.82 }, { 0.28, 0.30, 
 
 struct nt_plot_video {
     const nt_scenario *sc;
-    double duration;                 /* s, the shared time axis */
-    double time_scale;               /* simulated s per video s */
+    double duration;   /* s, the shared time axis */
+    double time_scale; /* simulated s per video s */
     nt_plot_data data;
     nt_plot_panel_set *set;
     nt_plot_figure_def def;
@@ -24,7 +24,7 @@ struct nt_plot_video {
     cairo_surface_t *frame;
     int frame_w, frame_h, frame_fig_h;
     nt_plot_figure_layout layout;
-    nt_plot_canvas text;             /* fonts for the captions (cr set per draw) */
+    nt_plot_canvas text; /* fonts for the captions (cr set per draw) */
 };
 
 bool nt_plot_video_whole_run(const nt_scenario *sc)
@@ -93,7 +93,11 @@ nt_result nt_plot_video_create(const nt_scenario *sc, const nt_model *model, con
                                nt_video_clock clock, nt_plot_video **out, nt_error *err)
 {
     if (!sc || !model || !traj || !out)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_create: %s is NULL", !sc ? "sc" : !model ? "model" : !traj ? "traj" : "out");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_create: %s is NULL",
+                            !sc      ? "sc"
+                            : !model ? "model"
+                            : !traj  ? "traj"
+                                     : "out");
     *out = NULL;
     nt_plot_video *v = calloc(1, sizeof *v);
     if (!v || !(v->set = calloc(1, sizeof *v->set))) {
@@ -353,7 +357,9 @@ nt_result nt_plot_video_caption_boxes(nt_plot_video *v, nt_plot_rect view, doubl
         err = &scratch;
     if (!v || !dest || !count)
         return nt_error_set(err, NT_ERR_INPUT, "nt_plot_video_caption_boxes: %s is NULL",
-                            !v ? "v" : !dest ? "dest" : "count");
+                            !v      ? "v"
+                            : !dest ? "dest"
+                                    : "count");
     *count = 0;
     cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
     cairo_t *cr = cairo_create(surf);

@@ -50,8 +50,7 @@ nt_result nt_plot_canvas_open(nt_plot_canvas *c, const char *path, double width,
     if (r != NT_OK)
         return r;
     if (!(width >= 16.0 && height >= 16.0 && width <= 16384.0 && height <= 16384.0))
-        return nt_error_set(err, NT_ERR_INPUT, "%s: figure size %g x %g out of range (16..16384)", path, width,
-                            height);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: figure size %g x %g out of range (16..16384)", path, width, height);
     r = nt_atomic_file_open(&c->file, path, err);
     if (r != NT_OK)
         return r;
@@ -72,8 +71,8 @@ nt_result nt_plot_canvas_open(nt_plot_canvas *c, const char *path, double width,
     if (cairo_surface_status(c->surface) != CAIRO_STATUS_SUCCESS) {
         cairo_status_t st = cairo_surface_status(c->surface);
         nt_plot_canvas_abort(c);
-        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_IO, "%s: cannot make the figure: %s",
-                            path, cairo_status_to_string(st));
+        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_IO,
+                            "%s: cannot make the figure: %s", path, cairo_status_to_string(st));
     }
     c->cr = cairo_create(c->surface);
     cairo_set_source_rgb(c->cr, 1.0, 1.0, 1.0);
@@ -103,8 +102,8 @@ nt_result nt_plot_canvas_commit(nt_plot_canvas *c, nt_error *err)
         char path[sizeof c->file.path];
         memcpy(path, c->file.path, sizeof path);
         nt_plot_canvas_abort(c);
-        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_IO, "%s: writing the figure failed: %s",
-                            path, cairo_status_to_string(st));
+        return nt_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? NT_ERR_NOMEM : NT_ERR_IO,
+                            "%s: writing the figure failed: %s", path, cairo_status_to_string(st));
     }
     cairo_surface_destroy(c->surface);
     c->surface = NULL;

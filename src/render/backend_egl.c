@@ -30,16 +30,16 @@
 
 #include "backend.h"
 
-#define NT_EGL_FUNCTIONS(X) \
-    X(eglGetProcAddress) \
-    X(eglGetError) \
-    X(eglQueryString) \
-    X(eglInitialize) \
-    X(eglBindAPI) \
-    X(eglChooseConfig) \
-    X(eglCreateContext) \
-    X(eglDestroyContext) \
-    X(eglMakeCurrent) \
+#define NT_EGL_FUNCTIONS(X)                                                                                            \
+    X(eglGetProcAddress)                                                                                               \
+    X(eglGetError)                                                                                                     \
+    X(eglQueryString)                                                                                                  \
+    X(eglInitialize)                                                                                                   \
+    X(eglBindAPI)                                                                                                      \
+    X(eglChooseConfig)                                                                                                 \
+    X(eglCreateContext)                                                                                                \
+    X(eglDestroyContext)                                                                                               \
+    X(eglMakeCurrent)                                                                                                  \
     X(eglGetCurrentContext)
 
 /* Members named and typed as egl.h declares the functions. */
@@ -55,8 +55,8 @@ static struct {
 static bool egl_loaded;
 static char egl_failure[NT_ERROR_MESSAGE_MAX];
 static EGLDisplay egl_display = EGL_NO_DISPLAY;
-static char egl_platform[64];   /* how egl_display was found, for messages */
-static char egl_device[160];    /* which device it is, for nutate info --gl and bench_render */
+static char egl_platform[64]; /* how egl_display was found, for messages */
+static char egl_device[160];  /* which device it is, for nutate info --gl and bench_render */
 
 /* Whether the space-separated extension list has `name` as a whole word. */
 static bool has_extension(const char *list, const char *name)
@@ -112,8 +112,8 @@ static void egl_load_once(void)
     static const char *const names[] = { "libEGL.so.1", NULL };
     char why[NT_ERROR_MESSAGE_MAX - 32];
     void *lib = nt_backend_dlopen("NUTATE_EGL_LIBRARY", names, why, sizeof why);
-#define NT_EGL_LOAD(name) \
-    if (lib && !nt_backend_dlsym(lib, #name, &egl.name, sizeof egl.name, why, sizeof why)) \
+#define NT_EGL_LOAD(name)                                                                                              \
+    if (lib && !nt_backend_dlsym(lib, #name, &egl.name, sizeof egl.name, why, sizeof why))                             \
         lib = NULL;
     NT_EGL_FUNCTIONS(NT_EGL_LOAD)
 #undef NT_EGL_LOAD
@@ -135,8 +135,10 @@ static void egl_load_once(void)
     bool by_index = !by_path && want[0] >= '0' && want[0] <= '9';
     long index = by_index ? strtol(want, NULL, 10) : -1;
     if (!nt_gl_device_name_valid(want)) {
-        snprintf(egl_failure, sizeof egl_failure, "NUTATE_GL_DEVICE: '%.40s' names no device (auto, hardware, "
-                 "software, a device number from 0, or a /dev/dri file)", want);
+        snprintf(egl_failure, sizeof egl_failure,
+                 "NUTATE_GL_DEVICE: '%.40s' names no device (auto, hardware, "
+                 "software, a device number from 0, or a /dev/dri file)",
+                 want);
         return;
     }
     const char *sw_env = getenv("LIBGL_ALWAYS_SOFTWARE");
@@ -146,8 +148,7 @@ static void egl_load_once(void)
     EGLint n = 0;
     if (has_extension(client, "EGL_EXT_platform_device")) {
         egl.eglQueryDevicesEXT = (PFNEGLQUERYDEVICESEXTPROC)egl.eglGetProcAddress("eglQueryDevicesEXT");
-        egl.eglQueryDeviceStringEXT =
-            (PFNEGLQUERYDEVICESTRINGEXTPROC)egl.eglGetProcAddress("eglQueryDeviceStringEXT");
+        egl.eglQueryDeviceStringEXT = (PFNEGLQUERYDEVICESTRINGEXTPROC)egl.eglGetProcAddress("eglQueryDeviceStringEXT");
         if (!egl.eglQueryDevicesEXT || !egl.eglQueryDeviceStringEXT || !egl.eglQueryDevicesEXT(16, devices, &n))
             n = 0;
     }
@@ -161,14 +162,19 @@ static void egl_load_once(void)
         const char *ext = egl.eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
         bool software = has_extension(ext, "EGL_MESA_device_software");
         const char *node = has_extension(ext, "EGL_EXT_device_drm_render_node")
-                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_RENDER_NODE_FILE_EXT) : NULL;
+                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_RENDER_NODE_FILE_EXT)
+                               : NULL;
         const char *card = has_extension(ext, "EGL_EXT_device_drm")
-                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_DEVICE_FILE_EXT) : NULL;
+                               ? egl.eglQueryDeviceStringEXT(devices[i], EGL_DRM_DEVICE_FILE_EXT)
+                               : NULL;
         size_t len = strlen(listed);
         snprintf(listed + len, sizeof listed - len, "%s%d %s%s%s", i ? ", " : "", (int)i,
-                 software ? "software" : "hardware", node || card ? " " : "", node ? node : card ? card : "");
-        bool named = by_index   ? index == i
-                     : by_path  ? (node && strcmp(node, want) == 0) || (card && strcmp(card, want) == 0)
+                 software ? "software" : "hardware", node || card ? " " : "",
+                 node   ? node
+                 : card ? card
+                        : "");
+        bool named = by_index  ? index == i
+                     : by_path ? (node && strcmp(node, want) == 0) || (card && strcmp(card, want) == 0)
                      : strcmp(want, "software") == 0 ? software
                                                      : !software && (prefer_hw || strcmp(want, "hardware") == 0);
         if (!named)
@@ -176,7 +182,11 @@ static void egl_load_once(void)
         egl_display = try_display(EGL_PLATFORM_DEVICE_EXT, devices[i], why_device, sizeof why_device);
         snprintf(egl_platform, sizeof egl_platform, "device platform, device %d of %d", (int)i, (int)n);
         snprintf(egl_device, sizeof egl_device, "%s: EGL device %d of %d%s%s%s", software ? "software" : "hardware",
-                 (int)i, (int)n, node || card ? " (" : "", node ? node : card ? card : "", node || card ? ")" : "");
+                 (int)i, (int)n, node || card ? " (" : "",
+                 node   ? node
+                 : card ? card
+                        : "",
+                 node || card ? ")" : "");
     }
     if (egl_display == EGL_NO_DISPLAY && strcmp(want, "auto") == 0) {
         if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
@@ -197,11 +207,15 @@ static void egl_load_once(void)
     }
     if (egl_display == EGL_NO_DISPLAY) {
         if (strcmp(want, "auto") == 0)
-            snprintf(egl_failure, sizeof egl_failure, "no display without a window system (surfaceless: %s; "
-                     "device: %s)", why_surfaceless, why_device);
+            snprintf(egl_failure, sizeof egl_failure,
+                     "no display without a window system (surfaceless: %s; "
+                     "device: %s)",
+                     why_surfaceless, why_device);
         else
-            snprintf(egl_failure, sizeof egl_failure, "NUTATE_GL_DEVICE=%.40s: no such EGL device gives a display "
-                     "(the devices: %s; %s)", want, n ? listed : "none", why_device);
+            snprintf(egl_failure, sizeof egl_failure,
+                     "NUTATE_GL_DEVICE=%.40s: no such EGL device gives a display "
+                     "(the devices: %s; %s)",
+                     want, n ? listed : "none", why_device);
         return;
     }
     egl_loaded = true;
@@ -262,10 +276,8 @@ static nt_result egl_create(void **out, nt_error *err)
         config = EGL_NO_CONFIG_KHR;
     }
     const EGLint context_attribs[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3,
-        EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-        EGL_NONE
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE
     };
     EGLContext ctx = egl.eglCreateContext(egl_display, config, EGL_NO_CONTEXT, context_attribs);
     if (ctx == EGL_NO_CONTEXT)
@@ -286,6 +298,5 @@ static nt_gl_proc egl_get_proc(void *p, const char *name)
     return (nt_gl_proc)egl.eglGetProcAddress(name);
 }
 
-const nt_gl_backend_ops nt_gl_backend_egl = {
-    "egl", egl_create, egl_make_current, egl_release, egl_get_proc, egl_destroy, egl_device_name
-};
+const nt_gl_backend_ops nt_gl_backend_egl = { "egl",        egl_create,  egl_make_current, egl_release,
+                                              egl_get_proc, egl_destroy, egl_device_name };

@@ -49,11 +49,11 @@ OSMESAproc OSMesaGetProcAddress(const char *funcName);
 
 #include "backend.h"
 
-#define NT_OSMESA_FUNCTIONS(X) \
-    X(OSMesaCreateContextAttribs) \
-    X(OSMesaMakeCurrent) \
-    X(OSMesaDestroyContext) \
-    X(OSMesaGetCurrentContext) \
+#define NT_OSMESA_FUNCTIONS(X)                                                                                         \
+    X(OSMesaCreateContextAttribs)                                                                                      \
+    X(OSMesaMakeCurrent)                                                                                               \
+    X(OSMesaDestroyContext)                                                                                            \
+    X(OSMesaGetCurrentContext)                                                                                         \
     X(OSMesaGetProcAddress)
 
 /* Members named and typed as osmesa.h declares the functions. */
@@ -73,8 +73,8 @@ static void osm_load_once(void)
     void *lib = nt_backend_dlopen("NUTATE_OSMESA_LIBRARY", names, osm_failure, sizeof osm_failure);
     if (!lib)
         return;
-#define NT_OSMESA_LOAD(name) \
-    if (!nt_backend_dlsym(lib, #name, &osm.name, sizeof osm.name, osm_failure, sizeof osm_failure)) \
+#define NT_OSMESA_LOAD(name)                                                                                           \
+    if (!nt_backend_dlsym(lib, #name, &osm.name, sizeof osm.name, osm_failure, sizeof osm_failure))                    \
         return;
     NT_OSMESA_FUNCTIONS(NT_OSMESA_LOAD)
 #undef NT_OSMESA_LOAD
@@ -136,20 +136,27 @@ static nt_result osm_create(void **out, nt_error *err)
     if (!o)
         return nt_error_set(err, NT_ERR_NOMEM, "OSMesa: out of memory");
     /* No depth or stencil on the default framebuffer: the FBOs have their own. */
-    const int attribs[] = {
-        OSMESA_FORMAT, OSMESA_RGBA,
-        OSMESA_DEPTH_BITS, 0,
-        OSMESA_STENCIL_BITS, 0,
-        OSMESA_ACCUM_BITS, 0,
-        OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-        OSMESA_CONTEXT_MAJOR_VERSION, 3,
-        OSMESA_CONTEXT_MINOR_VERSION, 3,
-        0, 0
-    };
+    const int attribs[] = { OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0,
+                            0 };
     o->ctx = osm.OSMesaCreateContextAttribs(attribs, NULL);
     if (!o->ctx) {
         free(o);
-        return nt_error_set(err, NT_ERR_GL, "OSMesa: cannot create a GL 3.3 core context "
+        return nt_error_set(err, NT_ERR_GL,
+                            "OSMesa: cannot create a GL 3.3 core context "
                             "(OSMesaCreateContextAttribs failed; is libosmesa6 Mesa >= 17 with llvmpipe?)");
     }
     *out = o;
@@ -167,6 +174,5 @@ static const char *osm_device(void)
     return "software: OSMesa (Mesa's off-screen library, llvmpipe)";
 }
 
-const nt_gl_backend_ops nt_gl_backend_osmesa = {
-    "osmesa", osm_create, osm_make_current, osm_release, osm_get_proc, osm_destroy, osm_device
-};
+const nt_gl_backend_ops nt_gl_backend_osmesa = { "osmesa",     osm_create,  osm_make_current, osm_release,
+                                                 osm_get_proc, osm_destroy, osm_device };

@@ -43,8 +43,8 @@ static bool color_equal(nt_color a, nt_color b)
 static bool bg_equal(const nt_renderer *r, int i, int x, int y, int w, int h)
 {
     const int *a = r->bg_rects[i];
-    return a[0] == x && a[1] == y && a[2] == w && a[3] == h && color_equal(r->bg_colors[i][0], r->bg_top)
-           && color_equal(r->bg_colors[i][1], r->bg_bottom);
+    return a[0] == x && a[1] == y && a[2] == w && a[3] == h && color_equal(r->bg_colors[i][0], r->bg_top) &&
+           color_equal(r->bg_colors[i][1], r->bg_bottom);
 }
 
 static bool rect_overlap(const int a[4], int x, int y, int w, int h)
@@ -67,7 +67,8 @@ void nt_bg_cache_begin(nt_renderer *r)
         gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_bg);
         gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_ms);
         if (rc[2] > rc[0] && rc[3] > rc[1])
-            gl->BlitFramebuffer(rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            gl->BlitFramebuffer(rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_COLOR_BUFFER_BIT,
+                                GL_NEAREST);
     }
 }
 
@@ -80,7 +81,7 @@ static void draw_background(nt_renderer *r, int x, int y, int w, int h)
     gl->Uniform3fv(r->bg_prog.u_top, 1, (float[3]){ r->bg_top.r, r->bg_top.g, r->bg_top.b });
     gl->Uniform3fv(r->bg_prog.u_bottom, 1, (float[3]){ r->bg_bottom.r, r->bg_bottom.g, r->bg_bottom.b });
     gl->BindVertexArray(r->empty_vao);
-    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18);  /* background_vs.glsl: a 32 x 18 grid */
+    gl->DrawArrays(GL_TRIANGLES, 0, 6 * 32 * 18); /* background_vs.glsl: a 32 x 18 grid */
 }
 
 /* The background of pane x, y, w, h into the frame: from the cache when begin copied it there,
@@ -109,7 +110,7 @@ nt_result nt_bg_cache_pane(nt_renderer *r, int x, int y, int w, int h, nt_error 
             overlap = 1;
     }
     if (known >= 0)
-        return NT_OK;  /* drawn twice in one frame: the cache has it already */
+        return NT_OK; /* drawn twice in one frame: the cache has it already */
     /* A single frame (a still) would pay for the cache (a multisampled buffer's fresh pages, its
      * clear, a second drawing) and never copy from it: it starts with the second frame. */
     if (r->frames_begun < 2)
@@ -123,7 +124,7 @@ nt_result nt_bg_cache_pane(nt_renderer *r, int x, int y, int w, int h, nt_error 
         gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_bg);
         if (gl->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             return nt_error_set(err, NT_ERR_GL, "background cache framebuffer incomplete");
-        overlap = 1;  /* start from black */
+        overlap = 1; /* start from black */
     }
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_bg);
     if (overlap || r->bg_count == BG_MAX_RECTS) {
@@ -137,7 +138,10 @@ nt_result nt_bg_cache_pane(nt_renderer *r, int x, int y, int w, int h, nt_error 
     r->bg_colors[r->bg_count][0] = r->bg_top;
     r->bg_colors[r->bg_count][1] = r->bg_bottom;
     int *rc = r->bg_rects[r->bg_count++];
-    rc[0] = x; rc[1] = y; rc[2] = w; rc[3] = h;
+    rc[0] = x;
+    rc[1] = y;
+    rc[2] = w;
+    rc[3] = h;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     return NT_OK;
 }

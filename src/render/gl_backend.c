@@ -41,8 +41,10 @@ nt_result nt_gl_backend_from_env(nt_gl_backend *out, nt_error *err)
     *out = NT_GL_AUTO;
     const char *device = getenv("NUTATE_GL_DEVICE");
     if (!nt_gl_device_name_valid(device))
-        return nt_error_set(err, NT_ERR_INPUT, "NUTATE_GL_DEVICE: '%.64s' names no device (auto, hardware, "
-                            "software, a device number from 0, or a /dev/dri file)", device);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "NUTATE_GL_DEVICE: '%.64s' names no device (auto, hardware, "
+                            "software, a device number from 0, or a /dev/dri file)",
+                            device);
     if (!v || !*v || nt_gl_backend_parse(v, out))
         return NT_OK;
     return nt_error_set(err, NT_ERR_INPUT, "NUTATE_GL: '%.64s' is not a GL backend (auto, osmesa or egl)", v);

@@ -19,8 +19,11 @@
 
 nt_renderer_def nt_renderer_def_default(void)
 {
-    return (nt_renderer_def){ .width = NT_FRAME_DEFAULT_WIDTH, .height = NT_FRAME_DEFAULT_HEIGHT, .msaa_samples = 4,
-                              .shader_dir = NULL, .backend = NT_GL_AUTO };
+    return (nt_renderer_def){ .width = NT_FRAME_DEFAULT_WIDTH,
+                              .height = NT_FRAME_DEFAULT_HEIGHT,
+                              .msaa_samples = 4,
+                              .shader_dir = NULL,
+                              .backend = NT_GL_AUTO };
 }
 
 /* ---------------------------------------------------------------- backends */
@@ -58,7 +61,8 @@ static nt_result open_any_backend(nt_renderer *r, nt_gl_backend want, nt_error *
     nt_error egl_err = { 0 }, osm_err = { 0 };
     if (open_backend(r, NT_GL_EGL, &egl_err) == NT_OK || open_backend(r, NT_GL_OSMESA, &osm_err) == NT_OK)
         return NT_OK;
-    return nt_error_set(err, NT_ERR_GL, "no GL 3.3 core context from EGL or from OSMesa (NUTATE_GL=auto): %.360s; %.360s",
+    return nt_error_set(err, NT_ERR_GL,
+                        "no GL 3.3 core context from EGL or from OSMesa (NUTATE_GL=auto): %.360s; %.360s",
                         egl_err.message, osm_err.message);
 }
 
@@ -77,7 +81,8 @@ static nt_result upload_meshes(nt_renderer *r, nt_error *err)
         gl->BindVertexArray(m->vao);
         gl->GenBuffers(1, &m->vbo);
         gl->BindBuffer(GL_ARRAY_BUFFER, m->vbo);
-        gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)md.count * 6 * sizeof(float)), md.vertices, GL_STATIC_DRAW);
+        gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)md.count * 6 * sizeof(float)), md.vertices,
+                       GL_STATIC_DRAW);
         gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
         gl->EnableVertexAttribArray(0);
         gl->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)(3 * sizeof(float)));
@@ -129,8 +134,8 @@ static nt_result make_framebuffers(nt_renderer *r, nt_error *err)
     gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth_ms);
     GLenum st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (st != GL_FRAMEBUFFER_COMPLETE)
-        return nt_error_set(err, NT_ERR_GL, "multisampled framebuffer %dx%d, %d samples, incomplete (0x%x)",
-                            r->width, r->height, r->samples, (unsigned)st);
+        return nt_error_set(err, NT_ERR_GL, "multisampled framebuffer %dx%d, %d samples, incomplete (0x%x)", r->width,
+                            r->height, r->samples, (unsigned)st);
     gl->GenFramebuffers(1, &r->fbo_resolve);
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_resolve);
     gl->GenRenderbuffers(1, &r->rb_color_resolve);
@@ -152,7 +157,8 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
         return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_create: %s is NULL", "out");
     *out = NULL;
     nt_renderer_def d = def ? *def : nt_renderer_def_default();
-    if (d.msaa_samples == 0) d.msaa_samples = 4;
+    if (d.msaa_samples == 0)
+        d.msaa_samples = 4;
     if (nt_frame_size_resolve(&d.width, &d.height, err) != NT_OK)
         return err->code;
     nt_renderer *r = calloc(1, sizeof *r);
@@ -192,8 +198,8 @@ nt_result nt_renderer_create(const nt_renderer_def *def, nt_renderer **out, nt_e
         snprintf(r->gl_version, sizeof r->gl_version, "%s", ver ? ver : "?");
         snprintf(r->gl_renderer, sizeof r->gl_renderer, "%s", ren ? ren : "?");
         snprintf(r->gl_device, sizeof r->gl_device, "%s", r->backend->device());
-        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s backend", r->gl_version, r->gl_renderer, r->samples,
-                 r->backend->name);
+        snprintf(r->info, sizeof r->info, "OpenGL %s, %s, %dx MSAA, %s backend", r->gl_version, r->gl_renderer,
+                 r->samples, r->backend->name);
         if (gl->GetError() != GL_NO_ERROR)
             res = nt_error_set(err, NT_ERR_GL, "GL error while setting up the renderer");
     }
@@ -212,22 +218,37 @@ void nt_renderer_destroy(nt_renderer *r)
     if (r->backend_ctx && nt_gl_make_current(r->backend, r->backend_ctx, NULL) == NT_OK && r->gl.DeleteBuffers) {
         nt_gl *gl = &r->gl;
         for (int k = 0; k < NT_MESH_ALL_COUNT; k++) {
-            if (r->meshes[k].vbo) gl->DeleteBuffers(1, &r->meshes[k].vbo);
-            if (r->meshes[k].vao) gl->DeleteVertexArrays(1, &r->meshes[k].vao);
+            if (r->meshes[k].vbo)
+                gl->DeleteBuffers(1, &r->meshes[k].vbo);
+            if (r->meshes[k].vao)
+                gl->DeleteVertexArrays(1, &r->meshes[k].vao);
         }
-        if (r->line_vbo) gl->DeleteBuffers(1, &r->line_vbo);
-        if (r->line_vao) gl->DeleteVertexArrays(1, &r->line_vao);
-        if (r->empty_vao) gl->DeleteVertexArrays(1, &r->empty_vao);
-        if (r->mesh_prog.id) gl->DeleteProgram(r->mesh_prog.id);
-        if (r->line_prog.id) gl->DeleteProgram(r->line_prog.id);
-        if (r->bg_prog.id) gl->DeleteProgram(r->bg_prog.id);
-        if (r->fbo_ms) gl->DeleteFramebuffers(1, &r->fbo_ms);
-        if (r->fbo_resolve) gl->DeleteFramebuffers(1, &r->fbo_resolve);
-        if (r->rb_color_ms) gl->DeleteRenderbuffers(1, &r->rb_color_ms);
-        if (r->rb_depth_ms) gl->DeleteRenderbuffers(1, &r->rb_depth_ms);
-        if (r->rb_color_resolve) gl->DeleteRenderbuffers(1, &r->rb_color_resolve);
-        if (r->fbo_bg) gl->DeleteFramebuffers(1, &r->fbo_bg);
-        if (r->rb_color_bg) gl->DeleteRenderbuffers(1, &r->rb_color_bg);
+        if (r->line_vbo)
+            gl->DeleteBuffers(1, &r->line_vbo);
+        if (r->line_vao)
+            gl->DeleteVertexArrays(1, &r->line_vao);
+        if (r->empty_vao)
+            gl->DeleteVertexArrays(1, &r->empty_vao);
+        if (r->mesh_prog.id)
+            gl->DeleteProgram(r->mesh_prog.id);
+        if (r->line_prog.id)
+            gl->DeleteProgram(r->line_prog.id);
+        if (r->bg_prog.id)
+            gl->DeleteProgram(r->bg_prog.id);
+        if (r->fbo_ms)
+            gl->DeleteFramebuffers(1, &r->fbo_ms);
+        if (r->fbo_resolve)
+            gl->DeleteFramebuffers(1, &r->fbo_resolve);
+        if (r->rb_color_ms)
+            gl->DeleteRenderbuffers(1, &r->rb_color_ms);
+        if (r->rb_depth_ms)
+            gl->DeleteRenderbuffers(1, &r->rb_depth_ms);
+        if (r->rb_color_resolve)
+            gl->DeleteRenderbuffers(1, &r->rb_color_resolve);
+        if (r->fbo_bg)
+            gl->DeleteFramebuffers(1, &r->fbo_bg);
+        if (r->rb_color_bg)
+            gl->DeleteRenderbuffers(1, &r->rb_color_bg);
     }
     if (r->backend_ctx)
         nt_gl_context_destroy(r->backend, r->backend_ctx);
@@ -236,12 +257,30 @@ void nt_renderer_destroy(nt_renderer *r)
     free(r);
 }
 
-const char *nt_renderer_info(const nt_renderer *r) { return r ? r->info : ""; }
-nt_gl_backend nt_renderer_backend(const nt_renderer *r) { return r ? r->backend_id : NT_GL_AUTO; }
-const char *nt_renderer_gl_renderer(const nt_renderer *r) { return r ? r->gl_renderer : ""; }
-const char *nt_renderer_gl_version(const nt_renderer *r) { return r ? r->gl_version : ""; }
-const char *nt_renderer_gl_device(const nt_renderer *r) { return r ? r->gl_device : ""; }
-int nt_renderer_samples(const nt_renderer *r) { return r ? r->samples : 0; }
+const char *nt_renderer_info(const nt_renderer *r)
+{
+    return r ? r->info : "";
+}
+nt_gl_backend nt_renderer_backend(const nt_renderer *r)
+{
+    return r ? r->backend_id : NT_GL_AUTO;
+}
+const char *nt_renderer_gl_renderer(const nt_renderer *r)
+{
+    return r ? r->gl_renderer : "";
+}
+const char *nt_renderer_gl_version(const nt_renderer *r)
+{
+    return r ? r->gl_version : "";
+}
+const char *nt_renderer_gl_device(const nt_renderer *r)
+{
+    return r ? r->gl_device : "";
+}
+int nt_renderer_samples(const nt_renderer *r)
+{
+    return r ? r->samples : 0;
+}
 
 /* ---------------------------------------------------------------- frames */
 
@@ -281,7 +320,7 @@ nt_result nt_renderer_begin(nt_renderer *r, nt_error *err)
 
 static void model_matrix(nt_vec3 pos, nt_quat q, nt_vec3 scale, mat4 model, mat3 normal)
 {
-    versor v = { (float)q.x, (float)q.y, (float)q.z, (float)q.w };  /* cglm: [x, y, z, w] */
+    versor v = { (float)q.x, (float)q.y, (float)q.z, (float)q.w }; /* cglm: [x, y, z, w] */
     mat4 rot;
     glm_quat_mat4(v, rot);
     glm_mat4_identity(model);
@@ -307,8 +346,8 @@ static void set_color(nt_gl *gl, GLint loc, nt_color c)
 
 static bool closed_mesh(int kind)
 {
-    return kind == NT_MESH_BOX || kind == NT_MESH_CYLINDER || kind == NT_MESH_SPHERE || kind == NT_MESH_HEAD
-           || kind == NT_MESH_SHAFT;
+    return kind == NT_MESH_BOX || kind == NT_MESH_CYLINDER || kind == NT_MESH_SPHERE || kind == NT_MESH_HEAD ||
+           kind == NT_MESH_SHAFT;
 }
 
 /* Depth clear. Clearing the 4x multisampled depth buffer of a 1280 x 720 frame (14.7 MB) was
@@ -356,10 +395,12 @@ static void mark_depth(nt_renderer *r, int kind, mat4 model)
         }
         double wx = vpt[0] + 0.5 * ((double)clip[0] / clip[3] + 1.0) * vpt[2];
         double wy = vpt[1] + 0.5 * ((double)clip[1] / clip[3] + 1.0) * vpt[3];
-        x0 = fmin(x0, wx); x1 = fmax(x1, wx);
-        y0 = fmin(y0, wy); y1 = fmax(y1, wy);
+        x0 = fmin(x0, wx);
+        x1 = fmax(x1, wx);
+        y0 = fmin(y0, wy);
+        y1 = fmax(y1, wy);
     }
-    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] };  /* the pane: its scissor */
+    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] }; /* the pane: its scissor */
     if (!whole) {
         rc[0] = (int)fmax(rc[0], fmin(rc[2], floor(x0) - 2.0));
         rc[1] = (int)fmax(rc[1], fmin(rc[3], floor(y0) - 2.0));
@@ -367,7 +408,7 @@ static void mark_depth(nt_renderer *r, int kind, mat4 model)
         rc[3] = (int)fmin(rc[3], fmax(rc[1], ceil(y1) + 2.0));
     }
     rect_union(r->depth_dirty, rc);
-    rect_union(r->color_dirty, rc);  /* a mesh also writes colour there, and only there */
+    rect_union(r->color_dirty, rc); /* a mesh also writes colour there, and only there */
 }
 
 /* Partial resolve. Resolving the 4x multisampled frame into the single-sampled buffer that is
@@ -399,12 +440,14 @@ static void mark_lines(nt_renderer *r, const float *data, size_t vertices)
             break;
         }
         double wx = 0.5 * ((double)cx / cw + 1.0), wy = 0.5 * ((double)cy / cw + 1.0);
-        x0 = fmin(x0, wx); x1 = fmax(x1, wx);
-        y0 = fmin(y0, wy); y1 = fmax(y1, wy);
+        x0 = fmin(x0, wx);
+        x1 = fmax(x1, wx);
+        y0 = fmin(y0, wy);
+        y1 = fmax(y1, wy);
     }
     if (vertices == 0)
         return;
-    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] };  /* the pane: its scissor */
+    int rc[4] = { vpt[0], vpt[1], vpt[0] + vpt[2], vpt[1] + vpt[3] }; /* the pane: its scissor */
     if (!whole) {
         double margin = ceil(r->line_width) + 2.0;
         rc[0] = (int)fmax(rc[0], fmin(rc[2], floor(vpt[0] + x0 * vpt[2]) - margin));
@@ -415,8 +458,8 @@ static void mark_lines(nt_renderer *r, const float *data, size_t vertices)
     rect_union(r->color_dirty, rc);
 }
 
-static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color,
-                      int pattern, float emissive)
+static void draw_mesh(nt_renderer *r, int kind, nt_vec3 pos, nt_quat q, nt_vec3 scale, nt_color color, int pattern,
+                      float emissive)
 {
     nt_gl *gl = &r->gl;
     const program *p = &r->mesh_prog;
@@ -445,10 +488,10 @@ static void draw_arrow_body(nt_renderer *r, nt_vec3 origin, nt_vec3 u, double le
     double shaft = len - head_len;
     nt_quat q = nt_quat_z_to(u);
     if (shaft > 0.0)
-        draw_mesh(r, NT_MESH_SHAFT, nt_vec3_madd(origin, u, 0.5 * shaft), q,
-                  (nt_vec3){ radius, radius, shaft }, c, NT_PATTERN_NONE, 0.5f);
-    draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len },
-              c, NT_PATTERN_NONE, 0.5f);
+        draw_mesh(r, NT_MESH_SHAFT, nt_vec3_madd(origin, u, 0.5 * shaft), q, (nt_vec3){ radius, radius, shaft }, c,
+                  NT_PATTERN_NONE, 0.5f);
+    draw_mesh(r, NT_MESH_HEAD, nt_vec3_madd(origin, u, shaft), q, (nt_vec3){ head_r, head_r, head_len }, c,
+              NT_PATTERN_NONE, 0.5f);
 }
 
 static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera *cam, int pane_h)
@@ -470,8 +513,8 @@ static void draw_arrow(nt_renderer *r, const nt_scene_arrow *a, const nt_camera 
          * and that of a coaxial arrow up to 1.6 radii thick (scene.c sets the lift). */
         double hl = nt_scene_arrow_head_length(len, radius);
         nt_vec3 oo = nt_vec3_madd(a->origin, towards, fmax(a->lift - 1.5 * radius, 0.0));
-        draw_arrow_body(r, oo, u, len + 0.9 * radius, 1.35 * radius, NT_SCENE_ARROW_HEAD_WIDTH * radius + 0.9 * radius, hl + 1.4 * radius,
-                        (nt_color){ 0.02f, 0.04f, 0.09f, 1.0f });
+        draw_arrow_body(r, oo, u, len + 0.9 * radius, 1.35 * radius, NT_SCENE_ARROW_HEAD_WIDTH * radius + 0.9 * radius,
+                        hl + 1.4 * radius, (nt_color){ 0.02f, 0.04f, 0.09f, 1.0f });
     }
     draw_arrow_body(r, nt_vec3_madd(a->origin, towards, a->lift), u, len, radius, NT_SCENE_ARROW_HEAD_WIDTH * radius,
                     nt_scene_arrow_head_length(len, radius), c);
@@ -493,7 +536,10 @@ static nt_result ensure_lines(nt_renderer *r, size_t floats, nt_error *err)
     return NT_OK;
 }
 
-typedef struct sort_item { double key; int index; } sort_item;
+typedef struct sort_item {
+    double key;
+    int index;
+} sort_item;
 
 /* The cones' fills. They share their apex and touch or nest, so one cone's far side may lie
  * behind another's near side, and per-cone sorting alone would draw a near face under a far
@@ -506,7 +552,11 @@ typedef struct sort_item { double key; int index; } sort_item;
  * far side), keeps the cones reading as surfaces. */
 #define CONE_FILL_SEGMENTS 64
 
-typedef struct cone_draw { GLint first; GLsizei count; nt_color color; } cone_draw;
+typedef struct cone_draw {
+    GLint first;
+    GLsizei count;
+    nt_color color;
+} cone_draw;
 
 static int cone_fills(const nt_scene *s, const sort_item *items, int n, nt_vec3 eye, GLint first, float **dp,
                       cone_draw *draws)
@@ -545,7 +595,10 @@ static int cone_fills(const nt_scene *s, const sort_item *items, int n, nt_vec3 
                 float fade = (float)((0.55 + 0.45 * fabs(facing)) * (layer == 0 ? 0.75 : 1.0));
                 nt_vec3 v[3] = { apex, p[0], p[1] };
                 for (int t = 0; t < 3; t++) {
-                    *d++ = (float)v[t].x; *d++ = (float)v[t].y; *d++ = (float)v[t].z; *d++ = fade;
+                    *d++ = (float)v[t].x;
+                    *d++ = (float)v[t].y;
+                    *d++ = (float)v[t].z;
+                    *d++ = fade;
                 }
                 cd->count += 3;
             }
@@ -561,9 +614,11 @@ static int cone_fills(const nt_scene *s, const sort_item *items, int n, nt_vec3 
 static int cmp_far_first(const void *a, const void *b)
 {
     const sort_item *x = a, *y = b;
-    if (x->key > y->key) return -1;
-    if (x->key < y->key) return 1;
-    return x->index - y->index;  /* stable: same input, same order */
+    if (x->key > y->key)
+        return -1;
+    if (x->key < y->key)
+        return 1;
+    return x->index - y->index; /* stable: same input, same order */
 }
 
 nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int w, int h, nt_error *err)
@@ -572,7 +627,8 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_draw: %s is NULL", !r ? "r" : "s");
     nt_gl *gl = &r->gl;
     if (w < 1 || h < 1 || x < 0 || y < 0 || x + w > r->width || y + h > r->height)
-        return nt_error_set(err, NT_ERR_INTERNAL, "pane %d,%d %dx%d outside the %dx%d frame", x, y, w, h, r->width, r->height);
+        return nt_error_set(err, NT_ERR_INTERNAL, "pane %d,%d %dx%d outside the %dx%d frame", x, y, w, h, r->width,
+                            r->height);
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     /* Rows from the top: the projection below is flipped in y, so GL's y = 0 is the top row. */
     gl->Viewport(x, y, w, h);
@@ -581,7 +637,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     /* No depth clear here: nt_renderer_begin cleared the depth meshes left and panes never
      * overlap. A scissored clear is no cheap memset on llvmpipe (st/mesa draws it as a quad over
      * the 4x multisampled depth buffer): it cost ~4.7 ms of CPU a 1280 x 720 frame. */
-    gl->FrontFace(GL_CW);  /* the y flip mirrors the winding */
+    gl->FrontFace(GL_CW); /* the y flip mirrors the winding */
 
     /* Background. */
     gl->Disable(GL_DEPTH_TEST);
@@ -589,7 +645,7 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     gl->Disable(GL_CULL_FACE);
     r->bg_top = s->background_top;
     r->bg_bottom = s->background_bottom;
-    if (s->background_top.a == 0.0f && s->background_bottom.a == 0.0f) {  /* a scene built by hand */
+    if (s->background_top.a == 0.0f && s->background_bottom.a == 0.0f) { /* a scene built by hand */
         r->bg_top = (nt_color){ 0.105f, 0.125f, 0.175f, 1.0f };
         r->bg_bottom = (nt_color){ 0.020f, 0.024f, 0.038f, 1.0f };
     }
@@ -610,16 +666,19 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         p4[c][1] = -p4[c][1];
     glm_mat4_mul(p4, v4, vp);
     glm_mat4_copy(vp, r->draw_vp);
-    r->draw_viewport[0] = x; r->draw_viewport[1] = y; r->draw_viewport[2] = w; r->draw_viewport[3] = h;
+    r->draw_viewport[0] = x;
+    r->draw_viewport[1] = y;
+    r->draw_viewport[2] = w;
+    r->draw_viewport[3] = h;
     nt_vec3 eye = s->camera.eye;
     nt_vec3 fwd = nt_vec3_normalize(nt_vec3_sub(s->camera.target, eye));
     nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(fwd, s->camera.up));
     nt_vec3 up = nt_vec3_cross(right, fwd);
     /* Key light from the upper left, in front; fill from the right, below. */
-    nt_vec3 key = nt_vec3_normalize(nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, -0.55), nt_vec3_scale(up, 0.75)),
-                                                nt_vec3_scale(fwd, -0.55)));
-    nt_vec3 fill = nt_vec3_normalize(nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, 0.8), nt_vec3_scale(up, -0.2)),
-                                                 nt_vec3_scale(fwd, -0.3)));
+    nt_vec3 key = nt_vec3_normalize(
+        nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, -0.55), nt_vec3_scale(up, 0.75)), nt_vec3_scale(fwd, -0.55)));
+    nt_vec3 fill = nt_vec3_normalize(
+        nt_vec3_add(nt_vec3_add(nt_vec3_scale(right, 0.8), nt_vec3_scale(up, -0.2)), nt_vec3_scale(fwd, -0.3)));
 
     gl->Enable(GL_DEPTH_TEST);
     gl->DepthFunc(GL_LESS);
@@ -636,7 +695,10 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
         const nt_scene_mesh *m = &s->meshes[i];
         if (m->translucent)
             continue;
-        if (closed_mesh(m->kind)) gl->Enable(GL_CULL_FACE); else gl->Disable(GL_CULL_FACE);
+        if (closed_mesh(m->kind))
+            gl->Enable(GL_CULL_FACE);
+        else
+            gl->Disable(GL_CULL_FACE);
         draw_mesh(r, m->kind, m->position, m->rotation, m->scale, m->color, m->pattern, 0.0f);
     }
     gl->Enable(GL_CULL_FACE);
@@ -676,19 +738,28 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
     float *d = r->line_data;
     for (int i = 0; i < s->grid.count; i++) {
         nt_vec3 pt = s->grid.points[i];
-        *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = 1.0f;
+        *d++ = (float)pt.x;
+        *d++ = (float)pt.y;
+        *d++ = (float)pt.z;
+        *d++ = 1.0f;
     }
     for (int k = 0; k < s->line_count; k++)
         for (int i = 0; i < s->lines[k].count; i++) {
             nt_vec3 pt = s->lines[k].points[i];
-            *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = 1.0f;
+            *d++ = (float)pt.x;
+            *d++ = (float)pt.y;
+            *d++ = (float)pt.z;
+            *d++ = 1.0f;
         }
     for (int t = 0; t < s->trace_count; t++) {
         const nt_scene_trace *tr = &s->traces[t];
         for (int i = 0; i < tr->count; i++) {
             nt_vec3 pt = tr->points[i];
             double f = tr->count > 1 ? (double)i / (tr->count - 1) : 1.0;
-            *d++ = (float)pt.x; *d++ = (float)pt.y; *d++ = (float)pt.z; *d++ = (float)(f * f);
+            *d++ = (float)pt.x;
+            *d++ = (float)pt.y;
+            *d++ = (float)pt.z;
+            *d++ = (float)(f * f);
         }
     }
     cone_draw draws[2 * NT_SCENE_MAX_MESHES];
@@ -786,13 +857,16 @@ nt_result nt_renderer_draw(nt_renderer *r, const nt_scene *s, int x, int y, int 
 nt_result nt_renderer_end_bgra(nt_renderer *r, uint8_t **pixels, size_t *stride, nt_error *err)
 {
     if (!r || !pixels || !stride)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_end_bgra: %s is NULL", !r ? "r" : !pixels ? "pixels" : "stride");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_renderer_end_bgra: %s is NULL",
+                            !r        ? "r"
+                            : !pixels ? "pixels"
+                                      : "stride");
     nt_gl *gl = &r->gl;
     gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    bool cached_whole = r->frame_from_cache;  /* "Partial resolve" above */
+    bool cached_whole = r->frame_from_cache; /* "Partial resolve" above */
     for (int i = 0; i < r->bg_count; i++)
         cached_whole = cached_whole && r->bg_drawn[i];
-    nt_bg_cache_leave(r);  /* cached panes this frame did not draw: back to the clear colour */
+    nt_bg_cache_leave(r); /* cached panes this frame did not draw: back to the clear colour */
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     int rc[4] = { 0, 0, r->width, r->height };

@@ -16,8 +16,8 @@
 
 typedef struct program {
     GLuint id;
-    GLint u_model, u_normal_matrix, u_view_proj, u_color, u_pattern, u_eye, u_key_dir, u_fill_dir,
-          u_emissive, u_viewport, u_top, u_bottom;
+    GLint u_model, u_normal_matrix, u_view_proj, u_color, u_pattern, u_eye, u_key_dir, u_fill_dir, u_emissive,
+        u_viewport, u_top, u_bottom;
 } program;
 
 #define BG_MAX_RECTS 8
@@ -39,20 +39,20 @@ struct nt_renderer {
     gpu_mesh meshes[NT_MESH_ALL_COUNT];
     GLuint empty_vao;
     GLuint line_vao, line_vbo;
-    size_t line_capacity;        /* floats */
-    float *line_data;            /* staging for the line VBO */
+    size_t line_capacity; /* floats */
+    float *line_data;     /* staging for the line VBO */
     GLuint fbo_ms, rb_color_ms, rb_depth_ms;
     GLuint fbo_resolve, rb_color_resolve;
     /* The background cache (see "Background cache" below): a multisampled colour buffer holding
      * the background of the panes in bg_rects, black elsewhere. */
     GLuint fbo_bg, rb_color_bg;
-    int bg_rects[BG_MAX_RECTS][4];  /* x, y, w, h px */
+    int bg_rects[BG_MAX_RECTS][4];       /* x, y, w, h px */
     nt_color bg_colors[BG_MAX_RECTS][2]; /* top, bottom of each cached pane's gradient */
-    nt_color bg_top, bg_bottom;     /* the gradient of the pane being drawn */
-    bool bg_drawn[BG_MAX_RECTS];    /* this frame drew that pane already */
+    nt_color bg_top, bg_bottom;          /* the gradient of the pane being drawn */
+    bool bg_drawn[BG_MAX_RECTS];         /* this frame drew that pane already */
     int bg_count;
-    bool frame_from_cache;           /* begin copied the cache into the frame */
-    long frames_begun;               /* nt_renderer_begin calls: the cache starts with the second */
+    bool frame_from_cache; /* begin copied the cache into the frame */
+    long frames_begun;     /* nt_renderer_begin calls: the cache starts with the second */
     /* The depth left dirty (see "Depth clear" below): window px x0, y0, x1, y1 (half-open) that
      * meshes may have written since the last clear; outside it, every sample holds the clear
      * depth. depth_known is false until the first whole clear. */
@@ -64,12 +64,12 @@ struct nt_renderer {
      * every cached pane (so outside its drawing it holds the cache's background, resolved). */
     int color_dirty[4], color_dirty_last[4];
     bool resolve_chain;
-    bool chain_begun;  /* this frame began after one that ended with resolve_chain */
-    float mesh_box[NT_MESH_ALL_COUNT][6];  /* each unit mesh's bounds: min x, y, z, max x, y, z */
-    mat4 draw_vp;                          /* the pane being drawn: view-projection, viewport */
+    bool chain_begun;                     /* this frame began after one that ended with resolve_chain */
+    float mesh_box[NT_MESH_ALL_COUNT][6]; /* each unit mesh's bounds: min x, y, z, max x, y, z */
+    mat4 draw_vp;                         /* the pane being drawn: view-projection, viewport */
     int draw_viewport[4];
-    uint8_t *readback;           /* width * height * 4, BGRA top-down */
-    float line_width;            /* px */
+    uint8_t *readback; /* width * height * 4, BGRA top-down */
+    float line_width;  /* px */
 };
 
 /* Links the program of shaders vs and fs (stems of shaders/NAME.glsl: read from dir when given,

@@ -48,8 +48,8 @@ static const char *shader_text(const char *dir, const char *stem, char **owned, 
     return NULL;
 }
 
-static nt_result compile_shader(nt_renderer *r, const char *dir, GLenum type, const char *stem,
-                                GLuint *out, nt_error *err)
+static nt_result compile_shader(nt_renderer *r, const char *dir, GLenum type, const char *stem, GLuint *out,
+                                nt_error *err)
 {
     nt_gl *gl = &r->gl;
     char *owned;
@@ -101,8 +101,18 @@ nt_result nt_render_link_program(nt_renderer *r, const char *dir, const char *vs
     }
     p->id = id;
 #define LOC(name) p->name = gl->GetUniformLocation(id, #name)
-    LOC(u_model); LOC(u_normal_matrix); LOC(u_view_proj); LOC(u_color); LOC(u_pattern); LOC(u_eye);
-    LOC(u_key_dir); LOC(u_fill_dir); LOC(u_emissive); LOC(u_viewport); LOC(u_top); LOC(u_bottom);
+    LOC(u_model);
+    LOC(u_normal_matrix);
+    LOC(u_view_proj);
+    LOC(u_color);
+    LOC(u_pattern);
+    LOC(u_eye);
+    LOC(u_key_dir);
+    LOC(u_fill_dir);
+    LOC(u_emissive);
+    LOC(u_viewport);
+    LOC(u_top);
+    LOC(u_bottom);
 #undef LOC
     return NT_OK;
 }

@@ -29,9 +29,10 @@ static nt_result record_origin(nt_scenario *sc, int first, const char *loc, cons
         if (strcmp(rec->keys[i].key, key) != 0)
             return nt_error_set(err, NT_ERR_INPUT, "%s: %s: given twice: line %d gave it as %s (one value, two names)",
                                 loc, key, rec->keys[i].line, rec->keys[i].key);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: %s: given twice (first at line %d): a file gives each %s once "
-                            "(--set overrides a file's value)", loc, key, rec->keys[i].line,
-                            key[0] == '[' ? "section" : "key");
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: %s: given twice (first at line %d): a file gives each %s once "
+                            "(--set overrides a file's value)",
+                            loc, key, rec->keys[i].line, key[0] == '[' ? "section" : "key");
     }
     if (i >= 0) { /* an earlier parse's or an option's: this one replaces it, at the end */
         memmove(&rec->keys[i], &rec->keys[i + 1], (size_t)(rec->key_count - i - 1) * sizeof rec->keys[0]);
@@ -83,9 +84,9 @@ static void note_section(nt_scenario *sc, const char *section)
  * worth one warning, naming the line. Plain text that merely holds "<" or "&" is not. */
 static void check_markup(const char *loc, const char *section, const char *name, const char *value)
 {
-    bool markup = (strcmp(section, "scenario") == 0 && strcmp(name, "title") == 0)
-                  || ((strncmp(section, "caption.", 8) == 0 || strncmp(section, "annotation.", 11) == 0)
-                      && strcmp(name, "text") == 0);
+    bool markup = (strcmp(section, "scenario") == 0 && strcmp(name, "title") == 0) ||
+                  ((strncmp(section, "caption.", 8) == 0 || strncmp(section, "annotation.", 11) == 0) &&
+                   strcmp(name, "text") == 0);
     char why[200];
     if (markup && nt_markup_intended(value) && !nt_markup_check(value, why, sizeof why))
         nt_log(NT_LOG_WARN, "%s: %s.%s: not valid markup (%s): drawn as written", loc, section, name, why);
@@ -108,10 +109,12 @@ static nt_result apply_key(nt_scenario *sc, const char *where, int line, int fir
         if (nt_key_leading_zero(section))
             return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: section numbers have no leading zeros", loc, section);
         if (strncmp(section, "wheel", 5) == 0 && !nt_key_wheel_index(section, &wheel))
-            return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: unknown section (wheels are [wheel.1], [wheel.2], ...)", loc, section);
-        return nt_error_set(err, NT_ERR_INPUT,
-                            "%s: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
-                            loc, section);
+            return nt_error_set(err, NT_ERR_INPUT, "%s: [%s]: unknown section (wheels are [wheel.1], [wheel.2], ...)",
+                                loc, section);
+        return nt_error_set(
+            err, NT_ERR_INPUT,
+            "%s: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
+            loc, section);
     }
     const nt_key_spec *k = nt_key_find(section, name);
     if (!k) {
@@ -144,7 +147,7 @@ typedef struct parse_ctx {
     int too_long;       /* first line longer than inih's buffer, 0 if none */
     nt_error *err;
     bool failed;
-    int first;          /* the record's first entry of this parse */
+    int first; /* the record's first entry of this parse */
 } parse_ctx;
 
 static char *reader(char *str, int num, void *stream)
@@ -229,12 +232,15 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                 memcpy(name, a, n);
                 name[n] = 0;
                 if (nt_key_leading_zero(name))
-                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: section numbers have no leading zeros "
-                                        "(one spelling for each: [wheel.1], [caption.2])", file, line, name);
-                if (!nt_key_section_known(name))
                     return nt_error_set(err, NT_ERR_INPUT,
-                                        "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
+                                        "%s:%d: [%s]: section numbers have no leading zeros "
+                                        "(one spelling for each: [wheel.1], [caption.2])",
                                         file, line, name);
+                if (!nt_key_section_known(name))
+                    return nt_error_set(
+                        err, NT_ERR_INPUT,
+                        "%s:%d: [%s]: unknown section (known: scenario, body, initial, wheel.N, damper, control, orbit, integrator, view, caption.N, camera.N, annotation.N)",
+                        file, line, name);
                 int wheel;
                 if (nt_key_wheel_index(name, &wheel) && wheel > NT_MAX_WHEELS)
                     return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d wheels", file, line, name,
@@ -244,8 +250,9 @@ static nt_result scan_sections(nt_scenario *sc, const char *file, const char *te
                                         NT_MAX_CAPTIONS);
                 if ((nt_key_camera_index(name, &wheel) && wheel > NT_MAX_CAMERA_KEYS) ||
                     (nt_key_annotation_index(name, &wheel) && wheel > NT_MAX_ANNOTATIONS))
-                    return nt_error_set(err, NT_ERR_INPUT, "%s:%d: [%s]: at most %d camera keyframes and %d annotations",
-                                        file, line, name, NT_MAX_CAMERA_KEYS, NT_MAX_ANNOTATIONS);
+                    return nt_error_set(err, NT_ERR_INPUT,
+                                        "%s:%d: [%s]: at most %d camera keyframes and %d annotations", file, line, name,
+                                        NT_MAX_CAMERA_KEYS, NT_MAX_ANNOTATIONS);
                 char header[NT_NAME_MAX + 2], loc[NT_PATH_MAX + 16];
                 snprintf(header, sizeof header, "[%s]", name);
                 snprintf(loc, sizeof loc, "%s:%d", file, line);
@@ -306,8 +313,8 @@ nt_result nt_scenario_parse(nt_scenario *sc, const char *file, const char *text,
     parse_ctx ctx = { .sc = sc, .file = file, .cursor = text, .err = err, .first = first };
     int rc = ini_parse_stream(reader, &ctx, handler, &ctx);
     if (ctx.too_long)
-        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters (bytes; the limit of one line)", file,
-                            ctx.too_long, NT_SCENARIO_MAX_LINE);
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: line longer than %d characters (bytes; the limit of one line)",
+                            file, ctx.too_long, NT_SCENARIO_MAX_LINE);
     if (ctx.failed)
         return NT_ERR_INPUT;
     if (rc > 0)
@@ -362,8 +369,8 @@ static nt_result read_file(const char *path, char **text, nt_error *err)
         for (size_t i = 0; i < nul; i++)
             line += buf[i] == '\n';
         free(buf);
-        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: a NUL byte (at byte %zu): not a text scenario file", path,
-                            line, nul + 1);
+        return nt_error_set(err, NT_ERR_INPUT, "%s:%d: a NUL byte (at byte %zu): not a text scenario file", path, line,
+                            nul + 1);
     }
     *text = buf;
     return NT_OK;
@@ -437,8 +444,8 @@ nt_result nt_scenario_set_option(nt_scenario *sc, const char *option, const char
     char section[NT_NAME_MAX], name[NT_NAME_MAX];
     size_t ls = (size_t)(last - assignment), ln = (size_t)(eq - last - 1);
     if (ls >= sizeof section || ln >= sizeof name)
-        return nt_error_set(err, NT_ERR_INPUT, "%s: the key name (%zu characters before '=') is longer than %d",
-                            option, (size_t)(eq - assignment), NT_NAME_MAX - 1);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: the key name (%zu characters before '=') is longer than %d", option,
+                            (size_t)(eq - assignment), NT_NAME_MAX - 1);
     memcpy(section, assignment, ls);
     section[ls] = 0;
     memcpy(name, last + 1, ln);

@@ -11,10 +11,22 @@ void nt_camera_view_matrix(const nt_camera *cam, double m[16])
     nt_vec3 f = nt_vec3_normalize(nt_vec3_sub(cam->target, cam->eye));
     nt_vec3 s = nt_vec3_normalize(nt_vec3_cross(f, cam->up));
     nt_vec3 u = nt_vec3_cross(s, f);
-    m[0] = s.x; m[4] = s.y; m[8] = s.z;  m[12] = -nt_vec3_dot(s, cam->eye);
-    m[1] = u.x; m[5] = u.y; m[9] = u.z;  m[13] = -nt_vec3_dot(u, cam->eye);
-    m[2] = -f.x; m[6] = -f.y; m[10] = -f.z; m[14] = nt_vec3_dot(f, cam->eye);
-    m[3] = 0.0; m[7] = 0.0; m[11] = 0.0; m[15] = 1.0;
+    m[0] = s.x;
+    m[4] = s.y;
+    m[8] = s.z;
+    m[12] = -nt_vec3_dot(s, cam->eye);
+    m[1] = u.x;
+    m[5] = u.y;
+    m[9] = u.z;
+    m[13] = -nt_vec3_dot(u, cam->eye);
+    m[2] = -f.x;
+    m[6] = -f.y;
+    m[10] = -f.z;
+    m[14] = nt_vec3_dot(f, cam->eye);
+    m[3] = 0.0;
+    m[7] = 0.0;
+    m[11] = 0.0;
+    m[15] = 1.0;
 }
 
 void nt_camera_projection_matrix(const nt_camera *cam, double aspect, double m[16])

@@ -30,23 +30,17 @@ void nt_scene_hull_shape(const nt_body_def *body, nt_scene_hull *dest)
     }
     dest->shape = shape;
     switch (shape) {
-    case NT_SHAPE_BOX:
-        dest->half_extent = nt_vec3_scale(size, 0.5);
-        break;
-    case NT_SHAPE_SPHERE:
-        dest->half_extent = (nt_vec3){ radius, radius, radius };
-        break;
-    default: /* cylinder, shell */
-        dest->half_extent = (nt_vec3){ radius, radius, 0.5 * length };
-        break;
+    case NT_SHAPE_BOX: dest->half_extent = nt_vec3_scale(size, 0.5); break;
+    case NT_SHAPE_SPHERE: dest->half_extent = (nt_vec3){ radius, radius, radius }; break;
+    default: /* cylinder, shell */ dest->half_extent = (nt_vec3){ radius, radius, 0.5 * length }; break;
     }
     dest->radius = radius;
     dest->length = length;
     dest->size = size;
     nt_vec3 e = dest->half_extent;
-    dest->bound_radius = shape == NT_SHAPE_BOX ? nt_vec3_norm(e)
-                       : shape == NT_SHAPE_SPHERE ? radius
-                       : sqrt(radius * radius + e.z * e.z);
+    dest->bound_radius = shape == NT_SHAPE_BOX      ? nt_vec3_norm(e)
+                         : shape == NT_SHAPE_SPHERE ? radius
+                                                    : sqrt(radius * radius + e.z * e.z);
     double d = 2.0 * fmax(e.x, fmax(e.y, e.z));
     dest->body_size = d > 0.0 ? d : 1.0;
     /* Support extent of the hull along each body axis: |R| applied to the half extents. */
@@ -148,7 +142,8 @@ static void precession_of(const nt_mass_props *mp, nt_vec3 omega0, nt_scene_layo
         dest->has_motion = true;
         dest->moment_transverse = sa.transverse_inertia;
         dest->moment_axial = sa.axial_inertia;
-        nt_axisym_analyze(sa.transverse_inertia, sa.axial_inertia, (nt_vec3){ sa.omega_t, 0.0, sa.spin }, &dest->motion);
+        nt_axisym_analyze(sa.transverse_inertia, sa.axial_inertia, (nt_vec3){ sa.omega_t, 0.0, sa.spin },
+                          &dest->motion);
     }
 }
 
@@ -157,7 +152,7 @@ static nt_view_camera camera_kind_of(const nt_scenario *sc, bool lvlh)
 {
     nt_view_camera k = sc->view.camera;
     if (lvlh)
-        return NT_VIEW_CAMERA_LVLH;  /* the display frame is LVLH: only that camera fits it */
+        return NT_VIEW_CAMERA_LVLH; /* the display frame is LVLH: only that camera fits it */
     if (k == NT_VIEW_CAMERA_ORBIT)
         return sc->physics.orbit.enabled ? k : NT_VIEW_CAMERA_INERTIAL;
     return k == NT_VIEW_CAMERA_AUTO || k == NT_VIEW_CAMERA_LVLH ? NT_VIEW_CAMERA_INERTIAL : k;
@@ -191,11 +186,13 @@ static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double
 {
     nt_vec3 nrm = nt_vec3_normalize(nt_vec3_cross(s0->r, s0->v));
     nt_vec3 e1 = nt_vec3_normalize(s0->r), e2 = nt_vec3_cross(nrm, e1);
-    double apo = sc->physics.orbit.radius * (1.0 + sc->physics.orbit.eccentricity) / (1.0 - sc->physics.orbit.eccentricity);
-    double R = 1.12 * apo;  /* room for the enlarged satellite and its triad */
+    double apo = sc->physics.orbit.radius * (1.0 + sc->physics.orbit.eccentricity) /
+                 (1.0 - sc->physics.orbit.eccentricity);
+    double R = 1.12 * apo; /* room for the enlarged satellite and its triad */
     double az = sc->view.azimuth, el = 75.0 * NT_PI / 180.0;
-    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
-                              nt_vec3_scale(nrm, sin(el)));
+    nt_vec3 dir = nt_vec3_add(
+        nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
+        nt_vec3_scale(nrm, sin(el)));
     nt_camera *cam = &dest->camera;
     cam->fov_y = 30.0 * NT_PI / 180.0;
     double half = 0.5 * cam->fov_y, half_x = atan(aspect * tan(half));
@@ -216,9 +213,8 @@ static nt_result orbit_camera(const nt_scenario *sc, const nt_sample *s0, double
     return NT_OK;
 }
 
-nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
-                                  const nt_trajectory *traj, double aspect,
-                                  nt_scene_layout *dest, nt_error *err)
+nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
+                                  double aspect, nt_scene_layout *dest, nt_error *err)
 {
     return nt_scene_layout_compute_safe(sc, model, traj, aspect, NULL, 0.0, dest, err);
 }
@@ -227,8 +223,7 @@ nt_result nt_scene_layout_compute(const nt_scenario *sc, const nt_model *model,
  * camera at distance d from the centre and shifted by s along screen-up, a point's NDC height is
  * (y - s) / ((d - z) tan(fov/2)); keeping it in [ylo, yhi] for every point bounds s to
  * [max(y - yhi (d - z) T), min(y - ylo (d - z) T)], an interval that widens as d grows. */
-static bool shift_range(const nt_vec3 *c, int n, double d, double T, double ylo, double yhi,
-                        double *smin, double *smax)
+static bool shift_range(const nt_vec3 *c, int n, double d, double T, double ylo, double yhi, double *smin, double *smax)
 {
     double a = -1e300, b = 1e300;
     for (int i = 0; i < n; i++) {
@@ -272,8 +267,8 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
     dest->principal_axes = mp.principal_axes;
     dest->two_t = nt_vec3_dot(sc->physics.initial.omega, nt_mat3_mulv(mp.inertia, sc->physics.initial.omega));
     nt_vec3 sa = dest->spin_axis;
-    dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y
-                      + fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+    dest->spin_length = fabs(sa.x) * hull.axis_extent.x + fabs(sa.y) * hull.axis_extent.y +
+                        fabs(sa.z) * hull.axis_extent.z + 0.3 * hull.body_size;
     dest->trace_axis = dest->spin_axis;
     dest->trace_length = dest->spin_length;
 
@@ -284,10 +279,11 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
     dest->time_scale = time_scale > 0.0 ? time_scale : nt_video_clock_of(&self, 1).time_scale;
     dest->magnify = sc->physics.control.law != NT_CONTROL_NONE && sc->view.magnify > 0.0 ? sc->view.magnify : 1.0;
     dest->nominal = nt_quat_normalize(sc->physics.control.target);
-    dest->nominal_lvlh = sc->physics.control.law != NT_CONTROL_NONE && sc->physics.control.target_frame == NT_FRAME_LVLH;
+    dest->nominal_lvlh = sc->physics.control.law != NT_CONTROL_NONE &&
+                         sc->physics.control.target_frame == NT_FRAME_LVLH;
     wheel_marks(sc, traj, dest);
-    dest->lvlh = sc->physics.orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0
-                 && (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);
+    dest->lvlh = sc->physics.orbit.enabled && s0->has_orbit && nt_vec3_norm(nt_vec3_cross(s0->r, s0->v)) > 0.0 &&
+                 (sc->view.camera == NT_VIEW_CAMERA_AUTO || sc->view.camera == NT_VIEW_CAMERA_LVLH);
     dest->theme = sc->view.theme == NT_THEME_LIGHT ? NT_THEME_LIGHT : NT_THEME_DARK;
     dest->camera_kind = camera_kind_of(sc, dest->lvlh);
     dest->q0 = s0->q;
@@ -316,8 +312,8 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
             }
         }
         nt_vec3 ta = dest->trace_axis;
-        dest->trace_length = fabs(ta.x) * hull.axis_extent.x + fabs(ta.y) * hull.axis_extent.y
-                           + fabs(ta.z) * hull.axis_extent.z + 0.3 * hull.body_size;
+        dest->trace_length = fabs(ta.x) * hull.axis_extent.x + fabs(ta.y) * hull.axis_extent.y +
+                             fabs(ta.z) * hull.axis_extent.z + 0.3 * hull.body_size;
     } else if (dest->camera_kind == NT_VIEW_CAMERA_BODY) {
         /* Riding with the hull: its spin axis is up, so the body cone stands upright and h and
          * omega circle it. */
@@ -351,7 +347,9 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
     int stride = traj->count > 4000 ? traj->count / 4000 : 1;
     bool cones = !dest->lvlh && sc->view.show_cones && dest->axisymmetric && wmax > 0.0;
     int cone_stride = traj->count > 400 ? traj->count / 400 : 1;
-    point_set ps = { NULL, 0, 12 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0) };
+    point_set ps = {
+        NULL, 0, 12 + 16 + 16 + 6 * (traj->count / stride + 1) + (cones ? 17 * (traj->count / cone_stride + 1) : 0)
+    };
     ps.p = malloc((size_t)ps.cap * sizeof *ps.p);
     if (!ps.p)
         return nt_error_set(err, NT_ERR_NOMEM, "scene layout: out of memory");
@@ -383,7 +381,7 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
         points_add(&ps, (nt_vec3){ -g.along_half, 0, g.along_z });
         /* Room for the "along-track" label to the right of the arrow's tip. */
         points_add(&ps, (nt_vec3){ g.along_half + 1.1 * D, 0, g.along_z });
-        points_add(&ps, (nt_vec3){ -g.along_half - 1.1 * D, 0, g.along_z });  /* keeps nadir centred */
+        points_add(&ps, (nt_vec3){ -g.along_half - 1.1 * D, 0, g.along_z }); /* keeps nadir centred */
         points_add(&ps, (nt_vec3){ 0.9 * D, 0, 0.5 * (g.nadir_z0 + g.nadir_z1) });
     } else {
         double grid_r = nt_scene_grid_radius(dest);
@@ -403,7 +401,8 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
                 points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(s->h, dest->h_length / hn)));
             if (wmax > 0.0)
                 points_add(&ps, nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), dest->omega_length / wmax)));
-            points_add(&ps, nt_quat_rotate(back, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length))));
+            points_add(&ps,
+                       nt_quat_rotate(back, nt_quat_rotate(s->q, nt_vec3_scale(dest->spin_axis, dest->spin_length))));
             for (int a = 0; a < 3; a++) {
                 nt_vec3 e = { 0, 0, 0 };
                 nt_vec3_set(&e, a, nt_vec3_get(hull.axis_extent, a) + 0.3 * hull.body_size);
@@ -419,7 +418,7 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
         nt_vec3 ax = nt_quat_rotate(back, nt_quat_rotate(s->q, dest->spin_axis));
         if (nt_vec3_dot(ax, w) < 0.0)
             ax = nt_vec3_neg(ax);
-        points_add(&ps, nt_vec3_scale(ax, nt_scene_nutation_slant(dest)));  /* the nutation cone's rim */
+        points_add(&ps, nt_vec3_scale(ax, nt_scene_nutation_slant(dest))); /* the nutation cone's rim */
         nt_vec3 c = nt_vec3_scale(ax, nt_vec3_dot(ax, w));
         nt_vec3 r1 = nt_vec3_sub(w, c);
         nt_vec3 r2 = nt_vec3_cross(ax, r1);
@@ -441,8 +440,10 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
     for (int i = 0; i < ps.n; i++)
         for (int k = 0; k < 3; k++) {
             double c = nt_vec3_dot(ps.p[i], dirs[k]);
-            if (i == 0 || c < lo[k]) lo[k] = c;
-            if (i == 0 || c > hi[k]) hi[k] = c;
+            if (i == 0 || c < lo[k])
+                lo[k] = c;
+            if (i == 0 || c > hi[k])
+                hi[k] = c;
         }
     nt_vec3 center = nt_vec3_zero();
     double radius = 0.0;
@@ -461,7 +462,7 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
      * defaults, 30 and 20 degrees, look slightly down, so cones and traces read as ellipses). */
     double az = sc->view.azimuth, el = sc->view.elevation;
     if (dest->camera_kind == NT_VIEW_CAMERA_MOMENTUM)
-        el = 0.5 * NT_PI;  /* straight down h: the space cone is a ring that holds still */
+        el = 0.5 * NT_PI; /* straight down h: the space cone is a ring that holds still */
     if (dest->lvlh) {
         /* From the negative orbit normal side (az -90 degrees puts +1 to the right), turned
          * 8 degrees ahead and 10 degrees above the orbit plane: pitch, the libration that
@@ -469,8 +470,9 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
         az = -0.5 * NT_PI + 8.0 * NT_PI / 180.0;
         el = 10.0 * NT_PI / 180.0;
     }
-    nt_vec3 dir = nt_vec3_add(nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
-                              nt_vec3_scale(dest->up, sin(el)));
+    nt_vec3 dir = nt_vec3_add(
+        nt_vec3_scale(nt_vec3_add(nt_vec3_scale(e1, cos(az)), nt_vec3_scale(e2, sin(az))), cos(el)),
+        nt_vec3_scale(dest->up, sin(el)));
     nt_camera *cam = &dest->camera;
     cam->fov_y = 30.0 * NT_PI / 180.0;
     cam->target = center;
@@ -485,13 +487,13 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
     if (safe) {
         top = fmin(fmax(safe->top, 0.0), 0.6);
         bottom = fmin(fmax(safe->bottom, 0.0), 0.6);
-        if (top + bottom > 0.8) {  /* a pane too short for its text: keep a fifth for geometry */
+        if (top + bottom > 0.8) { /* a pane too short for its text: keep a fifth for geometry */
             double f = 0.8 / (top + bottom);
             top *= f;
             bottom *= f;
         }
     }
-    double ylo = -1.0 + 2.0 * bottom, yhi = 1.0 - 2.0 * top;  /* NDC band */
+    double ylo = -1.0 + 2.0 * bottom, yhi = 1.0 - 2.0 * top; /* NDC band */
     nt_vec3 right = nt_vec3_normalize(nt_vec3_cross(nt_vec3_neg(dir), cam->up));
     nt_vec3 cup = nt_vec3_cross(right, nt_vec3_neg(dir));
     double T = tan(0.5 * cam->fov_y), tx = aspect * T * 0.88;
@@ -510,7 +512,7 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
         double d0 = dist, d1 = 2.0 * dist + radius;
         for (int it = 0; it < 200 && !shift_range(ps.p, ps.n, d1, T, ylo, yhi, &smin, &smax); it++)
             d1 *= 2.0;
-        for (int it = 0; it < 60; it++) {  /* bisection to 2^-60 of the bracket */
+        for (int it = 0; it < 60; it++) { /* bisection to 2^-60 of the bracket */
             double mid = 0.5 * (d0 + d1);
             if (shift_range(ps.p, ps.n, mid, T, ylo, yhi, &smin, &smax))
                 d1 = mid;
@@ -523,7 +525,7 @@ static nt_result layout_fit(const nt_scenario *sc, const nt_model *model, const 
         dist = sc->view.camera_distance;
     shift_range(ps.p, ps.n, dist, T, ylo, yhi, &smin, &smax);
     free(ps.p);
-    double shift = ps.n > 0 ? 0.5 * (smin + smax) : 0.0;  /* m, along cup: the slack split evenly */
+    double shift = ps.n > 0 ? 0.5 * (smin + smax) : 0.0; /* m, along cup: the slack split evenly */
     if (!isfinite(shift) || fabs(shift) > radius)
         shift = fmax(-radius, fmin(radius, isfinite(shift) ? shift : 0.0));
     cam->target = nt_vec3_madd(center, cup, shift);
@@ -599,18 +601,19 @@ static void arrow_room(const nt_scene_layout *l, const nt_scenario *sc, const nt
             *fh = fmin(*fh, room_along(&l->camera, aspect, ylo, yhi,
                                        nt_quat_rotate(back, nt_vec3_scale(s->h, l->h_length / hn))));
         if (v->show_trace)
-            *ft = fmin(*ft, room_along(&l->camera, aspect, ylo, yhi,
-                                       nt_quat_rotate(back, nt_quat_rotate(nt_scene_body_pose(l, s),
-                                                                           nt_vec3_scale(l->trace_axis, l->trace_length)))));
+            *ft = fmin(*ft,
+                       room_along(&l->camera, aspect, ylo, yhi,
+                                  nt_quat_rotate(back, nt_quat_rotate(nt_scene_body_pose(l, s),
+                                                                      nt_vec3_scale(l->trace_axis, l->trace_length)))));
         if (w_drawn && l->omega_max > 0.0)
-            *fw = fmin(*fw, room_along(&l->camera, aspect, ylo, yhi,
-                                       nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), l->omega_length / l->omega_max))));
+            *fw = fmin(
+                *fw, room_along(&l->camera, aspect, ylo, yhi,
+                                nt_quat_rotate(back, nt_vec3_scale(omega_tip_dir(s), l->omega_length / l->omega_max))));
     }
 }
 
-nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model,
-                                       const nt_trajectory *traj, double aspect,
-                                       const nt_scene_safe_area *safe, double time_scale,
+nt_result nt_scene_layout_compute_safe(const nt_scenario *sc, const nt_model *model, const nt_trajectory *traj,
+                                       double aspect, const nt_scene_safe_area *safe, double time_scale,
                                        nt_scene_layout *dest, nt_error *err)
 {
     nt_result res = layout_fit(sc, model, traj, aspect, safe, time_scale, 1.0, 1.0, dest, err);

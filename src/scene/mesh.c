@@ -13,7 +13,9 @@
 #define SEG 64
 #define SEG_ARROW 24
 
-typedef struct v3 { float x, y, z; } v3;
+typedef struct v3 {
+    float x, y, z;
+} v3;
 
 static int push(nt_mesh_data *m, v3 p, v3 n)
 {
@@ -26,7 +28,12 @@ static int push(nt_mesh_data *m, v3 p, v3 n)
         m->capacity = cap;
     }
     float *d = m->vertices + (size_t)m->count * 6;
-    d[0] = p.x; d[1] = p.y; d[2] = p.z; d[3] = n.x; d[4] = n.y; d[5] = n.z;
+    d[0] = p.x;
+    d[1] = p.y;
+    d[2] = p.z;
+    d[3] = n.x;
+    d[4] = n.y;
+    d[5] = n.z;
     m->count++;
     return 1;
 }
@@ -36,7 +43,10 @@ static int tri(nt_mesh_data *m, v3 a, v3 na, v3 b, v3 nb, v3 c, v3 nc)
     return push(m, a, na) && push(m, b, nb) && push(m, c, nc);
 }
 
-static v3 mk(double x, double y, double z) { return (v3){ (float)x, (float)y, (float)z }; }
+static v3 mk(double x, double y, double z)
+{
+    return (v3){ (float)x, (float)y, (float)z };
+}
 
 static int box(nt_mesh_data *m)
 {
@@ -118,7 +128,11 @@ static int cone_side(nt_mesh_data *m, double za, double zb, int seg)
         double s = 1.0 / sqrt(h * h + 1.0);
         v3 n0 = mk(h * cos(a0) * s, h * sin(a0) * s, s), n1 = mk(h * cos(a1) * s, h * sin(a1) * s, s);
         v3 nm = mk(h * cos(am) * s, h * sin(am) * s, s);
-        if (h < 0) { n0 = mk(-n0.x, -n0.y, -n0.z); n1 = mk(-n1.x, -n1.y, -n1.z); nm = mk(-nm.x, -nm.y, -nm.z); }
+        if (h < 0) {
+            n0 = mk(-n0.x, -n0.y, -n0.z);
+            n1 = mk(-n1.x, -n1.y, -n1.z);
+            nm = mk(-nm.x, -nm.y, -nm.z);
+        }
         v3 apex = mk(0, 0, za), p0 = mk(cos(a0), sin(a0), zb), p1 = mk(cos(a1), sin(a1), zb);
         int ok = h > 0 ? tri(m, p0, n0, p1, n1, apex, nm) : tri(m, p1, n1, p0, n0, apex, nm);
         if (!ok)

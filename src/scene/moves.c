@@ -6,8 +6,8 @@
 #include "scene_internal.h"
 
 typedef struct cam_state {
-    double az, el, dist;   /* rad, rad, m */
-    int target;            /* nt_camera_target */
+    double az, el, dist; /* rad, rad, m */
+    int target;          /* nt_camera_target */
 } cam_state;
 
 static nt_vec3 target_point(const nt_scene_layout *l, const nt_sample *smp, int target)
@@ -17,10 +17,8 @@ static nt_vec3 target_point(const nt_scene_layout *l, const nt_sample *smp, int 
         double hn = nt_vec3_norm(smp->h);
         return hn > 0.0 ? nt_vec3_scale(smp->h, l->h_length / hn) : nt_vec3_zero();
     }
-    case NT_CAMERA_TARGET_BODY:
-        return nt_vec3_zero(); /* the hull is drawn about the display origin */
-    default:
-        return l->camera.target;
+    case NT_CAMERA_TARGET_BODY: return nt_vec3_zero(); /* the hull is drawn about the display origin */
+    default: return l->camera.target;
     }
 }
 
@@ -49,10 +47,14 @@ nt_result nt_scene_camera_at(const nt_scene_layout *l, const nt_scenario *sc, co
     for (int i = 0; i < n; i++) {
         const nt_camera_key_def *k = &sc->camera_keys[i];
         cam_state c = next;
-        if (!isnan(k->azimuth)) c.az = k->azimuth;
-        if (!isnan(k->elevation)) c.el = k->elevation;
-        if (!isnan(k->distance)) c.dist = k->distance > 0.0 ? k->distance : fit;
-        if (k->target >= 0) c.target = k->target;
+        if (!isnan(k->azimuth))
+            c.az = k->azimuth;
+        if (!isnan(k->elevation))
+            c.el = k->elevation;
+        if (!isnan(k->distance))
+            c.dist = k->distance > 0.0 ? k->distance : fit;
+        if (k->target >= 0)
+            c.target = k->target;
         prev = next;
         next = c;
         t0 = t1;

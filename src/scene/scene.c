@@ -20,8 +20,8 @@
 #define LVLH_ARC_SEGMENTS 96
 #define LVLH_POINTS (2 * LVLH_DASHES + 3 * 2 * LVLH_ARC_SEGMENTS)
 
-static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_quat rot, nt_vec3 scale,
-                               nt_color color, nt_pattern pattern, bool translucent)
+static nt_scene_mesh *add_mesh(nt_scene *s, nt_mesh_kind kind, nt_vec3 pos, nt_quat rot, nt_vec3 scale, nt_color color,
+                               nt_pattern pattern, bool translucent)
 {
     if (s->mesh_count >= NT_SCENE_MAX_MESHES)
         return NULL;
@@ -146,7 +146,7 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
     bool damper = sc->physics.damper.enabled;
     bool see_through = sc->physics.wheel_count > 0 || damper;
     nt_color c = pal->hull;
-    if (see_through)  /* fainter still where the wheels' imbalance marks are the point */
+    if (see_through) /* fainter still where the wheels' imbalance marks are the point */
         c.a = nt_physics_has_imbalance(&sc->physics) ? 0.24f : 0.38f;
     nt_vec3 o = { 0, 0, 0 };
     switch (hull.shape) {
@@ -154,8 +154,9 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         name_mesh(add_mesh(s, NT_MESH_BOX, o, rot, hull.size, c, NT_PATTERN_PANELS, see_through), "hull", 0);
         break;
     case NT_SHAPE_SPHERE:
-        name_mesh(add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c, NT_PATTERN_HULL,
-                           see_through), "hull", 0);
+        name_mesh(add_mesh(s, NT_MESH_SPHERE, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.radius }, c,
+                           NT_PATTERN_HULL, see_through),
+                  "hull", 0);
         break;
     case NT_SHAPE_SHELL: {
         nt_vec3 sc3 = { hull.radius, hull.radius, hull.length };
@@ -164,14 +165,16 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         end.a = 0.18f;
         for (int k = -1; k <= 1; k += 2) {
             nt_vec3 p = nt_quat_rotate(rot, (nt_vec3){ 0, 0, 0.5 * k * hull.length });
-            name_mesh(add_mesh(s, NT_MESH_DISC, p, rot, (nt_vec3){ hull.radius, hull.radius, 1.0 }, end, NT_PATTERN_NONE, true),
+            name_mesh(add_mesh(s, NT_MESH_DISC, p, rot, (nt_vec3){ hull.radius, hull.radius, 1.0 }, end,
+                               NT_PATTERN_NONE, true),
                       "hull.end", k < 0 ? 1 : 2);
         }
         break;
     }
     default:
         name_mesh(add_mesh(s, NT_MESH_CYLINDER, o, rot, (nt_vec3){ hull.radius, hull.radius, hull.length }, c,
-                           NT_PATTERN_HULL, see_through), "hull", 0);
+                           NT_PATTERN_HULL, see_through),
+                  "hull", 0);
         break;
     }
     if (damper) {
@@ -181,7 +184,8 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         double e = fmin(hull.half_extent.x, fmin(hull.half_extent.y, hull.half_extent.z));
         double r = NT_SCENE_DAMPER_RADIUS * e;
         name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_quat_rotate(pose, nt_vec3_zero()), rot, (nt_vec3){ r, r, r },
-                           pal->wheel, NT_PATTERN_NONE, false), "damper", 0);
+                           pal->wheel, NT_PATTERN_NONE, false),
+                  "damper", 0);
         if (sc->view.show_labels)
             add_label(s, "damper", nt_quat_rotate(rot, (nt_vec3){ r, 0, 0 }), pal->text_dim);
     }
@@ -205,8 +209,9 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_quat wr = nt_quat_mul(pose, nt_quat_mul(align, spin));
         nt_vec3 p = nt_quat_rotate(pose, wd->position);
         /* A thick disc (0.45 r) so it reads edge-on through the see-through hull. */
-        name_mesh(add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false),
-                  "wheel", w + 1);
+        name_mesh(
+            add_mesh(s, NT_MESH_CYLINDER, p, wr, (nt_vec3){ r, r, 0.45 * r }, pal->wheel, NT_PATTERN_WHEEL, false),
+            "wheel", w + 1);
         if (!imbalanced)
             continue;
         /* The imbalance, exaggerated (the true offset is micrometres, the true tilt
@@ -218,9 +223,11 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         nt_color mark = pal->imbalance;
         if (wd->static_imbalance != 0.0) {
             double sg = wd->static_imbalance > 0.0 ? 1.0 : -1.0;
-            nt_vec3 dot = nt_vec3_add(p, nt_vec3_add(nt_vec3_scale(u, sg * NT_SCENE_MARK_RADIUS * r), nt_vec3_scale(ed, 0.26 * r)));
+            nt_vec3 dot = nt_vec3_add(
+                p, nt_vec3_add(nt_vec3_scale(u, sg * NT_SCENE_MARK_RADIUS * r), nt_vec3_scale(ed, 0.26 * r)));
             double rs = 0.24 * r;
-            nt_scene_mesh *m = add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE, false);
+            nt_scene_mesh *m = add_mesh(s, NT_MESH_SPHERE, dot, wr, (nt_vec3){ rs, rs, rs }, mark, NT_PATTERN_NONE,
+                                        false);
             if (m)
                 snprintf(m->name, sizeof m->name, "wheel.%d.static", w + 1);
             if (!static_named && sc->view.show_labels) {
@@ -230,10 +237,11 @@ static void add_hull(const nt_scene_layout *l, const nt_scenario *sc, const nt_s
         }
         if (wd->dynamic_imbalance != 0.0) {
             double sg = wd->dynamic_imbalance * (wd->axial_inertia - wd->transverse_inertia) >= 0.0 ? 1.0 : -1.0;
-            nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)), nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
+            nt_vec3 dir = nt_vec3_add(nt_vec3_scale(ed, cos(NT_SCENE_TILT_DRAWN)),
+                                      nt_vec3_scale(u, sg * sin(NT_SCENE_TILT_DRAWN)));
             double len = 2.8 * r, rr = 0.07 * r;
-            nt_scene_mesh *m = add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark, NT_PATTERN_NONE,
-                                        false);
+            nt_scene_mesh *m = add_mesh(s, NT_MESH_CYLINDER, p, nt_quat_z_to(dir), (nt_vec3){ rr, rr, len }, mark,
+                                        NT_PATTERN_NONE, false);
             if (m)
                 snprintf(m->name, sizeof m->name, "wheel.%d.dynamic", (w + 1) % 100); /* w < NT_MAX_WHEELS: 2 digits */
             if (!dynamic_named && sc->view.show_labels) {
@@ -258,7 +266,8 @@ double nt_scene_wheel_mark_angle(const nt_scene_layout *l, const nt_scenario *sc
     const nt_wheel_def *wd = &sc->physics.wheels[w];
     /* The true angle while it reads, else a steady apparent rate (scene.h). */
     bool truth = w >= NT_MAX_WHEELS || l->wheel_mark_true[w] || sc->physics.wheel_count > NT_MAX_WHEELS;
-    return truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase) : wd->phase + l->wheel_mark_rate[w] * smp->t;
+    return truth ? (w < smp->wheel_count ? smp->wheel_angle[w] : wd->phase)
+                 : wd->phase + l->wheel_mark_rate[w] * smp->t;
 }
 
 /* The traced axis's tip, display frame (the body's pose in it). */
@@ -278,11 +287,12 @@ static nt_vec3 omega_tip(const nt_scene_layout *l, const nt_sample *smp)
  * that it lies on Poinsot's ellipsoid (add_poinsot) and turns with it. Unfaded (a line set of
  * up to POLHODE_POINTS points), since its shape, not its recent end, is the point. */
 #define POLHODE_POINTS (TRACE_MAX_POINTS / 2)
-static void add_polhode(const nt_scene_layout *l, const nt_trajectory *traj, const nt_sample *now, double t,
-                        bool label, nt_scene *s, int used)
+static void add_polhode(const nt_scene_layout *l, const nt_trajectory *traj, const nt_sample *now, double t, bool label,
+                        nt_scene *s, int used)
 {
     int k1 = (int)floor(t / traj->dt + 1e-9);
-    if (k1 > traj->count - 1) k1 = traj->count - 1;
+    if (k1 > traj->count - 1)
+        k1 = traj->count - 1;
     if (k1 < 1)
         return;
     const nt_palette *pal = nt_palette_of(l->theme);
@@ -307,16 +317,18 @@ static void add_polhode(const nt_scene_layout *l, const nt_trajectory *traj, con
         add_label(s, "polhode", ls->points[ls->count / 4 * 2], pal->trace_omega);
 }
 
-static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
-                       const nt_sample *now, double t, nt_scene *s, int *used)
+static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj, const nt_sample *now,
+                       double t, nt_scene *s, int *used)
 {
     if (!sc->view.show_trace || l->trace_seconds <= 0.0 || traj->dt <= 0.0)
         return;
     double t0 = fmax(0.0, t - l->trace_seconds);
     int k0 = (int)ceil(t0 / traj->dt - 1e-9);
     int k1 = (int)floor(t / traj->dt + 1e-9);
-    if (k1 > traj->count - 1) k1 = traj->count - 1;
-    if (k0 < 0) k0 = 0;
+    if (k1 > traj->count - 1)
+        k1 = traj->count - 1;
+    if (k0 < 0)
+        k0 = 0;
     int n = k1 >= k0 ? k1 - k0 + 1 : 0;
     int stride = n > TRACE_MAX_POINTS - 1 ? (n + TRACE_MAX_POINTS - 2) / (TRACE_MAX_POINTS - 1) : 1;
     nt_scene_trace *tw = &s->traces[s->trace_count++];
@@ -340,7 +352,8 @@ static void add_traces(const nt_scene_layout *l, const nt_scenario *sc, const nt
     for (int k = start; k <= k1 && n > 0; k += stride) {
         const nt_sample *p = &traj->samples[k];
         if (l->omega_max > 0.0 && !l->lvlh)
-            tw->points[tw->count++] = riding ? nt_quat_rotate(pose_now, nt_vec3_scale(p->omega, wscale)) : omega_tip(l, p);
+            tw->points[tw->count++] = riding ? nt_quat_rotate(pose_now, nt_vec3_scale(p->omega, wscale))
+                                             : omega_tip(l, p);
         if (!riding)
             ts->points[ts->count++] = spin_tip(l, p);
     }
@@ -393,8 +406,8 @@ static void add_grid(const nt_scene_layout *l, nt_scene *s, int used)
 
 /* ---- The cones (scene.h): fills, outlines, the line of contact, the angles' arcs ---------- */
 
-#define CONE_RIM 72          /* segments of a rim circle */
-#define CONE_GENERATORS 6    /* generator lines drawn on each cone */
+#define CONE_RIM 72       /* segments of a rim circle */
+#define CONE_GENERATORS 6 /* generator lines drawn on each cone */
 #define ARC_SEGMENTS 24
 #define CONE_POINTS (NT_CONE_COUNT * 2 * (CONE_RIM + CONE_GENERATORS) + 4 + 2 * 2 * ARC_SEGMENTS)
 
@@ -414,7 +427,9 @@ static int arc_points(nt_vec3 u, nt_vec3 v, double r, nt_vec3 *p)
     for (int i = 0; i < ARC_SEGMENTS; i++)
         for (int j = 0; j < 2; j++) {
             double f = (double)(i + j) / ARC_SEGMENTS;
-            nt_vec3 d = sp > 1e-12 ? nt_vec3_add(nt_vec3_scale(u, sin((1.0 - f) * phi) / sp), nt_vec3_scale(v, sin(f * phi) / sp)) : u;
+            nt_vec3 d = sp > 1e-12 ? nt_vec3_add(nt_vec3_scale(u, sin((1.0 - f) * phi) / sp),
+                                                 nt_vec3_scale(v, sin(f * phi) / sp))
+                                   : u;
             p[n++] = nt_vec3_scale(d, r);
         }
     return n;
@@ -454,7 +469,7 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     nt_vec3 sd = nt_quat_rotate(pose, ab), hd = nt_vec3_scale(smp->h, 1.0 / hn);
     nt_vec3 hp = nt_vec3_sub(hd, nt_vec3_scale(sd, nt_vec3_dot(hd, sd)));
     if (nt_vec3_norm(hp) < 1e-12)
-        return;  /* pure spin: every cone is a line */
+        return; /* pure spin: every cone is a line */
     /* h = A omega + (C - A) n e_s, so omega's part across e_s runs along h's: omega is e_s
      * turned by gamma towards h (beyond h when gamma > theta, short of it when gamma < theta). */
     nt_vec3 u = nt_vec3_normalize(hp);
@@ -462,7 +477,8 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
     const double min_angle = 0.3 * NT_PI / 180.0, max_angle = 85.0 * NT_PI / 180.0;
     s->cones[NT_CONE_BODY] = (nt_scene_cone){ true, sd, m.body_cone, wl, pal->cone[NT_CONE_BODY] };
     s->cones[NT_CONE_SPACE] = (nt_scene_cone){ true, hd, m.space_cone, wl, pal->cone[NT_CONE_SPACE] };
-    s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l), pal->cone[NT_CONE_NUTATION] };
+    s->cones[NT_CONE_NUTATION] = (nt_scene_cone){ true, hd, m.nutation, nt_scene_nutation_slant(l),
+                                                  pal->cone[NT_CONE_NUTATION] };
     /* Generators start from a direction fixed where the cone is: the body's for the body cone
      * (they turn with the hull, so the rolling shows), inertial x for the other two. */
     nt_vec3 ref_body = nt_quat_rotate(pose, nt_vec3_perpendicular(ab, (nt_vec3){ 1, 0, 0 }));
@@ -493,7 +509,8 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
         gen->bold = true;
         for (int i = 0; i < (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS); i++) {
             p[gen->count++] = nt_vec3_zero();
-            p[gen->count++] = cone_point(c, e1, e2, 2.0 * NT_PI * i / (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS), 1.0);
+            p[gen->count++] = cone_point(
+                c, e1, e2, 2.0 * NT_PI * i / (k == NT_CONE_NUTATION ? CONE_GENERATORS / 2 : CONE_GENERATORS), 1.0);
         }
         p += gen->count;
     }
@@ -516,9 +533,14 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
         p += ax->count;
     }
     /* theta between h and the spin axis, gamma between the spin axis and omega. */
-    struct { nt_vec3 from, to; double r, angle; const char *name; nt_color color; } arcs[2] = {
-        { hd, sd, 0.85 * nt_scene_nutation_slant(l), m.nutation, "\xce\xb8", pal->cone[NT_CONE_NUTATION] },   /* θ */
-        { sd, s->contact, 0.80 * wl, m.gamma, "\xce\xb3", pal->cone[NT_CONE_BODY] },             /* γ */
+    struct {
+        nt_vec3 from, to;
+        double r, angle;
+        const char *name;
+        nt_color color;
+    } arcs[2] = {
+        { hd, sd, 0.85 * nt_scene_nutation_slant(l), m.nutation, "\xce\xb8", pal->cone[NT_CONE_NUTATION] }, /* θ */
+        { sd, s->contact, 0.80 * wl, m.gamma, "\xce\xb3", pal->cone[NT_CONE_BODY] },                        /* γ */
     };
     for (int a = 0; a < 2; a++) {
         if (arcs[a].angle < min_angle)
@@ -530,7 +552,8 @@ static void add_cones(const nt_scene_layout *l, const nt_sample *smp, nt_scene *
         arc->count = arc_points(arcs[a].from, arcs[a].to, arcs[a].r, p);
         p += arc->count;
         int i = labels->count++;
-        snprintf(labels->text[i], sizeof labels->text[i], "%s = %.1f\xc2\xb0", arcs[a].name, arcs[a].angle * 180.0 / NT_PI);
+        snprintf(labels->text[i], sizeof labels->text[i], "%s = %.1f\xc2\xb0", arcs[a].name,
+                 arcs[a].angle * 180.0 / NT_PI);
         nt_vec3 mid = nt_vec3_normalize(nt_vec3_add(arcs[a].from, arcs[a].to));
         labels->anchor[i] = nt_vec3_scale(mid, arcs[a].r);
         labels->color[i] = arcs[a].color;
@@ -557,12 +580,13 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
     if (l->lvlh || !(l->omega_max > 0.0) || !(l->two_t > 0.0) || !(I.x > 0.0))
         return;
     const nt_palette *pal = nt_palette_of(l->theme);
-    double k = l->omega_length / l->omega_max;  /* m per rad/s */
+    double k = l->omega_length / l->omega_max; /* m per rad/s */
     nt_vec3 semi = { k * sqrt(l->two_t / I.x), k * sqrt(l->two_t / I.y), k * sqrt(l->two_t / I.z) };
     nt_quat pose = nt_scene_body_pose(l, smp);
     nt_quat rot = nt_quat_normalize(nt_quat_mul(pose, nt_quat_from_mat3(nt_mat3_transpose(l->principal_axes))));
-    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f), NT_PATTERN_NONE,
-                       true), "ellipsoid", 0);
+    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), rot, semi, with_alpha(pal->cone[NT_CONE_BODY], 0.13f),
+                       NT_PATTERN_NONE, true),
+              "ellipsoid", 0);
     /* Separatrices: on the ellipsoid and the sphere |I omega|^2 = 2T I2 at once, which leaves
      * I1 (I2 - I1) w1^2 = I3 (I3 - I2) w3^2: the planes w3 = +-c w1 through axis 2. */
     double c2 = I.z > I.y && I.y > I.x ? I.x * (I.y - I.x) / (I.z * (I.z - I.y)) : -1.0;
@@ -593,8 +617,9 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
      * runs, wide enough for its path (the herpolhode, the omega trace). */
     double d = k * l->two_t / hn, r = 0.9 * l->omega_length;
     nt_vec3 centre = nt_vec3_scale(hd, d);
-    name_mesh(add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 }, with_alpha(pal->text_dim, 0.10f),
-                       NT_PATTERN_NONE, true), "invariable_plane", 0);
+    name_mesh(add_mesh(s, NT_MESH_DISC, centre, nt_quat_z_to(hd), (nt_vec3){ r, r, 1.0 },
+                       with_alpha(pal->text_dim, 0.10f), NT_PATTERN_NONE, true),
+              "invariable_plane", 0);
     nt_scene_line_set *rim = add_line_set(s, p, with_alpha(pal->text_dim, 0.6f));
     if (!rim)
         return;
@@ -602,7 +627,8 @@ static void add_poinsot(const nt_scene_layout *l, const nt_sample *smp, nt_scene
     for (int i = 0; i < POINSOT_RIM; i++)
         for (int j = 0; j < 2; j++) {
             double a = 2.0 * NT_PI * (i + j) / POINSOT_RIM;
-            p[rim->count++] = nt_vec3_add(centre, nt_vec3_add(nt_vec3_scale(e1, r * cos(a)), nt_vec3_scale(e2, r * sin(a))));
+            p[rim->count++] = nt_vec3_add(centre,
+                                          nt_vec3_add(nt_vec3_scale(e1, r * cos(a)), nt_vec3_scale(e2, r * sin(a))));
         }
     if (labels)
         add_label(s, "invariable plane", nt_vec3_add(centre, nt_vec3_scale(e1, r)), pal->text_dim);
@@ -636,7 +662,8 @@ static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *
     v->count = n;
     p += n;
     /* The limb: z(x) = limb_z + R - sqrt(R^2 - x^2), over |x| <= 0.9 R. */
-    const nt_color limb_c[3] = { { 0.40f, 0.68f, 1.00f, 0.85f }, { 0.40f, 0.68f, 1.00f, 0.30f },
+    const nt_color limb_c[3] = { { 0.40f, 0.68f, 1.00f, 0.85f },
+                                 { 0.40f, 0.68f, 1.00f, 0.30f },
                                  { 0.40f, 0.68f, 1.00f, 0.12f } };
     for (int k = 0; k < 3; k++) {
         nt_scene_line_set *ls = add_line_set(s, p, limb_c[k]);
@@ -654,7 +681,7 @@ static void add_lvlh(const nt_scene_layout *l, const nt_scenario *sc, nt_scene *
 
 /* ---- The orbit camera (view.camera = orbit; scene.h) -------------------------------------- */
 
-#define ORBIT_EARTH_RADIUS 6378137.0  /* m, WGS-84 equatorial (as src/scenario/keys.h's altitude) */
+#define ORBIT_EARTH_RADIUS 6378137.0 /* m, WGS-84 equatorial (as src/scenario/keys.h's altitude) */
 #define ORBIT_MERIDIANS 12
 #define ORBIT_PARALLELS 5
 #define ORBIT_GRID_SEGMENTS 72
@@ -673,7 +700,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     double k = 0.14 * rn / l->body_size;
     int m0 = s->mesh_count, a0 = s->arrow_count, l0 = s->label_count;
     add_hull(l, sc, smp, nt_scene_body_pose(l, smp), s); /* magnified as the caption says */
-    for (int i = l0; i < s->label_count; i++) /* the marks' names go with them */
+    for (int i = l0; i < s->label_count; i++)            /* the marks' names go with them */
         s->labels[i].anchor = nt_vec3_madd(smp->r, s->labels[i].anchor, k);
     for (int i = m0; i < s->mesh_count; i++) {
         s->meshes[i].position = nt_vec3_madd(smp->r, s->meshes[i].position, k);
@@ -688,9 +715,11 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     /* The Earth, opaque and lit, with a grid just above its surface (the depth test hides the
      * far side's lines). Inertial z is the pole. */
     double Re = ORBIT_EARTH_RADIUS;
-    nt_color earth = l->theme == NT_THEME_LIGHT ? (nt_color){ 0.55f, 0.70f, 0.90f, 1.0f } : (nt_color){ 0.18f, 0.38f, 0.72f, 1.0f };
-    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth, NT_PATTERN_NONE,
-                       false), "earth", 0);
+    nt_color earth = l->theme == NT_THEME_LIGHT ? (nt_color){ 0.55f, 0.70f, 0.90f, 1.0f }
+                                                : (nt_color){ 0.18f, 0.38f, 0.72f, 1.0f };
+    name_mesh(add_mesh(s, NT_MESH_SPHERE, nt_vec3_zero(), nt_quat_identity(), (nt_vec3){ Re, Re, Re }, earth,
+                       NT_PATTERN_NONE, false),
+              "earth", 0);
     nt_vec3 *p = s->storage;
     nt_scene_line_set *grid = add_line_set(s, p, with_alpha(pal->text, 0.35f));
     if (!grid)
@@ -722,7 +751,7 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     const nt_sample *s0 = &traj->samples[0];
     nt_vec3 o1 = nt_vec3_normalize(s0->r);
     nt_vec3 o2 = nt_vec3_normalize(nt_vec3_cross(nt_vec3_cross(s0->r, s0->v), s0->r));
-    double ecc = sc->physics.orbit.eccentricity, pr = sc->physics.orbit.radius * (1.0 + ecc);  /* semi-latus rectum */
+    double ecc = sc->physics.orbit.eccentricity, pr = sc->physics.orbit.radius * (1.0 + ecc); /* semi-latus rectum */
     for (int i = 0; i < ORBIT_PATH_POINTS; i++)
         for (int j = 0; j < 2; j++) {
             double f = 2.0 * NT_PI * (i + j) / ORBIT_PATH_POINTS, rr = pr / (1.0 + ecc * cos(f));
@@ -752,8 +781,8 @@ static void add_orbit_view(const nt_scene_layout *l, const nt_scenario *sc, cons
     }
 }
 
-nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj,
-                         double t, nt_scene *s, nt_error *err)
+nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const nt_trajectory *traj, double t,
+                         nt_scene *s, nt_error *err)
 {
     if (!l || !sc || !traj || traj->count < 1 || !s)
         return nt_error_set(err, NT_ERR_INTERNAL, "scene: missing layout, scenario or trajectory");
@@ -803,7 +832,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         add_lvlh(l, sc, s, used);
         return NT_OK;
     }
-    if (l->camera_kind != NT_VIEW_CAMERA_BODY)  /* the ground is inertial: it would tumble */
+    if (l->camera_kind != NT_VIEW_CAMERA_BODY) /* the ground is inertial: it would tumble */
         add_grid(l, s, used);
     cone_angle_labels angles = { 0 };
     if (sc->view.show_cones)
@@ -838,7 +867,7 @@ nt_result nt_scene_build(const nt_scene_layout *l, const nt_scenario *sc, const 
         name_arrow(s, s->omega_arrow, "omega");
         if (s->omega_arrow >= 0) {
             s->arrows[s->omega_arrow].outline = true;
-            s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size;  /* renderer.c: the rim */
+            s->arrows[s->omega_arrow].lift = (0.022 + 0.014 * 1.6) * l->body_size; /* renderer.c: the rim */
         }
         if (sc->view.show_labels)
             add_label(s, "\xcf\x89", wt, pal->omega); /* ω */

@@ -125,8 +125,7 @@ static void sort_moments(nt_vec3 moments, double out[3])
         }
 }
 
-nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
-                                      nt_elliptic_motion *dest, nt_error *err)
+nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t, nt_elliptic_motion *dest, nt_error *err)
 {
     if (!dest)
         return nt_error_set(err, NT_ERR_INPUT, "nt_elliptic_from_invariants: %s is NULL", "dest");
@@ -141,8 +140,8 @@ nt_result nt_elliptic_from_invariants(nt_vec3 moments, double h2, double two_t,
     double tol = 1e-12 * h2;
     if (h2 < two_t * I[0] - tol || h2 > two_t * I[2] + tol)
         return nt_error_set(err, NT_ERR_INPUT,
-                            "elliptic solution: no motion has h^2 = %g and 2T = %g (need 2T I1 <= h^2 <= 2T I3)",
-                            h2, two_t);
+                            "elliptic solution: no motion has h^2 = %g and 2T = %g (need 2T I1 <= h^2 <= 2T I3)", h2,
+                            two_t);
     for (int i = 0; i < 3; i++)
         dest->moments[i] = I[i];
     dest->axes = nt_mat3_identity();
@@ -215,8 +214,8 @@ nt_result nt_elliptic_from_state(nt_mat3 inertia, nt_vec3 omega, nt_elliptic_mot
     dest->sign[c] = w[c] < 0.0 ? -1.0 : 1.0;
     dest->sign[a] = dest->kind == NT_POLHODE_SEPARATRIX && w[a] < 0.0 ? -1.0 : 1.0;
     dest->sign[1] = dest->sign[a] * dest->sign[c];
-    double y = dest->amp[1] > 0.0 ? dest->sign[1] * w[1] / dest->amp[1] : 0.0;   /* sn u0 */
-    double x = dest->amp[a] > 0.0 ? dest->sign[a] * w[a] / dest->amp[a] : 1.0;   /* cn u0 */
+    double y = dest->amp[1] > 0.0 ? dest->sign[1] * w[1] / dest->amp[1] : 0.0; /* sn u0 */
+    double x = dest->amp[a] > 0.0 ? dest->sign[a] * w[a] / dest->amp[a] : 1.0; /* cn u0 */
     if (dest->kind == NT_POLHODE_SEPARATRIX) {
         /* sn = tanh u, cn = dn = sech u. |sn| = 1 is the unstable equilibrium: omega along
          * axis 2, steady (until perturbed). */
@@ -303,8 +302,8 @@ static nt_mat3 h_from_principal(const nt_elliptic_motion *m, nt_vec3 w, double p
     return nt_quat_to_mat3(q);
 }
 
-nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count,
-                                 int substeps, nt_vec3 *points, nt_quat *attitudes, nt_error *err)
+nt_result nt_elliptic_herpolhode(const nt_elliptic_motion *m, nt_quat q0, double dt, int count, int substeps,
+                                 nt_vec3 *points, nt_quat *attitudes, nt_error *err)
 {
     if (count <= 0 || !points)
         return nt_error_set(err, NT_ERR_INPUT, "herpolhode: need at least one point");

@@ -57,8 +57,8 @@ void nt_gg_analyze(nt_mat3 inertia, nt_quat body_to_lvlh, const nt_orbit_def *or
     dest->k3 = (i2 - i1) / i3;
     dest->pitch_stable = i1 > i3;
     dest->region = nt_gg_classify(dest->k1, dest->k3, &dest->cond);
-    dest->roll_yaw_stable = dest->cond.k1_gt_k3 && dest->cond.product_positive &&
-                            dest->cond.linear_positive && dest->cond.discriminant_positive;
+    dest->roll_yaw_stable = dest->cond.k1_gt_k3 && dest->cond.product_positive && dest->cond.linear_positive &&
+                            dest->cond.discriminant_positive;
 
     dest->elliptic = orbit->eccentricity > 0.0;
     dest->orbital_rate = nt_orbit_mean_motion(orbit);

@@ -199,7 +199,8 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
         jeff = nt_mat3_add(jeff, nt_mat3_scale(nt_mat3_outer(e, e), -m->wheel_ia[k]));
         hw = nt_vec3_madd(hw, e, m->wheel_ia[k] * def->wheels[k].speed);
         if (m->control)
-            p = nt_mat3_add(p, nt_mat3_outer(e, nt_vec3_make(m->wheel_pinv[k][0], m->wheel_pinv[k][1], m->wheel_pinv[k][2])));
+            p = nt_mat3_add(
+                p, nt_mat3_outer(e, nt_vec3_make(m->wheel_pinv[k][0], m->wheel_pinv[k][1], m->wheel_pinv[k][2])));
     }
     nt_mat3 free_part = nt_mat3_add(nt_mat3_identity(), nt_mat3_scale(p, -1.0));
     nt_mat3 damp = nt_mat3_add(nt_mat3_scale(p, m->control ? m->k_omega : 0.0),
@@ -226,7 +227,8 @@ nt_result nt_jitter_estimate_compute(const nt_physics_def *def, nt_jitter_estima
             !respond(stiff, jeff, damp, w, nt_vec3_add(sr, dr), nt_vec3_add(si, di), &jw->total)) {
             nt_model_destroy(m);
             memset(dest, 0, sizeof *dest);
-            return nt_error_set(err, NT_ERR_INPUT, "jitter: the linearised motion is singular at wheel.%d's rate", k + 1);
+            return nt_error_set(err, NT_ERR_INPUT, "jitter: the linearised motion is singular at wheel.%d's rate",
+                                k + 1);
         }
         dest->omega_amplitude = nt_vec3_add(dest->omega_amplitude, jw->total.omega_amplitude);
         dest->attitude_amplitude = nt_vec3_add(dest->attitude_amplitude, jw->total.attitude_amplitude);
@@ -278,6 +280,6 @@ nt_vec3 nt_jitter_omega_error_at(const nt_physics_def *p, const nt_sample *s)
 {
     if (!p || !s)
         return nt_vec3_zero();
-    return nt_vec3_sub(s->omega, p->control.law == NT_CONTROL_LYAPUNOV ? nt_control_reference_rate(p, s)
-                                                                        : nt_vec3_zero());
+    return nt_vec3_sub(s->omega,
+                       p->control.law == NT_CONTROL_LYAPUNOV ? nt_control_reference_rate(p, s) : nt_vec3_zero());
 }

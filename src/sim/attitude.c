@@ -117,8 +117,8 @@ nt_quat nt_quat_from_mat3(nt_mat3 r)
                        (r.m[1][2] + r.m[2][1]) / s };
     } else {
         double s = 2.0 * sqrt(1.0 - r.m[0][0] - r.m[1][1] + r.m[2][2]);
-        q = (nt_quat){ (r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s,
-                       (r.m[1][2] + r.m[2][1]) / s, 0.25 * s };
+        q = (nt_quat){ (r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s, (r.m[1][2] + r.m[2][1]) / s,
+                       0.25 * s };
     }
     if (q.w < 0.0)
         q = (nt_quat){ -q.w, -q.x, -q.y, -q.z };

@@ -196,7 +196,10 @@ static int by_time(const void *a, const void *b)
 nt_result nt_events_find(const nt_model *model, const nt_trajectory *traj, nt_event_list *dest, nt_error *err)
 {
     if (!model || !traj || !dest)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_events_find: %s is NULL", !model ? "model" : !traj ? "traj" : "dest");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_events_find: %s is NULL",
+                            !model  ? "model"
+                            : !traj ? "traj"
+                                    : "dest");
     dest->count = 0;
     dest->events = NULL;
     int n = traj->count, cap = 0;

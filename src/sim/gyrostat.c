@@ -90,25 +90,34 @@ void nt_gyrostat_setup(nt_model *m)
 
     nt_state_layout *l = &m->lay;
     int n = 0;
-    l->q = n; n += 4;
-    l->omega = n; n += 3;
+    l->q = n;
+    n += 4;
+    l->omega = n;
+    n += 3;
     l->wheel_speed = l->wheel_angle = l->damper = l->r = l->v = l->work = l->loss = -1;
     if (m->nw > 0) {
-        l->wheel_speed = n; n += m->nw;
-        l->wheel_angle = n; n += m->nw;
+        l->wheel_speed = n;
+        n += m->nw;
+        l->wheel_angle = n;
+        n += m->nw;
     }
     if (m->has_damper) {
-        l->damper = n; n += 3;
+        l->damper = n;
+        n += 3;
     }
     if (m->has_orbit) {
-        l->r = n; n += 3;
-        l->v = n; n += 3;
+        l->r = n;
+        n += 3;
+        l->v = n;
+        n += 3;
     }
     if (m->nw > 0) {
-        l->work = n; n += 1;
+        l->work = n;
+        n += 1;
     }
     if (m->has_damper) {
-        l->loss = n; n += 1;
+        l->loss = n;
+        n += 1;
     }
     l->n = n;
     m->rhs = nt_gyrostat_rhs;

@@ -120,15 +120,14 @@ void nt_imbalanced_setup(nt_model *m)
     m->observe = nt_imbalanced_observe;
 }
 
-
 /* The configuration at one set of wheel angles: everything A, H, T and f need. */
 typedef struct config {
-    nt_vec3 u[NT_MAX_WHEELS], w[NT_MAX_WHEELS];  /* wheel-frame x and y axes */
-    nt_vec3 s[NT_MAX_WHEELS], g[NT_MAX_WHEELS];  /* m: CM offset and its d/dtheta */
-    nt_vec3 x[NT_MAX_WHEELS];                    /* m: wheel CM from the system CM */
-    nt_vec3 b[NT_MAX_WHEELS];                    /* kg m^2: the omega-Omega_k block of A */
-    nt_vec3 c;                                   /* m: system CM from the hull CM */
-    nt_mat3 j;                                   /* kg m^2: hull + wheels about the system CM */
+    nt_vec3 u[NT_MAX_WHEELS], w[NT_MAX_WHEELS]; /* wheel-frame x and y axes */
+    nt_vec3 s[NT_MAX_WHEELS], g[NT_MAX_WHEELS]; /* m: CM offset and its d/dtheta */
+    nt_vec3 x[NT_MAX_WHEELS];                   /* m: wheel CM from the system CM */
+    nt_vec3 b[NT_MAX_WHEELS];                   /* kg m^2: the omega-Omega_k block of A */
+    nt_vec3 c;                                  /* m: system CM from the hull CM */
+    nt_mat3 j;                                  /* kg m^2: hull + wheels about the system CM */
 } config;
 
 /* x·x E - x xᵀ scaled by f, added to a */
@@ -165,8 +164,8 @@ static void configure(const nt_model *m, const double *y, config *cf)
         double diag = mk * (2.0 * nt_vec3_dot(rho, s) + nt_vec3_dot(s, s));
         for (int p = 0; p < 3; p++)
             for (int q = 0; q < 3; q++)
-                j.m[p][q] += d * (uv[p] * ev[q] + ev[p] * uv[q]) + (p == q ? diag : 0.0)
-                             - mk * (rv[p] * sv[q] + sv[p] * rv[q] + sv[p] * sv[q]);
+                j.m[p][q] += d * (uv[p] * ev[q] + ev[p] * uv[q]) + (p == q ? diag : 0.0) -
+                             mk * (rv[p] * sv[q] + sv[p] * rv[q] + sv[p] * sv[q]);
     }
     add_s(&j, c, -m->mass);
     cf->c = c;
@@ -278,10 +277,12 @@ void nt_imbalanced_rhs(double t, const double *y, double *dy, void *model)
         /* - Omega_k D_k J omega */
         nt_vec3 djw = nt_vec3_add(nt_vec3_scale(cf.w[k], d * ew), nt_vec3_scale(e, d * wwk));
         djw = nt_vec3_add(djw, nt_vec3_scale(nt_vec3_sub(nt_vec3_scale(w, 2.0 * xg),
-                                                         nt_vec3_add(nt_vec3_scale(g, xw), nt_vec3_scale(x, gw))), mk));
+                                                         nt_vec3_add(nt_vec3_scale(g, xw), nt_vec3_scale(x, gw))),
+                                             mk));
         tau = nt_vec3_madd(tau, djw, -ok);
         /* - Omega_k beta_k */
-        nt_vec3 beta = nt_vec3_scale(nt_vec3_sub(nt_vec3_scale(cf.w[k], d), nt_vec3_scale(nt_vec3_cross(x, cf.s[k]), mk)), ok);
+        nt_vec3 beta = nt_vec3_scale(
+            nt_vec3_sub(nt_vec3_scale(cf.w[k], d), nt_vec3_scale(nt_vec3_cross(x, cf.s[k]), mk)), ok);
         double fk = u[k] + d * wwk * ew + mk * (xg * ww - gw * xw);
         for (int j = 0; j < nw; j++) {
             if (j == k || m->wheel_sigma[j] == 0.0 || m->wheel_sigma[k] == 0.0)

@@ -45,7 +45,7 @@ static int wheel_groups(const nt_physics_def *p, const nt_sample *s, int count, 
         const nt_wheel_def *w = &p->wheels[k];
         rate[k] = fabs(s[count - 1].wheel_angle[k] - s[0].wheel_angle[k]) / span;
         if ((w->static_imbalance == 0.0 && w->dynamic_imbalance == 0.0) || !(rate[k] * span > 2.0 * NT_PI))
-            continue;  /* balanced, or less than a turn in the window: no harmonic to fit */
+            continue; /* balanced, or less than a turn in the window: no harmonic to fit */
         bool joined = false;
         for (int g = 0; g < groups && !joined; g++)
             joined = fabs(rate[k] - rate[lead[g]]) * span < 2.0 * NT_PI;
@@ -100,8 +100,8 @@ nt_result nt_jitter_fit_harmonics(const nt_physics_def *p, const nt_jitter_estim
         memcpy(a, ata, sizeof a);
         if (!nt_dense_solve(a, atb[c], nr))
             return nt_error_set(err, NT_ERR_INPUT,
-                                "nt_jitter_fit_harmonics: the fit is singular (%d samples, %d wheel frequencies)", count,
-                                groups);
+                                "nt_jitter_fit_harmonics: the fit is singular (%d samples, %d wheel frequencies)",
+                                count, groups);
     }
     /* The slow part's excursion: c0 + c1 tau + c2 tau² on [-1, 1] peaks at the ends or its vertex. */
     for (int c = 0; c < 6; c++) {

@@ -56,12 +56,12 @@
 #define LR_MAX (6 + NT_MAX_WHEELS + 3)
 
 typedef struct lr_ctx {
-    const nt_model *bal;       /* every imbalance zero, imbalanced-model layout */
-    double ys[NT_STATE_MAX];   /* the held state */
-    nt_quat qs;                /* its attitude, unit */
-    nt_vec3 ws;                /* its rate, rad/s, body */
-    int nz;                    /* reduced size */
-    double base[LR_MAX];       /* reduced derivative at the held state (balanced) */
+    const nt_model *bal;     /* every imbalance zero, imbalanced-model layout */
+    double ys[NT_STATE_MAX]; /* the held state */
+    nt_quat qs;              /* its attitude, unit */
+    nt_vec3 ws;              /* its rate, rad/s, body */
+    int nz;                  /* reduced size */
+    double base[LR_MAX];     /* reduced derivative at the held state (balanced) */
 } lr_ctx;
 
 static void held_state(const nt_model *m, double *y, nt_quat *qs, nt_vec3 *ws)
@@ -359,8 +359,8 @@ nt_result nt_linear_response_state(const nt_physics_def *p, nt_jitter_estimate *
             r = wheel_response(&c, a, &own, k, 3, &jw->total, &jw->second, z0, z1r[k], z1i[k], err);
         dest->omega_amplitude = nt_vec3_add(dest->omega_amplitude,
                                             nt_vec3_add(jw->total.omega_amplitude, jw->second.omega_amplitude));
-        dest->attitude_amplitude = nt_vec3_add(dest->attitude_amplitude,
-                                               nt_vec3_add(jw->total.attitude_amplitude, jw->second.attitude_amplitude));
+        dest->attitude_amplitude = nt_vec3_add(
+            dest->attitude_amplitude, nt_vec3_add(jw->total.attitude_amplitude, jw->second.attitude_amplitude));
     }
     if (r == NT_OK && y_steady)
         to_state(&c, z0, y_steady);

@@ -112,8 +112,8 @@ void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes)
         /* Nothing meaningful to decompose; NaN moments make any later check fail loudly. */
         mom = nt_vec3_make(NAN, NAN, NAN);
         ax = nt_mat3_identity();
-    } else if (inertia.m[0][1] == 0.0 && inertia.m[0][2] == 0.0 && inertia.m[1][2] == 0.0 &&
-               inertia.m[1][0] == 0.0 && inertia.m[2][0] == 0.0 && inertia.m[2][1] == 0.0) {
+    } else if (inertia.m[0][1] == 0.0 && inertia.m[0][2] == 0.0 && inertia.m[1][2] == 0.0 && inertia.m[1][0] == 0.0 &&
+               inertia.m[2][0] == 0.0 && inertia.m[2][1] == 0.0) {
         principal_diagonal(inertia, &mom, &ax);
     } else {
         /* Decompose the symmetric part (the lower triangle is what GSL reads). */
@@ -136,8 +136,8 @@ void nt_inertia_principal(nt_mat3 inertia, nt_vec3 *moments, nt_mat3 *axes)
             for (int i = 0; i < 3; i++) {
                 nt_vec3_set(&mom, i, val[i]);
                 /* GSL returns eigenvectors as columns; nutate wants rows. */
-                nt_vec3 e = canonical_sign(nt_vec3_normalize(
-                    nt_vec3_make(vec[0 * 3 + i], vec[1 * 3 + i], vec[2 * 3 + i])));
+                nt_vec3 e = canonical_sign(
+                    nt_vec3_normalize(nt_vec3_make(vec[0 * 3 + i], vec[1 * 3 + i], vec[2 * 3 + i])));
                 ax.m[i][0] = e.x;
                 ax.m[i][1] = e.y;
                 ax.m[i][2] = e.z;
@@ -243,8 +243,7 @@ void nt_system_mass_props(const nt_physics_def *p, nt_mass_props *dest)
     nt_mat3 inertia = nt_inertia_shift(nt_body_inertia(&p->body), p->body.mass, nt_vec3_neg(cm));
     for (int k = 0; k < nw; k++) {
         const nt_wheel_def *w = &p->wheels[k];
-        inertia = nt_mat3_add(inertia, nt_inertia_shift(wheel_inertia_body(w), w->mass,
-                                                        nt_vec3_sub(w->position, cm)));
+        inertia = nt_mat3_add(inertia, nt_inertia_shift(wheel_inertia_body(w), w->mass, nt_vec3_sub(w->position, cm)));
     }
     /* The damper's inner sphere: scalar inertia, the same about any axis through any point for
      * a massless sphere (mass 0 in the shift), so it adds J E. */
@@ -324,7 +323,6 @@ void nt_body_equivalent_shape(const nt_body_def *body, nt_equivalent_shape *dest
     }
     /* Box: I1 = m (b² + c²)/12 and cyclically, so a² = 6 (I2 + I3 − I1)/m, etc. A valid body
      * has every bracket >= 0 (triangle inequality); clamp rounding at a flat plate. */
-    dest->size = nt_vec3_make(sqrt(fmax(0.0, 6.0 * (i2 + i3 - i1) / m)),
-                              sqrt(fmax(0.0, 6.0 * (i1 + i3 - i2) / m)),
+    dest->size = nt_vec3_make(sqrt(fmax(0.0, 6.0 * (i2 + i3 - i1) / m)), sqrt(fmax(0.0, 6.0 * (i1 + i3 - i2) / m)),
                               sqrt(fmax(0.0, 6.0 * (i1 + i2 - i3) / m)));
 }

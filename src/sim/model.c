@@ -53,8 +53,12 @@ static void initial_state(nt_model *m)
         y[l->damper + 2] = w.z;
     }
     if (m->has_orbit) {
-        y[l->r] = r.x; y[l->r + 1] = r.y; y[l->r + 2] = r.z;
-        y[l->v] = v.x; y[l->v + 1] = v.y; y[l->v + 2] = v.z;
+        y[l->r] = r.x;
+        y[l->r + 1] = r.y;
+        y[l->r + 2] = r.z;
+        y[l->v] = v.x;
+        y[l->v + 1] = v.y;
+        y[l->v + 2] = v.z;
     }
     if (p->initial.omega_steady && m->control) {
         nt_linear_response_steady(m, y);
@@ -136,7 +140,8 @@ nt_integrator_def nt_model_integrator(const nt_model *m)
 {
     if (!m)
         return (nt_integrator_def){ 0 };
-    return (nt_integrator_def){ .method = m->ode.method, .rtol = m->ode.rtol, .atol = m->ode.atol, .step = m->ode.step };
+    return (
+        nt_integrator_def){ .method = m->ode.method, .rtol = m->ode.rtol, .atol = m->ode.atol, .step = m->ode.step };
 }
 
 void nt_model_initial_sample(const nt_model *m, nt_sample *dest)

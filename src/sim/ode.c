@@ -28,17 +28,24 @@ nt_ode *nt_ode_create(int n, nt_ode_fn f, void *ctx)
         return NULL;
     }
     double *p = o->block;
-    o->y = p; p += n;
-    o->y_old = p; p += n;
-    o->y_new = p; p += n;
-    o->f = p; p += n;
-    o->f_old = p; p += n;
-    o->f_new = p; p += n;
+    o->y = p;
+    p += n;
+    o->y_old = p;
+    p += n;
+    o->y_new = p;
+    p += n;
+    o->f = p;
+    p += n;
+    o->f_old = p;
+    p += n;
+    o->f_new = p;
+    p += n;
     for (int s = 0; s < NT_ODE_STAGES; s++) {
         o->k[s] = p;
         p += n;
     }
-    o->tmp = p; p += n;
+    o->tmp = p;
+    p += n;
     for (int d = 0; d < NT_ODE_DENSE; d++) {
         o->dense[d] = p;
         p += n;
@@ -249,9 +256,27 @@ void nt_ode_dense(nt_ode *o, double t, double *y)
     }
 }
 
-double nt_ode_t(const nt_ode *o) { return o->t; }
-double nt_ode_t_old(const nt_ode *o) { return o->t_old; }
-const double *nt_ode_y(const nt_ode *o) { return o->y; }
-long nt_ode_steps(const nt_ode *o) { return o->steps; }
-long nt_ode_rejected(const nt_ode *o) { return o->rejected; }
-long nt_ode_evals(const nt_ode *o) { return o->evals; }
+double nt_ode_t(const nt_ode *o)
+{
+    return o->t;
+}
+double nt_ode_t_old(const nt_ode *o)
+{
+    return o->t_old;
+}
+const double *nt_ode_y(const nt_ode *o)
+{
+    return o->y;
+}
+long nt_ode_steps(const nt_ode *o)
+{
+    return o->steps;
+}
+long nt_ode_rejected(const nt_ode *o)
+{
+    return o->rejected;
+}
+long nt_ode_evals(const nt_ode *o)
+{
+    return o->evals;
+}

@@ -20,10 +20,10 @@ typedef struct nt_ode nt_ode;
 
 typedef struct nt_ode_def {
     nt_method method;
-    double rtol;       /* relative tolerance (adaptive methods) */
-    double atol;       /* absolute tolerance (adaptive methods) */
-    double step;       /* s: the step of RK4 (> 0), the max step of adaptive ones (0 = none) */
-    bool fixed;        /* adaptive methods: take `step` every time, no error control (order tests) */
+    double rtol; /* relative tolerance (adaptive methods) */
+    double atol; /* absolute tolerance (adaptive methods) */
+    double step; /* s: the step of RK4 (> 0), the max step of adaptive ones (0 = none) */
+    bool fixed;  /* adaptive methods: take `step` every time, no error control (order tests) */
 } nt_ode_def;
 
 nt_ode *nt_ode_create(int n, nt_ode_fn f, void *ctx);

@@ -12,19 +12,19 @@ struct nt_ode {
     nt_ode_fn rhs;
     void *ctx;
     nt_ode_def def;
-    double t, t_old;   /* s: the last accepted step is [t_old, t] */
-    double h_next;     /* s: proposed next step (adaptive) */
-    double facold;     /* previous error norm, for the PI controller */
+    double t, t_old; /* s: the last accepted step is [t_old, t] */
+    double h_next;   /* s: proposed next step (adaptive) */
+    double facold;   /* previous error norm, for the PI controller */
     bool rejected_last;
-    double *y, *y_old, *y_new;  /* state at t, t_old, and the step being tried */
-    double *f, *f_old, *f_new;  /* derivatives at t, t_old, and the trial point */
-    double *k[NT_ODE_STAGES];   /* stage derivatives 1..15 (0 is f_old / f at the start) */
+    double *y, *y_old, *y_new; /* state at t, t_old, and the step being tried */
+    double *f, *f_old, *f_new; /* derivatives at t, t_old, and the trial point */
+    double *k[NT_ODE_STAGES];  /* stage derivatives 1..15 (0 is f_old / f at the start) */
     double *tmp;
     double *dense[NT_ODE_DENSE];
-    int dense_terms;            /* 3 (RK4 Hermite), 4 (DOPRI5), 7 (DOP853) */
+    int dense_terms; /* 3 (RK4 Hermite), 4 (DOPRI5), 7 (DOP853) */
     bool dense_ready;
     long steps, rejected, evals;
-    double *block;              /* the one allocation behind every array above */
+    double *block; /* the one allocation behind every array above */
 };
 
 static inline void nt_ode_eval(nt_ode *o, double t, const double *y, double *dydt)

@@ -4,14 +4,12 @@
 
 nt_body_def nt_body_def_default(void)
 {
-    return (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 1.0, 1.0, 1.0 }, .radius = 0.5, .length = 1.0,
-                          .mass = 1.0 };
+    return (nt_body_def){ .shape = NT_SHAPE_BOX, .size = { 1.0, 1.0, 1.0 }, .radius = 0.5, .length = 1.0, .mass = 1.0 };
 }
 
 nt_wheel_def nt_wheel_def_default(void)
 {
-    return (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4,
-                           .transverse_inertia = 1.0e-4 };
+    return (nt_wheel_def){ .axis = { 0, 0, 1 }, .mass = 0.119, .axial_inertia = 1.67e-4, .transverse_inertia = 1.0e-4 };
 }
 
 nt_initial_def nt_initial_def_default(void)

@@ -27,8 +27,14 @@ void nt_trajectory_sample_at(const nt_trajectory *traj, double t, nt_sample *des
     double f = u - k;
     int i = (int)k;
     /* Frame times are usually sample times up to rounding: take the sample itself. */
-    if (f < 1e-9) { *dest = traj->samples[i]; return; }
-    if (f > 1.0 - 1e-9) { *dest = traj->samples[i + 1]; return; }
+    if (f < 1e-9) {
+        *dest = traj->samples[i];
+        return;
+    }
+    if (f > 1.0 - 1e-9) {
+        *dest = traj->samples[i + 1];
+        return;
+    }
     const nt_sample *a = &traj->samples[i], *b = &traj->samples[i + 1];
     *dest = *a;
     dest->t = t;

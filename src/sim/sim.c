@@ -14,10 +14,10 @@
 struct nt_sim {
     const nt_model *model;
     nt_ode *ode;
-    double t_last;           /* s, the last time asked for */
-    double y[NT_STATE_MAX];  /* scratch: the state at the asked time */
-    long window_steps;       /* accepted steps at the start of the current window */
-    double window_t;         /* s, simulated time at the start of the current window */
+    double t_last;          /* s, the last time asked for */
+    double y[NT_STATE_MAX]; /* scratch: the state at the asked time */
+    long window_steps;      /* accepted steps at the start of the current window */
+    double window_t;        /* s, simulated time at the start of the current window */
 };
 
 /* The cancel callback and its argument, set and read as a pair under one lock (any thread may
@@ -132,7 +132,8 @@ nt_sim_stats nt_sim_get_stats(const nt_sim *s)
 {
     if (!s)
         return (nt_sim_stats){ 0 };
-    return (nt_sim_stats){ .steps = nt_ode_steps(s->ode), .rejected = nt_ode_rejected(s->ode),
+    return (nt_sim_stats){ .steps = nt_ode_steps(s->ode),
+                           .rejected = nt_ode_rejected(s->ode),
                            .rhs_evals = nt_ode_evals(s->ode) };
 }
 

@@ -10,14 +10,21 @@
 #include "nutate/physics.h"
 #include "nutate/sim.h"
 
-static bool positive(double v) { return isfinite(v) && v > 0.0; }
-static bool nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+static bool positive(double v)
+{
+    return isfinite(v) && v > 0.0;
+}
+static bool nonnegative(double v)
+{
+    return isfinite(v) && v >= 0.0;
+}
 
 /* NT_ERR_INPUT with "key: why". */
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
-static nt_result fail(nt_error *err, const char *key, const char *fmt, ...)
+static nt_result
+fail(nt_error *err, const char *key, const char *fmt, ...)
 {
     char why[512];
     va_list ap;
@@ -27,9 +34,18 @@ static nt_result fail(nt_error *err, const char *key, const char *fmt, ...)
     return nt_error_set(err, NT_ERR_INPUT, "%s: %s", key, why);
 }
 
-static bool finite3(nt_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
-static bool in_size(double v) { return positive(v) && v <= NT_MAX_SIZE; }
-static bool in_inertia(double v) { return positive(v) && v <= NT_MAX_INERTIA; }
+static bool finite3(nt_vec3 v)
+{
+    return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
+}
+static bool in_size(double v)
+{
+    return positive(v) && v <= NT_MAX_SIZE;
+}
+static bool in_inertia(double v)
+{
+    return positive(v) && v <= NT_MAX_INERTIA;
+}
 
 /* A relaxation rate (1/s) that needs more than the work bound's steps over the duration: an
  * explicit method is stable only for steps below a few time constants. */
@@ -42,30 +58,25 @@ static nt_result validate_body(const nt_physics_def *p, nt_error *err)
 {
     const nt_body_def *b = &p->body;
     if (!positive(b->mass) || b->mass > NT_MAX_MASS)
-        return fail(err, "body.mass",
-                                "must be a positive mass up to %g kg (got %g)", NT_MAX_MASS, b->mass);
+        return fail(err, "body.mass", "must be a positive mass up to %g kg (got %g)", NT_MAX_MASS, b->mass);
     switch (b->shape) {
     case NT_SHAPE_BOX:
         if (!in_size(b->size.x) || !in_size(b->size.y) || !in_size(b->size.z))
-            return fail(err, "body.size",
-                                    "every side must be positive, up to %g m (got %g %g %g)", NT_MAX_SIZE,
-                                    b->size.x, b->size.y, b->size.z);
+            return fail(err, "body.size", "every side must be positive, up to %g m (got %g %g %g)", NT_MAX_SIZE,
+                        b->size.x, b->size.y, b->size.z);
         break;
     case NT_SHAPE_CYLINDER:
     case NT_SHAPE_SHELL:
         if (!in_size(b->length))
-            return fail(err, "body.length",
-                                    "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->length);
+            return fail(err, "body.length", "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->length);
         /* fall through */
     case NT_SHAPE_SPHERE:
         if (!in_size(b->radius))
-            return fail(err, "body.radius",
-                                    "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->radius);
+            return fail(err, "body.radius", "must be positive, up to %g m (got %g)", NT_MAX_SIZE, b->radius);
         break;
     case NT_SHAPE_AUTO:
         if (!b->has_inertia)
-            return fail(err, "body.shape",
-                                    "give a shape (box, cylinder, shell, sphere) or an inertia");
+            return fail(err, "body.shape", "give a shape (box, cylinder, shell, sphere) or an inertia");
         break;
     }
     if (b->has_inertia) {
@@ -73,8 +84,7 @@ static nt_result validate_body(const nt_physics_def *p, nt_error *err)
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 if (!isfinite(b->inertia.m[i][j]) || fabs(b->inertia.m[i][j]) > NT_MAX_INERTIA)
-                    return fail(err, "body.inertia",
-                                            "every entry must be finite, up to %g kg m^2", NT_MAX_INERTIA);
+                    return fail(err, "body.inertia", "every entry must be finite, up to %g kg m^2", NT_MAX_INERTIA);
         if (!nt_inertia_check(b->inertia, why, sizeof why))
             return fail(err, "body.inertia", "a body that cannot exist: %s", why);
     }
@@ -109,40 +119,33 @@ static nt_result validate_wheels(const nt_physics_def *p, nt_error *err)
         if (!nonnegative(w->mass) || w->mass > NT_MAX_MASS)
             return fail(err, WKEY("mass"), "must be >= 0 kg, up to %g (got %g)", NT_MAX_MASS, w->mass);
         if (!in_inertia(w->axial_inertia))
-            return fail(err, WKEY("axial_inertia"),
-                                    "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
-                                    w->axial_inertia);
+            return fail(err, WKEY("axial_inertia"), "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
+                        w->axial_inertia);
         if (!in_inertia(w->transverse_inertia))
-            return fail(err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)",
-                                    NT_MAX_INERTIA, w->transverse_inertia);
+            return fail(err, WKEY("transverse_inertia"), "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
+                        w->transverse_inertia);
         /* A rotor's principal moments obey the triangle inequality too: axial <= 2 transverse
          * (equality for a flat disc). */
         if (w->axial_inertia > 2.0 * w->transverse_inertia * (1.0 + 1e-9))
-            return fail(err, WKEY("axial_inertia"),
-                                    "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2", w->axial_inertia,
-                                    w->transverse_inertia);
+            return fail(err, WKEY("axial_inertia"), "a wheel that cannot exist: axial %g > 2 x transverse %g kg m^2",
+                        w->axial_inertia, w->transverse_inertia);
         if (!isfinite(w->speed) || fabs(w->speed) > 1.0e5)
             return fail(err, WKEY("speed_rpm"), "must be finite, below about 1e5 rad/s (1e6 rpm)");
         if (!nonnegative(w->max_speed) || w->max_speed > 1.0e5)
-            return fail(err, WKEY("max_speed_rpm"),
-                                    "must be >= 0, below about 1e5 rad/s (1e6 rpm; 0: no rated speed)");
+            return fail(err, WKEY("max_speed_rpm"), "must be >= 0, below about 1e5 rad/s (1e6 rpm; 0: no rated speed)");
         if (w->max_speed > 0.0 && !(fabs(w->speed) < w->max_speed))
-            return fail(err, WKEY("max_speed_rpm"),
-                                    "%g rpm: the wheel starts at %g rpm, at or above it",
-                                    w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
+            return fail(err, WKEY("max_speed_rpm"), "%g rpm: the wheel starts at %g rpm, at or above it",
+                        w->max_speed / (2.0 * NT_PI / 60.0), w->speed / (2.0 * NT_PI / 60.0));
         if (!nonnegative(w->static_imbalance))
-            return fail(err, WKEY("static_imbalance"),
-                                    "must be >= 0 kg m (got %g)", w->static_imbalance);
+            return fail(err, WKEY("static_imbalance"), "must be >= 0 kg m (got %g)", w->static_imbalance);
         if (w->mass > 0.0 && w->static_imbalance / w->mass > 0.1)
             return fail(err, WKEY("static_imbalance"), "CM offset %g m is larger than a wheel",
-                                    w->static_imbalance / w->mass);
+                        w->static_imbalance / w->mass);
         if (!nonnegative(w->dynamic_imbalance))
-            return fail(err, WKEY("dynamic_imbalance"),
-                                    "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
+            return fail(err, WKEY("dynamic_imbalance"), "must be >= 0 kg m^2 (got %g)", w->dynamic_imbalance);
         if (w->dynamic_imbalance > 0.5 * w->axial_inertia)
-            return fail(err, WKEY("dynamic_imbalance"),
-                                    "%g kg m^2 is not small against the axial inertia %g",
-                                    w->dynamic_imbalance, w->axial_inertia);
+            return fail(err, WKEY("dynamic_imbalance"), "%g kg m^2 is not small against the axial inertia %g",
+                        w->dynamic_imbalance, w->axial_inertia);
         if (!isfinite(w->phase))
             return fail(err, WKEY("phase_deg"), "must be finite");
         if (!nonnegative(w->friction))
@@ -151,9 +154,9 @@ static nt_result validate_wheels(const nt_physics_def *p, nt_error *err)
          * integrator needs a few steps per time constant. */
         if (too_stiff(p, w->friction / w->axial_inertia))
             return fail(err, WKEY("friction"),
-                                    "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
-                                    "(more than %.0e steps)",
-                                    w->friction / w->axial_inertia, p->duration, (double)NT_SIM_MAX_STEPS);
+                        "friction / axial_inertia = %g /s: a time constant too short to integrate over %g s "
+                        "(more than %.0e steps)",
+                        w->friction / w->axial_inertia, p->duration, (double)NT_SIM_MAX_STEPS);
         if (!isfinite(w->motor_torque) || fabs(w->motor_torque) > 1.0e6)
             return fail(err, WKEY("motor_torque"), "must be finite, up to 1e6 N m in size");
 #undef WKEY
@@ -178,21 +181,20 @@ static nt_result validate_wheel_imbalance(const nt_physics_def *p, nt_error *err
             char why[256];
             if (!nt_inertia_check(j, why, sizeof why)) {
                 snprintf(key, sizeof key, "wheel.%d.dynamic_imbalance", i + 1);
-                return fail(err, key,
-                                        "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
-                                        it, d, it, d, ia, why);
+                return fail(err, key, "makes the wheel's inertia [[%g 0 %g] [0 %g 0] [%g 0 %g]] kg m^2 impossible: %s",
+                            it, d, it, d, ia, why);
             }
         }
         if (w->static_imbalance != 0.0) {
             snprintf(key, sizeof key, "wheel.%d.static_imbalance", i + 1);
             if (!(w->mass > 0.0))
-                return fail(err, key,
-                                        "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
+                return fail(err, key, "an offset CM needs a wheel mass > 0 (wheel.%d.mass is %g)", i + 1, w->mass);
             double sigma = w->static_imbalance / w->mass, radius = sqrt(2.0 * w->axial_inertia / w->mass);
             if (sigma >= radius)
                 return fail(err, key,
-                                        "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
-                                        "the solid disc with its mass and axial inertia)", sigma, radius);
+                            "puts the wheel's CM %g m off its axis, outside the wheel (radius about %g m, "
+                            "the solid disc with its mass and axial inertia)",
+                            sigma, radius);
         }
     }
     return NT_OK;
@@ -203,9 +205,8 @@ static nt_result validate_models(const nt_physics_def *p, nt_error *err)
     if (p->damper.enabled) {
         const nt_damper_def *d = &p->damper;
         if (!in_inertia(d->inertia))
-            return fail(err, "damper.inertia",
-                                    "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
-                                    d->inertia);
+            return fail(err, "damper.inertia", "must be positive, up to %g kg m^2 (got %g)", NT_MAX_INERTIA,
+                        d->inertia);
         if (!nonnegative(d->damping))
             return fail(err, "damper.damping", "must be >= 0 N m s (got %g)", d->damping);
         /* The sphere's slip decays at damping / inertia (faster still with the hull's share):
@@ -216,18 +217,17 @@ static nt_result validate_models(const nt_physics_def *p, nt_error *err)
             nt_system_mass_props(p, &mp);
             bool tiny = d->inertia < 1e-6 * mp.principal_moments.x;
             return fail(err, tiny ? "damper.inertia" : "damper.damping",
-                                    "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
-                                    "%.0e steps): %s",
-                                    rate, p->duration, (double)NT_SIM_MAX_STEPS,
-                                    tiny ? "raise damper.inertia" : "lower damper.damping");
+                        "damping / inertia = %g /s: a time constant too short to integrate over %g s (more than "
+                        "%.0e steps): %s",
+                        rate, p->duration, (double)NT_SIM_MAX_STEPS,
+                        tiny ? "raise damper.inertia" : "lower damper.damping");
         }
     }
     if (p->control.law == NT_CONTROL_LYAPUNOV) {
         if (p->control.target_frame == NT_FRAME_LVLH && !p->orbit.enabled)
             return fail(err, "control.target_frame", "lvlh needs an [orbit] section");
         if (!positive(p->control.k_omega))
-            return fail(err, "control.k_omega",
-                                    "must be positive, N m s (got %g)", p->control.k_omega);
+            return fail(err, "control.k_omega", "must be positive, N m s (got %g)", p->control.k_omega);
         if (!nonnegative(p->control.k_q))
             return fail(err, "control.k_q", "must be >= 0 N m (got %g)", p->control.k_q);
         /* The rate loop closes at about k_omega / the smallest moment. */
@@ -235,12 +235,12 @@ static nt_result validate_models(const nt_physics_def *p, nt_error *err)
         nt_system_mass_props(p, &mp);
         if (too_stiff(p, p->control.k_omega / mp.principal_moments.x))
             return fail(err, "control.k_omega",
-                                    "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
-                                    p->control.k_omega, mp.principal_moments.x / p->control.k_omega, p->duration,
-                                    (double)NT_SIM_MAX_STEPS);
+                        "%g N m s closes the rate loop in %g s: too fast to integrate over %g s (more than %.0e steps)",
+                        p->control.k_omega, mp.principal_moments.x / p->control.k_omega, p->duration,
+                        (double)NT_SIM_MAX_STEPS);
         if (too_stiff(p, sqrt(p->control.k_q / mp.principal_moments.x)))
-            return fail(err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s",
-                                    p->control.k_q, p->duration);
+            return fail(err, "control.k_q", "%g N m: an attitude loop too fast to integrate over %g s", p->control.k_q,
+                        p->duration);
         /* The wheels must be able to make a torque about every axis. */
         nt_mat3 gram = nt_mat3_zero();
         for (int i = 0; i < p->wheel_count; i++) {
@@ -248,9 +248,8 @@ static nt_result validate_models(const nt_physics_def *p, nt_error *err)
             gram = nt_mat3_add(gram, nt_mat3_outer(e, e));
         }
         if (p->wheel_count < 3 || fabs(nt_mat3_det(gram)) < 1e-6)
-            return fail(err, "control.law",
-                                    "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
-                                    p->wheel_count, p->wheel_count == 1 ? "" : "s");
+            return fail(err, "control.law", "lyapunov needs wheels whose axes span all three directions (%d wheel%s)",
+                        p->wheel_count, p->wheel_count == 1 ? "" : "s");
     }
     if (p->orbit.enabled) {
         const nt_orbit_def *o = &p->orbit;
@@ -260,8 +259,7 @@ static nt_result validate_models(const nt_physics_def *p, nt_error *err)
         if (!positive(o->mu))
             return fail(err, "orbit.mu", "must be positive, m^3/s^2 (got %g)", o->mu);
         if (!(o->eccentricity >= 0.0 && o->eccentricity < 1.0))
-            return fail(err, "orbit.eccentricity",
-                                    "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
+            return fail(err, "orbit.eccentricity", "must be in [0, 1): closed orbits only (got %g)", o->eccentricity);
         if (!isfinite(o->inclination))
             return fail(err, "orbit.inclination_deg", "must be finite");
     }
@@ -277,15 +275,13 @@ static nt_result validate_integrator(const nt_physics_def *p, nt_error *err)
         if (!(in->rtol > 0.0 && in->rtol < 1.0))
             return fail(err, "integrator.rtol", "must be in (0, 1) (got %g)", in->rtol);
         if (in->rtol < 1e-15)
-            return fail(err, "integrator.rtol", "%g is below double precision (use >= 1e-15)",
-                                    in->rtol);
+            return fail(err, "integrator.rtol", "%g is below double precision (use >= 1e-15)", in->rtol);
     }
     if (in->atol != 0.0) {
         if (!positive(in->atol))
             return fail(err, "integrator.atol", "must be positive (got %g)", in->atol);
         if (!(in->atol >= 1e-30))
-            return fail(err, "integrator.atol", "%g is below any state's scale (use >= 1e-30)",
-                                    in->atol);
+            return fail(err, "integrator.atol", "%g is below any state's scale (use >= 1e-30)", in->atol);
     }
     if (in->method != NT_METHOD_RK4 && in->method != NT_METHOD_DOPRI5 && in->method != NT_METHOD_DOP853)
         return fail(err, "integrator.method", "unknown method %d", (int)in->method);
@@ -295,17 +291,15 @@ static nt_result validate_integrator(const nt_physics_def *p, nt_error *err)
         return fail(err, "integrator.step", "rk4 needs a positive fixed step, s");
     /* rk4's step, or an adaptive method's largest: the run takes at least duration / step steps. */
     if (in->step > 0.0 && !(p->duration / in->step <= (double)NT_SIM_MAX_STEPS))
-        return fail(err, "integrator.step",
-                                "%g s makes %.3g steps over %g s, more than the limit of %.0e",
-                                in->step, p->duration / in->step, p->duration, (double)NT_SIM_MAX_STEPS);
+        return fail(err, "integrator.step", "%g s makes %.3g steps over %g s, more than the limit of %.0e", in->step,
+                    p->duration / in->step, p->duration, (double)NT_SIM_MAX_STEPS);
     return NT_OK;
 }
 
 /* What the model inverts (src/sim/gyrostat.c): the system's inertia without the damper
  * sphere's and without the wheels' axial moments. It must be positive definite with a finite
  * inverse, else the model cannot be built. */
-static nt_result validate_effective_inertia(const nt_physics_def *p,
-                                            const nt_mass_props *mp, nt_error *err)
+static nt_result validate_effective_inertia(const nt_physics_def *p, const nt_mass_props *mp, nt_error *err)
 {
     nt_mat3 j = mp->inertia;
     if (p->damper.enabled)
@@ -343,12 +337,12 @@ static nt_result validate_effective_inertia(const nt_physics_def *p,
     if (!key)
         key = p->body.has_inertia ? "body.inertia" : "body.mass";
     return fail(err, key,
-                            "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
-                            "the wheels and the damper must fit inside the hull",
-                            p->damper.enabled && p->wheel_count ? "damper's and the wheels' moments"
-                            : p->damper.enabled                  ? "damper's moment"
-                                                                 : "wheels' axial moments",
-                            mp->principal_moments.x);
+                "the hull's inertia without the %s is not positive definite (smallest system moment %g kg m^2): "
+                "the wheels and the damper must fit inside the hull",
+                p->damper.enabled && p->wheel_count ? "damper's and the wheels' moments"
+                : p->damper.enabled                 ? "damper's moment"
+                                                    : "wheels' axial moments",
+                mp->principal_moments.x);
 }
 
 nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err)
@@ -379,6 +373,6 @@ nt_result nt_physics_validate(const nt_physics_def *p, nt_error *err)
     nt_system_mass_props(p, &mp);
     if (!nt_inertia_check(mp.inertia, why, sizeof why))
         return fail(err, p->body.has_inertia ? "body.inertia" : "body.shape",
-                                "the whole system's inertia is impossible: %s", why);
+                    "the whole system's inertia is impossible: %s", why);
     return validate_effective_inertia(p, &mp, err);
 }

@@ -15,7 +15,10 @@ nt_result nt_analysis_flown_state(const nt_scenario *sc, nt_vec3 *omega, nt_quat
     if (!err)
         err = &scratch;
     if (!sc || !omega || !body_to_lvlh)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_analysis_flown_state: %s is NULL", !sc ? "sc" : !omega ? "omega" : "body_to_lvlh");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_analysis_flown_state: %s is NULL",
+                            !sc      ? "sc"
+                            : !omega ? "omega"
+                                     : "body_to_lvlh");
     *omega = sc->physics.initial.omega;
     *body_to_lvlh = nt_quat_identity();
     if (!sc->physics.orbit.enabled && !sc->physics.initial.omega_steady && !sc->physics.initial.attitude_target)
@@ -157,9 +160,12 @@ static void jitter_text(FILE *out, const nt_physics_def *p, const nt_jitter_esti
         fprintf(out, "\nImbalance jitter (closed form, steady state, linearised about the hull at rest%s)\n",
                 je->controlled ? " at the target, under the controller" : ", no control");
     else
-        fprintf(out, "\nImbalance jitter (linear response: the model's closed loop linearised about the hull %s, "
+        fprintf(out,
+                "\nImbalance jitter (linear response: the model's closed loop linearised about the hull %s, "
                 "forced at each wheel's rate)\n",
-                je->lvlh ? "held at the target in LVLH" : je->controlled ? "held at the target" : "at rest, no control");
+                je->lvlh         ? "held at the target in LVLH"
+                : je->controlled ? "held at the target"
+                                 : "at rest, no control");
     const char *rate_unit = je->lvlh ? "rad/s, body axes, relative to LVLH (sum over wheels: the bound)"
                                      : "rad/s, body axes (sum over wheels: the bound)";
     text_vec(out, "omega amplitude", je->omega_amplitude, rate_unit);
@@ -168,7 +174,8 @@ static void jitter_text(FILE *out, const nt_physics_def *p, const nt_jitter_esti
     for (int k = 0; k < je->wheel_count; k++)
         n += p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0;
     if (n > 1) {
-        text_vec(out, "omega phasor total", je->omega_phasor, "rad/s: the largest over the run at the wheels' speeds and phases");
+        text_vec(out, "omega phasor total", je->omega_phasor,
+                 "rad/s: the largest over the run at the wheels' speeds and phases");
         text_vec(out, "attitude phasor tot.", je->attitude_phasor, "rad, likewise");
     }
     mean_text(out, je);
@@ -345,4 +352,3 @@ void nt_analysis_write_json(nt_json *j, const nt_analysis *a)
     }
     nt_json_close(j, ']');
 }
-

@@ -33,10 +33,10 @@ nt_export_def nt_export_def_default(void)
 
 typedef struct elem {
     char name[48];
-    int parent;        /* element index; -1: the pane's root */
-    int mesh;          /* doc mesh; -1: none */
-    bool round;        /* round about its z axis: rotations follow the axis (see the top) */
-    double *trs;       /* samples * TRS, local to the parent */
+    int parent;  /* element index; -1: the pane's root */
+    int mesh;    /* doc mesh; -1: none */
+    bool round;  /* round about its z axis: rotations follow the axis (see the top) */
+    double *trs; /* samples * TRS, local to the parent */
     bool *present;
 } elem;
 
@@ -59,9 +59,9 @@ typedef struct builder {
     int channel_count, channel_cap;
     nt_gltf_camera cameras[NT_STUDY_MAX_PANES];
     nt_gltf_scene scenes[NT_STUDY_MAX_PANES];
-    char *strings[4 * NT_STUDY_MAX_PANES + 4];  /* extras texts */
+    char *strings[4 * NT_STUDY_MAX_PANES + 4]; /* extras texts */
     int string_count;
-    float *lines[2 * NT_STUDY_MAX_PANES + NT_STUDY_MAX_PANES];  /* trace and grid positions */
+    float *lines[2 * NT_STUDY_MAX_PANES + NT_STUDY_MAX_PANES]; /* trace and grid positions */
     int line_count;
     nt_export_report report;
     double tol;
@@ -131,9 +131,13 @@ static int mesh_for(builder *b, int kind, nt_pattern pattern, nt_color color, bo
     m->blend = translucent || color.a < 1.0f;
     m->double_sided = translucent || kind == NT_MESH_TUBE || kind == NT_MESH_DISC || kind == NT_MESH_CONE;
     nt_gltf_mesh *g = &b->meshes[i];
-    *g = (nt_gltf_mesh){ .mode = d->mode, .vertex_count = d->vertex_count, .positions = d->positions,
-                         .normals = d->normals, .colors = d->colors, .material = i };
-    snprintf(g->name, sizeof g->name, "mesh.%s", name);  /* not a node's name: players share one pool */
+    *g = (nt_gltf_mesh){ .mode = d->mode,
+                         .vertex_count = d->vertex_count,
+                         .positions = d->positions,
+                         .normals = d->normals,
+                         .colors = d->colors,
+                         .material = i };
+    snprintf(g->name, sizeof g->name, "mesh.%s", name); /* not a node's name: players share one pool */
     return i;
 }
 
@@ -155,7 +159,7 @@ static int line_mesh(builder *b, const char *name, nt_gltf_mode mode, float *pos
     }
     b->lines[b->line_count++] = positions;
     int i = b->mesh_count++;
-    b->mesh_keys[i] = (mesh_key){ -1, NT_PATTERN_NONE, color, true };  /* never shared */
+    b->mesh_keys[i] = (mesh_key){ -1, NT_PATTERN_NONE, color, true }; /* never shared */
     b->mesh_data[i] = (nt_export_mesh){ 0 };
     b->materials[i] = (nt_gltf_material){ .roughness = 1.0f, .blend = color.a < 1.0f, .double_sided = true };
     snprintf(b->materials[i].name, sizeof b->materials[i].name, "%s", name);
@@ -260,13 +264,14 @@ static void elem_set(pane_build *p, int e, int k, nt_vec3 t, nt_quat r, nt_vec3 
 
 static bool rides_hull(const char *name)
 {
-    return strncmp(name, "hull", 4) == 0 || strncmp(name, "wheel", 5) == 0 || strncmp(name, "axis.", 5) == 0
-           || strcmp(name, "ellipsoid") == 0 || strcmp(name, "cone.body") == 0;
+    return strncmp(name, "hull", 4) == 0 || strncmp(name, "wheel", 5) == 0 || strncmp(name, "axis.", 5) == 0 ||
+           strcmp(name, "ellipsoid") == 0 || strcmp(name, "cone.body") == 0;
 }
 
 static bool round_mesh(const nt_scene_mesh *m)
 {
-    return m->pattern == NT_PATTERN_NONE && m->kind != NT_MESH_BOX && fabs(m->scale.x - m->scale.y) <= 1e-12 * fabs(m->scale.x);
+    return m->pattern == NT_PATTERN_NONE && m->kind != NT_MESH_BOX &&
+           fabs(m->scale.x - m->scale.y) <= 1e-12 * fabs(m->scale.x);
 }
 
 typedef struct pane_ctx {
@@ -275,10 +280,10 @@ typedef struct pane_ctx {
     nt_scene_layout layout;
     builder *b;
     pane_build pb;
-    float *trace[2];   /* omega's tip, the spin axis's tip: 3 floats a sample */
+    float *trace[2]; /* omega's tip, the spin axis's tip: 3 floats a sample */
     int trace_n[2];
     nt_color trace_color[2];
-    int stride;        /* samples a row of the page's table and a trace point stand for */
+    int stride; /* samples a row of the page's table and a trace point stand for */
 } pane_ctx;
 
 static nt_result record_arrow(pane_ctx *c, const nt_scene_arrow *a, nt_quat pose, int k, nt_error *err)
@@ -312,8 +317,8 @@ static nt_result record_arrow(pane_ctx *c, const nt_scene_arrow *a, nt_quat pose
            hr = NT_SCENE_ARROW_HEAD_WIDTH * a->radius;
     elem_set(p, g, k, o, nt_quat_z_to(nt_vec3_scale(d, 1.0 / len)), (nt_vec3){ 1, 1, 1 });
     nt_quat id = nt_quat_identity();
-    elem_set(p, sh, k, (nt_vec3){ 0, 0, 0.5 * fmax(shaft, 0.0) },
-             id, shaft > 0.0 ? (nt_vec3){ r, r, shaft } : (nt_vec3){ 0, 0, 0 });
+    elem_set(p, sh, k, (nt_vec3){ 0, 0, 0.5 * fmax(shaft, 0.0) }, id,
+             shaft > 0.0 ? (nt_vec3){ r, r, shaft } : (nt_vec3){ 0, 0, 0 });
     elem_set(p, hd, k, (nt_vec3){ 0, 0, fmax(shaft, 0.0) }, id, (nt_vec3){ hr, hr, hl });
     return NT_OK;
 }
@@ -322,8 +327,8 @@ static nt_result record_sample(pane_ctx *c, const nt_scene *s, int k, nt_error *
 {
     pane_build *p = &c->pb;
     builder *b = c->b;
-    nt_quat pose = nt_quat_normalize(nt_quat_mul(nt_quat_conj(s->display_q),
-                                                 nt_scene_drawn_attitude(&c->layout, s->sample.q)));
+    nt_quat pose = nt_quat_normalize(
+        nt_quat_mul(nt_quat_conj(s->display_q), nt_scene_drawn_attitude(&c->layout, s->sample.q)));
     elem_set(p, 0, k, nt_vec3_zero(), pose, (nt_vec3){ 1, 1, 1 });
     for (int i = 0; i < s->mesh_count; i++) {
         const nt_scene_mesh *m = &s->meshes[i];
@@ -344,7 +349,7 @@ static nt_result record_sample(pane_ctx *c, const nt_scene *s, int k, nt_error *
             r = nt_quat_normalize(nt_quat_mul(nt_quat_conj(pose), r));
         }
         elem_set(p, e, k, t, r, m->scale);
-        if (m->kind == NT_MESH_CONE) {  /* its rim: the unit circle at z = 1, in the cone's scale */
+        if (m->kind == NT_MESH_CONE) { /* its rim: the unit circle at z = 1, in the cone's scale */
             char nm[48];
             snprintf(nm, sizeof nm, "%s.rim", name);
             nt_color rc = m->color;
@@ -362,7 +367,7 @@ static nt_result record_sample(pane_ctx *c, const nt_scene *s, int k, nt_error *
             if (r != NT_OK)
                 return r;
         }
-    bool row = k % c->stride == 0 || k == p->samples - 1;  /* a row of the page's table */
+    bool row = k % c->stride == 0 || k == p->samples - 1; /* a row of the page's table */
     for (int j = 0; j < 2 && j < s->trace_count && row; j++)
         if (s->traces[j].count > 0 && c->trace[j]) {
             nt_vec3 v = s->traces[j].points[s->traces[j].count - 1];
@@ -502,8 +507,13 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
     nt_gltf_scene *scene = &b->scenes[pane];
     snprintf(scene->name, sizeof scene->name, "%s", name);
     scene->extras = extras;
-    nt_gltf_node root = { .parent = -1, .scene = pane, .mesh = -1, .camera = -1, .rotation = { 0, 0, 0, 1 },
-                          .scale = { 1, 1, 1 }, .extras = extras };
+    nt_gltf_node root = { .parent = -1,
+                          .scene = pane,
+                          .mesh = -1,
+                          .camera = -1,
+                          .rotation = { 0, 0, 0, 1 },
+                          .scale = { 1, 1, 1 },
+                          .extras = extras };
     if (c->b->report.panes > 1)
         snprintf(root.name, sizeof root.name, "pane.%d", pane + 1);
     else
@@ -517,8 +527,12 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
     nt_vec3 xc = nt_vec3_normalize(nt_vec3_cross(cam->up, zc)), yc = nt_vec3_cross(zc, xc);
     nt_mat3 m = { { { xc.x, yc.x, zc.x }, { xc.y, yc.y, zc.y }, { xc.z, yc.z, zc.z } } };
     nt_quat cq = nt_quat_normalize(nt_quat_from_mat3(m));
-    nt_gltf_node cn = { .parent = root_index, .mesh = -1, .camera = pane, .translation = { cam->eye.x, cam->eye.y, cam->eye.z },
-                        .rotation = { cq.x, cq.y, cq.z, cq.w }, .scale = { 1, 1, 1 } };
+    nt_gltf_node cn = { .parent = root_index,
+                        .mesh = -1,
+                        .camera = pane,
+                        .translation = { cam->eye.x, cam->eye.y, cam->eye.z },
+                        .rotation = { cq.x, cq.y, cq.z, cq.w },
+                        .scale = { 1, 1, 1 } };
     snprintf(cn.name, sizeof cn.name, "camera");
     char *cx = NULL;
     size_t cxn = 0;
@@ -547,7 +561,9 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
         }
         if (gp)
             gm = line_mesh(b, "grid", NT_GLTF_LINES, gp, s0.grid.count & ~1, s0.grid.color);
-        nt_gltf_node gn = { .parent = root_index, .mesh = gm, .camera = -1, .rotation = { 0, 0, 0, 1 }, .scale = { 1, 1, 1 } };
+        nt_gltf_node gn = {
+            .parent = root_index, .mesh = gm, .camera = -1, .rotation = { 0, 0, 0, 1 }, .scale = { 1, 1, 1 }
+        };
         snprintf(gn.name, sizeof gn.name, "grid");
         if (gm < 0 || add_node(b, &gn, &ix) != NT_OK)
             r = oom(err);
@@ -560,8 +576,10 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
         if (c->trace_n[j] < 2)
             continue;
         int tm = line_mesh(b, trace_names[j], NT_GLTF_LINE_STRIP, c->trace[j], c->trace_n[j], c->trace_color[j]);
-        c->trace[j] = NULL;  /* the builder owns it now */
-        nt_gltf_node tn = { .parent = root_index, .mesh = tm, .camera = -1, .rotation = { 0, 0, 0, 1 }, .scale = { 1, 1, 1 } };
+        c->trace[j] = NULL; /* the builder owns it now */
+        nt_gltf_node tn = {
+            .parent = root_index, .mesh = tm, .camera = -1, .rotation = { 0, 0, 0, 1 }, .scale = { 1, 1, 1 }
+        };
         snprintf(tn.name, sizeof tn.name, "%s", trace_names[j]);
         char *tx = NULL;
         size_t tl = 0;
@@ -592,7 +610,8 @@ static nt_result emit_pane(pane_ctx *c, int pane, const char *name, const double
     double rot_tol = 0.9 * b->tol, len_tol = 0.9 * b->tol * c->layout.body_size;
     for (int e = 0; e < p->count && r == NT_OK; e++) {
         const elem *el = &p->elems[e];
-        nt_gltf_node nd = { .parent = el->parent < 0 ? root_index : node_of[el->parent], .mesh = el->mesh,
+        nt_gltf_node nd = { .parent = el->parent < 0 ? root_index : node_of[el->parent],
+                            .mesh = el->mesh,
                             .camera = -1 };
         snprintf(nd.name, sizeof nd.name, "%s", el->name);
         if (add_node(b, &nd, &node_of[e]) != NT_OK) {
@@ -729,7 +748,11 @@ static void write_pane_data(FILE *f, const pane_ctx *c, const char *name)
     fputs(",\"legend\":[", f);
     /* What the pane's nodes hold (pane_ctx's parts are still there). */
     const pane_build *pb = &c->pb;
-    const struct { const char *label; nt_color color; bool on; } legend[] = {
+    const struct {
+        const char *label;
+        nt_color color;
+        bool on;
+    } legend[] = {
         { "h  angular momentum", pal->h, elem_find(pb, "h") >= 0 },
         { "\xcf\x89  angular velocity", pal->omega, elem_find(pb, "omega") >= 0 },
         { "body cone", pal->cone[NT_CONE_BODY], elem_find(pb, "cone.body") >= 0 },
@@ -751,15 +774,15 @@ static void write_pane_data(FILE *f, const pane_ctx *c, const char *name)
     fputs("],\"params\":[", f);
     char buf[128];
     first = true;
-#define PARAM(label, fmt, value)                                                                                  \
-    do {                                                                                                           \
-        snprintf(buf, sizeof buf, fmt, value);                                                                     \
-        fprintf(f, "%s[", first ? "" : ",");                                                                       \
-        nt_json_write_string(f, label);                                                                            \
-        fputc(',', f);                                                                                             \
-        nt_json_write_string(f, buf);                                                                              \
-        fputc(']', f);                                                                                             \
-        first = false;                                                                                             \
+#define PARAM(label, fmt, value)                                                                                       \
+    do {                                                                                                               \
+        snprintf(buf, sizeof buf, fmt, value);                                                                         \
+        fprintf(f, "%s[", first ? "" : ",");                                                                           \
+        nt_json_write_string(f, label);                                                                                \
+        fputc(',', f);                                                                                                 \
+        nt_json_write_string(f, buf);                                                                                  \
+        fputc(']', f);                                                                                                 \
+        first = false;                                                                                                 \
     } while (0)
     PARAM("duration", "%.4g s", c->sc->physics.duration);
     if (l->has_motion) {
@@ -783,8 +806,16 @@ static void write_pane_data(FILE *f, const pane_ctx *c, const char *name)
         for (int k = 0; k < tr->count; k = next_row(k, c->stride, tr->count)) {
             const nt_sample *s = &tr->samples[k];
             nt_vec3 hb = nt_quat_rotate_inv(s->q, s->h);
-            double v[10] = { s->t, s->q.w, s->q.x, s->q.y, s->q.z, s->omega.x, s->omega.y, s->omega.z,
-                             angle_between(hb, l->spin_axis), angle_between(s->omega, l->spin_axis) };
+            double v[10] = { s->t,
+                             s->q.w,
+                             s->q.x,
+                             s->q.y,
+                             s->q.z,
+                             s->omega.x,
+                             s->omega.y,
+                             s->omega.z,
+                             angle_between(hb, l->spin_axis),
+                             angle_between(s->omega, l->spin_axis) };
             fputs(k ? "," : "", f);
             nt_json_write_number(f, v[col], col == 0 ? 12 : 10);
         }
@@ -825,8 +856,8 @@ static bool ends_with(const char *s, const char *tail)
 static nt_result build_pane(pane_ctx *c, const nt_pane *pane, double aspect, double time_scale, double *times,
                             nt_error *err)
 {
-    nt_result r = nt_scene_layout_compute_safe(pane->scenario, pane->model, pane->trajectory, aspect, NULL,
-                                               time_scale, &c->layout, err);
+    nt_result r = nt_scene_layout_compute_safe(pane->scenario, pane->model, pane->trajectory, aspect, NULL, time_scale,
+                                               &c->layout, err);
     if (r != NT_OK)
         return r;
     int n = pane->trajectory->count;
@@ -859,8 +890,10 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
     if (!html && !ends_with(def->path, ".glb") && !ends_with(def->path, ".gltf"))
         return nt_error_set(err, NT_ERR_INPUT, "%s: the output must end in .glb, .gltf or .html", def->path);
     if (html && !nt_html_viewer_available())
-        return nt_error_set(err, NT_ERR_INPUT, "%s: this build has no three.js for the HTML viewer (run `npm ci` "
-                                               "in the source tree, then reconfigure and rebuild)", def->path);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: this build has no three.js for the HTML viewer (run `npm ci` "
+                            "in the source tree, then reconfigure and rebuild)",
+                            def->path);
     int width = def->width, height = def->height;
     nt_result r = nt_frame_size_resolve(&width, &height, err);
     if (r != NT_OK)
@@ -886,12 +919,13 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
         for (int k = 0; k < tr->count; k++)
             w = fmax(w, nt_vec3_norm(tr->samples[k].omega));
         w *= fmax(1.0, panes[p].scenario->view.magnify);
-        if (panes[p].scenario->physics.wheel_count > 0)  /* a mark turns 1.5 turns a video s at most */
+        if (panes[p].scenario->physics.wheel_count > 0) /* a mark turns 1.5 turns a video s at most */
             w += 1.5 * 2.0 * 3.14159265358979323846 / ts;
         wmax = fmax(wmax, w);
     }
     const double MAX_STEP = 0.02; /* rad */
-    int m = (int)fmin(ceil(dt * wmax / MAX_STEP), floor((NT_STUDY_MAX_SAMPLES - 2) / (nt_study_duration(s) / dt + 2.0)));
+    int m = (int)fmin(ceil(dt * wmax / MAX_STEP),
+                      floor((NT_STUDY_MAX_SAMPLES - 2) / (nt_study_duration(s) / dt + 2.0)));
     if (m > 1) {
         r = nt_study_integrate(s, -1.0, dt / m, err);
         if (r != NT_OK)
@@ -917,7 +951,8 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
     }
     for (int p = 0; p < np && r == NT_OK; p++) {
         pane_ctx c = { .sc = panes[p].scenario, .traj = panes[p].trajectory, .b = &b, .stride = m };
-        double *times = malloc(sizeof(double) * (size_t)(panes[p].trajectory->count > 0 ? panes[p].trajectory->count : 1));
+        double *times = malloc(sizeof(double) *
+                               (size_t)(panes[p].trajectory->count > 0 ? panes[p].trajectory->count : 1));
         if (!times)
             r = oom(err);
         int pw = width / np;
@@ -961,10 +996,19 @@ nt_result nt_study_export(nt_study *s, const nt_export_def *def, nt_export_repor
         fclose(af);
     }
     if (r == NT_OK) {
-        nt_gltf_doc doc = { .materials = b.materials, .material_count = b.mesh_count, .meshes = b.meshes,
-                            .mesh_count = b.mesh_count, .cameras = b.cameras, .camera_count = np, .nodes = b.nodes,
-                            .node_count = b.node_count, .scenes = b.scenes, .scene_count = np,
-                            .channels = b.channels, .channel_count = b.channel_count, .animation_name = "run",
+        nt_gltf_doc doc = { .materials = b.materials,
+                            .material_count = b.mesh_count,
+                            .meshes = b.meshes,
+                            .mesh_count = b.mesh_count,
+                            .cameras = b.cameras,
+                            .camera_count = np,
+                            .nodes = b.nodes,
+                            .node_count = b.node_count,
+                            .scenes = b.scenes,
+                            .scene_count = np,
+                            .channels = b.channels,
+                            .channel_count = b.channel_count,
+                            .animation_name = "run",
                             .extras = asset };
         int pane_width = width / np; /* px, whole: each pane's viewport */
         for (int i = 0; i < np; i++)

@@ -10,7 +10,7 @@
 
 float nt_export_linear(float c)
 {
-    return powf(fminf(1.0f, fmaxf(0.0f, c)), 2.2f);  /* the shader's to_linear */
+    return powf(fminf(1.0f, fmaxf(0.0f, c)), 2.2f); /* the shader's to_linear */
 }
 
 /* shaders/mesh_fs.glsl's pattern_color, sRGB, at the unit-mesh point (x, y, z). */

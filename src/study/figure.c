@@ -21,9 +21,9 @@ struct nt_figure {
     char legend_text[NT_FIGURE_MAX_SCENARIOS][NT_TEXT_MAX];
     char title[NT_TEXT_MAX + NT_FIGURE_MAX_SCENARIOS * (NT_NAME_MAX + 4)];
     char subtitle[512];
-    nt_plot_figure_def def;  /* all but the size */
-    double width, height;    /* as given (0: automatic) */
-    double tall;             /* height factor beyond four panels */
+    nt_plot_figure_def def; /* all but the size */
+    double width, height;   /* as given (0: automatic) */
+    double tall;            /* height factor beyond four panels */
 };
 
 nt_figure_def nt_figure_def_default(void)
@@ -64,8 +64,8 @@ nt_result nt_figure_run(const nt_scenario *sc, double rate, nt_plot_data *r, nt_
     nt_model *model = NULL;
     nt_trajectory traj = { 0 };
     nt_result res = NT_OK;
-    if (nt_model_create(&sc->physics, &model, err) != NT_OK || nt_trajectory_compute(model, dt, n, &traj, err) != NT_OK ||
-        nt_plot_data_compute(sc, &traj, r, err) != NT_OK) {
+    if (nt_model_create(&sc->physics, &model, err) != NT_OK ||
+        nt_trajectory_compute(model, dt, n, &traj, err) != NT_OK || nt_plot_data_compute(sc, &traj, r, err) != NT_OK) {
         nt_error_prefix(err, "%s", sc->name);
         res = err->code;
     }
@@ -173,7 +173,8 @@ nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *er
     int nk = panels_of(d, kinds);
     nt_plot_panel_set_build(&fig->set, kinds, nk, fig->runs, n);
     for (int i = 0; i < n && n > 1; i++) {
-        snprintf(fig->legend_text[i], sizeof fig->legend_text[i], "%s", panes[i].title[0] ? panes[i].title : panes[i].name);
+        snprintf(fig->legend_text[i], sizeof fig->legend_text[i], "%s",
+                 panes[i].title[0] ? panes[i].title : panes[i].name);
         fig->legend[i] = (nt_plot_legend_entry){ fig->legend_text[i], nt_plot_palette(i), NT_PLOT_SOLID };
     }
     char joined[512] = "";
@@ -189,11 +190,11 @@ nt_result nt_figure_create(const nt_figure_def *d, nt_figure **out, nt_error *er
         if (nt_scenario_key_given(&panes[i], "view.theme"))
             def.theme = panes[i].view.theme == NT_THEME_DARK ? NT_PLOT_THEME_DARK : NT_PLOT_THEME_LIGHT;
     snprintf(fig->title, sizeof fig->title, "%s",
-             d->title                                  ? d->title
+             d->title                                    ? d->title
              : d->composite_title && *d->composite_title ? d->composite_title
-             : n == 1 && panes[0].title[0]             ? panes[0].title
-             : n == 1                                  ? panes[0].name
-                                                       : joined);
+             : n == 1 && panes[0].title[0]               ? panes[0].title
+             : n == 1                                    ? panes[0].name
+                                                         : joined);
     def.title = fig->title;
     def.subtitle = fig->subtitle;
     def.panels = fig->set.panels;

@@ -25,8 +25,8 @@ static bool whole(const char **s, char stop, long *dest)
     return true;
 }
 
-nt_result nt_study_frame_range(long frames, const char *frames_spec, const char *chunk_spec, long *first,
-                               long *last, nt_error *err)
+nt_result nt_study_frame_range(long frames, const char *frames_spec, const char *chunk_spec, long *first, long *last,
+                               nt_error *err)
 {
     if (!first || !last)
         return nt_error_set(err, NT_ERR_INPUT, "nt_study_frame_range: NULL out-pointer");

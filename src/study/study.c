@@ -106,21 +106,24 @@ static nt_result apply_overrides(const nt_study_def *def, nt_scenario *sc, nt_er
     /* A controlled craft started off its steady state spends the transient getting there. */
     double tr = nt_control_transient(&sc->physics);
     if (r == NT_OK && tr > sc->physics.duration && !sc->physics.initial.omega_steady)
-        nt_log(NT_LOG_WARN,
-               "%s: the controller's transient (time constant %.3g s) is longer than the duration (%.3g s): the run "
-               "shows mostly the settling; initial.omega = steady with initial.attitude = target starts on the steady state",
-               sc->record.file[0] ? sc->record.file : sc->name, tr, sc->physics.duration);
+        nt_log(
+            NT_LOG_WARN,
+            "%s: the controller's transient (time constant %.3g s) is longer than the duration (%.3g s): the run "
+            "shows mostly the settling; initial.omega = steady with initial.attitude = target starts on the steady state",
+            sc->record.file[0] ? sc->record.file : sc->name, tr, sc->physics.duration);
     return r;
 }
 
-nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_path, nt_scenario *dest,
-                                 nt_error *err)
+nt_result nt_study_load_scenario(const nt_study_def *def, const char *name_or_path, nt_scenario *dest, nt_error *err)
 {
     nt_error scratch = { 0 }; /* err may be NULL: a message for this function to read back */
     if (!err)
         err = &scratch;
     if (!def || !name_or_path || !dest)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_scenario: %s is NULL", !def ? "def" : !name_or_path ? "name_or_path" : "dest");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_scenario: %s is NULL",
+                            !def            ? "def"
+                            : !name_or_path ? "name_or_path"
+                                            : "dest");
     if (nt_scenario_load(dest, name_or_path, err) != NT_OK)
         return err->code;
     return apply_overrides(def, dest, err);
@@ -146,7 +149,10 @@ nt_result nt_study_load_panes(const nt_study_def *def, nt_scenario **panes, int 
                               size_t title_size, nt_error *err)
 {
     if (!def || !panes || !pane_count)
-        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_panes: %s is NULL", !def ? "def" : !panes ? "panes" : "pane_count");
+        return nt_error_set(err, NT_ERR_INPUT, "nt_study_load_panes: %s is NULL",
+                            !def     ? "def"
+                            : !panes ? "panes"
+                                     : "pane_count");
     *pane_count = 0;
     *panes = NULL;
     if (title && title_size)
@@ -261,8 +267,7 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
     double count_d = ceil(t_end / dt) + 2;
     if (!(count_d <= 20000000.0))
         return nt_error_set(err, NT_ERR_INPUT,
-                            "%.3g trajectory samples: too many (lower the duration or raise view.time_scale)",
-                            count_d);
+                            "%.3g trajectory samples: too many (lower the duration or raise view.time_scale)", count_d);
     int count = (int)count_d;
     for (int i = 0; i < s->pane_count; i++) {
         /* A second call (export refines its samples) replaces the first call's run. */
@@ -274,7 +279,9 @@ nt_result nt_study_integrate(nt_study *s, double t_end, double dt, nt_error *err
             nt_error_prefix(err, "%s", s->scenarios[i].record.file);
             return err->code;
         }
-        s->panes[i] = (nt_pane){ .scenario = &s->scenarios[i], .model = s->models[i], .trajectory = &s->trajectories[i] };
+        s->panes[i] = (nt_pane){ .scenario = &s->scenarios[i],
+                                 .model = s->models[i],
+                                 .trajectory = &s->trajectories[i] };
     }
     return NT_OK;
 }
@@ -291,15 +298,30 @@ void nt_study_destroy(nt_study *s)
     free(s);
 }
 
-int nt_study_pane_count(const nt_study *s) { return s ? s->pane_count : 0; }
-const nt_pane *nt_study_panes(const nt_study *s) { return s ? s->panes : NULL; }
+int nt_study_pane_count(const nt_study *s)
+{
+    return s ? s->pane_count : 0;
+}
+const nt_pane *nt_study_panes(const nt_study *s)
+{
+    return s ? s->panes : NULL;
+}
 const nt_scenario *nt_study_scenario(const nt_study *s, int pane)
 {
     return s && pane >= 0 && pane < s->pane_count ? &s->scenarios[pane] : NULL;
 }
-double nt_study_duration(const nt_study *s) { return s ? s->duration : 0.0; }
-double nt_study_time_scale(const nt_study *s) { return s ? s->time_scale : 0.0; }
-const char *nt_study_name(const nt_study *s) { return s ? s->name : ""; }
+double nt_study_duration(const nt_study *s)
+{
+    return s ? s->duration : 0.0;
+}
+double nt_study_time_scale(const nt_study *s)
+{
+    return s ? s->time_scale : 0.0;
+}
+const char *nt_study_name(const nt_study *s)
+{
+    return s ? s->name : "";
+}
 
 double nt_study_frame_count(const nt_study *s, int fps)
 {

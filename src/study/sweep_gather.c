@@ -94,7 +94,7 @@ static const struct {
 typedef struct table {
     int cols, rows;
     char names[1 + NT_SWEEP_MAX_AXES + FIXED_COUNT][NT_NAME_MAX];
-    char **cells;       /* rows x cols, each malloc'd */
+    char **cells; /* rows x cols, each malloc'd */
 } table;
 
 static void table_destroy(table *t)
@@ -270,8 +270,8 @@ static void markup(char *dest, size_t size, const char *src)
     dest[n] = 0;
 }
 
-nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, const char *out,
-                               nt_sweep_tally *tally, nt_error *err)
+nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, const char *out, nt_sweep_tally *tally,
+                               nt_error *err)
 {
     nt_sweep_tally local;
     if (!dir || !spec || !out)
@@ -307,8 +307,10 @@ nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, 
     const char *missing = cx < 0 ? names[0] : cy[0] < 0 ? names[1] : cg == -1 ? names[2] : NULL;
     if (missing) {
         table_destroy(&t);
-        return nt_error_set(err, NT_ERR_INPUT, "--plot: '%s' is not a column of the gathered table (index, the "
-                            "varied keys, est_/sim_ figures: docs/interface.md)", missing);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "--plot: '%s' is not a column of the gathered table (index, the "
+                            "varied keys, est_/sim_ figures: docs/interface.md)",
+                            missing);
     }
     /* Groups in order of first appearance. */
     const char *groups[MAX_GROUPS];
@@ -349,8 +351,9 @@ nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, 
                          cg >= 0 ? groups[g] : "");
                 markup(labels[g], sizeof labels[g], plain);
             }
-            series[series_count++] = (nt_plot_series){ w == 0 ? labels[g] : NULL, sx, sy, n, nt_plot_palette(g),
-                                                       w == 0 ? NT_PLOT_SOLID : NT_PLOT_DASHED };
+            series[series_count++] = (nt_plot_series){
+                w == 0 ? labels[g] : NULL, sx, sy, n, nt_plot_palette(g), w == 0 ? NT_PLOT_SOLID : NT_PLOT_DASHED
+            };
         }
     if (!data || !xs) {
         free(data);
@@ -360,13 +363,15 @@ nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, 
     }
     nt_plot_legend_entry legend[2] = { { "simulation (last half of the run)", NT_PLOT_INK, NT_PLOT_SOLID },
                                        { "closed form", NT_PLOT_INK, NT_PLOT_DASHED } };
-    char plain[NT_PATH_MAX + 3 * NT_NAME_MAX], title[2 * sizeof plain], xlabel[2 * NT_NAME_MAX], ylabel[2 * NT_NAME_MAX];
+    char plain[NT_PATH_MAX + 3 * NT_NAME_MAX], title[2 * sizeof plain], xlabel[2 * NT_NAME_MAX],
+        ylabel[2 * NT_NAME_MAX];
     snprintf(plain, sizeof plain, "%s against %s: %d points of %s", names[1], names[0], t.rows, dir);
     markup(title, sizeof title, plain);
     markup(xlabel, sizeof xlabel, names[0]);
     markup(ylabel, sizeof ylabel, names[1]);
-    nt_plot_panel panel = { .ylabel = ylabel, .series = series, .series_count = series_count,
-                            .include_zero = true, .legend = true };
+    nt_plot_panel panel = {
+        .ylabel = ylabel, .series = series, .series_count = series_count, .include_zero = true, .legend = true
+    };
     nt_plot_figure_def fig = nt_plot_figure_def_default();
     fig.title = title;
     fig.xlabel = xlabel;

@@ -28,8 +28,8 @@
 typedef struct axis_values {
     int count;
     char (*text)[NT_FORMAT_DOUBLE_MAX + NT_NAME_MAX]; /* each value as the point files write it */
-    bool numeric;                                      /* every value is a number */
-    double lo, hi;                                     /* a range (under a hypercube) */
+    bool numeric;                                     /* every value is a number */
+    double lo, hi;                                    /* a range (under a hypercube) */
     bool range;
 } axis_values;
 
@@ -111,7 +111,8 @@ static nt_result parse_axis(const nt_sweep_axis *a, bool lhs, axis_values *v, nt
             return nt_error_set(err, NT_ERR_NOMEM, "--vary %s: out of memory", key);
         for (int i = 0; i < count; i++) {
             double f = count == 1 ? 0.0 : (double)i / (double)(count - 1);
-            double x = a->log ? lo * pow(hi / lo, f) : (lo * (double)(count - 1 - i) + hi * (double)i) / (count - 1 ? count - 1 : 1);
+            double x = a->log ? lo * pow(hi / lo, f)
+                              : (lo * (double)(count - 1 - i) + hi * (double)i) / (count - 1 ? count - 1 : 1);
             if (i == 0)
                 x = lo;
             if (i == count - 1 && count > 1)
@@ -171,7 +172,7 @@ static double uniform(unsigned long long *state)
 static nt_result lhs_values(const nt_sweep_axis *a, axis_values *v, int n, unsigned long long *state, nt_error *err)
 {
     int *perm = malloc((size_t)n * sizeof *perm);
-    char (*text)[sizeof v->text[0]] = calloc((size_t)n, sizeof *text);
+    char(*text)[sizeof v->text[0]] = calloc((size_t)n, sizeof *text);
     if (!perm || !text) {
         free(perm);
         free(text);
@@ -253,7 +254,8 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
                 goto nomem;
             in_section = close && section_matches(name, nn, full_key, sn);
             set_here = false;
-            if (!nt_sweep_text_add(&out, p, (size_t)(next - p)) || (next == p + strlen(p) && !nt_sweep_text_add(&out, "\n", 1)))
+            if (!nt_sweep_text_add(&out, p, (size_t)(next - p)) ||
+                (next == p + strlen(p) && !nt_sweep_text_add(&out, "\n", 1)))
                 goto nomem;
             if (in_section) {
                 any = true;
@@ -285,8 +287,8 @@ static char *set_key(const char *text, const char *full_key, const char *value, 
         }
         char header[NT_NAME_MAX + 8];
         int hn = snprintf(header, sizeof header, "\n[%.*s]\n", (int)sn, full_key);
-        if ((out.len && out.s[out.len - 1] != '\n' && !nt_sweep_text_add(&out, "\n", 1)) || !nt_sweep_text_add(&out, header, (size_t)hn) ||
-            !nt_sweep_text_add(&out, line, (size_t)ln))
+        if ((out.len && out.s[out.len - 1] != '\n' && !nt_sweep_text_add(&out, "\n", 1)) ||
+            !nt_sweep_text_add(&out, header, (size_t)hn) || !nt_sweep_text_add(&out, line, (size_t)ln))
             goto nomem;
     }
     return out.s;
@@ -525,7 +527,8 @@ static nt_result write_plan(const plan *pl, const char *dir, const nt_sweep_info
         if (r != NT_OK)
             return r;
     }
-    const char *files[] = { "jobs.txt", "sweep.sbatch", "manifest.json" }; /* the manifest last: it marks the plan whole */
+    const char *files[] = { "jobs.txt", "sweep.sbatch",
+                            "manifest.json" }; /* the manifest last: it marks the plan whole */
     for (int k = 0; k < 3; k++) {
         nt_sweep_path(path, sizeof path, dir, files[k], -1, "");
         if (write_file(path, pl, info, k == 2 ? 0 : k + 1, err) != NT_OK)

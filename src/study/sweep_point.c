@@ -71,8 +71,8 @@ static double half_range(const double *x, int n, int w)
     return 0.5 * (hi - lo);
 }
 
-static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est, const nt_trajectory *tr,
-                         measured *m, nt_error *err)
+static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est, const nt_trajectory *tr, measured *m,
+                         nt_error *err)
 {
     double h0 = nt_vec3_norm(tr->samples[0].h), e0 = tr->samples[0].energy;
     int first = tr->count / 2, n = tr->count - first;
@@ -88,7 +88,8 @@ static nt_result measure(const nt_physics_def *p, const nt_jitter_estimate *est,
     }
     double slowest = INFINITY;
     for (int k = 0; k < p->wheel_count; k++)
-        if ((p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0) && p->wheels[k].speed != 0.0)
+        if ((p->wheels[k].static_imbalance != 0.0 || p->wheels[k].dynamic_imbalance != 0.0) &&
+            p->wheels[k].speed != 0.0)
             slowest = fmin(slowest, fabs(p->wheels[k].speed));
     m->window = isfinite(slowest) ? 2.0 * NT_PI / slowest : 0.0;
     int w = m->window > 0.0 ? (int)lround(m->window / tr->dt) : 0;
@@ -236,7 +237,7 @@ nt_result nt_sweep_point_run(const char *dir, const nt_json_doc *manifest, int i
                 nt_json_close(&j, '}');
             }
             nt_json_close(&j, ']');
-            if (m.has_fit) {  /* after the first set: readers of the first keep their fields */
+            if (m.has_fit) { /* after the first set: readers of the first keep their fields */
                 nt_json_vec(&j, "omega_harmonic", m.fit.omega_harmonic);
                 nt_json_vec(&j, "attitude_harmonic", m.fit.attitude_harmonic);
                 nt_json_vec(&j, "omega_slow", m.fit.omega_slow);

@@ -26,8 +26,10 @@ nt_result nt_sweep_manifest_read(const char *dir, nt_sweep_info *info, nt_json_d
     nt_sweep_path(path, sizeof path, dir, "manifest.json", -1, "");
     FILE *probe = fopen(path, "rb");
     if (!probe)
-        return nt_error_set(err, NT_ERR_INPUT, "%s: not a sweep directory (no manifest.json: plan it with `nutate "
-                            "sweep BASE --vary ... -o %s`)", dir, dir);
+        return nt_error_set(err, NT_ERR_INPUT,
+                            "%s: not a sweep directory (no manifest.json: plan it with `nutate "
+                            "sweep BASE --vary ... -o %s`)",
+                            dir, dir);
     fclose(probe);
     if (nt_json_doc_load(doc, path, err) != NT_OK)
         return err ? err->code : NT_ERR_INPUT;
@@ -51,8 +53,7 @@ nt_result nt_sweep_manifest_read(const char *dir, nt_sweep_info *info, nt_json_d
     if (info->point_count < 1 || info->point_count > NT_SWEEP_MAX_POINTS || info->points_per_task < 1 ||
         info->task_count != (info->point_count + info->points_per_task - 1) / info->points_per_task) {
         nt_json_doc_destroy(doc);
-        return nt_error_set(err, NT_ERR_INPUT, "%s: point_count, task_count or points_per_task missing or wrong",
-                            path);
+        return nt_error_set(err, NT_ERR_INPUT, "%s: point_count, task_count or points_per_task missing or wrong", path);
     }
     return NT_OK;
 }
@@ -138,8 +139,8 @@ nt_result nt_sweep_run_task(const char *dir, int task, nt_sweep_render render, n
 /* ---- Local processes ---------------------------------------------------------------------- */
 
 typedef struct shared {
-    int next;                 /* the next point to take */
-    int finished;             /* points finished (skipped ones too) */
+    int next;     /* the next point to take */
+    int finished; /* points finished (skipped ones too) */
     int done, skipped, failed;
     int first_bad;
     nt_result first_code;
@@ -248,8 +249,9 @@ nt_result nt_sweep_run_local(const char *dir, int jobs, nt_sweep_render render, 
     if (progress)
         progress(sh->finished, info.point_count, user);
     if (tally)
-        *tally = (nt_sweep_tally){ .done = sh->done, .skipped = sh->skipped, .failed = sh->failed,
-                                   .first_bad = sh->first_bad };
+        *tally = (nt_sweep_tally){
+            .done = sh->done, .skipped = sh->skipped, .failed = sh->failed, .first_bad = sh->first_bad
+        };
     if (r == NT_OK && interrupted)
         r = nt_error_set(err, NT_ERR_INTERRUPTED, "sweep: stopped; %d of %d points finished (run again to go on)",
                          sh->finished, info.point_count);
