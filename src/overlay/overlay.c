@@ -391,6 +391,10 @@ static void param_box(cairo_t *cr, nt_overlay *ov, const nt_overlay_pane *p, con
                       double x0, double y0, bool draw, double *w_out, double *h_out)
 {
     const nt_scene_layout *l = p->layout;
+    if (!l) { /* only a pane with the closed forms has a box (the layout decides) */
+        *w_out = *h_out = 0.0;
+        return;
+    }
     const nt_axisym_motion *mo = &l->motion;
     double A = l->moment_transverse, C = l->moment_axial;
     char val[7][48];

@@ -198,7 +198,7 @@ static double spot_cost(const nt_ov_obstacles *o, const nt_ov_seg *const *near, 
 
 void nt_ov_place_labels(const nt_ov_obstacles *o, const nt_ov_label_in *in, int n, nt_ov_label_out *out)
 {
-    const nt_ov_seg **near = o->n > 0 ? malloc((size_t)o->n * sizeof *near) : NULL;
+    const nt_ov_seg **near = o->n > 0 ? malloc((size_t)o->n * sizeof(const nt_ov_seg *)) : NULL;
     for (int i = 0; i < n; i++) {
         const nt_ov_label_in *l = &in[i];
         double fs = l->size, w = l->ink_w, h = l->ink_h;

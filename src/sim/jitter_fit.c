@@ -81,7 +81,7 @@ nt_result nt_jitter_fit_harmonics(const nt_physics_def *p, const nt_jitter_estim
         return nt_error_set(err, NT_ERR_INPUT, "nt_jitter_fit_harmonics: %d samples for %d unknowns, need %d", count,
                             nr, 4 * nr);
     double t_mid = 0.5 * (samples[0].t + samples[count - 1].t), half = 0.5 * (samples[count - 1].t - samples[0].t);
-    double ata[FIT_MAX * FIT_MAX] = { 0 }, atb[FIT_CHANNELS][FIT_MAX] = { { 0 } }, reg[FIT_MAX];
+    double ata[FIT_MAX * FIT_MAX] = { 0 }, atb[FIT_CHANNELS][FIT_MAX] = { { 0 } }, reg[FIT_MAX] = { 0 };
     for (int i = 0; i < count; i++) {
         const nt_sample *s = &samples[i];
         regressors(s, t_mid, half, lead, groups, reg);
