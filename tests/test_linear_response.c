@@ -253,6 +253,23 @@ static void test_fit_recovers_harmonic(void)
     ENSURE(nt_jitter_relative_error((nt_vec3){ 1.0, 2.0, 1e-3 }, (nt_vec3){ 1.04, 1.0, 1.0 }) == 0.5);
 }
 
+/* The scenario's run over its duration, 64 samples a turn of wheel 1, fitted as
+ * nt_jitter_fit_harmonics does (the run's harmonics beside the estimate's at its wheel angles). */
+static nt_jitter_fit fit_run(const nt_physics_def *p, const nt_jitter_estimate *est)
+{
+    nt_error err;
+    nt_model *m = NULL;
+    nt_trajectory tr = { 0 };
+    nt_jitter_fit f = { 0 };
+    ENSURE_OK(nt_model_create(p, &m, &err), &err);
+    int n = (int)ceil(p->duration * p->wheels[0].speed / (2.0 * NT_PI) * 64.0) + 1;
+    ENSURE_OK(nt_trajectory_compute(m, p->duration / (n - 1), n, &tr, &err), &err);
+    ENSURE_OK(nt_jitter_fit_harmonics(p, est, tr.samples, tr.count, &f, &err), &err);
+    nt_trajectory_destroy(&tr);
+    nt_model_destroy(m);
+    return f;
+}
+
 /* The presets over their own runs, measured as the estimate predicts: per body axis the first
  * harmonic at the wheel rates fitted beside a slow part (nt_jitter_fit_harmonics), the
  * simulation's against the estimate's at the simulated wheel angles. Every axis within 5 % (the
@@ -267,15 +284,7 @@ static void test_presets_vs_simulation(void)
         ENSURE_OK(nt_scenario_load(&sc, names[p], &err), &err);
         nt_jitter_estimate est;
         ENSURE_OK(nt_jitter_linear_response(&sc.physics, &est, &err), &err);
-        nt_model *m;
-        nt_trajectory tr = { 0 };
-        ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
-        int n = (int)ceil(sc.physics.duration * sc.physics.wheels[0].speed / (2.0 * NT_PI) * 64.0) + 1;
-        ENSURE_OK(nt_trajectory_compute(m, sc.physics.duration / (n - 1), n, &tr, &err), &err);
-        nt_jitter_fit f;
-        ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &est, tr.samples, tr.count, &f, &err), &err);
-        nt_trajectory_destroy(&tr);
-        nt_model_destroy(m);
+        nt_jitter_fit f = fit_run(&sc.physics, &est);
         for (int i = 0; i < 3; i++) {
             double ew = nt_vec3_get(f.est_omega_harmonic, i), sw = nt_vec3_get(f.omega_harmonic, i);
             double ea = nt_vec3_get(f.est_attitude_harmonic, i), sa = nt_vec3_get(f.attitude_harmonic, i);
@@ -304,15 +313,7 @@ static void test_mean_acceleration(void)
     sc.physics.duration = 0.1;
     nt_jitter_estimate est;
     ENSURE_OK(nt_jitter_linear_response(&sc.physics, &est, &err), &err);
-    nt_model *m;
-    nt_trajectory tr = { 0 };
-    ENSURE_OK(nt_model_create(&sc.physics, &m, &err), &err);
-    int n = (int)ceil(sc.physics.duration * sc.physics.wheels[0].speed / (2.0 * NT_PI) * 64.0) + 1;
-    ENSURE_OK(nt_trajectory_compute(m, sc.physics.duration / (n - 1), n, &tr, &err), &err);
-    nt_jitter_fit f;
-    ENSURE_OK(nt_jitter_fit_harmonics(&sc.physics, &est, tr.samples, tr.count, &f, &err), &err);
-    nt_trajectory_destroy(&tr);
-    nt_model_destroy(m);
+    nt_jitter_fit f = fit_run(&sc.physics, &est);
     nt_vec3 e = est.mean_acceleration, s = f.attitude_acceleration;
     double big = fmax(fabs(e.x), fmax(fabs(e.y), fabs(e.z)));
     for (int i = 0; i < 3; i++) {

@@ -361,8 +361,19 @@ nt_result nt_sweep_gather_plot(const char *dir, bool partial, const char *spec, 
         table_destroy(&t);
         return nt_error_set(err, NT_ERR_NOMEM, "gather: out of memory");
     }
+    /* The dashed series is whichever estimate the points carry (est_method): the paper's closed
+     * form, or the linear response where no closed form applies (orbital stabilisation). */
+    int cm = column_of(&t, "est_method"), closed = 0, linear = 0;
+    for (int i = 0; cm >= 0 && i < t.rows; i++) {
+        const char *m = t.cells[(long)i * t.cols + cm];
+        closed += strcmp(m, "closed_form") == 0;
+        linear += strcmp(m, "linear_response") == 0;
+    }
+    const char *est_label = linear == 0   ? "closed form"
+                            : closed == 0 ? "linear response"
+                                          : "estimate (closed form or linear response)";
     nt_plot_legend_entry legend[2] = { { "simulation (last half of the run)", NT_PLOT_INK, NT_PLOT_SOLID },
-                                       { "closed form", NT_PLOT_INK, NT_PLOT_DASHED } };
+                                       { est_label, NT_PLOT_INK, NT_PLOT_DASHED } };
     char plain[NT_PATH_MAX + 3 * NT_NAME_MAX], title[2 * sizeof plain], xlabel[2 * NT_NAME_MAX],
         ylabel[2 * NT_NAME_MAX];
     snprintf(plain, sizeof plain, "%s against %s: %d points of %s", names[1], names[0], t.rows, dir);
